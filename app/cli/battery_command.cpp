@@ -1,0 +1,12 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Placeholder until the subcommand lands.
+#include "battery_command.h"
+
+namespace pdm::cli {
+
+void addBatteryCommand(CLI::App& app, CommandContext& ctx) {
+  auto* sub = app.add_subcommand("battery", "not implemented yet");
+  sub->callback([&ctx] { ctx.exit_code = kExitBadInput; });
+}
+
+}  // namespace pdm::cli

@@ -1,0 +1,29 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// pdm: batch front end of PDM Station. Each subcommand lives in its own *_command.cpp.
+#include <CLI/CLI.hpp>
+
+#include "battery_command.h"
+#include "command_context.h"
+#include "simulate_command.h"
+#include "validate_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"pdm - prognostic decision making for UAV mission replanning (PDM Station command line)"};
+  app.require_subcommand(1);
+  app.fallthrough(false);
+  pdm::cli::CommandContext ctx;
+  pdm::cli::addValidateCommand(app, ctx);
+  pdm::cli::addSimulateCommand(app, ctx);
+  pdm::cli::addBatteryCommand(app, ctx);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return pdm::cli::kExitBadInput;
+  }
+  return ctx.exit_code;
+}

@@ -1,0 +1,14 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# pdm_core: the Qt-free library (model, simulator, planners, file formats).
+file(GLOB_RECURSE PDM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+
+# Bundled vehicles are compiled in, so a scenario copied anywhere still finds them.
+include(${PROJECT_SOURCE_DIR}/cmake/EmbedVehicles.cmake)
+pdm_embed_vehicles(${PROJECT_SOURCE_DIR}/scenarios/vehicles ${CMAKE_CURRENT_BINARY_DIR}/bundled_vehicles_data.cpp)
+
+add_library(pdm_core STATIC ${PDM_CORE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/bundled_vehicles_data.cpp)
+target_include_directories(pdm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pdm_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
+set_target_properties(pdm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The world of one mission (FORMATS.md section 1): vehicle, home anchor, waypoints, initial route, faults,
+// simulation and planning settings. A plain value type; io/scenario_io reads and writes it.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mission/motor_fault.h"
+#include "mission/waypoint.h"
+#include "model/vehicle_params.h"
+
+namespace pdm {
+
+struct GeoHome {
+  double lat_deg = 37.0860;
+  double lon_deg = -76.3810;
+  double alt_amsl_m = 3.0;
+  bool operator==(const GeoHome&) const = default;
+};
+
+struct SimulationSettings {
+  std::string mode = "deterministic";   // or "stochastic"
+  double dt_s = 5.0;                    // output interval and largest internal step
+  double tolerance_x_m = 50.0;          // a waypoint is reached within these (paper Section 4)
+  double tolerance_y_m = 50.0;
+  double tolerance_z_m = 20.0;
+  unsigned long long seed = 1;
+  bool operator==(const SimulationSettings&) const = default;
+};
+
+struct Objective {
+  double reward = 1.0;        // Theta of PF: weight of R
+  double health_cost = 0.0;   // weight of -C_h
+  double energy_cost = 0.0;   // weight of -C_e
+  bool operator==(const Objective&) const = default;
+};
+
+struct Scenario {
+  std::string name;
+  // How the file named the vehicle: a bundled name or a path relative to the scenario file; empty when the
+  // vehicle was given inline. `vehicle` is always the resolved parameters.
+  std::string vehicle_ref = "edge540";
+  VehicleParams vehicle;
+  GeoHome home;
+  std::vector<Waypoint> waypoints;
+  std::vector<int> initial_route;
+  std::vector<MotorFault> faults;
+  SimulationSettings simulation;
+  Objective objective;
+  // "x-..." keys of the file, kept verbatim (serialised JSON) so a save does not lose them.
+  std::map<std::string, std::string> extensions;
+
+  [[nodiscard]] const Waypoint* findWaypoint(int id) const {
+    for (const auto& w : waypoints)
+      if (w.id == id) return &w;
+    return nullptr;
+  }
+  bool operator==(const Scenario&) const = default;
+};
+
+}  // namespace pdm

@@ -1,0 +1,131 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sim/cvode_integrator.h"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace pdm {
+namespace {
+
+int rhsThunk(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
+  static_cast<OdeSystem*>(user)->derivatives(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+  return 0;
+}
+
+int rootThunk(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
+  static_cast<OdeSystem*>(user)->roots(t, N_VGetArrayPointer(y), g);
+  return 0;
+}
+
+void check(int flag, const char* what) {
+  if (flag < 0) throw std::runtime_error(std::string("CVODE: ") + what + " failed (" + std::to_string(flag) + ")");
+}
+
+// CVODE reports warnings through its error handler on stderr; the simulator reports outcomes as data.
+void silentErrorHandler(int, const char*, const char*, char*, void*) {}
+
+}  // namespace
+
+struct CvodeIntegrator::Impl {
+  SUNContext ctx = nullptr;
+  N_Vector y = nullptr;
+  N_Vector abstol = nullptr;
+  SUNMatrix jac = nullptr;
+  SUNLinearSolver solver = nullptr;
+  void* mem = nullptr;
+  std::vector<int> root_info;
+
+  ~Impl() {
+    if (mem) CVodeFree(&mem);
+    if (solver) SUNLinSolFree(solver);
+    if (jac) SUNMatDestroy(jac);
+    if (abstol) N_VDestroy(abstol);
+    if (y) N_VDestroy(y);
+    if (ctx) SUNContext_Free(&ctx);
+  }
+};
+
+CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorOptions& options)
+    : impl_(std::make_unique<Impl>()), system_(system), n_(system.size()) {
+  if (!options.valid()) throw std::invalid_argument("CvodeIntegrator: invalid options");
+  if (!options.atol.empty() && static_cast<int>(options.atol.size()) != n_)
+    throw std::invalid_argument("CvodeIntegrator: atol needs one value per state");
+  Impl& m = *impl_;
+  check(SUNContext_Create(nullptr, &m.ctx), "SUNContext_Create");
+  m.y = N_VNew_Serial(n_, m.ctx);
+  m.abstol = N_VNew_Serial(n_, m.ctx);
+  double* a = N_VGetArrayPointer(m.abstol);
+  double* y = N_VGetArrayPointer(m.y);
+  for (int i = 0; i < n_; ++i) {
+    a[i] = options.atol.empty() ? 1e-8 : options.atol[i];
+    y[i] = 0.0;
+  }
+  m.mem = CVodeCreate(CV_BDF, m.ctx);
+  if (!m.mem) throw std::runtime_error("CVODE: CVodeCreate failed");
+  check(CVodeInit(m.mem, rhsThunk, 0.0, m.y), "CVodeInit");
+  check(CVodeSetUserData(m.mem, &system_), "CVodeSetUserData");
+  check(CVodeSVtolerances(m.mem, options.rtol, m.abstol), "CVodeSVtolerances");
+  m.jac = SUNDenseMatrix(n_, n_, m.ctx);
+  m.solver = SUNLinSol_Dense(m.y, m.jac, m.ctx);
+  check(CVodeSetLinearSolver(m.mem, m.solver, m.jac), "CVodeSetLinearSolver");
+  check(CVodeSetMaxStep(m.mem, options.max_step_s), "CVodeSetMaxStep");
+  check(CVodeSetMaxNumSteps(m.mem, options.max_steps), "CVodeSetMaxNumSteps");
+  check(CVodeSetErrHandlerFn(m.mem, silentErrorHandler, nullptr), "CVodeSetErrHandlerFn");
+  const int nroots = system_.rootCount();
+  if (nroots > 0) {
+    check(CVodeRootInit(m.mem, nroots, rootThunk), "CVodeRootInit");
+    m.root_info.assign(nroots, 0);
+  }
+}
+
+CvodeIntegrator::~CvodeIntegrator() = default;
+
+void CvodeIntegrator::reset(double t0, const double* y0) {
+  Impl& m = *impl_;
+  double* y = N_VGetArrayPointer(m.y);
+  for (int i = 0; i < n_; ++i) y[i] = y0[i];
+  check(CVodeReInit(m.mem, t0, m.y), "CVodeReInit");
+  t_ = t0;
+  long steps = 0;
+  CVodeGetNumSteps(m.mem, &steps);
+  steps_at_reset_ = steps;
+}
+
+CvodeIntegrator::Advance CvodeIntegrator::advance(double t_end) {
+  Impl& m = *impl_;
+  Advance out;
+  if (!(t_end > t_)) {
+    out.status = Status::ReachedTime;
+    out.t = t_;
+    return out;
+  }
+  check(CVodeSetStopTime(m.mem, t_end), "CVodeSetStopTime");
+  double t_reached = t_;
+  const int flag = CVode(m.mem, t_end, m.y, &t_reached, CV_NORMAL);
+  long steps = 0;
+  CVodeGetNumSteps(m.mem, &steps);
+  total_steps_ += steps - steps_at_reset_;
+  steps_at_reset_ = steps;
+  t_ = t_reached;
+  out.t = t_reached;
+  if (flag == CV_ROOT_RETURN) {
+    CVodeGetRootInfo(m.mem, m.root_info.data());
+    out.status = Status::Root;
+    out.roots = m.root_info;
+  } else if (flag >= 0) {
+    out.status = Status::ReachedTime;
+  } else {
+    out.status = Status::Error;
+  }
+  return out;
+}
+
+const double* CvodeIntegrator::state() const { return N_VGetArrayPointer(impl_->y); }
+
+}  // namespace pdm

@@ -1,0 +1,57 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// RAII wrapper around SUNDIALS CVODE (BDF, dense Newton) — the only file that includes SUNDIALS.
+// One integrator per OdeSystem, reused across segments with reset(); not thread-safe (one per thread).
+// The largest internal step is the simulation's dt (the paper's 5 s); event functions of the system are
+// located by CVODE's root finding.
+#include <memory>
+#include <vector>
+
+#include "sim/ode_system.h"
+
+namespace pdm {
+
+struct IntegratorOptions {
+  double rtol = 1e-6;
+  std::vector<double> atol;   // one per state component; empty = 1e-8 for all
+  double max_step_s = 5.0;
+  long max_steps = 200000;    // per advance() call
+
+  [[nodiscard]] bool valid() const { return rtol > 0 && max_step_s > 0 && max_steps > 0; }
+};
+
+class CvodeIntegrator {
+ public:
+  enum class Status { ReachedTime, Root, Error };
+  struct Advance {
+    Status status = Status::Error;
+    double t = 0.0;
+    std::vector<int> roots;   // for Status::Root: +1 / -1 per event function that crossed, 0 otherwise
+  };
+
+  CvodeIntegrator(OdeSystem& system, const IntegratorOptions& options);
+  ~CvodeIntegrator();
+  CvodeIntegrator(const CvodeIntegrator&) = delete;
+  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
+
+  // Restarts from (t0, y0): the system's right-hand side may have changed discontinuously.
+  void reset(double t0, const double* y0);
+  // Integrates to t_end (never beyond), stopping early at an event.
+  Advance advance(double t_end);
+
+  [[nodiscard]] const double* state() const;
+  [[nodiscard]] double time() const { return t_; }
+  [[nodiscard]] long totalSteps() const { return total_steps_; }
+  [[nodiscard]] int size() const { return n_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  OdeSystem& system_;
+  int n_ = 0;
+  double t_ = 0.0;
+  long total_steps_ = 0;
+  long steps_at_reset_ = 0;
+};
+
+}  // namespace pdm
