@@ -5,6 +5,7 @@ include(GoogleTest)
 file(GLOB_RECURSE PDM_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 add_executable(pdm_core_tests ${PDM_CORE_TEST_SOURCES})
 target_link_libraries(pdm_core_tests PRIVATE pdm_core GTest::gtest_main)
+target_include_directories(pdm_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_compile_definitions(pdm_core_tests PRIVATE
   PDM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PDM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(pdm_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

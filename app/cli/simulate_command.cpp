@@ -1,12 +1,149 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Placeholder until the subcommand lands.
 #include "simulate_command.h"
 
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "io/trajectory_csv.h"
+#include "mission/mission_flight.h"
+#include "mission/replanning_problem.h"
+#include "model/vehicle_model.h"
+#include "scenario_argument.h"
+#include "sim/state_indices.h"
+
 namespace pdm::cli {
+namespace {
+
+struct SimulateArgs {
+  std::string scenario;
+  std::string route;
+  bool initial = false;
+  std::string csv;
+  bool json = false;
+};
+
+const char* eventName(TrajectoryEvent::Type t) {
+  switch (t) {
+    case TrajectoryEvent::Type::FaultOnset: return "fault_onset";
+    case TrajectoryEvent::Type::WaypointReached: return "waypoint_reached";
+    case TrajectoryEvent::Type::Failure: return "failure";
+  }
+  return "";
+}
+
+nlohmann::json report(const VehicleModel& model, const RouteOutcome& outcome, const Trajectory& trajectory) {
+  const VehicleState& end = outcome.end;
+  nlohmann::json j;
+  j["status"] = outcome.ok() ? "ok" : "failed";
+  j["failure"] = outcome.ok() ? nlohmann::json(nullptr)
+                              : nlohmann::json{{"reason", failureReasonName(outcome.failure)},
+                                               {"t_s", outcome.failure_time_s}};
+  j["reward"] = end.reward;
+  j["visited"] = end.visited;
+  j["duration_s"] = end.t_s;
+  j["max_motor_temp_c"] = end.max_motor_temp_k - kCelsiusToKelvin;
+  j["soc_end"] = model.battery().soc(end.battery.q_b);
+  j["energy_index_end"] = energyIndex(model, end);
+  j["health_index_end"] = healthIndex(model, end);
+  nlohmann::json events = nlohmann::json::array();
+  for (const TrajectoryEvent& e : trajectory.events) {
+    nlohmann::json ev{{"type", eventName(e.type)}, {"t_s", e.t_s}};
+    if (e.type == TrajectoryEvent::Type::Failure) {
+      ev["reason"] = failureReasonName(e.reason);
+    } else {
+      ev["id"] = e.id;
+    }
+    events.push_back(ev);
+  }
+  j["events"] = events;
+  return j;
+}
+
+void printSummary(const nlohmann::json& j, const std::string& what) {
+  std::cout << what << ": " << j["status"].get<std::string>();
+  if (!j["failure"].is_null())
+    std::cout << " (" << j["failure"]["reason"].get<std::string>() << " at t = " << j["failure"]["t_s"].get<double>()
+              << " s)";
+  std::cout << "\n  reward " << j["reward"].get<double>() << ", visited " << j["visited"].dump() << "\n  duration "
+            << j["duration_s"].get<double>() << " s, highest motor temperature " << j["max_motor_temp_c"].get<double>()
+            << " C, SoC at end " << j["soc_end"].get<double>() << "\n  energy index " << j["energy_index_end"].get<double>()
+            << ", health index " << j["health_index_end"].get<double>() << "\n";
+}
+
+int run(const SimulateArgs& a) {
+  const auto scenario = loadScenarioOrReport(a.scenario, "simulate");
+  if (!scenario) return kExitBadInput;
+  std::optional<std::vector<int>> route;
+  if (!a.route.empty()) {
+    std::string error;
+    route = parseRouteList(a.route, &error);
+    if (!route) {
+      std::cerr << "pdm simulate: --route: " << error << "\n";
+      return kExitBadInput;
+    }
+    if (auto problem = routeProblem(*scenario, *route)) {
+      std::cerr << "pdm simulate: --route: " << *problem << "\n";
+      return kExitBadInput;
+    }
+  }
+
+  Trajectory trajectory;
+  RouteOutcome outcome;
+  std::string what;
+  std::shared_ptr<const VehicleModel> model;
+  if (route) {
+    const auto problem = buildReplanningProblem(*scenario);
+    model = problem->model;
+    trajectory = problem->pre_fault;
+    auto sim = problem->makeSimulator();
+    if (problem->initial_failure != FailureReason::None) {
+      outcome.failure = problem->initial_failure;
+      outcome.end = problem->start;
+    } else {
+      outcome = flyRoute(*sim, *scenario, problem->start, *route, &trajectory);
+    }
+    what = "route " + a.route + " after the fault";
+  } else {
+    model = std::make_shared<const VehicleModel>(scenario->vehicle, scenario->home.alt_amsl_m);
+    Simulator sim(model, simulatorOptions(*scenario));
+    outcome = flyInitialRoute(sim, *scenario, false, &trajectory).outcome;
+    what = "initial route";
+  }
+
+  if (!a.csv.empty()) {
+    std::ofstream out(a.csv, std::ios::binary);
+    if (!out) {
+      std::cerr << "pdm simulate: --csv: cannot write " << a.csv << "\n";
+      return kExitBadInput;
+    }
+    writeTrajectoryCsv(trajectory, out);
+  }
+  const nlohmann::json j = report(*model, outcome, trajectory);
+  if (a.json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    printSummary(j, what);
+  }
+  return outcome.ok() ? kExitOk : kExitFailed;
+}
+
+}  // namespace
 
 void addSimulateCommand(CLI::App& app, CommandContext& ctx) {
-  auto* sub = app.add_subcommand("simulate", "not implemented yet");
-  sub->callback([&ctx] { ctx.exit_code = kExitBadInput; });
+  auto args = std::make_shared<SimulateArgs>();
+  auto* sub = app.add_subcommand(
+      "simulate",
+      "Predict a flight: the initial route with its faults from take-off, or (--route) a route flown after the "
+      "fault is diagnosed. Exit 0 when the flight gets home, 1 when it fails, 2 on bad input.");
+  sub->add_option("SCENARIO", args->scenario, "scenario file (pdm-scenario JSON)")->required();
+  auto* route = sub->add_option("--route", args->route,
+                                "waypoints to fly after the fault, ending at home, e.g. 4,5,8,1");
+  sub->add_flag("--initial", args->initial, "fly the scenario's initial route from take-off (the default)")
+      ->excludes(route);
+  sub->add_option("--csv", args->csv, "write one row per output sample (every dt and at every event) to FILE");
+  sub->add_flag("--json", args->json, "print exactly one JSON object on stdout");
+  sub->callback([&ctx, args] { runGuarded(ctx, "simulate", [&] { return run(*args); }); });
 }
 
 }  // namespace pdm::cli

@@ -18,19 +18,19 @@ struct VehicleParams {
   double wing_area_m2 = 1.07;
   double wing_span_m = 2.54;
   double span_efficiency = 0.8;          // e in C_D,i = C_L^2 / (pi e AR)
-  double airframe_cd0 = 0.02;            // parasite drag of fuselage, tail, gear added to C_D,p
+  double airframe_cd0 = 0.016;            // parasite drag of fuselage, tail, gear added to C_D,p
   double cl_max = 1.2;                   // stall: v_stall = sqrt(2 m g / (rho S C_L,max))
-  double gamma_max_deg = 10.0;           // steepest commanded climb or descent
+  double gamma_max_deg = 15.0;           // steepest commanded climb or descent
   double accel_mps2 = 0.5;               // commanded acceleration of speed-change segments
-  double default_airspeed_mps = 30.0;    // for waypoints that give none
+  double default_airspeed_mps = 35.0;    // for waypoints that give none
   double default_bank_deg = 20.0;        // for waypoints that give none
 
   // Propulsion.
-  double cruise_speed_mps = 30.0;        // v_c of eq 18: eta_p is highest here
+  double cruise_speed_mps = 35.0;        // v_c of eq 18: eta_p is highest here
   double eta_p_max = 0.8;                // eq 18
   double eta_t = 0.95;                   // transmission (wiring, controller) efficiency, eq 17
   double eta_m_nominal = 0.85;           // healthy motor efficiency [P]
-  double motor_max_power_w = 2500.0;     // electrical power limit of one motor
+  double motor_max_power_w = 6000.0;     // electrical power limit of one motor
   double propeller_diameter_m = 0.66;    // [P], informational
 
   // Motor thermal model (eqs 21-22).
@@ -41,6 +41,7 @@ struct VehicleParams {
   double ambient_temp_c = 20.0;                    // T_a, ambient during the mission
   double motor_temp_limit_c = 70.0;                // housing limit [P]
   double battery_temp_limit_c = 60.0;              // Li-Po limit
+  double initial_motor_temp_c = 45.0;              // housing temperature when the mission starts (airborne)
 
   // Battery: the published cell, its LiPo adjustment, and the pack.
   BatteryParams cell = BatteryParams::defaultCell();

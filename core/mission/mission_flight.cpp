@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "mission/mission_flight.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace pdm {
+
+SimulatorOptions simulatorOptions(const Scenario& scenario) {
+  SimulatorOptions o;
+  o.dt_s = scenario.simulation.dt_s;
+  o.tolerance_x_m = scenario.simulation.tolerance_x_m;
+  o.tolerance_y_m = scenario.simulation.tolerance_y_m;
+  o.tolerance_z_m = scenario.simulation.tolerance_z_m;
+  o.home_alt_amsl_m = scenario.home.alt_amsl_m;
+  return o;
+}
+
+DriveConfig driveAfter(const MotorFault& fault, const VehicleParams& vehicle) {
+  return DriveConfig::withMotorFault(vehicle, fault.motor, fault.efficiency, fault.magnitude);
+}
+
+std::vector<TimedFault> timeOnsetFaults(const Scenario& scenario) {
+  std::vector<TimedFault> out;
+  for (const MotorFault& f : scenario.faults)
+    if (f.onset.kind == FaultOnset::Kind::Time)
+      out.push_back({f.onset.time_s, f.motor, driveAfter(f, scenario.vehicle)});
+  return out;
+}
+
+RouteOutcome flyRoute(Simulator& sim, const Scenario& scenario, const VehicleState& start,
+                      const std::vector<int>& ids, Trajectory* record) {
+  RouteOutcome out;
+  out.end = start;
+  for (int id : ids) {
+    const Waypoint* w = scenario.findWaypoint(id);
+    if (!w) {
+      out.failure = FailureReason::NotHome;
+      out.failure_time_s = out.end.t_s;
+      return out;
+    }
+    LegOutcome leg = sim.flyLeg(out.end, *w, record);
+    out.end = std::move(leg.end);
+    ++out.legs_flown;
+    if (!leg.ok()) {
+      out.failure = leg.failure;
+      out.failure_time_s = leg.failure_time_s;
+      return out;
+    }
+  }
+  return out;
+}
+
+InitialFlight flyInitialRoute(Simulator& sim, const Scenario& scenario, bool stop_at_first_fault,
+                              Trajectory* record) {
+  InitialFlight flight;
+  const auto& route = scenario.initial_route;
+  std::vector<TimedFault> faults = timeOnsetFaults(scenario);
+  sim.setTimedFaults(faults);
+  const Waypoint* home = scenario.findWaypoint(route.empty() ? 1 : route.front());
+  const Waypoint* first = route.size() > 1 ? scenario.findWaypoint(route[1]) : home;
+  if (!home || !first) {
+    flight.outcome.failure = FailureReason::NotHome;
+    return flight;
+  }
+  VehicleState state = sim.missionStart(*home, *first);
+  auto earliestFault = [&] {
+    double t = std::numeric_limits<double>::infinity();
+    for (const TimedFault& f : faults) t = std::min(t, f.onset_s);
+    return t;
+  };
+
+  for (size_t i = 1; i < route.size(); ++i) {
+    const Waypoint* target = scenario.findWaypoint(route[i]);
+    if (!target) {
+      flight.outcome.failure = FailureReason::NotHome;
+      break;
+    }
+    // A fault with its onset on this leg happens at a fraction of the leg's planned flight time.
+    bool added = false;
+    for (const MotorFault& f : scenario.faults) {
+      if (f.onset.kind != FaultOnset::Kind::Leg || f.onset.leg_from != route[i - 1] || f.onset.leg_to != route[i])
+        continue;
+      const LegPlan plan = sim.planLeg(state, *target);
+      faults.push_back({state.t_s + f.onset.fraction * plan.duration_s, f.motor, driveAfter(f, scenario.vehicle)});
+      added = true;
+    }
+    if (added) sim.setTimedFaults(faults);
+    flight.next_leg = static_cast<int>(i);
+
+    const double t_fault = earliestFault();
+    if (stop_at_first_fault && t_fault >= state.t_s) {
+      const LegPlan plan = sim.planLeg(state, *target);
+      if (plan.ok() && t_fault <= state.t_s + plan.duration_s) {
+        LegOutcome part = sim.flyLegFor(state, *target, t_fault - state.t_s, record);
+        flight.outcome.end = std::move(part.end);
+        flight.outcome.failure = part.failure;
+        flight.outcome.failure_time_s = part.failure_time_s;
+        if (!part.ok()) return flight;
+        // The replanning moment: the fault is diagnosed at its onset and applied to the state.
+        for (const TimedFault& f : faults) {
+          if (f.onset_s == t_fault) {
+            flight.outcome.end.drive = f.drive;
+            if (record) record->events.push_back({TrajectoryEvent::Type::FaultOnset, t_fault, f.motor, FailureReason::None});
+          }
+        }
+        flight.stopped_at_fault = true;
+        flight.fault_time_s = t_fault;
+        return flight;
+      }
+    }
+    LegOutcome leg = sim.flyLeg(state, *target, record);
+    state = std::move(leg.end);
+    ++flight.outcome.legs_flown;
+    if (!leg.ok()) {
+      flight.outcome.failure = leg.failure;
+      flight.outcome.failure_time_s = leg.failure_time_s;
+      break;
+    }
+  }
+  flight.outcome.end = std::move(state);
+  if (flight.outcome.ok() && (route.size() < 2 || route.back() != route.front()))
+    flight.outcome.failure = FailureReason::NotHome;
+  return flight;
+}
+
+}  // namespace pdm

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Flying whole routes of a scenario with a Simulator: a route of waypoint ids from a state, and the initial
+// route from take-off with its faults (leg onsets become times when their leg is planned). Free functions
+// over a caller-owned Simulator (one per thread).
+#include <vector>
+
+#include "mission/scenario.h"
+#include "sim/simulator.h"
+
+namespace pdm {
+
+struct RouteOutcome {
+  FailureReason failure = FailureReason::None;
+  double failure_time_s = 0.0;
+  VehicleState end;
+  int legs_flown = 0;
+  [[nodiscard]] bool ok() const { return failure == FailureReason::None; }
+};
+
+// Simulator options from the scenario's settings.
+[[nodiscard]] SimulatorOptions simulatorOptions(const Scenario& scenario);
+// The drive after a fault has fully developed.
+[[nodiscard]] DriveConfig driveAfter(const MotorFault& fault, const VehicleParams& vehicle);
+// Faults whose onset is a mission time.
+[[nodiscard]] std::vector<TimedFault> timeOnsetFaults(const Scenario& scenario);
+
+// Flies `ids` in order from `start`; stops at the first failure. Unknown ids fail with NotHome.
+RouteOutcome flyRoute(Simulator& sim, const Scenario& scenario, const VehicleState& start,
+                      const std::vector<int>& ids, Trajectory* record = nullptr);
+
+struct InitialFlight {
+  RouteOutcome outcome;
+  bool stopped_at_fault = false;   // the flight ended at the first fault's onset
+  double fault_time_s = 0.0;
+  int next_leg = 0;                // index in initial_route of the waypoint being flown to
+};
+
+// Flies the initial route from mission start. With `stop_at_first_fault` it ends at the onset of the first
+// fault, with the fault applied (the replanning moment). Sets the simulator's timed faults.
+InitialFlight flyInitialRoute(Simulator& sim, const Scenario& scenario, bool stop_at_first_fault,
+                              Trajectory* record = nullptr);
+
+}  // namespace pdm

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "mission/replanning_problem.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "mission/mission_flight.h"
+
+namespace pdm {
+
+const Waypoint& ReplanningProblem::waypoint(int id) const {
+  const Waypoint* w = scenario.findWaypoint(id);
+  if (!w) throw std::out_of_range("no waypoint with id " + std::to_string(id));
+  return *w;
+}
+
+std::unique_ptr<Simulator> ReplanningProblem::makeSimulator() const {
+  auto sim = std::make_unique<Simulator>(model, sim_options);
+  sim->setTimedFaults(timed_faults);
+  return sim;
+}
+
+std::shared_ptr<const ReplanningProblem> buildReplanningProblem(const Scenario& scenario) {
+  if (!scenario.findWaypoint(1)) throw std::invalid_argument("scenario has no home waypoint (id 1)");
+  if (scenario.initial_route.empty() || scenario.initial_route.front() != 1)
+    throw std::invalid_argument("the initial route must start at home (id 1)");
+  auto problem = std::make_shared<ReplanningProblem>();
+  problem->scenario = scenario;
+  problem->model = std::make_shared<const VehicleModel>(scenario.vehicle, scenario.home.alt_amsl_m);
+  problem->sim_options = simulatorOptions(scenario);
+
+  Simulator sim(problem->model, problem->sim_options);
+  const InitialFlight flight = flyInitialRoute(sim, scenario, true, &problem->pre_fault);
+  problem->timed_faults = sim.timedFaults();
+  if (flight.stopped_at_fault) {
+    problem->fault_occurred = true;
+    problem->fault_time_s = flight.fault_time_s;
+    problem->start = flight.outcome.end;
+  } else if (!flight.outcome.ok() && flight.outcome.failure != FailureReason::NotHome) {
+    problem->initial_failure = flight.outcome.failure;
+    problem->start = flight.outcome.end;
+  } else {
+    // No fault during the initial route: replan the whole mission from take-off.
+    problem->pre_fault = {};
+    const Waypoint& home = *scenario.findWaypoint(1);
+    const int first_id = scenario.initial_route.size() > 1 ? scenario.initial_route[1] : 1;
+    const Waypoint* first = scenario.findWaypoint(first_id);
+    problem->start = sim.missionStart(home, first ? *first : home);
+  }
+  for (const Waypoint& w : scenario.waypoints)
+    if (w.id != problem->home_id && !problem->start.hasVisited(w.id)) problem->candidates.push_back(w.id);
+  return problem;
+}
+
+}  // namespace pdm

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The replanning problem of the paper (Sections 4, 8; PLANNING.md section 1): the scenario, and the state of
+// the vehicle when the first fault is diagnosed, found by flying the initial route until the fault's onset.
+// Candidates are the waypoints not yet reached; routes are written as those ids ending with home.
+// Immutable once built and shared (std::shared_ptr<const>) by the evaluator and planner threads.
+#include <memory>
+#include <vector>
+
+#include "mission/scenario.h"
+#include "model/vehicle_model.h"
+#include "sim/simulator.h"
+#include "sim/trajectory.h"
+#include "sim/vehicle_state.h"
+
+namespace pdm {
+
+struct ReplanningProblem {
+  Scenario scenario;
+  std::shared_ptr<const VehicleModel> model;
+  SimulatorOptions sim_options;
+  std::vector<TimedFault> timed_faults;   // every fault with its onset time (leg onsets resolved)
+  VehicleState start;                     // at the fault's onset (or mission start when no fault occurs)
+  bool fault_occurred = false;
+  double fault_time_s = 0.0;
+  FailureReason initial_failure = FailureReason::None;   // the initial route failed before any fault
+  std::vector<int> candidates;            // waypoint ids still to be reached (home excluded)
+  int home_id = 1;
+  Trajectory pre_fault;                   // the flight from take-off to `start`
+
+  [[nodiscard]] const Waypoint& waypoint(int id) const;
+  // A simulator configured for this problem (faults set); one per thread.
+  [[nodiscard]] std::unique_ptr<Simulator> makeSimulator() const;
+};
+
+// Flies the scenario's initial route up to the first fault. Throws std::invalid_argument for a scenario
+// without home or with an initial route that does not start at home (the loader rejects those).
+[[nodiscard]] std::shared_ptr<const ReplanningProblem> buildReplanningProblem(const Scenario& scenario);
+
+}  // namespace pdm

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Motor housing temperature (paper eqs 21-22): C_t dT/dt = R I^2 + h (T_a - T), with the heat transfer
+// coefficient h chosen so that straight level cruise at the cruise current I_c settles at T_o. Temperatures
+// in kelvin. A plain value type; safe to share between threads.
+#include <cmath>
+
+namespace pdm {
+
+struct MotorThermal {
+  double resistance_ohm = 0.03;
+  double thermal_inertia_j_per_k = 3500.0;   // C_t
+  double transfer_w_per_k = 0.35;            // h
+  double ambient_k = 293.15;                 // T_a
+
+  // eq 22: h = R I_c^2 / (T_o - T_s).
+  [[nodiscard]] static double transferCoefficient(double resistance_ohm, double cruise_current_a,
+                                                  double nominal_k, double standard_ambient_k) {
+    return resistance_ohm * cruise_current_a * cruise_current_a / (nominal_k - standard_ambient_k);
+  }
+  [[nodiscard]] double derivative(double temp_k, double current_a) const {
+    return (resistance_ohm * current_a * current_a + transfer_w_per_k * (ambient_k - temp_k)) /
+           thermal_inertia_j_per_k;
+  }
+  [[nodiscard]] double steadyState(double current_a) const {
+    return ambient_k + resistance_ohm * current_a * current_a / transfer_w_per_k;
+  }
+  // Closed form at constant current: T(t) = T_ss + (T_0 - T_ss) exp(-h t / C_t).
+  [[nodiscard]] double temperatureAfter(double temp0_k, double current_a, double t_s) const {
+    const double ss = steadyState(current_a);
+    return ss + (temp0_k - ss) * std::exp(-transfer_w_per_k * t_s / thermal_inertia_j_per_k);
+  }
+  // Time to reach `target_k` from `temp0_k` at constant current; infinity when never reached.
+  [[nodiscard]] double timeToReach(double temp0_k, double current_a, double target_k) const {
+    const double ss = steadyState(current_a);
+    if (!(ss > target_k) || temp0_k >= target_k) return temp0_k >= target_k ? 0.0 : INFINITY;
+    return thermal_inertia_j_per_k / transfer_w_per_k * std::log((ss - temp0_k) / (ss - target_k));
+  }
+};
+
+}  // namespace pdm

@@ -1,0 +1,105 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sim/flight_dynamics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "model/atmosphere.h"
+
+namespace pdm {
+
+FlightDynamics::FlightDynamics(const VehicleModel& model)
+    : model_(model),
+      motor_limit_k_(model.params().motor_temp_limit_c + kCelsiusToKelvin),
+      battery_limit_k_(model.params().battery_temp_limit_c + kCelsiusToKelvin) {}
+
+void FlightDynamics::setSegment(const FlightSegment& segment, const DriveConfig& drive, double segment_start_s) {
+  segment_ = segment;
+  drive_ = drive;
+  segment_start_s_ = segment_start_s;
+  refreshPower();
+}
+
+void FlightDynamics::setDrive(const DriveConfig& drive) {
+  drive_ = drive;
+  refreshPower();
+}
+
+void FlightDynamics::setTarget(bool active, double target_x, double target_y, double dir_x, double dir_y) {
+  target_active_ = active;
+  target_x_ = target_x;
+  target_y_ = target_y;
+  dir_x_ = dir_x;
+  dir_y_ = dir_y;
+}
+
+double FlightDynamics::thrustAt(double airspeed_mps) const {
+  const FlightCondition fc{airspeed_mps, segment_.gamma_rad, segment_.bank_rad, 0.0};
+  const AeroForces f = model_.aero().forces(fc, segment_.density_kgpm3, segment_.kinematic_viscosity_m2ps);
+  const VehicleParams& p = model_.params();
+  return std::max(0.0, f.drag_n + p.mass_kg * (kGravity_mps2 * std::sin(segment_.gamma_rad) + segment_.accel_mps2));
+}
+
+void FlightDynamics::refreshPower() {
+  const double v = segment_.start_speed_mps;
+  constant_power_w_ = model_.propulsion().demand(thrustAt(v), v, drive_).electrical_power_w;
+}
+
+void FlightDynamics::derivatives(double /*t*/, const double* y, double* ydot) {
+  const double v = y[kSpeed];
+  const double psi = y[kHeading];
+  const double cg = std::cos(segment_.gamma_rad);
+  ydot[kX] = v * cg * std::cos(psi);
+  ydot[kY] = v * cg * std::sin(psi);
+  ydot[kZ] = v * std::sin(segment_.gamma_rad);
+  ydot[kHeading] = segment_.turn_sign == 0 ? 0.0 : segment_.turn_sign * kGravity_mps2 * std::tan(segment_.bank_rad) / v;
+  ydot[kSpeed] = segment_.accel_mps2;
+
+  const double power_w = segment_.kind == SegmentKind::Accelerate
+                             ? model_.propulsion().demand(thrustAt(v), v, drive_).electrical_power_w
+                             : constant_power_w_;
+  const BatteryModel& battery = model_.battery();
+  const BatteryState bs{y[kQb], y[kQcp], y[kQcs], y[kBatteryTemp]};
+  // The voltage collapses near end of discharge; the event stops the flight before it reaches zero.
+  const double voltage = std::max(battery.terminalVoltage(bs), 1e-3);
+  const double current = power_w / voltage;
+  BatteryState d;
+  battery.derivatives(bs, current, d);
+  ydot[kQb] = d.q_b;
+  ydot[kQcp] = d.q_cp;
+  ydot[kQcs] = d.q_cs;
+  ydot[kBatteryTemp] = d.temp_k;
+  const MotorThermal& thermal = model_.motorThermal();
+  ydot[kMotor1Temp] = thermal.derivative(y[kMotor1Temp], drive_.motor1_share * current);
+  ydot[kMotor2Temp] = thermal.derivative(y[kMotor2Temp], drive_.motor2_share * current);
+  ydot[kChargeDrawn] = current;
+}
+
+void FlightDynamics::roots(double /*t*/, const double* y, double* g) {
+  const BatteryModel& battery = model_.battery();
+  const BatteryState bs{y[kQb], y[kQcp], y[kQcs], y[kBatteryTemp]};
+  g[kRootMotor1] = motor_limit_k_ - y[kMotor1Temp];
+  g[kRootMotor2] = motor_limit_k_ - y[kMotor2Temp];
+  g[kRootVoltage] = battery.terminalVoltage(bs) - battery.params().VEOD;
+  g[kRootCharge] = battery.soc(y[kQb]);
+  g[kRootBatteryTemp] = battery_limit_k_ - y[kBatteryTemp];
+  g[kRootTarget] = target_active_ ? (target_x_ - y[kX]) * dir_x_ + (target_y_ - y[kY]) * dir_y_ : 1.0;
+}
+
+FlightOutputs FlightDynamics::outputs(const double* y) const {
+  FlightOutputs o;
+  const double v = y[kSpeed];
+  const FlightCondition fc{v, segment_.gamma_rad, segment_.bank_rad, 0.0};
+  const AeroForces f = model_.aero().forces(fc, segment_.density_kgpm3, segment_.kinematic_viscosity_m2ps);
+  o.lift_n = f.lift_n;
+  o.drag_n = f.drag_n;
+  o.thrust_n = thrustAt(v);
+  o.electrical_power_w = model_.propulsion().demand(o.thrust_n, v, drive_).electrical_power_w;
+  const BatteryState bs{y[kQb], y[kQcp], y[kQcs], y[kBatteryTemp]};
+  o.voltage_v = model_.battery().terminalVoltage(bs);
+  o.soc = model_.battery().soc(y[kQb]);
+  o.current_a = o.electrical_power_w / std::max(o.voltage_v, 1e-3);
+  return o;
+}
+
+}  // namespace pdm

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The right-hand side integrated by CVODE within one flight segment: kinematics of the segment, the current
+// drawn for its thrust (eq 17) through the present drive configuration, the battery circuit, and the motor
+// housing temperatures (eq 21). Event functions: each motor at its limit, end of discharge (voltage and
+// charge), battery temperature limit, and passing the target waypoint on the last straight.
+// One instance per simulator (not thread-safe); borrows the vehicle model.
+#include "model/vehicle_model.h"
+#include "sim/flight_segment.h"
+#include "sim/ode_system.h"
+#include "sim/vehicle_state.h"
+
+namespace pdm {
+
+enum RootIndex : int { kRootMotor1 = 0, kRootMotor2, kRootVoltage, kRootCharge, kRootBatteryTemp, kRootTarget, kRootCount };
+
+struct FlightOutputs {
+  double lift_n = 0.0, drag_n = 0.0, thrust_n = 0.0;
+  double current_a = 0.0, voltage_v = 0.0, soc = 0.0;
+  double electrical_power_w = 0.0;
+};
+
+class FlightDynamics : public OdeSystem {
+ public:
+  explicit FlightDynamics(const VehicleModel& model);
+
+  // Selects the segment and drive; the target is the waypoint the last straight ends at.
+  void setSegment(const FlightSegment& segment, const DriveConfig& drive, double segment_start_s);
+  void setDrive(const DriveConfig& drive);
+  void setTarget(bool active, double target_x, double target_y, double dir_x, double dir_y);
+
+  [[nodiscard]] int size() const override { return kStateSize; }
+  [[nodiscard]] int rootCount() const override { return kRootCount; }
+  void derivatives(double t, const double* y, double* ydot) override;
+  void roots(double t, const double* y, double* g) override;
+
+  // Forces, current and battery outputs at a state (for recording).
+  [[nodiscard]] FlightOutputs outputs(const double* y) const;
+
+ private:
+  [[nodiscard]] double thrustAt(double airspeed_mps) const;
+  void refreshPower();
+
+  const VehicleModel& model_;
+  FlightSegment segment_;
+  DriveConfig drive_;
+  double segment_start_s_ = 0.0;
+  double constant_power_w_ = 0.0;   // electrical power of a constant-speed segment
+  double motor_limit_k_ = 0.0;
+  double battery_limit_k_ = 0.0;
+  bool target_active_ = false;
+  double target_x_ = 0.0, target_y_ = 0.0, dir_x_ = 1.0, dir_y_ = 0.0;
+};
+
+}  // namespace pdm

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Cuts a leg from the present state to a target waypoint into constant segments (SIMULATOR.md section 2):
+// change speed to the target's airspeed (level), turn at the target's bank in the quicker direction until
+// the heading points at the target along the circle's tangent (flying straight first when the target lies
+// inside the circle), then fly straight to it. The altitude change is spread over turn and straight at a
+// constant flight-path angle within the climb and descent limits, with helix circles when more is needed.
+// Stateless apart from the borrowed vehicle model; safe to call from many threads.
+#include "mission/waypoint.h"
+#include "model/vehicle_model.h"
+#include "sim/flight_segment.h"
+#include "sim/vehicle_state.h"
+
+namespace pdm {
+
+class LegPlanner {
+ public:
+  LegPlanner(const VehicleModel& model, double home_alt_amsl_m) : model_(&model), home_alt_m_(home_alt_amsl_m) {}
+
+  [[nodiscard]] LegPlan plan(const VehicleState& start, const Waypoint& target) const;
+
+  // Steepest climb the drive allows at a speed and bank (thrust margin over drag), capped by gamma_max.
+  [[nodiscard]] double climbLimit(double airspeed_mps, double bank_rad, double altitude_amsl_m,
+                                  const DriveConfig& drive) const;
+  // Steepest descent flown with thrust >= 0 (the glide angle), capped by gamma_max.
+  [[nodiscard]] double descentLimit(double airspeed_mps, double altitude_amsl_m) const;
+
+ private:
+  const VehicleModel* model_;
+  double home_alt_m_;
+};
+
+}  // namespace pdm

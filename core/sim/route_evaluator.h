@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The black box the planners call (PLANNING.md section 2): evaluate(path) flies the path after the start
+// state of the replanning problem, ending at home, and returns feasibility, failure, R, C_e, C_h and the end
+// state. End states of every prefix are cached, so a one-waypoint extension integrates one new leg plus
+// the return. Counts calls, unique calls, legs integrated, the legs an uncached simulator would integrate,
+// and integrator steps. Thread-safe: any number of threads may call evaluate() concurrently (the cache is
+// guarded by a mutex; each thread borrows its own simulator from a pool).
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "mission/replanning_problem.h"
+#include "sim/failure_reason.h"
+#include "sim/vehicle_state.h"
+
+namespace pdm {
+
+struct EvaluationCounters {
+  long calls = 0;            // every evaluation asked for (the paper's n)
+  long calls_unique = 0;     // distinct paths among them
+  long legs = 0;             // legs actually integrated
+  long legs_uncached = 0;    // legs a simulator without caching would integrate for the same calls
+  long integrator_steps = 0;
+};
+
+struct Evaluation {
+  bool feasible = false;
+  FailureReason failure = FailureReason::None;
+  double failure_time_s = 0.0;
+  double reward = 0.0;            // R over the whole mission (feasible), or collected before the failure
+  double energy_cost = 0.0;       // C_e: drop of the energy index from the start state
+  double health_cost = 0.0;       // C_h: drop of the health index
+  double energy_index_end = 0.0;
+  double health_index_end = 0.0;
+  std::shared_ptr<const VehicleState> end;
+};
+
+class RouteEvaluator {
+ public:
+  explicit RouteEvaluator(std::shared_ptr<const ReplanningProblem> problem);
+  ~RouteEvaluator();
+
+  // `path`: waypoint ids after the start state; a feasible path ends with home.
+  Evaluation evaluate(const std::vector<int>& path);
+  // Flies only the forward legs of `prefix` (no return home): for planners that extend prefixes. Counted
+  // in legs, not in calls.
+  Evaluation evaluatePrefix(const std::vector<int>& prefix);
+
+  [[nodiscard]] EvaluationCounters counters() const;
+  void resetCounters();
+  [[nodiscard]] const ReplanningProblem& problem() const { return *problem_; }
+  [[nodiscard]] std::size_t cachedPrefixes() const;
+
+ private:
+  struct Node {
+    FailureReason failure = FailureReason::None;
+    double failure_time_s = 0.0;
+    std::shared_ptr<const VehicleState> state;
+  };
+  struct PathHash {
+    std::size_t operator()(const std::vector<int>& p) const noexcept;
+  };
+  class SimulatorLease;
+
+  std::shared_ptr<const Node> nodeFor(const std::vector<int>& path);
+  Evaluation toEvaluation(const Node& node, bool ends_home) const;
+
+  std::shared_ptr<const ReplanningProblem> problem_;
+  std::shared_ptr<const Node> root_;
+  double start_energy_index_ = 0.0;
+  double start_health_index_ = 0.0;
+
+  mutable std::mutex mutex_;
+  std::unordered_map<std::vector<int>, std::shared_ptr<const Node>, PathHash> cache_;
+  std::unordered_set<std::vector<int>, PathHash> evaluated_;
+  std::vector<std::unique_ptr<Simulator>> idle_simulators_;
+  EvaluationCounters counters_;
+};
+
+}  // namespace pdm

@@ -1,0 +1,219 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sim/simulator.h"
+
+#include "sim/state_indices.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+namespace pdm {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kTimeEps = 1e-9;
+
+IntegratorOptions integratorOptions(const SimulatorOptions& o) {
+  if (!o.valid()) throw std::invalid_argument("SimulatorOptions: dt, rtol and tolerances must be > 0");
+  IntegratorOptions io;
+  io.rtol = o.rtol;
+  io.max_step_s = o.dt_s;
+  // Absolute tolerances per state: metres, radians, m/s, coulombs, kelvin.
+  io.atol = {1e-3, 1e-3, 1e-3, 1e-7, 1e-6, 1e-2, 1e-5, 1e-5, 1e-5, 1e-5, 1e-5, 1e-2};
+  return io;
+}
+
+double wrapAngle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+
+FailureReason failureFromRoots(const std::vector<int>& roots) {
+  if (roots[kRootMotor1] < 0 || roots[kRootMotor2] < 0) return FailureReason::MotorTemperature;
+  if (roots[kRootVoltage] < 0 || roots[kRootCharge] < 0) return FailureReason::EndOfDischarge;
+  if (roots[kRootBatteryTemp] < 0) return FailureReason::BatteryTemperature;
+  return FailureReason::None;
+}
+
+}  // namespace
+
+Simulator::Simulator(std::shared_ptr<const VehicleModel> model, const SimulatorOptions& options)
+    : model_(std::move(model)),
+      options_(options),
+      planner_(*model_, options.home_alt_amsl_m),
+      dynamics_(*model_),
+      integrator_(dynamics_, integratorOptions(options)) {}
+
+VehicleState Simulator::missionStart(const Waypoint& home, const Waypoint& first) const {
+  const VehicleParams& p = model_->params();
+  VehicleState s;
+  s.x_m = home.x_m;
+  s.y_m = home.y_m;
+  s.z_m = home.z_m;
+  s.heading_rad = std::atan2(first.y_m - home.y_m, first.x_m - home.x_m);
+  s.airspeed_mps = first.airspeed_mps;
+  s.battery = model_->battery().initialState(p.initial_soc);
+  s.motor1_temp_k = s.motor2_temp_k = s.max_motor_temp_k = p.initial_motor_temp_c + kCelsiusToKelvin;
+  s.drive = DriveConfig::healthy(p);
+  s.visited = {home.id};
+  s.reward = home.reward;
+  return s;
+}
+
+double Simulator::healthIndex(const VehicleState& s) const { return pdm::healthIndex(*model_, s); }
+
+void Simulator::recordSample(const VehicleState& s, Trajectory& record) const {
+  if (!record.samples.empty() && std::abs(record.samples.back().t_s - s.t_s) < kTimeEps) return;
+  const auto y = s.toArray();
+  const FlightOutputs o = dynamics_.outputs(y.data());
+  TrajectorySample r;
+  r.t_s = s.t_s;
+  r.x_m = s.x_m;
+  r.y_m = s.y_m;
+  r.z_m = s.z_m;
+  r.airspeed_mps = s.airspeed_mps;
+  r.heading_deg = std::fmod(450.0 - s.heading_rad * kRadToDeg, 360.0);
+  r.gamma_deg = current_segment_.gamma_rad * kRadToDeg;
+  r.bank_deg = -current_segment_.turn_sign * current_segment_.bank_rad * kRadToDeg;   // right wing down > 0
+  r.lift_n = o.lift_n;
+  r.drag_n = o.drag_n;
+  r.thrust_n = o.thrust_n;
+  r.current_a = o.current_a;
+  r.voltage_v = o.voltage_v;
+  r.soc = o.soc;
+  r.battery_temp_c = s.battery.temp_k - kCelsiusToKelvin;
+  r.motor1_temp_c = s.motor1_temp_k - kCelsiusToKelvin;
+  r.motor2_temp_c = s.motor2_temp_k - kCelsiusToKelvin;
+  r.energy_index = energyIndex(s);
+  r.health_index = healthIndex(s);
+  r.segment = segment_counter_;
+  record.samples.push_back(r);
+}
+
+LegOutcome Simulator::flyLeg(const VehicleState& start, const Waypoint& target, Trajectory* record) {
+  return fly(start, target, std::numeric_limits<double>::infinity(), record);
+}
+
+LegOutcome Simulator::flyLegFor(const VehicleState& start, const Waypoint& target, double duration_s,
+                                Trajectory* record) {
+  return fly(start, target, duration_s, record);
+}
+
+LegOutcome Simulator::fly(const VehicleState& start, const Waypoint& target, double stop_after_s,
+                          Trajectory* record) {
+  LegOutcome out;
+  out.end = start;
+  VehicleState& s = out.end;
+  const double t_stop = s.t_s + stop_after_s;
+  auto fail = [&](FailureReason reason) {
+    out.failure = reason;
+    out.failure_time_s = s.t_s;
+    if (record) {
+      recordSample(s, *record);
+      record->events.push_back({TrajectoryEvent::Type::Failure, s.t_s, target.id, reason});
+    }
+    return out;
+  };
+
+  LegPlan plan = planner_.plan(s, target);
+  if (!plan.ok()) return fail(plan.failure);
+  if (record && record->samples.empty()) {
+    current_segment_ = plan.segments.front();
+    dynamics_.setSegment(current_segment_, s.drive, s.t_s);
+    recordSample(s, *record);
+  }
+
+  for (FlightSegment seg : plan.segments) {
+    auto y = s.toArray();
+    bool watch_target = false;
+    double dir_x = 0.0, dir_y = 0.0;
+    if (seg.ends_at_target) {
+      // Re-aim the last straight from the integrated position, so small integration drift never misses.
+      const double dx = target.x_m - s.x_m, dy = target.y_m - s.y_m;
+      const double len = std::hypot(dx, dy);
+      if (len > 1.0) {
+        dir_x = dx / len;
+        dir_y = dy / len;
+        y[kHeading] = std::atan2(dy, dx);
+        seg.gamma_rad = std::atan((target.z_m - s.z_m) / len);
+        seg.duration_s = len / (seg.start_speed_mps * std::cos(seg.gamma_rad));
+        watch_target = true;
+      } else {
+        seg.duration_s = 0.0;
+      }
+    }
+    current_segment_ = seg;
+    dynamics_.setSegment(seg, s.drive, s.t_s);
+    dynamics_.setTarget(watch_target, target.x_m, target.y_m, dir_x, dir_y);
+    integrator_.reset(s.t_s, y.data());
+    ++segment_counter_;
+    // With the target watched, allow a margin past the planned end for the root to be located.
+    const double seg_end = s.t_s + seg.duration_s + (watch_target ? std::max(2.0, 0.02 * seg.duration_s) : 0.0);
+    bool arrived = !watch_target && seg.ends_at_target;
+
+    while (true) {
+      double t_next = std::min(seg_end, t_stop);
+      const TimedFault* fault_here = nullptr;
+      for (const TimedFault& f : faults_) {
+        if (f.onset_s > s.t_s + kTimeEps && f.onset_s <= t_next) {
+          t_next = f.onset_s;
+          fault_here = &f;
+        }
+      }
+      if (record) {
+        const double next_sample = (std::floor(s.t_s / options_.dt_s + kTimeEps) + 1.0) * options_.dt_s;
+        if (next_sample < t_next - kTimeEps) {
+          t_next = next_sample;
+          fault_here = nullptr;
+        }
+      }
+      const CvodeIntegrator::Advance adv = integrator_.advance(t_next);
+      s.t_s = adv.t;
+      s.setContinuous(integrator_.state());
+      if (adv.status == CvodeIntegrator::Status::Error) return fail(FailureReason::Integration);
+      if (adv.status == CvodeIntegrator::Status::Root) {
+        const FailureReason reason = failureFromRoots(adv.roots);
+        if (reason != FailureReason::None) return fail(reason);
+        if (watch_target && adv.roots[kRootTarget] < 0) {
+          arrived = true;
+          break;
+        }
+        continue;   // a limit crossed upward (cooling, recharging): nothing happens
+      }
+      if (s.t_s >= t_stop - kTimeEps) {
+        if (record) recordSample(s, *record);
+        return out;
+      }
+      if (fault_here && std::abs(s.t_s - fault_here->onset_s) < kTimeEps) {
+        s.drive = fault_here->drive;
+        dynamics_.setDrive(s.drive);
+        const auto now = s.toArray();
+        integrator_.reset(s.t_s, now.data());
+        if (record) {
+          recordSample(s, *record);
+          record->events.push_back({TrajectoryEvent::Type::FaultOnset, s.t_s, fault_here->motor, FailureReason::None});
+        }
+        continue;
+      }
+      if (record) recordSample(s, *record);
+      if (s.t_s >= seg_end - kTimeEps) break;
+    }
+    s.heading_rad = wrapAngle(s.heading_rad);
+    if (seg.ends_at_target && !arrived) return fail(FailureReason::NotHome);
+  }
+
+  const bool within = std::abs(s.x_m - target.x_m) <= options_.tolerance_x_m &&
+                      std::abs(s.y_m - target.y_m) <= options_.tolerance_y_m &&
+                      std::abs(s.z_m - target.z_m) <= options_.tolerance_z_m;
+  if (!within) return fail(FailureReason::NotHome);
+  if (!s.hasVisited(target.id)) {
+    s.visited.push_back(target.id);
+    s.reward += target.reward;
+  }
+  if (record) {
+    recordSample(s, *record);
+    record->events.push_back({TrajectoryEvent::Type::WaypointReached, s.t_s, target.id, FailureReason::None});
+  }
+  return out;
+}
+
+}  // namespace pdm

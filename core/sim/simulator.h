@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The vehicle simulator (paper Section 6): flies one leg at a time from a predicted state, integrating the
+// continuous state with CVODE (BDF) and stopping at the first failure event. Legs are cut into constant
+// segments by the LegPlanner; faults switch the drive at their onset time. Owns one integrator: one
+// Simulator per thread; the vehicle model is shared read-only.
+#include <memory>
+#include <vector>
+
+#include "mission/waypoint.h"
+#include "model/vehicle_model.h"
+#include "sim/cvode_integrator.h"
+#include "sim/flight_dynamics.h"
+#include "sim/leg_planner.h"
+#include "sim/trajectory.h"
+#include "sim/vehicle_state.h"
+
+namespace pdm {
+
+struct SimulatorOptions {
+  double dt_s = 5.0;                 // output interval and largest internal step (the paper: 5 s)
+  double rtol = 1e-6;
+  double tolerance_x_m = 50.0, tolerance_y_m = 50.0, tolerance_z_m = 20.0;
+  double home_alt_amsl_m = 0.0;
+  [[nodiscard]] bool valid() const { return dt_s > 0 && rtol > 0 && tolerance_x_m > 0 && tolerance_y_m > 0 && tolerance_z_m > 0; }
+};
+
+// A fault that switches the drive at an absolute mission time.
+struct TimedFault {
+  double onset_s = 0.0;
+  int motor = 2;
+  DriveConfig drive;
+};
+
+struct LegOutcome {
+  FailureReason failure = FailureReason::None;
+  double failure_time_s = 0.0;
+  VehicleState end;               // at arrival, or at the failure
+  [[nodiscard]] bool ok() const { return failure == FailureReason::None; }
+};
+
+class Simulator {
+ public:
+  Simulator(std::shared_ptr<const VehicleModel> model, const SimulatorOptions& options);
+
+  void setTimedFaults(std::vector<TimedFault> faults) { faults_ = std::move(faults); }
+  [[nodiscard]] const std::vector<TimedFault>& timedFaults() const { return faults_; }
+
+  // Airborne over home at `home`'s altitude, at `airspeed_mps`, heading toward `first`; full pack.
+  [[nodiscard]] VehicleState missionStart(const Waypoint& home, const Waypoint& first) const;
+
+  [[nodiscard]] LegPlan planLeg(const VehicleState& start, const Waypoint& target) const {
+    return planner_.plan(start, target);
+  }
+  // Flies start -> target. With `record`, appends samples every dt and at events.
+  LegOutcome flyLeg(const VehicleState& start, const Waypoint& target, Trajectory* record = nullptr);
+  // Flies only the first `duration_s` of the leg start -> target (the initial route up to a fault).
+  LegOutcome flyLegFor(const VehicleState& start, const Waypoint& target, double duration_s,
+                       Trajectory* record = nullptr);
+
+  [[nodiscard]] const VehicleModel& model() const { return *model_; }
+  [[nodiscard]] const SimulatorOptions& options() const { return options_; }
+  [[nodiscard]] long integratorSteps() const { return integrator_.totalSteps(); }
+  [[nodiscard]] double healthIndex(const VehicleState& s) const;
+  [[nodiscard]] double energyIndex(const VehicleState& s) const { return model_->battery().energyIndex(s.battery); }
+  void recordSample(const VehicleState& s, Trajectory& record) const;
+
+ private:
+  LegOutcome fly(const VehicleState& start, const Waypoint& target, double stop_after_s, Trajectory* record);
+
+  std::shared_ptr<const VehicleModel> model_;
+  SimulatorOptions options_;
+  LegPlanner planner_;
+  FlightDynamics dynamics_;
+  CvodeIntegrator integrator_;
+  std::vector<TimedFault> faults_;
+  int segment_counter_ = 0;
+  FlightSegment current_segment_;
+};
+
+}  // namespace pdm

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The predicted state of the vehicle at one instant: the continuous state integrated by the simulator and
+// the discrete state (drive configuration after faults, waypoints reached, reward collected). A value type.
+#include <algorithm>
+#include <array>
+#include <vector>
+
+#include "model/battery_model.h"
+#include "model/propulsion.h"
+
+namespace pdm {
+
+// Layout of the continuous state vector handed to the integrator.
+enum StateIndex : int {
+  kX = 0, kY, kZ, kHeading, kSpeed, kQb, kQcp, kQcs, kBatteryTemp, kMotor1Temp, kMotor2Temp, kChargeDrawn,
+  kStateSize
+};
+
+struct VehicleState {
+  double t_s = 0.0;
+  double x_m = 0.0, y_m = 0.0, z_m = 0.0;
+  double heading_rad = 0.0;       // direction of flight, from east counter-clockwise (math convention)
+  double airspeed_mps = 0.0;
+  BatteryState battery;
+  double motor1_temp_k = 0.0;
+  double motor2_temp_k = 0.0;
+  double charge_drawn_c = 0.0;
+  DriveConfig drive;
+  std::vector<int> visited;       // distinct waypoint ids reached, in order of first arrival
+  double reward = 0.0;            // sum of the rewards of `visited`
+  double max_motor_temp_k = 0.0;  // highest housing temperature so far
+
+  [[nodiscard]] std::array<double, kStateSize> toArray() const {
+    return {x_m, y_m, z_m, heading_rad, airspeed_mps, battery.q_b, battery.q_cp, battery.q_cs,
+            battery.temp_k, motor1_temp_k, motor2_temp_k, charge_drawn_c};
+  }
+  void setContinuous(const double* y) {
+    x_m = y[kX];
+    y_m = y[kY];
+    z_m = y[kZ];
+    heading_rad = y[kHeading];
+    airspeed_mps = y[kSpeed];
+    battery = {y[kQb], y[kQcp], y[kQcs], y[kBatteryTemp]};
+    motor1_temp_k = y[kMotor1Temp];
+    motor2_temp_k = y[kMotor2Temp];
+    charge_drawn_c = y[kChargeDrawn];
+    max_motor_temp_k = std::max({max_motor_temp_k, motor1_temp_k, motor2_temp_k});
+  }
+  [[nodiscard]] bool hasVisited(int id) const { return std::find(visited.begin(), visited.end(), id) != visited.end(); }
+};
+
+}  // namespace pdm
