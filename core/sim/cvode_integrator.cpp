@@ -86,15 +86,14 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorOptions& opt
 
 CvodeIntegrator::~CvodeIntegrator() = default;
 
-void CvodeIntegrator::reset(double t0, const double* y0) {
+void CvodeIntegrator::reset(double t0, const double* y0, double first_step_s) {
   Impl& m = *impl_;
   double* y = N_VGetArrayPointer(m.y);
   for (int i = 0; i < n_; ++i) y[i] = y0[i];
   check(CVodeReInit(m.mem, t0, m.y), "CVodeReInit");
+  check(CVodeSetInitStep(m.mem, first_step_s), "CVodeSetInitStep");
   t_ = t0;
-  long steps = 0;
-  CVodeGetNumSteps(m.mem, &steps);
-  steps_at_reset_ = steps;
+  since_reset_ = {};   // CVodeReInit zeroes CVODE's own counters
 }
 
 CvodeIntegrator::Advance CvodeIntegrator::advance(double t_end) {
@@ -108,10 +107,14 @@ CvodeIntegrator::Advance CvodeIntegrator::advance(double t_end) {
   check(CVodeSetStopTime(m.mem, t_end), "CVodeSetStopTime");
   double t_reached = t_;
   const int flag = CVode(m.mem, t_end, m.y, &t_reached, CV_NORMAL);
-  long steps = 0;
-  CVodeGetNumSteps(m.mem, &steps);
-  total_steps_ += steps - steps_at_reset_;
-  steps_at_reset_ = steps;
+  const Stats now = readCounters();
+  totals_.steps += now.steps - since_reset_.steps;
+  totals_.rhs_evals += now.rhs_evals - since_reset_.rhs_evals;
+  totals_.newton_iters += now.newton_iters - since_reset_.newton_iters;
+  totals_.jacobian_evals += now.jacobian_evals - since_reset_.jacobian_evals;
+  totals_.error_test_fails += now.error_test_fails - since_reset_.error_test_fails;
+  totals_.root_evals += now.root_evals - since_reset_.root_evals;
+  since_reset_ = now;
   t_ = t_reached;
   out.t = t_reached;
   if (flag == CV_ROOT_RETURN) {
@@ -124,6 +127,18 @@ CvodeIntegrator::Advance CvodeIntegrator::advance(double t_end) {
     out.status = Status::Error;
   }
   return out;
+}
+
+CvodeIntegrator::Stats CvodeIntegrator::readCounters() const {
+  Stats s;
+  void* mem = impl_->mem;
+  CVodeGetNumSteps(mem, &s.steps);
+  CVodeGetNumRhsEvals(mem, &s.rhs_evals);
+  CVodeGetNumNonlinSolvIters(mem, &s.newton_iters);
+  CVodeGetNumJacEvals(mem, &s.jacobian_evals);
+  CVodeGetNumErrTestFails(mem, &s.error_test_fails);
+  CVodeGetNumGEvals(mem, &s.root_evals);
+  return s;
 }
 
 const double* CvodeIntegrator::state() const { return N_VGetArrayPointer(impl_->y); }

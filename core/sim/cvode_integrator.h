@@ -34,14 +34,21 @@ class CvodeIntegrator {
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
-  // Restarts from (t0, y0): the system's right-hand side may have changed discontinuously.
-  void reset(double t0, const double* y0);
+  // Restarts from (t0, y0): the system's right-hand side may have changed discontinuously. A positive
+  // `first_step_s` replaces CVODE's own estimate of the first step (0: let CVODE estimate it).
+  void reset(double t0, const double* y0, double first_step_s = 0.0);
   // Integrates to t_end (never beyond), stopping early at an event.
   Advance advance(double t_end);
 
+  struct Stats {
+    long steps = 0, rhs_evals = 0, newton_iters = 0, jacobian_evals = 0, error_test_fails = 0, root_evals = 0;
+  };
+  // Counters since construction, summed across resets.
+  [[nodiscard]] const Stats& stats() const { return totals_; }
+
   [[nodiscard]] const double* state() const;
   [[nodiscard]] double time() const { return t_; }
-  [[nodiscard]] long totalSteps() const { return total_steps_; }
+  [[nodiscard]] long totalSteps() const { return totals_.steps; }
   [[nodiscard]] int size() const { return n_; }
 
  private:
@@ -50,8 +57,9 @@ class CvodeIntegrator {
   OdeSystem& system_;
   int n_ = 0;
   double t_ = 0.0;
-  long total_steps_ = 0;
-  long steps_at_reset_ = 0;
+  Stats readCounters() const;
+  Stats totals_;
+  Stats since_reset_;   // counters already added to totals_ since the last reset
 };
 
 }  // namespace pdm

@@ -25,12 +25,9 @@ void FlightDynamics::setDrive(const DriveConfig& drive) {
   refreshPower();
 }
 
-void FlightDynamics::setTarget(bool active, double target_x, double target_y, double dir_x, double dir_y) {
+void FlightDynamics::setTarget(bool active, double length_m) {
   target_active_ = active;
-  target_x_ = target_x;
-  target_y_ = target_y;
-  dir_x_ = dir_x;
-  dir_y_ = dir_y;
+  target_length_m_ = length_m;
 }
 
 double FlightDynamics::thrustAt(double airspeed_mps) const {
@@ -45,19 +42,11 @@ void FlightDynamics::refreshPower() {
   constant_power_w_ = model_.propulsion().demand(thrustAt(v), v, drive_).electrical_power_w;
 }
 
-void FlightDynamics::derivatives(double /*t*/, const double* y, double* ydot) {
-  const double v = y[kSpeed];
-  const double psi = y[kHeading];
-  const double cg = std::cos(segment_.gamma_rad);
-  ydot[kX] = v * cg * std::cos(psi);
-  ydot[kY] = v * cg * std::sin(psi);
-  ydot[kZ] = v * std::sin(segment_.gamma_rad);
-  ydot[kHeading] = segment_.turn_sign == 0 ? 0.0 : segment_.turn_sign * kGravity_mps2 * std::tan(segment_.bank_rad) / v;
-  ydot[kSpeed] = segment_.accel_mps2;
-
-  const double power_w = segment_.kind == SegmentKind::Accelerate
-                             ? model_.propulsion().demand(thrustAt(v), v, drive_).electrical_power_w
-                             : constant_power_w_;
+void FlightDynamics::derivatives(double t, const double* y, double* ydot) {
+  const double power_w =
+      segment_.kind == SegmentKind::Accelerate
+          ? model_.propulsion().demand(thrustAt(airspeedAt(t)), airspeedAt(t), drive_).electrical_power_w
+          : constant_power_w_;
   const BatteryModel& battery = model_.battery();
   const BatteryState bs{y[kQb], y[kQcp], y[kQcs], y[kBatteryTemp]};
   // The voltage collapses near end of discharge; the event stops the flight before it reaches zero.
@@ -72,10 +61,9 @@ void FlightDynamics::derivatives(double /*t*/, const double* y, double* ydot) {
   const MotorThermal& thermal = model_.motorThermal();
   ydot[kMotor1Temp] = thermal.derivative(y[kMotor1Temp], drive_.motor1_share * current);
   ydot[kMotor2Temp] = thermal.derivative(y[kMotor2Temp], drive_.motor2_share * current);
-  ydot[kChargeDrawn] = current;
 }
 
-void FlightDynamics::roots(double /*t*/, const double* y, double* g) {
+void FlightDynamics::roots(double t, const double* y, double* g) {
   const BatteryModel& battery = model_.battery();
   const BatteryState bs{y[kQb], y[kQcp], y[kQcs], y[kBatteryTemp]};
   g[kRootMotor1] = motor_limit_k_ - y[kMotor1Temp];
@@ -83,12 +71,13 @@ void FlightDynamics::roots(double /*t*/, const double* y, double* g) {
   g[kRootVoltage] = battery.terminalVoltage(bs) - battery.params().VEOD;
   g[kRootCharge] = battery.soc(y[kQb]);
   g[kRootBatteryTemp] = battery_limit_k_ - y[kBatteryTemp];
-  g[kRootTarget] = target_active_ ? (target_x_ - y[kX]) * dir_x_ + (target_y_ - y[kY]) * dir_y_ : 1.0;
+  // Constant speed on the last straight: the distance flown grows linearly with time.
+  g[kRootTarget] = target_active_ ? target_length_m_ - segment_.start_speed_mps * (t - segment_start_s_) : 1.0;
 }
 
-FlightOutputs FlightDynamics::outputs(const double* y) const {
+FlightOutputs FlightDynamics::outputs(double t_s, const double* y) const {
   FlightOutputs o;
-  const double v = y[kSpeed];
+  const double v = airspeedAt(t_s);
   const FlightCondition fc{v, segment_.gamma_rad, segment_.bank_rad, 0.0};
   const AeroForces f = model_.aero().forces(fc, segment_.density_kgpm3, segment_.kinematic_viscosity_m2ps);
   o.lift_n = f.lift_n;

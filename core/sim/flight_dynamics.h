@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The right-hand side integrated by CVODE within one flight segment: kinematics of the segment, the current
-// drawn for its thrust (eq 17) through the present drive configuration, the battery circuit, and the motor
-// housing temperatures (eq 21). Event functions: each motor at its limit, end of discharge (voltage and
-// charge), battery temperature limit, and passing the target waypoint on the last straight.
+// The right-hand side integrated by CVODE within one flight segment: the current drawn for the segment's
+// thrust (eq 17) through the present drive configuration, the battery circuit, and the motor housing
+// temperatures (eq 21). Event functions: each motor at its limit, end of discharge (voltage and charge),
+// battery temperature limit, and passing the target waypoint at the end of the last straight.
 // One instance per simulator (not thread-safe); borrows the vehicle model.
 #include "model/vehicle_model.h"
 #include "sim/flight_segment.h"
@@ -27,7 +27,11 @@ class FlightDynamics : public OdeSystem {
   // Selects the segment and drive; the target is the waypoint the last straight ends at.
   void setSegment(const FlightSegment& segment, const DriveConfig& drive, double segment_start_s);
   void setDrive(const DriveConfig& drive);
-  void setTarget(bool active, double target_x, double target_y, double dir_x, double dir_y);
+  // Watch for the target: it is passed when the along-track distance flown reaches `length_m`.
+  void setTarget(bool active, double length_m);
+  [[nodiscard]] double airspeedAt(double t_s) const {
+    return segment_.start_speed_mps + segment_.accel_mps2 * (t_s - segment_start_s_);
+  }
 
   [[nodiscard]] int size() const override { return kStateSize; }
   [[nodiscard]] int rootCount() const override { return kRootCount; }
@@ -35,7 +39,7 @@ class FlightDynamics : public OdeSystem {
   void roots(double t, const double* y, double* g) override;
 
   // Forces, current and battery outputs at a state (for recording).
-  [[nodiscard]] FlightOutputs outputs(const double* y) const;
+  [[nodiscard]] FlightOutputs outputs(double t_s, const double* y) const;
 
  private:
   [[nodiscard]] double thrustAt(double airspeed_mps) const;
@@ -49,7 +53,7 @@ class FlightDynamics : public OdeSystem {
   double motor_limit_k_ = 0.0;
   double battery_limit_k_ = 0.0;
   bool target_active_ = false;
-  double target_x_ = 0.0, target_y_ = 0.0, dir_x_ = 1.0, dir_y_ = 0.0;
+  double target_length_m_ = 0.0;
 };
 
 }  // namespace pdm

@@ -15,13 +15,17 @@ namespace {
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr double kTimeEps = 1e-9;
 
-IntegratorOptions integratorOptions(const SimulatorOptions& o) {
+IntegratorOptions integratorOptions(const SimulatorOptions& o, const VehicleModel& model) {
   if (!o.valid()) throw std::invalid_argument("SimulatorOptions: dt, rtol and tolerances must be > 0");
   IntegratorOptions io;
   io.rtol = o.rtol;
   io.max_step_s = o.dt_s;
-  // Absolute tolerances per state: metres, radians, m/s, coulombs, kelvin.
-  io.atol = {1e-3, 1e-3, 1e-3, 1e-7, 1e-6, 1e-2, 1e-5, 1e-5, 1e-5, 1e-5, 1e-5, 1e-2};
+  // Absolute tolerances: each charge to the equivalent of o.voltage_tolerance_v on its capacitor (the fast
+  // RC pairs matter only through their voltages), temperatures to o.temperature_tolerance_k.
+  const BatteryModel& b = model.battery();
+  const double dv = o.voltage_tolerance_v;
+  io.atol = {dv * b.bulkCapacitance(0.5), dv * b.params().Ccp, dv * b.params().Cs, o.temperature_tolerance_k,
+             o.temperature_tolerance_k, o.temperature_tolerance_k};
   return io;
 }
 
@@ -41,7 +45,7 @@ Simulator::Simulator(std::shared_ptr<const VehicleModel> model, const SimulatorO
       options_(options),
       planner_(*model_, options.home_alt_amsl_m),
       dynamics_(*model_),
-      integrator_(dynamics_, integratorOptions(options)) {}
+      integrator_(dynamics_, integratorOptions(options, *model_)) {}
 
 VehicleState Simulator::missionStart(const Waypoint& home, const Waypoint& first) const {
   const VehicleParams& p = model_->params();
@@ -64,7 +68,7 @@ double Simulator::healthIndex(const VehicleState& s) const { return pdm::healthI
 void Simulator::recordSample(const VehicleState& s, Trajectory& record) const {
   if (!record.samples.empty() && std::abs(record.samples.back().t_s - s.t_s) < kTimeEps) return;
   const auto y = s.toArray();
-  const FlightOutputs o = dynamics_.outputs(y.data());
+  const FlightOutputs o = dynamics_.outputs(s.t_s, y.data());
   TrajectorySample r;
   r.t_s = s.t_s;
   r.x_m = s.x_m;
@@ -123,31 +127,33 @@ LegOutcome Simulator::fly(const VehicleState& start, const Waypoint& target, dou
   }
 
   for (FlightSegment seg : plan.segments) {
-    auto y = s.toArray();
     bool watch_target = false;
-    double dir_x = 0.0, dir_y = 0.0;
+    double target_length_m = 0.0;
     if (seg.ends_at_target) {
-      // Re-aim the last straight from the integrated position, so small integration drift never misses.
+      // Aim the last straight from where the turn really ended (rounding never makes it miss).
       const double dx = target.x_m - s.x_m, dy = target.y_m - s.y_m;
       const double len = std::hypot(dx, dy);
       if (len > 1.0) {
-        dir_x = dx / len;
-        dir_y = dy / len;
-        y[kHeading] = std::atan2(dy, dx);
+        s.heading_rad = std::atan2(dy, dx);
         seg.gamma_rad = std::atan((target.z_m - s.z_m) / len);
-        seg.duration_s = len / (seg.start_speed_mps * std::cos(seg.gamma_rad));
+        target_length_m = len / std::cos(seg.gamma_rad);
+        seg.duration_s = target_length_m / seg.start_speed_mps;
         watch_target = true;
       } else {
         seg.duration_s = 0.0;
       }
     }
+    const auto y = s.toArray();
+    const Kinematics k0 = s.kinematics();
+    const double t0 = s.t_s;
     current_segment_ = seg;
-    dynamics_.setSegment(seg, s.drive, s.t_s);
-    dynamics_.setTarget(watch_target, target.x_m, target.y_m, dir_x, dir_y);
-    integrator_.reset(s.t_s, y.data());
+    dynamics_.setSegment(seg, s.drive, t0);
+    dynamics_.setTarget(watch_target, target_length_m);
+    // The thrust, hence the current, jumps between segments: restart the multistep history.
+    integrator_.reset(t0, y.data());
     ++segment_counter_;
     // With the target watched, allow a margin past the planned end for the root to be located.
-    const double seg_end = s.t_s + seg.duration_s + (watch_target ? std::max(2.0, 0.02 * seg.duration_s) : 0.0);
+    const double seg_end = t0 + seg.duration_s + (watch_target ? 1.0 : 0.0);
     bool arrived = !watch_target && seg.ends_at_target;
 
     while (true) {
@@ -169,6 +175,7 @@ LegOutcome Simulator::fly(const VehicleState& start, const Waypoint& target, dou
       const CvodeIntegrator::Advance adv = integrator_.advance(t_next);
       s.t_s = adv.t;
       s.setContinuous(integrator_.state());
+      s.setKinematics(kinematicsAfter(seg, k0, s.t_s - t0));
       if (adv.status == CvodeIntegrator::Status::Error) return fail(FailureReason::Integration);
       if (adv.status == CvodeIntegrator::Status::Root) {
         const FailureReason reason = failureFromRoots(adv.roots);

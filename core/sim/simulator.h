@@ -19,10 +19,15 @@ namespace pdm {
 
 struct SimulatorOptions {
   double dt_s = 5.0;                 // output interval and largest internal step (the paper: 5 s)
-  double rtol = 1e-6;
+  double rtol = 1e-5;
+  double voltage_tolerance_v = 1e-3;      // absolute accuracy of each battery voltage term
+  double temperature_tolerance_k = 1e-3;
   double tolerance_x_m = 50.0, tolerance_y_m = 50.0, tolerance_z_m = 20.0;
   double home_alt_amsl_m = 0.0;
-  [[nodiscard]] bool valid() const { return dt_s > 0 && rtol > 0 && tolerance_x_m > 0 && tolerance_y_m > 0 && tolerance_z_m > 0; }
+  [[nodiscard]] bool valid() const {
+    return dt_s > 0 && rtol > 0 && voltage_tolerance_v > 0 && temperature_tolerance_k > 0 && tolerance_x_m > 0 &&
+           tolerance_y_m > 0 && tolerance_z_m > 0;
+  }
 };
 
 // A fault that switches the drive at an absolute mission time.
@@ -61,6 +66,7 @@ class Simulator {
   [[nodiscard]] const VehicleModel& model() const { return *model_; }
   [[nodiscard]] const SimulatorOptions& options() const { return options_; }
   [[nodiscard]] long integratorSteps() const { return integrator_.totalSteps(); }
+  [[nodiscard]] const CvodeIntegrator::Stats& integratorStats() const { return integrator_.stats(); }
   [[nodiscard]] double healthIndex(const VehicleState& s) const;
   [[nodiscard]] double energyIndex(const VehicleState& s) const { return model_->battery().energyIndex(s.battery); }
   void recordSample(const VehicleState& s, Trajectory& record) const;

@@ -8,14 +8,13 @@
 
 #include "model/battery_model.h"
 #include "model/propulsion.h"
+#include "sim/segment_kinematics.h"
 
 namespace pdm {
 
-// Layout of the continuous state vector handed to the integrator.
-enum StateIndex : int {
-  kX = 0, kY, kZ, kHeading, kSpeed, kQb, kQcp, kQcs, kBatteryTemp, kMotor1Temp, kMotor2Temp, kChargeDrawn,
-  kStateSize
-};
+// Layout of the state vector handed to the integrator: the battery circuit and the temperatures. Position,
+// heading and airspeed are closed-form within a segment (sim/segment_kinematics.h).
+enum StateIndex : int { kQb = 0, kQcp, kQcs, kBatteryTemp, kMotor1Temp, kMotor2Temp, kStateSize };
 
 struct VehicleState {
   double t_s = 0.0;
@@ -25,27 +24,27 @@ struct VehicleState {
   BatteryState battery;
   double motor1_temp_k = 0.0;
   double motor2_temp_k = 0.0;
-  double charge_drawn_c = 0.0;
   DriveConfig drive;
   std::vector<int> visited;       // distinct waypoint ids reached, in order of first arrival
   double reward = 0.0;            // sum of the rewards of `visited`
   double max_motor_temp_k = 0.0;  // highest housing temperature so far
 
   [[nodiscard]] std::array<double, kStateSize> toArray() const {
-    return {x_m, y_m, z_m, heading_rad, airspeed_mps, battery.q_b, battery.q_cp, battery.q_cs,
-            battery.temp_k, motor1_temp_k, motor2_temp_k, charge_drawn_c};
+    return {battery.q_b, battery.q_cp, battery.q_cs, battery.temp_k, motor1_temp_k, motor2_temp_k};
   }
   void setContinuous(const double* y) {
-    x_m = y[kX];
-    y_m = y[kY];
-    z_m = y[kZ];
-    heading_rad = y[kHeading];
-    airspeed_mps = y[kSpeed];
     battery = {y[kQb], y[kQcp], y[kQcs], y[kBatteryTemp]};
     motor1_temp_k = y[kMotor1Temp];
     motor2_temp_k = y[kMotor2Temp];
-    charge_drawn_c = y[kChargeDrawn];
     max_motor_temp_k = std::max({max_motor_temp_k, motor1_temp_k, motor2_temp_k});
+  }
+  [[nodiscard]] Kinematics kinematics() const { return {x_m, y_m, z_m, heading_rad, airspeed_mps}; }
+  void setKinematics(const Kinematics& k) {
+    x_m = k.x_m;
+    y_m = k.y_m;
+    z_m = k.z_m;
+    heading_rad = k.heading_rad;
+    airspeed_mps = k.airspeed_mps;
   }
   [[nodiscard]] bool hasVisited(int id) const { return std::find(visited.begin(), visited.end(), id) != visited.end(); }
 };

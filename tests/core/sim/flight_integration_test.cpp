@@ -36,46 +36,73 @@ StateArray rk4(FlightDynamics& f, StateArray y, double t0, double duration, doub
   return y;
 }
 
-}  // namespace
+struct ReferenceComparison {
+  StateArray cvode{};
+  StateArray reference{};
+  double cvode_voltage = 0.0;
+  double reference_voltage = 0.0;
+  double discharged_c = 0.0;
+};
 
-TEST(FlightIntegration, CvodeMatchesFineFixedStepReference) {
-  // Speed change, climbing turn and the start of a straight, with the faulted drive (stiffest case).
+// Speed change, climbing turn and the start of a straight, with the faulted drive (stiffest case), flown
+// by the simulator with `options` and by RK4 at 0.01 s over the same segments.
+ReferenceComparison compareWithReference(const SimulatorOptions& options) {
   Scenario sc = test::twoWaypointScenario(-2500, 3000, 600, 40, 25);
   auto model = std::make_shared<const VehicleModel>(sc.vehicle, sc.home.alt_amsl_m);
-  Simulator sim(model, simulatorOptions(sc));
+  Simulator sim(model, options);
   VehicleState start = sim.missionStart(*sc.findWaypoint(1), *sc.findWaypoint(2));
   start.heading_rad = 0.0;
   start.airspeed_mps = 30.0;
   start.drive = DriveConfig::withMotorFault(sc.vehicle, 2, 0.4, 1.0);
   const Waypoint& target = *sc.findWaypoint(2);
   const LegPlan plan = sim.planLeg(start, target);
-  ASSERT_TRUE(plan.ok());
-  ASSERT_GE(plan.segments.size(), 3u);
+  EXPECT_TRUE(plan.ok());
+  EXPECT_GE(plan.segments.size(), 3u);
 
   FlightDynamics reference(*model);
   StateArray y = start.toArray();
   double t = start.t_s;
-  double compared_until = 0.0;
   for (std::size_t i = 0; i + 1 < plan.segments.size(); ++i) {
     reference.setSegment(plan.segments[i], start.drive, t);
-    reference.setTarget(false, 0, 0, 1, 0);
+    reference.setTarget(false, 0.0);
     y = rk4(reference, y, t, plan.segments[i].duration_s, 0.01);
     t += plan.segments[i].duration_s;
-    compared_until += plan.segments[i].duration_s;
   }
-  const LegOutcome cv = sim.flyLegFor(start, target, compared_until);
-  ASSERT_TRUE(cv.ok()) << failureReasonName(cv.failure);
-  const StateArray c = cv.end.toArray();
-  EXPECT_NEAR(c[kX], y[kX], 0.05);
-  EXPECT_NEAR(c[kY], y[kY], 0.05);
-  EXPECT_NEAR(c[kZ], y[kZ], 0.05);
-  EXPECT_NEAR(c[kSpeed], y[kSpeed], 1e-6);
-  EXPECT_NEAR(c[kQb], y[kQb], 0.05);                   // coulombs out of 43200
-  EXPECT_NEAR(c[kMotor1Temp], y[kMotor1Temp], 2e-3);   // kelvin
-  EXPECT_NEAR(c[kBatteryTemp], y[kBatteryTemp], 2e-3);
-  EXPECT_NEAR(c[kChargeDrawn], y[kChargeDrawn], 0.05);
-  EXPECT_NEAR(model->battery().terminalVoltage(cv.end.battery),
-              model->battery().terminalVoltage({y[kQb], y[kQcp], y[kQcs], y[kBatteryTemp]}), 1e-3);
+  const LegOutcome cv = sim.flyLegFor(start, target, t - start.t_s);
+  EXPECT_TRUE(cv.ok()) << failureReasonName(cv.failure);
+  ReferenceComparison r;
+  r.cvode = cv.end.toArray();
+  r.reference = y;
+  r.cvode_voltage = model->battery().terminalVoltage(cv.end.battery);
+  r.reference_voltage = model->battery().terminalVoltage({y[kQb], y[kQcp], y[kQcs], y[kBatteryTemp]});
+  r.discharged_c = start.battery.q_b - y[kQb];
+  return r;
+}
+
+}  // namespace
+
+TEST(FlightIntegration, CvodeConvergesToFineFixedStepReference) {
+  SimulatorOptions tight;
+  tight.rtol = 1e-9;
+  tight.voltage_tolerance_v = 1e-7;
+  tight.temperature_tolerance_k = 1e-7;
+  const ReferenceComparison r = compareWithReference(tight);
+  EXPECT_GT(r.discharged_c, 1000.0);   // a real discharge was compared
+  EXPECT_NEAR(r.cvode[kQb], r.reference[kQb], 1e-3);
+  EXPECT_NEAR(r.cvode[kQcp], r.reference[kQcp], 1e-4);
+  EXPECT_NEAR(r.cvode[kQcs], r.reference[kQcs], 1e-3);
+  EXPECT_NEAR(r.cvode[kMotor1Temp], r.reference[kMotor1Temp], 1e-5);
+  EXPECT_NEAR(r.cvode[kBatteryTemp], r.reference[kBatteryTemp], 1e-5);
+  EXPECT_NEAR(r.cvode_voltage, r.reference_voltage, 1e-6);
+}
+
+TEST(FlightIntegration, DefaultTolerancesKeepVoltageAndTemperatureAccurate) {
+  // The planners' setting: what matters is the voltage (end of discharge) and the temperatures (limits).
+  const ReferenceComparison r = compareWithReference(SimulatorOptions{});
+  EXPECT_NEAR(r.cvode_voltage, r.reference_voltage, 5e-3);                        // of ~38 V
+  EXPECT_NEAR(r.cvode[kMotor1Temp], r.reference[kMotor1Temp], 0.01);              // kelvin
+  EXPECT_NEAR(r.cvode[kBatteryTemp], r.reference[kBatteryTemp], 0.01);
+  EXPECT_NEAR(r.cvode[kQb], r.reference[kQb], 1e-3 * r.discharged_c);             // 0.1 % of the charge used
 }
 
 TEST(FlightIntegration, MotorLimitCrossingMatchesClosedForm) {
