@@ -1,12 +1,40 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Placeholder until the subcommand lands.
+// `pdm validate SCENARIO`: loads a scenario with every rule of FORMATS.md section 1 and reports the result.
 #include "validate_command.h"
+
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "io/scenario_io.h"
 
 namespace pdm::cli {
 
 void addValidateCommand(CLI::App& app, CommandContext& ctx) {
-  auto* sub = app.add_subcommand("validate", "not implemented yet");
-  sub->callback([&ctx] { ctx.exit_code = kExitBadInput; });
+  auto* sub = app.add_subcommand(
+      "validate",
+      "Check a scenario file: keys, types, units, ranges, waypoint ids, route, faults and vehicle "
+      "(FORMATS.md section 1)");
+  auto scenario = std::make_shared<std::string>();
+  sub->add_option("SCENARIO", *scenario, "scenario file (JSON, \"fileType\": \"pdm-scenario\")")->required();
+  sub->footer(
+      "On success prints \"SCENARIO: valid (N waypoints, vehicle NAME)\" and exits 0.\n"
+      "Otherwise prints every problem at once to stderr, one per line as \"PATH: MESSAGE\", where PATH is\n"
+      "the JSON pointer of the offending value (e.g. \"/waypoints/3/airspeed_mps: must be > stall speed\n"
+      "18.2\"), or the file name for problems of the whole file (unreadable, not JSON), and exits 2.");
+  sub->callback([&ctx, scenario] {
+    runGuarded(ctx, "validate", [&] {
+      const auto result = loadScenarioFile(*scenario);
+      if (!result.ok()) {
+        for (const auto& issue : result.issues)
+          std::cerr << (issue.path.empty() ? *scenario : issue.path) << ": " << issue.message << "\n";
+        return kExitBadInput;
+      }
+      std::cout << *scenario << ": valid (" << result.scenario->waypoints.size() << " waypoints, vehicle "
+                << result.scenario->vehicle.name << ")\n";
+      return kExitOk;
+    });
+  });
 }
 
 }  // namespace pdm::cli

@@ -1,0 +1,311 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "io/scenario_reader.h"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <utility>
+
+#include "io/bundled_vehicles.h"
+#include "io/file_header.h"
+#include "io/json_object_reader.h"
+#include "io/vehicle_io.h"
+#include "model/atmosphere.h"
+
+namespace pdm {
+namespace {
+
+using R = ValueRange;
+constexpr Presence kReq = Presence::Required;
+constexpr Presence kOpt = Presence::Optional;
+
+std::string oneDecimal(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
+}
+
+bool looksLikePath(const std::string& ref) {
+  return ref.find('/') != std::string::npos ||
+         (ref.size() >= 5 && ref.compare(ref.size() - 5, 5, ".json") == 0);
+}
+
+// Fills s.vehicle and s.vehicle_ref; returns whether the vehicle is usable for the waypoint checks.
+bool readVehicle(JsonObjectReader& root, const std::filesystem::path& base_dir, Scenario& s) {
+  auto& issues = root.issues();
+  const auto* v = root.find("vehicle", kReq);
+  if (!v) return false;
+  const std::string path = root.pathOf("vehicle");
+  if (v->is_object()) {
+    auto r = parseVehicleJson(*v, path);
+    issues.append(r.issues);
+    if (!r.vehicle) return false;
+    s.vehicle = std::move(*r.vehicle);
+    s.vehicle_ref.clear();
+    return true;
+  }
+  if (!v->is_string()) {
+    issues.add(path, std::string("must be a bundled vehicle name, a path or an object (found ") +
+                         v->type_name() + ")");
+    return false;
+  }
+  const auto ref = v->get<std::string>();
+  if (ref.empty()) {
+    issues.add(path, "must not be empty");
+    return false;
+  }
+  s.vehicle_ref = ref;
+  if (looksLikePath(ref)) {
+    auto r = loadVehicleFile(base_dir / ref);
+    for (const auto& i : r.issues) issues.add(path, ref + ": " + i.toString());
+    if (!r.vehicle) return false;
+    s.vehicle = std::move(*r.vehicle);
+    return true;
+  }
+  const auto names = bundledVehicleNames();
+  if (std::find(names.begin(), names.end(), ref) != names.end()) {
+    auto r = loadBundledVehicle(ref);
+    for (const auto& i : r.issues) issues.add(path, "bundled " + ref + ": " + i.toString());
+    if (!r.vehicle) return false;
+    s.vehicle = std::move(*r.vehicle);
+    return true;
+  }
+  std::string list;
+  for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+  issues.add(path, "unknown vehicle \"" + ref + "\" (bundled vehicles: " + list +
+                       "; a path must contain '/' or end in .json)");
+  return false;
+}
+
+void readHome(JsonObjectReader& root, GeoHome& home) {
+  auto h = root.object("home", kOpt);
+  if (!h) return;
+  if (auto x = h->number("lat_deg", kReq, R::closed(-90.0, 90.0))) home.lat_deg = *x;
+  if (auto x = h->number("lon_deg", kReq, R::closed(-180.0, 180.0))) home.lon_deg = *x;
+  if (auto x = h->number("alt_amsl_m", kReq, R::closed(-500.0, 10000.0))) home.alt_amsl_m = *x;
+  h->finish();
+}
+
+void checkAirspeed(const Waypoint& w, bool given, const Scenario& s, const std::string& path,
+                   IssueList& issues) {
+  const double stall = levelStallSpeed_mps(s.vehicle, s.home.alt_amsl_m + w.z_m);
+  const double limit = 2.0 * s.vehicle.cruise_speed_mps;
+  const std::string which = given ? "" : "the vehicle's default airspeed " + oneDecimal(w.airspeed_mps) + " ";
+  if (!(w.airspeed_mps > stall))
+    issues.add(path, which + "must be > stall speed " + oneDecimal(stall));
+  else if (!(w.airspeed_mps < limit))
+    issues.add(path, which + "must be < twice the cruise speed (" + oneDecimal(limit) + ")");
+}
+
+struct WaypointIds {
+  std::set<int> ids;
+  bool complete = false;  // every waypoint has a valid id, so a route id outside `ids` is undefined
+};
+
+WaypointIds readWaypoints(JsonObjectReader& root, bool vehicle_ok, Scenario& s) {
+  auto& issues = root.issues();
+  WaypointIds result;
+  auto& ids = result.ids;
+  const auto* list = root.array("waypoints", kReq);
+  if (!list) return result;
+  result.complete = true;
+  const std::string list_path = root.pathOf("waypoints");
+  if (list->empty()) issues.add(list_path, "must not be empty");
+  std::map<int, std::size_t> first_index;
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    JsonObjectReader r((*list)[i], jsonPointerChild(list_path, i), issues);
+    if (!r.isObject()) {
+      result.complete = false;
+      continue;
+    }
+    Waypoint w;
+    w.airspeed_mps = s.vehicle.default_airspeed_mps;
+    w.bank_deg = s.vehicle.default_bank_deg;
+    if (auto id = r.integer("id", kReq, R::closed(1.0, INT_MAX))) {
+      w.id = static_cast<int>(*id);
+      if (auto [it, fresh] = first_index.emplace(w.id, i); !fresh)
+        issues.add(r.pathOf("id"), "duplicate id " + std::to_string(w.id) + " (also " +
+                                       jsonPointerChild(list_path, it->second) + ")");
+      ids.insert(w.id);
+    } else {
+      result.complete = false;
+    }
+    if (auto name = r.string("name", kOpt)) w.name = *name;
+    const auto x = r.number("x_m", kReq, R::closed(-1e6, 1e6));
+    const auto y = r.number("y_m", kReq, R::closed(-1e6, 1e6));
+    const auto z = r.number("z_m", kReq, R::closed(-500.0, 20000.0));
+    if (x) w.x_m = *x;
+    if (y) w.y_m = *y;
+    if (z) w.z_m = *z;
+    if (auto reward = r.number("reward", kReq, R::nonNegative())) w.reward = *reward;
+    const bool airspeed_given = r.has("airspeed_mps");
+    const auto airspeed = r.number("airspeed_mps", kOpt, R::positive());
+    if (airspeed) w.airspeed_mps = *airspeed;
+    if (auto bank = r.number("bank_deg", kOpt, R::openClosed(0.0, 60.0))) w.bank_deg = *bank;
+    if (vehicle_ok && z && (airspeed || !airspeed_given))
+      checkAirspeed(w, airspeed_given, s, r.pathOf("airspeed_mps"), issues);
+    r.finish();
+    s.waypoints.push_back(std::move(w));
+  }
+  if (!list->empty() && !first_index.empty() && !first_index.count(1))
+    issues.add(list_path, "must contain the home waypoint, id 1");
+  return result;
+}
+
+// Returns whether the route is fully valid (so that fault legs can be checked against it).
+bool readRoute(JsonObjectReader& root, const WaypointIds& defined, Scenario& s) {
+  auto& issues = root.issues();
+  const auto* list = root.array("initial_route", kReq);
+  if (!list) return false;
+  const std::string path = root.pathOf("initial_route");
+  const std::size_t before = issues.size();
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const auto id = readInteger((*list)[i], jsonPointerChild(path, i), issues, R::closed(1.0, INT_MAX));
+    if (!id) continue;
+    if (defined.complete && !defined.ids.count(static_cast<int>(*id)))
+      issues.add(jsonPointerChild(path, i), "waypoint " + std::to_string(*id) + " is not defined");
+    s.initial_route.push_back(static_cast<int>(*id));
+  }
+  if (list->size() < 2) {
+    issues.add(path, "must start and end at home (id 1), e.g. [1, 2, 1]");
+  } else {
+    const auto& first = (*list)[0];
+    const auto& last = list->back();
+    if (first.is_number_integer() && first != 1)
+      issues.add(jsonPointerChild(path, std::size_t{0}), "must be 1: the route starts at home");
+    if (last.is_number_integer() && last != 1)
+      issues.add(jsonPointerChild(path, list->size() - 1), "must be 1: the route ends at home");
+  }
+  return issues.size() == before;
+}
+
+void readOnset(JsonObjectReader& onset, const std::set<std::pair<int, int>>* legs, FaultOnset& o) {
+  auto& issues = onset.issues();
+  const bool by_leg = onset.has("leg") || onset.has("fraction");
+  const bool by_time = onset.has("time_s");
+  if (by_leg && by_time) {
+    issues.add(onset.path(), "give either \"leg\" and \"fraction\" or \"time_s\", not both");
+    onset.find("leg", kOpt);
+    onset.find("fraction", kOpt);
+    onset.find("time_s", kOpt);
+  } else if (by_leg) {
+    o.kind = FaultOnset::Kind::Leg;
+    if (const auto* leg = onset.array("leg", kReq)) {
+      const std::string path = onset.pathOf("leg");
+      if (leg->size() != 2) {
+        issues.add(path, "must be a pair [a, b] of waypoint ids");
+      } else {
+        const auto a =
+            readInteger((*leg)[0], jsonPointerChild(path, std::size_t{0}), issues, R::closed(1, INT_MAX));
+        const auto b =
+            readInteger((*leg)[1], jsonPointerChild(path, std::size_t{1}), issues, R::closed(1, INT_MAX));
+        if (a && b) {
+          o.leg_from = static_cast<int>(*a);
+          o.leg_to = static_cast<int>(*b);
+          if (legs && !legs->count({o.leg_from, o.leg_to}))
+            issues.add(path, std::to_string(*a) + " -> " + std::to_string(*b) +
+                                 " is not a leg of initial_route (a consecutive pair of it)");
+        }
+      }
+    }
+    if (auto f = onset.number("fraction", kReq, R::closed(0.0, 1.0))) o.fraction = *f;
+  } else if (by_time) {
+    o.kind = FaultOnset::Kind::Time;
+    if (auto t = onset.number("time_s", kReq, R::nonNegative())) o.time_s = *t;
+  } else {
+    issues.add(onset.path(), "must give either \"leg\" and \"fraction\" or \"time_s\"");
+  }
+  onset.finish();
+}
+
+void readFaults(JsonObjectReader& root, bool route_ok, Scenario& s) {
+  auto& issues = root.issues();
+  const auto* list = root.array("faults", kOpt);
+  if (!list) return;
+  std::set<std::pair<int, int>> legs;
+  for (std::size_t i = 1; i < s.initial_route.size(); ++i)
+    legs.emplace(s.initial_route[i - 1], s.initial_route[i]);
+  const std::string list_path = root.pathOf("faults");
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    JsonObjectReader r((*list)[i], jsonPointerChild(list_path, i), issues);
+    if (!r.isObject()) continue;
+    const auto type = r.string("type", kReq);
+    if (type && *type != "motor_failure") {
+      issues.add(r.pathOf("type"), "unknown fault type \"" + *type + "\" (known: motor_failure)");
+      continue;
+    }
+    MotorFault f;
+    if (auto m = r.integer("motor", kReq, R::closed(1.0, 2.0))) f.motor = static_cast<int>(*m);
+    if (auto e = r.number("efficiency", kReq, R::fraction())) f.efficiency = *e;
+    if (auto m = r.number("magnitude", kOpt, R::closed(0.0, 1.0))) f.magnitude = *m;
+    if (auto onset = r.object("onset", kReq)) readOnset(*onset, route_ok ? &legs : nullptr, f.onset);
+    r.finish();
+    s.faults.push_back(f);
+  }
+}
+
+void readSimulation(JsonObjectReader& root, SimulationSettings& sim) {
+  auto r = root.object("simulation", kOpt);
+  if (!r) return;
+  if (auto mode = r->string("mode", kOpt)) {
+    if (*mode == "deterministic" || *mode == "stochastic")
+      sim.mode = *mode;
+    else
+      r->issues().add(r->pathOf("mode"),
+                      "must be \"deterministic\" or \"stochastic\" (found \"" + *mode + "\")");
+  }
+  if (auto dt = r->number("dt_s", kOpt, R::openClosed(0.0, 60.0))) sim.dt_s = *dt;
+  if (auto tol = r->object("tolerance_m", kOpt)) {
+    if (auto x = tol->number("x", kOpt, R::positive())) sim.tolerance_x_m = *x;
+    if (auto y = tol->number("y", kOpt, R::positive())) sim.tolerance_y_m = *y;
+    if (auto z = tol->number("z", kOpt, R::positive())) sim.tolerance_z_m = *z;
+    tol->finish();
+  }
+  if (auto seed = r->unsignedInteger("seed", kOpt)) sim.seed = *seed;
+  r->finish();
+}
+
+void readPlanning(JsonObjectReader& root, Objective& objective) {
+  auto r = root.object("planning", kOpt);
+  if (!r) return;
+  if (auto o = r->object("objective", kOpt)) {
+    if (auto x = o->number("reward", kOpt, R::nonNegative())) objective.reward = *x;
+    if (auto x = o->number("health_cost", kOpt, R::nonNegative())) objective.health_cost = *x;
+    if (auto x = o->number("energy_cost", kOpt, R::nonNegative())) objective.energy_cost = *x;
+    o->finish();
+  }
+  r->finish();
+}
+
+}  // namespace
+
+double levelStallSpeed_mps(const VehicleParams& vehicle, double altitude_amsl_m) {
+  const double rho = isaAtmosphere(altitude_amsl_m).density_kgpm3;
+  return std::sqrt(2.0 * vehicle.mass_kg * kGravity_mps2 / (rho * vehicle.wing_area_m2 * vehicle.cl_max));
+}
+
+ScenarioLoadResult parseScenarioJson(const nlohmann::json& j, const std::filesystem::path& base_dir) {
+  IssueList issues;
+  Scenario s;
+  JsonObjectReader root(j, "", issues);
+  if (root.isObject() && readFileHeader(root, "pdm-scenario", kScenarioFormatVersion, kReq)) {
+    if (auto name = root.string("name", kOpt)) s.name = *name;
+    const bool vehicle_ok = readVehicle(root, base_dir, s);
+    readHome(root, s.home);
+    const auto ids = readWaypoints(root, vehicle_ok, s);
+    const bool route_ok = readRoute(root, ids, s);
+    readFaults(root, route_ok, s);
+    readSimulation(root, s.simulation);
+    readPlanning(root, s.objective);
+    for (const auto& [key, value] : root.finish()) s.extensions[key] = value->dump();
+  }
+  ScenarioLoadResult r;
+  r.issues = issues.take();
+  if (r.issues.empty()) r.scenario = std::move(s);
+  return r;
+}
+
+}  // namespace pdm

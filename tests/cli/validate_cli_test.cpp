@@ -1,0 +1,116 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `pdm validate` end to end: exit codes, the success line on stdout, every problem on stderr.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "io/vehicle_io.h"
+#include "model/atmosphere.h"
+#include "run_pdm.h"
+
+namespace pdm {
+namespace {
+
+using test::runPdm;
+
+const std::string kScenarios = std::string(PDM_SOURCE_DIR) + "/scenarios/";
+const std::string kData = std::string(PDM_TEST_DATA_DIR) + "/io/";
+
+std::string oneDecimal(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
+}
+
+TEST(ValidateCli, ValidScenarioPrintsASummaryAndExitsZero) {
+  const std::string path = kScenarios + "paper-10wp.json";
+  const auto r = runPdm("validate \"" + path + "\"");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, path + ": valid (10 waypoints, vehicle edge540)\n");
+  EXPECT_EQ(r.err, "");
+}
+
+TEST(ValidateCli, EveryBundledPaperScenarioIsValid) {
+  for (const char* name : {"paper-07wp.json", "paper-08wp.json", "paper-09wp.json"}) {
+    const auto r = runPdm("validate \"" + kScenarios + name + "\"");
+    EXPECT_EQ(r.exit_code, 0) << name << r.err;
+    EXPECT_NE(r.out.find("valid (" + std::string(name).substr(7, 1) + " waypoints"), std::string::npos)
+        << r.out;
+  }
+}
+
+TEST(ValidateCli, VehicleByPathIsResolvedFromTheScenarioDirectory) {
+  const auto r = runPdm("validate \"" + kData + "vehicle_by_path.json\"");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("valid (7 waypoints, vehicle test-uav)"), std::string::npos) << r.out;
+}
+
+TEST(ValidateCli, InvalidScenarioListsEveryProblemAndExitsTwo) {
+  const auto r = runPdm("validate \"" + kData + "invalid_scenario.json\"");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
+  // The fixture's vehicle is a snapshot (tests/data/io/vehicles/test_uav.json), so this number is fixed by
+  // it.
+  const auto v = *loadVehicleFile(kData + "vehicles/test_uav.json").vehicle;
+  const double rho = isaAtmosphere(3.0 + 450.0).density_kgpm3;
+  const double stall = std::sqrt(2 * v.mass_kg * kGravity_mps2 / (rho * v.wing_area_m2 * v.cl_max));
+  const std::string expected =
+      "/waypoints/1/airspeed_mps: must be > stall speed " + oneDecimal(stall) +
+      "\n"
+      "/waypoints/2/bank_deg: must be in (0, 60]\n"
+      "/waypoints/4/reward: must be >= 0\n"
+      "/faults/0/onset/leg: 3 -> 2 is not a leg of initial_route (a consecutive pair of it)\n"
+      "/simulation/dt_s: must be in (0, 60]\n"
+      "/colour: unknown key (only keys starting with \"x-\" may be added)\n";
+  EXPECT_EQ(r.err, expected);
+}
+
+TEST(ValidateCli, NewerVersionSaysSo) {
+  const auto r = runPdm("validate \"" + kData + "newer_version.json\"");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "/version: version 2 is newer than this program supports (1)\n");
+}
+
+TEST(ValidateCli, UnknownVehicleListsTheBundledOnes) {
+  const auto r = runPdm("validate \"" + kData + "unknown_vehicle.json\"");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/vehicle: unknown vehicle \"cessna172\" (bundled vehicles: edge540"),
+            std::string::npos)
+      << r.err;
+}
+
+TEST(ValidateCli, UnreadableOrNonJsonFilesExitTwoNamingTheFile) {
+  const std::string missing = kData + "missing.json";
+  auto r = runPdm("validate \"" + missing + "\"");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err.rfind(missing + ": cannot read", 0), 0u) << r.err;
+  const std::string text = kData + "not_json.txt";
+  r = runPdm("validate \"" + text + "\"");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.rfind(text + ": parse error at byte 1 (line 1, column 2)", 0), 0u) << r.err;
+  r = runPdm("validate \"" + kData + "\"");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << r.err;
+}
+
+TEST(ValidateCli, MissingArgumentIsBadUsage) {
+  const auto r = runPdm("validate");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("SCENARIO"), std::string::npos) << r.err;
+}
+
+TEST(ValidateCli, HelpExplainsOutputAndExitCodes) {
+  const auto r = runPdm("validate --help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("SCENARIO"), std::string::npos);
+  EXPECT_NE(r.out.find("JSON pointer"), std::string::npos);
+  EXPECT_NE(r.out.find("exits 0"), std::string::npos);
+  EXPECT_NE(r.out.find("exits 2"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace pdm
