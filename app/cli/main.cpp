@@ -4,6 +4,7 @@
 
 #include "battery_command.h"
 #include "command_context.h"
+#include "plan_command.h"
 #include "simulate_command.h"
 #include "validate_command.h"
 
@@ -14,6 +15,7 @@ int main(int argc, char** argv) {
   pdm::cli::CommandContext ctx;
   pdm::cli::addValidateCommand(app, ctx);
   pdm::cli::addSimulateCommand(app, ctx);
+  pdm::cli::addPlanCommand(app, ctx);
   pdm::cli::addBatteryCommand(app, ctx);
   try {
     app.parse(argc, argv);

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "planning/planner_params.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace pdm {
+namespace {
+
+std::optional<double> parseNumber(const std::string& v) {
+  double d = 0.0;
+  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), d);
+  if (v.empty() || ec != std::errc() || end != v.data() + v.size() || !std::isfinite(d)) return std::nullopt;
+  return d;
+}
+
+std::string formatRange(const ParamSpec& s) {
+  std::ostringstream out;
+  out << "[" << s.min << ", " << s.max << "]";
+  return out.str();
+}
+
+}  // namespace
+
+const ParamSpec& PlannerParams::spec(const std::string& name) const {
+  for (const ParamSpec& s : specs_)
+    if (s.name == name) return s;
+  throw std::invalid_argument("no planner parameter '" + name + "'");
+}
+
+std::optional<std::string> PlannerParams::set(const std::string& name, const std::string& value) {
+  const auto it = std::find_if(specs_.begin(), specs_.end(), [&](const ParamSpec& s) { return s.name == name; });
+  if (it == specs_.end()) {
+    std::string known;
+    for (const ParamSpec& s : specs_) known += (known.empty() ? "" : ", ") + s.name;
+    return "unknown parameter '" + name + "' (this planner takes: " + (known.empty() ? "none" : known) + ")";
+  }
+  const ParamSpec& s = *it;
+  switch (s.type) {
+    case ParamSpec::Type::Int: {
+      const auto d = parseNumber(value);
+      if (!d || std::floor(*d) != *d) return "parameter '" + name + "' must be an integer, got '" + value + "'";
+      if (*d < s.min || *d > s.max) return "parameter '" + name + "' must be in " + formatRange(s) + ", got " + value;
+      break;
+    }
+    case ParamSpec::Type::Double: {
+      const auto d = parseNumber(value);
+      if (!d) return "parameter '" + name + "' must be a number, got '" + value + "'";
+      if (*d < s.min || *d > s.max) return "parameter '" + name + "' must be in " + formatRange(s) + ", got " + value;
+      break;
+    }
+    case ParamSpec::Type::Bool:
+      if (value != "true" && value != "false") return "parameter '" + name + "' must be true or false, got '" + value + "'";
+      break;
+    case ParamSpec::Type::Choice:
+      if (std::find(s.choices.begin(), s.choices.end(), value) == s.choices.end()) {
+        std::string c;
+        for (const auto& x : s.choices) c += (c.empty() ? "" : ", ") + x;
+        return "parameter '" + name + "' must be one of " + c + ", got '" + value + "'";
+      }
+      break;
+  }
+  values_[name] = value;
+  return std::nullopt;
+}
+
+std::string PlannerParams::text(const std::string& name) const {
+  const auto it = values_.find(name);
+  return it != values_.end() ? it->second : spec(name).default_value;
+}
+
+long PlannerParams::getInt(const std::string& name) const { return std::lround(*parseNumber(text(name))); }
+double PlannerParams::getDouble(const std::string& name) const { return *parseNumber(text(name)); }
+bool PlannerParams::getBool(const std::string& name) const { return text(name) == "true"; }
+std::string PlannerParams::getChoice(const std::string& name) const { return text(name); }
+
+}  // namespace pdm

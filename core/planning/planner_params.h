@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The parameters a planner declares (name, type, range, default, help) and the values given for a run.
+// Declarations are data, so the GUI builds its forms and the CLI its --param parsing from them. Values are
+// validated against the declarations: an unknown name or an out-of-range value is a configuration error.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pdm {
+
+struct ParamSpec {
+  enum class Type { Int, Double, Bool, Choice };
+  std::string name;
+  Type type = Type::Int;
+  double min = 0.0;                   // Int and Double: inclusive range
+  double max = 0.0;
+  std::string default_value;          // as text, e.g. "10", "0.5", "true", "systematic"
+  std::vector<std::string> choices;   // Choice
+  std::string help;
+};
+
+class PlannerParams {
+ public:
+  PlannerParams() = default;
+  explicit PlannerParams(std::vector<ParamSpec> specs) : specs_(std::move(specs)) {}
+
+  // Sets NAME=VALUE; returns an error message (naming the parameter and the rule) or nullopt.
+  std::optional<std::string> set(const std::string& name, const std::string& value);
+
+  [[nodiscard]] long getInt(const std::string& name) const;
+  [[nodiscard]] double getDouble(const std::string& name) const;
+  [[nodiscard]] bool getBool(const std::string& name) const;
+  [[nodiscard]] std::string getChoice(const std::string& name) const;
+  [[nodiscard]] const std::vector<ParamSpec>& specs() const { return specs_; }
+  [[nodiscard]] bool isSet(const std::string& name) const { return values_.count(name) > 0; }
+
+ private:
+  [[nodiscard]] const ParamSpec& spec(const std::string& name) const;
+  [[nodiscard]] std::string text(const std::string& name) const;
+
+  std::vector<ParamSpec> specs_;
+  std::map<std::string, std::string> values_;
+};
+
+}  // namespace pdm

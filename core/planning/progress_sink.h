@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Progress of a running planner (PLANNING.md section 7), as plain structs. The planner calls report() from
+// its own thread; an implementation that forwards to a GUI must be thread-safe. Returning false asks the
+// planner to stop (it then returns the best route found so far).
+#include <vector>
+
+namespace pdm {
+
+struct ProgressReport {
+  long iteration = 0;
+  long calls = 0;
+  long legs = 0;
+  double elapsed_s = 0.0;
+  double fraction = -1.0;          // share of the search done, in [0, 1]; -1 when unknown
+  bool has_solution = false;
+  double best_reward = 0.0;
+  std::vector<int> best_route;
+};
+
+class ProgressSink {
+ public:
+  virtual ~ProgressSink() = default;
+  virtual bool report(const ProgressReport& progress) = 0;
+};
+
+}  // namespace pdm

@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "planning/search_context.h"
+
+#include <algorithm>
+
+#include "model/vehicle_model.h"
+
+namespace pdm {
+
+SearchContext::SearchContext(std::shared_ptr<const ReplanningProblem> problem, const StopCondition& stop,
+                             ProgressSink* progress, std::string planner, std::size_t max_candidates)
+    : problem_(problem),
+      evaluator_(problem),
+      stop_(stop),
+      progress_(progress),
+      planner_(std::move(planner)),
+      max_candidates_(max_candidates),
+      started_(std::chrono::steady_clock::now()),
+      last_report_(started_) {}
+
+double SearchContext::elapsed() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+}
+
+Candidate SearchContext::candidateFor(const std::vector<int>& path, const Evaluation& e) const {
+  Candidate c;
+  c.route = path;
+  c.feasible = e.feasible;
+  c.failure = e.failure;
+  c.failure_time_s = e.failure_time_s;
+  c.reward = e.reward;
+  c.energy_cost = e.energy_cost;
+  c.health_cost = e.health_cost;
+  c.energy_index_end = e.energy_index_end;
+  c.health_index_end = e.health_index_end;
+  c.max_motor_temp_c = e.end ? e.end->max_motor_temp_k - kCelsiusToKelvin : 0.0;
+  c.duration_s = e.end ? e.end->t_s : 0.0;
+  return c;
+}
+
+Evaluation SearchContext::evaluate(const std::vector<int>& path) {
+  Evaluation e = evaluator_.evaluate(path);
+  offer(path, e);
+  return e;
+}
+
+void SearchContext::offer(const std::vector<int>& path, const Evaluation& e) {
+  if (!e.feasible) return;
+  std::lock_guard lock(mutex_);
+  if (!has_solution_ || e.reward > best_.reward) {
+    has_solution_ = true;
+    best_ = candidateFor(path, e);
+    const EvaluationCounters c = evaluator_.counters();
+    history_.push_back({c.calls, c.legs, elapsed(), e.reward});
+  }
+  // Ranked candidates: distinct routes, higher reward first, then more energy left.
+  if (std::any_of(candidates_.begin(), candidates_.end(), [&](const Candidate& c) { return c.route == path; })) return;
+  auto better = [](const Candidate& a, const Candidate& b) {
+    return a.reward != b.reward ? a.reward > b.reward : a.energy_index_end > b.energy_index_end;
+  };
+  Candidate c = candidateFor(path, e);
+  if (candidates_.size() >= max_candidates_ && !better(c, candidates_.back())) return;
+  candidates_.insert(std::upper_bound(candidates_.begin(), candidates_.end(), c, better), c);
+  if (candidates_.size() > max_candidates_) candidates_.pop_back();
+}
+
+bool SearchContext::shouldStop() {
+  if (!stopped_ && stop_.shouldStop(evaluator_.counters())) stopped_ = true;
+  return stopped_;
+}
+
+void SearchContext::reportProgress(long iteration, double fraction, bool force) {
+  if (!progress_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (!force && now - last_report_ < std::chrono::milliseconds(100)) return;
+  last_report_ = now;
+  ProgressReport r;
+  r.iteration = iteration;
+  const EvaluationCounters c = evaluator_.counters();
+  r.calls = c.calls;
+  r.legs = c.legs;
+  r.elapsed_s = elapsed();
+  r.fraction = fraction;
+  {
+    std::lock_guard lock(mutex_);
+    r.has_solution = has_solution_;
+    r.best_reward = best_.reward;
+    r.best_route = best_.route;
+  }
+  if (!progress_->report(r)) stopped_ = true;
+}
+
+bool SearchContext::hasSolution() const {
+  std::lock_guard lock(mutex_);
+  return has_solution_;
+}
+
+double SearchContext::bestReward() const {
+  std::lock_guard lock(mutex_);
+  return best_.reward;
+}
+
+std::vector<int> SearchContext::bestRoute() const {
+  std::lock_guard lock(mutex_);
+  return best_.route;
+}
+
+PlanResult SearchContext::finish(bool proven_optimal, long iterations) {
+  reportProgress(iterations, 1.0, true);
+  PlanResult r;
+  r.planner = planner_;
+  std::lock_guard lock(mutex_);
+  r.has_solution = has_solution_;
+  if (stopped_) {
+    r.status = PlanStatus::Stopped;
+  } else if (!has_solution_) {
+    r.status = PlanStatus::Infeasible;
+  } else {
+    r.status = proven_optimal ? PlanStatus::Optimal : PlanStatus::Feasible;
+  }
+  if (has_solution_) {
+    r.best = best_;
+    r.best_route = best_.route;
+    r.best_reward = best_.reward;
+  }
+  r.candidates = candidates_;
+  r.counters = evaluator_.counters();
+  r.iterations = iterations;
+  r.wall_s = elapsed();
+  r.history = history_;
+  return r;
+}
+
+}  // namespace pdm

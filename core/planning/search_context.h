@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// What every planner shares while it searches: a fresh RouteEvaluator (so the counters are the run's own),
+// the stop condition, the progress sink, the best feasible route so far (strict '>': the first found keeps
+// a tie), the ranked candidates and the anytime history. evaluate() may be called from several threads;
+// offer() lets a parallel planner feed results in a fixed order so its outcome does not depend on threads.
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "planning/plan_result.h"
+#include "planning/progress_sink.h"
+#include "planning/stop_condition.h"
+#include "sim/route_evaluator.h"
+
+namespace pdm {
+
+class SearchContext {
+ public:
+  SearchContext(std::shared_ptr<const ReplanningProblem> problem, const StopCondition& stop,
+                ProgressSink* progress, std::string planner, std::size_t max_candidates = 20);
+
+  [[nodiscard]] const ReplanningProblem& problem() const { return *problem_; }
+  [[nodiscard]] RouteEvaluator& evaluator() { return evaluator_; }
+
+  // A simulator call (path ending at home): counted, and offered as a solution when feasible.
+  Evaluation evaluate(const std::vector<int>& path);
+  // Evaluates without offering (for planners that offer in their own order).
+  Evaluation evaluateOnly(const std::vector<int>& path) { return evaluator_.evaluate(path); }
+  // Forward legs only (no return): counted in legs, never a solution.
+  Evaluation evaluatePrefix(const std::vector<int>& prefix) { return evaluator_.evaluatePrefix(prefix); }
+  void offer(const std::vector<int>& path, const Evaluation& e);
+
+  // True once the stop condition holds or the progress sink asked to stop; stays true.
+  bool shouldStop();
+  // Reports to the sink, at most every 100 ms unless `force`.
+  void reportProgress(long iteration, double fraction = -1.0, bool force = false);
+
+  [[nodiscard]] bool hasSolution() const;
+  [[nodiscard]] double bestReward() const;
+  [[nodiscard]] std::vector<int> bestRoute() const;
+
+  // The result: Stopped if the search was cut short, else Optimal when `proven_optimal`, Feasible with a
+  // solution, Infeasible without.
+  PlanResult finish(bool proven_optimal, long iterations);
+
+ private:
+  [[nodiscard]] double elapsed() const;
+  [[nodiscard]] Candidate candidateFor(const std::vector<int>& path, const Evaluation& e) const;
+
+  std::shared_ptr<const ReplanningProblem> problem_;
+  RouteEvaluator evaluator_;
+  StopCondition stop_;
+  ProgressSink* progress_;
+  std::string planner_;
+  std::size_t max_candidates_;
+  std::chrono::steady_clock::time_point started_;
+  std::chrono::steady_clock::time_point last_report_;
+  bool stopped_ = false;
+
+  mutable std::mutex mutex_;
+  bool has_solution_ = false;
+  Candidate best_;
+  std::vector<Candidate> candidates_;
+  std::vector<AnytimePoint> history_;
+};
+
+}  // namespace pdm

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "planning/stop_condition.h"
+
+#include <algorithm>
+
+namespace pdm {
+
+StopCondition::StopCondition() : flags_{std::make_shared<std::atomic<bool>>(false)} {}
+
+StopCondition StopCondition::after(std::chrono::duration<double> time_limit) {
+  StopCondition s;
+  s.deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(time_limit);
+  return s;
+}
+
+StopCondition StopCondition::maxCalls(long calls) {
+  StopCondition s;
+  s.max_calls_ = calls;
+  return s;
+}
+
+StopCondition StopCondition::maxLegs(long legs) {
+  StopCondition s;
+  s.max_legs_ = legs;
+  return s;
+}
+
+StopCondition StopCondition::operator|(const StopCondition& other) const {
+  StopCondition s = *this;
+  s.flags_.insert(s.flags_.end(), other.flags_.begin(), other.flags_.end());
+  if (other.deadline_) s.deadline_ = s.deadline_ ? std::min(*s.deadline_, *other.deadline_) : other.deadline_;
+  auto tighter = [](long a, long b) { return a < 0 ? b : (b < 0 ? a : std::min(a, b)); };
+  s.max_calls_ = tighter(max_calls_, other.max_calls_);
+  s.max_legs_ = tighter(max_legs_, other.max_legs_);
+  return s;
+}
+
+void StopCondition::requestStop() const {
+  for (const auto& f : flags_) f->store(true, std::memory_order_relaxed);
+}
+
+bool StopCondition::stopRequested() const {
+  return std::any_of(flags_.begin(), flags_.end(), [](const auto& f) { return f->load(std::memory_order_relaxed); });
+}
+
+bool StopCondition::shouldStop(const EvaluationCounters& c) const {
+  if (stopRequested()) return true;
+  if (max_calls_ >= 0 && c.calls >= max_calls_) return true;
+  if (max_legs_ >= 0 && c.legs >= max_legs_) return true;
+  return deadline_ && Clock::now() >= *deadline_;
+}
+
+}  // namespace pdm

@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// When a planner must stop (PLANNING.md section 7): a deadline, a budget of simulator calls or of legs
+// integrated, and an external stop request. A cheap copyable value; copies share the stop flags, so
+// requestStop() from any thread (a Cancel button) stops every planner holding a copy. Combine with `|`.
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "sim/route_evaluator.h"
+
+namespace pdm {
+
+class StopCondition {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  StopCondition();   // never stops on its own; requestStop() still works
+
+  static StopCondition after(std::chrono::duration<double> time_limit);
+  static StopCondition maxCalls(long calls);
+  static StopCondition maxLegs(long legs);
+
+  // Stops when either does.
+  [[nodiscard]] StopCondition operator|(const StopCondition& other) const;
+
+  void requestStop() const;
+  [[nodiscard]] bool stopRequested() const;
+  // True when any condition holds for these counters (now, for the deadline).
+  [[nodiscard]] bool shouldStop(const EvaluationCounters& counters) const;
+
+ private:
+  std::vector<std::shared_ptr<std::atomic<bool>>> flags_;
+  std::optional<Clock::time_point> deadline_;
+  long max_calls_ = -1;
+  long max_legs_ = -1;
+};
+
+}  // namespace pdm
