@@ -4,6 +4,8 @@
 
 #include "battery_command.h"
 #include "command_context.h"
+#include "export_command.h"
+#include "import_command.h"
 #include "plan_command.h"
 #include "simulate_command.h"
 #include "validate_command.h"
@@ -17,6 +19,8 @@ int main(int argc, char** argv) {
   pdm::cli::addSimulateCommand(app, ctx);
   pdm::cli::addPlanCommand(app, ctx);
   pdm::cli::addBatteryCommand(app, ctx);
+  pdm::cli::addExportCommand(app, ctx);
+  pdm::cli::addImportCommand(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

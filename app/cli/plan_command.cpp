@@ -9,6 +9,7 @@
 
 #include "mission/replanning_problem.h"
 #include "planning/planner_registry.h"
+#include "route_export_argument.h"
 #include "scenario_argument.h"
 
 namespace pdm::cli {
@@ -22,6 +23,7 @@ struct PlanArgs {
   std::optional<long> max_calls, max_legs;
   std::optional<double> time_limit_s;
   bool json = false;
+  std::string export_path;
 };
 
 // A one-line progress display on a terminal's stderr.
@@ -70,6 +72,13 @@ int run(const PlanArgs& a) {
     if (!setParam(p.substr(0, eq), p.substr(eq + 1), "--param")) return kExitBadInput;
   }
 
+  std::optional<RouteExportOptions> export_options;
+  if (!a.export_path.empty()) {
+    RouteExportRequest request;
+    request.path = a.export_path;
+    if (!(export_options = exportOptionsOrReport(request, "plan"))) return kExitBadInput;
+  }
+
   const auto scenario = loadScenarioOrReport(a.scenario, "plan");
   if (!scenario) return kExitBadInput;
   const auto problem = buildReplanningProblem(*scenario);
@@ -114,6 +123,9 @@ int run(const PlanArgs& a) {
       std::cout << "  at landing: energy index " << r.best.energy_index_end << ", health index "
                 << r.best.health_index_end << ", highest motor temperature " << r.best.max_motor_temp_c << " C\n";
   }
+  if (export_options && !r.has_solution) std::cerr << "pdm plan: --export: no route gets home; nothing written\n";
+  if (export_options && r.has_solution)
+    return exportRoute(*problem, r.best_route, *export_options, a.export_path, "plan", a.json ? std::cerr : std::cout);
   return r.has_solution ? kExitOk : kExitFailed;
 }
 
@@ -135,6 +147,9 @@ void addPlanCommand(CLI::App& app, CommandContext& ctx) {
   sub->add_option("--max-legs", args->max_legs, "stop after N integrated legs")->check(CLI::PositiveNumber);
   sub->add_option("--time-limit", args->time_limit_s, "stop after SECONDS of wall time")->check(CLI::PositiveNumber);
   sub->add_flag("--json", args->json, "print exactly one JSON object on stdout");
+  sub->add_option("--export", args->export_path,
+                  "write the best route to FILE; the format from its extension (.plan, .waypoints, .kml, .geojson, "
+                  ".csv), as pdm export does");
   sub->callback([&ctx, args] { runGuarded(ctx, "plan", [&] { return run(*args); }); });
 }
 

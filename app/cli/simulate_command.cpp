@@ -97,13 +97,8 @@ int run(const SimulateArgs& a) {
     model = problem->model;
     trajectory = problem->pre_fault;
     auto sim = problem->makeSimulator();
-    if (problem->initial_failure != FailureReason::None) {
-      outcome.failure = problem->initial_failure;
-      outcome.end = problem->start;
-    } else {
-      outcome = flyRoute(*sim, *scenario, problem->start, *route, &trajectory);
-    }
-    what = "route " + a.route + " after the fault";
+    outcome = flyRoute(*sim, *scenario, problem->start, *route, &trajectory);
+    what = "route " + a.route + (problem->fault_occurred ? " after the fault" : " from take-off");
   } else {
     model = std::make_shared<const VehicleModel>(scenario->vehicle, scenario->home.alt_amsl_m);
     Simulator sim(model, simulatorOptions(*scenario));

@@ -36,11 +36,10 @@ std::shared_ptr<const ReplanningProblem> buildReplanningProblem(const Scenario& 
     problem->fault_occurred = true;
     problem->fault_time_s = flight.fault_time_s;
     problem->start = flight.outcome.end;
-  } else if (!flight.outcome.ok() && flight.outcome.failure != FailureReason::NotHome) {
-    problem->initial_failure = flight.outcome.failure;
-    problem->start = flight.outcome.end;
   } else {
-    // No fault during the initial route: replan the whole mission from take-off.
+    // No fault during the initial route: replan the whole mission from take-off (faults with a time onset
+    // still happen at their time). Whether the initial route itself failed is kept for information.
+    if (flight.outcome.failure != FailureReason::NotHome) problem->initial_failure = flight.outcome.failure;
     problem->pre_fault = {};
     const Waypoint& home = *scenario.findWaypoint(1);
     const int first_id = scenario.initial_route.size() > 1 ? scenario.initial_route[1] : 1;

@@ -23,7 +23,7 @@ struct ReplanningProblem {
   VehicleState start;                     // at the fault's onset (or mission start when no fault occurs)
   bool fault_occurred = false;
   double fault_time_s = 0.0;
-  FailureReason initial_failure = FailureReason::None;   // the initial route failed before any fault
+  FailureReason initial_failure = FailureReason::None;   // without a fault: how the initial route fails, if it does
   std::vector<int> candidates;            // waypoint ids still to be reached (home excluded)
   int home_id = 1;
   Trajectory pre_fault;                   // the flight from take-off to `start`

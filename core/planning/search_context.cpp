@@ -16,7 +16,7 @@ SearchContext::SearchContext(std::shared_ptr<const ReplanningProblem> problem, c
       planner_(std::move(planner)),
       max_candidates_(max_candidates),
       started_(std::chrono::steady_clock::now()),
-      last_report_(started_) {}
+      last_report_(started_ - std::chrono::seconds(1)) {}   // the first report goes out at once
 
 double SearchContext::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();

@@ -38,7 +38,6 @@ std::size_t RouteEvaluator::PathHash::operator()(const std::vector<int>& p) cons
 
 RouteEvaluator::RouteEvaluator(std::shared_ptr<const ReplanningProblem> problem) : problem_(std::move(problem)) {
   auto root = std::make_shared<Node>();
-  root->failure = problem_->initial_failure;
   root->state = std::make_shared<const VehicleState>(problem_->start);
   root_ = root;
   start_energy_index_ = energyIndex(*problem_->model, problem_->start);
