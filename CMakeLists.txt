@@ -13,6 +13,7 @@ endif()
 
 option(PDM_BUILD_TESTS "Build the test suite" ON)
 option(PDM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(PDM_BUILD_GUI "Build the Qt 6 widgets and the pdm-station desktop application" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -20,14 +21,27 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS 6 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
+if(PDM_BUILD_GUI)
+  # Qt and QCustomPlot reach widgets/ and app/station only; pdm_core stays Qt-free (checked below).
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Gui Concurrent PrintSupport Svg Test)
+  find_package(QCustomPlotQt6 REQUIRED)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(app/cli)
+if(PDM_BUILD_GUI)
+  add_subdirectory(widgets)
+  add_subdirectory(app/station)
+endif()
+add_subdirectory(tools/calibrate)
 
 if(PDM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+  if(PDM_BUILD_GUI)
+    add_subdirectory(tests/widgets)   # QtTest, offscreen; CTest label "widgets"
+  endif()
 endif()
 if(PDM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

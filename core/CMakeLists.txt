@@ -6,9 +6,15 @@ file(GLOB_RECURSE PDM_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 include(${PROJECT_SOURCE_DIR}/cmake/EmbedVehicles.cmake)
 pdm_embed_vehicles(${PROJECT_SOURCE_DIR}/scenarios/vehicles ${CMAKE_CURRENT_BINARY_DIR}/bundled_vehicles_data.cpp)
 
+# GeographicLib, used by core/io/geodesy.cpp only. Debian ships no CMake config for it, only this find-module.
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+
 add_library(pdm_core STATIC ${PDM_CORE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/bundled_vehicles_data.cpp)
 target_include_directories(pdm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pdm_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense)
+  PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
+          ${GeographicLib_LIBRARIES})
+target_include_directories(pdm_core PRIVATE ${GeographicLib_INCLUDE_DIRS})
 set_target_properties(pdm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -3,8 +3,10 @@
 #include <CLI/CLI.hpp>
 
 #include "battery_command.h"
+#include "bench_command.h"
 #include "command_context.h"
 #include "export_command.h"
+#include "generate_command.h"
 #include "import_command.h"
 #include "plan_command.h"
 #include "simulate_command.h"
@@ -18,9 +20,11 @@ int main(int argc, char** argv) {
   pdm::cli::addValidateCommand(app, ctx);
   pdm::cli::addSimulateCommand(app, ctx);
   pdm::cli::addPlanCommand(app, ctx);
+  pdm::cli::addBenchCommand(app, ctx);
   pdm::cli::addBatteryCommand(app, ctx);
   pdm::cli::addExportCommand(app, ctx);
   pdm::cli::addImportCommand(app, ctx);
+  pdm::cli::addGenerateCommand(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

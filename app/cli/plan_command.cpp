@@ -123,9 +123,11 @@ int run(const PlanArgs& a) {
       std::cout << "  at landing: energy index " << r.best.energy_index_end << ", health index "
                 << r.best.health_index_end << ", highest motor temperature " << r.best.max_motor_temp_c << " C\n";
   }
-  if (export_options && !r.has_solution) std::cerr << "pdm plan: --export: no route gets home; nothing written\n";
+  if (export_options && !r.has_solution)
+    std::cerr << "pdm plan: --export: no route gets home; nothing written\n";
   if (export_options && r.has_solution)
-    return exportRoute(*problem, r.best_route, *export_options, a.export_path, "plan", a.json ? std::cerr : std::cout);
+    return exportRoute(*problem, r.best_route, *export_options, a.export_path, "plan",
+                       a.json ? std::cerr : std::cout);
   return r.has_solution ? kExitOk : kExitFailed;
 }
 
@@ -148,8 +150,7 @@ void addPlanCommand(CLI::App& app, CommandContext& ctx) {
   sub->add_option("--time-limit", args->time_limit_s, "stop after SECONDS of wall time")->check(CLI::PositiveNumber);
   sub->add_flag("--json", args->json, "print exactly one JSON object on stdout");
   sub->add_option("--export", args->export_path,
-                  "write the best route to FILE; the format from its extension (.plan, .waypoints, .kml, .geojson, "
-                  ".csv), as pdm export does");
+                  "write the best route to FILE, the format from its extension (as pdm export does)");
   sub->callback([&ctx, args] { runGuarded(ctx, "plan", [&] { return run(*args); }); });
 }
 

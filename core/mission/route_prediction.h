@@ -14,15 +14,15 @@
 namespace pdm {
 
 struct WaypointArrival {
-  std::optional<double> t_s;            // mission time of arrival
-  std::optional<double> soc;            // state of charge at arrival, in [0, 1]
-  std::optional<double> motor_temp_c;   // the hotter motor's housing temperature at arrival
+  std::optional<double> t_s;           // mission time of arrival
+  std::optional<double> soc;           // state of charge at arrival, in [0, 1]
+  std::optional<double> motor_temp_c;  // the hotter motor's housing temperature at arrival
 };
 
 struct RoutePrediction {
   RouteOutcome outcome;
-  std::vector<WaypointArrival> arrivals;   // one per entry of the route; empty values after a failure
-  Trajectory trajectory;                   // the flight of the route from the replanning start
+  std::vector<WaypointArrival> arrivals;  // one per entry of the route; empty values after a failure
+  Trajectory trajectory;                  // the flight of the route from the replanning start
 };
 
 // Flies `route` (ids after the fault, ending at home) from problem.start (the fault's onset, or take-off

@@ -4,6 +4,9 @@
 #include <stdexcept>
 
 #include "planning/backtracking_planner.h"
+#include "planning/beam_search_planner.h"
+#include "planning/exact_planner.h"
+#include "planning/particle_filter_planner.h"
 
 namespace pdm {
 
@@ -35,7 +38,10 @@ PlannerRegistry makePlannerRegistry() {
   PlannerRegistry r;
   r.add(backtrackingPlannerInfo());
   r.add(safeBacktrackingPlannerInfo());
-  r.default_planner = "bt-safe";
+  r.add(particleFilterPlannerInfo());
+  r.add(exactPlannerInfo());
+  r.add(beamSearchPlannerInfo());
+  r.default_planner = "exact";
   return r;
 }
 

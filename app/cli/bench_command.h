@@ -1,0 +1,13 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// `pdm bench paper` (FORMATS.md section 3): Tables 2-5 and Figures 4-5 of the paper, ours beside theirs,
+// and anytime curves.
+#include <CLI/CLI.hpp>
+
+#include "command_context.h"
+
+namespace pdm::cli {
+
+void addBenchCommand(CLI::App& app, CommandContext& ctx);
+
+}  // namespace pdm::cli

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "bench_figures.h"
+
+#ifdef PDM_HAVE_FIGURES
+#include <QApplication>
+#include <QColor>
+#include <QString>
+#include <QVector>
+#include <memory>
+
+#include "time_series_plot.h"
+#endif
+
+namespace pdm::cli {
+
+#ifdef PDM_HAVE_FIGURES
+namespace {
+
+// The plot widget needs a QApplication; the command line has none, so one is made on the offscreen platform.
+void ensureApplication() {
+  if (QCoreApplication::instance()) return;
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  static int argc = 1;
+  static char name[] = "pdm";
+  static char* argv[] = {name, nullptr};
+  static auto* app = new QApplication(argc, argv);   // lives until exit, as Qt expects
+  (void)app;
+}
+
+const QColor kColors[3] = {QColor(31, 119, 180), QColor(44, 160, 44), QColor(255, 127, 14)};
+constexpr int kParticles[3] = {10, 20, 30};
+
+bool drawAgainstSize(const PaperBenchmark& b, bool calls, const std::string& path, std::string* error) {
+  gui::TimeSeriesPlot plot;
+  plot.setTitle(calls ? "Number of simulator calls (Figure 5)" : "Reward (Figure 4)");
+  plot.setAxisLabels("waypoints in the scenario", calls ? "simulator calls n" : "reward R");
+  QVector<double> x, bt;
+  for (std::size_t i = 0; i < b.scenario_names.size(); ++i) {
+    const BenchmarkRun* r = b.bt(static_cast<int>(i));
+    if (!r) continue;
+    x.push_back(b.waypoint_counts[i]);
+    bt.push_back(calls ? static_cast<double>(r->counters.calls) : r->reward);
+  }
+  gui::SeriesStyle dashed;
+  dashed.color = QColor(60, 60, 60);
+  dashed.dashed = true;
+  plot.addSeries("BT", x, bt, dashed);
+  for (int t = 0; t < 3; ++t) {
+    QVector<double> px, mean, sd;
+    for (std::size_t i = 0; i < b.scenario_names.size(); ++i) {
+      const auto runs = b.pf(static_cast<int>(i), kParticles[t]);
+      if (runs.empty()) continue;
+      std::vector<double> v;
+      for (const auto* r : runs) v.push_back(calls ? static_cast<double>(r->counters.calls) : r->reward);
+      const MeanStd m = meanStd(v);
+      px.push_back(b.waypoint_counts[i] + 0.08 * (t - 1));   // side by side, like the paper's dots
+      mean.push_back(m.mean);
+      sd.push_back(m.std);
+    }
+    gui::SeriesStyle dots;
+    dots.color = kColors[t];
+    dots.scatter = true;
+    dots.error_bars = sd;
+    plot.addSeries(QString("PF K=%1 (mean, std)").arg(kParticles[t]), px, mean, dots);
+  }
+  plot.rescale();
+  if (!plot.savePng(QString::fromStdString(path), 900, 600)) {
+    if (error) *error = "cannot write " + path;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool figuresAvailable() { return true; }
+
+bool drawPaperFigures(const PaperBenchmark& bench, const std::string& dir, std::string* error) {
+  ensureApplication();
+  return drawAgainstSize(bench, false, dir + "/figure4_reward.png", error) &&
+         drawAgainstSize(bench, true, dir + "/figure5_calls.png", error);
+}
+
+bool drawAnytimeFigure(const std::vector<AnytimeCurve>& curves, const std::string& title, const std::string& path,
+                       std::string* error) {
+  ensureApplication();
+  gui::TimeSeriesPlot plot;
+  plot.setTitle(QString::fromStdString(title));
+  plot.setAxisLabels("legs integrated", "best reward found");
+  const QColor colors[] = {QColor(31, 119, 180), QColor(44, 160, 44), QColor(255, 127, 14), QColor(214, 39, 40),
+                           QColor(148, 103, 189), QColor(140, 86, 75)};
+  int i = 0;
+  for (const AnytimeCurve& c : curves) {
+    gui::SeriesStyle s;
+    s.color = colors[i++ % 6];
+    plot.addSeries(QString::fromStdString(c.label), QVector<double>(c.legs.begin(), c.legs.end()),
+                   QVector<double>(c.best_reward.begin(), c.best_reward.end()), s);
+  }
+  plot.rescale();
+  if (!plot.savePng(QString::fromStdString(path), 900, 600)) {
+    if (error) *error = "cannot write " + path;
+    return false;
+  }
+  return true;
+}
+
+#else
+
+bool figuresAvailable() { return false; }
+bool drawPaperFigures(const PaperBenchmark&, const std::string&, std::string* error) {
+  if (error) *error = "figures need the GUI libraries (configure with PDM_BUILD_GUI=ON)";
+  return false;
+}
+bool drawAnytimeFigure(const std::vector<AnytimeCurve>&, const std::string&, const std::string&, std::string* error) {
+  if (error) *error = "figures need the GUI libraries (configure with PDM_BUILD_GUI=ON)";
+  return false;
+}
+
+#endif
+
+}  // namespace pdm::cli

@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Figures of `pdm bench`, drawn offscreen with the station's plot widget (widgets/time_series_plot.h):
+// Figures 4 and 5 of the paper (reward and simulator calls against scenario size, BT dashed, PF mean with
+// standard-deviation bars) and anytime curves (best reward against legs integrated). Available only when
+// the GUI libraries are built (PDM_HAVE_FIGURES); otherwise the functions report that and do nothing.
+#include <string>
+#include <vector>
+
+#include "planning/paper_benchmark.h"
+
+namespace pdm::cli {
+
+struct AnytimeCurve {
+  std::string label;
+  std::vector<double> legs;
+  std::vector<double> best_reward;
+};
+
+bool figuresAvailable();
+// Writes figure4_reward.png and figure5_calls.png into `dir`.
+bool drawPaperFigures(const PaperBenchmark& bench, const std::string& dir, std::string* error);
+bool drawAnytimeFigure(const std::vector<AnytimeCurve>& curves, const std::string& title, const std::string& path,
+                       std::string* error);
+
+}  // namespace pdm::cli

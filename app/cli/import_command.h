@@ -1,0 +1,13 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// `pdm import` (FORMATS.md sections 2-3): a ground-station mission file (.plan, .waypoints) becomes a pdm
+// scenario. Registers a subcommand whose callback sets CommandContext::exit_code.
+#include <CLI/CLI.hpp>
+
+#include "command_context.h"
+
+namespace pdm::cli {
+
+void addImportCommand(CLI::App& app, CommandContext& ctx);
+
+}  // namespace pdm::cli

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "document.h"
+
+#include <QFileInfo>
+#include <algorithm>
+
+namespace pdm::station {
+
+Document::Document(QObject* parent) : QObject(parent) {
+  connect(&undo_, &QUndoStack::cleanChanged, this, [this] { setDirty(dirty_); });
+}
+
+QString Document::displayName() const {
+  if (!file_path_.isEmpty()) return QFileInfo(file_path_).fileName();
+  return scenario_.name.empty() ? tr("Untitled") : QString::fromStdString(scenario_.name);
+}
+
+void Document::reset(const Scenario& scenario, const QString& file_path, bool modified) {
+  scenario_ = scenario;
+  undo_.clear();
+  setFilePath(file_path);
+  setDirty(modified);
+  emit changed(Change::All);
+}
+
+void Document::setFilePath(const QString& path) {
+  if (path == file_path_) return;
+  file_path_ = path;
+  emit filePathChanged(path);
+}
+
+void Document::markSaved() {
+  undo_.setClean();
+  setDirty(false);
+}
+
+int Document::nextWaypointId() const {
+  int id = 1;
+  for (const Waypoint& w : scenario_.waypoints) id = std::max(id, w.id + 1);
+  return id;
+}
+
+void Document::setWaypoint(const Waypoint& w) {
+  for (Waypoint& existing : scenario_.waypoints)
+    if (existing.id == w.id) existing = w;
+  emit changed(Change::Waypoints);
+}
+
+void Document::insertWaypoint(std::size_t index, const Waypoint& w) {
+  auto& list = scenario_.waypoints;
+  list.insert(list.begin() + static_cast<std::ptrdiff_t>(std::min(index, list.size())), w);
+  emit changed(Change::Waypoints);
+}
+
+void Document::removeWaypoint(int id) {
+  auto& list = scenario_.waypoints;
+  list.erase(std::remove_if(list.begin(), list.end(), [id](const Waypoint& w) { return w.id == id; }), list.end());
+  emit changed(Change::Waypoints);
+}
+
+void Document::setWaypoints(const std::vector<Waypoint>& waypoints) {
+  scenario_.waypoints = waypoints;
+  emit changed(Change::Waypoints);
+}
+
+void Document::setInitialRoute(const std::vector<int>& route) {
+  scenario_.initial_route = route;
+  emit changed(Change::Route);
+}
+
+void Document::setFaults(const std::vector<MotorFault>& faults) {
+  scenario_.faults = faults;
+  emit changed(Change::Faults);
+}
+
+void Document::setFault(std::size_t index, const MotorFault& fault) {
+  if (index < scenario_.faults.size()) scenario_.faults[index] = fault;
+  emit changed(Change::Faults);
+}
+
+void Document::insertFault(std::size_t index, const MotorFault& fault) {
+  auto& list = scenario_.faults;
+  list.insert(list.begin() + static_cast<std::ptrdiff_t>(std::min(index, list.size())), fault);
+  emit changed(Change::Faults);
+}
+
+void Document::removeFault(std::size_t index) {
+  if (index < scenario_.faults.size()) scenario_.faults.erase(scenario_.faults.begin() + static_cast<std::ptrdiff_t>(index));
+  emit changed(Change::Faults);
+}
+
+void Document::setDirty(bool dirty) {
+  dirty_ = dirty;
+  const bool modified = isModified();
+  if (modified == last_modified_) return;
+  last_modified_ = modified;
+  emit modifiedChanged(modified);
+}
+
+}  // namespace pdm::station

@@ -1,0 +1,62 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The open mission: the Scenario, its file name, and the QUndoStack of every edit. Widgets never change it;
+// the app turns their intents into undo commands whose redo()/undo() call the small mutators below, each
+// of which emits changed(). Modified = the undo stack is not at its clean index. GUI thread only.
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+#include <vector>
+
+#include "mission/scenario.h"
+
+namespace pdm::station {
+
+class Document : public QObject {
+  Q_OBJECT
+
+ public:
+  enum class Change { All, Waypoints, Route, Faults };
+  Q_ENUM(Change)
+
+  explicit Document(QObject* parent = nullptr);
+
+  [[nodiscard]] const Scenario& scenario() const { return scenario_; }
+  [[nodiscard]] QUndoStack* undoStack() { return &undo_; }
+  [[nodiscard]] QString filePath() const { return file_path_; }
+  [[nodiscard]] QString displayName() const;
+  [[nodiscard]] bool isModified() const { return !undo_.isClean() || dirty_; }
+
+  // Replaces the whole scenario (open, new, recover) and clears the history.
+  void reset(const Scenario& scenario, const QString& file_path, bool modified = false);
+  void setFilePath(const QString& path);
+  void markSaved();
+
+  // Mutators for undo commands. Waypoints are addressed by id, faults by index.
+  [[nodiscard]] int nextWaypointId() const;
+  void setWaypoint(const Waypoint& w);                 // replaces the waypoint with w.id
+  void insertWaypoint(std::size_t index, const Waypoint& w);
+  void removeWaypoint(int id);
+  void setWaypoints(const std::vector<Waypoint>& waypoints);
+  void setInitialRoute(const std::vector<int>& route);
+  void setFaults(const std::vector<MotorFault>& faults);
+  void setFault(std::size_t index, const MotorFault& fault);
+  void insertFault(std::size_t index, const MotorFault& fault);
+  void removeFault(std::size_t index);
+
+ signals:
+  void changed(pdm::station::Document::Change what);
+  void filePathChanged(const QString& path);
+  void modifiedChanged(bool modified);
+
+ private:
+  void setDirty(bool dirty);
+
+  Scenario scenario_;
+  QUndoStack undo_;
+  QString file_path_;
+  bool dirty_ = false;   // modified without an undo step (a recovered autosave)
+  bool last_modified_ = false;
+};
+
+}  // namespace pdm::station

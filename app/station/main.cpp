@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// pdm-station [SCENARIO] [--plan PLANNER] [--screenshot FILE] [--tab map|curves] [--size WxH]
+// Without --screenshot: the desktop application (SCENARIO, a recovered session, or the bundled example).
+// With --screenshot: loads SCENARIO (default: the bundled paper-10wp.json), plans with PLANNER on this
+// thread when asked, renders the main window offscreen into FILE and exits (0, or 2 for bad input).
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QImage>
+#include <QTimer>
+#include <cstdio>
+
+#include "default_scenario.h"
+#include "file_controller.h"
+#include "main_window.h"
+#include "mission_presenter.h"
+#include "plan_request.h"
+#include "planner_panel.h"
+
+namespace {
+
+bool wantsScreenshot(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (QByteArray(argv[i]) == "--screenshot" || QByteArray(argv[i]).startsWith("--screenshot=")) return true;
+  return false;
+}
+
+int runScreenshot(pdm::station::MainWindow& window, const QCommandLineParser& args) {
+  using pdm::station::MainWindow;
+  const QString tab = args.value("tab");
+  if (args.isSet("plan")) {
+    pdm::gui::PlanRequest request = window.plannerPanel()->request();
+    request.planner = args.value("plan").toStdString();
+    request.time_limit_s = 0.0;
+    const auto outcome = window.presenter()->planNow(request);
+    if (!outcome->ok()) {
+      std::fprintf(stderr, "pdm-station: --plan: %s\n", outcome->error.c_str());
+      return 2;
+    }
+  }
+  QSize size(1400, 900);
+  if (args.isSet("size")) {
+    const QStringList wh = args.value("size").split('x');
+    if (wh.size() == 2) size = QSize(std::max(1400, wh[0].toInt()), std::max(900, wh[1].toInt()));
+  }
+  window.resize(size);
+  window.showTab(tab == "curves" ? MainWindow::kCurvesTab : MainWindow::kMapTab);
+  window.show();
+  for (int i = 0; i < 5; ++i) QCoreApplication::processEvents();
+  const QImage image = window.grab().toImage();
+  const QString file = args.value("screenshot");
+  if (!image.save(file)) {
+    std::fprintf(stderr, "pdm-station: cannot write %s\n", qPrintable(QDir::toNativeSeparators(file)));
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool screenshot = wantsScreenshot(argc, argv);
+  if (screenshot && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  QApplication app(argc, argv);
+  Q_INIT_RESOURCE(station);   // the icons live in the static pdm_station_lib
+  QApplication::setOrganizationName("pdm-station");
+  QApplication::setApplicationName("pdm-station");
+  QApplication::setApplicationDisplayName("PDM Station");
+  QApplication::setApplicationVersion(PDM_STATION_VERSION);
+  QApplication::setWindowIcon(QIcon(":/icons/pdm-station.svg"));
+  QApplication::setDesktopFileName("pdm-station");
+
+  QCommandLineParser args;
+  args.setApplicationDescription("PDM Station: prognostic decision making for UAV mission replanning.");
+  args.addHelpOption();
+  args.addVersionOption();
+  args.addPositionalArgument("SCENARIO", "scenario file to open (pdm-scenario JSON)", "[SCENARIO]");
+  args.addOption({"plan", "plan with PLANNER (bt, bt-safe, pf, exact, ...) before the screenshot", "PLANNER"});
+  args.addOption({"screenshot", "render the main window offscreen into FILE and exit", "FILE"});
+  args.addOption({"tab", "the view shown in the screenshot: map or curves", "TAB", "map"});
+  args.addOption({"size", "screenshot size, at least 1400x900", "WxH", "1400x900"});
+  args.process(app);
+
+  pdm::station::MainWindow window(pdm::station::MainWindow::Options{.interactive = !screenshot});
+  QString path = args.positionalArguments().value(0);
+  const bool recovered = !screenshot && path.isEmpty() && window.offerRecovery();
+  if (!recovered) {
+    if (path.isEmpty()) path = pdm::station::findBundledScenario();
+    if (!path.isEmpty() && !window.files()->openFile(path) && screenshot) {
+      std::fprintf(stderr, "pdm-station: %s is not a valid scenario (pdm validate lists its problems)\n",
+                   qPrintable(path));
+      return 2;
+    }
+    if (path.isEmpty()) window.files()->newDocument();
+  }
+  if (screenshot) {
+    window.presenter()->refreshBaselineNow();
+    return runScreenshot(window, args);
+  }
+  window.show();
+  return app.exec();
+}

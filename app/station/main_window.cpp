@@ -1,0 +1,300 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "main_window.h"
+
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTableView>
+#include <QToolBar>
+
+#include "about_dialog.h"
+#include "autosave_manager.h"
+#include "candidate_list.h"
+#include "curve_panel.h"
+#include "edit_controller.h"
+#include "fault_panel.h"
+#include "file_controller.h"
+#include "io/scenario_io.h"
+#include "map_view.h"
+#include "mission_presenter.h"
+#include "planner_panel.h"
+#include "planning/planner_registry.h"
+#include "recent_files.h"
+#include "settings_dialog.h"
+#include "station_actions.h"
+#include "waypoint_table_model.h"
+
+namespace pdm::station {
+
+MainWindow::MainWindow(const Options& options) : options_(options) {
+  setWindowIcon(QIcon(":/icons/pdm-station.svg"));
+  setObjectName("mainWindow");
+  actions_ = std::make_unique<StationActions>(this, doc_.undoStack());
+  recent_ = std::make_unique<RecentFiles>();
+  files_ = std::make_unique<FileController>(&doc_, recent_.get(), this);
+  files_->setInteractive(options_.interactive);
+  edits_ = std::make_unique<EditController>(&doc_);
+  if (options_.interactive) autosave_ = std::make_unique<AutosaveManager>(&doc_);
+
+  buildViews();
+  buildDocks();
+  presenter_ = std::make_unique<MissionPresenter>(
+      &doc_, MissionPresenter::Views{map_, table_model_, faults_, planner_, candidates_, curves_});
+  buildMenus();
+  connectIntents();
+  connectActions();
+
+  QSettings settings;
+  applySettings(StationSettings::load(settings));
+  planner_->setCurrentPlanner(settings_.default_planner);
+  if (options_.interactive) {
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    restoreState(settings.value("window/state").toByteArray());
+  }
+  if (size().width() < 1400) resize(1400, 900);
+  updateTitle();
+  showStatus(tr("Ready"));
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildViews() {
+  map_ = new gui::MapView(this);
+  map_->setObjectName("mapView");
+  curves_ = new gui::CurvePanel(this);
+  curves_->setObjectName("curvePanel");
+  tabs_ = new QTabWidget(this);
+  tabs_->setObjectName("viewTabs");
+  tabs_->addTab(map_, tr("Map"));
+  tabs_->addTab(curves_, tr("Curves"));
+  tabs_->setTabToolTip(kMapTab, tr("Waypoints, routes and the fault in the local frame (Ctrl+1)"));
+  tabs_->setTabToolTip(kCurvesTab, tr("Predicted curves of the selected candidates (Ctrl+2)"));
+  setCentralWidget(tabs_);
+
+  table_model_ = new gui::WaypointTableModel(this);
+  table_ = new QTableView(this);
+  table_->setObjectName("waypointTable");
+  table_->setModel(table_model_);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  table_->verticalHeader()->setVisible(false);
+  table_->verticalHeader()->setDefaultSectionSize(22);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->setToolTip(tr("Double-click a cell to edit it; every change can be undone (Ctrl+Z)"));
+  faults_ = new gui::FaultPanel(this);
+  faults_->setObjectName("faultPanel");
+  planner_ = new gui::PlannerPanel(this);
+  planner_->setObjectName("plannerPanel");
+  planner_->setPlanners(makePlannerRegistry());
+  candidates_ = new gui::CandidateList(this);
+  candidates_->setObjectName("candidateList");
+
+  cursor_label_ = new QLabel(this);
+  cursor_label_->setMinimumWidth(200);
+  statusBar()->addPermanentWidget(cursor_label_);
+}
+
+void MainWindow::buildDocks() {
+  setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
+  auto dock = [this](const QString& title, const QString& name, QWidget* content, Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(content);
+    addDockWidget(area, d);
+    return d;
+  };
+  QDockWidget* waypoints = dock(tr("Waypoints"), "waypointsDock", table_, Qt::LeftDockWidgetArea);
+  QDockWidget* faults = dock(tr("Faults"), "faultsDock", faults_, Qt::LeftDockWidgetArea);
+  QDockWidget* planner = dock(tr("Planner"), "plannerDock", planner_, Qt::RightDockWidgetArea);
+  QDockWidget* candidates = dock(tr("Candidates"), "candidatesDock", candidates_, Qt::BottomDockWidgetArea);
+  splitDockWidget(waypoints, faults, Qt::Vertical);
+  resizeDocks({waypoints, planner}, {440, 320}, Qt::Horizontal);
+  resizeDocks({waypoints, faults}, {420, 300}, Qt::Vertical);
+  resizeDocks({candidates}, {190}, Qt::Vertical);
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
+}
+
+void MainWindow::buildMenus() {
+  StationActions& a = *actions_;
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addActions({a.new_file, a.open});
+  QMenu* recent = file->addMenu(tr("Open &Recent"));
+  recent_->attachMenu(recent);
+  file->addActions({a.save, a.save_as});
+  file->addSeparator();
+  file->addAction(a.quit);
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->addActions({a.undo, a.redo});
+  edit->addSeparator();
+  edit->addActions({a.add_waypoint, a.remove_waypoint});
+  edit->addSeparator();
+  edit->addAction(a.settings);
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addActions({a.show_map, a.show_curves});
+  view->addSeparator();
+  view->addActions({a.fit_map, a.zoom_in, a.zoom_out});
+  view->addSeparator();
+  for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+  QMenu* plan = menuBar()->addMenu(tr("&Plan"));
+  plan->addActions({a.run, a.cancel});
+  menuBar()->addMenu(tr("&Help"))->addAction(a.about);
+
+  QToolBar* bar = addToolBar(tr("Main"));
+  bar->setObjectName("mainToolBar");
+  bar->setIconSize(QSize(20, 20));
+  bar->addActions({a.open, a.save});
+  bar->addSeparator();
+  bar->addActions({a.undo, a.redo, a.add_waypoint});
+  bar->addSeparator();
+  bar->addActions({a.fit_map, a.run, a.cancel});
+}
+
+void MainWindow::connectIntents() {
+  // Widgets ask; the edit controller checks and pushes undo commands; the presenter redraws.
+  connect(map_, &gui::MapView::waypointMoved, edits_.get(), &EditController::moveWaypoint);
+  connect(map_, &gui::MapView::waypointAddRequested, edits_.get(), &EditController::addWaypoint);
+  connect(map_, &gui::MapView::waypointRemoveRequested, edits_.get(), &EditController::removeWaypoint);
+  connect(table_model_, &gui::WaypointTableModel::editRequested, edits_.get(), &EditController::editWaypointField);
+  connect(faults_, &gui::FaultPanel::faultAddRequested, edits_.get(), &EditController::addFault);
+  connect(faults_, &gui::FaultPanel::faultEditRequested, edits_.get(), &EditController::editFault);
+  connect(faults_, &gui::FaultPanel::faultRemoveRequested, edits_.get(), &EditController::removeFault);
+  connect(edits_.get(), &EditController::applied, this, [this](const QString& t) { showStatus(t, 3000); });
+  connect(edits_.get(), &EditController::rejected, this, [this](const QString& t) { showStatus(t, 10000); });
+  connect(table_model_, &gui::WaypointTableModel::editRejected, this, [this](const QString& t) { showStatus(t, 10000); });
+
+  // Selection follows between the map and the table.
+  connect(map_, &gui::MapView::waypointSelected, this, [this](int id) {
+    const int row = table_model_->rowOf(id);
+    if (row >= 0) table_->selectRow(row);
+    else table_->clearSelection();
+  });
+  connect(map_, &gui::MapView::waypointActivated, this, [this](int id) {
+    findChild<QDockWidget*>("waypointsDock")->raise();
+    const int row = table_model_->rowOf(id);
+    if (row >= 0) table_->scrollTo(table_model_->index(row, 0));
+  });
+  connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+          [this](const QModelIndex& current) { map_->setSelectedWaypoint(table_model_->idAt(current.row())); });
+  connect(map_, &gui::MapView::cursorMoved, this, [this](double x, double y) {
+    cursor_label_->setText(tr("x %1, y %2").arg(settings_.units.formatLength(x), settings_.units.formatLength(y)));
+  });
+
+  connect(&doc_, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+  connect(&doc_, &Document::filePathChanged, this, &MainWindow::updateTitle);
+  connect(&doc_, &Document::changed, this, &MainWindow::updateTitle);
+  connect(files_.get(), &FileController::message, this, [this](const QString& t) { showStatus(t); });
+  connect(recent_.get(), &RecentFiles::openRequested, this, [this](const QString& path) {
+    if (files_->maybeSave() && !files_->openFile(path) && !QFileInfo::exists(path)) recent_->remove(path);
+  });
+  connect(presenter_.get(), &MissionPresenter::statusMessage, this, [this](const QString& t) { showStatus(t); });
+  connect(presenter_->runner(), &PlannerRunner::started, this, [this] {
+    actions_->run->setEnabled(false);
+    actions_->cancel->setEnabled(true);
+  });
+  auto idle = [this] {
+    actions_->run->setEnabled(true);
+    actions_->cancel->setEnabled(false);
+  };
+  connect(presenter_->runner(), &PlannerRunner::finished, this, idle);
+  connect(presenter_->runner(), &PlannerRunner::failed, this, idle);
+}
+
+void MainWindow::connectActions() {
+  StationActions& a = *actions_;
+  connect(a.new_file, &QAction::triggered, files_.get(), &FileController::newDocument);
+  connect(a.open, &QAction::triggered, files_.get(), &FileController::open);
+  connect(a.save, &QAction::triggered, files_.get(), &FileController::save);
+  connect(a.save_as, &QAction::triggered, files_.get(), &FileController::saveAs);
+  connect(a.quit, &QAction::triggered, this, &QWidget::close);
+  connect(a.add_waypoint, &QAction::triggered, this, [this] {
+    const QPointF c = map_->transform().centre();
+    edits_->addWaypoint(c.x(), c.y());
+  });
+  connect(a.remove_waypoint, &QAction::triggered, this, [this] {
+    if (map_->selectedWaypoint() != 0) edits_->removeWaypoint(map_->selectedWaypoint());
+    else showStatus(tr("Select a waypoint on the map or in the table first"));
+  });
+  connect(a.settings, &QAction::triggered, this, &MainWindow::editSettings);
+  connect(a.fit_map, &QAction::triggered, map_, &gui::MapView::fitToMission);
+  connect(a.zoom_in, &QAction::triggered, map_, &gui::MapView::zoomIn);
+  connect(a.zoom_out, &QAction::triggered, map_, &gui::MapView::zoomOut);
+  connect(a.show_map, &QAction::triggered, this, [this] { showTab(kMapTab); });
+  connect(a.show_curves, &QAction::triggered, this, [this] { showTab(kCurvesTab); });
+  connect(a.run, &QAction::triggered, planner_, &gui::PlannerPanel::requestRun);
+  connect(a.cancel, &QAction::triggered, presenter_->runner(), &PlannerRunner::cancel);
+  connect(a.about, &QAction::triggered, this, [this] { AboutDialog(this).exec(); });
+}
+
+bool MainWindow::offerRecovery() {
+  const auto found = AutosaveManager::recoverable();
+  if (found.empty()) return false;
+  const AutosaveManager::Recovery& r = found.front();
+  const QString what = r.original_path.isEmpty() ? tr("a new mission") : QFileInfo(r.original_path).fileName();
+  const auto answer = QMessageBox::question(
+      this, tr("Recover unsaved changes"),
+      tr("PDM Station did not close properly. Recover the unsaved changes to %1 from %2?")
+          .arg(what, QLocale().toString(r.saved_at, QLocale::ShortFormat)),
+      QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+  bool restored = false;
+  if (answer == QMessageBox::Yes) {
+    const ScenarioLoadResult loaded = loadScenarioFile(r.autosave_path.toStdString());
+    if (loaded.ok()) {
+      doc_.reset(*loaded.scenario, r.original_path, true);
+      showStatus(tr("Recovered the unsaved changes to %1").arg(what));
+      restored = true;
+    }
+  }
+  for (const auto& f : found) AutosaveManager::removeRecovery(f);
+  return restored;
+}
+
+void MainWindow::showTab(Tab tab) { tabs_->setCurrentIndex(tab); }
+
+void MainWindow::applySettings(const StationSettings& settings) {
+  settings_ = settings;
+  map_->setUnits(settings.units);
+  table_model_->setUnits(settings.units);
+  presenter_->setCurveDt(settings.curve_dt_s);
+  if (autosave_) autosave_->setInterval(settings.autosave_interval_s);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!files_->maybeSave()) {
+    event->ignore();
+    return;
+  }
+  presenter_->runner()->cancel();
+  if (options_.interactive) {
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+  }
+  event->accept();
+}
+
+void MainWindow::editSettings() {
+  SettingsDialog dialog(settings_, planner_->plannerNames(), this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  QSettings settings;
+  dialog.settings().save(settings);
+  applySettings(dialog.settings());
+  showStatus(tr("Settings saved"));
+}
+
+void MainWindow::updateTitle() {
+  setWindowTitle(tr("%1[*] — PDM Station").arg(doc_.displayName()));
+  setWindowModified(doc_.isModified());
+}
+
+void MainWindow::showStatus(const QString& text, int timeout_ms) { statusBar()->showMessage(text, timeout_ms); }
+
+}  // namespace pdm::station

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The station's main window: map and curves as tabs, docks for the waypoint table, the faults, the planner
+// and the candidates, menus, toolbar and status bar. Wiring only: the document, the edit, file, autosave
+// controllers and the presenter do the work. Owns all of them; GUI thread only.
+#include <QMainWindow>
+#include <memory>
+
+#include "document.h"
+#include "station_settings.h"
+
+class QLabel;
+class QTabWidget;
+class QTableView;
+
+namespace pdm::gui {
+class CandidateList;
+class CurvePanel;
+class FaultPanel;
+class MapView;
+class PlannerPanel;
+class WaypointTableModel;
+}  // namespace pdm::gui
+
+namespace pdm::station {
+
+class AutosaveManager;
+class EditController;
+class FileController;
+class MissionPresenter;
+class RecentFiles;
+struct StationActions;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  struct Options {
+    bool interactive = true;      // dialogs, saved window state, autosave and crash recovery
+  };
+  enum Tab { kMapTab = 0, kCurvesTab = 1 };
+
+  explicit MainWindow(const Options& options);
+  ~MainWindow() override;
+
+  // Offers to recover a crashed session's changes; true when one was restored.
+  bool offerRecovery();
+
+  [[nodiscard]] Document* document() { return &doc_; }
+  [[nodiscard]] FileController* files() { return files_.get(); }
+  [[nodiscard]] EditController* edits() { return edits_.get(); }
+  [[nodiscard]] MissionPresenter* presenter() { return presenter_.get(); }
+  [[nodiscard]] gui::MapView* mapView() const { return map_; }
+  [[nodiscard]] gui::CurvePanel* curvePanel() const { return curves_; }
+  [[nodiscard]] gui::PlannerPanel* plannerPanel() const { return planner_; }
+  [[nodiscard]] gui::CandidateList* candidateList() const { return candidates_; }
+  [[nodiscard]] QTableView* waypointTable() const { return table_; }
+  void showTab(Tab tab);
+  void applySettings(const StationSettings& settings);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildViews();
+  void buildDocks();
+  void buildMenus();
+  void connectIntents();
+  void connectActions();
+  void editSettings();
+  void updateTitle();
+  void showStatus(const QString& text, int timeout_ms = 6000);
+
+  Options options_;
+  Document doc_;
+  StationSettings settings_;
+  std::unique_ptr<StationActions> actions_;
+  std::unique_ptr<RecentFiles> recent_;
+  std::unique_ptr<FileController> files_;
+  std::unique_ptr<EditController> edits_;
+  std::unique_ptr<AutosaveManager> autosave_;
+
+  QTabWidget* tabs_ = nullptr;
+  gui::MapView* map_ = nullptr;
+  gui::CurvePanel* curves_ = nullptr;
+  QTableView* table_ = nullptr;
+  gui::WaypointTableModel* table_model_ = nullptr;
+  gui::FaultPanel* faults_ = nullptr;
+  gui::PlannerPanel* planner_ = nullptr;
+  gui::CandidateList* candidates_ = nullptr;
+  QLabel* cursor_label_ = nullptr;
+  std::unique_ptr<MissionPresenter> presenter_;   // after the views it drives
+};
+
+}  // namespace pdm::station

@@ -1,0 +1,250 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "mission_presenter.h"
+
+#include <QtConcurrent/QtConcurrentRun>
+#include <chrono>
+
+#include "candidate_list.h"
+#include "curve_panel.h"
+#include "fault_panel.h"
+#include "map_view.h"
+#include "planner_panel.h"
+#include "route_palette.h"
+#include "waypoint_table_model.h"
+
+namespace pdm::station {
+namespace {
+
+constexpr int kBaselineDelayMs = 150;      // coalesces a burst of edits into one prediction
+constexpr std::size_t kRoutesOnMap = 6;    // ranked candidates drawn besides the chosen one
+
+}  // namespace
+
+MissionPresenter::MissionPresenter(Document* doc, const Views& views, QObject* parent)
+    : QObject(parent), doc_(doc), views_(views) {
+  baseline_timer_.setSingleShot(true);
+  baseline_timer_.setInterval(kBaselineDelayMs);
+  connect(&baseline_timer_, &QTimer::timeout, this, &MissionPresenter::startBaseline);
+  connect(&baseline_watcher_, &QFutureWatcher<MissionBaseline>::finished, this, &MissionPresenter::onBaselineReady);
+  connect(doc_, &Document::changed, this, &MissionPresenter::onDocumentChanged);
+
+  connect(&runner_, &PlannerRunner::started, this, [this] {
+    if (views_.planner) views_.planner->setRunning(true);
+    emit statusMessage(tr("Planning..."));
+  });
+  connect(&runner_, &PlannerRunner::progress, this, &MissionPresenter::onProgress);
+  connect(&runner_, &PlannerRunner::finished, this, [this] { applyOutcome(runner_.lastOutcome()); });
+  connect(&runner_, &PlannerRunner::failed, this, [this](const QString& message) {
+    if (views_.planner) {
+      views_.planner->setRunning(false);
+      views_.planner->showMessage(tr("Not run: %1").arg(message));
+    }
+    emit statusMessage(tr("The planner could not run: %1").arg(message));
+  });
+  if (views_.planner) {
+    connect(views_.planner, &gui::PlannerPanel::runRequested, this, &MissionPresenter::runPlan);
+    connect(views_.planner, &gui::PlannerPanel::cancelRequested, &runner_, &PlannerRunner::cancel);
+  }
+  if (views_.candidates)
+    connect(views_.candidates, &gui::CandidateList::selectionChanged, this, &MissionPresenter::onSelectionChanged);
+  if (views_.curves) views_.curves->setMotorTempLimit(doc_->scenario().vehicle.motor_temp_limit_c);
+}
+
+MissionPresenter::~MissionPresenter() {
+  runner_.cancel();
+  baseline_watcher_.waitForFinished();
+}
+
+void MissionPresenter::setCurveDt(double dt_s) {
+  if (dt_s == curve_dt_s_) return;
+  curve_dt_s_ = dt_s;
+  extra_predictions_.clear();
+  baseline_timer_.start();
+}
+
+bool MissionPresenter::runPlan(const gui::PlanRequest& request) {
+  if (runner_.isRunning()) return false;
+  plan_generation_ = generation_;
+  live_best_route_.clear();
+  return runner_.start(makeJob(request));
+}
+
+PlanOutcomePtr MissionPresenter::planNow(const gui::PlanRequest& request) {
+  plan_generation_ = generation_;
+  auto outcome = std::make_shared<const PlanOutcome>(executePlanJob(makeJob(request), nullptr));
+  applyOutcome(outcome);
+  return outcome;
+}
+
+void MissionPresenter::refreshBaselineNow() {
+  baseline_timer_.stop();
+  baseline_generation_ = generation_;
+  showBaseline(std::make_shared<const MissionBaseline>(predictBaseline(doc_->scenario(), curve_dt_s_)));
+}
+
+const RoutePrediction* MissionPresenter::predictionFor(int row) {
+  if (row == gui::kInitialRouteRow) {
+    if (outcome_ && outcome_->problem) return &outcome_->initial;
+    return baseline_ && baseline_->problem ? &baseline_->initial : nullptr;
+  }
+  if (!outcome_ || !outcome_->problem || row < 1 || row > static_cast<int>(outcome_->result.candidates.size()))
+    return nullptr;
+  const std::size_t k = static_cast<std::size_t>(row - 1);
+  if (k < outcome_->candidates.size()) return &outcome_->candidates[k];
+  auto it = extra_predictions_.find(row);
+  if (it == extra_predictions_.end())
+    it = extra_predictions_.emplace(row, predictRoute(*outcome_->problem, outcome_->result.candidates[k].route, curve_dt_s_)).first;
+  return &it->second;
+}
+
+void MissionPresenter::onDocumentChanged(Document::Change what) {
+  ++generation_;
+  const Scenario& s = doc_->scenario();
+  if (views_.table) {
+    views_.table->setVehicle(s.vehicle, s.home.alt_amsl_m);
+    views_.table->setWaypoints(s.waypoints);
+  }
+  if (views_.faults) {
+    views_.faults->setInitialRoute(s.initial_route);
+    views_.faults->setFaults(s.faults);
+  }
+  if (views_.curves) views_.curves->setMotorTempLimit(s.vehicle.motor_temp_limit_c);
+  if (outcome_ || runner_.isRunning()) {
+    clearPlan();
+    if (views_.planner) views_.planner->showMessage(tr("The mission changed: run the planner again."));
+  }
+  updateMap();
+  if (what == Document::Change::All && views_.map) views_.map->fitToMission();
+  baseline_timer_.start();
+}
+
+void MissionPresenter::startBaseline() {
+  if (baseline_watcher_.isRunning()) {
+    baseline_timer_.start();   // one prediction at a time; try again shortly
+    return;
+  }
+  baseline_generation_ = generation_;
+  baseline_watcher_.setFuture(QtConcurrent::run(predictBaseline, doc_->scenario(), curve_dt_s_));
+}
+
+void MissionPresenter::onBaselineReady() {
+  auto baseline = std::make_shared<const MissionBaseline>(baseline_watcher_.result());
+  if (baseline_generation_ != generation_) return;   // the mission changed meanwhile: a newer one follows
+  showBaseline(std::move(baseline));
+}
+
+void MissionPresenter::showBaseline(std::shared_ptr<const MissionBaseline> baseline) {
+  baseline_ = std::move(baseline);
+  if (!baseline_->error.empty()) emit statusMessage(tr("The mission cannot be flown: %1").arg(QString::fromStdString(baseline_->error)));
+  if (!outcome_ && views_.candidates) {
+    std::optional<Candidate> initial;
+    if (baseline_->problem) initial = baseline_->initial.summary;
+    views_.candidates->setCandidates(initial, {});
+    views_.candidates->selectRows({gui::kInitialRouteRow});
+  }
+  updateMap();
+  emit baselineUpdated();
+}
+
+void MissionPresenter::applyOutcome(PlanOutcomePtr outcome) {
+  if (views_.planner) views_.planner->setRunning(false);
+  if (!outcome) return;
+  if (!outcome->ok()) {
+    if (views_.planner) views_.planner->showMessage(tr("Not run: %1").arg(QString::fromStdString(outcome->error)));
+    return;
+  }
+  if (plan_generation_ != generation_) {
+    if (views_.planner) views_.planner->showMessage(tr("The mission changed while planning: result discarded."));
+    return;
+  }
+  outcome_ = std::move(outcome);
+  extra_predictions_.clear();
+  live_best_route_.clear();
+  const PlanResult& r = outcome_->result;
+  if (views_.planner) views_.planner->showResult(r);
+  if (views_.candidates) {
+    views_.candidates->setCandidates(outcome_->initial.summary, r.candidates);
+    views_.candidates->selectRows({r.candidates.empty() ? gui::kInitialRouteRow : 1});
+  }
+  emit statusMessage(r.has_solution ? tr("%1: %2, best reward %3")
+                                          .arg(QString::fromStdString(r.planner),
+                                               QString::fromUtf8(planStatusName(r.status).data()))
+                                          .arg(r.best_reward, 0, 'g', 6)
+                                    : tr("%1: no route gets home").arg(QString::fromStdString(r.planner)));
+  emit planFinished();
+}
+
+void MissionPresenter::onProgress(const pdm::ProgressReport& p) {
+  if (views_.planner) views_.planner->showProgress(p);
+  if (p.has_solution && p.best_route != live_best_route_) {
+    live_best_route_ = p.best_route;
+    updateMap();
+  }
+}
+
+void MissionPresenter::onSelectionChanged(const QList<int>& rows) {
+  chosen_route_.clear();
+  chosen_row_ = 0;
+  std::vector<gui::CurveSet> curves;
+  for (int row : rows) {
+    const RoutePrediction* p = predictionFor(row);
+    if (!p) continue;
+    if (row != gui::kInitialRouteRow && chosen_route_.empty()) {
+      chosen_route_ = p->summary.route;
+      chosen_row_ = row;
+    }
+    curves.push_back({row == gui::kInitialRouteRow ? tr("initial") : QStringLiteral("#%1").arg(row),
+                      gui::routeColor(row), p->trajectory});
+  }
+  if (views_.curves) views_.curves->setCurves(curves);
+  updateMap();
+}
+
+void MissionPresenter::clearPlan() {
+  runner_.cancel();
+  outcome_.reset();
+  extra_predictions_.clear();
+  chosen_route_.clear();
+  live_best_route_.clear();
+  if (views_.candidates) views_.candidates->clear();
+  if (views_.curves) views_.curves->clear();
+}
+
+void MissionPresenter::updateMap() {
+  if (!views_.map) return;
+  gui::MapScene scene;
+  const Scenario& s = doc_->scenario();
+  scene.waypoints = s.waypoints;
+  scene.initial_route = s.initial_route;
+  const ReplanningProblem* problem = baseline_ && baseline_->problem ? baseline_->problem.get() : nullptr;
+  if (outcome_ && outcome_->problem) problem = outcome_->problem.get();
+  if (problem && problem->fault_occurred) {
+    for (const TrajectorySample& t : problem->pre_fault.samples) scene.flown_track << QPointF(t.x_m, t.y_m);
+    scene.fault_point = QPointF(problem->start.x_m, problem->start.y_m);
+    scene.visited = problem->start.visited;
+  }
+  if (outcome_) {
+    const auto& ranked = outcome_->result.candidates;
+    for (std::size_t i = 0; i < std::min(ranked.size(), kRoutesOnMap); ++i) scene.candidate_routes.push_back(ranked[i].route);
+    scene.chosen_route = chosen_route_;
+    scene.chosen_color = gui::routeColor(chosen_row_);
+  } else if (!live_best_route_.empty()) {
+    scene.chosen_route = live_best_route_;
+    scene.chosen_color = gui::routeColor(1);
+  }
+  views_.map->setScene(scene);
+}
+
+PlanJob MissionPresenter::makeJob(const gui::PlanRequest& request) const {
+  PlanJob job;
+  job.scenario = doc_->scenario();
+  job.planner = request.planner;
+  job.params = request.params;
+  job.curve_dt_s = curve_dt_s_;
+  if (request.time_limit_s > 0.0)
+    job.stop = job.stop | StopCondition::after(std::chrono::duration<double>(request.time_limit_s));
+  if (request.max_calls > 0) job.stop = job.stop | StopCondition::maxCalls(request.max_calls);
+  return job;
+}
+
+}  // namespace pdm::station

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Keeps the views in step with the mission: the document (waypoints, route, faults) goes to the map, the
+// table and the fault panel; a baseline prediction (the initial route flown on with the fault, computed off
+// the GUI thread with QtConcurrent, coalesced on a short timer) gives the flown track, the fault point and
+// row 0 of the candidates; a plan run (PlannerRunner) gives the ranked candidates, the chosen route and the
+// curves of the selected rows. An edit makes the last plan stale: it is cleared. GUI thread only; owns the
+// runner, not the document or the views.
+#include <QFutureWatcher>
+#include <QObject>
+#include <QTimer>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "document.h"
+#include "plan_request.h"
+#include "planner_runner.h"
+#include "route_prediction.h"
+
+namespace pdm::gui {
+class CandidateList;
+class CurvePanel;
+class FaultPanel;
+class MapView;
+class PlannerPanel;
+class WaypointTableModel;
+}  // namespace pdm::gui
+
+namespace pdm::station {
+
+class MissionPresenter : public QObject {
+  Q_OBJECT
+
+ public:
+  struct Views {
+    gui::MapView* map = nullptr;
+    gui::WaypointTableModel* table = nullptr;
+    gui::FaultPanel* faults = nullptr;
+    gui::PlannerPanel* planner = nullptr;
+    gui::CandidateList* candidates = nullptr;
+    gui::CurvePanel* curves = nullptr;
+  };
+
+  MissionPresenter(Document* doc, const Views& views, QObject* parent = nullptr);
+  ~MissionPresenter() override;
+
+  void setCurveDt(double dt_s);
+  [[nodiscard]] PlannerRunner* runner() { return &runner_; }
+  [[nodiscard]] PlanOutcomePtr outcome() const { return outcome_; }
+  [[nodiscard]] std::shared_ptr<const MissionBaseline> baseline() const { return baseline_; }
+
+  // Starts a run on the planner thread.
+  bool runPlan(const gui::PlanRequest& request);
+  // Plans on the calling thread and shows the outcome (the offscreen screenshot mode).
+  PlanOutcomePtr planNow(const gui::PlanRequest& request);
+  // Computes the baseline on the calling thread now, dropping a pending background one.
+  void refreshBaselineNow();
+  // The route prediction of a candidate-list row (0: the initial route), computed on demand and cached.
+  const RoutePrediction* predictionFor(int row);
+
+ signals:
+  void statusMessage(const QString& text);
+  void baselineUpdated();
+  void planFinished();
+
+ private:
+  void onDocumentChanged(Document::Change what);
+  void startBaseline();
+  void onBaselineReady();
+  void showBaseline(std::shared_ptr<const MissionBaseline> baseline);
+  void applyOutcome(PlanOutcomePtr outcome);
+  void onProgress(const pdm::ProgressReport& p);
+  void onSelectionChanged(const QList<int>& rows);
+  void clearPlan();
+  void updateMap();
+  [[nodiscard]] PlanJob makeJob(const gui::PlanRequest& request) const;
+
+  Document* doc_;
+  Views views_;
+  PlannerRunner runner_;
+  double curve_dt_s_ = 5.0;
+
+  long generation_ = 0;                 // counts document changes
+  long plan_generation_ = -1;           // the generation the running plan was started at
+  QTimer baseline_timer_;
+  QFutureWatcher<MissionBaseline> baseline_watcher_;
+  long baseline_generation_ = -1;
+  std::shared_ptr<const MissionBaseline> baseline_;
+
+  PlanOutcomePtr outcome_;
+  std::map<int, RoutePrediction> extra_predictions_;   // rows predicted on demand
+  std::vector<int> chosen_route_;
+  int chosen_row_ = 0;
+  std::vector<int> live_best_route_;                   // best so far while a plan runs
+};
+
+}  // namespace pdm::station

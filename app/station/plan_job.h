@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// One planning run as data, and the function that executes it: build the replanning problem, create the
+// planner from the registry with the given parameter values, solve with the stop condition, then predict
+// the full trajectories of the initial route and the best candidates for the curves. Qt-free; the planner
+// runner calls executePlanJob() on its worker thread, the offscreen mode calls it directly.
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mission/scenario.h"
+#include "planning/plan_result.h"
+#include "planning/progress_sink.h"
+#include "planning/stop_condition.h"
+#include "route_prediction.h"
+
+namespace pdm::station {
+
+struct PlanJob {
+  Scenario scenario;
+  std::string planner;
+  std::map<std::string, std::string> params;   // NAME -> VALUE as text, checked against the declarations
+  StopCondition stop;                          // copies share the stop flag: keep one to cancel
+  std::size_t predicted_candidates = 12;       // how many ranked candidates get full trajectories
+  double curve_dt_s = 0.0;                     // > 0: output interval of the predicted curves
+};
+
+struct PlanOutcome {
+  std::shared_ptr<const ReplanningProblem> problem;
+  PlanResult result;
+  RoutePrediction initial;
+  std::vector<RoutePrediction> candidates;     // for result.candidates[0 .. n)
+  std::string error;                           // set when the run could not start (bad parameter, ...)
+  [[nodiscard]] bool ok() const { return error.empty(); }
+};
+
+[[nodiscard]] PlanOutcome executePlanJob(const PlanJob& job, ProgressSink* progress);
+
+}  // namespace pdm::station

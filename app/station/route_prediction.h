@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Full-trajectory predictions for the curves and the candidate list: a planned route flown from the state
+// at the fault (after the recorded pre-fault flight), and the initial route flown on with the fault, as the
+// baseline a plan is compared with. Qt-free; each call builds its own Simulator, so any thread may call.
+#include <memory>
+#include <vector>
+
+#include "mission/replanning_problem.h"
+#include "planning/plan_result.h"
+#include "sim/trajectory.h"
+
+namespace pdm::station {
+
+struct RoutePrediction {
+  Candidate summary;      // the whole mission's outcome along this route
+  Trajectory trajectory;  // from take-off: the flight up to the fault, then the route
+};
+
+// dt_s > 0 overrides the output interval of the part after the fault (denser or sparser curves).
+[[nodiscard]] RoutePrediction predictRoute(const ReplanningProblem& problem, const std::vector<int>& route,
+                                           double dt_s = 0.0);
+// The initial route from take-off with every fault, as if nothing were replanned.
+[[nodiscard]] RoutePrediction predictInitialRoute(const ReplanningProblem& problem, double dt_s = 0.0);
+// The ids of the initial route still ahead at the replanning moment.
+[[nodiscard]] std::vector<int> remainingInitialRoute(const ReplanningProblem& problem);
+
+struct MissionBaseline {
+  std::shared_ptr<const ReplanningProblem> problem;
+  RoutePrediction initial;
+  std::string error;   // the scenario could not be flown (e.g. no home); problem is null then
+};
+[[nodiscard]] MissionBaseline predictBaseline(const Scenario& scenario, double dt_s = 0.0);
+
+}  // namespace pdm::station

@@ -1,0 +1,14 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Checks an edited scenario against every rule of the loader (FORMATS.md section 1) by writing it and
+// reading it back, so the editor and the file format can never disagree. Qt-free, stateless.
+#include <vector>
+
+#include "io/load_issue.h"
+#include "mission/scenario.h"
+
+namespace pdm::station {
+
+[[nodiscard]] std::vector<LoadIssue> validateScenario(const Scenario& scenario);
+
+}  // namespace pdm::station

@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "settings_dialog.h"
+
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QSpinBox>
+#include <QVBoxLayout>
+#include <algorithm>
+
+namespace pdm::station {
+
+SettingsDialog::SettingsDialog(const StationSettings& settings, const QStringList& planners, QWidget* parent)
+    : QDialog(parent), initial_(settings) {
+  setWindowTitle(tr("Settings"));
+  planner_ = new QComboBox(this);
+  planner_->setObjectName("defaultPlanner");
+  planner_->addItem(tr("Registry default"), QString());
+  for (const QString& p : planners) planner_->addItem(p, p);
+  planner_->setCurrentIndex(std::max(0, planner_->findData(settings.default_planner)));
+  planner_->setToolTip(tr("The planner selected when the station starts"));
+
+  dt_ = new QDoubleSpinBox(this);
+  dt_->setObjectName("curveDt");
+  dt_->setRange(0.1, 60.0);
+  dt_->setDecimals(1);
+  dt_->setSuffix(tr(" s"));
+  dt_->setValue(settings.curve_dt_s);
+  dt_->setToolTip(tr("Output interval of the predicted curves; the planner itself uses the scenario's dt"));
+
+  units_ = new QComboBox(this);
+  units_->setObjectName("displayUnits");
+  units_->addItem(tr("Metric (m, m/s)"), "metric");
+  units_->addItem(tr("Aviation (ft, kt)"), "aviation");
+  units_->setCurrentIndex(settings.units.system == gui::UnitSystem::Aviation ? 1 : 0);
+  units_->setToolTip(tr("Units of the map and the waypoint table; files always hold SI units"));
+
+  autosave_ = new QSpinBox(this);
+  autosave_->setObjectName("autosaveInterval");
+  autosave_->setRange(0, 3600);
+  autosave_->setSuffix(tr(" s"));
+  autosave_->setSpecialValueText(tr("off"));
+  autosave_->setValue(settings.autosave_interval_s);
+  autosave_->setToolTip(tr("How often unsaved changes are written to the recovery file"));
+
+  auto* form = new QFormLayout;
+  form->addRow(tr("Default planner"), planner_);
+  form->addRow(tr("Curve sample interval"), dt_);
+  form->addRow(tr("Display units"), units_);
+  form->addRow(tr("Autosave every"), autosave_);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+  connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  auto* layout = new QVBoxLayout(this);
+  layout->addLayout(form);
+  layout->addWidget(buttons);
+}
+
+StationSettings SettingsDialog::settings() const {
+  StationSettings s = initial_;
+  s.default_planner = planner_->currentData().toString();
+  s.curve_dt_s = dt_->value();
+  s.units = gui::DisplayUnits::fromKey(units_->currentData().toString());
+  s.autosave_interval_s = autosave_->value();
+  return s;
+}
+
+}  // namespace pdm::station

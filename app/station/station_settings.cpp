@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "station_settings.h"
+
+#include <QSettings>
+#include <algorithm>
+
+namespace pdm::station {
+
+StationSettings StationSettings::load(QSettings& s) {
+  StationSettings out;
+  out.default_planner = s.value("planning/defaultPlanner", out.default_planner).toString();
+  out.curve_dt_s = std::clamp(s.value("planning/curveDt", out.curve_dt_s).toDouble(), 0.1, 60.0);
+  out.units = gui::DisplayUnits::fromKey(s.value("display/units", out.units.key()).toString());
+  out.autosave_interval_s = std::clamp(s.value("files/autosaveInterval", out.autosave_interval_s).toInt(), 0, 3600);
+  return out;
+}
+
+void StationSettings::save(QSettings& s) const {
+  s.setValue("planning/defaultPlanner", default_planner);
+  s.setValue("planning/curveDt", curve_dt_s);
+  s.setValue("display/units", units.key());
+  s.setValue("files/autosaveInterval", autosave_interval_s);
+}
+
+}  // namespace pdm::station

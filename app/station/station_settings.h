@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The user's preferences, persisted with QSettings: default planner, output interval of the predicted
+// curves, display units, autosave interval. A plain value with load/save; GUI thread.
+#include <QString>
+
+#include "display_units.h"
+
+class QSettings;
+
+namespace pdm::station {
+
+struct StationSettings {
+  QString default_planner;          // empty: the registry's default
+  double curve_dt_s = 5.0;          // output interval of the predicted curves (the planner uses the scenario's)
+  gui::DisplayUnits units;
+  int autosave_interval_s = 60;     // 0: no autosave
+
+  static StationSettings load(QSettings& settings);
+  void save(QSettings& settings) const;
+  bool operator==(const StationSettings&) const = default;
+};
+
+}  // namespace pdm::station

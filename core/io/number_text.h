@@ -1,0 +1,17 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Number text for the files other programs read (route export, CSV): always '.' as the decimal point and no
+// digit grouping, whatever the C or C++ locale, because std::to_chars ignores both. Stateless, thread-safe.
+#include <string>
+
+namespace pdm {
+
+// Shortest text that reads back to the same double, without an exponent for 1e-6 <= |v| < 1e16 ("12.5",
+// "0", "-3", "800000", "1e-07").
+std::string shortestNumber(double v);
+// Exactly `decimals` digits after the point ("37.08600000"); never "-0.000".
+std::string fixedNumber(double v, int decimals);
+// Decimal digits of an integer ("12", "-3").
+std::string integerText(long long v);
+
+}  // namespace pdm

@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "io/route_export.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <system_error>
+#include <utility>
+
+namespace pdm {
+namespace {
+
+constexpr std::array<std::pair<RouteFormat, std::string_view>, 5> kFormatNames{{
+    {RouteFormat::QgcPlan, "plan"},
+    {RouteFormat::Waypoints, "waypoints"},
+    {RouteFormat::Kml, "kml"},
+    {RouteFormat::GeoJson, "geojson"},
+    {RouteFormat::Csv, "csv"},
+}};
+
+std::string lowerAscii(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+bool writeAtomically(const std::string& text, const std::filesystem::path& path, std::string* error) {
+  const auto fail = [error](const std::string& why) {
+    if (error) *error = why;
+    return false;
+  };
+  std::random_device rd;
+  const auto tmp = std::filesystem::path(path).concat(".tmp-" + std::to_string(rd()));
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) {
+      std::error_code ignored;
+      return fail("cannot create a file in " +
+                  std::filesystem::absolute(path, ignored).parent_path().string());
+    }
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    out.close();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      return fail("cannot write " + tmp.string());
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    return fail("cannot replace " + path.string() + ": " + ec.message());
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string_view routeFormatName(RouteFormat format) {
+  for (const auto& [f, name] : kFormatNames)
+    if (f == format) return name;
+  return "";
+}
+
+std::optional<RouteFormat> routeFormatFromName(std::string_view name) {
+  const std::string lower = lowerAscii(std::string(name));
+  for (const auto& [f, n] : kFormatNames)
+    if (lower == n) return f;
+  return std::nullopt;
+}
+
+std::optional<RouteFormat> formatFromPath(const std::filesystem::path& path) {
+  const std::string ext = lowerAscii(path.extension().string());
+  if (ext == ".json") return RouteFormat::GeoJson;
+  if (ext.size() < 2) return std::nullopt;
+  return routeFormatFromName(std::string_view(ext).substr(1));
+}
+
+std::optional<std::string> routeExportProblem(const RouteExport& e) {
+  const Scenario& s = e.scenario;
+  if (e.route.empty()) return std::string("the route is empty");
+  for (int id : e.route)
+    if (!s.findWaypoint(id))
+      return "the route names waypoint " + std::to_string(id) + ", which the scenario does not define";
+  if (e.route.back() != 1) return std::string("the route must end at home (waypoint 1)");
+  if (!e.arrivals.empty() && e.arrivals.size() != e.route.size())
+    return "arrivals hold " + std::to_string(e.arrivals.size()) + " entries for a route of " +
+           std::to_string(e.route.size());
+  if (!(std::abs(s.home.lat_deg) <= 90.0) || !std::isfinite(s.home.lon_deg) ||
+      !std::isfinite(s.home.alt_amsl_m))
+    return std::string("home must have a latitude in [-90, 90] and a finite longitude and altitude");
+  for (int id : e.route) {
+    const Waypoint& w = *s.findWaypoint(id);
+    if (!std::isfinite(w.x_m) || !std::isfinite(w.y_m) || !std::isfinite(w.z_m))
+      return "waypoint " + std::to_string(id) + " has a non-finite position";
+  }
+  return std::nullopt;
+}
+
+std::vector<RoutePoint> routePoints(const RouteExport& e) {
+  const LocalFrame frame(e.scenario.home);
+  std::vector<RoutePoint> points;
+  points.reserve(e.route.size());
+  for (std::size_t i = 0; i < e.route.size(); ++i) {
+    RoutePoint p;
+    p.waypoint = e.scenario.findWaypoint(e.route[i]);
+    p.geo = frame.toGeodetic(p.waypoint->x_m, p.waypoint->y_m, p.waypoint->z_m);
+    if (!e.arrivals.empty()) p.arrival = &e.arrivals[i];
+    points.push_back(p);
+  }
+  return points;
+}
+
+std::string writeRouteText(const RouteExport& e) {
+  switch (e.options.format) {
+    case RouteFormat::QgcPlan:
+      return writeQgcPlan(e);
+    case RouteFormat::Waypoints:
+      return writeWaypointsFile(e);
+    case RouteFormat::Kml:
+      return writeKml(e);
+    case RouteFormat::GeoJson:
+      return writeGeoJson(e);
+    case RouteFormat::Csv:
+      return writeRouteCsv(e);
+  }
+  return {};
+}
+
+bool saveRouteFile(const RouteExport& e, const std::filesystem::path& path, std::string* error) {
+  if (auto problem = routeExportProblem(e)) {
+    if (error) *error = *problem;
+    return false;
+  }
+  return writeAtomically(writeRouteText(e), path, error);
+}
+
+}  // namespace pdm

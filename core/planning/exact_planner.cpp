@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "planning/exact_planner.h"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+#include "planning/route_bounds.h"
+#include "planning/search_context.h"
+
+namespace pdm {
+namespace {
+
+constexpr double kNoIncumbent = -std::numeric_limits<double>::infinity();
+
+class Search {
+ public:
+  Search(SearchContext& ctx, const RouteBounds* bounds)
+      : ctx_(ctx), bounds_(bounds), candidates_(ctx.problem().candidates), home_(ctx.problem().home_id) {}
+
+  void run() {
+    std::vector<int> prefix;
+    visit(prefix, std::make_shared<const VehicleState>(ctx_.problem().start), 0);
+  }
+  [[nodiscard]] long nodes() const { return nodes_; }
+
+ private:
+  [[nodiscard]] double incumbent() const { return ctx_.hasSolution() ? ctx_.bestReward() : kNoIncumbent; }
+
+  // Returns false when the search must stop.
+  bool visit(std::vector<int>& prefix, const std::shared_ptr<const VehicleState>& state, std::size_t top_branch) {
+    ++nodes_;
+    const double fraction = prefix.empty() ? 0.0 : static_cast<double>(top_branch) / candidates_.size();
+    ctx_.reportProgress(nodes_, fraction);
+    if (ctx_.shouldStop()) return false;
+
+    std::vector<int> open;
+    for (int id : candidates_)
+      if (std::find(prefix.begin(), prefix.end(), id) == prefix.end()) open.push_back(id);
+    RouteBounds::NodeBounds nb;
+    if (bounds_) nb = bounds_->evaluate(*state, open);
+
+    // Lazy return: the route 'prefix + home' earns the node's reward, so it matters only if that is better.
+    if (state->reward > incumbent() && (!bounds_ || nb.home_reachable)) {
+      std::vector<int> test = prefix;
+      test.push_back(home_);
+      ctx_.evaluate(test);
+      if (ctx_.shouldStop()) return false;
+    }
+    if (bounds_ && nb.upper_bound <= incumbent()) return true;
+
+    // Children most promising first, so that the incumbent rises early and cuts the rest.
+    std::vector<std::size_t> order(open.size());
+    std::iota(order.begin(), order.end(), 0);
+    const auto& scenario = ctx_.problem().scenario;
+    auto reward = [&](std::size_t i) { return scenario.findWaypoint(open[i])->reward; };
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      if (bounds_ && nb.child_bound[a] != nb.child_bound[b]) return nb.child_bound[a] > nb.child_bound[b];
+      return reward(a) > reward(b);
+    });
+    for (std::size_t i : order) {
+      // Sorted by bound and the incumbent only rises: once one child cannot beat it, none of the rest can.
+      if (bounds_ && nb.child_bound[i] <= incumbent()) break;
+      prefix.push_back(open[i]);
+      const Evaluation e = ctx_.evaluatePrefix(prefix);
+      const std::size_t branch = prefix.size() == 1 ? static_cast<std::size_t>(&i - &order[0]) : top_branch;
+      const bool go_on = e.feasible ? visit(prefix, e.end, branch) : !ctx_.shouldStop();
+      prefix.pop_back();
+      if (!go_on) return false;
+    }
+    return true;
+  }
+
+  SearchContext& ctx_;
+  const RouteBounds* bounds_;
+  const std::vector<int>& candidates_;
+  int home_;
+  long nodes_ = 0;
+};
+
+}  // namespace
+
+PlanResult ExactPlanner::solve(std::shared_ptr<const ReplanningProblem> problem, const StopCondition& stop,
+                               ProgressSink* progress) {
+  SearchContext ctx(problem, stop, progress, name());
+  std::unique_ptr<RouteBounds> bounds;
+  if (bound_ == Bound::Full) bounds = std::make_unique<RouteBounds>(problem);
+  Search search(ctx, bounds.get());
+  search.run();
+  return ctx.finish(true, search.nodes());
+}
+
+PlannerInfo exactPlannerInfo() {
+  PlannerInfo info;
+  info.name = "exact";
+  info.title = "Branch and bound (exact)";
+  info.description =
+      "Depth-first branch and bound: one forward leg per child, the return home only when it would beat the "
+      "best route so far, and admissible energy and motor-heat bounds that cut branches which cannot. The "
+      "certified optimum when it completes, at a fraction of the legs of backtracking; anytime when stopped.";
+  info.params = {{"bound", ParamSpec::Type::Choice, 0, 0, "full", {"full", "none"},
+                  "full: prune with the energy and thermal upper bounds; none: only failed legs and lazy "
+                  "returns (for testing the bounds)"}};
+  info.exact = true;
+  info.make = [](const PlannerParams& params) {
+    return std::make_unique<ExactPlanner>(params.getChoice("bound") == "none" ? ExactPlanner::Bound::None
+                                                                               : ExactPlanner::Bound::Full);
+  };
+  return info;
+}
+
+}  // namespace pdm

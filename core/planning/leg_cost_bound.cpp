@@ -1,0 +1,241 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "planning/leg_cost_bound.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "model/atmosphere.h"
+#include "sim/segment_kinematics.h"
+
+namespace pdm {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Where the simulator ends a leg is found by root-finding and the next leg starts there: allow a metre.
+constexpr double kPositionSlack_m = 1.0;
+// The re-aimed last straight can differ from the planned flight-path angle by rounding only; a wide margin.
+constexpr double kGammaMargin_rad = 5.0 * std::numbers::pi / 180.0;
+// Margin on the bounds that replicate the simulator's own segments: covers the integrator's error.
+constexpr double kRelativeMargin = 1e-3;
+constexpr double kAbsoluteMargin_j = 1.0;
+// Speed changes are bounded in this many bands of speed.
+constexpr int kSpeedBands = 8;
+
+double degToRad(double d) { return d * std::numbers::pi / 180.0; }
+
+// Exact minimum of the clamped bilinear table over an axis-aligned rectangle: on every cell the minimum of a
+// bilinear function lies at a corner, so the rectangle's corners and the grid lines inside it suffice.
+double profileDragMin(const ProfileDragTable& t, double a_lo_rad, double a_hi_rad, double re_lo, double re_hi) {
+  if (t.empty()) return 0.0;
+  auto points = [](const std::vector<double>& axis, double lo, double hi) {
+    std::vector<double> p{lo, hi};
+    for (double a : axis)
+      if (a > lo && a < hi) p.push_back(a);
+    return p;
+  };
+  const double to_deg = 180.0 / std::numbers::pi;
+  double best = kInf;
+  for (double a_deg : points(t.alphaDeg(), a_lo_rad * to_deg, a_hi_rad * to_deg))
+    for (double re : points(t.reynolds(), re_lo, re_hi)) best = std::min(best, t.cd(a_deg / to_deg, re));
+  return best;
+}
+
+}  // namespace
+
+LegCostBound::LegCostBound(const ReplanningProblem& problem)
+    : problem_(&problem), planner_(*problem.model, problem.sim_options.home_alt_amsl_m) {
+  const VehicleParams& p = problem.model->params();
+  // The drive can still change at a later fault: take the most favourable of the present one and those.
+  std::vector<DriveConfig> drives{problem.start.drive};
+  for (const TimedFault& f : problem.timed_faults)
+    if (f.onset_s > problem.start.t_s) drives.push_back(f.drive);
+  eta_m_ = 0.0;
+  double share1 = kInf, share2 = kInf;
+  for (const DriveConfig& d : drives) {
+    eta_m_ = std::max(eta_m_, d.efficiency);
+    share1 = std::min(share1, d.motor1_share);
+    share2 = std::min(share2, d.motor2_share);
+  }
+  motor_ = share2 > share1 ? 2 : 1;
+  share_ = std::max(share1, share2);
+  const MotorThermal& th = problem.model->motorThermal();
+  cooling_w_ = th.transfer_w_per_k * (p.motor_temp_limit_c + kCelsiusToKelvin - th.ambient_k);
+  gamma_cap_rad_ = std::min(0.5 * std::numbers::pi - 1e-3, degToRad(p.gamma_max_deg) + kGammaMargin_rad);
+}
+
+double LegCostBound::heatCapacity(const VehicleState& s) const {
+  const VehicleParams& p = problem_->model->params();
+  const double limit_k = p.motor_temp_limit_c + kCelsiusToKelvin;
+  const auto& drive = problem_->start.drive;
+  double temp_k = motor_ == 1 ? s.motor1_temp_k : s.motor2_temp_k;
+  if (drive.motor1_share == drive.motor2_share) temp_k = std::max(s.motor1_temp_k, s.motor2_temp_k);
+  return problem_->model->motorThermal().thermal_inertia_j_per_k * (limit_k - temp_k);
+}
+
+double LegCostBound::dragLowerBound(double v_lo, double v_hi, double z_lo_m, double z_hi_m, double bank_rad,
+                                    double gamma_cap_rad) const {
+  const VehicleParams& p = problem_->model->params();
+  const double home = problem_->sim_options.home_alt_amsl_m;
+  const AtmosphereSample a = isaAtmosphere(home + z_lo_m), b = isaAtmosphere(home + z_hi_m);
+  const double rho_min = std::min(a.density_kgpm3, b.density_kgpm3);
+  const double rho_max = std::max(a.density_kgpm3, b.density_kgpm3);
+  const double nu_min = std::min(a.kinematic_viscosity_m2ps, b.kinematic_viscosity_m2ps);
+  const double nu_max = std::max(a.kinematic_viscosity_m2ps, b.kinematic_viscosity_m2ps);
+  const double weight = p.mass_kg * kGravity_mps2;
+  const double lift_lo = weight * std::cos(gamma_cap_rad);   // L = m g cos(gamma) / cos(phi)
+  const double lift_hi = weight / std::cos(bank_rad);
+  const double s = p.wing_area_m2;
+  const double chord = p.wing_area_m2 / p.wing_span_m;
+  const double two_pi = 2.0 * std::numbers::pi;
+  const double alpha_lo = lift_lo / (0.5 * rho_max * v_hi * v_hi * s * two_pi);
+  const double alpha_hi = lift_hi / (0.5 * rho_min * v_lo * v_lo * s * two_pi);
+  const double cdp = profileDragMin(p.profile_drag, alpha_lo, alpha_hi, v_lo * chord / nu_max, v_hi * chord / nu_min);
+  // D = q S (C_Dp + dC_D0) + L^2 / (q S pi e AR): each term at its own least favourable density and lift.
+  const double parasite = 0.5 * rho_min * s * (cdp + p.airframe_cd0);
+  const double induced = lift_lo * lift_lo / (0.5 * rho_max * s * std::numbers::pi * p.span_efficiency * p.aspectRatio());
+  const double v_star = std::clamp(std::pow(induced / parasite, 0.25), v_lo, v_hi);
+  return parasite * v_star * v_star + induced / (v_star * v_star);
+}
+
+void LegCostBound::addSpeedChange(double v0, double v1, double z_lo_m, double z_hi_m, LegProfile& profile) const {
+  const VehicleParams& p = problem_->model->params();
+  if (std::abs(v1 - v0) <= 1e-6) return;
+  const double accel = v1 > v0 ? p.accel_mps2 : -p.accel_mps2;
+  // Cut into speed bands: drag and propeller efficiency change with speed, and one band for the whole change
+  // would take the drag at its least and the efficiency at its best over all of it.
+  for (int k = 0; k < kSpeedBands; ++k) {
+    const double a = v0 + (v1 - v0) * k / kSpeedBands, b = v0 + (v1 - v0) * (k + 1) / kSpeedBands;
+    const double v_lo = std::min(a, b), v_hi = std::max(a, b);
+    const double t = (v_hi - v_lo) / p.accel_mps2;
+    const double dist = 0.5 * (a + b) * t;
+    const double drag = dragLowerBound(v_lo, v_hi, z_lo_m, z_hi_m, 0.0, 0.0);
+    const double eta_p =
+        problem_->model->propulsion().propellerEfficiency(std::clamp(p.cruise_speed_mps, v_lo, v_hi));
+    if (!(eta_p > 0.0)) {
+      profile.powers.push_back({t, 0.0});
+      continue;
+    }
+    const double eta = eta_p * eta_m_ * p.eta_t;
+    // int T v dt >= int (D + m a) v dt = int D ds + m (b^2 - a^2) / 2, and T >= 0.
+    profile.energy_j += std::max(0.0, drag * dist + 0.5 * p.mass_kg * (b * b - a * a)) / eta;
+    profile.powers.push_back({t, std::max(0.0, drag + p.mass_kg * accel) * v_lo / eta});
+  }
+}
+
+void LegCostBound::addStretch(const LegProfile::Stretch& s, LegProfile& profile) const {
+  const VehicleParams& p = problem_->model->params();
+  const double eta_p = problem_->model->propulsion().propellerEfficiency(s.speed_mps);
+  LegProfile::Stretch st = s;
+  st.length_lb_m = std::max(0.0, s.length_lb_m);
+  st.efficiency = eta_p * eta_m_ * p.eta_t;
+  if (eta_p > 0.0)
+    profile.energy_j += std::max(0.0, st.drag_lb_n * st.length_lb_m + p.mass_kg * kGravity_mps2 * st.climb_m) /
+                        st.efficiency;
+  profile.stretches.push_back(st);
+}
+
+LegCost LegCostBound::cost(const LegProfile& profile, double max_voltage_v) const {
+  LegCost c;
+  c.flyable = profile.flyable;
+  if (!profile.flyable) {
+    c.energy_j = c.heat_j = kInf;
+    return c;
+  }
+  const VehicleParams& p = problem_->model->params();
+  const double r_share2 = problem_->model->motorThermal().resistance_ohm * share_ * share_;
+  const double per_power2 = r_share2 / (max_voltage_v * max_voltage_v);   // R s^2 / V_max^2, I = P / V
+  double heat = 0.0;
+  for (const LegProfile::Power& w : profile.powers)
+    heat += w.duration_s * (per_power2 * w.power_lb_w * w.power_lb_w - cooling_w_);
+  for (const LegProfile::Stretch& s : profile.stretches) {
+    if (!(s.efficiency > 0.0)) {
+      heat = -kInf;
+      break;
+    }
+    // I >= (D + m g sin(gamma))^+ v / (eta V_max) pointwise; the integrand is convex in sin(gamma), so by
+    // Jensen a constant angle over the stretch is the least, and its length L is then optimised in closed
+    // form: g(L) = (A (D L + m g dz)^+^2 / L - c L) / v is convex with its minimum at
+    // L* = m g |dz| sqrt(A / (A D^2 - c)). Without A D^2 > c (level flight could cool) no finite bound.
+    const double k = s.speed_mps / (s.efficiency * max_voltage_v);
+    const double a = r_share2 * k * k;
+    const double ad2 = a * s.drag_lb_n * s.drag_lb_n;
+    if (!(ad2 > cooling_w_)) {
+      heat = -kInf;
+      break;
+    }
+    const double lift_work = p.mass_kg * kGravity_mps2 * s.climb_m;
+    const double l = std::max(s.length_lb_m, std::abs(lift_work) * std::sqrt(a / (ad2 - cooling_w_)));
+    if (!(l > 0.0)) continue;
+    const double y = std::max(0.0, s.drag_lb_n * l + lift_work);
+    heat += (a * y * y / l - cooling_w_ * l) / s.speed_mps;
+  }
+  // Margins for the integrator's error on the quantities these bounds are compared with.
+  c.energy_j = std::max(0.0, profile.energy_j * (1.0 - kRelativeMargin) - kAbsoluteMargin_j);
+  c.heat_j = heat - kRelativeMargin * std::abs(heat) - kAbsoluteMargin_j;
+  return c;
+}
+
+LegProfile LegCostBound::profileBetween(const Waypoint& from, const Waypoint& to) const {
+  const VehicleParams& p = problem_->model->params();
+  LegProfile profile;
+  const double v0 = from.airspeed_mps, v1 = to.airspeed_mps;
+  addSpeedChange(v0, v1, from.z_m - kPositionSlack_m, from.z_m + kPositionSlack_m, profile);
+  // The speed change is flown level along an unknown heading: the rest of the leg is at least the direct
+  // distance less the speed change's length.
+  const double accel_dist = std::abs(v1 - v0) > 1e-6 ? 0.5 * (v0 + v1) * std::abs(v1 - v0) / p.accel_mps2 : 0.0;
+  const double horizontal =
+      std::max(0.0, std::hypot(to.x_m - from.x_m, to.y_m - from.y_m) - accel_dist - kPositionSlack_m);
+  const double vertical = std::max(0.0, std::abs(to.z_m - from.z_m) - kPositionSlack_m);
+  const double drag = dragLowerBound(v1, v1, std::min(from.z_m, to.z_m) - kPositionSlack_m,
+                                     std::max(from.z_m, to.z_m) + kPositionSlack_m, degToRad(to.bank_deg),
+                                     gamma_cap_rad_);
+  addStretch({v1, drag, std::hypot(horizontal, vertical), to.z_m - from.z_m - kPositionSlack_m, 0.0}, profile);
+  return profile;
+}
+
+LegProfile LegCostBound::profileFromState(const VehicleState& start, const Waypoint& to) const {
+  const VehicleParams& p = problem_->model->params();
+  const LegPlan plan = planner_.plan(start, to);
+  LegProfile profile;
+  if (!plan.ok()) {
+    profile.flyable = false;
+    return profile;
+  }
+  // The most favourable drive (the same as the simulator's unless a fault is still to come).
+  DriveConfig drive = start.drive;
+  drive.efficiency = eta_m_;
+  // Constant-power segments, flown exactly as planned: their energy is the power times the duration.
+  auto addExact = [&](const FlightSegment& seg) {
+    const FlightCondition fc{seg.start_speed_mps, seg.gamma_rad, seg.bank_rad, 0.0};
+    const AeroForces f = problem_->model->aero().forces(fc, seg.density_kgpm3, seg.kinematic_viscosity_m2ps);
+    const double thrust = std::max(0.0, f.drag_n + p.mass_kg * kGravity_mps2 * std::sin(seg.gamma_rad));
+    const double power = problem_->model->propulsion().demand(thrust, seg.start_speed_mps, drive).electrical_power_w;
+    profile.energy_j += power * seg.duration_s;
+    profile.powers.push_back({seg.duration_s, power});
+  };
+  Kinematics k = start.kinematics();
+  for (const FlightSegment& seg : plan.segments) {
+    if (seg.kind == SegmentKind::Accelerate) {
+      addSpeedChange(seg.start_speed_mps, seg.start_speed_mps + seg.accel_mps2 * seg.duration_s, k.z_m, k.z_m,
+                     profile);
+    } else if (seg.ends_at_target) {
+      // The simulator re-aims the last straight from where the turn really ended (the same closed-form
+      // kinematics as here) and flies it at the angle that meets the target.
+      const double len = std::hypot(to.x_m - k.x_m, to.y_m - k.y_m);
+      if (len > 1.0) {
+        FlightSegment last = seg;
+        last.gamma_rad = std::atan((to.z_m - k.z_m) / len);
+        last.duration_s = std::hypot(len, to.z_m - k.z_m) / seg.start_speed_mps;
+        addExact(last);
+      }
+    } else {
+      addExact(seg);
+    }
+    k = kinematicsAfter(seg, k, seg.duration_s);
+  }
+  return profile;
+}
+
+}  // namespace pdm

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Admissible lower bounds on what one leg costs (PLANNING.md section 5): the electrical energy drawn from
+// the pack, and the thermal weight int (R I_m^2 - h (T_fail - T_a)) dt of the monitored motor. Built from
+// the power equation at the most favourable drive, drag, propeller efficiency and voltage the leg can see,
+// never from a fitted guess. Borrows the problem (which must outlive it); immutable, thread-safe.
+#include <vector>
+
+#include "mission/replanning_problem.h"
+#include "sim/leg_planner.h"
+
+namespace pdm {
+
+struct LegCost {
+  double energy_j = 0.0;   // <= electrical energy the leg draws from the pack
+  double heat_j = 0.0;     // <= thermal weight of the leg; -infinity when no finite bound exists
+  bool flyable = true;     // false: the leg planner refuses the leg (stall, thrust) exactly as the simulator does
+};
+
+// The pieces of a leg bound that do not depend on the voltage bound, so that one profile serves every band.
+struct LegProfile {
+  struct Power {      // a stretch of known duration whose electrical power is at least power_lb_w
+    double duration_s, power_lb_w;
+  };
+  struct Stretch {    // a constant-speed stretch of unknown shape: length >= length_lb_m, climbing climb_m
+    double speed_mps, drag_lb_n, length_lb_m, climb_m, efficiency;
+  };
+  bool flyable = true;
+  double energy_j = 0.0;
+  std::vector<Power> powers;
+  std::vector<Stretch> stretches;
+};
+
+class LegCostBound {
+ public:
+  explicit LegCostBound(const ReplanningProblem& problem);
+
+  // Leg from waypoint `from`, arrived at at its airspeed with any heading, to `to`.
+  [[nodiscard]] LegProfile profileBetween(const Waypoint& from, const Waypoint& to) const;
+  // Leg from a predicted state, using the segments the simulator will fly from it (exact up to a margin).
+  [[nodiscard]] LegProfile profileFromState(const VehicleState& start, const Waypoint& to) const;
+  // The bounds of a profile when `max_voltage_v` bounds the terminal voltage over the leg (a larger value
+  // gives a smaller, still valid, heat bound).
+  [[nodiscard]] LegCost cost(const LegProfile& profile, double max_voltage_v) const;
+  [[nodiscard]] LegCost between(const Waypoint& from, const Waypoint& to, double max_voltage_v) const {
+    return cost(profileBetween(from, to), max_voltage_v);
+  }
+  [[nodiscard]] LegCost fromState(const VehicleState& start, const Waypoint& to, double max_voltage_v) const {
+    return cost(profileFromState(start, to), max_voltage_v);
+  }
+
+  // The motor whose heat is bounded (the one carrying the largest share of the current after any fault).
+  [[nodiscard]] int monitoredMotor() const { return motor_; }
+  // C_t (T_fail - T) of the monitored motor at a state (of the hotter one when both carry the same share).
+  [[nodiscard]] double heatCapacity(const VehicleState& s) const;
+
+  // Lower bound on the drag (N) at any speed in [v_lo, v_hi] and altitude in [z_lo, z_hi] (m above home),
+  // at bank up to `bank_rad` and flight-path angle up to `gamma_cap_rad` either way. Public for the tests.
+  [[nodiscard]] double dragLowerBound(double v_lo, double v_hi, double z_lo_m, double z_hi_m, double bank_rad,
+                                      double gamma_cap_rad) const;
+
+ private:
+  void addSpeedChange(double v0, double v1, double z_lo_m, double z_hi_m, LegProfile& profile) const;
+  void addStretch(const LegProfile::Stretch& s, LegProfile& profile) const;
+
+  const ReplanningProblem* problem_;
+  LegPlanner planner_;
+  double eta_m_ = 0.85;      // most favourable motor efficiency from now on
+  double share_ = 0.5;       // smallest share of the pack current the monitored motor can carry
+  int motor_ = 1;
+  double cooling_w_ = 0.0;   // h (T_fail - T_a): the most a motor below its limit can shed per second
+  double gamma_cap_rad_ = 0.0;
+};
+
+}  // namespace pdm

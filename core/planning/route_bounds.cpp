@@ -1,0 +1,237 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "planning/route_bounds.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "planning/fractional_knapsack.h"
+
+namespace pdm {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::size_t kVoltageBands = 8;
+constexpr int kHome = -2;   // position code of home among a node's successors
+
+// Smallest and second smallest of a row, with the position of the smallest.
+struct TwoBest {
+  double first = kInf, second = kInf;
+  int arg = -1;
+  void add(double v, int pos) {
+    if (v < first) {
+      second = first;
+      first = v;
+      arg = pos;
+    } else if (v < second) {
+      second = v;
+    }
+  }
+  [[nodiscard]] double without(int pos) const { return arg == pos ? second : first; }
+};
+
+}  // namespace
+
+// What the relaxation needs at one node, per unvisited waypoint (by position in `items`).
+struct RouteBounds::Weights {
+  std::vector<int> items;                       // waypoint indices
+  std::vector<double> e1, h1;                   // first leg from the node's state (inf: cannot be flown)
+  double e1_home = kInf, h1_home = kInf;
+  std::vector<double> e_in, h_in;               // min over the other unvisited waypoints of the static leg in
+  std::vector<TwoBest> e_out, h_out;            // over the other unvisited waypoints and home, static legs out
+  double e_home_in = kInf, h_home_in = kInf;    // min over the unvisited of the static leg home
+  std::vector<bool> reachable;                  // energy reachability from the node, shortest-path closed
+};
+
+RouteBounds::RouteBounds(std::shared_ptr<const ReplanningProblem> problem)
+    : problem_(std::move(problem)),
+      battery_(problem_->model->battery(), problem_->start.battery.q_b),
+      legs_(*problem_) {
+  const auto& wps = problem_->scenario.waypoints;
+  n_ = wps.size();
+  home_ = indexOf(problem_->home_id);
+  for (const Waypoint& w : wps) reward_.push_back(w.reward);
+
+  const double v_top = battery_.maxVoltage(problem_->start.battery.q_b);
+  const double v_low = std::min(v_top, battery_.maxVoltage(battery_.floorCharge()));
+  for (std::size_t k = 0; k < kVoltageBands; ++k)
+    band_voltage_.push_back(v_top - (v_top - v_low) * static_cast<double>(k) / (kVoltageBands - 1));
+
+  energy_.assign(n_ * n_, kInf);
+  heat_.assign(kVoltageBands, std::vector<double>(n_ * n_, kInf));
+  heat_bounded_.assign(kVoltageBands, true);
+  for (std::size_t i = 0; i < n_; ++i) {
+    for (std::size_t j = 0; j < n_; ++j) {
+      if (i == j) continue;
+      const LegProfile profile = legs_.profileBetween(wps[i], wps[j]);
+      for (std::size_t b = 0; b < kVoltageBands; ++b) {
+        const LegCost c = legs_.cost(profile, band_voltage_[b]);
+        if (b == 0) energy_[i * n_ + j] = c.energy_j;
+        heat_[b][i * n_ + j] = c.heat_j;
+        if (!std::isfinite(c.heat_j)) heat_bounded_[b] = false;
+      }
+    }
+  }
+  // Direct legs need not obey the triangle inequality (a speed change, a helix): close under shortest paths.
+  shortest_ = energy_;
+  for (std::size_t i = 0; i < n_; ++i) shortest_[i * n_ + i] = 0.0;
+  for (std::size_t k = 0; k < n_; ++k)
+    for (std::size_t i = 0; i < n_; ++i)
+      for (std::size_t j = 0; j < n_; ++j)
+        shortest_[i * n_ + j] = std::min(shortest_[i * n_ + j], shortest_[i * n_ + k] + shortest_[k * n_ + j]);
+}
+
+int RouteBounds::indexOf(int id) const {
+  const auto& wps = problem_->scenario.waypoints;
+  for (std::size_t i = 0; i < wps.size(); ++i)
+    if (wps[i].id == id) return static_cast<int>(i);
+  throw std::out_of_range("RouteBounds: no waypoint with id " + std::to_string(id));
+}
+
+std::size_t RouteBounds::bandFor(double max_voltage_v) const {
+  std::size_t b = 0;
+  while (b + 1 < band_voltage_.size() && band_voltage_[b + 1] >= max_voltage_v) ++b;
+  return b;
+}
+
+LegCost RouteBounds::firstLeg(const VehicleState& s, int to_id) const {
+  return legs_.fromState(s, problem_->waypoint(to_id), battery_.maxVoltage(s.battery.q_b));
+}
+
+LegCost RouteBounds::staticLeg(int from_id, int to_id, const VehicleState& s) const {
+  const std::size_t i = indexOf(from_id), j = indexOf(to_id);
+  const std::size_t b = bandFor(battery_.maxVoltage(s.battery.q_b));
+  return {energy_[i * n_ + j], heat_[b][i * n_ + j], true};
+}
+
+// Every completion flies one leg into each waypoint it visits and one into home, and one leg out of the
+// node and out of each waypoint. So the completion's energy is at least (In) the sum of the cheapest legs
+// in, (Out) the sum of the cheapest legs out, or (Half) the mean of both; likewise for the thermal weight.
+// For each, a fractional knapsack on a non-negative combination of the two budgets bounds the reward;
+// every one of them is admissible, so the smallest is taken. `skip` < 0: the node itself; otherwise the
+// child whose next waypoint is items[skip], before its leg is flown (its budgets already reduced).
+double RouteBounds::relaxation(const Weights& w, int skip, double energy_cap, double heat_cap, bool use_heat) const {
+  const bool node = skip < 0;
+  const std::size_t m = w.items.size();
+  std::vector<double> ein(m), eout(m), hin(m), hout(m);
+  std::vector<bool> ok(m, false);
+  for (std::size_t i = 0; i < m; ++i) {
+    if (static_cast<int>(i) == skip) continue;
+    ein[i] = node ? std::min(w.e1[i], w.e_in[i]) : w.e_in[i];
+    hin[i] = node ? std::min(w.h1[i], w.h_in[i]) : w.h_in[i];
+    eout[i] = node ? w.e_out[i].first : w.e_out[i].without(skip);
+    hout[i] = node ? w.h_out[i].first : w.h_out[i].without(skip);
+    const std::size_t k = static_cast<std::size_t>(w.items[i]);
+    const bool reach =
+        node ? w.reachable[i]
+             : shortest_[static_cast<std::size_t>(w.items[skip]) * n_ + k] + shortest_[k * n_ + home_] <= energy_cap;
+    ok[i] = reach && std::isfinite(ein[i]) && std::isfinite(eout[i]);
+  }
+  double e_home = node ? std::min(w.e1_home, w.e_home_in) : w.e_home_in;
+  double h_home = node ? std::min(w.h1_home, w.h_home_in) : w.h_home_in;
+  double e_cur = kInf, h_cur = kInf;
+  if (node) {
+    e_cur = w.e1_home;
+    h_cur = w.h1_home;
+    for (std::size_t i = 0; i < m; ++i) {
+      e_cur = std::min(e_cur, w.e1[i]);
+      h_cur = std::min(h_cur, w.h1[i]);
+    }
+  } else {
+    e_cur = w.e_out[skip].first;
+    h_cur = w.h_out[skip].first;
+  }
+
+  const double lambdas_heat[] = {1.0, 0.75, 0.5, 0.25, 0.0};
+  const double lambdas_plain[] = {1.0};
+  const std::size_t n_lambda = use_heat ? 5 : 1;
+  const double* lambdas = use_heat ? lambdas_heat : lambdas_plain;
+  double best = kInf;
+  std::vector<KnapsackItem> items;
+  items.reserve(m);
+  for (int variant = 0; variant < 3; ++variant) {
+    auto pick = [variant](double in, double out) { return variant == 0 ? in : variant == 1 ? out : 0.5 * (in + out); };
+    const double ce = energy_cap - pick(e_home, e_cur);
+    const double ch = heat_cap - pick(h_home, h_cur);
+    if (ce < 0.0 || (use_heat && ch < 0.0)) return -kInf;   // not even the cheapest way home fits
+    for (std::size_t l = 0; l < n_lambda; ++l) {
+      const double lambda = lambdas[l];
+      items.clear();
+      for (std::size_t i = 0; i < m; ++i) {
+        if (!ok[i]) continue;
+        double weight = lambda * pick(ein[i], eout[i]) / std::max(ce, 1e-9);
+        if (lambda < 1.0) weight += (1.0 - lambda) * pick(hin[i], hout[i]) / std::max(ch, 1e-9);
+        items.push_back({reward_[static_cast<std::size_t>(w.items[i])], weight});
+      }
+      best = std::min(best, fractionalKnapsack(items, 1.0));
+      if (best == -kInf) return best;
+    }
+  }
+  return best;
+}
+
+RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s, const std::vector<int>& unvisited) const {
+  const double energy_cap = energyBudget(s);
+  const double heat_cap = heatBudget(s);
+  const double v_max = battery_.maxVoltage(s.battery.q_b);
+  const std::size_t band = bandFor(v_max);
+  const std::vector<double>& heat = heat_[band];
+  const auto& wps = problem_->scenario.waypoints;
+
+  Weights w;
+  const std::size_t m = unvisited.size();
+  for (int id : unvisited) w.items.push_back(indexOf(id));
+  bool use_heat = heat_bounded_[band] && std::isfinite(heat_cap);
+  auto first = [&](std::size_t idx, double& e, double& h) {
+    const LegCost c = legs_.fromState(s, wps[idx], v_max);
+    e = c.flyable ? c.energy_j : kInf;
+    h = c.flyable ? c.heat_j : kInf;
+    if (c.flyable && !std::isfinite(c.heat_j)) use_heat = false;
+  };
+  w.e1.resize(m);
+  w.h1.resize(m);
+  for (std::size_t i = 0; i < m; ++i) first(static_cast<std::size_t>(w.items[i]), w.e1[i], w.h1[i]);
+  first(static_cast<std::size_t>(home_), w.e1_home, w.h1_home);
+
+  w.e_in.assign(m, kInf);
+  w.h_in.assign(m, kInf);
+  w.e_out.assign(m, {});
+  w.h_out.assign(m, {});
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t a = static_cast<std::size_t>(w.items[i]);
+    for (std::size_t j = 0; j < m; ++j) {
+      if (i == j) continue;
+      const std::size_t b = static_cast<std::size_t>(w.items[j]);
+      w.e_in[i] = std::min(w.e_in[i], energy_[b * n_ + a]);
+      w.h_in[i] = std::min(w.h_in[i], heat[b * n_ + a]);
+      w.e_out[i].add(energy_[a * n_ + b], static_cast<int>(j));
+      w.h_out[i].add(heat[a * n_ + b], static_cast<int>(j));
+    }
+    w.e_out[i].add(energy_[a * n_ + home_], kHome);
+    w.h_out[i].add(heat[a * n_ + home_], kHome);
+    w.e_home_in = std::min(w.e_home_in, energy_[a * n_ + home_]);
+    w.h_home_in = std::min(w.h_home_in, heat[a * n_ + home_]);
+  }
+  w.reachable.assign(m, false);
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t a = static_cast<std::size_t>(w.items[i]);
+    double to = kInf;
+    for (std::size_t j = 0; j < m; ++j) to = std::min(to, w.e1[j] + shortest_[static_cast<std::size_t>(w.items[j]) * n_ + a]);
+    w.reachable[i] = to + shortest_[a * n_ + home_] <= energy_cap;
+  }
+
+  NodeBounds out;
+  out.home_reachable = std::isfinite(w.e1_home) && w.e1_home <= energy_cap && (!use_heat || w.h1_home <= heat_cap);
+  out.upper_bound = s.reward + relaxation(w, -1, energy_cap, heat_cap, use_heat);
+  out.child_bound.assign(m, -kInf);
+  for (std::size_t i = 0; i < m; ++i) {
+    if (!std::isfinite(w.e1[i]) || w.e1[i] > energy_cap || (use_heat && w.h1[i] > heat_cap)) continue;
+    const double r = reward_[static_cast<std::size_t>(w.items[i])];
+    out.child_bound[i] = s.reward + r +
+                         relaxation(w, static_cast<int>(i), energy_cap - w.e1[i], heat_cap - w.h1[i], use_heat);
+  }
+  return out;
+}
+
+}  // namespace pdm

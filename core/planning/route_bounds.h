@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Admissible upper bounds on the reward a search node can still reach (PLANNING.md section 5): the node's
+// reward plus a fractional knapsack over the unvisited waypoints, whose weights are lower bounds on the
+// energy and thermal weight of the leg into (or out of) each one, against the battery's energy budget and the
+// motor's thermal capacity; plus energy reachability closed under shortest paths. Static leg bounds are
+// tabulated once. Shares the problem (shared_ptr<const>); immutable after construction, thread-safe.
+#include <memory>
+#include <vector>
+
+#include "mission/replanning_problem.h"
+#include "planning/battery_energy_budget.h"
+#include "planning/leg_cost_bound.h"
+
+namespace pdm {
+
+class RouteBounds {
+ public:
+  explicit RouteBounds(std::shared_ptr<const ReplanningProblem> problem);
+
+  struct NodeBounds {
+    // >= the reward of every feasible route through the node (its own reward included); -inf: none exists.
+    double upper_bound = 0.0;
+    // False when the node's direct return home certainly fails (so it need not be simulated).
+    bool home_reachable = true;
+    // Per entry of `unvisited`: >= the reward of every feasible route whose next waypoint is that one,
+    // before its leg is flown; -inf when that leg cannot be flown or cannot be afforded.
+    std::vector<double> child_bound;
+  };
+  // `unvisited`: candidate ids not yet reached (home excluded) from the node's end state `state`.
+  [[nodiscard]] NodeBounds evaluate(const VehicleState& state, const std::vector<int>& unvisited) const;
+
+  // The pieces, for tests: budgets at a state, and the leg bounds the relaxation uses.
+  [[nodiscard]] double energyBudget(const VehicleState& s) const { return battery_.energyAbove(s.battery.q_b); }
+  [[nodiscard]] double heatBudget(const VehicleState& s) const { return legs_.heatCapacity(s); }
+  [[nodiscard]] LegCost firstLeg(const VehicleState& s, int to_id) const;
+  // Static leg between waypoints, with the heat bound of the voltage band that covers state `s`.
+  [[nodiscard]] LegCost staticLeg(int from_id, int to_id, const VehicleState& s) const;
+  [[nodiscard]] const LegCostBound& legBounds() const { return legs_; }
+
+ private:
+  struct Weights;   // per-node in/out weights (route_bounds.cpp)
+  [[nodiscard]] int indexOf(int id) const;
+  [[nodiscard]] std::size_t bandFor(double max_voltage_v) const;
+  [[nodiscard]] double relaxation(const Weights& w, int skip, double energy_cap, double heat_cap,
+                                  bool use_heat) const;
+
+  std::shared_ptr<const ReplanningProblem> problem_;
+  BatteryEnergyBudget battery_;
+  LegCostBound legs_;
+  std::size_t n_ = 0;               // waypoints, indexed as in scenario.waypoints
+  int home_ = 0;                    // index of home
+  std::vector<double> reward_;
+  std::vector<double> band_voltage_;             // descending upper bounds on the terminal voltage
+  std::vector<double> energy_;                   // n x n: static leg energy bounds (J)
+  std::vector<std::vector<double>> heat_;        // per band, n x n: static leg heat bounds (J)
+  std::vector<bool> heat_bounded_;               // per band: every static heat bound finite
+  std::vector<double> shortest_;                 // n x n: energy bounds closed under shortest paths
+};
+
+}  // namespace pdm

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// First-improvement hill climbing on one feasible route, every move flown through the RouteArchive (so each
+// distinct route costs one simulator call, its shared prefix no legs). Moves that raise the reward come
+// first: insert an unvisited waypoint, or remove one and insert a better one; when none works, reorderings
+// of the same waypoints (or-opt, swap, 2-opt) that raise the margin make room for the next insertion. Only
+// moves that a flight-time estimate (3-D distance over the leg's commanded airspeed) finds promising are
+// flown: few insertion places per waypoint, no detour that would use more budget than the route has, and
+// none that an admissible bound at its first changed waypoint rules out. Borrows its inputs; not
+// thread-safe.
+#include <functional>
+#include <utility>
+#include <vector>
+
+#include "mission/replanning_problem.h"
+#include "planning/flight_time_estimate.h"
+#include "planning/route_archive.h"
+
+namespace pdm {
+
+class RouteLocalSearch {
+ public:
+  // An upper bound on the reward of every feasible route that starts with `prefix` and then flies to `next`
+  // (+inf when unknown); -inf when no such route gets home.
+  using ChildBound = std::function<double(const std::vector<int>& prefix, int next)>;
+
+  // Borrows its arguments for its lifetime; `bound` may be empty.
+  RouteLocalSearch(RouteArchive& archive, const ReplanningProblem& problem, const FlightTimeEstimate& times,
+                   ChildBound bound = {});
+
+  // The local optimum reached from `route` (feasible, ending at home), or the best route so far when the
+  // search must stop.
+  std::vector<int> improve(const std::vector<int>& route);
+  [[nodiscard]] bool stopped() const { return stopped_; }
+  [[nodiscard]] long acceptedMoves() const { return accepted_; }
+
+ private:
+  struct Current {
+    std::vector<int> body;   // the route without the final home
+    double reward = 0.0;
+    double margin = 0.0;
+    double time_s = 0.0;     // estimated flight time of body + home
+  };
+
+  bool insertMove(Current& cur);
+  bool replaceMove(Current& cur);
+  bool reorderMove(Current& cur);
+  // Flies `body` + home and takes it when it is feasible and better: more reward, or (when `same_reward`)
+  // the same reward and a margin larger by kMarginStep.
+  bool tryMove(Current& cur, const std::vector<int>& body, bool same_reward);
+  // Whether a change of the estimated flight time by `extra_s` may still leave a feasible route, assuming
+  // the margin is used at the route's average rate.
+  [[nodiscard]] bool affordable(const Current& cur, double extra_s) const;
+  // Insertion places for `id` in `body`, cheapest detour first, with their extra time.
+  [[nodiscard]] std::vector<std::pair<std::size_t, double>> insertionPlaces(const std::vector<int>& body, int id) const;
+  [[nodiscard]] double reward(int id) const;
+  [[nodiscard]] std::vector<int> unvisited(const std::vector<int>& body) const;
+
+  RouteArchive& archive_;
+  const ReplanningProblem& problem_;
+  const FlightTimeEstimate& times_;
+  ChildBound bound_;
+  bool stopped_ = false;
+  long accepted_ = 0;
+};
+
+}  // namespace pdm

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `pdm generate` end to end: a valid, reproducible file on success; exit 2 on bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "run_pdm.h"
+
+namespace pdm {
+namespace {
+
+using test::readWholeFile;
+using test::runPdm;
+
+std::filesystem::path tempFile(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("pdm_generate_" + std::to_string(::getpid()) + "_" + name);
+}
+
+}  // namespace
+
+TEST(GenerateCli, WritesAValidScenarioAndTheSameFileForTheSameSeed) {
+  const auto a = tempFile("a.json"), b = tempFile("b.json");
+  const auto r = runPdm("generate --waypoints 12 --seed 5 -o \"" + a.string() + "\"");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(runPdm("generate --waypoints 12 --seed 5 -o \"" + b.string() + "\"").exit_code, 0);
+  EXPECT_EQ(readWholeFile(a), readWholeFile(b));
+  const auto v = runPdm("validate \"" + a.string() + "\"");
+  EXPECT_EQ(v.exit_code, 0) << v.err;
+  EXPECT_NE(v.out.find("valid (12 waypoints, vehicle edge540)"), std::string::npos) << v.out;
+  EXPECT_NE(readWholeFile(a).find("pdm generate --waypoints 12 --seed 5"), std::string::npos);
+  ASSERT_EQ(runPdm("generate --waypoints 12 --seed 6 -o \"" + b.string() + "\"").exit_code, 0);
+  EXPECT_NE(readWholeFile(a), readWholeFile(b));
+  std::filesystem::remove(a);
+  std::filesystem::remove(b);
+}
+
+TEST(GenerateCli, BadInputExitsTwoAndWritesNothing) {
+  const auto out = tempFile("bad.json");
+  for (const char* args : {"--waypoints 1 --seed 1", "--waypoints 201 --seed 1", "--waypoints x --seed 1",
+                           "--waypoints 10 --seed -3", "--waypoints 10 --seed 1.5", "--seed 1"}) {
+    const auto r = runPdm(std::string("generate ") + args + " -o \"" + out.string() + "\"");
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_FALSE(r.err.empty()) << args;
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
+  }
+  const auto r = runPdm("generate --waypoints 10 --seed 1 -o /nonexistent-dir/x.json");
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+}  // namespace pdm

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Brute force for the planner tests: every permutation of every subset of the candidates is flown (prefix
+// + home, with the evaluator's prefix cache), and the best feasible reward reachable from every prefix is
+// recorded. Exponential: only for scenarios of a handful of waypoints.
+#include <algorithm>
+#include <functional>
+#include <limits>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "mission/replanning_problem.h"
+#include "sim/route_evaluator.h"
+
+namespace pdm::test {
+
+struct BruteForceResult {
+  double best_reward = -std::numeric_limits<double>::infinity();
+  std::vector<int> best_route;
+  // prefix -> the best reward of a feasible route that starts with it (-inf: none).
+  std::map<std::vector<int>, double> best_from;
+  long routes = 0;
+};
+
+inline BruteForceResult bruteForce(const std::shared_ptr<const ReplanningProblem>& problem) {
+  RouteEvaluator ev(problem);
+  BruteForceResult out;
+  std::vector<int> prefix;
+  std::function<double()> visit = [&]() {
+    std::vector<int> route = prefix;
+    route.push_back(problem->home_id);
+    const Evaluation e = ev.evaluate(route);
+    ++out.routes;
+    double best = e.feasible ? e.reward : -std::numeric_limits<double>::infinity();
+    if (e.feasible && e.reward > out.best_reward) {
+      out.best_reward = e.reward;
+      out.best_route = route;
+    }
+    for (int id : problem->candidates) {
+      if (std::find(prefix.begin(), prefix.end(), id) != prefix.end()) continue;
+      prefix.push_back(id);
+      best = std::max(best, visit());
+      prefix.pop_back();
+    }
+    out.best_from[prefix] = best;
+    return best;
+  };
+  visit();
+  return out;
+}
+
+}  // namespace pdm::test

@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The exact planner against brute force and the exact backtracking planner: the same optimum on random
+// small scenarios and on the paper's, with fewer legs integrated, and anytime behaviour when stopped.
+#include "planning/exact_planner.h"
+
+#include <gtest/gtest.h>
+
+#include "brute_force.h"
+#include "planning/backtracking_planner.h"
+#include "small_problems.h"
+
+namespace pdm {
+namespace {
+
+PlanResult solveWith(Planner&& planner, const std::shared_ptr<const ReplanningProblem>& problem,
+                     const StopCondition& stop = {}) {
+  return planner.solve(problem, stop, nullptr);
+}
+
+// The route a planner returns must really earn its reward.
+void expectFlies(const std::shared_ptr<const ReplanningProblem>& problem, const PlanResult& r) {
+  ASSERT_TRUE(r.has_solution);
+  RouteEvaluator ev(problem);
+  const Evaluation e = ev.evaluate(r.best_route);
+  EXPECT_TRUE(e.feasible) << failureReasonName(e.failure);
+  EXPECT_DOUBLE_EQ(e.reward, r.best_reward);
+}
+
+}  // namespace
+
+TEST(ExactPlanner, MatchesBruteForceAndBacktrackingOnRandomSmallScenarios) {
+  std::vector<test::NamedProblem> problems = test::smallProblems();
+  for (const auto& [n, seed] : {std::pair{5, 11}, {6, 13}, {7, 15}, {7, 16}})
+    problems.push_back({"random " + std::to_string(n) + " wp seed " + std::to_string(seed),
+                        buildReplanningProblem(test::randomScenario(n, seed))});
+  int solved = 0;
+  for (const auto& [label, problem] : problems) {
+    SCOPED_TRACE(label);
+    const test::BruteForceResult brute = test::bruteForce(problem);
+    const PlanResult exact = solveWith(ExactPlanner(), problem);
+    const PlanResult unbounded = solveWith(ExactPlanner(ExactPlanner::Bound::None), problem);
+    const PlanResult bt = solveWith(BacktrackingPlanner(BacktrackingPlanner::Pruning::OnPrefixFailure), problem);
+    ASSERT_EQ(bt.has_solution, std::isfinite(brute.best_reward));
+    ASSERT_EQ(exact.has_solution, bt.has_solution);
+    if (!exact.has_solution) {
+      EXPECT_EQ(exact.status, PlanStatus::Infeasible);
+      continue;
+    }
+    ++solved;
+    EXPECT_EQ(exact.status, PlanStatus::Optimal);
+    EXPECT_DOUBLE_EQ(exact.best_reward, brute.best_reward);
+    EXPECT_DOUBLE_EQ(bt.best_reward, brute.best_reward);
+    EXPECT_DOUBLE_EQ(unbounded.best_reward, brute.best_reward);
+    expectFlies(problem, exact);
+    EXPECT_LE(exact.counters.legs, unbounded.counters.legs);
+    EXPECT_LE(exact.counters.legs, bt.counters.legs);
+  }
+  EXPECT_GE(solved, 10);
+}
+
+TEST(ExactPlanner, MatchesBacktrackingOnThePaperScenariosWithFewerLegs) {
+  for (const char* name : {"paper-07wp", "paper-08wp"}) {
+    SCOPED_TRACE(name);
+    const auto problem = buildReplanningProblem(test::bundledScenario(name));
+    const PlanResult exact = solveWith(ExactPlanner(), problem);
+    const PlanResult bt = solveWith(BacktrackingPlanner(BacktrackingPlanner::Pruning::OnPrefixFailure), problem);
+    ASSERT_TRUE(bt.has_solution);
+    EXPECT_EQ(exact.status, PlanStatus::Optimal);
+    EXPECT_DOUBLE_EQ(exact.best_reward, bt.best_reward);
+    expectFlies(problem, exact);
+    if (std::string(name) == "paper-08wp") {
+      EXPECT_LT(exact.counters.legs, bt.counters.legs);
+      EXPECT_LT(exact.counters.calls, bt.counters.calls);
+    }
+  }
+}
+
+TEST(ExactPlanner, StoppedEarlyReturnsTheBestFeasibleRouteSoFar) {
+  const auto problem = buildReplanningProblem(test::bundledScenario("paper-08wp"));
+  const PlanResult full = solveWith(ExactPlanner(), problem);
+  ASSERT_TRUE(full.has_solution);
+  ASSERT_GT(full.counters.legs, 4);
+  const PlanResult cut = solveWith(ExactPlanner(), problem, StopCondition::maxLegs(full.counters.legs / 2));
+  EXPECT_EQ(cut.status, PlanStatus::Stopped);
+  EXPECT_LE(cut.counters.legs, full.counters.legs / 2 + 2);   // stops within a leg or two of the budget
+  if (cut.has_solution) {
+    expectFlies(problem, cut);
+    EXPECT_LE(cut.best_reward, full.best_reward);
+  }
+  // The history of improvements rises strictly and ends at the optimum.
+  ASSERT_FALSE(full.history.empty());
+  for (std::size_t i = 1; i < full.history.size(); ++i)
+    EXPECT_GT(full.history[i].best_reward, full.history[i - 1].best_reward);
+  EXPECT_DOUBLE_EQ(full.history.back().best_reward, full.best_reward);
+}
+
+TEST(ExactPlanner, IsRegisteredAsTheDefaultExactPlanner) {
+  const PlannerRegistry registry = makePlannerRegistry();
+  const PlannerInfo* info = registry.find("exact");
+  ASSERT_NE(info, nullptr);
+  EXPECT_TRUE(info->exact);
+  EXPECT_TRUE(info->anytime);
+  EXPECT_EQ(registry.default_planner, "exact");
+  PlannerParams params = registry.paramsFor("exact");
+  EXPECT_EQ(params.getChoice("bound"), "full");
+  EXPECT_FALSE(params.set("bound", "none").has_value());
+  EXPECT_TRUE(params.set("bound", "sometimes").has_value());
+  EXPECT_EQ(registry.create("exact", params)->name(), "exact");
+}
+
+}  // namespace pdm

@@ -1,0 +1,176 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The assembled station, offscreen: the main views render what they must (the chosen route in its colour
+// on the map, the 70 C line on the temperature plot), a bad file is refused and the document stays, files
+// round-trip, autosave writes a loadable recovery file, settings persist.
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "autosave_manager.h"
+#include "curve_panel.h"
+#include "file_controller.h"
+#include "main_window.h"
+#include "map_view.h"
+#include "mission_presenter.h"
+#include "plan_request.h"
+#include "planner_panel.h"
+#include "station_settings.h"
+#include "time_series_plot.h"
+#include "widget_test_support.h"
+
+using namespace pdm::station;
+
+class StationTest : public QObject {
+  Q_OBJECT
+
+  QString scenarioPath(const char* name) const { return QStringLiteral(PDM_SOURCE_DIR "/scenarios/") + name; }
+
+  void openAndPlan(MainWindow& w) {
+    QVERIFY(w.files()->openFile(scenarioPath("paper-10wp.json")));
+    w.presenter()->refreshBaselineNow();
+    pdm::gui::PlanRequest request = w.plannerPanel()->request();
+    request.planner = "exact";
+    request.time_limit_s = 0;
+    const auto outcome = w.presenter()->planNow(request);
+    QVERIFY(outcome->ok());
+    QVERIFY(outcome->result.has_solution);
+    w.resize(1400, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+  }
+
+ private slots:
+  void mapViewShowsTheChosenRouteInItsColour() {
+    MainWindow w(MainWindow::Options{.interactive = false});
+    openAndPlan(w);
+    w.showTab(MainWindow::kMapTab);
+    QCoreApplication::processEvents();
+    const QImage image = w.grab().toImage();
+    pdm::test::keepScreenshot(image, "station_map");
+    const pdm::gui::MapView* map = w.mapView();
+    const auto& scene = map->scene();
+    QVERIFY(scene.fault_point.has_value());
+    QCOMPARE(scene.chosen_route, w.presenter()->outcome()->result.best_route);
+    const QVector<QPointF> route = scene.routeAfterFault(scene.chosen_route);
+    int hits = 0, tries = 0;
+    for (int leg = 1; leg < route.size(); ++leg)
+      for (double f : {0.3, 0.6}) {
+        const QPointF p = map->toScreen(route[leg - 1].x() + (route[leg].x() - route[leg - 1].x()) * f,
+                                        route[leg - 1].y() + (route[leg].y() - route[leg - 1].y()) * f);
+        ++tries;
+        hits += pdm::test::hasColourNear(image, map->mapTo(&w, p.toPoint()), scene.chosen_color) ? 1 : 0;
+      }
+    QVERIFY2(hits >= tries - 1, qPrintable(QString("%1 of %2 route points in the route's colour").arg(hits).arg(tries)));
+    // Every waypoint is on screen as a filled marker.
+    for (const pdm::Waypoint& wp : scene.waypoints)
+      QVERIFY(map->rect().contains(map->toScreen(wp.x_m, wp.y_m).toPoint()));
+  }
+
+  void curvesViewShowsTheMotorLimitLine() {
+    MainWindow w(MainWindow::Options{.interactive = false});
+    openAndPlan(w);
+    w.showTab(MainWindow::kCurvesTab);
+    QCoreApplication::processEvents();
+    pdm::gui::TimeSeriesPlot* temps = w.curvePanel()->plot(pdm::gui::CurvePanel::kTemperaturePlot);
+    temps->replotNow();
+    QVERIFY(temps->seriesCount() >= 3);
+    const QImage image = w.grab().toImage();
+    pdm::test::keepScreenshot(image, "station_curves");
+    const QPoint left = temps->mapTo(&w, temps->toPixel(50, 70).toPoint());
+    const QPoint right = temps->mapTo(&w, temps->toPixel(700, 70).toPoint());
+    const double coverage = pdm::test::rowCoverage(image, left.y(), left.x(), right.x(), QColor(214, 39, 40));
+    QVERIFY2(coverage > 0.3, qPrintable(QString("70 C line covers %1 of its row").arg(coverage)));
+  }
+
+  void badFileIsRefusedAndTheDocumentStays() {
+    MainWindow w(MainWindow::Options{.interactive = false});
+    QVERIFY(w.files()->openFile(scenarioPath("paper-07wp.json")));
+    const pdm::Scenario before = w.document()->scenario();
+    QTemporaryDir dir;
+    const QString bad = dir.filePath("bad.json");
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"({"fileType": "pdm-scenario", "version": 1, "name": "x", "vehicle": "edge540",
+               "waypoints": [{"id": 1, "x_m": 0, "y_m": 0, "z_m": 0, "bank_deg": 80}],
+               "initial_route": [1, 7, 1]})");
+    f.close();
+    QSignalSpy failed(w.files(), &FileController::loadFailed);
+    QVERIFY(!w.files()->openFile(bad));
+    QCOMPARE(failed.count(), 1);
+    const QStringList problems = failed[0][1].toStringList();
+    QVERIFY(problems.size() >= 2);
+    QVERIFY(problems.join("\n").contains("/waypoints/0/bank_deg"));
+    QCOMPARE(w.document()->scenario(), before);
+    QVERIFY(w.document()->filePath().endsWith("paper-07wp.json"));
+  }
+
+  void saveWritesAFileThatOpensToTheSameMission() {
+    MainWindow w(MainWindow::Options{.interactive = false});
+    QVERIFY(w.files()->openFile(scenarioPath("paper-08wp.json")));
+    w.edits()->addWaypoint(-800, 2500);
+    QVERIFY(w.document()->isModified());
+    QVERIFY(w.isWindowModified());
+    QTemporaryDir dir;
+    const QString path = dir.filePath("saved.json");
+    QVERIFY(w.files()->saveTo(path));
+    QVERIFY(!w.document()->isModified());
+    const pdm::Scenario saved = w.document()->scenario();
+    QVERIFY(w.files()->openFile(path));
+    QCOMPARE(w.document()->scenario(), saved);
+    QCOMPARE(w.document()->filePath(), QFileInfo(path).absoluteFilePath());
+  }
+
+  void autosaveWritesALoadableRecoveryFile() {
+    Document doc;
+    doc.reset(pdm::test::loadBundled("paper-09wp.json"), "/somewhere/paper-09wp.json");
+    QString written;
+    {
+      AutosaveManager autosave(&doc);
+      QVERIFY(!autosave.saveNow());   // nothing to recover yet
+      pdm::Waypoint w = doc.scenario().waypoints[2];
+      w.reward = 99;
+      doc.setWaypoint(w);
+      doc.reset(doc.scenario(), doc.filePath(), true);
+      QVERIFY(autosave.saveNow());
+      written = autosave.filePath();
+      const auto loaded = pdm::loadScenarioFile(written.toStdString());
+      QVERIFY(loaded.ok());
+      QCOMPARE(loaded.scenario->waypoints[2].reward, 99.0);
+      // A running station's own file is not offered for recovery.
+      for (const auto& r : AutosaveManager::recoverable()) QVERIFY(r.autosave_path != written);
+    }
+    QVERIFY(!QFile::exists(written));   // a clean exit leaves nothing behind
+  }
+
+  void settingsArePersisted() {
+    StationSettings s;
+    s.default_planner = "bt";
+    s.curve_dt_s = 2.5;
+    s.units = {pdm::gui::UnitSystem::Aviation};
+    s.autosave_interval_s = 30;
+    QTemporaryDir dir;
+    {
+      QSettings store(dir.filePath("s.ini"), QSettings::IniFormat);
+      s.save(store);
+    }
+    QSettings store(dir.filePath("s.ini"), QSettings::IniFormat);
+    QCOMPARE(StationSettings::load(store), s);
+  }
+
+  void editingTheMissionMakesThePlanStale() {
+    MainWindow w(MainWindow::Options{.interactive = false});
+    openAndPlan(w);
+    QVERIFY(w.presenter()->outcome());
+    QVERIFY(!w.mapView()->scene().chosen_route.empty());
+    w.edits()->moveWaypoint(9, 1300, 6000);
+    QVERIFY(!w.presenter()->outcome());
+    QVERIFY(w.mapView()->scene().chosen_route.empty());
+    w.document()->undoStack()->undo();
+    QCOMPARE(w.mapView()->scene().find(9)->x_m, 1200.0);
+  }
+};
+
+PDM_WIDGET_TEST_MAIN(StationTest)
+#include "station_test.moc"

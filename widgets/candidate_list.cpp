@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "candidate_list.h"
+
+#include <QHeaderView>
+#include <QPixmap>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <algorithm>
+
+#include "route_palette.h"
+
+namespace pdm::gui {
+namespace {
+
+enum Column { kRoute, kReward, kOutcome, kEnergy, kHealth, kMotorTemp, kDuration, kColumns };
+
+QString routeText(const std::vector<int>& route) {
+  QStringList ids;
+  for (int id : route) ids << QString::number(id);
+  return ids.join(QStringLiteral(" → "));
+}
+
+QTableWidgetItem* number(double v, int decimals) {
+  auto* item = new QTableWidgetItem(QString::number(v, 'f', decimals));
+  item->setData(Qt::UserRole, v);
+  item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  return item;
+}
+
+QIcon swatch(const QColor& c) {
+  QPixmap pm(14, 14);
+  pm.fill(c);
+  return QIcon(pm);
+}
+
+}  // namespace
+
+CandidateList::CandidateList(QWidget* parent) : QWidget(parent), table_(new QTableWidget(this)) {
+  table_->setObjectName("candidateTable");
+  table_->setColumnCount(kColumns);
+  table_->setHorizontalHeaderLabels({tr("Route after the fault"), tr("Reward"), tr("Outcome"), tr("Energy end"),
+                                     tr("Health end"), tr("Max motor °C"), tr("Duration (s)")});
+  table_->horizontalHeaderItem(kReward)->setToolTip(tr("Reward of the whole mission, including waypoints reached before the fault"));
+  table_->horizontalHeaderItem(kEnergy)->setToolTip(tr("Energy index h_e at landing (or failure)"));
+  table_->horizontalHeaderItem(kHealth)->setToolTip(tr("Health index h_h at landing (or failure)"));
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->verticalHeader()->setDefaultSectionSize(22);
+  table_->horizontalHeader()->setSectionResizeMode(kRoute, QHeaderView::Stretch);
+  for (int c = kReward; c < kColumns; ++c) table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+  table_->setToolTip(tr("Select one or more routes (Ctrl/Shift) to compare them on the map and in the curves"));
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(table_);
+  connect(table_, &QTableWidget::itemSelectionChanged, this, [this] { emit selectionChanged(selectedRows()); });
+}
+
+void CandidateList::setCandidates(const std::optional<Candidate>& initial, const std::vector<Candidate>& ranked) {
+  const QSignalBlocker block(table_);
+  initial_ = initial;
+  ranked_ = ranked;
+  table_->clearContents();
+  table_->setRowCount(static_cast<int>(ranked_.size()) + 1);
+  QStringList labels;
+  for (int row = 0; row < table_->rowCount(); ++row) {
+    const Candidate* c = candidateAt(row);
+    labels << (row == kInitialRouteRow ? tr("initial") : QString::number(row));
+    if (!c) {
+      auto* item = new QTableWidgetItem(tr("initial route: predicting..."));
+      item->setFlags(Qt::NoItemFlags);
+      table_->setItem(row, kRoute, item);
+      continue;
+    }
+    auto* route = new QTableWidgetItem(swatch(routeColor(row)), routeText(c->route));
+    if (row == kInitialRouteRow) route->setToolTip(tr("The initial route flown on with the fault, for comparison"));
+    table_->setItem(row, kRoute, route);
+    table_->setItem(row, kReward, number(c->reward, 0));
+    const QString outcome = c->feasible ? tr("home")
+                                        : tr("%1 at %2 s").arg(QString::fromUtf8(failureReasonName(c->failure).data()))
+                                              .arg(c->failure_time_s, 0, 'f', 0);
+    auto* outcome_item = new QTableWidgetItem(outcome);
+    if (!c->feasible) outcome_item->setForeground(QColor(190, 30, 30));
+    table_->setItem(row, kOutcome, outcome_item);
+    table_->setItem(row, kEnergy, number(c->energy_index_end, 3));
+    table_->setItem(row, kHealth, number(c->health_index_end, 3));
+    table_->setItem(row, kMotorTemp, number(c->max_motor_temp_c, 1));
+    table_->setItem(row, kDuration, number(c->duration_s, 0));
+  }
+  table_->setVerticalHeaderLabels(labels);
+}
+
+void CandidateList::clear() { setCandidates(std::nullopt, {}); }
+
+int CandidateList::rowCount() const { return table_->rowCount(); }
+
+const Candidate* CandidateList::candidateAt(int row) const {
+  if (row == kInitialRouteRow) return initial_ ? &*initial_ : nullptr;
+  if (row < 1 || row > static_cast<int>(ranked_.size())) return nullptr;
+  return &ranked_[static_cast<std::size_t>(row - 1)];
+}
+
+QList<int> CandidateList::selectedRows() const {
+  QList<int> rows;
+  for (const QModelIndex& i : table_->selectionModel()->selectedRows()) rows << i.row();
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
+void CandidateList::selectRows(const QList<int>& rows) {
+  {
+    const QSignalBlocker block(table_);
+    table_->clearSelection();
+    for (int r : rows)
+      if (r >= 0 && r < table_->rowCount())
+        table_->selectionModel()->select(table_->model()->index(r, 0),
+                                         QItemSelectionModel::Select | QItemSelectionModel::Rows);
+  }
+  emit selectionChanged(selectedRows());
+}
+
+}  // namespace pdm::gui

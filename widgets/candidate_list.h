@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The ranked candidate routes of a plan, with the initial route (flown on with the fault) as row 0 for
+// comparison: route, reward, outcome, energy and health indices at the end, hottest motor, duration, and
+// the colour the route has on the map and in the curves. Selecting rows emits selectionChanged(rows).
+// Shows copies; GUI thread only.
+#include <QList>
+#include <QWidget>
+#include <optional>
+#include <vector>
+
+#include "planning/plan_result.h"
+
+class QTableWidget;
+
+namespace pdm::gui {
+
+class CandidateList : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit CandidateList(QWidget* parent = nullptr);
+
+  // Row 0: the initial route (when given); rows 1..n: `ranked` in order (best first).
+  void setCandidates(const std::optional<Candidate>& initial, const std::vector<Candidate>& ranked);
+  void clear();
+  [[nodiscard]] int rowCount() const;
+  // The candidate of a row (row 0 is the initial route), nullptr when absent.
+  [[nodiscard]] const Candidate* candidateAt(int row) const;
+  [[nodiscard]] QList<int> selectedRows() const;
+  void selectRows(const QList<int>& rows);
+  [[nodiscard]] QTableWidget* table() const { return table_; }
+
+ signals:
+  void selectionChanged(const QList<int>& rows);
+
+ private:
+  std::optional<Candidate> initial_;
+  std::vector<Candidate> ranked_;
+  QTableWidget* table_;
+};
+
+}  // namespace pdm::gui

@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "curve_panel.h"
+
+#include <QSplitter>
+#include <QVBoxLayout>
+#include <functional>
+
+#include "time_series_plot.h"
+
+namespace pdm::gui {
+namespace {
+
+QVector<double> column(const Trajectory& t, const std::function<double(const TrajectorySample&)>& get) {
+  QVector<double> out;
+  out.reserve(static_cast<qsizetype>(t.samples.size()));
+  for (const TrajectorySample& s : t.samples) out << get(s);
+  return out;
+}
+
+struct Line {
+  QString name;
+  std::function<double(const TrajectorySample&)> value;
+  QColor single_color;   // when one route is shown
+  bool dashed = false;
+  bool dotted = false;
+  bool right_axis = false;
+};
+
+const QColor kBlue(0, 114, 178), kOrange(230, 159, 0), kGreen(0, 158, 115), kVermillion(213, 94, 0),
+    kPurple(204, 121, 167);
+
+}  // namespace
+
+CurvePanel::CurvePanel(QWidget* parent) : QWidget(parent) {
+  auto* splitter = new QSplitter(Qt::Vertical, this);
+  for (int i = 0; i < kPlotCount; ++i) {
+    auto* plot = new TimeSeriesPlot(splitter);
+    plot->setObjectName(QStringLiteral("curvePlot%1").arg(i));
+    plots_.push_back(plot);
+    splitter->addWidget(plot);
+    connect(plot, &TimeSeriesPlot::xRangeChanged, this, &CurvePanel::syncTimeAxes);
+  }
+  plots_[kBatteryPlot]->setTitle(tr("Battery"));
+  plots_[kBatteryPlot]->setAxisLabels(tr("mission time (s)"), tr("state of charge"), tr("terminal voltage (V)"));
+  plots_[kTemperaturePlot]->setTitle(tr("Temperatures"));
+  plots_[kTemperaturePlot]->setAxisLabels(tr("mission time (s)"), tr("temperature (°C)"));
+  plots_[kIndexPlot]->setTitle(tr("Energy and health indices"));
+  plots_[kIndexPlot]->setAxisLabels(tr("mission time (s)"), tr("index"));
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(splitter);
+  clear();
+}
+
+void CurvePanel::setMotorTempLimit(double limit_c) {
+  motor_limit_c_ = limit_c;
+  plots_[kTemperaturePlot]->setLimitLine(limit_c, tr("motor limit %1 °C").arg(limit_c, 0, 'g', 3));
+}
+
+void CurvePanel::clear() { setCurves({}); }
+
+void CurvePanel::setCurves(const std::vector<CurveSet>& curves) {
+  curves_ = curves.size();
+  for (TimeSeriesPlot* p : plots_) {
+    p->clearSeries();
+    p->clearMarkers();
+  }
+  setMotorTempLimit(motor_limit_c_);
+
+  const std::vector<std::vector<Line>> lines = {
+      {{tr("SoC"), [](const TrajectorySample& s) { return s.soc; }, kBlue},
+       {tr("voltage"), [](const TrajectorySample& s) { return s.voltage_v; }, kOrange, true, false, true}},
+      {{tr("motor 1"), [](const TrajectorySample& s) { return s.motor1_temp_c; }, kBlue},
+       {tr("motor 2"), [](const TrajectorySample& s) { return s.motor2_temp_c; }, kVermillion, true},
+       {tr("battery"), [](const TrajectorySample& s) { return s.battery_temp_c; }, kGreen, false, true}},
+      {{tr("energy index"), [](const TrajectorySample& s) { return s.energy_index; }, kGreen},
+       {tr("health index"), [](const TrajectorySample& s) { return s.health_index; }, kPurple, true}},
+  };
+  const bool single = curves.size() == 1;
+  for (const CurveSet& c : curves) {
+    const QVector<double> t = column(c.trajectory, [](const TrajectorySample& s) { return s.t_s; });
+    for (int p = 0; p < kPlotCount; ++p) {
+      for (const Line& line : lines[static_cast<std::size_t>(p)]) {
+        SeriesStyle style;
+        style.color = single ? line.single_color : c.color;
+        style.dashed = !single && line.dashed;
+        style.dotted = !single && line.dotted;
+        style.right_axis = line.right_axis;
+        style.width_px = single ? 1.8 : 1.5;
+        const QString name = single ? line.name : c.label + QLatin1Char(' ') + line.name;
+        plots_[static_cast<std::size_t>(p)]->addSeries(name, t, column(c.trajectory, line.value), style);
+      }
+    }
+  }
+  if (!curves.empty()) {
+    // Markers of the first route only: more would hide the curves.
+    for (const TrajectoryEvent& e : curves.front().trajectory.events) {
+      QString label;
+      QColor color(120, 120, 120);
+      switch (e.type) {
+        case TrajectoryEvent::Type::WaypointReached: label = QString::number(e.id); break;
+        case TrajectoryEvent::Type::FaultOnset:
+          label = tr("fault");
+          color = QColor(213, 40, 0);
+          break;
+        case TrajectoryEvent::Type::Failure:
+          label = QString::fromUtf8(failureReasonName(e.reason).data());
+          color = QColor(190, 30, 30);
+          break;
+      }
+      for (TimeSeriesPlot* p : plots_) p->addVerticalMarker(e.t_s, label, color);
+    }
+  }
+  for (TimeSeriesPlot* p : plots_) p->rescale();
+  plots_[kBatteryPlot]->setYRange(0.0, 1.05);
+  plots_[kIndexPlot]->setYRange(0.0, 1.05);
+}
+
+void CurvePanel::syncTimeAxes(double lower, double upper) {
+  if (syncing_) return;
+  syncing_ = true;
+  for (TimeSeriesPlot* p : plots_) p->setXRange(lower, upper);
+  syncing_ = false;
+}
+
+}  // namespace pdm::gui

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The predicted curves of one or more routes against mission time, in three stacked plots sharing the time
+// axis: state of charge and terminal voltage; motor and battery temperatures with the 70 C housing limit;
+// energy and health indices. Markers at the waypoint arrivals and the fault onset of the first route.
+// Shows copies of the trajectories given; GUI thread only.
+#include <QColor>
+#include <QString>
+#include <QWidget>
+#include <vector>
+
+#include "sim/trajectory.h"
+
+namespace pdm::gui {
+
+class TimeSeriesPlot;
+
+struct CurveSet {
+  QString label;          // e.g. "#1" or "initial"
+  QColor color;
+  Trajectory trajectory;  // the whole mission: before and after the fault
+};
+
+class CurvePanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  enum PlotIndex { kBatteryPlot = 0, kTemperaturePlot, kIndexPlot, kPlotCount };
+
+  explicit CurvePanel(QWidget* parent = nullptr);
+
+  void setCurves(const std::vector<CurveSet>& curves);
+  void clear();
+  void setMotorTempLimit(double limit_c);
+  [[nodiscard]] TimeSeriesPlot* plot(int index) const { return plots_[static_cast<std::size_t>(index)]; }
+  [[nodiscard]] int curveCount() const { return static_cast<int>(curves_); }
+
+ private:
+  void syncTimeAxes(double lower, double upper);
+
+  std::vector<TimeSeriesPlot*> plots_;
+  double motor_limit_c_ = 70.0;
+  std::size_t curves_ = 0;
+  bool syncing_ = false;
+};
+
+}  // namespace pdm::gui

@@ -1,0 +1,235 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "map_painter.h"
+
+#include <QCoreApplication>
+#include <QPainterPath>
+#include <QtMath>
+#include <algorithm>
+#include <cmath>
+
+namespace pdm::gui {
+namespace {
+
+QString tr(const char* text) { return QCoreApplication::translate("MapPainter", text); }
+
+// The smallest 1, 2 or 5 times a power of ten that is >= v.
+double niceStep(double v) {
+  const double p = std::pow(10.0, std::floor(std::log10(v)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * p >= v) return m * p;
+  return 10.0 * p;
+}
+
+QString distanceText(double display_value, const DisplayUnits& units) {
+  if (units.lengthUnit() == QLatin1String("m") && std::abs(display_value) >= 1000.0)
+    return QString::number(display_value / 1000.0, 'g', 4) + QStringLiteral(" km");
+  return QString::number(display_value, 'g', 6) + QLatin1Char(' ') + units.lengthUnit();
+}
+
+void drawArrowHead(QPainter& p, QPointF a, QPointF b, const QColor& color, double size) {
+  const QPointF d = b - a;
+  const double len = std::hypot(d.x(), d.y());
+  if (len < 4 * size) return;
+  const QPointF u = d / len, n(-u.y(), u.x());
+  const QPointF tip = a + d * 0.5 + u * size;
+  QPolygonF head;
+  head << tip << tip - u * 2 * size + n * size << tip - u * 2 * size - n * size;
+  p.setPen(Qt::NoPen);
+  p.setBrush(color);
+  p.drawPolygon(head);
+}
+
+}  // namespace
+
+void MapPainter::paint(QPainter& p, const MapScene& scene, const MapTransform& t, const Options& o) const {
+  p.setRenderHint(QPainter::Antialiasing, true);
+  p.fillRect(QRectF(QPointF(0, 0), t.size()), kBackground);
+  drawGrid(p, t, o.units);
+
+  QVector<QPointF> initial;
+  for (int id : scene.initial_route)
+    if (const Waypoint* w = scene.find(id)) initial << QPointF(w->x_m, w->y_m);
+  drawRoute(p, initial, t, QPen(kInitialRoute, 1.6, Qt::DashLine), true);
+
+  QPen candidate_pen(kCandidateRoute, 1.3, Qt::DashDotLine);
+  for (const auto& route : scene.candidate_routes)
+    if (route != scene.chosen_route) drawRoute(p, scene.routeAfterFault(route), t, candidate_pen, false);
+
+  drawRoute(p, scene.flown_track, t, QPen(kFlownTrack, 2.6, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin), false);
+  if (!scene.chosen_route.empty())
+    drawRoute(p, scene.routeAfterFault(scene.chosen_route), t,
+              QPen(scene.chosen_color, 4.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin), true);
+
+  drawRunway(p, scene, t);
+  drawWaypoints(p, scene, t, o);
+  drawFault(p, scene, t);
+  drawScaleBar(p, t, o.units);
+  drawNorthArrow(p, t);
+  if (o.show_legend) drawLegend(p, scene, t);
+}
+
+void MapPainter::drawGrid(QPainter& p, const MapTransform& t, const DisplayUnits& units) const {
+  const QRectF world = t.visibleWorld();
+  const double px_per_display_unit = t.scale() * units.lengthFromDisplay(1.0);
+  const double step = niceStep(110.0 / px_per_display_unit);   // display units between lines
+  const double step_m = units.lengthFromDisplay(step);
+  QFont f = p.font();
+  f.setPointSizeF(7.5);
+  p.setFont(f);
+  const double width = t.size().width(), height = t.size().height();
+  for (double x = std::ceil(world.left() / step_m) * step_m; x <= world.right(); x += step_m) {
+    const double sx = t.toScreen({x, 0}).x();
+    p.setPen(QPen(std::abs(x) < step_m / 2 ? kGrid.darker(115) : kGrid, 1.0));
+    p.drawLine(QPointF(sx, 0), QPointF(sx, height));
+    p.setPen(QColor(120, 120, 110));
+    p.drawText(QPointF(sx + 3, 12), distanceText(units.lengthToDisplay(x), units));
+  }
+  for (double y = std::ceil(world.top() / step_m) * step_m; y <= world.bottom(); y += step_m) {
+    const double sy = t.toScreen({0, y}).y();
+    p.setPen(QPen(std::abs(y) < step_m / 2 ? kGrid.darker(115) : kGrid, 1.0));
+    p.drawLine(QPointF(0, sy), QPointF(width, sy));
+    p.setPen(QColor(120, 120, 110));
+    p.drawText(QPointF(3, sy - 3), distanceText(units.lengthToDisplay(y), units));
+  }
+}
+
+void MapPainter::drawRoute(QPainter& p, const QVector<QPointF>& world, const MapTransform& t, const QPen& pen,
+                           bool arrows) const {
+  if (world.size() < 2) return;
+  QPolygonF screen;
+  for (const QPointF& w : world) screen << t.toScreen(w);
+  p.setPen(pen);
+  p.setBrush(Qt::NoBrush);
+  p.drawPolyline(screen);
+  if (!arrows) return;
+  for (int i = 1; i < screen.size(); ++i) drawArrowHead(p, screen[i - 1], screen[i], pen.color(), 2.0 + pen.widthF());
+}
+
+void MapPainter::drawRunway(QPainter& p, const MapScene& scene, const MapTransform& t) const {
+  const Waypoint* home = scene.find(1);
+  if (!home) return;
+  const QPointF c = t.toScreen({home->x_m, home->y_m});
+  // A runway of fixed screen size along x (east-west), the origin of the local frame.
+  const QRectF runway(c.x() - 26, c.y() - 5, 52, 10);
+  p.setPen(QPen(QColor(70, 70, 70), 1.0));
+  p.setBrush(QColor(95, 95, 95));
+  p.drawRoundedRect(runway, 2, 2);
+  p.setPen(QPen(Qt::white, 1.2, Qt::DashLine));
+  p.drawLine(QPointF(runway.left() + 4, c.y()), QPointF(runway.right() - 4, c.y()));
+}
+
+void MapPainter::drawWaypoints(QPainter& p, const MapScene& scene, const MapTransform& t, const Options& o) const {
+  QFont id_font = p.font();
+  id_font.setPointSizeF(7.5);
+  id_font.setBold(true);
+  QFont label_font = p.font();
+  label_font.setPointSizeF(7.5);
+  label_font.setBold(false);
+  const double r = kWaypointRadiusPx;
+  for (const Waypoint& w : scene.waypoints) {
+    const QPointF c = t.toScreen({w.x_m, w.y_m});
+    const bool visited = std::find(scene.visited.begin(), scene.visited.end(), w.id) != scene.visited.end();
+    const QColor fill = w.id == 1 ? QColor(60, 60, 60) : (visited ? kVisitedWaypoint : kWaypoint);
+    if (w.id == o.selected_id) {
+      p.setPen(QPen(QColor(255, 190, 0), 4.0));
+      p.setBrush(Qt::NoBrush);
+      p.drawEllipse(c, r + 3, r + 3);
+    }
+    p.setPen(QPen(Qt::white, 1.5));
+    p.setBrush(fill);
+    p.drawEllipse(c, r, r);
+    p.setFont(id_font);
+    p.setPen(Qt::white);
+    p.drawText(QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r), Qt::AlignCenter, QString::number(w.id));
+
+    QString label = QStringLiteral("R %1 · %2").arg(w.reward, 0, 'g', 6).arg(o.units.formatLength(w.z_m));
+    if (!w.name.empty()) label = QString::fromStdString(w.name) + QStringLiteral(" · ") + label;
+    p.setFont(label_font);
+    const QRectF box = QFontMetricsF(label_font).boundingRect(label).adjusted(-3, -1, 3, 1);
+    const QPointF at(c.x() + r + 4, c.y() - r - 2);
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(255, 255, 255, 200));
+    p.drawRoundedRect(box.translated(at), 2, 2);
+    p.setPen(QColor(30, 30, 30));
+    p.drawText(at, label);
+  }
+}
+
+void MapPainter::drawFault(QPainter& p, const MapScene& scene, const MapTransform& t) const {
+  if (!scene.fault_point) return;
+  const QPointF c = t.toScreen(*scene.fault_point);
+  p.setPen(QPen(kFault, 3.0, Qt::SolidLine, Qt::RoundCap));
+  p.drawLine(c + QPointF(-7, -7), c + QPointF(7, 7));
+  p.drawLine(c + QPointF(-7, 7), c + QPointF(7, -7));
+  QFont f = p.font();
+  f.setPointSizeF(8);
+  f.setBold(true);
+  p.setFont(f);
+  p.drawText(c + QPointF(10, 14), tr("fault"));
+}
+
+void MapPainter::drawScaleBar(QPainter& p, const MapTransform& t, const DisplayUnits& units) const {
+  const double px_per_display_unit = t.scale() * units.lengthFromDisplay(1.0);
+  const double length = niceStep(100.0 / px_per_display_unit);
+  const double px = length * px_per_display_unit;
+  const double bottom = t.size().height() - 16;
+  const double right = t.size().width() - 16;
+  const QPointF a(right - px, bottom), b(right, bottom);
+  p.setPen(Qt::NoPen);
+  p.setBrush(QColor(255, 255, 255, 210));
+  p.drawRect(QRectF(a.x() - 6, a.y() - 18, px + 12, 28));
+  p.setPen(QPen(QColor(30, 30, 30), 2.0));
+  p.drawLine(a, b);
+  p.drawLine(a, a - QPointF(0, 6));
+  p.drawLine(b, b - QPointF(0, 6));
+  QFont f = p.font();
+  f.setPointSizeF(8);
+  f.setBold(false);
+  p.setFont(f);
+  p.drawText(QRectF(a.x(), a.y() - 18, px, 12), Qt::AlignCenter, distanceText(length, units));
+}
+
+void MapPainter::drawNorthArrow(QPainter& p, const MapTransform& t) const {
+  const QPointF c(t.size().width() - 30, 42);
+  QPolygonF arrow;
+  arrow << c + QPointF(0, -20) << c + QPointF(9, 10) << c + QPointF(0, 4) << c + QPointF(-9, 10);
+  p.setPen(QPen(QColor(30, 30, 30), 1.2));
+  p.setBrush(QColor(30, 30, 30));
+  p.drawPolygon(arrow);
+  QFont f = p.font();
+  f.setPointSizeF(9);
+  f.setBold(true);
+  p.setFont(f);
+  p.drawText(QRectF(c.x() - 10, c.y() + 10, 20, 16), Qt::AlignCenter, QStringLiteral("N"));
+}
+
+void MapPainter::drawLegend(QPainter& p, const MapScene& scene, const MapTransform& t) const {
+  struct Entry {
+    QString text;
+    QPen pen;
+  };
+  QVector<Entry> entries{{tr("initial route"), QPen(kInitialRoute, 1.6, Qt::DashLine)},
+                         {tr("flown before the fault"), QPen(kFlownTrack, 2.6)}};
+  if (!scene.candidate_routes.empty())
+    entries.push_back({tr("other candidates"), QPen(kCandidateRoute, 1.3, Qt::DashDotLine)});
+  if (!scene.chosen_route.empty()) entries.push_back({tr("chosen route"), QPen(scene.chosen_color, 4.0)});
+  QFont f = p.font();
+  f.setPointSizeF(8);
+  f.setBold(false);
+  p.setFont(f);
+  const double row = 16, width = 170;
+  const double height = 8 + row * entries.size();
+  const QRectF box(10, t.size().height() - 10 - height, width, height);
+  p.setPen(QPen(QColor(200, 200, 190)));
+  p.setBrush(QColor(255, 255, 255, 225));
+  p.drawRoundedRect(box, 3, 3);
+  for (int i = 0; i < entries.size(); ++i) {
+    const double y = box.top() + 4 + row * i + row / 2;
+    p.setPen(entries[i].pen);
+    p.drawLine(QPointF(box.left() + 8, y), QPointF(box.left() + 38, y));
+    p.setPen(QColor(30, 30, 30));
+    p.drawText(QPointF(box.left() + 46, y + 4), entries[i].text);
+  }
+}
+
+}  // namespace pdm::gui

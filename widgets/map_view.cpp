@@ -1,0 +1,235 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "map_view.h"
+
+#include <QContextMenuEvent>
+#include <QKeyEvent>
+#include <QMenu>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+#include <cmath>
+
+namespace pdm::gui {
+namespace {
+
+constexpr double kDragThresholdPx = 4.0;
+constexpr double kWheelStep = 1.2;
+constexpr int kHomeId = 1;   // home is the origin of the local frame: never moved or removed here
+
+}  // namespace
+
+MapView::MapView(QWidget* parent) : QWidget(parent) {
+  setMouseTracking(true);
+  setFocusPolicy(Qt::StrongFocus);
+  setMinimumSize(320, 240);
+  setAttribute(Qt::WA_OpaquePaintEvent);
+  setToolTip(tr("Drag a waypoint to move it, double-click to add one, Delete to remove the selected one;\n"
+                "drag the ground to pan, wheel to zoom"));
+}
+
+void MapView::setScene(const MapScene& scene) {
+  scene_ = scene;
+  if (selected_id_ != 0 && !scene_.find(selected_id_)) selected_id_ = 0;
+  if (!fitted_ && !scene_.waypoints.empty()) fitToMission();
+  update();
+}
+
+void MapView::setUnits(const DisplayUnits& units) {
+  units_ = units;
+  update();
+}
+
+void MapView::setSelectedWaypoint(int id) {
+  if (id == selected_id_) return;
+  selected_id_ = scene_.find(id) ? id : 0;
+  update();
+}
+
+void MapView::fitToMission() {
+  QRectF box;
+  auto add = [&box](QPointF p) { box = box.isNull() ? QRectF(p, QSizeF(1e-6, 1e-6)) : box.united(QRectF(p, QSizeF(1e-6, 1e-6))); };
+  for (const Waypoint& w : scene_.waypoints) add({w.x_m, w.y_m});
+  for (const QPointF& p : scene_.flown_track) add(p);
+  if (box.isNull()) box = QRectF(-1000, -1000, 2000, 2000);
+  transform_.setSize(size());
+  // Extra room at the top for the labels written right of and above each waypoint.
+  transform_.fit(box, 60.0);
+  fitted_ = true;
+  user_view_ = false;
+  update();
+}
+
+void MapView::zoomIn() {
+  transform_.zoomAt(QPointF(width() / 2.0, height() / 2.0), kWheelStep);
+  user_view_ = true;
+  update();
+}
+
+void MapView::zoomOut() {
+  transform_.zoomAt(QPointF(width() / 2.0, height() / 2.0), 1.0 / kWheelStep);
+  user_view_ = true;
+  update();
+}
+
+int MapView::waypointAt(QPointF pos) const {
+  int best = 0;
+  double best_d = MapPainter::kWaypointRadiusPx + 3.0;
+  for (const Waypoint& w : scene_.waypoints) {
+    const QPointF d = transform_.toScreen({w.x_m, w.y_m}) - pos;
+    const double dist = std::hypot(d.x(), d.y());
+    if (dist <= best_d) {
+      best_d = dist;
+      best = w.id;
+    }
+  }
+  return best;
+}
+
+void MapView::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  MapPainter::Options options;
+  options.selected_id = selected_id_;
+  options.units = units_;
+  if (gesture_ == Gesture::DraggingWaypoint) {
+    // Preview the move without touching the owner's data: the scene is redrawn with the waypoint here.
+    MapScene preview = scene_;
+    for (Waypoint& w : preview.waypoints)
+      if (w.id == drag_id_) {
+        w.x_m = drag_world_.x();
+        w.y_m = drag_world_.y();
+      }
+    painter_.paint(p, preview, transform_, options);
+  } else {
+    painter_.paint(p, scene_, transform_, options);
+  }
+}
+
+void MapView::resizeEvent(QResizeEvent*) {
+  transform_.setSize(size());
+  // Until the user zooms or pans, the view follows the window's size.
+  if (!user_view_ && !scene_.waypoints.empty()) {
+    fitToMission();
+    user_view_ = false;
+  }
+}
+
+void MapView::mousePressEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton) return QWidget::mousePressEvent(event);
+  setFocus(Qt::MouseFocusReason);
+  press_pos_ = last_pos_ = event->position();
+  drag_id_ = waypointAt(press_pos_);
+  selectWaypoint(drag_id_);
+  gesture_ = Gesture::Pressed;
+}
+
+void MapView::mouseMoveEvent(QMouseEvent* event) {
+  const QPointF pos = event->position();
+  const QPointF world = transform_.toWorld(pos);
+  emit cursorMoved(world.x(), world.y());
+  if (gesture_ == Gesture::Pressed) {
+    const QPointF d = pos - press_pos_;
+    if (std::hypot(d.x(), d.y()) < kDragThresholdPx) return;
+    gesture_ = (drag_id_ != 0 && drag_id_ != kHomeId) ? Gesture::DraggingWaypoint : Gesture::Panning;
+    if (gesture_ == Gesture::DraggingWaypoint) setCursor(Qt::ClosedHandCursor);
+  }
+  if (gesture_ == Gesture::DraggingWaypoint) {
+    drag_world_ = world;
+    update();
+  } else if (gesture_ == Gesture::Panning) {
+    transform_.panBy(pos - last_pos_);
+    user_view_ = true;
+    update();
+  }
+  last_pos_ = pos;
+}
+
+void MapView::mouseReleaseEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton) return QWidget::mouseReleaseEvent(event);
+  const Gesture finished = gesture_;
+  const int id = drag_id_;
+  const QPointF world = transform_.toWorld(event->position());
+  cancelGesture();
+  if (finished == Gesture::DraggingWaypoint) emit waypointMoved(id, world.x(), world.y());
+}
+
+void MapView::mouseDoubleClickEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton) return;
+  cancelGesture();
+  const int id = waypointAt(event->position());
+  if (id != 0) {
+    emit waypointActivated(id);
+    return;
+  }
+  const QPointF world = transform_.toWorld(event->position());
+  emit waypointAddRequested(world.x(), world.y());
+}
+
+void MapView::wheelEvent(QWheelEvent* event) {
+  const double steps = event->angleDelta().y() / 120.0;
+  if (steps == 0.0) return;
+  transform_.zoomAt(event->position(), std::pow(kWheelStep, steps));
+  user_view_ = true;
+  update();
+  event->accept();
+}
+
+void MapView::keyPressEvent(QKeyEvent* event) {
+  switch (event->key()) {
+    case Qt::Key_Delete:
+    case Qt::Key_Backspace:
+      if (selected_id_ != 0 && selected_id_ != kHomeId) emit waypointRemoveRequested(selected_id_);
+      return;
+    case Qt::Key_Escape:
+      cancelGesture();
+      selectWaypoint(0);
+      return;
+    case Qt::Key_Plus:
+    case Qt::Key_Equal:
+      zoomIn();
+      return;
+    case Qt::Key_Minus:
+      zoomOut();
+      return;
+    default:
+      QWidget::keyPressEvent(event);
+  }
+}
+
+void MapView::contextMenuEvent(QContextMenuEvent* event) {
+  cancelGesture();
+  const int id = waypointAt(event->pos());
+  const QPointF world = transform_.toWorld(event->pos());
+  QMenu menu(this);
+  if (id != 0) {
+    selectWaypoint(id);
+    menu.addAction(tr("Show waypoint %1 in the table").arg(id), this, [this, id] { emit waypointActivated(id); });
+    QAction* remove = menu.addAction(tr("Remove waypoint %1").arg(id), this, [this, id] { emit waypointRemoveRequested(id); });
+    remove->setEnabled(id != kHomeId);
+    if (id == kHomeId) remove->setToolTip(tr("Home is the origin of the local frame"));
+  } else {
+    menu.addAction(tr("Add waypoint here (%1, %2)")
+                       .arg(units_.formatLength(world.x()), units_.formatLength(world.y())),
+                   this, [this, world] { emit waypointAddRequested(world.x(), world.y()); });
+  }
+  menu.addSeparator();
+  menu.addAction(tr("Fit to mission"), this, &MapView::fitToMission);
+  menu.addAction(tr("Zoom in"), this, &MapView::zoomIn);
+  menu.addAction(tr("Zoom out"), this, &MapView::zoomOut);
+  menu.exec(event->globalPos());
+}
+
+void MapView::selectWaypoint(int id) {
+  if (id == selected_id_) return;
+  selected_id_ = id;
+  update();
+  emit waypointSelected(id);
+}
+
+void MapView::cancelGesture() {
+  if (gesture_ == Gesture::DraggingWaypoint) update();
+  gesture_ = Gesture::None;
+  drag_id_ = 0;
+  unsetCursor();
+}
+
+}  // namespace pdm::gui

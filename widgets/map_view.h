@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The mission map in the local frame (x east, y north): shows a MapScene and turns mouse and keyboard
+// gestures into intents — dragging a waypoint emits waypointMoved(id, x, y), double-click on empty ground
+// waypointAddRequested(x, y), Delete waypointRemoveRequested(id). It never changes the scenario: the owner
+// answers an intent by calling setScene() again. Wheel zooms about the cursor, dragging the ground pans.
+// GUI thread only.
+#include <QWidget>
+
+#include "display_units.h"
+#include "map_painter.h"
+#include "map_scene.h"
+#include "map_transform.h"
+
+namespace pdm::gui {
+
+class MapView : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit MapView(QWidget* parent = nullptr);
+
+  void setScene(const MapScene& scene);
+  [[nodiscard]] const MapScene& scene() const { return scene_; }
+  void setUnits(const DisplayUnits& units);
+  [[nodiscard]] int selectedWaypoint() const { return selected_id_; }
+  [[nodiscard]] const MapTransform& transform() const { return transform_; }
+  // Widget pixel of a world point (for tests and tooltips).
+  [[nodiscard]] QPointF toScreen(double x_m, double y_m) const { return transform_.toScreen({x_m, y_m}); }
+  // Id of the waypoint drawn at `pos`, 0 when none.
+  [[nodiscard]] int waypointAt(QPointF pos) const;
+  [[nodiscard]] QSize sizeHint() const override { return {900, 700}; }
+
+ public slots:
+  void setSelectedWaypoint(int id);
+  void fitToMission();
+  void zoomIn();
+  void zoomOut();
+
+ signals:
+  void waypointSelected(int id);
+  void waypointMoved(int id, double x_m, double y_m);
+  void waypointAddRequested(double x_m, double y_m);
+  void waypointRemoveRequested(int id);
+  void waypointActivated(int id);                  // double-clicked: show its details
+  void cursorMoved(double x_m, double y_m);
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+  void contextMenuEvent(QContextMenuEvent* event) override;
+
+ private:
+  enum class Gesture { None, Pressed, DraggingWaypoint, Panning };
+  void selectWaypoint(int id);
+  void cancelGesture();
+
+  MapScene scene_;
+  MapTransform transform_;
+  MapPainter painter_;
+  DisplayUnits units_;
+  int selected_id_ = 0;
+  bool fitted_ = false;      // fitted once to a non-empty scene
+  bool user_view_ = false;   // the user zoomed or panned since the last fit
+
+  Gesture gesture_ = Gesture::None;
+  int drag_id_ = 0;
+  QPointF press_pos_;
+  QPointF last_pos_;
+  QPointF drag_world_;
+};
+
+}  // namespace pdm::gui

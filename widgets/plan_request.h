@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// What the planner panel asks for when Run is pressed: the planner's registry name, its parameter values as
+// text (validated by PlannerParams::set), and the stop limits. A plain value type.
+#include <map>
+#include <string>
+
+namespace pdm::gui {
+
+struct PlanRequest {
+  std::string planner;
+  std::map<std::string, std::string> params;
+  double time_limit_s = 0.0;   // 0: none
+  long max_calls = 0;          // 0: none
+  bool operator==(const PlanRequest&) const = default;
+};
+
+}  // namespace pdm::gui

@@ -1,0 +1,224 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "planner_panel.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLocale>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include "planner_param_form.h"
+
+namespace pdm::gui {
+namespace {
+
+QString routeText(const std::vector<int>& route) {
+  QStringList ids;
+  for (int id : route) ids << QString::number(id);
+  return ids.join(QStringLiteral(" → "));
+}
+
+}  // namespace
+
+PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
+  planner_ = new QComboBox(this);
+  planner_->setObjectName("plannerCombo");
+  planner_->setToolTip(tr("The planning algorithm"));
+  description_ = new QLabel(this);
+  description_->setWordWrap(true);
+  description_->setStyleSheet("color: #555;");
+  form_ = new PlannerParamForm(this);
+
+  time_limit_ = new QDoubleSpinBox(this);
+  time_limit_->setObjectName("timeLimit");
+  time_limit_->setRange(0.0, 86400.0);
+  time_limit_->setDecimals(1);
+  time_limit_->setSuffix(tr(" s"));
+  time_limit_->setSpecialValueText(tr("none"));
+  time_limit_->setValue(120.0);
+  time_limit_->setToolTip(tr("Stop after this much wall time and keep the best route so far (0: no limit)"));
+  max_calls_ = new QSpinBox(this);
+  max_calls_->setObjectName("maxCalls");
+  max_calls_->setRange(0, 100000000);
+  max_calls_->setSpecialValueText(tr("none"));
+  max_calls_->setToolTip(tr("Stop after this many simulator calls (0: no limit)"));
+
+  run_ = new QPushButton(tr("Run"), this);
+  run_->setObjectName("runButton");
+  run_->setToolTip(tr("Replan from the fault with the chosen planner (Ctrl+R)"));
+  run_->setDefault(true);
+  cancel_ = new QPushButton(tr("Cancel"), this);
+  cancel_->setObjectName("cancelButton");
+  cancel_->setToolTip(tr("Stop the search; the best route found so far is kept (Esc)"));
+  progress_ = new QProgressBar(this);
+  progress_->setObjectName("planProgress");
+  progress_->setRange(0, 1000);
+  progress_->setValue(0);
+  progress_->setTextVisible(false);
+
+  calls_ = new QLabel("-", this);
+  calls_->setObjectName("callsLabel");
+  legs_ = new QLabel("-", this);
+  legs_->setObjectName("legsLabel");
+  best_ = new QLabel("-", this);
+  best_->setObjectName("bestLabel");
+  best_->setWordWrap(true);
+  elapsed_ = new QLabel("-", this);
+  elapsed_->setObjectName("elapsedLabel");
+  status_ = new QLabel(this);
+  status_->setObjectName("statusLabel");
+  status_->setWordWrap(true);
+
+  auto* params_box = new QGroupBox(tr("Parameters"), this);
+  auto* params_layout = new QVBoxLayout(params_box);
+  params_layout->addWidget(form_);
+  auto* limits = new QFormLayout;
+  limits->addRow(tr("Time limit"), time_limit_);
+  limits->addRow(tr("Max simulator calls"), max_calls_);
+  params_layout->addLayout(limits);
+
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(run_);
+  buttons->addWidget(cancel_);
+  auto* stats = new QGridLayout;
+  stats->addWidget(new QLabel(tr("Simulator calls"), this), 0, 0);
+  stats->addWidget(calls_, 0, 1);
+  stats->addWidget(new QLabel(tr("Legs integrated"), this), 1, 0);
+  stats->addWidget(legs_, 1, 1);
+  stats->addWidget(new QLabel(tr("Elapsed"), this), 2, 0);
+  stats->addWidget(elapsed_, 2, 1);
+  stats->addWidget(new QLabel(tr("Best"), this), 3, 0, Qt::AlignTop);
+  stats->addWidget(best_, 3, 1);
+  stats->setColumnStretch(1, 1);
+
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(planner_);
+  layout->addWidget(description_);
+  layout->addWidget(params_box);
+  layout->addLayout(buttons);
+  layout->addWidget(progress_);
+  layout->addLayout(stats);
+  layout->addWidget(status_);
+  layout->addStretch(1);
+
+  connect(planner_, &QComboBox::currentIndexChanged, this, &PlannerPanel::onPlannerChosen);
+  connect(run_, &QPushButton::clicked, this, &PlannerPanel::requestRun);
+  connect(cancel_, &QPushButton::clicked, this, &PlannerPanel::cancelRequested);
+  setRunning(false);
+}
+
+void PlannerPanel::setPlanners(const PlannerRegistry& registry) {
+  const QString keep = currentPlanner();
+  planners_.clear();
+  for (const PlannerInfo& p : registry.planners())
+    planners_.push_back({QString::fromStdString(p.name), QString::fromStdString(p.title),
+                         QString::fromStdString(p.description), p.params, p.exact, p.anytime, p.deterministic});
+  {
+    const QSignalBlocker block(planner_);
+    planner_->clear();
+    for (const Entry& e : planners_) planner_->addItem(QStringLiteral("%1 — %2").arg(e.name, e.title), e.name);
+  }
+  const QString wanted = keep.isEmpty() ? QString::fromStdString(registry.default_planner) : keep;
+  const int idx = planner_->findData(wanted);
+  planner_->setCurrentIndex(-1);
+  planner_->setCurrentIndex(idx >= 0 ? idx : 0);
+  setRunning(running_);
+}
+
+QStringList PlannerPanel::plannerNames() const {
+  QStringList names;
+  for (const Entry& e : planners_) names << e.name;
+  return names;
+}
+
+void PlannerPanel::setCurrentPlanner(const QString& name) {
+  const int idx = planner_->findData(name);
+  if (idx >= 0) planner_->setCurrentIndex(idx);
+}
+
+QString PlannerPanel::currentPlanner() const { return planner_->currentData().toString(); }
+
+PlanRequest PlannerPanel::request() const {
+  PlanRequest r;
+  r.planner = currentPlanner().toStdString();
+  r.params = form_->values();
+  r.time_limit_s = time_limit_->value();
+  r.max_calls = max_calls_->value();
+  return r;
+}
+
+void PlannerPanel::setRunning(bool running) {
+  running_ = running;
+  run_->setEnabled(!running && !planners_.empty());
+  cancel_->setEnabled(running);
+  planner_->setEnabled(!running);
+  form_->setEnabled(!running);
+  time_limit_->setEnabled(!running);
+  max_calls_->setEnabled(!running);
+  if (running) {
+    progress_->setRange(0, 0);   // busy until a report gives a fraction
+    calls_->setText("0");
+    legs_->setText("0");
+    elapsed_->setText("0.0 s");
+    best_->setText("-");
+    status_->setText(tr("Planning..."));
+  } else if (progress_->maximum() == 0) {
+    progress_->setRange(0, 1000);
+    progress_->setValue(0);
+  }
+}
+
+void PlannerPanel::showProgress(const pdm::ProgressReport& p) {
+  calls_->setText(QLocale().toString(static_cast<qlonglong>(p.calls)));
+  legs_->setText(QLocale().toString(static_cast<qlonglong>(p.legs)));
+  elapsed_->setText(QStringLiteral("%1 s").arg(p.elapsed_s, 0, 'f', 1));
+  best_->setText(p.has_solution ? tr("reward %1: %2").arg(p.best_reward, 0, 'g', 6).arg(routeText(p.best_route))
+                                : tr("no route home yet"));
+  if (p.fraction >= 0.0) {
+    progress_->setRange(0, 1000);
+    progress_->setValue(static_cast<int>(p.fraction * 1000.0));
+  }
+}
+
+void PlannerPanel::showResult(const pdm::PlanResult& r) {
+  progress_->setRange(0, 1000);
+  progress_->setValue(r.status == PlanStatus::Stopped ? progress_->value() : 1000);
+  calls_->setText(QLocale().toString(static_cast<qlonglong>(r.counters.calls)));
+  legs_->setText(QLocale().toString(static_cast<qlonglong>(r.counters.legs)));
+  elapsed_->setText(QStringLiteral("%1 s").arg(r.wall_s, 0, 'f', 1));
+  best_->setText(r.has_solution ? tr("reward %1: %2").arg(r.best_reward, 0, 'g', 6).arg(routeText(r.best_route))
+                                : tr("no route gets home"));
+  status_->setText(tr("%1: %2, %3 candidates")
+                       .arg(QString::fromStdString(r.planner), QString::fromUtf8(planStatusName(r.status).data()))
+                       .arg(r.candidates.size()));
+}
+
+void PlannerPanel::showMessage(const QString& text) { status_->setText(text); }
+
+void PlannerPanel::requestRun() {
+  if (running_ || planners_.empty()) return;
+  emit runRequested(request());
+}
+
+void PlannerPanel::onPlannerChosen(int index) {
+  if (index < 0 || index >= static_cast<int>(planners_.size())) return;
+  const Entry& e = planners_[static_cast<std::size_t>(index)];
+  QString caps;
+  if (e.exact) caps += tr("exact");
+  if (e.anytime) caps += (caps.isEmpty() ? "" : ", ") + tr("anytime");
+  if (!e.deterministic) caps += (caps.isEmpty() ? "" : ", ") + tr("stochastic");
+  description_->setText(e.description + (caps.isEmpty() ? QString() : QStringLiteral(" (") + caps + ")"));
+  planner_->setToolTip(e.description);
+  form_->setSpecs(e.params);
+  form_->setVisible(!e.params.empty());
+  emit plannerChanged(e.name);
+}
+
+}  // namespace pdm::gui

@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Chooses a planner from the registry's data, edits its declared parameters and stop limits, and asks for
+// a run (runRequested) or a cancel (cancelRequested); shows the progress a runner reports (calls, legs,
+// best reward, elapsed) and the outcome. Never runs a planner itself. GUI thread only.
+#include <QWidget>
+#include <vector>
+
+#include "core_metatypes.h"
+#include "plan_request.h"
+#include "planning/plan_result.h"
+#include "planning/planner_registry.h"
+#include "planning/progress_sink.h"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+
+namespace pdm::gui {
+
+class PlannerParamForm;
+
+class PlannerPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit PlannerPanel(QWidget* parent = nullptr);
+
+  // Copies the planners' names, titles, descriptions and parameter declarations.
+  void setPlanners(const PlannerRegistry& registry);
+  [[nodiscard]] QStringList plannerNames() const;
+  void setCurrentPlanner(const QString& name);
+  [[nodiscard]] QString currentPlanner() const;
+  [[nodiscard]] PlanRequest request() const;
+  [[nodiscard]] PlannerParamForm* form() const { return form_; }
+  [[nodiscard]] bool isRunning() const { return running_; }
+
+ public slots:
+  void setRunning(bool running);
+  void showProgress(const pdm::ProgressReport& progress);
+  void showResult(const pdm::PlanResult& result);
+  void showMessage(const QString& text);
+  void requestRun();
+
+ signals:
+  void runRequested(const pdm::gui::PlanRequest& request);
+  void cancelRequested();
+  void plannerChanged(const QString& name);
+
+ private:
+  void onPlannerChosen(int index);
+
+  struct Entry {
+    QString name, title, description;
+    std::vector<ParamSpec> params;
+    bool exact = false, anytime = true, deterministic = true;
+  };
+  std::vector<Entry> planners_;
+  bool running_ = false;
+
+  QComboBox* planner_;
+  QLabel* description_;
+  PlannerParamForm* form_;
+  QDoubleSpinBox* time_limit_;
+  QSpinBox* max_calls_;
+  QPushButton* run_;
+  QPushButton* cancel_;
+  QProgressBar* progress_;
+  QLabel* calls_;
+  QLabel* legs_;
+  QLabel* best_;
+  QLabel* elapsed_;
+  QLabel* status_;
+};
+
+}  // namespace pdm::gui

@@ -1,0 +1,298 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "time_series_plot.h"
+
+#include <qcustomplot.h>
+
+#include <QContextMenuEvent>
+#include <QFileDialog>
+#include <QMenu>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pdm::gui {
+namespace {
+
+struct Extent {
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -std::numeric_limits<double>::infinity();
+  void add(double v) {
+    if (!std::isfinite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  [[nodiscard]] bool valid() const { return lo <= hi; }
+  [[nodiscard]] QCPRange padded(double share) const {
+    double span = hi - lo;
+    if (span <= 0.0) span = std::max(1.0, std::abs(hi) * 0.1);
+    return QCPRange(lo - share * span, hi + share * span);
+  }
+};
+
+}  // namespace
+
+TimeSeriesPlot::TimeSeriesPlot(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(this)) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(plot_);
+  setMinimumSize(240, 160);
+
+  plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+  plot_->setNoAntialiasingOnDrag(true);
+  plot_->setBackground(Qt::white);
+  plot_->legend->setVisible(true);
+  plot_->legend->setFont(QFont(font().family(), 8));
+  plot_->legend->setBrush(QColor(255, 255, 255, 220));
+  plot_->legend->setRowSpacing(-3);
+  plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  plot_->xAxis2->setVisible(true);
+  plot_->xAxis2->setTickLabels(false);
+  plot_->yAxis->grid()->setSubGridVisible(false);
+  plot_->xAxis->grid()->setPen(QPen(QColor(225, 225, 225)));
+  plot_->yAxis->grid()->setPen(QPen(QColor(225, 225, 225)));
+  connect(plot_->xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), plot_->xAxis2,
+          qOverload<const QCPRange&>(&QCPAxis::setRange));
+  connect(plot_->xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
+          [this](const QCPRange& r) { emit xRangeChanged(r.lower, r.upper); });
+  connect(plot_, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) { rescale(); });
+  plot_->setContextMenuPolicy(Qt::CustomContextMenu);
+  connect(plot_, &QWidget::customContextMenuRequested, this, &TimeSeriesPlot::showContextMenu);
+  setToolTip(tr("Drag to pan, wheel to zoom, double-click to fit"));
+}
+
+TimeSeriesPlot::~TimeSeriesPlot() = default;
+
+void TimeSeriesPlot::setTitle(const QString& title) {
+  if (plot_->plotLayout()->rowCount() > 1) {
+    if (auto* t = qobject_cast<QCPTextElement*>(plot_->plotLayout()->element(0, 0))) t->setText(title);
+  } else if (!title.isEmpty()) {
+    plot_->plotLayout()->insertRow(0);
+    auto* t = new QCPTextElement(plot_, title, QFont(font().family(), 10, QFont::Bold));
+    plot_->plotLayout()->addElement(0, 0, t);
+  }
+  scheduleReplot();
+}
+
+void TimeSeriesPlot::setAxisLabels(const QString& x_label, const QString& y_label, const QString& y2_label) {
+  plot_->xAxis->setLabel(x_label);
+  plot_->yAxis->setLabel(y_label);
+  plot_->yAxis2->setLabel(y2_label);
+  scheduleReplot();
+}
+
+int TimeSeriesPlot::addSeries(const QString& name, const QVector<double>& x, const QVector<double>& y,
+                              const SeriesStyle& style) {
+  QCPAxis* value_axis = style.right_axis ? plot_->yAxis2 : plot_->yAxis;
+  if (style.right_axis) {
+    plot_->yAxis2->setVisible(true);
+    plot_->yAxis2->setTickLabels(true);
+  }
+  QCPGraph* graph = plot_->addGraph(plot_->xAxis, value_axis);
+  const int n = static_cast<int>(std::min(x.size(), y.size()));
+  graph->setData(x.mid(0, n), y.mid(0, n));
+  graph->setName(name);
+  QPen pen(style.color, style.width_px);
+  if (style.dashed) pen.setStyle(Qt::DashLine);
+  if (style.dotted) pen.setStyle(Qt::DotLine);
+  graph->setPen(pen);
+  if (style.scatter) {
+    graph->setLineStyle(QCPGraph::lsNone);
+    graph->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, style.color, style.color, 5));
+  }
+  if (!style.error_bars.isEmpty()) {
+    auto* bars = new QCPErrorBars(plot_->xAxis, value_axis);
+    bars->removeFromLegend();
+    bars->setDataPlottable(graph);
+    bars->setData(style.error_bars.mid(0, n));
+    bars->setPen(QPen(style.color, 1.0));
+  }
+  if (!style.in_legend) graph->removeFromLegend();
+  series_.push_back({name, graph, style.right_axis, style.error_bars.mid(0, n)});
+  scheduleReplot();
+  return static_cast<int>(series_.size()) - 1;
+}
+
+void TimeSeriesPlot::clearSeries() {
+  plot_->clearPlottables();
+  series_.clear();
+  plot_->yAxis2->setVisible(false);
+  scheduleReplot();
+}
+
+void TimeSeriesPlot::setLimitLine(double y, const QString& label, const QColor& color) {
+  clearLimitLine();
+  auto* line = new QCPItemStraightLine(plot_);
+  line->point1->setCoords(0.0, y);
+  line->point2->setCoords(1.0, y);
+  line->setPen(QPen(color, 1.6, Qt::DashLine));
+  limit_items_.push_back(line);
+  if (!label.isEmpty()) {
+    auto* text = new QCPItemText(plot_);
+    text->position->setTypeX(QCPItemPosition::ptAxisRectRatio);
+    text->position->setTypeY(QCPItemPosition::ptPlotCoords);
+    text->position->setCoords(0.01, y);
+    text->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
+    text->setText(label);
+    text->setColor(color);
+    text->setFont(QFont(font().family(), 8));
+    limit_items_.push_back(text);
+  }
+  limit_y_ = y;
+  scheduleReplot();
+}
+
+void TimeSeriesPlot::clearLimitLine() {
+  for (QCPAbstractItem* item : limit_items_) plot_->removeItem(item);
+  limit_items_.clear();
+  limit_y_.reset();
+  scheduleReplot();
+}
+
+void TimeSeriesPlot::addVerticalMarker(double x, const QString& label, const QColor& color) {
+  auto* line = new QCPItemStraightLine(plot_);
+  line->point1->setCoords(x, 0.0);
+  line->point2->setCoords(x, 1.0);
+  line->setPen(QPen(color, 1.0, Qt::DotLine));
+  marker_items_.push_back(line);
+  if (!label.isEmpty()) {
+    auto* text = new QCPItemText(plot_);
+    text->position->setTypeX(QCPItemPosition::ptPlotCoords);
+    text->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+    text->position->setCoords(x, 0.0);
+    text->setPositionAlignment(Qt::AlignHCenter | Qt::AlignTop);
+    text->setText(label);
+    text->setColor(color.darker(130));
+    text->setFont(QFont(font().family(), 7));
+    text->setClipToAxisRect(true);
+    marker_items_.push_back(text);
+  }
+  marker_x_.push_back(x);
+  scheduleReplot();
+}
+
+void TimeSeriesPlot::clearMarkers() {
+  for (QCPAbstractItem* item : marker_items_) plot_->removeItem(item);
+  marker_items_.clear();
+  marker_x_.clear();
+  scheduleReplot();
+}
+
+void TimeSeriesPlot::clear() {
+  clearSeries();
+  clearMarkers();
+  clearLimitLine();
+}
+
+void TimeSeriesPlot::setXRange(double lower, double upper) {
+  if (plot_->xAxis->range().lower == lower && plot_->xAxis->range().upper == upper) return;
+  plot_->xAxis->setRange(lower, upper);
+  scheduleReplot();
+}
+
+void TimeSeriesPlot::setYRange(double lower, double upper) {
+  plot_->yAxis->setRange(lower, upper);
+  scheduleReplot();
+}
+
+void TimeSeriesPlot::setY2Range(double lower, double upper) {
+  plot_->yAxis2->setRange(lower, upper);
+  scheduleReplot();
+}
+
+void TimeSeriesPlot::rescale() {
+  Extent x, y, y2;
+  for (const Series& s : series_) {
+    Extent& values = s.right_axis ? y2 : y;
+    int i = 0;
+    for (auto it = s.graph->data()->constBegin(); it != s.graph->data()->constEnd(); ++it, ++i) {
+      x.add(it->key);
+      const double e = i < s.errors.size() ? std::abs(s.errors[i]) : 0.0;
+      values.add(it->value - e);
+      values.add(it->value + e);
+    }
+  }
+  if (limit_y_) y.add(*limit_y_);
+  if (x.valid()) plot_->xAxis->setRange(x.padded(0.01));
+  if (y.valid()) {
+    QCPRange range = y.padded(0.06);
+    // Room above the limit line for its label.
+    if (limit_y_) range.upper = std::max(range.upper, *limit_y_ + 0.12 * (range.upper - range.lower));
+    plot_->yAxis->setRange(range);
+  }
+  if (y2.valid()) plot_->yAxis2->setRange(y2.padded(0.06));
+  scheduleReplot();
+}
+
+void TimeSeriesPlot::setLegendVisible(bool visible) {
+  plot_->legend->setVisible(visible);
+  scheduleReplot();
+}
+
+void TimeSeriesPlot::replotNow() {
+  replot_pending_ = false;
+  plot_->replot(QCustomPlot::rpImmediateRefresh);
+}
+
+int TimeSeriesPlot::seriesCount() const { return static_cast<int>(series_.size()); }
+
+QStringList TimeSeriesPlot::seriesNames() const {
+  QStringList names;
+  for (const Series& s : series_) names << s.name;
+  return names;
+}
+
+int TimeSeriesPlot::seriesPointCount(const QString& name) const {
+  for (const Series& s : series_)
+    if (s.name == name) return s.graph->dataCount();
+  return -1;
+}
+
+QPointF TimeSeriesPlot::toPixel(double x, double y, bool right_axis) const {
+  const QCPAxis* value_axis = right_axis ? plot_->yAxis2 : plot_->yAxis;
+  return plot_->mapTo(this, QPointF(plot_->xAxis->coordToPixel(x), value_axis->coordToPixel(y)).toPoint());
+}
+
+QImage TimeSeriesPlot::renderToImage(QSize size) {
+  replot_pending_ = false;
+  return plot_->toPixmap(size.width(), size.height()).toImage();
+}
+
+bool TimeSeriesPlot::savePng(const QString& path, int width, int height) {
+  return plot_->savePng(path, width, height);
+}
+
+bool TimeSeriesPlot::savePdf(const QString& path, int width, int height) {
+  return plot_->savePdf(path, width, height);
+}
+
+QString TimeSeriesPlot::libraryVersion() { return QStringLiteral(QCUSTOMPLOT_VERSION_STR); }
+
+void TimeSeriesPlot::scheduleReplot() {
+  // Coalesce the many small changes of one update into one redraw (PlotJuggler's habit).
+  if (replot_pending_) return;
+  replot_pending_ = true;
+  QTimer::singleShot(0, this, [this] {
+    if (replot_pending_) replotNow();
+  });
+}
+
+void TimeSeriesPlot::showContextMenu(const QPoint& pos) {
+  QMenu menu(this);
+  menu.addAction(tr("Fit to data"), this, &TimeSeriesPlot::rescale);
+  menu.addAction(tr("Show legend"), this, [this](bool on) { setLegendVisible(on); })->setCheckable(true);
+  menu.actions().last()->setChecked(plot_->legend->visible());
+  menu.addSeparator();
+  menu.addAction(tr("Save as PNG..."), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save plot"), {}, tr("PNG images (*.png)"));
+    if (!path.isEmpty()) savePng(path, plot_->width(), plot_->height());
+  });
+  menu.addAction(tr("Save as PDF..."), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save plot"), {}, tr("PDF files (*.pdf)"));
+    if (!path.isEmpty()) savePdf(path, plot_->width(), plot_->height());
+  });
+  menu.exec(plot_->mapToGlobal(pos));
+}
+
+}  // namespace pdm::gui

@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// A plot of named series against time (or any x): overlays, vertical markers (waypoint arrivals), one
+// horizontal limit line (the 70 C housing limit), zoom/pan, PNG/PDF export and offscreen rendering. The only
+// class that includes QCustomPlot, behind a generic API, so `pdm bench` can draw its figures with it too.
+// Owns its plot data (copies of the vectors given). GUI thread only; needs a QApplication, no screen.
+#include <QColor>
+#include <QImage>
+#include <QPointF>
+#include <QSize>
+#include <QString>
+#include <QStringList>
+#include <QVector>
+#include <QWidget>
+#include <optional>
+
+class QCustomPlot;
+class QCPGraph;
+class QCPAbstractItem;
+
+namespace pdm::gui {
+
+struct SeriesStyle {
+  QColor color = QColor(31, 119, 180);
+  bool dashed = false;
+  bool dotted = false;
+  bool scatter = false;          // points only, no connecting line
+  double width_px = 1.6;
+  bool right_axis = false;       // plotted against the right-hand y axis
+  QVector<double> error_bars;    // symmetric half-widths, one per point; empty: none
+  bool in_legend = true;
+};
+
+class TimeSeriesPlot : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit TimeSeriesPlot(QWidget* parent = nullptr);
+  ~TimeSeriesPlot() override;
+
+  void setTitle(const QString& title);
+  void setAxisLabels(const QString& x_label, const QString& y_label, const QString& y2_label = {});
+  // Adds a series (x and y of equal length; extra points of the longer are ignored). Returns its index.
+  int addSeries(const QString& name, const QVector<double>& x, const QVector<double>& y,
+                const SeriesStyle& style = {});
+  void clearSeries();
+  // A horizontal line across the plot at `y` on the left axis.
+  void setLimitLine(double y, const QString& label, const QColor& color = QColor(214, 39, 40));
+  void clearLimitLine();
+  // A vertical line at `x` with an optional label at its top.
+  void addVerticalMarker(double x, const QString& label = {}, const QColor& color = QColor(120, 120, 120));
+  void clearMarkers();
+  // Removes everything (series, markers, limit line); keeps title and labels.
+  void clear();
+
+  void setXRange(double lower, double upper);
+  void setYRange(double lower, double upper);
+  void setY2Range(double lower, double upper);
+  // Fits the axes to the data (and the limit line), with a small margin.
+  void rescale();
+  void setLegendVisible(bool visible);
+  // Redraws now (normally coalesced to the next event-loop turn).
+  void replotNow();
+
+  // What is shown, for tests and callers that draw figures.
+  [[nodiscard]] int seriesCount() const;
+  [[nodiscard]] QStringList seriesNames() const;
+  [[nodiscard]] int seriesPointCount(const QString& name) const;   // -1: no such series
+  [[nodiscard]] std::optional<double> limitLine() const { return limit_y_; }
+  [[nodiscard]] QVector<double> markerPositions() const { return marker_x_; }
+  // Pixel position of a data point in the widget at its current size (after replotNow()).
+  [[nodiscard]] QPointF toPixel(double x, double y, bool right_axis = false) const;
+
+  // Renders at `size` without a screen (the offscreen platform is enough).
+  [[nodiscard]] QImage renderToImage(QSize size);
+  bool savePng(const QString& path, int width, int height);
+  bool savePdf(const QString& path, int width, int height);
+
+  [[nodiscard]] static QString libraryVersion();   // QCustomPlot's
+
+ signals:
+  // The visible time range changed (pan, zoom, rescale): lets several plots share one time axis.
+  void xRangeChanged(double lower, double upper);
+
+ private:
+  void scheduleReplot();
+  void showContextMenu(const QPoint& pos);
+
+  QCustomPlot* plot_;   // child widget, owned by Qt parenting
+  struct Series {
+    QString name;
+    QCPGraph* graph;
+    bool right_axis;
+    QVector<double> errors;
+  };
+  QVector<Series> series_;
+  QVector<QCPAbstractItem*> marker_items_;
+  QVector<double> marker_x_;
+  QVector<QCPAbstractItem*> limit_items_;
+  std::optional<double> limit_y_;
+  bool replot_pending_ = false;
+};
+
+}  // namespace pdm::gui
