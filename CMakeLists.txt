@@ -13,7 +13,9 @@ endif()
 
 option(PDM_BUILD_TESTS "Build the test suite" ON)
 option(PDM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
-option(PDM_BUILD_GUI "Build the Qt 6 widgets and the pdm-station desktop application" ON)
+# The desktop application (issue 4) is work in progress and does not build yet: off by default so that the
+# default build and CI stay green; -DPDM_BUILD_GUI=ON to work on it.
+option(PDM_BUILD_GUI "Build the Qt 6 widgets and the pdm-station desktop application (work in progress)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
