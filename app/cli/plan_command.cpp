@@ -117,7 +117,8 @@ int run(const PlanArgs& a) {
     std::cout << name << ": " << planStatusName(r.status);
     if (r.has_solution) std::cout << ", route " << joinRoute(r.best_route) << ", reward " << r.best_reward;
     std::cout << "\n  " << r.counters.calls << " simulator calls (" << r.counters.calls_unique << " distinct), "
-              << r.counters.legs << " legs integrated (" << r.counters.legs_uncached << " without caching), "
+              << r.counters.legs << " legs integrated (the calls alone, without caching: "
+              << r.counters.legs_uncached << "), "
               << r.wall_s << " s\n";
     if (r.has_solution)
       std::cout << "  at landing: energy index " << r.best.energy_index_end << ", health index "

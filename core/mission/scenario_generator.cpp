@@ -12,7 +12,9 @@ namespace {
 
 constexpr int kPlacementTries = 200;
 
-double roundTo(double v, double step) { return std::round(v / step) * step; }
+double roundTo(double v, double step) {
+  return std::round(v / step) * step;
+}
 
 long wholeIn(SeededRandom& rng, double lo, double hi) {
   return rng.uniformInt(static_cast<long>(std::ceil(lo)), static_cast<long>(std::floor(hi)));
@@ -26,10 +28,12 @@ std::optional<std::string> GeneratorOptions::problem() const {
            "], got " + std::to_string(waypoints);
   if (!(half_extent_m > 0.0) || !(z_max_m >= z_min_m) || !(min_separation_m >= 0.0))
     return std::string("the box must have a positive extent and z_max_m >= z_min_m");
-  if (std::ceil(airspeed_min_mps) > std::floor(airspeed_max_mps) || std::ceil(bank_min_deg) > std::floor(bank_max_deg) ||
-      std::ceil(reward_min) > std::floor(reward_max) || reward_min < 0.0)
+  if (std::ceil(airspeed_min_mps) > std::floor(airspeed_max_mps) ||
+      std::ceil(bank_min_deg) > std::floor(bank_max_deg) || std::ceil(reward_min) > std::floor(reward_max) ||
+      reward_min < 0.0)
     return std::string("airspeed, bank and reward ranges must each contain a whole number (rewards >= 0)");
-  if (!(fault_fraction >= 0.0 && fault_fraction <= 1.0)) return std::string("fault_fraction must be in [0, 1]");
+  if (!(fault_fraction >= 0.0 && fault_fraction <= 1.0))
+    return std::string("fault_fraction must be in [0, 1]");
   return std::nullopt;
 }
 
@@ -40,7 +44,8 @@ Scenario generateScenario(const GeneratorOptions& o) {
 
   Scenario s;
   const std::string n = std::to_string(o.waypoints), seed = std::to_string(o.seed);
-  s.name = "Random, " + n + " waypoints, seed " + seed + " (pdm generate --waypoints " + n + " --seed " + seed + ")";
+  s.name = "Random, " + n + " waypoints, seed " + seed + " (pdm generate --waypoints " + n + " --seed " +
+           seed + ")";
   s.vehicle_ref = "edge540";
   s.vehicle = *vehicle;
   s.simulation.seed = o.seed;

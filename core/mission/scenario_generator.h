@@ -12,15 +12,15 @@
 namespace pdm {
 
 struct GeneratorOptions {
-  int waypoints = 10;                 // N, home included; in [kMinWaypoints, kMaxWaypoints]
+  int waypoints = 10;  // N, home included; in [kMinWaypoints, kMaxWaypoints]
   std::uint64_t seed = 1;
-  double half_extent_m = 6000.0;      // x_m, y_m uniform in [-half, half] (Table 1: within ~5 km of home)
+  double half_extent_m = 6000.0;  // x_m, y_m uniform in [-half, half] (Table 1: within ~5 km of home)
   double z_min_m = 300.0, z_max_m = 900.0;
-  double airspeed_min_mps = 25.0, airspeed_max_mps = 45.0;   // whole m/s
-  double bank_min_deg = 10.0, bank_max_deg = 30.0;           // whole degrees
-  double reward_min = 30.0, reward_max = 100.0;              // whole numbers
-  double min_separation_m = 500.0;    // between any two waypoints (horizontal), when it can be met
-  double fault_fraction = 0.5;        // of the leg 2 -> 3 (2 -> 1 when N = 2)
+  double airspeed_min_mps = 25.0, airspeed_max_mps = 45.0;  // whole m/s
+  double bank_min_deg = 10.0, bank_max_deg = 30.0;          // whole degrees
+  double reward_min = 30.0, reward_max = 100.0;             // whole numbers
+  double min_separation_m = 500.0;  // between any two waypoints (horizontal), when it can be met
+  double fault_fraction = 0.5;      // of the leg 2 -> 3 (2 -> 1 when N = 2)
 
   static constexpr int kMinWaypoints = 2;
   static constexpr int kMaxWaypoints = 200;

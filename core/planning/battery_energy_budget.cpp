@@ -14,7 +14,7 @@ constexpr std::size_t kCells = 8192;
 
 BatteryEnergyBudget::BatteryEnergyBudget(const BatteryModel& battery, double q_start_c) {
   const BatteryParams& p = battery.params();
-  q_lo_ = p.qMax - p.CMax;   // SoC 0: the charge event ends the flight below it
+  q_lo_ = p.qMax - p.CMax;  // SoC 0: the charge event ends the flight below it
   const double q_hi = std::max({q_start_c, p.qMax, q_lo_ + 1.0});
   dq_ = (q_hi - q_lo_) / static_cast<double>(kCells);
   voltage_.resize(kCells + 1);
@@ -67,7 +67,7 @@ double BatteryEnergyBudget::energyAbove(double q_b_c) const {
 
 double BatteryEnergyBudget::maxVoltage(double q_b_c) const {
   std::size_t i = 0;
-  cellAt(q_b_c, &i);
+  (void)cellAt(q_b_c, &i);
   return prefix_max_[i];
 }
 

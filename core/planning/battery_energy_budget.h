@@ -28,13 +28,13 @@ class BatteryEnergyBudget {
  private:
   [[nodiscard]] double cellAt(double q, std::size_t* index) const;
 
-  double q_lo_ = 0.0;      // grid start (SoC 0)
-  double dq_ = 1.0;        // grid step
+  double q_lo_ = 0.0;  // grid start (SoC 0)
+  double dq_ = 1.0;    // grid step
   double q_floor_ = 0.0;
-  std::vector<double> voltage_;        // V_b at the grid nodes
-  std::vector<double> cell_max_;       // upper bound of V_b within each cell
-  std::vector<double> prefix_max_;     // max of cell_max_ over cells 0..i
-  std::vector<double> energy_;         // int_{q_floor}^{q_i} of cell_max_ (0 below the floor)
+  std::vector<double> voltage_;     // V_b at the grid nodes
+  std::vector<double> cell_max_;    // upper bound of V_b within each cell
+  std::vector<double> prefix_max_;  // max of cell_max_ over cells 0..i
+  std::vector<double> energy_;      // int_{q_floor}^{q_i} of cell_max_ (0 below the floor)
 };
 
 }  // namespace pdm

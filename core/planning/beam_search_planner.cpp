@@ -2,9 +2,6 @@
 #include "planning/beam_search_planner.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <map>
 #include <set>
@@ -22,29 +19,22 @@ namespace {
 using Options = BeamSearchPlanner::Options;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// A prefix that uses (almost) none of the budget would have an unbounded reward rate.
+// A prefix that has used (almost) none of the budget would have an unbounded reward rate.
 constexpr double kMinMarginUsed = 0.02;
-// Children flown per level, as a multiple of the width: the best `width` of them by score form the next beam.
-constexpr std::size_t kOversample = 2;
 
-// A prefix with its end state and, once, its bounds; shared between passes.
+// A prefix with its end state and, computed once and shared by every pass, its bounds.
 struct Node {
   std::vector<int> prefix;
   std::shared_ptr<const VehicleState> state;
-  std::vector<int> open;                  // candidates not in the prefix, in the problem's order
-  RouteBounds::NodeBounds bounds;         // child_bound empty without bounds
-  double margin = 0.0;                    // at the last waypoint
+  std::vector<int> open;           // candidates not in the prefix, in the problem's order
+  RouteBounds::NodeBounds bounds;  // child_bound is empty without bounds
+  double margin = 0.0;             // at the last waypoint (RouteArchive::margin)
 };
 using NodePtr = std::shared_ptr<const Node>;
 
-struct Ranked {
-  NodePtr node;
-  double score = 0.0;
-};
-
 struct PrefixHash {
   std::size_t operator()(const std::vector<int>& p) const noexcept {
-    std::size_t h = 1469598103934665603ull;
+    std::size_t h = 1469598103934665603ull;  // FNV-1a over the ids
     for (int id : p) h = (h ^ static_cast<std::size_t>(id)) * 1099511628211ull;
     return h;
   }
@@ -54,52 +44,40 @@ class Run {
  public:
   Run(SearchContext& ctx, const Options& options, const RouteBounds* bounds)
       : ctx_(ctx),
-        bounds_(bounds),
         options_(options),
+        bounds_(bounds),
         problem_(ctx.problem()),
         archive_(ctx),
         times_(ctx.problem()),
         local_(archive_, ctx.problem(), times_, childBound()) {}
 
-  // Passes of doubling width until the widest, a pass that never had to cut the beam, or the stop.
+  // Passes of doubling width until the widest, a pass that left nothing out, or the stop condition.
   void run() {
     const std::size_t max_width = static_cast<std::size_t>(std::max(1, options_.max_width));
-    std::size_t width = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, options_.width)), max_width);
+    std::size_t width = std::min(static_cast<std::size_t>(std::max(1, options_.width)), max_width);
     int passes = 1;
     for (std::size_t w = width; w < max_width; w *= 2) ++passes;
     for (int pass = 0; !stopped_; ++pass) {
-      pass_fraction_ = {static_cast<double>(pass) / passes, 1.0 / passes};
-      auto c0 = ctx_.evaluator().counters();
-      const bool truncated = beamPass(width);
-      auto c1 = ctx_.evaluator().counters();
+      pass_start_ = static_cast<double>(pass) / passes;
+      pass_share_ = 1.0 / passes;
+      const bool complete = beamPass(width);
       if (!stopped_ && options_.local_search) polish();
-      auto c2 = ctx_.evaluator().counters();
-      if (std::getenv("PDM_BEAM_TRACE"))
-        std::fprintf(stderr, "W=%zu beam %ld calls %ld legs -> %.0f; polish %ld calls %ld legs -> %.0f\n", width,
-                     c1.calls - c0.calls, c1.legs - c0.legs, ctx_.bestReward(), c2.calls - c1.calls, c2.legs - c1.legs,
-                     ctx_.bestReward());
-      if (stopped_ || !truncated || width >= max_width) break;
+      if (stopped_) break;
+      if (complete) {
+        proven_ = true;
+        break;
+      }
+      if (width >= max_width) break;
       width = std::min(width * 2, max_width);
     }
   }
   [[nodiscard]] long nodes() const { return nodes_; }
+  // A pass cut nothing and merged nothing: it was a complete branch and bound, like the exact planner.
+  [[nodiscard]] bool proven() const { return proven_; }
 
  private:
-  // For local search: the bound of `next` after `prefix`, from the prefix's (cached) node.
-  RouteLocalSearch::ChildBound childBound() {
-    if (!bounds_) return {};
-    return [this](const std::vector<int>& prefix, int next) {
-      Evaluation e;
-      if (!archive_.evaluatePrefix(prefix, e) || !e.feasible) return kInf;   // the move itself will tell
-      const NodePtr n = node(prefix, e.end);
-      const auto it = std::find(n->open.begin(), n->open.end(), next);
-      return it == n->open.end() ? kInf : n->bounds.child_bound[static_cast<std::size_t>(it - n->open.begin())];
-    };
-  }
-
   [[nodiscard]] bool beats(double reward) const { return !ctx_.hasSolution() || reward > ctx_.bestReward(); }
 
-  // The node of `prefix` reached in `state`, with its bounds computed on first use.
   NodePtr node(const std::vector<int>& prefix, std::shared_ptr<const VehicleState> state) {
     if (auto it = nodes_by_prefix_.find(prefix); it != nodes_by_prefix_.end()) return it->second;
     auto n = std::make_shared<Node>();
@@ -113,8 +91,21 @@ class Run {
     return n;
   }
 
-  // The completion prefix + home, flown only when it would beat the best route (lazy return) and the
-  // bounds do not rule the direct return out.
+  // For local search: the bound of `next` after `prefix`, from the prefix's node (its legs are cached).
+  RouteLocalSearch::ChildBound childBound() {
+    if (!bounds_) return {};
+    return [this](const std::vector<int>& prefix, int next) {
+      Evaluation e;
+      if (!archive_.evaluatePrefix(prefix, e) || !e.feasible) return kInf;  // the move itself will tell
+      const NodePtr n = node(prefix, e.end);
+      const auto it = std::find(n->open.begin(), n->open.end(), next);
+      return it == n->open.end() ? kInf
+                                 : n->bounds.child_bound[static_cast<std::size_t>(it - n->open.begin())];
+    };
+  }
+
+  // Lazy return: prefix + home is flown only when it would beat the best route and the bounds do not rule
+  // the direct return out. False when the search must stop.
   bool complete(const Node& n) {
     if (!beats(n.state->reward) || (bounds_ && !n.bounds.home_reachable)) return true;
     std::vector<int> route = n.prefix;
@@ -122,59 +113,61 @@ class Run {
     return archive_.evaluate(route) != nullptr || stop();
   }
 
-  // One beam search from the start state; returns whether it left out something it could not rule out.
+  // One beam search from the start state; true when it cut and merged nothing (so it was exhaustive).
   bool beamPass(std::size_t width) {
     const NodePtr root = node({}, std::make_shared<const VehicleState>(problem_.start));
     if (!complete(*root)) return false;
-    std::vector<Ranked> beam{{root, 0.0}};
-    bool truncated = false;
+    std::vector<NodePtr> beam{root};
+    bool exhaustive = true;
     for (std::size_t depth = 1; !beam.empty(); ++depth) {
       std::vector<NodePtr> kids;
-      static const std::size_t over = std::getenv("PDM_OVER") ? std::atoi(std::getenv("PDM_OVER")) : kOversample;
-      if (!expand(beam, width * over, kids, truncated)) return false;
-      std::vector<Ranked> next = rank(kids);
-      if (next.size() > width) {
-        truncated = true;
-        next.resize(width);
+      if (!expand(beam, width, kids, exhaustive)) return false;
+      rank(kids);
+      if (kids.size() > width) {
+        exhaustive = false;
+        kids.resize(width);
       }
-      beam = std::move(next);
+      beam = std::move(kids);
       const double level = static_cast<double>(depth) / static_cast<double>(problem_.candidates.size() + 1);
-      ctx_.reportProgress(nodes_, pass_fraction_.first + pass_fraction_.second * level);
+      progress(pass_start_ + pass_share_ * level);
     }
-    return truncated;
+    return exhaustive;
   }
 
-  // Flies the children of the beam, most promising bound first, until `target` feasible ones are found.
-  // Children with the same waypoint set and last waypoint lead to the same futures from nearly the same
-  // state: only the one with the larger margin stays (a heuristic merge, not a dominance proof).
-  bool expand(const std::vector<Ranked>& beam, std::size_t target, std::vector<NodePtr>& kids, bool& truncated) {
+  // The children of the beam whose leg succeeds. With bounds, the children of all beam nodes are flown in
+  // the order of their admissible bounds until `width` succeed: hopeless ones (bound -inf, or no better than
+  // the best route) cost no leg. Without bounds every child is flown and rank() keeps the best. Children
+  // with the same waypoint set and last waypoint lead to the same futures from nearly the same state: only
+  // the one with the larger margin stays (a heuristic merge, not a dominance proof).
+  bool expand(const std::vector<NodePtr>& beam, std::size_t width, std::vector<NodePtr>& kids,
+              bool& exhaustive) {
     struct Option {
       double bound;
       std::size_t parent, child;
     };
     std::vector<Option> options;
     for (std::size_t p = 0; p < beam.size(); ++p) {
-      const Node& n = *beam[p].node;
-      for (std::size_t i = 0; i < n.open.size(); ++i) {
-        const double b = bounds_ ? n.bounds.child_bound[i] : kInf;
-        if (b > -kInf) options.push_back({b, p, i});   // -inf: proved unable to get home
+      for (std::size_t i = 0; i < beam[p]->open.size(); ++i) {
+        const double b = bounds_ ? beam[p]->bounds.child_bound[i] : kInf;
+        if (b > -kInf) options.push_back({b, p, i});
       }
     }
-    std::stable_sort(options.begin(), options.end(), [](const Option& a, const Option& b) { return a.bound > b.bound; });
+    std::stable_sort(options.begin(), options.end(),
+                     [](const Option& a, const Option& b) { return a.bound > b.bound; });
     std::map<std::vector<int>, std::size_t> index;
     for (const Option& o : options) {
-      // Sorted by bound and the best reward only rises: no later option can beat it either.
-      if (bounds_ && !beats(o.bound)) break;
-      if (kids.size() >= target) {
-        truncated = true;
+      if (bounds_ && !beats(o.bound)) break;  // sorted, and the best reward only rises: none of the rest can
+      if (bounds_ && kids.size() >= width) {
+        exhaustive = false;
         break;
       }
-      const Node& parent = *beam[o.parent].node;
+      const Node& parent = *beam[o.parent];
       std::vector<int> prefix = parent.prefix;
       prefix.push_back(parent.open[o.child]);
       Evaluation forward;
       if (!archive_.evaluatePrefix(prefix, forward)) return stop();
       ++nodes_;
+      progress(pass_start_);
       if (!forward.feasible) continue;
       const NodePtr kid = node(prefix, forward.end);
       if (bounds_ && !beats(kid->bounds.upper_bound)) continue;
@@ -182,21 +175,21 @@ class Run {
       std::vector<int> key(parent.prefix);
       std::sort(key.begin(), key.end());
       key.push_back(prefix.back());
-      auto [it, inserted] = index.emplace(std::move(key), kids.size());
+      const auto [it, inserted] = index.emplace(std::move(key), kids.size());
       if (inserted) {
         kids.push_back(kid);
-      } else if (kid->margin > kids[it->second]->margin) {
-        kids[it->second] = kid;
+        continue;
       }
-      ctx_.reportProgress(nodes_, pass_fraction_.first);
+      exhaustive = false;
+      if (kid->margin > kids[it->second]->margin) kids[it->second] = kid;
     }
     return true;
   }
 
-  // The next beam's order: the admissible bound of each child blended with reward plus its margin priced at
-  // the median reward rate of its level.
-  std::vector<Ranked> rank(const std::vector<NodePtr>& kids) const {
-    static const double beta = std::getenv("PDM_BEAM_BETA") ? std::atof(std::getenv("PDM_BEAM_BETA")) : 0.5;
+  // Best first: by the admissible bound (reward plus what the remaining energy and heat budget could buy),
+  // then by reward plus the margin priced at the median reward rate of the level (R + lambda rho m); the
+  // latter alone without bounds.
+  void rank(std::vector<NodePtr>& kids) const {
     std::vector<double> rates;
     for (const NodePtr& k : kids)
       rates.push_back((k->state->reward - problem_.start.reward) / std::max(kMinMarginUsed, 1.0 - k->margin));
@@ -205,35 +198,39 @@ class Run {
       std::nth_element(rates.begin(), rates.begin() + static_cast<long>(rates.size() / 2), rates.end());
       rate = rates[rates.size() / 2];
     }
-    std::vector<Ranked> out;
-    for (const NodePtr& k : kids) {
-      const double heuristic = k->state->reward + options_.margin_weight * rate * k->margin;
-      const double score = bounds_ ? (1.0 - beta) * k->bounds.upper_bound + beta * heuristic : heuristic;
-      out.push_back({k, score});
-    }
-    std::stable_sort(out.begin(), out.end(), [](const Ranked& a, const Ranked& b) { return a.score > b.score; });
-    return out;
+    const double lambda = options_.margin_weight * rate;
+    auto heuristic = [&](const Node& n) { return n.state->reward + lambda * n.margin; };
+    std::stable_sort(kids.begin(), kids.end(), [&](const NodePtr& a, const NodePtr& b) {
+      if (bounds_ && a->bounds.upper_bound != b->bounds.upper_bound)
+        return a->bounds.upper_bound > b->bounds.upper_bound;
+      return heuristic(*a) > heuristic(*b);
+    });
   }
 
   // Local search from the best routes with distinct waypoint sets that were not improved before.
   void polish() {
     std::set<std::vector<int>> sets;
-    int done = 0;
+    int started = 0;
     for (const RouteArchive::Entry& entry : archive_.best(archive_.feasibleCount())) {
-      if (done >= options_.polish) break;
+      if (started >= options_.polish) break;
       std::vector<int> set = entry.route;
       std::sort(set.begin(), set.end());
       if (!sets.insert(set).second) continue;
-      ++done;
+      ++started;
       if (!archive_.markPolished(entry.route)) continue;
-      const std::vector<int> best = local_.improve(entry.route);
-      archive_.markPolished(best);
-      ctx_.reportProgress(nodes_, pass_fraction_.first + pass_fraction_.second);
+      archive_.markPolished(local_.improve(entry.route));
+      progress(pass_start_ + pass_share_);
       if (local_.stopped()) {
         stop();
         return;
       }
     }
+  }
+
+  // Reports the share done so far, never less than before (a level's depth is only a guess of its share).
+  void progress(double fraction) {
+    fraction_ = std::clamp(std::max(fraction_, fraction), 0.0, 1.0);
+    ctx_.reportProgress(nodes_, fraction_);
   }
 
   bool stop() {
@@ -242,8 +239,8 @@ class Run {
   }
 
   SearchContext& ctx_;
-  const RouteBounds* bounds_;
   const Options& options_;
+  const RouteBounds* bounds_;
   const ReplanningProblem& problem_;
   RouteArchive archive_;
   FlightTimeEstimate times_;
@@ -251,7 +248,9 @@ class Run {
   std::unordered_map<std::vector<int>, NodePtr, PrefixHash> nodes_by_prefix_;
   long nodes_ = 0;
   bool stopped_ = false;
-  std::pair<double, double> pass_fraction_{0.0, 1.0};   // start and share of the current pass
+  bool proven_ = false;
+  double pass_start_ = 0.0, pass_share_ = 1.0;  // of the progress fraction
+  double fraction_ = 0.0;                       // the last one reported
 };
 
 ParamSpec spec(std::string name, ParamSpec::Type type, double min, double max, std::string def,
@@ -268,14 +267,14 @@ ParamSpec spec(std::string name, ParamSpec::Type type, double min, double max, s
 
 }  // namespace
 
-PlanResult BeamSearchPlanner::solve(std::shared_ptr<const ReplanningProblem> problem, const StopCondition& stop,
-                                    ProgressSink* progress) {
+PlanResult BeamSearchPlanner::solve(std::shared_ptr<const ReplanningProblem> problem,
+                                    const StopCondition& stop, ProgressSink* progress) {
   SearchContext ctx(problem, stop, progress, name());
   std::unique_ptr<RouteBounds> bounds;
   if (options_.bounds) bounds = std::make_unique<RouteBounds>(problem);
   Run run(ctx, options_, bounds.get());
   run.run();
-  return ctx.finish(false, run.nodes());   // a heuristic never proves optimality
+  return ctx.finish(run.proven(), run.nodes());
 }
 
 BeamSearchPlanner::Options BeamSearchPlanner::optionsFrom(const PlannerParams& p) {
@@ -284,33 +283,37 @@ BeamSearchPlanner::Options BeamSearchPlanner::optionsFrom(const PlannerParams& p
   o.max_width = static_cast<int>(p.getInt("max_width"));
   o.local_search = p.getBool("local_search");
   o.polish = static_cast<int>(p.getInt("polish"));
-  o.margin_weight = p.getDouble("margin_weight");
   o.bounds = p.getBool("bounds");
+  o.margin_weight = p.getDouble("margin_weight");
   return o;
 }
 
 PlannerInfo beamSearchPlannerInfo() {
   using Type = ParamSpec::Type;
+  const Options d;
   PlannerInfo info;
   info.name = "beam";
   info.title = "Beam search + local search (heuristic)";
   info.description =
-      "Beam search over route prefixes on the cached simulator, children ranked by reward plus the energy "
-      "and health margin their return home leaves, then insert / replace / reorder local search on the best "
-      "routes; repeated with a doubling width. Anytime and deterministic; near-optimal in few legs, no proof.";
-  const Options d;
+      "Beam search over route prefixes on the cached simulator: the children of each level are flown in the "
+      "order of their energy and heat bounds until the beam is full, the return home only when it would "
+      "beat the best route; then insert / replace / reorder local search on the best route; repeated with a "
+      "doubling width. Anytime and deterministic; near-optimal in few legs, optimal only when a pass cut "
+      "nothing.";
   info.params = {
       spec("width", Type::Int, 1, 4096, std::to_string(d.width), "W, the beam width of the first pass"),
       spec("max_width", Type::Int, 1, 65536, std::to_string(d.max_width),
-           "the widest pass; passes double W until they reach it or the beam is never cut"),
+           "the widest pass; passes double W until they reach it or a pass cuts nothing"),
       spec("local_search", Type::Bool, 0, 0, d.local_search ? "true" : "false",
-           "improve the best routes of every pass by insert, replace, or-opt, swap and 2-opt moves"),
+           "improve the best routes after every pass by insert, replace, or-opt, swap and 2-opt moves"),
       spec("polish", Type::Int, 0, 100, std::to_string(d.polish),
            "how many of the best routes (distinct waypoint sets) local search starts from after each pass"),
-      spec("margin_weight", Type::Double, 0, 100, "1",
-           "lambda: weight of the margin term against reward when ranking children (0: reward only)"),
       spec("bounds", Type::Bool, 0, 0, d.bounds ? "true" : "false",
-           "skip children that the admissible energy and heat bounds prove cannot beat the best route"),
+           "order and prune children by the admissible energy and heat bounds; false: fly every child and "
+           "rank by reward plus margin"),
+      spec("margin_weight", Type::Double, 0, 100, "1",
+           "lambda in R + lambda rho m, the margin score that ranks children without bounds and breaks ties "
+           "of equal bounds (0: reward only)"),
   };
   info.anytime = true;
   info.deterministic = true;

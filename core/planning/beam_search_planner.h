@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Anytime heuristic `beam`: beam search over route prefixes on the cached evaluator, then local search on
-// the best routes found, repeated with a doubling beam width until the widest pass or the stop condition.
-// A child costs one forward leg and one return leg (its completion, a counted call); children are ranked by
-// reward plus a margin term, the budget share their completion leaves. Deterministic, no proof of
-// optimality. One solve() at a time per instance.
+// the best route found, repeated with a doubling beam width until the widest pass or the stop condition.
+// Each level flies the children of the whole beam in the order of their admissible bounds (reward plus what
+// the energy and heat budget left could buy) until W of them succeed; the return home is flown only when it
+// would beat the best route. Deterministic. Reports Optimal only when a pass cut nothing. One solve() at a
+// time per instance.
 #include "planning/planner.h"
 #include "planning/planner_registry.h"
 
@@ -13,16 +14,17 @@ namespace pdm {
 class BeamSearchPlanner : public Planner {
  public:
   struct Options {
-    int width = 4;                // W of the first pass; each further pass doubles it
-    int max_width = 256;          // the widest pass
-    bool local_search = true;     // improve the best routes after every pass
-    int polish = 3;               // how many of the best routes (distinct waypoint sets) each pass improves
-    // lambda in score = R + lambda * rho * m, where m is the margin the child's completion leaves and rho the
-    // median reward earned per unit of margin used by the children of the same depth.
-    double margin_weight = 1.0;
-    // Skip children that the admissible bounds of planning/route_bounds.h prove cannot beat the best route
-    // (or get home at all), without flying their leg.
+    int width = 8;             // W of the first pass; each further pass doubles it
+    int max_width = 256;       // the widest pass
+    bool local_search = true;  // improve the best routes after every pass
+    int polish = 1;            // how many of the best routes (distinct waypoint sets) each pass improves
+    // Order and prune children by the bounds of planning/route_bounds.h; false: fly every child and keep
+    // the best W by the margin score.
     bool bounds = true;
+    // lambda in the margin score R + lambda * rho * m, where m is the share of the tighter of the energy and
+    // health budgets left at the child's last waypoint and rho the median reward its level earned per unit
+    // of m used. Ranks children without bounds and breaks ties of equal bounds.
+    double margin_weight = 1.0;
   };
 
   BeamSearchPlanner() : options_(Options()) {}

@@ -28,7 +28,8 @@ class Search {
   [[nodiscard]] double incumbent() const { return ctx_.hasSolution() ? ctx_.bestReward() : kNoIncumbent; }
 
   // Returns false when the search must stop.
-  bool visit(std::vector<int>& prefix, const std::shared_ptr<const VehicleState>& state, std::size_t top_branch) {
+  bool visit(std::vector<int>& prefix, const std::shared_ptr<const VehicleState>& state,
+             std::size_t top_branch) {
     ++nodes_;
     const double fraction = prefix.empty() ? 0.0 : static_cast<double>(top_branch) / candidates_.size();
     ctx_.reportProgress(nodes_, fraction);
@@ -58,12 +59,13 @@ class Search {
       if (bounds_ && nb.child_bound[a] != nb.child_bound[b]) return nb.child_bound[a] > nb.child_bound[b];
       return reward(a) > reward(b);
     });
-    for (std::size_t i : order) {
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const std::size_t i = order[k];
       // Sorted by bound and the incumbent only rises: once one child cannot beat it, none of the rest can.
       if (bounds_ && nb.child_bound[i] <= incumbent()) break;
       prefix.push_back(open[i]);
       const Evaluation e = ctx_.evaluatePrefix(prefix);
-      const std::size_t branch = prefix.size() == 1 ? static_cast<std::size_t>(&i - &order[0]) : top_branch;
+      const std::size_t branch = prefix.size() == 1 ? k : top_branch;
       const bool go_on = e.feasible ? visit(prefix, e.end, branch) : !ctx_.shouldStop();
       prefix.pop_back();
       if (!go_on) return false;
@@ -98,13 +100,18 @@ PlannerInfo exactPlannerInfo() {
       "Depth-first branch and bound: one forward leg per child, the return home only when it would beat the "
       "best route so far, and admissible energy and motor-heat bounds that cut branches which cannot. The "
       "certified optimum when it completes, at a fraction of the legs of backtracking; anytime when stopped.";
-  info.params = {{"bound", ParamSpec::Type::Choice, 0, 0, "full", {"full", "none"},
+  info.params = {{"bound",
+                  ParamSpec::Type::Choice,
+                  0,
+                  0,
+                  "full",
+                  {"full", "none"},
                   "full: prune with the energy and thermal upper bounds; none: only failed legs and lazy "
                   "returns (for testing the bounds)"}};
   info.exact = true;
   info.make = [](const PlannerParams& params) {
     return std::make_unique<ExactPlanner>(params.getChoice("bound") == "none" ? ExactPlanner::Bound::None
-                                                                               : ExactPlanner::Bound::Full);
+                                                                              : ExactPlanner::Bound::Full);
   };
   return info;
 }

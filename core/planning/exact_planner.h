@@ -12,7 +12,7 @@ namespace pdm {
 
 class ExactPlanner : public Planner {
  public:
-  enum class Bound { Full, None };   // None: failure pruning and lazy returns only (for tests)
+  enum class Bound { Full, None };  // None: failure pruning and lazy returns only (for tests)
   explicit ExactPlanner(Bound bound = Bound::Full) : bound_(bound) {}
 
   [[nodiscard]] std::string name() const override { return "exact"; }

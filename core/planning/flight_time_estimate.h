@@ -2,8 +2,7 @@
 #pragma once
 // A cheap stand-in for the simulator that heuristics use to decide what is worth simulating: a leg takes
 // its 3-D straight-line length over the airspeed commanded for the waypoint it goes to (no turns, climbs or
-// heating). Also a greedy orienteering estimate of the reward a time budget still buys (cheapest insertion by
-// reward per second). Tabulated once per problem; immutable afterwards, so thread-safe to read.
+// heating). Tabulated once per problem; immutable afterwards, so thread-safe to read.
 #include <limits>
 #include <unordered_map>
 #include <vector>
@@ -14,7 +13,7 @@ namespace pdm {
 
 class FlightTimeEstimate {
  public:
-  static constexpr int kStartId = std::numeric_limits<int>::min();   // the start state, as a 'from'
+  static constexpr int kStartId = std::numeric_limits<int>::min();  // the start state, as a 'from'
 
   explicit FlightTimeEstimate(const ReplanningProblem& problem);
 
@@ -22,17 +21,13 @@ class FlightTimeEstimate {
   [[nodiscard]] double legTime(int from, int to) const;
   // Seconds of start -> body... -> home.
   [[nodiscard]] double routeTime(const std::vector<int>& body) const;
-  // The reward that greedy cheapest insertion fits into a path from `from` to home of at most `budget_s`
-  // seconds, drawing on `open` (ids not yet visited).
-  [[nodiscard]] double greedyReward(int from, const std::vector<int>& open, double budget_s) const;
 
  private:
   [[nodiscard]] std::size_t slot(int id) const;
 
   int home_;
-  std::unordered_map<int, std::size_t> slot_;   // id -> row; row 0 is the start state
-  std::vector<double> reward_;                  // per row
-  std::vector<double> time_s_;                  // rows x rows
+  std::unordered_map<int, std::size_t> slot_;  // id -> row; row 0 is the start state
+  std::vector<double> time_s_;                 // rows x rows
   std::size_t rows_ = 0;
 };
 

@@ -8,8 +8,8 @@
 namespace pdm {
 
 struct KnapsackItem {
-  double value = 0.0;    // >= 0
-  double weight = 0.0;   // any sign
+  double value = 0.0;   // >= 0
+  double weight = 0.0;  // any sign
 };
 
 // The optimum of the LP relaxation; -infinity when even the items of negative weight leave the capacity

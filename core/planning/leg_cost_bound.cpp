@@ -23,11 +23,14 @@ constexpr double kAbsoluteMargin_j = 1.0;
 // Speed changes are bounded in this many bands of speed.
 constexpr int kSpeedBands = 8;
 
-double degToRad(double d) { return d * std::numbers::pi / 180.0; }
+double degToRad(double d) {
+  return d * std::numbers::pi / 180.0;
+}
 
 // Exact minimum of the clamped bilinear table over an axis-aligned rectangle: on every cell the minimum of a
 // bilinear function lies at a corner, so the rectangle's corners and the grid lines inside it suffice.
-double profileDragMin(const ProfileDragTable& t, double a_lo_rad, double a_hi_rad, double re_lo, double re_hi) {
+double profileDragMin(const ProfileDragTable& t, double a_lo_rad, double a_hi_rad, double re_lo,
+                      double re_hi) {
   if (t.empty()) return 0.0;
   auto points = [](const std::vector<double>& axis, double lo, double hi) {
     std::vector<double> p{lo, hi};
@@ -60,6 +63,7 @@ LegCostBound::LegCostBound(const ReplanningProblem& problem)
   }
   motor_ = share2 > share1 ? 2 : 1;
   share_ = std::max(share1, share2);
+  both_motors_ = share1 == share2;
   const MotorThermal& th = problem.model->motorThermal();
   cooling_w_ = th.transfer_w_per_k * (p.motor_temp_limit_c + kCelsiusToKelvin - th.ambient_k);
   gamma_cap_rad_ = std::min(0.5 * std::numbers::pi - 1e-3, degToRad(p.gamma_max_deg) + kGammaMargin_rad);
@@ -68,9 +72,10 @@ LegCostBound::LegCostBound(const ReplanningProblem& problem)
 double LegCostBound::heatCapacity(const VehicleState& s) const {
   const VehicleParams& p = problem_->model->params();
   const double limit_k = p.motor_temp_limit_c + kCelsiusToKelvin;
-  const auto& drive = problem_->start.drive;
+  // With equal shares the heat bounds hold for either motor, so the hotter one gives the tighter budget;
+  // otherwise only for the monitored one.
   double temp_k = motor_ == 1 ? s.motor1_temp_k : s.motor2_temp_k;
-  if (drive.motor1_share == drive.motor2_share) temp_k = std::max(s.motor1_temp_k, s.motor2_temp_k);
+  if (both_motors_) temp_k = std::max(s.motor1_temp_k, s.motor2_temp_k);
   return problem_->model->motorThermal().thermal_inertia_j_per_k * (limit_k - temp_k);
 }
 
@@ -84,22 +89,25 @@ double LegCostBound::dragLowerBound(double v_lo, double v_hi, double z_lo_m, dou
   const double nu_min = std::min(a.kinematic_viscosity_m2ps, b.kinematic_viscosity_m2ps);
   const double nu_max = std::max(a.kinematic_viscosity_m2ps, b.kinematic_viscosity_m2ps);
   const double weight = p.mass_kg * kGravity_mps2;
-  const double lift_lo = weight * std::cos(gamma_cap_rad);   // L = m g cos(gamma) / cos(phi)
+  const double lift_lo = weight * std::cos(gamma_cap_rad);  // L = m g cos(gamma) / cos(phi)
   const double lift_hi = weight / std::cos(bank_rad);
   const double s = p.wing_area_m2;
   const double chord = p.wing_area_m2 / p.wing_span_m;
   const double two_pi = 2.0 * std::numbers::pi;
   const double alpha_lo = lift_lo / (0.5 * rho_max * v_hi * v_hi * s * two_pi);
   const double alpha_hi = lift_hi / (0.5 * rho_min * v_lo * v_lo * s * two_pi);
-  const double cdp = profileDragMin(p.profile_drag, alpha_lo, alpha_hi, v_lo * chord / nu_max, v_hi * chord / nu_min);
+  const double cdp =
+      profileDragMin(p.profile_drag, alpha_lo, alpha_hi, v_lo * chord / nu_max, v_hi * chord / nu_min);
   // D = q S (C_Dp + dC_D0) + L^2 / (q S pi e AR): each term at its own least favourable density and lift.
   const double parasite = 0.5 * rho_min * s * (cdp + p.airframe_cd0);
-  const double induced = lift_lo * lift_lo / (0.5 * rho_max * s * std::numbers::pi * p.span_efficiency * p.aspectRatio());
+  const double induced =
+      lift_lo * lift_lo / (0.5 * rho_max * s * std::numbers::pi * p.span_efficiency * p.aspectRatio());
   const double v_star = std::clamp(std::pow(induced / parasite, 0.25), v_lo, v_hi);
   return parasite * v_star * v_star + induced / (v_star * v_star);
 }
 
-void LegCostBound::addSpeedChange(double v0, double v1, double z_lo_m, double z_hi_m, LegProfile& profile) const {
+void LegCostBound::addSpeedChange(double v0, double v1, double z_lo_m, double z_hi_m,
+                                  LegProfile& profile) const {
   const VehicleParams& p = problem_->model->params();
   if (std::abs(v1 - v0) <= 1e-6) return;
   const double accel = v1 > v0 ? p.accel_mps2 : -p.accel_mps2;
@@ -131,8 +139,8 @@ void LegCostBound::addStretch(const LegProfile::Stretch& s, LegProfile& profile)
   st.length_lb_m = std::max(0.0, s.length_lb_m);
   st.efficiency = eta_p * eta_m_ * p.eta_t;
   if (eta_p > 0.0)
-    profile.energy_j += std::max(0.0, st.drag_lb_n * st.length_lb_m + p.mass_kg * kGravity_mps2 * st.climb_m) /
-                        st.efficiency;
+    profile.energy_j +=
+        std::max(0.0, st.drag_lb_n * st.length_lb_m + p.mass_kg * kGravity_mps2 * st.climb_m) / st.efficiency;
   profile.stretches.push_back(st);
 }
 
@@ -145,7 +153,7 @@ LegCost LegCostBound::cost(const LegProfile& profile, double max_voltage_v) cons
   }
   const VehicleParams& p = problem_->model->params();
   const double r_share2 = problem_->model->motorThermal().resistance_ohm * share_ * share_;
-  const double per_power2 = r_share2 / (max_voltage_v * max_voltage_v);   // R s^2 / V_max^2, I = P / V
+  const double per_power2 = r_share2 / (max_voltage_v * max_voltage_v);  // R s^2 / V_max^2, I = P / V
   double heat = 0.0;
   for (const LegProfile::Power& w : profile.powers)
     heat += w.duration_s * (per_power2 * w.power_lb_w * w.power_lb_w - cooling_w_);
@@ -184,14 +192,16 @@ LegProfile LegCostBound::profileBetween(const Waypoint& from, const Waypoint& to
   addSpeedChange(v0, v1, from.z_m - kPositionSlack_m, from.z_m + kPositionSlack_m, profile);
   // The speed change is flown level along an unknown heading: the rest of the leg is at least the direct
   // distance less the speed change's length.
-  const double accel_dist = std::abs(v1 - v0) > 1e-6 ? 0.5 * (v0 + v1) * std::abs(v1 - v0) / p.accel_mps2 : 0.0;
+  const double accel_dist =
+      std::abs(v1 - v0) > 1e-6 ? 0.5 * (v0 + v1) * std::abs(v1 - v0) / p.accel_mps2 : 0.0;
   const double horizontal =
       std::max(0.0, std::hypot(to.x_m - from.x_m, to.y_m - from.y_m) - accel_dist - kPositionSlack_m);
   const double vertical = std::max(0.0, std::abs(to.z_m - from.z_m) - kPositionSlack_m);
-  const double drag = dragLowerBound(v1, v1, std::min(from.z_m, to.z_m) - kPositionSlack_m,
-                                     std::max(from.z_m, to.z_m) + kPositionSlack_m, degToRad(to.bank_deg),
-                                     gamma_cap_rad_);
-  addStretch({v1, drag, std::hypot(horizontal, vertical), to.z_m - from.z_m - kPositionSlack_m, 0.0}, profile);
+  const double drag =
+      dragLowerBound(v1, v1, std::min(from.z_m, to.z_m) - kPositionSlack_m,
+                     std::max(from.z_m, to.z_m) + kPositionSlack_m, degToRad(to.bank_deg), gamma_cap_rad_);
+  addStretch({v1, drag, std::hypot(horizontal, vertical), to.z_m - from.z_m - kPositionSlack_m, 0.0},
+             profile);
   return profile;
 }
 
@@ -211,7 +221,8 @@ LegProfile LegCostBound::profileFromState(const VehicleState& start, const Waypo
     const FlightCondition fc{seg.start_speed_mps, seg.gamma_rad, seg.bank_rad, 0.0};
     const AeroForces f = problem_->model->aero().forces(fc, seg.density_kgpm3, seg.kinematic_viscosity_m2ps);
     const double thrust = std::max(0.0, f.drag_n + p.mass_kg * kGravity_mps2 * std::sin(seg.gamma_rad));
-    const double power = problem_->model->propulsion().demand(thrust, seg.start_speed_mps, drive).electrical_power_w;
+    const double power =
+        problem_->model->propulsion().demand(thrust, seg.start_speed_mps, drive).electrical_power_w;
     profile.energy_j += power * seg.duration_s;
     profile.powers.push_back({seg.duration_s, power});
   };

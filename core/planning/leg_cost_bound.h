@@ -12,17 +12,18 @@
 namespace pdm {
 
 struct LegCost {
-  double energy_j = 0.0;   // <= electrical energy the leg draws from the pack
-  double heat_j = 0.0;     // <= thermal weight of the leg; -infinity when no finite bound exists
-  bool flyable = true;     // false: the leg planner refuses the leg (stall, thrust) exactly as the simulator does
+  double energy_j = 0.0;  // <= electrical energy the leg draws from the pack
+  double heat_j = 0.0;    // <= thermal weight of the leg; -infinity when no finite bound exists
+  bool flyable =
+      true;  // false: the leg planner refuses the leg (stall, thrust) exactly as the simulator does
 };
 
 // The pieces of a leg bound that do not depend on the voltage bound, so that one profile serves every band.
 struct LegProfile {
-  struct Power {      // a stretch of known duration whose electrical power is at least power_lb_w
+  struct Power {  // a stretch of known duration whose electrical power is at least power_lb_w
     double duration_s, power_lb_w;
   };
-  struct Stretch {    // a constant-speed stretch of unknown shape: length >= length_lb_m, climbing climb_m
+  struct Stretch {  // a constant-speed stretch of unknown shape: length >= length_lb_m, climbing climb_m
     double speed_mps, drag_lb_n, length_lb_m, climb_m, efficiency;
   };
   bool flyable = true;
@@ -65,10 +66,11 @@ class LegCostBound {
 
   const ReplanningProblem* problem_;
   LegPlanner planner_;
-  double eta_m_ = 0.85;      // most favourable motor efficiency from now on
-  double share_ = 0.5;       // smallest share of the pack current the monitored motor can carry
+  double eta_m_ = 0.85;  // most favourable motor efficiency from now on
+  double share_ = 0.5;   // smallest share of the pack current the monitored motor can carry
   int motor_ = 1;
-  double cooling_w_ = 0.0;   // h (T_fail - T_a): the most a motor below its limit can shed per second
+  bool both_motors_ = false;  // both motors carry share_ at least: either one's limit applies
+  double cooling_w_ = 0.0;    // h (T_fail - T_a): the most a motor below its limit can shed per second
   double gamma_cap_rad_ = 0.0;
 };
 

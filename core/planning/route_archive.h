@@ -17,7 +17,7 @@ namespace pdm {
 class RouteArchive {
  public:
   struct Entry {
-    std::vector<int> route;   // ending at home
+    std::vector<int> route;  // ending at home
     double reward = 0.0;
     double margin = 0.0;
   };
@@ -30,7 +30,6 @@ class RouteArchive {
   // The forward legs of `prefix` (cached by the evaluator); false when the search must stop.
   bool evaluatePrefix(const std::vector<int>& prefix, Evaluation& out);
   [[nodiscard]] bool stopped() { return ctx_.shouldStop(); }
-  [[nodiscard]] long legs() { return ctx_.evaluator().counters().legs; }
 
   // min(E / E_start, H / H_start) of a state: the share of the tighter budget left.
   [[nodiscard]] double margin(const VehicleState& s) const;
@@ -52,7 +51,7 @@ class RouteArchive {
   double start_energy_index_;
   double start_health_index_;
   std::unordered_map<std::vector<int>, Evaluation, RouteHash> memo_;
-  std::vector<Entry> feasible_;   // in the order met
+  std::vector<Entry> feasible_;  // in the order met
   std::unordered_set<std::vector<int>, RouteHash> polished_;
 };
 

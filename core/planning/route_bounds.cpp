@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kVoltageBands = 8;
-constexpr int kHome = -2;   // position code of home among a node's successors
+constexpr int kHome = -2;  // position code of home among a node's successors
 
 // Smallest and second smallest of a row, with the position of the smallest.
 struct TwoBest {
@@ -35,13 +35,13 @@ struct TwoBest {
 
 // What the relaxation needs at one node, per unvisited waypoint (by position in `items`).
 struct RouteBounds::Weights {
-  std::vector<int> items;                       // waypoint indices
-  std::vector<double> e1, h1;                   // first leg from the node's state (inf: cannot be flown)
+  std::vector<int> items;      // waypoint indices
+  std::vector<double> e1, h1;  // first leg from the node's state (inf: cannot be flown)
   double e1_home = kInf, h1_home = kInf;
-  std::vector<double> e_in, h_in;               // min over the other unvisited waypoints of the static leg in
-  std::vector<TwoBest> e_out, h_out;            // over the other unvisited waypoints and home, static legs out
-  double e_home_in = kInf, h_home_in = kInf;    // min over the unvisited of the static leg home
-  std::vector<bool> reachable;                  // energy reachability from the node, shortest-path closed
+  std::vector<double> e_in, h_in;             // min over the other unvisited waypoints of the static leg in
+  std::vector<TwoBest> e_out, h_out;          // over the other unvisited waypoints and home, static legs out
+  double e_home_in = kInf, h_home_in = kInf;  // min over the unvisited of the static leg home
+  std::vector<bool> reachable;                // energy reachability from the node, shortest-path closed
 };
 
 RouteBounds::RouteBounds(std::shared_ptr<const ReplanningProblem> problem)
@@ -79,7 +79,8 @@ RouteBounds::RouteBounds(std::shared_ptr<const ReplanningProblem> problem)
   for (std::size_t k = 0; k < n_; ++k)
     for (std::size_t i = 0; i < n_; ++i)
       for (std::size_t j = 0; j < n_; ++j)
-        shortest_[i * n_ + j] = std::min(shortest_[i * n_ + j], shortest_[i * n_ + k] + shortest_[k * n_ + j]);
+        shortest_[i * n_ + j] =
+            std::min(shortest_[i * n_ + j], shortest_[i * n_ + k] + shortest_[k * n_ + j]);
 }
 
 int RouteBounds::indexOf(int id) const {
@@ -111,7 +112,8 @@ LegCost RouteBounds::staticLeg(int from_id, int to_id, const VehicleState& s) co
 // For each, a fractional knapsack on a non-negative combination of the two budgets bounds the reward;
 // every one of them is admissible, so the smallest is taken. `skip` < 0: the node itself; otherwise the
 // child whose next waypoint is items[skip], before its leg is flown (its budgets already reduced).
-double RouteBounds::relaxation(const Weights& w, int skip, double energy_cap, double heat_cap, bool use_heat) const {
+double RouteBounds::relaxation(const Weights& w, int skip, double energy_cap, double heat_cap,
+                               bool use_heat) const {
   const bool node = skip < 0;
   const std::size_t m = w.items.size();
   std::vector<double> ein(m), eout(m), hin(m), hout(m);
@@ -125,7 +127,8 @@ double RouteBounds::relaxation(const Weights& w, int skip, double energy_cap, do
     const std::size_t k = static_cast<std::size_t>(w.items[i]);
     const bool reach =
         node ? w.reachable[i]
-             : shortest_[static_cast<std::size_t>(w.items[skip]) * n_ + k] + shortest_[k * n_ + home_] <= energy_cap;
+             : shortest_[static_cast<std::size_t>(w.items[skip]) * n_ + k] + shortest_[k * n_ + home_] <=
+                   energy_cap;
     ok[i] = reach && std::isfinite(ein[i]) && std::isfinite(eout[i]);
   }
   double e_home = node ? std::min(w.e1_home, w.e_home_in) : w.e_home_in;
@@ -147,31 +150,42 @@ double RouteBounds::relaxation(const Weights& w, int skip, double energy_cap, do
   const double lambdas_plain[] = {1.0};
   const std::size_t n_lambda = use_heat ? 5 : 1;
   const double* lambdas = use_heat ? lambdas_heat : lambdas_plain;
+  // Fixed positive scales (not the capacities left, which can be negative for heat) put the two budgets on
+  // a par; the combined constraint is a non-negative sum of the two, so it holds for every feasible set.
+  const double scale_e = 1.0 / std::max(energy_cap, 1.0);
+  const double scale_h = 1.0 / std::max(std::abs(heat_cap), 1.0);
   double best = kInf;
   std::vector<KnapsackItem> items;
   items.reserve(m);
   for (int variant = 0; variant < 3; ++variant) {
-    auto pick = [variant](double in, double out) { return variant == 0 ? in : variant == 1 ? out : 0.5 * (in + out); };
+    auto pick = [variant](double in, double out) {
+      return variant == 0 ? in : variant == 1 ? out : 0.5 * (in + out);
+    };
     const double ce = energy_cap - pick(e_home, e_cur);
     const double ch = heat_cap - pick(h_home, h_cur);
-    if (ce < 0.0 || (use_heat && ch < 0.0)) return -kInf;   // not even the cheapest way home fits
+    // Energy weights are never negative: if the cheapest way home alone does not fit, nothing does. Heat
+    // weights can be (cooling legs), so a negative heat margin is left to the knapsack.
+    if (ce < 0.0) return -kInf;
     for (std::size_t l = 0; l < n_lambda; ++l) {
       const double lambda = lambdas[l];
+      double capacity = lambda * scale_e * ce;
+      if (lambda < 1.0) capacity += (1.0 - lambda) * scale_h * ch;
       items.clear();
       for (std::size_t i = 0; i < m; ++i) {
         if (!ok[i]) continue;
-        double weight = lambda * pick(ein[i], eout[i]) / std::max(ce, 1e-9);
-        if (lambda < 1.0) weight += (1.0 - lambda) * pick(hin[i], hout[i]) / std::max(ch, 1e-9);
+        double weight = lambda * scale_e * pick(ein[i], eout[i]);
+        if (lambda < 1.0) weight += (1.0 - lambda) * scale_h * pick(hin[i], hout[i]);
         items.push_back({reward_[static_cast<std::size_t>(w.items[i])], weight});
       }
-      best = std::min(best, fractionalKnapsack(items, 1.0));
+      best = std::min(best, fractionalKnapsack(items, capacity));
       if (best == -kInf) return best;
     }
   }
   return best;
 }
 
-RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s, const std::vector<int>& unvisited) const {
+RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s,
+                                              const std::vector<int>& unvisited) const {
   const double energy_cap = energyBudget(s);
   const double heat_cap = heatBudget(s);
   const double v_max = battery_.maxVoltage(s.battery.q_b);
@@ -217,19 +231,21 @@ RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s, const std::
   for (std::size_t i = 0; i < m; ++i) {
     const std::size_t a = static_cast<std::size_t>(w.items[i]);
     double to = kInf;
-    for (std::size_t j = 0; j < m; ++j) to = std::min(to, w.e1[j] + shortest_[static_cast<std::size_t>(w.items[j]) * n_ + a]);
+    for (std::size_t j = 0; j < m; ++j)
+      to = std::min(to, w.e1[j] + shortest_[static_cast<std::size_t>(w.items[j]) * n_ + a]);
     w.reachable[i] = to + shortest_[a * n_ + home_] <= energy_cap;
   }
 
   NodeBounds out;
-  out.home_reachable = std::isfinite(w.e1_home) && w.e1_home <= energy_cap && (!use_heat || w.h1_home <= heat_cap);
+  out.home_reachable =
+      std::isfinite(w.e1_home) && w.e1_home <= energy_cap && (!use_heat || w.h1_home <= heat_cap);
   out.upper_bound = s.reward + relaxation(w, -1, energy_cap, heat_cap, use_heat);
   out.child_bound.assign(m, -kInf);
   for (std::size_t i = 0; i < m; ++i) {
     if (!std::isfinite(w.e1[i]) || w.e1[i] > energy_cap || (use_heat && w.h1[i] > heat_cap)) continue;
     const double r = reward_[static_cast<std::size_t>(w.items[i])];
-    out.child_bound[i] = s.reward + r +
-                         relaxation(w, static_cast<int>(i), energy_cap - w.e1[i], heat_cap - w.h1[i], use_heat);
+    out.child_bound[i] =
+        s.reward + r + relaxation(w, static_cast<int>(i), energy_cap - w.e1[i], heat_cap - w.h1[i], use_heat);
   }
   return out;
 }

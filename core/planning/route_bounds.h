@@ -31,7 +31,9 @@ class RouteBounds {
   [[nodiscard]] NodeBounds evaluate(const VehicleState& state, const std::vector<int>& unvisited) const;
 
   // The pieces, for tests: budgets at a state, and the leg bounds the relaxation uses.
-  [[nodiscard]] double energyBudget(const VehicleState& s) const { return battery_.energyAbove(s.battery.q_b); }
+  [[nodiscard]] double energyBudget(const VehicleState& s) const {
+    return battery_.energyAbove(s.battery.q_b);
+  }
   [[nodiscard]] double heatBudget(const VehicleState& s) const { return legs_.heatCapacity(s); }
   [[nodiscard]] LegCost firstLeg(const VehicleState& s, int to_id) const;
   // Static leg between waypoints, with the heat bound of the voltage band that covers state `s`.
@@ -39,7 +41,7 @@ class RouteBounds {
   [[nodiscard]] const LegCostBound& legBounds() const { return legs_; }
 
  private:
-  struct Weights;   // per-node in/out weights (route_bounds.cpp)
+  struct Weights;  // per-node in/out weights (route_bounds.cpp)
   [[nodiscard]] int indexOf(int id) const;
   [[nodiscard]] std::size_t bandFor(double max_voltage_v) const;
   [[nodiscard]] double relaxation(const Weights& w, int skip, double energy_cap, double heat_cap,
@@ -48,14 +50,14 @@ class RouteBounds {
   std::shared_ptr<const ReplanningProblem> problem_;
   BatteryEnergyBudget battery_;
   LegCostBound legs_;
-  std::size_t n_ = 0;               // waypoints, indexed as in scenario.waypoints
-  int home_ = 0;                    // index of home
+  std::size_t n_ = 0;  // waypoints, indexed as in scenario.waypoints
+  int home_ = 0;       // index of home
   std::vector<double> reward_;
-  std::vector<double> band_voltage_;             // descending upper bounds on the terminal voltage
-  std::vector<double> energy_;                   // n x n: static leg energy bounds (J)
-  std::vector<std::vector<double>> heat_;        // per band, n x n: static leg heat bounds (J)
-  std::vector<bool> heat_bounded_;               // per band: every static heat bound finite
-  std::vector<double> shortest_;                 // n x n: energy bounds closed under shortest paths
+  std::vector<double> band_voltage_;       // descending upper bounds on the terminal voltage
+  std::vector<double> energy_;             // n x n: static leg energy bounds (J)
+  std::vector<std::vector<double>> heat_;  // per band, n x n: static leg heat bounds (J)
+  std::vector<bool> heat_bounded_;         // per band: every static heat bound finite
+  std::vector<double> shortest_;           // n x n: energy bounds closed under shortest paths
 };
 
 }  // namespace pdm

@@ -2,8 +2,6 @@
 #include "planning/route_local_search.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 
 namespace pdm {
 namespace {
@@ -12,8 +10,8 @@ namespace {
 // let the climb wander between near-equal orders.
 constexpr double kMarginStep = 1e-3;
 constexpr double kRewardEps = 1e-9;
-constexpr int kMaxSegment = 3;               // or-opt moves segments of 1..3 waypoints
-constexpr std::size_t kPlacesTried = 2;      // insertion places flown per waypoint, cheapest detour first
+constexpr int kMaxSegment = 3;           // or-opt moves segments of 1..3 waypoints
+constexpr std::size_t kPlacesTried = 2;  // insertion places flown per waypoint, cheapest detour first
 // The flight-time estimate ignores heating and climbs: a detour predicted to overdraw the margin by up to
 // this share of the budget is still flown.
 constexpr double kMarginSlack = 0.1;
@@ -39,7 +37,7 @@ std::vector<int> RouteLocalSearch::unvisited(const std::vector<int>& body) const
 }
 
 bool RouteLocalSearch::affordable(const Current& cur, double extra_s) const {
-  const double rate = std::max(0.0, 1.0 - cur.margin) / std::max(cur.time_s, 1.0);   // margin per second
+  const double rate = std::max(0.0, 1.0 - cur.margin) / std::max(cur.time_s, 1.0);  // margin per second
   return cur.margin - extra_s * rate >= -kMarginSlack;
 }
 
@@ -49,9 +47,11 @@ std::vector<std::pair<std::size_t, double>> RouteLocalSearch::insertionPlaces(co
   for (std::size_t pos = 0; pos <= body.size(); ++pos) {
     const int prev = pos == 0 ? kStartId : body[pos - 1];
     const int next = pos == body.size() ? problem_.home_id : body[pos];
-    places.emplace_back(pos, times_.legTime(prev, id) + times_.legTime(id, next) - times_.legTime(prev, next));
+    places.emplace_back(pos,
+                        times_.legTime(prev, id) + times_.legTime(id, next) - times_.legTime(prev, next));
   }
-  std::stable_sort(places.begin(), places.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  std::stable_sort(places.begin(), places.end(),
+                   [](const auto& a, const auto& b) { return a.second < b.second; });
   if (places.size() > kPlacesTried) places.resize(kPlacesTried);
   return places;
 }
@@ -69,19 +69,9 @@ std::vector<int> RouteLocalSearch::improve(const std::vector<int>& route) {
   cur.reward = e->reward;
   cur.margin = archive_.margin(*e);
   cur.time_s = times_.routeTime(cur.body);
-  static const bool trace = std::getenv("PDM_LS_TRACE") != nullptr;
-  auto legs = [&] { return archive_.legs(); };
   while (!stopped_) {
-    long l0 = legs();
-    bool a = insertMove(cur);
-    long l1 = legs();
-    bool b = !a && replaceMove(cur);
-    long l2 = legs();
-    if (trace) std::fprintf(stderr, "  LS R=%.0f m=%.3f insert %d (%ld legs) replace %d (%ld legs)\n", cur.reward, cur.margin, a, l1 - l0, b, l2 - l1);
-    if (a || b) continue;
-    bool c = !stopped_ && reorderMove(cur);
-    if (trace) std::fprintf(stderr, "  LS reorder %d (%ld legs) m=%.3f\n", c, legs() - l2, cur.margin);
-    if (!c) break;
+    if (insertMove(cur) || replaceMove(cur)) continue;
+    if (stopped_ || !reorderMove(cur)) break;
   }
   cur.body.push_back(problem_.home_id);
   return cur.body;
@@ -127,7 +117,7 @@ bool RouteLocalSearch::tryMove(Current& cur, const std::vector<int>& body, bool 
 }
 
 bool RouteLocalSearch::insertMove(Current& cur) {
-  for (int u : unvisited(cur.body)) {   // most rewarding first
+  for (int u : unvisited(cur.body)) {  // most rewarding first
     for (const auto& [pos, extra_s] : insertionPlaces(cur.body, u)) {
       if (!affordable(cur, extra_s)) continue;
       std::vector<int> body = cur.body;
@@ -179,7 +169,8 @@ bool RouteLocalSearch::reorderMove(Current& cur) {
   for (std::size_t len = 1; len <= static_cast<std::size_t>(kMaxSegment) && len < n; ++len) {
     for (std::size_t from = 0; from + len <= n; ++from) {
       std::vector<int> rest = cur.body;
-      const std::vector<int> seg(rest.begin() + static_cast<long>(from), rest.begin() + static_cast<long>(from + len));
+      const std::vector<int> seg(rest.begin() + static_cast<long>(from),
+                                 rest.begin() + static_cast<long>(from + len));
       rest.erase(rest.begin() + static_cast<long>(from), rest.begin() + static_cast<long>(from + len));
       for (std::size_t to = 0; to <= rest.size(); ++to) {
         if (to == from) continue;
@@ -190,17 +181,18 @@ bool RouteLocalSearch::reorderMove(Current& cur) {
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t j = i + 2; j < n; ++j) {   // adjacent swaps are or-opt moves already
+    for (std::size_t j = i + 2; j < n; ++j) {  // adjacent swaps are or-opt moves already
       std::vector<int> swapped = cur.body;
       std::swap(swapped[i], swapped[j]);
       consider(std::move(swapped));
-      if (j - i < 3) continue;                  // reversing three is a swap
+      if (j - i < 3) continue;  // reversing three is a swap
       std::vector<int> reversed = cur.body;
       std::reverse(reversed.begin() + static_cast<long>(i), reversed.begin() + static_cast<long>(j + 1));
       consider(std::move(reversed));
     }
   }
-  std::stable_sort(moves.begin(), moves.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(moves.begin(), moves.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   for (const auto& move : moves) {
     if (tryMove(cur, move.second, true)) return true;
     if (stopped_) return false;

@@ -1,13 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// First-improvement hill climbing on one feasible route, every move flown through the RouteArchive (so each
-// distinct route costs one simulator call, its shared prefix no legs). Moves that raise the reward come
-// first: insert an unvisited waypoint, or remove one and insert a better one; when none works, reorderings
-// of the same waypoints (or-opt, swap, 2-opt) that raise the margin make room for the next insertion. Only
-// moves that a flight-time estimate (3-D distance over the leg's commanded airspeed) finds promising are
-// flown: few insertion places per waypoint, no detour that would use more budget than the route has, and
-// none that an admissible bound at its first changed waypoint rules out. Borrows its inputs; not
-// thread-safe.
+// First-improvement hill climbing on one feasible route, each move flown through the RouteArchive (a
+// distinct route costs one call, its shared prefix no legs). Reward first: insert an unvisited waypoint, or
+// swap one out for a better one; else reorder (or-opt, swap, 2-opt) to raise the margin for the next insert.
+// Only moves that a flight-time estimate finds affordable, and that the admissible bound where they leave
+// the current route does not rule out, are flown. Borrows its inputs; not thread-safe.
 #include <functional>
 #include <utility>
 #include <vector>
@@ -36,10 +33,10 @@ class RouteLocalSearch {
 
  private:
   struct Current {
-    std::vector<int> body;   // the route without the final home
+    std::vector<int> body;  // the route without the final home
     double reward = 0.0;
     double margin = 0.0;
-    double time_s = 0.0;     // estimated flight time of body + home
+    double time_s = 0.0;  // estimated flight time of body + home
   };
 
   bool insertMove(Current& cur);
@@ -52,7 +49,8 @@ class RouteLocalSearch {
   // the margin is used at the route's average rate.
   [[nodiscard]] bool affordable(const Current& cur, double extra_s) const;
   // Insertion places for `id` in `body`, cheapest detour first, with their extra time.
-  [[nodiscard]] std::vector<std::pair<std::size_t, double>> insertionPlaces(const std::vector<int>& body, int id) const;
+  [[nodiscard]] std::vector<std::pair<std::size_t, double>> insertionPlaces(const std::vector<int>& body,
+                                                                            int id) const;
   [[nodiscard]] double reward(int id) const;
   [[nodiscard]] std::vector<int> unvisited(const std::vector<int>& body) const;
 

@@ -87,8 +87,9 @@ TEST(ScenarioGenerator, RespectsTheRangesAndThePaperSetup) {
     // Apart as asked: 60 waypoints fit a 12 km box at 500 m with room to spare.
     for (std::size_t i = 0; i < s.waypoints.size(); ++i)
       for (std::size_t j = 0; j < i; ++j)
-        EXPECT_GE(std::hypot(s.waypoints[i].x_m - s.waypoints[j].x_m, s.waypoints[i].y_m - s.waypoints[j].y_m),
-                  o.min_separation_m);
+        EXPECT_GE(
+            std::hypot(s.waypoints[i].x_m - s.waypoints[j].x_m, s.waypoints[i].y_m - s.waypoints[j].y_m),
+            o.min_separation_m);
     ASSERT_EQ(s.initial_route.size(), 61u);
     for (int k = 0; k < 60; ++k) EXPECT_EQ(s.initial_route[static_cast<std::size_t>(k)], k + 1);
     EXPECT_EQ(s.initial_route.back(), 1);
@@ -115,7 +116,7 @@ TEST(ScenarioGenerator, RejectsAWaypointCountOutsideTwoToTwoHundred) {
   EXPECT_NO_THROW((void)generate(200, 1));
   const Scenario two = generate(2, 1);
   EXPECT_EQ(two.initial_route, (std::vector<int>{1, 2, 1}));
-  EXPECT_EQ(two.faults[0].onset.leg_to, 1);   // no waypoint 3: the fault comes on the way home
+  EXPECT_EQ(two.faults[0].onset.leg_to, 1);  // no waypoint 3: the fault comes on the way home
   EXPECT_TRUE(parseScenarioText(writeScenarioText(two), ".").ok());
 }
 

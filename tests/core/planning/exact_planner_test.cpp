@@ -39,7 +39,8 @@ TEST(ExactPlanner, MatchesBruteForceAndBacktrackingOnRandomSmallScenarios) {
     const test::BruteForceResult brute = test::bruteForce(problem);
     const PlanResult exact = solveWith(ExactPlanner(), problem);
     const PlanResult unbounded = solveWith(ExactPlanner(ExactPlanner::Bound::None), problem);
-    const PlanResult bt = solveWith(BacktrackingPlanner(BacktrackingPlanner::Pruning::OnPrefixFailure), problem);
+    const PlanResult bt =
+        solveWith(BacktrackingPlanner(BacktrackingPlanner::Pruning::OnPrefixFailure), problem);
     ASSERT_EQ(bt.has_solution, std::isfinite(brute.best_reward));
     ASSERT_EQ(exact.has_solution, bt.has_solution);
     if (!exact.has_solution) {
@@ -63,7 +64,8 @@ TEST(ExactPlanner, MatchesBacktrackingOnThePaperScenariosWithFewerLegs) {
     SCOPED_TRACE(name);
     const auto problem = buildReplanningProblem(test::bundledScenario(name));
     const PlanResult exact = solveWith(ExactPlanner(), problem);
-    const PlanResult bt = solveWith(BacktrackingPlanner(BacktrackingPlanner::Pruning::OnPrefixFailure), problem);
+    const PlanResult bt =
+        solveWith(BacktrackingPlanner(BacktrackingPlanner::Pruning::OnPrefixFailure), problem);
     ASSERT_TRUE(bt.has_solution);
     EXPECT_EQ(exact.status, PlanStatus::Optimal);
     EXPECT_DOUBLE_EQ(exact.best_reward, bt.best_reward);
@@ -82,7 +84,7 @@ TEST(ExactPlanner, StoppedEarlyReturnsTheBestFeasibleRouteSoFar) {
   ASSERT_GT(full.counters.legs, 4);
   const PlanResult cut = solveWith(ExactPlanner(), problem, StopCondition::maxLegs(full.counters.legs / 2));
   EXPECT_EQ(cut.status, PlanStatus::Stopped);
-  EXPECT_LE(cut.counters.legs, full.counters.legs / 2 + 2);   // stops within a leg or two of the budget
+  EXPECT_LE(cut.counters.legs, full.counters.legs / 2 + 2);  // stops within a leg or two of the budget
   if (cut.has_solution) {
     expectFlies(problem, cut);
     EXPECT_LE(cut.best_reward, full.best_reward);

@@ -55,6 +55,9 @@ TEST(BoundsFractionalKnapsack, NonPositiveWeightsAreFreeAndWidenTheCapacity) {
   EXPECT_DOUBLE_EQ(fractionalKnapsack(items, 4.0), 7.0 + 20.0 + 3.0);
   std::vector<KnapsackItem> tight{{7, -1}, {20, 8}};
   EXPECT_DOUBLE_EQ(fractionalKnapsack(tight, 1.0), 7.0 + 20.0 * 2.0 / 8.0);
+  // A heat margin below zero can still be met when a cooling leg is flown: not infeasible.
+  std::vector<KnapsackItem> rescued{{7, -3}, {20, 8}};
+  EXPECT_DOUBLE_EQ(fractionalKnapsack(rescued, -2.0), 7.0 + 20.0 / 8.0);
 }
 
 TEST(BoundsFractionalKnapsack, NoSubsetFitsANegativeCapacity) {
@@ -110,17 +113,18 @@ TEST(BoundsLegCost, DragBoundIsBelowTheDragOfEveryConditionItCovers) {
           EXPECT_LE(bound, drag) << v << " m/s, z " << z << ", bank " << bank << ", gamma " << g;
           least = std::min(least, drag);
         }
-  EXPECT_GE(bound, 0.8 * least);   // and not vacuous
+  EXPECT_GE(bound, 0.8 * least);  // and not vacuous
 }
 
 TEST(BoundsRoute, LegBoundsAreBelowTheEnergyAndHeatTheSimulatorSpends) {
-  long legs = 0, heat_legs = 0, static_legs = 0;
+  long legs = 0, heat_legs = 0, static_legs = 0, static_heat_legs = 0;
   for (const auto& [label, problem] : test::smallProblems()) {
     SCOPED_TRACE(label);
     const RouteBounds bounds(problem);
-    double tightest = INFINITY;   // first-leg energy bound / energy budget spent, over the problem's legs
-    forEachLeg(problem, [&](const std::vector<int>& prefix, const VehicleState& from, int id, const Evaluation& e) {
-      if (!e.feasible) return;   // a failed leg stops anywhere; the search never relies on its bound then
+    double tightest = INFINITY;  // first-leg energy bound / energy budget spent, over the problem's legs
+    const LegVisitor check = [&](const std::vector<int>& prefix, const VehicleState& from, int id,
+                                 const Evaluation& e) {
+      if (!e.feasible) return;  // a failed leg stops anywhere; the search never relies on its bound then
       ++legs;
       const double spent_energy = bounds.energyBudget(from) - bounds.energyBudget(*e.end);
       const double spent_heat = bounds.heatBudget(from) - bounds.heatBudget(*e.end);
@@ -132,20 +136,25 @@ TEST(BoundsRoute, LegBoundsAreBelowTheEnergyAndHeatTheSimulatorSpends) {
         ++heat_legs;
         EXPECT_LE(first.heat_j, spent_heat) << "leg to " << id << " after " << prefix.size();
       }
-      if (prefix.empty()) return;   // the root is where the fault struck, not at a waypoint
+      if (prefix.empty()) return;  // the root is where the fault struck, not at a waypoint
       ++static_legs;
       const LegCost between = bounds.staticLeg(prefix.back(), id, from);
       EXPECT_LE(between.energy_j, spent_energy) << prefix.back() << " -> " << id;
       EXPECT_LE(between.heat_j, spent_heat) << prefix.back() << " -> " << id;
-    });
+      if (std::isfinite(between.heat_j)) ++static_heat_legs;
+    };
+    forEachLeg(problem, check);
     // The first leg replicates the simulator's own segments: its bound is nearly the whole budget spent
     // (the rest is the pack's internal loss and the bounded speed changes). Not so while the fault is
     // still to come: the bound then assumes the healthy drive for the whole leg (still admissible above).
-    if (std::isfinite(tightest) && problem->fault_occurred) EXPECT_GT(tightest, 0.9);
+    if (std::isfinite(tightest) && problem->fault_occurred) {
+      EXPECT_GT(tightest, 0.9);
+    }
   }
   EXPECT_GT(legs, 100);
-  EXPECT_GT(heat_legs, 50);   // the faulted motor's heat is bounded
+  EXPECT_GT(heat_legs, 50);  // the faulted motor's heat is bounded
   EXPECT_GT(static_legs, 50);
+  EXPECT_GT(static_heat_legs, 50);
 }
 
 TEST(BoundsRoute, NodeAndChildBoundsAreAboveTheBestCompletionFoundByBruteForce) {

@@ -28,7 +28,9 @@ inline Scenario randomScenario(int waypoints, std::uint64_t seed) {
 
 inline std::vector<NamedProblem> smallProblems() {
   std::vector<NamedProblem> out;
-  auto add = [&](std::string label, const Scenario& s) { out.push_back({std::move(label), buildReplanningProblem(s)}); };
+  auto add = [&](std::string label, const Scenario& s) {
+    out.push_back({std::move(label), buildReplanningProblem(s)});
+  };
   for (const auto& [n, seed] : {std::pair{5, 2}, {6, 2}, {7, 1}, {7, 2}})
     add("random " + std::to_string(n) + " wp seed " + std::to_string(seed), randomScenario(n, seed));
   for (const auto& [n, seed] : {std::pair{6, 4}, {7, 2}, {7, 4}, {7, 8}}) {
