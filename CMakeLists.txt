@@ -13,9 +13,9 @@ endif()
 
 option(PDM_BUILD_TESTS "Build the test suite" ON)
 option(PDM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
-# The desktop application (issue 4) is work in progress and does not build yet: off by default so that the
-# default build and CI stay green; -DPDM_BUILD_GUI=ON to work on it.
-option(PDM_BUILD_GUI "Build the Qt 6 widgets and the pdm-station desktop application (work in progress)" OFF)
+# The desktop application and the figures of `pdm bench` need Qt 6 and QCustomPlot; -DPDM_BUILD_GUI=OFF
+# builds the Qt-free core, the command line (tables without figures) and their tests only.
+option(PDM_BUILD_GUI "Build the Qt 6 widgets and the pdm-station desktop application" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 

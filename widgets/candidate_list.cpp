@@ -38,9 +38,11 @@ QIcon swatch(const QColor& c) {
 CandidateList::CandidateList(QWidget* parent) : QWidget(parent), table_(new QTableWidget(this)) {
   table_->setObjectName("candidateTable");
   table_->setColumnCount(kColumns);
-  table_->setHorizontalHeaderLabels({tr("Route after the fault"), tr("Reward"), tr("Outcome"), tr("Energy end"),
-                                     tr("Health end"), tr("Max motor °C"), tr("Duration (s)")});
-  table_->horizontalHeaderItem(kReward)->setToolTip(tr("Reward of the whole mission, including waypoints reached before the fault"));
+  table_->setHorizontalHeaderLabels({tr("Route after the fault"), tr("Reward"), tr("Outcome"),
+                                     tr("Energy end"), tr("Health end"), tr("Max motor °C"),
+                                     tr("Duration (s)")});
+  table_->horizontalHeaderItem(kReward)->setToolTip(
+      tr("Reward of the whole mission, including waypoints reached before the fault"));
   table_->horizontalHeaderItem(kEnergy)->setToolTip(tr("Energy index h_e at landing (or failure)"));
   table_->horizontalHeaderItem(kHealth)->setToolTip(tr("Health index h_h at landing (or failure)"));
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -48,15 +50,19 @@ CandidateList::CandidateList(QWidget* parent) : QWidget(parent), table_(new QTab
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->verticalHeader()->setDefaultSectionSize(22);
   table_->horizontalHeader()->setSectionResizeMode(kRoute, QHeaderView::Stretch);
-  for (int c = kReward; c < kColumns; ++c) table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
-  table_->setToolTip(tr("Select one or more routes (Ctrl/Shift) to compare them on the map and in the curves"));
+  for (int c = kReward; c < kColumns; ++c)
+    table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+  table_->setToolTip(
+      tr("Select one or more routes (Ctrl/Shift) to compare them on the map and in the curves"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(table_);
-  connect(table_, &QTableWidget::itemSelectionChanged, this, [this] { emit selectionChanged(selectedRows()); });
+  connect(table_, &QTableWidget::itemSelectionChanged, this,
+          [this] { emit selectionChanged(selectedRows()); });
 }
 
-void CandidateList::setCandidates(const std::optional<Candidate>& initial, const std::vector<Candidate>& ranked) {
+void CandidateList::setCandidates(const std::optional<Candidate>& initial,
+                                  const std::vector<Candidate>& ranked) {
   const QSignalBlocker block(table_);
   initial_ = initial;
   ranked_ = ranked;
@@ -73,11 +79,13 @@ void CandidateList::setCandidates(const std::optional<Candidate>& initial, const
       continue;
     }
     auto* route = new QTableWidgetItem(swatch(routeColor(row)), routeText(c->route));
-    if (row == kInitialRouteRow) route->setToolTip(tr("The initial route flown on with the fault, for comparison"));
+    if (row == kInitialRouteRow)
+      route->setToolTip(tr("The initial route flown on with the fault, for comparison"));
     table_->setItem(row, kRoute, route);
     table_->setItem(row, kReward, number(c->reward, 0));
     const QString outcome = c->feasible ? tr("home")
-                                        : tr("%1 at %2 s").arg(QString::fromUtf8(failureReasonName(c->failure).data()))
+                                        : tr("%1 at %2 s")
+                                              .arg(QString::fromUtf8(failureReasonName(c->failure).data()))
                                               .arg(c->failure_time_s, 0, 'f', 0);
     auto* outcome_item = new QTableWidgetItem(outcome);
     if (!c->feasible) outcome_item->setForeground(QColor(190, 30, 30));
@@ -90,9 +98,13 @@ void CandidateList::setCandidates(const std::optional<Candidate>& initial, const
   table_->setVerticalHeaderLabels(labels);
 }
 
-void CandidateList::clear() { setCandidates(std::nullopt, {}); }
+void CandidateList::clear() {
+  setCandidates(std::nullopt, {});
+}
 
-int CandidateList::rowCount() const { return table_->rowCount(); }
+int CandidateList::rowCount() const {
+  return table_->rowCount();
+}
 
 const Candidate* CandidateList::candidateAt(int row) const {
   if (row == kInitialRouteRow) return initial_ ? &*initial_ : nullptr;

@@ -20,7 +20,7 @@ QVector<double> column(const Trajectory& t, const std::function<double(const Tra
 struct Line {
   QString name;
   std::function<double(const TrajectorySample&)> value;
-  QColor single_color;   // when one route is shown
+  QColor single_color;  // when one route is shown
   bool dashed = false;
   bool dotted = false;
   bool right_axis = false;
@@ -39,9 +39,11 @@ CurvePanel::CurvePanel(QWidget* parent) : QWidget(parent) {
     plots_.push_back(plot);
     splitter->addWidget(plot);
     connect(plot, &TimeSeriesPlot::xRangeChanged, this, &CurvePanel::syncTimeAxes);
+    plot->setSideMargins(66, 66);  // one time axis for all three
   }
   plots_[kBatteryPlot]->setTitle(tr("Battery"));
-  plots_[kBatteryPlot]->setAxisLabels(tr("mission time (s)"), tr("state of charge"), tr("terminal voltage (V)"));
+  plots_[kBatteryPlot]->setAxisLabels(tr("mission time (s)"), tr("state of charge"),
+                                      tr("terminal voltage (V)"));
   plots_[kTemperaturePlot]->setTitle(tr("Temperatures"));
   plots_[kTemperaturePlot]->setAxisLabels(tr("mission time (s)"), tr("temperature (°C)"));
   plots_[kIndexPlot]->setTitle(tr("Energy and health indices"));
@@ -57,7 +59,9 @@ void CurvePanel::setMotorTempLimit(double limit_c) {
   plots_[kTemperaturePlot]->setLimitLine(limit_c, tr("motor limit %1 °C").arg(limit_c, 0, 'g', 3));
 }
 
-void CurvePanel::clear() { setCurves({}); }
+void CurvePanel::clear() {
+  setCurves({});
+}
 
 void CurvePanel::setCurves(const std::vector<CurveSet>& curves) {
   curves_ = curves.size();
@@ -98,7 +102,9 @@ void CurvePanel::setCurves(const std::vector<CurveSet>& curves) {
       QString label;
       QColor color(120, 120, 120);
       switch (e.type) {
-        case TrajectoryEvent::Type::WaypointReached: label = QString::number(e.id); break;
+        case TrajectoryEvent::Type::WaypointReached:
+          label = QString::number(e.id);
+          break;
         case TrajectoryEvent::Type::FaultOnset:
           label = tr("fault");
           color = QColor(213, 40, 0);

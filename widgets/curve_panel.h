@@ -16,7 +16,7 @@ namespace pdm::gui {
 class TimeSeriesPlot;
 
 struct CurveSet {
-  QString label;          // e.g. "#1" or "initial"
+  QString label;  // e.g. "#1" or "initial"
   QColor color;
   Trajectory trajectory;  // the whole mission: before and after the fault
 };

@@ -23,7 +23,9 @@ struct DisplayUnits {
   [[nodiscard]] QString formatLength(double m, int decimals = 0) const {
     return QString::number(lengthToDisplay(m), 'f', decimals) + QLatin1Char(' ') + lengthUnit();
   }
-  [[nodiscard]] QString key() const { return metric() ? QStringLiteral("metric") : QStringLiteral("aviation"); }
+  [[nodiscard]] QString key() const {
+    return metric() ? QStringLiteral("metric") : QStringLiteral("aviation");
+  }
   [[nodiscard]] static DisplayUnits fromKey(const QString& key) {
     return {key == QLatin1String("aviation") ? UnitSystem::Aviation : UnitSystem::Metric};
   }

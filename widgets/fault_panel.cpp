@@ -18,7 +18,8 @@ FaultPanel::FaultPanel(QWidget* parent) : QWidget(parent) {
   list_ = new QListWidget(this);
   list_->setObjectName("faultList");
   list_->setToolTip(tr("The motor faults of the scenario; select one to edit it"));
-  list_->setMinimumHeight(60);
+  list_->setMinimumHeight(48);
+  list_->setMaximumHeight(120);
 
   motor_ = new QComboBox(this);
   motor_->setObjectName("faultMotor");
@@ -32,7 +33,8 @@ FaultPanel::FaultPanel(QWidget* parent) : QWidget(parent) {
   efficiency_->setSingleStep(0.05);
   efficiency_->setDecimals(2);
   efficiency_->setValue(0.4);
-  efficiency_->setToolTip(tr("Efficiency of the surviving motor once the fault has fully developed, in (0, 1]"));
+  efficiency_->setToolTip(
+      tr("Efficiency of the surviving motor once the fault has fully developed, in (0, 1]"));
 
   magnitude_ = new QDoubleSpinBox(this);
   magnitude_->setObjectName("faultMagnitude");
@@ -96,13 +98,15 @@ FaultPanel::FaultPanel(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(apply_);
   buttons->addWidget(remove_);
   auto* layout = new QVBoxLayout(this);
-  layout->addWidget(list_, 1);
+  layout->addWidget(list_);
   layout->addLayout(form);
   layout->addLayout(buttons);
   layout->addWidget(hint_);
+  layout->addStretch(1);
 
   connect(list_, &QListWidget::currentRowChanged, this, [this](int row) {
-    if (row >= 0 && row < static_cast<int>(faults_.size())) setEditorFault(faults_[static_cast<std::size_t>(row)]);
+    if (row >= 0 && row < static_cast<int>(faults_.size()))
+      setEditorFault(faults_[static_cast<std::size_t>(row)]);
     updateEnabled();
   });
   connect(on_leg_, &QRadioButton::toggled, this, &FaultPanel::updateEnabled);
@@ -181,12 +185,16 @@ int FaultPanel::currentIndex() const {
   return row >= 0 && row < static_cast<int>(faults_.size()) ? row : -1;
 }
 
-void FaultPanel::setCurrentIndex(int index) { list_->setCurrentRow(index); }
+void FaultPanel::setCurrentIndex(int index) {
+  list_->setCurrentRow(index);
+}
 
 QString FaultPanel::describe(const MotorFault& f) {
-  QString onset = f.onset.kind == FaultOnset::Kind::Leg
-                      ? tr("on leg %1 → %2 at %3 %").arg(f.onset.leg_from).arg(f.onset.leg_to).arg(f.onset.fraction * 100.0, 0, 'g', 3)
-                      : tr("at t = %1 s").arg(f.onset.time_s, 0, 'g', 6);
+  QString onset = f.onset.kind == FaultOnset::Kind::Leg ? tr("on leg %1 → %2 at %3 %")
+                                                              .arg(f.onset.leg_from)
+                                                              .arg(f.onset.leg_to)
+                                                              .arg(f.onset.fraction * 100.0, 0, 'g', 3)
+                                                        : tr("at t = %1 s").arg(f.onset.time_s, 0, 'g', 6);
   QString text = tr("Motor %1 fails, surviving efficiency %2").arg(f.motor).arg(f.efficiency, 0, 'f', 2);
   if (f.magnitude != 1.0) text += tr(" (magnitude %1)").arg(f.magnitude, 0, 'f', 2);
   return text + QStringLiteral(", ") + onset;
@@ -201,8 +209,9 @@ void FaultPanel::updateEnabled() {
   apply_->setEnabled(selected);
   remove_->setEnabled(selected);
   add_->setEnabled(!leg || leg_->count() > 0);
-  hint_->setText(faults_.empty() ? tr("No fault: the planner replans the whole mission from take-off.")
-                                 : (faults_.size() > 1 ? tr("Replanning starts at the first onset.") : QString()));
+  hint_->setText(faults_.empty()
+                     ? tr("No fault: the planner replans the whole mission from take-off.")
+                     : (faults_.size() > 1 ? tr("Replanning starts at the first onset.") : QString()));
 }
 
 void FaultPanel::selectLeg(int from, int to) {

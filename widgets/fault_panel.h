@@ -33,7 +33,7 @@ class FaultPanel : public QWidget {
   // The editor's content, and loading a fault into it.
   [[nodiscard]] MotorFault editorFault() const;
   void setEditorFault(const MotorFault& fault);
-  [[nodiscard]] int currentIndex() const;   // selected fault, -1 when none
+  [[nodiscard]] int currentIndex() const;  // selected fault, -1 when none
   void setCurrentIndex(int index);
 
   [[nodiscard]] static QString describe(const MotorFault& fault);

@@ -10,7 +10,9 @@
 namespace pdm::gui {
 namespace {
 
-QString tr(const char* text) { return QCoreApplication::translate("MapPainter", text); }
+QString tr(const char* text) {
+  return QCoreApplication::translate("MapPainter", text);
+}
 
 // The smallest 1, 2 or 5 times a power of ten that is >= v.
 double niceStep(double v) {
@@ -55,7 +57,8 @@ void MapPainter::paint(QPainter& p, const MapScene& scene, const MapTransform& t
   for (const auto& route : scene.candidate_routes)
     if (route != scene.chosen_route) drawRoute(p, scene.routeAfterFault(route), t, candidate_pen, false);
 
-  drawRoute(p, scene.flown_track, t, QPen(kFlownTrack, 2.6, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin), false);
+  drawRoute(p, scene.flown_track, t, QPen(kFlownTrack, 2.6, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin),
+            false);
   if (!scene.chosen_route.empty())
     drawRoute(p, scene.routeAfterFault(scene.chosen_route), t,
               QPen(scene.chosen_color, 4.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin), true);
@@ -71,7 +74,7 @@ void MapPainter::paint(QPainter& p, const MapScene& scene, const MapTransform& t
 void MapPainter::drawGrid(QPainter& p, const MapTransform& t, const DisplayUnits& units) const {
   const QRectF world = t.visibleWorld();
   const double px_per_display_unit = t.scale() * units.lengthFromDisplay(1.0);
-  const double step = niceStep(110.0 / px_per_display_unit);   // display units between lines
+  const double step = niceStep(110.0 / px_per_display_unit);  // display units between lines
   const double step_m = units.lengthFromDisplay(step);
   QFont f = p.font();
   f.setPointSizeF(7.5);
@@ -102,7 +105,8 @@ void MapPainter::drawRoute(QPainter& p, const QVector<QPointF>& world, const Map
   p.setBrush(Qt::NoBrush);
   p.drawPolyline(screen);
   if (!arrows) return;
-  for (int i = 1; i < screen.size(); ++i) drawArrowHead(p, screen[i - 1], screen[i], pen.color(), 2.0 + pen.widthF());
+  for (int i = 1; i < screen.size(); ++i)
+    drawArrowHead(p, screen[i - 1], screen[i], pen.color(), 2.0 + pen.widthF());
 }
 
 void MapPainter::drawRunway(QPainter& p, const MapScene& scene, const MapTransform& t) const {
@@ -118,7 +122,8 @@ void MapPainter::drawRunway(QPainter& p, const MapScene& scene, const MapTransfo
   p.drawLine(QPointF(runway.left() + 4, c.y()), QPointF(runway.right() - 4, c.y()));
 }
 
-void MapPainter::drawWaypoints(QPainter& p, const MapScene& scene, const MapTransform& t, const Options& o) const {
+void MapPainter::drawWaypoints(QPainter& p, const MapScene& scene, const MapTransform& t,
+                               const Options& o) const {
   QFont id_font = p.font();
   id_font.setPointSizeF(7.5);
   id_font.setBold(true);

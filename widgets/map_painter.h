@@ -15,7 +15,7 @@ namespace pdm::gui {
 class MapPainter {
  public:
   struct Options {
-    int selected_id = 0;      // 0: none
+    int selected_id = 0;  // 0: none
     DisplayUnits units;
     bool show_legend = true;
   };

@@ -16,12 +16,12 @@ namespace pdm::gui {
 struct MapScene {
   std::vector<Waypoint> waypoints;
   std::vector<int> initial_route;
-  QVector<QPointF> flown_track;             // take-off to the fault (the predicted pre-fault flight)
-  std::optional<QPointF> fault_point;       // where the fault is diagnosed; routes after it start here
+  QVector<QPointF> flown_track;        // take-off to the fault (the predicted pre-fault flight)
+  std::optional<QPointF> fault_point;  // where the fault is diagnosed; routes after it start here
   std::vector<std::vector<int>> candidate_routes;
   std::vector<int> chosen_route;
   QColor chosen_color = QColor(0, 158, 115);
-  std::vector<int> visited;                 // reached before the fault
+  std::vector<int> visited;  // reached before the fault
 
   [[nodiscard]] const Waypoint* find(int id) const {
     for (const Waypoint& w : waypoints)

@@ -26,7 +26,7 @@ class MapTransform {
     const QPointF a = toWorld({0.0, size_.height()}), b = toWorld({size_.width(), 0.0});
     return QRectF(a, b).normalized();
   }
-  [[nodiscard]] double scale() const { return scale_; }   // pixels per metre
+  [[nodiscard]] double scale() const { return scale_; }  // pixels per metre
   [[nodiscard]] QPointF centre() const { return centre_; }
   [[nodiscard]] QSizeF size() const { return size_; }
 
@@ -49,8 +49,8 @@ class MapTransform {
     setScale(std::min(sx, sy));
   }
 
-  static constexpr double kMinScale = 1e-4;   // 10 km per pixel
-  static constexpr double kMaxScale = 20.0;   // 5 cm per pixel
+  static constexpr double kMinScale = 1e-4;  // 10 km per pixel
+  static constexpr double kMaxScale = 20.0;  // 5 cm per pixel
 
  private:
   QSizeF size_{800, 600};

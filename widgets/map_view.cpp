@@ -14,7 +14,7 @@ namespace {
 
 constexpr double kDragThresholdPx = 4.0;
 constexpr double kWheelStep = 1.2;
-constexpr int kHomeId = 1;   // home is the origin of the local frame: never moved or removed here
+constexpr int kHomeId = 1;  // home is the origin of the local frame: never moved or removed here
 
 }  // namespace
 
@@ -23,8 +23,9 @@ MapView::MapView(QWidget* parent) : QWidget(parent) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 240);
   setAttribute(Qt::WA_OpaquePaintEvent);
-  setToolTip(tr("Drag a waypoint to move it, double-click to add one, Delete to remove the selected one;\n"
-                "drag the ground to pan, wheel to zoom"));
+  setToolTip(
+      tr("Drag a waypoint to move it, double-click to add one, Delete to remove the selected one;\n"
+         "drag the ground to pan, wheel to zoom"));
 }
 
 void MapView::setScene(const MapScene& scene) {
@@ -47,7 +48,9 @@ void MapView::setSelectedWaypoint(int id) {
 
 void MapView::fitToMission() {
   QRectF box;
-  auto add = [&box](QPointF p) { box = box.isNull() ? QRectF(p, QSizeF(1e-6, 1e-6)) : box.united(QRectF(p, QSizeF(1e-6, 1e-6))); };
+  auto add = [&box](QPointF p) {
+    box = box.isNull() ? QRectF(p, QSizeF(1e-6, 1e-6)) : box.united(QRectF(p, QSizeF(1e-6, 1e-6)));
+  };
   for (const Waypoint& w : scene_.waypoints) add({w.x_m, w.y_m});
   for (const QPointF& p : scene_.flown_track) add(p);
   if (box.isNull()) box = QRectF(-1000, -1000, 2000, 2000);
@@ -202,14 +205,16 @@ void MapView::contextMenuEvent(QContextMenuEvent* event) {
   QMenu menu(this);
   if (id != 0) {
     selectWaypoint(id);
-    menu.addAction(tr("Show waypoint %1 in the table").arg(id), this, [this, id] { emit waypointActivated(id); });
-    QAction* remove = menu.addAction(tr("Remove waypoint %1").arg(id), this, [this, id] { emit waypointRemoveRequested(id); });
+    menu.addAction(tr("Show waypoint %1 in the table").arg(id), this,
+                   [this, id] { emit waypointActivated(id); });
+    QAction* remove = menu.addAction(tr("Remove waypoint %1").arg(id), this,
+                                     [this, id] { emit waypointRemoveRequested(id); });
     remove->setEnabled(id != kHomeId);
     if (id == kHomeId) remove->setToolTip(tr("Home is the origin of the local frame"));
   } else {
-    menu.addAction(tr("Add waypoint here (%1, %2)")
-                       .arg(units_.formatLength(world.x()), units_.formatLength(world.y())),
-                   this, [this, world] { emit waypointAddRequested(world.x(), world.y()); });
+    menu.addAction(
+        tr("Add waypoint here (%1, %2)").arg(units_.formatLength(world.x()), units_.formatLength(world.y())),
+        this, [this, world] { emit waypointAddRequested(world.x(), world.y()); });
   }
   menu.addSeparator();
   menu.addAction(tr("Fit to mission"), this, &MapView::fitToMission);

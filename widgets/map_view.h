@@ -42,7 +42,7 @@ class MapView : public QWidget {
   void waypointMoved(int id, double x_m, double y_m);
   void waypointAddRequested(double x_m, double y_m);
   void waypointRemoveRequested(int id);
-  void waypointActivated(int id);                  // double-clicked: show its details
+  void waypointActivated(int id);  // double-clicked: show its details
   void cursorMoved(double x_m, double y_m);
 
  protected:
@@ -66,8 +66,8 @@ class MapView : public QWidget {
   MapPainter painter_;
   DisplayUnits units_;
   int selected_id_ = 0;
-  bool fitted_ = false;      // fitted once to a non-empty scene
-  bool user_view_ = false;   // the user zoomed or panned since the last fit
+  bool fitted_ = false;     // fitted once to a non-empty scene
+  bool user_view_ = false;  // the user zoomed or panned since the last fit
 
   Gesture gesture_ = Gesture::None;
   int drag_id_ = 0;

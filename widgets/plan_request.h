@@ -10,8 +10,8 @@ namespace pdm::gui {
 struct PlanRequest {
   std::string planner;
   std::map<std::string, std::string> params;
-  double time_limit_s = 0.0;   // 0: none
-  long max_calls = 0;          // 0: none
+  double time_limit_s = 0.0;  // 0: none
+  long max_calls = 0;         // 0: none
   bool operator==(const PlanRequest&) const = default;
 };
 

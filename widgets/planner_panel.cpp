@@ -119,11 +119,13 @@ void PlannerPanel::setPlanners(const PlannerRegistry& registry) {
   planners_.clear();
   for (const PlannerInfo& p : registry.planners())
     planners_.push_back({QString::fromStdString(p.name), QString::fromStdString(p.title),
-                         QString::fromStdString(p.description), p.params, p.exact, p.anytime, p.deterministic});
+                         QString::fromStdString(p.description), p.params, p.exact, p.anytime,
+                         p.deterministic});
   {
     const QSignalBlocker block(planner_);
     planner_->clear();
-    for (const Entry& e : planners_) planner_->addItem(QStringLiteral("%1 — %2").arg(e.name, e.title), e.name);
+    for (const Entry& e : planners_)
+      planner_->addItem(QStringLiteral("%1 — %2").arg(e.name, e.title), e.name);
   }
   const QString wanted = keep.isEmpty() ? QString::fromStdString(registry.default_planner) : keep;
   const int idx = planner_->findData(wanted);
@@ -143,7 +145,9 @@ void PlannerPanel::setCurrentPlanner(const QString& name) {
   if (idx >= 0) planner_->setCurrentIndex(idx);
 }
 
-QString PlannerPanel::currentPlanner() const { return planner_->currentData().toString(); }
+QString PlannerPanel::currentPlanner() const {
+  return planner_->currentData().toString();
+}
 
 PlanRequest PlannerPanel::request() const {
   PlanRequest r;
@@ -163,7 +167,7 @@ void PlannerPanel::setRunning(bool running) {
   time_limit_->setEnabled(!running);
   max_calls_->setEnabled(!running);
   if (running) {
-    progress_->setRange(0, 0);   // busy until a report gives a fraction
+    progress_->setRange(0, 0);  // busy until a report gives a fraction
     calls_->setText("0");
     legs_->setText("0");
     elapsed_->setText("0.0 s");
@@ -179,8 +183,9 @@ void PlannerPanel::showProgress(const pdm::ProgressReport& p) {
   calls_->setText(QLocale().toString(static_cast<qlonglong>(p.calls)));
   legs_->setText(QLocale().toString(static_cast<qlonglong>(p.legs)));
   elapsed_->setText(QStringLiteral("%1 s").arg(p.elapsed_s, 0, 'f', 1));
-  best_->setText(p.has_solution ? tr("reward %1: %2").arg(p.best_reward, 0, 'g', 6).arg(routeText(p.best_route))
-                                : tr("no route home yet"));
+  best_->setText(p.has_solution
+                     ? tr("reward %1: %2").arg(p.best_reward, 0, 'g', 6).arg(routeText(p.best_route))
+                     : tr("no route home yet"));
   if (p.fraction >= 0.0) {
     progress_->setRange(0, 1000);
     progress_->setValue(static_cast<int>(p.fraction * 1000.0));
@@ -193,14 +198,18 @@ void PlannerPanel::showResult(const pdm::PlanResult& r) {
   calls_->setText(QLocale().toString(static_cast<qlonglong>(r.counters.calls)));
   legs_->setText(QLocale().toString(static_cast<qlonglong>(r.counters.legs)));
   elapsed_->setText(QStringLiteral("%1 s").arg(r.wall_s, 0, 'f', 1));
-  best_->setText(r.has_solution ? tr("reward %1: %2").arg(r.best_reward, 0, 'g', 6).arg(routeText(r.best_route))
-                                : tr("no route gets home"));
-  status_->setText(tr("%1: %2, %3 candidates")
-                       .arg(QString::fromStdString(r.planner), QString::fromUtf8(planStatusName(r.status).data()))
-                       .arg(r.candidates.size()));
+  best_->setText(r.has_solution
+                     ? tr("reward %1: %2").arg(r.best_reward, 0, 'g', 6).arg(routeText(r.best_route))
+                     : tr("no route gets home"));
+  status_->setText(
+      tr("%1: %2, %3 candidates")
+          .arg(QString::fromStdString(r.planner), QString::fromUtf8(planStatusName(r.status).data()))
+          .arg(r.candidates.size()));
 }
 
-void PlannerPanel::showMessage(const QString& text) { status_->setText(text); }
+void PlannerPanel::showMessage(const QString& text) {
+  status_->setText(text);
+}
 
 void PlannerPanel::requestRun() {
   if (running_ || planners_.empty()) return;

@@ -22,7 +22,9 @@ QString labelFor(const std::string& name) {
   return s;
 }
 
-int clampInt(double v) { return static_cast<int>(std::clamp(v, double(INT_MIN), double(INT_MAX))); }
+int clampInt(double v) {
+  return static_cast<int>(std::clamp(v, double(INT_MIN), double(INT_MAX)));
+}
 
 }  // namespace
 
@@ -82,10 +84,14 @@ std::map<std::string, std::string> PlannerParamForm::values() const {
   for (std::size_t i = 0; i < specs_.size(); ++i) {
     QWidget* e = editors_[i];
     std::string text;
-    if (auto* s = qobject_cast<QSpinBox*>(e)) text = std::to_string(s->value());
-    else if (auto* d = qobject_cast<QDoubleSpinBox*>(e)) text = QString::number(d->value(), 'g', 10).toStdString();
-    else if (auto* c = qobject_cast<QCheckBox*>(e)) text = c->isChecked() ? "true" : "false";
-    else if (auto* b = qobject_cast<QComboBox*>(e)) text = b->currentText().toStdString();
+    if (auto* s = qobject_cast<QSpinBox*>(e))
+      text = std::to_string(s->value());
+    else if (auto* d = qobject_cast<QDoubleSpinBox*>(e))
+      text = QString::number(d->value(), 'g', 10).toStdString();
+    else if (auto* c = qobject_cast<QCheckBox*>(e))
+      text = c->isChecked() ? "true" : "false";
+    else if (auto* b = qobject_cast<QComboBox*>(e))
+      text = b->currentText().toStdString();
     out[specs_[i].name] = text;
   }
   return out;

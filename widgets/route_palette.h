@@ -12,12 +12,12 @@ inline constexpr int kInitialRouteRow = 0;
 
 [[nodiscard]] inline QColor routeColor(int row) {
   static constexpr std::array<QRgb, 6> kRanked = {
-      qRgb(0, 158, 115),   // bluish green: the best route
-      qRgb(0, 114, 178),   // blue
-      qRgb(230, 159, 0),   // orange
-      qRgb(204, 121, 167), // reddish purple
-      qRgb(86, 180, 233),  // sky blue
-      qRgb(213, 94, 0),    // vermillion
+      qRgb(0, 158, 115),    // bluish green: the best route
+      qRgb(0, 114, 178),    // blue
+      qRgb(230, 159, 0),    // orange
+      qRgb(204, 121, 167),  // reddish purple
+      qRgb(86, 180, 233),   // sky blue
+      qRgb(213, 94, 0),     // vermillion
   };
   if (row <= kInitialRouteRow) return QColor(90, 90, 90);
   return QColor(kRanked[static_cast<std::size_t>(row - 1) % kRanked.size()]);

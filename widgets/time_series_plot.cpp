@@ -42,11 +42,27 @@ TimeSeriesPlot::TimeSeriesPlot(QWidget* parent) : QWidget(parent), plot_(new QCu
   plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   plot_->setNoAntialiasingOnDrag(true);
   plot_->setBackground(Qt::white);
-  plot_->legend->setVisible(true);
-  plot_->legend->setFont(QFont(font().family(), 8));
-  plot_->legend->setBrush(QColor(255, 255, 255, 220));
-  plot_->legend->setRowSpacing(-3);
-  plot_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+  // The legend is a row of its own above the plotting area, so it never hides a curve.
+  QCPLegend* legend = plot_->legend;
+  legend->setVisible(true);
+  legend->setFont(QFont(font().family(), 8));
+  legend->setBorderPen(Qt::NoPen);
+  legend->setBrush(Qt::NoBrush);
+  legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+  legend->setWrap(4);
+  legend->setColumnSpacing(12);
+  legend->setRowSpacing(0);
+  legend->setMargins(QMargins(4, 0, 4, 0));
+  plot_->axisRect()->insetLayout()->take(legend);
+  auto* legend_row = new QCPLayoutGrid;  // [space][legend][space]: compact and centred
+  plot_->plotLayout()->insertRow(0);
+  plot_->plotLayout()->addElement(0, 0, legend_row);
+  plot_->plotLayout()->setRowStretchFactor(0, 0.001);
+  plot_->plotLayout()->setRowSpacing(0);
+  legend_row->addElement(0, 0, new QCPLayoutElement(plot_));
+  legend_row->addElement(0, 1, legend);
+  legend_row->addElement(0, 2, new QCPLayoutElement(plot_));
+  legend_row->setColumnStretchFactors({1.0, 0.001, 1.0});
   plot_->xAxis2->setVisible(true);
   plot_->xAxis2->setTickLabels(false);
   plot_->yAxis->grid()->setSubGridVisible(false);
@@ -65,12 +81,13 @@ TimeSeriesPlot::TimeSeriesPlot(QWidget* parent) : QWidget(parent), plot_(new QCu
 TimeSeriesPlot::~TimeSeriesPlot() = default;
 
 void TimeSeriesPlot::setTitle(const QString& title) {
-  if (plot_->plotLayout()->rowCount() > 1) {
-    if (auto* t = qobject_cast<QCPTextElement*>(plot_->plotLayout()->element(0, 0))) t->setText(title);
+  if (title_) {
+    title_->setText(title);
   } else if (!title.isEmpty()) {
     plot_->plotLayout()->insertRow(0);
-    auto* t = new QCPTextElement(plot_, title, QFont(font().family(), 10, QFont::Bold));
-    plot_->plotLayout()->addElement(0, 0, t);
+    title_ = new QCPTextElement(plot_, title, QFont(font().family(), 10, QFont::Bold));
+    plot_->plotLayout()->addElement(0, 0, title_);
+    plot_->plotLayout()->setRowStretchFactor(0, 0.001);
   }
   scheduleReplot();
 }
@@ -133,7 +150,8 @@ void TimeSeriesPlot::setLimitLine(double y, const QString& label, const QColor& 
     text->position->setTypeX(QCPItemPosition::ptAxisRectRatio);
     text->position->setTypeY(QCPItemPosition::ptPlotCoords);
     text->position->setCoords(0.01, y);
-    text->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
+    // Below the line: the top of the plot carries the marker labels.
+    text->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
     text->setText(label);
     text->setColor(color);
     text->setFont(QFont(font().family(), 8));
@@ -230,12 +248,26 @@ void TimeSeriesPlot::setLegendVisible(bool visible) {
   scheduleReplot();
 }
 
+void TimeSeriesPlot::setSideMargins(int left_px, int right_px) {
+  QCPAxisRect* rect = plot_->axisRect();
+  if (left_px < 0 || right_px < 0) {
+    rect->setAutoMargins(QCP::msAll);
+  } else {
+    rect->setAutoMargins(QCP::msTop | QCP::msBottom);
+    const QMargins m = rect->margins();
+    rect->setMargins(QMargins(left_px, m.top(), right_px, m.bottom()));
+  }
+  scheduleReplot();
+}
+
 void TimeSeriesPlot::replotNow() {
   replot_pending_ = false;
   plot_->replot(QCustomPlot::rpImmediateRefresh);
 }
 
-int TimeSeriesPlot::seriesCount() const { return static_cast<int>(series_.size()); }
+int TimeSeriesPlot::seriesCount() const {
+  return static_cast<int>(series_.size());
+}
 
 QStringList TimeSeriesPlot::seriesNames() const {
   QStringList names;
@@ -267,7 +299,9 @@ bool TimeSeriesPlot::savePdf(const QString& path, int width, int height) {
   return plot_->savePdf(path, width, height);
 }
 
-QString TimeSeriesPlot::libraryVersion() { return QStringLiteral(QCUSTOMPLOT_VERSION_STR); }
+QString TimeSeriesPlot::libraryVersion() {
+  return QStringLiteral(QCUSTOMPLOT_VERSION_STR);
+}
 
 void TimeSeriesPlot::scheduleReplot() {
   // Coalesce the many small changes of one update into one redraw (PlotJuggler's habit).

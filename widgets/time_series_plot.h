@@ -17,6 +17,7 @@
 class QCustomPlot;
 class QCPGraph;
 class QCPAbstractItem;
+class QCPTextElement;
 
 namespace pdm::gui {
 
@@ -24,10 +25,10 @@ struct SeriesStyle {
   QColor color = QColor(31, 119, 180);
   bool dashed = false;
   bool dotted = false;
-  bool scatter = false;          // points only, no connecting line
+  bool scatter = false;  // points only, no connecting line
   double width_px = 1.6;
-  bool right_axis = false;       // plotted against the right-hand y axis
-  QVector<double> error_bars;    // symmetric half-widths, one per point; empty: none
+  bool right_axis = false;     // plotted against the right-hand y axis
+  QVector<double> error_bars;  // symmetric half-widths, one per point; empty: none
   bool in_legend = true;
 };
 
@@ -59,13 +60,16 @@ class TimeSeriesPlot : public QWidget {
   // Fits the axes to the data (and the limit line), with a small margin.
   void rescale();
   void setLegendVisible(bool visible);
+  // Fixed left and right margins of the plotting area (pixels), so that stacked plots line up their time
+  // axes; negative values restore automatic margins.
+  void setSideMargins(int left_px, int right_px);
   // Redraws now (normally coalesced to the next event-loop turn).
   void replotNow();
 
   // What is shown, for tests and callers that draw figures.
   [[nodiscard]] int seriesCount() const;
   [[nodiscard]] QStringList seriesNames() const;
-  [[nodiscard]] int seriesPointCount(const QString& name) const;   // -1: no such series
+  [[nodiscard]] int seriesPointCount(const QString& name) const;  // -1: no such series
   [[nodiscard]] std::optional<double> limitLine() const { return limit_y_; }
   [[nodiscard]] QVector<double> markerPositions() const { return marker_x_; }
   // Pixel position of a data point in the widget at its current size (after replotNow()).
@@ -76,7 +80,7 @@ class TimeSeriesPlot : public QWidget {
   bool savePng(const QString& path, int width, int height);
   bool savePdf(const QString& path, int width, int height);
 
-  [[nodiscard]] static QString libraryVersion();   // QCustomPlot's
+  [[nodiscard]] static QString libraryVersion();  // QCustomPlot's
 
  signals:
   // The visible time range changed (pan, zoom, rescale): lets several plots share one time axis.
@@ -86,7 +90,8 @@ class TimeSeriesPlot : public QWidget {
   void scheduleReplot();
   void showContextMenu(const QPoint& pos);
 
-  QCustomPlot* plot_;   // child widget, owned by Qt parenting
+  QCustomPlot* plot_;                // child widget, owned by Qt parenting
+  QCPTextElement* title_ = nullptr;  // owned by the plot's layout
   struct Series {
     QString name;
     QCPGraph* graph;

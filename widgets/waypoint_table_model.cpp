@@ -14,9 +14,13 @@ constexpr double kMaxHorizontal_m = 1e6;
 constexpr double kMinAltitude_m = -500.0;
 constexpr double kMaxAltitude_m = 20000.0;
 
-WaypointField fieldOf(int column) { return static_cast<WaypointField>(column); }
+WaypointField fieldOf(int column) {
+  return static_cast<WaypointField>(column);
+}
 
-bool isNumeric(WaypointField f) { return f != WaypointField::Name && f != WaypointField::Id; }
+bool isNumeric(WaypointField f) {
+  return f != WaypointField::Name && f != WaypointField::Id;
+}
 
 // Accepts the user's locale and the C locale ("1,5" and "1.5" in a German locale).
 std::optional<double> parseNumber(const QVariant& value) {
@@ -39,8 +43,7 @@ void WaypointTableModel::setWaypoints(const std::vector<Waypoint>& waypoints) {
   if (waypoints.size() == waypoints_.size()) {
     // Same rows: keep the view's selection and scroll position.
     waypoints_ = waypoints;
-    if (!waypoints_.empty())
-      emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1));
+    if (!waypoints_.empty()) emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1));
     return;
   }
   beginResetModel();
@@ -69,7 +72,8 @@ int WaypointTableModel::idAt(int row) const {
   return row >= 0 && row < rowCount() ? waypoints_[static_cast<std::size_t>(row)].id : 0;
 }
 
-std::optional<QString> WaypointTableModel::validate(const Waypoint& w, WaypointField field, const QVariant& si) const {
+std::optional<QString> WaypointTableModel::validate(const Waypoint& w, WaypointField field,
+                                                    const QVariant& si) const {
   const QString name = waypointFieldName(field);
   if (field == WaypointField::Id) return tr("the id of a waypoint cannot be edited");
   if (field == WaypointField::Name) return std::nullopt;
@@ -78,11 +82,13 @@ std::optional<QString> WaypointTableModel::validate(const Waypoint& w, WaypointF
   switch (field) {
     case WaypointField::X:
     case WaypointField::Y:
-      if (std::abs(v) > kMaxHorizontal_m) return tr("%1 must be within ±%2").arg(name, units_.formatLength(kMaxHorizontal_m));
+      if (std::abs(v) > kMaxHorizontal_m)
+        return tr("%1 must be within ±%2").arg(name, units_.formatLength(kMaxHorizontal_m));
       break;
     case WaypointField::Z:
       if (v < kMinAltitude_m || v > kMaxAltitude_m)
-        return tr("altitude must be in [%1, %2]").arg(units_.formatLength(kMinAltitude_m), units_.formatLength(kMaxAltitude_m));
+        return tr("altitude must be in [%1, %2]")
+            .arg(units_.formatLength(kMinAltitude_m), units_.formatLength(kMaxAltitude_m));
       break;
     case WaypointField::Reward:
       if (v < 0.0) return tr("reward must be >= 0");
@@ -90,7 +96,8 @@ std::optional<QString> WaypointTableModel::validate(const Waypoint& w, WaypointF
     case WaypointField::Bank:
       if (!(v > 0.0 && v <= 60.0)) return tr("bank must be in (0, 60] degrees");
       break;
-    default: break;
+    default:
+      break;
   }
   // Airspeed against stall and 2 v_c; an altitude change moves the stall speed too.
   if (vehicle_ && (field == WaypointField::Airspeed || field == WaypointField::Z)) {
@@ -101,9 +108,13 @@ std::optional<QString> WaypointTableModel::validate(const Waypoint& w, WaypointF
     const QString unit = units_.speedUnit();
     if (!(airspeed > stall))
       return tr("airspeed %1 %3 must be > stall speed %2 %3 at this altitude")
-          .arg(units_.speedToDisplay(airspeed), 0, 'f', 1).arg(units_.speedToDisplay(stall), 0, 'f', 1).arg(unit);
+          .arg(units_.speedToDisplay(airspeed), 0, 'f', 1)
+          .arg(units_.speedToDisplay(stall), 0, 'f', 1)
+          .arg(unit);
     if (!(airspeed < limit))
-      return tr("airspeed must be < %1 %2 (twice the cruise speed)").arg(units_.speedToDisplay(limit), 0, 'f', 1).arg(unit);
+      return tr("airspeed must be < %1 %2 (twice the cruise speed)")
+          .arg(units_.speedToDisplay(limit), 0, 'f', 1)
+          .arg(unit);
   } else if (field == WaypointField::Airspeed && !(v > 0.0)) {
     return tr("airspeed must be > 0");
   }
@@ -127,12 +138,15 @@ QVariant WaypointTableModel::data(const QModelIndex& index, int role) const {
       if (!isNumeric(f)) return waypointFieldValue(w, f);
       const double shown = toDisplay(f, waypointFieldValue(w, f).toDouble());
       const int decimals = (f == WaypointField::Airspeed || f == WaypointField::Bank) ? 1 : 0;
-      return QLocale().toString(shown, 'f', std::abs(shown - std::round(shown)) < 1e-9 ? 0 : std::max(decimals, 1));
+      return QLocale().toString(shown, 'f',
+                                std::abs(shown - std::round(shown)) < 1e-9 ? 0 : std::max(decimals, 1));
     }
     case Qt::EditRole:
-      return isNumeric(f) ? QVariant(toDisplay(f, waypointFieldValue(w, f).toDouble())) : waypointFieldValue(w, f);
+      return isNumeric(f) ? QVariant(toDisplay(f, waypointFieldValue(w, f).toDouble()))
+                          : waypointFieldValue(w, f);
     case Qt::TextAlignmentRole:
-      return isNumeric(f) || f == WaypointField::Id ? int(Qt::AlignRight | Qt::AlignVCenter) : int(Qt::AlignLeft | Qt::AlignVCenter);
+      return isNumeric(f) || f == WaypointField::Id ? int(Qt::AlignRight | Qt::AlignVCenter)
+                                                    : int(Qt::AlignLeft | Qt::AlignVCenter);
     case Qt::FontRole:
       if (w.id == 1) {
         QFont bold;
@@ -143,7 +157,8 @@ QVariant WaypointTableModel::data(const QModelIndex& index, int role) const {
     case Qt::ToolTipRole:
       if (w.id == 1) return tr("Waypoint 1 is home, the origin of the local frame");
       return {};
-    default: return {};
+    default:
+      return {};
   }
 }
 
@@ -152,26 +167,42 @@ QVariant WaypointTableModel::headerData(int section, Qt::Orientation orientation
   const QString len = units_.lengthUnit(), speed = units_.speedUnit();
   if (role == Qt::DisplayRole) {
     switch (fieldOf(section)) {
-      case WaypointField::Id: return tr("Id");
-      case WaypointField::Name: return tr("Name");
-      case WaypointField::X: return tr("x (%1)").arg(len);
-      case WaypointField::Y: return tr("y (%1)").arg(len);
-      case WaypointField::Z: return tr("z (%1)").arg(len);
-      case WaypointField::Airspeed: return tr("v (%1)").arg(speed);
-      case WaypointField::Bank: return tr("Bank °");
-      case WaypointField::Reward: return tr("Reward");
+      case WaypointField::Id:
+        return tr("Id");
+      case WaypointField::Name:
+        return tr("Name");
+      case WaypointField::X:
+        return tr("x (%1)").arg(len);
+      case WaypointField::Y:
+        return tr("y (%1)").arg(len);
+      case WaypointField::Z:
+        return tr("z (%1)").arg(len);
+      case WaypointField::Airspeed:
+        return tr("v (%1)").arg(speed);
+      case WaypointField::Bank:
+        return tr("Bank °");
+      case WaypointField::Reward:
+        return tr("Reward");
     }
   }
   if (role == Qt::ToolTipRole) {
     switch (fieldOf(section)) {
-      case WaypointField::Id: return tr("Unique positive id; 1 is home");
-      case WaypointField::X: return tr("East of home in the local frame, |x| <= 1000 km");
-      case WaypointField::Y: return tr("North of home in the local frame, |y| <= 1000 km");
-      case WaypointField::Z: return tr("Height above home, from -500 m to 20 km");
-      case WaypointField::Airspeed: return tr("Commanded airspeed on the leg to this waypoint; above stall, below 2 v_c");
-      case WaypointField::Bank: return tr("Bank angle of the turn toward this waypoint, (0, 60] degrees");
-      case WaypointField::Reward: return tr("Reward collected when the waypoint is reached, >= 0");
-      default: return {};
+      case WaypointField::Id:
+        return tr("Unique positive id; 1 is home");
+      case WaypointField::X:
+        return tr("East of home in the local frame, |x| <= 1000 km");
+      case WaypointField::Y:
+        return tr("North of home in the local frame, |y| <= 1000 km");
+      case WaypointField::Z:
+        return tr("Height above home, from -500 m to 20 km");
+      case WaypointField::Airspeed:
+        return tr("Commanded airspeed on the leg to this waypoint; above stall, below 2 v_c");
+      case WaypointField::Bank:
+        return tr("Bank angle of the turn toward this waypoint, (0, 60] degrees");
+      case WaypointField::Reward:
+        return tr("Reward collected when the waypoint is reached, >= 0");
+      default:
+        return {};
     }
   }
   return {};
@@ -183,7 +214,8 @@ Qt::ItemFlags WaypointTableModel::flags(const QModelIndex& index) const {
   const WaypointField field = fieldOf(index.column());
   const bool home = idAt(index.row()) == 1;
   // Home is the frame's origin: its position stays (0, 0); its altitude and other fields may change.
-  const bool locked = field == WaypointField::Id || (home && (field == WaypointField::X || field == WaypointField::Y));
+  const bool locked =
+      field == WaypointField::Id || (home && (field == WaypointField::X || field == WaypointField::Y));
   if (!locked) f |= Qt::ItemIsEditable;
   return f;
 }
@@ -200,7 +232,8 @@ bool WaypointTableModel::setData(const QModelIndex& index, const QVariant& value
   if (isNumeric(f)) {
     const auto number = parseNumber(value);
     if (!number) {
-      emit editRejected(tr("Waypoint %1: %2 '%3' is not a number").arg(w.id).arg(waypointFieldName(f), value.toString()));
+      emit editRejected(
+          tr("Waypoint %1: %2 '%3' is not a number").arg(w.id).arg(waypointFieldName(f), value.toString()));
       return false;
     }
     si = fromDisplay(f, *number);
@@ -211,7 +244,7 @@ bool WaypointTableModel::setData(const QModelIndex& index, const QVariant& value
     emit editRejected(tr("Waypoint %1: %2").arg(w.id).arg(*rule));
     return false;
   }
-  if (waypointFieldValue(w, f) == si) return true;   // nothing changes: no undo step
+  if (waypointFieldValue(w, f) == si) return true;  // nothing changes: no undo step
   emit editRequested(w.id, f, si);
   return true;
 }
@@ -220,9 +253,12 @@ double WaypointTableModel::toDisplay(WaypointField f, double si) const {
   switch (f) {
     case WaypointField::X:
     case WaypointField::Y:
-    case WaypointField::Z: return units_.lengthToDisplay(si);
-    case WaypointField::Airspeed: return units_.speedToDisplay(si);
-    default: return si;
+    case WaypointField::Z:
+      return units_.lengthToDisplay(si);
+    case WaypointField::Airspeed:
+      return units_.speedToDisplay(si);
+    default:
+      return si;
   }
 }
 
@@ -230,9 +266,12 @@ double WaypointTableModel::fromDisplay(WaypointField f, double shown) const {
   switch (f) {
     case WaypointField::X:
     case WaypointField::Y:
-    case WaypointField::Z: return units_.lengthFromDisplay(shown);
-    case WaypointField::Airspeed: return units_.speedFromDisplay(shown);
-    default: return shown;
+    case WaypointField::Z:
+      return units_.lengthFromDisplay(shown);
+    case WaypointField::Airspeed:
+      return units_.speedFromDisplay(shown);
+    default:
+      return shown;
   }
 }
 

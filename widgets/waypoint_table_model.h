@@ -28,11 +28,12 @@ class WaypointTableModel : public QAbstractTableModel {
   // (AMSL = home + z) and below twice the cruise speed, as the scenario loader checks.
   void setVehicle(const VehicleParams& vehicle, double home_alt_amsl_m);
   void setUnits(const DisplayUnits& units);
-  [[nodiscard]] int rowOf(int id) const;   // -1 when absent
+  [[nodiscard]] int rowOf(int id) const;  // -1 when absent
   [[nodiscard]] int idAt(int row) const;
 
   // The rule an SI value breaks for this waypoint, or nullopt when it is acceptable.
-  [[nodiscard]] std::optional<QString> validate(const Waypoint& w, WaypointField field, const QVariant& si) const;
+  [[nodiscard]] std::optional<QString> validate(const Waypoint& w, WaypointField field,
+                                                const QVariant& si) const;
 
   int rowCount(const QModelIndex& parent = {}) const override;
   int columnCount(const QModelIndex& parent = {}) const override;

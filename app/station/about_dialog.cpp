@@ -24,12 +24,13 @@ AboutDialog::AboutDialog(QWidget* parent) : QDialog(parent) {
   text->setObjectName("aboutText");
   text->setTextFormat(Qt::RichText);
   text->setWordWrap(true);
-  text->setText(tr("<h3>PDM Station %1</h3>"
-                   "<p>Prognostic decision making for UAV mission replanning: after an in-flight motor fault it "
-                   "predicts battery, temperature, energy and health along candidate routes and replans the "
-                   "mission to collect the most reward while still getting home.</p>"
-                   "<p>Licensed under the GNU General Public License, version 3 or later.</p>%2")
-                    .arg(QStringLiteral(PDM_VERSION), versionsText().toHtmlEscaped().replace("\n", "<br>")));
+  text->setText(
+      tr("<h3>PDM Station %1</h3>"
+         "<p>Prognostic decision making for UAV mission replanning: after an in-flight motor fault it "
+         "predicts battery, temperature, energy and health along candidate routes and replans the "
+         "mission to collect the most reward while still getting home.</p>"
+         "<p>Licensed under the GNU General Public License, version 3 or later.</p>%2")
+          .arg(QStringLiteral(PDM_VERSION), versionsText().toHtmlEscaped().replace("\n", "<br>")));
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   auto* row = new QHBoxLayout;
@@ -43,8 +44,9 @@ AboutDialog::AboutDialog(QWidget* parent) : QDialog(parent) {
 
 QString AboutDialog::versionsText() {
   return tr("Qt %1 (built with %2)\nQCustomPlot %3\nSUNDIALS %4 (CVODE)\nEigen %5")
-      .arg(QString::fromLatin1(qVersion()), QStringLiteral(QT_VERSION_STR), gui::TimeSeriesPlot::libraryVersion(),
-           QString::fromStdString(sundialsVersion()), QString::fromStdString(eigenVersion()));
+      .arg(QString::fromLatin1(qVersion()), QStringLiteral(QT_VERSION_STR),
+           gui::TimeSeriesPlot::libraryVersion(), QString::fromStdString(sundialsVersion()),
+           QString::fromStdString(eigenVersion()));
 }
 
 }  // namespace pdm::station

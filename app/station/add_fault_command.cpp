@@ -10,7 +10,11 @@ AddFaultCommand::AddFaultCommand(Document* doc, const MotorFault& fault, QUndoCo
   setText(QCoreApplication::translate("AddFaultCommand", "Add a fault of motor %1").arg(fault.motor));
 }
 
-void AddFaultCommand::redo() { doc_->insertFault(index_, fault_); }
-void AddFaultCommand::undo() { doc_->removeFault(index_); }
+void AddFaultCommand::redo() {
+  doc_->insertFault(index_, fault_);
+}
+void AddFaultCommand::undo() {
+  doc_->removeFault(index_);
+}
 
 }  // namespace pdm::station

@@ -13,13 +13,16 @@
 namespace pdm::station {
 namespace {
 
-QString sourceFileOf(const QString& autosave) { return autosave + QStringLiteral(".source"); }
+QString sourceFileOf(const QString& autosave) {
+  return autosave + QStringLiteral(".source");
+}
 
 }  // namespace
 
 AutosaveManager::AutosaveManager(Document* doc, QObject* parent) : QObject(parent), doc_(doc) {
   QDir().mkpath(directory());
-  path_ = QDir(directory()).filePath(QStringLiteral("autosave-%1.json").arg(QUuid::createUuid().toString(QUuid::Id128)));
+  path_ = QDir(directory())
+              .filePath(QStringLiteral("autosave-%1.json").arg(QUuid::createUuid().toString(QUuid::Id128)));
   lock_ = std::make_unique<QLockFile>(path_ + QStringLiteral(".lock"));
   lock_->setStaleLockTime(0);
   lock_->tryLock(0);
@@ -29,7 +32,9 @@ AutosaveManager::AutosaveManager(Document* doc, QObject* parent) : QObject(paren
   setInterval(60);
 }
 
-AutosaveManager::~AutosaveManager() { discard(); }
+AutosaveManager::~AutosaveManager() {
+  discard();
+}
 
 void AutosaveManager::setInterval(int seconds) {
   timer_.stop();
@@ -39,7 +44,8 @@ void AutosaveManager::setInterval(int seconds) {
 }
 
 QString AutosaveManager::directory() {
-  return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath(QStringLiteral("autosave"));
+  return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+      .filePath(QStringLiteral("autosave"));
 }
 
 bool AutosaveManager::saveNow() {
@@ -62,9 +68,10 @@ void AutosaveManager::discard() {
 std::vector<AutosaveManager::Recovery> AutosaveManager::recoverable() {
   std::vector<Recovery> out;
   const QDir dir(directory());
-  for (const QFileInfo& info : dir.entryInfoList({QStringLiteral("autosave-*.json")}, QDir::Files, QDir::Time)) {
+  for (const QFileInfo& info :
+       dir.entryInfoList({QStringLiteral("autosave-*.json")}, QDir::Files, QDir::Time)) {
     QLockFile lock(info.absoluteFilePath() + QStringLiteral(".lock"));
-    if (!lock.tryLock(0)) continue;   // a running station's own file
+    if (!lock.tryLock(0)) continue;  // a running station's own file
     lock.unlock();
     Recovery r{info.absoluteFilePath(), {}, info.lastModified()};
     QFile source(sourceFileOf(r.autosave_path));

@@ -22,15 +22,15 @@ class AutosaveManager : public QObject {
 
  public:
   struct Recovery {
-    QString autosave_path;   // the recovery file
-    QString original_path;   // the file the changes belong to ("" for a new document)
+    QString autosave_path;  // the recovery file
+    QString original_path;  // the file the changes belong to ("" for a new document)
     QDateTime saved_at;
   };
 
   AutosaveManager(Document* doc, QObject* parent = nullptr);
-  ~AutosaveManager() override;   // a clean exit leaves no recovery file
+  ~AutosaveManager() override;  // a clean exit leaves no recovery file
 
-  void setInterval(int seconds);   // 0 turns autosave off
+  void setInterval(int seconds);  // 0 turns autosave off
   [[nodiscard]] static QString directory();
   [[nodiscard]] QString filePath() const { return path_; }
   // Writes the recovery file now (when the document is modified); returns whether one was written.

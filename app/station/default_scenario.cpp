@@ -13,7 +13,8 @@ QString findBundledScenario(const QString& file_name) {
   const QString env = qEnvironmentVariable("PDM_SCENARIOS_DIR");
   if (!env.isEmpty()) dirs << env;
   if (QCoreApplication::instance())
-    dirs << QDir(QCoreApplication::applicationDirPath()).filePath(QStringLiteral("../share/pdm-station/scenarios"));
+    dirs << QDir(QCoreApplication::applicationDirPath())
+                .filePath(QStringLiteral("../share/pdm-station/scenarios"));
 #ifdef PDM_INSTALLED_SCENARIOS_DIR
   dirs << QStringLiteral(PDM_INSTALLED_SCENARIOS_DIR);
 #endif

@@ -54,7 +54,8 @@ void Document::insertWaypoint(std::size_t index, const Waypoint& w) {
 
 void Document::removeWaypoint(int id) {
   auto& list = scenario_.waypoints;
-  list.erase(std::remove_if(list.begin(), list.end(), [id](const Waypoint& w) { return w.id == id; }), list.end());
+  list.erase(std::remove_if(list.begin(), list.end(), [id](const Waypoint& w) { return w.id == id; }),
+             list.end());
   emit changed(Change::Waypoints);
 }
 
@@ -85,7 +86,8 @@ void Document::insertFault(std::size_t index, const MotorFault& fault) {
 }
 
 void Document::removeFault(std::size_t index) {
-  if (index < scenario_.faults.size()) scenario_.faults.erase(scenario_.faults.begin() + static_cast<std::ptrdiff_t>(index));
+  if (index < scenario_.faults.size())
+    scenario_.faults.erase(scenario_.faults.begin() + static_cast<std::ptrdiff_t>(index));
   emit changed(Change::Faults);
 }
 

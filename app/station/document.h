@@ -34,7 +34,7 @@ class Document : public QObject {
 
   // Mutators for undo commands. Waypoints are addressed by id, faults by index.
   [[nodiscard]] int nextWaypointId() const;
-  void setWaypoint(const Waypoint& w);                 // replaces the waypoint with w.id
+  void setWaypoint(const Waypoint& w);  // replaces the waypoint with w.id
   void insertWaypoint(std::size_t index, const Waypoint& w);
   void removeWaypoint(int id);
   void setWaypoints(const std::vector<Waypoint>& waypoints);
@@ -55,7 +55,7 @@ class Document : public QObject {
   Scenario scenario_;
   QUndoStack undo_;
   QString file_path_;
-  bool dirty_ = false;   // modified without an undo step (a recovered autosave)
+  bool dirty_ = false;  // modified without an undo step (a recovered autosave)
   bool last_modified_ = false;
 };
 

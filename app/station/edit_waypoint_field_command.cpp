@@ -16,7 +16,11 @@ EditWaypointFieldCommand::EditWaypointFieldCommand(Document* doc, int id, gui::W
               .arg(id));
 }
 
-void EditWaypointFieldCommand::redo() { doc_->setWaypoint(after_); }
-void EditWaypointFieldCommand::undo() { doc_->setWaypoint(before_); }
+void EditWaypointFieldCommand::redo() {
+  doc_->setWaypoint(after_);
+}
+void EditWaypointFieldCommand::undo() {
+  doc_->setWaypoint(before_);
+}
 
 }  // namespace pdm::station

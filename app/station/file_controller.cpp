@@ -50,7 +50,8 @@ bool FileController::newDocument() {
 
 bool FileController::open() {
   if (!maybeSave()) return false;
-  const QString path = QFileDialog::getOpenFileName(dialog_parent_, tr("Open scenario"), startDirectory(), tr(kFilter));
+  const QString path =
+      QFileDialog::getOpenFileName(dialog_parent_, tr("Open scenario"), startDirectory(), tr(kFilter));
   if (path.isEmpty()) return false;
   return openFile(path);
 }
@@ -71,7 +72,8 @@ bool FileController::openFile(const QString& path) {
                           .arg(QDir::toNativeSeparators(path)),
                       QMessageBox::Ok, dialog_parent_);
       QStringList shown = problems.mid(0, kProblemsShown);
-      if (problems.size() > kProblemsShown) shown << tr("... and %1 more (see Show Details)").arg(problems.size() - kProblemsShown);
+      if (problems.size() > kProblemsShown)
+        shown << tr("... and %1 more (see Show Details)").arg(problems.size() - kProblemsShown);
       box.setInformativeText(QStringLiteral("• ") + shown.join(QStringLiteral("\n• ")));
       box.setDetailedText(problems.join(QLatin1Char('\n')));
       box.exec();
@@ -92,7 +94,8 @@ bool FileController::save() {
 }
 
 bool FileController::saveAs() {
-  QString path = QFileDialog::getSaveFileName(dialog_parent_, tr("Save scenario as"), startDirectory(), tr(kFilter));
+  QString path =
+      QFileDialog::getSaveFileName(dialog_parent_, tr("Save scenario as"), startDirectory(), tr(kFilter));
   if (path.isEmpty()) return false;
   if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".json");
   return saveTo(path);

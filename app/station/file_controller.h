@@ -29,7 +29,7 @@ class FileController : public QObject {
 
  public slots:
   bool newDocument();
-  bool open();                       // asks for a file
+  bool open();  // asks for a file
   bool openFile(const QString& path);
   bool save();
   bool saveAs();

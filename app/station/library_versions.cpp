@@ -7,7 +7,9 @@
 
 namespace pdm::station {
 
-std::string sundialsVersion() { return SUNDIALS_VERSION; }
+std::string sundialsVersion() {
+  return SUNDIALS_VERSION;
+}
 
 std::string eigenVersion() {
   return std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +

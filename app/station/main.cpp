@@ -8,7 +8,9 @@
 #include <QDir>
 #include <QImage>
 #include <QTimer>
+#include <algorithm>
 #include <cstdio>
+#include <initializer_list>
 
 #include "default_scenario.h"
 #include "file_controller.h"
@@ -19,9 +21,12 @@
 
 namespace {
 
-bool wantsScreenshot(int argc, char** argv) {
+bool hasArgument(int argc, char** argv, std::initializer_list<const char*> names) {
   for (int i = 1; i < argc; ++i)
-    if (QByteArray(argv[i]) == "--screenshot" || QByteArray(argv[i]).startsWith("--screenshot=")) return true;
+    for (const char* name : names) {
+      const QByteArray arg(argv[i]);
+      if (arg == name || arg.startsWith(QByteArray(name) + "=")) return true;
+    }
   return false;
 }
 
@@ -29,8 +34,14 @@ int runScreenshot(pdm::station::MainWindow& window, const QCommandLineParser& ar
   using pdm::station::MainWindow;
   const QString tab = args.value("tab");
   if (args.isSet("plan")) {
+    const QString planner = args.value("plan");
+    if (!window.plannerPanel()->plannerNames().contains(planner)) {
+      std::fprintf(stderr, "pdm-station: --plan: unknown planner '%s' (available: %s)\n", qPrintable(planner),
+                   qPrintable(window.plannerPanel()->plannerNames().join(", ")));
+      return 2;
+    }
+    window.plannerPanel()->setCurrentPlanner(planner);  // its declared defaults
     pdm::gui::PlanRequest request = window.plannerPanel()->request();
-    request.planner = args.value("plan").toStdString();
     request.time_limit_s = 0.0;
     const auto outcome = window.presenter()->planNow(request);
     if (!outcome->ok()) {
@@ -59,10 +70,13 @@ int runScreenshot(pdm::station::MainWindow& window, const QCommandLineParser& ar
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool screenshot = wantsScreenshot(argc, argv);
-  if (screenshot && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  const bool screenshot = hasArgument(argc, argv, {"--screenshot"});
+  // Offscreen needs no display; --help and --version should not need one either.
+  const bool headless =
+      screenshot || hasArgument(argc, argv, {"--help", "-h", "--help-all", "--version", "-v"});
+  if (headless && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
   QApplication app(argc, argv);
-  Q_INIT_RESOURCE(station);   // the icons live in the static pdm_station_lib
+  Q_INIT_RESOURCE(station);  // the icons live in the static pdm_station_lib
   QApplication::setOrganizationName("pdm-station");
   QApplication::setApplicationName("pdm-station");
   QApplication::setApplicationDisplayName("PDM Station");
@@ -75,22 +89,25 @@ int main(int argc, char** argv) {
   args.addHelpOption();
   args.addVersionOption();
   args.addPositionalArgument("SCENARIO", "scenario file to open (pdm-scenario JSON)", "[SCENARIO]");
-  args.addOption({"plan", "plan with PLANNER (bt, bt-safe, pf, exact, ...) before the screenshot", "PLANNER"});
+  args.addOption(
+      {"plan", "plan with PLANNER (bt, bt-safe, pf, exact, ...) before the screenshot", "PLANNER"});
   args.addOption({"screenshot", "render the main window offscreen into FILE and exit", "FILE"});
   args.addOption({"tab", "the view shown in the screenshot: map or curves", "TAB", "map"});
   args.addOption({"size", "screenshot size, at least 1400x900", "WxH", "1400x900"});
   args.process(app);
 
   pdm::station::MainWindow window(pdm::station::MainWindow::Options{.interactive = !screenshot});
+  QObject::connect(window.files(), &pdm::station::FileController::loadFailed, &window,
+                   [screenshot](const QString& file, const QStringList& problems) {
+                     if (!screenshot) return;  // the desktop shows a dialog instead
+                     std::fprintf(stderr, "pdm-station: %s:\n", qPrintable(QDir::toNativeSeparators(file)));
+                     for (const QString& p : problems) std::fprintf(stderr, "  %s\n", qPrintable(p));
+                   });
   QString path = args.positionalArguments().value(0);
   const bool recovered = !screenshot && path.isEmpty() && window.offerRecovery();
   if (!recovered) {
     if (path.isEmpty()) path = pdm::station::findBundledScenario();
-    if (!path.isEmpty() && !window.files()->openFile(path) && screenshot) {
-      std::fprintf(stderr, "pdm-station: %s is not a valid scenario (pdm validate lists its problems)\n",
-                   qPrintable(path));
-      return 2;
-    }
+    if (!path.isEmpty() && !window.files()->openFile(path) && screenshot) return 2;
     if (path.isEmpty()) window.files()->newDocument();
   }
   if (screenshot) {

@@ -38,7 +38,8 @@ MainWindow::MainWindow(const Options& options) : options_(options) {
   setObjectName("mainWindow");
   actions_ = std::make_unique<StationActions>(this, doc_.undoStack());
   recent_ = std::make_unique<RecentFiles>();
-  files_ = std::make_unique<FileController>(&doc_, recent_.get(), this);
+  // Offscreen runs leave the user's recent files and preferences alone.
+  files_ = std::make_unique<FileController>(&doc_, options_.interactive ? recent_.get() : nullptr, this);
   files_->setInteractive(options_.interactive);
   edits_ = std::make_unique<EditController>(&doc_);
   if (options_.interactive) autosave_ = std::make_unique<AutosaveManager>(&doc_);
@@ -52,7 +53,7 @@ MainWindow::MainWindow(const Options& options) : options_(options) {
   connectActions();
 
   QSettings settings;
-  applySettings(StationSettings::load(settings));
+  applySettings(options_.interactive ? StationSettings::load(settings) : StationSettings{});
   planner_->setCurrentPlanner(settings_.default_planner);
   if (options_.interactive) {
     restoreGeometry(settings.value("window/geometry").toByteArray());
@@ -163,29 +164,35 @@ void MainWindow::connectIntents() {
   connect(map_, &gui::MapView::waypointMoved, edits_.get(), &EditController::moveWaypoint);
   connect(map_, &gui::MapView::waypointAddRequested, edits_.get(), &EditController::addWaypoint);
   connect(map_, &gui::MapView::waypointRemoveRequested, edits_.get(), &EditController::removeWaypoint);
-  connect(table_model_, &gui::WaypointTableModel::editRequested, edits_.get(), &EditController::editWaypointField);
+  connect(table_model_, &gui::WaypointTableModel::editRequested, edits_.get(),
+          &EditController::editWaypointField);
   connect(faults_, &gui::FaultPanel::faultAddRequested, edits_.get(), &EditController::addFault);
   connect(faults_, &gui::FaultPanel::faultEditRequested, edits_.get(), &EditController::editFault);
   connect(faults_, &gui::FaultPanel::faultRemoveRequested, edits_.get(), &EditController::removeFault);
   connect(edits_.get(), &EditController::applied, this, [this](const QString& t) { showStatus(t, 3000); });
   connect(edits_.get(), &EditController::rejected, this, [this](const QString& t) { showStatus(t, 10000); });
-  connect(table_model_, &gui::WaypointTableModel::editRejected, this, [this](const QString& t) { showStatus(t, 10000); });
+  connect(table_model_, &gui::WaypointTableModel::editRejected, this,
+          [this](const QString& t) { showStatus(t, 10000); });
 
   // Selection follows between the map and the table.
   connect(map_, &gui::MapView::waypointSelected, this, [this](int id) {
     const int row = table_model_->rowOf(id);
-    if (row >= 0) table_->selectRow(row);
-    else table_->clearSelection();
+    if (row >= 0)
+      table_->selectRow(row);
+    else
+      table_->clearSelection();
   });
   connect(map_, &gui::MapView::waypointActivated, this, [this](int id) {
     findChild<QDockWidget*>("waypointsDock")->raise();
     const int row = table_model_->rowOf(id);
     if (row >= 0) table_->scrollTo(table_model_->index(row, 0));
   });
-  connect(table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
-          [this](const QModelIndex& current) { map_->setSelectedWaypoint(table_model_->idAt(current.row())); });
+  connect(
+      table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+      [this](const QModelIndex& current) { map_->setSelectedWaypoint(table_model_->idAt(current.row())); });
   connect(map_, &gui::MapView::cursorMoved, this, [this](double x, double y) {
-    cursor_label_->setText(tr("x %1, y %2").arg(settings_.units.formatLength(x), settings_.units.formatLength(y)));
+    cursor_label_->setText(
+        tr("x %1, y %2").arg(settings_.units.formatLength(x), settings_.units.formatLength(y)));
   });
 
   connect(&doc_, &Document::modifiedChanged, this, &MainWindow::updateTitle);
@@ -195,7 +202,8 @@ void MainWindow::connectIntents() {
   connect(recent_.get(), &RecentFiles::openRequested, this, [this](const QString& path) {
     if (files_->maybeSave() && !files_->openFile(path) && !QFileInfo::exists(path)) recent_->remove(path);
   });
-  connect(presenter_.get(), &MissionPresenter::statusMessage, this, [this](const QString& t) { showStatus(t); });
+  connect(presenter_.get(), &MissionPresenter::statusMessage, this,
+          [this](const QString& t) { showStatus(t); });
   connect(presenter_->runner(), &PlannerRunner::started, this, [this] {
     actions_->run->setEnabled(false);
     actions_->cancel->setEnabled(true);
@@ -220,8 +228,10 @@ void MainWindow::connectActions() {
     edits_->addWaypoint(c.x(), c.y());
   });
   connect(a.remove_waypoint, &QAction::triggered, this, [this] {
-    if (map_->selectedWaypoint() != 0) edits_->removeWaypoint(map_->selectedWaypoint());
-    else showStatus(tr("Select a waypoint on the map or in the table first"));
+    if (map_->selectedWaypoint() != 0)
+      edits_->removeWaypoint(map_->selectedWaypoint());
+    else
+      showStatus(tr("Select a waypoint on the map or in the table first"));
   });
   connect(a.settings, &QAction::triggered, this, &MainWindow::editSettings);
   connect(a.fit_map, &QAction::triggered, map_, &gui::MapView::fitToMission);
@@ -238,7 +248,8 @@ bool MainWindow::offerRecovery() {
   const auto found = AutosaveManager::recoverable();
   if (found.empty()) return false;
   const AutosaveManager::Recovery& r = found.front();
-  const QString what = r.original_path.isEmpty() ? tr("a new mission") : QFileInfo(r.original_path).fileName();
+  const QString what =
+      r.original_path.isEmpty() ? tr("a new mission") : QFileInfo(r.original_path).fileName();
   const auto answer = QMessageBox::question(
       this, tr("Recover unsaved changes"),
       tr("PDM Station did not close properly. Recover the unsaved changes to %1 from %2?")
@@ -257,7 +268,9 @@ bool MainWindow::offerRecovery() {
   return restored;
 }
 
-void MainWindow::showTab(Tab tab) { tabs_->setCurrentIndex(tab); }
+void MainWindow::showTab(Tab tab) {
+  tabs_->setCurrentIndex(tab);
+}
 
 void MainWindow::applySettings(const StationSettings& settings) {
   settings_ = settings;
@@ -295,6 +308,8 @@ void MainWindow::updateTitle() {
   setWindowModified(doc_.isModified());
 }
 
-void MainWindow::showStatus(const QString& text, int timeout_ms) { statusBar()->showMessage(text, timeout_ms); }
+void MainWindow::showStatus(const QString& text, int timeout_ms) {
+  statusBar()->showMessage(text, timeout_ms);
+}
 
 }  // namespace pdm::station

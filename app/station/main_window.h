@@ -36,7 +36,7 @@ class MainWindow : public QMainWindow {
 
  public:
   struct Options {
-    bool interactive = true;      // dialogs, saved window state, autosave and crash recovery
+    bool interactive = true;  // dialogs, saved window state, autosave and crash recovery
   };
   enum Tab { kMapTab = 0, kCurvesTab = 1 };
 
@@ -89,7 +89,7 @@ class MainWindow : public QMainWindow {
   gui::PlannerPanel* planner_ = nullptr;
   gui::CandidateList* candidates_ = nullptr;
   QLabel* cursor_label_ = nullptr;
-  std::unique_ptr<MissionPresenter> presenter_;   // after the views it drives
+  std::unique_ptr<MissionPresenter> presenter_;  // after the views it drives
 };
 
 }  // namespace pdm::station

@@ -15,8 +15,8 @@
 namespace pdm::station {
 namespace {
 
-constexpr int kBaselineDelayMs = 150;      // coalesces a burst of edits into one prediction
-constexpr std::size_t kRoutesOnMap = 6;    // ranked candidates drawn besides the chosen one
+constexpr int kBaselineDelayMs = 150;    // coalesces a burst of edits into one prediction
+constexpr std::size_t kRoutesOnMap = 6;  // ranked candidates drawn besides the chosen one
 
 }  // namespace
 
@@ -25,7 +25,8 @@ MissionPresenter::MissionPresenter(Document* doc, const Views& views, QObject* p
   baseline_timer_.setSingleShot(true);
   baseline_timer_.setInterval(kBaselineDelayMs);
   connect(&baseline_timer_, &QTimer::timeout, this, &MissionPresenter::startBaseline);
-  connect(&baseline_watcher_, &QFutureWatcher<MissionBaseline>::finished, this, &MissionPresenter::onBaselineReady);
+  connect(&baseline_watcher_, &QFutureWatcher<MissionBaseline>::finished, this,
+          &MissionPresenter::onBaselineReady);
   connect(doc_, &Document::changed, this, &MissionPresenter::onDocumentChanged);
 
   connect(&runner_, &PlannerRunner::started, this, [this] {
@@ -46,7 +47,8 @@ MissionPresenter::MissionPresenter(Document* doc, const Views& views, QObject* p
     connect(views_.planner, &gui::PlannerPanel::cancelRequested, &runner_, &PlannerRunner::cancel);
   }
   if (views_.candidates)
-    connect(views_.candidates, &gui::CandidateList::selectionChanged, this, &MissionPresenter::onSelectionChanged);
+    connect(views_.candidates, &gui::CandidateList::selectionChanged, this,
+            &MissionPresenter::onSelectionChanged);
   if (views_.curves) views_.curves->setMotorTempLimit(doc_->scenario().vehicle.motor_temp_limit_c);
 }
 
@@ -87,13 +89,17 @@ const RoutePrediction* MissionPresenter::predictionFor(int row) {
     if (outcome_ && outcome_->problem) return &outcome_->initial;
     return baseline_ && baseline_->problem ? &baseline_->initial : nullptr;
   }
-  if (!outcome_ || !outcome_->problem || row < 1 || row > static_cast<int>(outcome_->result.candidates.size()))
+  if (!outcome_ || !outcome_->problem || row < 1 ||
+      row > static_cast<int>(outcome_->result.candidates.size()))
     return nullptr;
   const std::size_t k = static_cast<std::size_t>(row - 1);
   if (k < outcome_->candidates.size()) return &outcome_->candidates[k];
   auto it = extra_predictions_.find(row);
   if (it == extra_predictions_.end())
-    it = extra_predictions_.emplace(row, predictRoute(*outcome_->problem, outcome_->result.candidates[k].route, curve_dt_s_)).first;
+    it =
+        extra_predictions_
+            .emplace(row, predictRoute(*outcome_->problem, outcome_->result.candidates[k].route, curve_dt_s_))
+            .first;
   return &it->second;
 }
 
@@ -120,7 +126,7 @@ void MissionPresenter::onDocumentChanged(Document::Change what) {
 
 void MissionPresenter::startBaseline() {
   if (baseline_watcher_.isRunning()) {
-    baseline_timer_.start();   // one prediction at a time; try again shortly
+    baseline_timer_.start();  // one prediction at a time; try again shortly
     return;
   }
   baseline_generation_ = generation_;
@@ -129,13 +135,14 @@ void MissionPresenter::startBaseline() {
 
 void MissionPresenter::onBaselineReady() {
   auto baseline = std::make_shared<const MissionBaseline>(baseline_watcher_.result());
-  if (baseline_generation_ != generation_) return;   // the mission changed meanwhile: a newer one follows
+  if (baseline_generation_ != generation_) return;  // the mission changed meanwhile: a newer one follows
   showBaseline(std::move(baseline));
 }
 
 void MissionPresenter::showBaseline(std::shared_ptr<const MissionBaseline> baseline) {
   baseline_ = std::move(baseline);
-  if (!baseline_->error.empty()) emit statusMessage(tr("The mission cannot be flown: %1").arg(QString::fromStdString(baseline_->error)));
+  if (!baseline_->error.empty())
+    emit statusMessage(tr("The mission cannot be flown: %1").arg(QString::fromStdString(baseline_->error)));
   if (!outcome_ && views_.candidates) {
     std::optional<Candidate> initial;
     if (baseline_->problem) initial = baseline_->initial.summary;
@@ -150,11 +157,13 @@ void MissionPresenter::applyOutcome(PlanOutcomePtr outcome) {
   if (views_.planner) views_.planner->setRunning(false);
   if (!outcome) return;
   if (!outcome->ok()) {
-    if (views_.planner) views_.planner->showMessage(tr("Not run: %1").arg(QString::fromStdString(outcome->error)));
+    if (views_.planner)
+      views_.planner->showMessage(tr("Not run: %1").arg(QString::fromStdString(outcome->error)));
     return;
   }
   if (plan_generation_ != generation_) {
-    if (views_.planner) views_.planner->showMessage(tr("The mission changed while planning: result discarded."));
+    if (views_.planner)
+      views_.planner->showMessage(tr("The mission changed while planning: result discarded."));
     return;
   }
   outcome_ = std::move(outcome);
@@ -186,7 +195,10 @@ void MissionPresenter::onSelectionChanged(const QList<int>& rows) {
   chosen_route_.clear();
   chosen_row_ = 0;
   std::vector<gui::CurveSet> curves;
-  for (int row : rows) {
+  // Planned routes first (the first one's arrivals mark the plots), the initial route last.
+  QList<int> ordered = rows;
+  if (ordered.removeAll(gui::kInitialRouteRow) > 0) ordered.append(gui::kInitialRouteRow);
+  for (int row : ordered) {
     const RoutePrediction* p = predictionFor(row);
     if (!p) continue;
     if (row != gui::kInitialRouteRow && chosen_route_.empty()) {
@@ -225,7 +237,8 @@ void MissionPresenter::updateMap() {
   }
   if (outcome_) {
     const auto& ranked = outcome_->result.candidates;
-    for (std::size_t i = 0; i < std::min(ranked.size(), kRoutesOnMap); ++i) scene.candidate_routes.push_back(ranked[i].route);
+    for (std::size_t i = 0; i < std::min(ranked.size(), kRoutesOnMap); ++i)
+      scene.candidate_routes.push_back(ranked[i].route);
     scene.chosen_route = chosen_route_;
     scene.chosen_color = gui::routeColor(chosen_row_);
   } else if (!live_best_route_.empty()) {

@@ -81,18 +81,18 @@ class MissionPresenter : public QObject {
   PlannerRunner runner_;
   double curve_dt_s_ = 5.0;
 
-  long generation_ = 0;                 // counts document changes
-  long plan_generation_ = -1;           // the generation the running plan was started at
+  long generation_ = 0;        // counts document changes
+  long plan_generation_ = -1;  // the generation the running plan was started at
   QTimer baseline_timer_;
   QFutureWatcher<MissionBaseline> baseline_watcher_;
   long baseline_generation_ = -1;
   std::shared_ptr<const MissionBaseline> baseline_;
 
   PlanOutcomePtr outcome_;
-  std::map<int, RoutePrediction> extra_predictions_;   // rows predicted on demand
+  std::map<int, RoutePrediction> extra_predictions_;  // rows predicted on demand
   std::vector<int> chosen_route_;
   int chosen_row_ = 0;
-  std::vector<int> live_best_route_;                   // best so far while a plan runs
+  std::vector<int> live_best_route_;  // best so far while a plan runs
 };
 
 }  // namespace pdm::station

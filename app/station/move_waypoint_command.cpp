@@ -14,8 +14,12 @@ MoveWaypointCommand::MoveWaypointCommand(Document* doc, int id, double x_m, doub
   setText(QCoreApplication::translate("MoveWaypointCommand", "Move waypoint %1").arg(id));
 }
 
-void MoveWaypointCommand::redo() { moveTo(new_x_m_, new_y_m_); }
-void MoveWaypointCommand::undo() { moveTo(old_x_m_, old_y_m_); }
+void MoveWaypointCommand::redo() {
+  moveTo(new_x_m_, new_y_m_);
+}
+void MoveWaypointCommand::undo() {
+  moveTo(old_x_m_, old_y_m_);
+}
 
 void MoveWaypointCommand::moveTo(double x_m, double y_m) {
   const Waypoint* w = doc_->scenario().findWaypoint(id_);

@@ -26,7 +26,17 @@ PlanOutcome executePlanJob(const PlanJob& job, ProgressSink* progress) {
     auto planner = registry.create(job.planner, params);
     out.result = planner->solve(out.problem, job.stop, progress);
     out.result.planner = job.planner;
-    if (out.result.candidates.empty() && out.result.has_solution) out.result.candidates.push_back(out.result.best);
+    // Row 1 of the candidate list is the planner's answer. The core ranks ties in reward by the energy left,
+    // while best_route keeps the first route found, so on a tie the two can differ: put best first.
+    auto& ranked = out.result.candidates;
+    if (out.result.has_solution) {
+      auto it = std::find_if(ranked.begin(), ranked.end(),
+                             [&](const Candidate& c) { return c.route == out.result.best_route; });
+      if (it == ranked.end())
+        ranked.insert(ranked.begin(), out.result.best);
+      else
+        std::rotate(ranked.begin(), it, it + 1);
+    }
     out.initial = predictInitialRoute(*out.problem, job.curve_dt_s);
     const std::size_t n = std::min(job.predicted_candidates, out.result.candidates.size());
     for (std::size_t i = 0; i < n; ++i)

@@ -21,18 +21,18 @@ namespace pdm::station {
 struct PlanJob {
   Scenario scenario;
   std::string planner;
-  std::map<std::string, std::string> params;   // NAME -> VALUE as text, checked against the declarations
-  StopCondition stop;                          // copies share the stop flag: keep one to cancel
-  std::size_t predicted_candidates = 12;       // how many ranked candidates get full trajectories
-  double curve_dt_s = 0.0;                     // > 0: output interval of the predicted curves
+  std::map<std::string, std::string> params;  // NAME -> VALUE as text, checked against the declarations
+  StopCondition stop;                         // copies share the stop flag: keep one to cancel
+  std::size_t predicted_candidates = 12;      // how many ranked candidates get full trajectories
+  double curve_dt_s = 0.0;                    // > 0: output interval of the predicted curves
 };
 
 struct PlanOutcome {
   std::shared_ptr<const ReplanningProblem> problem;
   PlanResult result;
   RoutePrediction initial;
-  std::vector<RoutePrediction> candidates;     // for result.candidates[0 .. n)
-  std::string error;                           // set when the run could not start (bad parameter, ...)
+  std::vector<RoutePrediction> candidates;  // for result.candidates[0 .. n)
+  std::string error;                        // set when the run could not start (bad parameter, ...)
   [[nodiscard]] bool ok() const { return error.empty(); }
 };
 

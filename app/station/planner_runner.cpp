@@ -26,8 +26,8 @@ bool PlannerRunner::start(PlanJob job) {
   running_ = true;
   stop_ = job.stop;
   const QString planner = QString::fromStdString(job.planner);
-  QMetaObject::invokeMethod(worker_, [worker = worker_, job = std::move(job)] { worker->run(job); },
-                            Qt::QueuedConnection);
+  QMetaObject::invokeMethod(
+      worker_, [worker = worker_, job = std::move(job)] { worker->run(job); }, Qt::QueuedConnection);
   emit started(planner);
   return true;
 }

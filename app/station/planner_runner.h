@@ -21,7 +21,7 @@ class PlannerRunner : public QObject {
 
  public:
   explicit PlannerRunner(QObject* parent = nullptr);
-  ~PlannerRunner() override;   // cancels a running job and waits for the thread
+  ~PlannerRunner() override;  // cancels a running job and waits for the thread
 
   // False (and nothing happens) while a job runs.
   bool start(PlanJob job);
@@ -36,14 +36,14 @@ class PlannerRunner : public QObject {
   void started(const QString& planner);
   void progress(const pdm::ProgressReport& progress);
   void finished(const pdm::PlanResult& result);
-  void failed(const QString& message);   // the job could not run (bad parameter, unflyable scenario)
+  void failed(const QString& message);  // the job could not run (bad parameter, unflyable scenario)
 
  private:
   void onWorkerFinished(PlanOutcomePtr outcome);
 
   QThread thread_;
-  PlanWorker* worker_;   // lives on thread_, deleted when the thread finishes
-  StopCondition stop_;   // a copy of the running job's: shares its stop flag
+  PlanWorker* worker_;  // lives on thread_, deleted when the thread finishes
+  StopCondition stop_;  // a copy of the running job's: shares its stop flag
   bool running_ = false;
   PlanOutcomePtr last_;
 };

@@ -11,7 +11,11 @@ RemoveFaultCommand::RemoveFaultCommand(Document* doc, std::size_t index, QUndoCo
   setText(QCoreApplication::translate("RemoveFaultCommand", "Remove fault %1").arg(index + 1));
 }
 
-void RemoveFaultCommand::redo() { doc_->removeFault(index_); }
-void RemoveFaultCommand::undo() { doc_->insertFault(index_, fault_); }
+void RemoveFaultCommand::redo() {
+  doc_->removeFault(index_);
+}
+void RemoveFaultCommand::undo() {
+  doc_->insertFault(index_, fault_);
+}
 
 }  // namespace pdm::station

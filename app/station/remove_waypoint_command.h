@@ -18,7 +18,7 @@ class RemoveWaypointCommand : public QUndoCommand {
  private:
   void apply(const Scenario& s);
   Document* doc_;
-  Scenario before_, after_;   // only waypoints, route and faults are applied
+  Scenario before_, after_;  // only waypoints, route and faults are applied
 };
 
 }  // namespace pdm::station

@@ -55,8 +55,8 @@ RoutePrediction predictInitialRoute(const ReplanningProblem& problem, double dt_
   if (dt_s > 0.0) scenario.simulation.dt_s = dt_s;
   Simulator sim(problem.model, simulatorOptions(scenario));
   const InitialFlight flight = flyInitialRoute(sim, scenario, false, &p.trajectory);
-  p.summary = summarise(remainingInitialRoute(problem), flight.outcome, p.trajectory, sim.energyIndex(problem.start),
-                        sim.healthIndex(problem.start));
+  p.summary = summarise(remainingInitialRoute(problem), flight.outcome, p.trajectory,
+                        sim.energyIndex(problem.start), sim.healthIndex(problem.start));
   return p;
 }
 

@@ -28,7 +28,7 @@ struct RoutePrediction {
 struct MissionBaseline {
   std::shared_ptr<const ReplanningProblem> problem;
   RoutePrediction initial;
-  std::string error;   // the scenario could not be flown (e.g. no home); problem is null then
+  std::string error;  // the scenario could not be flown (e.g. no home); problem is null then
 };
 [[nodiscard]] MissionBaseline predictBaseline(const Scenario& scenario, double dt_s = 0.0);
 

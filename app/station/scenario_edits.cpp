@@ -35,7 +35,8 @@ std::vector<int> routeWithWaypoint(const std::vector<int>& route, int id) {
 Scenario withoutWaypoint(const Scenario& s, int id) {
   Scenario out = s;
   auto& wps = out.waypoints;
-  wps.erase(std::remove_if(wps.begin(), wps.end(), [id](const Waypoint& w) { return w.id == id; }), wps.end());
+  wps.erase(std::remove_if(wps.begin(), wps.end(), [id](const Waypoint& w) { return w.id == id; }),
+            wps.end());
 
   // Each fault on a leg through `id` moves to the leg that joins its neighbours, at the same fraction.
   const std::vector<int>& old_route = s.initial_route;

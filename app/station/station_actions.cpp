@@ -13,13 +13,16 @@ QAction* make(QObject* owner, const QString& text, const QKeySequence& key, cons
               const QIcon& icon = {}) {
   auto* a = new QAction(icon, text, owner);
   if (!key.isEmpty()) a->setShortcut(key);
-  const QString shortcut = key.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(key.toString(QKeySequence::NativeText));
+  const QString shortcut =
+      key.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(key.toString(QKeySequence::NativeText));
   a->setToolTip(tip + shortcut);
   a->setStatusTip(tip);
   return a;
 }
 
-QIcon standard(QStyle::StandardPixmap p) { return QApplication::style()->standardIcon(p); }
+QIcon standard(QStyle::StandardPixmap p) {
+  return QApplication::style()->standardIcon(p);
+}
 
 }  // namespace
 
@@ -30,7 +33,8 @@ StationActions::StationActions(QObject* owner, QUndoStack* undo_stack) {
               standard(QStyle::SP_DialogOpenButton));
   save = make(owner, QObject::tr("&Save"), QKeySequence::Save, QObject::tr("Save the mission"),
               standard(QStyle::SP_DialogSaveButton));
-  save_as = make(owner, QObject::tr("Save &As..."), QKeySequence::SaveAs, QObject::tr("Save the mission under a new name"));
+  save_as = make(owner, QObject::tr("Save &As..."), QKeySequence::SaveAs,
+                 QObject::tr("Save the mission under a new name"));
   quit = make(owner, QObject::tr("&Quit"), QKeySequence::Quit, QObject::tr("Leave PDM Station"));
   quit->setMenuRole(QAction::QuitRole);
 
@@ -53,7 +57,8 @@ StationActions::StationActions(QObject* owner, QUndoStack* undo_stack) {
                  QObject::tr("Show every waypoint on the map"), QIcon(":/icons/fit.svg"));
   zoom_in = make(owner, QObject::tr("Zoom &In"), QKeySequence::ZoomIn, QObject::tr("Zoom the map in"));
   zoom_out = make(owner, QObject::tr("Zoom &Out"), QKeySequence::ZoomOut, QObject::tr("Zoom the map out"));
-  show_map = make(owner, QObject::tr("&Map"), QKeySequence(Qt::CTRL | Qt::Key_1), QObject::tr("Show the map"));
+  show_map =
+      make(owner, QObject::tr("&Map"), QKeySequence(Qt::CTRL | Qt::Key_1), QObject::tr("Show the map"));
   show_curves = make(owner, QObject::tr("&Curves"), QKeySequence(Qt::CTRL | Qt::Key_2),
                      QObject::tr("Show the predicted battery, temperature and index curves"));
 

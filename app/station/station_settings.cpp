@@ -11,7 +11,8 @@ StationSettings StationSettings::load(QSettings& s) {
   out.default_planner = s.value("planning/defaultPlanner", out.default_planner).toString();
   out.curve_dt_s = std::clamp(s.value("planning/curveDt", out.curve_dt_s).toDouble(), 0.1, 60.0);
   out.units = gui::DisplayUnits::fromKey(s.value("display/units", out.units.key()).toString());
-  out.autosave_interval_s = std::clamp(s.value("files/autosaveInterval", out.autosave_interval_s).toInt(), 0, 3600);
+  out.autosave_interval_s =
+      std::clamp(s.value("files/autosaveInterval", out.autosave_interval_s).toInt(), 0, 3600);
   return out;
 }
 

@@ -11,10 +11,10 @@ class QSettings;
 namespace pdm::station {
 
 struct StationSettings {
-  QString default_planner;          // empty: the registry's default
-  double curve_dt_s = 5.0;          // output interval of the predicted curves (the planner uses the scenario's)
+  QString default_planner;  // empty: the registry's default
+  double curve_dt_s = 5.0;  // output interval of the predicted curves (the planner uses the scenario's)
   gui::DisplayUnits units;
-  int autosave_interval_s = 60;     // 0: no autosave
+  int autosave_interval_s = 60;  // 0: no autosave
 
   static StationSettings load(QSettings& settings);
   void save(QSettings& settings) const;

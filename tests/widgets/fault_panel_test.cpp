@@ -26,7 +26,7 @@ class FaultPanelTest : public QObject {
   }
 
   std::vector<MotorFault> twoFaults() const {
-    MotorFault a;   // motor 2, 0.4, leg 2 -> 3 at 0.5
+    MotorFault a;  // motor 2, 0.4, leg 2 -> 3 at 0.5
     MotorFault b;
     b.motor = 1;
     b.efficiency = 0.7;
@@ -42,7 +42,7 @@ class FaultPanelTest : public QObject {
     panel.setInitialRoute({1, 2, 3, 4, 1});
     panel.setFaults(twoFaults());
     QCOMPARE(child<QListWidget>(panel, "faultList")->count(), 2);
-    QCOMPARE(panel.editorFault(), twoFaults()[0]);   // the first is selected at once
+    QCOMPARE(panel.editorFault(), twoFaults()[0]);  // the first is selected at once
     panel.setCurrentIndex(1);
     QCOMPARE(panel.editorFault(), twoFaults()[1]);
     QVERIFY(child<QRadioButton>(panel, "faultAtTime")->isChecked());
@@ -65,7 +65,7 @@ class FaultPanelTest : public QObject {
     QSignalSpy add(&panel, &FaultPanel::faultAddRequested);
     child<QComboBox>(panel, "faultMotor")->setCurrentIndex(0);
     child<QDoubleSpinBox>(panel, "faultEfficiency")->setValue(0.55);
-    child<QComboBox>(panel, "faultLeg")->setCurrentIndex(2);   // 3 -> 4
+    child<QComboBox>(panel, "faultLeg")->setCurrentIndex(2);  // 3 -> 4
     child<QDoubleSpinBox>(panel, "faultFraction")->setValue(0.25);
     QTest::mouseClick(child<QPushButton>(panel, "faultAdd"), Qt::LeftButton);
     QCOMPARE(add.count(), 1);
@@ -92,7 +92,7 @@ class FaultPanelTest : public QObject {
     const auto f = edit[0][1].value<MotorFault>();
     QCOMPARE(f.onset.kind, pdm::FaultOnset::Kind::Time);
     QCOMPARE(f.onset.time_s, 123.0);
-    QCOMPARE(panel.faults()[0], twoFaults()[0]);   // the panel shows what it was given, not the edit
+    QCOMPARE(panel.faults()[0], twoFaults()[0]);  // the panel shows what it was given, not the edit
   }
 
   void removeEmitsTheIndexAndIsDisabledWithoutFaults() {

@@ -62,7 +62,7 @@ class MapViewTest : public QObject {
     const QPointF home = at(view, 1);
     pdm::test::drag(&view, home, home + QPointF(80, 30));
     QCOMPARE(moved.count(), 0);
-    QVERIFY(std::abs(at(view, 1).x() - (home.x() + 80)) < 1.0);   // the map moved under the cursor
+    QVERIFY(std::abs(at(view, 1).x() - (home.x() + 80)) < 1.0);  // the map moved under the cursor
   }
 
   void doubleClickOnTheGroundRequestsANewWaypoint() {
@@ -103,8 +103,8 @@ class MapViewTest : public QObject {
     const QPointF cursor(300, 250);
     const QPointF world = view.transform().toWorld(cursor);
     const double scale = view.transform().scale();
-    QWheelEvent wheel(cursor, view.mapToGlobal(cursor), QPoint(), QPoint(0, 240), Qt::NoButton, Qt::NoModifier,
-                      Qt::NoScrollPhase, false);
+    QWheelEvent wheel(cursor, view.mapToGlobal(cursor), QPoint(), QPoint(0, 240), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
     QApplication::sendEvent(&view, &wheel);
     QVERIFY(view.transform().scale() > scale * 1.3);
     const QPointF after = view.transform().toScreen(world);
@@ -118,7 +118,8 @@ class MapViewTest : public QObject {
     view.zoomIn();
     view.zoomIn();
     view.fitToMission();
-    for (const pdm::Waypoint& w : scenario_.waypoints) QVERIFY(view.rect().contains(at(view, w.id).toPoint()));
+    for (const pdm::Waypoint& w : scenario_.waypoints)
+      QVERIFY(view.rect().contains(at(view, w.id).toPoint()));
   }
 
   void chosenRouteIsDrawnInItsColour() {
@@ -134,7 +135,8 @@ class MapViewTest : public QObject {
       hits += pdm::test::hasColourNear(image, fault + (wp4 - fault) * f, chosen) ? 1 : 0;
       hits += pdm::test::hasColourNear(image, wp8 + (wp7 - wp8) * f, chosen) ? 1 : 0;
     }
-    QVERIFY2(hits >= 7, qPrintable(QString("only %1 of 8 points on the chosen route have its colour").arg(hits)));
+    QVERIFY2(hits >= 7,
+             qPrintable(QString("only %1 of 8 points on the chosen route have its colour").arg(hits)));
     // The fault marker and a waypoint are drawn where they belong.
     QVERIFY(pdm::test::hasColourNear(image, fault, pdm::gui::MapPainter::kFault, 3));
     QVERIFY(pdm::test::hasColourNear(image, at(view, 9), pdm::gui::MapPainter::kWaypoint, 5));

@@ -38,8 +38,9 @@ class PlannerRunnerTest : public QObject {
     QSignalSpy finished(&runner, &PlannerRunner::finished);
     QThread* gui_thread = QThread::currentThread();
     bool progress_on_gui_thread = true;
-    connect(&runner, &PlannerRunner::progress, this,
-            [&] { progress_on_gui_thread = progress_on_gui_thread && QThread::currentThread() == gui_thread; });
+    connect(&runner, &PlannerRunner::progress, this, [&] {
+      progress_on_gui_thread = progress_on_gui_thread && QThread::currentThread() == gui_thread;
+    });
     QVERIFY(runner.start(job));
     QCOMPARE(started.count(), 1);
     QVERIFY(runner.isRunning());
@@ -67,7 +68,7 @@ class PlannerRunnerTest : public QObject {
     QSignalSpy progress(&runner, &PlannerRunner::progress);
     QSignalSpy finished(&runner, &PlannerRunner::finished);
     QVERIFY(runner.start(longJob()));
-    QVERIFY(progress.wait(20000));   // it is searching
+    QVERIFY(progress.wait(20000));  // it is searching
     QElapsedTimer since_cancel;
     since_cancel.start();
     runner.cancel();
@@ -76,7 +77,7 @@ class PlannerRunnerTest : public QObject {
     QVERIFY2(since_cancel.elapsed() < 5000, qPrintable(QString::number(since_cancel.elapsed())));
     const auto result = finished[0][0].value<pdm::PlanResult>();
     QCOMPARE(result.status, pdm::PlanStatus::Stopped);
-    QVERIFY(result.has_solution);   // anytime: the best route so far
+    QVERIFY(result.has_solution);  // anytime: the best route so far
   }
 
   void eventLoopKeepsTurningAndCancelButtonIsHandled() {

@@ -35,7 +35,7 @@ class PlotsTest : public QObject {
     pdm::gui::SeriesStyle s;
     s.scatter = true;
     s.error_bars = {0.1, 0.2};
-    plot.addSeries("b", {0, 1}, {1, 2, 3}, s);   // the shorter vector decides
+    plot.addSeries("b", {0, 1}, {1, 2, 3}, s);  // the shorter vector decides
     plot.addVerticalMarker(1.5, "wp");
     plot.setLimitLine(70.0, "limit");
     QCOMPARE(plot.seriesNames(), (QStringList{"a", "b"}));
@@ -53,7 +53,9 @@ class PlotsTest : public QObject {
   void limitLineIsDrawnAtItsValue() {
     TimeSeriesPlot plot;
     plot.resize(800, 400);
-    plot.addSeries("motor", {0, 100, 200, 300}, {45, 55, 66, 69}, {QColor(0, 114, 178)});
+    pdm::gui::SeriesStyle blue;
+    blue.color = QColor(0, 114, 178);
+    plot.addSeries("motor", {0, 100, 200, 300}, {45, 55, 66, 69}, blue);
     plot.setLimitLine(70.0, "70 C");
     plot.rescale();
     plot.show();
@@ -63,9 +65,11 @@ class PlotsTest : public QObject {
     pdm::test::keepScreenshot(image, "plot_limit_line");
     const QPointF left = plot.toPixel(10, 70), right = plot.toPixel(290, 70);
     const QColor red(214, 39, 40);
-    const double on_line = pdm::test::rowCoverage(image, qRound(left.y()), qRound(left.x()), qRound(right.x()), red);
+    const double on_line =
+        pdm::test::rowCoverage(image, qRound(left.y()), qRound(left.x()), qRound(right.x()), red);
     QVERIFY2(on_line > 0.4, qPrintable(QString("limit colour covers %1 of its row").arg(on_line)));
-    const double below = pdm::test::rowCoverage(image, qRound(plot.toPixel(10, 50).y()), qRound(left.x()), qRound(right.x()), red);
+    const double below = pdm::test::rowCoverage(image, qRound(plot.toPixel(10, 50).y()), qRound(left.x()),
+                                                qRound(right.x()), red);
     QVERIFY(below < 0.05);
     // The series passes through its data points.
     QVERIFY(pdm::test::hasColourNear(image, plot.toPixel(100, 55), QColor(0, 114, 178), 2));
@@ -88,17 +92,21 @@ class PlotsTest : public QObject {
     CurvePanel panel;
     panel.setCurves({{"#1", pdm::gui::routeColor(1), best.trajectory}});
     QCOMPARE(panel.plot(CurvePanel::kBatteryPlot)->seriesNames(), (QStringList{"SoC", "voltage"}));
-    QCOMPARE(panel.plot(CurvePanel::kTemperaturePlot)->seriesNames(), (QStringList{"motor 1", "motor 2", "battery"}));
-    QCOMPARE(panel.plot(CurvePanel::kIndexPlot)->seriesNames(), (QStringList{"energy index", "health index"}));
-    QCOMPARE(panel.plot(CurvePanel::kBatteryPlot)->seriesPointCount("SoC"), static_cast<int>(best.trajectory.samples.size()));
+    QCOMPARE(panel.plot(CurvePanel::kTemperaturePlot)->seriesNames(),
+             (QStringList{"motor 1", "motor 2", "battery"}));
+    QCOMPARE(panel.plot(CurvePanel::kIndexPlot)->seriesNames(),
+             (QStringList{"energy index", "health index"}));
+    QCOMPARE(panel.plot(CurvePanel::kBatteryPlot)->seriesPointCount("SoC"),
+             static_cast<int>(best.trajectory.samples.size()));
     QCOMPARE(panel.plot(CurvePanel::kTemperaturePlot)->limitLine(), std::optional<double>(70.0));
     QVector<double> arrivals;
     for (const auto& e : best.trajectory.events)
       if (e.type == pdm::TrajectoryEvent::Type::WaypointReached) arrivals << e.t_s;
-    QVERIFY(arrivals.size() >= 6);   // 2 before the fault, then 4, 8, 7, 9, home
+    QVERIFY(arrivals.size() >= 6);  // 2 before the fault, then 4, 8, 7, 9, home
     for (double t : arrivals) QVERIFY(panel.plot(CurvePanel::kIndexPlot)->markerPositions().contains(t));
 
-    panel.setCurves({{"initial", pdm::gui::routeColor(0), initial.trajectory}, {"#1", pdm::gui::routeColor(1), best.trajectory}});
+    panel.setCurves({{"initial", pdm::gui::routeColor(0), initial.trajectory},
+                     {"#1", pdm::gui::routeColor(1), best.trajectory}});
     QCOMPARE(panel.plot(CurvePanel::kTemperaturePlot)->seriesCount(), 6);
     QVERIFY(panel.plot(CurvePanel::kBatteryPlot)->seriesNames().contains("#1 SoC"));
     QVERIFY(panel.plot(CurvePanel::kBatteryPlot)->seriesNames().contains("initial voltage"));
@@ -130,7 +138,7 @@ class PlotsTest : public QObject {
     QCOMPARE(run.count(), 1);
     panel.setRunning(true);
     panel.requestRun();
-    QCOMPARE(run.count(), 1);   // not while running
+    QCOMPARE(run.count(), 1);  // not while running
   }
 
   void candidateListShowsTheInitialRouteFirstAndEmitsSelection() {

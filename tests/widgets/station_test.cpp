@@ -2,20 +2,28 @@
 // The assembled station, offscreen: the main views render what they must (the chosen route in its colour
 // on the map, the 70 C line on the temperature plot), a bad file is refused and the document stays, files
 // round-trip, autosave writes a loadable recovery file, settings persist.
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "about_dialog.h"
 #include "autosave_manager.h"
+#include "candidate_list.h"
 #include "curve_panel.h"
+#include "edit_controller.h"
 #include "file_controller.h"
 #include "main_window.h"
 #include "map_view.h"
 #include "mission_presenter.h"
 #include "plan_request.h"
 #include "planner_panel.h"
+#include "recent_files.h"
+#include "settings_dialog.h"
 #include "station_settings.h"
 #include "time_series_plot.h"
 #include "widget_test_support.h"
@@ -62,7 +70,8 @@ class StationTest : public QObject {
         ++tries;
         hits += pdm::test::hasColourNear(image, map->mapTo(&w, p.toPoint()), scene.chosen_color) ? 1 : 0;
       }
-    QVERIFY2(hits >= tries - 1, qPrintable(QString("%1 of %2 route points in the route's colour").arg(hits).arg(tries)));
+    QVERIFY2(hits >= tries - 1,
+             qPrintable(QString("%1 of %2 route points in the route's colour").arg(hits).arg(tries)));
     // Every waypoint is on screen as a filled marker.
     for (const pdm::Waypoint& wp : scene.waypoints)
       QVERIFY(map->rect().contains(map->toScreen(wp.x_m, wp.y_m).toPoint()));
@@ -128,7 +137,7 @@ class StationTest : public QObject {
     QString written;
     {
       AutosaveManager autosave(&doc);
-      QVERIFY(!autosave.saveNow());   // nothing to recover yet
+      QVERIFY(!autosave.saveNow());  // nothing to recover yet
       pdm::Waypoint w = doc.scenario().waypoints[2];
       w.reward = 99;
       doc.setWaypoint(w);
@@ -141,7 +150,7 @@ class StationTest : public QObject {
       // A running station's own file is not offered for recovery.
       for (const auto& r : AutosaveManager::recoverable()) QVERIFY(r.autosave_path != written);
     }
-    QVERIFY(!QFile::exists(written));   // a clean exit leaves nothing behind
+    QVERIFY(!QFile::exists(written));  // a clean exit leaves nothing behind
   }
 
   void settingsArePersisted() {
@@ -157,6 +166,99 @@ class StationTest : public QObject {
     }
     QSettings store(dir.filePath("s.ini"), QSettings::IniFormat);
     QCOMPARE(StationSettings::load(store), s);
+  }
+
+  void runButtonPlansInTheBackgroundAndShowsTheResult() {
+    MainWindow w(MainWindow::Options{.interactive = false});
+    QVERIFY(w.files()->openFile(scenarioPath("paper-10wp.json")));
+    w.plannerPanel()->setCurrentPlanner("bt-safe");
+    w.resize(1400, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QSignalSpy done(w.presenter(), &MissionPresenter::planFinished);
+    auto* run = w.plannerPanel()->findChild<QPushButton*>("runButton");
+    QVERIFY(run && run->isEnabled());
+    QTest::mouseClick(run, Qt::LeftButton);
+    QVERIFY(w.presenter()->runner()->isRunning());
+    QVERIFY(done.wait(60000));
+    const auto outcome = w.presenter()->outcome();
+    QVERIFY(outcome && outcome->result.has_solution);
+    QCOMPARE(w.candidateList()->rowCount(), static_cast<int>(outcome->result.candidates.size()) + 1);
+    QCOMPARE(w.candidateList()->selectedRows(), (QList<int>{1}));
+    QCOMPARE(w.mapView()->scene().chosen_route, outcome->result.best_route);
+    QVERIFY(w.curvePanel()->plot(pdm::gui::CurvePanel::kTemperaturePlot)->seriesCount() == 3);
+    // Comparing two candidates overlays both.
+    w.candidateList()->selectRows({0, 1});
+    QCOMPARE(w.curvePanel()->plot(pdm::gui::CurvePanel::kTemperaturePlot)->seriesCount(), 6);
+    w.showTab(MainWindow::kCurvesTab);
+    QCoreApplication::processEvents();
+    pdm::test::keepScreenshot(w.grab().toImage(), "station_curves_overlay");
+  }
+
+  void tableEditGoesThroughTheUndoStack() {
+    MainWindow w(MainWindow::Options{.interactive = false});
+    QVERIFY(w.files()->openFile(scenarioPath("paper-10wp.json")));
+    QAbstractItemModel* model = w.waypointTable()->model();
+    const QModelIndex reward = model->index(3, static_cast<int>(pdm::gui::WaypointField::Reward));
+    QVERIFY(model->setData(reward, 90));
+    QCOMPARE(w.document()->scenario().waypoints[3].reward, 90.0);
+    QCOMPARE(model->data(reward, Qt::EditRole).toDouble(), 90.0);
+    QVERIFY(!model->setData(reward, -5));
+    QCOMPARE(w.document()->scenario().waypoints[3].reward, 90.0);
+    w.document()->undoStack()->undo();
+    QCOMPARE(model->data(reward, Qt::EditRole).toDouble(), 71.0);
+    QVERIFY(!w.document()->isModified());
+  }
+
+  void aboutNamesTheLibraryVersions() {
+    const QString text = AboutDialog::versionsText();
+    QVERIFY(text.contains(QStringLiteral("Qt %1").arg(qVersion())));
+    QVERIFY(text.contains("QCustomPlot 2.1"));
+    QVERIFY(text.contains("SUNDIALS 6."));
+    QVERIFY(text.contains("Eigen 3."));
+  }
+
+  void settingsDialogReturnsTheEditedValues() {
+    StationSettings initial;
+    SettingsDialog dialog(initial, {"bt", "exact"});
+    QCOMPARE(dialog.settings(), initial);
+    dialog.findChild<QComboBox*>("defaultPlanner")->setCurrentIndex(2);
+    dialog.findChild<QDoubleSpinBox*>("curveDt")->setValue(1.5);
+    dialog.findChild<QComboBox*>("displayUnits")->setCurrentIndex(1);
+    const StationSettings edited = dialog.settings();
+    QCOMPARE(edited.default_planner, QStringLiteral("exact"));
+    QCOMPARE(edited.curve_dt_s, 1.5);
+    QCOMPARE(edited.units.system, pdm::gui::UnitSystem::Aviation);
+  }
+
+  void recentFilesAreNewestFirstWithoutDuplicates() {
+    RecentFiles recent;
+    recent.clear();
+    for (int i = 0; i < RecentFiles::kMax + 3; ++i) recent.add(QStringLiteral("/tmp/m%1.json").arg(i));
+    recent.add("/tmp/m5.json");
+    QCOMPARE(recent.files().size(), RecentFiles::kMax);
+    QCOMPARE(recent.files().first(), QStringLiteral("/tmp/m5.json"));
+    QCOMPARE(recent.files().count("/tmp/m5.json"), 1);
+    QCOMPARE(RecentFiles().files(), recent.files());  // persisted
+    recent.clear();
+  }
+
+  void aCrashedSessionsFileIsOfferedForRecovery() {
+    QDir().mkpath(AutosaveManager::directory());
+    const QString left = QDir(AutosaveManager::directory()).filePath("autosave-crashed.json");
+    std::string error;
+    QVERIFY(pdm::saveScenarioFile(pdm::test::loadBundled("paper-07wp.json"), left.toStdString(), &error));
+    QFile source(left + ".source");
+    QVERIFY(source.open(QIODevice::WriteOnly));
+    source.write("/missions/paper-07wp.json");
+    source.close();
+    const auto found = AutosaveManager::recoverable();
+    auto it =
+        std::find_if(found.begin(), found.end(), [&](const auto& r) { return r.autosave_path == left; });
+    QVERIFY(it != found.end());
+    QCOMPARE(it->original_path, QStringLiteral("/missions/paper-07wp.json"));
+    AutosaveManager::removeRecovery(*it);
+    QVERIFY(!QFile::exists(left));
   }
 
   void editingTheMissionMakesThePlanStale() {

@@ -49,7 +49,8 @@ class UndoCommandsTest : public QObject {
     Document doc;
     doc.reset(original_, {});
     doc.undoStack()->push(new EditWaypointFieldCommand(&doc, 9, pdm::gui::WaypointField::Reward, 120.0));
-    doc.undoStack()->push(new EditWaypointFieldCommand(&doc, 9, pdm::gui::WaypointField::Name, QStringLiteral("Pier")));
+    doc.undoStack()->push(
+        new EditWaypointFieldCommand(&doc, 9, pdm::gui::WaypointField::Name, QStringLiteral("Pier")));
     pdm::Scenario expected = original_;
     expected.waypoints[8].reward = 120.0;
     expected.waypoints[8].name = "Pier";
@@ -74,7 +75,7 @@ class UndoCommandsTest : public QObject {
   void removeWaypointLeavesTheRouteAndMovesTheFaultLeg() {
     Document doc;
     doc.reset(original_, {});
-    doc.undoStack()->push(new RemoveWaypointCommand(&doc, 3));   // the fault is on leg 2 -> 3
+    doc.undoStack()->push(new RemoveWaypointCommand(&doc, 3));  // the fault is on leg 2 -> 3
     const pdm::Scenario& s = doc.scenario();
     QVERIFY(!s.findWaypoint(3));
     QCOMPARE(s.initial_route, (std::vector<int>{1, 2, 4, 5, 6, 7, 8, 9, 10, 1}));
@@ -133,7 +134,7 @@ class UndoCommandsTest : public QObject {
     doc.markSaved();
     QVERIFY(!doc.isModified());
     QCOMPARE(modified.count(), 4);
-    doc.reset(original_, {}, true);   // a recovered session is modified without an undo step
+    doc.reset(original_, {}, true);  // a recovered session is modified without an undo step
     QVERIFY(doc.isModified());
   }
 

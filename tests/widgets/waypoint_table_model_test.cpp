@@ -20,7 +20,9 @@ class WaypointTableModelTest : public QObject {
     m.setVehicle(scenario_.vehicle, scenario_.home.alt_amsl_m);
     m.setWaypoints(scenario_.waypoints);
   }
-  QModelIndex cell(WaypointTableModel& m, int id, WaypointField f) { return m.index(m.rowOf(id), static_cast<int>(f)); }
+  QModelIndex cell(WaypointTableModel& m, int id, WaypointField f) {
+    return m.index(m.rowOf(id), static_cast<int>(f));
+  }
 
  private slots:
   void showsEveryWaypointInDisplayUnits() {
@@ -45,7 +47,7 @@ class WaypointTableModelTest : public QObject {
     QCOMPARE(edits[0][0].toInt(), 4);
     QCOMPARE(edits[0][1].value<WaypointField>(), WaypointField::Reward);
     QCOMPARE(edits[0][2].toDouble(), 80.0);
-    QCOMPARE(m.waypoints()[3].reward, 71.0);   // unchanged until the owner sets new waypoints
+    QCOMPARE(m.waypoints()[3].reward, 71.0);  // unchanged until the owner sets new waypoints
   }
 
   void aviationUnitsEditIsConvertedToSi() {
@@ -53,8 +55,8 @@ class WaypointTableModelTest : public QObject {
     prepare(m);
     m.setUnits({pdm::gui::UnitSystem::Aviation});
     QSignalSpy edits(&m, &WaypointTableModel::editRequested);
-    QVERIFY(m.setData(cell(m, 2, WaypointField::Z), 1000.0));          // feet
-    QVERIFY(m.setData(cell(m, 2, WaypointField::Airspeed), 60.0));     // knots
+    QVERIFY(m.setData(cell(m, 2, WaypointField::Z), 1000.0));       // feet
+    QVERIFY(m.setData(cell(m, 2, WaypointField::Airspeed), 60.0));  // knots
     QCOMPARE(edits.count(), 2);
     QVERIFY(std::abs(edits[0][2].toDouble() - 304.8) < 1e-9);
     QVERIFY(std::abs(edits[1][2].toDouble() - 60.0 * 1852.0 / 3600.0) < 1e-9);

@@ -27,7 +27,8 @@ inline Scenario loadBundled(const char* file) {
   return *r.scenario;
 }
 
-inline void sendMouse(QWidget* w, QEvent::Type type, QPointF pos, Qt::MouseButton button, Qt::MouseButtons held) {
+inline void sendMouse(QWidget* w, QEvent::Type type, QPointF pos, Qt::MouseButton button,
+                      Qt::MouseButtons held) {
   QMouseEvent e(type, pos, w->mapToGlobal(pos), button, held, Qt::NoModifier);
   QApplication::sendEvent(w, &e);
 }
@@ -78,14 +79,14 @@ inline void keepScreenshot(const QImage& image, const QString& name) {
 }  // namespace pdm::test
 
 // main(): offscreen unless a platform is forced, isolated settings and data paths, the station's icons.
-#define PDM_WIDGET_TEST_MAIN(TestClass)                                           \
-  int main(int argc, char** argv) {                                               \
+#define PDM_WIDGET_TEST_MAIN(TestClass)                                                          \
+  int main(int argc, char** argv) {                                                              \
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen"); \
-    QStandardPaths::setTestModeEnabled(true);                                     \
-    QApplication app(argc, argv);                                                 \
-    QApplication::setOrganizationName("pdm-station-tests");                       \
-    QApplication::setApplicationName(#TestClass);                                 \
-    Q_INIT_RESOURCE(station);                                                     \
-    TestClass test;                                                               \
-    return QTest::qExec(&test, argc, argv);                                       \
+    QStandardPaths::setTestModeEnabled(true);                                                    \
+    QApplication app(argc, argv);                                                                \
+    QApplication::setOrganizationName("pdm-station-tests");                                      \
+    QApplication::setApplicationName(#TestClass);                                                \
+    Q_INIT_RESOURCE(station);                                                                    \
+    TestClass test;                                                                              \
+    return QTest::qExec(&test, argc, argv);                                                      \
   }
