@@ -19,5 +19,8 @@ if(PDM_CLI_TEST_SOURCES)
     PDM_BINARY="$<TARGET_FILE:pdm>" PDM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PDM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   add_dependencies(pdm_cli_tests pdm)
+  if(PDM_BUILD_GUI)
+    target_compile_definitions(pdm_cli_tests PRIVATE PDM_HAVE_FIGURES)   # pdm bench draws its PNGs
+  endif()
   gtest_discover_tests(pdm_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 endif()

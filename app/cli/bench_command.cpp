@@ -2,17 +2,14 @@
 #include "bench_command.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <mutex>
-#include <thread>
-
-#include <unistd.h>
 
 #include "bench_figures.h"
+#include "bench_large_command.h"
+#include "bench_runner.h"
 #include "io/scenario_io.h"
 #include "planning/paper_benchmark.h"
 #include "scenario_argument.h"
@@ -26,58 +23,6 @@ struct BenchArgs {
   int threads = 0;
   std::string scenarios = PDM_SOURCE_DIR "/scenarios";
 };
-
-// Runs the jobs on `threads` workers (app-level threads; each planner run is single-threaded), with a
-// progress line on stderr. Results come back in job order, so the tables do not depend on timing.
-std::vector<BenchmarkRun> runAll(const std::vector<BenchmarkJob>& jobs,
-                                 const std::vector<std::shared_ptr<const ReplanningProblem>>& problems,
-                                 const PlannerRegistry& registry, int threads) {
-  std::vector<BenchmarkRun> runs(jobs.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> done{0};
-  std::mutex print;
-  const bool terminal = ::isatty(STDERR_FILENO);
-  auto worker = [&] {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) {
-      runs[i] = runBenchmark(jobs[i], problems[jobs[i].scenario], registry);
-      const std::size_t d = ++done;
-      // A live line on a terminal; in a log, a line per tenth.
-      if (!terminal && d % std::max<std::size_t>(1, jobs.size() / 10) != 0 && d != jobs.size()) continue;
-      std::lock_guard lock(print);
-      std::fprintf(stderr, terminal ? "\r  bench: %zu/%zu runs" : "  bench: %zu/%zu runs\n", d, jobs.size());
-      std::fflush(stderr);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  if (terminal) std::fprintf(stderr, "\n");
-  return runs;
-}
-
-// Best reward against legs integrated, as a step function sampled on the legs where any run improved,
-// averaged over runs (a run that has not found a route yet counts as 0).
-AnytimeCurve meanCurve(const std::string& label, const std::vector<const BenchmarkRun*>& runs) {
-  AnytimeCurve c;
-  c.label = label;
-  std::vector<double> grid;
-  for (const auto* r : runs)
-    for (const AnytimePoint& p : r->history) grid.push_back(static_cast<double>(p.legs));
-  std::sort(grid.begin(), grid.end());
-  grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
-  for (double legs : grid) {
-    double sum = 0.0;
-    for (const auto* r : runs) {
-      double best = 0.0;
-      for (const AnytimePoint& p : r->history)
-        if (p.legs <= legs) best = p.best_reward;
-      sum += best;
-    }
-    c.legs.push_back(legs);
-    c.best_reward.push_back(sum / static_cast<double>(runs.size()));
-  }
-  return c;
-}
 
 int run(const BenchArgs& a) {
   if (a.runs < 1 || a.runs > 1000) {
@@ -107,7 +52,7 @@ int run(const BenchArgs& a) {
     if (registry.find(p)) anytime_jobs.push_back({3, p, 0, 0});
   jobs.insert(jobs.end(), anytime_jobs.begin(), anytime_jobs.end());
 
-  const int threads = a.threads > 0 ? a.threads : std::max(1u, std::thread::hardware_concurrency());
+  const int threads = benchThreads(a.threads);
   std::fprintf(stderr, "pdm bench paper: %zu runs on %d threads\n", jobs.size(), threads);
   std::vector<BenchmarkRun> runs = runAll(jobs, problems, registry, threads);
   for (const BenchmarkRun& r : runs)
@@ -133,9 +78,7 @@ int run(const BenchArgs& a) {
   for (const BenchmarkRun& r : runs)
     if (r.job.planner != "bt" && r.job.planner != "pf") curves.push_back(meanCurve(r.job.planner, {&r}));
   std::ofstream any(a.out + "/anytime_paper-10wp.csv");
-  any << "planner,legs,best_reward\n";
-  for (const AnytimeCurve& c : curves)
-    for (std::size_t i = 0; i < c.legs.size(); ++i) any << c.label << "," << c.legs[i] << "," << c.best_reward[i] << "\n";
+  writeAnytimeCsv(curves, any);
 
   std::string error;
   if (figuresAvailable()) {
@@ -168,6 +111,7 @@ void addBenchCommand(CLI::App& app, CommandContext& ctx) {
   paper->add_option("--scenarios", args->scenarios, "directory holding paper-07wp.json .. paper-10wp.json")
       ->capture_default_str();
   paper->callback([&ctx, args] { runGuarded(ctx, "bench", [&] { return run(*args); }); });
+  addBenchLargeCommand(*bench, ctx);
 }
 
 }  // namespace pdm::cli

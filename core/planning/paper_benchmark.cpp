@@ -32,9 +32,14 @@ BenchmarkRun runBenchmark(const BenchmarkJob& job, std::shared_ptr<const Replann
     params.set("seed", std::to_string(job.seed));
   }
   auto planner = registry.create(job.planner, params);
-  const PlanResult r = planner->solve(std::move(problem), StopCondition(), nullptr);
+  // The deadline counts from here, so a queued job gets its whole budget.
+  const StopCondition stop = job.time_limit_s > 0.0
+                                 ? StopCondition::after(std::chrono::duration<double>(job.time_limit_s))
+                                 : StopCondition();
+  const PlanResult r = planner->solve(std::move(problem), stop, nullptr);
   BenchmarkRun run;
   run.job = job;
+  run.status = r.status;
   run.has_solution = r.has_solution;
   run.reward = r.has_solution ? r.best_reward : 0.0;
   run.counters = r.counters;

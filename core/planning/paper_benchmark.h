@@ -20,10 +20,12 @@ struct BenchmarkJob {
   std::string planner;        // "bt", "pf", ...
   int particles = 0;          // PF only
   long seed = 0;              // PF only
+  double time_limit_s = 0.0;  // wall-time budget from the start of the run; 0: none
 };
 
 struct BenchmarkRun {
   BenchmarkJob job;
+  PlanStatus status = PlanStatus::Infeasible;
   bool has_solution = false;
   double reward = 0.0;
   EvaluationCounters counters;

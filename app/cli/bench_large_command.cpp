@@ -1,0 +1,225 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "bench_large_command.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "bench_figures.h"
+#include "bench_runner.h"
+#include "mission/scenario_generator.h"
+#include "planning/paper_benchmark.h"
+#include "scenario_argument.h"
+
+namespace pdm::cli {
+namespace {
+
+struct LargeArgs {
+  int generated = 10;        // generated scenarios besides the bundled ones
+  int waypoints = 25;        // their size
+  double budget_s = 1.0;     // the heuristic's wall-time budget; the best known gets 100x
+  int runs = 5;              // PF runs per K for the anytime curves
+  std::string out = "bench-out";
+  int threads = 0;
+  std::string scenarios = PDM_SOURCE_DIR "/scenarios";
+};
+
+constexpr const char* kBundled[] = {"random-15wp-s1", "random-15wp-s2", "random-15wp-s3", "random-20wp-s1",
+                                    "random-25wp-s1"};
+constexpr double kBestKnownFactor = 100.0;
+
+struct ScenarioRow {
+  std::string name;
+  int waypoints = 0;
+  const BenchmarkRun* exact = nullptr;       // 100x budget
+  const BenchmarkRun* beam_long = nullptr;   // 100x budget
+  const BenchmarkRun* beam = nullptr;        // the budget
+  const BenchmarkRun* pf = nullptr;          // K = 10, seed 1, no budget
+  [[nodiscard]] double bestKnown() const {
+    return std::max({exact->reward, beam_long->reward, beam->reward, pf->reward});
+  }
+};
+
+std::string percent(double part, double whole) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f %%", whole > 0.0 ? 100.0 * part / whole : 0.0);
+  return buf;
+}
+
+std::string num(double v, const char* f = "%.3g") {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void writeTable(const std::vector<ScenarioRow>& rows, const LargeArgs& a, std::ostream& md, std::ostream& csv) {
+  md << "| scenario | N | best known | exact (" << num(kBestKnownFactor * a.budget_s) << " s) | exact s | exact legs "
+     << "| beam (" << num(a.budget_s) << " s) | beam / best | beam s | beam legs | PF K=10 | PF / best | PF calls |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  csv << "scenario,waypoints,best_known,exact_reward,exact_status,exact_wall_s,exact_legs,beam_reward,"
+         "beam_fraction,beam_wall_s,beam_legs,pf_reward,pf_fraction,pf_calls\n";
+  for (const ScenarioRow& r : rows) {
+    const double best = r.bestKnown();
+    md << "| " << r.name << " | " << r.waypoints << " | " << best << " | " << r.exact->reward << " ("
+       << planStatusName(r.exact->status) << ") | " << num(r.exact->wall_s) << " | " << r.exact->counters.legs
+       << " | " << r.beam->reward << " | " << percent(r.beam->reward, best) << " | " << num(r.beam->wall_s)
+       << " | " << r.beam->counters.legs
+       << " | " << r.pf->reward << " | " << percent(r.pf->reward, best) << " | " << r.pf->counters.calls << " |\n";
+    csv << r.name << "," << r.waypoints << "," << best << "," << r.exact->reward << ","
+        << planStatusName(r.exact->status) << "," << r.exact->wall_s << "," << r.exact->counters.legs << ","
+        << r.beam->reward << "," << (best > 0 ? r.beam->reward / best : 0.0) << "," << r.beam->wall_s << ","
+        << r.beam->counters.legs << "," << r.pf->reward << "," << (best > 0 ? r.pf->reward / best : 0.0) << ","
+        << r.pf->counters.calls << "\n";
+  }
+}
+
+// The figures the targets are judged by, in one paragraph under the table.
+void writeSummary(const std::vector<ScenarioRow>& rows, const LargeArgs& a, std::ostream& md) {
+  std::vector<double> exact15;
+  int proven = 0, beam_within = 0, n25 = 0, beam25_within = 0;
+  double beam_min = 1.0, beam_sum = 0.0;
+  for (const ScenarioRow& r : rows) {
+    const double best = r.bestKnown();
+    const double f = best > 0 ? r.beam->reward / best : 1.0;
+    if (r.exact->status == PlanStatus::Optimal) ++proven;
+    if (r.waypoints == 15) exact15.push_back(r.exact->wall_s);
+    beam_min = std::min(beam_min, f);
+    beam_sum += f;
+    if (f >= 0.99) ++beam_within;
+    if (r.waypoints >= 25) {
+      ++n25;
+      if (f >= 0.99) ++beam25_within;
+    }
+  }
+  md << "\n- exact proved the optimum on " << proven << " of " << rows.size() << " scenarios";
+  if (!exact15.empty())
+    md << "; on the 15-waypoint ones in at most " << num(*std::max_element(exact15.begin(), exact15.end()))
+       << " s (median " << num(median(exact15)) << " s)";
+  md << ".\n- beam with " << num(a.budget_s) << " s: mean " << percent(beam_sum / rows.size(), 1.0)
+     << " of the best known, lowest " << percent(beam_min, 1.0) << "; within 1 % on " << beam_within << " of "
+     << rows.size() << " (25 waypoints and more: " << beam25_within << " of " << n25 << ").\n";
+}
+
+int run(const LargeArgs& a) {
+  if (a.generated < 0 || a.generated > 1000 || a.waypoints < 3 || a.waypoints > 60 || a.budget_s <= 0.0 ||
+      a.runs < 1 || a.runs > 100) {
+    std::cerr << "pdm bench large: --generated in [0, 1000], --waypoints in [3, 60], --budget > 0, --runs in "
+                 "[1, 100]\n";
+    return kExitBadInput;
+  }
+  const PlannerRegistry registry = makePlannerRegistry();
+  std::vector<std::string> names;
+  std::vector<int> sizes;
+  std::vector<std::shared_ptr<const ReplanningProblem>> problems;
+  for (const char* name : kBundled) {
+    const auto scenario = loadScenarioOrReport(a.scenarios + "/" + name + ".json", "bench");
+    if (!scenario) return kExitBadInput;
+    names.emplace_back(name);
+    sizes.push_back(static_cast<int>(scenario->waypoints.size()));
+    problems.push_back(buildReplanningProblem(*scenario));
+  }
+  // Generated seeds start at 2: seed 1 of 25 waypoints is bundled as random-25wp-s1.
+  for (int s = 2; s < 2 + a.generated; ++s) {
+    GeneratorOptions g;
+    g.waypoints = a.waypoints;
+    g.seed = static_cast<std::uint64_t>(s);
+    names.push_back("generated-" + std::to_string(a.waypoints) + "wp-s" + std::to_string(s));
+    sizes.push_back(a.waypoints);
+    problems.push_back(buildReplanningProblem(generateScenario(g)));
+  }
+
+  std::vector<BenchmarkJob> jobs;
+  const double long_s = kBestKnownFactor * a.budget_s;
+  for (int i = 0; i < static_cast<int>(problems.size()); ++i) {
+    jobs.push_back({i, "exact", 0, 0, long_s});
+    jobs.push_back({i, "beam", 0, 0, long_s});
+    jobs.push_back({i, "beam", 0, 0, a.budget_s});
+    jobs.push_back({i, "pf", 10, 1, 0.0});
+  }
+  // Anytime curves on the bundled 25-waypoint scenario (index 4): PF per K over seeds; beam and exact run above.
+  const int anytime_scenario = 4;
+  for (int k : {10, 20, 30})
+    for (int s = 1; s <= a.runs; ++s) jobs.push_back({anytime_scenario, "pf", k, s, 0.0});
+
+  const int threads = benchThreads(a.threads);
+  std::fprintf(stderr, "pdm bench large: %zu runs on %d threads (%zu scenarios)\n", jobs.size(), threads,
+               problems.size());
+  const std::vector<BenchmarkRun> runs = runAll(jobs, problems, registry, threads);
+
+  std::vector<ScenarioRow> rows(problems.size());
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    rows[i].name = names[i];
+    rows[i].waypoints = sizes[i];
+    rows[i].exact = &runs[4 * i];
+    rows[i].beam_long = &runs[4 * i + 1];
+    rows[i].beam = &runs[4 * i + 2];
+    rows[i].pf = &runs[4 * i + 3];
+  }
+
+  std::error_code ec;
+  std::filesystem::create_directories(a.out, ec);
+  std::ofstream md(a.out + "/large_tables.md"), csv(a.out + "/large_tables.csv");
+  if (ec || !md || !csv) {
+    std::cerr << "pdm bench: cannot write into " << a.out << "\n";
+    return kExitBadInput;
+  }
+  std::ostringstream table;
+  writeTable(rows, a, table, csv);
+  writeSummary(rows, a, table);
+  md << table.str();
+  std::cout << table.str();
+
+  std::vector<AnytimeCurve> curves;
+  for (int k : {10, 20, 30}) {
+    std::vector<const BenchmarkRun*> pf;
+    for (std::size_t j = 4 * problems.size(); j < runs.size(); ++j)
+      if (runs[j].job.particles == k) pf.push_back(&runs[j]);
+    curves.push_back(meanCurve("PF K=" + std::to_string(k) + " (mean of " + std::to_string(a.runs) + ")", pf));
+  }
+  curves.push_back(meanCurve("beam", {rows[anytime_scenario].beam_long}));
+  curves.push_back(meanCurve("exact", {rows[anytime_scenario].exact}));
+  const std::string stem = a.out + "/anytime_" + names[anytime_scenario];
+  std::ofstream any(stem + ".csv");
+  writeAnytimeCsv(curves, any);
+  std::string error;
+  if (figuresAvailable() && !drawAnytimeFigure(curves, "Anytime: " + names[anytime_scenario], stem + ".png", &error)) {
+    std::cerr << "pdm bench: " << error << "\n";
+    return kExitFailed;
+  }
+  std::cerr << "pdm bench: wrote " << a.out << "/large_tables.{md,csv}, " << stem << ".csv"
+            << (figuresAvailable() ? ", .png" : " (no figure: built without the GUI libraries)") << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void addBenchLargeCommand(CLI::App& bench, CommandContext& ctx) {
+  auto args = std::make_shared<LargeArgs>();
+  auto* large = bench.add_subcommand(
+      "large",
+      "Beyond the paper: the bundled random-15/20/25 scenarios and --generated seeded ones; exact with 100x the "
+      "budget (the optimum or best known), beam with --budget seconds, PF K=10; tables and anytime curves");
+  large->add_option("--generated", args->generated, "generated scenarios besides the bundled ones")
+      ->capture_default_str();
+  large->add_option("--waypoints", args->waypoints, "waypoints of each generated scenario")->capture_default_str();
+  large->add_option("--budget", args->budget_s, "the heuristic's wall-time budget in seconds")->capture_default_str();
+  large->add_option("--runs", args->runs, "PF runs per K for the anytime curves")->capture_default_str();
+  large->add_option("--out", args->out, "directory for the tables and figures")->capture_default_str();
+  large->add_option("--threads", args->threads, "worker threads (default: all cores)");
+  large->add_option("--scenarios", args->scenarios, "directory holding the bundled random-*.json")
+      ->capture_default_str();
+  large->callback([&ctx, args] { runGuarded(ctx, "bench", [&] { return run(*args); }); });
+}
+
+}  // namespace pdm::cli

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `pdm bench paper` and `pdm bench large` end to end, on small settings: the files they promise, the
+// paper's figures beside ours, and exit 2 on bad options.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "cli_temp_dir.h"
+#include "run_pdm.h"
+
+namespace pdm {
+namespace {
+
+using test::CliTempDir;
+using test::readWholeFile;
+using test::runPdm;
+
+TEST(BenchCli, PaperWritesTablesBesideThePapersFiguresAndTheAnytimeCurves) {
+  CliTempDir dir("bench_paper");
+  const auto r = runPdm("bench paper --runs 2 --threads 2 --out " + dir.quoted("out"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = readWholeFile(dir / "out/paper_tables.md");
+  for (const char* paper_figure : {"236", "298", "383", "413", "10117", "230.2", "1012.6"})
+    EXPECT_NE(md.find(paper_figure), std::string::npos) << paper_figure << " missing from\n" << md;
+  EXPECT_NE(readWholeFile(dir / "out/paper_tables.csv").find(','), std::string::npos);
+  const std::string anytime = readWholeFile(dir / "out/anytime_paper-10wp.csv");
+  EXPECT_EQ(anytime.rfind("planner,legs,best_reward\n", 0), 0u);
+  EXPECT_NE(anytime.find("PF K=30"), std::string::npos);
+  EXPECT_NE(anytime.find("exact,"), std::string::npos);
+#ifdef PDM_HAVE_FIGURES
+  for (const char* png : {"figure4_reward.png", "figure5_calls.png", "anytime_paper-10wp.png"})
+    EXPECT_GT(std::filesystem::file_size(dir / ("out/" + std::string(png))), 5000u) << png;
+#endif
+}
+
+TEST(BenchCli, LargeProvesTheBundledOptimaAndComparesTheHeuristicWithThem) {
+  CliTempDir dir("bench_large");
+  const auto r = runPdm("bench large --generated 1 --runs 1 --budget 0.5 --threads 2 --out " + dir.quoted("out"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = readWholeFile(dir / "out/large_tables.md");
+  for (const char* row : {"random-15wp-s1", "random-20wp-s1", "random-25wp-s1", "generated-25wp-s2"})
+    EXPECT_NE(md.find(row), std::string::npos) << row << " missing from\n" << md;
+  EXPECT_NE(md.find("exact proved the optimum on 6 of 6 scenarios"), std::string::npos) << md;
+  const std::string csv = readWholeFile(dir / "out/large_tables.csv");
+  EXPECT_EQ(csv.rfind("scenario,waypoints,best_known,exact_reward,exact_status", 0), 0u) << csv;
+  EXPECT_NE(readWholeFile(dir / "out/anytime_random-25wp-s1.csv").find("beam,"), std::string::npos);
+}
+
+TEST(BenchCli, BadOptionsExitTwo) {
+  CliTempDir dir("bench_bad");
+  EXPECT_EQ(runPdm("bench paper --runs 0 --out " + dir.quoted("o")).exit_code, 2);
+  EXPECT_EQ(runPdm("bench large --budget 0 --out " + dir.quoted("o")).exit_code, 2);
+  EXPECT_EQ(runPdm("bench large --waypoints 2 --out " + dir.quoted("o")).exit_code, 2);
+  EXPECT_EQ(runPdm("bench").exit_code, 2);
+}
+
+}  // namespace
+}  // namespace pdm
