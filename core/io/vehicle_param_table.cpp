@@ -36,6 +36,7 @@ constexpr std::array kVehicleParams = {
     real("propeller_diameter_m", "m", &V::propeller_diameter_m, R::positive()),
     real("motor_resistance_ohm", "ohm", &V::motor_resistance_ohm, R::nonNegative()),
     real("motor_thermal_inertia_j_per_k", "J/K", &V::motor_thermal_inertia_j_per_k, R::positive()),
+    real("motor_cooling_speed_exponent", "-", &V::motor_cooling_speed_exponent, R::closed(0.0, 2.0)),
     real("motor_nominal_temp_c", "degC", &V::motor_nominal_temp_c, kTemperature_c),
     real("standard_ambient_c", "degC", &V::standard_ambient_c, kTemperature_c),
     real("ambient_temp_c", "degC", &V::ambient_temp_c, kTemperature_c),

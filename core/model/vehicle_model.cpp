@@ -32,6 +32,8 @@ VehicleModel::VehicleModel(VehicleParams params, double home_alt_amsl_m)
   thermal_.resistance_ohm = params_.motor_resistance_ohm;
   thermal_.thermal_inertia_j_per_k = params_.motor_thermal_inertia_j_per_k;
   thermal_.ambient_k = params_.ambient_temp_c + kCelsiusToKelvin;
+  thermal_.reference_speed_mps = params_.cruise_speed_mps;
+  thermal_.speed_exponent = params_.motor_cooling_speed_exponent;
   thermal_.transfer_w_per_k = MotorThermal::transferCoefficient(
       params_.motor_resistance_ohm, cruise_motor_current_a_, params_.motor_nominal_temp_c + kCelsiusToKelvin,
       params_.standard_ambient_c + kCelsiusToKelvin);

@@ -36,6 +36,8 @@ struct VehicleParams {
   // Motor thermal model (eqs 21-22).
   double motor_resistance_ohm = 0.03;
   double motor_thermal_inertia_j_per_k = 3500.0;   // C_t
+  // Forced convection: the housing's h scales as (airspeed / cruise_speed)^n (0: the paper's constant h).
+  double motor_cooling_speed_exponent = 0.0;
   double motor_nominal_temp_c = 45.0;              // T_o, reached in straight level cruise at v_c
   double standard_ambient_c = 20.0;                // T_s, calibration ambient of the cooling system
   double ambient_temp_c = 20.0;                    // T_a, ambient during the mission

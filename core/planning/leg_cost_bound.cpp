@@ -65,7 +65,11 @@ LegCostBound::LegCostBound(const ReplanningProblem& problem)
   share_ = std::max(share1, share2);
   both_motors_ = share1 == share2;
   const MotorThermal& th = problem.model->motorThermal();
-  cooling_w_ = th.transfer_w_per_k * (p.motor_temp_limit_c + kCelsiusToKelvin - th.ambient_k);
+  // The most the airflow can cool (admissible): h at the fastest airspeed the aircraft can fly here, i.e.
+  // the fastest waypoint (legs accelerate between waypoint speeds) or the present speed.
+  double v_max = std::max({problem.start.airspeed_mps, p.cruise_speed_mps, p.default_airspeed_mps});
+  for (const Waypoint& w : problem.scenario.waypoints) v_max = std::max(v_max, w.airspeed_mps);
+  cooling_w_ = th.transferAt(v_max) * (p.motor_temp_limit_c + kCelsiusToKelvin - th.ambient_k);
   gamma_cap_rad_ = std::min(0.5 * std::numbers::pi - 1e-3, degToRad(p.gamma_max_deg) + kGammaMargin_rad);
 }
 

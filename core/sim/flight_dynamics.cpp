@@ -43,10 +43,11 @@ void FlightDynamics::refreshPower() {
 }
 
 void FlightDynamics::derivatives(double t, const double* y, double* ydot) {
-  const double power_w =
-      segment_.kind == SegmentKind::Accelerate
-          ? model_.propulsion().demand(thrustAt(airspeedAt(t)), airspeedAt(t), drive_).electrical_power_w
-          : constant_power_w_;
+  const bool accelerating = segment_.kind == SegmentKind::Accelerate;
+  const double airspeed = accelerating ? airspeedAt(t) : segment_.start_speed_mps;
+  const double power_w = accelerating
+                             ? model_.propulsion().demand(thrustAt(airspeed), airspeed, drive_).electrical_power_w
+                             : constant_power_w_;
   const BatteryModel& battery = model_.battery();
   const BatteryState bs{y[kQb], y[kQcp], y[kQcs], y[kBatteryTemp]};
   // The voltage collapses near end of discharge; the event stops the flight before it reaches zero.
@@ -59,8 +60,8 @@ void FlightDynamics::derivatives(double t, const double* y, double* ydot) {
   ydot[kQcs] = d.q_cs;
   ydot[kBatteryTemp] = d.temp_k;
   const MotorThermal& thermal = model_.motorThermal();
-  ydot[kMotor1Temp] = thermal.derivative(y[kMotor1Temp], drive_.motor1_share * current);
-  ydot[kMotor2Temp] = thermal.derivative(y[kMotor2Temp], drive_.motor2_share * current);
+  ydot[kMotor1Temp] = thermal.derivative(y[kMotor1Temp], drive_.motor1_share * current, airspeed);
+  ydot[kMotor2Temp] = thermal.derivative(y[kMotor2Temp], drive_.motor2_share * current, airspeed);
 }
 
 void FlightDynamics::roots(double t, const double* y, double* g) {

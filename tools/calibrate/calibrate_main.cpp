@@ -42,6 +42,7 @@ std::vector<Knob> knobs(const pdm::Scenario& s) {
       {"cruise_speed_mps", 28, 40, v.cruise_speed_mps},
       {"gamma_max_deg", 8, 20, v.gamma_max_deg},
       {"accel_mps2", 0.3, 1.5, v.accel_mps2},
+      {"motor_cooling_speed_exponent", 0.0, 1.0, v.motor_cooling_speed_exponent},
   };
 }
 
@@ -57,6 +58,7 @@ void apply(const std::vector<Knob>& k, pdm::Scenario& s) {
   v.cruise_speed_mps = k[7].value;
   v.gamma_max_deg = k[8].value;
   v.accel_mps2 = k[9].value;
+  v.motor_cooling_speed_exponent = k[10].value;
   v.initial_motor_temp_c = v.motor_nominal_temp_c;
 }
 

@@ -83,3 +83,22 @@ TEST(MotorThermal, LimitCrossingFoundByRootFindingMatchesClosedForm) {
 }
 
 }  // namespace pdm
+
+namespace pdm {
+
+TEST(MotorThermal, ForcedConvectionScalesTheTransferCoefficientWithAirspeed) {
+  MotorThermal m;
+  m.transfer_w_per_k = 0.8;
+  m.reference_speed_mps = 30.0;
+  EXPECT_DOUBLE_EQ(m.transferAt(45.0), 0.8);   // n = 0: the paper's constant h
+  m.speed_exponent = 0.8;
+  EXPECT_DOUBLE_EQ(m.transferAt(30.0), 0.8);   // unchanged at cruise, so eq 22's T_o still holds there
+  EXPECT_NEAR(m.transferAt(60.0), 0.8 * std::pow(2.0, 0.8), 1e-12);
+  EXPECT_DOUBLE_EQ(m.transferAt(0.0), 0.08);   // still-air floor
+  // A hot motor cools faster in faster air.
+  const double hot_k = 340.0;
+  EXPECT_LT(m.derivative(hot_k, 0.0, 45.0), m.derivative(hot_k, 0.0, 30.0));
+  EXPECT_DOUBLE_EQ(m.derivative(hot_k, 10.0, 30.0), m.derivative(hot_k, 10.0));
+}
+
+}  // namespace pdm

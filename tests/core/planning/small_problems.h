@@ -39,6 +39,12 @@ inline std::vector<NamedProblem> smallProblems() {
     add("random " + std::to_string(n) + " wp seed " + std::to_string(seed) + ", cool motor", s);
   }
   {
+    // Forced convection (h grows with airspeed): the heat bounds must take the fastest air's cooling.
+    Scenario s = randomScenario(7, 2);
+    s.vehicle.motor_cooling_speed_exponent = 1.0;
+    add("random 7 wp seed 2, forced convection", s);
+  }
+  {
     // The initial route 1, 2, 1 ends before the fault's time: the search starts healthy from take-off and
     // the motor fails during the routes it tries.
     Scenario s = randomScenario(6, 2);
