@@ -45,8 +45,8 @@ void drawArrowHead(QPainter& p, QPointF a, QPointF b, const QColor& color, doubl
 
 void MapPainter::paint(QPainter& p, const MapScene& scene, const MapTransform& t, const Options& o) const {
   p.setRenderHint(QPainter::Antialiasing, true);
-  p.fillRect(QRectF(QPointF(0, 0), t.size()), kBackground);
-  drawGrid(p, t, o.units);
+  if (!o.over_tiles) p.fillRect(QRectF(QPointF(0, 0), t.size()), kBackground);
+  drawGrid(p, t, o.units, o.over_tiles);
 
   QVector<QPointF> initial;
   for (int id : scene.initial_route)
@@ -71,7 +71,14 @@ void MapPainter::paint(QPainter& p, const MapScene& scene, const MapTransform& t
   if (o.show_legend) drawLegend(p, scene, t);
 }
 
-void MapPainter::drawGrid(QPainter& p, const MapTransform& t, const DisplayUnits& units) const {
+void MapPainter::drawGrid(QPainter& p, const MapTransform& t, const DisplayUnits& units,
+                          bool over_tiles) const {
+  // Over map tiles the grid stays readable as a reference without hiding the map under it.
+  QColor grid = kGrid, axis = kGrid.darker(115);
+  if (over_tiles) {
+    grid = QColor(255, 255, 255, 90);
+    axis = QColor(255, 255, 255, 150);
+  }
   const QRectF world = t.visibleWorld();
   const double px_per_display_unit = t.scale() * units.lengthFromDisplay(1.0);
   const double step = niceStep(110.0 / px_per_display_unit);  // display units between lines
@@ -82,14 +89,14 @@ void MapPainter::drawGrid(QPainter& p, const MapTransform& t, const DisplayUnits
   const double width = t.size().width(), height = t.size().height();
   for (double x = std::ceil(world.left() / step_m) * step_m; x <= world.right(); x += step_m) {
     const double sx = t.toScreen({x, 0}).x();
-    p.setPen(QPen(std::abs(x) < step_m / 2 ? kGrid.darker(115) : kGrid, 1.0));
+    p.setPen(QPen(std::abs(x) < step_m / 2 ? axis : grid, 1.0));
     p.drawLine(QPointF(sx, 0), QPointF(sx, height));
     p.setPen(QColor(120, 120, 110));
     p.drawText(QPointF(sx + 3, 12), distanceText(units.lengthToDisplay(x), units));
   }
   for (double y = std::ceil(world.top() / step_m) * step_m; y <= world.bottom(); y += step_m) {
     const double sy = t.toScreen({0, y}).y();
-    p.setPen(QPen(std::abs(y) < step_m / 2 ? kGrid.darker(115) : kGrid, 1.0));
+    p.setPen(QPen(std::abs(y) < step_m / 2 ? axis : grid, 1.0));
     p.drawLine(QPointF(0, sy), QPointF(width, sy));
     p.setPen(QColor(120, 120, 110));
     p.drawText(QPointF(3, sy - 3), distanceText(units.lengthToDisplay(y), units));

@@ -18,6 +18,8 @@ class MapPainter {
     int selected_id = 0;  // 0: none
     DisplayUnits units;
     bool show_legend = true;
+    // The caller filled the background and drew map tiles: no fill, and a fainter grid over them.
+    bool over_tiles = false;
   };
 
   static inline const QColor kBackground{247, 247, 242};
@@ -33,7 +35,7 @@ class MapPainter {
   void paint(QPainter& p, const MapScene& scene, const MapTransform& t, const Options& options) const;
 
  private:
-  void drawGrid(QPainter& p, const MapTransform& t, const DisplayUnits& units) const;
+  void drawGrid(QPainter& p, const MapTransform& t, const DisplayUnits& units, bool over_tiles) const;
   void drawRoute(QPainter& p, const QVector<QPointF>& world, const MapTransform& t, const QPen& pen,
                  bool arrows) const;
   void drawRunway(QPainter& p, const MapScene& scene, const MapTransform& t) const;

@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "mission/scenario.h"
 #include "mission/waypoint.h"
 
 namespace pdm::gui {
@@ -22,6 +23,7 @@ struct MapScene {
   std::vector<int> chosen_route;
   QColor chosen_color = QColor(0, 158, 115);
   std::vector<int> visited;  // reached before the fault
+  std::optional<GeoHome> home;  // the anchor of the local frame; without it no lat/lon and no map tiles
 
   [[nodiscard]] const Waypoint* find(int id) const {
     for (const Waypoint& w : waypoints)

@@ -30,6 +30,8 @@ MapView::MapView(QWidget* parent) : QWidget(parent) {
 
 void MapView::setScene(const MapScene& scene) {
   scene_ = scene;
+  frame_.reset();
+  if (scene_.home) frame_.emplace(*scene_.home);
   if (selected_id_ != 0 && !scene_.find(selected_id_)) selected_id_ = 0;
   if (!fitted_ && !scene_.waypoints.empty()) fitToMission();
   update();
@@ -37,6 +39,20 @@ void MapView::setScene(const MapScene& scene) {
 
 void MapView::setUnits(const DisplayUnits& units) {
   units_ = units;
+  update();
+}
+
+void MapView::setTileDirectory(const QString& directory) {
+  tiles_.setDirectory(directory);
+  update();
+}
+
+void MapView::setViewport(QPointF centre_m, double pixels_per_m) {
+  transform_.setSize(size());
+  transform_.setCentre(centre_m);
+  transform_.setScale(pixels_per_m);
+  fitted_ = true;
+  user_view_ = true;
   update();
 }
 
@@ -74,6 +90,12 @@ void MapView::zoomOut() {
   update();
 }
 
+std::optional<GeodeticPoint> MapView::geodeticAt(QPointF pos) const {
+  if (!frame_) return std::nullopt;
+  const QPointF world = transform_.toWorld(pos);
+  return frame_->toGeodetic(world.x(), world.y(), 0.0);
+}
+
 int MapView::waypointAt(QPointF pos) const {
   int best = 0;
   double best_d = MapPainter::kWaypointRadiusPx + 3.0;
@@ -93,6 +115,11 @@ void MapView::paintEvent(QPaintEvent*) {
   MapPainter::Options options;
   options.selected_id = selected_id_;
   options.units = units_;
+  if (frame_ && tiles_.hasTiles()) {
+    p.fillRect(rect(), MapPainter::kBackground);  // where tiles are missing
+    tiles_.paint(p, transform_, *frame_);
+    options.over_tiles = true;
+  }
   if (gesture_ == Gesture::DraggingWaypoint) {
     // Preview the move without touching the owner's data: the scene is redrawn with the waypoint here.
     MapScene preview = scene_;
@@ -129,6 +156,7 @@ void MapView::mouseMoveEvent(QMouseEvent* event) {
   const QPointF pos = event->position();
   const QPointF world = transform_.toWorld(pos);
   emit cursorMoved(world.x(), world.y());
+  if (const auto geo = geodeticAt(pos)) emit cursorGeodeticMoved(geo->lat_deg, geo->lon_deg);
   if (gesture_ == Gesture::Pressed) {
     const QPointF d = pos - press_pos_;
     if (std::hypot(d.x(), d.y()) < kDragThresholdPx) return;

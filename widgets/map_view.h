@@ -4,13 +4,17 @@
 // gestures into intents — dragging a waypoint emits waypointMoved(id, x, y), double-click on empty ground
 // waypointAddRequested(x, y), Delete waypointRemoveRequested(id). It never changes the scenario: the owner
 // answers an intent by calling setScene() again. Wheel zooms about the cursor, dragging the ground pans.
+// Under the mission: the metric grid, over offline map tiles when a tile folder is set (TileLayer).
 // GUI thread only.
 #include <QWidget>
+#include <optional>
 
 #include "display_units.h"
+#include "io/geodesy.h"
 #include "map_painter.h"
 #include "map_scene.h"
 #include "map_transform.h"
+#include "tile_layer.h"
 
 namespace pdm::gui {
 
@@ -25,8 +29,16 @@ class MapView : public QWidget {
   void setUnits(const DisplayUnits& units);
   [[nodiscard]] int selectedWaypoint() const { return selected_id_; }
   [[nodiscard]] const MapTransform& transform() const { return transform_; }
+  // The offline map background: a slippy-tile folder ({z}/{x}/{y}.png) drawn under the mission, placed
+  // through the scene's home; "" for the plain metric grid.
+  void setTileDirectory(const QString& directory);
+  [[nodiscard]] const TileLayer& tileLayer() const { return tiles_; }
+  // Shows the world around `centre_m` at `pixels_per_m` (as if the user had zoomed and panned there).
+  void setViewport(QPointF centre_m, double pixels_per_m);
   // Widget pixel of a world point (for tests and tooltips).
   [[nodiscard]] QPointF toScreen(double x_m, double y_m) const { return transform_.toScreen({x_m, y_m}); }
+  // WGS84 position of a widget pixel (through the scene's home), nullopt when the scene has no home.
+  [[nodiscard]] std::optional<GeodeticPoint> geodeticAt(QPointF pos) const;
   // Id of the waypoint drawn at `pos`, 0 when none.
   [[nodiscard]] int waypointAt(QPointF pos) const;
   [[nodiscard]] QSize sizeHint() const override { return {900, 700}; }
@@ -44,6 +56,8 @@ class MapView : public QWidget {
   void waypointRemoveRequested(int id);
   void waypointActivated(int id);  // double-clicked: show its details
   void cursorMoved(double x_m, double y_m);
+  // After cursorMoved, when the scene has a home: the same point in WGS84 degrees.
+  void cursorGeodeticMoved(double lat_deg, double lon_deg);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -62,8 +76,10 @@ class MapView : public QWidget {
   void cancelGesture();
 
   MapScene scene_;
+  std::optional<LocalFrame> frame_;  // from scene_.home
   MapTransform transform_;
   MapPainter painter_;
+  TileLayer tiles_;
   DisplayUnits units_;
   int selected_id_ = 0;
   bool fitted_ = false;     // fitted once to a non-empty scene

@@ -1,12 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "import_command.h"
 
-#include <charconv>
 #include <iostream>
 
-#include "io/bundled_vehicles.h"
+#include "io/mission_import.h"
 #include "io/number_text.h"
-#include "io/route_import.h"
 #include "io/scenario_io.h"
 
 namespace pdm::cli {
@@ -20,63 +18,38 @@ struct ImportArgs {
   std::string name;
 };
 
-// "/waypoints/3/..." of the imported scenario -> where that waypoint came from in the input file.
-std::string origin(const std::string& json_path, const RouteImportResult& imported) {
-  constexpr std::string_view kPrefix = "/waypoints/";
-  if (json_path.rfind(kPrefix, 0) != 0) return "";
-  std::size_t index = 0;
-  const char* first = json_path.data() + kPrefix.size();
-  const auto [end, ec] = std::from_chars(first, json_path.data() + json_path.size(), index);
-  if (ec != std::errc() || end == first) return "";
-  if (index == 0) return " (home)";
-  if (index - 1 < imported.waypoints.size())
-    return " (waypoint " + std::to_string(index + 1) + ", from " + imported.waypoints[index - 1].source + ")";
-  return "";
-}
-
 int run(const ImportArgs& a) {
-  const RouteImportResult imported = importRouteFile(a.input);
-  for (const LoadIssue& note : imported.notes)
+  MissionImportOptions options;
+  options.name = a.name;
+  options.vehicle = a.vehicle;
+  options.reward = a.reward;
+  options.scenario_dir = std::filesystem::absolute(a.output).parent_path();
+  const MissionImportResult imported = importMissionFile(a.input, options);
+  for (const LoadIssue& note : imported.file.notes)
     std::cerr << "pdm import: " << a.input << ": note: " << note.toString() << "\n";
-  if (!imported.ok()) {
-    for (const LoadIssue& issue : imported.issues)
+  if (!imported.file.ok()) {
+    for (const LoadIssue& issue : imported.file.issues)
       std::cerr << "pdm import: " << a.input << ": " << issue.toString() << "\n";
     return kExitBadInput;
   }
-  const VehicleLoadResult vehicle = loadBundledVehicle(a.vehicle);
-  if (!vehicle.ok()) {
-    std::string names;
-    for (const std::string& n : bundledVehicleNames()) names += (names.empty() ? "" : ", ") + n;
-    std::cerr << "pdm import: --vehicle: unknown vehicle '" << a.vehicle << "' (bundled vehicles: " << names
-              << ")\n";
+  if (!imported.vehicle_problem.empty()) {
+    std::cerr << "pdm import: --vehicle: " << imported.vehicle_problem << "\n";
     return kExitBadInput;
   }
-
-  ScenarioFromImportOptions options;
-  options.name =
-      a.name.empty() ? "Imported from " + std::filesystem::path(a.input).filename().string() : a.name;
-  options.vehicle_ref = a.vehicle;
-  options.vehicle = *vehicle.vehicle;
-  options.reward = a.reward;
-  const Scenario scenario = scenarioFromImport(imported, options);
-
-  // The scenario must pass the loader's rules (airspeed above stall at each altitude, ranges) before it is
-  // written; problems name the file's line or key.
-  const auto out_dir = std::filesystem::absolute(a.output).parent_path();
-  const ScenarioLoadResult check = parseScenarioText(writeScenarioText(scenario), out_dir);
-  if (!check.ok()) {
-    for (const LoadIssue& issue : check.issues)
-      std::cerr << "pdm import: " << a.output << ": " << issue.toString() << origin(issue.path, imported)
-                << "\n";
+  // The scenario breaks a rule of the loader; each problem names the input's line or key.
+  if (!imported.ok()) {
+    for (const std::string& problem : imported.scenario_problems)
+      std::cerr << "pdm import: " << a.output << ": " << problem << "\n";
     return kExitBadInput;
   }
+  const Scenario& scenario = *imported.scenario;
   std::string error;
   if (!saveScenarioFile(scenario, a.output, &error)) {
     std::cerr << "pdm import: -o: " << error << "\n";
     return kExitBadInput;
   }
   const GeoHome& h = scenario.home;
-  std::cout << "wrote " << a.output << " (" << imported.waypoints.size() << " waypoints from " << a.input
+  std::cout << "wrote " << a.output << " (" << imported.file.waypoints.size() << " waypoints from " << a.input
             << ", home " << fixedNumber(h.lat_deg, 8) << ", " << fixedNumber(h.lon_deg, 8) << ", "
             << shortestNumber(h.alt_amsl_m) << " m AMSL)\n";
   return kExitOk;

@@ -6,6 +6,7 @@
 #include <QFileInfo>
 #include <QMessageBox>
 
+#include "io/mission_import.h"
 #include "io/scenario_io.h"
 #include "recent_files.h"
 
@@ -61,23 +62,7 @@ bool FileController::openFile(const QString& path) {
   if (!result.ok()) {
     QStringList problems;
     for (const LoadIssue& i : result.issues) problems << QString::fromStdString(i.toString());
-    if (problems.isEmpty()) problems << tr("the file could not be read");
-    emit loadFailed(path, problems);
-    emit message(tr("%1 was not opened: %n problem(s)", nullptr, static_cast<int>(problems.size()))
-                     .arg(QFileInfo(path).fileName()));
-    if (interactive_) {
-      QMessageBox box(QMessageBox::Warning, tr("Cannot open scenario"),
-                      tr("%1 has %n problem(s); the current mission is unchanged.", nullptr,
-                         static_cast<int>(problems.size()))
-                          .arg(QDir::toNativeSeparators(path)),
-                      QMessageBox::Ok, dialog_parent_);
-      QStringList shown = problems.mid(0, kProblemsShown);
-      if (problems.size() > kProblemsShown)
-        shown << tr("... and %1 more (see Show Details)").arg(problems.size() - kProblemsShown);
-      box.setInformativeText(QStringLiteral("• ") + shown.join(QStringLiteral("\n• ")));
-      box.setDetailedText(problems.join(QLatin1Char('\n')));
-      box.exec();
-    }
+    reportLoadFailure(path, tr("Cannot open scenario"), problems);
     return false;
   }
   // The caller asked about unsaved changes already (open(), the recent-files menu goes through here too).
@@ -85,6 +70,32 @@ bool FileController::openFile(const QString& path) {
   if (recent_) recent_->add(path);
   emit loaded(path);
   emit message(tr("Opened %1").arg(QDir::toNativeSeparators(path)));
+  return true;
+}
+
+bool FileController::importMission() {
+  if (!maybeSave()) return false;
+  const QString path = QFileDialog::getOpenFileName(
+      dialog_parent_, tr("Import mission"), startDirectory(),
+      tr("Ground-station missions (*.plan *.waypoints);;QGroundControl plan (*.plan);;"
+         "Mission Planner waypoints (*.waypoints);;All files (*)"));
+  if (path.isEmpty()) return false;
+  return importMissionFile(path);
+}
+
+bool FileController::importMissionFile(const QString& path) {
+  const MissionImportResult result = pdm::importMissionFile(path.toStdString(), MissionImportOptions{});
+  if (!result.ok()) {
+    QStringList problems;
+    for (const std::string& p : result.problems()) problems << QString::fromStdString(p);
+    reportLoadFailure(path, tr("Cannot import mission"), problems);
+    return false;
+  }
+  // Not a scenario file: no file name (Save asks for one), and modified so that nothing is lost unasked.
+  doc_->reset(*result.scenario, QString(), true);
+  emit loaded(path);
+  emit message(tr("Imported %n waypoint(s) from %1", nullptr, static_cast<int>(result.file.waypoints.size()))
+                   .arg(QDir::toNativeSeparators(path)));
   return true;
 }
 
@@ -123,6 +134,25 @@ bool FileController::saveTo(const QString& path) {
   emit saved(path);
   emit message(tr("Saved %1").arg(QDir::toNativeSeparators(path)));
   return true;
+}
+
+void FileController::reportLoadFailure(const QString& path, const QString& title, QStringList problems) {
+  if (problems.isEmpty()) problems << tr("the file could not be read");
+  emit loadFailed(path, problems);
+  emit message(tr("%1 was not opened: %n problem(s)", nullptr, static_cast<int>(problems.size()))
+                   .arg(QFileInfo(path).fileName()));
+  if (!interactive_) return;
+  QMessageBox box(QMessageBox::Warning, title,
+                  tr("%1 has %n problem(s); the current mission is unchanged.", nullptr,
+                     static_cast<int>(problems.size()))
+                      .arg(QDir::toNativeSeparators(path)),
+                  QMessageBox::Ok, dialog_parent_);
+  QStringList shown = problems.mid(0, kProblemsShown);
+  if (problems.size() > kProblemsShown)
+    shown << tr("... and %1 more (see Show Details)").arg(problems.size() - kProblemsShown);
+  box.setInformativeText(QStringLiteral("• ") + shown.join(QStringLiteral("\n• ")));
+  box.setDetailedText(problems.join(QLatin1Char('\n')));
+  box.exec();
 }
 
 QString FileController::startDirectory() const {

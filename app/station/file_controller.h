@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// New, open, save and save-as for the Document: loading goes through the core loader and a file with
+// New, open, save, save-as and import of a ground-station mission for the Document: loading goes through the core loader and a file with
 // problems is refused with a dialog that lists every problem (the current document stays); saving is atomic
 // (saveScenarioFile). Asks before unsaved changes would be lost, and keeps the recent-files list. With
 // interactive off (tests, offscreen mode) no dialog is shown: outcomes are only signalled.
@@ -31,6 +31,10 @@ class FileController : public QObject {
   bool newDocument();
   bool open();  // asks for a file
   bool openFile(const QString& path);
+  bool importMission();  // asks about unsaved changes, then for a .plan / .waypoints file
+  // Makes the document's scenario from a mission file as `pdm import` does (core importMissionFile); a file
+  // with problems is refused and the document stays. The new document has no file name and is modified.
+  bool importMissionFile(const QString& path);
   bool save();
   bool saveAs();
   bool saveTo(const QString& path);
@@ -44,6 +48,7 @@ class FileController : public QObject {
 
  private:
   [[nodiscard]] QString startDirectory() const;
+  void reportLoadFailure(const QString& path, const QString& title, QStringList problems);
 
   Document* doc_;
   RecentFiles* recent_;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// pdm-station [SCENARIO] [--plan PLANNER] [--screenshot FILE] [--tab map|curves] [--size WxH]
+// pdm-station [SCENARIO] [--plan PLANNER] [--screenshot FILE] [--tab map|curves] [--size WxH] [--tiles DIR]
 // Without --screenshot: the desktop application (SCENARIO, a recovered session, or the bundled example).
 // With --screenshot: loads SCENARIO (default: the bundled paper-10wp.json), plans with PLANNER on this
 // thread when asked, renders the main window offscreen into FILE and exits (0, or 2 for bad input).
@@ -94,6 +94,8 @@ int main(int argc, char** argv) {
   args.addOption({"screenshot", "render the main window offscreen into FILE and exit", "FILE"});
   args.addOption({"tab", "the view shown in the screenshot: map or curves", "TAB", "map"});
   args.addOption({"size", "screenshot size, at least 1400x900", "WxH", "1400x900"});
+  args.addOption(
+      {"tiles", "offline map tiles {z}/{x}/{y}.png for this run (the saved setting stays)", "DIR"});
   args.process(app);
 
   pdm::station::MainWindow window(pdm::station::MainWindow::Options{.interactive = !screenshot});
@@ -103,6 +105,11 @@ int main(int argc, char** argv) {
                      std::fprintf(stderr, "pdm-station: %s:\n", qPrintable(QDir::toNativeSeparators(file)));
                      for (const QString& p : problems) std::fprintf(stderr, "  %s\n", qPrintable(p));
                    });
+  if (args.isSet("tiles")) {
+    pdm::station::StationSettings settings = window.settings();
+    settings.tile_directory = args.value("tiles");
+    window.applySettings(settings);
+  }
   QString path = args.positionalArguments().value(0);
   const bool recovered = !screenshot && path.isEmpty() && window.offerRecovery();
   if (!recovered) {

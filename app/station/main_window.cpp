@@ -27,6 +27,7 @@
 #include "planner_panel.h"
 #include "planning/planner_registry.h"
 #include "recent_files.h"
+#include "route_export_controller.h"
 #include "settings_dialog.h"
 #include "station_actions.h"
 #include "waypoint_table_model.h"
@@ -48,6 +49,8 @@ MainWindow::MainWindow(const Options& options) : options_(options) {
   buildDocks();
   presenter_ = std::make_unique<MissionPresenter>(
       &doc_, MissionPresenter::Views{map_, table_model_, faults_, planner_, candidates_, curves_});
+  route_export_ = std::make_unique<RouteExportController>(presenter_.get(), this);
+  route_export_->setInteractive(options_.interactive);
   buildMenus();
   connectIntents();
   connectActions();
@@ -99,7 +102,8 @@ void MainWindow::buildViews() {
   candidates_->setObjectName("candidateList");
 
   cursor_label_ = new QLabel(this);
-  cursor_label_->setMinimumWidth(200);
+  cursor_label_->setObjectName("cursorPosition");
+  cursor_label_->setMinimumWidth(380);
   statusBar()->addPermanentWidget(cursor_label_);
 }
 
@@ -131,6 +135,8 @@ void MainWindow::buildMenus() {
   QMenu* recent = file->addMenu(tr("Open &Recent"));
   recent_->attachMenu(recent);
   file->addActions({a.save, a.save_as});
+  file->addSeparator();
+  file->addActions({a.import_mission, a.export_route});
   file->addSeparator();
   file->addAction(a.quit);
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
@@ -190,9 +196,15 @@ void MainWindow::connectIntents() {
   connect(
       table_->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
       [this](const QModelIndex& current) { map_->setSelectedWaypoint(table_model_->idAt(current.row())); });
+  // The local position first; the WGS84 one (6 decimals, about 0.1 m) follows when the mission has a home.
   connect(map_, &gui::MapView::cursorMoved, this, [this](double x, double y) {
+    cursor_xy_text_ = tr("x %1, y %2").arg(settings_.units.formatLength(x), settings_.units.formatLength(y));
+    cursor_label_->setText(cursor_xy_text_);
+  });
+  connect(map_, &gui::MapView::cursorGeodeticMoved, this, [this](double lat, double lon) {
     cursor_label_->setText(
-        tr("x %1, y %2").arg(settings_.units.formatLength(x), settings_.units.formatLength(y)));
+        tr("lat %1, lon %2 · %3")
+            .arg(QString::number(lat, 'f', 6), QString::number(lon, 'f', 6), cursor_xy_text_));
   });
 
   connect(&doc_, &Document::modifiedChanged, this, &MainWindow::updateTitle);
@@ -222,6 +234,13 @@ void MainWindow::connectActions() {
   connect(a.open, &QAction::triggered, files_.get(), &FileController::open);
   connect(a.save, &QAction::triggered, files_.get(), &FileController::save);
   connect(a.save_as, &QAction::triggered, files_.get(), &FileController::saveAs);
+  connect(a.import_mission, &QAction::triggered, files_.get(), &FileController::importMission);
+  connect(a.export_route, &QAction::triggered, route_export_.get(),
+          &RouteExportController::exportChosenRoute);
+  connect(route_export_.get(), &RouteExportController::availabilityChanged, a.export_route,
+          &QAction::setEnabled);
+  connect(route_export_.get(), &RouteExportController::message, this,
+          [this](const QString& t) { showStatus(t); });
   connect(a.quit, &QAction::triggered, this, &QWidget::close);
   connect(a.add_waypoint, &QAction::triggered, this, [this] {
     const QPointF c = map_->transform().centre();
@@ -275,6 +294,7 @@ void MainWindow::showTab(Tab tab) {
 void MainWindow::applySettings(const StationSettings& settings) {
   settings_ = settings;
   map_->setUnits(settings.units);
+  map_->setTileDirectory(settings.tile_directory);
   table_model_->setUnits(settings.units);
   presenter_->setCurveDt(settings.curve_dt_s);
   if (autosave_) autosave_->setInterval(settings.autosave_interval_s);

@@ -29,6 +29,7 @@ class EditController;
 class FileController;
 class MissionPresenter;
 class RecentFiles;
+class RouteExportController;
 struct StationActions;
 
 class MainWindow : public QMainWindow {
@@ -50,6 +51,8 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] FileController* files() { return files_.get(); }
   [[nodiscard]] EditController* edits() { return edits_.get(); }
   [[nodiscard]] MissionPresenter* presenter() { return presenter_.get(); }
+  [[nodiscard]] RouteExportController* routeExport() { return route_export_.get(); }
+  [[nodiscard]] StationActions* actions() { return actions_.get(); }
   [[nodiscard]] gui::MapView* mapView() const { return map_; }
   [[nodiscard]] gui::CurvePanel* curvePanel() const { return curves_; }
   [[nodiscard]] gui::PlannerPanel* plannerPanel() const { return planner_; }
@@ -57,6 +60,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] QTableView* waypointTable() const { return table_; }
   void showTab(Tab tab);
   void applySettings(const StationSettings& settings);
+  [[nodiscard]] const StationSettings& settings() const { return settings_; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -89,7 +93,9 @@ class MainWindow : public QMainWindow {
   gui::PlannerPanel* planner_ = nullptr;
   gui::CandidateList* candidates_ = nullptr;
   QLabel* cursor_label_ = nullptr;
+  QString cursor_xy_text_;  // the local part of the cursor label
   std::unique_ptr<MissionPresenter> presenter_;  // after the views it drives
+  std::unique_ptr<RouteExportController> route_export_;
 };
 
 }  // namespace pdm::station

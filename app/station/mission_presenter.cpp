@@ -228,6 +228,7 @@ void MissionPresenter::updateMap() {
   const Scenario& s = doc_->scenario();
   scene.waypoints = s.waypoints;
   scene.initial_route = s.initial_route;
+  scene.home = s.home;
   const ReplanningProblem* problem = baseline_ && baseline_->problem ? baseline_->problem.get() : nullptr;
   if (outcome_ && outcome_->problem) problem = outcome_->problem.get();
   if (problem && problem->fault_occurred) {
@@ -246,6 +247,15 @@ void MissionPresenter::updateMap() {
     scene.chosen_color = gui::routeColor(1);
   }
   views_.map->setScene(scene);
+  emit chosenRouteChanged();
+}
+
+std::vector<int> MissionPresenter::chosenRoute() const {
+  return outcome_ && outcome_->problem ? chosen_route_ : std::vector<int>{};
+}
+
+std::shared_ptr<const ReplanningProblem> MissionPresenter::chosenRouteProblem() const {
+  return outcome_ && !chosen_route_.empty() ? outcome_->problem : nullptr;
 }
 
 PlanJob MissionPresenter::makeJob(const gui::PlanRequest& request) const {

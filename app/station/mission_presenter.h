@@ -56,6 +56,10 @@ class MissionPresenter : public QObject {
   PlanOutcomePtr planNow(const gui::PlanRequest& request);
   // Computes the baseline on the calling thread now, dropping a pending background one.
   void refreshBaselineNow();
+  // The route chosen in the candidate list of the finished plan (ids after the fault, ending at home) and the
+  // problem it was planned for; empty / null when there is none (no plan yet, a plan running, nothing chosen).
+  [[nodiscard]] std::vector<int> chosenRoute() const;
+  [[nodiscard]] std::shared_ptr<const ReplanningProblem> chosenRouteProblem() const;
   // The route prediction of a candidate-list row (0: the initial route), computed on demand and cached.
   const RoutePrediction* predictionFor(int row);
 
@@ -63,6 +67,7 @@ class MissionPresenter : public QObject {
   void statusMessage(const QString& text);
   void baselineUpdated();
   void planFinished();
+  void chosenRouteChanged();  // chosenRoute() may differ
 
  private:
   void onDocumentChanged(Document::Change what);

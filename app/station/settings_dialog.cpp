@@ -4,7 +4,11 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
 #include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLineEdit>
+#include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -44,11 +48,28 @@ SettingsDialog::SettingsDialog(const StationSettings& settings, const QStringLis
   autosave_->setValue(settings.autosave_interval_s);
   autosave_->setToolTip(tr("How often unsaved changes are written to the recovery file"));
 
+  tiles_ = new QLineEdit(settings.tile_directory, this);
+  tiles_->setObjectName("tileDirectory");
+  tiles_->setPlaceholderText(tr("none: metric grid only"));
+  tiles_->setClearButtonEnabled(true);
+  tiles_->setToolTip(
+      tr("Folder of offline map tiles in the OpenStreetMap layout {z}/{x}/{y}.png, drawn "
+         "under the map around the mission's home"));
+  auto* browse = new QPushButton(tr("Browse..."), this);
+  connect(browse, &QPushButton::clicked, this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Offline map tiles"), tiles_->text());
+    if (!dir.isEmpty()) tiles_->setText(dir);
+  });
+  auto* tiles_row = new QHBoxLayout;
+  tiles_row->addWidget(tiles_, 1);
+  tiles_row->addWidget(browse);
+
   auto* form = new QFormLayout;
   form->addRow(tr("Default planner"), planner_);
   form->addRow(tr("Curve sample interval"), dt_);
   form->addRow(tr("Display units"), units_);
   form->addRow(tr("Autosave every"), autosave_);
+  form->addRow(tr("Offline map tiles"), tiles_row);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -63,6 +84,7 @@ StationSettings SettingsDialog::settings() const {
   s.curve_dt_s = dt_->value();
   s.units = gui::DisplayUnits::fromKey(units_->currentData().toString());
   s.autosave_interval_s = autosave_->value();
+  s.tile_directory = tiles_->text().trimmed();
   return s;
 }
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Edits StationSettings: default planner (from the registry's names), curve output interval, display
-// units, autosave interval. Works on a copy; settings() returns the edited values after accept().
+// units, autosave interval, offline map tile folder. Works on a copy; settings() returns the edited values after accept().
 // GUI thread only.
 #include <QDialog>
 #include <QStringList>
@@ -10,6 +10,7 @@
 
 class QComboBox;
 class QDoubleSpinBox;
+class QLineEdit;
 class QSpinBox;
 
 namespace pdm::station {
@@ -27,6 +28,7 @@ class SettingsDialog : public QDialog {
   QDoubleSpinBox* dt_;
   QComboBox* units_;
   QSpinBox* autosave_;
+  QLineEdit* tiles_;
 };
 
 }  // namespace pdm::station

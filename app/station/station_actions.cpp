@@ -35,6 +35,14 @@ StationActions::StationActions(QObject* owner, QUndoStack* undo_stack) {
               standard(QStyle::SP_DialogSaveButton));
   save_as = make(owner, QObject::tr("Save &As..."), QKeySequence::SaveAs,
                  QObject::tr("Save the mission under a new name"));
+  import_mission = make(owner, QObject::tr("&Import Mission..."), QKeySequence(Qt::CTRL | Qt::Key_I),
+                        QObject::tr("Make a new mission from a QGroundControl .plan or Mission Planner "
+                                    ".waypoints file"));
+  export_route = make(owner, QObject::tr("&Export Route..."), QKeySequence(Qt::CTRL | Qt::Key_E),
+                      QObject::tr("Write the chosen candidate route for a ground station: .plan, .waypoints, "
+                                  ".kml, .geojson or .csv with the predictions"));
+  // Enabled once a plan has a chosen route (the main window follows the export controller).
+  export_route->setEnabled(false);
   quit = make(owner, QObject::tr("&Quit"), QKeySequence::Quit, QObject::tr("Leave PDM Station"));
   quit->setMenuRole(QAction::QuitRole);
 

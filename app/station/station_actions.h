@@ -15,6 +15,8 @@ struct StationActions {
   QAction* open;
   QAction* save;
   QAction* save_as;
+  QAction* import_mission;
+  QAction* export_route;
   QAction* quit;
   QAction* undo;
   QAction* redo;

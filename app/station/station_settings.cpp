@@ -13,6 +13,7 @@ StationSettings StationSettings::load(QSettings& s) {
   out.units = gui::DisplayUnits::fromKey(s.value("display/units", out.units.key()).toString());
   out.autosave_interval_s =
       std::clamp(s.value("files/autosaveInterval", out.autosave_interval_s).toInt(), 0, 3600);
+  out.tile_directory = s.value("map/tileDirectory", out.tile_directory).toString();
   return out;
 }
 
@@ -21,6 +22,7 @@ void StationSettings::save(QSettings& s) const {
   s.setValue("planning/curveDt", curve_dt_s);
   s.setValue("display/units", units.key());
   s.setValue("files/autosaveInterval", autosave_interval_s);
+  s.setValue("map/tileDirectory", tile_directory);
 }
 
 }  // namespace pdm::station

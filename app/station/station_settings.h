@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The user's preferences, persisted with QSettings: default planner, output interval of the predicted
-// curves, display units, autosave interval. A plain value with load/save; GUI thread.
+// curves, display units, autosave interval, the offline map's tile folder. A plain value with load/save; GUI thread.
 #include <QString>
 
 #include "display_units.h"
@@ -15,6 +15,7 @@ struct StationSettings {
   double curve_dt_s = 5.0;  // output interval of the predicted curves (the planner uses the scenario's)
   gui::DisplayUnits units;
   int autosave_interval_s = 60;  // 0: no autosave
+  QString tile_directory;        // slippy tiles {z}/{x}/{y}.png under the map; empty: the metric grid only
 
   static StationSettings load(QSettings& settings);
   void save(QSettings& settings) const;

@@ -5,6 +5,7 @@
 #include <QTest>
 #include <QWheelEvent>
 
+#include "io/geodesy.h"
 #include "map_view.h"
 #include "widget_test_support.h"
 
@@ -120,6 +121,44 @@ class MapViewTest : public QObject {
     view.fitToMission();
     for (const pdm::Waypoint& w : scenario_.waypoints)
       QVERIFY(view.rect().contains(at(view, w.id).toPoint()));
+  }
+
+  void cursorIsReportedInWgs84ThroughTheCoreGeodesy() {
+    MapView view;
+    pdm::gui::MapScene s = scene();
+    s.home = scenario_.home;
+    view.resize(900, 700);
+    view.setScene(s);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    QSignalSpy local(&view, &MapView::cursorMoved);
+    QSignalSpy geo(&view, &MapView::cursorGeodeticMoved);
+    pdm::test::sendMouse(&view, QEvent::MouseMove, view.toScreen(1200.0, -800.0), Qt::NoButton, Qt::NoButton);
+    QCOMPARE(local.count(), 1);
+    QCOMPARE(geo.count(), 1);
+    QVERIFY(std::abs(local[0][0].toDouble() - 1200.0) < 1e-6);
+    QVERIFY(std::abs(local[0][1].toDouble() + 800.0) < 1e-6);
+    const pdm::GeodeticPoint expected = pdm::LocalFrame(scenario_.home).toGeodetic(1200.0, -800.0, 0.0);
+    const double lat = geo[0][0].toDouble(), lon = geo[0][1].toDouble();
+    QVERIFY2(std::abs(lat - expected.lat_deg) < 1e-9 && std::abs(lon - expected.lon_deg) < 1e-9,
+             qPrintable(QString("%1, %2 instead of %3, %4")
+                            .arg(lat, 0, 'f', 9)
+                            .arg(lon, 0, 'f', 9)
+                            .arg(expected.lat_deg, 0, 'f', 9)
+                            .arg(expected.lon_deg, 0, 'f', 9)));
+    // 800 m south and 1200 m east of home, not home itself.
+    QVERIFY(lat < scenario_.home.lat_deg - 0.005 && lon > scenario_.home.lon_deg + 0.01);
+  }
+
+  void withoutAHomeTheCursorHasNoGeodeticPosition() {
+    MapView view;
+    show(view);  // scene() sets no home
+    QSignalSpy local(&view, &MapView::cursorMoved);
+    QSignalSpy geo(&view, &MapView::cursorGeodeticMoved);
+    pdm::test::sendMouse(&view, QEvent::MouseMove, QPointF(100, 100), Qt::NoButton, Qt::NoButton);
+    QCOMPARE(local.count(), 1);
+    QCOMPARE(geo.count(), 0);
+    QVERIFY(!view.geodeticAt(QPointF(100, 100)));
   }
 
   void chosenRouteIsDrawnInItsColour() {

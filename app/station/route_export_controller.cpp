@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "route_export_controller.h"
+
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QRegularExpression>
+
+#include "io/route_export.h"
+#include "mission/route_prediction.h"
+#include "mission_presenter.h"
+
+namespace pdm::station {
+namespace {
+
+QString joinIds(const std::vector<int>& ids) {
+  QStringList parts;
+  for (int id : ids) parts << QString::number(id);
+  return parts.join(QLatin1Char(','));
+}
+
+QString reasonText(FailureReason reason) {
+  const std::string_view name = failureReasonName(reason);
+  return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
+}
+
+}  // namespace
+
+RouteExportController::RouteExportController(MissionPresenter* presenter, QWidget* dialog_parent,
+                                             QObject* parent)
+    : QObject(parent), presenter_(presenter), dialog_parent_(dialog_parent) {
+  connect(presenter_, &MissionPresenter::chosenRouteChanged, this,
+          [this] { emit availabilityChanged(canExport()); });
+}
+
+bool RouteExportController::canExport() const {
+  return presenter_->chosenRouteProblem() != nullptr && !presenter_->chosenRoute().empty();
+}
+
+QString RouteExportController::fileFilter() {
+  return tr(
+      "QGroundControl plan (*.plan);;Mission Planner waypoints (*.waypoints);;Google Earth KML (*.kml);;"
+      "GeoJSON (*.geojson);;CSV with predictions (*.csv)");
+}
+
+bool RouteExportController::exportChosenRoute() {
+  if (!canExport()) {
+    emit message(tr("Run the planner and choose a candidate route first"));
+    return false;
+  }
+  QString selected_filter;
+  const QString start = last_directory_.isEmpty() ? QDir::homePath() : last_directory_;
+  QString path =
+      QFileDialog::getSaveFileName(dialog_parent_, tr("Export route"), start, fileFilter(), &selected_filter);
+  if (path.isEmpty()) return false;
+  if (QFileInfo(path).suffix().isEmpty()) {
+    // "QGroundControl plan (*.plan)" -> ".plan": the chosen file type decides when the name does not.
+    const auto match = QRegularExpression(QStringLiteral("\\*(\\.[a-z]+)")).match(selected_filter);
+    if (match.hasMatch()) path += match.captured(1);
+  }
+  last_directory_ = QFileInfo(path).absolutePath();
+  const Outcome outcome = exportRoute(path);
+  if (!interactive_) return outcome.written;
+  if (!outcome.written)
+    QMessageBox::critical(dialog_parent_, tr("Cannot export route"),
+                          tr("%1 was not written:\n%2").arg(QDir::toNativeSeparators(path), outcome.error));
+  else if (!outcome.warning.isEmpty())
+    QMessageBox::warning(dialog_parent_, tr("Route predicted to fail"), outcome.warning);
+  return outcome.written;
+}
+
+RouteExportController::Outcome RouteExportController::exportRoute(const QString& path) {
+  Outcome outcome;
+  const auto problem = presenter_->chosenRouteProblem();
+  const std::vector<int> route = presenter_->chosenRoute();
+  const auto format = formatFromPath(path.toStdString());
+  if (!problem || route.empty()) {
+    outcome.error = tr("there is no chosen route: run the planner and choose a candidate");
+  } else if (!format) {
+    outcome.error = tr("cannot tell the format from the extension of %1 (use .plan, .waypoints, .kml, "
+                       ".geojson or .csv)")
+                        .arg(QFileInfo(path).fileName());
+  }
+  if (!outcome.error.isEmpty()) {
+    emit message(tr("Route not exported: %1").arg(outcome.error));
+    return outcome;
+  }
+
+  // The same prediction `pdm export` makes: from the state at the fault, for the CSV's arrival columns.
+  const pdm::RoutePrediction prediction = pdm::predictRoute(*problem, route);
+  RouteExport e;
+  e.scenario = problem->scenario;
+  e.route = route;
+  e.arrivals = prediction.arrivals;
+  e.options.format = *format;
+  std::string error;
+  if (!saveRouteFile(e, path.toStdString(), &error)) {
+    outcome.error = QString::fromStdString(error);
+    emit message(tr("Route not exported: %1").arg(outcome.error));
+    return outcome;
+  }
+  outcome.written = true;
+  if (!prediction.outcome.ok())
+    outcome.warning = tr("The simulator predicts route %1 to fail (%2 at t = %3 s); it was exported anyway.")
+                          .arg(joinIds(route), reasonText(prediction.outcome.failure),
+                               QString::number(prediction.outcome.failure_time_s, 'f', 1));
+  emit message(outcome.warning.isEmpty()
+                   ? tr("Exported route %1 to %2").arg(joinIds(route), QDir::toNativeSeparators(path))
+                   : tr("Exported route %1 to %2 (predicted to fail)")
+                         .arg(joinIds(route), QDir::toNativeSeparators(path)));
+  return outcome;
+}
+
+}  // namespace pdm::station
