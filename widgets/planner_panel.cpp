@@ -197,7 +197,9 @@ void PlannerPanel::showResult(const pdm::PlanResult& r) {
   progress_->setValue(r.status == PlanStatus::Stopped ? progress_->value() : 1000);
   calls_->setText(QLocale().toString(static_cast<qlonglong>(r.counters.calls)));
   legs_->setText(QLocale().toString(static_cast<qlonglong>(r.counters.legs)));
-  elapsed_->setText(QStringLiteral("%1 s").arg(r.wall_s, 0, 'f', 1));
+  // A finished search is often faster than the progress display's tenths: show milliseconds then.
+  elapsed_->setText(r.wall_s < 1.0 ? QStringLiteral("%1 ms").arg(1000.0 * r.wall_s, 0, 'f', 0)
+                                   : QStringLiteral("%1 s").arg(r.wall_s, 0, 'f', 1));
   best_->setText(r.has_solution
                      ? tr("reward %1: %2").arg(r.best_reward, 0, 'g', 6).arg(routeText(r.best_route))
                      : tr("no route gets home"));

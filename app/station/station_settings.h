@@ -11,7 +11,9 @@ class QSettings;
 namespace pdm::station {
 
 struct StationSettings {
-  QString default_planner;  // empty: the registry's default
+  // The heuristic: it reached the proven optimum on every benchmark scenario and, on the hardest 25-waypoint
+  // ones, in less time than the exact search (docs/benchmarks.md); empty: the registry's default.
+  QString default_planner = QStringLiteral("beam");
   double curve_dt_s = 5.0;  // output interval of the predicted curves (the planner uses the scenario's)
   gui::DisplayUnits units;
   int autosave_interval_s = 60;  // 0: no autosave

@@ -33,8 +33,8 @@ class RouteFilesTest : public QObject {
   void openAndPlan(MainWindow& w) {
     QVERIFY(w.files()->openFile(scenarioPath("paper-10wp.json")));
     w.presenter()->refreshBaselineNow();
+    w.plannerPanel()->setCurrentPlanner("exact");   // the request carries the form of the chosen planner
     pdm::gui::PlanRequest request = w.plannerPanel()->request();
-    request.planner = "exact";
     request.time_limit_s = 0;
     const auto outcome = w.presenter()->planNow(request);
     QVERIFY(outcome->ok());

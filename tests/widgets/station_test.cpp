@@ -38,8 +38,8 @@ class StationTest : public QObject {
   void openAndPlan(MainWindow& w) {
     QVERIFY(w.files()->openFile(scenarioPath("paper-10wp.json")));
     w.presenter()->refreshBaselineNow();
+    w.plannerPanel()->setCurrentPlanner("exact");   // the request carries the form of the chosen planner
     pdm::gui::PlanRequest request = w.plannerPanel()->request();
-    request.planner = "exact";
     request.time_limit_s = 0;
     const auto outcome = w.presenter()->planNow(request);
     QVERIFY(outcome->ok());
@@ -168,6 +168,11 @@ class StationTest : public QObject {
     QCOMPARE(StationSettings::load(store), s);
   }
 
+  void theHeuristicIsTheDefaultPlanner() {
+    MainWindow w(MainWindow::Options{.interactive = false});
+    QCOMPARE(w.plannerPanel()->currentPlanner(), QStringLiteral("beam"));
+  }
+
   void runButtonPlansInTheBackgroundAndShowsTheResult() {
     MainWindow w(MainWindow::Options{.interactive = false});
     QVERIFY(w.files()->openFile(scenarioPath("paper-10wp.json")));
@@ -220,9 +225,9 @@ class StationTest : public QObject {
 
   void settingsDialogReturnsTheEditedValues() {
     StationSettings initial;
-    SettingsDialog dialog(initial, {"bt", "exact"});
+    SettingsDialog dialog(initial, {"beam", "bt", "exact"});
     QCOMPARE(dialog.settings(), initial);
-    dialog.findChild<QComboBox*>("defaultPlanner")->setCurrentIndex(2);
+    dialog.findChild<QComboBox*>("defaultPlanner")->setCurrentIndex(3);
     dialog.findChild<QDoubleSpinBox*>("curveDt")->setValue(1.5);
     dialog.findChild<QComboBox*>("displayUnits")->setCurrentIndex(1);
     const StationSettings edited = dialog.settings();
