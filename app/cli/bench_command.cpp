@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -58,13 +57,9 @@ int run(const BenchArgs& a) {
   for (const BenchmarkRun& r : runs)
     if (r.job.planner == "bt" || r.job.planner == "pf") bench.runs.push_back(r);
 
-  std::error_code ec;
-  std::filesystem::create_directories(a.out, ec);
-  std::ofstream md(a.out + "/paper_tables.md"), csv(a.out + "/paper_tables.csv");
-  if (ec || !md || !csv) {
-    std::cerr << "pdm bench: cannot write into " << a.out << "\n";
-    return kExitBadInput;
-  }
+  auto tables = openBenchTables(a.out, "paper_tables");
+  if (!tables) return kExitBadInput;
+  auto& [md, csv] = *tables;
   writePaperTablesMarkdown(bench, md);
   writePaperTablesCsv(bench, csv);
   writePaperTablesMarkdown(bench, std::cout);

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -167,13 +166,9 @@ int run(const LargeArgs& a) {
     rows[i].pf = &runs[4 * i + 3];
   }
 
-  std::error_code ec;
-  std::filesystem::create_directories(a.out, ec);
-  std::ofstream md(a.out + "/large_tables.md"), csv(a.out + "/large_tables.csv");
-  if (ec || !md || !csv) {
-    std::cerr << "pdm bench: cannot write into " << a.out << "\n";
-    return kExitBadInput;
-  }
+  auto tables = openBenchTables(a.out, "large_tables");
+  if (!tables) return kExitBadInput;
+  auto& [md, csv] = *tables;
   std::ostringstream table;
   writeTable(rows, a, table, csv);
   writeSummary(rows, a, table);

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <filesystem>
+#include <iostream>
 #include <mutex>
 #include <thread>
 
@@ -65,6 +67,17 @@ void writeAnytimeCsv(const std::vector<AnytimeCurve>& curves, std::ostream& out)
   out << "planner,legs,best_reward\n";
   for (const AnytimeCurve& c : curves)
     for (std::size_t i = 0; i < c.legs.size(); ++i) out << c.label << "," << c.legs[i] << "," << c.best_reward[i] << "\n";
+}
+
+std::optional<BenchTableFiles> openBenchTables(const std::string& out, const std::string& stem) {
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  BenchTableFiles files{std::ofstream(out + "/" + stem + ".md"), std::ofstream(out + "/" + stem + ".csv")};
+  if (ec || !files.md || !files.csv) {
+    std::cerr << "pdm bench: cannot write into " << out << "\n";
+    return std::nullopt;
+  }
+  return files;
 }
 
 int benchThreads(int requested) {

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // What the `pdm bench` subcommands share: running many benchmark jobs on worker threads with a progress
-// line, and turning the runs' anytime histories into curves (best reward against legs integrated).
+// line, turning the runs' anytime histories into curves (best reward against legs integrated), and opening
+// the table files in the output directory.
+#include <fstream>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -25,6 +28,15 @@ namespace pdm::cli {
 
 // planner,legs,best_reward rows.
 void writeAnytimeCsv(const std::vector<AnytimeCurve>& curves, std::ostream& out);
+
+// A subcommand's tables, <out>/<stem>.md and <out>/<stem>.csv.
+struct BenchTableFiles {
+  std::ofstream md;
+  std::ofstream csv;
+};
+// Creates the --out directory and opens both files before any table is written, so an unwritable --out
+// fails early; nullopt after printing "pdm bench: cannot write into OUT" on stderr.
+[[nodiscard]] std::optional<BenchTableFiles> openBenchTables(const std::string& out, const std::string& stem);
 
 // The worker count for --threads (0: all cores).
 [[nodiscard]] int benchThreads(int requested);

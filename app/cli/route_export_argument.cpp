@@ -5,6 +5,7 @@
 
 #include "command_context.h"
 #include "io/number_text.h"
+#include "io/predicted_route_export.h"
 
 namespace pdm::cli {
 namespace {
@@ -56,7 +57,8 @@ std::optional<RouteExportOptions> exportOptionsOrReport(const RouteExportRequest
 int exportRoute(const ReplanningProblem& problem, const std::vector<int>& route,
                 const RouteExportOptions& options, const std::string& path, const char* command,
                 std::ostream& report) {
-  const RoutePrediction prediction = predictRoute(problem, route);
+  const PredictedRouteExport exported = exportPredictedRoute(problem, route, options, path);
+  const RoutePrediction& prediction = exported.prediction;
   if (!prediction.outcome.ok()) {
     std::vector<int> reached;
     for (std::size_t i = 0; i < route.size(); ++i)
@@ -68,14 +70,8 @@ int exportRoute(const ReplanningProblem& problem, const std::vector<int>& route,
                                   : ", after reaching " + joinIds(reached))
               << "); exporting it anyway\n";
   }
-  RouteExport e;
-  e.scenario = problem.scenario;
-  e.route = route;
-  e.arrivals = prediction.arrivals;
-  e.options = options;
-  std::string error;
-  if (!saveRouteFile(e, path, &error)) {
-    std::cerr << "pdm " << command << ": " << path << ": " << error << "\n";
+  if (!exported.written) {
+    std::cerr << "pdm " << command << ": " << path << ": " << exported.error << "\n";
     return kExitBadInput;
   }
   const std::size_t items = route.size() - 1;

@@ -7,8 +7,8 @@
 #include <QMessageBox>
 #include <QRegularExpression>
 
+#include "io/predicted_route_export.h"
 #include "io/route_export.h"
-#include "mission/route_prediction.h"
 #include "mission_presenter.h"
 
 namespace pdm::station {
@@ -87,19 +87,17 @@ RouteExportController::Outcome RouteExportController::exportRoute(const QString&
     return outcome;
   }
 
-  // The same prediction `pdm export` makes: from the state at the fault, for the CSV's arrival columns.
-  const pdm::RoutePrediction prediction = pdm::predictRoute(*problem, route);
-  RouteExport e;
-  e.scenario = problem->scenario;
-  e.route = route;
-  e.arrivals = prediction.arrivals;
-  e.options.format = *format;
-  std::string error;
-  if (!saveRouteFile(e, path.toStdString(), &error)) {
-    outcome.error = QString::fromStdString(error);
+  // The prediction and save `pdm export` makes (core exportPredictedRoute): flown from the state at the
+  // fault, for the CSV's arrival columns.
+  RouteExportOptions options;
+  options.format = *format;
+  const PredictedRouteExport exported = exportPredictedRoute(*problem, route, options, path.toStdString());
+  if (!exported.written) {
+    outcome.error = QString::fromStdString(exported.error);
     emit message(tr("Route not exported: %1").arg(outcome.error));
     return outcome;
   }
+  const pdm::RoutePrediction& prediction = exported.prediction;
   outcome.written = true;
   if (!prediction.outcome.ok())
     outcome.warning = tr("The simulator predicts route %1 to fail (%2 at t = %3 s); it was exported anyway.")

@@ -5,10 +5,10 @@
 #include <array>
 #include <cctype>
 #include <cmath>
-#include <fstream>
-#include <random>
 #include <system_error>
 #include <utility>
+
+#include "io/atomic_file_write.h"
 
 namespace pdm {
 namespace {
@@ -25,38 +25,6 @@ std::string lowerAscii(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
-}
-
-bool writeAtomically(const std::string& text, const std::filesystem::path& path, std::string* error) {
-  const auto fail = [error](const std::string& why) {
-    if (error) *error = why;
-    return false;
-  };
-  std::random_device rd;
-  const auto tmp = std::filesystem::path(path).concat(".tmp-" + std::to_string(rd()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      std::error_code ignored;
-      return fail("cannot create a file in " +
-                  std::filesystem::absolute(path, ignored).parent_path().string());
-    }
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(tmp, ignored);
-      return fail("cannot write " + tmp.string());
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    return fail("cannot replace " + path.string() + ": " + ec.message());
-  }
-  return true;
 }
 
 }  // namespace
@@ -137,7 +105,16 @@ bool saveRouteFile(const RouteExport& e, const std::filesystem::path& path, std:
     if (error) *error = *problem;
     return false;
   }
-  return writeAtomically(writeRouteText(e), path, error);
+  const auto failure = writeFileAtomically(writeRouteText(e), path);
+  if (!failure) return true;
+  if (error) {
+    // A missing directory is the usual cause; naming it reads better than the temporary file's name.
+    std::error_code ignored;
+    *error = failure->step == AtomicWriteFailure::Step::Create
+                 ? "cannot create a file in " + std::filesystem::absolute(path, ignored).parent_path().string()
+                 : failure->message;
+  }
+  return false;
 }
 
 }  // namespace pdm

@@ -253,18 +253,6 @@ class Run {
   double fraction_ = 0.0;                       // the last one reported
 };
 
-ParamSpec spec(std::string name, ParamSpec::Type type, double min, double max, std::string def,
-               std::string help) {
-  ParamSpec s;
-  s.name = std::move(name);
-  s.type = type;
-  s.min = min;
-  s.max = max;
-  s.default_value = std::move(def);
-  s.help = std::move(help);
-  return s;
-}
-
 }  // namespace
 
 PlanResult BeamSearchPlanner::solve(std::shared_ptr<const ReplanningProblem> problem,
@@ -289,7 +277,6 @@ BeamSearchPlanner::Options BeamSearchPlanner::optionsFrom(const PlannerParams& p
 }
 
 PlannerInfo beamSearchPlannerInfo() {
-  using Type = ParamSpec::Type;
   const Options d;
   PlannerInfo info;
   info.name = "beam";
@@ -301,19 +288,19 @@ PlannerInfo beamSearchPlannerInfo() {
       "doubling width. Anytime and deterministic; near-optimal in few legs, optimal only when a pass cut "
       "nothing.";
   info.params = {
-      spec("width", Type::Int, 1, 4096, std::to_string(d.width), "W, the beam width of the first pass"),
-      spec("max_width", Type::Int, 1, 65536, std::to_string(d.max_width),
-           "the widest pass; passes double W until they reach it or a pass cuts nothing"),
-      spec("local_search", Type::Bool, 0, 0, d.local_search ? "true" : "false",
-           "improve the best routes after every pass by insert, replace, or-opt, swap and 2-opt moves"),
-      spec("polish", Type::Int, 0, 100, std::to_string(d.polish),
-           "how many of the best routes (distinct waypoint sets) local search starts from after each pass"),
-      spec("bounds", Type::Bool, 0, 0, d.bounds ? "true" : "false",
-           "order and prune children by the admissible energy and heat bounds; false: fly every child and "
-           "rank by reward plus margin"),
-      spec("margin_weight", Type::Double, 0, 100, "1",
-           "lambda in R + lambda rho m, the margin score that ranks children without bounds and breaks ties "
-           "of equal bounds (0: reward only)"),
+      intParam("width", 1, 4096, std::to_string(d.width), "W, the beam width of the first pass"),
+      intParam("max_width", 1, 65536, std::to_string(d.max_width),
+               "the widest pass; passes double W until they reach it or a pass cuts nothing"),
+      boolParam("local_search", d.local_search,
+                "improve the best routes after every pass by insert, replace, or-opt, swap and 2-opt moves"),
+      intParam("polish", 0, 100, std::to_string(d.polish),
+               "how many of the best routes (distinct waypoint sets) local search starts from after each pass"),
+      boolParam("bounds", d.bounds,
+                "order and prune children by the admissible energy and heat bounds; false: fly every child and "
+                "rank by reward plus margin"),
+      doubleParam("margin_weight", 0, 100, "1",
+                  "lambda in R + lambda rho m, the margin score that ranks children without bounds and breaks "
+                  "ties of equal bounds (0: reward only)"),
   };
   info.anytime = true;
   info.deterministic = true;

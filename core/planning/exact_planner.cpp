@@ -100,14 +100,9 @@ PlannerInfo exactPlannerInfo() {
       "Depth-first branch and bound: one forward leg per child, the return home only when it would beat the "
       "best route so far, and admissible energy and motor-heat bounds that cut branches which cannot. The "
       "certified optimum when it completes, at a fraction of the legs of backtracking; anytime when stopped.";
-  info.params = {{"bound",
-                  ParamSpec::Type::Choice,
-                  0,
-                  0,
-                  "full",
-                  {"full", "none"},
-                  "full: prune with the energy and thermal upper bounds; none: only failed legs and lazy "
-                  "returns (for testing the bounds)"}};
+  info.params = {choiceParam("bound", {"full", "none"},
+                             "full: prune with the energy and thermal upper bounds; none: only failed legs and "
+                             "lazy returns (for testing the bounds)")};
   info.exact = true;
   info.make = [](const PlannerParams& params) {
     return std::make_unique<ExactPlanner>(params.getChoice("bound") == "none" ? ExactPlanner::Bound::None

@@ -268,32 +268,6 @@ class Run {
   std::optional<std::pair<std::vector<int>, Evaluation>> recorded_;
 };
 
-ParamSpec param(std::string name, ParamSpec::Type type, std::string default_value, std::string help) {
-  ParamSpec s;
-  s.name = std::move(name);
-  s.type = type;
-  s.default_value = std::move(default_value);
-  s.help = std::move(help);
-  return s;
-}
-ParamSpec intParam(std::string name, double min, double max, std::string def, std::string help) {
-  ParamSpec s = param(std::move(name), ParamSpec::Type::Int, std::move(def), std::move(help));
-  s.min = min;
-  s.max = max;
-  return s;
-}
-ParamSpec doubleParam(std::string name, std::string def, std::string help) {
-  ParamSpec s = param(std::move(name), ParamSpec::Type::Double, std::move(def), std::move(help));
-  s.max = 1e6;
-  return s;
-}
-// The first choice is the default.
-ParamSpec choiceParam(std::string name, std::vector<std::string> choices, std::string help) {
-  ParamSpec s = param(std::move(name), ParamSpec::Type::Choice, choices.front(), std::move(help));
-  s.choices = std::move(choices);
-  return s;
-}
-
 }  // namespace
 
 PlanResult ParticleFilterPlanner::solve(std::shared_ptr<const ReplanningProblem> problem,
@@ -348,15 +322,15 @@ PlannerInfo particleFilterPlannerInfo() {
           "result", {"best-seen", "literal"},
           "PF3: return the best feasible test path seen, or the highest-weight particle's prefix + home"),
       choiceParam("resample", {"systematic", "multinomial"}, "PF4: resampling scheme"),
-      doubleParam("theta_reward", "1",
+      doubleParam("theta_reward", 0, 1e6, "1",
                   "PF5: weight of R in the score; unset: the scenario's planning objective"),
-      doubleParam("theta_health", "0",
+      doubleParam("theta_health", 0, 1e6, "0",
                   "PF5: weight of -C_h in the score; unset: the scenario's planning objective"),
-      doubleParam("theta_energy", "0",
+      doubleParam("theta_energy", 0, 1e6, "0",
                   "PF5: weight of -C_e in the score; unset: the scenario's planning objective"),
-      param("memoize", ParamSpec::Type::Bool, "true",
-            "integrate identical test paths once per run (calls counts every request, calls_unique the "
-            "distinct ones); false flies every repeat again from the start state"),
+      boolParam("memoize", true,
+                "integrate identical test paths once per run (calls counts every request, calls_unique the "
+                "distinct ones); false flies every repeat again from the start state"),
   };
   info.deterministic = false;  // a stochastic search; reproducible for a given seed
   info.exact = false;

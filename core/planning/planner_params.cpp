@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace pdm {
 namespace {
@@ -23,7 +24,40 @@ std::string formatRange(const ParamSpec& s) {
   return out.str();
 }
 
+ParamSpec makeSpec(std::string name, ParamSpec::Type type, double min, double max, std::string default_value,
+                   std::string help) {
+  ParamSpec s;
+  s.name = std::move(name);
+  s.type = type;
+  s.min = min;
+  s.max = max;
+  s.default_value = std::move(default_value);
+  s.help = std::move(help);
+  return s;
+}
+
 }  // namespace
+
+ParamSpec intParam(std::string name, double min, double max, std::string default_value, std::string help) {
+  return makeSpec(std::move(name), ParamSpec::Type::Int, min, max, std::move(default_value), std::move(help));
+}
+
+ParamSpec doubleParam(std::string name, double min, double max, std::string default_value, std::string help) {
+  return makeSpec(std::move(name), ParamSpec::Type::Double, min, max, std::move(default_value),
+                  std::move(help));
+}
+
+ParamSpec boolParam(std::string name, bool default_value, std::string help) {
+  return makeSpec(std::move(name), ParamSpec::Type::Bool, 0.0, 0.0, default_value ? "true" : "false",
+                  std::move(help));
+}
+
+ParamSpec choiceParam(std::string name, std::vector<std::string> choices, std::string help) {
+  ParamSpec s =
+      makeSpec(std::move(name), ParamSpec::Type::Choice, 0.0, 0.0, choices.front(), std::move(help));
+  s.choices = std::move(choices);
+  return s;
+}
 
 const ParamSpec& PlannerParams::spec(const std::string& name) const {
   for (const ParamSpec& s : specs_)

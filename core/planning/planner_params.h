@@ -21,6 +21,15 @@ struct ParamSpec {
   std::string help;
 };
 
+// Builders for the declarations, so that every planner's table reads alike and sets only what its type uses.
+[[nodiscard]] ParamSpec intParam(std::string name, double min, double max, std::string default_value,
+                                 std::string help);
+[[nodiscard]] ParamSpec doubleParam(std::string name, double min, double max, std::string default_value,
+                                    std::string help);
+[[nodiscard]] ParamSpec boolParam(std::string name, bool default_value, std::string help);
+// The first choice is the default.
+[[nodiscard]] ParamSpec choiceParam(std::string name, std::vector<std::string> choices, std::string help);
+
 class PlannerParams {
  public:
   PlannerParams() = default;

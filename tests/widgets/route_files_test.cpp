@@ -21,25 +21,12 @@
 #include "planner_panel.h"
 #include "route_export_controller.h"
 #include "station_actions.h"
-#include "widget_test_support.h"
+#include "station_test_support.h"
 
 using namespace pdm::station;
 
 class RouteFilesTest : public QObject {
   Q_OBJECT
-
-  QString scenarioPath(const char* name) const { return QStringLiteral(PDM_SOURCE_DIR "/scenarios/") + name; }
-
-  void openAndPlan(MainWindow& w) {
-    QVERIFY(w.files()->openFile(scenarioPath("paper-10wp.json")));
-    w.presenter()->refreshBaselineNow();
-    w.plannerPanel()->setCurrentPlanner("exact");   // the request carries the form of the chosen planner
-    pdm::gui::PlanRequest request = w.plannerPanel()->request();
-    request.time_limit_s = 0;
-    const auto outcome = w.presenter()->planNow(request);
-    QVERIFY(outcome->ok());
-    QVERIFY(outcome->result.has_solution);
-  }
 
   static void writeText(const QString& path, const QByteArray& text) {
     QFile f(path);
@@ -50,7 +37,7 @@ class RouteFilesTest : public QObject {
  private slots:
   void exportWritesTheChosenRouteSoThatCoreReadsItBack() {
     MainWindow w(MainWindow::Options{.interactive = false});
-    openAndPlan(w);
+    pdm::test::openAndPlan(w);
     const std::vector<int> route = w.presenter()->chosenRoute();
     QVERIFY(!route.empty());
     QCOMPARE(route.back(), 1);  // ends at home
@@ -80,7 +67,7 @@ class RouteFilesTest : public QObject {
 
   void exportedCsvCarriesThePredictions() {
     MainWindow w(MainWindow::Options{.interactive = false});
-    openAndPlan(w);
+    pdm::test::openAndPlan(w);
     QTemporaryDir dir;
     const QString path = dir.filePath("chosen.CSV");  // the extension decides, whatever its case
     QVERIFY(w.routeExport()->exportRoute(path).written);
@@ -95,7 +82,7 @@ class RouteFilesTest : public QObject {
 
   void withoutAChosenRouteNothingIsExported() {
     MainWindow w(MainWindow::Options{.interactive = false});
-    QVERIFY(w.files()->openFile(scenarioPath("paper-10wp.json")));
+    QVERIFY(w.files()->openFile(pdm::test::scenarioPath("paper-10wp.json")));
     w.presenter()->refreshBaselineNow();
     QVERIFY(!w.routeExport()->canExport());
     QVERIFY(!w.actions()->export_route->isEnabled());
@@ -108,7 +95,7 @@ class RouteFilesTest : public QObject {
 
   void anExtensionThatNamesNoFormatIsRefused() {
     MainWindow w(MainWindow::Options{.interactive = false});
-    openAndPlan(w);
+    pdm::test::openAndPlan(w);
     QTemporaryDir dir;
     const RouteExportController::Outcome outcome = w.routeExport()->exportRoute(dir.filePath("r.txt"));
     QVERIFY(!outcome.written);
@@ -118,7 +105,7 @@ class RouteFilesTest : public QObject {
 
   void importMakesTheScenarioFromAMissionFile() {
     MainWindow w(MainWindow::Options{.interactive = false});
-    openAndPlan(w);
+    pdm::test::openAndPlan(w);
     const pdm::Scenario original = w.document()->scenario();
     const std::vector<int> route = w.presenter()->chosenRoute();
     QTemporaryDir dir;
@@ -146,7 +133,7 @@ class RouteFilesTest : public QObject {
 
   void aBrokenMissionFileIsRefusedAndTheDocumentStays() {
     MainWindow w(MainWindow::Options{.interactive = false});
-    QVERIFY(w.files()->openFile(scenarioPath("paper-07wp.json")));
+    QVERIFY(w.files()->openFile(pdm::test::scenarioPath("paper-07wp.json")));
     const pdm::Scenario before = w.document()->scenario();
     QTemporaryDir dir;
     const QString bad = dir.filePath("broken.waypoints");
@@ -166,7 +153,7 @@ class RouteFilesTest : public QObject {
 
   void statusBarShowsTheCursorInWgs84AndLocalMetres() {
     MainWindow w(MainWindow::Options{.interactive = false});
-    QVERIFY(w.files()->openFile(scenarioPath("paper-10wp.json")));
+    QVERIFY(w.files()->openFile(pdm::test::scenarioPath("paper-10wp.json")));
     w.presenter()->refreshBaselineNow();
     w.resize(1400, 900);
     w.show();

@@ -25,25 +25,18 @@
 #include "recent_files.h"
 #include "settings_dialog.h"
 #include "station_settings.h"
+#include "station_test_support.h"
 #include "time_series_plot.h"
-#include "widget_test_support.h"
 
 using namespace pdm::station;
 
 class StationTest : public QObject {
   Q_OBJECT
 
-  QString scenarioPath(const char* name) const { return QStringLiteral(PDM_SOURCE_DIR "/scenarios/") + name; }
-
-  void openAndPlan(MainWindow& w) {
-    QVERIFY(w.files()->openFile(scenarioPath("paper-10wp.json")));
-    w.presenter()->refreshBaselineNow();
-    w.plannerPanel()->setCurrentPlanner("exact");   // the request carries the form of the chosen planner
-    pdm::gui::PlanRequest request = w.plannerPanel()->request();
-    request.time_limit_s = 0;
-    const auto outcome = w.presenter()->planNow(request);
-    QVERIFY(outcome->ok());
-    QVERIFY(outcome->result.has_solution);
+  // The shared open-and-plan, then the window shown at a fixed size for the screenshots.
+  void openPlanAndShow(MainWindow& w) {
+    pdm::test::openAndPlan(w);
+    if (QTest::currentTestFailed()) return;
     w.resize(1400, 900);
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w));
@@ -52,7 +45,7 @@ class StationTest : public QObject {
  private slots:
   void mapViewShowsTheChosenRouteInItsColour() {
     MainWindow w(MainWindow::Options{.interactive = false});
-    openAndPlan(w);
+    openPlanAndShow(w);
     w.showTab(MainWindow::kMapTab);
     QCoreApplication::processEvents();
     const QImage image = w.grab().toImage();
@@ -79,7 +72,7 @@ class StationTest : public QObject {
 
   void curvesViewShowsTheMotorLimitLine() {
     MainWindow w(MainWindow::Options{.interactive = false});
-    openAndPlan(w);
+    openPlanAndShow(w);
     w.showTab(MainWindow::kCurvesTab);
     QCoreApplication::processEvents();
     pdm::gui::TimeSeriesPlot* temps = w.curvePanel()->plot(pdm::gui::CurvePanel::kTemperaturePlot);
@@ -95,7 +88,7 @@ class StationTest : public QObject {
 
   void badFileIsRefusedAndTheDocumentStays() {
     MainWindow w(MainWindow::Options{.interactive = false});
-    QVERIFY(w.files()->openFile(scenarioPath("paper-07wp.json")));
+    QVERIFY(w.files()->openFile(pdm::test::scenarioPath("paper-07wp.json")));
     const pdm::Scenario before = w.document()->scenario();
     QTemporaryDir dir;
     const QString bad = dir.filePath("bad.json");
@@ -117,7 +110,7 @@ class StationTest : public QObject {
 
   void saveWritesAFileThatOpensToTheSameMission() {
     MainWindow w(MainWindow::Options{.interactive = false});
-    QVERIFY(w.files()->openFile(scenarioPath("paper-08wp.json")));
+    QVERIFY(w.files()->openFile(pdm::test::scenarioPath("paper-08wp.json")));
     w.edits()->addWaypoint(-800, 2500);
     QVERIFY(w.document()->isModified());
     QVERIFY(w.isWindowModified());
@@ -175,7 +168,7 @@ class StationTest : public QObject {
 
   void runButtonPlansInTheBackgroundAndShowsTheResult() {
     MainWindow w(MainWindow::Options{.interactive = false});
-    QVERIFY(w.files()->openFile(scenarioPath("paper-10wp.json")));
+    QVERIFY(w.files()->openFile(pdm::test::scenarioPath("paper-10wp.json")));
     w.plannerPanel()->setCurrentPlanner("bt-safe");
     w.resize(1400, 900);
     w.show();
@@ -202,7 +195,7 @@ class StationTest : public QObject {
 
   void tableEditGoesThroughTheUndoStack() {
     MainWindow w(MainWindow::Options{.interactive = false});
-    QVERIFY(w.files()->openFile(scenarioPath("paper-10wp.json")));
+    QVERIFY(w.files()->openFile(pdm::test::scenarioPath("paper-10wp.json")));
     QAbstractItemModel* model = w.waypointTable()->model();
     const QModelIndex reward = model->index(3, static_cast<int>(pdm::gui::WaypointField::Reward));
     QVERIFY(model->setData(reward, 90));
@@ -268,7 +261,7 @@ class StationTest : public QObject {
 
   void editingTheMissionMakesThePlanStale() {
     MainWindow w(MainWindow::Options{.interactive = false});
-    openAndPlan(w);
+    openPlanAndShow(w);
     QVERIFY(w.presenter()->outcome());
     QVERIFY(!w.mapView()->scene().chosen_route.empty());
     w.edits()->moveWaypoint(9, 1300, 6000);

@@ -18,6 +18,9 @@
 
 namespace pdm::test {
 
+// A file of the repository's scenarios/ folder, as the station's file dialogs would name it.
+inline QString scenarioPath(const char* name) { return QStringLiteral(PDM_SOURCE_DIR "/scenarios/") + name; }
+
 inline Scenario loadBundled(const char* file) {
   const auto r = loadScenarioFile(std::string(PDM_SOURCE_DIR) + "/scenarios/" + file);
   if (!r.ok()) {
