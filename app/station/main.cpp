@@ -30,6 +30,18 @@ bool hasArgument(int argc, char** argv, std::initializer_list<const char*> names
   return false;
 }
 
+// Bad option values are refused before anything loads, with the option named (exit 2, as pdm does).
+QString argumentProblem(const QCommandLineParser& args) {
+  if (args.positionalArguments().size() > 1) return QStringLiteral("one SCENARIO at most");
+  const QString tab = args.value("tab");
+  if (tab != "map" && tab != "curves") return QStringLiteral("--tab: '%1' is neither map nor curves").arg(tab);
+  const QStringList wh = args.value("size").split('x');
+  bool w_ok = false, h_ok = false;
+  if (wh.size() != 2 || wh[0].toInt(&w_ok) <= 0 || wh[1].toInt(&h_ok) <= 0 || !w_ok || !h_ok)
+    return QStringLiteral("--size: '%1' is not WIDTHxHEIGHT in pixels").arg(args.value("size"));
+  return {};
+}
+
 int runScreenshot(pdm::station::MainWindow& window, const QCommandLineParser& args) {
   using pdm::station::MainWindow;
   const QString tab = args.value("tab");
@@ -49,11 +61,9 @@ int runScreenshot(pdm::station::MainWindow& window, const QCommandLineParser& ar
       return 2;
     }
   }
-  QSize size(1400, 900);
-  if (args.isSet("size")) {
-    const QStringList wh = args.value("size").split('x');
-    if (wh.size() == 2) size = QSize(std::max(1400, wh[0].toInt()), std::max(900, wh[1].toInt()));
-  }
+  // The main window needs 1400x900 to show every dock legibly; smaller requests are raised to it.
+  const QStringList wh = args.value("size").split('x');
+  const QSize size(std::max(1400, wh[0].toInt()), std::max(900, wh[1].toInt()));
   window.resize(size);
   window.showTab(tab == "curves" ? MainWindow::kCurvesTab : MainWindow::kMapTab);
   window.show();
@@ -97,6 +107,10 @@ int main(int argc, char** argv) {
   args.addOption(
       {"tiles", "offline map tiles {z}/{x}/{y}.png for this run (the saved setting stays)", "DIR"});
   args.process(app);
+  if (const QString problem = argumentProblem(args); !problem.isEmpty()) {
+    std::fprintf(stderr, "pdm-station: %s (see --help)\n", qPrintable(problem));
+    return 2;
+  }
 
   pdm::station::MainWindow window(pdm::station::MainWindow::Options{.interactive = !screenshot});
   QObject::connect(window.files(), &pdm::station::FileController::loadFailed, &window,

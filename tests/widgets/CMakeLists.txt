@@ -8,7 +8,9 @@ foreach(source IN LISTS PDM_WIDGET_TEST_SOURCES)
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE pdm_station_lib Qt6::Test)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE PDM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE PDM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             PDM_STATION_BINARY="$<TARGET_FILE:pdm-station>")
+  add_dependencies(${name} pdm-station)
   add_test(NAME widgets.${name} COMMAND ${name})
   set_tests_properties(widgets.${name} PROPERTIES LABELS widgets TIMEOUT 300
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_QUICK_BACKEND=software")
