@@ -50,6 +50,7 @@ MainWindow::MainWindow(const Options& options) : options_(options) {
   presenter_ = std::make_unique<MissionPresenter>(
       &doc_, MissionPresenter::Views{map_, table_model_, faults_, planner_, candidates_, curves_});
   route_export_ = std::make_unique<RouteExportController>(presenter_.get(), this);
+  connect(&doc_, &Document::filePathChanged, route_export_.get(), &RouteExportController::setMissionPath);
   route_export_->setInteractive(options_.interactive);
   buildMenus();
   connectIntents();

@@ -50,7 +50,13 @@ bool RouteExportController::exportChosenRoute() {
     return false;
   }
   QString selected_filter;
-  const QString start = last_directory_.isEmpty() ? QDir::homePath() : last_directory_;
+  // Beside the mission (or where the last export went), named after it, so that routes find their mission.
+  const QFileInfo mission(mission_path_);
+  const QString dir = !last_directory_.isEmpty() ? last_directory_
+                      : mission_path_.isEmpty()  ? QDir::homePath()
+                                                 : mission.absolutePath();
+  const QString base = mission_path_.isEmpty() ? QStringLiteral("route") : mission.completeBaseName() + "-route";
+  const QString start = QDir(dir).filePath(base);   // the chosen file type adds the extension
   QString path =
       QFileDialog::getSaveFileName(dialog_parent_, tr("Export route"), start, fileFilter(), &selected_filter);
   if (path.isEmpty()) return false;

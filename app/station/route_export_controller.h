@@ -27,6 +27,8 @@ class RouteExportController : public QObject {
   RouteExportController(MissionPresenter* presenter, QWidget* dialog_parent, QObject* parent = nullptr);
 
   void setInteractive(bool interactive) { interactive_ = interactive; }
+  // The mission's file: the dialog first proposes "<its name>-route" beside it.
+  void setMissionPath(const QString& path) { mission_path_ = path; }
   [[nodiscard]] bool canExport() const;
   // The QFileDialog filter of every format, one per ";;" entry, .plan first.
   [[nodiscard]] static QString fileFilter();
@@ -45,6 +47,7 @@ class RouteExportController : public QObject {
   QWidget* dialog_parent_;
   bool interactive_ = true;
   QString last_directory_;
+  QString mission_path_;
 };
 
 }  // namespace pdm::station
