@@ -46,7 +46,9 @@ TEST(JsonPrettyWriter, InvalidUtf8IsReplacedNotThrown) {
   j["name"] = std::string("bad \xff byte");
   std::string text;
   EXPECT_NO_THROW(text = prettyJson(j));
-  EXPECT_NO_THROW((void)J::parse(text));
+  J parsed;
+  EXPECT_NO_THROW(parsed = J::parse(text));
+  EXPECT_TRUE(parsed.contains("name"));
 }
 
 TEST(JsonNumber, IntegralValuesAreWrittenAsIntegers) {
