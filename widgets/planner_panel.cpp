@@ -179,6 +179,12 @@ void PlannerPanel::setRunning(bool running) {
   }
 }
 
+void PlannerPanel::clearResult() {
+  for (QLabel* l : {calls_, legs_, elapsed_, best_}) l->setText("-");
+  progress_->setRange(0, 1000);
+  progress_->setValue(0);
+}
+
 void PlannerPanel::showProgress(const pdm::ProgressReport& p) {
   calls_->setText(QLocale().toString(static_cast<qlonglong>(p.calls)));
   legs_->setText(QLocale().toString(static_cast<qlonglong>(p.legs)));

@@ -43,6 +43,8 @@ class PlannerPanel : public QWidget {
   void showProgress(const pdm::ProgressReport& progress);
   void showResult(const pdm::PlanResult& result);
   void showMessage(const QString& text);
+  // Forgets the last run's figures (the mission they were for has changed).
+  void clearResult();
   void requestRun();
 
  signals:

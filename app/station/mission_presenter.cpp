@@ -117,7 +117,10 @@ void MissionPresenter::onDocumentChanged(Document::Change what) {
   if (views_.curves) views_.curves->setMotorTempLimit(s.vehicle.motor_temp_limit_c);
   if (outcome_ || runner_.isRunning()) {
     clearPlan();
-    if (views_.planner) views_.planner->showMessage(tr("The mission changed: run the planner again."));
+    if (views_.planner) {
+      views_.planner->clearResult();
+      views_.planner->showMessage(tr("The mission changed: run the planner again."));
+    }
   }
   updateMap();
   if (what == Document::Change::All && views_.map) views_.map->fitToMission();

@@ -3,6 +3,7 @@
 // on the map, the 70 C line on the temperature plot), a bad file is refused and the document stays, files
 // round-trip, autosave writes a loadable recovery file, settings persist.
 #include <QComboBox>
+#include <QLabel>
 #include <QDoubleSpinBox>
 #include <QPushButton>
 #include <QSettings>
@@ -264,9 +265,12 @@ class StationTest : public QObject {
     openPlanAndShow(w);
     QVERIFY(w.presenter()->outcome());
     QVERIFY(!w.mapView()->scene().chosen_route.empty());
+    auto* best = w.plannerPanel()->findChild<QLabel*>("bestLabel");
+    QVERIFY(best && best->text().contains("377"));
     w.edits()->moveWaypoint(9, 1300, 6000);
     QVERIFY(!w.presenter()->outcome());
     QVERIFY(w.mapView()->scene().chosen_route.empty());
+    QCOMPARE(best->text(), QStringLiteral("-"));   // no stale figures beside the changed mission
     w.document()->undoStack()->undo();
     QCOMPARE(w.mapView()->scene().find(9)->x_m, 1200.0);
   }
