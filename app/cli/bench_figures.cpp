@@ -7,6 +7,7 @@
 #include <QString>
 #include <QVector>
 #include <memory>
+#include <optional>
 
 #include "time_series_plot.h"
 #endif
@@ -16,16 +17,23 @@ namespace pdm::cli {
 #ifdef PDM_HAVE_FIGURES
 namespace {
 
-// The plot widget needs a QApplication; the command line has none, so one is made on the offscreen platform.
-void ensureApplication() {
-  if (QCoreApplication::instance()) return;
-  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-  static int argc = 1;
-  static char name[] = "pdm";
-  static char* argv[] = {name, nullptr};
-  static auto* app = new QApplication(argc, argv);   // lives until exit, as Qt expects
-  (void)app;
-}
+// The plot widget needs a QApplication; the command line has none, so each drawing makes one on the
+// offscreen platform for its own duration. Destroyed before exit, Qt (and fontconfig under it) releases
+// everything, which the leak sanitizer checks.
+class OffscreenApplication {
+ public:
+  OffscreenApplication() {
+    if (QCoreApplication::instance()) return;
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    app_.emplace(argc_, argv_);
+  }
+
+ private:
+  int argc_ = 1;   // QApplication keeps references to these, so they are declared before it
+  char name_[4] = "pdm";
+  char* argv_[2] = {name_, nullptr};
+  std::optional<QApplication> app_;
+};
 
 const QColor kColors[3] = {QColor(31, 119, 180), QColor(44, 160, 44), QColor(255, 127, 14)};
 constexpr int kParticles[3] = {10, 20, 30};
@@ -76,14 +84,14 @@ bool drawAgainstSize(const PaperBenchmark& b, bool calls, const std::string& pat
 bool figuresAvailable() { return true; }
 
 bool drawPaperFigures(const PaperBenchmark& bench, const std::string& dir, std::string* error) {
-  ensureApplication();
+  const OffscreenApplication app;
   return drawAgainstSize(bench, false, dir + "/figure4_reward.png", error) &&
          drawAgainstSize(bench, true, dir + "/figure5_calls.png", error);
 }
 
 bool drawAnytimeFigure(const std::vector<AnytimeCurve>& curves, const std::string& title, const std::string& path,
                        std::string* error) {
-  ensureApplication();
+  const OffscreenApplication app;
   gui::TimeSeriesPlot plot;
   plot.setTitle(QString::fromStdString(title));
   plot.setAxisLabels("legs integrated", "best reward found");
