@@ -7,6 +7,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "io/number_text.h"
 #include "route_palette.h"
 
 namespace pdm::gui {
@@ -14,10 +15,9 @@ namespace {
 
 enum Column { kRoute, kReward, kOutcome, kEnergy, kHealth, kMotorTemp, kDuration, kColumns };
 
+// "4 → 8 → 1"
 QString routeText(const std::vector<int>& route) {
-  QStringList ids;
-  for (int id : route) ids << QString::number(id);
-  return ids.join(QStringLiteral(" → "));
+  return QString::fromStdString(idListText(route, " → "));
 }
 
 QTableWidgetItem* number(double v, int decimals) {

@@ -14,15 +14,15 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include "io/number_text.h"
 #include "planner_param_form.h"
 
 namespace pdm::gui {
 namespace {
 
+// "4 → 8 → 1"
 QString routeText(const std::vector<int>& route) {
-  QStringList ids;
-  for (int id : route) ids << QString::number(id);
-  return ids.join(QStringLiteral(" → "));
+  return QString::fromStdString(idListText(route, " → "));
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "io/number_text.h"
 #include "mission/replanning_problem.h"
 #include "planning/planner_registry.h"
 #include "route_export_argument.h"
@@ -35,12 +36,6 @@ class TerminalProgress : public ProgressSink {
     return true;
   }
 };
-
-std::string joinRoute(const std::vector<int>& r) {
-  std::string s;
-  for (int id : r) s += (s.empty() ? "" : ",") + std::to_string(id);
-  return s;
-}
 
 int run(const PlanArgs& a) {
   const PlannerRegistry registry = makePlannerRegistry();
@@ -115,14 +110,15 @@ int run(const PlanArgs& a) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << name << ": " << planStatusName(r.status);
-    if (r.has_solution) std::cout << ", route " << joinRoute(r.best_route) << ", reward " << r.best_reward;
-    std::cout << "\n  " << r.counters.calls << " simulator calls (" << r.counters.calls_unique << " distinct), "
-              << r.counters.legs << " legs integrated (the calls alone, without caching: "
-              << r.counters.legs_uncached << "), "
+    if (r.has_solution) std::cout << ", route " << idListText(r.best_route) << ", reward " << r.best_reward;
+    std::cout << "\n  " << r.counters.calls << " simulator calls (" << r.counters.calls_unique
+              << " distinct), " << r.counters.legs
+              << " legs integrated (the calls alone, without caching: " << r.counters.legs_uncached << "), "
               << r.wall_s << " s\n";
     if (r.has_solution)
       std::cout << "  at landing: energy index " << r.best.energy_index_end << ", health index "
-                << r.best.health_index_end << ", highest motor temperature " << r.best.max_motor_temp_c << " C\n";
+                << r.best.health_index_end << ", highest motor temperature " << r.best.max_motor_temp_c
+                << " C\n";
   }
   if (export_options && !r.has_solution)
     std::cerr << "pdm plan: --export: no route gets home; nothing written\n";
@@ -136,19 +132,22 @@ int run(const PlanArgs& a) {
 
 void addPlanCommand(CLI::App& app, CommandContext& ctx) {
   auto args = std::make_shared<PlanArgs>();
-  auto* sub = app.add_subcommand("plan",
-                                 "Replan the mission after the fault: the route (ids after the fault, ending at home) "
-                                 "with the highest reward that still gets home. Exit 0 with a route, 1 when no route "
-                                 "gets home, 2 on bad input.");
+  auto* sub = app.add_subcommand(
+      "plan",
+      "Replan the mission after the fault: the route (ids after the fault, ending at home) "
+      "with the highest reward that still gets home. Exit 0 with a route, 1 when no route "
+      "gets home, 2 on bad input.");
   sub->add_option("SCENARIO", args->scenario, "scenario file (pdm-scenario JSON)")->required();
-  sub->add_option("--planner", args->planner, "planner: bt, bt-safe, pf, exact, ... (default: the registry's)");
+  sub->add_option("--planner", args->planner,
+                  "planner: bt, bt-safe, pf, exact, ... (default: the registry's)");
   sub->add_option("--particles", args->particles, "shorthand for --param particles=K (PF)");
   sub->add_option("--iterations", args->iterations, "shorthand for --param iterations=D (PF)");
   sub->add_option("--seed", args->seed, "shorthand for --param seed=S");
   sub->add_option("--param", args->params, "NAME=VALUE for any parameter the planner declares (repeatable)");
   sub->add_option("--max-calls", args->max_calls, "stop after N simulator calls")->check(CLI::PositiveNumber);
   sub->add_option("--max-legs", args->max_legs, "stop after N integrated legs")->check(CLI::PositiveNumber);
-  sub->add_option("--time-limit", args->time_limit_s, "stop after SECONDS of wall time")->check(CLI::PositiveNumber);
+  sub->add_option("--time-limit", args->time_limit_s, "stop after SECONDS of wall time")
+      ->check(CLI::PositiveNumber);
   sub->add_flag("--json", args->json, "print exactly one JSON object on stdout");
   sub->add_option("--export", args->export_path,
                   "write the best route to FILE, the format from its extension (as pdm export does)");

@@ -8,15 +8,7 @@
 #include "io/predicted_route_export.h"
 
 namespace pdm::cli {
-namespace {
-
-std::string joinIds(const std::vector<int>& ids) {
-  std::string s;
-  for (int id : ids) s += (s.empty() ? "" : ",") + std::to_string(id);
-  return s;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::optional<RouteExportOptions> exportOptionsOrReport(const RouteExportRequest& request,
                                                         const char* command) {
@@ -63,11 +55,11 @@ int exportRoute(const ReplanningProblem& problem, const std::vector<int>& route,
     std::vector<int> reached;
     for (std::size_t i = 0; i < route.size(); ++i)
       if (prediction.arrivals[i].t_s) reached.push_back(route[i]);
-    std::cerr << "pdm " << command << ": warning: the simulator predicts route " << joinIds(route)
+    std::cerr << "pdm " << command << ": warning: the simulator predicts route " << idListText(route)
               << " to fail (" << failureReasonName(prediction.outcome.failure)
               << " at t = " << fixedNumber(prediction.outcome.failure_time_s, 1) << " s"
               << (reached.empty() ? std::string(", before its first waypoint")
-                                  : ", after reaching " + joinIds(reached))
+                                  : ", after reaching " + idListText(reached))
               << "); exporting it anyway\n";
   }
   if (!exported.written) {
@@ -75,7 +67,7 @@ int exportRoute(const ReplanningProblem& problem, const std::vector<int>& route,
     return kExitBadInput;
   }
   const std::size_t items = route.size() - 1;
-  report << "wrote " << path << " (" << routeFormatName(options.format) << ": route " << joinIds(route)
+  report << "wrote " << path << " (" << routeFormatName(options.format) << ": route " << idListText(route)
          << ", " << items << (items == 1 ? " waypoint" : " waypoints") << " then "
          << (options.land ? "land at home" : "return to launch") << ")\n";
   return kExitOk;

@@ -7,18 +7,13 @@
 #include <QMessageBox>
 #include <QRegularExpression>
 
+#include "io/number_text.h"
 #include "io/predicted_route_export.h"
 #include "io/route_export.h"
 #include "mission_presenter.h"
 
 namespace pdm::station {
 namespace {
-
-QString joinIds(const std::vector<int>& ids) {
-  QStringList parts;
-  for (int id : ids) parts << QString::number(id);
-  return parts.join(QLatin1Char(','));
-}
 
 QString reasonText(FailureReason reason) {
   const std::string_view name = failureReasonName(reason);
@@ -55,8 +50,9 @@ bool RouteExportController::exportChosenRoute() {
   const QString dir = !last_directory_.isEmpty() ? last_directory_
                       : mission_path_.isEmpty()  ? QDir::homePath()
                                                  : mission.absolutePath();
-  const QString base = mission_path_.isEmpty() ? QStringLiteral("route") : mission.completeBaseName() + "-route";
-  const QString start = QDir(dir).filePath(base);   // the chosen file type adds the extension
+  const QString base =
+      mission_path_.isEmpty() ? QStringLiteral("route") : mission.completeBaseName() + "-route";
+  const QString start = QDir(dir).filePath(base);  // the chosen file type adds the extension
   QString path =
       QFileDialog::getSaveFileName(dialog_parent_, tr("Export route"), start, fileFilter(), &selected_filter);
   if (path.isEmpty()) return false;
@@ -106,13 +102,15 @@ RouteExportController::Outcome RouteExportController::exportRoute(const QString&
   const pdm::RoutePrediction& prediction = exported.prediction;
   outcome.written = true;
   if (!prediction.outcome.ok())
-    outcome.warning = tr("The simulator predicts route %1 to fail (%2 at t = %3 s); it was exported anyway.")
-                          .arg(joinIds(route), reasonText(prediction.outcome.failure),
-                               QString::number(prediction.outcome.failure_time_s, 'f', 1));
+    outcome.warning =
+        tr("The simulator predicts route %1 to fail (%2 at t = %3 s); it was exported anyway.")
+            .arg(QString::fromStdString(idListText(route)), reasonText(prediction.outcome.failure),
+                 QString::number(prediction.outcome.failure_time_s, 'f', 1));
   emit message(outcome.warning.isEmpty()
-                   ? tr("Exported route %1 to %2").arg(joinIds(route), QDir::toNativeSeparators(path))
+                   ? tr("Exported route %1 to %2")
+                         .arg(QString::fromStdString(idListText(route)), QDir::toNativeSeparators(path))
                    : tr("Exported route %1 to %2 (predicted to fail)")
-                         .arg(joinIds(route), QDir::toNativeSeparators(path)));
+                         .arg(QString::fromStdString(idListText(route)), QDir::toNativeSeparators(path)));
   return outcome;
 }
 

@@ -44,12 +44,6 @@ std::string tuple(const GeodeticPoint& g) {
   return fixedNumber(g.lon_deg, 8) + ',' + fixedNumber(g.lat_deg, 8) + ',' + fixedNumber(g.alt_amsl_m, 3);
 }
 
-std::string routeText(const std::vector<int>& route) {
-  std::string s;
-  for (int id : route) s += (s.empty() ? "" : ",") + integerText(id);
-  return s;
-}
-
 }  // namespace
 
 std::string writeKml(const RouteExport& e) {
@@ -60,10 +54,10 @@ std::string writeKml(const RouteExport& e) {
   out += "  <Document>\n";
   out += "    <name>" + xmlEscaped(e.scenario.name.empty() ? "PDM Station route" : e.scenario.name) +
          "</name>\n";
-  out += "    <description>Route " + routeText(e.route) + " after the fault, then " +
+  out += "    <description>Route " + idListText(e.route) + " after the fault, then " +
          (e.options.land ? "land at home" : "return to launch") + "</description>\n";
   out += "    <Placemark>\n";
-  out += "      <name>Route " + routeText(e.route) + "</name>\n";
+  out += "      <name>Route " + idListText(e.route) + "</name>\n";
   out += "      <LineString>\n";
   out += "        <altitudeMode>absolute</altitudeMode>\n";
   out += "        <coordinates>";

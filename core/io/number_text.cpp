@@ -33,4 +33,13 @@ std::string integerText(long long v) {
   return std::string(buf, r.ptr);
 }
 
+std::string idListText(const std::vector<int>& ids, std::string_view separator) {
+  std::string s;
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (i > 0) s += separator;
+    s += integerText(ids[i]);
+  }
+  return s;
+}
+
 }  // namespace pdm

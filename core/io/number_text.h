@@ -3,6 +3,8 @@
 // Number text for the files other programs read (route export, CSV): always '.' as the decimal point and no
 // digit grouping, whatever the C or C++ locale, because std::to_chars ignores both. Stateless, thread-safe.
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace pdm {
 
@@ -13,5 +15,7 @@ std::string shortestNumber(double v);
 std::string fixedNumber(double v, int decimals);
 // Decimal digits of an integer ("12", "-3").
 std::string integerText(long long v);
+// Waypoint ids joined by `separator`: "4,8,1" as --route takes them, or "4 → 8 → 1" for people.
+std::string idListText(const std::vector<int>& ids, std::string_view separator = ",");
 
 }  // namespace pdm

@@ -42,3 +42,13 @@ TEST(NumberText, CommaLocaleChangesNothing) {
 
 }  // namespace
 }  // namespace pdm
+
+namespace pdm {
+
+TEST(NumberText, IdListsJoinWithTheSeparator) {
+  EXPECT_EQ(idListText({4, 8, 1}), "4,8,1");
+  EXPECT_EQ(idListText({4, 8, 1}, " → "), "4 → 8 → 1");
+  EXPECT_EQ(idListText({}), "");
+}
+
+}  // namespace pdm
