@@ -93,7 +93,6 @@ void MissionItemImporter::add(const MissionItemFields& item, const MissionItemSo
   ImportedWaypoint w;
   w.position = frame.toLocal(item.lat_deg, item.lon_deg, alt_amsl_m);
   w.sequence = item.sequence;
-  w.command = item.command;
   w.source = where;
   if (!(std::abs(w.position.x_m) <= kMaxHorizontal_m && std::abs(w.position.y_m) <= kMaxHorizontal_m))
     return issue(source.lat,

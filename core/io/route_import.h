@@ -21,7 +21,6 @@ namespace pdm {
 struct ImportedWaypoint {
   LocalPoint position;  // metres relative to the file's home: x east, y north, z up
   int sequence = 0;     // the item's mission sequence number (home is 0)
-  int command = 0;      // MAV_CMD of the item (16 waypoint, 82 spline waypoint, 17-19 and 31 loiters)
   std::string source;   // "line 4" or "/mission/items/2", for messages
 };
 

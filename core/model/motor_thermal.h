@@ -12,17 +12,17 @@ namespace pdm {
 
 struct MotorThermal {
   double resistance_ohm = 0.03;
-  double thermal_inertia_j_per_k = 3500.0;   // C_t
-  double transfer_w_per_k = 0.35;            // h
-  double ambient_k = 293.15;                 // T_a
-  double reference_speed_mps = 30.0;         // v_c: where h(v) = h
-  double speed_exponent = 0.0;               // n
+  double thermal_inertia_j_per_k = 3500.0;  // C_t
+  double transfer_w_per_k = 0.35;           // h
+  double ambient_k = 293.15;                // T_a
+  double reference_speed_mps = 30.0;        // v_c: where h(v) = h
+  double speed_exponent = 0.0;              // n
 
   // h at airspeed v (the airflow cools the housing; never below a still-air floor of 10 % of h).
   [[nodiscard]] double transferAt(double airspeed_mps) const {
     if (speed_exponent == 0.0) return transfer_w_per_k;
-    return transfer_w_per_k * std::max(0.1, std::pow(std::max(airspeed_mps, 0.0) / reference_speed_mps,
-                                                      speed_exponent));
+    return transfer_w_per_k *
+           std::max(0.1, std::pow(std::max(airspeed_mps, 0.0) / reference_speed_mps, speed_exponent));
   }
 
   // eq 22: h = R I_c^2 / (T_o - T_s).
@@ -31,11 +31,14 @@ struct MotorThermal {
     return resistance_ohm * cruise_current_a * cruise_current_a / (nominal_k - standard_ambient_k);
   }
   [[nodiscard]] double derivative(double temp_k, double current_a) const {
-    return (resistance_ohm * current_a * current_a + transfer_w_per_k * (ambient_k - temp_k)) /
-           thermal_inertia_j_per_k;
+    return derivative(temp_k, current_a, reference_speed_mps);  // h(v_c) = h
   }
   [[nodiscard]] double derivative(double temp_k, double current_a, double airspeed_mps) const {
-    return (resistance_ohm * current_a * current_a + transferAt(airspeed_mps) * (ambient_k - temp_k)) /
+    return derivativeWith(transferAt(airspeed_mps), temp_k, current_a);
+  }
+  // With h(v) already evaluated, so that both motors of one right-hand side share one transferAt().
+  [[nodiscard]] double derivativeWith(double transfer_w_per_k_now, double temp_k, double current_a) const {
+    return (resistance_ohm * current_a * current_a + transfer_w_per_k_now * (ambient_k - temp_k)) /
            thermal_inertia_j_per_k;
   }
   [[nodiscard]] double steadyState(double current_a) const {

@@ -43,15 +43,10 @@ class LegCostBound {
   // The bounds of a profile when `max_voltage_v` bounds the terminal voltage over the leg (a larger value
   // gives a smaller, still valid, heat bound).
   [[nodiscard]] LegCost cost(const LegProfile& profile, double max_voltage_v) const;
-  [[nodiscard]] LegCost between(const Waypoint& from, const Waypoint& to, double max_voltage_v) const {
-    return cost(profileBetween(from, to), max_voltage_v);
-  }
   [[nodiscard]] LegCost fromState(const VehicleState& start, const Waypoint& to, double max_voltage_v) const {
     return cost(profileFromState(start, to), max_voltage_v);
   }
 
-  // The motor whose heat is bounded (the one carrying the largest share of the current after any fault).
-  [[nodiscard]] int monitoredMotor() const { return motor_; }
   // C_t (T_fail - T) of the monitored motor at a state (of the hotter one when both carry the same share).
   [[nodiscard]] double heatCapacity(const VehicleState& s) const;
 

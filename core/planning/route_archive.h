@@ -29,7 +29,6 @@ class RouteArchive {
   const Evaluation* evaluate(const std::vector<int>& route);
   // The forward legs of `prefix` (cached by the evaluator); false when the search must stop.
   bool evaluatePrefix(const std::vector<int>& prefix, Evaluation& out);
-  [[nodiscard]] bool stopped() { return ctx_.shouldStop(); }
 
   // min(E / E_start, H / H_start) of a state: the share of the tighter budget left.
   [[nodiscard]] double margin(const VehicleState& s) const;

@@ -38,7 +38,6 @@ class RouteBounds {
   [[nodiscard]] LegCost firstLeg(const VehicleState& s, int to_id) const;
   // Static leg between waypoints, with the heat bound of the voltage band that covers state `s`.
   [[nodiscard]] LegCost staticLeg(int from_id, int to_id, const VehicleState& s) const;
-  [[nodiscard]] const LegCostBound& legBounds() const { return legs_; }
 
  private:
   struct Weights;  // per-node in/out weights (route_bounds.cpp)

@@ -13,7 +13,8 @@ FlightDynamics::FlightDynamics(const VehicleModel& model)
       motor_limit_k_(model.params().motor_temp_limit_c + kCelsiusToKelvin),
       battery_limit_k_(model.params().battery_temp_limit_c + kCelsiusToKelvin) {}
 
-void FlightDynamics::setSegment(const FlightSegment& segment, const DriveConfig& drive, double segment_start_s) {
+void FlightDynamics::setSegment(const FlightSegment& segment, const DriveConfig& drive,
+                                double segment_start_s) {
   segment_ = segment;
   drive_ = drive;
   segment_start_s_ = segment_start_s;
@@ -34,7 +35,8 @@ double FlightDynamics::thrustAt(double airspeed_mps) const {
   const FlightCondition fc{airspeed_mps, segment_.gamma_rad, segment_.bank_rad, 0.0};
   const AeroForces f = model_.aero().forces(fc, segment_.density_kgpm3, segment_.kinematic_viscosity_m2ps);
   const VehicleParams& p = model_.params();
-  return std::max(0.0, f.drag_n + p.mass_kg * (kGravity_mps2 * std::sin(segment_.gamma_rad) + segment_.accel_mps2));
+  return std::max(
+      0.0, f.drag_n + p.mass_kg * (kGravity_mps2 * std::sin(segment_.gamma_rad) + segment_.accel_mps2));
 }
 
 void FlightDynamics::refreshPower() {
@@ -45,9 +47,9 @@ void FlightDynamics::refreshPower() {
 void FlightDynamics::derivatives(double t, const double* y, double* ydot) {
   const bool accelerating = segment_.kind == SegmentKind::Accelerate;
   const double airspeed = accelerating ? airspeedAt(t) : segment_.start_speed_mps;
-  const double power_w = accelerating
-                             ? model_.propulsion().demand(thrustAt(airspeed), airspeed, drive_).electrical_power_w
-                             : constant_power_w_;
+  const double power_w =
+      accelerating ? model_.propulsion().demand(thrustAt(airspeed), airspeed, drive_).electrical_power_w
+                   : constant_power_w_;
   const BatteryModel& battery = model_.battery();
   const BatteryState bs{y[kQb], y[kQcp], y[kQcs], y[kBatteryTemp]};
   // The voltage collapses near end of discharge; the event stops the flight before it reaches zero.
@@ -60,8 +62,9 @@ void FlightDynamics::derivatives(double t, const double* y, double* ydot) {
   ydot[kQcs] = d.q_cs;
   ydot[kBatteryTemp] = d.temp_k;
   const MotorThermal& thermal = model_.motorThermal();
-  ydot[kMotor1Temp] = thermal.derivative(y[kMotor1Temp], drive_.motor1_share * current, airspeed);
-  ydot[kMotor2Temp] = thermal.derivative(y[kMotor2Temp], drive_.motor2_share * current, airspeed);
+  const double h = thermal.transferAt(airspeed);
+  ydot[kMotor1Temp] = thermal.derivativeWith(h, y[kMotor1Temp], drive_.motor1_share * current);
+  ydot[kMotor2Temp] = thermal.derivativeWith(h, y[kMotor2Temp], drive_.motor2_share * current);
 }
 
 void FlightDynamics::roots(double t, const double* y, double* g) {
@@ -73,7 +76,8 @@ void FlightDynamics::roots(double t, const double* y, double* g) {
   g[kRootCharge] = battery.soc(y[kQb]);
   g[kRootBatteryTemp] = battery_limit_k_ - y[kBatteryTemp];
   // Constant speed on the last straight: the distance flown grows linearly with time.
-  g[kRootTarget] = target_active_ ? target_length_m_ - segment_.start_speed_mps * (t - segment_start_s_) : 1.0;
+  g[kRootTarget] =
+      target_active_ ? target_length_m_ - segment_.start_speed_mps * (t - segment_start_s_) : 1.0;
 }
 
 FlightOutputs FlightDynamics::outputs(double t_s, const double* y) const {
