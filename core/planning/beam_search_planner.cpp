@@ -12,6 +12,7 @@
 #include "planning/route_bounds.h"
 #include "planning/route_local_search.h"
 #include "planning/search_context.h"
+#include "sim/route_hash.h"
 
 namespace pdm {
 namespace {
@@ -31,14 +32,6 @@ struct Node {
   double margin = 0.0;             // at the last waypoint (RouteArchive::margin)
 };
 using NodePtr = std::shared_ptr<const Node>;
-
-struct PrefixHash {
-  std::size_t operator()(const std::vector<int>& p) const noexcept {
-    std::size_t h = 1469598103934665603ull;  // FNV-1a over the ids
-    for (int id : p) h = (h ^ static_cast<std::size_t>(id)) * 1099511628211ull;
-    return h;
-  }
-};
 
 class Run {
  public:
@@ -245,7 +238,7 @@ class Run {
   RouteArchive archive_;
   FlightTimeEstimate times_;
   RouteLocalSearch local_;
-  std::unordered_map<std::vector<int>, NodePtr, PrefixHash> nodes_by_prefix_;
+  std::unordered_map<std::vector<int>, NodePtr, RouteHash> nodes_by_prefix_;
   long nodes_ = 0;
   bool stopped_ = false;
   bool proven_ = false;
@@ -293,14 +286,17 @@ PlannerInfo beamSearchPlannerInfo() {
                "the widest pass; passes double W until they reach it or a pass cuts nothing"),
       boolParam("local_search", d.local_search,
                 "improve the best routes after every pass by insert, replace, or-opt, swap and 2-opt moves"),
-      intParam("polish", 0, 100, std::to_string(d.polish),
-               "how many of the best routes (distinct waypoint sets) local search starts from after each pass"),
-      boolParam("bounds", d.bounds,
-                "order and prune children by the admissible energy and heat bounds; false: fly every child and "
-                "rank by reward plus margin"),
-      doubleParam("margin_weight", 0, 100, "1",
-                  "lambda in R + lambda rho m, the margin score that ranks children without bounds and breaks "
-                  "ties of equal bounds (0: reward only)"),
+      intParam(
+          "polish", 0, 100, std::to_string(d.polish),
+          "how many of the best routes (distinct waypoint sets) local search starts from after each pass"),
+      boolParam(
+          "bounds", d.bounds,
+          "order and prune children by the admissible energy and heat bounds; false: fly every child and "
+          "rank by reward plus margin"),
+      doubleParam(
+          "margin_weight", 0, 100, "1",
+          "lambda in R + lambda rho m, the margin score that ranks children without bounds and breaks "
+          "ties of equal bounds (0: reward only)"),
   };
   info.anytime = true;
   info.deterministic = true;

@@ -13,12 +13,6 @@ constexpr double kMinIndex = 1e-6;
 
 }  // namespace
 
-std::size_t RouteArchive::RouteHash::operator()(const std::vector<int>& r) const noexcept {
-  std::size_t h = 1469598103934665603ull;  // FNV-1a over the ids
-  for (int id : r) h = (h ^ static_cast<std::size_t>(id)) * 1099511628211ull;
-  return h;
-}
-
 RouteArchive::RouteArchive(SearchContext& ctx)
     : ctx_(ctx),
       start_energy_index_(std::max(kMinIndex, energyIndex(*ctx.problem().model, ctx.problem().start))),

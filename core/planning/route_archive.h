@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "planning/search_context.h"
+#include "sim/route_hash.h"
 
 namespace pdm {
 
@@ -42,10 +43,6 @@ class RouteArchive {
   bool markPolished(const std::vector<int>& route) { return polished_.insert(route).second; }
 
  private:
-  struct RouteHash {
-    std::size_t operator()(const std::vector<int>& r) const noexcept;
-  };
-
   SearchContext& ctx_;
   double start_energy_index_;
   double start_health_index_;

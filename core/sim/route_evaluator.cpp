@@ -30,12 +30,6 @@ class RouteEvaluator::SimulatorLease {
   std::unique_ptr<Simulator> sim_;
 };
 
-std::size_t RouteEvaluator::PathHash::operator()(const std::vector<int>& p) const noexcept {
-  std::size_t h = 1469598103934665603ull;
-  for (int id : p) h = (h ^ static_cast<std::size_t>(id)) * 1099511628211ull;
-  return h;
-}
-
 RouteEvaluator::RouteEvaluator(std::shared_ptr<const ReplanningProblem> problem) : problem_(std::move(problem)) {
   auto root = std::make_shared<Node>();
   root->state = std::make_shared<const VehicleState>(problem_->start);

@@ -15,15 +15,16 @@
 
 #include "mission/replanning_problem.h"
 #include "sim/failure_reason.h"
+#include "sim/route_hash.h"
 #include "sim/vehicle_state.h"
 
 namespace pdm {
 
 struct EvaluationCounters {
-  long calls = 0;            // every evaluation asked for (the paper's n)
-  long calls_unique = 0;     // distinct paths among them
-  long legs = 0;             // legs actually integrated
-  long legs_uncached = 0;    // legs a simulator without caching would integrate for the same calls
+  long calls = 0;          // every evaluation asked for (the paper's n)
+  long calls_unique = 0;   // distinct paths among them
+  long legs = 0;           // legs actually integrated
+  long legs_uncached = 0;  // legs a simulator without caching would integrate for the same calls
   long integrator_steps = 0;
 };
 
@@ -31,9 +32,9 @@ struct Evaluation {
   bool feasible = false;
   FailureReason failure = FailureReason::None;
   double failure_time_s = 0.0;
-  double reward = 0.0;            // R over the whole mission (feasible), or collected before the failure
-  double energy_cost = 0.0;       // C_e: drop of the energy index from the start state
-  double health_cost = 0.0;       // C_h: drop of the health index
+  double reward = 0.0;       // R over the whole mission (feasible), or collected before the failure
+  double energy_cost = 0.0;  // C_e: drop of the energy index from the start state
+  double health_cost = 0.0;  // C_h: drop of the health index
   double energy_index_end = 0.0;
   double health_index_end = 0.0;
   std::shared_ptr<const VehicleState> end;
@@ -61,9 +62,6 @@ class RouteEvaluator {
     double failure_time_s = 0.0;
     std::shared_ptr<const VehicleState> state;
   };
-  struct PathHash {
-    std::size_t operator()(const std::vector<int>& p) const noexcept;
-  };
   class SimulatorLease;
 
   std::shared_ptr<const Node> nodeFor(const std::vector<int>& path);
@@ -75,8 +73,8 @@ class RouteEvaluator {
   double start_health_index_ = 0.0;
 
   mutable std::mutex mutex_;
-  std::unordered_map<std::vector<int>, std::shared_ptr<const Node>, PathHash> cache_;
-  std::unordered_set<std::vector<int>, PathHash> evaluated_;
+  std::unordered_map<std::vector<int>, std::shared_ptr<const Node>, RouteHash> cache_;
+  std::unordered_set<std::vector<int>, RouteHash> evaluated_;
   std::vector<std::unique_ptr<Simulator>> idle_simulators_;
   EvaluationCounters counters_;
 };
