@@ -7,6 +7,7 @@
 
 #include "planning/route_bounds.h"
 #include "planning/search_context.h"
+#include "planning/unvisited_candidates.h"
 
 namespace pdm {
 namespace {
@@ -35,9 +36,7 @@ class Search {
     ctx_.reportProgress(nodes_, fraction);
     if (ctx_.shouldStop()) return false;
 
-    std::vector<int> open;
-    for (int id : candidates_)
-      if (std::find(prefix.begin(), prefix.end(), id) == prefix.end()) open.push_back(id);
+    const std::vector<int> open = unvisitedCandidates(candidates_, prefix);
     RouteBounds::NodeBounds nb;
     if (bounds_) nb = bounds_->evaluate(*state, open);
 
@@ -100,9 +99,10 @@ PlannerInfo exactPlannerInfo() {
       "Depth-first branch and bound: one forward leg per child, the return home only when it would beat the "
       "best route so far, and admissible energy and motor-heat bounds that cut branches which cannot. The "
       "certified optimum when it completes, at a fraction of the legs of backtracking; anytime when stopped.";
-  info.params = {choiceParam("bound", {"full", "none"},
-                             "full: prune with the energy and thermal upper bounds; none: only failed legs and "
-                             "lazy returns (for testing the bounds)")};
+  info.params = {
+      choiceParam("bound", {"full", "none"},
+                  "full: prune with the energy and thermal upper bounds; none: only failed legs and "
+                  "lazy returns (for testing the bounds)")};
   info.exact = true;
   info.make = [](const PlannerParams& params) {
     return std::make_unique<ExactPlanner>(params.getChoice("bound") == "none" ? ExactPlanner::Bound::None

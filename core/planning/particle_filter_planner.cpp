@@ -12,6 +12,7 @@
 
 #include "mission/seeded_random.h"
 #include "planning/search_context.h"
+#include "planning/unvisited_candidates.h"
 
 namespace pdm {
 namespace {
@@ -126,9 +127,7 @@ class Run {
 
   Rollout rollout(const std::vector<int>& prefix, long iteration, std::size_t k) {
     SeededRandom rng = streamFor(options_.seed, static_cast<std::uint64_t>(iteration), k);
-    std::vector<int> tau;
-    for (int id : candidates_)
-      if (std::find(prefix.begin(), prefix.end(), id) == prefix.end()) tau.push_back(id);
+    std::vector<int> tau = unvisitedCandidates(candidates_, prefix);
     shuffle(tau, rng);
 
     Rollout out;

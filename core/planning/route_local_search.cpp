@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "planning/route_local_search.h"
+#include "planning/unvisited_candidates.h"
 
 #include <algorithm>
 
@@ -29,9 +30,7 @@ double RouteLocalSearch::reward(int id) const {
 }
 
 std::vector<int> RouteLocalSearch::unvisited(const std::vector<int>& body) const {
-  std::vector<int> open;
-  for (int id : problem_.candidates)
-    if (std::find(body.begin(), body.end(), id) == body.end()) open.push_back(id);
+  std::vector<int> open = unvisitedCandidates(problem_.candidates, body);
   std::stable_sort(open.begin(), open.end(), [&](int a, int b) { return reward(a) > reward(b); });
   return open;
 }
@@ -145,7 +144,7 @@ bool RouteLocalSearch::replaceMove(Current& cur) {
   for (const Swap& s : swaps) {
     std::vector<int> reduced = cur.body;
     reduced.erase(reduced.begin() + static_cast<long>(s.pos));
-    const double saved_s = times_.routeTime(cur.body) - times_.routeTime(reduced);
+    const double saved_s = cur.time_s - times_.routeTime(reduced);  // cur.time_s = routeTime(cur.body)
     for (const auto& [pos, extra_s] : insertionPlaces(reduced, s.u)) {
       if (!affordable(cur, extra_s - saved_s)) continue;
       std::vector<int> body = reduced;

@@ -5,22 +5,21 @@
 #include <filesystem>
 #include <string>
 
+#include "cli_temp_dir.h"
 #include "run_pdm.h"
 
 namespace pdm {
 namespace {
 
+using test::CliTempDir;
 using test::readWholeFile;
 using test::runPdm;
-
-std::filesystem::path tempFile(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("pdm_generate_" + std::to_string(::getpid()) + "_" + name);
-}
 
 }  // namespace
 
 TEST(GenerateCli, WritesAValidScenarioAndTheSameFileForTheSameSeed) {
-  const auto a = tempFile("a.json"), b = tempFile("b.json");
+  CliTempDir dir("generate");
+  const auto a = dir / "a.json", b = dir / "b.json";
   const auto r = runPdm("generate --waypoints 12 --seed 5 -o \"" + a.string() + "\"");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_EQ(runPdm("generate --waypoints 12 --seed 5 -o \"" + b.string() + "\"").exit_code, 0);
@@ -31,12 +30,11 @@ TEST(GenerateCli, WritesAValidScenarioAndTheSameFileForTheSameSeed) {
   EXPECT_NE(readWholeFile(a).find("pdm generate --waypoints 12 --seed 5"), std::string::npos);
   ASSERT_EQ(runPdm("generate --waypoints 12 --seed 6 -o \"" + b.string() + "\"").exit_code, 0);
   EXPECT_NE(readWholeFile(a), readWholeFile(b));
-  std::filesystem::remove(a);
-  std::filesystem::remove(b);
 }
 
 TEST(GenerateCli, BadInputExitsTwoAndWritesNothing) {
-  const auto out = tempFile("bad.json");
+  CliTempDir dir("generate_bad");
+  const auto out = dir / "bad.json";
   for (const char* args : {"--waypoints 1 --seed 1", "--waypoints 201 --seed 1", "--waypoints x --seed 1",
                            "--waypoints 10 --seed -3", "--waypoints 10 --seed 1.5", "--seed 1"}) {
     const auto r = runPdm(std::string("generate ") + args + " -o \"" + out.string() + "\"");
