@@ -235,7 +235,6 @@ void PlannerPanel::onPlannerChosen(int index) {
   planner_->setToolTip(e.description);
   form_->setSpecs(e.params);
   form_->setVisible(!e.params.empty());
-  emit plannerChanged(e.name);
 }
 
 }  // namespace pdm::gui

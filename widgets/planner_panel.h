@@ -50,7 +50,6 @@ class PlannerPanel : public QWidget {
  signals:
   void runRequested(const pdm::gui::PlanRequest& request);
   void cancelRequested();
-  void plannerChanged(const QString& name);
 
  private:
   void onPlannerChosen(int index);

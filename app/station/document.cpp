@@ -34,12 +34,6 @@ void Document::markSaved() {
   setDirty(false);
 }
 
-int Document::nextWaypointId() const {
-  int id = 1;
-  for (const Waypoint& w : scenario_.waypoints) id = std::max(id, w.id + 1);
-  return id;
-}
-
 void Document::setWaypoint(const Waypoint& w) {
   for (Waypoint& existing : scenario_.waypoints)
     if (existing.id == w.id) existing = w;

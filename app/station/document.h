@@ -33,7 +33,6 @@ class Document : public QObject {
   void markSaved();
 
   // Mutators for undo commands. Waypoints are addressed by id, faults by index.
-  [[nodiscard]] int nextWaypointId() const;
   void setWaypoint(const Waypoint& w);  // replaces the waypoint with w.id
   void insertWaypoint(std::size_t index, const Waypoint& w);
   void removeWaypoint(int id);

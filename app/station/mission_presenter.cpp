@@ -153,7 +153,6 @@ void MissionPresenter::showBaseline(std::shared_ptr<const MissionBaseline> basel
     views_.candidates->selectRows({gui::kInitialRouteRow});
   }
   updateMap();
-  emit baselineUpdated();
 }
 
 void MissionPresenter::applyOutcome(PlanOutcomePtr outcome) {

@@ -48,7 +48,6 @@ class MissionPresenter : public QObject {
   void setCurveDt(double dt_s);
   [[nodiscard]] PlannerRunner* runner() { return &runner_; }
   [[nodiscard]] PlanOutcomePtr outcome() const { return outcome_; }
-  [[nodiscard]] std::shared_ptr<const MissionBaseline> baseline() const { return baseline_; }
 
   // Starts a run on the planner thread.
   bool runPlan(const gui::PlanRequest& request);
@@ -65,7 +64,6 @@ class MissionPresenter : public QObject {
 
  signals:
   void statusMessage(const QString& text);
-  void baselineUpdated();
   void planFinished();
   void chosenRouteChanged();  // chosenRoute() may differ
 
