@@ -7,7 +7,9 @@
 #include <numbers>
 
 #include "model/atmosphere.h"
+#include "sim/last_straight.h"
 #include "sim/segment_kinematics.h"
+#include "sim/segment_power.h"
 
 namespace pdm {
 namespace {
@@ -210,7 +212,6 @@ LegProfile LegCostBound::profileBetween(const Waypoint& from, const Waypoint& to
 }
 
 LegProfile LegCostBound::profileFromState(const VehicleState& start, const Waypoint& to) const {
-  const VehicleParams& p = problem_->model->params();
   const LegPlan plan = planner_.plan(start, to);
   LegProfile profile;
   if (!plan.ok()) {
@@ -222,11 +223,7 @@ LegProfile LegCostBound::profileFromState(const VehicleState& start, const Waypo
   drive.efficiency = eta_m_;
   // Constant-power segments, flown exactly as planned: their energy is the power times the duration.
   auto addExact = [&](const FlightSegment& seg) {
-    const FlightCondition fc{seg.start_speed_mps, seg.gamma_rad, seg.bank_rad, 0.0};
-    const AeroForces f = problem_->model->aero().forces(fc, seg.density_kgpm3, seg.kinematic_viscosity_m2ps);
-    const double thrust = std::max(0.0, f.drag_n + p.mass_kg * kGravity_mps2 * std::sin(seg.gamma_rad));
-    const double power =
-        problem_->model->propulsion().demand(thrust, seg.start_speed_mps, drive).electrical_power_w;
+    const double power = segmentPower(*problem_->model, seg, seg.start_speed_mps, drive);
     profile.energy_j += power * seg.duration_s;
     profile.powers.push_back({seg.duration_s, power});
   };
@@ -236,15 +233,9 @@ LegProfile LegCostBound::profileFromState(const VehicleState& start, const Waypo
       addSpeedChange(seg.start_speed_mps, seg.start_speed_mps + seg.accel_mps2 * seg.duration_s, k.z_m, k.z_m,
                      profile);
     } else if (seg.ends_at_target) {
-      // The simulator re-aims the last straight from where the turn really ended (the same closed-form
-      // kinematics as here) and flies it at the angle that meets the target.
-      const double len = std::hypot(to.x_m - k.x_m, to.y_m - k.y_m);
-      if (len > 1.0) {
-        FlightSegment last = seg;
-        last.gamma_rad = std::atan((to.z_m - k.z_m) / len);
-        last.duration_s = std::hypot(len, to.z_m - k.z_m) / seg.start_speed_mps;
-        addExact(last);
-      }
+      // Re-aimed from where the turn really ended (the same closed-form kinematics as the simulator's).
+      const AimedStraight last = aimLastStraight(seg, k, to);
+      if (last.aimed()) addExact(last.segment);
     } else {
       addExact(seg);
     }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "model/atmosphere.h"
+#include "sim/segment_power.h"
 
 namespace pdm {
 
@@ -32,24 +33,17 @@ void FlightDynamics::setTarget(bool active, double length_m) {
 }
 
 double FlightDynamics::thrustAt(double airspeed_mps) const {
-  const FlightCondition fc{airspeed_mps, segment_.gamma_rad, segment_.bank_rad, 0.0};
-  const AeroForces f = model_.aero().forces(fc, segment_.density_kgpm3, segment_.kinematic_viscosity_m2ps);
-  const VehicleParams& p = model_.params();
-  return std::max(
-      0.0, f.drag_n + p.mass_kg * (kGravity_mps2 * std::sin(segment_.gamma_rad) + segment_.accel_mps2));
+  return segmentThrust(model_, segment_, airspeed_mps);
 }
 
 void FlightDynamics::refreshPower() {
-  const double v = segment_.start_speed_mps;
-  constant_power_w_ = model_.propulsion().demand(thrustAt(v), v, drive_).electrical_power_w;
+  constant_power_w_ = segmentPower(model_, segment_, segment_.start_speed_mps, drive_);
 }
 
 void FlightDynamics::derivatives(double t, const double* y, double* ydot) {
   const bool accelerating = segment_.kind == SegmentKind::Accelerate;
   const double airspeed = accelerating ? airspeedAt(t) : segment_.start_speed_mps;
-  const double power_w =
-      accelerating ? model_.propulsion().demand(thrustAt(airspeed), airspeed, drive_).electrical_power_w
-                   : constant_power_w_;
+  const double power_w = accelerating ? segmentPower(model_, segment_, airspeed, drive_) : constant_power_w_;
   const BatteryModel& battery = model_.battery();
   const BatteryState bs{y[kQb], y[kQcp], y[kQcs], y[kBatteryTemp]};
   // The voltage collapses near end of discharge; the event stops the flight before it reaches zero.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sim/simulator.h"
 
+#include "sim/last_straight.h"
 #include "sim/state_indices.h"
 
 #include <algorithm>
@@ -130,18 +131,11 @@ LegOutcome Simulator::fly(const VehicleState& start, const Waypoint& target, dou
     bool watch_target = false;
     double target_length_m = 0.0;
     if (seg.ends_at_target) {
-      // Aim the last straight from where the turn really ended (rounding never makes it miss).
-      const double dx = target.x_m - s.x_m, dy = target.y_m - s.y_m;
-      const double len = std::hypot(dx, dy);
-      if (len > 1.0) {
-        s.heading_rad = std::atan2(dy, dx);
-        seg.gamma_rad = std::atan((target.z_m - s.z_m) / len);
-        target_length_m = len / std::cos(seg.gamma_rad);
-        seg.duration_s = target_length_m / seg.start_speed_mps;
-        watch_target = true;
-      } else {
-        seg.duration_s = 0.0;
-      }
+      const AimedStraight aim = aimLastStraight(seg, s.kinematics(), target);
+      seg = aim.segment;
+      s.heading_rad = aim.heading_rad;
+      target_length_m = aim.length_m;
+      watch_target = aim.aimed();
     }
     const auto y = s.toArray();
     const Kinematics k0 = s.kinematics();
