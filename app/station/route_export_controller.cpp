@@ -9,7 +9,6 @@
 
 #include "io/number_text.h"
 #include "io/predicted_route_export.h"
-#include "io/route_export.h"
 #include "mission_presenter.h"
 
 namespace pdm::station {
@@ -93,6 +92,8 @@ RouteExportController::Outcome RouteExportController::exportRoute(const QString&
   // fault, for the CSV's arrival columns.
   RouteExportOptions options;
   options.format = *format;
+  options.land = land_;
+  options.firmware = firmware_;
   const PredictedRouteExport exported = exportPredictedRoute(*problem, route, options, path.toStdString());
   if (!exported.written) {
     outcome.error = QString::fromStdString(exported.error);

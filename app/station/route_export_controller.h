@@ -8,6 +8,8 @@
 #include <QObject>
 #include <QString>
 
+#include "io/route_export.h"
+
 class QWidget;
 
 namespace pdm::station {
@@ -29,6 +31,11 @@ class RouteExportController : public QObject {
   void setInteractive(bool interactive) { interactive_ = interactive; }
   // The mission's file: the dialog first proposes "<its name>-route" beside it.
   void setMissionPath(const QString& path) { mission_path_ = path; }
+  // How exported .plan / .waypoints missions end (return-to-launch or land) and which autopilot they name.
+  void setMissionEnd(bool land, Firmware firmware) {
+    land_ = land;
+    firmware_ = firmware;
+  }
   [[nodiscard]] bool canExport() const;
   // The QFileDialog filter of every format, one per ";;" entry, .plan first.
   [[nodiscard]] static QString fileFilter();
@@ -48,6 +55,8 @@ class RouteExportController : public QObject {
   bool interactive_ = true;
   QString last_directory_;
   QString mission_path_;
+  bool land_ = false;
+  Firmware firmware_ = Firmware::ArduPilot;
 };
 
 }  // namespace pdm::station

@@ -64,12 +64,27 @@ SettingsDialog::SettingsDialog(const StationSettings& settings, const QStringLis
   tiles_row->addWidget(tiles_, 1);
   tiles_row->addWidget(browse);
 
+  mission_end_ = new QComboBox(this);
+  mission_end_->setObjectName("exportMissionEnd");
+  mission_end_->addItem(tr("Return to launch"), false);
+  mission_end_->addItem(tr("Land at home"), true);
+  mission_end_->setCurrentIndex(settings.export_land ? 1 : 0);
+  mission_end_->setToolTip(tr("Last item of an exported .plan or .waypoints mission"));
+  firmware_ = new QComboBox(this);
+  firmware_->setObjectName("exportFirmware");
+  firmware_->addItem(tr("ArduPilot"), QStringLiteral("ardupilot"));
+  firmware_->addItem(tr("PX4"), QStringLiteral("px4"));
+  firmware_->setCurrentIndex(std::max(0, firmware_->findData(settings.export_firmware)));
+  firmware_->setToolTip(tr("Autopilot named in an exported QGroundControl .plan"));
+
   auto* form = new QFormLayout;
   form->addRow(tr("Default planner"), planner_);
   form->addRow(tr("Curve sample interval"), dt_);
   form->addRow(tr("Display units"), units_);
   form->addRow(tr("Autosave every"), autosave_);
   form->addRow(tr("Offline map tiles"), tiles_row);
+  form->addRow(tr("Exported missions end with"), mission_end_);
+  form->addRow(tr("Autopilot"), firmware_);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
   connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -85,6 +100,8 @@ StationSettings SettingsDialog::settings() const {
   s.units = gui::DisplayUnits::fromKey(units_->currentData().toString());
   s.autosave_interval_s = autosave_->value();
   s.tile_directory = tiles_->text().trimmed();
+  s.export_land = mission_end_->currentData().toBool();
+  s.export_firmware = firmware_->currentData().toString();
   return s;
 }
 

@@ -29,6 +29,8 @@ class SettingsDialog : public QDialog {
   QComboBox* units_;
   QSpinBox* autosave_;
   QLineEdit* tiles_;
+  QComboBox* mission_end_;
+  QComboBox* firmware_;
 };
 
 }  // namespace pdm::station

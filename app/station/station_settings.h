@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The user's preferences, persisted with QSettings: default planner, output interval of the predicted
-// curves, display units, autosave interval, the offline map's tile folder. A plain value with load/save; GUI thread.
+// curves, display units, autosave interval, the offline map's tile folder, how exported missions end. A plain
+// value with load/save; GUI thread.
 #include <QString>
 
 #include "display_units.h"
@@ -18,6 +19,10 @@ struct StationSettings {
   gui::DisplayUnits units;
   int autosave_interval_s = 60;  // 0: no autosave
   QString tile_directory;        // slippy tiles {z}/{x}/{y}.png under the map; empty: the metric grid only
+  // Exported .plan / .waypoints missions: land at home instead of return-to-launch, for this autopilot
+  // ("ardupilot" or "px4"), as `pdm export --land --firmware` does.
+  bool export_land = false;
+  QString export_firmware = QStringLiteral("ardupilot");
 
   static StationSettings load(QSettings& settings);
   void save(QSettings& settings) const;

@@ -3,9 +3,14 @@
 // candidate route in the format of the file's extension and core's importer reads it back; without a chosen
 // route nothing is written and the action is disabled; File > Import mission makes the document's scenario
 // from a .plan / .waypoints file, and a broken file is refused with its problems while the document stays.
+// Exported missions end as the settings say (return-to-launch or land, ArduPilot or PX4).
 // The status bar shows the cursor in WGS84 as well as in local metres.
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -20,7 +25,9 @@
 #include "plan_request.h"
 #include "planner_panel.h"
 #include "route_export_controller.h"
+#include "settings_dialog.h"
 #include "station_actions.h"
+#include "station_settings.h"
 #include "station_test_support.h"
 
 using namespace pdm::station;
@@ -78,6 +85,52 @@ class RouteFilesTest : public QObject {
     QCOMPARE(lines.size(), static_cast<qsizetype>(w.presenter()->chosenRoute().size()) + 1);
     // A feasible chosen route: every row has an arrival time, SoC and motor temperature.
     for (int i = 1; i < lines.size(); ++i) QVERIFY2(!lines[i].endsWith(','), qPrintable(lines[i]));
+  }
+
+  // Settings > "Exported missions end with" / "Autopilot": the .plan names PX4 and ends with a land item at
+  // home, the .waypoints ends with NAV_LAND; the defaults end with return-to-launch for ArduPilot.
+  void exportFollowsTheMissionEndSettings() {
+    MainWindow w(MainWindow::Options{.interactive = false});
+    pdm::test::openAndPlan(w);
+    QTemporaryDir dir;
+    auto lastPlanItem = [&](const QString& path) {
+      QFile f(path);
+      if (!f.open(QIODevice::ReadOnly)) return QJsonObject{};
+      const QJsonObject mission = QJsonDocument::fromJson(f.readAll()).object()["mission"].toObject();
+      return QJsonObject{{"firmwareType", mission["firmwareType"]},
+                         {"command", mission["items"].toArray().last().toObject()["command"]}};
+    };
+    auto lastWaypointsCommand = [&](const QString& path) {
+      QFile f(path);
+      if (!f.open(QIODevice::ReadOnly)) return -1;
+      const QStringList lines = QString::fromUtf8(f.readAll()).split('\n', Qt::SkipEmptyParts);
+      return lines.last().split('\t').value(3).toInt();
+    };
+    constexpr int kRtl = 20, kLand = 21, kArduPilot = 3, kPx4 = 12;
+    QVERIFY(w.routeExport()->exportRoute(dir.filePath("default.plan")).written);
+    QVERIFY(w.routeExport()->exportRoute(dir.filePath("default.waypoints")).written);
+    QCOMPARE(lastPlanItem(dir.filePath("default.plan"))["command"].toInt(), kRtl);
+    QCOMPARE(lastPlanItem(dir.filePath("default.plan"))["firmwareType"].toInt(), kArduPilot);
+    QCOMPARE(lastWaypointsCommand(dir.filePath("default.waypoints")), kRtl);
+
+    StationSettings edited;
+    edited.export_land = true;
+    edited.export_firmware = "px4";
+    SettingsDialog dialog(edited, {"beam"});
+    QCOMPARE(dialog.settings(), edited);  // the dialog shows and returns them
+    w.routeExport()->setMissionEnd(true, pdm::Firmware::Px4);
+    QVERIFY(w.routeExport()->exportRoute(dir.filePath("land.plan")).written);
+    QVERIFY(w.routeExport()->exportRoute(dir.filePath("land.waypoints")).written);
+    QCOMPARE(lastPlanItem(dir.filePath("land.plan"))["command"].toInt(), kLand);
+    QCOMPARE(lastPlanItem(dir.filePath("land.plan"))["firmwareType"].toInt(), kPx4);
+    QCOMPARE(lastWaypointsCommand(dir.filePath("land.waypoints")), kLand);
+
+    // Persisted, and a hand-edited unknown autopilot falls back to ArduPilot.
+    QSettings store(dir.filePath("s.ini"), QSettings::IniFormat);
+    edited.save(store);
+    QCOMPARE(StationSettings::load(store), edited);
+    store.setValue("export/firmware", "betaflight");
+    QCOMPARE(StationSettings::load(store).export_firmware, QStringLiteral("ardupilot"));
   }
 
   void withoutAChosenRouteNothingIsExported() {
