@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "label_placer.h"
+
 namespace pdm::gui {
 namespace {
 
@@ -138,8 +140,10 @@ void MapPainter::drawWaypoints(QPainter& p, const MapScene& scene, const MapTran
   label_font.setPointSizeF(7.5);
   label_font.setBold(false);
   const double r = kWaypointRadiusPx;
+  QVector<QRectF> markers;
   for (const Waypoint& w : scene.waypoints) {
     const QPointF c = t.toScreen({w.x_m, w.y_m});
+    markers.push_back(QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r));
     const bool visited = std::find(scene.visited.begin(), scene.visited.end(), w.id) != scene.visited.end();
     const QColor fill = w.id == 1 ? QColor(60, 60, 60) : (visited ? kVisitedWaypoint : kWaypoint);
     if (w.id == o.selected_id) {
@@ -153,17 +157,26 @@ void MapPainter::drawWaypoints(QPainter& p, const MapScene& scene, const MapTran
     p.setFont(id_font);
     p.setPen(Qt::white);
     p.drawText(QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r), Qt::AlignCenter, QString::number(w.id));
+  }
 
+  // Labels after every marker, placed around their markers so that crowded missions stay legible.
+  LabelPlacer placer(QRectF(QPointF(0, 0), t.size()), markers);
+  const QVector<QPointF> chosen = scene.routeAfterFault(scene.chosen_route);
+  for (int i = 1; i < chosen.size(); ++i)
+    placer.keepClear(QLineF(t.toScreen(chosen[i - 1]), t.toScreen(chosen[i])));
+  const QFontMetricsF metrics(label_font);
+  p.setFont(label_font);
+  for (const Waypoint& w : scene.waypoints) {
+    const QPointF c = t.toScreen({w.x_m, w.y_m});
     QString label = QStringLiteral("R %1 · %2").arg(w.reward, 0, 'g', 6).arg(o.units.formatLength(w.z_m));
     if (!w.name.empty()) label = QString::fromStdString(w.name) + QStringLiteral(" · ") + label;
-    p.setFont(label_font);
-    const QRectF box = QFontMetricsF(label_font).boundingRect(label).adjusted(-3, -1, 3, 1);
-    const QPointF at(c.x() + r + 4, c.y() - r - 2);
+    const QRectF text = metrics.boundingRect(label).adjusted(-3, -1, 3, 1);  // around the baseline origin
+    const QRectF box = placer.place(c, r, text.size());
     p.setPen(Qt::NoPen);
     p.setBrush(QColor(255, 255, 255, 200));
-    p.drawRoundedRect(box.translated(at), 2, 2);
+    p.drawRoundedRect(box, 2, 2);
     p.setPen(QColor(30, 30, 30));
-    p.drawText(at, label);
+    p.drawText(box.topLeft() - text.topLeft(), label);
   }
 }
 
