@@ -4,15 +4,26 @@
 #include <QFont>
 #include <QLocale>
 #include <cmath>
+#include <functional>
 
-#include "io/scenario_reader.h"
+#include "io/waypoint_limits.h"
 
 namespace pdm::gui {
 namespace {
 
-constexpr double kMaxHorizontal_m = 1e6;
-constexpr double kMinAltitude_m = -500.0;
-constexpr double kMaxAltitude_m = 20000.0;
+QString plainNumber(double v) {
+  return QString::fromStdString(formatNumber(v));
+}
+
+// A range of io/waypoint_limits.h as the messages write it: "[-500 m, 20000 m]", "(0, 60]", ">= 0".
+QString rangeText(const ValueRange& r, const std::function<QString(double)>& number = plainNumber) {
+  const bool has_lo = std::isfinite(r.lo), has_hi = std::isfinite(r.hi);
+  if (has_lo && has_hi)
+    return (r.lo_open ? "(" : "[") + number(r.lo) + ", " + number(r.hi) + (r.hi_open ? ")" : "]");
+  if (has_lo) return (r.lo_open ? "> " : ">= ") + number(r.lo);
+  if (has_hi) return (r.hi_open ? "< " : "<= ") + number(r.hi);
+  return QStringLiteral("finite");
+}
 
 WaypointField fieldOf(int column) {
   return static_cast<WaypointField>(column);
@@ -79,22 +90,26 @@ std::optional<QString> WaypointTableModel::validate(const Waypoint& w, WaypointF
   if (field == WaypointField::Name) return std::nullopt;
   const double v = si.toDouble();
   if (!std::isfinite(v)) return tr("%1 must be a finite number").arg(name);
+  // The loader's ranges (io/waypoint_limits.h), with lengths in the display units.
   switch (field) {
     case WaypointField::X:
     case WaypointField::Y:
-      if (std::abs(v) > kMaxHorizontal_m)
-        return tr("%1 must be within ±%2").arg(name, units_.formatLength(kMaxHorizontal_m));
+      if (!kWaypointXYRange_m.contains(v))
+        return tr("%1 must be within ±%2").arg(name, units_.formatLength(kWaypointXYRange_m.hi));
       break;
     case WaypointField::Z:
-      if (v < kMinAltitude_m || v > kMaxAltitude_m)
-        return tr("altitude must be in [%1, %2]")
-            .arg(units_.formatLength(kMinAltitude_m), units_.formatLength(kMaxAltitude_m));
+      if (!kWaypointZRange_m.contains(v))
+        return tr("altitude must be in %1").arg(rangeText(kWaypointZRange_m, [this](double m) {
+          return units_.formatLength(m);
+        }));
       break;
     case WaypointField::Reward:
-      if (v < 0.0) return tr("reward must be >= 0");
+      if (!kWaypointRewardRange.contains(v))
+        return tr("reward must be %1").arg(rangeText(kWaypointRewardRange));
       break;
     case WaypointField::Bank:
-      if (!(v > 0.0 && v <= 60.0)) return tr("bank must be in (0, 60] degrees");
+      if (!kWaypointBankRange_deg.contains(v))
+        return tr("bank must be in %1 degrees").arg(rangeText(kWaypointBankRange_deg));
       break;
     default:
       break;
@@ -103,20 +118,19 @@ std::optional<QString> WaypointTableModel::validate(const Waypoint& w, WaypointF
   if (vehicle_ && (field == WaypointField::Airspeed || field == WaypointField::Z)) {
     const double airspeed = field == WaypointField::Airspeed ? v : w.airspeed_mps;
     const double z = field == WaypointField::Z ? v : w.z_m;
-    const double stall = levelStallSpeed_mps(*vehicle_, home_alt_amsl_m_ + z);
-    const double limit = 2.0 * vehicle_->cruise_speed_mps;
+    const AirspeedWindow window = waypointAirspeedWindow(*vehicle_, home_alt_amsl_m_ + z);
     const QString unit = units_.speedUnit();
-    if (!(airspeed > stall))
+    if (!window.aboveStall(airspeed))
       return tr("airspeed %1 %3 must be > stall speed %2 %3 at this altitude")
           .arg(units_.speedToDisplay(airspeed), 0, 'f', 1)
-          .arg(units_.speedToDisplay(stall), 0, 'f', 1)
+          .arg(units_.speedToDisplay(window.stall_mps), 0, 'f', 1)
           .arg(unit);
-    if (!(airspeed < limit))
+    if (!window.belowMax(airspeed))
       return tr("airspeed must be < %1 %2 (twice the cruise speed)")
-          .arg(units_.speedToDisplay(limit), 0, 'f', 1)
+          .arg(units_.speedToDisplay(window.max_mps), 0, 'f', 1)
           .arg(unit);
-  } else if (field == WaypointField::Airspeed && !(v > 0.0)) {
-    return tr("airspeed must be > 0");
+  } else if (field == WaypointField::Airspeed && !kWaypointAirspeedRange_mps.contains(v)) {
+    return tr("airspeed must be %1").arg(rangeText(kWaypointAirspeedRange_mps));
   }
   return std::nullopt;
 }
@@ -190,17 +204,20 @@ QVariant WaypointTableModel::headerData(int section, Qt::Orientation orientation
       case WaypointField::Id:
         return tr("Unique positive id; 1 is home");
       case WaypointField::X:
-        return tr("East of home in the local frame, |x| <= 1000 km");
+        return tr("East of home in the local frame, |x| <= %1 km").arg(kWaypointXYRange_m.hi / 1000.0);
       case WaypointField::Y:
-        return tr("North of home in the local frame, |y| <= 1000 km");
+        return tr("North of home in the local frame, |y| <= %1 km").arg(kWaypointXYRange_m.hi / 1000.0);
       case WaypointField::Z:
-        return tr("Height above home, from -500 m to 20 km");
+        return tr("Height above home, from %1 m to %2 km")
+            .arg(kWaypointZRange_m.lo)
+            .arg(kWaypointZRange_m.hi / 1000.0);
       case WaypointField::Airspeed:
         return tr("Commanded airspeed on the leg to this waypoint; above stall, below 2 v_c");
       case WaypointField::Bank:
-        return tr("Bank angle of the turn toward this waypoint, (0, 60] degrees");
+        return tr("Bank angle of the turn toward this waypoint, %1 degrees")
+            .arg(rangeText(kWaypointBankRange_deg));
       case WaypointField::Reward:
-        return tr("Reward collected when the waypoint is reached, >= 0");
+        return tr("Reward collected when the waypoint is reached, %1").arg(rangeText(kWaypointRewardRange));
       default:
         return {};
     }

@@ -3,7 +3,7 @@
 // The waypoints as an editable table (id, name, x, y, z, airspeed, bank, reward) in display units. It shows
 // a copy given by setWaypoints() and never changes it itself: a valid edit is converted to SI and emitted
 // as editRequested(id, field, value) for the owner to turn into an undo command; an invalid one emits
-// editRejected(message) naming the field and the rule (FORMATS.md ranges). GUI thread only.
+// editRejected(message) naming the field and the rule (the loader's, io/waypoint_limits.h). GUI thread only.
 #include <QAbstractTableModel>
 #include <optional>
 #include <vector>

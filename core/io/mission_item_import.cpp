@@ -5,13 +5,10 @@
 
 #include "io/mav_command.h"
 #include "io/number_text.h"
+#include "io/waypoint_limits.h"
 
 namespace pdm {
 namespace {
-
-constexpr double kMaxHorizontal_m = 1e6;  // FORMATS.md section 1: |x_m|, |y_m| <= 1e6
-constexpr double kMinZ_m = -500.0;
-constexpr double kMaxZ_m = 20000.0;
 
 bool isWaypointCommand(int command) {
   switch (command) {
@@ -94,12 +91,14 @@ void MissionItemImporter::add(const MissionItemFields& item, const MissionItemSo
   w.position = frame.toLocal(item.lat_deg, item.lon_deg, alt_amsl_m);
   w.sequence = item.sequence;
   w.source = where;
-  if (!(std::abs(w.position.x_m) <= kMaxHorizontal_m && std::abs(w.position.y_m) <= kMaxHorizontal_m))
-    return issue(source.lat,
-                 "position is " + text(std::round(std::hypot(w.position.x_m, w.position.y_m) / 1000.0)) +
-                     " km from home; a scenario allows at most 1000 km east-west and north-south");
-  if (!(w.position.z_m >= kMinZ_m && w.position.z_m <= kMaxZ_m))
-    return issue(source.alt, "height above home " + text(w.position.z_m) + " m must be in [-500, 20000]");
+  if (!(kWaypointXYRange_m.contains(w.position.x_m) && kWaypointXYRange_m.contains(w.position.y_m)))
+    return issue(source.lat, "position is " +
+                                 text(std::round(std::hypot(w.position.x_m, w.position.y_m) / 1000.0)) +
+                                 " km from home; a scenario allows at most " +
+                                 text(kWaypointXYRange_m.hi / 1000.0) + " km east-west and north-south");
+  if (!kWaypointZRange_m.contains(w.position.z_m))
+    return issue(source.alt,
+                 "height above home " + text(w.position.z_m) + " m " + kWaypointZRange_m.describe());
   waypoints_.push_back(std::move(w));
 }
 

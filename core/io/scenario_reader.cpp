@@ -13,6 +13,7 @@
 #include "io/file_header.h"
 #include "io/json_object_reader.h"
 #include "io/vehicle_io.h"
+#include "io/waypoint_limits.h"
 #include "model/atmosphere.h"
 
 namespace pdm {
@@ -91,13 +92,12 @@ void readHome(JsonObjectReader& root, GeoHome& home) {
 
 void checkAirspeed(const Waypoint& w, bool given, const Scenario& s, const std::string& path,
                    IssueList& issues) {
-  const double stall = levelStallSpeed_mps(s.vehicle, s.home.alt_amsl_m + w.z_m);
-  const double limit = 2.0 * s.vehicle.cruise_speed_mps;
+  const AirspeedWindow window = waypointAirspeedWindow(s.vehicle, s.home.alt_amsl_m + w.z_m);
   const std::string which = given ? "" : "the vehicle's default airspeed " + oneDecimal(w.airspeed_mps) + " ";
-  if (!(w.airspeed_mps > stall))
-    issues.add(path, which + "must be > stall speed " + oneDecimal(stall));
-  else if (!(w.airspeed_mps < limit))
-    issues.add(path, which + "must be < twice the cruise speed (" + oneDecimal(limit) + ")");
+  if (!window.aboveStall(w.airspeed_mps))
+    issues.add(path, which + "must be > stall speed " + oneDecimal(window.stall_mps));
+  else if (!window.belowMax(w.airspeed_mps))
+    issues.add(path, which + "must be < twice the cruise speed (" + oneDecimal(window.max_mps) + ")");
 }
 
 struct WaypointIds {
@@ -134,17 +134,17 @@ WaypointIds readWaypoints(JsonObjectReader& root, bool vehicle_ok, Scenario& s) 
       result.complete = false;
     }
     if (auto name = r.string("name", kOpt)) w.name = *name;
-    const auto x = r.number("x_m", kReq, R::closed(-1e6, 1e6));
-    const auto y = r.number("y_m", kReq, R::closed(-1e6, 1e6));
-    const auto z = r.number("z_m", kReq, R::closed(-500.0, 20000.0));
+    const auto x = r.number("x_m", kReq, kWaypointXYRange_m);
+    const auto y = r.number("y_m", kReq, kWaypointXYRange_m);
+    const auto z = r.number("z_m", kReq, kWaypointZRange_m);
     if (x) w.x_m = *x;
     if (y) w.y_m = *y;
     if (z) w.z_m = *z;
-    if (auto reward = r.number("reward", kReq, R::nonNegative())) w.reward = *reward;
+    if (auto reward = r.number("reward", kReq, kWaypointRewardRange)) w.reward = *reward;
     const bool airspeed_given = r.has("airspeed_mps");
-    const auto airspeed = r.number("airspeed_mps", kOpt, R::positive());
+    const auto airspeed = r.number("airspeed_mps", kOpt, kWaypointAirspeedRange_mps);
     if (airspeed) w.airspeed_mps = *airspeed;
-    if (auto bank = r.number("bank_deg", kOpt, R::openClosed(0.0, 60.0))) w.bank_deg = *bank;
+    if (auto bank = r.number("bank_deg", kOpt, kWaypointBankRange_deg)) w.bank_deg = *bank;
     if (vehicle_ok && z && (airspeed || !airspeed_given))
       checkAirspeed(w, airspeed_given, s, r.pathOf("airspeed_mps"), issues);
     r.finish();

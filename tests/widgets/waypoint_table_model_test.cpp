@@ -4,7 +4,12 @@
 #include <QSignalSpy>
 #include <QTest>
 
+#include <cmath>
+#include <utility>
+#include <vector>
+
 #include "core_metatypes.h"
+#include "io/waypoint_limits.h"
 #include "waypoint_table_model.h"
 #include "widget_test_support.h"
 
@@ -86,6 +91,87 @@ class WaypointTableModelTest : public QObject {
     QCOMPARE(rejected.count(), 4);
     QVERIFY(rejected[0][0].toString().contains("(0, 60]"));
     QVERIFY(rejected[1][0].toString().contains(">= 0"));
+  }
+
+  // The texts a user reads: the same rules, the same words as before the ranges moved to the core.
+  void rangeMessagesAndTooltipsReadAsTheRules() {
+    WaypointTableModel m;
+    prepare(m);
+    QSignalSpy rejected(&m, &WaypointTableModel::editRejected);
+    QVERIFY(!m.setData(cell(m, 5, WaypointField::Z), 25000.0));
+    QVERIFY(!m.setData(cell(m, 5, WaypointField::Bank), 75.0));
+    QVERIFY(!m.setData(cell(m, 5, WaypointField::Reward), -1.0));
+    QVERIFY(!m.setData(cell(m, 5, WaypointField::Y), 2e6));
+    m.setUnits({pdm::gui::UnitSystem::Aviation});
+    QVERIFY(!m.setData(cell(m, 5, WaypointField::Z), -2000.0));  // feet
+    QCOMPARE(rejected.count(), 5);
+    QCOMPARE(rejected[0][0].toString(), QStringLiteral("Waypoint 5: altitude must be in [-500 m, 20000 m]"));
+    QCOMPARE(rejected[1][0].toString(), QStringLiteral("Waypoint 5: bank must be in (0, 60] degrees"));
+    QCOMPARE(rejected[2][0].toString(), QStringLiteral("Waypoint 5: reward must be >= 0"));
+    QCOMPARE(rejected[3][0].toString(), QStringLiteral("Waypoint 5: y must be within ±1000000 m"));
+    QCOMPARE(rejected[4][0].toString(),
+             QStringLiteral("Waypoint 5: altitude must be in [-1640 ft, 65617 ft]"));
+
+    WaypointTableModel no_vehicle;
+    no_vehicle.setWaypoints(scenario_.waypoints);
+    QSignalSpy refused(&no_vehicle, &WaypointTableModel::editRejected);
+    QVERIFY(!no_vehicle.setData(cell(no_vehicle, 5, WaypointField::Airspeed), 0.0));
+    QCOMPARE(refused[0][0].toString(), QStringLiteral("Waypoint 5: airspeed must be > 0"));
+    // Without a vehicle no stall speed hides the top of the altitude range (it may refuse it first).
+    const pdm::Waypoint& w5 = no_vehicle.waypoints()[static_cast<std::size_t>(no_vehicle.rowOf(5))];
+    QVERIFY(!no_vehicle.validate(w5, WaypointField::Z, pdm::kWaypointZRange_m.hi));
+    QVERIFY(no_vehicle.validate(w5, WaypointField::Z, pdm::kWaypointZRange_m.hi + 0.01));
+
+    auto tip = [&](WaypointField f) {
+      return m.headerData(static_cast<int>(f), Qt::Horizontal, Qt::ToolTipRole).toString();
+    };
+    QCOMPARE(tip(WaypointField::X), QStringLiteral("East of home in the local frame, |x| <= 1000 km"));
+    QCOMPARE(tip(WaypointField::Y), QStringLiteral("North of home in the local frame, |y| <= 1000 km"));
+    QCOMPARE(tip(WaypointField::Z), QStringLiteral("Height above home, from -500 m to 20 km"));
+    QCOMPARE(tip(WaypointField::Bank),
+             QStringLiteral("Bank angle of the turn toward this waypoint, (0, 60] degrees"));
+    QCOMPARE(tip(WaypointField::Reward),
+             QStringLiteral("Reward collected when the waypoint is reached, >= 0"));
+  }
+
+  // Both sides of every bound of io/waypoint_limits.h, and of the vehicle's airspeed window: the table
+  // refuses exactly the values the scenario loader refuses.
+  void theTableAndTheLoaderAgreeAtEveryBound() {
+    WaypointTableModel m;
+    prepare(m);
+    const pdm::Waypoint w = m.waypoints()[static_cast<std::size_t>(m.rowOf(5))];
+    const auto window = pdm::waypointAirspeedWindow(scenario_.vehicle, scenario_.home.alt_amsl_m + w.z_m);
+    auto around = [](const pdm::ValueRange& r) {
+      std::vector<double> v;
+      for (double end : {r.lo, r.hi})
+        if (std::isfinite(end)) v.insert(v.end(), {end - 0.01, end, end + 0.01});
+      return v;
+    };
+    const std::vector<std::pair<WaypointField, std::vector<double>>> probes = {
+        {WaypointField::X, around(pdm::kWaypointXYRange_m)},
+        {WaypointField::Y, around(pdm::kWaypointXYRange_m)},
+        {WaypointField::Z, around(pdm::kWaypointZRange_m)},
+        {WaypointField::Bank, around(pdm::kWaypointBankRange_deg)},
+        {WaypointField::Reward, around(pdm::kWaypointRewardRange)},
+        {WaypointField::Airspeed, around(pdm::ValueRange::open(window.stall_mps, window.max_mps))},
+    };
+    int refused = 0;
+    for (const auto& [field, values] : probes)
+      for (double v : values) {
+        pdm::Scenario edited = scenario_;
+        edited.vehicle_ref.clear();  // inline, as the station's edit check does
+        for (pdm::Waypoint& e : edited.waypoints)
+          if (e.id == 5) pdm::gui::setWaypointField(e, field, v);
+        const bool loader_ok = pdm::parseScenarioText(pdm::writeScenarioText(edited), {}).issues.empty();
+        const bool table_ok = !m.validate(w, field, v).has_value();
+        QVERIFY2(table_ok == loader_ok, qPrintable(QStringLiteral("%1 = %2: table %3, loader %4")
+                                                       .arg(pdm::gui::waypointFieldName(field))
+                                                       .arg(v, 0, 'g', 17)
+                                                       .arg(table_ok)
+                                                       .arg(loader_ok)));
+        refused += loader_ok ? 0 : 1;
+      }
+    QVERIFY(refused >= 12);  // the probes do reach past the bounds
   }
 
   void airspeedBelowStallIsRejected() {
