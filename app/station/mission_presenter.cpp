@@ -60,7 +60,6 @@ MissionPresenter::~MissionPresenter() {
 void MissionPresenter::setCurveDt(double dt_s) {
   if (dt_s == curve_dt_s_) return;
   curve_dt_s_ = dt_s;
-  extra_predictions_.clear();
   baseline_timer_.start();
 }
 
@@ -84,23 +83,15 @@ void MissionPresenter::refreshBaselineNow() {
   showBaseline(std::make_shared<const MissionBaseline>(predictBaseline(doc_->scenario(), curve_dt_s_)));
 }
 
-const RoutePrediction* MissionPresenter::predictionFor(int row) {
+const RoutePrediction* MissionPresenter::predictionFor(int row) const {
   if (row == gui::kInitialRouteRow) {
     if (outcome_ && outcome_->problem) return &outcome_->initial;
     return baseline_ && baseline_->problem ? &baseline_->initial : nullptr;
   }
-  if (!outcome_ || !outcome_->problem || row < 1 ||
-      row > static_cast<int>(outcome_->result.candidates.size()))
+  // The plan job predicted every ranked row on the planner thread: nothing is simulated here.
+  if (!outcome_ || !outcome_->problem || row < 1 || row > static_cast<int>(outcome_->candidates.size()))
     return nullptr;
-  const std::size_t k = static_cast<std::size_t>(row - 1);
-  if (k < outcome_->candidates.size()) return &outcome_->candidates[k];
-  auto it = extra_predictions_.find(row);
-  if (it == extra_predictions_.end())
-    it =
-        extra_predictions_
-            .emplace(row, predictRoute(*outcome_->problem, outcome_->result.candidates[k].route, curve_dt_s_))
-            .first;
-  return &it->second;
+  return &outcome_->candidates[static_cast<std::size_t>(row - 1)];
 }
 
 void MissionPresenter::onDocumentChanged(Document::Change what) {
@@ -169,7 +160,6 @@ void MissionPresenter::applyOutcome(PlanOutcomePtr outcome) {
     return;
   }
   outcome_ = std::move(outcome);
-  extra_predictions_.clear();
   live_best_route_.clear();
   const PlanResult& r = outcome_->result;
   if (views_.planner) views_.planner->showResult(r);
@@ -217,7 +207,6 @@ void MissionPresenter::onSelectionChanged(const QList<int>& rows) {
 void MissionPresenter::clearPlan() {
   runner_.cancel();
   outcome_.reset();
-  extra_predictions_.clear();
   chosen_route_.clear();
   live_best_route_.clear();
   if (views_.candidates) views_.candidates->clear();
@@ -266,6 +255,7 @@ PlanJob MissionPresenter::makeJob(const gui::PlanRequest& request) const {
   job.planner = request.planner;
   job.params = request.params;
   job.curve_dt_s = curve_dt_s_;
+  job.baseline = baseline_;  // the job takes its problem when it is of this very scenario
   if (request.time_limit_s > 0.0)
     job.stop = job.stop | StopCondition::after(std::chrono::duration<double>(request.time_limit_s));
   if (request.max_calls > 0) job.stop = job.stop | StopCondition::maxCalls(request.max_calls);

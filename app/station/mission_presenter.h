@@ -3,13 +3,12 @@
 // Keeps the views in step with the mission: the document (waypoints, route, faults) goes to the map, the
 // table and the fault panel; a baseline prediction (the initial route flown on with the fault, computed off
 // the GUI thread with QtConcurrent, coalesced on a short timer) gives the flown track, the fault point and
-// row 0 of the candidates; a plan run (PlannerRunner) gives the ranked candidates, the chosen route and the
-// curves of the selected rows. An edit makes the last plan stale: it is cleared. GUI thread only; owns the
-// runner, not the document or the views.
+// row 0 of the candidates, and hands its replanning problem to a plan of the same mission; a plan run
+// (PlannerRunner) gives the ranked candidates, the chosen route and the curves of the selected rows. An edit
+// makes the last plan stale: it is cleared. GUI thread only; owns the runner, not the document or the views.
 #include <QFutureWatcher>
 #include <QObject>
 #include <QTimer>
-#include <map>
 #include <memory>
 #include <optional>
 
@@ -48,6 +47,8 @@ class MissionPresenter : public QObject {
   void setCurveDt(double dt_s);
   [[nodiscard]] PlannerRunner* runner() { return &runner_; }
   [[nodiscard]] PlanOutcomePtr outcome() const { return outcome_; }
+  // The last baseline shown (possibly of an earlier state while a newer one is computed); null before any.
+  [[nodiscard]] std::shared_ptr<const MissionBaseline> baseline() const { return baseline_; }
 
   // Starts a run on the planner thread.
   bool runPlan(const gui::PlanRequest& request);
@@ -59,8 +60,9 @@ class MissionPresenter : public QObject {
   // problem it was planned for; empty / null when there is none (no plan yet, a plan running, nothing chosen).
   [[nodiscard]] std::vector<int> chosenRoute() const;
   [[nodiscard]] std::shared_ptr<const ReplanningProblem> chosenRouteProblem() const;
-  // The route prediction of a candidate-list row (0: the initial route), computed on demand and cached.
-  const RoutePrediction* predictionFor(int row);
+  // The route prediction of a candidate-list row (0: the initial route), as the baseline or the plan job
+  // computed it off the GUI thread; null when there is none.
+  [[nodiscard]] const RoutePrediction* predictionFor(int row) const;
 
  signals:
   void statusMessage(const QString& text);
@@ -92,7 +94,6 @@ class MissionPresenter : public QObject {
   std::shared_ptr<const MissionBaseline> baseline_;
 
   PlanOutcomePtr outcome_;
-  std::map<int, RoutePrediction> extra_predictions_;  // rows predicted on demand
   std::vector<int> chosen_route_;
   int chosen_row_ = 0;
   std::vector<int> live_best_route_;  // best so far while a plan runs

@@ -22,7 +22,9 @@ PlanOutcome executePlanJob(const PlanJob& job, ProgressSink* progress) {
         out.error = *error;
         return out;
       }
-    out.problem = buildReplanningProblem(job.scenario);
+    const bool reuse =
+        job.baseline && job.baseline->problem && job.baseline->problem->scenario == job.scenario;
+    out.problem = reuse ? job.baseline->problem : buildReplanningProblem(job.scenario);
     auto planner = registry.create(job.planner, params);
     out.result = planner->solve(out.problem, job.stop, progress);
     out.result.planner = job.planner;
@@ -37,10 +39,13 @@ PlanOutcome executePlanJob(const PlanJob& job, ProgressSink* progress) {
       else
         std::rotate(ranked.begin(), it, it + 1);
     }
-    out.initial = predictInitialRoute(*out.problem, job.curve_dt_s);
+    if (reuse && job.baseline->dt_s == job.curve_dt_s)
+      out.initial = job.baseline->initial;
+    else
+      out.initial = predictInitialRoute(*out.problem, job.curve_dt_s);
     const std::size_t n = std::min(job.predicted_candidates, out.result.candidates.size());
     for (std::size_t i = 0; i < n; ++i)
-      out.candidates.push_back(predictRoute(*out.problem, out.result.candidates[i].route, job.curve_dt_s));
+      out.candidates.push_back(predictCandidate(*out.problem, out.result.candidates[i], job.curve_dt_s));
   } catch (const std::exception& e) {
     out.error = e.what();
   }

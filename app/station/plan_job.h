@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// One planning run as data, and the function that executes it: build the replanning problem, create the
-// planner from the registry with the given parameter values, solve with the stop condition, then predict
-// the full trajectories of the initial route and the best candidates for the curves. Qt-free; the planner
-// runner calls executePlanJob() on its worker thread, the offscreen mode calls it directly.
+// One planning run as data, and the function that executes it: build the replanning problem (or take the
+// baseline's, when it was built from the same scenario), create the planner from the registry with the
+// given parameter values, solve with the stop condition, then predict the full trajectories of the initial
+// route and of every ranked candidate for the curves. Qt-free; the planner runner calls executePlanJob() on
+// its worker thread, the offscreen mode calls it directly.
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -23,8 +25,14 @@ struct PlanJob {
   std::string planner;
   std::map<std::string, std::string> params;  // NAME -> VALUE as text, checked against the declarations
   StopCondition stop;                         // copies share the stop flag: keep one to cancel
-  std::size_t predicted_candidates = 12;      // how many ranked candidates get full trajectories
   double curve_dt_s = 0.0;                    // > 0: output interval of the predicted curves
+  // How many ranked candidates get full trajectories: all of them (a plan ranks 20 at most, and the best),
+  // so that showing a row never simulates on the GUI thread.
+  std::size_t predicted_candidates = std::numeric_limits<std::size_t>::max();
+  // The baseline of the document state, when there is one: its problem (and, at the same curve_dt_s, its
+  // initial prediction) is used instead of flying take-off -> fault again. Ignored unless it was built from
+  // a scenario equal to `scenario`. Immutable, so the planner thread may read it while the GUI does.
+  std::shared_ptr<const MissionBaseline> baseline;
 };
 
 struct PlanOutcome {

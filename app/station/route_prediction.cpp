@@ -2,17 +2,38 @@
 #include "route_prediction.h"
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 
 #include "mission/mission_flight.h"
+#include "mission/route_prediction.h"
 
 namespace pdm::station {
 namespace {
 
-Candidate summarise(const std::vector<int>& route, const RouteOutcome& outcome, const Trajectory& t,
-                    double start_energy, double start_health) {
+// The simulator's own test for "a sample at the same time" (Simulator::recordSample).
+constexpr double kSameTime_s = 1e-9;
+
+// The core predicts from the replanning moment, the curves start at take-off. The core's first sample is the
+// state at that moment, which the flight before the fault already ends with; one simulator flying on would
+// not record it twice, so the join drops it and the result is what recording after pre_fault gave.
+Trajectory fromTakeOff(const ReplanningProblem& problem, const Trajectory& after_fault) {
+  Trajectory t = problem.pre_fault;
+  auto first = after_fault.samples.begin();
+  if (!t.samples.empty() && first != after_fault.samples.end() &&
+      std::abs(first->t_s - t.samples.back().t_s) < kSameTime_s)
+    ++first;
+  t.samples.insert(t.samples.end(), first, after_fault.samples.end());
+  t.events.insert(t.events.end(), after_fault.events.begin(), after_fault.events.end());
+  return t;
+}
+
+// The initial route is flown from take-off, not from the replanning start, so no planner evaluation covers
+// it: its summary comes from the flight itself.
+Candidate summariseInitial(const ReplanningProblem& problem, const RouteOutcome& outcome, const Trajectory& t,
+                           const Simulator& sim) {
   Candidate c;
-  c.route = route;
+  c.route = remainingInitialRoute(problem);
   c.feasible = outcome.ok();
   c.failure = outcome.failure;
   c.failure_time_s = outcome.failure_time_s;
@@ -23,40 +44,27 @@ Candidate summarise(const std::vector<int>& route, const RouteOutcome& outcome, 
     c.energy_index_end = t.samples.back().energy_index;
     c.health_index_end = t.samples.back().health_index;
   }
-  c.energy_cost = start_energy - c.energy_index_end;
-  c.health_cost = start_health - c.health_index_end;
+  c.energy_cost = sim.energyIndex(problem.start) - c.energy_index_end;
+  c.health_cost = sim.healthIndex(problem.start) - c.health_index_end;
   return c;
-}
-
-std::unique_ptr<Simulator> simulatorFor(const ReplanningProblem& problem, double dt_s) {
-  SimulatorOptions options = problem.sim_options;
-  if (dt_s > 0.0) options.dt_s = dt_s;
-  auto sim = std::make_unique<Simulator>(problem.model, options);
-  sim->setTimedFaults(problem.timed_faults);
-  return sim;
 }
 
 }  // namespace
 
-RoutePrediction predictRoute(const ReplanningProblem& problem, const std::vector<int>& route, double dt_s) {
-  RoutePrediction p;
-  p.trajectory = problem.pre_fault;
-  auto sim = simulatorFor(problem, dt_s);
-  const double start_energy = sim->energyIndex(problem.start);
-  const double start_health = sim->healthIndex(problem.start);
-  const RouteOutcome outcome = flyRoute(*sim, problem.scenario, problem.start, route, &p.trajectory);
-  p.summary = summarise(route, outcome, p.trajectory, start_energy, start_health);
-  return p;
+Trajectory predictTrajectory(const ReplanningProblem& problem, const std::vector<int>& route, double dt_s) {
+  return fromTakeOff(problem, pdm::predictRoute(problem, route, dt_s).trajectory);
+}
+
+RoutePrediction predictCandidate(const ReplanningProblem& problem, const Candidate& candidate, double dt_s) {
+  return {candidate, predictTrajectory(problem, candidate.route, dt_s)};
 }
 
 RoutePrediction predictInitialRoute(const ReplanningProblem& problem, double dt_s) {
   RoutePrediction p;
-  Scenario scenario = problem.scenario;
-  if (dt_s > 0.0) scenario.simulation.dt_s = dt_s;
-  Simulator sim(problem.model, simulatorOptions(scenario));
-  const InitialFlight flight = flyInitialRoute(sim, scenario, false, &p.trajectory);
-  p.summary = summarise(remainingInitialRoute(problem), flight.outcome, p.trajectory,
-                        sim.energyIndex(problem.start), sim.healthIndex(problem.start));
+  // flyInitialRoute sets the time-onset faults itself and resolves the leg onsets as it goes.
+  auto sim = problem.makeSimulator(dt_s);
+  const InitialFlight flight = flyInitialRoute(*sim, problem.scenario, false, &p.trajectory);
+  p.summary = summariseInitial(problem, flight.outcome, p.trajectory, *sim);
   return p;
 }
 
@@ -73,6 +81,7 @@ std::vector<int> remainingInitialRoute(const ReplanningProblem& problem) {
 
 MissionBaseline predictBaseline(const Scenario& scenario, double dt_s) {
   MissionBaseline b;
+  b.dt_s = dt_s;
   try {
     b.problem = buildReplanningProblem(scenario);
     b.initial = predictInitialRoute(*b.problem, dt_s);

@@ -4,6 +4,7 @@
 // at the fault (after the recorded pre-fault flight), and the initial route flown on with the fault, as the
 // baseline a plan is compared with. Qt-free; each call builds its own Simulator, so any thread may call.
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "mission/replanning_problem.h"
@@ -18,16 +19,23 @@ struct RoutePrediction {
 };
 
 // dt_s > 0 overrides the output interval of the part after the fault (denser or sparser curves).
-[[nodiscard]] RoutePrediction predictRoute(const ReplanningProblem& problem, const std::vector<int>& route,
+// The trajectory from take-off of `route` flown after the fault (the core's pdm::predictRoute).
+[[nodiscard]] Trajectory predictTrajectory(const ReplanningProblem& problem, const std::vector<int>& route,
                                            double dt_s = 0.0);
+// A ranked candidate of a plan with its trajectory; the summary is the planner's own evaluation.
+[[nodiscard]] RoutePrediction predictCandidate(const ReplanningProblem& problem, const Candidate& candidate,
+                                               double dt_s = 0.0);
 // The initial route from take-off with every fault, as if nothing were replanned.
 [[nodiscard]] RoutePrediction predictInitialRoute(const ReplanningProblem& problem, double dt_s = 0.0);
 // The ids of the initial route still ahead at the replanning moment.
 [[nodiscard]] std::vector<int> remainingInitialRoute(const ReplanningProblem& problem);
 
+// What one document state costs to fly before any plan: the replanning problem (take-off -> fault) and the
+// initial route's prediction. Built once per state and shared, read-only, by the views and the plan job.
 struct MissionBaseline {
   std::shared_ptr<const ReplanningProblem> problem;
   RoutePrediction initial;
+  double dt_s = 0.0;  // the output interval `initial` was predicted with (0: the scenario's)
   std::string error;  // the scenario could not be flown (e.g. no home); problem is null then
 };
 [[nodiscard]] MissionBaseline predictBaseline(const Scenario& scenario, double dt_s = 0.0);

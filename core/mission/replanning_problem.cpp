@@ -14,8 +14,10 @@ const Waypoint& ReplanningProblem::waypoint(int id) const {
   return *w;
 }
 
-std::unique_ptr<Simulator> ReplanningProblem::makeSimulator() const {
-  auto sim = std::make_unique<Simulator>(model, sim_options);
+std::unique_ptr<Simulator> ReplanningProblem::makeSimulator(double dt_s) const {
+  SimulatorOptions options = sim_options;
+  if (dt_s > 0.0) options.dt_s = dt_s;
+  auto sim = std::make_unique<Simulator>(model, options);
   sim->setTimedFaults(timed_faults);
   return sim;
 }

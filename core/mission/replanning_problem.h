@@ -29,8 +29,9 @@ struct ReplanningProblem {
   Trajectory pre_fault;                   // the flight from take-off to `start`
 
   [[nodiscard]] const Waypoint& waypoint(int id) const;
-  // A simulator configured for this problem (faults set); one per thread.
-  [[nodiscard]] std::unique_ptr<Simulator> makeSimulator() const;
+  // A simulator configured for this problem (faults set); one per thread. dt_s > 0 replaces the scenario's
+  // output interval (denser or sparser recorded curves; the integrator also stops at each output time).
+  [[nodiscard]] std::unique_ptr<Simulator> makeSimulator(double dt_s = 0.0) const;
 };
 
 // Flies the scenario's initial route up to the first fault. Throws std::invalid_argument for a scenario

@@ -15,10 +15,10 @@ const TrajectorySample* sampleAt(const Trajectory& trajectory, double t_s) {
 
 }  // namespace
 
-RoutePrediction predictRoute(const ReplanningProblem& problem, const std::vector<int>& route) {
+RoutePrediction predictRoute(const ReplanningProblem& problem, const std::vector<int>& route, double dt_s) {
   RoutePrediction p;
   p.arrivals.resize(route.size());
-  auto sim = problem.makeSimulator();
+  auto sim = problem.makeSimulator(dt_s);
   p.outcome = flyRoute(*sim, problem.scenario, problem.start, route, &p.trajectory);
 
   // Each leg flown to its end adds one WaypointReached event, in route order.

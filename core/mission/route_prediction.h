@@ -26,7 +26,9 @@ struct RoutePrediction {
 };
 
 // Flies `route` (ids after the fault, ending at home) from problem.start (the fault's onset, or take-off
-// when the scenario has no fault on its initial route).
-[[nodiscard]] RoutePrediction predictRoute(const ReplanningProblem& problem, const std::vector<int>& route);
+// when the scenario has no fault on its initial route). dt_s > 0 overrides the output interval of the
+// recorded trajectory (ReplanningProblem::makeSimulator).
+[[nodiscard]] RoutePrediction predictRoute(const ReplanningProblem& problem, const std::vector<int>& route,
+                                           double dt_s = 0.0);
 
 }  // namespace pdm

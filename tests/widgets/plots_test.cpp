@@ -87,26 +87,26 @@ class PlotsTest : public QObject {
   }
 
   void curvePanelPlotsEachRouteWithArrivalMarkers() {
-    const auto best = pdm::station::predictRoute(*problem_, {4, 8, 7, 9, 1});
+    const auto best = pdm::station::predictTrajectory(*problem_, {4, 8, 7, 9, 1});
     const auto initial = pdm::station::predictInitialRoute(*problem_);
     CurvePanel panel;
-    panel.setCurves({{"#1", pdm::gui::routeColor(1), best.trajectory}});
+    panel.setCurves({{"#1", pdm::gui::routeColor(1), best}});
     QCOMPARE(panel.plot(CurvePanel::kBatteryPlot)->seriesNames(), (QStringList{"SoC", "voltage"}));
     QCOMPARE(panel.plot(CurvePanel::kTemperaturePlot)->seriesNames(),
              (QStringList{"motor 1", "motor 2", "battery"}));
     QCOMPARE(panel.plot(CurvePanel::kIndexPlot)->seriesNames(),
              (QStringList{"energy index", "health index"}));
     QCOMPARE(panel.plot(CurvePanel::kBatteryPlot)->seriesPointCount("SoC"),
-             static_cast<int>(best.trajectory.samples.size()));
+             static_cast<int>(best.samples.size()));
     QCOMPARE(panel.plot(CurvePanel::kTemperaturePlot)->limitLine(), std::optional<double>(70.0));
     QVector<double> arrivals;
-    for (const auto& e : best.trajectory.events)
+    for (const auto& e : best.events)
       if (e.type == pdm::TrajectoryEvent::Type::WaypointReached) arrivals << e.t_s;
     QVERIFY(arrivals.size() >= 6);  // 2 before the fault, then 4, 8, 7, 9, home
     for (double t : arrivals) QVERIFY(panel.plot(CurvePanel::kIndexPlot)->markerPositions().contains(t));
 
-    panel.setCurves({{"initial", pdm::gui::routeColor(0), initial.trajectory},
-                     {"#1", pdm::gui::routeColor(1), best.trajectory}});
+    panel.setCurves(
+        {{"initial", pdm::gui::routeColor(0), initial.trajectory}, {"#1", pdm::gui::routeColor(1), best}});
     QCOMPARE(panel.plot(CurvePanel::kTemperaturePlot)->seriesCount(), 6);
     QVERIFY(panel.plot(CurvePanel::kBatteryPlot)->seriesNames().contains("#1 SoC"));
     QVERIFY(panel.plot(CurvePanel::kBatteryPlot)->seriesNames().contains("initial voltage"));

@@ -60,5 +60,17 @@ TEST(RoutePrediction, AFailingRouteKeepsOnlyTheArrivalsBeforeTheFailure) {
   EXPECT_FALSE(p.arrivals[2].soc.has_value());
 }
 
+TEST(RoutePrediction, AnOutputIntervalOverridesTheScenariosAndKeepsTheArrivals) {
+  const Scenario sc = test::twoWaypointScenario(1500, 2500, 300, 30, 20);
+  const auto problem = buildReplanningProblem(sc);
+  const RoutePrediction coarse = predictRoute(*problem, {2, 1});
+  const RoutePrediction dense = predictRoute(*problem, {2, 1}, sc.simulation.dt_s / 5.0);
+  ASSERT_TRUE(coarse.outcome.ok() && dense.outcome.ok());
+  EXPECT_GT(dense.trajectory.samples.size(), 3 * coarse.trajectory.samples.size());
+  for (std::size_t i = 0; i < coarse.arrivals.size(); ++i)
+    EXPECT_NEAR(*dense.arrivals[i].t_s, *coarse.arrivals[i].t_s, 1.0) << "the same flight, sampled densely";
+  EXPECT_EQ(predictRoute(*problem, {2, 1}, 0.0).trajectory.samples.size(), coarse.trajectory.samples.size());
+}
+
 }  // namespace
 }  // namespace pdm
