@@ -8,18 +8,18 @@
 namespace pdm::station {
 
 AddWaypointCommand::AddWaypointCommand(Document* doc, const Waypoint& waypoint, QUndoCommand* parent)
-    : QUndoCommand(parent), doc_(doc), waypoint_(waypoint), route_before_(doc->scenario().initial_route) {
+    : QUndoCommand(parent),
+      doc_(doc),
+      before_(doc->scenario()),
+      after_(withWaypoint(doc->scenario(), waypoint)) {
   setText(QCoreApplication::translate("AddWaypointCommand", "Add waypoint %1").arg(waypoint.id));
 }
 
 void AddWaypointCommand::redo() {
-  doc_->insertWaypoint(doc_->scenario().waypoints.size(), waypoint_);
-  doc_->setInitialRoute(routeWithWaypoint(route_before_, waypoint_.id));
+  doc_->setScenario(after_, Document::Change::Waypoints);
 }
-
 void AddWaypointCommand::undo() {
-  doc_->setInitialRoute(route_before_);
-  doc_->removeWaypoint(waypoint_.id);
+  doc_->setScenario(before_, Document::Change::Waypoints);
 }
 
 }  // namespace pdm::station

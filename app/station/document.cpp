@@ -34,38 +34,15 @@ void Document::markSaved() {
   setDirty(false);
 }
 
+void Document::setScenario(const Scenario& scenario, Change what) {
+  scenario_ = scenario;
+  emit changed(what);
+}
+
 void Document::setWaypoint(const Waypoint& w) {
   for (Waypoint& existing : scenario_.waypoints)
     if (existing.id == w.id) existing = w;
   emit changed(Change::Waypoints);
-}
-
-void Document::insertWaypoint(std::size_t index, const Waypoint& w) {
-  auto& list = scenario_.waypoints;
-  list.insert(list.begin() + static_cast<std::ptrdiff_t>(std::min(index, list.size())), w);
-  emit changed(Change::Waypoints);
-}
-
-void Document::removeWaypoint(int id) {
-  auto& list = scenario_.waypoints;
-  list.erase(std::remove_if(list.begin(), list.end(), [id](const Waypoint& w) { return w.id == id; }),
-             list.end());
-  emit changed(Change::Waypoints);
-}
-
-void Document::setWaypoints(const std::vector<Waypoint>& waypoints) {
-  scenario_.waypoints = waypoints;
-  emit changed(Change::Waypoints);
-}
-
-void Document::setInitialRoute(const std::vector<int>& route) {
-  scenario_.initial_route = route;
-  emit changed(Change::Route);
-}
-
-void Document::setFaults(const std::vector<MotorFault>& faults) {
-  scenario_.faults = faults;
-  emit changed(Change::Faults);
 }
 
 void Document::setFault(std::size_t index, const MotorFault& fault) {

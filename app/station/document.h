@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The open mission: the Scenario, its file name, and the QUndoStack of every edit. Widgets never change it;
-// the app turns their intents into undo commands whose redo()/undo() call the small mutators below, each
-// of which emits changed(). Modified = the undo stack is not at its clean index. GUI thread only.
+// the app turns their intents into undo commands whose redo()/undo() call one of the mutators below, each
+// of which emits changed() once, so an edit (or its undo) is one change for the views and one baseline
+// prediction. Modified = the undo stack is not at its clean index. GUI thread only.
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
@@ -33,12 +34,10 @@ class Document : public QObject {
   void markSaved();
 
   // Mutators for undo commands. Waypoints are addressed by id, faults by index.
+  // setScenario replaces the scenario but keeps the history and the file: for an edit that reaches past one
+  // list (a waypoint with the route and fault onsets through it), applied as a whole.
+  void setScenario(const Scenario& scenario, Change what);
   void setWaypoint(const Waypoint& w);  // replaces the waypoint with w.id
-  void insertWaypoint(std::size_t index, const Waypoint& w);
-  void removeWaypoint(int id);
-  void setWaypoints(const std::vector<Waypoint>& waypoints);
-  void setInitialRoute(const std::vector<int>& route);
-  void setFaults(const std::vector<MotorFault>& faults);
   void setFault(std::size_t index, const MotorFault& fault);
   void insertFault(std::size_t index, const MotorFault& fault);
   void removeFault(std::size_t index);

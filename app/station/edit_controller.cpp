@@ -40,11 +40,9 @@ void EditController::editWaypointField(int id, gui::WaypointField field, const Q
 }
 
 void EditController::addWaypoint(double x_m, double y_m) {
-  const Waypoint w = newWaypointAt(doc_->scenario(), x_m, y_m);
-  Scenario next = doc_->scenario();
-  next.waypoints.push_back(w);
-  next.initial_route = routeWithWaypoint(next.initial_route, w.id);
-  pushChecked(new AddWaypointCommand(doc_, w), next);
+  auto command = std::make_unique<AddWaypointCommand>(doc_, newWaypointAt(doc_->scenario(), x_m, y_m));
+  const Scenario& next = command->after();
+  pushChecked(command.release(), next);
 }
 
 void EditController::removeWaypoint(int id) {
@@ -53,7 +51,9 @@ void EditController::removeWaypoint(int id) {
     return;
   }
   if (!doc_->scenario().findWaypoint(id)) return;
-  pushChecked(new RemoveWaypointCommand(doc_, id), withoutWaypoint(doc_->scenario(), id));
+  auto command = std::make_unique<RemoveWaypointCommand>(doc_, id);
+  const Scenario& next = command->after();
+  pushChecked(command.release(), next);
 }
 
 void EditController::addFault(const MotorFault& fault) {

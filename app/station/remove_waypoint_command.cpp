@@ -16,16 +16,10 @@ RemoveWaypointCommand::RemoveWaypointCommand(Document* doc, int id, QUndoCommand
 }
 
 void RemoveWaypointCommand::redo() {
-  apply(after_);
+  doc_->setScenario(after_, Document::Change::Waypoints);
 }
 void RemoveWaypointCommand::undo() {
-  apply(before_);
-}
-
-void RemoveWaypointCommand::apply(const Scenario& s) {
-  doc_->setFaults(s.faults);
-  doc_->setInitialRoute(s.initial_route);
-  doc_->setWaypoints(s.waypoints);
+  doc_->setScenario(before_, Document::Change::Waypoints);
 }
 
 }  // namespace pdm::station

@@ -32,6 +32,13 @@ std::vector<int> routeWithWaypoint(const std::vector<int>& route, int id) {
   return out;
 }
 
+Scenario withWaypoint(const Scenario& s, const Waypoint& w) {
+  Scenario out = s;
+  out.waypoints.push_back(w);
+  out.initial_route = routeWithWaypoint(out.initial_route, w.id);
+  return out;
+}
+
 Scenario withoutWaypoint(const Scenario& s, int id) {
   Scenario out = s;
   auto& wps = out.waypoints;

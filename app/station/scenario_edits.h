@@ -14,6 +14,8 @@ namespace pdm::station {
 [[nodiscard]] Waypoint newWaypointAt(const Scenario& scenario, double x_m, double y_m);
 // The initial route with `id` flown last before the final return home.
 [[nodiscard]] std::vector<int> routeWithWaypoint(const std::vector<int>& route, int id);
+// The scenario with `w` appended to the waypoints and joining the route (routeWithWaypoint).
+[[nodiscard]] Scenario withWaypoint(const Scenario& scenario, const Waypoint& w);
 // The scenario without waypoint `id`: route and fault onsets adjusted.
 [[nodiscard]] Scenario withoutWaypoint(const Scenario& scenario, int id);
 

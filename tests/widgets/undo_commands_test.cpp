@@ -3,6 +3,8 @@
 // the loader would reject and leaves the document as it was.
 #include <QSignalSpy>
 #include <QTest>
+#include <functional>
+#include <vector>
 
 #include "add_fault_command.h"
 #include "add_waypoint_command.h"
@@ -119,6 +121,61 @@ class UndoCommandsTest : public QObject {
     pdm::Scenario expected = original_;
     expected.faults.clear();
     undoRedoRoundTrip(doc, expected);
+  }
+
+  // One edit is one change for the views (and one baseline prediction), however much of the scenario it
+  // touches: the removal of a waypoint also edits the route and a fault onset.
+  void everyCommandIsOneChangePerRedoAndUndo() {
+    pdm::MotorFault timed;
+    timed.motor = 2;
+    timed.onset.kind = pdm::FaultOnset::Kind::Time;
+    timed.onset.time_s = 900;
+    pdm::MotorFault edited = original_.faults[0];
+    edited.efficiency = 0.6;
+    struct Case {
+      const char* name;
+      std::function<QUndoCommand*(Document*)> make;
+      Document::Change what;
+    };
+    const std::vector<Case> cases = {
+        {"add waypoint",
+         [](Document* d) {
+           return new AddWaypointCommand(d, {11, "", -1000, 3000, 600, 30, 20, 44});
+         },
+         Document::Change::Waypoints},
+        {"remove waypoint", [](Document* d) { return new RemoveWaypointCommand(d, 3); },
+         Document::Change::Waypoints},
+        {"move waypoint", [](Document* d) { return new MoveWaypointCommand(d, 5, 700.0, -1200.0); },
+         Document::Change::Waypoints},
+        {"edit waypoint",
+         [](Document* d) {
+           return new EditWaypointFieldCommand(d, 9, pdm::gui::WaypointField::Reward, 120.0);
+         },
+         Document::Change::Waypoints},
+        {"add fault", [&](Document* d) { return new AddFaultCommand(d, timed); }, Document::Change::Faults},
+        {"edit fault", [&](Document* d) { return new EditFaultCommand(d, 0, edited); },
+         Document::Change::Faults},
+        {"remove fault", [](Document* d) { return new RemoveFaultCommand(d, 0); }, Document::Change::Faults},
+    };
+    for (const Case& c : cases) {
+      Document doc;
+      doc.reset(original_, {});
+      QSignalSpy changed(&doc, &Document::changed);
+      doc.undoStack()->push(c.make(&doc));  // push() is the first redo()
+      const pdm::Scenario after = doc.scenario();
+      QVERIFY2(after != original_, c.name);
+      QVERIFY2(changed.count() == 1,
+               qPrintable(QStringLiteral("%1: redo emitted %2").arg(c.name).arg(changed.count())));
+      QCOMPARE(changed[0][0].value<Document::Change>(), c.what);
+      doc.undoStack()->undo();
+      QVERIFY2(changed.count() == 2,
+               qPrintable(QStringLiteral("%1: undo emitted %2").arg(c.name).arg(changed.count() - 1)));
+      QCOMPARE(doc.scenario(), original_);
+      doc.undoStack()->redo();
+      QVERIFY2(changed.count() == 3,
+               qPrintable(QStringLiteral("%1: redo emitted %2").arg(c.name).arg(changed.count() - 2)));
+      QCOMPARE(doc.scenario(), after);
+    }
   }
 
   void modifiedFollowsTheCleanState() {
