@@ -6,8 +6,11 @@
 // best point. Deterministic for a seed. Prints every improvement and the best parameter set as JSON.
 //
 //   pdm-calibrate [--samples N] [--refine N] [--seed S] [--planner bt-safe] [--calls-weight W] [--scenarios DIR]
+//                 [--pf-weight W] [--pf-runs N] [--pf-margin F]
 // --calls-weight W adds W |log(calls / paper calls)| per scenario, to prefer the paper's looseness (use
-// with --planner bt, whose calls are the paper's n).
+// with --planner bt, whose calls are the paper's n). --pf-weight W runs PF with K = 10 (N seeds, default 30)
+// on each scenario and adds W times its shortfall against Table 3's fraction of the optimum (97.5, 95.8,
+// 96.2, 92.7 %; plus F with --pf-margin) plus W times its calls beyond Table 3's (as a fraction of them).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -75,11 +78,18 @@ struct Rng {
 constexpr double kPaperReward[4] = {236, 298, 383, 413};
 constexpr double kPaperCalls[4] = {57, 241, 1598, 10117};
 double g_calls_weight = 0.0;   // weight of |log(calls / paper calls)| in the error (0: rewards only)
+constexpr double kPaperPfFraction[4] = {0.975, 0.958, 0.962, 0.927};  // Table 3 over Table 2
+constexpr double kPaperPfCalls[4] = {145.6, 199.2, 292.0, 331.2};
+double g_pf_weight = 0.0;      // weight of PF K=10's shortfall (0: PF not run)
+double g_pf_margin = 0.0;      // asked above Table 3's fractions, so that other seeds meet them too
+int g_pf_runs = 30;
 
 struct Score {
   double error = 1e9;            // sum of relative reward errors (plus penalties)
   double rewards[4] = {0, 0, 0, 0};
   long calls[4] = {0, 0, 0, 0};
+  double pf_fraction[4] = {0, 0, 0, 0};  // PF K=10's mean reward over the optimum
+  double pf_calls[4] = {0, 0, 0, 0};
   std::vector<int> routes[4];
   double soc_landing = 0.0;
   double cruise_min = 0.0;
@@ -114,6 +124,7 @@ Score evaluate(const std::vector<pdm::Scenario>& base, const std::vector<Knob>& 
   const auto leg = csim.flyLeg(csim.missionStart(cruise.waypoints[0], cruise.waypoints[1]), cruise.waypoints[1]);
   sc.cruise_min = leg.failure_time_s / 60.0;
   if (sc.cruise_min < 25) sc.error += 0.2 * (25 - sc.cruise_min);
+  if (sc.cruise_min > 35) sc.error += 0.2 * (sc.cruise_min - 35);  // SIMULATOR.md: about 25-35 min
   // Target (2): the optima of the four paper scenarios; stop early once clearly off.
   for (int i = 0; i < 4; ++i) {
     pdm::Scenario s = base[i];
@@ -126,8 +137,26 @@ Score evaluate(const std::vector<pdm::Scenario>& base, const std::vector<Knob>& 
     sc.routes[i] = r.best_route;
     sc.scenarios_run = i + 1;
     sc.error += std::abs(sc.rewards[i] - kPaperReward[i]) / kPaperReward[i];
+    // Issue 3 requires every optimum within 10 % of the paper's: beyond that a point is only a step.
+    if (std::abs(sc.rewards[i] - kPaperReward[i]) > 0.10 * kPaperReward[i]) sc.error += 0.5;
     if (g_calls_weight > 0)
       sc.error += g_calls_weight * std::abs(std::log(std::max<double>(1.0, sc.calls[i]) / kPaperCalls[i]));
+    if (g_pf_weight > 0 && sc.rewards[i] > 0) {
+      double reward = 0, calls = 0;
+      for (int seed = 1; seed <= g_pf_runs; ++seed) {
+        pdm::PlannerParams params = registry.paramsFor("pf");
+        (void)params.set("particles", "10");
+        (void)params.set("seed", std::to_string(seed));
+        auto pf = registry.create("pf", params);
+        const pdm::PlanResult r = pf->solve(problem, pdm::StopCondition::after(std::chrono::seconds(20)), nullptr);
+        reward += r.has_solution ? r.best_reward : 0.0;
+        calls += static_cast<double>(r.counters.calls);
+      }
+      sc.pf_fraction[i] = reward / g_pf_runs / sc.rewards[i];
+      sc.pf_calls[i] = calls / g_pf_runs;
+      sc.error += g_pf_weight * (std::max(0.0, kPaperPfFraction[i] + g_pf_margin - sc.pf_fraction[i]) +
+                                 std::max(0.0, sc.pf_calls[i] / kPaperPfCalls[i] - 1.0));
+    }
     if (std::abs(sc.rewards[i] - kPaperReward[i]) > 0.15 * kPaperReward[i]) {
       sc.error += 1.0 * (3 - i);   // the scenarios not run count as badly off
       break;
@@ -139,6 +168,10 @@ Score evaluate(const std::vector<pdm::Scenario>& base, const std::vector<Knob>& 
 void print(const std::vector<Knob>& k, const Score& s, const char* tag) {
   std::printf("%s error %.4f | rewards", tag, s.error);
   for (int i = 0; i < s.scenarios_run; ++i) std::printf(" %.0f", s.rewards[i]);
+  if (g_pf_weight > 0) {
+    std::printf(" | pf");
+    for (int i = 0; i < s.scenarios_run; ++i) std::printf(" %.1f%%/%.0f", 100 * s.pf_fraction[i], s.pf_calls[i]);
+  }
   std::printf(" | soc %.3f cruise %.1f min |", s.soc_landing, s.cruise_min);
   for (const Knob& x : k) std::printf(" %s=%.4g", x.name, x.value);
   std::printf("\n");
@@ -159,8 +192,11 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--planner")) planner = argv[i + 1];
     else if (!std::strcmp(argv[i], "--scenarios")) dir = argv[i + 1];
     else if (!std::strcmp(argv[i], "--calls-weight")) g_calls_weight = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--pf-weight")) g_pf_weight = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--pf-runs")) g_pf_runs = std::max(1, std::atoi(argv[i + 1]));
+    else if (!std::strcmp(argv[i], "--pf-margin")) g_pf_margin = std::atof(argv[i + 1]);
     else {
-      std::fprintf(stderr, "usage: pdm-calibrate [--samples N] [--refine N] [--seed S] [--planner NAME] [--calls-weight W] [--scenarios DIR]\n");
+      std::fprintf(stderr, "usage: pdm-calibrate [--samples N] [--refine N] [--seed S] [--planner NAME] [--calls-weight W] [--scenarios DIR] [--pf-weight W] [--pf-runs N] [--pf-margin F]\n");
       return 2;
     }
   }

@@ -73,7 +73,7 @@ TEST(ScenarioIo, PaperScenariosHoldTable1) {
     EXPECT_EQ(s.waypoints[4], (Waypoint{5, "", 500, -1500, 750, 45, 25, 39}));
     EXPECT_EQ(s.waypoints[6], (Waypoint{7, "", 1100, 4000, 400, 30, 20, 33}));
     ASSERT_EQ(s.faults.size(), 1u);
-    EXPECT_EQ(s.faults[0], (MotorFault{2, 0.4, 1.0, FaultOnset{FaultOnset::Kind::Leg, 2, 3, 0.44, 0.0}}));
+    EXPECT_EQ(s.faults[0], (MotorFault{2, 0.4, 1.0, FaultOnset{FaultOnset::Kind::Leg, 2, 3, 0.325, 0.0}}));
     EXPECT_EQ(s.simulation, (SimulationSettings{"deterministic", 5, 50, 50, 20, 1}));
     EXPECT_EQ(s.vehicle_ref, "edge540");
   }

@@ -88,9 +88,18 @@ TEST(ParticleFilterPlanner, DefaultsFollowThePaperInDeterministicMode) {
   EXPECT_GE(r.counters.legs_uncached, r.counters.legs);
 }
 
-// Seeded statistics against the certified optimum (the paper: over 92 % of BT's reward at K = 10).
-TEST(ParticleFilterPlanner, ReachesNinetyPercentOfTheOptimumOnAverage) {
-  for (const char* scenario : {"paper-07wp", "paper-08wp"}) {
+// Seeded statistics against the certified optimum: with K = 10, 30 seeds, PF reaches at least Table 3's
+// fraction of the optimum on each paper scenario (230.2 / 236, 285.5 / 298, 368.6 / 383, 382.9 / 413) with
+// no more calls on average than Table 3's, and the runs spread (a sampler, not a fixed route).
+TEST(ParticleFilterPlanner, MeetsTableThreeFractionOfTheOptimumWithNoMoreCalls) {
+  struct TableThree {
+    const char* scenario;
+    double fraction, calls;
+  };
+  for (const TableThree& row :
+       {TableThree{"paper-07wp", 230.2 / 236, 145.6}, TableThree{"paper-08wp", 285.5 / 298, 199.2},
+        TableThree{"paper-09wp", 368.6 / 383, 292.0}, TableThree{"paper-10wp", 382.9 / 413, 331.2}}) {
+    const char* scenario = row.scenario;
     BacktrackingPlanner bt(BacktrackingPlanner::Pruning::OnPrefixFailure);
     const PlanResult best = bt.solve(paper(scenario), {}, nullptr);
     ASSERT_TRUE(best.has_solution);
@@ -108,9 +117,13 @@ TEST(ParticleFilterPlanner, ReachesNinetyPercentOfTheOptimumOnAverage) {
     }
     const double mean = sum / runs;
     const double sd = std::sqrt(std::max(0.0, sum2 / runs - mean * mean));
-    std::printf("[   pf   ] %s K=10: reward %.1f (%.1f) of optimum %.0f, %d/%d optimal, mean calls %.1f\n",
-                scenario, mean, sd, best.best_reward, optimal, runs, calls / runs);
-    EXPECT_GE(mean, 0.9 * best.best_reward) << scenario;
+    std::printf(
+        "[   pf   ] %s K=10: reward %.1f (%.1f) of optimum %.0f = %.1f %% (paper %.1f %%), %d/%d optimal, "
+        "mean calls %.1f (paper %.1f)\n",
+        scenario, mean, sd, best.best_reward, 100 * mean / best.best_reward, 100 * row.fraction, optimal,
+        runs, calls / runs, row.calls);
+    EXPECT_GE(mean / best.best_reward, row.fraction) << scenario;
+    EXPECT_LE(calls / runs, row.calls) << scenario;
     EXPECT_TRUE(sd > 0.0 || optimal == runs) << scenario;
   }
 }

@@ -116,6 +116,8 @@ TEST(FlightIntegration, MotorLimitCrossingMatchesClosedForm) {
   cell.Rcp1 = 0.0;
   cell.Rp = 1e15;
   sc.vehicle.pack_charge_c = 1e9;
+  // The closed form is at a constant h: the paper's h, not the forced-convection h(v) away from v_c.
+  sc.vehicle.motor_cooling_speed_exponent = 0.0;
   auto model = std::make_shared<const VehicleModel>(sc.vehicle, sc.home.alt_amsl_m);
   Simulator sim(model, simulatorOptions(sc));
   VehicleState start = sim.missionStart(*sc.findWaypoint(1), *sc.findWaypoint(2));
