@@ -5,11 +5,13 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 #include <sstream>
 
 #include "bench_figures.h"
 #include "bench_runner.h"
+#include "mission/route_prediction.h"
 #include "mission/scenario_generator.h"
 #include "planning/paper_benchmark.h"
 #include "scenario_argument.h"
@@ -128,14 +130,28 @@ int run(const LargeArgs& a) {
     sizes.push_back(static_cast<int>(scenario->waypoints.size()));
     problems.push_back(buildReplanningProblem(*scenario));
   }
-  // Generated seeds start at 2: seed 1 of 25 waypoints is bundled as random-25wp-s1.
-  for (int s = 2; s < 2 + a.generated; ++s) {
+  // Generated seeds start at 2: seed 1 of 25 waypoints is bundled as random-25wp-s1. A scenario where not even
+  // the direct return home is flyable after the fault (e.g. home's airspeed beyond the one motor's thrust)
+  // has no route at all and measures nothing: it is skipped and named.
+  std::vector<int> skipped;
+  const std::size_t wanted = std::size(kBundled) + static_cast<std::size_t>(a.generated);
+  for (int s = 2; problems.size() < wanted && s < 102 + 20 * a.generated; ++s) {
     GeneratorOptions g;
     g.waypoints = a.waypoints;
     g.seed = static_cast<std::uint64_t>(s);
+    auto problem = buildReplanningProblem(generateScenario(g));
+    if (!predictRoute(*problem, {problem->home_id}).outcome.ok()) {
+      skipped.push_back(s);
+      continue;
+    }
     names.push_back("generated-" + std::to_string(a.waypoints) + "wp-s" + std::to_string(s));
     sizes.push_back(a.waypoints);
-    problems.push_back(buildReplanningProblem(generateScenario(g)));
+    problems.push_back(std::move(problem));
+  }
+  if (!skipped.empty()) {
+    std::cerr << "pdm bench large: skipped generated seed(s)";
+    for (int s : skipped) std::cerr << " " << s;
+    std::cerr << ": no route gets home after the fault\n";
   }
 
   std::vector<BenchmarkJob> jobs;
@@ -172,6 +188,11 @@ int run(const LargeArgs& a) {
   std::ostringstream table;
   writeTable(rows, a, table, csv);
   writeSummary(rows, a, table);
+  if (!skipped.empty()) {
+    table << "- skipped generated seed(s)";
+    for (int s : skipped) table << " " << s;
+    table << ": no route gets home after the fault.\n";
+  }
   md << table.str();
   std::cout << table.str();
 
