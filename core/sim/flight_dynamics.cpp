@@ -38,6 +38,8 @@ double FlightDynamics::thrustAt(double airspeed_mps) const {
 
 void FlightDynamics::refreshPower() {
   constant_power_w_ = segmentPower(model_, segment_, segment_.start_speed_mps, drive_);
+  // h(v) is a pow() when forced convection is on: once per segment, not per right-hand side.
+  constant_transfer_w_per_k_ = model_.motorThermal().transferAt(segment_.start_speed_mps);
 }
 
 void FlightDynamics::derivatives(double t, const double* y, double* ydot) {
@@ -56,7 +58,7 @@ void FlightDynamics::derivatives(double t, const double* y, double* ydot) {
   ydot[kQcs] = d.q_cs;
   ydot[kBatteryTemp] = d.temp_k;
   const MotorThermal& thermal = model_.motorThermal();
-  const double h = thermal.transferAt(airspeed);
+  const double h = accelerating ? thermal.transferAt(airspeed) : constant_transfer_w_per_k_;
   ydot[kMotor1Temp] = thermal.derivativeWith(h, y[kMotor1Temp], drive_.motor1_share * current);
   ydot[kMotor2Temp] = thermal.derivativeWith(h, y[kMotor2Temp], drive_.motor2_share * current);
 }

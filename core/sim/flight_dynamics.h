@@ -50,6 +50,7 @@ class FlightDynamics : public OdeSystem {
   DriveConfig drive_;
   double segment_start_s_ = 0.0;
   double constant_power_w_ = 0.0;   // electrical power of a constant-speed segment
+  double constant_transfer_w_per_k_ = 0.0;  // the housing's h(v) on a constant-speed segment
   double motor_limit_k_ = 0.0;
   double battery_limit_k_ = 0.0;
   bool target_active_ = false;
