@@ -31,7 +31,7 @@ FaultPanel::FaultPanel(QWidget* parent) : QWidget(parent) {
   efficiency_->setObjectName("faultEfficiency");
   efficiency_->setRange(0.01, 1.0);
   efficiency_->setSingleStep(0.05);
-  efficiency_->setDecimals(2);
+  efficiency_->setDecimals(3);
   efficiency_->setValue(0.4);
   efficiency_->setToolTip(
       tr("Efficiency of the surviving motor once the fault has fully developed, in (0, 1]"));
@@ -40,7 +40,7 @@ FaultPanel::FaultPanel(QWidget* parent) : QWidget(parent) {
   magnitude_->setObjectName("faultMagnitude");
   magnitude_->setRange(0.0, 1.0);
   magnitude_->setSingleStep(0.1);
-  magnitude_->setDecimals(2);
+  magnitude_->setDecimals(3);
   magnitude_->setValue(1.0);
   magnitude_->setToolTip(tr("0: no effect, 1: fully developed; eta = eta_nominal - m (eta_nominal - e)"));
 
@@ -60,7 +60,7 @@ FaultPanel::FaultPanel(QWidget* parent) : QWidget(parent) {
   fraction_->setObjectName("faultFraction");
   fraction_->setRange(0.0, 1.0);
   fraction_->setSingleStep(0.05);
-  fraction_->setDecimals(2);
+  fraction_->setDecimals(3);
   fraction_->setValue(0.5);
   fraction_->setToolTip(tr("Share of the leg's flight time at which the fault occurs, in [0, 1]"));
   time_ = new QDoubleSpinBox(this);

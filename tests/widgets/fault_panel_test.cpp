@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The fault panel lists the scenario's faults, loads the selected one into its editor and turns Add, Apply
-// and Remove into intents carrying the edited fault.
+// and Remove into intents carrying the edited fault, without rounding a file's values.
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QListWidget>
@@ -48,6 +48,23 @@ class FaultPanelTest : public QObject {
     QVERIFY(child<QRadioButton>(panel, "faultAtTime")->isChecked());
     QVERIFY(!child<QComboBox>(panel, "faultLeg")->isEnabled());
     QVERIFY(FaultPanel::describe(twoFaults()[1]).contains("420"));
+  }
+
+  // The editor holds a file's values as they are: Apply on an untouched fault must not round it
+  // (paper-10's fault is at 0.325 of its leg; two decimals would make it 0.33).
+  void theEditorKeepsThreeDecimalsOfAFilesFault() {
+    FaultPanel panel;
+    panel.setInitialRoute({1, 2, 3, 4, 1});
+    MotorFault f;
+    f.efficiency = 0.375;
+    f.magnitude = 0.125;
+    f.onset.fraction = 0.325;
+    panel.setFaults({f});
+    QCOMPARE(panel.editorFault(), f);
+    QSignalSpy edit(&panel, &FaultPanel::faultEditRequested);
+    QTest::mouseClick(child<QPushButton>(panel, "faultApply"), Qt::LeftButton);
+    QCOMPARE(edit.count(), 1);
+    QCOMPARE(edit[0][1].value<MotorFault>(), f);
   }
 
   void legChoicesAreTheLegsOfTheInitialRoute() {
