@@ -17,7 +17,7 @@ class Document : public QObject {
   Q_OBJECT
 
  public:
-  enum class Change { All, Waypoints, Route, Faults };
+  enum class Change { All, Waypoints, Faults };
   Q_ENUM(Change)
 
   explicit Document(QObject* parent = nullptr);
