@@ -32,10 +32,8 @@ std::optional<RouteExportOptions> exportOptionsOrReport(const RouteExportRequest
     }
     o.format = *f;
   }
-  if (request.firmware == "ardupilot") {
-    o.firmware = Firmware::ArduPilot;
-  } else if (request.firmware == "px4") {
-    o.firmware = Firmware::Px4;
+  if (const auto firmware = firmwareFromName(request.firmware)) {
+    o.firmware = *firmware;
   } else {
     std::cerr << "pdm " << command << ": --firmware: unknown firmware '" << request.firmware
               << "' (expected ardupilot or px4)\n";

@@ -299,9 +299,7 @@ void MainWindow::applySettings(const StationSettings& settings) {
   table_model_->setUnits(settings.units);
   presenter_->setCurveDt(settings.curve_dt_s);
   if (autosave_) autosave_->setInterval(settings.autosave_interval_s);
-  route_export_->setMissionEnd(settings.export_land, settings.export_firmware == QLatin1String("px4")
-                                                         ? Firmware::Px4
-                                                         : Firmware::ArduPilot);
+  route_export_->setMissionEnd(settings.export_land, settings.export_firmware);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

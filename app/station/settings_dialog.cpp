@@ -72,9 +72,9 @@ SettingsDialog::SettingsDialog(const StationSettings& settings, const QStringLis
   mission_end_->setToolTip(tr("Last item of an exported .plan or .waypoints mission"));
   firmware_ = new QComboBox(this);
   firmware_->setObjectName("exportFirmware");
-  firmware_->addItem(tr("ArduPilot"), QStringLiteral("ardupilot"));
-  firmware_->addItem(tr("PX4"), QStringLiteral("px4"));
-  firmware_->setCurrentIndex(std::max(0, firmware_->findData(settings.export_firmware)));
+  firmware_->addItem(tr("ArduPilot"), static_cast<int>(Firmware::ArduPilot));
+  firmware_->addItem(tr("PX4"), static_cast<int>(Firmware::Px4));
+  firmware_->setCurrentIndex(std::max(0, firmware_->findData(static_cast<int>(settings.export_firmware))));
   firmware_->setToolTip(tr("Autopilot named in an exported QGroundControl .plan"));
 
   auto* form = new QFormLayout;
@@ -101,7 +101,7 @@ StationSettings SettingsDialog::settings() const {
   s.autosave_interval_s = autosave_->value();
   s.tile_directory = tiles_->text().trimmed();
   s.export_land = mission_end_->currentData().toBool();
-  s.export_firmware = firmware_->currentData().toString();
+  s.export_firmware = static_cast<Firmware>(firmware_->currentData().toInt());
   return s;
 }
 

@@ -16,8 +16,8 @@ StationSettings StationSettings::load(QSettings& s) {
   out.tile_directory = s.value("map/tileDirectory", out.tile_directory).toString();
   out.export_land = s.value("export/land", out.export_land).toBool();
   // An unknown autopilot (a hand-edited file) falls back to the default rather than exporting garbage.
-  const QString firmware = s.value("export/firmware", out.export_firmware).toString();
-  if (firmware == QLatin1String("ardupilot") || firmware == QLatin1String("px4")) out.export_firmware = firmware;
+  const std::string firmware = s.value("export/firmware").toString().toStdString();
+  out.export_firmware = firmwareFromName(firmware).value_or(out.export_firmware);
   return out;
 }
 
@@ -28,7 +28,8 @@ void StationSettings::save(QSettings& s) const {
   s.setValue("files/autosaveInterval", autosave_interval_s);
   s.setValue("map/tileDirectory", tile_directory);
   s.setValue("export/land", export_land);
-  s.setValue("export/firmware", export_firmware);
+  const std::string_view firmware = firmwareName(export_firmware);
+  s.setValue("export/firmware", QString::fromUtf8(firmware.data(), static_cast<qsizetype>(firmware.size())));
 }
 
 }  // namespace pdm::station

@@ -6,6 +6,7 @@
 #include <QString>
 
 #include "display_units.h"
+#include "io/route_export.h"
 
 class QSettings;
 
@@ -19,10 +20,10 @@ struct StationSettings {
   gui::DisplayUnits units;
   int autosave_interval_s = 60;  // 0: no autosave
   QString tile_directory;        // slippy tiles {z}/{x}/{y}.png under the map; empty: the metric grid only
-  // Exported .plan / .waypoints missions: land at home instead of return-to-launch, for this autopilot
-  // ("ardupilot" or "px4"), as `pdm export --land --firmware` does.
+  // Exported .plan / .waypoints missions: land at home instead of return-to-launch, for this autopilot, as
+  // `pdm export --land --firmware` does (stored by its name).
   bool export_land = false;
-  QString export_firmware = QStringLiteral("ardupilot");
+  Firmware export_firmware = Firmware::ArduPilot;
 
   static StationSettings load(QSettings& settings);
   void save(QSettings& settings) const;

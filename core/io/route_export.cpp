@@ -42,6 +42,16 @@ std::optional<RouteFormat> routeFormatFromName(std::string_view name) {
   return std::nullopt;
 }
 
+std::string_view firmwareName(Firmware firmware) {
+  return firmware == Firmware::Px4 ? "px4" : "ardupilot";
+}
+
+std::optional<Firmware> firmwareFromName(std::string_view name) {
+  for (Firmware f : {Firmware::ArduPilot, Firmware::Px4})
+    if (name == firmwareName(f)) return f;
+  return std::nullopt;
+}
+
 std::optional<RouteFormat> formatFromPath(const std::filesystem::path& path) {
   const std::string ext = lowerAscii(path.extension().string());
   if (ext == ".json") return RouteFormat::GeoJson;

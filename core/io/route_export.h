@@ -50,6 +50,9 @@ struct RoutePoint {
 // "plan", "waypoints", "kml", "geojson", "csv".
 [[nodiscard]] std::string_view routeFormatName(RouteFormat format);
 [[nodiscard]] std::optional<RouteFormat> routeFormatFromName(std::string_view name);
+// "ardupilot", "px4" (the command line's --firmware and the station's setting).
+[[nodiscard]] std::string_view firmwareName(Firmware firmware);
+[[nodiscard]] std::optional<Firmware> firmwareFromName(std::string_view name);
 // By the file's extension, case-insensitive (.plan, .waypoints, .kml, .geojson or .json, .csv).
 [[nodiscard]] std::optional<RouteFormat> formatFromPath(const std::filesystem::path& path);
 

@@ -115,7 +115,7 @@ class RouteFilesTest : public QObject {
 
     StationSettings edited;
     edited.export_land = true;
-    edited.export_firmware = "px4";
+    edited.export_firmware = pdm::Firmware::Px4;
     SettingsDialog dialog(edited, {"beam"});
     QCOMPARE(dialog.settings(), edited);  // the dialog shows and returns them
     w.routeExport()->setMissionEnd(true, pdm::Firmware::Px4);
@@ -130,7 +130,7 @@ class RouteFilesTest : public QObject {
     edited.save(store);
     QCOMPARE(StationSettings::load(store), edited);
     store.setValue("export/firmware", "betaflight");
-    QCOMPARE(StationSettings::load(store).export_firmware, QStringLiteral("ardupilot"));
+    QCOMPARE(StationSettings::load(store).export_firmware, pdm::Firmware::ArduPilot);
   }
 
   void withoutAChosenRouteNothingIsExported() {
