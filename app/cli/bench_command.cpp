@@ -42,7 +42,7 @@ int run(const BenchArgs& a) {
   std::vector<BenchmarkJob> jobs;
   for (int i = 0; i < 4; ++i) jobs.push_back({i, "bt", 0, 0});
   if (registry.find("pf"))
-    for (int k : {10, 20, 30})
+    for (int k : kPaperParticleCounts)
       for (int i = 0; i < 4; ++i)
         for (int s = 1; s <= a.runs; ++s) jobs.push_back({i, "pf", k, s});
   // Anytime curves on the 10-waypoint scenario: the heuristic and the exact search, once each.
@@ -66,7 +66,7 @@ int run(const BenchArgs& a) {
 
   // Anytime curves: PF per K averaged over its runs, the others as run.
   std::vector<AnytimeCurve> curves;
-  for (int k : {10, 20, 30}) {
+  for (int k : kPaperParticleCounts) {
     const auto pf = bench.pf(3, k);
     if (!pf.empty()) curves.push_back(meanCurve("PF K=" + std::to_string(k) + " (mean of runs)", pf));
   }

@@ -36,7 +36,6 @@ class OffscreenApplication {
 };
 
 const QColor kColors[3] = {QColor(31, 119, 180), QColor(44, 160, 44), QColor(255, 127, 14)};
-constexpr int kParticles[3] = {10, 20, 30};
 
 bool drawAgainstSize(const PaperBenchmark& b, bool calls, const std::string& path, std::string* error) {
   gui::TimeSeriesPlot plot;
@@ -56,7 +55,7 @@ bool drawAgainstSize(const PaperBenchmark& b, bool calls, const std::string& pat
   for (int t = 0; t < 3; ++t) {
     QVector<double> px, mean, sd;
     for (std::size_t i = 0; i < b.scenario_names.size(); ++i) {
-      const auto runs = b.pf(static_cast<int>(i), kParticles[t]);
+      const auto runs = b.pf(static_cast<int>(i), kPaperParticleCounts[t]);
       if (runs.empty()) continue;
       std::vector<double> v;
       for (const auto* r : runs) v.push_back(calls ? static_cast<double>(r->counters.calls) : r->reward);
@@ -69,7 +68,7 @@ bool drawAgainstSize(const PaperBenchmark& b, bool calls, const std::string& pat
     dots.color = kColors[t];
     dots.scatter = true;
     dots.error_bars = sd;
-    plot.addSeries(QString("PF K=%1 (mean, std)").arg(kParticles[t]), px, mean, dots);
+    plot.addSeries(QString("PF K=%1 (mean, std)").arg(kPaperParticleCounts[t]), px, mean, dots);
   }
   plot.rescale();
   if (!plot.savePng(QString::fromStdString(path), 900, 600)) {

@@ -164,7 +164,7 @@ int run(const LargeArgs& a) {
   }
   // Anytime curves on the bundled 25-waypoint scenario (index 4): PF per K over seeds; beam and exact run above.
   const int anytime_scenario = 4;
-  for (int k : {10, 20, 30})
+  for (int k : kPaperParticleCounts)
     for (int s = 1; s <= a.runs; ++s) jobs.push_back({anytime_scenario, "pf", k, s, 0.0});
 
   const int threads = benchThreads(a.threads);
@@ -197,7 +197,7 @@ int run(const LargeArgs& a) {
   std::cout << table.str();
 
   std::vector<AnytimeCurve> curves;
-  for (int k : {10, 20, 30}) {
+  for (int k : kPaperParticleCounts) {
     std::vector<const BenchmarkRun*> pf;
     for (std::size_t j = 4 * problems.size(); j < runs.size(); ++j)
       if (runs[j].job.particles == k) pf.push_back(&runs[j]);

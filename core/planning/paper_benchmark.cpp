@@ -8,7 +8,6 @@
 namespace pdm {
 namespace {
 
-constexpr int kParticles[3] = {10, 20, 30};
 
 std::string fmt(const char* f, double v) {
   char buf[64];
@@ -93,12 +92,12 @@ void writePaperTablesMarkdown(const PaperBenchmark& b, std::ostream& out) {
         << " | " << r->counters.legs_uncached << " | " << fmt("%.3f", r->wall_s) << " |\n";
   }
   for (int t = 0; t < 3; ++t) {
-    out << "\n## Table " << 3 + t << ". Particle filter results (K=" << kParticles[t] << ") (ours | paper)\n\n"
+    out << "\n## Table " << 3 + t << ". Particle filter results (K=" << kPaperParticleCounts[t] << ") (ours | paper)\n\n"
         << "| scenario | mu_R (sigma_R) | mu_n (sigma_n) | mu_R/mu_n | paper mu_R (sigma_R) | paper mu_n (sigma_n) "
            "| paper mu_R/mu_n | % of BT optimum | legs | wall s |\n"
         << "|---|---|---|---|---|---|---|---|---|---|\n";
     for (int i = 0; i < n; ++i) {
-      const auto runs = b.pf(i, kParticles[t]);
+      const auto runs = b.pf(i, kPaperParticleCounts[t]);
       if (runs.empty()) continue;
       std::vector<double> rew, calls, legs, wall;
       for (const auto* r : runs) {
@@ -151,9 +150,9 @@ void writePaperTablesCsv(const PaperBenchmark& b, std::ostream& out) {
     if (const BenchmarkRun* r = b.bt(i))
       row(2, "bt", 0, i, {r}, ref ? Ref::bt_reward[k] : NAN, 0.0, ref ? Ref::bt_calls[k] : NAN, 0.0);
     for (int t = 0; t < 3; ++t) {
-      const auto runs = b.pf(i, kParticles[t]);
+      const auto runs = b.pf(i, kPaperParticleCounts[t]);
       if (runs.empty()) continue;
-      row(3 + t, "pf", kParticles[t], i, runs, ref ? Ref::pf_reward_mean[t][k] : NAN,
+      row(3 + t, "pf", kPaperParticleCounts[t], i, runs, ref ? Ref::pf_reward_mean[t][k] : NAN,
           ref ? Ref::pf_reward_std[t][k] : NAN, ref ? Ref::pf_calls_mean[t][k] : NAN,
           ref ? Ref::pf_calls_std[t][k] : NAN);
     }

@@ -4,6 +4,7 @@
 // runs for K = 10, 20, 30, on paper-07 .. paper-10; Tables 2-5 in the paper's form with the paper's figures
 // beside ours, plus legs integrated and wall time. One run is a plain function (runBenchmark), so callers
 // may run many in parallel; the tables are computed from the collected runs. Plain data, no threads.
+#include <array>
 #include <map>
 #include <ostream>
 #include <string>
@@ -14,6 +15,9 @@
 #include "planning/planner_registry.h"
 
 namespace pdm {
+
+// The particle counts of the paper's Tables 3, 4 and 5.
+inline constexpr std::array<int, 3> kPaperParticleCounts{10, 20, 30};
 
 struct BenchmarkJob {
   int scenario = 0;           // index into the scenario list
