@@ -16,16 +16,19 @@ GeographicLib::LocalCartesian cartesian(const GeoHome& home) {
 
 }  // namespace
 
+LocalFrame::LocalFrame(const GeoHome& home)
+    : home_(home), cartesian_(std::make_shared<const GeographicLib::LocalCartesian>(cartesian(home))) {}
+
 GeodeticPoint LocalFrame::toGeodetic(double x_m, double y_m, double z_m) const {
   GeodeticPoint p;
   double h_ellipsoid = 0.0;
-  cartesian(home_).Reverse(x_m, y_m, z_m, p.lat_deg, p.lon_deg, h_ellipsoid);
+  cartesian_->Reverse(x_m, y_m, z_m, p.lat_deg, p.lon_deg, h_ellipsoid);
   p.alt_amsl_m = home_.alt_amsl_m + z_m;
   return p;
 }
 
 LocalPoint LocalFrame::toLocal(double lat_deg, double lon_deg, double alt_amsl_m) const {
-  const GeographicLib::LocalCartesian lc = cartesian(home_);
+  const GeographicLib::LocalCartesian& lc = *cartesian_;
   LocalPoint p;
   p.z_m = alt_amsl_m - home_.alt_amsl_m;
   // toGeodetic dropped the ellipsoidal height h that Reverse returned; find it again as the h whose ENU

@@ -4,7 +4,13 @@
 // scenario's home, to and from WGS84. Horizontal positions follow GeographicLib::LocalCartesian; heights stay
 // "flat" (alt AMSL = home AMSL + z), as ground stations read relative altitudes. The only user of
 // GeographicLib. A small value type; const methods, safe to share between threads.
+#include <memory>
+
 #include "mission/scenario.h"
+
+namespace GeographicLib {
+class LocalCartesian;
+}
 
 namespace pdm {
 
@@ -23,7 +29,7 @@ struct LocalPoint {
 class LocalFrame {
  public:
   // home.lat_deg must be in [-90, 90] (the scenario loader checks it).
-  explicit LocalFrame(const GeoHome& home) : home_(home) {}
+  explicit LocalFrame(const GeoHome& home);
 
   [[nodiscard]] const GeoHome& home() const { return home_; }
 
@@ -35,6 +41,8 @@ class LocalFrame {
 
  private:
   GeoHome home_;
+  // Built once per frame (its rotation costs trigonometry), shared by copies; const use is thread-safe.
+  std::shared_ptr<const GeographicLib::LocalCartesian> cartesian_;
 };
 
 }  // namespace pdm
