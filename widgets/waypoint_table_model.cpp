@@ -11,18 +11,10 @@
 namespace pdm::gui {
 namespace {
 
-QString plainNumber(double v) {
-  return QString::fromStdString(formatNumber(v));
-}
-
 // A range of io/waypoint_limits.h as the messages write it: "[-500 m, 20000 m]", "(0, 60]", ">= 0".
-QString rangeText(const ValueRange& r, const std::function<QString(double)>& number = plainNumber) {
-  const bool has_lo = std::isfinite(r.lo), has_hi = std::isfinite(r.hi);
-  if (has_lo && has_hi)
-    return (r.lo_open ? "(" : "[") + number(r.lo) + ", " + number(r.hi) + (r.hi_open ? ")" : "]");
-  if (has_lo) return (r.lo_open ? "> " : ">= ") + number(r.lo);
-  if (has_hi) return (r.hi_open ? "< " : "<= ") + number(r.hi);
-  return QStringLiteral("finite");
+QString rangeText(const ValueRange& r, const std::function<QString(double)>& number = {}) {
+  if (!number) return QString::fromStdString(r.text());
+  return QString::fromStdString(r.text([&](double v) { return number(v).toStdString(); }));
 }
 
 WaypointField fieldOf(int column) {

@@ -15,15 +15,20 @@ std::string formatNumber(double v) {
   return buf;
 }
 
-std::string ValueRange::describe() const {
+std::string ValueRange::text(const std::function<std::string(double)>& number) const {
+  const auto write = [&](double v) { return number ? number(v) : formatNumber(v); };
   const bool has_lo = std::isfinite(lo);
   const bool has_hi = std::isfinite(hi);
   if (has_lo && has_hi)
-    return "must be in " + std::string(lo_open ? "(" : "[") + formatNumber(lo) + ", " + formatNumber(hi) +
-           (hi_open ? ")" : "]");
-  if (has_lo) return std::string("must be ") + (lo_open ? "> " : ">= ") + formatNumber(lo);
-  if (has_hi) return std::string("must be ") + (hi_open ? "< " : "<= ") + formatNumber(hi);
-  return "must be finite";
+    return std::string(lo_open ? "(" : "[") + write(lo) + ", " + write(hi) + (hi_open ? ")" : "]");
+  if (has_lo) return (lo_open ? "> " : ">= ") + write(lo);
+  if (has_hi) return (hi_open ? "< " : "<= ") + write(hi);
+  return "finite";
+}
+
+std::string ValueRange::describe() const {
+  const bool bounded = std::isfinite(lo) && std::isfinite(hi);
+  return (bounded ? "must be in " : "must be ") + text();
 }
 
 }  // namespace pdm

@@ -2,6 +2,7 @@
 #pragma once
 // The allowed interval of a numeric file value, each end open or closed or unbounded, with the rule text a
 // loader reports ("must be > 0", "must be in (0, 1]"). A literal type so that parameter tables are constexpr.
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -32,6 +33,9 @@ struct ValueRange {
   }
   // "must be > 0", "must be >= 0", "must be <= 60", "must be in (0, 1]".
   [[nodiscard]] std::string describe() const;
+  // The interval alone: "> 0", ">= 0", "<= 60", "(0, 1]", "finite"; `number` writes each end (e.g. with a
+  // unit), formatNumber when not given.
+  [[nodiscard]] std::string text(const std::function<std::string(double)>& number = {}) const;
 };
 
 // A number as a person writes it in a message: integers without a decimal point, others in %g form.
