@@ -46,6 +46,7 @@ nlohmann::json report(const VehicleModel& model, const RouteOutcome& outcome, co
   j["soc_end"] = model.battery().soc(end.battery.q_b);
   j["energy_index_end"] = energyIndex(model, end);
   j["health_index_end"] = healthIndex(model, end);
+  j["margin"] = end.min_margin;  // from the replanning start (from take-off for the initial route)
   nlohmann::json events = nlohmann::json::array();
   for (const TrajectoryEvent& e : trajectory.events) {
     nlohmann::json ev{{"type", eventName(e.type)}, {"t_s", e.t_s}};

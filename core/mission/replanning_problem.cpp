@@ -5,6 +5,7 @@
 #include <string>
 
 #include "mission/mission_flight.h"
+#include "sim/state_indices.h"
 
 namespace pdm {
 
@@ -48,6 +49,8 @@ std::shared_ptr<const ReplanningProblem> buildReplanningProblem(const Scenario& 
     const Waypoint* first = scenario.findWaypoint(first_id);
     problem->start = sim.missionStart(home, first ? *first : home);
   }
+  // The route's margin counts from the replanning moment (FORMATS.md section 3).
+  problem->start.min_margin = marginIndex(*problem->model, problem->start);
   for (const Waypoint& w : scenario.waypoints)
     if (w.id != problem->home_id && !problem->start.hasVisited(w.id)) problem->candidates.push_back(w.id);
   return problem;

@@ -56,7 +56,9 @@ class Search {
 
 PlanResult BacktrackingPlanner::solve(std::shared_ptr<const ReplanningProblem> problem, const StopCondition& stop,
                                       ProgressSink* progress) {
-  SearchContext ctx(std::move(problem), stop, progress, name());
+  // The paper mode keeps Algorithm 1's first-found rule; the exact variant breaks ties by the margin.
+  const TieRule ties = pruning_ == Pruning::OnCallFailure ? TieRule::FirstFound : TieRule::Margin;
+  SearchContext ctx(std::move(problem), stop, progress, name(), ties);
   Search search(ctx, pruning_);
   search.run();
   // Only the safe variant is exact whatever the simulator; the paper mode assumes monotone costs.

@@ -69,7 +69,11 @@ class Run {
   [[nodiscard]] bool proven() const { return proven_; }
 
  private:
-  [[nodiscard]] bool beats(double reward) const { return !ctx_.hasSolution() || reward > ctx_.bestReward(); }
+  // Whether a route through a node with this reward bound and margin so far could replace the best one
+  // (a tie wins with a larger margin, so ties are explored).
+  [[nodiscard]] bool mayImprove(double reward_ub, double margin_ub) const {
+    return ctx_.mayImprove(reward_ub, margin_ub);
+  }
 
   NodePtr node(const std::vector<int>& prefix, std::shared_ptr<const VehicleState> state) {
     if (auto it = nodes_by_prefix_.find(prefix); it != nodes_by_prefix_.end()) return it->second;
@@ -100,7 +104,7 @@ class Run {
   // Lazy return: prefix + home is flown only when it would beat the best route and the bounds do not rule
   // the direct return out. False when the search must stop.
   bool complete(const Node& n) {
-    if (!beats(n.state->reward) || (bounds_ && !n.bounds.home_reachable)) return true;
+    if (!mayImprove(n.state->reward, n.state->min_margin) || (bounds_ && !n.bounds.home_reachable)) return true;
     std::vector<int> route = n.prefix;
     route.push_back(problem_.home_id);
     return archive_.evaluate(route) != nullptr || stop();
@@ -149,7 +153,9 @@ class Run {
                      [](const Option& a, const Option& b) { return a.bound > b.bound; });
     std::map<std::vector<int>, std::size_t> index;
     for (const Option& o : options) {
-      if (bounds_ && !beats(o.bound)) break;  // sorted, and the best reward only rises: none of the rest can
+      // Sorted, and the best reward only rises: once a bound is below it, none of the rest can win.
+      if (bounds_ && ctx_.hasSolution() && o.bound < ctx_.bestReward()) break;
+      if (bounds_ && !mayImprove(o.bound, beam[o.parent]->state->min_margin)) continue;
       if (bounds_ && kids.size() >= width) {
         exhaustive = false;
         break;
@@ -163,7 +169,7 @@ class Run {
       progress(pass_start_);
       if (!forward.feasible) continue;
       const NodePtr kid = node(prefix, forward.end);
-      if (bounds_ && !beats(kid->bounds.upper_bound)) continue;
+      if (bounds_ && !mayImprove(kid->bounds.upper_bound, kid->state->min_margin)) continue;
       if (!complete(*kid)) return false;
       std::vector<int> key(parent.prefix);
       std::sort(key.begin(), key.end());

@@ -12,8 +12,6 @@
 namespace pdm {
 namespace {
 
-constexpr double kNoIncumbent = -std::numeric_limits<double>::infinity();
-
 class Search {
  public:
   Search(SearchContext& ctx, const RouteBounds* bounds)
@@ -26,8 +24,6 @@ class Search {
   [[nodiscard]] long nodes() const { return nodes_; }
 
  private:
-  [[nodiscard]] double incumbent() const { return ctx_.hasSolution() ? ctx_.bestReward() : kNoIncumbent; }
-
   // Returns false when the search must stop.
   bool visit(std::vector<int>& prefix, const std::shared_ptr<const VehicleState>& state,
              std::size_t top_branch) {
@@ -40,14 +36,17 @@ class Search {
     RouteBounds::NodeBounds nb;
     if (bounds_) nb = bounds_->evaluate(*state, open);
 
-    // Lazy return: the route 'prefix + home' earns the node's reward, so it matters only if that is better.
-    if (state->reward > incumbent() && (!bounds_ || nb.home_reachable)) {
+    // Every completion's margin is at most the node's (a running minimum): ties with a larger margin can
+    // only come from nodes whose margin so far exceeds the best route's (planning/route_score.h).
+    const double margin_ub = state->min_margin;
+    // Lazy return: the route 'prefix + home' earns the node's reward, so it matters only if it could win.
+    if (ctx_.mayImprove(state->reward, margin_ub) && (!bounds_ || nb.home_reachable)) {
       std::vector<int> test = prefix;
       test.push_back(home_);
       ctx_.evaluate(test);
       if (ctx_.shouldStop()) return false;
     }
-    if (bounds_ && nb.upper_bound <= incumbent()) return true;
+    if (bounds_ && !ctx_.mayImprove(nb.upper_bound, margin_ub)) return true;
 
     // Children most promising first, so that the incumbent rises early and cuts the rest.
     std::vector<std::size_t> order(open.size());
@@ -60,8 +59,9 @@ class Search {
     });
     for (std::size_t k = 0; k < order.size(); ++k) {
       const std::size_t i = order[k];
-      // Sorted by bound and the incumbent only rises: once one child cannot beat it, none of the rest can.
-      if (bounds_ && nb.child_bound[i] <= incumbent()) break;
+      // Sorted by bound, one margin bound for all, and the best only improves: once one child cannot beat
+      // it, none of the rest can.
+      if (bounds_ && !ctx_.mayImprove(nb.child_bound[i], margin_ub)) break;
       prefix.push_back(open[i]);
       const Evaluation e = ctx_.evaluatePrefix(prefix);
       const std::size_t branch = prefix.size() == 1 ? k : top_branch;

@@ -271,7 +271,7 @@ class Run {
 
 PlanResult ParticleFilterPlanner::solve(std::shared_ptr<const ReplanningProblem> problem,
                                         const StopCondition& stop, ProgressSink* progress) {
-  SearchContext ctx(problem, stop, progress, name());
+  SearchContext ctx(problem, stop, progress, name(), TieRule::FirstFound);  // Algorithm 2's rule
   Run run(ctx, std::move(problem), stop, options_);
   const long iterations = run.run();
   // A sampler never proves optimality.

@@ -40,6 +40,7 @@ struct Candidate {
   double health_index_end = 0.0;
   double max_motor_temp_c = 0.0;
   double duration_s = 0.0;          // mission time at the end (landing or failure)
+  double margin = 0.0;              // min over the flight after the fault of min(h_e, h_h)
 };
 
 struct AnytimePoint {

@@ -6,14 +6,21 @@
 #include "model/vehicle_model.h"
 
 namespace pdm {
+namespace {
+
+RouteScore score(const Candidate& c) { return {c.reward, 0, c.margin}; }
+
+}  // namespace
 
 SearchContext::SearchContext(std::shared_ptr<const ReplanningProblem> problem, const StopCondition& stop,
-                             ProgressSink* progress, std::string planner, std::size_t max_candidates)
+                             ProgressSink* progress, std::string planner, TieRule tie_rule,
+                             std::size_t max_candidates)
     : problem_(problem),
       evaluator_(problem),
       stop_(stop),
       progress_(progress),
       planner_(std::move(planner)),
+      tie_rule_(tie_rule),
       max_candidates_(max_candidates),
       started_(std::chrono::steady_clock::now()),
       last_report_(started_ - std::chrono::seconds(1)) {}   // the first report goes out at once
@@ -35,6 +42,7 @@ Candidate SearchContext::candidateFor(const std::vector<int>& path, const Evalua
   c.health_index_end = e.health_index_end;
   c.max_motor_temp_c = e.end ? e.end->max_motor_temp_k - kCelsiusToKelvin : 0.0;
   c.duration_s = e.end ? e.end->t_s : 0.0;
+  c.margin = e.margin;
   return c;
 }
 
@@ -47,18 +55,21 @@ Evaluation SearchContext::evaluate(const std::vector<int>& path) {
 void SearchContext::offer(const std::vector<int>& path, const Evaluation& e) {
   if (!e.feasible) return;
   std::lock_guard lock(mutex_);
-  if (!has_solution_ || e.reward > best_.reward) {
-    has_solution_ = true;
-    best_ = candidateFor(path, e);
-    const EvaluationCounters c = evaluator_.counters();
-    history_.push_back({c.calls, c.legs, elapsed(), e.reward});
-  }
-  // Ranked candidates: distinct routes, higher reward first, then more energy left.
-  if (std::any_of(candidates_.begin(), candidates_.end(), [&](const Candidate& c) { return c.route == path; })) return;
-  auto better = [](const Candidate& a, const Candidate& b) {
-    return a.reward != b.reward ? a.reward > b.reward : a.energy_index_end > b.energy_index_end;
-  };
   Candidate c = candidateFor(path, e);
+  if (!has_solution_ || scoreBetter(score(c), score(best_), tie_rule_)) {
+    const bool rises = !has_solution_ || c.reward > best_.reward;
+    has_solution_ = true;
+    best_ = c;
+    if (rises) {
+      const EvaluationCounters counters = evaluator_.counters();
+      history_.push_back({counters.calls, counters.legs, elapsed(), e.reward});
+    }
+  }
+  // Ranked candidates: distinct routes, best first by reward, failures and margin.
+  if (std::any_of(candidates_.begin(), candidates_.end(), [&](const Candidate& k) { return k.route == path; })) return;
+  auto better = [](const Candidate& a, const Candidate& b) {
+    return scoreBetter(score(a), score(b), TieRule::Margin);
+  };
   if (candidates_.size() >= max_candidates_ && !better(c, candidates_.back())) return;
   candidates_.insert(std::upper_bound(candidates_.begin(), candidates_.end(), c, better), c);
   if (candidates_.size() > max_candidates_) candidates_.pop_back();
@@ -88,6 +99,11 @@ void SearchContext::reportProgress(long iteration, double fraction, bool force) 
     r.best_route = best_.route;
   }
   if (!progress_->report(r)) stopped_ = true;
+}
+
+bool SearchContext::mayImprove(double reward_ub, double margin_ub, int failures_lb) const {
+  std::lock_guard lock(mutex_);
+  return !has_solution_ || scoreMayBeat(reward_ub, failures_lb, margin_ub, score(best_), tie_rule_);
 }
 
 bool SearchContext::hasSolution() const {

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // What every planner shares while it searches: a fresh RouteEvaluator (so the counters are the run's own),
-// the stop condition, the progress sink, the best feasible route so far (strict '>': the first found keeps
-// a tie), the ranked candidates and the anytime history. evaluate() may be called from several threads;
+// the stop condition, the progress sink, the best feasible route so far (planning/route_score.h: the paper's
+// first-found rule for `bt` and `pf`, else ties go to the larger margin), the ranked candidates and the
+// anytime history. evaluate() may be called from several threads;
 // offer() lets a parallel planner feed results in a fixed order so its outcome does not depend on threads.
 #include <chrono>
 #include <memory>
@@ -12,6 +13,7 @@
 
 #include "planning/plan_result.h"
 #include "planning/progress_sink.h"
+#include "planning/route_score.h"
 #include "planning/stop_condition.h"
 #include "sim/route_evaluator.h"
 
@@ -20,7 +22,8 @@ namespace pdm {
 class SearchContext {
  public:
   SearchContext(std::shared_ptr<const ReplanningProblem> problem, const StopCondition& stop,
-                ProgressSink* progress, std::string planner, std::size_t max_candidates = 20);
+                ProgressSink* progress, std::string planner, TieRule tie_rule = TieRule::Margin,
+                std::size_t max_candidates = 20);
 
   [[nodiscard]] const ReplanningProblem& problem() const { return *problem_; }
   [[nodiscard]] RouteEvaluator& evaluator() { return evaluator_; }
@@ -40,6 +43,10 @@ class SearchContext {
 
   [[nodiscard]] bool hasSolution() const;
   [[nodiscard]] double bestReward() const;
+  // Whether a route with reward <= reward_ub, failures >= failures_lb and margin <= margin_ub could still
+  // replace the best route (always, before the first solution): the cut test of search nodes.
+  [[nodiscard]] bool mayImprove(double reward_ub, double margin_ub, int failures_lb = 0) const;
+  [[nodiscard]] TieRule tieRule() const { return tie_rule_; }
   [[nodiscard]] std::vector<int> bestRoute() const;
 
   // The result: Stopped if the search was cut short, else Optimal when `proven_optimal`, Feasible with a
@@ -55,6 +62,7 @@ class SearchContext {
   StopCondition stop_;
   ProgressSink* progress_;
   std::string planner_;
+  TieRule tie_rule_;
   std::size_t max_candidates_;
   std::chrono::steady_clock::time_point started_;
   std::chrono::steady_clock::time_point last_report_;

@@ -101,6 +101,7 @@ Evaluation RouteEvaluator::toEvaluation(const Node& node, bool ends_home) const 
   e.end = node.state;
   e.energy_index_end = energyIndex(*problem_->model, *node.state);
   e.health_index_end = healthIndex(*problem_->model, *node.state);
+  e.margin = node.state->min_margin;
   e.energy_cost = start_energy_index_ - e.energy_index_end;
   e.health_cost = start_health_index_ - e.health_index_end;
   return e;

@@ -37,6 +37,7 @@ struct Evaluation {
   double health_cost = 0.0;  // C_h: drop of the health index
   double energy_index_end = 0.0;
   double health_index_end = 0.0;
+  double margin = 0.0;       // min over the flight from the start state of min(h_e, h_h) (to the failure)
   std::shared_ptr<const VehicleState> end;
 };
 

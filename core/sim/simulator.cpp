@@ -61,6 +61,7 @@ VehicleState Simulator::missionStart(const Waypoint& home, const Waypoint& first
   s.drive = DriveConfig::healthy(p);
   s.visited = {home.id};
   s.reward = home.reward;
+  s.min_margin = marginIndex(*model_, s);
   return s;
 }
 
@@ -170,6 +171,7 @@ LegOutcome Simulator::fly(const VehicleState& start, const Waypoint& target, dou
       s.t_s = adv.t;
       s.setContinuous(integrator_.state());
       s.setKinematics(kinematicsAfter(seg, k0, s.t_s - t0));
+      s.min_margin = std::min(s.min_margin, marginIndex(*model_, s));
       if (adv.status == CvodeIntegrator::Status::Error) return fail(FailureReason::Integration);
       if (adv.status == CvodeIntegrator::Status::Root) {
         const FailureReason reason = failureFromRoots(adv.roots);

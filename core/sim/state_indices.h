@@ -11,5 +11,11 @@ namespace pdm {
 [[nodiscard]] inline double energyIndex(const VehicleModel& model, const VehicleState& s) {
   return model.battery().energyIndex(s.battery);
 }
+// min(h_e, h_h) at a state: the tighter of the two normalised budgets (the margin's integrand).
+[[nodiscard]] inline double marginIndex(const VehicleModel& model, const VehicleState& s) {
+  const double h_e = energyIndex(model, s);
+  const double h_h = healthIndex(model, s);
+  return h_e < h_h ? h_e : h_h;
+}
 
 }  // namespace pdm

@@ -85,6 +85,7 @@ TEST(BeamSearchPlanner, ReachesTheSafeBacktrackingOptimumOnThePaperScenarios) {
     const PlanResult beam = plan("beam", problem);
     EXPECT_DOUBLE_EQ(beam.best_reward, exact.best_reward) << name;
     EXPECT_NE(beam.status, PlanStatus::Stopped) << name;
+    EXPECT_EQ(beam.best_route, exact.best_route) << name;  // the same tie-break by margin
     expectFeasible(problem, beam);
     EXPECT_LT(beam.counters.legs, exact.counters.legs) << name;  // the point of a heuristic
   }
@@ -126,6 +127,9 @@ TEST(BeamSearchPlanner, MatchesBruteForceOnSmallProblemsAndNeverClaimsAWrongOpti
       EXPECT_LE(beam.best_reward, truth.best_reward) << np.label;
       if (params.empty() || beam.status == PlanStatus::Optimal) {
         EXPECT_DOUBLE_EQ(beam.best_reward, truth.best_reward) << np.label;  // defaults, or a claim
+      }
+      if (beam.status == PlanStatus::Optimal) {
+        EXPECT_DOUBLE_EQ(beam.best.margin, truth.best_margin) << np.label;  // a claim covers the tie-break
       }
     }
   }

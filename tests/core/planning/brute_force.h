@@ -17,7 +17,9 @@ namespace pdm::test {
 
 struct BruteForceResult {
   double best_reward = -std::numeric_limits<double>::infinity();
-  std::vector<int> best_route;
+  std::vector<int> best_route;   // the first found among the best rewards
+  double best_margin = -std::numeric_limits<double>::infinity();  // the largest among the best rewards
+  std::vector<int> widest_route;  // the route of best_margin
   // prefix -> the best reward of a feasible route that starts with it (-inf: none).
   std::map<std::vector<int>, double> best_from;
   long routes = 0;
@@ -36,6 +38,11 @@ inline BruteForceResult bruteForce(const std::shared_ptr<const ReplanningProblem
     if (e.feasible && e.reward > out.best_reward) {
       out.best_reward = e.reward;
       out.best_route = route;
+      out.best_margin = -std::numeric_limits<double>::infinity();
+    }
+    if (e.feasible && e.reward == out.best_reward && e.margin > out.best_margin) {
+      out.best_margin = e.margin;
+      out.widest_route = route;
     }
     for (int id : problem->candidates) {
       if (std::find(prefix.begin(), prefix.end(), id) != prefix.end()) continue;

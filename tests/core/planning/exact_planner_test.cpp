@@ -52,6 +52,11 @@ TEST(ExactPlanner, MatchesBruteForceAndBacktrackingOnRandomSmallScenarios) {
     EXPECT_DOUBLE_EQ(exact.best_reward, brute.best_reward);
     EXPECT_DOUBLE_EQ(bt.best_reward, brute.best_reward);
     EXPECT_DOUBLE_EQ(unbounded.best_reward, brute.best_reward);
+    // Ties go to the larger margin, in every exact planner.
+    EXPECT_EQ(exact.best_route, brute.widest_route);
+    EXPECT_EQ(bt.best_route, brute.widest_route);
+    EXPECT_EQ(unbounded.best_route, brute.widest_route);
+    EXPECT_DOUBLE_EQ(exact.best.margin, brute.best_margin);
     expectFlies(problem, exact);
     EXPECT_LE(exact.counters.legs, unbounded.counters.legs);
     EXPECT_LE(exact.counters.legs, bt.counters.legs);
@@ -75,6 +80,27 @@ TEST(ExactPlanner, MatchesBacktrackingOnThePaperScenariosWithFewerLegs) {
       EXPECT_LT(exact.counters.calls, bt.counters.calls);
     }
   }
+}
+
+// Paper-10's optimum 377 is earned by several orders; the one at 69.95 C (7, 8, 4, 9) must lose the tie to
+// the one with the most margin (4, 8, 9, 7 at 60.7 C), and exact, bt-safe and beam agree on it.
+TEST(ExactPlanner, BreaksTiesOfTheOptimumByTheLargerMargin) {
+  const auto problem = buildReplanningProblem(test::bundledScenario("paper-10wp"));
+  const PlanResult exact = solveWith(ExactPlanner(), problem);
+  const PlanResult safe = solveWith(BacktrackingPlanner(BacktrackingPlanner::Pruning::OnPrefixFailure), problem);
+  const PlanResult paper = solveWith(BacktrackingPlanner(BacktrackingPlanner::Pruning::OnCallFailure), problem);
+  ASSERT_TRUE(exact.has_solution);
+  EXPECT_EQ(exact.status, PlanStatus::Optimal);
+  EXPECT_DOUBLE_EQ(exact.best_reward, 377.0);
+  EXPECT_EQ(exact.best_route, safe.best_route);
+  EXPECT_DOUBLE_EQ(exact.best.margin, safe.best.margin);
+  EXPECT_NE(exact.best_route, (std::vector<int>{7, 8, 4, 9, 1}));
+  EXPECT_LT(exact.best.max_motor_temp_c, 65.0);
+  // The paper mode keeps Algorithm 1's first found route among the ties, whatever its margin.
+  EXPECT_DOUBLE_EQ(paper.best_reward, 377.0);
+  EXPECT_LE(paper.best.margin, exact.best.margin);
+  RouteEvaluator ev(problem);
+  EXPECT_GT(ev.evaluate(exact.best_route).margin, ev.evaluate({7, 8, 4, 9, 1}).margin + 0.1);
 }
 
 TEST(ExactPlanner, StoppedEarlyReturnsTheBestFeasibleRouteSoFar) {
