@@ -3,14 +3,13 @@
 
 #include <algorithm>
 #include <atomic>
-#include <exception>
 #include <mutex>
 #include <numeric>
 #include <set>
-#include <thread>
 #include <utility>
 
 #include "mission/seeded_random.h"
+#include "parallel/worker_pool.h"
 #include "planning/search_context.h"
 #include "planning/unvisited_candidates.h"
 
@@ -103,26 +102,16 @@ class Run {
 
  private:
   void rollAll(long iteration, const std::vector<std::vector<int>>& prefixes, std::vector<Rollout>& out) {
-    std::atomic<std::size_t> next{0};
-    std::mutex error_mutex;
-    std::exception_ptr error;
-    auto work = [&] {
+    // Each particle's rollout writes only its own slot, so the pool's scheduling never changes the result.
+    pool_.parallelFor(particles_, [&](std::size_t k) {
       try {
-        for (std::size_t k = next++; k < particles_; k = next++) out[k] = rollout(prefixes[k], iteration, k);
+        out[k] = rollout(prefixes[k], iteration, k);
       } catch (...) {
-        std::lock_guard lock(error_mutex);
-        if (!error) error = std::current_exception();
         std::lock_guard gate(gate_mutex_);
         stopping_ = true;
+        throw;
       }
-    };
-    if (workers_ == 1) {
-      work();
-    } else {
-      std::vector<std::jthread> pool;
-      for (int t = 0; t < workers_; ++t) pool.emplace_back(work);
-    }  // the jthreads join here
-    if (error) std::rethrow_exception(error);
+    });
   }
 
   Rollout rollout(const std::vector<int>& prefix, long iteration, std::size_t k) {
@@ -264,6 +253,7 @@ class Run {
   std::mutex seen_mutex_;
   std::set<std::vector<int>> seen_;
   std::atomic<long> reflown_legs_{0}, reflown_steps_{0};
+  WorkerPool pool_{workers_};
   std::optional<std::pair<std::vector<int>, Evaluation>> recorded_;
 };
 

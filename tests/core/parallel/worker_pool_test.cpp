@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The core's worker pool: every task runs exactly once whatever the thread count, nested calls run inline
+// instead of deadlocking, and a task's exception reaches the caller after the others have finished.
+#include "parallel/worker_pool.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+namespace pdm {
+
+TEST(WorkerPool, RunsEveryTaskOnceForAnyThreadCount) {
+  for (int threads : {1, 2, 3, 8}) {
+    WorkerPool pool(threads);
+    EXPECT_EQ(pool.threads(), threads);
+    for (std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{1000}}) {
+      std::vector<int> runs(n, 0);
+      pool.parallelFor(n, [&](std::size_t i) { ++runs[i]; });
+      for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(runs[i], 1) << threads << " threads, task " << i;
+    }
+  }
+}
+
+TEST(WorkerPool, UsesMoreThanOneThreadWhenAsked) {
+  WorkerPool pool(2);
+  std::atomic<int> inside{0}, most{0};
+  pool.parallelFor(64, [&](std::size_t) {
+    const int now = ++inside;
+    int seen = most.load();
+    while (now > seen && !most.compare_exchange_weak(seen, now)) {
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    --inside;
+  });
+  EXPECT_EQ(most.load(), 2);
+}
+
+TEST(WorkerPool, NestedCallsRunInlineWithoutDeadlock) {
+  WorkerPool pool(2);
+  std::vector<std::vector<int>> out(8, std::vector<int>(16, 0));
+  pool.parallelFor(8, [&](std::size_t i) {
+    pool.parallelFor(16, [&](std::size_t j) { out[i][j] = static_cast<int>(i * 16 + j); });
+  });
+  for (std::size_t i = 0; i < 8; ++i)
+    for (std::size_t j = 0; j < 16; ++j) EXPECT_EQ(out[i][j], static_cast<int>(i * 16 + j));
+}
+
+TEST(WorkerPool, RethrowsTheFirstExceptionAndStaysUsable) {
+  WorkerPool pool(2);
+  EXPECT_THROW(pool.parallelFor(100,
+                                [](std::size_t i) {
+                                  if (i == 17) throw std::runtime_error("task 17");
+                                }),
+               std::runtime_error);
+  std::atomic<int> count{0};
+  pool.parallelFor(10, [&](std::size_t) { ++count; });
+  EXPECT_EQ(count.load(), 10);
+}
+
+}  // namespace pdm
