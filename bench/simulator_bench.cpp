@@ -12,7 +12,7 @@
 #include "io/scenario_io.h"
 #include "mission/mission_flight.h"
 #include "mission/replanning_problem.h"
-#include "sim/route_evaluator.h"
+#include "mission/route_evaluator.h"
 
 namespace pdm {
 namespace {

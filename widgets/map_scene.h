@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "mission/scenario.h"
-#include "mission/waypoint.h"
+#include "sim/waypoint.h"
 
 namespace pdm::gui {
 

@@ -6,7 +6,7 @@
 #include <QString>
 #include <QVariant>
 
-#include "mission/waypoint.h"
+#include "sim/waypoint.h"
 
 namespace pdm::gui {
 

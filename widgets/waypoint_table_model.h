@@ -10,7 +10,7 @@
 
 #include "core_metatypes.h"
 #include "display_units.h"
-#include "mission/waypoint.h"
+#include "sim/waypoint.h"
 #include "model/vehicle_params.h"
 #include "waypoint_field.h"
 

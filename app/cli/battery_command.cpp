@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -17,6 +18,8 @@
 #include "model/battery_param_names.h"
 #include "model/battery_params.h"
 #include "sim/battery_discharge.h"
+#include "uncertainty/sample_statistics.h"
+#include "uncertainty/sampled_discharge.h"
 
 namespace pdm::cli {
 namespace {
@@ -29,6 +32,11 @@ struct BatteryArgs {
   double current_a = 0.0;
   double dt_s = 1.0;
   bool csv = false;
+  std::optional<double> initial_soc;
+  std::optional<int> samples;
+  std::optional<double> soc_sigma;
+  unsigned long long seed = 1;
+  bool json = false;
 };
 
 // Thrown for bad input; the message goes to stderr and the exit code is 2.
@@ -91,6 +99,39 @@ void writeSummary(std::ostream& out, const BatteryArgs& args, const DischargeRes
   out << "  final voltage     " << std::setprecision(4) << last.voltage_v << " V at SoC " << last.soc << "\n";
 }
 
+// --samples: the end of discharge from a Gaussian initial SoC (mean --initial-soc, sd --soc-sigma).
+int runSampled(const BatteryArgs& args, const BatteryParams& params, const DischargeOptions& options) {
+  if (!args.samples || !args.soc_sigma) throw BadInput("--samples and --soc-sigma go together");
+  if (*args.samples < 1 || *args.samples > 100000) throw BadInput("--samples must be in [1, 100000]");
+  if (!(std::isfinite(*args.soc_sigma) && *args.soc_sigma >= 0.0)) throw BadInput("--soc-sigma must be >= 0");
+  if (args.csv) throw BadInput("--csv prints one discharge; with --samples use --json or the summary");
+  SampledDischarge d;
+  try {
+    d = sampledDischarge(params, options, *args.soc_sigma, *args.samples, args.seed);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "pdm battery: " << e.what() << "\n";
+    return kExitFailed;
+  }
+  const auto s = summarize(d.eod_s);
+  if (args.json) {
+    nlohmann::ordered_json j;
+    j["eod_s"] = s ? nlohmann::ordered_json{{"mean", s->mean}, {"p5", s->p5}, {"p25", s->p25}, {"p50", s->p50},
+                                            {"p75", s->p75}, {"p95", s->p95}}
+                   : nlohmann::ordered_json(nullptr);
+    j["samples"] = *args.samples;
+    j["seed"] = args.seed;
+    j["not_reached"] = d.not_reached;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "pdm battery: " << *args.samples << " discharges at " << args.current_a << " A from SoC "
+              << options.initial_soc << " +- " << *args.soc_sigma << " (seed " << args.seed << ")\n";
+    if (s)
+      std::cout << "  end of discharge: mean " << s->mean << " s, 5 % " << s->p5 << ", 25 % " << s->p25
+                << ", median " << s->p50 << ", 75 % " << s->p75 << ", 95 % " << s->p95 << " s\n";
+  }
+  return d.not_reached == 0 ? kExitOk : kExitFailed;
+}
+
 int runBattery(const BatteryArgs& args) {
   if (!(std::isfinite(args.current_a) && args.current_a > 0.0))
     throw BadInput("--current must be a finite number > 0 (amperes, discharging)");
@@ -102,6 +143,11 @@ int runBattery(const BatteryArgs& args) {
   DischargeOptions options;
   options.current_a = args.current_a;
   options.dt_s = args.dt_s;
+  if (args.initial_soc) {
+    if (!(*args.initial_soc > 0.0 && *args.initial_soc <= 1.0)) throw BadInput("--initial-soc must be in (0, 1]");
+    options.initial_soc = *args.initial_soc;
+  }
+  if (args.samples || args.soc_sigma) return runSampled(args, params, options);
   DischargeResult result;
   try {
     result = simulateConstantCurrentDischarge(params, options);
@@ -110,7 +156,12 @@ int runBattery(const BatteryArgs& args) {
     return kExitFailed;
   }
 
-  if (args.csv)
+  if (args.json)
+    std::cout << nlohmann::json{{"eod_s", result.reached_eod ? nlohmann::json(result.eod_time_s)
+                                                             : nlohmann::json(nullptr)}}
+                     .dump(2)
+              << "\n";
+  else if (args.csv)
     writeCsv(std::cout, result);
   else
     writeSummary(std::cout, args, result);
@@ -154,6 +205,15 @@ void addBatteryCommand(CLI::App& app, CommandContext& ctx) {
   sub->add_flag("--csv", args->csv,
                 "Print only the CSV t_s,voltage_v,soc to stdout: one row per dt from t = 0 and a last row at "
                 "end of discharge");
+  sub->add_option("--initial-soc", args->initial_soc,
+                  "start at this SoC in (0, 1], both RC branches at rest (default 1)")
+      ->type_name("S");
+  sub->add_option("--samples", args->samples, "N discharges from a Gaussian initial SoC (with --soc-sigma)")
+      ->type_name("N");
+  sub->add_option("--soc-sigma", args->soc_sigma, "standard deviation of the initial SoC (with --samples)")
+      ->type_name("SIGMA");
+  sub->add_option("--seed", args->seed, "seed of the sampled SoCs")->capture_default_str();
+  sub->add_flag("--json", args->json, "print one JSON object: eod_s (with --samples: its mean and quantiles)");
   sub->callback([&ctx, args] { runGuarded(ctx, "battery", [&] { return runBattery(*args); }); });
 }
 

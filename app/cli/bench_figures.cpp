@@ -111,9 +111,47 @@ bool drawAnytimeFigure(const std::vector<AnytimeCurve>& curves, const std::strin
   return true;
 }
 
+bool drawFrontierFigure(const std::vector<FrontierCurve>& curves, const std::string& path, std::string* error) {
+  const OffscreenApplication app;
+  gui::TimeSeriesPlot plot;
+  plot.setTitle("Reward against P(failure): risk-aware optima (risk 0.01, 0.05, 0.1) and the deterministic one (x)");
+  plot.setAxisLabels("out-of-sample P(failure)", "reward R");
+  const QColor colors[] = {QColor(31, 119, 180), QColor(44, 160, 44), QColor(255, 127, 14), QColor(214, 39, 40),
+                           QColor(148, 103, 189), QColor(140, 86, 75), QColor(227, 119, 194), QColor(127, 127, 127)};
+  int i = 0;
+  for (const FrontierCurve& c : curves) {
+    gui::SeriesStyle s;
+    s.color = colors[i++ % 8];
+    QVector<double> x(c.p_failure.begin(), c.p_failure.end()), y(c.reward.begin(), c.reward.end());
+    if (c.deterministic_p_failure >= 0.0) {  // the frontier runs on to the deterministic optimum
+      x.push_back(c.deterministic_p_failure);
+      y.push_back(c.deterministic_reward);
+    }
+    plot.addSeries(QString::fromStdString(c.label), x, y, s);
+    if (c.deterministic_p_failure >= 0.0) {
+      gui::SeriesStyle d = s;
+      d.scatter = true;
+      d.in_legend = false;
+      d.width_px = 6.0;
+      plot.addSeries(QString::fromStdString(c.label + " deterministic"), {c.deterministic_p_failure},
+                     {c.deterministic_reward}, d);
+    }
+  }
+  plot.rescale();
+  if (!plot.savePng(QString::fromStdString(path), 1000, 650)) {
+    if (error) *error = "cannot write " + path;
+    return false;
+  }
+  return true;
+}
+
 #else
 
 bool figuresAvailable() { return false; }
+bool drawFrontierFigure(const std::vector<FrontierCurve>&, const std::string&, std::string* error) {
+  if (error) *error = "figures need the GUI libraries (configure with PDM_BUILD_GUI=ON)";
+  return false;
+}
 bool drawPaperFigures(const PaperBenchmark&, const std::string&, std::string* error) {
   if (error) *error = "figures need the GUI libraries (configure with PDM_BUILD_GUI=ON)";
   return false;

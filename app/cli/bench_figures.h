@@ -17,10 +17,20 @@ struct AnytimeCurve {
   std::vector<double> best_reward;
 };
 
+// Reward against out-of-sample P(failure) of the risk-aware optima at each risk level, with the
+// deterministic optimum as a separate point (risk_frontier.png of `pdm bench risk`).
+struct FrontierCurve {
+  std::string label;
+  std::vector<double> risk, p_failure, reward;
+  double deterministic_p_failure = -1.0;  // < 0: none
+  double deterministic_reward = 0.0;
+};
+
 bool figuresAvailable();
 // Writes figure4_reward.png and figure5_calls.png into `dir`.
 bool drawPaperFigures(const PaperBenchmark& bench, const std::string& dir, std::string* error);
 bool drawAnytimeFigure(const std::vector<AnytimeCurve>& curves, const std::string& title, const std::string& path,
                        std::string* error);
+bool drawFrontierFigure(const std::vector<FrontierCurve>& curves, const std::string& path, std::string* error);
 
 }  // namespace pdm::cli

@@ -9,6 +9,7 @@
 #include "generate_command.h"
 #include "import_command.h"
 #include "plan_command.h"
+#include "predict_command.h"
 #include "simulate_command.h"
 #include "validate_command.h"
 
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   pdm::cli::CommandContext ctx;
   pdm::cli::addValidateCommand(app, ctx);
   pdm::cli::addSimulateCommand(app, ctx);
+  pdm::cli::addPredictCommand(app, ctx);
   pdm::cli::addPlanCommand(app, ctx);
   pdm::cli::addBenchCommand(app, ctx);
   pdm::cli::addBatteryCommand(app, ctx);

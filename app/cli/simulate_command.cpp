@@ -101,7 +101,7 @@ int run(const SimulateArgs& a) {
     outcome = flyRoute(*sim, *scenario, problem->start, *route, &trajectory);
     what = "route " + a.route + (problem->fault_occurred ? " after the fault" : " from take-off");
   } else {
-    model = std::make_shared<const VehicleModel>(scenario->vehicle, scenario->home.alt_amsl_m);
+    model = std::make_shared<const VehicleModel>(missionVehicle(*scenario), scenario->home.alt_amsl_m);
     Simulator sim(model, simulatorOptions(*scenario));
     outcome = flyInitialRoute(sim, *scenario, false, &trajectory).outcome;
     what = "initial route";

@@ -12,6 +12,7 @@
 #include "io/bundled_vehicles.h"
 #include "io/file_header.h"
 #include "io/json_object_reader.h"
+#include "io/mission_blocks_reader.h"
 #include "io/vehicle_io.h"
 #include "io/waypoint_limits.h"
 #include "model/atmosphere.h"
@@ -241,6 +242,7 @@ void readFaults(JsonObjectReader& root, bool route_ok, Scenario& s) {
     if (auto m = r.integer("motor", kReq, R::closed(1.0, 2.0))) f.motor = static_cast<int>(*m);
     if (auto e = r.number("efficiency", kReq, R::fraction())) f.efficiency = *e;
     if (auto m = r.number("magnitude", kOpt, R::closed(0.0, 1.0))) f.magnitude = *m;
+    if (auto g = r.number("growth_per_min", kOpt, R::nonNegative())) f.growth_per_min = *g;
     if (auto onset = r.object("onset", kReq)) readOnset(*onset, route_ok ? &legs : nullptr, f.onset);
     r.finish();
     s.faults.push_back(f);
@@ -300,6 +302,10 @@ ScenarioLoadResult parseScenarioJson(const nlohmann::json& j, const std::filesys
     readFaults(root, route_ok, s);
     readSimulation(root, s.simulation);
     readPlanning(root, s.objective);
+    readEnvironment(root, s);
+    readUncertainty(root, s);
+    readSensors(root, s);
+    readDm(root, s);
     for (const auto& [key, value] : root.finish()) s.extensions[key] = value->dump();
   }
   ScenarioLoadResult r;

@@ -2,6 +2,7 @@
 #include "io/scenario_writer.h"
 
 #include "io/json_pretty_writer.h"
+#include "io/mission_blocks_writer.h"
 #include "io/scenario_io.h"
 #include "io/vehicle_io.h"
 
@@ -36,6 +37,7 @@ J faultJson(const MotorFault& f) {
   j["motor"] = f.motor;
   j["efficiency"] = jsonNumber(f.efficiency);
   if (f.magnitude != 1.0) j["magnitude"] = jsonNumber(f.magnitude);  // 1 (the default) as in FORMATS.md
+  if (f.growth_per_min != 0.0) j["growth_per_min"] = jsonNumber(f.growth_per_min);
   j["onset"] = std::move(onset);
   return j;
 }
@@ -80,6 +82,10 @@ nlohmann::ordered_json scenarioToJson(const Scenario& s) {
                     {{"reward", jsonNumber(s.objective.reward)},
                      {"health_cost", jsonNumber(s.objective.health_cost)},
                      {"energy_cost", jsonNumber(s.objective.energy_cost)}}}};
+  if (s.environment) j["environment"] = environmentJson(*s.environment);
+  if (s.uncertainty) j["uncertainty"] = uncertaintyJson(*s.uncertainty);
+  if (s.sensors) j["sensors"] = sensorsJson(*s.sensors);
+  if (s.dm) j["dm"] = dmJson(*s.dm);
   for (const auto& [key, text] : s.extensions) j[key] = extensionJson(text);
   return j;
 }

@@ -13,18 +13,40 @@ SimulatorOptions simulatorOptions(const Scenario& scenario) {
   o.tolerance_y_m = scenario.simulation.tolerance_y_m;
   o.tolerance_z_m = scenario.simulation.tolerance_z_m;
   o.home_alt_amsl_m = scenario.home.alt_amsl_m;
+  if (scenario.environment && scenario.environment->wind)
+    o.wind = WindVector::fromForecast(scenario.environment->wind->speed_mps, scenario.environment->wind->from_deg);
   return o;
+}
+
+VehicleParams missionVehicle(const Scenario& scenario) {
+  VehicleParams v = scenario.vehicle;
+  if (scenario.environment && scenario.environment->ambient_temp_c) v.ambient_temp_c = *scenario.environment->ambient_temp_c;
+  return v;
 }
 
 DriveConfig driveAfter(const MotorFault& fault, const VehicleParams& vehicle) {
   return DriveConfig::withMotorFault(vehicle, fault.motor, fault.efficiency, fault.magnitude);
 }
 
+TimedFault timedFault(const MotorFault& fault, double onset_s, const VehicleParams& vehicle, int descriptor) {
+  TimedFault t;
+  t.descriptor = descriptor;
+  t.onset_s = onset_s;
+  t.motor = fault.motor;
+  t.drive = driveAfter(fault, vehicle);
+  t.efficiency = fault.efficiency;
+  t.magnitude = fault.magnitude;
+  t.growth_per_s = fault.growth_per_min / 60.0;
+  return t;
+}
+
 std::vector<TimedFault> timeOnsetFaults(const Scenario& scenario) {
   std::vector<TimedFault> out;
-  for (const MotorFault& f : scenario.faults)
+  for (std::size_t i = 0; i < scenario.faults.size(); ++i) {
+    const MotorFault& f = scenario.faults[i];
     if (f.onset.kind == FaultOnset::Kind::Time)
-      out.push_back({f.onset.time_s, f.motor, driveAfter(f, scenario.vehicle)});
+      out.push_back(timedFault(f, f.onset.time_s, scenario.vehicle, static_cast<int>(i)));
+  }
   return out;
 }
 
@@ -78,11 +100,13 @@ InitialFlight flyInitialRoute(Simulator& sim, const Scenario& scenario, bool sto
     }
     // A fault with its onset on this leg happens at a fraction of the leg's planned flight time.
     bool added = false;
-    for (const MotorFault& f : scenario.faults) {
+    for (std::size_t j = 0; j < scenario.faults.size(); ++j) {
+      const MotorFault& f = scenario.faults[j];
       if (f.onset.kind != FaultOnset::Kind::Leg || f.onset.leg_from != route[i - 1] || f.onset.leg_to != route[i])
         continue;
       const LegPlan plan = sim.planLeg(state, *target);
-      faults.push_back({state.t_s + f.onset.fraction * plan.duration_s, f.motor, driveAfter(f, scenario.vehicle)});
+      faults.push_back(
+          timedFault(f, state.t_s + f.onset.fraction * plan.duration_s, scenario.vehicle, static_cast<int>(j)));
       added = true;
     }
     if (added) sim.setTimedFaults(faults);

@@ -22,6 +22,7 @@ struct MotorFault {
   double efficiency = 0.4;    // surviving motor's efficiency when fully developed
   double magnitude = 1.0;     // in [0, 1]
   FaultOnset onset;
+  double growth_per_min = 0.0;  // after onset the magnitude grows by this much per minute, capped at 1
 
   [[nodiscard]] double survivingEfficiency(double eta_nominal) const {
     return eta_nominal - magnitude * (eta_nominal - efficiency);

@@ -20,6 +20,7 @@ std::unique_ptr<Simulator> ReplanningProblem::makeSimulator(double dt_s) const {
   if (dt_s > 0.0) options.dt_s = dt_s;
   auto sim = std::make_unique<Simulator>(model, options);
   sim->setTimedFaults(timed_faults);
+  sim->setDisturbance(disturbance);
   return sim;
 }
 
@@ -29,7 +30,7 @@ std::shared_ptr<const ReplanningProblem> buildReplanningProblem(const Scenario& 
     throw std::invalid_argument("the initial route must start at home (id 1)");
   auto problem = std::make_shared<ReplanningProblem>();
   problem->scenario = scenario;
-  problem->model = std::make_shared<const VehicleModel>(scenario.vehicle, scenario.home.alt_amsl_m);
+  problem->model = std::make_shared<const VehicleModel>(missionVehicle(scenario), scenario.home.alt_amsl_m);
   problem->sim_options = simulatorOptions(scenario);
 
   Simulator sim(problem->model, problem->sim_options);

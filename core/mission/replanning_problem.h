@@ -4,6 +4,7 @@
 // the vehicle when the first fault is diagnosed, found by flying the initial route until the fault's onset.
 // Candidates are the waypoints not yet reached; routes are written as those ids ending with home.
 // Immutable once built and shared (std::shared_ptr<const>) by the evaluator and planner threads.
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -14,6 +15,19 @@
 #include "sim/vehicle_state.h"
 
 namespace pdm {
+
+struct ReplanningProblem;
+
+// Risk-aware planning (UNCERTAINTY.md section 4): the chance constraint P(failure) <= risk by sample-average
+// approximation on K common samples, each a replanning problem of its own (uncertainty/sample_set.h); a
+// route is feasible when at most `allowed` = floor(risk K + 1e-9) of them fail. Immutable, shared.
+struct ChanceConstraint {
+  std::vector<std::shared_ptr<const ReplanningProblem>> samples;
+  double risk = 0.05;
+  int allowed = 0;
+  std::uint64_t seed = 1;
+  int threads = 1;  // workers of the sampled evaluator (results do not depend on them)
+};
 
 struct ReplanningProblem {
   Scenario scenario;
@@ -27,6 +41,10 @@ struct ReplanningProblem {
   std::vector<int> candidates;            // waypoint ids still to be reached (home excluded)
   int home_id = 1;
   Trajectory pre_fault;                   // the flight from take-off to `start`
+  // An uncertainty sample's gusts and process noise from `start` on (nullptr: none; the nominal problem).
+  std::shared_ptr<const DisturbancePath> disturbance;
+  // Set for risk-aware planning: planners then evaluate every path on these samples.
+  std::shared_ptr<const ChanceConstraint> chance;
 
   [[nodiscard]] const Waypoint& waypoint(int id) const;
   // A simulator configured for this problem (faults set); one per thread. dt_s > 0 replaces the scenario's

@@ -7,8 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "mission/environment.h"
+#include "mission/loop_settings.h"
 #include "mission/motor_fault.h"
-#include "mission/waypoint.h"
+#include "mission/uncertainty_settings.h"
+#include "sim/waypoint.h"
 #include "model/vehicle_params.h"
 
 namespace pdm {
@@ -21,7 +24,7 @@ struct GeoHome {
 };
 
 struct SimulationSettings {
-  std::string mode = "deterministic";   // or "stochastic"
+  std::string mode = "deterministic";   // or "stochastic": planning is risk-aware by default
   double dt_s = 5.0;                    // output interval and largest internal step
   double tolerance_x_m = 50.0;          // a waypoint is reached within these (paper Section 4)
   double tolerance_y_m = 50.0;
@@ -49,6 +52,11 @@ struct Scenario {
   std::vector<MotorFault> faults;
   SimulationSettings simulation;
   Objective objective;
+  // The optional blocks of FORMATS.md section 4; absent = today's behaviour.
+  std::optional<Environment> environment;
+  std::optional<UncertaintySettings> uncertainty;
+  std::optional<SensorSettings> sensors;
+  std::optional<DmSettings> dm;
   // "x-..." keys of the file, kept verbatim (serialised JSON) so a save does not lose them.
   std::map<std::string, std::string> extensions;
 

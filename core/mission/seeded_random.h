@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// A tiny seeded pseudo-random generator (SplitMix64) with the few draws the scenario generator needs.
+// A tiny seeded pseudo-random generator (SplitMix64) with the few draws the scenario generator, the PF and
+// the uncertainty samples need.
 // Written out by hand, not std::*_distribution, so that a seed gives the same numbers with every standard
 // library and compiler. A value type; one instance per thread.
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 
 namespace pdm {
 
@@ -20,6 +23,12 @@ class SeededRandom {
   // Uniform in [0, 1): the top 53 bits as the mantissa.
   double uniform01() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform01(); }
+  // Standard normal by Box-Muller (one value per call, two uniforms; u1 in (0, 1] so the log is finite).
+  double normal() {
+    const double u1 = 1.0 - uniform01();
+    const double u2 = uniform01();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+  }
   // Uniform integer in [lo, hi] (lo <= hi), by rejection so that no value is favoured.
   long uniformInt(long lo, long hi) {
     const std::uint64_t span = static_cast<std::uint64_t>(hi - lo) + 1u;

@@ -17,7 +17,7 @@ BatteryParams missionPack(const VehicleParams& v) {
 
 }  // namespace
 
-VehicleModel::VehicleModel(VehicleParams params, double home_alt_amsl_m)
+VehicleModel::VehicleModel(VehicleParams params, double home_alt_amsl_m, double heat_transfer_scale)
     : params_(std::move(params)), aero_(params_), propulsion_(params_), battery_(missionPack(params_)) {
   const BatteryState half = battery_.initialState(0.5);
   nominal_voltage_v_ = battery_.terminalVoltage(half);
@@ -37,6 +37,7 @@ VehicleModel::VehicleModel(VehicleParams params, double home_alt_amsl_m)
   thermal_.transfer_w_per_k = MotorThermal::transferCoefficient(
       params_.motor_resistance_ohm, cruise_motor_current_a_, params_.motor_nominal_temp_c + kCelsiusToKelvin,
       params_.standard_ambient_c + kCelsiusToKelvin);
+  if (heat_transfer_scale != 1.0) thermal_.transfer_w_per_k *= heat_transfer_scale;
 }
 
 double VehicleModel::thrustRequired(const FlightCondition& fc, double accel_mps2) const {

@@ -15,8 +15,9 @@ inline constexpr double kCelsiusToKelvin = 273.15;
 
 class VehicleModel {
  public:
-  // `home_alt_amsl_m` sets the density of the cruise condition that calibrates the cooling (eq 22).
-  explicit VehicleModel(VehicleParams params, double home_alt_amsl_m = 0.0);
+  // `home_alt_amsl_m` sets the density of the cruise condition that calibrates the cooling (eq 22);
+  // `heat_transfer_scale` multiplies the h that calibration gives (an uncertainty sample's motor cooling).
+  explicit VehicleModel(VehicleParams params, double home_alt_amsl_m = 0.0, double heat_transfer_scale = 1.0);
   VehicleModel(const VehicleModel&) = delete;   // the sub-models point at params_
   VehicleModel& operator=(const VehicleModel&) = delete;
 

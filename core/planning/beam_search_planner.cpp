@@ -23,10 +23,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // A prefix that has used (almost) none of the budget would have an unbounded reward rate.
 constexpr double kMinMarginUsed = 0.02;
 
-// A prefix with its end state and, computed once and shared by every pass, its bounds.
+// A prefix with its evaluation (end state, per sample under risk) and, computed once and shared by every
+// pass, its bounds.
 struct Node {
   std::vector<int> prefix;
-  std::shared_ptr<const VehicleState> state;
+  Evaluation eval;
+  std::shared_ptr<const VehicleState> state;  // eval.end: the (representative) end state
   std::vector<int> open;           // candidates not in the prefix, in the problem's order
   RouteBounds::NodeBounds bounds;  // child_bound is empty without bounds
   double margin = 0.0;             // at the last waypoint (RouteArchive::margin)
@@ -35,7 +37,7 @@ using NodePtr = std::shared_ptr<const Node>;
 
 class Run {
  public:
-  Run(SearchContext& ctx, const Options& options, const RouteBounds* bounds)
+  Run(SearchContext& ctx, const Options& options, const SampledBounds* bounds)
       : ctx_(ctx),
         options_(options),
         bounds_(bounds),
@@ -71,18 +73,20 @@ class Run {
  private:
   // Whether a route through a node with this reward bound and margin so far could replace the best one
   // (a tie wins with a larger margin, so ties are explored).
-  [[nodiscard]] bool mayImprove(double reward_ub, double margin_ub) const {
-    return ctx_.mayImprove(reward_ub, margin_ub);
+  [[nodiscard]] bool mayImprove(double reward_ub, const Evaluation& node) const {
+    return ctx_.mayImprove(reward_ub, node.margin_bound, node.failures);
   }
+  [[nodiscard]] bool mayImprove(const Evaluation& node) const { return mayImprove(node.reward, node); }
 
-  NodePtr node(const std::vector<int>& prefix, std::shared_ptr<const VehicleState> state) {
+  NodePtr node(const std::vector<int>& prefix, const Evaluation& eval) {
     if (auto it = nodes_by_prefix_.find(prefix); it != nodes_by_prefix_.end()) return it->second;
     auto n = std::make_shared<Node>();
     n->prefix = prefix;
-    n->state = std::move(state);
+    n->eval = eval;
+    n->state = eval.end;
     for (int id : problem_.candidates)
       if (std::find(prefix.begin(), prefix.end(), id) == prefix.end()) n->open.push_back(id);
-    if (bounds_) n->bounds = bounds_->evaluate(*n->state, n->open);
+    if (bounds_) n->bounds = bounds_->evaluate(n->eval, n->open);
     n->margin = archive_.margin(*n->state);
     nodes_by_prefix_.emplace(prefix, n);
     return n;
@@ -94,7 +98,7 @@ class Run {
     return [this](const std::vector<int>& prefix, int next) {
       Evaluation e;
       if (!archive_.evaluatePrefix(prefix, e) || !e.feasible) return kInf;  // the move itself will tell
-      const NodePtr n = node(prefix, e.end);
+      const NodePtr n = node(prefix, e);
       const auto it = std::find(n->open.begin(), n->open.end(), next);
       return it == n->open.end() ? kInf
                                  : n->bounds.child_bound[static_cast<std::size_t>(it - n->open.begin())];
@@ -104,7 +108,7 @@ class Run {
   // Lazy return: prefix + home is flown only when it would beat the best route and the bounds do not rule
   // the direct return out. False when the search must stop.
   bool complete(const Node& n) {
-    if (!mayImprove(n.state->reward, n.state->min_margin) || (bounds_ && !n.bounds.home_reachable)) return true;
+    if (!mayImprove(n.eval) || (bounds_ && !n.bounds.home_reachable)) return true;
     std::vector<int> route = n.prefix;
     route.push_back(problem_.home_id);
     return archive_.evaluate(route) != nullptr || stop();
@@ -112,7 +116,7 @@ class Run {
 
   // One beam search from the start state; true when it cut and merged nothing (so it was exhaustive).
   bool beamPass(std::size_t width) {
-    const NodePtr root = node({}, std::make_shared<const VehicleState>(problem_.start));
+    const NodePtr root = node({}, ctx_.evaluatePrefix({}));
     if (!complete(*root)) return false;
     std::vector<NodePtr> beam{root};
     bool exhaustive = true;
@@ -155,7 +159,7 @@ class Run {
     for (const Option& o : options) {
       // Sorted, and the best reward only rises: once a bound is below it, none of the rest can win.
       if (bounds_ && ctx_.hasSolution() && o.bound < ctx_.bestReward()) break;
-      if (bounds_ && !mayImprove(o.bound, beam[o.parent]->state->min_margin)) continue;
+      if (bounds_ && !mayImprove(o.bound, beam[o.parent]->eval)) continue;
       if (bounds_ && kids.size() >= width) {
         exhaustive = false;
         break;
@@ -168,8 +172,8 @@ class Run {
       ++nodes_;
       progress(pass_start_);
       if (!forward.feasible) continue;
-      const NodePtr kid = node(prefix, forward.end);
-      if (bounds_ && !mayImprove(kid->bounds.upper_bound, kid->state->min_margin)) continue;
+      const NodePtr kid = node(prefix, forward);
+      if (bounds_ && !mayImprove(kid->bounds.upper_bound, kid->eval)) continue;
       if (!complete(*kid)) return false;
       std::vector<int> key(parent.prefix);
       std::sort(key.begin(), key.end());
@@ -239,7 +243,7 @@ class Run {
 
   SearchContext& ctx_;
   const Options& options_;
-  const RouteBounds* bounds_;
+  const SampledBounds* bounds_;
   const ReplanningProblem& problem_;
   RouteArchive archive_;
   FlightTimeEstimate times_;
@@ -257,9 +261,7 @@ class Run {
 PlanResult BeamSearchPlanner::solve(std::shared_ptr<const ReplanningProblem> problem,
                                     const StopCondition& stop, ProgressSink* progress) {
   SearchContext ctx(problem, stop, progress, name());
-  std::unique_ptr<RouteBounds> bounds;
-  if (options_.bounds) bounds = std::make_unique<RouteBounds>(problem);
-  Run run(ctx, options_, bounds.get());
+  Run run(ctx, options_, options_.bounds ? &ctx.bounds() : nullptr);
   run.run();
   return ctx.finish(run.proven(), run.nodes());
 }

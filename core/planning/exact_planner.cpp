@@ -2,10 +2,8 @@
 #include "planning/exact_planner.h"
 
 #include <algorithm>
-#include <limits>
 #include <numeric>
 
-#include "planning/route_bounds.h"
 #include "planning/search_context.h"
 #include "planning/unvisited_candidates.h"
 
@@ -14,19 +12,22 @@ namespace {
 
 class Search {
  public:
-  Search(SearchContext& ctx, const RouteBounds* bounds)
-      : ctx_(ctx), bounds_(bounds), candidates_(ctx.problem().candidates), home_(ctx.problem().home_id) {}
+  Search(SearchContext& ctx, bool use_bounds)
+      : ctx_(ctx),
+        bounds_(use_bounds ? &ctx.bounds() : nullptr),
+        candidates_(ctx.problem().candidates),
+        home_(ctx.problem().home_id) {}
 
   void run() {
     std::vector<int> prefix;
-    visit(prefix, std::make_shared<const VehicleState>(ctx_.problem().start), 0);
+    visit(prefix, ctx_.evaluatePrefix(prefix), 0);
   }
   [[nodiscard]] long nodes() const { return nodes_; }
 
  private:
   // Returns false when the search must stop.
-  bool visit(std::vector<int>& prefix, const std::shared_ptr<const VehicleState>& state,
-             std::size_t top_branch) {
+  // `node`: the evaluation of `prefix` (feasible: at most `allowed` samples failed on it).
+  bool visit(std::vector<int>& prefix, const Evaluation& node, std::size_t top_branch) {
     ++nodes_;
     const double fraction = prefix.empty() ? 0.0 : static_cast<double>(top_branch) / candidates_.size();
     ctx_.reportProgress(nodes_, fraction);
@@ -34,19 +35,21 @@ class Search {
 
     const std::vector<int> open = unvisitedCandidates(candidates_, prefix);
     RouteBounds::NodeBounds nb;
-    if (bounds_) nb = bounds_->evaluate(*state, open);
+    if (bounds_) nb = bounds_->evaluate(node, open);
 
     // Every completion's margin is at most the node's (a running minimum): ties with a larger margin can
-    // only come from nodes whose margin so far exceeds the best route's (planning/route_score.h).
-    const double margin_ub = state->min_margin;
+    // only come from nodes whose margin so far exceeds the best route's (planning/route_score.h). Failures
+    // only grow along a path.
+    const double margin_ub = node.margin_bound;
+    const int failures_lb = node.failures;
     // Lazy return: the route 'prefix + home' earns the node's reward, so it matters only if it could win.
-    if (ctx_.mayImprove(state->reward, margin_ub) && (!bounds_ || nb.home_reachable)) {
+    if (ctx_.mayImprove(node.reward, margin_ub, failures_lb) && (!bounds_ || nb.home_reachable)) {
       std::vector<int> test = prefix;
       test.push_back(home_);
       ctx_.evaluate(test);
       if (ctx_.shouldStop()) return false;
     }
-    if (bounds_ && !ctx_.mayImprove(nb.upper_bound, margin_ub)) return true;
+    if (bounds_ && !ctx_.mayImprove(nb.upper_bound, margin_ub, failures_lb)) return true;
 
     // Children most promising first, so that the incumbent rises early and cuts the rest.
     std::vector<std::size_t> order(open.size());
@@ -61,11 +64,11 @@ class Search {
       const std::size_t i = order[k];
       // Sorted by bound, one margin bound for all, and the best only improves: once one child cannot beat
       // it, none of the rest can.
-      if (bounds_ && !ctx_.mayImprove(nb.child_bound[i], margin_ub)) break;
+      if (bounds_ && !ctx_.mayImprove(nb.child_bound[i], margin_ub, failures_lb)) break;
       prefix.push_back(open[i]);
       const Evaluation e = ctx_.evaluatePrefix(prefix);
       const std::size_t branch = prefix.size() == 1 ? k : top_branch;
-      const bool go_on = e.feasible ? visit(prefix, e.end, branch) : !ctx_.shouldStop();
+      const bool go_on = e.feasible ? visit(prefix, e, branch) : !ctx_.shouldStop();
       prefix.pop_back();
       if (!go_on) return false;
     }
@@ -73,7 +76,7 @@ class Search {
   }
 
   SearchContext& ctx_;
-  const RouteBounds* bounds_;
+  const SampledBounds* bounds_;
   const std::vector<int>& candidates_;
   int home_;
   long nodes_ = 0;
@@ -84,9 +87,7 @@ class Search {
 PlanResult ExactPlanner::solve(std::shared_ptr<const ReplanningProblem> problem, const StopCondition& stop,
                                ProgressSink* progress) {
   SearchContext ctx(problem, stop, progress, name());
-  std::unique_ptr<RouteBounds> bounds;
-  if (bound_ == Bound::Full) bounds = std::make_unique<RouteBounds>(problem);
-  Search search(ctx, bounds.get());
+  Search search(ctx, bound_ == Bound::Full);
   search.run();
   return ctx.finish(true, search.nodes());
 }

@@ -24,6 +24,8 @@ constexpr double kRelativeMargin = 1e-3;
 constexpr double kAbsoluteMargin_j = 1.0;
 // Speed changes are bounded in this many bands of speed.
 constexpr int kSpeedBands = 8;
+// How far ahead the largest gust is taken for the bounds: far longer than the vehicle can fly.
+constexpr std::size_t kGustHorizonCells = 7200;
 
 double degToRad(double d) {
   return d * std::numbers::pi / 180.0;
@@ -50,7 +52,10 @@ double profileDragMin(const ProfileDragTable& t, double a_lo_rad, double a_hi_ra
 }  // namespace
 
 LegCostBound::LegCostBound(const ReplanningProblem& problem)
-    : problem_(&problem), planner_(*problem.model, problem.sim_options.home_alt_amsl_m) {
+    : problem_(&problem),
+      planner_(*problem.model, problem.sim_options.home_alt_amsl_m, problem.sim_options.wind) {
+  gusts_ = problem.disturbance && problem.disturbance->hasGusts();
+  wind_max_mps_ = problem.sim_options.wind.speed() + (gusts_ ? problem.disturbance->maxGust(kGustHorizonCells) : 0.0);
   const VehicleParams& p = problem.model->params();
   // The drive can still change at a later fault: take the most favourable of the present one and those.
   std::vector<DriveConfig> drives{problem.start.drive};
@@ -73,6 +78,11 @@ LegCostBound::LegCostBound(const ReplanningProblem& problem)
   for (const Waypoint& w : problem.scenario.waypoints) v_max = std::max(v_max, w.airspeed_mps);
   cooling_w_ = th.transferAt(v_max) * (p.motor_temp_limit_c + kCelsiusToKelvin - th.ambient_k);
   gamma_cap_rad_ = std::min(0.5 * std::numbers::pi - 1e-3, degToRad(p.gamma_max_deg) + kGammaMargin_rad);
+}
+
+double LegCostBound::airPathOver(double ground_m, double airspeed_mps) const {
+  if (wind_max_mps_ <= 0.0) return ground_m;
+  return ground_m * airspeed_mps / (airspeed_mps + wind_max_mps_);
 }
 
 double LegCostBound::heatCapacity(const VehicleState& s) const {
@@ -198,20 +208,40 @@ LegProfile LegCostBound::profileBetween(const Waypoint& from, const Waypoint& to
   addSpeedChange(v0, v1, from.z_m - kPositionSlack_m, from.z_m + kPositionSlack_m, profile);
   // The speed change is flown level along an unknown heading: the rest of the leg is at least the direct
   // distance less the speed change's length.
+  const double accel_s = std::abs(v1 - v0) > 1e-6 ? std::abs(v1 - v0) / p.accel_mps2 : 0.0;
+  // The speed change covers its air distance plus what the wind carries it meanwhile.
   const double accel_dist =
-      std::abs(v1 - v0) > 1e-6 ? 0.5 * (v0 + v1) * std::abs(v1 - v0) / p.accel_mps2 : 0.0;
+      (std::abs(v1 - v0) > 1e-6 ? 0.5 * (v0 + v1) * std::abs(v1 - v0) / p.accel_mps2 : 0.0) +
+      (wind_max_mps_ > 0.0 ? wind_max_mps_ * accel_s : 0.0);
   const double horizontal =
       std::max(0.0, std::hypot(to.x_m - from.x_m, to.y_m - from.y_m) - accel_dist - kPositionSlack_m);
   const double vertical = std::max(0.0, std::abs(to.z_m - from.z_m) - kPositionSlack_m);
+  // In calm air the path is at least the straight line; in wind, the air path over the ground distance or
+  // the climb, whichever is longer (both are lower bounds on it).
+  const double path = wind_max_mps_ > 0.0 ? std::max(airPathOver(horizontal, v1), vertical)
+                                          : std::hypot(horizontal, vertical);
   const double drag =
       dragLowerBound(v1, v1, std::min(from.z_m, to.z_m) - kPositionSlack_m,
                      std::max(from.z_m, to.z_m) + kPositionSlack_m, degToRad(to.bank_deg), gamma_cap_rad_);
-  addStretch({v1, drag, std::hypot(horizontal, vertical), to.z_m - from.z_m - kPositionSlack_m, 0.0},
-             profile);
+  addStretch({v1, drag, path, to.z_m - from.z_m - kPositionSlack_m, 0.0}, profile);
   return profile;
 }
 
 LegProfile LegCostBound::profileFromState(const VehicleState& start, const Waypoint& to) const {
+  if (gusts_) {
+    // Gusts move the aircraft off the planned segments: bound the leg as from a waypoint at this state.
+    if (!planner_.plan(start, to).ok()) {
+      LegProfile refused;
+      refused.flyable = false;
+      return refused;
+    }
+    Waypoint here;
+    here.x_m = start.x_m;
+    here.y_m = start.y_m;
+    here.z_m = start.z_m;
+    here.airspeed_mps = start.airspeed_mps;
+    return profileBetween(here, to);
+  }
   const LegPlan plan = planner_.plan(start, to);
   LegProfile profile;
   if (!plan.ok()) {
@@ -234,12 +264,19 @@ LegProfile LegCostBound::profileFromState(const VehicleState& start, const Waypo
                      profile);
     } else if (seg.ends_at_target) {
       // Re-aimed from where the turn really ended (the same closed-form kinematics as the simulator's).
-      const AimedStraight last = aimLastStraight(seg, k, to);
+      const AimedStraight last = aimLastStraight(seg, k, to, problem_->sim_options.wind);
+      if (last.wind_failure) {
+        profile.flyable = false;
+        return profile;
+      }
       if (last.aimed()) addExact(last.segment);
     } else {
       addExact(seg);
     }
+    const WindVector& w = problem_->sim_options.wind;
     k = kinematicsAfter(seg, k, seg.duration_s);
+    k.x_m += w.east_mps * seg.duration_s;  // the steady wind carries the aircraft (0 in calm air)
+    k.y_m += w.north_mps * seg.duration_s;
   }
   return profile;
 }

@@ -3,7 +3,10 @@
 // Admissible lower bounds on what one leg costs (PLANNING.md section 5): the electrical energy drawn from
 // the pack, and the thermal weight int (R I_m^2 - h (T_fail - T_a)) dt of the monitored motor. Built from
 // the power equation at the most favourable drive, drag, propeller efficiency and voltage the leg can see,
-// never from a fitted guess. Borrows the problem (which must outlive it); immutable, thread-safe.
+// never from a fitted guess. In wind the air path may be shorter than the ground path (a tailwind): lengths
+// are divided by (v + w_max) / v, w_max the mean wind plus the largest gust of the sample's path within the
+// first two hours (bounds stay admissible for flights shorter than that). Borrows the problem (which must
+// outlive it); immutable, thread-safe.
 #include <vector>
 
 #include "mission/replanning_problem.h"
@@ -59,8 +62,14 @@ class LegCostBound {
   void addSpeedChange(double v0, double v1, double z_lo_m, double z_hi_m, LegProfile& profile) const;
   void addStretch(const LegProfile::Stretch& s, LegProfile& profile) const;
 
+  // In wind, a lower bound on the air path that covers `ground_m` at airspeed v: the ground speed is at most
+  // v + w_max, so the flight lasts at least ground / (v + w_max) (calm air: the ground distance itself).
+  [[nodiscard]] double airPathOver(double ground_m, double airspeed_mps) const;
+
   const ReplanningProblem* problem_;
   LegPlanner planner_;
+  double wind_max_mps_ = 0.0;  // mean wind speed plus the largest gust the sample can meet
+  bool gusts_ = false;
   double eta_m_ = 0.85;  // most favourable motor efficiency from now on
   double share_ = 0.5;   // smallest share of the pack current the monitored motor can carry
   int motor_ = 1;

@@ -2,6 +2,7 @@
 #include "planning/particle_filter_planner.h"
 
 #include <algorithm>
+#include <limits>
 #include <atomic>
 #include <mutex>
 #include <numeric>
@@ -23,6 +24,7 @@ using Options = ParticleFilterPlanner::Options;
 constexpr double kMinWeight = 1e-9;
 constexpr std::size_t kNever = static_cast<std::size_t>(-1);
 constexpr std::uint64_t kResamplerStream = ~std::uint64_t{0};
+constexpr std::uint64_t kSampleStream = 0x5A4D504C45ull << 24;  // the stochastic mode's sample choices
 
 // One independent stream per (seed, iteration, particle), so a particle's draws do not depend on which thread
 // rolls it out; SeededRandom draws the same numbers with every standard library. Nested hashing keeps the
@@ -64,12 +66,15 @@ class Run {
         // With one worker the paths are offered as they are found, in particle order, so the anytime history
         // carries the exact call counts; with several they are offered in that same order after each pass.
         offer_inline_(options.result == ParticleFilterPlanner::Result::BestSeen && workers_ == 1),
-        offer_after_(options.result == ParticleFilterPlanner::Result::BestSeen && workers_ > 1) {}
+        offer_after_(options.result == ParticleFilterPlanner::Result::BestSeen && workers_ > 1),
+        sample_count_(problem_->chance ? problem_->chance->samples.size() : 0) {}
 
   // Returns the number of iterations completed.
   long run() {
-    const long depth = options_.iterations > 0 ? options_.iterations
-                                               : std::max<long>(1, static_cast<long>(candidates_.size()));
+    // D = N in the deterministic mode; the stochastic mode lets D > N (Section 7) so that promising
+    // particles are not ruled out by one unlucky sample: D = 2N there.
+    const long n = std::max<long>(1, static_cast<long>(candidates_.size()));
+    const long depth = options_.iterations > 0 ? options_.iterations : (sample_count_ > 0 ? 2 * n : n);
     std::vector<std::vector<int>> prefixes(particles_);  // P_k = (): the route so far, after the start state
     std::vector<Rollout> rollouts(particles_);
     std::vector<double> weights(particles_);
@@ -78,7 +83,7 @@ class Run {
       rollAll(done, prefixes, rollouts);
       if (offer_after_)
         for (const Rollout& r : rollouts)
-          for (const auto& [path, e] : r.tests) ctx_.offer(path, e);
+          for (const auto& [path, e] : r.tests) offer(path, e);
       for (std::size_t k = 0; k < particles_; ++k) {
         weights[k] = rollouts[k].weight;
         if (rollouts[k].extend) prefixes[k].push_back(rollouts[k].first);
@@ -93,7 +98,7 @@ class Run {
       ++done;
       ctx_.reportProgress(done, static_cast<double>(done) / static_cast<double>(depth), true);
     }
-    if (recorded_) ctx_.offer(recorded_->first, recorded_->second);
+    if (recorded_) offer(recorded_->first, recorded_->second);
     return done;
   }
 
@@ -135,8 +140,8 @@ class Run {
         complete = false;
         break;
       }
-      const Evaluation e = simulate(test);
-      if (offer_inline_) ctx_.offer(test, e);
+      const Evaluation e = sample_count_ > 0 ? ctx_.evaluateSample(sampleFor(iteration, k), test) : simulate(test);
+      if (offer_inline_) offer(test, e);
       out.tests.emplace_back(test, e);
       // PF2: literally w_k is overwritten on every pass, so it would end as the failed path's score.
       if (e.feasible || options_.weight == ParticleFilterPlanner::Weight::Literal) last = score(e);
@@ -151,6 +156,25 @@ class Run {
     out.extend = complete && !tau.empty() && extend_rule;
     out.first = tau.empty() ? 0 : tau.front();
     return out;
+  }
+
+  // The paper's stochastic mode: each particle's pass is simulated on one drawn sample (its own stream, so
+  // the deterministic mode's draws are untouched).
+  std::size_t sampleFor(long iteration, std::size_t k) const {
+    SeededRandom rng = streamFor(options_.seed, static_cast<std::uint64_t>(iteration), kSampleStream ^ k);
+    return static_cast<std::size_t>(rng.uniformInt(0, static_cast<long>(sample_count_) - 1));
+  }
+
+  // A route offered as a solution must meet the chance constraint on every sample, not only on the one
+  // its pass was simulated on: such a route is evaluated on all of them first (one more call).
+  void offer(const std::vector<int>& path, const Evaluation& e) {
+    if (sample_count_ == 0) {
+      ctx_.offer(path, e);
+      return;
+    }
+    if (!e.feasible || !ctx_.mayImprove(e.reward, std::numeric_limits<double>::infinity())) return;
+    if (!beginCall()) return;
+    ctx_.offer(path, ctx_.evaluateOnly(path));
   }
 
   [[nodiscard]] double score(const Evaluation& e) const {
@@ -246,6 +270,7 @@ class Run {
   int workers_;
   double theta_reward_, theta_health_, theta_energy_;
   bool offer_inline_, offer_after_;
+  std::size_t sample_count_;  // samples of the chance constraint (0: deterministic)
 
   std::mutex gate_mutex_;
   bool stopping_ = false;  // guarded by gate_mutex_ while workers run

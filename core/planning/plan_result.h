@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "sim/failure_reason.h"
-#include "sim/route_evaluator.h"
+#include "mission/route_evaluator.h"
 
 namespace pdm {
 
@@ -41,6 +41,8 @@ struct Candidate {
   double max_motor_temp_c = 0.0;
   double duration_s = 0.0;          // mission time at the end (landing or failure)
   double margin = 0.0;              // min over the flight after the fault of min(h_e, h_h)
+  int samples = 1;                  // planning samples it was evaluated on (1: deterministic)
+  int failures = 0;                 // of them, the failed ones
 };
 
 struct AnytimePoint {

@@ -52,6 +52,7 @@ RouteBounds::RouteBounds(std::shared_ptr<const ReplanningProblem> problem)
   n_ = wps.size();
   home_ = indexOf(problem_->home_id);
   for (const Waypoint& w : wps) reward_.push_back(w.reward);
+  noise_ = problem_->disturbance && problem_->disturbance->hasNoise();
 
   const double v_top = battery_.maxVoltage(problem_->start.battery.q_b);
   const double v_low = std::min(v_top, battery_.maxVoltage(battery_.floorCharge()));
@@ -186,6 +187,14 @@ double RouteBounds::relaxation(const Weights& w, int skip, double energy_cap, do
 
 RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s,
                                               const std::vector<int>& unvisited) const {
+  if (noise_) {
+    NodeBounds out;
+    double all = s.reward;
+    for (int id : unvisited) all += reward_[static_cast<std::size_t>(indexOf(id))];
+    out.upper_bound = all;
+    out.child_bound.assign(unvisited.size(), all);
+    return out;
+  }
   const double energy_cap = energyBudget(s);
   const double heat_cap = heatBudget(s);
   const double v_max = battery_.maxVoltage(s.battery.q_b);

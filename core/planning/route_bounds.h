@@ -57,6 +57,9 @@ class RouteBounds {
   std::vector<std::vector<double>> heat_;  // per band, n x n: static leg heat bounds (J)
   std::vector<bool> heat_bounded_;         // per band: every static heat bound finite
   std::vector<double> shortest_;           // n x n: energy bounds closed under shortest paths
+  // A sample with process noise can gain charge or lose heat at random: no energy or heat budget bounds it,
+  // so only the rewards left do.
+  bool noise_ = false;
 };
 
 }  // namespace pdm

@@ -8,7 +8,7 @@
 namespace pdm {
 namespace {
 
-RouteScore score(const Candidate& c) { return {c.reward, 0, c.margin}; }
+RouteScore score(const Candidate& c) { return {c.reward, c.failures, c.margin}; }
 
 }  // namespace
 
@@ -24,6 +24,11 @@ SearchContext::SearchContext(std::shared_ptr<const ReplanningProblem> problem, c
       max_candidates_(max_candidates),
       started_(std::chrono::steady_clock::now()),
       last_report_(started_ - std::chrono::seconds(1)) {}   // the first report goes out at once
+
+const SampledBounds& SearchContext::bounds() {
+  if (!bounds_) bounds_ = std::make_unique<SampledBounds>(problem_);
+  return *bounds_;
+}
 
 double SearchContext::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
@@ -43,6 +48,8 @@ Candidate SearchContext::candidateFor(const std::vector<int>& path, const Evalua
   c.max_motor_temp_c = e.end ? e.end->max_motor_temp_k - kCelsiusToKelvin : 0.0;
   c.duration_s = e.end ? e.end->t_s : 0.0;
   c.margin = e.margin;
+  c.samples = e.samples;
+  c.failures = e.failures;
   return c;
 }
 

@@ -15,7 +15,9 @@
 #include "planning/progress_sink.h"
 #include "planning/route_score.h"
 #include "planning/stop_condition.h"
-#include "sim/route_evaluator.h"
+#include "mission/route_evaluator.h"
+#include "planning/sampled_bounds.h"
+#include "uncertainty/sampled_evaluator.h"
 
 namespace pdm {
 
@@ -26,7 +28,9 @@ class SearchContext {
                 std::size_t max_candidates = 20);
 
   [[nodiscard]] const ReplanningProblem& problem() const { return *problem_; }
-  [[nodiscard]] RouteEvaluator& evaluator() { return evaluator_; }
+  [[nodiscard]] SampledEvaluator& evaluator() { return evaluator_; }
+  // The admissible bounds of a node (per sample under a chance constraint), built on first use.
+  [[nodiscard]] const SampledBounds& bounds();
 
   // A simulator call (path ending at home): counted, and offered as a solution when feasible.
   Evaluation evaluate(const std::vector<int>& path);
@@ -34,6 +38,10 @@ class SearchContext {
   Evaluation evaluateOnly(const std::vector<int>& path) { return evaluator_.evaluate(path); }
   // Forward legs only (no return): counted in legs, never a solution.
   Evaluation evaluatePrefix(const std::vector<int>& prefix) { return evaluator_.evaluatePrefix(prefix); }
+  // One sample of the chance constraint alone (the PF's stochastic mode); never a solution by itself.
+  Evaluation evaluateSample(std::size_t sample, const std::vector<int>& path) {
+    return evaluator_.evaluateSample(sample, path);
+  }
   void offer(const std::vector<int>& path, const Evaluation& e);
 
   // True once the stop condition holds or the progress sink asked to stop; stays true.
@@ -58,7 +66,8 @@ class SearchContext {
   [[nodiscard]] Candidate candidateFor(const std::vector<int>& path, const Evaluation& e) const;
 
   std::shared_ptr<const ReplanningProblem> problem_;
-  RouteEvaluator evaluator_;
+  SampledEvaluator evaluator_;
+  std::unique_ptr<SampledBounds> bounds_;
   StopCondition stop_;
   ProgressSink* progress_;
   std::string planner_;

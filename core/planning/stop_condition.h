@@ -9,7 +9,7 @@
 #include <optional>
 #include <vector>
 
-#include "sim/route_evaluator.h"
+#include "mission/route_evaluator.h"
 
 namespace pdm {
 

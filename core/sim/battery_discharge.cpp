@@ -55,6 +55,7 @@ bool DischargeOptions::validate(std::string* error) const {
   if (!(std::isfinite(dt_s) && dt_s > 0.0)) return fail("dt_s must be finite and > 0");
   if (!(std::isfinite(rtol) && rtol > 0.0)) return fail("rtol must be finite and > 0");
   if (!(std::isfinite(max_time_s) && max_time_s > 0.0)) return fail("max_time_s must be finite and > 0");
+  if (!(initial_soc > 0.0 && initial_soc <= 1.0)) return fail("initial_soc must be in (0, 1]");
   return true;
 }
 
@@ -76,7 +77,7 @@ DischargeResult simulateConstantCurrentDischarge(const BatteryParams& params,
              options.rtol * params.Cs * params.VEOD, options.rtol * params.Ta};
   CvodeIntegrator integrator(system, io);
 
-  const BatteryState s0 = model.initialState();
+  const BatteryState s0 = model.initialState(options.initial_soc);
   const double y0[4] = {s0.q_b, s0.q_cp, s0.q_cs, s0.temp_k};
   integrator.reset(0.0, y0);
 

@@ -16,6 +16,7 @@ struct DischargeOptions {
   double dt_s = 1.0;        // s, sample period; also CVODE's largest internal step
   double rtol = 1e-8;       // CVODE relative tolerance; absolute ones follow from the parameters' scales
   double max_time_s = 1e6;  // s, the discharge stops here when end of discharge has not come first
+  double initial_soc = 1.0; // the start, with both RC branches at rest (q_cp = q_cs = 0), in (0, 1]
 
   // True when every field is finite and positive; otherwise false, and `error` (if given) names the field.
   [[nodiscard]] bool validate(std::string* error = nullptr) const;

@@ -13,6 +13,7 @@ enum class FailureReason {
   Stall,               // a segment would be flown below stall speed
   Thrust,              // the thrust required exceeds what the working motors can give
   NotHome,             // the route does not end at home or a waypoint was missed
+  Wind,                // the wind leaves an along-track ground speed <= 1 m/s: the leg cannot be flown
   Integration,         // the integrator could not continue (reported, never expected)
 };
 
@@ -25,6 +26,7 @@ enum class FailureReason {
     case FailureReason::Stall: return "stall";
     case FailureReason::Thrust: return "thrust";
     case FailureReason::NotHome: return "not_home";
+    case FailureReason::Wind: return "wind";
     case FailureReason::Integration: return "integration";
   }
   return "none";

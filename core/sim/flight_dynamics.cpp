@@ -27,9 +27,10 @@ void FlightDynamics::setDrive(const DriveConfig& drive) {
   refreshPower();
 }
 
-void FlightDynamics::setTarget(bool active, double length_m) {
+void FlightDynamics::setTarget(bool active, double length_m, const TrackProgress* track) {
   target_active_ = active;
   target_length_m_ = length_m;
+  track_ = track;
 }
 
 double FlightDynamics::thrustAt(double airspeed_mps) const {
@@ -61,6 +62,12 @@ void FlightDynamics::derivatives(double t, const double* y, double* ydot) {
   const double h = accelerating ? thermal.transferAt(airspeed) : constant_transfer_w_per_k_;
   ydot[kMotor1Temp] = thermal.derivativeWith(h, y[kMotor1Temp], drive_.motor1_share * current);
   ydot[kMotor2Temp] = thermal.derivativeWith(h, y[kMotor2Temp], drive_.motor2_share * current);
+  if (!has_noise_) return;
+  // Process noise of a sample: a random walk on SoC is one on the bulk charge.
+  ydot[kQb] += noise_.soc_rate_per_s * battery.params().CMax;
+  ydot[kBatteryTemp] += noise_.battery_temp_rate_kps;
+  ydot[kMotor1Temp] += noise_.motor1_temp_rate_kps;
+  ydot[kMotor2Temp] += noise_.motor2_temp_rate_kps;
 }
 
 void FlightDynamics::roots(double t, const double* y, double* g) {
@@ -72,8 +79,13 @@ void FlightDynamics::roots(double t, const double* y, double* g) {
   g[kRootCharge] = battery.soc(y[kQb]);
   g[kRootBatteryTemp] = battery_limit_k_ - y[kBatteryTemp];
   // Constant speed on the last straight: the distance flown grows linearly with time.
-  g[kRootTarget] =
-      target_active_ ? target_length_m_ - segment_.start_speed_mps * (t - segment_start_s_) : 1.0;
+  if (!target_active_) {
+    g[kRootTarget] = 1.0;
+  } else if (track_) {
+    g[kRootTarget] = target_length_m_ - track_->distanceAt(t);
+  } else {
+    g[kRootTarget] = target_length_m_ - segment_.start_speed_mps * (t - segment_start_s_);
+  }
 }
 
 FlightOutputs FlightDynamics::outputs(double t_s, const double* y) const {

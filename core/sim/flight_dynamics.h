@@ -6,8 +6,10 @@
 // battery temperature limit, and passing the target waypoint at the end of the last straight.
 // One instance per simulator (not thread-safe); borrows the vehicle model.
 #include "model/vehicle_model.h"
+#include "sim/disturbance_path.h"
 #include "sim/flight_segment.h"
 #include "sim/ode_system.h"
+#include "sim/track_progress.h"
 #include "sim/vehicle_state.h"
 
 namespace pdm {
@@ -27,8 +29,14 @@ class FlightDynamics : public OdeSystem {
   // Selects the segment and drive; the target is the waypoint the last straight ends at.
   void setSegment(const FlightSegment& segment, const DriveConfig& drive, double segment_start_s);
   void setDrive(const DriveConfig& drive);
-  // Watch for the target: it is passed when the along-track distance flown reaches `length_m`.
-  void setTarget(bool active, double length_m);
+  // Watch for the target: it is passed when the along-track distance flown reaches `length_m` (on the
+  // ground track of `track` when given, else along the air path at the segment's speed).
+  void setTarget(bool active, double length_m, const TrackProgress* track = nullptr);
+  // Process noise of the present 1 s cell (random-walk rates of SoC and temperatures); zero by default.
+  void setNoise(const DisturbanceCell& cell, bool active) {
+    noise_ = cell;
+    has_noise_ = active;
+  }
   [[nodiscard]] double airspeedAt(double t_s) const {
     return segment_.start_speed_mps + segment_.accel_mps2 * (t_s - segment_start_s_);
   }
@@ -55,6 +63,9 @@ class FlightDynamics : public OdeSystem {
   double battery_limit_k_ = 0.0;
   bool target_active_ = false;
   double target_length_m_ = 0.0;
+  const TrackProgress* track_ = nullptr;
+  DisturbanceCell noise_;
+  bool has_noise_ = false;
 };
 
 }  // namespace pdm

@@ -21,6 +21,11 @@ struct FlightSegment {
   double density_kgpm3 = 1.225; // at the segment's mean altitude (held constant within it)
   double kinematic_viscosity_m2ps = 1.46e-5;
   bool ends_at_target = false;  // the last segment: ends when the target waypoint is passed
+  // In wind, the last straight holds its ground track toward the target, crabbed (sim/last_straight.h):
+  bool tracks_ground = false;
+  double track_heading_rad = 0.0;  // direction of the ground track, from east counter-clockwise
+  double track_length_m = 0.0;     // horizontal ground length to the target
+  double track_climb_m = 0.0;      // altitude change along it, spread over the ground distance
 };
 
 struct LegPlan {

@@ -1,11 +1,70 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sim/last_straight.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pdm {
 
-AimedStraight aimLastStraight(const FlightSegment& planned, const Kinematics& from, const Waypoint& target) {
+Crab crabOnTrack(double track_rad, double v_h, const WindVector& w) {
+  const double ux = std::cos(track_rad), uy = std::sin(track_rad);
+  const double along = w.east_mps * ux + w.north_mps * uy;
+  const double cross = -w.east_mps * uy + w.north_mps * ux;  // toward the left of the track
+  Crab c;
+  if (!(std::abs(cross) < v_h)) {
+    c.air_heading_rad = track_rad;
+    c.ground_speed_mps = -1.0;
+    return c;
+  }
+  const double forward = std::sqrt(v_h * v_h - cross * cross);
+  // The air velocity cancels the crosswind: forward along the track, -cross to its left.
+  c.air_heading_rad = std::atan2(forward * uy - cross * ux, forward * ux + cross * uy);
+  c.ground_speed_mps = forward + along;
+  return c;
+}
+
+AimedStraight aimLastStraight(const FlightSegment& planned, const Kinematics& from, const Waypoint& target,
+                              const WindVector& wind) {
+  if (!wind.calm()) {
+    AimedStraight a;
+    a.segment = planned;
+    a.heading_rad = from.heading_rad;
+    const double dx = target.x_m - from.x_m, dy = target.y_m - from.y_m;
+    const double len = std::hypot(dx, dy);
+    if (len <= 1.0) {
+      a.segment.duration_s = 0.0;
+      return a;
+    }
+    const double track = std::atan2(dy, dx);
+    const double dz = target.z_m - from.z_m;
+    const double v = planned.start_speed_mps;
+    // The climb angle in the air mass that spreads dz over the flight time, which itself depends on it.
+    double gamma = std::atan(dz / len);
+    Crab c;
+    for (int i = 0; i < 8; ++i) {
+      c = crabOnTrack(track, v * std::cos(gamma), wind);
+      if (!(c.ground_speed_mps > 1.0)) {
+        a.wind_failure = true;
+        return a;
+      }
+      gamma = std::asin(std::clamp(dz * c.ground_speed_mps / (v * len), -0.9, 0.9));
+    }
+    c = crabOnTrack(track, v * std::cos(gamma), wind);
+    if (!(c.ground_speed_mps > 1.0)) {
+      a.wind_failure = true;
+      return a;
+    }
+    a.heading_rad = c.air_heading_rad;
+    a.length_m = len;
+    a.ground_speed_mps = c.ground_speed_mps;
+    a.segment.gamma_rad = gamma;
+    a.segment.duration_s = len / c.ground_speed_mps;
+    a.segment.tracks_ground = true;
+    a.segment.track_heading_rad = track;
+    a.segment.track_length_m = len;
+    a.segment.track_climb_m = dz;
+    return a;
+  }
   AimedStraight a;
   a.segment = planned;
   a.heading_rad = from.heading_rad;
@@ -19,6 +78,7 @@ AimedStraight aimLastStraight(const FlightSegment& planned, const Kinematics& fr
   a.segment.gamma_rad = std::atan((target.z_m - from.z_m) / len);
   a.length_m = len / std::cos(a.segment.gamma_rad);
   a.segment.duration_s = a.length_m / planned.start_speed_mps;
+  a.ground_speed_mps = planned.start_speed_mps;
   return a;
 }
 

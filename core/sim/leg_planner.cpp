@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "model/atmosphere.h"
+#include "sim/wind_turn.h"
 
 namespace pdm {
 namespace {
@@ -17,13 +19,51 @@ double wrapPositive(double a) {
   return a < 0 ? a + kTwoPi : a;
 }
 
+// Lengths are those of the air path (the ground path too in calm air).
 struct TurnGeometry {
   int sign = 1;
   double extension_m = 0.0;   // straight flight before the turn (target inside the circle)
   double turn_rad = 0.0;
   double straight_m = 0.0;
+  bool wind_failure = false;  // no crabbed straight reaches the target at more than 1 m/s over the ground
   [[nodiscard]] double horizontal(double r) const { return extension_m + r * turn_rad + straight_m; }
 };
+
+// The slowest along-track ground speed a leg may have: a wind that leaves less stops the aircraft.
+constexpr double kMinGroundSpeed_mps = 1.0;
+// Tries of a straight extension before the turn when no roll-out exists (target inside the drifting circle).
+constexpr int kExtensionTries = 5;
+
+// The turn geometry in a steady wind, from (px, py) at air heading psi, after `drift_s` seconds of drift
+// already flown in place (helix circles). The quicker direction wins.
+TurnGeometry windTurnGeometry(double px, double py, double psi, double r, double rate, double v_h,
+                              const WindVector& w, double bx, double by) {
+  TurnGeometry best;
+  best.wind_failure = true;
+  double best_time = std::numeric_limits<double>::infinity();
+  double extension = 0.0;
+  for (int attempt = 0; attempt < kExtensionTries && best.wind_failure; ++attempt) {
+    const double t_ext = extension / v_h;
+    WindTurnInput in{px + extension * std::cos(psi) + w.east_mps * t_ext,
+                     py + extension * std::sin(psi) + w.north_mps * t_ext,
+                     psi, r, rate, v_h, w, bx, by};
+    for (int sign : {+1, -1}) {
+      const WindTurn t = windTurnToward(in, sign);
+      if (!t.found || !(t.ground_speed_mps > kMinGroundSpeed_mps)) continue;
+      const double time = t_ext + t.duration_s(in);
+      if (time < best_time) {
+        best_time = time;
+        best.sign = sign;
+        best.extension_m = extension;
+        best.turn_rad = t.turn_rad;
+        best.straight_m = v_h * t.straight_m / t.ground_speed_mps;  // the air path flown meanwhile
+        best.wind_failure = false;
+      }
+    }
+    extension = extension == 0.0 ? r : 2.0 * extension;
+  }
+  return best;
+}
 
 // Turn of radius r in direction `sign` from (px, py) heading `psi` toward (bx, by).
 TurnGeometry turnToward(double px, double py, double psi, double r, int sign, double bx, double by) {
@@ -110,8 +150,8 @@ LegPlan LegPlanner::plan(const VehicleState& start, const Waypoint& target) cons
     if (stalls(std::min(v0, vb), 0.0, z0)) plan.failure = FailureReason::Stall;
     if (s.accel_mps2 > 0 && tooMuchThrust(vb, 0.0, 0.0, s.accel_mps2, z0)) plan.failure = FailureReason::Thrust;
     const double dist = 0.5 * (v0 + vb) * s.duration_s;
-    px += dist * std::cos(psi);
-    py += dist * std::sin(psi);
+    px += dist * std::cos(psi) + wind_.east_mps * s.duration_s;
+    py += dist * std::sin(psi) + wind_.north_mps * s.duration_s;
     plan.segments.push_back(s);
   }
   if (stalls(vb, bank, std::max(z0, target.z_m))) plan.failure = FailureReason::Stall;
@@ -126,11 +166,23 @@ LegPlan LegPlanner::plan(const VehicleState& start, const Waypoint& target) cons
   TurnGeometry geom;
   int helix_circles = 0;
   double r = 0.0;
+  const double rate = kGravity_mps2 * std::tan(bank) / vb;
   for (int iter = 0; iter < 6; ++iter) {
     r = Aerodynamics::turnRadius(vb, bank, gamma);
-    const TurnGeometry left = turnToward(px, py, psi, r, +1, target.x_m, target.y_m);
-    const TurnGeometry right = turnToward(px, py, psi, r, -1, target.x_m, target.y_m);
-    geom = left.horizontal(r) <= right.horizontal(r) ? left : right;
+    if (wind_.calm()) {
+      const TurnGeometry left = turnToward(px, py, psi, r, +1, target.x_m, target.y_m);
+      const TurnGeometry right = turnToward(px, py, psi, r, -1, target.x_m, target.y_m);
+      geom = left.horizontal(r) <= right.horizontal(r) ? left : right;
+    } else {
+      // Helix circles come first and only drift the aircraft: the turn starts where they leave it.
+      const double helix_s = helix_circles * kTwoPi / rate;
+      geom = windTurnGeometry(px + wind_.east_mps * helix_s, py + wind_.north_mps * helix_s, psi, r, rate,
+                              vb * std::cos(gamma), wind_, target.x_m, target.y_m);
+      if (geom.wind_failure) {
+        plan.failure = FailureReason::Wind;
+        return plan;
+      }
+    }
     const double horizontal = geom.horizontal(r);
     const double lim = dz >= 0 ? climb_lim : descent_lim;
     helix_circles = 0;
@@ -144,6 +196,17 @@ LegPlan LegPlanner::plan(const VehicleState& start, const Waypoint& target) cons
     gamma = next;
   }
   if (!plan.ok()) return plan;
+  if (!wind_.calm()) {
+    // The drift depends on the helix count the loop settled on: roll out from where those circles end.
+    r = Aerodynamics::turnRadius(vb, bank, gamma);
+    const double helix_s = helix_circles * kTwoPi / rate;
+    geom = windTurnGeometry(px + wind_.east_mps * helix_s, py + wind_.north_mps * helix_s, psi, r, rate,
+                            vb * std::cos(gamma), wind_, target.x_m, target.y_m);
+    if (geom.wind_failure) {
+      plan.failure = FailureReason::Wind;
+      return plan;
+    }
+  }
 
   const double v_h = vb * std::cos(gamma);
   auto addSegment = [&](SegmentKind kind, double horizontal_m, int sign, double seg_bank, double z_start) {

@@ -5,17 +5,21 @@
 // the heading points at the target along the circle's tangent (flying straight first when the target lies
 // inside the circle), then fly straight to it. The altitude change is spread over turn and straight at a
 // constant flight-path angle within the climb and descent limits, with helix circles when more is needed.
+// In a steady wind (the forecast, or a sample's mean) the circles drift and the turn rolls out where the
+// ground velocity points at the target (sim/wind_turn.h); lengths and angles are then those of the air path.
 // Stateless apart from the borrowed vehicle model; safe to call from many threads.
-#include "mission/waypoint.h"
+#include "sim/waypoint.h"
 #include "model/vehicle_model.h"
 #include "sim/flight_segment.h"
 #include "sim/vehicle_state.h"
+#include "sim/wind.h"
 
 namespace pdm {
 
 class LegPlanner {
  public:
-  LegPlanner(const VehicleModel& model, double home_alt_amsl_m) : model_(&model), home_alt_m_(home_alt_amsl_m) {}
+  LegPlanner(const VehicleModel& model, double home_alt_amsl_m, WindVector wind = {})
+      : model_(&model), home_alt_m_(home_alt_amsl_m), wind_(wind) {}
 
   [[nodiscard]] LegPlan plan(const VehicleState& start, const Waypoint& target) const;
 
@@ -28,6 +32,7 @@ class LegPlanner {
  private:
   const VehicleModel* model_;
   double home_alt_m_;
+  WindVector wind_;
 };
 
 }  // namespace pdm

@@ -2,12 +2,15 @@
 #include "sim/simulator.h"
 
 #include "sim/last_straight.h"
+#include "sim/segment_power.h"
 #include "sim/state_indices.h"
+#include "sim/track_progress.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 namespace pdm {
@@ -44,7 +47,7 @@ FailureReason failureFromRoots(const std::vector<int>& roots) {
 Simulator::Simulator(std::shared_ptr<const VehicleModel> model, const SimulatorOptions& options)
     : model_(std::move(model)),
       options_(options),
-      planner_(*model_, options.home_alt_amsl_m),
+      planner_(*model_, options.home_alt_amsl_m, options.wind),
       dynamics_(*model_),
       integrator_(dynamics_, integratorOptions(options, *model_)) {}
 
@@ -104,6 +107,69 @@ LegOutcome Simulator::flyLegFor(const VehicleState& start, const Waypoint& targe
   return fly(start, target, duration_s, record);
 }
 
+double TimedFault::magnitudeAt(double t_s) const {
+  if (!grows()) return magnitude;
+  const double cells = std::floor((t_s - onset_s) * (1.0 + 1e-12) + 1e-9);  // whole seconds since onset
+  return std::min(1.0, magnitude + growth_per_s * std::max(0.0, cells));
+}
+
+const TimedFault* Simulator::activeFault(double t_s) const {
+  const TimedFault* active = nullptr;
+  for (const TimedFault& f : faults_)
+    if (f.onset_s <= t_s + kTimeEps && (!active || f.onset_s >= active->onset_s)) active = &f;
+  return active;
+}
+
+double Simulator::nextGridStop(double t_s) const {
+  double next = std::numeric_limits<double>::infinity();
+  if (disturbance_ && disturbance_->hasNoise()) {
+    const double origin = disturbance_->origin();
+    next = t_s < origin - kTimeEps ? origin : disturbance_->cellStart(disturbance_->cellIndex(t_s) + 1);
+  }
+  const TimedFault* f = activeFault(t_s);
+  if (f && f->grows() && f->magnitudeAt(t_s) < 1.0)
+    next = std::min(next, f->onset_s + std::floor(t_s - f->onset_s + 1e-9) + 1.0);
+  return next;
+}
+
+void Simulator::applyGrid(VehicleState& s) {
+  if (disturbance_ && disturbance_->hasNoise()) {
+    const bool started = s.t_s >= disturbance_->origin() - kTimeEps;
+    dynamics_.setNoise(started ? disturbance_->cell(disturbance_->cellIndex(s.t_s)) : DisturbanceCell{}, started);
+  }
+  if (const TimedFault* f = activeFault(s.t_s); f && f->grows()) {
+    s.drive = DriveConfig::withMotorFault(model_->params(), f->motor, f->efficiency, f->magnitudeAt(s.t_s));
+    dynamics_.setDrive(s.drive);
+  }
+}
+
+Kinematics Simulator::groundKinematics(const FlightSegment& seg, const Kinematics& k0, double t0, double t,
+                                       const TrackProgress* track) const {
+  if (track) {
+    // Crabbed along the ground track: the altitude follows the share of the track flown.
+    Kinematics k = k0;
+    const double d = track->distanceAt(t);
+    k.x_m += d * std::cos(seg.track_heading_rad);
+    k.y_m += d * std::sin(seg.track_heading_rad);
+    k.z_m += seg.track_climb_m * d / seg.track_length_m;
+    k.heading_rad = track->airHeadingAt(t);
+    k.airspeed_mps = seg.start_speed_mps;
+    return k;
+  }
+  Kinematics k = kinematicsAfter(seg, k0, t - t0);
+  const WindVector& w = options_.wind;
+  if (!w.calm()) {  // the air mass carries the aircraft
+    k.x_m += w.east_mps * (t - t0);
+    k.y_m += w.north_mps * (t - t0);
+  }
+  if (disturbance_ && disturbance_->hasGusts()) {
+    const WindVector d = disturbance_->gustDisplacement(t0, t);
+    k.x_m += d.east_mps;
+    k.y_m += d.north_mps;
+  }
+  return k;
+}
+
 LegOutcome Simulator::fly(const VehicleState& start, const Waypoint& target, double stop_after_s,
                           Trajectory* record) {
   LegOutcome out;
@@ -131,24 +197,33 @@ LegOutcome Simulator::fly(const VehicleState& start, const Waypoint& target, dou
   for (FlightSegment seg : plan.segments) {
     bool watch_target = false;
     double target_length_m = 0.0;
+    std::optional<TrackProgress> track;
     if (seg.ends_at_target) {
-      const AimedStraight aim = aimLastStraight(seg, s.kinematics(), target);
+      const AimedStraight aim = aimLastStraight(seg, s.kinematics(), target, options_.wind);
+      if (aim.wind_failure) return fail(FailureReason::Wind);
       seg = aim.segment;
       s.heading_rad = aim.heading_rad;
       target_length_m = aim.length_m;
       watch_target = aim.aimed();
+      if (watch_target && seg.tracks_ground) {
+        track.emplace(s.t_s, aim.length_m, seg.track_heading_rad, seg.start_speed_mps * std::cos(seg.gamma_rad),
+                      options_.wind, disturbance_.get());
+        if (std::isfinite(track->arrivalTime())) seg.duration_s = track->arrivalTime() - s.t_s;
+      }
     }
     const auto y = s.toArray();
     const Kinematics k0 = s.kinematics();
     const double t0 = s.t_s;
     current_segment_ = seg;
     dynamics_.setSegment(seg, s.drive, t0);
-    dynamics_.setTarget(watch_target, target_length_m);
+    dynamics_.setTarget(watch_target, target_length_m, track ? &*track : nullptr);
+    applyGrid(s);
     // The thrust, hence the current, jumps between segments: restart the multistep history.
     integrator_.reset(t0, y.data());
     ++segment_counter_;
     // With the target watched, allow a margin past the planned end for the root to be located.
-    const double seg_end = t0 + seg.duration_s + (watch_target ? 1.0 : 0.0);
+    const double wind_stop = track ? track->windFailureTime() : std::numeric_limits<double>::infinity();
+    const double seg_end = std::min(t0 + seg.duration_s + (watch_target ? 1.0 : 0.0), wind_stop);
     bool arrived = !watch_target && seg.ends_at_target;
 
     while (true) {
@@ -160,6 +235,11 @@ LegOutcome Simulator::fly(const VehicleState& start, const Waypoint& target, dou
           fault_here = &f;
         }
       }
+      const double grid = nextGridStop(s.t_s);
+      if (grid < t_next - kTimeEps) {
+        t_next = grid;
+        fault_here = nullptr;
+      }
       if (record) {
         const double next_sample = (std::floor(s.t_s / options_.dt_s + kTimeEps) + 1.0) * options_.dt_s;
         if (next_sample < t_next - kTimeEps) {
@@ -170,7 +250,7 @@ LegOutcome Simulator::fly(const VehicleState& start, const Waypoint& target, dou
       const CvodeIntegrator::Advance adv = integrator_.advance(t_next);
       s.t_s = adv.t;
       s.setContinuous(integrator_.state());
-      s.setKinematics(kinematicsAfter(seg, k0, s.t_s - t0));
+      s.setKinematics(groundKinematics(seg, k0, t0, s.t_s, track ? &*track : nullptr));
       s.min_margin = std::min(s.min_margin, marginIndex(*model_, s));
       if (adv.status == CvodeIntegrator::Status::Error) return fail(FailureReason::Integration);
       if (adv.status == CvodeIntegrator::Status::Root) {
@@ -197,7 +277,19 @@ LegOutcome Simulator::fly(const VehicleState& start, const Waypoint& target, dou
         }
         continue;
       }
+      if (std::abs(s.t_s - grid) < kTimeEps) {
+        // A new cell of process noise or of a growing fault: the right-hand side changes here.
+        applyGrid(s);
+        if (segmentThrust(*model_, seg, dynamics_.airspeedAt(s.t_s)) >
+            model_->propulsion().maxThrust(dynamics_.airspeedAt(s.t_s), s.drive) * (1.0 + 1e-9))
+          return fail(FailureReason::Thrust);
+        const auto now = s.toArray();
+        integrator_.reset(s.t_s, now.data());
+        if (record) recordSample(s, *record);
+        continue;
+      }
       if (record) recordSample(s, *record);
+      if (s.t_s >= wind_stop - kTimeEps) return fail(FailureReason::Wind);
       if (s.t_s >= seg_end - kTimeEps) break;
     }
     s.heading_rad = wrapAngle(s.heading_rad);

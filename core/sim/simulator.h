@@ -7,13 +7,16 @@
 #include <memory>
 #include <vector>
 
-#include "mission/waypoint.h"
+#include "sim/waypoint.h"
 #include "model/vehicle_model.h"
 #include "sim/cvode_integrator.h"
+#include "sim/disturbance_path.h"
 #include "sim/flight_dynamics.h"
 #include "sim/leg_planner.h"
 #include "sim/trajectory.h"
 #include "sim/vehicle_state.h"
+#include "sim/waypoint.h"
+#include "sim/wind.h"
 
 namespace pdm {
 
@@ -24,17 +27,27 @@ struct SimulatorOptions {
   double temperature_tolerance_k = 1e-3;
   double tolerance_x_m = 50.0, tolerance_y_m = 50.0, tolerance_z_m = 20.0;
   double home_alt_amsl_m = 0.0;
+  WindVector wind;                   // the steady (mean) wind: the forecast, or a sample's
   [[nodiscard]] bool valid() const {
     return dt_s > 0 && rtol > 0 && voltage_tolerance_v > 0 && temperature_tolerance_k > 0 && tolerance_x_m > 0 &&
            tolerance_y_m > 0 && tolerance_z_m > 0;
   }
 };
 
-// A fault that switches the drive at an absolute mission time.
+// A fault that switches the drive at an absolute mission time. With growth its magnitude rises after onset
+// by growth_per_s, held constant within each 1 s cell from the onset (so the integrator restarts on that
+// grid only while it grows), capped at 1.
 struct TimedFault {
   double onset_s = 0.0;
   int motor = 2;
-  DriveConfig drive;
+  DriveConfig drive;           // at onset
+  double efficiency = 0.4;     // the fault descriptor, for the drive as it grows
+  double magnitude = 1.0;
+  double growth_per_s = 0.0;
+  int descriptor = -1;         // index of the scenario fault it comes from (-1: none)
+  [[nodiscard]] bool grows() const { return growth_per_s > 0.0 && magnitude < 1.0; }
+  // The magnitude in force at time t >= onset.
+  [[nodiscard]] double magnitudeAt(double t_s) const;
 };
 
 struct LegOutcome {
@@ -49,6 +62,9 @@ class Simulator {
   Simulator(std::shared_ptr<const VehicleModel> model, const SimulatorOptions& options);
 
   void setTimedFaults(std::vector<TimedFault> faults) { faults_ = std::move(faults); }
+  // The gusts and process noise of an uncertainty sample (nullptr: none). Shared, read-only.
+  void setDisturbance(std::shared_ptr<const DisturbancePath> path) { disturbance_ = std::move(path); }
+  [[nodiscard]] const std::shared_ptr<const DisturbancePath>& disturbance() const { return disturbance_; }
   [[nodiscard]] const std::vector<TimedFault>& timedFaults() const { return faults_; }
 
   // Airborne over home at `home`'s altitude, at `airspeed_mps`, heading toward `first`; full pack.
@@ -73,6 +89,14 @@ class Simulator {
 
  private:
   LegOutcome fly(const VehicleState& start, const Waypoint& target, double stop_after_s, Trajectory* record);
+  // Ground position, heading and speed `t - t0` into a segment that began at k0 (drift and gusts added).
+  [[nodiscard]] Kinematics groundKinematics(const FlightSegment& seg, const Kinematics& k0, double t0, double t,
+                                            const TrackProgress* track) const;
+  // The next time after t at which a 1 s grid changes the dynamics (process noise, a growing fault).
+  [[nodiscard]] double nextGridStop(double t_s) const;
+  // Applies the grid cell that starts at t: noise rates and the drive of a growing fault.
+  void applyGrid(VehicleState& s);
+  [[nodiscard]] const TimedFault* activeFault(double t_s) const;
 
   std::shared_ptr<const VehicleModel> model_;
   SimulatorOptions options_;
@@ -80,6 +104,7 @@ class Simulator {
   FlightDynamics dynamics_;
   CvodeIntegrator integrator_;
   std::vector<TimedFault> faults_;
+  std::shared_ptr<const DisturbancePath> disturbance_;
   int segment_counter_ = 0;
   FlightSegment current_segment_;
 };

@@ -153,6 +153,21 @@ TEST(ScenarioIo, RoundTripKeepsEveryFieldExactly) {
   timed.onset.time_s = 612.5;
   s.faults.push_back(timed);
   s.simulation = {"stochastic", 0.25, 12.5, 13.5, 7.25, 18446744073709551615ULL};
+  s.faults[0].growth_per_min = 0.125;
+  UncertaintySettings u;
+  u.samples = 321;
+  u.risk = 0.015625;
+  u.initial_state = {0.03, 1.5, 2.25};
+  u.fault = {0.0625, 0.5, 0.25};
+  u.battery = {0.01, 0.02};
+  u.motor.heat_transfer_rel_sigma = 0.04;
+  u.wind = {1.25, 15.5, 0.75, 12.0};
+  u.ambient.temp_sigma_c = 3.5;
+  u.process_noise = {1e-4, 0.03125};
+  s.uncertainty = u;
+  s.environment = Environment{WindForecast{4.5, 359.5}, -12.25};
+  s.sensors = SensorSettings{10.0, 0.01, 0.1, 0.25, 1.5};
+  s.dm = DmSettings{0.5, {0.05, 0.95}, 3, 12.5};
   s.objective = {0.5, 0.125, 2.0};
   s.extensions["x-editor"] =
       R"({"layers":["a","b"],"zoom":3.5})";  // as loading stores it: compact, keys sorted

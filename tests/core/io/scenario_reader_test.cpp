@@ -322,8 +322,8 @@ TEST(ScenarioReader, BoundaryValuesAreAccepted) {
       {"/faults/0/efficiency", 1},        {"/faults/0/magnitude", 0},
       {"/faults/0/onset/fraction", 0},    {"/faults/0/onset/fraction", 1},
       {"/simulation/dt_s", 60},           {"/simulation/seed", 18446744073709551615ULL},
-      {"/simulation/mode", "stochastic"}, {"/home/lat_deg", -90},
-  };
+      {"/home/lat_deg", -90},
+  };  // "stochastic" needs an uncertainty block: MissionBlocksReader.StochasticModeNeedsTheUncertaintyBlock
   for (const auto& [pointer, value] : cases) {
     json j = paperScenarioJson();
     j[json::json_pointer(pointer)] = value;

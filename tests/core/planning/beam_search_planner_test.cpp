@@ -9,7 +9,7 @@
 #include "planning/brute_force.h"
 #include "planning/planner_registry.h"
 #include "planning/small_problems.h"
-#include "sim/route_evaluator.h"
+#include "mission/route_evaluator.h"
 #include "support/test_scenarios.h"
 
 namespace pdm {

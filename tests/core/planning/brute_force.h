@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "mission/replanning_problem.h"
-#include "sim/route_evaluator.h"
+#include "mission/route_evaluator.h"
 
 namespace pdm::test {
 

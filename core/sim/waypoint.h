@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// A waypoint of the mission (paper Section 4): position in the local frame (x east, y north, z up, metres
-// relative to home), the constraints that apply when flying to it (airspeed, bank), and its reward.
+// A waypoint of the mission (paper Section 4) and the target the simulator flies a leg to: position in the
+// local frame (x east, y north, z up, metres relative to home), the constraints that apply when flying to it
+// (airspeed, bank), and its reward.
 #include <string>
 
 namespace pdm {

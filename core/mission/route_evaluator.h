@@ -28,6 +28,13 @@ struct EvaluationCounters {
   long integrator_steps = 0;
 };
 
+// The end states of one path on each uncertainty sample (risk-aware evaluation); `failed[i]` when sample i
+// failed on it (its state is then the one at the failure).
+struct SampleEnds {
+  std::vector<std::shared_ptr<const VehicleState>> states;
+  std::vector<bool> failed;
+};
+
 struct Evaluation {
   bool feasible = false;
   FailureReason failure = FailureReason::None;
@@ -37,8 +44,15 @@ struct Evaluation {
   double health_cost = 0.0;  // C_h: drop of the health index
   double energy_index_end = 0.0;
   double health_index_end = 0.0;
-  double margin = 0.0;       // min over the flight from the start state of min(h_e, h_h) (to the failure)
-  std::shared_ptr<const VehicleState> end;
+  double margin = 0.0;       // min over the flight from the start state of min(h_e, h_h) (to the failure);
+                             // over samples: the smallest among the samples that get home
+  std::shared_ptr<const VehicleState> end;  // over samples: a representative (the first that gets home)
+  // Risk-aware evaluation (uncertainty/sampled_evaluator.h); one sample and no failure allowed otherwise.
+  int samples = 1;
+  int failures = 0;          // samples that failed on the path
+  // An upper bound on the margin of every completion of the path that is feasible (ties, route_score.h).
+  double margin_bound = 0.0;
+  std::shared_ptr<const SampleEnds> sample_ends;  // per sample, when there are several
 };
 
 class RouteEvaluator {

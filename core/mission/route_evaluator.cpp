@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "sim/route_evaluator.h"
+#include "mission/route_evaluator.h"
 
 #include "sim/state_indices.h"
 
@@ -102,6 +102,8 @@ Evaluation RouteEvaluator::toEvaluation(const Node& node, bool ends_home) const 
   e.energy_index_end = energyIndex(*problem_->model, *node.state);
   e.health_index_end = healthIndex(*problem_->model, *node.state);
   e.margin = node.state->min_margin;
+  e.margin_bound = node.state->min_margin;
+  e.failures = e.feasible ? 0 : 1;
   e.energy_cost = start_energy_index_ - e.energy_index_end;
   e.health_cost = start_health_index_ - e.health_index_end;
   return e;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "sim/route_evaluator.h"
+#include "mission/route_evaluator.h"
 
 #include <gtest/gtest.h>
 

@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "predict_command.h"
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "io/number_text.h"
+#include "mission/replanning_problem.h"
+#include "parallel/worker_pool.h"
+#include "prediction_json.h"
+#include "scenario_argument.h"
+#include "uncertainty/monte_carlo_predictor.h"
+#include "uncertainty/sample_problem.h"
+#include "uncertainty/unscented_predictor.h"
+
+namespace pdm::cli {
+namespace {
+
+struct PredictArgs {
+  std::string scenario;
+  std::string route;
+  std::string routes_file;
+  bool initial = false;
+  std::optional<int> samples;
+  std::optional<unsigned long long> seed;
+  std::string method = "mc";
+  std::optional<int> threads;
+  std::optional<double> risk;
+  std::string csv;
+  bool json = false;
+};
+
+void printHuman(const PredictionSummary& p, const std::string& what) {
+  std::cout << what << " (" << p.method << ", " << p.samples << (p.method == "ut" ? " sigma points" : " samples")
+            << ", seed " << p.seed << ")\n";
+  if (p.failures)
+    std::cout << "  P(failure) " << *p.p_failure << " (" << *p.failures << " of " << p.samples
+              << ", 95 % upper bound " << *p.p_failure_upper << "; allowed at risk " << p.risk << ": " << *p.allowed
+              << ")\n";
+  for (const auto& [reason, count] : p.failure_reasons) std::cout << "    " << reason << ": " << count << "\n";
+  auto line = [](const char* name, const Summary& s) {
+    std::cout << "  " << name << ": mean " << s.mean << ", 5 % " << s.p5 << ", median " << s.p50 << ", 95 % " << s.p95
+              << "\n";
+  };
+  line("reward", p.reward);
+  line("SoC at the end", p.soc_end);
+  line("hottest motor (C)", p.max_motor_temp_c);
+  line("duration (s)", p.duration_s);
+  line("margin", p.margin);
+  if (p.failure_time_s) line("time of failure (s)", *p.failure_time_s);
+}
+
+int run(const PredictArgs& a) {
+  const auto scenario = loadScenarioOrReport(a.scenario, "predict");
+  if (!scenario) return kExitBadInput;
+  if (a.method != "mc" && a.method != "ut") {
+    std::cerr << "pdm predict: --method: must be mc or ut (found '" << a.method << "')\n";
+    return kExitBadInput;
+  }
+  std::vector<std::vector<int>> routes;
+  auto addRoute = [&](const std::string& text, const std::string& where) {
+    std::string error;
+    auto r = parseRouteList(text, &error);
+    if (!r) {
+      std::cerr << "pdm predict: " << where << ": " << error << "\n";
+      return false;
+    }
+    if (auto problem = routeProblem(*scenario, *r)) {
+      std::cerr << "pdm predict: " << where << ": " << *problem << "\n";
+      return false;
+    }
+    routes.push_back(*r);
+    return true;
+  };
+  if (!a.route.empty() && !addRoute(a.route, "--route")) return kExitBadInput;
+  if (!a.routes_file.empty()) {
+    std::ifstream in(a.routes_file);
+    if (!in) {
+      std::cerr << "pdm predict: --routes: cannot read " << a.routes_file << "\n";
+      return kExitBadInput;
+    }
+    std::string line;
+    for (int n = 1; std::getline(in, line); ++n) {
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (line.find_first_not_of(" \t") == std::string::npos) continue;
+      if (!addRoute(line, a.routes_file + ":" + std::to_string(n))) return kExitBadInput;
+    }
+    if (routes.empty()) {
+      std::cerr << "pdm predict: --routes: " << a.routes_file << " lists no route\n";
+      return kExitBadInput;
+    }
+    if (!a.csv.empty()) {
+      std::cerr << "pdm predict: --csv: takes one route (--route or --initial), not --routes\n";
+      return kExitBadInput;
+    }
+  }
+
+  const UncertaintySettings settings = scenario->uncertainty.value_or(UncertaintySettings{});
+  if (!scenario->uncertainty)
+    std::cerr << "pdm predict: warning: the scenario has no uncertainty block: every sample is the deterministic "
+                 "flight\n";
+  const int samples = a.samples.value_or(settings.samples);
+  const double risk = a.risk.value_or(settings.risk);
+  const std::uint64_t seed = a.seed.value_or(scenario->simulation.seed);
+  const int threads = a.threads.value_or(WorkerPool::hardwareThreads());
+  if (samples < 1 || samples > 1000000) {
+    std::cerr << "pdm predict: --samples: must be in [1, 1000000]\n";
+    return kExitBadInput;
+  }
+  if (!(risk > 0.0 && risk < 1.0)) {
+    std::cerr << "pdm predict: --risk: must be in (0, 1)\n";
+    return kExitBadInput;
+  }
+  if (threads < 1) {
+    std::cerr << "pdm predict: --threads: must be >= 1\n";
+    return kExitBadInput;
+  }
+
+  const auto replanning = buildReplanningProblem(*scenario);
+  std::shared_ptr<const ReplanningProblem> nominal = replanning;
+  std::string what;
+  if (routes.empty()) {  // the initial route, sampled from take-off
+    nominal = takeOffProblem(*replanning);
+    routes.push_back(std::vector<int>(scenario->initial_route.begin() + 1, scenario->initial_route.end()));
+    what = "initial route from take-off";
+  } else {
+    what = "route " + idListText(routes.front()) + (replanning->fault_occurred ? " after the fault" : " from take-off");
+  }
+
+  if (a.method == "ut") {
+    std::cerr << "pdm predict: the unscented transform covers the scalar Gaussian sources only";
+    if (settings.wind.gust_sigma_mps > 0 || settings.process_noise.soc_per_sqrt_s > 0 ||
+        settings.process_noise.temp_c_per_sqrt_s > 0)
+      std::cerr << " (this scenario's gusts and process noise are left out)";
+    std::cerr << "; it gives no failure probability\n";
+  }
+  const bool lines = !a.routes_file.empty();
+  bool all_within = true;
+  for (const std::vector<int>& route : routes) {
+    PredictionSummary summary;
+    std::optional<BandedCurves> curves;
+    if (a.method == "mc") {
+      MonteCarloOptions o;
+      o.samples = samples;
+      o.seed = seed;
+      o.threads = threads;
+      o.risk = risk;
+      o.curves = !a.csv.empty();
+      MonteCarloResult r = predictMonteCarlo(nominal, settings, route, o);
+      summary = r.summary;
+      curves = std::move(r.curves);
+    } else {
+      UnscentedOptions o;
+      o.threads = threads;
+      o.risk = risk;
+      o.curves = !a.csv.empty();
+      UnscentedResult r = predictUnscented(nominal, settings, route, o);
+      summary = r.summary;
+      summary.seed = seed;
+      curves = std::move(r.curves);
+    }
+    all_within = all_within && summary.within_risk;
+    if (curves) {
+      std::ofstream out(a.csv, std::ios::binary);
+      if (!out) {
+        std::cerr << "pdm predict: --csv: cannot write " << a.csv << "\n";
+        return kExitBadInput;
+      }
+      writeBandedCurvesCsv(*curves, out);
+    }
+    if (a.json || lines) {
+      nlohmann::ordered_json j = predictionJson(summary);
+      if (lines) j["route"] = route;
+      std::cout << (lines ? j.dump() : j.dump(2)) << "\n";
+    } else {
+      printHuman(summary, what);
+    }
+  }
+  if (lines) return kExitOk;
+  return all_within ? kExitOk : kExitFailed;
+}
+
+}  // namespace
+
+void addPredictCommand(CLI::App& app, CommandContext& ctx) {
+  auto args = std::make_shared<PredictArgs>();
+  auto* sub = app.add_subcommand(
+      "predict",
+      "Predict a route under the scenario's uncertainty: Monte Carlo over N samples (P(failure) with its 95 % "
+      "Clopper-Pearson bound, percentiles of reward, SoC, temperatures, duration, margin) or the unscented "
+      "transform (means and spreads). Exit 0 when the failures are within the risk, 1 otherwise, 2 on bad input.");
+  sub->add_option("SCENARIO", args->scenario, "scenario file (pdm-scenario JSON)")->required();
+  auto* route = sub->add_option("--route", args->route, "waypoints to fly after the fault, ending at home, e.g. 4,8,9,1");
+  auto* routes = sub->add_option("--routes", args->routes_file,
+                                 "FILE with one route per line: one JSON object per line, all on the same samples")
+                     ->excludes(route);
+  sub->add_flag("--initial", args->initial, "the initial route from take-off (the default; samples start there)")
+      ->excludes(route)
+      ->excludes(routes);
+  sub->add_option("--samples", args->samples, "N (default: the scenario's uncertainty.samples, 200)");
+  sub->add_option("--seed", args->seed, "seed of the planning stream (default: simulation.seed)");
+  sub->add_option("--method", args->method, "mc (Monte Carlo, the default) or ut (unscented transform)");
+  sub->add_option("--threads", args->threads, "worker threads (default: the machine's); results do not depend on it");
+  sub->add_option("--risk", args->risk, "allowed probability of failure (default: uncertainty.risk, 0.05)");
+  sub->add_option("--csv", args->csv, "write the 5/50/95 % and mean curves and the alive fraction to FILE");
+  sub->add_flag("--json", args->json, "print exactly one JSON object on stdout");
+  sub->callback([&ctx, args] { runGuarded(ctx, "predict", [&] { return run(*args); }); });
+}
+
+}  // namespace pdm::cli

@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The JSON of a prediction under uncertainty (FORMATS.md section 5, `predict --json`) and the CSV of its
+// banded curves (`predict --csv`). Shared by `pdm predict` and `pdm bench risk`.
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "uncertainty/banded_curves.h"
+#include "uncertainty/prediction_summary.h"
+
+namespace pdm::cli {
+
+[[nodiscard]] nlohmann::ordered_json predictionJson(const PredictionSummary& p);
+void writeBandedCurvesCsv(const BandedCurves& curves, std::ostream& out);
+
+}  // namespace pdm::cli

@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Reads the optional scenario blocks of FORMATS.md section 4 — `environment`, `uncertainty`, `sensors` and
+// `dm` — against their ranges, reporting each problem under its JSON pointer. Part of the scenario reader;
+// stateless, thread-safe.
+#include "io/json_object_reader.h"
+#include "mission/scenario.h"
+
+namespace pdm {
+
+void readEnvironment(JsonObjectReader& root, Scenario& s);
+void readUncertainty(JsonObjectReader& root, Scenario& s);
+void readSensors(JsonObjectReader& root, Scenario& s);
+void readDm(JsonObjectReader& root, Scenario& s);
+
+}  // namespace pdm

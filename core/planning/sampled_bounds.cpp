@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "planning/sampled_bounds.h"
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+
+#include "parallel/worker_pool.h"
+
+namespace pdm {
+namespace {
+
+constexpr double kNone = -std::numeric_limits<double>::infinity();
+
+// The k-th largest (1-based) of values; -inf when there are fewer than k.
+double kthLargest(std::vector<double>& values, int k) {
+  if (k <= 0) return std::numeric_limits<double>::infinity();
+  if (static_cast<int>(values.size()) < k) return kNone;
+  std::nth_element(values.begin(), values.begin() + (k - 1), values.end(), std::greater<>());
+  return values[static_cast<std::size_t>(k - 1)];
+}
+
+}  // namespace
+
+SampledBounds::SampledBounds(std::shared_ptr<const ReplanningProblem> problem) {
+  if (!problem->chance || problem->chance->samples.empty()) {
+    bounds_.push_back(std::make_unique<RouteBounds>(problem));
+    return;
+  }
+  const auto& samples = problem->chance->samples;
+  bounds_.resize(samples.size());
+  needed_ = static_cast<int>(samples.size()) - problem->chance->allowed;
+  WorkerPool pool(problem->chance->threads);
+  pool.parallelFor(samples.size(), [&](std::size_t i) { bounds_[i] = std::make_unique<RouteBounds>(samples[i]); });
+}
+
+RouteBounds::NodeBounds SampledBounds::evaluate(const Evaluation& node, const std::vector<int>& unvisited) const {
+  if (!node.sample_ends) return bounds_.front()->evaluate(*node.end, unvisited);
+  const SampleEnds& ends = *node.sample_ends;
+  std::vector<RouteBounds::NodeBounds> per;
+  for (std::size_t i = 0; i < ends.states.size() && i < bounds_.size(); ++i)
+    if (!ends.failed[i]) per.push_back(bounds_[i]->evaluate(*ends.states[i], unvisited));
+  RouteBounds::NodeBounds out;
+  out.child_bound.assign(unvisited.size(), kNone);
+  std::vector<double> v;
+  for (const auto& b : per) v.push_back(b.upper_bound);
+  out.upper_bound = kthLargest(v, needed_);
+  const auto reachable = std::count_if(per.begin(), per.end(), [](const auto& b) { return b.home_reachable; });
+  out.home_reachable = reachable >= needed_;
+  for (std::size_t c = 0; c < unvisited.size(); ++c) {
+    v.clear();
+    for (const auto& b : per) v.push_back(b.child_bound[c]);
+    out.child_bound[c] = kthLargest(v, needed_);
+  }
+  return out;
+}
+
+}  // namespace pdm

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The admissible bounds of planning/route_bounds.h under a chance constraint (UNCERTAINTY.md section 4):
+// one RouteBounds per sample, each on that sample's end state. A feasible completion must get home on at
+// least K - allowed samples, all alive at the node, and its reward is within each of their bounds; so the
+// node's bound is the (K - allowed)-th largest of the alive samples' bounds (-inf when fewer are alive),
+// and likewise for each child; the direct return is worth flying only when enough samples may get home.
+// Without a chance constraint it is exactly the problem's RouteBounds. Built once per solve() (in parallel
+// over the samples); immutable afterwards, thread-safe.
+#include <memory>
+#include <vector>
+
+#include "mission/route_evaluator.h"
+#include "planning/route_bounds.h"
+
+namespace pdm {
+
+class SampledBounds {
+ public:
+  explicit SampledBounds(std::shared_ptr<const ReplanningProblem> problem);
+
+  // `node`: the evaluation of the node's prefix (its end state, or its per-sample end states).
+  [[nodiscard]] RouteBounds::NodeBounds evaluate(const Evaluation& node, const std::vector<int>& unvisited) const;
+
+ private:
+  std::vector<std::unique_ptr<RouteBounds>> bounds_;  // per sample (one without a chance constraint)
+  int needed_ = 1;                                    // samples that must get home: K - allowed
+};
+
+}  // namespace pdm

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The random paths of one uncertainty sample on a fixed 1 s grid from its origin (UNCERTAINTY.md section 2):
+// gusts (added to the mean wind) and process noise (random-walk rates of SoC and temperatures), held
+// constant within each cell. Cells are indexed by mission time, never by integrator step, so the same prefix
+// in the same sample always meets the same values and the prefix cache stays valid per sample. Cells are
+// generated on first use by a pure generator (cell k from cell k-1 and k): the values never depend on the
+// order or thread of access. Thread-safe; shared read-only by the simulators of one sample.
+#include <cstddef>
+#include <functional>
+#include <mutex>
+#include <vector>
+
+#include "sim/wind.h"
+
+namespace pdm {
+
+struct DisturbanceCell {
+  WindVector gust;                 // added to the mean wind
+  double soc_rate_per_s = 0.0;     // dSoC/dt added over the cell
+  double battery_temp_rate_kps = 0.0;
+  double motor1_temp_rate_kps = 0.0;
+  double motor2_temp_rate_kps = 0.0;
+};
+
+class DisturbancePath {
+ public:
+  static constexpr double kCell_s = 1.0;
+  // Cell k from the previous cell (nullptr for k = 0); must be a pure function of its arguments.
+  using Generator = std::function<DisturbanceCell(std::size_t k, const DisturbanceCell* previous)>;
+
+  DisturbancePath(double origin_s, bool gusts, bool noise, Generator generator);
+
+  [[nodiscard]] double origin() const { return origin_s_; }
+  [[nodiscard]] bool hasGusts() const { return gusts_; }
+  [[nodiscard]] bool hasNoise() const { return noise_; }
+  // The cell holding mission time t (t before the origin: the first cell).
+  [[nodiscard]] std::size_t cellIndex(double t_s) const;
+  [[nodiscard]] double cellStart(std::size_t k) const { return origin_s_ + static_cast<double>(k) * kCell_s; }
+  [[nodiscard]] DisturbanceCell cell(std::size_t k) const;
+  // The integral of the gusts over [t0, t1]: the drift they add to the ground position.
+  [[nodiscard]] WindVector gustDisplacement(double t0_s, double t1_s) const;
+  // The largest |gust| over the first `cells` cells (for admissible planning bounds).
+  [[nodiscard]] double maxGust(std::size_t cells) const;
+
+ private:
+  void extendTo(std::size_t k) const;  // under mutex_
+
+  double origin_s_;
+  bool gusts_, noise_;
+  Generator generator_;
+  mutable std::mutex mutex_;
+  mutable std::vector<DisturbanceCell> cells_;
+};
+
+}  // namespace pdm

@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sim/track_progress.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/last_straight.h"
+
+namespace pdm {
+namespace {
+
+constexpr double kMinGroundSpeed_mps = 1.0;
+// Pieces past the arrival, so that root finding may overshoot the target a little.
+constexpr double kOvershoot_s = 2.0;
+
+}  // namespace
+
+TrackProgress::TrackProgress(double t0_s, double length_m, double track_rad, double v_h, const WindVector& mean,
+                             const DisturbancePath* path) {
+  const bool gusts = path && path->hasGusts();
+  double t = t0_s, s = 0.0;
+  while (true) {
+    WindVector w = mean;
+    double cell_end = std::numeric_limits<double>::infinity();
+    if (gusts) {
+      const std::size_t k = path->cellIndex(t);
+      w = mean + path->cell(k).gust;
+      cell_end = path->cellStart(k + 1);
+    }
+    const Crab c = crabOnTrack(track_rad, v_h, w);
+    if (!(c.ground_speed_mps > kMinGroundSpeed_mps)) {
+      failure_s_ = t;
+      pieces_.push_back({t, s, 0.0, c.air_heading_rad});
+      return;
+    }
+    pieces_.push_back({t, s, c.ground_speed_mps, c.air_heading_rad});
+    const double reach = t + (length_m - s) / c.ground_speed_mps;
+    if (!std::isfinite(arrival_s_) && reach <= cell_end) arrival_s_ = reach;
+    if (std::isfinite(arrival_s_) && cell_end >= arrival_s_ + kOvershoot_s) return;
+    s += c.ground_speed_mps * (cell_end - t);
+    t = cell_end;
+  }
+}
+
+const TrackProgress::Piece& TrackProgress::pieceAt(double t_s) const {
+  const auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t_s,
+                                   [](double t, const Piece& p) { return t < p.t0_s; });
+  return it == pieces_.begin() ? pieces_.front() : *std::prev(it);
+}
+
+double TrackProgress::distanceAt(double t_s) const {
+  const Piece& p = pieceAt(t_s);
+  return p.s0_m + p.speed_mps * std::max(0.0, t_s - p.t0_s);
+}
+
+double TrackProgress::airHeadingAt(double t_s) const { return pieceAt(t_s).heading_rad; }
+
+}  // namespace pdm

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "sim/wind_turn.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace pdm {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr int kScanSteps = 48;  // brackets of 7.5 degrees: a roll-out lies in one of them
+
+struct Aim {
+  double cross = 0.0;  // ground velocity x line of sight: 0 when it points along the line
+  double dot = 0.0;    // > 0 when it points toward the target, not away
+  double dist = 0.0;
+  double speed = 0.0;
+};
+
+Aim aimAt(const WindTurnInput& in, int sign, double theta) {
+  const double s = sign;
+  const double psi1 = in.heading_rad + s * theta;
+  const double t = theta / in.rate_radps;
+  const double cx = in.x_m - s * in.radius_m * std::sin(in.heading_rad);
+  const double cy = in.y_m + s * in.radius_m * std::cos(in.heading_rad);
+  const double x = cx + s * in.radius_m * std::sin(psi1) + in.wind.east_mps * t;
+  const double y = cy - s * in.radius_m * std::cos(psi1) + in.wind.north_mps * t;
+  const double gx = in.horizontal_speed_mps * std::cos(psi1) + in.wind.east_mps;
+  const double gy = in.horizontal_speed_mps * std::sin(psi1) + in.wind.north_mps;
+  const double dx = in.target_x_m - x, dy = in.target_y_m - y;
+  Aim a;
+  a.dist = std::hypot(dx, dy);
+  a.speed = std::hypot(gx, gy);
+  // Normalised, so the sign change is found on the direction alone.
+  const double norm = std::max(1e-12, a.dist * a.speed);
+  a.cross = (gx * dy - gy * dx) / norm;
+  a.dot = (gx * dx + gy * dy) / norm;
+  return a;
+}
+
+}  // namespace
+
+WindTurn windTurnToward(const WindTurnInput& in, int sign) {
+  WindTurn out;
+  auto rollOut = [&](double theta) {
+    const Aim a = aimAt(in, sign, theta);
+    out.found = true;
+    out.turn_rad = theta;
+    out.straight_m = a.dist;
+    out.ground_speed_mps = a.speed;
+    return out;
+  };
+  Aim prev = aimAt(in, sign, 0.0);
+  if (std::abs(prev.cross) < 1e-12 && prev.dot > 0.0) return rollOut(0.0);
+  double a = 0.0;
+  for (int k = 1; k <= kScanSteps; ++k) {
+    const double b = kTwoPi * k / kScanSteps;
+    const Aim next = aimAt(in, sign, b);
+    if ((prev.cross < 0.0) != (next.cross < 0.0)) {
+      // Regula falsi with the Illinois modification: superlinear and always inside the bracket.
+      double lo = a, hi = b, f_lo = prev.cross, f_hi = next.cross;
+      int side = 0;
+      double theta = 0.5 * (lo + hi);
+      for (int i = 0; i < 60 && hi - lo > 1e-12; ++i) {
+        theta = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+        const double f = aimAt(in, sign, theta).cross;
+        if ((f < 0.0) == (f_lo < 0.0)) {
+          lo = theta;
+          f_lo = f;
+          if (side == -1) f_hi *= 0.5;
+          side = -1;
+        } else {
+          hi = theta;
+          f_hi = f;
+          if (side == +1) f_lo *= 0.5;
+          side = +1;
+        }
+        if (f == 0.0) break;
+      }
+      // The line through the target is crossed twice per circle: once heading toward it, once away.
+      if (aimAt(in, sign, theta).dot > 0.0) return rollOut(theta >= kTwoPi - 1e-9 ? 0.0 : theta);
+    }
+    a = b;
+    prev = next;
+  }
+  return out;
+}
+
+}  // namespace pdm

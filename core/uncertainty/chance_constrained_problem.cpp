@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "uncertainty/chance_constrained_problem.h"
+
+#include <stdexcept>
+
+#include "uncertainty/sample_set.h"
+
+namespace pdm {
+
+std::shared_ptr<const ReplanningProblem> chanceConstrainedProblem(
+    const std::shared_ptr<const ReplanningProblem>& nominal, const UncertaintySettings& settings,
+    const ChanceOptions& options) {
+  if (!options.valid()) throw std::invalid_argument("risk-aware planning: samples >= 1, risk in (0, 1)");
+  const SampleSet set(nominal, settings, options.seed, SampleStream::Planning, options.samples);
+  auto chance = std::make_shared<ChanceConstraint>();
+  for (std::size_t i = 0; i < set.size(); ++i) chance->samples.push_back(set.problem(i));
+  chance->risk = options.risk;
+  chance->allowed = UncertaintySettings::allowedFailures(options.risk, options.samples);
+  chance->seed = options.seed;
+  chance->threads = options.threads;
+  auto p = std::make_shared<ReplanningProblem>(*nominal);
+  p->chance = std::move(chance);
+  return p;
+}
+
+}  // namespace pdm

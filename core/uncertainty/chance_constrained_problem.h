@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Turns a replanning problem into its risk-aware form (UNCERTAINTY.md section 4): K planning samples of the
+// scenario's uncertainty (the planning stream of `seed`) and the allowed failures floor(risk K + 1e-9); the
+// planners then evaluate every path on those samples. A pure function.
+#include <cstdint>
+#include <memory>
+
+#include "mission/replanning_problem.h"
+#include "mission/uncertainty_settings.h"
+
+namespace pdm {
+
+struct ChanceOptions {
+  int samples = 200;
+  double risk = 0.05;
+  std::uint64_t seed = 1;
+  int threads = 1;
+  [[nodiscard]] bool valid() const { return samples >= 1 && risk > 0.0 && risk < 1.0 && threads >= 1; }
+};
+
+// Throws std::invalid_argument for invalid options.
+[[nodiscard]] std::shared_ptr<const ReplanningProblem> chanceConstrainedProblem(
+    const std::shared_ptr<const ReplanningProblem>& nominal, const UncertaintySettings& settings,
+    const ChanceOptions& options);
+
+}  // namespace pdm

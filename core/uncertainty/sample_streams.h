@@ -1,0 +1,31 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Common random numbers (UNCERTAINTY.md section 2, FORMATS.md section 5): every random value of sample i is
+// drawn from its own generator, seeded by domain-separated hashing of (seed, stream, i, source[, cell]).
+// Planning samples, evaluation samples and the truth of a flight are separate streams, so none equals
+// another; each uncertain source has its own generator, so a source whose sigma is 0 draws nothing and
+// changes no other draw; and sample i is the same for every route, planner and thread count.
+#include <cstdint>
+
+#include "mission/seeded_random.h"
+
+namespace pdm {
+
+enum class SampleStream : std::uint64_t {
+  Planning = 1,    // pdm plan --risk, pdm predict
+  Evaluation = 2,  // out-of-sample evaluation (plan --eval-samples)
+  Truth = 3,       // the hidden truth of a flight (pdm fly)
+};
+
+// Source keys of the scalar draws (with a fault index added for per-fault sources) and of the paths.
+enum class SampleSource : std::uint64_t {
+  Soc = 1, BatteryTemp, Motor1Temp, Motor2Temp, Capacity, Resistance, HeatTransfer, WindSpeed, WindDirection,
+  Ambient, FaultEfficiency = 100, FaultGrowth = 200, Gust = 1000, ProcessNoise = 2000,
+};
+
+[[nodiscard]] SeededRandom sampleRandom(std::uint64_t seed, SampleStream stream, std::uint64_t index,
+                                        std::uint64_t source);
+[[nodiscard]] SeededRandom cellRandom(std::uint64_t seed, SampleStream stream, std::uint64_t index,
+                                      std::uint64_t source, std::uint64_t cell);
+
+}  // namespace pdm
