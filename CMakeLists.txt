@@ -16,6 +16,8 @@ option(PDM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # The desktop application and the figures of `pdm bench` need Qt 6 and QCustomPlot; -DPDM_BUILD_GUI=OFF
 # builds the Qt-free core, the command line (tables without figures) and their tests only.
 option(PDM_BUILD_GUI "Build the Qt 6 widgets and the pdm-station desktop application" ON)
+# The `fuzz` preset (clang): libFuzzer programs of the file readers instead of their replay tests (tests/fuzz).
+option(PDM_FUZZ "Build the libFuzzer targets (clang) instead of their replay tests" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -44,6 +46,9 @@ if(PDM_BUILD_TESTS)
   if(PDM_BUILD_GUI)
     add_subdirectory(tests/widgets)   # QtTest, offscreen; CTest label "widgets"
   endif()
+endif()
+if(PDM_BUILD_TESTS OR PDM_FUZZ)
+  add_subdirectory(tests/fuzz)        # fuzz targets, or their replay tests (CTest label "fuzz")
 endif()
 if(PDM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Installs the Debian (bookworm) packages that only the separate hardening and packaging scripts need, so
+# that packaging/install-deps.sh (the CI build) stays lean. Usage: install-tool-deps.sh fuzz|tsan|package...
+#   fuzz     clang 14 with libFuzzer and its sanitizer runtimes (tools/fuzz.sh)
+#   tsan     gcc's ThreadSanitizer runtime (tools/tsan.sh)
+#   package  the .deb build and its checks: dpkg-shlibdeps, fakeroot, help2man for the man pages, lintian,
+#            desktop-file-validate, appstreamcli (tools/package.sh, packaging/check-package.sh)
+# Idempotent: when every package is already installed it changes nothing and calls no package manager.
+set -euo pipefail
+
+packages=()
+for set in "$@"; do
+  case "$set" in
+    fuzz) packages+=(clang-14 libclang-rt-14-dev) ;;
+    tsan) packages+=(libtsan2) ;;
+    package) packages+=(dpkg-dev fakeroot file help2man lintian desktop-file-utils appstream) ;;
+    *)
+      echo "install-tool-deps: unknown set '$set' (fuzz, tsan, package)" >&2
+      exit 2
+      ;;
+  esac
+done
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [ "${#missing[@]}" -gt 0 ]; then
+  echo "install-tool-deps: installing ${missing[*]}" >&2
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
