@@ -14,7 +14,7 @@ gtest_discover_tests(pdm_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 file(GLOB PDM_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cpp)
 if(PDM_CLI_TEST_SOURCES)
   add_executable(pdm_cli_tests ${PDM_CLI_TEST_SOURCES})
-  target_link_libraries(pdm_cli_tests PRIVATE pdm_core GTest::gtest_main)
+  target_link_libraries(pdm_cli_tests PRIVATE pdm_core pdm_version GTest::gtest_main)
   target_compile_definitions(pdm_cli_tests PRIVATE
     PDM_BINARY="$<TARGET_FILE:pdm>" PDM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PDM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

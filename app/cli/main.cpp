@@ -2,12 +2,15 @@
 // pdm: batch front end of PDM Station. Each subcommand lives in its own *_command.cpp.
 #include <CLI/CLI.hpp>
 
+#include <string>
+
 #include "battery_command.h"
 #include "bench_command.h"
 #include "command_context.h"
 #include "export_command.h"
 #include "generate_command.h"
 #include "import_command.h"
+#include "pdm_version.h"
 #include "plan_command.h"
 #include "simulate_command.h"
 #include "validate_command.h"
@@ -15,6 +18,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"pdm - prognostic decision making for UAV mission replanning (PDM Station command line)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("pdm ") + PDM_VERSION_STRING, "print the version and exit");
   app.fallthrough(false);
   pdm::cli::CommandContext ctx;
   pdm::cli::addValidateCommand(app, ctx);
@@ -31,6 +35,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);  // prints "pdm VERSION" to stdout, exit 0
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return pdm::cli::kExitBadInput;

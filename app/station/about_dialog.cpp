@@ -8,11 +8,8 @@
 #include <QVBoxLayout>
 
 #include "library_versions.h"
+#include "pdm_version.h"
 #include "time_series_plot.h"
-
-#ifndef PDM_VERSION
-#define PDM_VERSION "dev"
-#endif
 
 namespace pdm::station {
 
@@ -30,7 +27,7 @@ AboutDialog::AboutDialog(QWidget* parent) : QDialog(parent) {
          "predicts battery, temperature, energy and health along candidate routes and replans the "
          "mission to collect the most reward while still getting home.</p>"
          "<p>Licensed under the GNU General Public License, version 3 or later.</p>%2")
-          .arg(QStringLiteral(PDM_VERSION), versionsText().toHtmlEscaped().replace("\n", "<br>")));
+          .arg(QStringLiteral(PDM_VERSION_STRING), versionsText().toHtmlEscaped().replace("\n", "<br>")));
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
   connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
   auto* row = new QHBoxLayout;

@@ -16,6 +16,7 @@
 #include "file_controller.h"
 #include "main_window.h"
 #include "mission_presenter.h"
+#include "pdm_version.h"
 #include "plan_request.h"
 #include "planner_panel.h"
 
@@ -90,7 +91,7 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName("pdm-station");
   QApplication::setApplicationName("pdm-station");
   QApplication::setApplicationDisplayName("PDM Station");
-  QApplication::setApplicationVersion(PDM_STATION_VERSION);
+  QApplication::setApplicationVersion(PDM_VERSION_STRING);  // --version: "pdm-station VERSION"
   QApplication::setWindowIcon(QIcon(":/icons/pdm-station.svg"));
   QApplication::setDesktopFileName("pdm-station");
 
