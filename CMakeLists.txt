@@ -18,6 +18,8 @@ option(PDM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(PDM_BUILD_GUI "Build the Qt 6 widgets and the pdm-station desktop application" ON)
 # The `fuzz` preset (clang): libFuzzer programs of the file readers instead of their replay tests (tests/fuzz).
 option(PDM_FUZZ "Build the libFuzzer targets (clang) instead of their replay tests" OFF)
+# The `package` preset: the programs find their bundled data only where it is installed (no source paths).
+option(PDM_INSTALLED_DATA_ONLY "Programs look for bundled data only under the install prefix" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -31,11 +33,14 @@ if(PDM_BUILD_GUI)
   find_package(QCustomPlotQt6 REQUIRED)
 endif()
 
+include(cmake/Version.cmake)        # pdm_version: "pdm_version.h" for --version and About
 add_subdirectory(core)
 add_subdirectory(app/cli)
 if(PDM_BUILD_GUI)
   add_subdirectory(widgets)
   add_subdirectory(app/station)
+  add_subdirectory(tools/icon_render)
+  add_subdirectory(packaging)       # install rules of the data, docs, icons, man pages; CPack DEB
 endif()
 add_subdirectory(tools/calibrate)
 

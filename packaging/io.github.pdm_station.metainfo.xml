@@ -29,4 +29,11 @@
     <category>Engineering</category>
   </categories>
   <content_rating type="oars-1.1"/>
+  <releases>
+    <release version="0.1.0" date="2025-01-06">
+      <description>
+        <p>First package: the desktop application and the command line, with the paper's scenarios.</p>
+      </description>
+    </release>
+  </releases>
 </component>

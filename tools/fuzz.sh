@@ -21,7 +21,7 @@ bash packaging/install-deps.sh >&2
 bash packaging/install-tool-deps.sh fuzz >&2
 echo "== configure and build (cmake --preset fuzz)" >&2
 cmake --preset fuzz >&2
-cmake --build --preset fuzz >&2
+cmake --build --preset fuzz -j "${PDM_JOBS:-2}" >&2
 
 bin=build/fuzz/tests/fuzz
 shopt -s nullglob

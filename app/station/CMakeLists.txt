@@ -6,21 +6,13 @@ list(REMOVE_ITEM PDM_STATION_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(pdm_station_lib STATIC ${PDM_STATION_SOURCES} ${PROJECT_SOURCE_DIR}/resources/station.qrc)
 set_target_properties(pdm_station_lib PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(pdm_station_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pdm_station_lib PUBLIC pdm_widgets pdm_core Qt6::Widgets Qt6::Concurrent Qt6::Svg)
+target_link_libraries(pdm_station_lib PUBLIC pdm_widgets pdm_core pdm_version Qt6::Widgets Qt6::Concurrent Qt6::Svg)
 target_compile_definitions(pdm_station_lib PRIVATE
-  PDM_VERSION="${PROJECT_VERSION}"
-  PDM_STATION_VERSION="${PROJECT_VERSION}"
-  PDM_SOURCE_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios"
   PDM_INSTALLED_SCENARIOS_DIR="${CMAKE_INSTALL_PREFIX}/share/pdm-station/scenarios")
+if(NOT PDM_INSTALLED_DATA_ONLY)   # a package's binary never looks into the tree it was built from
+  target_compile_definitions(pdm_station_lib PRIVATE PDM_SOURCE_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+endif()
 
 add_executable(pdm-station ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(pdm-station PRIVATE pdm_station_lib)
 install(TARGETS pdm-station RUNTIME DESTINATION bin)
-install(FILES ${PROJECT_SOURCE_DIR}/scenarios/paper-07wp.json ${PROJECT_SOURCE_DIR}/scenarios/paper-08wp.json
-              ${PROJECT_SOURCE_DIR}/scenarios/paper-09wp.json ${PROJECT_SOURCE_DIR}/scenarios/paper-10wp.json
-        DESTINATION share/pdm-station/scenarios)
-install(FILES ${PROJECT_SOURCE_DIR}/packaging/pdm-station.desktop DESTINATION share/applications)
-install(FILES ${PROJECT_SOURCE_DIR}/packaging/io.github.pdm_station.metainfo.xml DESTINATION share/metainfo)
-install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/pdm-station.svg
-        DESTINATION share/icons/hicolor/scalable/apps)
-target_compile_definitions(pdm-station PRIVATE PDM_STATION_VERSION="${PROJECT_VERSION}")
