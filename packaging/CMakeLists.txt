@@ -94,23 +94,26 @@ set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_VENDOR "PDM Station developers")
 set(CPACK_PACKAGE_CONTACT "${PDM_PACKAGE_MAINTAINER}")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "ground station for UAV mission replanning after a motor fault")
-# Debian's extended description: what it does, for whom; lines of at most 80 characters.
-set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION_SUMMARY}
- PDM Station implements prognostic decision making for unmanned aircraft: after
- an in-flight motor fault is diagnosed it predicts how the battery, the motor
- temperatures and the energy and health indices evolve along candidate routes,
- and replans the mission to collect the most reward while still bringing the
- aircraft home.
- .
- The package holds the desktop application pdm-station (map and table editing
- with undo, planners run in the background, predicted curves, export for
- QGroundControl, Mission Planner and Google Earth) and the command line pdm
- (validate, simulate, plan, benchmark, export and import missions), with the
- scenarios of the paper it implements.")
+# Debian's extended description (CPack puts the summary first and indents each line; an empty line becomes
+# a paragraph break " ."): what it does, for whom; lines of at most 80 characters.
+set(CPACK_PACKAGE_DESCRIPTION "PDM Station implements prognostic decision making for unmanned aircraft: after
+an in-flight motor fault is diagnosed it predicts how the battery, the motor
+temperatures and the energy and health indices evolve along candidate routes,
+and replans the mission to collect the most reward while still bringing the
+aircraft home.
+
+The package holds the desktop application pdm-station (map and table editing
+with undo, planners run in the background, predicted curves, export for
+QGroundControl, Mission Planner and Google Earth) and the command line pdm
+(validate, simulate, plan, benchmark, export and import missions), with the
+scenarios of the paper it implements.")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
 # Depends: computed by dpkg-shlibdeps from the installed ELF files, never written by hand.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Qt loads the SVG icon engine and image plugins (libqt6svg6) at run time, where shlibdeps cannot see them:
+# without them the toolbar and window icons are blank but everything works, so Recommends, not Depends.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS libqt6svg6)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)   # pdm-station_VERSION_ARCH.deb
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 set(CPACK_STRIP_FILES ON)

@@ -6,7 +6,7 @@
 #   3. installs it on this machine (apt-get install ./FILE.deb), then from an empty temporary directory with
 #      a clean environment (no source tree, no PDM_* variables): both --version lines, the installed
 #      `pdm validate` on an installed scenario, and `pdm-station --screenshot` offscreen on its default
-#      scenario (found in /usr/share/pdm-station; planning it proves one was opened)
+#      scenario, which must give the same picture as naming /usr/share/pdm-station/scenarios/paper-10wp.json
 #   4. removes the package again (also when a check fails)
 # Exit 0 when everything passed. Needs root or sudo for apt-get.
 set -euo pipefail
@@ -42,7 +42,7 @@ echo "size: $(stat -c %s "$deb") bytes"
 echo "== lintian"
 lintian_out="$work/lintian.txt"
 status=0
-lintian --info --display-level '>=info' --fail-on error "$deb" >"$lintian_out" 2>&1 || status=$?
+lintian --display-level '>=info' --fail-on error "$deb" >"$lintian_out" 2>&1 || status=$?
 cat "$lintian_out"
 [ "$status" -eq 0 ] || fail "lintian reports errors (exit $status)"
 doc="$repo/docs/packaging.md"
@@ -75,6 +75,16 @@ for program in pdm pdm-station; do
 done
 "${clean_env[@]}" pdm validate /usr/share/pdm-station/scenarios/paper-10wp.json || fail "pdm validate"
 "${clean_env[@]}" pdm-station --plan beam --screenshot "$run_dir/station.png" || fail "pdm-station --screenshot"
-file "$run_dir/station.png" | tee /dev/stderr | grep -q 'PNG image data, 1400 x 900' || fail "screenshot"
+shot="$(file "$run_dir/station.png")"
+echo "$shot"
+[[ "$shot" == *"PNG image data, 1400 x 900"* ]] || fail "screenshot"
+# The default scenario is the installed one: without --plan (whose panel shows the elapsed time) the window
+# is byte for byte the one with that file named; an empty mission gives another picture.
+"${clean_env[@]}" pdm-station --screenshot "$run_dir/default.png" || fail "pdm-station --screenshot"
+"${clean_env[@]}" pdm-station /usr/share/pdm-station/scenarios/paper-10wp.json \
+  --screenshot "$run_dir/named.png" || fail "pdm-station SCENARIO --screenshot"
+cmp -s "$run_dir/default.png" "$run_dir/named.png" ||
+  fail "the default scenario is not /usr/share/pdm-station/scenarios/paper-10wp.json"
+echo "default scenario: /usr/share/pdm-station/scenarios/paper-10wp.json (same screenshot as naming it)"
 cd /
 echo "== all package checks passed"

@@ -30,7 +30,7 @@
   </categories>
   <content_rating type="oars-1.1"/>
   <releases>
-    <release version="0.1.0" date="2025-01-06">
+    <release version="0.1.0" date="2026-12-18">
       <description>
         <p>First package: the desktop application and the command line, with the paper's scenarios.</p>
       </description>
