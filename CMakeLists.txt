@@ -16,6 +16,10 @@ option(PDM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # The desktop application and the figures of `pdm bench` need Qt 6 and QCustomPlot; -DPDM_BUILD_GUI=OFF
 # builds the Qt-free core, the command line (tables without figures) and their tests only.
 option(PDM_BUILD_GUI "Build the Qt 6 widgets and the pdm-station desktop application" ON)
+# The `fuzz` preset (clang): libFuzzer programs of the file readers instead of their replay tests (tests/fuzz).
+option(PDM_FUZZ "Build the libFuzzer targets (clang) instead of their replay tests" OFF)
+# The `package` preset: the programs find their bundled data only where it is installed (no source paths).
+option(PDM_INSTALLED_DATA_ONLY "Programs look for bundled data only under the install prefix" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -29,11 +33,14 @@ if(PDM_BUILD_GUI)
   find_package(QCustomPlotQt6 REQUIRED)
 endif()
 
+include(cmake/Version.cmake)        # pdm_version: "pdm_version.h" for --version and About
 add_subdirectory(core)
 add_subdirectory(app/cli)
 if(PDM_BUILD_GUI)
   add_subdirectory(widgets)
   add_subdirectory(app/station)
+  add_subdirectory(tools/icon_render)
+  add_subdirectory(packaging)       # install rules of the data, docs, icons, man pages; CPack DEB
 endif()
 add_subdirectory(tools/calibrate)
 
@@ -44,6 +51,9 @@ if(PDM_BUILD_TESTS)
   if(PDM_BUILD_GUI)
     add_subdirectory(tests/widgets)   # QtTest, offscreen; CTest label "widgets"
   endif()
+endif()
+if(PDM_BUILD_TESTS OR PDM_FUZZ)
+  add_subdirectory(tests/fuzz)        # fuzz targets, or their replay tests (CTest label "fuzz")
 endif()
 if(PDM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
