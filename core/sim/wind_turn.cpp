@@ -8,7 +8,10 @@ namespace pdm {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-constexpr int kScanSteps = 48;  // brackets of 7.5 degrees: a roll-out lies in one of them
+// Brackets of 15 degrees find the roll-out in all but near-tangent geometries (the two crossings of the
+// line through the target then fall into one bracket); those are scanned again eight times finer.
+constexpr int kCoarseSteps = 24;
+constexpr int kFineSteps = 192;
 
 struct Aim {
   double cross = 0.0;  // ground velocity x line of sight: 0 when it points along the line
@@ -40,7 +43,9 @@ Aim aimAt(const WindTurnInput& in, int sign, double theta) {
 
 }  // namespace
 
-WindTurn windTurnToward(const WindTurnInput& in, int sign) {
+namespace {
+
+WindTurn scan(const WindTurnInput& in, int sign, int steps) {
   WindTurn out;
   auto rollOut = [&](double theta) {
     const Aim a = aimAt(in, sign, theta);
@@ -53,8 +58,8 @@ WindTurn windTurnToward(const WindTurnInput& in, int sign) {
   Aim prev = aimAt(in, sign, 0.0);
   if (std::abs(prev.cross) < 1e-12 && prev.dot > 0.0) return rollOut(0.0);
   double a = 0.0;
-  for (int k = 1; k <= kScanSteps; ++k) {
-    const double b = kTwoPi * k / kScanSteps;
+  for (int k = 1; k <= steps; ++k) {
+    const double b = kTwoPi * k / steps;
     const Aim next = aimAt(in, sign, b);
     if ((prev.cross < 0.0) != (next.cross < 0.0)) {
       // Regula falsi with the Illinois modification: superlinear and always inside the bracket.
@@ -84,6 +89,13 @@ WindTurn windTurnToward(const WindTurnInput& in, int sign) {
     prev = next;
   }
   return out;
+}
+
+}  // namespace
+
+WindTurn windTurnToward(const WindTurnInput& in, int sign) {
+  const WindTurn coarse = scan(in, sign, kCoarseSteps);
+  return coarse.found ? coarse : scan(in, sign, kFineSteps);
 }
 
 }  // namespace pdm
