@@ -29,9 +29,10 @@ std::vector<TimedFault> timeOnsetFaults(const Scenario& scenario) {
 }
 
 RouteOutcome flyRoute(Simulator& sim, const Scenario& scenario, const VehicleState& start,
-                      const std::vector<int>& ids, Trajectory* record) {
+                      const std::vector<int>& ids, Trajectory* record, std::vector<FlownLeg>* legs) {
   RouteOutcome out;
   out.end = start;
+  int from_id = 0;
   for (int id : ids) {
     const Waypoint* w = scenario.findWaypoint(id);
     if (!w) {
@@ -39,7 +40,8 @@ RouteOutcome flyRoute(Simulator& sim, const Scenario& scenario, const VehicleSta
       out.failure_time_s = out.end.t_s;
       return out;
     }
-    LegOutcome leg = sim.flyLeg(out.end, *w, record);
+    LegOutcome leg = flyLoggedLeg(sim, out.end, *w, from_id, record, legs);
+    from_id = id;
     out.end = std::move(leg.end);
     ++out.legs_flown;
     if (!leg.ok()) {
@@ -52,7 +54,7 @@ RouteOutcome flyRoute(Simulator& sim, const Scenario& scenario, const VehicleSta
 }
 
 InitialFlight flyInitialRoute(Simulator& sim, const Scenario& scenario, bool stop_at_first_fault,
-                              Trajectory* record) {
+                              Trajectory* record, std::vector<FlownLeg>* legs) {
   InitialFlight flight;
   const auto& route = scenario.initial_route;
   std::vector<TimedFault> faults = timeOnsetFaults(scenario);
@@ -109,7 +111,7 @@ InitialFlight flyInitialRoute(Simulator& sim, const Scenario& scenario, bool sto
         return flight;
       }
     }
-    LegOutcome leg = sim.flyLeg(state, *target, record);
+    LegOutcome leg = flyLoggedLeg(sim, state, *target, route[i - 1], record, legs);
     state = std::move(leg.end);
     ++flight.outcome.legs_flown;
     if (!leg.ok()) {

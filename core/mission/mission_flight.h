@@ -5,6 +5,7 @@
 // over a caller-owned Simulator (one per thread).
 #include <vector>
 
+#include "mission/flown_leg.h"
 #include "mission/scenario.h"
 #include "sim/simulator.h"
 
@@ -25,9 +26,11 @@ struct RouteOutcome {
 // Faults whose onset is a mission time.
 [[nodiscard]] std::vector<TimedFault> timeOnsetFaults(const Scenario& scenario);
 
-// Flies `ids` in order from `start`; stops at the first failure. Unknown ids fail with NotHome.
+// Flies `ids` in order from `start`; stops at the first failure. Unknown ids fail with NotHome. With `legs`,
+// appends each leg flown (the first with from_id 0: it leaves `start`, not a waypoint).
 RouteOutcome flyRoute(Simulator& sim, const Scenario& scenario, const VehicleState& start,
-                      const std::vector<int>& ids, Trajectory* record = nullptr);
+                      const std::vector<int>& ids, Trajectory* record = nullptr,
+                      std::vector<FlownLeg>* legs = nullptr);
 
 struct InitialFlight {
   RouteOutcome outcome;
@@ -37,8 +40,9 @@ struct InitialFlight {
 };
 
 // Flies the initial route from mission start. With `stop_at_first_fault` it ends at the onset of the first
-// fault, with the fault applied (the replanning moment). Sets the simulator's timed faults.
+// fault, with the fault applied (the replanning moment). Sets the simulator's timed faults. With `legs`,
+// appends each leg flown to its end or failure (a leg cut short at the replanning moment is not one).
 InitialFlight flyInitialRoute(Simulator& sim, const Scenario& scenario, bool stop_at_first_fault,
-                              Trajectory* record = nullptr);
+                              Trajectory* record = nullptr, std::vector<FlownLeg>* legs = nullptr);
 
 }  // namespace pdm

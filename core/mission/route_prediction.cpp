@@ -19,7 +19,7 @@ RoutePrediction predictRoute(const ReplanningProblem& problem, const std::vector
   RoutePrediction p;
   p.arrivals.resize(route.size());
   auto sim = problem.makeSimulator(dt_s);
-  p.outcome = flyRoute(*sim, problem.scenario, problem.start, route, &p.trajectory);
+  p.outcome = flyRoute(*sim, problem.scenario, problem.start, route, &p.trajectory, &p.legs);
 
   // Each leg flown to its end adds one WaypointReached event, in route order.
   std::size_t entry = 0;

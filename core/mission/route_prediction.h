@@ -23,6 +23,7 @@ struct RoutePrediction {
   RouteOutcome outcome;
   std::vector<WaypointArrival> arrivals;  // one per entry of the route; empty values after a failure
   Trajectory trajectory;                  // the flight of the route from the replanning start
+  std::vector<FlownLeg> legs;             // the legs flown, in order (the first leaves problem.start)
 };
 
 // Flies `route` (ids after the fault, ending at home) from problem.start (the fault's onset, or take-off
