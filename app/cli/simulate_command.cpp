@@ -2,13 +2,18 @@
 #include "simulate_command.h"
 
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "io/leg_csv.h"
 #include "io/trajectory_csv.h"
+#include "mission/leg_table.h"
 #include "mission/mission_flight.h"
 #include "mission/replanning_problem.h"
+#include "mission/route_no_return.h"
 #include "model/vehicle_model.h"
+#include "no_return_report.h"
 #include "scenario_argument.h"
 #include "sim/state_indices.h"
 
@@ -20,6 +25,7 @@ struct SimulateArgs {
   std::string route;
   bool initial = false;
   std::string csv;
+  std::string legs;
   bool json = false;
 };
 
@@ -66,10 +72,19 @@ void printSummary(const nlohmann::json& j, const std::string& what) {
   if (!j["failure"].is_null())
     std::cout << " (" << j["failure"]["reason"].get<std::string>() << " at t = " << j["failure"]["t_s"].get<double>()
               << " s)";
-  std::cout << "\n  reward " << j["reward"].get<double>() << ", visited " << j["visited"].dump() << "\n  duration "
-            << j["duration_s"].get<double>() << " s, highest motor temperature " << j["max_motor_temp_c"].get<double>()
-            << " C, SoC at end " << j["soc_end"].get<double>() << "\n  energy index " << j["energy_index_end"].get<double>()
-            << ", health index " << j["health_index_end"].get<double>() << "\n";
+  std::cout << "\n  reward " << j["reward"].get<double>() << ", visited " << j["visited"].dump()
+            << "\n  duration " << j["duration_s"].get<double>() << " s, highest motor temperature "
+            << j["max_motor_temp_c"].get<double>() << " C, SoC at end " << j["soc_end"].get<double>()
+            << "\n  energy index " << j["energy_index_end"].get<double>() << ", health index "
+            << j["health_index_end"].get<double>() << "\n  energy used " << j["energy_wh"].get<double>()
+            << " Wh, margin " << j["margin"].get<double>() << "\n";
+}
+
+bool writeFile(const std::string& path, const char* option, const std::function<void(std::ostream&)>& write) {
+  std::ofstream out(path, std::ios::binary);
+  if (out) write(out);
+  if (!out) std::cerr << "pdm simulate: " << option << ": cannot write " << path << "\n";
+  return static_cast<bool>(out);
 }
 
 int run(const SimulateArgs& a) {
@@ -93,33 +108,42 @@ int run(const SimulateArgs& a) {
   RouteOutcome outcome;
   std::string what;
   std::shared_ptr<const VehicleModel> model;
+  // The legs, the energy and the point of no return cover the span of `margin`: after the fault with
+  // --route, the whole flight for the initial route.
+  std::vector<FlownLeg> legs;
+  std::optional<int> first_from;
+  PointOfNoReturn no_return;
+  const auto problem = buildReplanningProblem(*scenario);
   if (route) {
-    const auto problem = buildReplanningProblem(*scenario);
     model = problem->model;
     trajectory = problem->pre_fault;
     auto sim = problem->makeSimulator();
-    outcome = flyRoute(*sim, *scenario, problem->start, *route, &trajectory);
+    outcome = flyRoute(*sim, *scenario, problem->start, *route, &trajectory, &legs);
+    if (!problem->fault_occurred) first_from = problem->home_id;
+    no_return = pointOfNoReturnAfterFault(*problem, *route);
     what = "route " + a.route + (problem->fault_occurred ? " after the fault" : " from take-off");
   } else {
     model = std::make_shared<const VehicleModel>(scenario->vehicle, scenario->home.alt_amsl_m);
     Simulator sim(model, simulatorOptions(*scenario));
-    outcome = flyInitialRoute(sim, *scenario, false, &trajectory).outcome;
+    outcome = flyInitialRoute(sim, *scenario, false, &trajectory, &legs).outcome;
+    no_return = pointOfNoReturnOfInitialRoute(*problem);
     what = "initial route";
   }
+  const std::vector<LegRow> rows = legTable(*model, legs, first_from);
 
-  if (!a.csv.empty()) {
-    std::ofstream out(a.csv, std::ios::binary);
-    if (!out) {
-      std::cerr << "pdm simulate: --csv: cannot write " << a.csv << "\n";
-      return kExitBadInput;
-    }
-    writeTrajectoryCsv(trajectory, out);
-  }
-  const nlohmann::json j = report(*model, outcome, trajectory);
+  if (!a.csv.empty() &&
+      !writeFile(a.csv, "--csv", [&](std::ostream& out) { writeTrajectoryCsv(trajectory, out); }))
+    return kExitBadInput;
+  if (!a.legs.empty() && !writeFile(a.legs, "--legs", [&](std::ostream& out) { writeLegCsv(rows, out); }))
+    return kExitBadInput;
+  nlohmann::json j = report(*model, outcome, trajectory);
+  j["energy_wh"] = legs.empty() ? 0.0 : energyUsedWh(*model, legs.front().start, outcome.end);
+  j["point_of_no_return"] = pointOfNoReturnJson(no_return);
   if (a.json) {
     std::cout << j.dump(2) << "\n";
   } else {
     printSummary(j, what);
+    std::cout << "  point of no return: " << pointOfNoReturnText(no_return) << "\n";
   }
   return outcome.ok() ? kExitOk : kExitFailed;
 }
@@ -138,6 +162,10 @@ void addSimulateCommand(CLI::App& app, CommandContext& ctx) {
   sub->add_flag("--initial", args->initial, "fly the scenario's initial route from take-off (the default)")
       ->excludes(route);
   sub->add_option("--csv", args->csv, "write one row per output sample (every dt and at every event) to FILE");
+  sub->add_option(
+      "--legs", args->legs,
+      "write one row per leg (from,to,duration_s,energy_wh,soc_arrival,motor_temp_arrival_c,margin) "
+      "to FILE; after the fault with --route");
   sub->add_flag("--json", args->json, "print exactly one JSON object on stdout");
   sub->callback([&ctx, args] { runGuarded(ctx, "simulate", [&] { return run(*args); }); });
 }

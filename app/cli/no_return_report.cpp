@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "no_return_report.h"
+
+#include "io/number_text.h"
+
+namespace pdm::cli {
+
+nlohmann::json pointOfNoReturnJson(const PointOfNoReturn& p) {
+  switch (p.kind) {
+    case PointOfNoReturn::Kind::Never:
+      return nullptr;
+    case PointOfNoReturn::Kind::Always:
+      return {{"always", true}};
+    case PointOfNoReturn::Kind::At:
+      return {{"t_s", p.t_s}, {"x_m", p.x_m}, {"y_m", p.y_m}};
+  }
+  return nullptr;
+}
+
+std::string pointOfNoReturnText(const PointOfNoReturn& p) {
+  switch (p.kind) {
+    case PointOfNoReturn::Kind::Never:
+      return "none (a direct return home never gets there)";
+    case PointOfNoReturn::Kind::Always:
+      return "none needed (a direct return gets home from every point)";
+    case PointOfNoReturn::Kind::At:
+      return "t = " + fixedNumber(p.t_s, 0) + " s at x " + fixedNumber(p.x_m, 0) + " m, y " +
+             fixedNumber(p.y_m, 0) + " m";
+  }
+  return {};
+}
+
+}  // namespace pdm::cli

@@ -1,0 +1,15 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The point of no return as `simulate --json` writes it (FORMATS.md section 3): {"t_s", "x_m", "y_m"},
+// {"always": true}, or null; and as one line for people.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "mission/point_of_no_return.h"
+
+namespace pdm::cli {
+
+[[nodiscard]] nlohmann::json pointOfNoReturnJson(const PointOfNoReturn& p);
+[[nodiscard]] std::string pointOfNoReturnText(const PointOfNoReturn& p);
+
+}  // namespace pdm::cli
