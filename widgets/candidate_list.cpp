@@ -13,7 +13,7 @@
 namespace pdm::gui {
 namespace {
 
-enum Column { kRoute, kReward, kOutcome, kEnergy, kHealth, kMotorTemp, kDuration, kColumns };
+enum Column { kRoute, kReward, kOutcome, kEnergy, kHealth, kMotorTemp, kDuration, kNoReturn, kColumns };
 
 // "4 → 8 → 1"
 QString routeText(const std::vector<int>& route) {
@@ -40,11 +40,15 @@ CandidateList::CandidateList(QWidget* parent) : QWidget(parent), table_(new QTab
   table_->setColumnCount(kColumns);
   table_->setHorizontalHeaderLabels({tr("Route after the fault"), tr("Reward"), tr("Outcome"),
                                      tr("Energy end"), tr("Health end"), tr("Max motor °C"),
-                                     tr("Duration (s)")});
+                                     tr("Duration (s)"), tr("No return (s)")});
   table_->horizontalHeaderItem(kReward)->setToolTip(
       tr("Reward of the whole mission, including waypoints reached before the fault"));
   table_->horizontalHeaderItem(kEnergy)->setToolTip(tr("Energy index h_e at landing (or failure)"));
   table_->horizontalHeaderItem(kHealth)->setToolTip(tr("Health index h_h at landing (or failure)"));
+  table_->horizontalHeaderItem(kNoReturn)->setToolTip(
+      tr("Point of no return: the last mission time after the fault (to about 1 s) from which a direct "
+         "return home is still predicted to get there; 'always': from every point of the flight, 'never': "
+         "from none. The map marks it on the route's track"));
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -96,6 +100,28 @@ void CandidateList::setCandidates(const std::optional<Candidate>& initial,
     table_->setItem(row, kDuration, number(c->duration_s, 0));
   }
   table_->setVerticalHeaderLabels(labels);
+}
+
+void CandidateList::setNoReturn(int row, const PointOfNoReturn& p) {
+  if (row < 0 || row >= table_->rowCount() || !candidateAt(row)) return;
+  QTableWidgetItem* item = nullptr;
+  switch (p.kind) {
+    case PointOfNoReturn::Kind::At:
+      item = number(p.t_s, 0);
+      item->setToolTip(tr("A direct return home is predicted to get there until %1 s").arg(p.t_s, 0, 'f', 0));
+      break;
+    case PointOfNoReturn::Kind::Always:
+      item = new QTableWidgetItem(tr("always"));
+      item->setToolTip(tr("A direct return home gets there from every point of the flight"));
+      break;
+    case PointOfNoReturn::Kind::Never:
+      item = new QTableWidgetItem(tr("never"));
+      item->setToolTip(tr("From no point after the fault does a direct return get home"));
+      item->setForeground(QColor(190, 30, 30));
+      break;
+  }
+  item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  table_->setItem(row, kNoReturn, item);
 }
 
 void CandidateList::clear() {

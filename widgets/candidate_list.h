@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The ranked candidate routes of a plan, with the initial route (flown on with the fault) as row 0 for
-// comparison: route, reward, outcome, energy and health indices at the end, hottest motor, duration, and
-// the colour the route has on the map and in the curves. Selecting rows emits selectionChanged(rows).
+// comparison: route, reward, outcome, energy and health indices at the end, hottest motor, duration, the
+// point of no return (given per row once predicted), and the colour the route has on the map and in the
+// curves. Selecting rows emits selectionChanged(rows).
 // Shows copies; GUI thread only.
 #include <QList>
 #include <QWidget>
 #include <optional>
 #include <vector>
 
+#include "mission/point_of_no_return.h"
 #include "planning/plan_result.h"
 
 class QTableWidget;
@@ -24,6 +26,8 @@ class CandidateList : public QWidget {
   // Row 0: the initial route (when given); rows 1..n: `ranked` in order (best first).
   void setCandidates(const std::optional<Candidate>& initial, const std::vector<Candidate>& ranked);
   void clear();
+  // Fills the point-of-no-return cell of a row shown by setCandidates (row 0: the initial route).
+  void setNoReturn(int row, const PointOfNoReturn& no_return);
   [[nodiscard]] int rowCount() const;
   // The candidate of a row (row 0 is the initial route), nullptr when absent.
   [[nodiscard]] const Candidate* candidateAt(int row) const;

@@ -30,6 +30,18 @@ QString distanceText(double display_value, const DisplayUnits& units) {
   return QString::number(display_value, 'g', 6) + QLatin1Char(' ') + units.lengthUnit();
 }
 
+// A diamond of half-diagonal `r` at `c`: the point of no return.
+void drawDiamond(QPainter& p, QPointF c, double r, const QColor& fill) {
+  QPolygonF d;
+  d << c + QPointF(0, -r) << c + QPointF(r, 0) << c + QPointF(0, r) << c + QPointF(-r, 0);
+  p.setPen(QPen(Qt::white, 1.6));
+  p.setBrush(fill);
+  p.drawPolygon(d);
+  p.setPen(QPen(QColor(30, 30, 30), 0.8));
+  p.setBrush(Qt::NoBrush);
+  p.drawPolygon(d);
+}
+
 void drawArrowHead(QPainter& p, QPointF a, QPointF b, const QColor& color, double size) {
   const QPointF d = b - a;
   const double len = std::hypot(d.x(), d.y());
@@ -61,16 +73,55 @@ void MapPainter::paint(QPainter& p, const MapScene& scene, const MapTransform& t
 
   drawRoute(p, scene.flown_track, t, QPen(kFlownTrack, 2.6, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin),
             false);
-  if (!scene.chosen_route.empty())
+  const bool tracks = o.show_tracks && !scene.tracks.empty();
+  if (!scene.chosen_route.empty()) {
+    // Under its track the chosen route's straight legs only guide the eye: the aircraft cannot fly them.
+    QColor guide = scene.chosen_color;
+    if (tracks) guide.setAlpha(kGuideAlpha);
     drawRoute(p, scene.routeAfterFault(scene.chosen_route), t,
-              QPen(scene.chosen_color, 4.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin), true);
+              QPen(guide, tracks ? 1.6 : 4.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin), true);
+  }
+  if (tracks) drawTracks(p, scene, t);
 
   drawRunway(p, scene, t);
   drawWaypoints(p, scene, t, o);
   drawFault(p, scene, t);
+  drawNoReturn(p, scene, t);
   drawScaleBar(p, t, o.units);
   drawNorthArrow(p, t);
-  if (o.show_legend) drawLegend(p, scene, t);
+  if (o.show_legend) drawLegend(p, scene, t, tracks);
+}
+
+void MapPainter::drawTracks(QPainter& p, const MapScene& scene, const MapTransform& t) const {
+  // The chosen route's last, so that it stays on top where tracks cross.
+  for (bool chosen : {false, true})
+    for (const MapTrack& track : scene.tracks)
+      if (track.chosen == chosen)
+        drawRoute(p, track.points, t,
+                  QPen(track.color, chosen ? kChosenTrackWidthPx : kTrackWidthPx, Qt::SolidLine, Qt::RoundCap,
+                       Qt::RoundJoin),
+                  false);
+}
+
+void MapPainter::drawNoReturn(QPainter& p, const MapScene& scene, const MapTransform& t) const {
+  QFont f = p.font();
+  f.setPointSizeF(7.5);
+  f.setBold(true);
+  p.setFont(f);
+  const QFontMetricsF metrics(f);
+  for (const MapTrack& track : scene.tracks) {
+    if (!track.no_return) continue;
+    const QPointF c = t.toScreen(*track.no_return);
+    drawDiamond(p, c, track.chosen ? 7.0 : 5.5, track.color);
+    const QString label = track.chosen ? tr("no return after %1 s").arg(track.no_return_t_s, 0, 'f', 0)
+                                       : tr("%1 s").arg(track.no_return_t_s, 0, 'f', 0);
+    const QRectF box = metrics.boundingRect(label).adjusted(-3, -1, 3, 1).translated(c + QPointF(10, 16));
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(255, 255, 255, 215));
+    p.drawRoundedRect(box, 2, 2);
+    p.setPen(track.color.darker(140));
+    p.drawText(c + QPointF(10, 16), label);
+  }
 }
 
 void MapPainter::drawGrid(QPainter& p, const MapTransform& t, const DisplayUnits& units,
@@ -161,7 +212,10 @@ void MapPainter::drawWaypoints(QPainter& p, const MapScene& scene, const MapTran
 
   // Labels after every marker, placed around their markers so that crowded missions stay legible.
   LabelPlacer placer(QRectF(QPointF(0, 0), t.size()), markers);
-  const QVector<QPointF> chosen = scene.routeAfterFault(scene.chosen_route);
+  QVector<QPointF> chosen = scene.routeAfterFault(scene.chosen_route);
+  if (o.show_tracks)
+    for (const MapTrack& track : scene.tracks)
+      if (track.chosen) chosen = track.points;  // what is drawn thick, not the guide under it
   for (int i = 1; i < chosen.size(); ++i)
     placer.keepClear(QLineF(t.toScreen(chosen[i - 1]), t.toScreen(chosen[i])));
   const QFontMetricsF metrics(label_font);
@@ -228,21 +282,40 @@ void MapPainter::drawNorthArrow(QPainter& p, const MapTransform& t) const {
   p.drawText(QRectF(c.x() - 10, c.y() + 10, 20, 16), Qt::AlignCenter, QStringLiteral("N"));
 }
 
-void MapPainter::drawLegend(QPainter& p, const MapScene& scene, const MapTransform& t) const {
+void MapPainter::drawLegend(QPainter& p, const MapScene& scene, const MapTransform& t, bool tracks) const {
   struct Entry {
     QString text;
     QPen pen;
+    bool diamond = false;  // a marker, not a line
   };
   QVector<Entry> entries{{tr("initial route"), QPen(kInitialRoute, 1.6, Qt::DashLine)},
                          {tr("flown before the fault"), QPen(kFlownTrack, 2.6)}};
   if (!scene.candidate_routes.empty())
     entries.push_back({tr("other candidates"), QPen(kCandidateRoute, 1.3, Qt::DashDotLine)});
-  if (!scene.chosen_route.empty()) entries.push_back({tr("chosen route"), QPen(scene.chosen_color, 4.0)});
+  const MapTrack* chosen_track = nullptr;
+  for (const MapTrack& track : scene.tracks)
+    if (track.chosen) chosen_track = &track;
+  if (tracks) {
+    const QColor c = chosen_track ? chosen_track->color : scene.tracks.front().color;
+    entries.push_back({tr("predicted track"), QPen(c, kChosenTrackWidthPx)});
+    if (!scene.chosen_route.empty()) {
+      QColor guide = scene.chosen_color;
+      guide.setAlpha(kGuideAlpha);
+      entries.push_back({tr("chosen route, straight legs"), QPen(guide, 1.6)});
+    }
+  } else if (!scene.chosen_route.empty()) {
+    entries.push_back({tr("chosen route"), QPen(scene.chosen_color, 4.0)});
+  }
+  for (const MapTrack& track : scene.tracks)
+    if (track.no_return) {
+      entries.push_back({tr("point of no return"), QPen(track.color), true});
+      break;
+    }
   QFont f = p.font();
   f.setPointSizeF(8);
   f.setBold(false);
   p.setFont(f);
-  const double row = 16, width = 170;
+  const double row = 16, width = 190;
   const double height = 8 + row * entries.size();
   const QRectF box(10, t.size().height() - 10 - height, width, height);
   p.setPen(QPen(QColor(200, 200, 190)));
@@ -250,8 +323,12 @@ void MapPainter::drawLegend(QPainter& p, const MapScene& scene, const MapTransfo
   p.drawRoundedRect(box, 3, 3);
   for (int i = 0; i < entries.size(); ++i) {
     const double y = box.top() + 4 + row * i + row / 2;
-    p.setPen(entries[i].pen);
-    p.drawLine(QPointF(box.left() + 8, y), QPointF(box.left() + 38, y));
+    if (entries[i].diamond) {
+      drawDiamond(p, QPointF(box.left() + 23, y), 5.5, entries[i].pen.color());
+    } else {
+      p.setPen(entries[i].pen);
+      p.drawLine(QPointF(box.left() + 8, y), QPointF(box.left() + 38, y));
+    }
     p.setPen(QColor(30, 30, 30));
     p.drawText(QPointF(box.left() + 46, y + 4), entries[i].text);
   }

@@ -2,7 +2,10 @@
 #pragma once
 // Draws a MapScene through a MapTransform: metre grid with labels, scale bar, north arrow, runway at home,
 // waypoints with id/reward/altitude labels, the initial route, the flown track, the fault point, candidate
-// routes and the chosen route, each in its own style. Stateless apart from its options; GUI thread.
+// routes and the chosen route, each in its own style; with predicted tracks shown, the tracks in their
+// routes' colours over the straight legs, which stay as faint guides; the points of no return. Draws the
+// track points it is given (the map view simplifies them first). Stateless apart from its options; GUI
+// thread.
 #include <QColor>
 #include <QPainter>
 
@@ -18,6 +21,7 @@ class MapPainter {
     int selected_id = 0;  // 0: none
     DisplayUnits units;
     bool show_legend = true;
+    bool show_tracks = true;  // the scene's predicted tracks (the points of no return are drawn either way)
     // The caller filled the background and drew map tiles: no fill, and a fainter grid over them.
     bool over_tiles = false;
   };
@@ -31,6 +35,8 @@ class MapPainter {
   static inline const QColor kWaypoint{0, 114, 178};
   static inline const QColor kVisitedWaypoint{150, 150, 150};
   static constexpr double kWaypointRadiusPx = 9.0;
+  static constexpr double kTrackWidthPx = 2.4, kChosenTrackWidthPx = 3.4;
+  static constexpr int kGuideAlpha = 105;  // the straight legs under the tracks
 
   void paint(QPainter& p, const MapScene& scene, const MapTransform& t, const Options& options) const;
 
@@ -41,9 +47,11 @@ class MapPainter {
   void drawRunway(QPainter& p, const MapScene& scene, const MapTransform& t) const;
   void drawWaypoints(QPainter& p, const MapScene& scene, const MapTransform& t, const Options& o) const;
   void drawFault(QPainter& p, const MapScene& scene, const MapTransform& t) const;
+  void drawTracks(QPainter& p, const MapScene& scene, const MapTransform& t) const;
+  void drawNoReturn(QPainter& p, const MapScene& scene, const MapTransform& t) const;
   void drawScaleBar(QPainter& p, const MapTransform& t, const DisplayUnits& units) const;
   void drawNorthArrow(QPainter& p, const MapTransform& t) const;
-  void drawLegend(QPainter& p, const MapScene& scene, const MapTransform& t) const;
+  void drawLegend(QPainter& p, const MapScene& scene, const MapTransform& t, bool tracks) const;
 };
 
 }  // namespace pdm::gui

@@ -2,13 +2,15 @@
 #pragma once
 // What the map shows, as plain data copied from the document and the latest plan: waypoints, the initial
 // route, the track flown up to the fault, the fault point, candidate routes and the chosen route (ids after
-// the fault, flown from the fault point). Local frame: x east, y north, metres from home.
+// the fault, flown from the fault point), and the predicted ground tracks of the selected routes with their
+// points of no return. Local frame: x east, y north, metres from home.
 #include <QColor>
 #include <QPointF>
 #include <QVector>
 #include <optional>
 #include <vector>
 
+#include "map_track.h"
 #include "mission/scenario.h"
 #include "mission/waypoint.h"
 
@@ -23,6 +25,7 @@ struct MapScene {
   std::vector<int> chosen_route;
   QColor chosen_color = QColor(0, 158, 115);
   std::vector<int> visited;  // reached before the fault
+  std::vector<MapTrack> tracks;  // predicted after the fault: the chosen route and each selected one
   std::optional<GeoHome> home;  // the anchor of the local frame; without it no lat/lon and no map tiles
 
   [[nodiscard]] const Waypoint* find(int id) const {

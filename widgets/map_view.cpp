@@ -9,12 +9,18 @@
 #include <QWheelEvent>
 #include <cmath>
 
+#include "polyline_simplifier.h"
+
 namespace pdm::gui {
 namespace {
 
 constexpr double kDragThresholdPx = 4.0;
 constexpr double kWheelStep = 1.2;
 constexpr int kHomeId = 1;  // home is the origin of the local frame: never moved or removed here
+// Track simplification: a third of a pixel at the zoom it was made for, redone once the zoom has changed by
+// half, so a dropped sample is never more than half a pixel off the drawn line.
+constexpr double kTrackTolerancePx = 1.0 / 3.0;
+constexpr double kTrackRezoomFactor = 1.5;
 
 }  // namespace
 
@@ -30,11 +36,60 @@ MapView::MapView(QWidget* parent) : QWidget(parent) {
 
 void MapView::setScene(const MapScene& scene) {
   scene_ = scene;
+  simplified_tracks_.clear();
+  simplified_scale_ = 0.0;
   frame_.reset();
   if (scene_.home) frame_.emplace(*scene_.home);
   if (selected_id_ != 0 && !scene_.find(selected_id_)) selected_id_ = 0;
-  if (!fitted_ && !scene_.waypoints.empty()) fitToMission();
+  if (!fitted_ && !scene_.waypoints.empty()) {
+    fitToMission();
+  } else if (fitted_ && !user_view_ && !scene_.waypoints.empty()) {
+    // A track that arrived after the fit (the prediction runs in the background) may reach far beyond the
+    // waypoints: a 280 m turn around a 200 m mission.
+    transform_.setSize(size());
+    if (!transform_.visibleWorld().contains(missionBounds())) fitToMission();
+  }
   update();
+}
+
+void MapView::setTracksVisible(bool visible) {
+  if (visible == show_tracks_) return;
+  show_tracks_ = visible;
+  update();
+}
+
+QVector<QPointF> MapView::drawnTrack(std::size_t index) const {
+  const MapScene shown = sceneToPaint();
+  return index < shown.tracks.size() ? shown.tracks[index].points : QVector<QPointF>{};
+}
+
+MapScene MapView::sceneToPaint() const {
+  const double scale = transform_.scale();
+  const bool stale = simplified_tracks_.size() != scene_.tracks.size() || simplified_scale_ <= 0.0 ||
+                     scale > simplified_scale_ * kTrackRezoomFactor ||
+                     scale < simplified_scale_ / kTrackRezoomFactor;
+  if (stale) {
+    simplified_tracks_.clear();
+    for (const MapTrack& track : scene_.tracks)
+      simplified_tracks_.push_back(simplifyPolyline(track.points, kTrackTolerancePx / scale));
+    simplified_scale_ = scale;
+  }
+  MapScene shown = scene_;
+  for (std::size_t i = 0; i < shown.tracks.size(); ++i) shown.tracks[i].points = simplified_tracks_[i];
+  return shown;
+}
+
+QRectF MapView::missionBounds() const {
+  QRectF box;
+  auto add = [&box](QPointF p) {
+    box = box.isNull() ? QRectF(p, QSizeF(1e-6, 1e-6)) : box.united(QRectF(p, QSizeF(1e-6, 1e-6)));
+  };
+  for (const Waypoint& w : scene_.waypoints) add({w.x_m, w.y_m});
+  for (const QPointF& p : scene_.flown_track) add(p);
+  if (show_tracks_)
+    for (const MapTrack& track : scene_.tracks)
+      for (const QPointF& p : track.points) add(p);
+  return box;
 }
 
 void MapView::setUnits(const DisplayUnits& units) {
@@ -63,12 +118,7 @@ void MapView::setSelectedWaypoint(int id) {
 }
 
 void MapView::fitToMission() {
-  QRectF box;
-  auto add = [&box](QPointF p) {
-    box = box.isNull() ? QRectF(p, QSizeF(1e-6, 1e-6)) : box.united(QRectF(p, QSizeF(1e-6, 1e-6)));
-  };
-  for (const Waypoint& w : scene_.waypoints) add({w.x_m, w.y_m});
-  for (const QPointF& p : scene_.flown_track) add(p);
+  QRectF box = missionBounds();
   if (box.isNull()) box = QRectF(-1000, -1000, 2000, 2000);
   transform_.setSize(size());
   // Extra room at the top for the labels written right of and above each waypoint.
@@ -115,6 +165,7 @@ void MapView::paintEvent(QPaintEvent*) {
   MapPainter::Options options;
   options.selected_id = selected_id_;
   options.units = units_;
+  options.show_tracks = show_tracks_;
   if (frame_ && tiles_.hasTiles()) {
     p.fillRect(rect(), MapPainter::kBackground);  // where tiles are missing
     tiles_.paint(p, transform_, *frame_);
@@ -122,7 +173,7 @@ void MapView::paintEvent(QPaintEvent*) {
   }
   if (gesture_ == Gesture::DraggingWaypoint) {
     // Preview the move without touching the owner's data: the scene is redrawn with the waypoint here.
-    MapScene preview = scene_;
+    MapScene preview = sceneToPaint();
     for (Waypoint& w : preview.waypoints)
       if (w.id == drag_id_) {
         w.x_m = drag_world_.x();
@@ -130,7 +181,7 @@ void MapView::paintEvent(QPaintEvent*) {
       }
     painter_.paint(p, preview, transform_, options);
   } else {
-    painter_.paint(p, scene_, transform_, options);
+    painter_.paint(p, sceneToPaint(), transform_, options);
   }
 }
 

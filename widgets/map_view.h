@@ -5,9 +5,12 @@
 // waypointAddRequested(x, y), Delete waypointRemoveRequested(id). It never changes the scenario: the owner
 // answers an intent by calling setScene() again. Wheel zooms about the cursor, dragging the ground pans.
 // Under the mission: the metric grid, over offline map tiles when a tile folder is set (TileLayer).
-// GUI thread only.
+// Predicted tracks are drawn simplified (Douglas-Peucker) to a third of a pixel at the current zoom, kept
+// until the zoom changes by half, so that repainting while dragging costs the simplified points only.
+// Until the user zooms or pans, a scene that outgrows the view (a track arriving) refits it. GUI thread only.
 #include <QWidget>
 #include <optional>
+#include <vector>
 
 #include "display_units.h"
 #include "io/geodesy.h"
@@ -33,6 +36,11 @@ class MapView : public QWidget {
   // through the scene's home; "" for the plain metric grid.
   void setTileDirectory(const QString& directory);
   [[nodiscard]] const TileLayer& tileLayer() const { return tiles_; }
+  // The View menu's toggle: the scene's predicted tracks over the straight legs, or the straight legs only.
+  void setTracksVisible(bool visible);
+  [[nodiscard]] bool tracksVisible() const { return show_tracks_; }
+  // The polyline drawn for scene().tracks[index] at the current zoom (world metres), for tests.
+  [[nodiscard]] QVector<QPointF> drawnTrack(std::size_t index) const;
   // Shows the world around `centre_m` at `pixels_per_m` (as if the user had zoomed and panned there).
   void setViewport(QPointF centre_m, double pixels_per_m);
   // Widget pixel of a world point (for tests and tooltips).
@@ -74,6 +82,9 @@ class MapView : public QWidget {
   enum class Gesture { None, Pressed, DraggingWaypoint, Panning };
   void selectWaypoint(int id);
   void cancelGesture();
+  [[nodiscard]] QRectF missionBounds() const;
+  // The scene with its tracks simplified for the current zoom (shares the point data: cheap to copy).
+  [[nodiscard]] MapScene sceneToPaint() const;
 
   MapScene scene_;
   std::optional<LocalFrame> frame_;  // from scene_.home
@@ -82,6 +93,10 @@ class MapView : public QWidget {
   TileLayer tiles_;
   DisplayUnits units_;
   int selected_id_ = 0;
+  bool show_tracks_ = true;
+  // scene_.tracks simplified at simplified_scale_ (pixels per metre); refreshed when the zoom moves away.
+  mutable std::vector<QVector<QPointF>> simplified_tracks_;
+  mutable double simplified_scale_ = 0.0;
   bool fitted_ = false;     // fitted once to a non-empty scene
   bool user_view_ = false;  // the user zoomed or panned since the last fit
 

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // pdm-station [SCENARIO] [--plan PLANNER] [--screenshot FILE] [--tab map|curves] [--size WxH] [--tiles DIR]
+//             [--select ROWS]
 // Without --screenshot: the desktop application (SCENARIO, a recovered session, or the bundled example).
 // With --screenshot: loads SCENARIO (default: the bundled paper-10wp.json), plans with PLANNER on this
-// thread when asked, renders the main window offscreen into FILE and exits (0, or 2 for bad input).
+// thread when asked, selects the candidate rows ROWS (e.g. 1,0), renders the main window offscreen into
+// FILE and exits (0, or 2 for bad input).
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -12,6 +14,7 @@
 #include <cstdio>
 #include <initializer_list>
 
+#include "candidate_list.h"
 #include "default_scenario.h"
 #include "file_controller.h"
 #include "main_window.h"
@@ -39,6 +42,12 @@ QString argumentProblem(const QCommandLineParser& args) {
   bool w_ok = false, h_ok = false;
   if (wh.size() != 2 || wh[0].toInt(&w_ok) <= 0 || wh[1].toInt(&h_ok) <= 0 || !w_ok || !h_ok)
     return QStringLiteral("--size: '%1' is not WIDTHxHEIGHT in pixels").arg(args.value("size"));
+  if (args.isSet("select"))
+    for (const QString& row : args.value("select").split(',')) {
+      bool ok = false;
+      if (row.toInt(&ok) < 0 || !ok)
+        return QStringLiteral("--select: '%1' is not a list of row numbers").arg(args.value("select"));
+    }
   return {};
 }
 
@@ -60,6 +69,11 @@ int runScreenshot(pdm::station::MainWindow& window, const QCommandLineParser& ar
       std::fprintf(stderr, "pdm-station: --plan: %s\n", outcome->error.c_str());
       return 2;
     }
+  }
+  if (args.isSet("select")) {
+    QList<int> rows;
+    for (const QString& row : args.value("select").split(',')) rows << row.toInt();
+    window.candidateList()->selectRows(rows);
   }
   // The main window needs 1400x900 to show every dock legibly; smaller requests are raised to it.
   const QStringList wh = args.value("size").split('x');
@@ -106,6 +120,10 @@ int main(int argc, char** argv) {
   args.addOption({"size", "screenshot size, at least 1400x900", "WxH", "1400x900"});
   args.addOption(
       {"tiles", "offline map tiles {z}/{x}/{y}.png for this run (the saved setting stays)", "DIR"});
+  args.addOption(
+      {"select",
+       "candidate rows to select before the screenshot, e.g. 1,0 (0: the initial route, 1: the best)",
+       "ROWS"});
   args.process(app);
   if (const QString problem = argumentProblem(args); !problem.isEmpty()) {
     std::fprintf(stderr, "pdm-station: %s (see --help)\n", qPrintable(problem));

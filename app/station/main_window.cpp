@@ -22,6 +22,7 @@
 #include "fault_panel.h"
 #include "file_controller.h"
 #include "io/scenario_io.h"
+#include "leg_table.h"
 #include "map_view.h"
 #include "mission_presenter.h"
 #include "planner_panel.h"
@@ -48,7 +49,7 @@ MainWindow::MainWindow(const Options& options) : options_(options) {
   buildViews();
   buildDocks();
   presenter_ = std::make_unique<MissionPresenter>(
-      &doc_, MissionPresenter::Views{map_, table_model_, faults_, planner_, candidates_, curves_});
+      &doc_, MissionPresenter::Views{map_, table_model_, faults_, planner_, candidates_, curves_, legs_});
   route_export_ = std::make_unique<RouteExportController>(presenter_.get(), this);
   connect(&doc_, &Document::filePathChanged, route_export_.get(), &RouteExportController::setMissionPath);
   route_export_->setInteractive(options_.interactive);
@@ -101,6 +102,8 @@ void MainWindow::buildViews() {
   planner_->setPlanners(makePlannerRegistry());
   candidates_ = new gui::CandidateList(this);
   candidates_->setObjectName("candidateList");
+  legs_ = new gui::LegTable(this);
+  legs_->setObjectName("legTable");
 
   cursor_label_ = new QLabel(this);
   cursor_label_->setObjectName("cursorPosition");
@@ -121,11 +124,15 @@ void MainWindow::buildDocks() {
   QDockWidget* faults = dock(tr("Faults"), "faultsDock", faults_, Qt::LeftDockWidgetArea);
   QDockWidget* planner = dock(tr("Planner"), "plannerDock", planner_, Qt::RightDockWidgetArea);
   QDockWidget* candidates = dock(tr("Candidates"), "candidatesDock", candidates_, Qt::BottomDockWidgetArea);
+  // Beside the candidates, so that a route and its legs are read together: the bottom row spans the window.
+  QDockWidget* legs = dock(tr("Legs"), "legsDock", legs_, Qt::BottomDockWidgetArea);
   splitDockWidget(waypoints, faults, Qt::Vertical);
+  splitDockWidget(candidates, legs, Qt::Horizontal);
   resizeDocks({waypoints, planner}, {440, 320}, Qt::Horizontal);
+  resizeDocks({candidates, legs}, {900, 500}, Qt::Horizontal);
   resizeDocks({waypoints, faults}, {420, 300}, Qt::Vertical);
-  resizeDocks({candidates}, {190}, Qt::Vertical);
-  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  resizeDocks({candidates}, {220}, Qt::Vertical);
+  setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
   setCorner(Qt::BottomRightCorner, Qt::BottomDockWidgetArea);
 }
 
@@ -149,7 +156,7 @@ void MainWindow::buildMenus() {
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addActions({a.show_map, a.show_curves});
   view->addSeparator();
-  view->addActions({a.fit_map, a.zoom_in, a.zoom_out});
+  view->addActions({a.fit_map, a.zoom_in, a.zoom_out, a.show_tracks});
   view->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
   QMenu* plan = menuBar()->addMenu(tr("&Plan"));
@@ -257,6 +264,7 @@ void MainWindow::connectActions() {
   connect(a.fit_map, &QAction::triggered, map_, &gui::MapView::fitToMission);
   connect(a.zoom_in, &QAction::triggered, map_, &gui::MapView::zoomIn);
   connect(a.zoom_out, &QAction::triggered, map_, &gui::MapView::zoomOut);
+  connect(a.show_tracks, &QAction::toggled, this, &MainWindow::setTracksShown);
   connect(a.show_map, &QAction::triggered, this, [this] { showTab(kMapTab); });
   connect(a.show_curves, &QAction::triggered, this, [this] { showTab(kCurvesTab); });
   connect(a.run, &QAction::triggered, planner_, &gui::PlannerPanel::requestRun);
@@ -296,6 +304,11 @@ void MainWindow::applySettings(const StationSettings& settings) {
   settings_ = settings;
   map_->setUnits(settings.units);
   map_->setTileDirectory(settings.tile_directory);
+  map_->setTracksVisible(settings.show_tracks);
+  {
+    const QSignalBlocker block(actions_->show_tracks);  // the settings are being applied, not changed
+    actions_->show_tracks->setChecked(settings.show_tracks);
+  }
   table_model_->setUnits(settings.units);
   presenter_->setCurveDt(settings.curve_dt_s);
   if (autosave_) autosave_->setInterval(settings.autosave_interval_s);
@@ -323,6 +336,15 @@ void MainWindow::editSettings() {
   dialog.settings().save(settings);
   applySettings(dialog.settings());
   showStatus(tr("Settings saved"));
+}
+
+void MainWindow::setTracksShown(bool shown) {
+  settings_.show_tracks = shown;
+  map_->setTracksVisible(shown);
+  if (options_.interactive) {
+    QSettings settings;
+    settings_.save(settings);
+  }
 }
 
 void MainWindow::updateTitle() {

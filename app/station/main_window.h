@@ -17,6 +17,7 @@ namespace pdm::gui {
 class CandidateList;
 class CurvePanel;
 class FaultPanel;
+class LegTable;
 class MapView;
 class PlannerPanel;
 class WaypointTableModel;
@@ -57,6 +58,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] gui::CurvePanel* curvePanel() const { return curves_; }
   [[nodiscard]] gui::PlannerPanel* plannerPanel() const { return planner_; }
   [[nodiscard]] gui::CandidateList* candidateList() const { return candidates_; }
+  [[nodiscard]] gui::LegTable* legTable() const { return legs_; }
   [[nodiscard]] QTableView* waypointTable() const { return table_; }
   void showTab(Tab tab);
   void applySettings(const StationSettings& settings);
@@ -72,6 +74,7 @@ class MainWindow : public QMainWindow {
   void connectIntents();
   void connectActions();
   void editSettings();
+  void setTracksShown(bool shown);
   void updateTitle();
   void showStatus(const QString& text, int timeout_ms = 6000);
 
@@ -92,6 +95,7 @@ class MainWindow : public QMainWindow {
   gui::FaultPanel* faults_ = nullptr;
   gui::PlannerPanel* planner_ = nullptr;
   gui::CandidateList* candidates_ = nullptr;
+  gui::LegTable* legs_ = nullptr;
   QLabel* cursor_label_ = nullptr;
   QString cursor_xy_text_;  // the local part of the cursor label
   std::unique_ptr<MissionPresenter> presenter_;  // after the views it drives

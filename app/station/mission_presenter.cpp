@@ -7,6 +7,9 @@
 #include "candidate_list.h"
 #include "curve_panel.h"
 #include "fault_panel.h"
+#include "io/number_text.h"
+#include "leg_table.h"
+#include "map_tracks.h"
 #include "map_view.h"
 #include "planner_panel.h"
 #include "route_palette.h"
@@ -141,9 +144,31 @@ void MissionPresenter::showBaseline(std::shared_ptr<const MissionBaseline> basel
     std::optional<Candidate> initial;
     if (baseline_->problem) initial = baseline_->initial.summary;
     views_.candidates->setCandidates(initial, {});
+    showNoReturn();
     views_.candidates->selectRows({gui::kInitialRouteRow});
   }
   updateMap();
+}
+
+void MissionPresenter::showNoReturn() {
+  if (!views_.candidates) return;
+  for (int row = 0; row < views_.candidates->rowCount(); ++row)
+    if (const RoutePrediction* p = predictionFor(row)) views_.candidates->setNoReturn(row, p->no_return);
+}
+
+void MissionPresenter::showLegs() {
+  if (!views_.legs) return;
+  // The chosen route's legs; the initial route's when it is the only one selected.
+  const int row =
+      !chosen_route_.empty() ? chosen_row_ : (selected_rows_.isEmpty() ? -1 : selected_rows_.front());
+  const RoutePrediction* p = row >= 0 ? predictionFor(row) : nullptr;
+  if (!p) {
+    views_.legs->clear();
+    return;
+  }
+  const QString name = row == gui::kInitialRouteRow ? tr("initial route") : QStringLiteral("#%1").arg(row);
+  const QString route = QString::fromStdString(idListText(p->summary.route, " → "));
+  views_.legs->setLegs(tr("%1 · %2").arg(name, route), gui::routeColor(row), p->legs);
 }
 
 void MissionPresenter::applyOutcome(PlanOutcomePtr outcome) {
@@ -165,6 +190,7 @@ void MissionPresenter::applyOutcome(PlanOutcomePtr outcome) {
   if (views_.planner) views_.planner->showResult(r);
   if (views_.candidates) {
     views_.candidates->setCandidates(outcome_->initial.summary, r.candidates);
+    showNoReturn();
     views_.candidates->selectRows({r.candidates.empty() ? gui::kInitialRouteRow : 1});
   }
   emit statusMessage(r.has_solution ? tr("%1: %2, best reward %3")
@@ -190,6 +216,7 @@ void MissionPresenter::onSelectionChanged(const QList<int>& rows) {
   // Planned routes first (the first one's arrivals mark the plots), the initial route last.
   QList<int> ordered = rows;
   if (ordered.removeAll(gui::kInitialRouteRow) > 0) ordered.append(gui::kInitialRouteRow);
+  selected_rows_ = ordered;
   for (int row : ordered) {
     const RoutePrediction* p = predictionFor(row);
     if (!p) continue;
@@ -201,6 +228,7 @@ void MissionPresenter::onSelectionChanged(const QList<int>& rows) {
                       gui::routeColor(row), p->trajectory});
   }
   if (views_.curves) views_.curves->setCurves(curves);
+  showLegs();
   updateMap();
 }
 
@@ -208,9 +236,11 @@ void MissionPresenter::clearPlan() {
   runner_.cancel();
   outcome_.reset();
   chosen_route_.clear();
+  selected_rows_.clear();
   live_best_route_.clear();
   if (views_.candidates) views_.candidates->clear();
   if (views_.curves) views_.curves->clear();
+  if (views_.legs) views_.legs->clear();
 }
 
 void MissionPresenter::updateMap() {
@@ -227,6 +257,12 @@ void MissionPresenter::updateMap() {
     scene.fault_point = QPointF(problem->start.x_m, problem->start.y_m);
     scene.visited = problem->start.visited;
   }
+  // The predictions of the selected rows: of this plan, or of the baseline before one.
+  if (problem)
+    for (int row : selected_rows_)
+      if (const RoutePrediction* p = predictionFor(row))
+        scene.tracks.push_back(predictedTrack(*p, problem->start.t_s, gui::routeColor(row),
+                                              row != gui::kInitialRouteRow && row == chosen_row_));
   if (outcome_) {
     const auto& ranked = outcome_->result.candidates;
     for (std::size_t i = 0; i < std::min(ranked.size(), kRoutesOnMap); ++i)

@@ -4,8 +4,10 @@
 // table and the fault panel; a baseline prediction (the initial route flown on with the fault, computed off
 // the GUI thread with QtConcurrent, coalesced on a short timer) gives the flown track, the fault point and
 // row 0 of the candidates, and hands its replanning problem to a plan of the same mission; a plan run
-// (PlannerRunner) gives the ranked candidates, the chosen route and the curves of the selected rows. An edit
-// makes the last plan stale: it is cleared. GUI thread only; owns the runner, not the document or the views.
+// (PlannerRunner) gives the ranked candidates, the chosen route, and for the selected rows the curves, the
+// predicted tracks on the map and (for the chosen one) the leg table; the points of no return come with the
+// predictions. An edit makes the last plan stale: it is cleared. GUI thread only; owns the runner, not the
+// document or the views.
 #include <QFutureWatcher>
 #include <QObject>
 #include <QTimer>
@@ -16,11 +18,13 @@
 #include "plan_request.h"
 #include "planner_runner.h"
 #include "route_prediction.h"
+#include "station_settings.h"
 
 namespace pdm::gui {
 class CandidateList;
 class CurvePanel;
 class FaultPanel;
+class LegTable;
 class MapView;
 class PlannerPanel;
 class WaypointTableModel;
@@ -39,6 +43,7 @@ class MissionPresenter : public QObject {
     gui::PlannerPanel* planner = nullptr;
     gui::CandidateList* candidates = nullptr;
     gui::CurvePanel* curves = nullptr;
+    gui::LegTable* legs = nullptr;
   };
 
   MissionPresenter(Document* doc, const Views& views, QObject* parent = nullptr);
@@ -79,12 +84,14 @@ class MissionPresenter : public QObject {
   void onSelectionChanged(const QList<int>& rows);
   void clearPlan();
   void updateMap();
+  void showNoReturn();
+  void showLegs();
   [[nodiscard]] PlanJob makeJob(const gui::PlanRequest& request) const;
 
   Document* doc_;
   Views views_;
   PlannerRunner runner_;
-  double curve_dt_s_ = 5.0;
+  double curve_dt_s_ = StationSettings{}.curve_dt_s;
 
   long generation_ = 0;        // counts document changes
   long plan_generation_ = -1;  // the generation the running plan was started at
@@ -96,6 +103,7 @@ class MissionPresenter : public QObject {
   PlanOutcomePtr outcome_;
   std::vector<int> chosen_route_;
   int chosen_row_ = 0;
+  QList<int> selected_rows_;          // of the candidate list, planned routes first
   std::vector<int> live_best_route_;  // best so far while a plan runs
 };
 

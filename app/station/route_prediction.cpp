@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "mission/mission_flight.h"
+#include "mission/route_no_return.h"
 #include "mission/route_prediction.h"
 
 namespace pdm::station {
@@ -56,15 +57,26 @@ Trajectory predictTrajectory(const ReplanningProblem& problem, const std::vector
 }
 
 RoutePrediction predictCandidate(const ReplanningProblem& problem, const Candidate& candidate, double dt_s) {
-  return {candidate, predictTrajectory(problem, candidate.route, dt_s)};
+  const pdm::RoutePrediction flown = pdm::predictRoute(problem, candidate.route, dt_s);
+  RoutePrediction p;
+  p.summary = candidate;
+  p.trajectory = fromTakeOff(problem, flown.trajectory);
+  // Without a fault the route is the whole mission from take-off: its first leg leaves home.
+  p.legs = legTable(*problem.model, flown.legs,
+                    problem.fault_occurred ? std::nullopt : std::optional<int>(problem.home_id));
+  p.no_return = pointOfNoReturnAfterFault(problem, candidate.route);
+  return p;
 }
 
 RoutePrediction predictInitialRoute(const ReplanningProblem& problem, double dt_s) {
   RoutePrediction p;
   // flyInitialRoute sets the time-onset faults itself and resolves the leg onsets as it goes.
   auto sim = problem.makeSimulator(dt_s);
-  const InitialFlight flight = flyInitialRoute(*sim, problem.scenario, false, &p.trajectory);
+  std::vector<FlownLeg> legs;
+  const InitialFlight flight = flyInitialRoute(*sim, problem.scenario, false, &p.trajectory, &legs);
   p.summary = summariseInitial(problem, flight.outcome, p.trajectory, *sim);
+  p.legs = legTable(*problem.model, legs);
+  p.no_return = pointOfNoReturnOfInitialRoute(problem);
   return p;
 }
 

@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Full-trajectory predictions for the curves and the candidate list: a planned route flown from the state
-// at the fault (after the recorded pre-fault flight), and the initial route flown on with the fault, as the
-// baseline a plan is compared with. Qt-free; each call builds its own Simulator, so any thread may call.
+// Full-trajectory predictions for the curves, the map's tracks, the leg table and the candidate list: a
+// planned route flown from the state at the fault (after the recorded pre-fault flight), and the initial
+// route flown on with the fault, as the baseline a plan is compared with; each with its legs and its point
+// of no return (a few hundred direct returns: this is why it is computed here, off the GUI thread).
+// Qt-free; each call builds its own Simulators, so any thread may call.
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "mission/leg_table.h"
+#include "mission/point_of_no_return.h"
 #include "mission/replanning_problem.h"
 #include "planning/plan_result.h"
 #include "sim/trajectory.h"
@@ -16,6 +20,9 @@ namespace pdm::station {
 struct RoutePrediction {
   Candidate summary;      // the whole mission's outcome along this route
   Trajectory trajectory;  // from take-off: the flight up to the fault, then the route
+  // The legs after the fault for a planned route; every leg from take-off for the initial route.
+  std::vector<LegRow> legs;
+  PointOfNoReturn no_return;  // at the scenario's dt, whatever the curves' output interval
 };
 
 // dt_s > 0 overrides the output interval of the part after the fault (denser or sparser curves).

@@ -31,7 +31,9 @@ SettingsDialog::SettingsDialog(const StationSettings& settings, const QStringLis
   dt_->setDecimals(1);
   dt_->setSuffix(tr(" s"));
   dt_->setValue(settings.curve_dt_s);
-  dt_->setToolTip(tr("Output interval of the predicted curves; the planner itself uses the scenario's dt"));
+  dt_->setToolTip(
+      tr("Output interval of the predicted curves and map tracks; the planner itself and the "
+         "point of no return use the scenario's dt"));
 
   units_ = new QComboBox(this);
   units_->setObjectName("displayUnits");

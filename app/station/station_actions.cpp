@@ -65,6 +65,12 @@ StationActions::StationActions(QObject* owner, QUndoStack* undo_stack) {
                  QObject::tr("Show every waypoint on the map"), QIcon(":/icons/fit.svg"));
   zoom_in = make(owner, QObject::tr("Zoom &In"), QKeySequence::ZoomIn, QObject::tr("Zoom the map in"));
   zoom_out = make(owner, QObject::tr("Zoom &Out"), QKeySequence::ZoomOut, QObject::tr("Zoom the map out"));
+  show_tracks =
+      make(owner, QObject::tr("Predicted &Tracks"), QKeySequence(Qt::CTRL | Qt::Key_T),
+           QObject::tr("Draw the simulated ground tracks of the selected routes, with the straight legs "
+                       "as faint guides"));
+  show_tracks->setCheckable(true);
+  show_tracks->setChecked(true);
   show_map =
       make(owner, QObject::tr("&Map"), QKeySequence(Qt::CTRL | Qt::Key_1), QObject::tr("Show the map"));
   show_curves = make(owner, QObject::tr("&Curves"), QKeySequence(Qt::CTRL | Qt::Key_2),

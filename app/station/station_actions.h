@@ -26,6 +26,7 @@ struct StationActions {
   QAction* fit_map;
   QAction* zoom_in;
   QAction* zoom_out;
+  QAction* show_tracks;  // checkable
   QAction* show_map;
   QAction* show_curves;
   QAction* run;

@@ -14,6 +14,7 @@ StationSettings StationSettings::load(QSettings& s) {
   out.autosave_interval_s =
       std::clamp(s.value("files/autosaveInterval", out.autosave_interval_s).toInt(), 0, 3600);
   out.tile_directory = s.value("map/tileDirectory", out.tile_directory).toString();
+  out.show_tracks = s.value("map/showTracks", out.show_tracks).toBool();
   out.export_land = s.value("export/land", out.export_land).toBool();
   // An unknown autopilot (a hand-edited file) falls back to the default rather than exporting garbage.
   const std::string firmware = s.value("export/firmware").toString().toStdString();
@@ -27,6 +28,7 @@ void StationSettings::save(QSettings& s) const {
   s.setValue("display/units", units.key());
   s.setValue("files/autosaveInterval", autosave_interval_s);
   s.setValue("map/tileDirectory", tile_directory);
+  s.setValue("map/showTracks", show_tracks);
   s.setValue("export/land", export_land);
   const std::string_view firmware = firmwareName(export_firmware);
   s.setValue("export/firmware", QString::fromUtf8(firmware.data(), static_cast<qsizetype>(firmware.size())));

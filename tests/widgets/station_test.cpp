@@ -25,6 +25,7 @@
 #include "planner_panel.h"
 #include "recent_files.h"
 #include "settings_dialog.h"
+#include "station_actions.h"
 #include "station_settings.h"
 #include "station_test_support.h"
 #include "time_series_plot.h"
@@ -48,6 +49,9 @@ class StationTest : public QObject {
     MainWindow w(MainWindow::Options{.interactive = false});
     openPlanAndShow(w);
     w.showTab(MainWindow::kMapTab);
+    // The straight legs are drawn thick in the route's colour when the predicted tracks are off (with them
+    // on, the legs are faint guides under the track: operator_view_test checks the track).
+    w.actions()->show_tracks->setChecked(false);
     QCoreApplication::processEvents();
     const QImage image = w.grab().toImage();
     pdm::test::keepScreenshot(image, "station_map");
