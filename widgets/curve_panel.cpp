@@ -5,6 +5,7 @@
 #include <QVBoxLayout>
 #include <functional>
 
+#include "curve_quantities.h"
 #include "time_series_plot.h"
 
 namespace pdm::gui {
@@ -17,17 +18,9 @@ QVector<double> column(const Trajectory& t, const std::function<double(const Tra
   return out;
 }
 
-struct Line {
-  QString name;
-  std::function<double(const TrajectorySample&)> value;
-  QColor single_color;  // when one route is shown
-  bool dashed = false;
-  bool dotted = false;
-  bool right_axis = false;
-};
-
-const QColor kBlue(0, 114, 178), kOrange(230, 159, 0), kGreen(0, 158, 115), kVermillion(213, 94, 0),
-    kPurple(204, 121, 167);
+// The key of a quantity's line style when several routes share a plot: neutral, so it reads as "this
+// style" rather than as one of the routes.
+const QColor kStyleKey(70, 70, 70);
 
 }  // namespace
 
@@ -71,30 +64,49 @@ void CurvePanel::setCurves(const std::vector<CurveSet>& curves) {
   }
   setMotorTempLimit(motor_limit_c_);
 
-  const std::vector<std::vector<Line>> lines = {
-      {{tr("SoC"), [](const TrajectorySample& s) { return s.soc; }, kBlue},
-       {tr("voltage"), [](const TrajectorySample& s) { return s.voltage_v; }, kOrange, true, false, true}},
-      {{tr("motor 1"), [](const TrajectorySample& s) { return s.motor1_temp_c; }, kBlue},
-       {tr("motor 2"), [](const TrajectorySample& s) { return s.motor2_temp_c; }, kVermillion, true},
-       {tr("battery"), [](const TrajectorySample& s) { return s.battery_temp_c; }, kGreen, false, true}},
-      {{tr("energy index"), [](const TrajectorySample& s) { return s.energy_index; }, kGreen},
-       {tr("health index"), [](const TrajectorySample& s) { return s.health_index; }, kPurple, true}},
-  };
+  // One route: a colour per quantity, each series in the legend. Several: the route's colour, the
+  // quantity's line style, and a legend of one row (the styles, then the routes) instead of one entry per
+  // series, which took a third of each plot with three routes.
+  const auto& quantities = curveQuantities();
   const bool single = curves.size() == 1;
   for (const CurveSet& c : curves) {
     const QVector<double> t = column(c.trajectory, [](const TrajectorySample& s) { return s.t_s; });
     for (int p = 0; p < kPlotCount; ++p) {
-      for (const Line& line : lines[static_cast<std::size_t>(p)]) {
+      for (const CurveQuantity& q : quantities[static_cast<std::size_t>(p)]) {
         SeriesStyle style;
-        style.color = single ? line.single_color : c.color;
-        style.dashed = !single && line.dashed;
-        style.dotted = !single && line.dotted;
-        style.right_axis = line.right_axis;
+        style.color = single ? q.single_color : c.color;
+        style.dashed = !single && q.dashed;
+        style.dotted = !single && q.dotted;
+        style.right_axis = q.right_axis;
         style.width_px = single ? 1.8 : 1.5;
-        const QString name = single ? line.name : c.label + QLatin1Char(' ') + line.name;
-        plots_[static_cast<std::size_t>(p)]->addSeries(name, t, column(c.trajectory, line.value), style);
+        style.in_legend = single;
+        const QString name = single ? q.name : c.label + QLatin1Char(' ') + q.name;
+        plots_[static_cast<std::size_t>(p)]->addSeries(name, t, column(c.trajectory, q.value), style);
       }
     }
+  }
+  for (int p = 0; p < kPlotCount; ++p) {
+    TimeSeriesPlot* plot = plots_[static_cast<std::size_t>(p)];
+    const auto& plot_quantities = quantities[static_cast<std::size_t>(p)];
+    if (single) {
+      plot->setLegendColumns(static_cast<int>(plot_quantities.size()));
+      continue;
+    }
+    for (const CurveQuantity& q : plot_quantities) {
+      SeriesStyle key;
+      key.color = kStyleKey;
+      key.dashed = q.dashed;
+      key.dotted = q.dotted;
+      key.width_px = 1.5;
+      plot->addLegendEntry(q.name, key);
+    }
+    for (const CurveSet& c : curves) {
+      SeriesStyle key;
+      key.color = c.color;
+      key.width_px = 4.0;
+      plot->addLegendEntry(c.label, key);
+    }
+    plot->setLegendColumns(static_cast<int>(plot_quantities.size() + curves.size()));
   }
   if (!curves.empty()) {
     // Markers of the first route only: more would hide the curves.

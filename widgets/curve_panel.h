@@ -3,6 +3,8 @@
 // The predicted curves of one or more routes against mission time, in three stacked plots sharing the time
 // axis: state of charge and terminal voltage; motor and battery temperatures with the 70 C housing limit;
 // energy and health indices. Markers at the waypoint arrivals and the fault onset of the first route.
+// One route: a colour per quantity. Several: one colour per route (its map colour), one line style per
+// quantity (curve_quantities.h), and per plot a one-row legend of the styles and the routes, above the data.
 // Shows copies of the trajectories given; GUI thread only.
 #include <QColor>
 #include <QString>

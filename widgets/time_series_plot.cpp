@@ -53,6 +53,7 @@ TimeSeriesPlot::TimeSeriesPlot(QWidget* parent) : QWidget(parent), plot_(new QCu
   legend->setColumnSpacing(12);
   legend->setRowSpacing(0);
   legend->setMargins(QMargins(4, 0, 4, 0));
+  legend->setIconSize(24, 10);  // a line sample is enough: keeps the legend's one row short
   plot_->axisRect()->insetLayout()->take(legend);
   auto* legend_row = new QCPLayoutGrid;  // [space][legend][space]: compact and centred
   plot_->plotLayout()->insertRow(0);
@@ -131,9 +132,67 @@ int TimeSeriesPlot::addSeries(const QString& name, const QVector<double>& x, con
   return static_cast<int>(series_.size()) - 1;
 }
 
+void TimeSeriesPlot::addBand(const QVector<double>& x, const QVector<double>& lower,
+                             const QVector<double>& upper, const QColor& color, bool right_axis) {
+  QCPAxis* value_axis = right_axis ? plot_->yAxis2 : plot_->yAxis;
+  const int n = static_cast<int>(std::min({x.size(), lower.size(), upper.size()}));
+  auto edge = [&](const QVector<double>& y) {
+    QCPGraph* g = plot_->addGraph(plot_->xAxis, value_axis);
+    g->setData(x.mid(0, n), y.mid(0, n));
+    g->setPen(Qt::NoPen);
+    g->removeFromLegend();
+    g->setLayer(QStringLiteral("grid"));  // under the series (layer "main"), over the grid lines
+    return g;
+  };
+  QCPGraph* lo = edge(lower);
+  QCPGraph* hi = edge(upper);
+  QColor fill = color;
+  fill.setAlphaF(0.22);
+  hi->setBrush(fill);
+  hi->setChannelFillGraph(lo);
+  bands_.push_back({lo, hi, right_axis});
+  scheduleReplot();
+}
+
+void TimeSeriesPlot::addLegendEntry(const QString& name, const SeriesStyle& style) {
+  QCPGraph* g = plot_->addGraph();
+  g->setName(name);
+  QPen pen(style.color, style.width_px);
+  if (style.dashed) pen.setStyle(Qt::DashLine);
+  if (style.dotted) pen.setStyle(Qt::DotLine);
+  g->setPen(pen);
+  legend_only_.push_back(g);
+  scheduleReplot();
+}
+
+void TimeSeriesPlot::setLegendColumns(int columns) {
+  plot_->legend->setWrap(std::max(1, columns));
+  plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);  // re-lays out the entries already there
+  scheduleReplot();
+}
+
+QStringList TimeSeriesPlot::legendNames() const {
+  QStringList names;
+  for (int i = 0; i < plot_->legend->itemCount(); ++i)
+    if (auto* item = qobject_cast<QCPPlottableLegendItem*>(plot_->legend->item(i)))
+      names << item->plottable()->name();
+  return names;
+}
+
+QRect TimeSeriesPlot::legendRect() const {
+  if (!plot_->legend->visible() || plot_->legend->itemCount() == 0) return {};
+  return plot_->legend->outerRect().translated(plot_->pos());
+}
+
+QRect TimeSeriesPlot::plotAreaRect() const {
+  return plot_->axisRect()->rect().translated(plot_->pos());
+}
+
 void TimeSeriesPlot::clearSeries() {
   plot_->clearPlottables();
   series_.clear();
+  bands_.clear();
+  legend_only_.clear();
   plot_->yAxis2->setVisible(false);
   scheduleReplot();
 }
@@ -230,6 +289,14 @@ void TimeSeriesPlot::rescale() {
       values.add(it->value - e);
       values.add(it->value + e);
     }
+  }
+  for (const Band& b : bands_) {
+    Extent& values = b.right_axis ? y2 : y;
+    for (const QCPGraph* g : {b.lower, b.upper})
+      for (auto it = g->data()->constBegin(); it != g->data()->constEnd(); ++it) {
+        x.add(it->key);
+        values.add(it->value);
+      }
   }
   if (limit_y_) y.add(*limit_y_);
   if (x.valid()) plot_->xAxis->setRange(x.padded(0.01));

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// A plot of named series against time (or any x): overlays, vertical markers (waypoint arrivals), one
-// horizontal limit line (the 70 C housing limit), zoom/pan, PNG/PDF export and offscreen rendering. The only
-// class that includes QCustomPlot, behind a generic API, so `pdm bench` can draw its figures with it too.
-// Owns its plot data (copies of the vectors given). GUI thread only; needs a QApplication, no screen.
+// A plot of named series against time (or any x): overlays, shaded bands under them (a percentile range),
+// vertical markers (waypoint arrivals), one horizontal limit line (the 70 C housing limit), zoom/pan,
+// PNG/PDF export and offscreen rendering. The legend is a row above the plotting area, never over the data;
+// besides the series it can hold key-only entries (a line style, a route's colour) so that many overlaid
+// series share a short legend. The only class that includes QCustomPlot, behind a generic API, so `pdm
+// bench` can draw its figures with it too. Owns its plot data (copies of the vectors given). GUI thread
+// only; needs a QApplication, no screen.
 #include <QColor>
 #include <QImage>
 #include <QPointF>
@@ -44,6 +47,15 @@ class TimeSeriesPlot : public QWidget {
   // Adds a series (x and y of equal length; extra points of the longer are ignored). Returns its index.
   int addSeries(const QString& name, const QVector<double>& x, const QVector<double>& y,
                 const SeriesStyle& style = {});
+  // A shaded band between `lower` and `upper` (e.g. the 5-95 % range of a prediction), drawn under every
+  // series, not in the legend; `color` is used translucent. Counts for rescale(), not as a series.
+  void addBand(const QVector<double>& x, const QVector<double>& lower, const QVector<double>& upper,
+               const QColor& color, bool right_axis = false);
+  // A legend entry that stands for no data of its own: the line style of a quantity, or a route's colour.
+  void addLegendEntry(const QString& name, const SeriesStyle& style);
+  // Entries per legend row before it wraps.
+  void setLegendColumns(int columns);
+  // Removes the series, the bands and the key-only legend entries.
   void clearSeries();
   // A horizontal line across the plot at `y` on the left axis.
   void setLimitLine(double y, const QString& label, const QColor& color = QColor(214, 39, 40));
@@ -70,6 +82,11 @@ class TimeSeriesPlot : public QWidget {
   [[nodiscard]] int seriesCount() const;
   [[nodiscard]] QStringList seriesNames() const;
   [[nodiscard]] int seriesPointCount(const QString& name) const;  // -1: no such series
+  [[nodiscard]] int bandCount() const { return static_cast<int>(bands_.size()); }
+  [[nodiscard]] QStringList legendNames() const;  // in legend order, series and key-only entries
+  // Widget pixels of the legend and of the plotting area (after replotNow()); empty when hidden.
+  [[nodiscard]] QRect legendRect() const;
+  [[nodiscard]] QRect plotAreaRect() const;
   [[nodiscard]] std::optional<double> limitLine() const { return limit_y_; }
   [[nodiscard]] QVector<double> markerPositions() const { return marker_x_; }
   // Pixel position of a data point in the widget at its current size (after replotNow()).
@@ -99,6 +116,13 @@ class TimeSeriesPlot : public QWidget {
     QVector<double> errors;
   };
   QVector<Series> series_;
+  struct Band {
+    QCPGraph* lower;
+    QCPGraph* upper;
+    bool right_axis;
+  };
+  QVector<Band> bands_;
+  QVector<QCPGraph*> legend_only_;
   QVector<QCPAbstractItem*> marker_items_;
   QVector<double> marker_x_;
   QVector<QCPAbstractItem*> limit_items_;
