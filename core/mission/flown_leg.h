@@ -6,7 +6,7 @@
 // no return needs, and to tabulate the legs. Plain data.
 #include <vector>
 
-#include "mission/waypoint.h"
+#include "sim/waypoint.h"
 #include "sim/simulator.h"
 
 namespace pdm {
