@@ -3,6 +3,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "io/scenario_io.h"
@@ -15,7 +16,11 @@ struct GenerateArgs {
   long waypoints = 0;
   std::string seed;
   std::string output;
+  bool healthy = false;
+  std::optional<double> extent_m;
 };
+
+constexpr double kMaxExtent_m = 100000.0;
 
 int run(const GenerateArgs& a) {
   GeneratorOptions options;
@@ -31,6 +36,15 @@ int run(const GenerateArgs& a) {
     return kExitBadInput;
   }
   options.seed = std::stoull(a.seed);
+  if (a.extent_m) {
+    if (!(*a.extent_m > 0.0 && *a.extent_m <= kMaxExtent_m)) {
+      std::cerr << "pdm generate: --extent: must be in (0, " << kMaxExtent_m << "] metres, got " << *a.extent_m
+                << "\n";
+      return kExitBadInput;
+    }
+    options.half_extent_m = *a.extent_m;
+  }
+  options.healthy = a.healthy;
   const Scenario scenario = generateScenario(options);
   std::string error;
   if (!saveScenarioFile(scenario, a.output, &error)) {
@@ -49,11 +63,15 @@ void addGenerateCommand(CLI::App& app, CommandContext& ctx) {
       "generate",
       "Write a seeded random scenario: N waypoints around home (x, y within 6 km, z 300-900 m, 25-45 m/s, "
       "bank 10-30 deg, rewards 30-100), the edge540, the initial route 1..N,1 and motor 2 failing half-way "
-      "along the leg 2 -> 3. The same N and seed always give the same file. Exit 0 written, 2 bad input.");
+      "along the leg 2 -> 3 (--healthy: no fault, the mission is planned before take-off). The same "
+      "arguments always give the same file. Exit 0 written, 2 bad input.");
   sub->add_option("--waypoints", args->waypoints, "N, the number of waypoints including home, in [2, 200]")
       ->required();
   sub->add_option("--seed", args->seed, "S, a non-negative integer")->required();
   sub->add_option("-o,--output", args->output, "the scenario file to write")->required();
+  sub->add_flag("--healthy", args->healthy, "no motor fault: plan the whole mission before take-off");
+  sub->add_option("--extent", args->extent_m,
+                  "M, half the side of the square around home the waypoints are drawn in (metres, default 6000)");
   sub->callback([&ctx, args] { runGuarded(ctx, "generate", [&] { return run(*args); }); });
 }
 

@@ -25,6 +25,7 @@ struct PlanArgs {
   std::optional<double> time_limit_s;
   bool json = false;
   std::string export_path;
+  bool list_planners = false;
 };
 
 // A one-line progress display on a terminal's stderr.
@@ -39,6 +40,14 @@ class TerminalProgress : public ProgressSink {
 
 int run(const PlanArgs& a) {
   const PlannerRegistry registry = makePlannerRegistry();
+  if (a.list_planners) {  // FORMATS.md section 3: one name per line, for scripts that try every planner
+    for (const std::string& n : registry.names()) std::cout << n << "\n";
+    return kExitOk;
+  }
+  if (a.scenario.empty()) {
+    std::cerr << "pdm plan: SCENARIO is required\n";
+    return kExitBadInput;
+  }
   const std::string name = a.planner.empty() ? registry.default_planner : a.planner;
   const PlannerInfo* info = registry.find(name);
   if (!info) {
@@ -134,10 +143,11 @@ void addPlanCommand(CLI::App& app, CommandContext& ctx) {
   auto args = std::make_shared<PlanArgs>();
   auto* sub = app.add_subcommand(
       "plan",
-      "Replan the mission after the fault: the route (ids after the fault, ending at home) "
-      "with the highest reward that still gets home. Exit 0 with a route, 1 when no route "
-      "gets home, 2 on bad input.");
-  sub->add_option("SCENARIO", args->scenario, "scenario file (pdm-scenario JSON)")->required();
+      "Replan the mission after the fault (before take-off when the scenario has none): the route (ids "
+      "after the fault, ending at home) with the highest reward that still gets home. Exit 0 with a route, "
+      "1 when no route gets home, 2 on bad input.");
+  sub->add_option("SCENARIO", args->scenario, "scenario file (pdm-scenario JSON); required unless --list-planners");
+  sub->add_flag("--list-planners", args->list_planners, "print the planners' names, one per line, and exit");
   sub->add_option("--planner", args->planner,
                   "planner: bt, bt-safe, pf, exact, ... (default: the registry's)");
   sub->add_option("--particles", args->particles, "shorthand for --param particles=K (PF)");

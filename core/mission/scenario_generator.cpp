@@ -2,6 +2,7 @@
 #include "mission/scenario_generator.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "io/bundled_vehicles.h"
@@ -44,8 +45,15 @@ Scenario generateScenario(const GeneratorOptions& o) {
 
   Scenario s;
   const std::string n = std::to_string(o.waypoints), seed = std::to_string(o.seed);
-  s.name = "Random, " + n + " waypoints, seed " + seed + " (pdm generate --waypoints " + n + " --seed " +
-           seed + ")";
+  // The name repeats the command that writes the file (the default box is left out).
+  std::string command = "pdm generate --waypoints " + n + " --seed " + seed;
+  if (o.half_extent_m != GeneratorOptions().half_extent_m) {
+    char extent[32];
+    std::snprintf(extent, sizeof extent, "%g", o.half_extent_m);
+    command += std::string(" --extent ") + extent;
+  }
+  if (o.healthy) command += " --healthy";
+  s.name = "Random, " + n + " waypoints, seed " + seed + (o.healthy ? ", no fault" : "") + " (" + command + ")";
   s.vehicle_ref = "edge540";
   s.vehicle = *vehicle;
   s.simulation.seed = o.seed;
@@ -88,6 +96,7 @@ Scenario generateScenario(const GeneratorOptions& o) {
 
   for (int id = 1; id <= o.waypoints; ++id) s.initial_route.push_back(id);
   s.initial_route.push_back(1);
+  if (o.healthy) return s;
   MotorFault fault;
   fault.motor = 2;
   fault.efficiency = 0.4;

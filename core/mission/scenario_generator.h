@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Seeded random scenarios like the paper's (Table 1, Section 8): N waypoints in a box around home, the
-// bundled edge540, the initial route 1, 2, ..., N, 1 and motor 2 failing half-way along the leg 2 -> 3.
-// The same options always give the same scenario (own RNG, no std distributions). A pure function.
+// bundled edge540, the initial route 1, 2, ..., N, 1 and motor 2 failing half-way along the leg 2 -> 3 —
+// or, `healthy`, no fault at all: the mission is then planned before take-off (paper Section 5, an empty
+// fault set). The same options always give the same scenario (own RNG, no std distributions); the fault
+// never changes the draws, so a healthy scenario has the waypoints of its faulted twin. A pure function.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -21,6 +23,7 @@ struct GeneratorOptions {
   double reward_min = 30.0, reward_max = 100.0;             // whole numbers
   double min_separation_m = 500.0;  // between any two waypoints (horizontal), when it can be met
   double fault_fraction = 0.5;      // of the leg 2 -> 3 (2 -> 1 when N = 2)
+  bool healthy = false;             // no fault: plan the whole mission before take-off
 
   static constexpr int kMinWaypoints = 2;
   static constexpr int kMaxWaypoints = 200;

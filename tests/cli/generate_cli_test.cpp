@@ -44,6 +44,26 @@ TEST(GenerateCli, BadInputExitsTwoAndWritesNothing) {
   }
   const auto r = runPdm("generate --waypoints 10 --seed 1 -o /nonexistent-dir/x.json");
   EXPECT_EQ(r.exit_code, 2);
+  for (const char* extent : {"0", "-5", "200000", "wide"}) {
+    const auto e = runPdm(std::string("generate --waypoints 10 --seed 1 --extent ") + extent + " -o \"" +
+                          out.string() + "\"");
+    EXPECT_EQ(e.exit_code, 2) << extent;
+    EXPECT_FALSE(std::filesystem::exists(out)) << extent;
+  }
+}
+
+TEST(GenerateCli, HealthyWritesAScenarioWithoutAFaultThatPlansFromTakeOff) {
+  CliTempDir dir("generate_healthy");
+  const auto a = dir / "h.json";
+  const auto r = runPdm("generate --waypoints 6 --seed 2 --healthy --extent 4000 -o \"" + a.string() + "\"");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = readWholeFile(a);
+  EXPECT_EQ(text.find("motor_failure"), std::string::npos);
+  EXPECT_NE(text.find("--extent 4000 --healthy"), std::string::npos);
+  // Planned before take-off: every waypoint but home is a candidate, so the initial route is one answer.
+  const auto plan = runPdm("plan \"" + a.string() + "\" --planner exact --json");
+  ASSERT_EQ(plan.exit_code, 0) << plan.err;
+  EXPECT_NE(plan.out.find("\"status\": \"optimal\""), std::string::npos) << plan.out;
 }
 
 }  // namespace pdm

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "planning/planner_registry.h"
 #include "run_pdm.h"
 
 namespace pdm::test {
@@ -99,6 +100,15 @@ TEST(PlanCli, BacktrackingFindsAFeasibleRouteWithTheContractKeys) {
   EXPECT_EQ(j["route"].back(), 1);
   EXPECT_GE(j["legs_uncached"].get<long>(), j["legs"].get<long>());
   EXPECT_GE(j["calls"].get<long>(), j["calls_unique"].get<long>());
+}
+
+TEST(PlanCli, ListPlannersPrintsTheRegistryOnePerLine) {
+  const auto r = runPdm("plan --list-planners");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string expected;
+  for (const std::string& name : makePlannerRegistry().names()) expected += name + "\n";
+  EXPECT_EQ(r.out, expected);
+  EXPECT_EQ(runPdm("plan").exit_code, 2);  // a scenario is still required to plan
 }
 
 TEST(PlanCli, BadPlannerOrParameterExitsTwo) {

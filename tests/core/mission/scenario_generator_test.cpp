@@ -120,4 +120,40 @@ TEST(ScenarioGenerator, RejectsAWaypointCountOutsideTwoToTwoHundred) {
   EXPECT_TRUE(parseScenarioText(writeScenarioText(two), ".").ok());
 }
 
+TEST(ScenarioGenerator, HealthyHasNoFaultTheSameWaypointsAndIsPlannedFromTakeOff) {
+  GeneratorOptions o;
+  o.waypoints = 12;
+  o.seed = 4;
+  const Scenario faulted = generateScenario(o);
+  o.healthy = true;
+  const Scenario healthy = generateScenario(o);
+  EXPECT_TRUE(healthy.faults.empty());
+  EXPECT_EQ(healthy.waypoints, faulted.waypoints);
+  EXPECT_EQ(healthy.initial_route, faulted.initial_route);
+  EXPECT_NE(healthy.name.find("--healthy"), std::string::npos) << healthy.name;
+  const auto problem = buildReplanningProblem(healthy);
+  EXPECT_FALSE(problem->fault_occurred);
+  EXPECT_EQ(problem->start.visited, (std::vector<int>{1}));
+  EXPECT_EQ(problem->candidates.size(), 11u);  // every waypoint but home
+  const ScenarioLoadResult r = parseScenarioText(writeScenarioText(healthy), ".");
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(*r.scenario, healthy);
+}
+
+TEST(ScenarioGenerator, AWiderBoxSpreadsTheWaypointsAndIsNamedInTheCommand) {
+  GeneratorOptions o;
+  o.waypoints = 40;
+  o.seed = 2;
+  o.half_extent_m = 10000.0;
+  const Scenario wide = generateScenario(o);
+  double farthest = 0.0;
+  for (const Waypoint& w : wide.waypoints) {
+    EXPECT_LE(std::max(std::abs(w.x_m), std::abs(w.y_m)), 10000.0);
+    farthest = std::max(farthest, std::max(std::abs(w.x_m), std::abs(w.y_m)));
+  }
+  EXPECT_GT(farthest, 6000.0);  // 40 uniform draws in [-10, 10] km all inside 6 km: (0.6^2)^39, never
+  EXPECT_NE(wide.name.find("--extent 10000"), std::string::npos) << wide.name;
+  EXPECT_EQ(generate(40, 2).name.find("--extent"), std::string::npos);
+}
+
 }  // namespace pdm
