@@ -65,6 +65,17 @@ double BatteryEnergyBudget::energyAbove(double q_b_c) const {
   return energy_[i] + cell_max_[i] * std::max(0.0, within);
 }
 
+double BatteryEnergyBudget::chargeWithEnergyAbove(double energy_j) const {
+  if (!(energy_j > 0.0)) return q_floor_;
+  const double q_top = q_lo_ + dq_ * static_cast<double>(kCells);
+  if (energy_j >= energy_.back()) return q_top + (energy_j - energy_.back()) / prefix_max_.back();
+  // energy_ is 0 up to the floor's cell and increasing after it: the cell whose span holds energy_j.
+  const auto it = std::upper_bound(energy_.begin(), energy_.end(), energy_j);
+  const std::size_t i = static_cast<std::size_t>(it - energy_.begin()) - 1;
+  const double q_i = q_lo_ + dq_ * static_cast<double>(i);
+  return std::min(q_i + dq_, q_i + (energy_j - energy_[i]) / cell_max_[i]);
+}
+
 double BatteryEnergyBudget::maxVoltage(double q_b_c) const {
   std::size_t i = 0;
   (void)cellAt(q_b_c, &i);

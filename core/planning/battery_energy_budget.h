@@ -20,6 +20,9 @@ class BatteryEnergyBudget {
   // the terminal voltage V <= V_b (the RC-pair charges stay >= 0 while discharging) and the bulk charge
   // falls by i + V/Rp >= i, so int V i dt <= int V_b (-dq_b).
   [[nodiscard]] double energyAbove(double q_b_c) const;
+  // The inverse of energyAbove: the largest bulk charge (C) whose energyAbove is at most `energy_j` (>= 0).
+  // A flight that left at most `energy_j` of this bound ends with no more bulk charge than this.
+  [[nodiscard]] double chargeWithEnergyAbove(double energy_j) const;
   // Upper bound on the terminal voltage (V) at every bulk charge <= `q_b_c` (charge only falls).
   [[nodiscard]] double maxVoltage(double q_b_c) const;
   // Lowest bulk charge (C) at which a flight can still end: SoC >= 0 and V_b >= VEOD (since V <= V_b).

@@ -12,10 +12,22 @@
 namespace pdm {
 namespace {
 
+using Options = ExactPlanner::Options;
+
 class Search {
  public:
-  Search(SearchContext& ctx, const RouteBounds* bounds)
-      : ctx_(ctx), bounds_(bounds), candidates_(ctx.problem().candidates), home_(ctx.problem().home_id) {}
+  Search(SearchContext& ctx, std::shared_ptr<const ReplanningProblem> problem, const Options& options)
+      : ctx_(ctx),
+        problem_(std::move(problem)),
+        options_(options),
+        candidates_(ctx.problem().candidates),
+        home_(ctx.problem().home_id) {
+    if (options_.bound == ExactPlanner::Bound::None) return;
+    RouteBounds::Options b;
+    b.completion_table = options_.table == ExactPlanner::Table::On;
+    bounds_ = std::make_unique<RouteBounds>(problem_, b);
+    upgraded_ = options_.table != ExactPlanner::Table::Auto || bounds_->hasCompletionTable();
+  }
 
   void run() {
     std::vector<int> prefix;
@@ -24,6 +36,16 @@ class Search {
   [[nodiscard]] long nodes() const { return nodes_; }
 
  private:
+  // Auto: once the search proves long, the completion table pays for itself.
+  void maybeUpgrade() {
+    if (upgraded_ || nodes_ < Options::kTableAfterNodes) return;
+    upgraded_ = true;
+    RouteBounds::Options b;
+    b.completion_table = true;
+    auto tabled = std::make_unique<RouteBounds>(problem_, b);
+    if (tabled->hasCompletionTable()) bounds_ = std::move(tabled);
+  }
+
   // Returns false when the search must stop.
   bool visit(std::vector<int>& prefix, const std::shared_ptr<const VehicleState>& state,
              std::size_t top_branch) {
@@ -31,37 +53,45 @@ class Search {
     const double fraction = prefix.empty() ? 0.0 : static_cast<double>(top_branch) / candidates_.size();
     ctx_.reportProgress(nodes_, fraction);
     if (ctx_.shouldStop()) return false;
+    maybeUpgrade();
 
     const std::vector<int> open = unvisitedCandidates(candidates_, prefix);
     RouteBounds::NodeBounds nb;
     if (bounds_) nb = bounds_->evaluate(*state, open);
 
     // Every completion's margin is at most the node's (a running minimum): ties with a larger margin can
-    // only come from nodes whose margin so far exceeds the best route's (planning/route_score.h).
-    const double margin_ub = state->min_margin;
+    // only come from nodes whose margin so far exceeds the best route's (planning/route_score.h). The
+    // bounds may know less: the margin at landing of routes that spend at least so much energy.
+    const double margin = state->min_margin;
     // Lazy return: the route 'prefix + home' earns the node's reward, so it matters only if it could win.
-    if (ctx_.mayImprove(state->reward, margin_ub) && (!bounds_ || nb.home_reachable)) {
+    if (ctx_.mayImprove(state->reward, std::min(margin, nb.home_margin_bound)) &&
+        (!bounds_ || nb.home_reachable)) {
       std::vector<int> test = prefix;
       test.push_back(home_);
       ctx_.evaluate(test);
       if (ctx_.shouldStop()) return false;
     }
-    if (bounds_ && !ctx_.mayImprove(nb.upper_bound, margin_ub)) return true;
+    if (bounds_ && !ctx_.mayImprove(nb.upper_bound, std::min(margin, nb.margin_bound))) return true;
 
-    // Children most promising first, so that the incumbent rises early and cuts the rest.
+    // Children most promising first (bound, then margin bound, then reward), so that the incumbent rises
+    // early and cuts the rest.
+    auto childMargin = [&](std::size_t i) {
+      return std::min(margin, nb.child_margin_bound.empty() ? margin : nb.child_margin_bound[i]);
+    };
     std::vector<std::size_t> order(open.size());
     std::iota(order.begin(), order.end(), 0);
     const auto& scenario = ctx_.problem().scenario;
     auto reward = [&](std::size_t i) { return scenario.findWaypoint(open[i])->reward; };
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       if (bounds_ && nb.child_bound[a] != nb.child_bound[b]) return nb.child_bound[a] > nb.child_bound[b];
+      if (bounds_ && childMargin(a) != childMargin(b)) return childMargin(a) > childMargin(b);
       return reward(a) > reward(b);
     });
     for (std::size_t k = 0; k < order.size(); ++k) {
       const std::size_t i = order[k];
-      // Sorted by bound, one margin bound for all, and the best only improves: once one child cannot beat
-      // it, none of the rest can.
-      if (bounds_ && !ctx_.mayImprove(nb.child_bound[i], margin_ub)) break;
+      // Sorted by bound and then margin bound, and the best only improves: once one child cannot beat it,
+      // none of the rest can.
+      if (bounds_ && !ctx_.mayImprove(nb.child_bound[i], childMargin(i))) break;
       prefix.push_back(open[i]);
       const Evaluation e = ctx_.evaluatePrefix(prefix);
       const std::size_t branch = prefix.size() == 1 ? k : top_branch;
@@ -73,7 +103,10 @@ class Search {
   }
 
   SearchContext& ctx_;
-  const RouteBounds* bounds_;
+  std::shared_ptr<const ReplanningProblem> problem_;
+  const Options& options_;
+  std::unique_ptr<RouteBounds> bounds_;
+  bool upgraded_ = true;
   const std::vector<int>& candidates_;
   int home_;
   long nodes_ = 0;
@@ -84,9 +117,7 @@ class Search {
 PlanResult ExactPlanner::solve(std::shared_ptr<const ReplanningProblem> problem, const StopCondition& stop,
                                ProgressSink* progress) {
   SearchContext ctx(problem, stop, progress, name());
-  std::unique_ptr<RouteBounds> bounds;
-  if (bound_ == Bound::Full) bounds = std::make_unique<RouteBounds>(problem);
-  Search search(ctx, bounds.get());
+  Search search(ctx, problem, options_);
   search.run();
   return ctx.finish(true, search.nodes());
 }
@@ -97,16 +128,24 @@ PlannerInfo exactPlannerInfo() {
   info.title = "Branch and bound (exact)";
   info.description =
       "Depth-first branch and bound: one forward leg per child, the return home only when it would beat the "
-      "best route so far, and admissible energy and motor-heat bounds that cut branches which cannot. The "
-      "certified optimum when it completes, at a fraction of the legs of backtracking; anytime when stopped.";
+      "best route so far, and admissible energy and motor-heat bounds that cut branches which cannot; long "
+      "searches (planning before take-off) add a completion table that prices the turns and helix circles "
+      "of every order. The certified optimum when it completes, at a fraction of the legs of backtracking; "
+      "anytime when stopped.";
   info.params = {
       choiceParam("bound", {"full", "none"},
                   "full: prune with the energy and thermal upper bounds; none: only failed legs and "
-                  "lazy returns (for testing the bounds)")};
+                  "lazy returns (for testing the bounds)"),
+      choiceParam("table", {"auto", "on", "off"},
+                  "the completion table (exponential in the candidates, built only when it fits 64 MB): auto "
+                  "adds it once the search has visited 2000 nodes, on from the start, off never")};
   info.exact = true;
   info.make = [](const PlannerParams& params) {
-    return std::make_unique<ExactPlanner>(params.getChoice("bound") == "none" ? ExactPlanner::Bound::None
-                                                                              : ExactPlanner::Bound::Full);
+    ExactPlanner::Options o;
+    o.bound = params.getChoice("bound") == "none" ? ExactPlanner::Bound::None : ExactPlanner::Bound::Full;
+    const std::string table = params.getChoice("table");
+    o.table = table == "on" ? ExactPlanner::Table::On : table == "off" ? ExactPlanner::Table::Off : ExactPlanner::Table::Auto;
+    return std::make_unique<ExactPlanner>(o);
   };
   return info;
 }

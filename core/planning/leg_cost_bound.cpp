@@ -86,7 +86,7 @@ double LegCostBound::heatCapacity(const VehicleState& s) const {
 }
 
 double LegCostBound::dragLowerBound(double v_lo, double v_hi, double z_lo_m, double z_hi_m, double bank_rad,
-                                    double gamma_cap_rad) const {
+                                    double gamma_cap_rad, double min_bank_rad) const {
   const VehicleParams& p = problem_->model->params();
   const double home = problem_->sim_options.home_alt_amsl_m;
   const AtmosphereSample a = isaAtmosphere(home + z_lo_m), b = isaAtmosphere(home + z_hi_m);
@@ -95,7 +95,7 @@ double LegCostBound::dragLowerBound(double v_lo, double v_hi, double z_lo_m, dou
   const double nu_min = std::min(a.kinematic_viscosity_m2ps, b.kinematic_viscosity_m2ps);
   const double nu_max = std::max(a.kinematic_viscosity_m2ps, b.kinematic_viscosity_m2ps);
   const double weight = p.mass_kg * kGravity_mps2;
-  const double lift_lo = weight * std::cos(gamma_cap_rad);  // L = m g cos(gamma) / cos(phi)
+  const double lift_lo = weight * std::cos(gamma_cap_rad) / std::cos(min_bank_rad);  // L = m g cos(gamma) / cos(phi)
   const double lift_hi = weight / std::cos(bank_rad);
   const double s = p.wing_area_m2;
   const double chord = p.wing_area_m2 / p.wing_span_m;
@@ -138,15 +138,16 @@ void LegCostBound::addSpeedChange(double v0, double v1, double z_lo_m, double z_
   }
 }
 
-void LegCostBound::addStretch(const LegProfile::Stretch& s, LegProfile& profile) const {
+void LegCostBound::addStretch(const LegProfile::Stretch& s, LegProfile& profile, double extra_work_j) const {
   const VehicleParams& p = problem_->model->params();
   const double eta_p = problem_->model->propulsion().propellerEfficiency(s.speed_mps);
   LegProfile::Stretch st = s;
   st.length_lb_m = std::max(0.0, s.length_lb_m);
   st.efficiency = eta_p * eta_m_ * p.eta_t;
   if (eta_p > 0.0)
-    profile.energy_j +=
-        std::max(0.0, st.drag_lb_n * st.length_lb_m + p.mass_kg * kGravity_mps2 * st.climb_m) / st.efficiency;
+    profile.energy_j += std::max(0.0, st.drag_lb_n * st.length_lb_m + extra_work_j +
+                                          p.mass_kg * kGravity_mps2 * st.climb_m) /
+                        st.efficiency;
   profile.stretches.push_back(st);
 }
 
@@ -191,7 +192,7 @@ LegCost LegCostBound::cost(const LegProfile& profile, double max_voltage_v) cons
   return c;
 }
 
-LegProfile LegCostBound::profileBetween(const Waypoint& from, const Waypoint& to) const {
+LegProfile LegCostBound::profileBetween(const Waypoint& from, const Waypoint& to, const LegShape& shape) const {
   const VehicleParams& p = problem_->model->params();
   LegProfile profile;
   const double v0 = from.airspeed_mps, v1 = to.airspeed_mps;
@@ -200,14 +201,20 @@ LegProfile LegCostBound::profileBetween(const Waypoint& from, const Waypoint& to
   // distance less the speed change's length.
   const double accel_dist =
       std::abs(v1 - v0) > 1e-6 ? 0.5 * (v0 + v1) * std::abs(v1 - v0) / p.accel_mps2 : 0.0;
-  const double horizontal =
-      std::max(0.0, std::hypot(to.x_m - from.x_m, to.y_m - from.y_m) - accel_dist - kPositionSlack_m);
+  const double horizontal = std::max(
+      {0.0, std::hypot(to.x_m - from.x_m, to.y_m - from.y_m) - accel_dist - kPositionSlack_m, shape.horizontal_lb_m});
   const double vertical = std::max(0.0, std::abs(to.z_m - from.z_m) - kPositionSlack_m);
-  const double drag =
-      dragLowerBound(v1, v1, std::min(from.z_m, to.z_m) - kPositionSlack_m,
-                     std::max(from.z_m, to.z_m) + kPositionSlack_m, degToRad(to.bank_deg), gamma_cap_rad_);
-  addStretch({v1, drag, std::hypot(horizontal, vertical), to.z_m - from.z_m - kPositionSlack_m, 0.0},
-             profile);
+  const double gamma_cap = std::min(gamma_cap_rad_, shape.gamma_max_rad);
+  const double z_lo = std::min(from.z_m, to.z_m) - kPositionSlack_m;
+  const double z_hi = std::max(from.z_m, to.z_m) + kPositionSlack_m;
+  const double bank = degToRad(to.bank_deg);
+  const double drag = dragLowerBound(v1, v1, z_lo, z_hi, bank, gamma_cap);
+  // Banked flight needs more lift, so more induced drag, than the level bound above assumes.
+  double extra_work = 0.0;
+  if (shape.banked_lb_m > 0.0)
+    extra_work = std::max(0.0, dragLowerBound(v1, v1, z_lo, z_hi, bank, gamma_cap, bank) - drag) * shape.banked_lb_m;
+  addStretch({v1, drag, std::hypot(horizontal, vertical), to.z_m - from.z_m - kPositionSlack_m, 0.0}, profile,
+             extra_work);
   return profile;
 }
 

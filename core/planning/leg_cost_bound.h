@@ -18,6 +18,15 @@ struct LegCost {
       true;  // false: the leg planner refuses the leg (stall, thrust) exactly as the simulator does
 };
 
+// What is known of a leg's path beyond its end points (planning/heading_leg_bound.h): its constant-speed
+// part is at least so long, at least so much of it is flown banked at the target's bank (the turn and any
+// helix circles), and its flight-path angle is at most so steep. The defaults know nothing more.
+struct LegShape {
+  double horizontal_lb_m = 0.0;  // horizontal length flown at the target's airspeed (after the speed change)
+  double banked_lb_m = 0.0;      // horizontal length of it flown banked
+  double gamma_max_rad = 10.0;   // |flight-path angle| there (10: no better cap than the vehicle's)
+};
+
 // The pieces of a leg bound that do not depend on the voltage bound, so that one profile serves every band.
 struct LegProfile {
   struct Power {  // a stretch of known duration whose electrical power is at least power_lb_w
@@ -36,8 +45,10 @@ class LegCostBound {
  public:
   explicit LegCostBound(const ReplanningProblem& problem);
 
-  // Leg from waypoint `from`, arrived at at its airspeed with any heading, to `to`.
-  [[nodiscard]] LegProfile profileBetween(const Waypoint& from, const Waypoint& to) const;
+  // Leg from waypoint `from`, arrived at at its airspeed with any heading, to `to`; `shape` what else is
+  // known of the path (every value of it must hold for the leg the simulator flies).
+  [[nodiscard]] LegProfile profileBetween(const Waypoint& from, const Waypoint& to,
+                                          const LegShape& shape = {}) const;
   // Leg from a predicted state, using the segments the simulator will fly from it (exact up to a margin).
   [[nodiscard]] LegProfile profileFromState(const VehicleState& start, const Waypoint& to) const;
   // The bounds of a profile when `max_voltage_v` bounds the terminal voltage over the leg (a larger value
@@ -51,13 +62,18 @@ class LegCostBound {
   [[nodiscard]] double heatCapacity(const VehicleState& s) const;
 
   // Lower bound on the drag (N) at any speed in [v_lo, v_hi] and altitude in [z_lo, z_hi] (m above home),
-  // at bank up to `bank_rad` and flight-path angle up to `gamma_cap_rad` either way. Public for the tests.
+  // at bank in [min_bank_rad, bank_rad] and flight-path angle up to `gamma_cap_rad` either way. Public for
+  // the tests.
   [[nodiscard]] double dragLowerBound(double v_lo, double v_hi, double z_lo_m, double z_hi_m, double bank_rad,
-                                      double gamma_cap_rad) const;
+                                      double gamma_cap_rad, double min_bank_rad = 0.0) const;
+  // The steepest flight-path angle (rad) a leg's constant-speed part may show (the vehicle's limit plus the
+  // margin of the re-aimed last straight).
+  [[nodiscard]] double gammaCap() const { return gamma_cap_rad_; }
 
  private:
   void addSpeedChange(double v0, double v1, double z_lo_m, double z_hi_m, LegProfile& profile) const;
-  void addStretch(const LegProfile::Stretch& s, LegProfile& profile) const;
+  // `extra_work_j`: drag work beyond drag_lb_n * length_lb_m that the stretch certainly does (turns).
+  void addStretch(const LegProfile::Stretch& s, LegProfile& profile, double extra_work_j = 0.0) const;
 
   const ReplanningProblem* problem_;
   LegPlanner planner_;

@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 #include "planning/fractional_knapsack.h"
+#include "planning/heading_leg_bound.h"
+#include "planning/subset_completion_bound.h"
 
 namespace pdm {
 namespace {
@@ -44,7 +46,9 @@ struct RouteBounds::Weights {
   std::vector<bool> reachable;                // energy reachability from the node, shortest-path closed
 };
 
-RouteBounds::RouteBounds(std::shared_ptr<const ReplanningProblem> problem)
+RouteBounds::~RouteBounds() = default;
+
+RouteBounds::RouteBounds(std::shared_ptr<const ReplanningProblem> problem, const Options& options)
     : problem_(std::move(problem)),
       battery_(problem_->model->battery(), problem_->start.battery.q_b),
       legs_(*problem_) {
@@ -81,6 +85,23 @@ RouteBounds::RouteBounds(std::shared_ptr<const ReplanningProblem> problem)
       for (std::size_t j = 0; j < n_; ++j)
         shortest_[i * n_ + j] =
             std::min(shortest_[i * n_ + j], shortest_[i * n_ + k] + shortest_[k * n_ + j]);
+
+  for (double r : reward_)
+    if (r != std::round(r) || std::abs(r) > 1e9) whole_rewards_ = false;
+  const bool fault_to_come = std::any_of(problem_->timed_faults.begin(), problem_->timed_faults.end(),
+                                         [&](const TimedFault& f) { return f.onset_s > problem_->start.t_s; });
+  const std::size_t m = problem_->candidates.size();
+  if (options.completion_table && !fault_to_come && SectorCompletionTable::fits(m, options.table)) {
+    candidate_position_.assign(n_, -1);
+    std::vector<double> rewards;
+    for (std::size_t i = 0; i < m; ++i) {
+      candidate_position_[static_cast<std::size_t>(indexOf(problem_->candidates[i]))] = static_cast<int>(i);
+      rewards.push_back(problem_->waypoint(problem_->candidates[i]).reward);
+    }
+    heading_ = std::make_unique<HeadingLegBound>(*problem_, legs_);
+    table_ = std::make_unique<SectorCompletionTable>(*problem_, *heading_, options.table);
+    subset_ = std::make_unique<SubsetCompletionBound>(*table_, battery_, problem_->model->battery(), rewards);
+  }
 }
 
 int RouteBounds::indexOf(int id) const {
@@ -247,7 +268,55 @@ RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s,
     out.child_bound[i] =
         s.reward + r + relaxation(w, static_cast<int>(i), energy_cap - w.e1[i], heat_cap - w.h1[i], use_heat);
   }
+  if (table_) tableBounds(s, w, energy_cap, out);
   return out;
+}
+
+// The completion table's bounds, and the smaller of them and the knapsack's (each is admissible). A margin
+// bound holds for the routes of exactly the bound's reward, so it is kept only where the table's bound is
+// the one taken.
+void RouteBounds::tableBounds(const VehicleState& s, const Weights& w, double energy_cap, NodeBounds& out) const {
+  const auto& wps = problem_->scenario.waypoints;
+  std::uint32_t open = 0;
+  for (int idx : w.items) {
+    const int pos = candidate_position_[static_cast<std::size_t>(idx)];
+    if (pos < 0) return;  // not a candidate of the problem: the table knows nothing of it
+    open |= std::uint32_t{1} << pos;
+  }
+  const std::size_t m = w.items.size();
+  out.child_margin_bound.assign(m, kInf);
+  double node_reward = -kInf, node_margin = -kInf;
+  auto better = [](double r, double mg, double best_r, double best_mg) {
+    return r > best_r || (r == best_r && mg > best_mg);
+  };
+  if (std::isfinite(w.e1_home) && w.e1_home <= energy_cap) {
+    node_reward = s.reward;
+    node_margin = out.home_margin_bound = subset_->marginAfter(energy_cap, w.e1_home);
+  }
+  for (std::size_t i = 0; i < m; ++i) {
+    if (!(out.child_bound[i] > -kInf)) continue;
+    const std::size_t idx = static_cast<std::size_t>(w.items[i]);
+    const SubsetCompletionBound::Result r =
+        subset_->viaFirst(open, static_cast<std::size_t>(candidate_position_[idx]), w.e1[i],
+                          heading_->arrivalFromState(s, wps[idx]), energy_cap);
+    const double bound = s.reward + r.reward;
+    if (better(bound, r.margin, node_reward, node_margin)) {
+      node_reward = bound;
+      node_margin = r.margin;
+    }
+    if (bound <= out.child_bound[i]) {
+      out.child_bound[i] = bound;
+      out.child_margin_bound[i] = r.margin;
+    } else if (whole_rewards_) {
+      out.child_bound[i] = std::floor(out.child_bound[i] + 1e-9);
+    }
+  }
+  if (node_reward <= out.upper_bound) {
+    out.upper_bound = node_reward;
+    out.margin_bound = node_margin;
+  } else if (whole_rewards_) {
+    out.upper_bound = std::floor(out.upper_bound + 1e-9);
+  }
 }
 
 }  // namespace pdm

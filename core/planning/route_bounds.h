@@ -4,19 +4,39 @@
 // reward plus a fractional knapsack over the unvisited waypoints, whose weights are lower bounds on the
 // energy and thermal weight of the leg into (or out of) each one, against the battery's energy budget and the
 // motor's thermal capacity; plus energy reachability closed under shortest paths. Static leg bounds are
-// tabulated once. Shares the problem (shared_ptr<const>); immutable after construction, thread-safe.
+// tabulated once. Optionally (Options::completion_table, for long routes such as planning before take-off)
+// also the completion table of planning/sector_completion_table.h, whose bound knows the order-dependent
+// turns and helix circles and leaves out whole waypoints, with a margin bound that cuts ties (the smaller
+// of both bounds is taken). Shares the problem (shared_ptr<const>); immutable after construction,
+// thread-safe.
+#include <limits>
 #include <memory>
 #include <vector>
 
 #include "mission/replanning_problem.h"
 #include "planning/battery_energy_budget.h"
 #include "planning/leg_cost_bound.h"
+#include "planning/sector_completion_table.h"
 
 namespace pdm {
 
+class HeadingLegBound;
+class SubsetCompletionBound;
+
 class RouteBounds {
  public:
-  explicit RouteBounds(std::shared_ptr<const ReplanningProblem> problem);
+  struct Options {
+    // Build the completion table when the problem allows it: no fault still to come (the table's leg
+    // geometry assumes the present drive) and the table within table.max_bytes.
+    bool completion_table = false;
+    SectorCompletionTable::Options table;
+  };
+
+  explicit RouteBounds(std::shared_ptr<const ReplanningProblem> problem) : RouteBounds(std::move(problem), Options()) {}
+  RouteBounds(std::shared_ptr<const ReplanningProblem> problem, const Options& options);
+  ~RouteBounds();
+  // Whether the completion table was built (Options::completion_table and the problem allowed it).
+  [[nodiscard]] bool hasCompletionTable() const { return table_ != nullptr; }
 
   struct NodeBounds {
     // >= the reward of every feasible route through the node (its own reward included); -inf: none exists.
@@ -26,6 +46,11 @@ class RouteBounds {
     // Per entry of `unvisited`: >= the reward of every feasible route whose next waypoint is that one,
     // before its leg is flown; -inf when that leg cannot be flown or cannot be afforded.
     std::vector<double> child_bound;
+    // >= the margin (route_score.h) of every feasible route through the node whose reward equals
+    // upper_bound; likewise per child (empty: +inf each), and of the node's direct return home.
+    double margin_bound = std::numeric_limits<double>::infinity();
+    std::vector<double> child_margin_bound;
+    double home_margin_bound = std::numeric_limits<double>::infinity();
   };
   // `unvisited`: candidate ids not yet reached (home excluded) from the node's end state `state`.
   [[nodiscard]] NodeBounds evaluate(const VehicleState& state, const std::vector<int>& unvisited) const;
@@ -57,6 +82,13 @@ class RouteBounds {
   std::vector<std::vector<double>> heat_;  // per band, n x n: static leg heat bounds (J)
   std::vector<bool> heat_bounded_;         // per band: every static heat bound finite
   std::vector<double> shortest_;           // n x n: energy bounds closed under shortest paths
+  // The completion table and what it needs (null without it).
+  std::unique_ptr<HeadingLegBound> heading_;
+  std::unique_ptr<SectorCompletionTable> table_;
+  std::unique_ptr<SubsetCompletionBound> subset_;
+  std::vector<int> candidate_position_;  // per waypoint index: position in problem.candidates, or -1
+  bool whole_rewards_ = true;            // every reward a whole number: a bound may be rounded down
+  void tableBounds(const VehicleState& s, const Weights& w, double energy_cap, NodeBounds& out) const;
 };
 
 }  // namespace pdm

@@ -22,6 +22,8 @@ struct BruteForceResult {
   std::vector<int> widest_route;  // the route of best_margin
   // prefix -> the best reward of a feasible route that starts with it (-inf: none).
   std::map<std::vector<int>, double> best_from;
+  // prefix -> the largest margin among those routes of reward best_from[prefix].
+  std::map<std::vector<int>, double> best_margin_from;
   long routes = 0;
 };
 
@@ -35,6 +37,7 @@ inline BruteForceResult bruteForce(const std::shared_ptr<const ReplanningProblem
     const Evaluation e = ev.evaluate(route);
     ++out.routes;
     double best = e.feasible ? e.reward : -std::numeric_limits<double>::infinity();
+    double margin = e.feasible ? e.margin : -std::numeric_limits<double>::infinity();
     if (e.feasible && e.reward > out.best_reward) {
       out.best_reward = e.reward;
       out.best_route = route;
@@ -47,10 +50,14 @@ inline BruteForceResult bruteForce(const std::shared_ptr<const ReplanningProblem
     for (int id : problem->candidates) {
       if (std::find(prefix.begin(), prefix.end(), id) != prefix.end()) continue;
       prefix.push_back(id);
-      best = std::max(best, visit());
+      const double child = visit();
+      const double child_margin = out.best_margin_from[prefix];
       prefix.pop_back();
+      if (child > best || (child == best && child_margin > margin)) margin = child_margin;
+      best = std::max(best, child);
     }
     out.best_from[prefix] = best;
+    out.best_margin_from[prefix] = margin;
     return best;
   };
   visit();

@@ -64,6 +64,30 @@ TEST(ExactPlanner, MatchesBruteForceAndBacktrackingOnRandomSmallScenarios) {
   EXPECT_GE(solved, 10);
 }
 
+TEST(ExactPlanner, WithTheCompletionTableMatchesBruteForceBeforeTakeOffAndAfterAFault) {
+  std::vector<test::NamedProblem> problems = test::healthyProblems();
+  for (auto& p : test::smallProblems()) problems.push_back(p);
+  ExactPlanner::Options on;
+  on.table = ExactPlanner::Table::On;
+  int solved = 0;
+  for (const auto& [label, problem] : problems) {
+    SCOPED_TRACE(label);
+    const test::BruteForceResult brute = test::bruteForce(problem);
+    const PlanResult tabled = solveWith(ExactPlanner(on), problem);
+    const PlanResult plain = solveWith(ExactPlanner(), problem);
+    ASSERT_EQ(tabled.has_solution, std::isfinite(brute.best_reward));
+    if (!tabled.has_solution) continue;
+    ++solved;
+    EXPECT_EQ(tabled.status, PlanStatus::Optimal);
+    EXPECT_DOUBLE_EQ(tabled.best_reward, brute.best_reward);
+    EXPECT_EQ(tabled.best_route, brute.widest_route);  // ties to the larger margin, as without the table
+    EXPECT_EQ(tabled.best_route, plain.best_route);
+    expectFlies(problem, tabled);
+    if (label.find("healthy") != std::string::npos) EXPECT_LE(tabled.counters.legs, plain.counters.legs);
+  }
+  EXPECT_GE(solved, 12);
+}
+
 TEST(ExactPlanner, MatchesBacktrackingOnThePaperScenariosWithFewerLegs) {
   for (const char* name : {"paper-07wp", "paper-08wp"}) {
     SCOPED_TRACE(name);

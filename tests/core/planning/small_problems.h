@@ -57,4 +57,22 @@ inline std::vector<NamedProblem> smallProblems() {
   return out;
 }
 
+// Healthy missions planned before take-off (PLANNING.md section 8) where energy binds: 7 waypoints spread
+// over a 28 km box, so that the best route leaves some out.
+inline Scenario healthyScenario(int waypoints, std::uint64_t seed, double half_extent_m = 14000.0) {
+  GeneratorOptions o;
+  o.waypoints = waypoints;
+  o.seed = seed;
+  o.healthy = true;
+  o.half_extent_m = half_extent_m;
+  return generateScenario(o);
+}
+
+inline std::vector<NamedProblem> healthyProblems() {
+  std::vector<NamedProblem> out;
+  for (std::uint64_t seed : {1u, 2u, 3u, 4u, 5u})
+    out.push_back({"healthy 7 wp seed " + std::to_string(seed), buildReplanningProblem(healthyScenario(7, seed))});
+  return out;
+}
+
 }  // namespace pdm::test

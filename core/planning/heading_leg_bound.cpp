@@ -1,0 +1,275 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "planning/heading_leg_bound.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "sim/last_straight.h"
+#include "sim/segment_kinematics.h"
+
+// Why the bounds hold. A leg from the point A where the aircraft reached waypoint `from` (within kSlack_m
+// of it), with heading psi, is: a level speed change of length d_a along psi to P, possibly helix circles,
+// a turn of angle theta at radius r = v^2 cos(gamma) / (g tan(phi)) of the target's speed and bank, and a
+// straight to the target k along heading psi_f (SIMULATOR.md section 2; an extra straight first only when
+// k is inside the turning circle, which |Ak| > d_a + 2 r rules out).
+//  - Turn: the chord of the arc points half-way between psi and psi_f, so the bearing of k from P lies
+//    between them and theta >= |bearing(P -> k) - psi| >= |bearing(A -> k) - psi| (moving forward along psi
+//    only widens that angle); the other turn direction needs at least 2 pi minus it.
+//  - Length: |Ak| <= d_a + 2 r sin(theta / 2) + straight, so turn + straight >= |Ak| - d_a + r (theta -
+//    2 sin(theta / 2)), increasing in theta and r.
+//  - Lipschitz in psi: turning the start heading by dpsi moves the target, seen from A, by |Ak| dpsi across
+//    the line A -> k; the length of a turn-then-tangent path changes by the component of that along the
+//    last straight (the string-length gradient), at most (d_a + 2 r) dpsi because the straight starts
+//    within d_a + 2 r of A. The planner takes the shorter of the two turn directions: still so Lipschitz.
+//    The last straight is the tangent from k to the circle whose centre C moves by at most (d_a + r) dpsi,
+//    so psi_f moves by at most that times (1 + r / sqrt(|Ck|^2 - r^2)) / |Ck|, as long as the turn direction
+//    does not flip; it cannot flip within a grid step where the chosen turn is towards k, at most 120
+//    degrees, and beats the other direction by more than the lengths can move (see arrival()).
+//  - Helix circles: the planner adds ceil((needed - H) / (2 pi r)) circles, needed = |dz| / tan(slope
+//    limit), H = turn + straight; with H <= H_max that is at least ceil((needed_min - H_max) / (2 pi r_max)).
+
+namespace pdm {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kStep = kTwoPi / HeadingLegBound::kGridSteps;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Where the simulator ends a leg (root-finding on the along-track distance) and the waypoint: as in
+// leg_cost_bound.cpp, a metre either way, horizontally and vertically.
+constexpr double kSlack_m = 1.0;
+// Relative margin on lengths and slope limits for rounding and for the iterated flight-path angle.
+constexpr double kRelative = 1e-3;
+// Angle margin for rounding in headings.
+constexpr double kAngleMargin_rad = 1e-3;
+// The re-aimed last straight may climb a little steeper than planned (leg_cost_bound.cpp uses the same).
+constexpr double kGammaMargin_rad = 5.0 * std::numbers::pi / 180.0;
+// A turn direction cannot flip within a grid step while the chosen turn is at most this.
+constexpr double kMaxSafeTurn_rad = 2.0 * std::numbers::pi / 3.0;
+
+double wrapPi(double a) {
+  a = std::remainder(a, kTwoPi);
+  return a;
+}
+
+// Angular distance from `a` to the nearest heading of the interval (0 inside it).
+double distanceTo(double a, const HeadingInterval& in) {
+  if (in.any()) return 0.0;
+  const double mid = 0.5 * (in.lo_rad + in.hi_rad), half = 0.5 * (in.hi_rad - in.lo_rad);
+  return std::max(0.0, std::abs(wrapPi(a - mid)) - half);
+}
+
+long gridIndex(double heading_rad, bool up) {
+  const double x = heading_rad / kStep;
+  return static_cast<long>(up ? std::ceil(x) : std::floor(x));
+}
+
+}  // namespace
+
+HeadingLegBound::HeadingLegBound(const ReplanningProblem& problem, const LegCostBound& legs)
+    : problem_(&problem),
+      legs_(&legs),
+      planner_(*problem.model, problem.sim_options.home_alt_amsl_m),
+      n_(problem.scenario.waypoints.size()) {
+  const auto& wps = problem.scenario.waypoints;
+  grid_.assign(n_ * n_, {});
+  std::vector<bool> target(n_, false), source(n_, false);
+  for (std::size_t i = 0; i < n_; ++i) {
+    const int id = wps[i].id;
+    const bool candidate =
+        std::find(problem.candidates.begin(), problem.candidates.end(), id) != problem.candidates.end();
+    source[i] = candidate;
+    target[i] = candidate || id == problem.home_id;
+  }
+  for (std::size_t a = 0; a < n_; ++a) {
+    if (!source[a]) continue;
+    VehicleState s = problem.start;
+    s.x_m = wps[a].x_m;
+    s.y_m = wps[a].y_m;
+    s.z_m = wps[a].z_m;
+    s.airspeed_mps = wps[a].airspeed_mps;
+    for (std::size_t b = 0; b < n_; ++b) {
+      if (a == b || !target[b]) continue;
+      std::vector<Sample>& g = grid_[a * n_ + b];
+      g.resize(kGridSteps);
+      for (int i = 0; i < kGridSteps; ++i) {
+        s.heading_rad = i * kStep;
+        g[static_cast<std::size_t>(i)] = sampleFrom(s, wps[b]);
+      }
+    }
+  }
+}
+
+HeadingLegBound::Sample HeadingLegBound::sampleFrom(const VehicleState& s, const Waypoint& to) const {
+  Sample out;
+  const LegPlan plan = planner_.plan(s, to);
+  if (!plan.ok()) return out;
+  Kinematics k = s.kinematics();
+  double horizontal = 0.0, turn = 0.0;
+  int sign = 0;
+  bool aimed = false;
+  for (const FlightSegment& seg : plan.segments) {
+    const double h = seg.duration_s * seg.start_speed_mps * std::cos(seg.gamma_rad);
+    if (seg.kind == SegmentKind::Straight || seg.kind == SegmentKind::Turn) horizontal += h;
+    if (seg.kind == SegmentKind::Turn) {
+      turn = h / std::max(1e-9, Aerodynamics::turnRadius(seg.start_speed_mps, seg.bank_rad, seg.gamma_rad));
+      sign = seg.turn_sign;
+    }
+    if (seg.ends_at_target) {
+      const AimedStraight last = aimLastStraight(seg, k, to);
+      aimed = last.aimed();
+      out.final_heading_rad = static_cast<float>(last.heading_rad);
+    }
+    k = kinematicsAfter(seg, k, seg.duration_s);
+  }
+  out.horizontal_m = static_cast<float>(horizontal);
+  out.flyable = aimed;
+  // Whether the turn direction is safe from flipping (see the comment at the top): the chosen turn goes
+  // towards the target (seen from the end of the speed change) and is at most kMaxSafeTurn_rad.
+  const double accel = accelDistance(s.airspeed_mps, to.airspeed_mps);
+  const double px = s.x_m + accel * std::cos(s.heading_rad), py = s.y_m + accel * std::sin(s.heading_rad);
+  const double phi = wrapPi(std::atan2(to.y_m - py, to.x_m - px) - s.heading_rad);
+  out.turn_rad = static_cast<float>(turn);
+  out.towards = sign == 0 || sign * phi > 0.0;
+  return out;
+}
+
+double HeadingLegBound::accelDistance(double v0_mps, double v1_mps) const {
+  const double a = problem_->model->params().accel_mps2;
+  return std::abs(v1_mps - v0_mps) > 1e-6 ? 0.5 * (v0_mps + v1_mps) * std::abs(v1_mps - v0_mps) / a : 0.0;
+}
+
+double HeadingLegBound::radiusMax(const Waypoint& w) const {
+  return Aerodynamics::turnRadius(w.airspeed_mps, w.bank_deg * kPi / 180.0, 0.0);
+}
+
+double HeadingLegBound::slopeLimit(const Waypoint& from, const Waypoint& to) const {
+  const double z_mid = problem_->sim_options.home_alt_amsl_m + 0.5 * (from.z_m + to.z_m);
+  return to.z_m >= from.z_m
+             ? planner_.climbLimit(to.airspeed_mps, to.bank_deg * kPi / 180.0, z_mid, problem_->start.drive)
+             : planner_.descentLimit(to.airspeed_mps, z_mid);
+}
+
+HeadingLegBound::Range HeadingLegBound::range(std::size_t from, const HeadingInterval& arrival,
+                                              std::size_t to) const {
+  Range r;
+  const std::vector<Sample>& g = grid_[from * n_ + to];
+  if (g.empty()) {
+    r.flyable = false;
+    return r;
+  }
+  const auto& wps = problem_->scenario.waypoints;
+  const double bearing = std::atan2(wps[to].y_m - wps[from].y_m, wps[to].x_m - wps[from].x_m);
+  long i0 = 0, i1 = kGridSteps - 1;
+  if (!arrival.any()) {
+    i0 = gridIndex(arrival.lo_rad, false);
+    i1 = std::min(gridIndex(arrival.hi_rad, true), i0 + kGridSteps - 1);
+  }
+  r.h_min = r.dev_min = kInf;
+  r.h_max = r.dev_max = -kInf;
+  for (long i = i0; i <= i1; ++i) {
+    const Sample& s = g[static_cast<std::size_t>(((i % kGridSteps) + kGridSteps) % kGridSteps)];
+    if (!s.flyable) {
+      r.flyable = false;
+      return r;
+    }
+    r.h_min = std::min(r.h_min, static_cast<double>(s.horizontal_m));
+    r.h_max = std::max(r.h_max, static_cast<double>(s.horizontal_m));
+    const double dev = wrapPi(s.final_heading_rad - bearing);
+    r.dev_min = std::min(r.dev_min, dev);
+    r.dev_max = std::max(r.dev_max, dev);
+    r.turn_max = std::max(r.turn_max, static_cast<double>(s.turn_rad));
+    if (!s.towards) r.all_towards = false;
+  }
+  return r;
+}
+
+double HeadingLegBound::energy(std::size_t from, const HeadingInterval& arrival, std::size_t to) const {
+  const auto& wps = problem_->scenario.waypoints;
+  const Waypoint& a = wps[from];
+  const Waypoint& b = wps[to];
+  const double d = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+  const double bearing = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
+  const double accel = accelDistance(a.airspeed_mps, b.airspeed_mps);
+  const double dz = std::abs(b.z_m - a.z_m);
+  const double limit = slopeLimit(a, b);
+  const double r_hi = radiusMax(b);
+  // |gamma| <= the slope limit, so cos(gamma) >= cos(limit): the smallest radius the planner can use.
+  const double r_lo = r_hi * std::cos(std::min(legs_->gammaCap(), limit * (1.0 + kRelative)));
+
+  // The turn the heading forces, and the length it adds (analytic, valid for any heading in the interval).
+  const double theta =
+      std::max(0.0, distanceTo(bearing, arrival) - (d > kSlack_m ? std::asin(kSlack_m / d) : kPi) - kAngleMargin_rad);
+  double h_lo = std::max(0.0, d - kSlack_m - accel + r_lo * (theta - 2.0 * std::sin(0.5 * theta)));
+  double h_hi = kInf;
+  // Sampled lengths with their Lipschitz margin, where no extra straight can precede the turn.
+  if (d - kSlack_m > accel + 2.0 * r_hi + 1.0) {
+    const Range g = range(from, arrival, to);
+    if (g.flyable) {
+      const double lipschitz = accel + 2.0 * r_hi;
+      h_lo = std::max(h_lo, g.h_min * (1.0 - kRelative) - 0.5 * lipschitz * kStep - kSlack_m);
+      h_hi = g.h_max * (1.0 + kRelative) + 0.5 * lipschitz * kStep + kSlack_m;
+    }
+  }
+  double total_lo = h_lo;
+  double banked_lo = r_lo * theta;
+  if (limit > 0.0 && dz > kSlack_m) {
+    const double needed_lo = (dz - kSlack_m) / std::tan(limit * (1.0 + kRelative));
+    total_lo = std::max(total_lo, needed_lo);
+    if (needed_lo > h_hi) {
+      const double circles = std::ceil((needed_lo - h_hi) / (kTwoPi * r_hi));
+      const double helix = circles * kTwoPi * r_lo;
+      total_lo = std::max(total_lo, h_lo + helix);
+      banked_lo += helix;
+    }
+  }
+  LegShape shape;
+  shape.horizontal_lb_m = total_lo;
+  shape.banked_lb_m = banked_lo;
+  shape.gamma_max_rad = std::atan((dz + kSlack_m) / std::max(total_lo, 1.0)) + kGammaMargin_rad;
+  // The energy bound does not depend on the voltage (only the heat bound does).
+  return legs_->cost(legs_->profileBetween(a, b, shape), 1.0).energy_j;
+}
+
+HeadingInterval HeadingLegBound::arrival(std::size_t from, const HeadingInterval& arrival, std::size_t to) const {
+  const auto& wps = problem_->scenario.waypoints;
+  const Waypoint& a = wps[from];
+  const Waypoint& b = wps[to];
+  const double d = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+  const double accel = accelDistance(a.airspeed_mps, b.airspeed_mps);
+  const double r = radiusMax(b);
+  const double e = d - kSlack_m - accel - r;  // <= the distance from the turning circle's centre to b
+  if (!(e > 1.01 * r + 1.0)) return HeadingInterval::all();
+  const Range g = range(from, arrival, to);
+  const double lipschitz_length = accel + 2.0 * r;
+  if (!g.flyable || !g.all_towards || g.turn_max > kMaxSafeTurn_rad) return HeadingInterval::all();
+  // The other turn direction is longer by at least r (2 pi - 2 theta - 2 sin(theta / 2)); within a grid
+  // step both lengths move by at most lipschitz_length * step, so the direction cannot flip.
+  const double lead = 0.99 * r * std::cos(legs_->gammaCap()) *
+                      (kTwoPi - 2.0 * g.turn_max - 2.0 * std::sin(0.5 * g.turn_max));
+  if (!(lead > 2.0 * lipschitz_length * kStep)) return HeadingInterval::all();
+  const double tangent = 1.0 + r / std::sqrt(e * e - r * r);
+  const double margin = (accel + r) / e * tangent * 0.5 * kStep + kSlack_m * tangent / e +
+                        2.0 * std::asin(std::min(1.0, kSlack_m / d)) + kAngleMargin_rad;
+  const double bearing = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
+  return {bearing + g.dev_min - margin, bearing + g.dev_max + margin};
+}
+
+HeadingInterval HeadingLegBound::arrivalFromState(const VehicleState& state, const Waypoint& to) const {
+  const LegPlan plan = planner_.plan(state, to);
+  if (!plan.ok()) return HeadingInterval::all();
+  Kinematics k = state.kinematics();
+  for (const FlightSegment& seg : plan.segments) {
+    if (seg.ends_at_target) {
+      const AimedStraight last = aimLastStraight(seg, k, to);
+      if (!last.aimed()) return HeadingInterval::all();
+      return {last.heading_rad - kAngleMargin_rad, last.heading_rad + kAngleMargin_rad};
+    }
+    k = kinematicsAfter(seg, k, seg.duration_s);
+  }
+  return HeadingInterval::all();
+}
+
+}  // namespace pdm

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Admissible lower bounds on a leg's energy that know the heading the aircraft arrives with at the leg's
+// first waypoint (PLANNING.md section 8). The heading-free bound of planning/leg_cost_bound.h cannot see the
+// turn a leg must fly nor the helix circles a climb or descent certainly needs, and those are a fifth of a
+// healthy mission's energy. Here the leg planner's own geometry is sampled once per waypoint pair on a grid
+// of arrival headings; between grid headings the path length and the arrival heading at the far end move by
+// at most their Lipschitz bounds (derived in heading_leg_bound.cpp), so every interval of headings is bounded
+// rigorously. Borrows the problem and the leg bound (both must outlive it); immutable after construction,
+// thread-safe.
+#include <cstddef>
+#include <vector>
+
+#include "mission/replanning_problem.h"
+#include "planning/leg_cost_bound.h"
+#include "sim/leg_planner.h"
+
+namespace pdm {
+
+// The headings in [lo_rad, hi_rad] (radians, math convention, any real numbers with lo <= hi); an interval
+// at least 2 pi wide holds every heading.
+struct HeadingInterval {
+  double lo_rad = 0.0;
+  double hi_rad = 7.0;
+  [[nodiscard]] bool any() const { return hi_rad - lo_rad >= 6.283185307179586; }
+  [[nodiscard]] static HeadingInterval all() { return {}; }
+};
+
+class HeadingLegBound {
+ public:
+  static constexpr int kGridSteps = 360;  // headings sampled per waypoint pair (one degree apart)
+
+  // Samples every leg between two waypoints of the scenario (indices as in scenario.waypoints) whose first
+  // waypoint is a candidate.
+  HeadingLegBound(const ReplanningProblem& problem, const LegCostBound& legs);
+
+  // <= the energy (J) the pack delivers on the leg `from` -> `to` flown by an aircraft that reached `from`
+  // with a heading in `arrival` (and its airspeed); +inf when the leg cannot be flown at all.
+  [[nodiscard]] double energy(std::size_t from, const HeadingInterval& arrival, std::size_t to) const;
+  // The headings that aircraft reaches `to` with.
+  [[nodiscard]] HeadingInterval arrival(std::size_t from, const HeadingInterval& arrival, std::size_t to) const;
+  // The heading an aircraft in `state` reaches waypoint `to` with (the simulator flies the same closed-form
+  // segments, so this is exact up to rounding).
+  [[nodiscard]] HeadingInterval arrivalFromState(const VehicleState& state, const Waypoint& to) const;
+
+ private:
+  struct Sample {
+    float horizontal_m = 0.0f;     // turn + straights after the speed change, helix circles excluded
+    float final_heading_rad = 0.0f;
+    float turn_rad = 0.0f;         // the turn's angle
+    bool towards = true;           // the turn goes the way the target lies
+    bool flyable = false;
+  };
+  struct Range {  // over the grid headings that cover an interval
+    double h_min = 0.0, h_max = 0.0;
+    double dev_min = 0.0, dev_max = 0.0;  // final heading minus the bearing between the waypoints
+    double turn_max = 0.0;
+    bool all_towards = true;
+    bool flyable = true;
+  };
+  [[nodiscard]] Sample sampleFrom(const VehicleState& s, const Waypoint& to) const;
+  [[nodiscard]] Range range(std::size_t from, const HeadingInterval& arrival, std::size_t to) const;
+  [[nodiscard]] double accelDistance(double v0_mps, double v1_mps) const;
+  [[nodiscard]] double radiusMax(const Waypoint& w) const;  // turn radius at the waypoint's speed, level
+  // The steepest flight-path angle the leg planner allows from `from` to `to`, times (1 + margin).
+  [[nodiscard]] double slopeLimit(const Waypoint& from, const Waypoint& to) const;
+
+  const ReplanningProblem* problem_;
+  const LegCostBound* legs_;
+  LegPlanner planner_;
+  std::size_t n_ = 0;
+  std::vector<std::vector<Sample>> grid_;  // n x n, empty unless `from` is a candidate
+};
+
+}  // namespace pdm

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The cheapest way home through every set of candidates (PLANNING.md section 8): for each subset S of the
+// candidates, each candidate j outside it and each sector of headings the aircraft may reach j with, a lower
+// bound on the energy of the legs from j through all of S (in the best order) and home. A Held-Karp dynamic
+// programme over the leg bounds of planning/heading_leg_bound.h, where a leg flown from a heading sector
+// reaches the next waypoint in the sectors its arrival interval covers — so turns and helix circles are
+// priced along the whole completion, not just its first leg. Exponential in the number m of candidates:
+// 2^m m Q floats, built only when they fit the memory cap. Immutable after construction, thread-safe.
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mission/replanning_problem.h"
+#include "planning/heading_leg_bound.h"
+
+namespace pdm {
+
+class SectorCompletionTable {
+ public:
+  struct Options {
+    int sectors = 24;                        // Q: heading sectors of 360 / Q degrees
+    std::size_t max_bytes = 64u << 20;       // the table is not built beyond this
+    static constexpr int kMaxCandidates = 24;
+    [[nodiscard]] std::optional<std::string> problem() const;  // why the options cannot be used
+  };
+
+  // Whether the table of a problem with `candidates` candidates fits the options' memory cap.
+  [[nodiscard]] static bool fits(std::size_t candidates, const Options& options);
+  [[nodiscard]] static std::size_t bytesFor(std::size_t candidates, const Options& options);
+
+  // Borrows `legs` only while building. Throws std::invalid_argument when the table does not fit.
+  SectorCompletionTable(const ReplanningProblem& problem, const HeadingLegBound& legs, const Options& options);
+
+  // <= the energy (J) of every flight from candidate position `j` (index into problem.candidates), reached
+  // with a heading in `arrival`, through exactly the candidates of `set` (bit i: problem.candidates[i]; j not
+  // in it) in any order and then home; +inf when no such flight exists.
+  [[nodiscard]] double completion(std::uint32_t set, std::size_t j, const HeadingInterval& arrival) const;
+  [[nodiscard]] std::size_t candidates() const { return m_; }
+
+ private:
+  [[nodiscard]] std::size_t at(std::uint32_t set, std::size_t j, int sector) const {
+    return (static_cast<std::size_t>(set) * m_ + j) * static_cast<std::size_t>(q_) + static_cast<std::size_t>(sector);
+  }
+  // The sectors an interval covers: first sector and count (count q_ when it holds every heading).
+  void sectors(const HeadingInterval& in, int& first, int& count) const;
+
+  std::size_t m_ = 0;
+  int q_ = 24;
+  std::vector<float> cost_;  // rounded down, so that every entry stays a lower bound
+};
+
+}  // namespace pdm
