@@ -14,6 +14,8 @@ namespace {
 
 using Options = ExactPlanner::Options;
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 class Search {
  public:
   Search(SearchContext& ctx, std::shared_ptr<const ReplanningProblem> problem, const Options& options)
@@ -57,7 +59,7 @@ class Search {
 
     const std::vector<int> open = unvisitedCandidates(candidates_, prefix);
     RouteBounds::NodeBounds nb;
-    if (bounds_) nb = bounds_->evaluate(*state, open);
+    if (bounds_) nb = bounds_->evaluate(*state, open, ctx_.hasSolution() ? ctx_.bestReward() : -kInf);
 
     // Every completion's margin is at most the node's (a running minimum): ties with a larger margin can
     // only come from nodes whose margin so far exceeds the best route's (planning/route_score.h). The

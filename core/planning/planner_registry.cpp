@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "planning/alns_planner.h"
 #include "planning/backtracking_planner.h"
 #include "planning/beam_search_planner.h"
 #include "planning/exact_planner.h"
@@ -41,6 +42,7 @@ PlannerRegistry makePlannerRegistry() {
   r.add(particleFilterPlannerInfo());
   r.add(exactPlannerInfo());
   r.add(beamSearchPlannerInfo());
+  r.add(alnsPlannerInfo());
   r.default_planner = "exact";
   return r;
 }

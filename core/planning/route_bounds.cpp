@@ -205,8 +205,8 @@ double RouteBounds::relaxation(const Weights& w, int skip, double energy_cap, do
   return best;
 }
 
-RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s,
-                                              const std::vector<int>& unvisited) const {
+RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s, const std::vector<int>& unvisited,
+                                              double cutoff) const {
   const double energy_cap = energyBudget(s);
   const double heat_cap = heatBudget(s);
   const double v_max = battery_.maxVoltage(s.battery.q_b);
@@ -268,14 +268,15 @@ RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s,
     out.child_bound[i] =
         s.reward + r + relaxation(w, static_cast<int>(i), energy_cap - w.e1[i], heat_cap - w.h1[i], use_heat);
   }
-  if (table_) tableBounds(s, w, energy_cap, out);
+  if (table_) tableBounds(s, w, energy_cap, cutoff, out);
   return out;
 }
 
 // The completion table's bounds, and the smaller of them and the knapsack's (each is admissible). A margin
 // bound holds for the routes of exactly the bound's reward, so it is kept only where the table's bound is
 // the one taken.
-void RouteBounds::tableBounds(const VehicleState& s, const Weights& w, double energy_cap, NodeBounds& out) const {
+void RouteBounds::tableBounds(const VehicleState& s, const Weights& w, double energy_cap, double cutoff,
+                              NodeBounds& out) const {
   const auto& wps = problem_->scenario.waypoints;
   std::uint32_t open = 0;
   for (int idx : w.items) {
@@ -298,8 +299,8 @@ void RouteBounds::tableBounds(const VehicleState& s, const Weights& w, double en
     const std::size_t idx = static_cast<std::size_t>(w.items[i]);
     const SubsetCompletionBound::Result r =
         subset_->viaFirst(open, static_cast<std::size_t>(candidate_position_[idx]), w.e1[i],
-                          heading_->arrivalFromState(s, wps[idx]), energy_cap);
-    const double bound = s.reward + r.reward;
+                          heading_->arrivalFromState(s, wps[idx]), energy_cap, cutoff - s.reward);
+    const double bound = r.below ? std::nextafter(cutoff, -kInf) : s.reward + r.reward;
     if (better(bound, r.margin, node_reward, node_margin)) {
       node_reward = bound;
       node_margin = r.margin;

@@ -53,7 +53,13 @@ class RouteBounds {
     double home_margin_bound = std::numeric_limits<double>::infinity();
   };
   // `unvisited`: candidate ids not yet reached (home excluded) from the node's end state `state`.
-  [[nodiscard]] NodeBounds evaluate(const VehicleState& state, const std::vector<int>& unvisited) const;
+  [[nodiscard]] NodeBounds evaluate(const VehicleState& state, const std::vector<int>& unvisited) const {
+    return evaluate(state, unvisited, -std::numeric_limits<double>::infinity());
+  }
+  // The same, for a search that only needs to know which bounds reach `cutoff` (its best reward): a bound
+  // below it may be reported as any value below it, which saves the completion table most of its work.
+  [[nodiscard]] NodeBounds evaluate(const VehicleState& state, const std::vector<int>& unvisited,
+                                    double cutoff) const;
 
   // The pieces, for tests: budgets at a state, and the leg bounds the relaxation uses.
   [[nodiscard]] double energyBudget(const VehicleState& s) const {
@@ -88,7 +94,7 @@ class RouteBounds {
   std::unique_ptr<SubsetCompletionBound> subset_;
   std::vector<int> candidate_position_;  // per waypoint index: position in problem.candidates, or -1
   bool whole_rewards_ = true;            // every reward a whole number: a bound may be rounded down
-  void tableBounds(const VehicleState& s, const Weights& w, double energy_cap, NodeBounds& out) const;
+  void tableBounds(const VehicleState& s, const Weights& w, double energy_cap, double cutoff, NodeBounds& out) const;
 };
 
 }  // namespace pdm

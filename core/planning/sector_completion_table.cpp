@@ -84,11 +84,14 @@ SectorCompletionTable::SectorCompletionTable(const ReplanningProblem& problem, c
     }
   }
 
-  // Held-Karp in increasing set order (removing a member makes the number smaller).
+  // Held-Karp in increasing set order (removing a member makes the number smaller). any_[set, j] keeps the
+  // minimum over j's sectors, for the legs that may arrive with any heading.
   cost_.assign((std::size_t{1} << m_) * m_ * q, kInfF);
+  std::vector<float> any((std::size_t{1} << m_) * m_, kInfF);
   for (std::uint32_t set = 0; set < (std::uint32_t{1} << m_); ++set) {
     for (std::size_t j = 0; j < m_; ++j) {
       if (set >> j & 1u) continue;
+      float least = kInfF;
       for (std::size_t s = 0; s < q; ++s) {
         const std::size_t base = (j * q + s);
         double best = std::numeric_limits<double>::infinity();
@@ -101,13 +104,21 @@ SectorCompletionTable::SectorCompletionTable(const ReplanningProblem& problem, c
             if (!(first < best)) continue;
             const std::uint32_t rest = set & ~(std::uint32_t{1} << k);
             const int f = reach_first[base * m_ + k], c = reach_count[base * m_ + k];
-            double after = std::numeric_limits<double>::infinity();
-            for (int t = 0; t < c; ++t) after = std::min(after, static_cast<double>(cost_[at(rest, k, (f + t) % q_)]));
-            best = std::min(best, first + after);
+            float after = kInfF;
+            if (c >= q_) {
+              after = any[static_cast<std::size_t>(rest) * m_ + k];
+            } else {
+              const float* row = &cost_[at(rest, k, 0)];
+              for (int t = 0, sec = f; t < c; ++t, sec = sec + 1 == q_ ? 0 : sec + 1) after = std::min(after, row[sec]);
+            }
+            best = std::min(best, first + static_cast<double>(after));
           }
         }
-        cost_[at(set, j, static_cast<int>(s))] = floorFloat(best);
+        const float v = floorFloat(best);
+        cost_[at(set, j, static_cast<int>(s))] = v;
+        least = std::min(least, v);
       }
+      any[static_cast<std::size_t>(set) * m_ + j] = least;
     }
   }
 }

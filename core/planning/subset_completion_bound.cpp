@@ -35,7 +35,7 @@ double SubsetCompletionBound::marginAfter(double budget, double energy) const {
 
 SubsetCompletionBound::Result SubsetCompletionBound::viaFirst(std::uint32_t open, std::size_t first,
                                                              double first_energy, const HeadingInterval& arrival,
-                                                             double budget) const {
+                                                             double budget, double at_least) const {
   Result out;
   if (!(first_energy <= budget)) return out;
   // The other open candidates, least rewarding first.
@@ -69,6 +69,11 @@ SubsetCompletionBound::Result SubsetCompletionBound::viaFirst(std::uint32_t open
   for (int tried = 0; !queue.empty(); ++tried) {
     const LeftOut cur = queue.top();
     if (found && cur.reward != found_at) break;  // past the best reward level: its margin is complete
+    if (!found && rewards_[first] + total - cur.reward + rounding < at_least) {
+      out.reward = std::nextafter(at_least, -kInf);  // nothing worth at_least fits
+      out.below = true;
+      return out;
+    }
     if (!found && tried >= kMaxSetsTried) {
       out.reward = rewards_[first] + total - cur.reward + rounding;  // every set worth more does not fit
       return out;

@@ -26,6 +26,7 @@ class SubsetCompletionBound {
   struct Result {
     double reward = -std::numeric_limits<double>::infinity();  // of the completion's waypoints; -inf: none
     double margin = std::numeric_limits<double>::infinity();   // >= the margin of those worth `reward`
+    bool below = false;  // nothing worth `at_least` fits (reward is then only known to be below it)
   };
 
   // `rewards[i]`: of problem.candidates[i].
@@ -35,8 +36,11 @@ class SubsetCompletionBound {
   // Completions that fly next to candidate `first` (first leg's energy bound `first_energy`, reached with a
   // heading in `arrival`) and then through open candidates only (`open`, bit i: candidates[i]; `first` in it)
   // on `budget` joules (BatteryEnergyBudget::energyAbove at the node). The reward includes `first`'s.
+  // Completions worth less than `at_least` need not be told apart: when none worth at least that fits,
+  // the result's reward is some value below it.
   [[nodiscard]] Result viaFirst(std::uint32_t open, std::size_t first, double first_energy,
-                                const HeadingInterval& arrival, double budget) const;
+                                const HeadingInterval& arrival, double budget,
+                                double at_least = -std::numeric_limits<double>::infinity()) const;
   // >= the margin of a flight that spends at least `energy` of `budget` joules (its SoC at landing).
   [[nodiscard]] double marginAfter(double budget, double energy) const;
 

@@ -1,0 +1,150 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "planning/alns_planner.h"
+
+#include <algorithm>
+#include <memory>
+
+#include "parallel/worker_pool.h"
+#include "planning/alns_walker.h"
+#include "planning/leg_energy_matrix.h"
+#include "planning/search_context.h"
+
+namespace pdm {
+namespace {
+
+// Seeds of the walkers: well apart in SplitMix64's sequence.
+std::uint64_t walkerSeed(std::uint64_t seed, int walker) {
+  return seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(walker) * 0xD1B54A32D192ED03ull + 1u;
+}
+
+bool better(const Evaluation& a, const Evaluation& b) {
+  return a.reward != b.reward ? a.reward > b.reward : a.margin > b.margin;
+}
+
+}  // namespace
+
+std::optional<std::string> AlnsPlanner::Options::problem() const {
+  if (walkers < 1 || walkers > 64) return std::string("walkers must be in [1, 64]");
+  if (threads < 0) return std::string("threads must be >= 0");
+  if (rounds < 0 || patience < 0) return std::string("rounds and patience must be >= 0");
+  if (sync_every < 1) return std::string("sync_every must be >= 1");
+  if (!(removal_share > 0.0 && removal_share <= 1.0)) return std::string("removal_share must be in (0, 1]");
+  if (!(noise >= 0.0 && noise < 1.0)) return std::string("noise must be in [0, 1)");
+  return std::nullopt;
+}
+
+long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopCondition& stop) {
+  if (const auto why = o.problem()) throw std::invalid_argument("alns: " + *why);
+  const ReplanningProblem& problem = ctx.problem();
+  const RouteEnergyModel energy(problem);
+  const LegEnergyMatrix legs(problem);
+  const BatteryEnergyBudget budget(problem.model->battery(), problem.start.battery.q_b);
+  AlnsWalker::Settings settings;
+  settings.removal_share = o.removal_share;
+  settings.noise = o.noise;
+  std::vector<std::unique_ptr<AlnsWalker>> walkers;
+  for (int w = 0; w < o.walkers; ++w) {
+    // Walkers explore at different strengths: the insertion noise grows with the walker's number.
+    AlnsWalker::Settings mine = settings;
+    mine.noise = std::min(0.9, settings.noise * (0.5 + 0.5 * w));
+    walkers.push_back(std::make_unique<AlnsWalker>(ctx, energy, legs, budget, stop, walkerSeed(o.seed, w), mine));
+  }
+  WorkerPool pool(o.threads > 0 ? o.threads : WorkerPool::hardwareThreads());
+  const long calls_at_start = ctx.evaluator().counters().calls;
+  const long patience = o.patience > 0 ? o.patience : 50 + 5 * static_cast<long>(problem.candidates.size());
+
+  // Feeds what the walkers found to the context in walker order: the same order with any thread count.
+  auto offer = [&] {
+    for (auto& w : walkers)
+      for (const AlnsWalker::Found& f : w->takeFound()) ctx.offer(f.route, f.evaluation);
+  };
+  auto outOfBudget = [&] {
+    return ctx.shouldStop() || (o.max_calls >= 0 && ctx.evaluator().counters().calls - calls_at_start >= o.max_calls);
+  };
+  // The first walker builds greedily, the others with their noise.
+  pool.parallelFor(walkers.size(), [&](std::size_t i) { walkers[i]->construct(i == 0 ? 0.0 : 1.0); });
+  offer();
+  long round = 0, quiet = 0;
+  Evaluation best_seen;
+  bool has_best = false;
+  while (!outOfBudget()) {
+    if (o.rounds > 0 && round >= o.rounds) break;
+    if (quiet >= patience) break;
+    ++round;
+    pool.parallelFor(walkers.size(), [&](std::size_t i) { walkers[i]->iterate(); });
+    offer();
+    ctx.reportProgress(round, o.rounds > 0 ? static_cast<double>(round) / o.rounds : -1.0);
+    if (std::any_of(walkers.begin(), walkers.end(), [](const auto& w) { return w->stopped(); })) break;
+    // The best route over the walkers (ties to the lower walker), and whether it improved.
+    const AlnsWalker* leader = nullptr;
+    for (const auto& w : walkers)
+      if (w->hasBest() && (!leader || better(w->best().evaluation, leader->best().evaluation))) leader = w.get();
+    if (leader && (!has_best || better(leader->best().evaluation, best_seen))) {
+      best_seen = leader->best().evaluation;
+      has_best = true;
+      quiet = 0;
+    } else {
+      ++quiet;
+    }
+    if (leader && round % o.sync_every == 0) {
+      const AlnsWalker::Found lead = leader->best();
+      for (auto& w : walkers)
+        if (w.get() != leader && (!w->hasBest() || better(lead.evaluation, w->best().evaluation))) w->adopt(lead);
+    }
+  }
+  return round;
+}
+
+PlanResult AlnsPlanner::solve(std::shared_ptr<const ReplanningProblem> problem, const StopCondition& stop,
+                              ProgressSink* progress) {
+  SearchContext ctx(problem, stop, progress, name());
+  const long rounds = search(ctx, options_, stop);
+  return ctx.finish(false, rounds);
+}
+
+AlnsPlanner::Options AlnsPlanner::optionsFrom(const PlannerParams& p) {
+  Options o;
+  o.seed = static_cast<std::uint64_t>(p.getInt("seed"));
+  o.walkers = static_cast<int>(p.getInt("walkers"));
+  o.threads = static_cast<int>(p.getInt("threads"));
+  o.rounds = p.getInt("rounds");
+  o.patience = p.getInt("patience");
+  o.removal_share = p.getDouble("removal_share");
+  o.noise = p.getDouble("noise");
+  return o;
+}
+
+PlannerInfo alnsPlannerInfo() {
+  const AlnsPlanner::Options d;
+  PlannerInfo info;
+  info.name = "alns";
+  info.title = "Adaptive large neighbourhood search (heuristic)";
+  info.description =
+      "For long routes, such as a survey planned before take-off: walkers remove waypoints (at random, the "
+      "worst by reward per energy, a stretch, or a cluster) and re-insert the best by reward per joule, priced "
+      "with the simulator's own closed-form leg geometry and checked by the simulator, reorder when that is "
+      "cheaper, and accept by simulated annealing. Anytime; deterministic for a seed and walker count, on any "
+      "number of threads.";
+  info.params = {
+      intParam("seed", 0, 1000000000, std::to_string(d.seed), "S, the random seed"),
+      intParam("walkers", 1, 64, std::to_string(d.walkers),
+               "independent search trajectories, run on the worker threads (the result depends on this, not on "
+               "the thread count)"),
+      intParam("threads", 0, 256, std::to_string(d.threads), "worker threads (0: every hardware thread)"),
+      intParam("rounds", 0, 100000000, std::to_string(d.rounds),
+               "rounds at most, one iteration per walker each (0: until `patience` rounds find nothing better)"),
+      intParam("patience", 0, 100000000, std::to_string(d.patience),
+               "rounds without a better route before it stops (0: 50 + 5 per candidate)"),
+      doubleParam("removal_share", 0.01, 1, "0.3", "a destroy removes 1 .. this share of the route's waypoints"),
+      doubleParam("noise", 0, 0.99, "0.2", "insertion scores are multiplied by a random factor within this share"),
+  };
+  info.anytime = true;
+  info.deterministic = true;
+  info.exact = false;
+  info.make = [](const PlannerParams& params) {
+    return std::make_unique<AlnsPlanner>(AlnsPlanner::optionsFrom(params));
+  };
+  return info;
+}
+
+}  // namespace pdm

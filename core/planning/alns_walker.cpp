@@ -1,0 +1,344 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "planning/alns_walker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "planning/unvisited_candidates.h"
+
+namespace pdm {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kStart = LegEnergyMatrix::kStart;
+// Insertion options priced with the energy model per step (the best by reward per detour second first).
+constexpr std::size_t kPriced = 24;
+// Reorderings the model must find at least this much cheaper (share of the route's energy) to be simulated.
+constexpr double kReorderGain = 0.002;
+// The share of the energy budget a route is assumed to be able to spend until one runs out.
+constexpr double kUsablePrior = 0.97;
+constexpr std::size_t kReorderPriced = 10;
+constexpr double kReorderChance = 0.5;
+// Annealing temperatures, in units of the mean reward of a waypoint.
+constexpr double kHotTemperature = 0.3, kColdTemperature = 0.005;
+// Adaptive weights: scores for a new best, a better route, an accepted one; the reaction rate; the period.
+constexpr double kScoreBest = 3.0, kScoreBetter = 2.0, kScoreAccepted = 1.0, kReaction = 0.2;
+constexpr int kWeightPeriod = 50;
+
+}  // namespace
+
+AlnsWalker::AlnsWalker(SearchContext& ctx, const RouteEnergyModel& energy, const LegEnergyMatrix& legs,
+                       const BatteryEnergyBudget& budget, const StopCondition& stop, std::uint64_t seed,
+                       const Settings& settings)
+    : ctx_(ctx),
+      problem_(ctx.problem()),
+      memo_legs_(energy),
+      legs_(legs),
+      budget_(budget),
+      stop_(stop),
+      settings_(settings),
+      rng_(seed),
+      current_(memo_legs_, ctx.problem().home_id) {
+  budget_j_ = budget_.energyAbove(problem_.start.battery.q_b);
+  failed_spent_j_ = kUsablePrior * budget_j_;
+  usable_j_ = failed_spent_j_;
+  double sum = 0.0;
+  for (int id : problem_.candidates) sum += reward(id);
+  mean_reward_ = problem_.candidates.empty() ? 1.0 : std::max(1e-9, sum / problem_.candidates.size());
+  margin_weight_ = 0.5 * mean_reward_;
+}
+
+double AlnsWalker::reward(int id) const {
+  const Waypoint* w = problem_.scenario.findWaypoint(id);
+  return w ? w->reward : 0.0;
+}
+
+std::vector<int> AlnsWalker::unvisited(const std::vector<int>& body) const {
+  return unvisitedCandidates(problem_.candidates, body);
+}
+
+std::vector<AlnsWalker::Found> AlnsWalker::takeFound() {
+  std::vector<Found> out;
+  out.swap(found_);
+  return out;
+}
+
+const Evaluation* AlnsWalker::simulate(const std::vector<int>& body, double model_j) {
+  std::vector<int> route = body;
+  route.push_back(problem_.home_id);
+  if (auto it = memo_.find(route); it != memo_.end()) return &it->second;
+  // Only the deadline and stop requests are looked at here: budgets of calls or legs are the planner's,
+  // between rounds, so that they cut every walker at the same point whatever the thread count.
+  if (stopped_ || stop_.shouldStop(EvaluationCounters{})) {
+    stopped_ = true;
+    return nullptr;
+  }
+  const auto [it, inserted] = memo_.emplace(route, ctx_.evaluateOnly(route));
+  const Evaluation& e = it->second;
+  // Calibration: how much budget a modelled joule costs, and how much budget a route can spend.
+  if (e.end) {
+    const double spent = budget_j_ - budget_.energyAbove(e.end->battery.q_b);
+    if (e.feasible) {
+      found_.push_back({route, e});
+      if (model_j > 0.0 && std::isfinite(model_j)) kappa_ = std::clamp(spent / model_j, 1.0, 2.0);
+      feasible_spent_j_ = std::max(feasible_spent_j_, spent);
+    } else if (e.failure == FailureReason::EndOfDischarge) {
+      failed_spent_j_ = std::min(failed_spent_j_, spent);
+    }
+    usable_j_ = std::max(feasible_spent_j_, failed_spent_j_);
+  }
+  return &e;
+}
+
+double AlnsWalker::temperature() const {
+  const double phase = static_cast<double>(iteration_ % std::max(1, settings_.cooling_iterations)) /
+                       std::max(1, settings_.cooling_iterations);
+  return mean_reward_ * kHotTemperature * std::pow(kColdTemperature / kHotTemperature, phase);
+}
+
+// Greedy insertion on the model: per step the unvisited waypoints are ranked by reward per joule of detour
+// by the heading-free leg bounds (cheap), the best are priced by the energy model at their two cheapest
+// places, and the best by reward per joule that the capacity affords is inserted.
+std::vector<int> AlnsWalker::insertGreedily(PlannedRoute& plan, double noise) {
+  std::vector<int> inserted;
+  std::vector<int> pool = unvisited(plan.body());
+  struct Option {
+    int id;
+    std::size_t pos;
+    double key;
+  };
+  std::vector<Option> options;
+  while (!pool.empty()) {
+    const std::vector<int>& body = plan.body();
+    const double floor_j = 0.002 * plan.energy() + 1.0;
+    options.clear();
+    for (int u : pool) {
+      double best[2] = {kInf, kInf};
+      std::size_t where[2] = {0, 0};
+      for (std::size_t pos = 0; pos <= body.size(); ++pos) {
+        const int prev = pos == 0 ? kStart : body[pos - 1];
+        const int next = pos == body.size() ? problem_.home_id : body[pos];
+        const double detour = legs_.leg(prev, u) + legs_.leg(u, next) - legs_.leg(prev, next);
+        if (detour < best[0]) {
+          best[1] = best[0], where[1] = where[0];
+          best[0] = detour, where[0] = pos;
+        } else if (detour < best[1]) {
+          best[1] = detour, where[1] = pos;
+        }
+      }
+      for (int k = 0; k < 2; ++k)
+        if (best[k] < kInf) options.push_back({u, where[k], reward(u) / (std::max(0.0, best[k]) + floor_j) * jitter(noise)});
+    }
+    const std::size_t priced = std::min(kPriced, options.size());
+    std::partial_sort(options.begin(), options.begin() + static_cast<long>(priced), options.end(),
+                      [](const Option& a, const Option& b) { return a.key > b.key; });
+    const double room = capacity() - plan.energy();
+    const Option* pick = nullptr;
+    double pick_score = -kInf;
+    for (std::size_t k = 0; k < priced; ++k) {
+      const double delta = plan.insertionEnergy(options[k].id, options[k].pos);
+      if (!(delta <= room)) continue;
+      const double score = reward(options[k].id) / std::max(delta, floor_j) * jitter(noise);
+      if (score > pick_score) {
+        pick_score = score;
+        pick = &options[k];
+      }
+    }
+    if (!pick) break;
+    std::vector<int> next = body;
+    next.insert(next.begin() + static_cast<long>(pick->pos), pick->id);
+    inserted.push_back(pick->id);
+    pool.erase(std::find(pool.begin(), pool.end(), pick->id));
+    plan.set(next);
+  }
+  return inserted;
+}
+
+// Or-opt (a stretch of one to three waypoints moved) and 2-opt (a stretch reversed) moves the heading-free
+// leg bounds find cheaper are priced by the energy model; the cheapest is made if clearly cheaper.
+bool AlnsWalker::reorder(PlannedRoute& plan) {
+  const std::vector<int> body = plan.body();
+  const std::size_t n = body.size();
+  const double now = staticEnergy(body);
+  std::vector<std::pair<double, std::vector<int>>> moves;
+  for (std::size_t len = 1; len <= 3 && len < n; ++len)
+    for (std::size_t from = 0; from + len <= n; ++from)
+      for (std::size_t to = 0; to + len <= n; ++to) {
+        if (to == from) continue;
+        std::vector<int> rest = body;
+        const std::vector<int> seg(rest.begin() + static_cast<long>(from), rest.begin() + static_cast<long>(from + len));
+        rest.erase(rest.begin() + static_cast<long>(from), rest.begin() + static_cast<long>(from + len));
+        rest.insert(rest.begin() + static_cast<long>(to), seg.begin(), seg.end());
+        const double t = staticEnergy(rest);
+        if (t < now) moves.emplace_back(t, std::move(rest));
+      }
+  for (std::size_t i = 0; i + 2 < n; ++i)
+    for (std::size_t j = i + 2; j < n; ++j) {
+      std::vector<int> rev = body;
+      std::reverse(rev.begin() + static_cast<long>(i), rev.begin() + static_cast<long>(j + 1));
+      const double t = staticEnergy(rev);
+      if (t < now) moves.emplace_back(t, std::move(rev));
+    }
+  const std::size_t priced = std::min(kReorderPriced, moves.size());
+  std::partial_sort(moves.begin(), moves.begin() + static_cast<long>(priced), moves.end(),
+                    [](const auto& a, const auto& b) { return a.first < b.first; });
+  double best_energy = plan.energy() * (1.0 - kReorderGain);
+  const std::vector<int>* pick = nullptr;
+  PlannedRoute trial = plan;
+  for (std::size_t k = 0; k < priced; ++k) {
+    trial.set(moves[k].second);
+    if (trial.flyable() && trial.energy() < best_energy) {
+      best_energy = trial.energy();
+      pick = &moves[k].second;
+    }
+  }
+  if (!pick) return false;
+  plan.set(*pick);
+  return true;
+}
+
+const Evaluation* AlnsWalker::settle(PlannedRoute& plan, std::vector<int>& inserted) {
+  std::size_t drop = 1;
+  for (;;) {
+    const Evaluation* e = simulate(plan.body(), plan.energy());
+    if (!e || e->feasible || inserted.empty()) return e;
+    std::vector<int> body = plan.body();
+    for (std::size_t k = 0; k < drop && !inserted.empty(); ++k) {
+      body.erase(std::find(body.begin(), body.end(), inserted.back()));
+      inserted.pop_back();
+    }
+    plan.set(body);
+    drop *= 2;  // a capacity far off needs few tries to reach a route that fits
+  }
+}
+
+double AlnsWalker::staticEnergy(const std::vector<int>& body) const {
+  double e = 0.0;
+  int from = kStart;
+  for (int id : body) {
+    e += legs_.leg(from, id);
+    from = id;
+  }
+  return e + legs_.leg(from, problem_.home_id);
+}
+
+std::vector<int> AlnsWalker::destroy(int op, const PlannedRoute& plan, double share) {
+  std::vector<int> body = plan.body();
+  if (body.empty()) return body;
+  const long most = std::max(1L, std::lround(share * static_cast<double>(body.size())));
+  const std::size_t q = static_cast<std::size_t>(rng_.uniformInt(1, std::min<long>(most, static_cast<long>(body.size()))));
+  std::vector<std::size_t> gone;
+  if (op == kRandom) {
+    std::vector<std::size_t> idx(body.size());
+    for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+    for (std::size_t i = 0; i < q; ++i)
+      std::swap(idx[i], idx[i + static_cast<std::size_t>(rng_.uniformInt(0, static_cast<long>(idx.size() - i) - 1))]);
+    gone.assign(idx.begin(), idx.begin() + static_cast<long>(q));
+  } else if (op == kWorst) {
+    std::vector<std::pair<double, std::size_t>> ratio;
+    for (std::size_t i = 0; i < body.size(); ++i) {
+      const double saving = std::max(1.0, plan.removalSaving(i));
+      ratio.emplace_back(reward(body[i]) / saving * jitter(settings_.noise), i);
+    }
+    std::sort(ratio.begin(), ratio.end());
+    for (std::size_t i = 0; i < q; ++i) gone.push_back(ratio[i].second);
+  } else if (op == kStretch) {
+    const std::size_t first = static_cast<std::size_t>(rng_.uniformInt(0, static_cast<long>(body.size() - q)));
+    for (std::size_t i = 0; i < q; ++i) gone.push_back(first + i);
+  } else {
+    const std::size_t seed = static_cast<std::size_t>(rng_.uniformInt(0, static_cast<long>(body.size()) - 1));
+    const Waypoint& c = problem_.waypoint(body[seed]);
+    std::vector<std::pair<double, std::size_t>> near;
+    for (std::size_t i = 0; i < body.size(); ++i) {
+      const Waypoint& w = problem_.waypoint(body[i]);
+      near.emplace_back(std::hypot(w.x_m - c.x_m, w.y_m - c.y_m), i);
+    }
+    std::sort(near.begin(), near.end());
+    for (std::size_t i = 0; i < q; ++i) gone.push_back(near[i].second);
+  }
+  std::sort(gone.rbegin(), gone.rend());
+  for (std::size_t i : gone) body.erase(body.begin() + static_cast<long>(i));
+  return body;
+}
+
+void AlnsWalker::construct(double noise_scale) {
+  PlannedRoute plan(memo_legs_, problem_.home_id);
+  const Evaluation* home = simulate({}, plan.energy());
+  if (!home) return;
+  std::vector<int> inserted = insertGreedily(plan, settings_.noise * noise_scale);
+  const Evaluation* e = settle(plan, inserted);
+  if (e && e->feasible) {
+    std::vector<int> route = plan.body();
+    route.push_back(problem_.home_id);
+    adopt({route, *e});
+  } else if (home->feasible) {
+    adopt({{problem_.home_id}, *home});
+  }
+}
+
+void AlnsWalker::adopt(const Found& found) {
+  current_.plan.set(std::vector<int>(found.route.begin(), found.route.end() - 1));
+  current_.eval = found.evaluation;
+  has_current_ = true;
+  if (!has_best_ || objective(found.evaluation) > objective(best_.evaluation)) {
+    best_ = found;
+    has_best_ = true;
+  }
+}
+
+void AlnsWalker::iterate() {
+  if (stopped_ || !has_current_) return;
+  ++iteration_;
+  double total = 0.0;
+  for (double w : weights_) total += w;
+  double pick = rng_.uniform01() * total;
+  int op = 0;
+  while (op + 1 < kDestroyOps && pick >= weights_[op]) pick -= weights_[op++];
+  ++uses_[op];
+
+  PlannedRoute plan = current_.plan;
+  std::vector<int> inserted;
+  // A repair that rebuilds the same route is tried once more from a wider random removal.
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    plan = current_.plan;
+    plan.set(destroy(attempt == 0 ? op : kRandom, plan, settings_.removal_share * (attempt + 1)));
+    inserted = insertGreedily(plan, settings_.noise * (attempt + 1));
+    if (rng_.uniform01() < kReorderChance && reorder(plan)) {
+      const std::vector<int> more = insertGreedily(plan, settings_.noise);
+      inserted.insert(inserted.end(), more.begin(), more.end());
+    }
+    if (plan.body() != current_.plan.body()) break;
+  }
+  if (plan.body() == current_.plan.body()) return;
+  // The route's reward is known without the simulator: skip it when even the best margin would be refused.
+  const double f_now = objective(current_.eval);
+  const double threshold = f_now + temperature() * std::log(std::max(1e-300, rng_.uniform01()));
+  double r = problem_.start.reward;
+  for (int id : plan.body()) r += reward(id);
+  if (r + margin_weight_ < threshold) return;
+  const Evaluation* e = settle(plan, inserted);
+  if (!e || !e->feasible) return;
+  const double f = objective(*e);
+  if (f <= f_now && f < threshold) return;
+  const bool best = !has_best_ || f > objective(best_.evaluation);
+  scores_[op] += best ? kScoreBest : f > f_now ? kScoreBetter : kScoreAccepted;
+  current_.plan = plan;
+  current_.eval = *e;
+  if (best) {
+    std::vector<int> route = plan.body();
+    route.push_back(problem_.home_id);
+    best_ = {route, *e};
+    has_best_ = true;
+  }
+  if (iteration_ % kWeightPeriod == 0) {
+    for (int k = 0; k < kDestroyOps; ++k) {
+      if (uses_[k] > 0) weights_[k] = (1.0 - kReaction) * weights_[k] + kReaction * scores_[k] / uses_[k];
+      weights_[k] = std::max(0.05, weights_[k]);
+      scores_[k] = 0.0;
+      uses_[k] = 0;
+    }
+  }
+}
+
+}  // namespace pdm

@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// One search trajectory of the `alns` planner (planning/alns_planner.h): adaptive large neighbourhood search
+// on one route for the orienteering problem with the simulator as cost (PLANNING.md section 8). Each
+// iteration removes waypoints (at random, the worst by reward per energy saved, a stretch of the route, or a
+// waypoint with its nearest neighbours on the route — chosen by adaptive weights), re-inserts the best by
+// reward per joule and reorders where that is cheaper, all priced with the kinematic energy model
+// (planning/planned_route.h) against an energy capacity calibrated on the routes simulated so far (the
+// spent-to-modelled ratio of the last feasible route, the budget at which a route last ran out), and then
+// simulates the one route that results, dropping its last insertions if it does not get home. Acceptance is
+// simulated annealing on reward with the margin as tie-break. Its random numbers are its own (seeded) and it
+// only reads the shared evaluator, so what it does never depends on which thread runs it or when. Borrows
+// everything it is given; one thread at a time.
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "mission/seeded_random.h"
+#include "planning/battery_energy_budget.h"
+#include "planning/leg_energy_matrix.h"
+#include "planning/planned_route.h"
+#include "planning/search_context.h"
+#include "sim/route_hash.h"
+
+namespace pdm {
+
+class AlnsWalker {
+ public:
+  struct Settings {
+    double removal_share = 0.3;   // a destroy removes 1 .. this share of the route's waypoints
+    double noise = 0.2;           // insertion scores are multiplied by a factor in [1 - noise, 1 + noise]
+    int cooling_iterations = 300; // one annealing cycle, after which the temperature is raised again
+  };
+  struct Found {  // a feasible simulated route
+    std::vector<int> route;  // ending at home
+    Evaluation evaluation;
+  };
+
+  AlnsWalker(SearchContext& ctx, const RouteEnergyModel& energy, const LegEnergyMatrix& legs,
+             const BatteryEnergyBudget& budget, const StopCondition& stop, std::uint64_t seed,
+             const Settings& settings);
+
+  // Greedy insertion from the empty route, with the insertion noise scaled by `noise_scale`.
+  void construct(double noise_scale);
+  void iterate();
+  // Continues from a route another walker found (feasible, ending at home).
+  void adopt(const Found& found);
+
+  [[nodiscard]] bool hasBest() const { return has_best_; }
+  [[nodiscard]] const Found& best() const { return best_; }
+  // The feasible routes simulated since the last call, in the order they were simulated.
+  [[nodiscard]] std::vector<Found> takeFound();
+  // True once the deadline or a stop request cut an iteration short.
+  [[nodiscard]] bool stopped() const { return stopped_; }
+
+ private:
+  struct State {
+    explicit State(LegMemo& legs, int home) : plan(legs, home) {}
+    PlannedRoute plan;
+    Evaluation eval;  // of plan.body() + home, once simulated
+  };
+  enum Destroy { kRandom, kWorst, kStretch, kRelated, kDestroyOps };
+
+  // Simulates body + home (memoised) and calibrates on it; nullptr when the search must stop.
+  const Evaluation* simulate(const std::vector<int>& body, double model_j);
+  // Model joules a route may draw: the usable budget over the spent-to-modelled ratio.
+  [[nodiscard]] double capacity() const { return usable_j_ / kappa_; }
+  // Inserts by reward per joule while the capacity allows; returns the waypoints inserted, in order.
+  std::vector<int> insertGreedily(PlannedRoute& plan, double noise);
+  // Or-opt and 2-opt moves the model finds cheaper; true when one was made.
+  bool reorder(PlannedRoute& plan);
+  // Simulates the plan's route, dropping the last insertions until it gets home (or the tries run out).
+  const Evaluation* settle(PlannedRoute& plan, std::vector<int>& inserted);
+  std::vector<int> destroy(int op, const PlannedRoute& plan, double share);
+  [[nodiscard]] double staticEnergy(const std::vector<int>& body) const;
+  [[nodiscard]] std::vector<int> unvisited(const std::vector<int>& body) const;
+  [[nodiscard]] double reward(int id) const;
+  [[nodiscard]] double objective(const Evaluation& e) const { return e.reward + margin_weight_ * e.margin; }
+  [[nodiscard]] double temperature() const;
+  double jitter(double noise) { return 1.0 + noise * (2.0 * rng_.uniform01() - 1.0); }
+
+  SearchContext& ctx_;
+  const ReplanningProblem& problem_;
+  LegMemo memo_legs_;  // before current_, which borrows it
+  const LegEnergyMatrix& legs_;
+  const BatteryEnergyBudget& budget_;
+  StopCondition stop_;
+  Settings settings_;
+  SeededRandom rng_;
+  double budget_j_ = 0.0;       // energy budget at the start
+  // Of it, what a route can spend before the battery runs out: at least what a feasible route spent, at
+  // most where one ran out (a prior below the whole budget until then).
+  double usable_j_ = 0.0, feasible_spent_j_ = 0.0, failed_spent_j_ = 0.0;
+  double kappa_ = 1.0;          // budget spent per model joule on the last feasible route
+  double margin_weight_ = 0.0;  // reward one unit of margin is worth in the annealing objective
+  double mean_reward_ = 1.0;
+  State current_;
+  bool has_current_ = false;
+  Found best_;
+  bool has_best_ = false;
+  bool stopped_ = false;
+  long iteration_ = 0;
+  double weights_[kDestroyOps] = {1.0, 1.0, 1.0, 1.0};
+  double scores_[kDestroyOps] = {0.0, 0.0, 0.0, 0.0};
+  int uses_[kDestroyOps] = {0, 0, 0, 0};
+  std::unordered_map<std::vector<int>, Evaluation, RouteHash> memo_;
+  std::vector<Found> found_;
+};
+
+}  // namespace pdm

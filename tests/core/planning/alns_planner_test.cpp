@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The `alns` heuristic and its energy model: the model prices routes within the battery's internal loss of
+// what the simulator spends; the planner is deterministic for a seed on any number of threads, reaches the
+// optimum of small healthy missions, and stops early with a route that flies.
+#include "planning/alns_planner.h"
+
+#include <gtest/gtest.h>
+
+#include "brute_force.h"
+#include "mission/seeded_random.h"
+#include "planning/battery_energy_budget.h"
+#include "planning/planned_route.h"
+#include "small_problems.h"
+
+namespace pdm {
+namespace {
+
+PlanResult runAlns(const std::shared_ptr<const ReplanningProblem>& problem, AlnsPlanner::Options o,
+                   const StopCondition& stop = {}) {
+  return AlnsPlanner(o).solve(problem, stop, nullptr);
+}
+
+void expectFlies(const std::shared_ptr<const ReplanningProblem>& problem, const PlanResult& r) {
+  ASSERT_TRUE(r.has_solution);
+  RouteEvaluator ev(problem);
+  const Evaluation e = ev.evaluate(r.best_route);
+  EXPECT_TRUE(e.feasible) << failureReasonName(e.failure);
+  EXPECT_DOUBLE_EQ(e.reward, r.best_reward);
+}
+
+}  // namespace
+
+TEST(RouteEnergyModel, PricesRoutesWithinTheBatteryLossOfWhatTheSimulatorSpends) {
+  long routes = 0;
+  for (const char* name : {"preflight-15wp-s1", "paper-10wp"}) {
+    SCOPED_TRACE(name);
+    const auto problem = buildReplanningProblem(test::bundledScenario(name));
+    const RouteEnergyModel model(*problem);
+    LegMemo memo(model);
+    const BatteryEnergyBudget budget(problem->model->battery(), problem->start.battery.q_b);
+    RouteEvaluator ev(problem);
+    SeededRandom rng(3);
+    for (int k = 0; k < 30; ++k) {
+      std::vector<int> body = problem->candidates;
+      for (std::size_t i = body.size(); i > 1; --i)
+        std::swap(body[i - 1], body[static_cast<std::size_t>(rng.uniformInt(0, static_cast<long>(i) - 1))]);
+      body.resize(static_cast<std::size_t>(rng.uniformInt(1, std::min<long>(8, static_cast<long>(body.size())))));
+      PlannedRoute plan(memo, problem->home_id);
+      plan.set(body);
+      std::vector<int> route = body;
+      route.push_back(problem->home_id);
+      const Evaluation e = ev.evaluate(route);
+      if (!e.feasible) continue;
+      ++routes;
+      const double spent = budget.energyAbove(problem->start.battery.q_b) - budget.energyAbove(e.end->battery.q_b);
+      // The budget counts the pack's internal loss on top of what the load draws: a few per cent.
+      EXPECT_GE(spent, plan.energy()) << k;
+      EXPECT_LE(spent, 1.08 * plan.energy()) << k;
+    }
+  }
+  EXPECT_GE(routes, 20);
+}
+
+TEST(PlannedRoute, KeepsTheSameEnergyWhateverTheEditsThatLedToARoute) {
+  const auto problem = buildReplanningProblem(test::bundledScenario("preflight-15wp-s1"));
+  const RouteEnergyModel model(*problem);
+  LegMemo memo(model);
+  PlannedRoute edited(memo, problem->home_id);
+  edited.set({5, 4, 15, 10});
+  const double before = edited.energy();
+  // At the end of the route the insertion price is exact: only the legs it replaces change.
+  const double priced = edited.insertionEnergy(13, 4);
+  edited.set({5, 4, 15, 10, 13});
+  EXPECT_NEAR(edited.energy() - before, priced, 1e-6 * before);
+  edited.set({5, 7, 10, 13});
+  LegMemo fresh_memo(model);
+  PlannedRoute fresh(fresh_memo, problem->home_id);
+  fresh.set({5, 7, 10, 13});
+  EXPECT_NEAR(edited.energy(), fresh.energy(), 1e-9 * fresh.energy());
+  EXPECT_GT(edited.removalSaving(1), 0.0);  // leaving out a waypoint saves energy here
+}
+
+TEST(AlnsPlanner, TheSameSeedGivesTheSameRoutesOnOneAndTwoThreads) {
+  const auto problem = buildReplanningProblem(test::bundledScenario("preflight-15wp-s3"));
+  AlnsPlanner::Options o;
+  o.seed = 5;
+  o.rounds = 12;
+  o.threads = 1;
+  const PlanResult one = runAlns(problem, o);
+  o.threads = 2;
+  const PlanResult two = runAlns(problem, o);
+  ASSERT_TRUE(one.has_solution);
+  EXPECT_EQ(one.best_route, two.best_route);
+  EXPECT_EQ(one.best_reward, two.best_reward);
+  EXPECT_EQ(one.counters.calls, two.counters.calls);
+  ASSERT_EQ(one.candidates.size(), two.candidates.size());
+  for (std::size_t i = 0; i < one.candidates.size(); ++i) EXPECT_EQ(one.candidates[i].route, two.candidates[i].route);
+  o.seed = 6;
+  const PlanResult other = runAlns(problem, o);
+  EXPECT_NE(other.counters.calls, one.counters.calls);  // another seed walks elsewhere
+  expectFlies(problem, one);
+}
+
+TEST(AlnsPlanner, ReachesTheOptimumOfSmallHealthyMissions) {
+  for (const auto& [label, problem] : test::healthyProblems()) {
+    SCOPED_TRACE(label);
+    const test::BruteForceResult brute = test::bruteForce(problem);
+    AlnsPlanner::Options o;
+    o.rounds = 40;
+    const PlanResult r = runAlns(problem, o);
+    expectFlies(problem, r);
+    EXPECT_DOUBLE_EQ(r.best_reward, brute.best_reward);
+    EXPECT_EQ(r.status, PlanStatus::Feasible);  // a heuristic never claims the optimum
+  }
+}
+
+TEST(AlnsPlanner, ACallBudgetStopsItWithTheBestRouteSoFar) {
+  const auto problem = buildReplanningProblem(test::bundledScenario("preflight-25wp-s1"));
+  const PlanResult r = runAlns(problem, {}, StopCondition::maxCalls(30));
+  EXPECT_EQ(r.status, PlanStatus::Stopped);
+  expectFlies(problem, r);
+  EXPECT_GE(r.counters.calls, 30);
+  ASSERT_FALSE(r.history.empty());
+  for (std::size_t i = 1; i < r.history.size(); ++i) EXPECT_GT(r.history[i].best_reward, r.history[i - 1].best_reward);
+}
+
+TEST(AlnsPlanner, IsRegisteredWithItsParameters) {
+  const PlannerRegistry registry = makePlannerRegistry();
+  const PlannerInfo* info = registry.find("alns");
+  ASSERT_NE(info, nullptr);
+  EXPECT_TRUE(info->anytime);
+  EXPECT_TRUE(info->deterministic);
+  EXPECT_FALSE(info->exact);
+  PlannerParams params = registry.paramsFor("alns");
+  EXPECT_EQ(params.getInt("seed"), 1);
+  EXPECT_FALSE(params.set("walkers", "8").has_value());
+  EXPECT_TRUE(params.set("walkers", "0").has_value());
+  EXPECT_EQ(registry.create("alns", params)->name(), "alns");
+  EXPECT_FALSE(AlnsPlanner::Options().problem().has_value());
+  AlnsPlanner::Options bad;
+  bad.removal_share = 0.0;
+  EXPECT_TRUE(bad.problem().has_value());
+}
+
+}  // namespace pdm
