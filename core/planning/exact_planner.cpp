@@ -5,6 +5,8 @@
 #include <limits>
 #include <numeric>
 
+#include "parallel/worker_pool.h"
+#include "planning/alns_planner.h"
 #include "planning/route_bounds.h"
 #include "planning/search_context.h"
 #include "planning/unvisited_candidates.h"
@@ -15,6 +17,8 @@ namespace {
 using Options = ExactPlanner::Options;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Rounds without a better route after which the warm start hands over to the proof.
+constexpr long kWarmStartPatience = 25;
 
 class Search {
  public:
@@ -25,10 +29,13 @@ class Search {
         candidates_(ctx.problem().candidates),
         home_(ctx.problem().home_id) {
     if (options_.bound == ExactPlanner::Bound::None) return;
-    RouteBounds::Options b;
-    b.completion_table = options_.table == ExactPlanner::Table::On;
+    // Before take-off the routes are long and energy binds: the table pays for itself at once. After a fault
+    // routes are a few waypoints long and heat binds, where the knapsack's thermal bound does the work.
+    const bool long_routes = !problem_->fault_occurred;
+    RouteBounds::Options b = boundOptions();
+    b.completion_table = options_.table == ExactPlanner::Table::On ||
+                         (options_.table == ExactPlanner::Table::Auto && long_routes);
     bounds_ = std::make_unique<RouteBounds>(problem_, b);
-    upgraded_ = options_.table != ExactPlanner::Table::Auto || bounds_->hasCompletionTable();
   }
 
   void run() {
@@ -38,16 +45,13 @@ class Search {
   [[nodiscard]] long nodes() const { return nodes_; }
 
  private:
-  // Auto: once the search proves long, the completion table pays for itself.
-  void maybeUpgrade() {
-    if (upgraded_ || nodes_ < Options::kTableAfterNodes) return;
-    upgraded_ = true;
+  [[nodiscard]] RouteBounds::Options boundOptions() const {
     RouteBounds::Options b;
-    b.completion_table = true;
-    auto tabled = std::make_unique<RouteBounds>(problem_, b);
-    if (tabled->hasCompletionTable()) bounds_ = std::move(tabled);
+    b.threads = options_.threads > 0 ? options_.threads : WorkerPool::hardwareThreads();
+    b.table.sectors = options_.table_sectors;
+    b.table.max_bytes = static_cast<std::size_t>(options_.table_mb) << 20;
+    return b;
   }
-
   // Returns false when the search must stop.
   bool visit(std::vector<int>& prefix, const std::shared_ptr<const VehicleState>& state,
              std::size_t top_branch) {
@@ -55,7 +59,6 @@ class Search {
     const double fraction = prefix.empty() ? 0.0 : static_cast<double>(top_branch) / candidates_.size();
     ctx_.reportProgress(nodes_, fraction);
     if (ctx_.shouldStop()) return false;
-    maybeUpgrade();
 
     const std::vector<int> open = unvisitedCandidates(candidates_, prefix);
     RouteBounds::NodeBounds nb;
@@ -108,7 +111,6 @@ class Search {
   std::shared_ptr<const ReplanningProblem> problem_;
   const Options& options_;
   std::unique_ptr<RouteBounds> bounds_;
-  bool upgraded_ = true;
   const std::vector<int>& candidates_;
   int home_;
   long nodes_ = 0;
@@ -119,8 +121,16 @@ class Search {
 PlanResult ExactPlanner::solve(std::shared_ptr<const ReplanningProblem> problem, const StopCondition& stop,
                                ProgressSink* progress) {
   SearchContext ctx(problem, stop, progress, name());
+  const bool warm = options_.warm_start == Table::On || (options_.warm_start == Table::Auto && !problem->fault_occurred);
+  if (warm && options_.bound == Bound::Full && options_.warm_start_calls > 0) {
+    AlnsPlanner::Options heuristic;
+    heuristic.max_calls = options_.warm_start_calls;
+    heuristic.patience = kWarmStartPatience;
+    heuristic.threads = options_.threads;
+    AlnsPlanner::search(ctx, heuristic, stop);
+  }
   Search search(ctx, problem, options_);
-  search.run();
+  if (!ctx.shouldStop()) search.run();
   return ctx.finish(true, search.nodes());
 }
 
@@ -139,14 +149,29 @@ PlannerInfo exactPlannerInfo() {
                   "full: prune with the energy and thermal upper bounds; none: only failed legs and "
                   "lazy returns (for testing the bounds)"),
       choiceParam("table", {"auto", "on", "off"},
-                  "the completion table (exponential in the candidates, built only when it fits 64 MB): auto "
-                  "adds it once the search has visited 2000 nodes, on from the start, off never")};
+                  "the completion table (exponential in the candidates, built only when it fits table_mb): auto "
+                  "before take-off, on always, off never"),
+      choiceParam("warm_start", {"auto", "on", "off"},
+                  "run the alns heuristic first for a good incumbent: auto before take-off, on always, off never"),
+      intParam("warm_start_calls", 0, 1000000, "400", "simulator calls the warm start may spend"),
+      intParam("table_sectors", 1, 360, "24", "heading sectors of the table (fewer when the table would not fit)"),
+      intParam("table_mb", 1, 65536, "256", "the table's memory cap in MiB"),
+      intParam("threads", 0, 256, "0",
+               "worker threads of the warm start and the table (0: every hardware thread; results do not depend on it)")};
   info.exact = true;
   info.make = [](const PlannerParams& params) {
     ExactPlanner::Options o;
     o.bound = params.getChoice("bound") == "none" ? ExactPlanner::Bound::None : ExactPlanner::Bound::Full;
     const std::string table = params.getChoice("table");
-    o.table = table == "on" ? ExactPlanner::Table::On : table == "off" ? ExactPlanner::Table::Off : ExactPlanner::Table::Auto;
+    auto choice = [](const std::string& c) {
+      return c == "on" ? ExactPlanner::Table::On : c == "off" ? ExactPlanner::Table::Off : ExactPlanner::Table::Auto;
+    };
+    o.table = choice(table);
+    o.warm_start = choice(params.getChoice("warm_start"));
+    o.warm_start_calls = params.getInt("warm_start_calls");
+    o.threads = static_cast<int>(params.getInt("threads"));
+    o.table_sectors = static_cast<int>(params.getInt("table_sectors"));
+    o.table_mb = params.getInt("table_mb");
     return std::make_unique<ExactPlanner>(o);
   };
   return info;

@@ -4,8 +4,8 @@
 // is a prefix with its cached end state; a child costs one forward leg and is dropped when that leg fails;
 // the return home is simulated only when the node's reward would beat the incumbent; a node or child is cut
 // when an admissible upper bound (planning/route_bounds.h) on its reward and margin cannot beat the
-// incumbent (ties of reward are explored unless the margin bound rules them out). Long searches (planning
-// before take-off) switch to the completion table's bounds, and may start from a heuristic's routes.
+// incumbent (ties of reward are explored unless the margin bound rules them out). Before take-off it adds
+// the completion table's bounds and starts from the `alns` heuristic's best route.
 // Proves the optimum when it completes. One solve() at a time per instance.
 #include "planning/planner.h"
 #include "planning/planner_registry.h"
@@ -18,13 +18,16 @@ class ExactPlanner : public Planner {
   enum class Table { Auto, On, Off };
   struct Options {
     Bound bound = Bound::Full;
-    // Auto: add the completion table (RouteBounds::Options::completion_table) once the search has visited
-    // kTableAfterNodes nodes without finishing — cheap problems never pay for building it; On: from the
-    // start; Off: never.
+    // The completion table (RouteBounds::Options::completion_table): Auto when planning before take-off
+    // (long routes, energy binds), On always, Off never.
     Table table = Table::Auto;
-    // Simulator calls the `anneal` heuristic may spend first to find a good incumbent (0: none).
-    long warm_start_calls = 0;
-    static constexpr long kTableAfterNodes = 2000;
+    // The `alns` heuristic first, for an incumbent that cuts from the first node: Auto before take-off,
+    // On always, Off never; with at most warm_start_calls simulator calls (deterministic: seed 1).
+    Table warm_start = Table::Auto;
+    long warm_start_calls = 400;
+    int threads = 0;  // worker threads of the warm start and of the table (0: every hardware thread)
+    int table_sectors = 24;   // heading sectors of the table, at most (SectorCompletionTable::Options)
+    long table_mb = 256;      // the table's memory cap
   };
 
   explicit ExactPlanner(Bound bound = Bound::Full) { options_.bound = bound; }

@@ -68,7 +68,7 @@ long gridIndex(double heading_rad, bool up) {
 
 }  // namespace
 
-HeadingLegBound::HeadingLegBound(const ReplanningProblem& problem, const LegCostBound& legs)
+HeadingLegBound::HeadingLegBound(const ReplanningProblem& problem, const LegCostBound& legs, WorkerPool* pool)
     : problem_(&problem),
       legs_(&legs),
       planner_(*problem.model, problem.sim_options.home_alt_amsl_m),
@@ -83,22 +83,26 @@ HeadingLegBound::HeadingLegBound(const ReplanningProblem& problem, const LegCost
     source[i] = candidate;
     target[i] = candidate || id == problem.home_id;
   }
-  for (std::size_t a = 0; a < n_; ++a) {
-    if (!source[a]) continue;
+  // One task per pair, each filling its own samples.
+  auto pair = [&](std::size_t ab) {
+    const std::size_t a = ab / n_, b = ab % n_;
+    if (!source[a] || a == b || !target[b]) return;
     VehicleState s = problem.start;
     s.x_m = wps[a].x_m;
     s.y_m = wps[a].y_m;
     s.z_m = wps[a].z_m;
     s.airspeed_mps = wps[a].airspeed_mps;
-    for (std::size_t b = 0; b < n_; ++b) {
-      if (a == b || !target[b]) continue;
-      std::vector<Sample>& g = grid_[a * n_ + b];
-      g.resize(kGridSteps);
-      for (int i = 0; i < kGridSteps; ++i) {
-        s.heading_rad = i * kStep;
-        g[static_cast<std::size_t>(i)] = sampleFrom(s, wps[b]);
-      }
+    std::vector<Sample>& g = grid_[ab];
+    g.resize(kGridSteps);
+    for (int i = 0; i < kGridSteps; ++i) {
+      s.heading_rad = i * kStep;
+      g[static_cast<std::size_t>(i)] = sampleFrom(s, wps[b]);
     }
+  };
+  if (pool) {
+    pool->parallelFor(n_ * n_, pair);
+  } else {
+    for (std::size_t ab = 0; ab < n_ * n_; ++ab) pair(ab);
   }
 }
 

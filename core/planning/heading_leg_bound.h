@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mission/replanning_problem.h"
+#include "parallel/worker_pool.h"
 #include "planning/leg_cost_bound.h"
 #include "sim/leg_planner.h"
 
@@ -31,8 +32,8 @@ class HeadingLegBound {
   static constexpr int kGridSteps = 360;  // headings sampled per waypoint pair (one degree apart)
 
   // Samples every leg between two waypoints of the scenario (indices as in scenario.waypoints) whose first
-  // waypoint is a candidate.
-  HeadingLegBound(const ReplanningProblem& problem, const LegCostBound& legs);
+  // waypoint is a candidate; on `pool` when given (borrowed while building; the samples do not depend on it).
+  HeadingLegBound(const ReplanningProblem& problem, const LegCostBound& legs, WorkerPool* pool = nullptr);
 
   // <= the energy (J) the pack delivers on the leg `from` -> `to` flown by an aircraft that reached `from`
   // with a heading in `arrival` (and its airspeed); +inf when the leg cannot be flown at all.

@@ -98,8 +98,9 @@ RouteBounds::RouteBounds(std::shared_ptr<const ReplanningProblem> problem, const
       candidate_position_[static_cast<std::size_t>(indexOf(problem_->candidates[i]))] = static_cast<int>(i);
       rewards.push_back(problem_->waypoint(problem_->candidates[i]).reward);
     }
-    heading_ = std::make_unique<HeadingLegBound>(*problem_, legs_);
-    table_ = std::make_unique<SectorCompletionTable>(*problem_, *heading_, options.table);
+    WorkerPool pool(options.threads);
+    heading_ = std::make_unique<HeadingLegBound>(*problem_, legs_, &pool);
+    table_ = std::make_unique<SectorCompletionTable>(*problem_, *heading_, options.table, &pool);
     subset_ = std::make_unique<SubsetCompletionBound>(*table_, battery_, problem_->model->battery(), rewards);
   }
 }

@@ -30,6 +30,7 @@ class RouteBounds {
     // geometry assumes the present drive) and the table within table.max_bytes.
     bool completion_table = false;
     SectorCompletionTable::Options table;
+    int threads = 1;  // to build the table with (the bounds do not depend on it)
   };
 
   explicit RouteBounds(std::shared_ptr<const ReplanningProblem> problem) : RouteBounds(std::move(problem), Options()) {}

@@ -2,6 +2,8 @@
 #include "planning/sector_completion_table.h"
 
 #include <algorithm>
+#include <bit>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -24,19 +26,24 @@ float floorFloat(double v) {
 }  // namespace
 
 std::optional<std::string> SectorCompletionTable::Options::problem() const {
-  if (sectors < 1 || sectors > HeadingLegBound::kGridSteps || HeadingLegBound::kGridSteps % sectors != 0)
-    return "sectors must divide " + std::to_string(HeadingLegBound::kGridSteps) + ", got " + std::to_string(sectors);
+  if (sectors < 1 || sectors > HeadingLegBound::kGridSteps)
+    return "sectors must be in [1, " + std::to_string(HeadingLegBound::kGridSteps) + "], got " + std::to_string(sectors);
   return std::nullopt;
 }
 
-std::size_t SectorCompletionTable::bytesFor(std::size_t candidates, const Options& options) {
+std::size_t SectorCompletionTable::bytesFor(std::size_t candidates, int sectors) {
   if (candidates > static_cast<std::size_t>(Options::kMaxCandidates)) return std::numeric_limits<std::size_t>::max();
-  return (std::size_t{1} << candidates) * candidates * static_cast<std::size_t>(std::max(1, options.sectors)) *
-         sizeof(float);
+  return (std::size_t{1} << candidates) * candidates * static_cast<std::size_t>(std::max(1, sectors)) * sizeof(float);
+}
+
+int SectorCompletionTable::sectorsFor(std::size_t candidates, const Options& options) {
+  for (int q = std::max(1, options.sectors); q >= 1; --q)
+    if (HeadingLegBound::kGridSteps % q == 0 && bytesFor(candidates, q) <= options.max_bytes) return q;
+  return 0;
 }
 
 bool SectorCompletionTable::fits(std::size_t candidates, const Options& options) {
-  return candidates >= 1 && bytesFor(candidates, options) <= options.max_bytes;
+  return candidates >= 1 && sectorsFor(candidates, options) > 0;
 }
 
 void SectorCompletionTable::sectors(const HeadingInterval& in, int& first, int& count) const {
@@ -53,8 +60,8 @@ void SectorCompletionTable::sectors(const HeadingInterval& in, int& first, int& 
 }
 
 SectorCompletionTable::SectorCompletionTable(const ReplanningProblem& problem, const HeadingLegBound& legs,
-                                             const Options& options)
-    : m_(problem.candidates.size()), q_(options.sectors) {
+                                             const Options& options, WorkerPool* pool)
+    : m_(problem.candidates.size()), q_(sectorsFor(problem.candidates.size(), options)) {
   if (const auto why = options.problem()) throw std::invalid_argument("SectorCompletionTable: " + *why);
   if (!fits(m_, options)) throw std::invalid_argument("SectorCompletionTable: the table does not fit the memory cap");
   const auto& wps = problem.scenario.waypoints;
@@ -67,28 +74,37 @@ SectorCompletionTable::SectorCompletionTable(const ReplanningProblem& problem, c
   for (std::size_t i = 0; i < m_; ++i) wp[i] = indexOf(problem.candidates[i]);
   wp[m_] = indexOf(problem.home_id);
 
-  // Legs out of (j, sector): their energy bound, and the sectors they reach the next candidate in.
+  // Legs out of (j, sector): their energy bound, and the sectors they reach the next candidate in. Each task
+  // writes only its own rows, so the table is the same on any number of threads.
   const std::size_t q = static_cast<std::size_t>(q_);
   const double width = kTwoPi / q_;
   std::vector<double> leg(m_ * q * (m_ + 1), std::numeric_limits<double>::infinity());
   std::vector<int> reach_first(m_ * q * m_, 0), reach_count(m_ * q * m_, q_);
-  for (std::size_t j = 0; j < m_; ++j) {
-    for (std::size_t s = 0; s < q; ++s) {
-      const HeadingInterval in{width * static_cast<double>(s), width * static_cast<double>(s + 1)};
-      for (std::size_t k = 0; k <= m_; ++k) {
-        if (k == j) continue;
-        leg[(j * q + s) * (m_ + 1) + k] = legs.energy(wp[j], in, wp[k]);
-        if (k < m_) sectors(legs.arrival(wp[j], in, wp[k]), reach_first[(j * q + s) * m_ + k],
-                            reach_count[(j * q + s) * m_ + k]);
-      }
+  auto parallel = [&](std::size_t n, const std::function<void(std::size_t)>& task) {
+    if (pool) {
+      pool->parallelFor(n, task);
+    } else {
+      for (std::size_t i = 0; i < n; ++i) task(i);
     }
-  }
+  };
+  parallel(m_ * q, [&](std::size_t row) {
+    const std::size_t j = row / q, s = row % q;
+    const HeadingInterval in{width * static_cast<double>(s), width * static_cast<double>(s + 1)};
+    for (std::size_t k = 0; k <= m_; ++k) {
+      if (k == j) continue;
+      leg[row * (m_ + 1) + k] = legs.energy(wp[j], in, wp[k]);
+      if (k < m_) sectors(legs.arrival(wp[j], in, wp[k]), reach_first[row * m_ + k], reach_count[row * m_ + k]);
+    }
+  });
 
-  // Held-Karp in increasing set order (removing a member makes the number smaller). any_[set, j] keeps the
+  // Held-Karp by set size: a set's entries need only those of the sets one smaller. any[set, j] keeps the
   // minimum over j's sectors, for the legs that may arrive with any heading.
   cost_.assign((std::size_t{1} << m_) * m_ * q, kInfF);
   std::vector<float> any((std::size_t{1} << m_) * m_, kInfF);
-  for (std::uint32_t set = 0; set < (std::uint32_t{1} << m_); ++set) {
+  std::vector<std::vector<std::uint32_t>> by_size(m_ + 1);
+  for (std::uint32_t set = 0; set < (std::uint32_t{1} << m_); ++set)
+    by_size[static_cast<std::size_t>(std::popcount(set))].push_back(set);
+  auto fill = [&](std::uint32_t set) {
     for (std::size_t j = 0; j < m_; ++j) {
       if (set >> j & 1u) continue;
       float least = kInfF;
@@ -120,6 +136,12 @@ SectorCompletionTable::SectorCompletionTable(const ReplanningProblem& problem, c
       }
       any[static_cast<std::size_t>(set) * m_ + j] = least;
     }
+  };
+  constexpr std::size_t kChunk = 256;
+  for (const std::vector<std::uint32_t>& level : by_size) {
+    parallel((level.size() + kChunk - 1) / kChunk, [&](std::size_t c) {
+      for (std::size_t i = c * kChunk; i < std::min(level.size(), (c + 1) * kChunk); ++i) fill(level[i]);
+    });
   }
 }
 

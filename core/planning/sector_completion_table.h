@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "mission/replanning_problem.h"
+#include "parallel/worker_pool.h"
 #include "planning/heading_leg_bound.h"
 
 namespace pdm {
@@ -21,24 +22,30 @@ namespace pdm {
 class SectorCompletionTable {
  public:
   struct Options {
-    int sectors = 24;                        // Q: heading sectors of 360 / Q degrees
+    // Q: heading sectors of 360 / Q degrees, at most: the largest divisor of 360 up to it that fits.
+    int sectors = 24;
     std::size_t max_bytes = 64u << 20;       // the table is not built beyond this
     static constexpr int kMaxCandidates = 24;
     [[nodiscard]] std::optional<std::string> problem() const;  // why the options cannot be used
   };
 
-  // Whether the table of a problem with `candidates` candidates fits the options' memory cap.
+  // Whether the table of a problem with `candidates` candidates fits the options' memory cap (with one
+  // sector at least), and with how many sectors it is then built.
   [[nodiscard]] static bool fits(std::size_t candidates, const Options& options);
-  [[nodiscard]] static std::size_t bytesFor(std::size_t candidates, const Options& options);
+  [[nodiscard]] static int sectorsFor(std::size_t candidates, const Options& options);
+  [[nodiscard]] static std::size_t bytesFor(std::size_t candidates, int sectors);
 
-  // Borrows `legs` only while building. Throws std::invalid_argument when the table does not fit.
-  SectorCompletionTable(const ReplanningProblem& problem, const HeadingLegBound& legs, const Options& options);
+  // Borrows `legs` (and `pool`, which may be null) only while building; the table does not depend on the
+  // pool's thread count. Throws std::invalid_argument when the table does not fit.
+  SectorCompletionTable(const ReplanningProblem& problem, const HeadingLegBound& legs, const Options& options,
+                        WorkerPool* pool = nullptr);
 
   // <= the energy (J) of every flight from candidate position `j` (index into problem.candidates), reached
   // with a heading in `arrival`, through exactly the candidates of `set` (bit i: problem.candidates[i]; j not
   // in it) in any order and then home; +inf when no such flight exists.
   [[nodiscard]] double completion(std::uint32_t set, std::size_t j, const HeadingInterval& arrival) const;
   [[nodiscard]] std::size_t candidates() const { return m_; }
+  [[nodiscard]] int sectors() const { return q_; }
 
  private:
   [[nodiscard]] std::size_t at(std::uint32_t set, std::size_t j, int sector) const {

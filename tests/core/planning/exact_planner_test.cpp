@@ -67,14 +67,19 @@ TEST(ExactPlanner, MatchesBruteForceAndBacktrackingOnRandomSmallScenarios) {
 TEST(ExactPlanner, WithTheCompletionTableMatchesBruteForceBeforeTakeOffAndAfterAFault) {
   std::vector<test::NamedProblem> problems = test::healthyProblems();
   for (auto& p : test::smallProblems()) problems.push_back(p);
-  ExactPlanner::Options on;
+  ExactPlanner::Options on, off, warm;
   on.table = ExactPlanner::Table::On;
+  on.warm_start = off.warm_start = off.table = ExactPlanner::Table::Off;
+  warm.table = warm.warm_start = ExactPlanner::Table::On;
   int solved = 0;
   for (const auto& [label, problem] : problems) {
     SCOPED_TRACE(label);
     const test::BruteForceResult brute = test::bruteForce(problem);
     const PlanResult tabled = solveWith(ExactPlanner(on), problem);
-    const PlanResult plain = solveWith(ExactPlanner(), problem);
+    const PlanResult plain = solveWith(ExactPlanner(off), problem);
+    const PlanResult warmed = solveWith(ExactPlanner(warm), problem);
+    EXPECT_EQ(warmed.best_route, brute.widest_route);  // starting from the heuristic's route changes nothing proven
+    EXPECT_EQ(warmed.status, PlanStatus::Optimal);
     ASSERT_EQ(tabled.has_solution, std::isfinite(brute.best_reward));
     if (!tabled.has_solution) continue;
     ++solved;
