@@ -8,6 +8,7 @@
 
 #include "bench_figures.h"
 #include "bench_large_command.h"
+#include "bench_preflight_command.h"
 #include "bench_runner.h"
 #include "io/scenario_io.h"
 #include "planning/paper_benchmark.h"
@@ -107,6 +108,7 @@ void addBenchCommand(CLI::App& app, CommandContext& ctx) {
       ->capture_default_str();
   paper->callback([&ctx, args] { runGuarded(ctx, "bench", [&] { return run(*args); }); });
   addBenchLargeCommand(*bench, ctx);
+  addBenchPreflightCommand(*bench, ctx);
 }
 
 }  // namespace pdm::cli

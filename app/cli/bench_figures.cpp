@@ -89,11 +89,11 @@ bool drawPaperFigures(const PaperBenchmark& bench, const std::string& dir, std::
 }
 
 bool drawAnytimeFigure(const std::vector<AnytimeCurve>& curves, const std::string& title, const std::string& path,
-                       std::string* error) {
+                       std::string* error, const std::string& x_label) {
   const OffscreenApplication app;
   gui::TimeSeriesPlot plot;
   plot.setTitle(QString::fromStdString(title));
-  plot.setAxisLabels("legs integrated", "best reward found");
+  plot.setAxisLabels(QString::fromStdString(x_label), "best reward found");
   const QColor colors[] = {QColor(31, 119, 180), QColor(44, 160, 44), QColor(255, 127, 14), QColor(214, 39, 40),
                            QColor(148, 103, 189), QColor(140, 86, 75)};
   int i = 0;
@@ -118,7 +118,8 @@ bool drawPaperFigures(const PaperBenchmark&, const std::string&, std::string* er
   if (error) *error = "figures need the GUI libraries (configure with PDM_BUILD_GUI=ON)";
   return false;
 }
-bool drawAnytimeFigure(const std::vector<AnytimeCurve>&, const std::string&, const std::string&, std::string* error) {
+bool drawAnytimeFigure(const std::vector<AnytimeCurve>&, const std::string&, const std::string&, std::string* error,
+                       const std::string&) {
   if (error) *error = "figures need the GUI libraries (configure with PDM_BUILD_GUI=ON)";
   return false;
 }

@@ -20,7 +20,8 @@ struct AnytimeCurve {
 bool figuresAvailable();
 // Writes figure4_reward.png and figure5_calls.png into `dir`.
 bool drawPaperFigures(const PaperBenchmark& bench, const std::string& dir, std::string* error);
+// `x_label`: what the curves' x values are (AnytimeCurve::legs holds them).
 bool drawAnytimeFigure(const std::vector<AnytimeCurve>& curves, const std::string& title, const std::string& path,
-                       std::string* error);
+                       std::string* error, const std::string& x_label = "legs integrated");
 
 }  // namespace pdm::cli

@@ -8,6 +8,7 @@
 #include <map>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mission/replanning_problem.h"
@@ -25,6 +26,7 @@ struct BenchmarkJob {
   int particles = 0;          // PF only
   long seed = 0;              // PF only
   double time_limit_s = 0.0;  // wall-time budget from the start of the run; 0: none
+  std::vector<std::pair<std::string, std::string>> params;  // more planner parameters, NAME=VALUE
 };
 
 struct BenchmarkRun {

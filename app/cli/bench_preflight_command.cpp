@@ -1,0 +1,260 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "bench_preflight_command.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "bench_figures.h"
+#include "bench_runner.h"
+#include "planning/paper_benchmark.h"
+#include "scenario_argument.h"
+
+namespace pdm::cli {
+namespace {
+
+struct PreflightArgs {
+  std::string out = "bench-out";
+  double long_s = 600.0;  // the best known's runs
+  std::string budgets = "1,5,30";
+  int threads = 0;
+  std::vector<std::string> only;
+  std::string scenarios = PDM_SOURCE_DIR "/scenarios";
+};
+
+constexpr const char* kPreflight[] = {"preflight-15wp-s1", "preflight-15wp-s2", "preflight-15wp-s3",
+                                      "preflight-20wp-s1", "preflight-25wp-s1", "preflight-50wp-s1"};
+
+struct Scenario {
+  std::string name;
+  int waypoints = 0;
+  const BenchmarkRun* exact = nullptr;   // --long
+  const BenchmarkRun* alns = nullptr;    // --long
+  std::vector<const BenchmarkRun*> timed;  // per heuristic, the longest budget
+  double best = 0.0;
+  std::string best_by;
+};
+
+std::string num(double v, const char* f = "%.3g") {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// The best reward a run had found after `seconds` (the planners are anytime: a budget of that many seconds
+// would have stopped it there).
+double bestAfter(const BenchmarkRun& r, double seconds) {
+  double best = 0.0;
+  for (const AnytimePoint& p : r.history)
+    if (p.elapsed_s <= seconds) best = std::max(best, p.best_reward);
+  return best;
+}
+
+AnytimeCurve timeCurve(const std::string& label, const BenchmarkRun& r, double until_s) {
+  AnytimeCurve c;
+  c.label = label;
+  for (const AnytimePoint& p : r.history) {
+    if (p.elapsed_s > until_s) break;
+    c.legs.push_back(p.elapsed_s);  // x: seconds
+    c.best_reward.push_back(p.best_reward);
+  }
+  c.legs.push_back(std::min(until_s, r.wall_s));
+  c.best_reward.push_back(bestAfter(r, until_s));
+  return c;
+}
+
+void writeTables(const std::vector<Scenario>& rows, const std::vector<std::string>& heuristics,
+                 const std::vector<double>& budgets, const PreflightArgs& a, std::ostream& md, std::ostream& csv) {
+  md << "| scenario | N | best known | found by | exact (" << num(a.long_s) << " s) | exact s | exact legs |";
+  std::string rule = "|---|---|---|---|---|---|---|";
+  for (const std::string& h : heuristics)
+    for (double b : budgets) {
+      md << " " << h << " " << num(b) << " s |";
+      rule += "---|";
+    }
+  md << "\n" << rule << "\n";
+  csv << "scenario,waypoints,best_known,planner,budget_s,reward,fraction,status,wall_s,calls,legs\n";
+  for (const Scenario& r : rows) {
+    md << "| " << r.name << " | " << r.waypoints << " | " << r.best << " | " << r.best_by << " | " << r.exact->reward
+       << " " << planStatusName(r.exact->status) << " | " << num(r.exact->wall_s) << " | " << r.exact->counters.legs
+       << " |";
+    auto row = [&](const BenchmarkRun& run, const std::string& planner, double budget, double reward) {
+      csv << r.name << "," << r.waypoints << "," << r.best << "," << planner << "," << budget << "," << reward << ","
+          << (r.best > 0 ? reward / r.best : 0.0) << "," << planStatusName(run.status) << "," << run.wall_s << ","
+          << run.counters.calls << "," << run.counters.legs << "\n";
+    };
+    row(*r.exact, "exact", a.long_s, r.exact->reward);
+    row(*r.alns, "alns", a.long_s, r.alns->reward);
+    for (std::size_t h = 0; h < heuristics.size(); ++h)
+      for (double b : budgets) {
+        const double reward = bestAfter(*r.timed[h], b);
+        md << " " << num(r.best > 0 ? 100.0 * reward / r.best : 0.0, "%.1f") << " % |";
+        row(*r.timed[h], heuristics[h], b, reward);
+      }
+    md << "\n";
+  }
+}
+
+// The figures the targets are judged by, under the table.
+void writeSummary(const std::vector<Scenario>& rows, const std::vector<double>& budgets, std::ostream& md,
+                  const std::vector<std::string>& heuristics) {
+  std::vector<double> proof15;
+  int proven = 0;
+  for (const Scenario& r : rows) {
+    if (r.exact->status != PlanStatus::Optimal) continue;
+    ++proven;
+    if (r.waypoints == 15) proof15.push_back(r.exact->wall_s);
+  }
+  md << "\n- exact proved the optimum on " << proven << " of " << rows.size() << " scenarios";
+  if (!proof15.empty())
+    md << "; the 15-waypoint ones in at most " << num(*std::max_element(proof15.begin(), proof15.end()))
+       << " s (median " << num(median(proof15)) << " s)";
+  for (const Scenario& r : rows)
+    if (r.waypoints == 20 && r.exact->status == PlanStatus::Optimal)
+      md << "; " << r.name << " in " << num(r.exact->wall_s) << " s";
+  md << ".\n";
+  const auto alns = std::find(heuristics.begin(), heuristics.end(), "alns");
+  if (alns == heuristics.end()) return;
+  const std::size_t h = static_cast<std::size_t>(alns - heuristics.begin());
+  for (double b : budgets) {
+    md << "- alns with " << num(b) << " s:";
+    for (const Scenario& r : rows)
+      md << " " << r.name << " " << num(r.best > 0 ? 100.0 * bestAfter(*r.timed[h], b) / r.best : 0.0, "%.1f") << " %"
+         << (&r == &rows.back() ? "" : ",");
+    md << " of the best known.\n";
+  }
+}
+
+int run(const PreflightArgs& a) {
+  std::vector<double> budgets;
+  {
+    std::stringstream ss(a.budgets);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      try {
+        budgets.push_back(std::stod(item));
+      } catch (const std::exception&) {
+        budgets.push_back(-1.0);
+      }
+    }
+  }
+  std::sort(budgets.begin(), budgets.end());
+  if (budgets.empty() || budgets.front() <= 0.0 || !(a.long_s > 0.0)) {
+    std::cerr << "pdm bench preflight: --budgets must be positive seconds (e.g. 1,5,30) and --long > 0\n";
+    return kExitBadInput;
+  }
+  const PlannerRegistry registry = makePlannerRegistry();
+  std::vector<std::string> heuristics;
+  for (const PlannerInfo& p : registry.planners())
+    if (!p.exact) heuristics.push_back(p.name);
+
+  std::vector<std::string> names;
+  std::vector<std::shared_ptr<const ReplanningProblem>> problems;
+  std::vector<int> sizes;
+  for (const char* name : kPreflight) {
+    if (!a.only.empty() && std::find(a.only.begin(), a.only.end(), name) == a.only.end()) continue;
+    const auto scenario = loadScenarioOrReport(a.scenarios + "/" + name + ".json", "bench");
+    if (!scenario) return kExitBadInput;
+    names.emplace_back(name);
+    sizes.push_back(static_cast<int>(scenario->waypoints.size()));
+    problems.push_back(buildReplanningProblem(*scenario));
+  }
+  if (problems.empty()) {
+    std::cerr << "pdm bench preflight: --scenario names none of the preflight scenarios\n";
+    return kExitBadInput;
+  }
+  auto tables = openBenchTables(a.out, "preflight_tables");
+  if (!tables) return kExitBadInput;
+
+  // The long runs, side by side on the threads (each single-threaded), then the timed heuristics one at a
+  // time with the whole machine.
+  std::vector<BenchmarkJob> long_jobs;
+  for (int i = 0; i < static_cast<int>(problems.size()); ++i) {
+    long_jobs.push_back({i, "exact", 0, 0, a.long_s, {{"threads", "1"}}});
+    long_jobs.push_back({i, "alns", 0, 0, a.long_s, {{"threads", "1"}}});
+  }
+  const int threads = benchThreads(a.threads);
+  std::fprintf(stderr, "pdm bench preflight: %zu long runs of %g s on %d threads\n", long_jobs.size(), a.long_s, threads);
+  const std::vector<BenchmarkRun> long_runs = runAll(long_jobs, problems, registry, threads);
+  std::vector<BenchmarkJob> timed_jobs;
+  for (int i = 0; i < static_cast<int>(problems.size()); ++i)
+    for (const std::string& h : heuristics) timed_jobs.push_back({i, h, 10, 1, budgets.back(), {}});
+  std::fprintf(stderr, "pdm bench preflight: %zu timed runs of %g s, one at a time\n", timed_jobs.size(), budgets.back());
+  const std::vector<BenchmarkRun> timed_runs = runAll(timed_jobs, problems, registry, 1);
+
+  std::vector<Scenario> rows(problems.size());
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    Scenario& r = rows[i];
+    r.name = names[i];
+    r.waypoints = sizes[i];
+    r.exact = &long_runs[2 * i];
+    r.alns = &long_runs[2 * i + 1];
+    for (std::size_t h = 0; h < heuristics.size(); ++h) r.timed.push_back(&timed_runs[i * heuristics.size() + h]);
+    auto consider = [&](const BenchmarkRun& run, const std::string& by) {
+      if (run.reward > r.best) {
+        r.best = run.reward;
+        r.best_by = by;
+      }
+    };
+    consider(*r.exact, std::string("exact (") + std::string(planStatusName(r.exact->status)) + ")");
+    consider(*r.alns, "alns " + num(a.long_s) + " s");
+    for (std::size_t h = 0; h < heuristics.size(); ++h) consider(*r.timed[h], heuristics[h] + " " + num(budgets.back()) + " s");
+  }
+  auto& [md, csv] = *tables;
+  std::ostringstream table;
+  writeTables(rows, heuristics, budgets, a, table, csv);
+  writeSummary(rows, budgets, table, heuristics);
+  md << table.str();
+  std::cout << table.str();
+
+  std::string error;
+  for (const Scenario& r : rows) {
+    std::vector<AnytimeCurve> curves;
+    for (std::size_t h = 0; h < heuristics.size(); ++h) curves.push_back(timeCurve(heuristics[h], *r.timed[h], budgets.back()));
+    curves.push_back(timeCurve("exact", *r.exact, budgets.back()));
+    const std::string stem = a.out + "/anytime_" + r.name;
+    std::ofstream any(stem + ".csv");
+    any << "planner,seconds,best_reward\n";
+    for (const AnytimeCurve& c : curves)
+      for (std::size_t k = 0; k < c.legs.size(); ++k) any << c.label << "," << c.legs[k] << "," << c.best_reward[k] << "\n";
+    if (figuresAvailable() &&
+        !drawAnytimeFigure(curves, "Before take-off: " + r.name, stem + ".png", &error, "seconds")) {
+      std::cerr << "pdm bench: " << error << "\n";
+      return kExitFailed;
+    }
+  }
+  std::cerr << "pdm bench: wrote " << a.out << "/preflight_tables.{md,csv} and anytime_preflight-*.csv"
+            << (figuresAvailable() ? ", .png" : " (no figures: built without the GUI libraries)") << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void addBenchPreflightCommand(CLI::App& bench, CommandContext& ctx) {
+  auto args = std::make_shared<PreflightArgs>();
+  auto* sub = bench.add_subcommand(
+      "preflight",
+      "Planning before take-off on the bundled preflight scenarios: the best known (exact and alns for --long "
+      "seconds, every heuristic's longest budget), exact's status, time and legs, each heuristic at --budgets "
+      "seconds as a fraction of it; tables and anytime curves");
+  sub->add_option("--out", args->out, "directory for the tables and figures")->capture_default_str();
+  sub->add_option("--long", args->long_s, "seconds of the best known's runs (exact, alns)")->capture_default_str();
+  sub->add_option("--budgets", args->budgets, "the heuristics' budgets in seconds, comma-separated")
+      ->capture_default_str();
+  sub->add_option("--threads", args->threads, "threads for the long runs (default: all cores)");
+  sub->add_option("--scenario", args->only, "only this preflight scenario (repeatable), e.g. preflight-15wp-s2");
+  sub->add_option("--scenarios", args->scenarios, "directory holding the bundled preflight-*.json")
+      ->capture_default_str();
+  sub->callback([&ctx, args] { runGuarded(ctx, "bench", [&] { return run(*args); }); });
+}
+
+}  // namespace pdm::cli
