@@ -41,8 +41,7 @@ CandidateList::CandidateList(QWidget* parent) : QWidget(parent), table_(new QTab
   table_->setHorizontalHeaderLabels({tr("Route after the fault"), tr("Reward"), tr("Outcome"),
                                      tr("Energy end"), tr("Health end"), tr("Max motor °C"),
                                      tr("Duration (s)")});
-  table_->horizontalHeaderItem(kReward)->setToolTip(
-      tr("Reward of the whole mission, including waypoints reached before the fault"));
+  setBeforeTakeOff(false);
   table_->horizontalHeaderItem(kEnergy)->setToolTip(tr("Energy index h_e at landing (or failure)"));
   table_->horizontalHeaderItem(kHealth)->setToolTip(tr("Health index h_h at landing (or failure)"));
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -80,7 +79,8 @@ void CandidateList::setCandidates(const std::optional<Candidate>& initial,
     }
     auto* route = new QTableWidgetItem(swatch(routeColor(row)), routeText(c->route));
     if (row == kInitialRouteRow)
-      route->setToolTip(tr("The initial route flown on with the fault, for comparison"));
+      route->setToolTip(before_take_off_ ? tr("The initial route as planned, for comparison")
+                                         : tr("The initial route flown on with the fault, for comparison"));
     table_->setItem(row, kRoute, route);
     table_->setItem(row, kReward, number(c->reward, 0));
     const QString outcome = c->feasible ? tr("home")
@@ -96,6 +96,15 @@ void CandidateList::setCandidates(const std::optional<Candidate>& initial,
     table_->setItem(row, kDuration, number(c->duration_s, 0));
   }
   table_->setVerticalHeaderLabels(labels);
+}
+
+void CandidateList::setBeforeTakeOff(bool before_take_off) {
+  before_take_off_ = before_take_off;
+  table_->horizontalHeaderItem(kRoute)->setText(before_take_off ? tr("Route from take-off")
+                                                                : tr("Route after the fault"));
+  table_->horizontalHeaderItem(kReward)->setToolTip(
+      before_take_off ? tr("Reward of the whole mission")
+                      : tr("Reward of the whole mission, including waypoints reached before the fault"));
 }
 
 void CandidateList::clear() {

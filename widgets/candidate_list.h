@@ -24,6 +24,8 @@ class CandidateList : public QWidget {
   // Row 0: the initial route (when given); rows 1..n: `ranked` in order (best first).
   void setCandidates(const std::optional<Candidate>& initial, const std::vector<Candidate>& ranked);
   void clear();
+  // Before take-off (no fault) the routes are the whole mission from home: the headers say so.
+  void setBeforeTakeOff(bool before_take_off);
   [[nodiscard]] int rowCount() const;
   // The candidate of a row (row 0 is the initial route), nullptr when absent.
   [[nodiscard]] const Candidate* candidateAt(int row) const;
@@ -37,6 +39,7 @@ class CandidateList : public QWidget {
  private:
   std::optional<Candidate> initial_;
   std::vector<Candidate> ranked_;
+  bool before_take_off_ = false;
   QTableWidget* table_;
 };
 

@@ -233,8 +233,8 @@ void MapPainter::drawLegend(QPainter& p, const MapScene& scene, const MapTransfo
     QString text;
     QPen pen;
   };
-  QVector<Entry> entries{{tr("initial route"), QPen(kInitialRoute, 1.6, Qt::DashLine)},
-                         {tr("flown before the fault"), QPen(kFlownTrack, 2.6)}};
+  QVector<Entry> entries{{tr("initial route"), QPen(kInitialRoute, 1.6, Qt::DashLine)}};
+  if (scene.fault_point) entries.push_back({tr("flown before the fault"), QPen(kFlownTrack, 2.6)});
   if (!scene.candidate_routes.empty())
     entries.push_back({tr("other candidates"), QPen(kCandidateRoute, 1.3, Qt::DashDotLine)});
   if (!scene.chosen_route.empty()) entries.push_back({tr("chosen route"), QPen(scene.chosen_color, 4.0)});

@@ -28,6 +28,10 @@ QString routeText(const std::vector<int>& route) {
 }  // namespace
 
 PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
+  context_ = new QLabel(this);
+  context_->setObjectName("contextLabel");
+  context_->setWordWrap(true);
+  context_->setStyleSheet("font-weight: bold;");
   planner_ = new QComboBox(this);
   planner_->setObjectName("plannerCombo");
   planner_->setToolTip(tr("The planning algorithm"));
@@ -99,6 +103,7 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
   stats->setColumnStretch(1, 1);
 
   auto* layout = new QVBoxLayout(this);
+  layout->addWidget(context_);
   layout->addWidget(planner_);
   layout->addWidget(description_);
   layout->addWidget(params_box);
@@ -177,6 +182,13 @@ void PlannerPanel::setRunning(bool running) {
     progress_->setRange(0, 1000);
     progress_->setValue(0);
   }
+}
+
+void PlannerPanel::setBeforeTakeOff(bool before_take_off) {
+  context_->setText(before_take_off ? tr("Planning before take-off: no fault, the whole mission from home")
+                                    : tr("Replanning after the fault: the rest of the mission"));
+  run_->setToolTip(before_take_off ? tr("Plan the whole mission before take-off with the chosen planner (Ctrl+R)")
+                                   : tr("Replan from the fault with the chosen planner (Ctrl+R)"));
 }
 
 void PlannerPanel::clearResult() {

@@ -45,6 +45,9 @@ class PlannerPanel : public QWidget {
   void showMessage(const QString& text);
   // Forgets the last run's figures (the mission they were for has changed).
   void clearResult();
+  // What the planner will plan: the whole mission before take-off (no fault), or the rest of it after the
+  // fault; shown above the planner choice.
+  void setBeforeTakeOff(bool before_take_off);
   void requestRun();
 
  signals:
@@ -62,6 +65,7 @@ class PlannerPanel : public QWidget {
   std::vector<Entry> planners_;
   bool running_ = false;
 
+  QLabel* context_;
   QComboBox* planner_;
   QLabel* description_;
   PlannerParamForm* form_;

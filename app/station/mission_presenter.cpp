@@ -238,6 +238,10 @@ void MissionPresenter::updateMap() {
     scene.chosen_color = gui::routeColor(1);
   }
   views_.map->setScene(scene);
+  // With no fault the plan is of the whole mission from take-off (paper Section 5: an empty fault set).
+  const bool before_take_off = problem && !problem->fault_occurred;
+  if (views_.planner) views_.planner->setBeforeTakeOff(before_take_off);
+  if (views_.candidates) views_.candidates->setBeforeTakeOff(before_take_off);
   emit chosenRouteChanged();
 }
 

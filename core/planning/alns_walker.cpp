@@ -25,6 +25,10 @@ constexpr double kHotTemperature = 0.3, kColdTemperature = 0.005;
 // Adaptive weights: scores for a new best, a better route, an accepted one; the reaction rate; the period.
 constexpr double kScoreBest = 3.0, kScoreBetter = 2.0, kScoreAccepted = 1.0, kReaction = 0.2;
 constexpr int kWeightPeriod = 50;
+// Iterations without a better route of its own after which a walker is kicked, how much of the best route
+// the kick removes, and its insertion noise.
+constexpr long kStagnation = 250;
+constexpr double kKickShare = 0.5, kKickNoise = 0.6;
 
 }  // namespace
 
@@ -277,6 +281,21 @@ void AlnsWalker::construct(double noise_scale) {
   }
 }
 
+// Long without a better route: a large random perturbation of the best, accepted whatever it earns, and a
+// fresh annealing cycle.
+void AlnsWalker::kick() {
+  since_best_ = 0;
+  iteration_ = 0;
+  PlannedRoute plan = current_.plan;
+  plan.set(std::vector<int>(best_.route.begin(), best_.route.end() - 1));
+  plan.set(destroy(kRandom, plan, kKickShare));
+  std::vector<int> inserted = insertGreedily(plan, kKickNoise);
+  const Evaluation* e = settle(plan, inserted);
+  if (!e || !e->feasible) return;
+  current_.plan = plan;
+  current_.eval = *e;
+}
+
 void AlnsWalker::adopt(const Found& found) {
   current_.plan.set(std::vector<int>(found.route.begin(), found.route.end() - 1));
   current_.eval = found.evaluation;
@@ -290,6 +309,10 @@ void AlnsWalker::adopt(const Found& found) {
 void AlnsWalker::iterate() {
   if (stopped_ || !has_current_) return;
   ++iteration_;
+  if (++since_best_ > kStagnation) {
+    kick();
+    return;
+  }
   double total = 0.0;
   for (double w : weights_) total += w;
   double pick = rng_.uniform01() * total;
@@ -325,6 +348,7 @@ void AlnsWalker::iterate() {
   scores_[op] += best ? kScoreBest : f > f_now ? kScoreBetter : kScoreAccepted;
   current_.plan = plan;
   current_.eval = *e;
+  if (best) since_best_ = 0;
   if (best) {
     std::vector<int> route = plan.body();
     route.push_back(problem_.home_id);

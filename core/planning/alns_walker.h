@@ -72,6 +72,7 @@ class AlnsWalker {
   // Simulates the plan's route, dropping the last insertions until it gets home (or the tries run out).
   const Evaluation* settle(PlannedRoute& plan, std::vector<int>& inserted);
   std::vector<int> destroy(int op, const PlannedRoute& plan, double share);
+  void kick();
   [[nodiscard]] double staticEnergy(const std::vector<int>& body) const;
   [[nodiscard]] std::vector<int> unvisited(const std::vector<int>& body) const;
   [[nodiscard]] double reward(int id) const;
@@ -99,7 +100,8 @@ class AlnsWalker {
   Found best_;
   bool has_best_ = false;
   bool stopped_ = false;
-  long iteration_ = 0;
+  long iteration_ = 0;     // of the annealing cycle
+  long since_best_ = 0;    // iterations since the best route improved
   double weights_[kDestroyOps] = {1.0, 1.0, 1.0, 1.0};
   double scores_[kDestroyOps] = {0.0, 0.0, 0.0, 0.0};
   int uses_[kDestroyOps] = {0, 0, 0, 0};

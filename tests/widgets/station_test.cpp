@@ -9,6 +9,7 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -85,6 +86,38 @@ class StationTest : public QObject {
     const QPoint right = temps->mapTo(&w, temps->toPixel(700, 70).toPoint());
     const double coverage = pdm::test::rowCoverage(image, left.y(), left.x(), right.x(), QColor(214, 39, 40));
     QVERIFY2(coverage > 0.3, qPrintable(QString("70 C line covers %1 of its row").arg(coverage)));
+  }
+
+  // With no fault the station plans the whole mission before take-off: the panel and the candidate list say
+  // so, the candidates and their curves start at take-off, and no flight before a fault is drawn.
+  void withoutAFaultItPlansBeforeTakeOff() {
+    MainWindow w(MainWindow::Options{.interactive = false});
+    QVERIFY(w.files()->openFile(pdm::test::scenarioPath("preflight-15wp-s2.json")));
+    w.presenter()->refreshBaselineNow();
+    w.plannerPanel()->setCurrentPlanner("alns");
+    pdm::gui::PlanRequest request = w.plannerPanel()->request();
+    request.time_limit_s = 0;
+    const auto outcome = w.presenter()->planNow(request);
+    QVERIFY(outcome->ok() && outcome->result.has_solution);
+    const auto* context = w.plannerPanel()->findChild<QLabel*>("contextLabel");
+    QVERIFY(context);
+    QVERIFY2(context->text().contains("before take-off"), qPrintable(context->text()));
+    QCOMPARE(w.candidateList()->table()->horizontalHeaderItem(0)->text(), QString("Route from take-off"));
+    QVERIFY(!w.mapView()->scene().fault_point.has_value());
+    QVERIFY(w.mapView()->scene().flown_track.isEmpty());
+    // The chosen route's predicted curves run from take-off, at home, to landing.
+    const pdm::Candidate* best = w.candidateList()->candidateAt(1);
+    QVERIFY(best && best->feasible);
+    QCOMPARE(best->reward, outcome->result.best_reward);
+    QVERIFY(best->route.size() > 10);  // a survey: most of the 14 waypoints
+    w.resize(1400, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    pdm::test::keepScreenshot(w.grab().toImage(), "station_before_take_off");
+    // A mission with a fault is replanned after it, and says so.
+    pdm::test::openAndPlan(w);
+    QVERIFY2(context->text().contains("after the fault"), qPrintable(context->text()));
+    QCOMPARE(w.candidateList()->table()->horizontalHeaderItem(0)->text(), QString("Route after the fault"));
   }
 
   void badFileIsRefusedAndTheDocumentStays() {
