@@ -29,6 +29,8 @@
 //    degrees, and beats the other direction by more than the lengths can move (see arrival()).
 //  - Helix circles: the planner adds ceil((needed - H) / (2 pi r)) circles, needed = |dz| / tan(slope
 //    limit), H = turn + straight; with H <= H_max that is at least ceil((needed_min - H_max) / (2 pi r_max)).
+//    Where the count changes between grid headings the flight-path angle, so the radius, jumps: the sampled
+//    lengths and headings are then not used (the analytic bound and 'any heading' stand in).
 
 namespace pdm {
 namespace {
@@ -117,6 +119,9 @@ HeadingLegBound::Sample HeadingLegBound::sampleFrom(const VehicleState& s, const
   for (const FlightSegment& seg : plan.segments) {
     const double h = seg.duration_s * seg.start_speed_mps * std::cos(seg.gamma_rad);
     if (seg.kind == SegmentKind::Straight || seg.kind == SegmentKind::Turn) horizontal += h;
+    if (seg.kind == SegmentKind::Helix)
+      out.circles = static_cast<int>(std::lround(
+          h / (2.0 * kPi * std::max(1e-9, Aerodynamics::turnRadius(seg.start_speed_mps, seg.bank_rad, seg.gamma_rad)))));
     if (seg.kind == SegmentKind::Turn) {
       turn = h / std::max(1e-9, Aerodynamics::turnRadius(seg.start_speed_mps, seg.bank_rad, seg.gamma_rad));
       sign = seg.turn_sign;
@@ -186,6 +191,8 @@ HeadingLegBound::Range HeadingLegBound::range(std::size_t from, const HeadingInt
     r.dev_max = std::max(r.dev_max, dev);
     r.turn_max = std::max(r.turn_max, static_cast<double>(s.turn_rad));
     if (!s.towards) r.all_towards = false;
+    if (i > i0 && s.circles != g[static_cast<std::size_t>((((i - 1) % kGridSteps) + kGridSteps) % kGridSteps)].circles)
+      r.one_branch = false;
   }
   return r;
 }
@@ -211,7 +218,7 @@ double HeadingLegBound::energy(std::size_t from, const HeadingInterval& arrival,
   // Sampled lengths with their Lipschitz margin, where no extra straight can precede the turn.
   if (d - kSlack_m > accel + 2.0 * r_hi + 1.0) {
     const Range g = range(from, arrival, to);
-    if (g.flyable) {
+    if (g.flyable && g.one_branch) {
       const double lipschitz = accel + 2.0 * r_hi;
       h_lo = std::max(h_lo, g.h_min * (1.0 - kRelative) - 0.5 * lipschitz * kStep - kSlack_m);
       h_hi = g.h_max * (1.0 + kRelative) + 0.5 * lipschitz * kStep + kSlack_m;
@@ -248,7 +255,7 @@ HeadingInterval HeadingLegBound::arrival(std::size_t from, const HeadingInterval
   if (!(e > 1.01 * r + 1.0)) return HeadingInterval::all();
   const Range g = range(from, arrival, to);
   const double lipschitz_length = accel + 2.0 * r;
-  if (!g.flyable || !g.all_towards || g.turn_max > kMaxSafeTurn_rad) return HeadingInterval::all();
+  if (!g.flyable || !g.one_branch || !g.all_towards || g.turn_max > kMaxSafeTurn_rad) return HeadingInterval::all();
   // The other turn direction is longer by at least r (2 pi - 2 theta - 2 sin(theta / 2)); within a grid
   // step both lengths move by at most lipschitz_length * step, so the direction cannot flip.
   const double lead = 0.99 * r * std::cos(legs_->gammaCap()) *

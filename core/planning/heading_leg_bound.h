@@ -49,6 +49,7 @@ class HeadingLegBound {
     float horizontal_m = 0.0f;     // turn + straights after the speed change, helix circles excluded
     float final_heading_rad = 0.0f;
     float turn_rad = 0.0f;         // the turn's angle
+    int circles = 0;               // helix circles
     bool towards = true;           // the turn goes the way the target lies
     bool flyable = false;
   };
@@ -57,6 +58,7 @@ class HeadingLegBound {
     double dev_min = 0.0, dev_max = 0.0;  // final heading minus the bearing between the waypoints
     double turn_max = 0.0;
     bool all_towards = true;
+    bool one_branch = true;  // every sample flies the same number of helix circles
     bool flyable = true;
   };
   [[nodiscard]] Sample sampleFrom(const VehicleState& s, const Waypoint& to) const;
