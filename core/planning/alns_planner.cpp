@@ -27,7 +27,7 @@ std::optional<std::string> AlnsPlanner::Options::problem() const {
   if (walkers < 1 || walkers > 64) return std::string("walkers must be in [1, 64]");
   if (threads < 0) return std::string("threads must be >= 0");
   if (rounds < 0 || patience < 0) return std::string("rounds and patience must be >= 0");
-  if (sync_every < 1) return std::string("sync_every must be >= 1");
+  if (sync_every < 0) return std::string("sync_every must be >= 0");
   if (!(removal_share > 0.0 && removal_share <= 1.0)) return std::string("removal_share must be in (0, 1]");
   if (!(noise >= 0.0 && noise < 1.0)) return std::string("noise must be in [0, 1)");
   return std::nullopt;
@@ -51,7 +51,7 @@ long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditi
   }
   WorkerPool pool(o.threads > 0 ? o.threads : WorkerPool::hardwareThreads());
   const long calls_at_start = ctx.evaluator().counters().calls;
-  const long patience = o.patience > 0 ? o.patience : 50 + 5 * static_cast<long>(problem.candidates.size());
+  const long patience = o.patience > 0 ? o.patience : 1000 + 100 * static_cast<long>(problem.candidates.size());
 
   // Feeds what the walkers found to the context in walker order: the same order with any thread count.
   auto offer = [&] {
@@ -86,7 +86,7 @@ long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditi
     } else {
       ++quiet;
     }
-    if (leader && round % o.sync_every == 0) {
+    if (leader && o.sync_every > 0 && round % o.sync_every == 0) {
       const AlnsWalker::Found lead = leader->best();
       for (auto& w : walkers)
         if (w.get() != leader && (!w->hasBest() || better(lead.evaluation, w->best().evaluation))) w->adopt(lead);
@@ -134,7 +134,7 @@ PlannerInfo alnsPlannerInfo() {
       intParam("rounds", 0, 100000000, std::to_string(d.rounds),
                "rounds at most, one iteration per walker each (0: until `patience` rounds find nothing better)"),
       intParam("patience", 0, 100000000, std::to_string(d.patience),
-               "rounds without a better route before it stops (0: 50 + 5 per candidate)"),
+               "rounds without a better route before it stops (0: 1000 + 100 per candidate)"),
       doubleParam("removal_share", 0.01, 1, "0.3", "a destroy removes 1 .. this share of the route's waypoints"),
       doubleParam("noise", 0, 0.99, "0.2", "insertion scores are multiplied by a random factor within this share"),
   };

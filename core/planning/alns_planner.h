@@ -5,8 +5,9 @@
 // A fixed number of walkers (planning/alns_walker.h), each seeded from `seed`, search in rounds: every round
 // each walker makes one iteration, the rounds' walkers run on the core's worker pool, and the routes they
 // simulated are offered to the search context in walker order afterwards; every few rounds the walkers that
-// fell behind continue from the best route. So the result depends on the seed and the walker count, never on
-// the thread count (stop conditions on calls or legs are looked at between rounds). One solve() at a time.
+// fell behind may continue from the best route (off by default: apart, they find more). So the result
+// depends on the seed and the walker count, never on the thread count (stop conditions on calls or legs are
+// looked at between rounds). One solve() at a time.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -25,8 +26,9 @@ class AlnsPlanner : public Planner {
     int walkers = 4;        // independent search trajectories (the result depends on it, not on threads)
     int threads = 0;        // worker threads (0: every hardware thread)
     long rounds = 0;        // rounds at most (0: until `patience` rounds pass without a better route)
-    long patience = 0;      // 0: 50 + 5 x the number of candidates
-    int sync_every = 100;   // rounds between the walkers' meetings at the best route
+    long patience = 0;      // 0: 1000 + 100 x the number of candidates
+    // Rounds between the walkers' meetings at the best route (0: never; walkers that keep apart find more).
+    int sync_every = 0;
     double removal_share = 0.3;
     double noise = 0.2;
     // Simulator calls this search may spend (-1: no limit); for a warm start inside another planner.
