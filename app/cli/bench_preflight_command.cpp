@@ -180,7 +180,8 @@ int run(const PreflightArgs& a) {
   std::vector<BenchmarkJob> long_jobs;
   for (int i = 0; i < static_cast<int>(problems.size()); ++i) {
     long_jobs.push_back({i, "exact", 0, 0, a.long_s, {{"threads", "1"}}});
-    long_jobs.push_back({i, "alns", 0, 0, a.long_s, {{"threads", "1"}}});
+    // Its whole budget, not until it stalls: the best known should be as good as it gets.
+    long_jobs.push_back({i, "alns", 0, 0, a.long_s, {{"threads", "1"}, {"patience", "100000000"}}});
   }
   const int threads = benchThreads(a.threads);
   std::fprintf(stderr, "pdm bench preflight: %zu long runs of %g s on %d threads\n", long_jobs.size(), a.long_s, threads);
