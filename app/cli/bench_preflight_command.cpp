@@ -30,8 +30,8 @@ constexpr const char* kPreflight[] = {"preflight-15wp-s1", "preflight-15wp-s2", 
 struct Scenario {
   std::string name;
   int waypoints = 0;
-  const BenchmarkRun* exact = nullptr;   // --long
-  const BenchmarkRun* alns = nullptr;    // --long
+  const BenchmarkRun* exact = nullptr;     // --long
+  const BenchmarkRun* alns = nullptr;      // --long
   std::vector<const BenchmarkRun*> timed;  // per heuristic, the longest budget
   double best = 0.0;
   std::string best_by;
@@ -73,7 +73,8 @@ AnytimeCurve timeCurve(const std::string& label, const BenchmarkRun& r, double u
 }
 
 void writeTables(const std::vector<Scenario>& rows, const std::vector<std::string>& heuristics,
-                 const std::vector<double>& budgets, const PreflightArgs& a, std::ostream& md, std::ostream& csv) {
+                 const std::vector<double>& budgets, const PreflightArgs& a, std::ostream& md,
+                 std::ostream& csv) {
   md << "| scenario | N | best known | found by | exact (" << num(a.long_s) << " s) | exact s | exact legs |";
   std::string rule = "|---|---|---|---|---|---|---|";
   for (const std::string& h : heuristics)
@@ -84,13 +85,13 @@ void writeTables(const std::vector<Scenario>& rows, const std::vector<std::strin
   md << "\n" << rule << "\n";
   csv << "scenario,waypoints,best_known,planner,budget_s,reward,fraction,status,wall_s,calls,legs\n";
   for (const Scenario& r : rows) {
-    md << "| " << r.name << " | " << r.waypoints << " | " << r.best << " | " << r.best_by << " | " << r.exact->reward
-       << " " << planStatusName(r.exact->status) << " | " << num(r.exact->wall_s) << " | " << r.exact->counters.legs
-       << " |";
+    md << "| " << r.name << " | " << r.waypoints << " | " << r.best << " | " << r.best_by << " | "
+       << r.exact->reward << " " << planStatusName(r.exact->status) << " | " << num(r.exact->wall_s) << " | "
+       << r.exact->counters.legs << " |";
     auto row = [&](const BenchmarkRun& run, const std::string& planner, double budget, double reward) {
-      csv << r.name << "," << r.waypoints << "," << r.best << "," << planner << "," << budget << "," << reward << ","
-          << (r.best > 0 ? reward / r.best : 0.0) << "," << planStatusName(run.status) << "," << run.wall_s << ","
-          << run.counters.calls << "," << run.counters.legs << "\n";
+      csv << r.name << "," << r.waypoints << "," << r.best << "," << planner << "," << budget << "," << reward
+          << "," << (r.best > 0 ? reward / r.best : 0.0) << "," << planStatusName(run.status) << ","
+          << run.wall_s << "," << run.counters.calls << "," << run.counters.legs << "\n";
     };
     row(*r.exact, "exact", a.long_s, r.exact->reward);
     row(*r.alns, "alns", a.long_s, r.alns->reward);
@@ -128,8 +129,8 @@ void writeSummary(const std::vector<Scenario>& rows, const std::vector<double>& 
   for (double b : budgets) {
     md << "- alns with " << num(b) << " s:";
     for (const Scenario& r : rows)
-      md << " " << r.name << " " << num(r.best > 0 ? 100.0 * bestAfter(*r.timed[h], b) / r.best : 0.0, "%.1f") << " %"
-         << (&r == &rows.back() ? "" : ",");
+      md << " " << r.name << " " << num(r.best > 0 ? 100.0 * bestAfter(*r.timed[h], b) / r.best : 0.0, "%.1f")
+         << " %" << (&r == &rows.back() ? "" : ",");
     md << " of the best known.\n";
   }
 }
@@ -184,12 +185,14 @@ int run(const PreflightArgs& a) {
     long_jobs.push_back({i, "alns", 0, 0, a.long_s, {{"threads", "1"}, {"patience", "100000000"}}});
   }
   const int threads = benchThreads(a.threads);
-  std::fprintf(stderr, "pdm bench preflight: %zu long runs of %g s on %d threads\n", long_jobs.size(), a.long_s, threads);
+  std::fprintf(stderr, "pdm bench preflight: %zu long runs of %g s on %d threads\n", long_jobs.size(),
+               a.long_s, threads);
   const std::vector<BenchmarkRun> long_runs = runAll(long_jobs, problems, registry, threads);
   std::vector<BenchmarkJob> timed_jobs;
   for (int i = 0; i < static_cast<int>(problems.size()); ++i)
     for (const std::string& h : heuristics) timed_jobs.push_back({i, h, 10, 1, budgets.back(), {}});
-  std::fprintf(stderr, "pdm bench preflight: %zu timed runs of %g s, one at a time\n", timed_jobs.size(), budgets.back());
+  std::fprintf(stderr, "pdm bench preflight: %zu timed runs of %g s, one at a time\n", timed_jobs.size(),
+               budgets.back());
   const std::vector<BenchmarkRun> timed_runs = runAll(timed_jobs, problems, registry, 1);
 
   std::vector<Scenario> rows(problems.size());
@@ -199,7 +202,8 @@ int run(const PreflightArgs& a) {
     r.waypoints = sizes[i];
     r.exact = &long_runs[2 * i];
     r.alns = &long_runs[2 * i + 1];
-    for (std::size_t h = 0; h < heuristics.size(); ++h) r.timed.push_back(&timed_runs[i * heuristics.size() + h]);
+    for (std::size_t h = 0; h < heuristics.size(); ++h)
+      r.timed.push_back(&timed_runs[i * heuristics.size() + h]);
     auto consider = [&](const BenchmarkRun& run, const std::string& by) {
       if (run.reward > r.best) {
         r.best = run.reward;
@@ -208,7 +212,8 @@ int run(const PreflightArgs& a) {
     };
     consider(*r.exact, std::string("exact (") + std::string(planStatusName(r.exact->status)) + ")");
     consider(*r.alns, "alns " + num(a.long_s) + " s");
-    for (std::size_t h = 0; h < heuristics.size(); ++h) consider(*r.timed[h], heuristics[h] + " " + num(budgets.back()) + " s");
+    for (std::size_t h = 0; h < heuristics.size(); ++h)
+      consider(*r.timed[h], heuristics[h] + " " + num(budgets.back()) + " s");
   }
   auto& [md, csv] = *tables;
   std::ostringstream table;
@@ -220,13 +225,15 @@ int run(const PreflightArgs& a) {
   std::string error;
   for (const Scenario& r : rows) {
     std::vector<AnytimeCurve> curves;
-    for (std::size_t h = 0; h < heuristics.size(); ++h) curves.push_back(timeCurve(heuristics[h], *r.timed[h], budgets.back()));
+    for (std::size_t h = 0; h < heuristics.size(); ++h)
+      curves.push_back(timeCurve(heuristics[h], *r.timed[h], budgets.back()));
     curves.push_back(timeCurve("exact", *r.exact, budgets.back()));
     const std::string stem = a.out + "/anytime_" + r.name;
     std::ofstream any(stem + ".csv");
     any << "planner,seconds,best_reward\n";
     for (const AnytimeCurve& c : curves)
-      for (std::size_t k = 0; k < c.legs.size(); ++k) any << c.label << "," << c.legs[k] << "," << c.best_reward[k] << "\n";
+      for (std::size_t k = 0; k < c.legs.size(); ++k)
+        any << c.label << "," << c.legs[k] << "," << c.best_reward[k] << "\n";
     if (figuresAvailable() &&
         !drawAnytimeFigure(curves, "Before take-off: " + r.name, stem + ".png", &error, "seconds")) {
       std::cerr << "pdm bench: " << error << "\n";
@@ -242,17 +249,20 @@ int run(const PreflightArgs& a) {
 
 void addBenchPreflightCommand(CLI::App& bench, CommandContext& ctx) {
   auto args = std::make_shared<PreflightArgs>();
-  auto* sub = bench.add_subcommand(
-      "preflight",
-      "Planning before take-off on the bundled preflight scenarios: the best known (exact and alns for --long "
-      "seconds, every heuristic's longest budget), exact's status, time and legs, each heuristic at --budgets "
-      "seconds as a fraction of it; tables and anytime curves");
+  auto* sub = bench.add_subcommand("preflight",
+                                   "Planning before take-off on the bundled preflight scenarios: the best "
+                                   "known (exact and alns for --long "
+                                   "seconds, every heuristic's longest budget), exact's status, time and "
+                                   "legs, each heuristic at --budgets "
+                                   "seconds as a fraction of it; tables and anytime curves");
   sub->add_option("--out", args->out, "directory for the tables and figures")->capture_default_str();
-  sub->add_option("--long", args->long_s, "seconds of the best known's runs (exact, alns)")->capture_default_str();
+  sub->add_option("--long", args->long_s, "seconds of the best known's runs (exact, alns)")
+      ->capture_default_str();
   sub->add_option("--budgets", args->budgets, "the heuristics' budgets in seconds, comma-separated")
       ->capture_default_str();
   sub->add_option("--threads", args->threads, "threads for the long runs (default: all cores)");
-  sub->add_option("--scenario", args->only, "only this preflight scenario (repeatable), e.g. preflight-15wp-s2");
+  sub->add_option("--scenario", args->only,
+                  "only this preflight scenario (repeatable), e.g. preflight-15wp-s2");
   sub->add_option("--scenarios", args->scenarios, "directory holding the bundled preflight-*.json")
       ->capture_default_str();
   sub->callback([&ctx, args] { runGuarded(ctx, "bench", [&] { return run(*args); }); });

@@ -47,11 +47,13 @@ long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditi
     // Walkers explore at different strengths: the insertion noise grows with the walker's number.
     AlnsWalker::Settings mine = settings;
     mine.noise = std::min(0.9, settings.noise * (0.5 + 0.5 * w));
-    walkers.push_back(std::make_unique<AlnsWalker>(ctx, energy, legs, budget, stop, walkerSeed(o.seed, w), mine));
+    walkers.push_back(
+        std::make_unique<AlnsWalker>(ctx, energy, legs, budget, stop, walkerSeed(o.seed, w), mine));
   }
   WorkerPool pool(o.threads > 0 ? o.threads : WorkerPool::hardwareThreads());
   const long calls_at_start = ctx.evaluator().counters().calls;
-  const long patience = o.patience > 0 ? o.patience : 1000 + 100 * static_cast<long>(problem.candidates.size());
+  const long patience =
+      o.patience > 0 ? o.patience : 1000 + 100 * static_cast<long>(problem.candidates.size());
 
   // Feeds what the walkers found to the context in walker order: the same order with any thread count.
   auto offer = [&] {
@@ -59,7 +61,8 @@ long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditi
       for (const AlnsWalker::Found& f : w->takeFound()) ctx.offer(f.route, f.evaluation);
   };
   auto outOfBudget = [&] {
-    return ctx.shouldStop() || (o.max_calls >= 0 && ctx.evaluator().counters().calls - calls_at_start >= o.max_calls);
+    return ctx.shouldStop() ||
+           (o.max_calls >= 0 && ctx.evaluator().counters().calls - calls_at_start >= o.max_calls);
   };
   // The first walker builds greedily, the others with their noise.
   pool.parallelFor(walkers.size(), [&](std::size_t i) { walkers[i]->construct(i == 0 ? 0.0 : 1.0); });
@@ -78,7 +81,8 @@ long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditi
     // The best route over the walkers (ties to the lower walker), and whether it improved.
     const AlnsWalker* leader = nullptr;
     for (const auto& w : walkers)
-      if (w->hasBest() && (!leader || better(w->best().evaluation, leader->best().evaluation))) leader = w.get();
+      if (w->hasBest() && (!leader || better(w->best().evaluation, leader->best().evaluation)))
+        leader = w.get();
     if (leader && (!has_best || better(leader->best().evaluation, best_seen))) {
       best_seen = leader->best().evaluation;
       has_best = true;
@@ -89,7 +93,8 @@ long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditi
     if (leader && o.sync_every > 0 && round % o.sync_every == 0) {
       const AlnsWalker::Found lead = leader->best();
       for (auto& w : walkers)
-        if (w.get() != leader && (!w->hasBest() || better(lead.evaluation, w->best().evaluation))) w->adopt(lead);
+        if (w.get() != leader && (!w->hasBest() || better(lead.evaluation, w->best().evaluation)))
+          w->adopt(lead);
     }
   }
   return round;
@@ -121,22 +126,28 @@ PlannerInfo alnsPlannerInfo() {
   info.title = "Adaptive large neighbourhood search (heuristic)";
   info.description =
       "For long routes, such as a survey planned before take-off: walkers remove waypoints (at random, the "
-      "worst by reward per energy, a stretch, or a cluster) and re-insert the best by reward per joule, priced "
+      "worst by reward per energy, a stretch, or a cluster) and re-insert the best by reward per joule, "
+      "priced "
       "with the simulator's own closed-form leg geometry and checked by the simulator, reorder when that is "
-      "cheaper, and accept by simulated annealing. Anytime; deterministic for a seed and walker count, on any "
+      "cheaper, and accept by simulated annealing. Anytime; deterministic for a seed and walker count, on "
+      "any "
       "number of threads.";
   info.params = {
       intParam("seed", 0, 1000000000, std::to_string(d.seed), "S, the random seed"),
-      intParam("walkers", 1, 64, std::to_string(d.walkers),
-               "independent search trajectories, run on the worker threads (the result depends on this, not on "
-               "the thread count)"),
+      intParam(
+          "walkers", 1, 64, std::to_string(d.walkers),
+          "independent search trajectories, run on the worker threads (the result depends on this, not on "
+          "the thread count)"),
       intParam("threads", 0, 256, std::to_string(d.threads), "worker threads (0: every hardware thread)"),
-      intParam("rounds", 0, 100000000, std::to_string(d.rounds),
-               "rounds at most, one iteration per walker each (0: until `patience` rounds find nothing better)"),
+      intParam(
+          "rounds", 0, 100000000, std::to_string(d.rounds),
+          "rounds at most, one iteration per walker each (0: until `patience` rounds find nothing better)"),
       intParam("patience", 0, 100000000, std::to_string(d.patience),
                "rounds without a better route before it stops (0: 1000 + 100 per candidate)"),
-      doubleParam("removal_share", 0.01, 1, "0.3", "a destroy removes 1 .. this share of the route's waypoints"),
-      doubleParam("noise", 0, 0.99, "0.2", "insertion scores are multiplied by a random factor within this share"),
+      doubleParam("removal_share", 0.01, 1, "0.3",
+                  "a destroy removes 1 .. this share of the route's waypoints"),
+      doubleParam("noise", 0, 0.99, "0.2",
+                  "insertion scores are multiplied by a random factor within this share"),
   };
   info.anytime = true;
   info.deterministic = true;

@@ -23,10 +23,10 @@ class AlnsPlanner : public Planner {
  public:
   struct Options {
     std::uint64_t seed = 1;
-    int walkers = 4;        // independent search trajectories (the result depends on it, not on threads)
-    int threads = 0;        // worker threads (0: every hardware thread)
-    long rounds = 0;        // rounds at most (0: until `patience` rounds pass without a better route)
-    long patience = 0;      // 0: 1000 + 100 x the number of candidates
+    int walkers = 4;    // independent search trajectories (the result depends on it, not on threads)
+    int threads = 0;    // worker threads (0: every hardware thread)
+    long rounds = 0;    // rounds at most (0: until `patience` rounds pass without a better route)
+    long patience = 0;  // 0: 1000 + 100 x the number of candidates
     // Rounds between the walkers' meetings at the best route (0: never; walkers that keep apart find more).
     int sync_every = 0;
     double removal_share = 0.3;

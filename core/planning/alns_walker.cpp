@@ -132,7 +132,8 @@ std::vector<int> AlnsWalker::insertGreedily(PlannedRoute& plan, double noise) {
         }
       }
       for (int k = 0; k < 2; ++k)
-        if (best[k] < kInf) options.push_back({u, where[k], reward(u) / (std::max(0.0, best[k]) + floor_j) * jitter(noise)});
+        if (best[k] < kInf)
+          options.push_back({u, where[k], reward(u) / (std::max(0.0, best[k]) + floor_j) * jitter(noise)});
     }
     const std::size_t priced = std::min(kPriced, options.size());
     std::partial_sort(options.begin(), options.begin() + static_cast<long>(priced), options.end(),
@@ -171,7 +172,8 @@ bool AlnsWalker::reorder(PlannedRoute& plan) {
       for (std::size_t to = 0; to + len <= n; ++to) {
         if (to == from) continue;
         std::vector<int> rest = body;
-        const std::vector<int> seg(rest.begin() + static_cast<long>(from), rest.begin() + static_cast<long>(from + len));
+        const std::vector<int> seg(rest.begin() + static_cast<long>(from),
+                                   rest.begin() + static_cast<long>(from + len));
         rest.erase(rest.begin() + static_cast<long>(from), rest.begin() + static_cast<long>(from + len));
         rest.insert(rest.begin() + static_cast<long>(to), seg.begin(), seg.end());
         const double t = staticEnergy(rest);
@@ -231,13 +233,15 @@ std::vector<int> AlnsWalker::destroy(int op, const PlannedRoute& plan, double sh
   std::vector<int> body = plan.body();
   if (body.empty()) return body;
   const long most = std::max(1L, std::lround(share * static_cast<double>(body.size())));
-  const std::size_t q = static_cast<std::size_t>(rng_.uniformInt(1, std::min<long>(most, static_cast<long>(body.size()))));
+  const std::size_t q =
+      static_cast<std::size_t>(rng_.uniformInt(1, std::min<long>(most, static_cast<long>(body.size()))));
   std::vector<std::size_t> gone;
   if (op == kRandom) {
     std::vector<std::size_t> idx(body.size());
     for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
     for (std::size_t i = 0; i < q; ++i)
-      std::swap(idx[i], idx[i + static_cast<std::size_t>(rng_.uniformInt(0, static_cast<long>(idx.size() - i) - 1))]);
+      std::swap(idx[i],
+                idx[i + static_cast<std::size_t>(rng_.uniformInt(0, static_cast<long>(idx.size() - i) - 1))]);
     gone.assign(idx.begin(), idx.begin() + static_cast<long>(q));
   } else if (op == kWorst) {
     std::vector<std::pair<double, std::size_t>> ratio;
@@ -248,7 +252,8 @@ std::vector<int> AlnsWalker::destroy(int op, const PlannedRoute& plan, double sh
     std::sort(ratio.begin(), ratio.end());
     for (std::size_t i = 0; i < q; ++i) gone.push_back(ratio[i].second);
   } else if (op == kStretch) {
-    const std::size_t first = static_cast<std::size_t>(rng_.uniformInt(0, static_cast<long>(body.size() - q)));
+    const std::size_t first =
+        static_cast<std::size_t>(rng_.uniformInt(0, static_cast<long>(body.size() - q)));
     for (std::size_t i = 0; i < q; ++i) gone.push_back(first + i);
   } else {
     const std::size_t seed = static_cast<std::size_t>(rng_.uniformInt(0, static_cast<long>(body.size()) - 1));

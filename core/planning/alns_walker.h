@@ -27,11 +27,11 @@ namespace pdm {
 class AlnsWalker {
  public:
   struct Settings {
-    double removal_share = 0.3;   // a destroy removes 1 .. this share of the route's waypoints
-    double noise = 0.2;           // insertion scores are multiplied by a factor in [1 - noise, 1 + noise]
-    int cooling_iterations = 300; // one annealing cycle, after which the temperature is raised again
+    double removal_share = 0.3;    // a destroy removes 1 .. this share of the route's waypoints
+    double noise = 0.2;            // insertion scores are multiplied by a factor in [1 - noise, 1 + noise]
+    int cooling_iterations = 300;  // one annealing cycle, after which the temperature is raised again
   };
-  struct Found {  // a feasible simulated route
+  struct Found {             // a feasible simulated route
     std::vector<int> route;  // ending at home
     Evaluation evaluation;
   };
@@ -88,7 +88,7 @@ class AlnsWalker {
   StopCondition stop_;
   Settings settings_;
   SeededRandom rng_;
-  double budget_j_ = 0.0;       // energy budget at the start
+  double budget_j_ = 0.0;  // energy budget at the start
   // Of it, what a route can spend before the battery runs out: at least what a feasible route spent, at
   // most where one ran out (a prior below the whole budget until then).
   double usable_j_ = 0.0, feasible_spent_j_ = 0.0, failed_spent_j_ = 0.0;
@@ -100,8 +100,8 @@ class AlnsWalker {
   Found best_;
   bool has_best_ = false;
   bool stopped_ = false;
-  long iteration_ = 0;     // of the annealing cycle
-  long since_best_ = 0;    // iterations since the best route improved
+  long iteration_ = 0;   // of the annealing cycle
+  long since_best_ = 0;  // iterations since the best route improved
   double weights_[kDestroyOps] = {1.0, 1.0, 1.0, 1.0};
   double scores_[kDestroyOps] = {0.0, 0.0, 0.0, 0.0};
   int uses_[kDestroyOps] = {0, 0, 0, 0};

@@ -121,7 +121,8 @@ class Search {
 PlanResult ExactPlanner::solve(std::shared_ptr<const ReplanningProblem> problem, const StopCondition& stop,
                                ProgressSink* progress) {
   SearchContext ctx(problem, stop, progress, name());
-  const bool warm = options_.warm_start == Table::On || (options_.warm_start == Table::Auto && !problem->fault_occurred);
+  const bool warm =
+      options_.warm_start == Table::On || (options_.warm_start == Table::Auto && !problem->fault_occurred);
   if (warm && options_.bound == Bound::Full && options_.warm_start_calls > 0) {
     AlnsPlanner::Options heuristic;
     heuristic.max_calls = options_.warm_start_calls;
@@ -148,23 +149,29 @@ PlannerInfo exactPlannerInfo() {
       choiceParam("bound", {"full", "none"},
                   "full: prune with the energy and thermal upper bounds; none: only failed legs and "
                   "lazy returns (for testing the bounds)"),
-      choiceParam("table", {"auto", "on", "off"},
-                  "the completion table (exponential in the candidates, built only when it fits table_mb): auto "
-                  "before take-off, on always, off never"),
-      choiceParam("warm_start", {"auto", "on", "off"},
-                  "run the alns heuristic first for a good incumbent: auto before take-off, on always, off never"),
+      choiceParam(
+          "table", {"auto", "on", "off"},
+          "the completion table (exponential in the candidates, built only when it fits table_mb): auto "
+          "before take-off, on always, off never"),
+      choiceParam(
+          "warm_start", {"auto", "on", "off"},
+          "run the alns heuristic first for a good incumbent: auto before take-off, on always, off never"),
       intParam("warm_start_calls", 0, 1000000, "400", "simulator calls the warm start may spend"),
-      intParam("table_sectors", 1, 360, "24", "heading sectors of the table (fewer when the table would not fit)"),
+      intParam("table_sectors", 1, 360, "24",
+               "heading sectors of the table (fewer when the table would not fit)"),
       intParam("table_mb", 1, 65536, "256", "the table's memory cap in MiB"),
       intParam("threads", 0, 256, "0",
-               "worker threads of the warm start and the table (0: every hardware thread; results do not depend on it)")};
+               "worker threads of the warm start and the table (0: every hardware thread; results do not "
+               "depend on it)")};
   info.exact = true;
   info.make = [](const PlannerParams& params) {
     ExactPlanner::Options o;
     o.bound = params.getChoice("bound") == "none" ? ExactPlanner::Bound::None : ExactPlanner::Bound::Full;
     const std::string table = params.getChoice("table");
     auto choice = [](const std::string& c) {
-      return c == "on" ? ExactPlanner::Table::On : c == "off" ? ExactPlanner::Table::Off : ExactPlanner::Table::Auto;
+      return c == "on"    ? ExactPlanner::Table::On
+             : c == "off" ? ExactPlanner::Table::Off
+                          : ExactPlanner::Table::Auto;
     };
     o.table = choice(table);
     o.warm_start = choice(params.getChoice("warm_start"));

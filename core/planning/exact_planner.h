@@ -25,9 +25,9 @@ class ExactPlanner : public Planner {
     // On always, Off never; with at most warm_start_calls simulator calls (deterministic: seed 1).
     Table warm_start = Table::Auto;
     long warm_start_calls = 400;
-    int threads = 0;  // worker threads of the warm start and of the table (0: every hardware thread)
-    int table_sectors = 24;   // heading sectors of the table, at most (SectorCompletionTable::Options)
-    long table_mb = 256;      // the table's memory cap
+    int threads = 0;         // worker threads of the warm start and of the table (0: every hardware thread)
+    int table_sectors = 24;  // heading sectors of the table, at most (SectorCompletionTable::Options)
+    long table_mb = 256;     // the table's memory cap
   };
 
   explicit ExactPlanner(Bound bound = Bound::Full) { options_.bound = bound; }

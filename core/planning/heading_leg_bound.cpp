@@ -121,7 +121,8 @@ HeadingLegBound::Sample HeadingLegBound::sampleFrom(const VehicleState& s, const
     if (seg.kind == SegmentKind::Straight || seg.kind == SegmentKind::Turn) horizontal += h;
     if (seg.kind == SegmentKind::Helix)
       out.circles = static_cast<int>(std::lround(
-          h / (2.0 * kPi * std::max(1e-9, Aerodynamics::turnRadius(seg.start_speed_mps, seg.bank_rad, seg.gamma_rad)))));
+          h / (2.0 * kPi *
+               std::max(1e-9, Aerodynamics::turnRadius(seg.start_speed_mps, seg.bank_rad, seg.gamma_rad)))));
     if (seg.kind == SegmentKind::Turn) {
       turn = h / std::max(1e-9, Aerodynamics::turnRadius(seg.start_speed_mps, seg.bank_rad, seg.gamma_rad));
       sign = seg.turn_sign;
@@ -191,7 +192,8 @@ HeadingLegBound::Range HeadingLegBound::range(std::size_t from, const HeadingInt
     r.dev_max = std::max(r.dev_max, dev);
     r.turn_max = std::max(r.turn_max, static_cast<double>(s.turn_rad));
     if (!s.towards) r.all_towards = false;
-    if (i > i0 && s.circles != g[static_cast<std::size_t>((((i - 1) % kGridSteps) + kGridSteps) % kGridSteps)].circles)
+    if (i > i0 &&
+        s.circles != g[static_cast<std::size_t>((((i - 1) % kGridSteps) + kGridSteps) % kGridSteps)].circles)
       r.one_branch = false;
   }
   return r;
@@ -211,8 +213,8 @@ double HeadingLegBound::energy(std::size_t from, const HeadingInterval& arrival,
   const double r_lo = r_hi * std::cos(std::min(legs_->gammaCap(), limit * (1.0 + kRelative)));
 
   // The turn the heading forces, and the length it adds (analytic, valid for any heading in the interval).
-  const double theta =
-      std::max(0.0, distanceTo(bearing, arrival) - (d > kSlack_m ? std::asin(kSlack_m / d) : kPi) - kAngleMargin_rad);
+  const double theta = std::max(
+      0.0, distanceTo(bearing, arrival) - (d > kSlack_m ? std::asin(kSlack_m / d) : kPi) - kAngleMargin_rad);
   double h_lo = std::max(0.0, d - kSlack_m - accel + r_lo * (theta - 2.0 * std::sin(0.5 * theta)));
   double h_hi = kInf;
   // Sampled lengths with their Lipschitz margin, where no extra straight can precede the turn.
@@ -244,7 +246,8 @@ double HeadingLegBound::energy(std::size_t from, const HeadingInterval& arrival,
   return legs_->cost(legs_->profileBetween(a, b, shape), 1.0).energy_j;
 }
 
-HeadingInterval HeadingLegBound::arrival(std::size_t from, const HeadingInterval& arrival, std::size_t to) const {
+HeadingInterval HeadingLegBound::arrival(std::size_t from, const HeadingInterval& arrival,
+                                         std::size_t to) const {
   const auto& wps = problem_->scenario.waypoints;
   const Waypoint& a = wps[from];
   const Waypoint& b = wps[to];
@@ -255,11 +258,12 @@ HeadingInterval HeadingLegBound::arrival(std::size_t from, const HeadingInterval
   if (!(e > 1.01 * r + 1.0)) return HeadingInterval::all();
   const Range g = range(from, arrival, to);
   const double lipschitz_length = accel + 2.0 * r;
-  if (!g.flyable || !g.one_branch || !g.all_towards || g.turn_max > kMaxSafeTurn_rad) return HeadingInterval::all();
+  if (!g.flyable || !g.one_branch || !g.all_towards || g.turn_max > kMaxSafeTurn_rad)
+    return HeadingInterval::all();
   // The other turn direction is longer by at least r (2 pi - 2 theta - 2 sin(theta / 2)); within a grid
   // step both lengths move by at most lipschitz_length * step, so the direction cannot flip.
-  const double lead = 0.99 * r * std::cos(legs_->gammaCap()) *
-                      (kTwoPi - 2.0 * g.turn_max - 2.0 * std::sin(0.5 * g.turn_max));
+  const double lead =
+      0.99 * r * std::cos(legs_->gammaCap()) * (kTwoPi - 2.0 * g.turn_max - 2.0 * std::sin(0.5 * g.turn_max));
   if (!(lead > 2.0 * lipschitz_length * kStep)) return HeadingInterval::all();
   const double tangent = 1.0 + r / std::sqrt(e * e - r * r);
   const double margin = (accel + r) / e * tangent * 0.5 * kStep + kSlack_m * tangent / e +

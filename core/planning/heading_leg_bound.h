@@ -39,18 +39,19 @@ class HeadingLegBound {
   // with a heading in `arrival` (and its airspeed); +inf when the leg cannot be flown at all.
   [[nodiscard]] double energy(std::size_t from, const HeadingInterval& arrival, std::size_t to) const;
   // The headings that aircraft reaches `to` with.
-  [[nodiscard]] HeadingInterval arrival(std::size_t from, const HeadingInterval& arrival, std::size_t to) const;
+  [[nodiscard]] HeadingInterval arrival(std::size_t from, const HeadingInterval& arrival,
+                                        std::size_t to) const;
   // The heading an aircraft in `state` reaches waypoint `to` with (the simulator flies the same closed-form
   // segments, so this is exact up to rounding).
   [[nodiscard]] HeadingInterval arrivalFromState(const VehicleState& state, const Waypoint& to) const;
 
  private:
   struct Sample {
-    float horizontal_m = 0.0f;     // turn + straights after the speed change, helix circles excluded
+    float horizontal_m = 0.0f;  // turn + straights after the speed change, helix circles excluded
     float final_heading_rad = 0.0f;
-    float turn_rad = 0.0f;         // the turn's angle
-    int circles = 0;               // helix circles
-    bool towards = true;           // the turn goes the way the target lies
+    float turn_rad = 0.0f;  // the turn's angle
+    int circles = 0;        // helix circles
+    bool towards = true;    // the turn goes the way the target lies
     bool flyable = false;
   };
   struct Range {  // over the grid headings that cover an interval

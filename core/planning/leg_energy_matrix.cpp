@@ -24,7 +24,8 @@ LegEnergyMatrix::LegEnergyMatrix(const ReplanningProblem& problem) {
     const LegCost first = legs.fromState(problem.start, wps[j], v);
     joules_[j + 1] = first.flyable ? first.energy_j : 0.0;
     for (std::size_t i = 0; i < wps.size(); ++i)
-      if (i != j) joules_[(i + 1) * rows_ + j + 1] = legs.cost(legs.profileBetween(wps[i], wps[j]), v).energy_j;
+      if (i != j)
+        joules_[(i + 1) * rows_ + j + 1] = legs.cost(legs.profileBetween(wps[i], wps[j]), v).energy_j;
   }
 }
 

@@ -23,7 +23,8 @@ class LegEnergyMatrix {
  private:
   [[nodiscard]] std::size_t slot(int id) const {  // row 0: the start; ids map through a dense table
     if (id == kStart) return 0;
-    return id >= 0 && static_cast<std::size_t>(id) < slot_.size() ? slot_[static_cast<std::size_t>(id)] : rows_;
+    return id >= 0 && static_cast<std::size_t>(id) < slot_.size() ? slot_[static_cast<std::size_t>(id)]
+                                                                  : rows_;
   }
 
   std::size_t rows_ = 0;

@@ -10,7 +10,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-Kinematics PlannedRoute::arrivalBefore(std::size_t pos) const { return pos == 0 ? legs_->model().start() : at_[pos - 1]; }
+Kinematics PlannedRoute::arrivalBefore(std::size_t pos) const {
+  return pos == 0 ? legs_->model().start() : at_[pos - 1];
+}
 
 void PlannedRoute::set(const std::vector<int>& body) {
   std::size_t same = 0;

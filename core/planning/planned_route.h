@@ -6,7 +6,7 @@
 // type; borrows the leg memo (which must outlive it and be used by one thread).
 #include <vector>
 
-#include "planning/route_energy_model.h"
+#include "planning/leg_memo.h"
 
 namespace pdm {
 
@@ -35,8 +35,8 @@ class PlannedRoute {
   LegMemo* legs_;
   int home_;
   std::vector<int> body_;
-  std::vector<Kinematics> at_;     // at_[i]: arrival at body_[i]
-  std::vector<double> leg_j_;      // leg_j_[i]: the leg into idAt(i) (i = size(): home)
+  std::vector<Kinematics> at_;  // at_[i]: arrival at body_[i]
+  std::vector<double> leg_j_;   // leg_j_[i]: the leg into idAt(i) (i = size(): home)
   double energy_j_ = 0.0;
   bool flyable_ = true;
 };

@@ -88,8 +88,9 @@ RouteBounds::RouteBounds(std::shared_ptr<const ReplanningProblem> problem, const
 
   for (double r : reward_)
     if (r != std::round(r) || std::abs(r) > 1e9) whole_rewards_ = false;
-  const bool fault_to_come = std::any_of(problem_->timed_faults.begin(), problem_->timed_faults.end(),
-                                         [&](const TimedFault& f) { return f.onset_s > problem_->start.t_s; });
+  const bool fault_to_come =
+      std::any_of(problem_->timed_faults.begin(), problem_->timed_faults.end(),
+                  [&](const TimedFault& f) { return f.onset_s > problem_->start.t_s; });
   const std::size_t m = problem_->candidates.size();
   if (options.completion_table && !fault_to_come && SectorCompletionTable::fits(m, options.table)) {
     candidate_position_.assign(n_, -1);

@@ -33,7 +33,8 @@ class RouteBounds {
     int threads = 1;  // to build the table with (the bounds do not depend on it)
   };
 
-  explicit RouteBounds(std::shared_ptr<const ReplanningProblem> problem) : RouteBounds(std::move(problem), Options()) {}
+  explicit RouteBounds(std::shared_ptr<const ReplanningProblem> problem)
+      : RouteBounds(std::move(problem), Options()) {}
   RouteBounds(std::shared_ptr<const ReplanningProblem> problem, const Options& options);
   ~RouteBounds();
   // Whether the completion table was built (Options::completion_table and the problem allowed it).
@@ -95,7 +96,8 @@ class RouteBounds {
   std::unique_ptr<SubsetCompletionBound> subset_;
   std::vector<int> candidate_position_;  // per waypoint index: position in problem.candidates, or -1
   bool whole_rewards_ = true;            // every reward a whole number: a bound may be rounded down
-  void tableBounds(const VehicleState& s, const Weights& w, double energy_cap, double cutoff, NodeBounds& out) const;
+  void tableBounds(const VehicleState& s, const Weights& w, double energy_cap, double cutoff,
+                   NodeBounds& out) const;
 };
 
 }  // namespace pdm

@@ -1,9 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "planning/route_energy_model.h"
 
-#include <cmath>
-#include <numbers>
-
 #include "sim/last_straight.h"
 #include "sim/segment_power.h"
 
@@ -36,9 +33,10 @@ RouteEnergyModel::Leg RouteEnergyModel::leg(const Kinematics& from, int to_id) c
     if (seg.kind == SegmentKind::Accelerate) {
       // Simpson's rule over the linear change of speed.
       const double v0 = seg.start_speed_mps, v1 = v0 + seg.accel_mps2 * t;
-      out.energy_j += t / 6.0 *
-                      (segmentPower(model, seg, v0, drive) + 4.0 * segmentPower(model, seg, 0.5 * (v0 + v1), drive) +
-                       segmentPower(model, seg, v1, drive));
+      out.energy_j +=
+          t / 6.0 *
+          (segmentPower(model, seg, v0, drive) + 4.0 * segmentPower(model, seg, 0.5 * (v0 + v1), drive) +
+           segmentPower(model, seg, v1, drive));
     } else {
       out.energy_j += segmentPower(model, seg, seg.start_speed_mps, drive) * t;
     }
@@ -52,20 +50,6 @@ RouteEnergyModel::Leg RouteEnergyModel::leg(const Kinematics& from, int to_id) c
   out.end.airspeed_mps = to->airspeed_mps;
   out.flyable = true;
   return out;
-}
-
-RouteEnergyModel::Leg LegMemo::leg(int from_id, const Kinematics& from, int to_id) {
-  if (from_id < 0 || to_id < 0 || from_id >= (1 << 20) || to_id >= (1 << 20)) return model_->leg(from, to_id);
-  constexpr double kBins = 1u << 20;
-  const double turns = from.heading_rad / (2.0 * std::numbers::pi);
-  const double bin = std::floor((turns - std::floor(turns)) * kBins + 0.5);
-  const std::uint64_t key = (static_cast<std::uint64_t>(from_id) << 42) | (static_cast<std::uint64_t>(to_id) << 21) |
-                            (static_cast<std::uint64_t>(bin) & ((1u << 21) - 1));
-  if (auto it = legs_.find(key); it != legs_.end()) return it->second;
-  if (legs_.size() >= kMaxEntries) legs_.clear();
-  Kinematics snapped = from;
-  snapped.heading_rad = bin / kBins * 2.0 * std::numbers::pi;
-  return legs_.emplace(key, model_->leg(snapped, to_id)).first->second;
 }
 
 }  // namespace pdm

@@ -7,9 +7,6 @@
 // is exact up to the speed change's quadrature. What it leaves out — the pack's internal loss, heating, a
 // fault still to come — the caller calibrates against simulated routes. Borrows the problem; stateless,
 // thread-safe.
-#include <cstdint>
-#include <unordered_map>
-
 #include "mission/replanning_problem.h"
 #include "sim/leg_planner.h"
 #include "sim/segment_kinematics.h"
@@ -19,10 +16,10 @@ namespace pdm {
 class RouteEnergyModel {
  public:
   struct Leg {
-    bool flyable = false;     // false: the leg planner refuses the leg (stall, thrust)
-    double energy_j = 0.0;    // electrical energy drawn, internal loss excluded
+    bool flyable = false;   // false: the leg planner refuses the leg (stall, thrust)
+    double energy_j = 0.0;  // electrical energy drawn, internal loss excluded
     double duration_s = 0.0;
-    Kinematics end;           // where the leg ends: at the target, heading along the last straight
+    Kinematics end;  // where the leg ends: at the target, heading along the last straight
   };
 
   explicit RouteEnergyModel(const ReplanningProblem& problem);
@@ -34,22 +31,6 @@ class RouteEnergyModel {
  private:
   const ReplanningProblem* problem_;
   LegPlanner planner_;
-};
-
-// The legs a heuristic asks the model for, remembered: a leg that starts at a waypoint depends only on the
-// two waypoints and the heading it starts with, which is rounded to a fine grid (about a thousandth of a
-// degree, a fraction of a metre of path) so that the same leg met again is found. Owned by one thread.
-class LegMemo {
- public:
-  explicit LegMemo(const RouteEnergyModel& model) : model_(&model) {}
-  [[nodiscard]] const RouteEnergyModel& model() const { return *model_; }
-  // The leg from waypoint `from_id` (reached in state `from`), or from the start (`from_id` < 0), to `to_id`.
-  RouteEnergyModel::Leg leg(int from_id, const Kinematics& from, int to_id);
-
- private:
-  static constexpr std::size_t kMaxEntries = 1u << 20;  // then it starts afresh
-  const RouteEnergyModel* model_;
-  std::unordered_map<std::uint64_t, RouteEnergyModel::Leg> legs_;
 };
 
 }  // namespace pdm

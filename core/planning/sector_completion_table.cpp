@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <bit>
-#include <functional>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -27,13 +27,16 @@ float floorFloat(double v) {
 
 std::optional<std::string> SectorCompletionTable::Options::problem() const {
   if (sectors < 1 || sectors > HeadingLegBound::kGridSteps)
-    return "sectors must be in [1, " + std::to_string(HeadingLegBound::kGridSteps) + "], got " + std::to_string(sectors);
+    return "sectors must be in [1, " + std::to_string(HeadingLegBound::kGridSteps) + "], got " +
+           std::to_string(sectors);
   return std::nullopt;
 }
 
 std::size_t SectorCompletionTable::bytesFor(std::size_t candidates, int sectors) {
-  if (candidates > static_cast<std::size_t>(Options::kMaxCandidates)) return std::numeric_limits<std::size_t>::max();
-  return (std::size_t{1} << candidates) * candidates * static_cast<std::size_t>(std::max(1, sectors)) * sizeof(float);
+  if (candidates > static_cast<std::size_t>(Options::kMaxCandidates))
+    return std::numeric_limits<std::size_t>::max();
+  return (std::size_t{1} << candidates) * candidates * static_cast<std::size_t>(std::max(1, sectors)) *
+         sizeof(float);
 }
 
 int SectorCompletionTable::sectorsFor(std::size_t candidates, const Options& options) {
@@ -63,7 +66,8 @@ SectorCompletionTable::SectorCompletionTable(const ReplanningProblem& problem, c
                                              const Options& options, WorkerPool* pool)
     : m_(problem.candidates.size()), q_(sectorsFor(problem.candidates.size(), options)) {
   if (const auto why = options.problem()) throw std::invalid_argument("SectorCompletionTable: " + *why);
-  if (!fits(m_, options)) throw std::invalid_argument("SectorCompletionTable: the table does not fit the memory cap");
+  if (!fits(m_, options))
+    throw std::invalid_argument("SectorCompletionTable: the table does not fit the memory cap");
   const auto& wps = problem.scenario.waypoints;
   auto indexOf = [&](int id) {
     for (std::size_t i = 0; i < wps.size(); ++i)
@@ -93,7 +97,8 @@ SectorCompletionTable::SectorCompletionTable(const ReplanningProblem& problem, c
     for (std::size_t k = 0; k <= m_; ++k) {
       if (k == j) continue;
       leg[row * (m_ + 1) + k] = legs.energy(wp[j], in, wp[k]);
-      if (k < m_) sectors(legs.arrival(wp[j], in, wp[k]), reach_first[row * m_ + k], reach_count[row * m_ + k]);
+      if (k < m_)
+        sectors(legs.arrival(wp[j], in, wp[k]), reach_first[row * m_ + k], reach_count[row * m_ + k]);
     }
   });
 
@@ -125,7 +130,8 @@ SectorCompletionTable::SectorCompletionTable(const ReplanningProblem& problem, c
               after = any[static_cast<std::size_t>(rest) * m_ + k];
             } else {
               const float* row = &cost_[at(rest, k, 0)];
-              for (int t = 0, sec = f; t < c; ++t, sec = sec + 1 == q_ ? 0 : sec + 1) after = std::min(after, row[sec]);
+              for (int t = 0, sec = f; t < c; ++t, sec = sec + 1 == q_ ? 0 : sec + 1)
+                after = std::min(after, row[sec]);
             }
             best = std::min(best, first + static_cast<double>(after));
           }
@@ -145,11 +151,13 @@ SectorCompletionTable::SectorCompletionTable(const ReplanningProblem& problem, c
   }
 }
 
-double SectorCompletionTable::completion(std::uint32_t set, std::size_t j, const HeadingInterval& arrival) const {
+double SectorCompletionTable::completion(std::uint32_t set, std::size_t j,
+                                         const HeadingInterval& arrival) const {
   int first = 0, count = 0;
   sectors(arrival, first, count);
   double best = std::numeric_limits<double>::infinity();
-  for (int t = 0; t < count; ++t) best = std::min(best, static_cast<double>(cost_[at(set, j, (first + t) % q_)]));
+  for (int t = 0; t < count; ++t)
+    best = std::min(best, static_cast<double>(cost_[at(set, j, (first + t) % q_)]));
   return best;
 }
 

@@ -24,7 +24,7 @@ class SectorCompletionTable {
   struct Options {
     // Q: heading sectors of 360 / Q degrees, at most: the largest divisor of 360 up to it that fits.
     int sectors = 24;
-    std::size_t max_bytes = 64u << 20;       // the table is not built beyond this
+    std::size_t max_bytes = 64u << 20;  // the table is not built beyond this
     static constexpr int kMaxCandidates = 24;
     [[nodiscard]] std::optional<std::string> problem() const;  // why the options cannot be used
   };
@@ -49,7 +49,8 @@ class SectorCompletionTable {
 
  private:
   [[nodiscard]] std::size_t at(std::uint32_t set, std::size_t j, int sector) const {
-    return (static_cast<std::size_t>(set) * m_ + j) * static_cast<std::size_t>(q_) + static_cast<std::size_t>(sector);
+    return (static_cast<std::size_t>(set) * m_ + j) * static_cast<std::size_t>(q_) +
+           static_cast<std::size_t>(sector);
   }
   // The sectors an interval covers: first sector and count (count q_ when it holds every heading).
   void sectors(const HeadingInterval& in, int& first, int& count) const;

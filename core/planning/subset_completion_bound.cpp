@@ -21,8 +21,9 @@ struct LeftOut {
 
 }  // namespace
 
-SubsetCompletionBound::SubsetCompletionBound(const SectorCompletionTable& table, const BatteryEnergyBudget& budget,
-                                             const BatteryModel& battery, std::vector<double> rewards)
+SubsetCompletionBound::SubsetCompletionBound(const SectorCompletionTable& table,
+                                             const BatteryEnergyBudget& budget, const BatteryModel& battery,
+                                             std::vector<double> rewards)
     : table_(&table), budget_(&budget), battery_(&battery), rewards_(std::move(rewards)) {
   for (double r : rewards_)
     if (r != std::round(r) || std::abs(r) > 1e9) whole_rewards_ = false;
@@ -34,8 +35,9 @@ double SubsetCompletionBound::marginAfter(double budget, double energy) const {
 }
 
 SubsetCompletionBound::Result SubsetCompletionBound::viaFirst(std::uint32_t open, std::size_t first,
-                                                             double first_energy, const HeadingInterval& arrival,
-                                                             double budget, double at_least) const {
+                                                              double first_energy,
+                                                              const HeadingInterval& arrival, double budget,
+                                                              double at_least) const {
   Result out;
   if (!(first_energy <= budget)) return out;
   // The other open candidates, least rewarding first.
@@ -46,7 +48,8 @@ SubsetCompletionBound::Result SubsetCompletionBound::viaFirst(std::uint32_t open
     items.push_back(i);
     total += rewards_[i];
   }
-  std::stable_sort(items.begin(), items.end(), [&](std::size_t a, std::size_t b) { return rewards_[a] < rewards_[b]; });
+  std::stable_sort(items.begin(), items.end(),
+                   [&](std::size_t a, std::size_t b) { return rewards_[a] < rewards_[b]; });
   const std::uint32_t rest = open & ~(std::uint32_t{1} << first);
   auto visited = [&](std::uint32_t left_out) {
     std::uint32_t set = rest;

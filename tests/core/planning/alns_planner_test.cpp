@@ -44,7 +44,8 @@ TEST(RouteEnergyModel, PricesRoutesWithinTheBatteryLossOfWhatTheSimulatorSpends)
       std::vector<int> body = problem->candidates;
       for (std::size_t i = body.size(); i > 1; --i)
         std::swap(body[i - 1], body[static_cast<std::size_t>(rng.uniformInt(0, static_cast<long>(i) - 1))]);
-      body.resize(static_cast<std::size_t>(rng.uniformInt(1, std::min<long>(8, static_cast<long>(body.size())))));
+      body.resize(
+          static_cast<std::size_t>(rng.uniformInt(1, std::min<long>(8, static_cast<long>(body.size())))));
       PlannedRoute plan(memo, problem->home_id);
       plan.set(body);
       std::vector<int> route = body;
@@ -52,7 +53,8 @@ TEST(RouteEnergyModel, PricesRoutesWithinTheBatteryLossOfWhatTheSimulatorSpends)
       const Evaluation e = ev.evaluate(route);
       if (!e.feasible) continue;
       ++routes;
-      const double spent = budget.energyAbove(problem->start.battery.q_b) - budget.energyAbove(e.end->battery.q_b);
+      const double spent =
+          budget.energyAbove(problem->start.battery.q_b) - budget.energyAbove(e.end->battery.q_b);
       // The budget counts the pack's internal loss on top of what the load draws: a few per cent.
       EXPECT_GE(spent, plan.energy()) << k;
       EXPECT_LE(spent, 1.08 * plan.energy()) << k;
@@ -94,7 +96,8 @@ TEST(AlnsPlanner, TheSameSeedGivesTheSameRoutesOnOneAndTwoThreads) {
   EXPECT_EQ(one.best_reward, two.best_reward);
   EXPECT_EQ(one.counters.calls, two.counters.calls);
   ASSERT_EQ(one.candidates.size(), two.candidates.size());
-  for (std::size_t i = 0; i < one.candidates.size(); ++i) EXPECT_EQ(one.candidates[i].route, two.candidates[i].route);
+  for (std::size_t i = 0; i < one.candidates.size(); ++i)
+    EXPECT_EQ(one.candidates[i].route, two.candidates[i].route);
   o.seed = 6;
   const PlanResult other = runAlns(problem, o);
   EXPECT_NE(other.counters.calls, one.counters.calls);  // another seed walks elsewhere
@@ -121,7 +124,8 @@ TEST(AlnsPlanner, ACallBudgetStopsItWithTheBestRouteSoFar) {
   expectFlies(problem, r);
   EXPECT_GE(r.counters.calls, 30);
   ASSERT_FALSE(r.history.empty());
-  for (std::size_t i = 1; i < r.history.size(); ++i) EXPECT_GT(r.history[i].best_reward, r.history[i - 1].best_reward);
+  for (std::size_t i = 1; i < r.history.size(); ++i)
+    EXPECT_GT(r.history[i].best_reward, r.history[i - 1].best_reward);
 }
 
 TEST(AlnsPlanner, IsRegisteredWithItsParameters) {

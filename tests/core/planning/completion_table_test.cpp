@@ -33,7 +33,9 @@ HeadingInterval sectorOf(double heading) {
   return {lo, lo + width};
 }
 
-HeadingInterval exactly(double heading) { return {heading - 1e-9, heading + 1e-9}; }
+HeadingInterval exactly(double heading) {
+  return {heading - 1e-9, heading + 1e-9};
+}
 
 std::size_t indexOf(const ReplanningProblem& p, int id) {
   for (std::size_t i = 0; i < p.scenario.waypoints.size(); ++i)
@@ -93,7 +95,8 @@ TEST(HeadingLegBound, BoundsEveryFlownLegAndItsArrivalHeadingFromTheHeadingsItWa
       const VehicleState& at = states.back();
       const std::size_t a = indexOf(*problem, prefix.back());
       const VehicleState& before = states[states.size() - 2];
-      EXPECT_TRUE(contains(heading.arrivalFromState(before, problem->waypoint(prefix.back())), at.heading_rad));
+      EXPECT_TRUE(
+          contains(heading.arrivalFromState(before, problem->waypoint(prefix.back())), at.heading_rad));
       if (prefix.size() >= 2) {
         const std::size_t p = indexOf(*problem, prefix[prefix.size() - 2]);
         EXPECT_TRUE(contains(heading.arrival(p, sectorOf(before.heading_rad), a), at.heading_rad))
@@ -132,7 +135,9 @@ TEST(SectorCompletionTable, BoundsTheEnergyOfEveryFlownCompletion) {
     const HeadingLegBound heading(*problem, leg_bound);
     const SectorCompletionTable table(*problem, heading, {});
     const auto& c = problem->candidates;
-    auto position = [&](int id) { return static_cast<std::size_t>(std::find(c.begin(), c.end(), id) - c.begin()); };
+    auto position = [&](int id) {
+      return static_cast<std::size_t>(std::find(c.begin(), c.end(), id) - c.begin());
+    };
     forEachRoute(problem, [&](const std::vector<int>& prefix, const std::vector<VehicleState>& states,
                               const Evaluation& e) {
       if (!e.feasible) return;
@@ -183,7 +188,8 @@ TEST(RouteBoundsWithTable, NodeChildAndMarginBoundsHoldAgainstBruteForceAndCutMo
       }
       if (np.upper_bound < brute.best_reward) ++cut_plain;
       if (nb.upper_bound < brute.best_reward ||
-          (nb.upper_bound == brute.best_reward && std::min(e.end->min_margin, nb.margin_bound) <= brute.best_margin))
+          (nb.upper_bound == brute.best_reward &&
+           std::min(e.end->min_margin, nb.margin_bound) <= brute.best_margin))
         ++cut_table;
       for (std::size_t i = 0; i < open.size(); ++i) {
         std::vector<int> child = prefix;
@@ -239,7 +245,8 @@ TEST(SectorCompletionTable, BoundsSeededRandomRoutesOfTheBundledPreflightScenari
           const std::size_t a = indexOf(*problem, prefix[prefix.size() - 2]), b = indexOf(*problem, id);
           const VehicleState& at = states.back();
           const double spent = bounds.energyBudget(at) - bounds.energyBudget(*e.end);
-          EXPECT_LE(heading.energy(a, sectorOf(at.heading_rad), b), spent) << prefix[prefix.size() - 2] << " -> " << id;
+          EXPECT_LE(heading.energy(a, sectorOf(at.heading_rad), b), spent)
+              << prefix[prefix.size() - 2] << " -> " << id;
           EXPECT_TRUE(contains(heading.arrival(a, sectorOf(at.heading_rad), b), e.end->heading_rad));
           ++legs;
         }
