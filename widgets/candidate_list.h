@@ -28,6 +28,8 @@ class CandidateList : public QWidget {
   void clear();
   // Fills the point-of-no-return cell of a row shown by setCandidates (row 0: the initial route).
   void setNoReturn(int row, const PointOfNoReturn& no_return);
+  // Before take-off (no fault) the routes are the whole mission from home: the headers say so.
+  void setBeforeTakeOff(bool before_take_off);
   [[nodiscard]] int rowCount() const;
   // The candidate of a row (row 0 is the initial route), nullptr when absent.
   [[nodiscard]] const Candidate* candidateAt(int row) const;
@@ -41,6 +43,7 @@ class CandidateList : public QWidget {
  private:
   std::optional<Candidate> initial_;
   std::vector<Candidate> ranked_;
+  bool before_take_off_ = false;
   QTableWidget* table_;
 };
 

@@ -22,9 +22,9 @@ double kthLargest(std::vector<double>& values, int k) {
 
 }  // namespace
 
-SampledBounds::SampledBounds(std::shared_ptr<const ReplanningProblem> problem) {
+SampledBounds::SampledBounds(std::shared_ptr<const ReplanningProblem> problem, const RouteBounds::Options& options) {
   if (!problem->chance || problem->chance->samples.empty()) {
-    bounds_.push_back(std::make_unique<RouteBounds>(problem));
+    bounds_.push_back(std::make_unique<RouteBounds>(problem, options));
     return;
   }
   const auto& samples = problem->chance->samples;
@@ -34,12 +34,13 @@ SampledBounds::SampledBounds(std::shared_ptr<const ReplanningProblem> problem) {
   pool.parallelFor(samples.size(), [&](std::size_t i) { bounds_[i] = std::make_unique<RouteBounds>(samples[i]); });
 }
 
-RouteBounds::NodeBounds SampledBounds::evaluate(const Evaluation& node, const std::vector<int>& unvisited) const {
-  if (!node.sample_ends) return bounds_.front()->evaluate(*node.end, unvisited);
+RouteBounds::NodeBounds SampledBounds::evaluate(const Evaluation& node, const std::vector<int>& unvisited,
+                                                double cutoff) const {
+  if (!node.sample_ends) return bounds_.front()->evaluate(*node.end, unvisited, cutoff);
   const SampleEnds& ends = *node.sample_ends;
   std::vector<RouteBounds::NodeBounds> per;
   for (std::size_t i = 0; i < ends.states.size() && i < bounds_.size(); ++i)
-    if (!ends.failed[i]) per.push_back(bounds_[i]->evaluate(*ends.states[i], unvisited));
+    if (!ends.failed[i]) per.push_back(bounds_[i]->evaluate(*ends.states[i], unvisited, cutoff));
   RouteBounds::NodeBounds out;
   out.child_bound.assign(unvisited.size(), kNone);
   std::vector<double> v;

@@ -5,8 +5,11 @@
 // least K - allowed samples, all alive at the node, and its reward is within each of their bounds; so the
 // node's bound is the (K - allowed)-th largest of the alive samples' bounds (-inf when fewer are alive),
 // and likewise for each child; the direct return is worth flying only when enough samples may get home.
-// Without a chance constraint it is exactly the problem's RouteBounds. Built once per solve() (in parallel
-// over the samples); immutable afterwards, thread-safe.
+// Without a chance constraint it is exactly the problem's RouteBounds (with `options`: the completion table
+// when asked for). With one, the samples' bounds are the knapsack only (a completion table per sample would
+// cost K times its memory) and the margin bounds stay +inf. Built once per solve() (in parallel over the
+// samples); immutable afterwards, thread-safe.
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -17,10 +20,15 @@ namespace pdm {
 
 class SampledBounds {
  public:
-  explicit SampledBounds(std::shared_ptr<const ReplanningProblem> problem);
+  explicit SampledBounds(std::shared_ptr<const ReplanningProblem> problem)
+      : SampledBounds(std::move(problem), RouteBounds::Options()) {}
+  SampledBounds(std::shared_ptr<const ReplanningProblem> problem, const RouteBounds::Options& options);
 
-  // `node`: the evaluation of the node's prefix (its end state, or its per-sample end states).
-  [[nodiscard]] RouteBounds::NodeBounds evaluate(const Evaluation& node, const std::vector<int>& unvisited) const;
+  // `node`: the evaluation of the node's prefix (its end state, or its per-sample end states). `cutoff` as
+  // in RouteBounds::evaluate: bounds below it may be reported as any value below it (the k-th largest keeps
+  // that property, since exactly the samples whose bound reaches the cutoff report it).
+  [[nodiscard]] RouteBounds::NodeBounds evaluate(const Evaluation& node, const std::vector<int>& unvisited,
+                                                 double cutoff = -std::numeric_limits<double>::infinity()) const;
 
  private:
   std::vector<std::unique_ptr<RouteBounds>> bounds_;  // per sample (one without a chance constraint)

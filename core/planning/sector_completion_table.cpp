@@ -1,0 +1,164 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "planning/sector_completion_table.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+namespace pdm {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr float kInfF = std::numeric_limits<float>::infinity();
+
+// The largest float not above `v`: the table stays a lower bound after rounding.
+float floorFloat(double v) {
+  if (!std::isfinite(v)) return v > 0 ? kInfF : -kInfF;
+  float f = static_cast<float>(v);
+  if (static_cast<double>(f) > v) f = std::nextafter(f, -kInfF);
+  return f;
+}
+
+}  // namespace
+
+std::optional<std::string> SectorCompletionTable::Options::problem() const {
+  if (sectors < 1 || sectors > HeadingLegBound::kGridSteps)
+    return "sectors must be in [1, " + std::to_string(HeadingLegBound::kGridSteps) + "], got " +
+           std::to_string(sectors);
+  return std::nullopt;
+}
+
+std::size_t SectorCompletionTable::bytesFor(std::size_t candidates, int sectors) {
+  if (candidates > static_cast<std::size_t>(Options::kMaxCandidates))
+    return std::numeric_limits<std::size_t>::max();
+  return (std::size_t{1} << candidates) * candidates * static_cast<std::size_t>(std::max(1, sectors)) *
+         sizeof(float);
+}
+
+int SectorCompletionTable::sectorsFor(std::size_t candidates, const Options& options) {
+  for (int q = std::max(1, options.sectors); q >= 1; --q)
+    if (HeadingLegBound::kGridSteps % q == 0 && bytesFor(candidates, q) <= options.max_bytes) return q;
+  return 0;
+}
+
+bool SectorCompletionTable::fits(std::size_t candidates, const Options& options) {
+  return candidates >= 1 && sectorsFor(candidates, options) > 0;
+}
+
+void SectorCompletionTable::sectors(const HeadingInterval& in, int& first, int& count) const {
+  if (in.any()) {
+    first = 0;
+    count = q_;
+    return;
+  }
+  const double width = kTwoPi / q_;
+  const long lo = static_cast<long>(std::floor(in.lo_rad / width));
+  const long hi = static_cast<long>(std::floor(in.hi_rad / width));
+  first = static_cast<int>(((lo % q_) + q_) % q_);
+  count = static_cast<int>(std::min<long>(q_, hi - lo + 1));
+}
+
+SectorCompletionTable::SectorCompletionTable(const ReplanningProblem& problem, const HeadingLegBound& legs,
+                                             const Options& options, WorkerPool* pool)
+    : m_(problem.candidates.size()), q_(sectorsFor(problem.candidates.size(), options)) {
+  if (const auto why = options.problem()) throw std::invalid_argument("SectorCompletionTable: " + *why);
+  if (!fits(m_, options))
+    throw std::invalid_argument("SectorCompletionTable: the table does not fit the memory cap");
+  const auto& wps = problem.scenario.waypoints;
+  auto indexOf = [&](int id) {
+    for (std::size_t i = 0; i < wps.size(); ++i)
+      if (wps[i].id == id) return i;
+    throw std::out_of_range("SectorCompletionTable: no waypoint " + std::to_string(id));
+  };
+  std::vector<std::size_t> wp(m_ + 1);
+  for (std::size_t i = 0; i < m_; ++i) wp[i] = indexOf(problem.candidates[i]);
+  wp[m_] = indexOf(problem.home_id);
+
+  // Legs out of (j, sector): their energy bound, and the sectors they reach the next candidate in. Each task
+  // writes only its own rows, so the table is the same on any number of threads.
+  const std::size_t q = static_cast<std::size_t>(q_);
+  const double width = kTwoPi / q_;
+  std::vector<double> leg(m_ * q * (m_ + 1), std::numeric_limits<double>::infinity());
+  std::vector<int> reach_first(m_ * q * m_, 0), reach_count(m_ * q * m_, q_);
+  auto parallel = [&](std::size_t n, const std::function<void(std::size_t)>& task) {
+    if (pool) {
+      pool->parallelFor(n, task);
+    } else {
+      for (std::size_t i = 0; i < n; ++i) task(i);
+    }
+  };
+  parallel(m_ * q, [&](std::size_t row) {
+    const std::size_t j = row / q, s = row % q;
+    const HeadingInterval in{width * static_cast<double>(s), width * static_cast<double>(s + 1)};
+    for (std::size_t k = 0; k <= m_; ++k) {
+      if (k == j) continue;
+      leg[row * (m_ + 1) + k] = legs.energy(wp[j], in, wp[k]);
+      if (k < m_)
+        sectors(legs.arrival(wp[j], in, wp[k]), reach_first[row * m_ + k], reach_count[row * m_ + k]);
+    }
+  });
+
+  // Held-Karp by set size: a set's entries need only those of the sets one smaller. any[set, j] keeps the
+  // minimum over j's sectors, for the legs that may arrive with any heading.
+  cost_.assign((std::size_t{1} << m_) * m_ * q, kInfF);
+  std::vector<float> any((std::size_t{1} << m_) * m_, kInfF);
+  std::vector<std::vector<std::uint32_t>> by_size(m_ + 1);
+  for (std::uint32_t set = 0; set < (std::uint32_t{1} << m_); ++set)
+    by_size[static_cast<std::size_t>(std::popcount(set))].push_back(set);
+  auto fill = [&](std::uint32_t set) {
+    for (std::size_t j = 0; j < m_; ++j) {
+      if (set >> j & 1u) continue;
+      float least = kInfF;
+      for (std::size_t s = 0; s < q; ++s) {
+        const std::size_t base = (j * q + s);
+        double best = std::numeric_limits<double>::infinity();
+        if (set == 0) {
+          best = leg[base * (m_ + 1) + m_];
+        } else {
+          for (std::size_t k = 0; k < m_; ++k) {
+            if (!(set >> k & 1u)) continue;
+            const double first = leg[base * (m_ + 1) + k];
+            if (!(first < best)) continue;
+            const std::uint32_t rest = set & ~(std::uint32_t{1} << k);
+            const int f = reach_first[base * m_ + k], c = reach_count[base * m_ + k];
+            float after = kInfF;
+            if (c >= q_) {
+              after = any[static_cast<std::size_t>(rest) * m_ + k];
+            } else {
+              const float* row = &cost_[at(rest, k, 0)];
+              for (int t = 0, sec = f; t < c; ++t, sec = sec + 1 == q_ ? 0 : sec + 1)
+                after = std::min(after, row[sec]);
+            }
+            best = std::min(best, first + static_cast<double>(after));
+          }
+        }
+        const float v = floorFloat(best);
+        cost_[at(set, j, static_cast<int>(s))] = v;
+        least = std::min(least, v);
+      }
+      any[static_cast<std::size_t>(set) * m_ + j] = least;
+    }
+  };
+  constexpr std::size_t kChunk = 256;
+  for (const std::vector<std::uint32_t>& level : by_size) {
+    parallel((level.size() + kChunk - 1) / kChunk, [&](std::size_t c) {
+      for (std::size_t i = c * kChunk; i < std::min(level.size(), (c + 1) * kChunk); ++i) fill(level[i]);
+    });
+  }
+}
+
+double SectorCompletionTable::completion(std::uint32_t set, std::size_t j,
+                                         const HeadingInterval& arrival) const {
+  int first = 0, count = 0;
+  sectors(arrival, first, count);
+  double best = std::numeric_limits<double>::infinity();
+  for (int t = 0; t < count; ++t)
+    best = std::min(best, static_cast<double>(cost_[at(set, j, (first + t) % q_)]));
+  return best;
+}
+
+}  // namespace pdm
