@@ -13,7 +13,7 @@
 namespace pdm::gui {
 namespace {
 
-enum Column { kRoute, kReward, kOutcome, kEnergy, kHealth, kMotorTemp, kDuration, kNoReturn, kColumns };
+enum Column { kRoute, kReward, kOutcome, kEnergy, kHealth, kMotorTemp, kDuration, kNoReturn, kPFail, kPFailUpper, kColumns };
 
 // "4 → 8 → 1"
 QString routeText(const std::vector<int>& route) {
@@ -40,7 +40,8 @@ CandidateList::CandidateList(QWidget* parent) : QWidget(parent), table_(new QTab
   table_->setColumnCount(kColumns);
   table_->setHorizontalHeaderLabels({tr("Route after the fault"), tr("Reward"), tr("Outcome"),
                                      tr("Energy end"), tr("Health end"), tr("Max motor °C"),
-                                     tr("Duration (s)"), tr("No return (s)")});
+                                     tr("Duration (s)"), tr("No return (s)"), tr("P(fail)"),
+                                     tr("P(fail) ≤")});
   setBeforeTakeOff(false);
   table_->horizontalHeaderItem(kEnergy)->setToolTip(tr("Energy index h_e at landing (or failure)"));
   table_->horizontalHeaderItem(kHealth)->setToolTip(tr("Health index h_h at landing (or failure)"));
@@ -48,6 +49,12 @@ CandidateList::CandidateList(QWidget* parent) : QWidget(parent), table_(new QTab
       tr("Point of no return: the last mission time after the fault (to about 1 s) from which a direct "
          "return home is still predicted to get there; 'always': from every point of the flight, 'never': "
          "from none. The map marks it on the route's track"));
+  table_->horizontalHeaderItem(kPFail)->setToolTip(
+      tr("Probability of failure under the mission's uncertainty: the share of Monte-Carlo flights (the "
+         "evaluation samples, independent of the planner's) that fail"));
+  table_->horizontalHeaderItem(kPFailUpper)->setToolTip(
+      tr("One-sided 95 % Clopper-Pearson upper bound on the probability of failure"));
+  setUncertaintyColumnsVisible(false);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -122,6 +129,31 @@ void CandidateList::setNoReturn(int row, const PointOfNoReturn& p) {
   }
   item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
   table_->setItem(row, kNoReturn, item);
+}
+
+void CandidateList::setFailureProbability(int row, std::optional<double> p_failure, std::optional<double> upper,
+                                          int samples) {
+  if (row < 0 || row >= table_->rowCount() || !candidateAt(row)) return;
+  auto percent = [&](std::optional<double> v) {
+    if (!v) {
+      auto* none = new QTableWidgetItem(QStringLiteral("-"));
+      none->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      return none;
+    }
+    QTableWidgetItem* item = number(100.0 * *v, 1);
+    item->setText(item->text() + QStringLiteral(" %"));
+    item->setToolTip(tr("over %1 Monte-Carlo flights").arg(samples));
+    return item;
+  };
+  QTableWidgetItem* p = percent(p_failure);
+  if (p_failure && *p_failure > 0.0) p->setForeground(QColor(190, 30, 30));
+  table_->setItem(row, kPFail, p);
+  table_->setItem(row, kPFailUpper, percent(upper));
+}
+
+void CandidateList::setUncertaintyColumnsVisible(bool visible) {
+  table_->setColumnHidden(kPFail, !visible);
+  table_->setColumnHidden(kPFailUpper, !visible);
 }
 
 void CandidateList::setBeforeTakeOff(bool before_take_off) {

@@ -2,7 +2,7 @@
 #pragma once
 // The ranked candidate routes of a plan, with the initial route (flown on with the fault) as row 0 for
 // comparison: route, reward, outcome, energy and health indices at the end, hottest motor, duration, the
-// point of no return (given per row once predicted), and the colour the route has on the map and in the
+// point of no return and, under uncertainty, P(failure) with its bound (given per row once predicted), and the colour the route has on the map and in the
 // curves. Selecting rows emits selectionChanged(rows).
 // Shows copies; GUI thread only.
 #include <QList>
@@ -28,6 +28,11 @@ class CandidateList : public QWidget {
   void clear();
   // Fills the point-of-no-return cell of a row shown by setCandidates (row 0: the initial route).
   void setNoReturn(int row, const PointOfNoReturn& no_return);
+  // Fills the P(failure) cells of a row: the Monte-Carlo estimate over `samples` flights and its one-sided
+  // 95 % Clopper-Pearson bound; nullopt: not predicted under uncertainty ("-").
+  void setFailureProbability(int row, std::optional<double> p_failure, std::optional<double> upper, int samples);
+  // Shows the P(failure) columns (the mission has an uncertainty block) or hides them.
+  void setUncertaintyColumnsVisible(bool visible);
   // Before take-off (no fault) the routes are the whole mission from home: the headers say so.
   void setBeforeTakeOff(bool before_take_off);
   [[nodiscard]] int rowCount() const;

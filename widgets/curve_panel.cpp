@@ -21,6 +21,21 @@ QVector<double> column(const Trajectory& t, const std::function<double(const Tra
 // The key of a quantity's line style when several routes share a plot: neutral, so it reads as "this
 // style" rather than as one of the routes.
 const QColor kStyleKey(70, 70, 70);
+// The band's colour is the curve's, this translucent (over several overlapping bands the data stays
+// visible); the median is thinner than the nominal curve.
+constexpr int kBandAlpha = 45;
+constexpr double kMedianWidth_px = 0.9;
+
+// One row of legend up to six entries; more (bands and several routes on the index plot) wrap into two
+// rows rather than squeeze their names.
+int legendColumns(int entries) {
+  constexpr int kOneRow = 6;
+  return entries <= kOneRow ? entries : (entries + 1) / 2;
+}
+
+QVector<double> toQVector(const std::vector<double>& v) {
+  return QVector<double>(v.begin(), v.end());
+}
 
 }  // namespace
 
@@ -69,8 +84,37 @@ void CurvePanel::setCurves(const std::vector<CurveSet>& curves) {
   // series, which took a third of each plot with three routes.
   const auto& quantities = curveQuantities();
   const bool single = curves.size() == 1;
+  bool any_bands = false;
   for (const CurveSet& c : curves) {
     const QVector<double> t = column(c.trajectory, [](const TrajectorySample& s) { return s.t_s; });
+    if (c.bands) {
+      any_bands = true;
+      const QVector<double> bt = toQVector(c.bands->t_s);
+      for (int p = 0; p < kPlotCount; ++p)
+        for (const CurveQuantity& q : quantities[static_cast<std::size_t>(p)]) {
+          if (q.band < 0) continue;
+          const Band& b = c.bands->band(static_cast<BandQuantity>(q.band));
+          QColor fill = single ? q.single_color : c.color;
+          fill.setAlpha(kBandAlpha);
+          plots_[static_cast<std::size_t>(p)]->addBand(bt, toQVector(b.p5), toQVector(b.p95), fill, q.right_axis);
+          SeriesStyle median;
+          median.color = single ? q.single_color : c.color;
+          median.dashed = !single && q.dashed;
+          median.dotted = !single && q.dotted;
+          median.right_axis = q.right_axis;
+          median.width_px = kMedianWidth_px;
+          median.in_legend = false;
+          plots_[static_cast<std::size_t>(p)]->addSeries(c.label + QLatin1Char(' ') + q.name + tr(" median"), bt,
+                                                         toQVector(b.p50), median);
+        }
+      SeriesStyle alive;
+      alive.color = single ? QColor(60, 60, 60) : c.color;
+      alive.dotted = true;
+      alive.width_px = 2.0;
+      alive.in_legend = single;
+      plots_[kIndexPlot]->addSeries(single ? tr("still flying") : c.label + tr(" still flying"), bt,
+                                    toQVector(c.bands->alive_fraction), alive);
+    }
     for (int p = 0; p < kPlotCount; ++p) {
       for (const CurveQuantity& q : quantities[static_cast<std::size_t>(p)]) {
         SeriesStyle style;
@@ -88,8 +132,30 @@ void CurvePanel::setCurves(const std::vector<CurveSet>& curves) {
   for (int p = 0; p < kPlotCount; ++p) {
     TimeSeriesPlot* plot = plots_[static_cast<std::size_t>(p)];
     const auto& plot_quantities = quantities[static_cast<std::size_t>(p)];
+    // With bands: a key for the band and the median (and, on the index plot, the alive fraction).
+    int band_keys = 0;
+    if (any_bands) {
+      SeriesStyle band_key;
+      band_key.color = QColor(150, 150, 150, 110);
+      band_key.width_px = 7.0;
+      plot->addLegendEntry(tr("5–95 %"), band_key);
+      SeriesStyle median_key;
+      median_key.color = kStyleKey;
+      median_key.width_px = kMedianWidth_px;
+      plot->addLegendEntry(tr("median"), median_key);
+      band_keys = 2;
+      if (p == kIndexPlot && !single) {
+        SeriesStyle alive_key;
+        alive_key.color = kStyleKey;
+        alive_key.dotted = true;
+        alive_key.width_px = 2.0;
+        plot->addLegendEntry(tr("still flying"), alive_key);
+        ++band_keys;
+      }
+    }
     if (single) {
-      plot->setLegendColumns(static_cast<int>(plot_quantities.size()));
+      const int alive = any_bands && p == kIndexPlot ? 1 : 0;
+      plot->setLegendColumns(legendColumns(static_cast<int>(plot_quantities.size()) + band_keys + alive));
       continue;
     }
     for (const CurveQuantity& q : plot_quantities) {
@@ -106,7 +172,7 @@ void CurvePanel::setCurves(const std::vector<CurveSet>& curves) {
       key.width_px = 4.0;
       plot->addLegendEntry(c.label, key);
     }
-    plot->setLegendColumns(static_cast<int>(plot_quantities.size() + curves.size()));
+    plot->setLegendColumns(legendColumns(static_cast<int>(plot_quantities.size() + curves.size()) + band_keys));
   }
   if (!curves.empty()) {
     // Markers of the first route only: more would hide the curves.

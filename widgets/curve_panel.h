@@ -5,13 +5,16 @@
 // energy and health indices. Markers at the waypoint arrivals and the fault onset of the first route.
 // One route: a colour per quantity. Several: one colour per route (its map colour), one line style per
 // quantity (curve_quantities.h), and per plot a one-row legend of the styles and the routes, above the data.
+// Under uncertainty each curve has its 5-95 % band and median, and the index plot the alive fraction.
 // Shows copies of the trajectories given; GUI thread only.
 #include <QColor>
 #include <QString>
 #include <QWidget>
+#include <memory>
 #include <vector>
 
 #include "sim/trajectory.h"
+#include "uncertainty/banded_curves.h"
 
 namespace pdm::gui {
 
@@ -21,6 +24,9 @@ struct CurveSet {
   QString label;  // e.g. "#1" or "initial"
   QColor color;
   Trajectory trajectory;  // the whole mission: before and after the fault
+  // Under uncertainty (after the fault): each quantity's 5-95 % band, shaded in the curve's colour, and its
+  // median (thin); the share of samples still flying on the index plot. Null: the curve alone.
+  std::shared_ptr<const BandedCurves> bands = nullptr;
 };
 
 class CurvePanel : public QWidget {

@@ -18,6 +18,7 @@ struct CurveQuantity {
   QColor single_color;                       // with one route: one colour per quantity
   bool dashed = false, dotted = false;       // with several routes: one line style per quantity
   bool right_axis = false;
+  int band = -1;  // its pdm::BandQuantity under uncertainty (the 5-95 % band and the median)
 };
 
 // Indexed like CurvePanel::PlotIndex: battery (SoC, voltage), temperatures (motors, battery), indices.

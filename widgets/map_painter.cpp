@@ -86,6 +86,7 @@ void MapPainter::paint(QPainter& p, const MapScene& scene, const MapTransform& t
   drawRunway(p, scene, t);
   drawWaypoints(p, scene, t, o);
   drawFault(p, scene, t);
+  drawSampleFailures(p, scene, t);
   drawNoReturn(p, scene, t);
   drawScaleBar(p, t, o.units);
   drawNorthArrow(p, t);
@@ -101,6 +102,19 @@ void MapPainter::drawTracks(QPainter& p, const MapScene& scene, const MapTransfo
                   QPen(track.color, chosen ? kChosenTrackWidthPx : kTrackWidthPx, Qt::SolidLine, Qt::RoundCap,
                        Qt::RoundJoin),
                   false);
+}
+
+// A small x per failed sample, in the route's colour, darker so it stands out on its own track.
+void MapPainter::drawSampleFailures(QPainter& p, const MapScene& scene, const MapTransform& t) const {
+  constexpr double kHalf = 3.0;
+  for (const MapTrack& track : scene.tracks) {
+    p.setPen(QPen(track.color.darker(150), 1.4));
+    for (const QPointF& f : track.failures) {
+      const QPointF c = t.toScreen(f);
+      p.drawLine(c + QPointF(-kHalf, -kHalf), c + QPointF(kHalf, kHalf));
+      p.drawLine(c + QPointF(-kHalf, kHalf), c + QPointF(kHalf, -kHalf));
+    }
+  }
 }
 
 void MapPainter::drawNoReturn(QPainter& p, const MapScene& scene, const MapTransform& t) const {
@@ -287,6 +301,7 @@ void MapPainter::drawLegend(QPainter& p, const MapScene& scene, const MapTransfo
     QString text;
     QPen pen;
     bool diamond = false;  // a marker, not a line
+    bool cross = false;    // the x of a sample's failure
   };
   QVector<Entry> entries{{tr("initial route"), QPen(kInitialRoute, 1.6, Qt::DashLine)}};
   if (scene.fault_point) entries.push_back({tr("flown before the fault"), QPen(kFlownTrack, 2.6)});
@@ -311,6 +326,11 @@ void MapPainter::drawLegend(QPainter& p, const MapScene& scene, const MapTransfo
       entries.push_back({tr("point of no return"), QPen(track.color), true});
       break;
     }
+  for (const MapTrack& track : scene.tracks)
+    if (!track.failures.isEmpty()) {
+      entries.push_back({tr("where a sample failed"), QPen(track.color.darker(150), 1.4), false, true});
+      break;
+    }
   QFont f = p.font();
   f.setPointSizeF(8);
   f.setBold(false);
@@ -325,6 +345,11 @@ void MapPainter::drawLegend(QPainter& p, const MapScene& scene, const MapTransfo
     const double y = box.top() + 4 + row * i + row / 2;
     if (entries[i].diamond) {
       drawDiamond(p, QPointF(box.left() + 23, y), 5.5, entries[i].pen.color());
+    } else if (entries[i].cross) {
+      p.setPen(entries[i].pen);
+      const QPointF c(box.left() + 23, y);
+      p.drawLine(c + QPointF(-3, -3), c + QPointF(3, 3));
+      p.drawLine(c + QPointF(-3, 3), c + QPointF(3, -3));
     } else {
       p.setPen(entries[i].pen);
       p.drawLine(QPointF(box.left() + 8, y), QPointF(box.left() + 38, y));

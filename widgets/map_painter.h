@@ -49,6 +49,7 @@ class MapPainter {
   void drawFault(QPainter& p, const MapScene& scene, const MapTransform& t) const;
   void drawTracks(QPainter& p, const MapScene& scene, const MapTransform& t) const;
   void drawNoReturn(QPainter& p, const MapScene& scene, const MapTransform& t) const;
+  void drawSampleFailures(QPainter& p, const MapScene& scene, const MapTransform& t) const;
   void drawScaleBar(QPainter& p, const MapTransform& t, const DisplayUnits& units) const;
   void drawNorthArrow(QPainter& p, const MapTransform& t) const;
   void drawLegend(QPainter& p, const MapScene& scene, const MapTransform& t, bool tracks) const;

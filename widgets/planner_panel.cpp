@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "planner_panel.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -13,6 +14,7 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "io/number_text.h"
 #include "planner_param_form.h"
@@ -54,6 +56,24 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
   max_calls_->setSpecialValueText(tr("none"));
   max_calls_->setToolTip(tr("Stop after this many simulator calls (0: no limit)"));
 
+  risk_aware_ = new QCheckBox(tr("Risk-aware"), this);
+  risk_aware_->setObjectName("riskAware");
+  risk_aware_->setToolTip(tr("Plan on samples of the mission's uncertainty: the route may fail on at most the "
+                             "risk's share of them (needs an uncertainty preset)"));
+  risk_ = new QDoubleSpinBox(this);
+  risk_->setObjectName("risk");
+  risk_->setRange(0.001, 0.5);
+  risk_->setDecimals(3);
+  risk_->setSingleStep(0.01);
+  risk_->setValue(0.05);
+  risk_->setToolTip(tr("The allowed probability of failure"));
+  risk_samples_ = new QSpinBox(this);
+  risk_samples_->setObjectName("riskSamples");
+  risk_samples_->setRange(10, 2000);
+  risk_samples_->setValue(100);
+  risk_samples_->setToolTip(tr("K, the planning samples (each route is flown on every one of them)"));
+  connect(risk_aware_, &QCheckBox::toggled, this, [this] { setRunning(running_); });
+
   run_ = new QPushButton(tr("Run"), this);
   run_->setObjectName("runButton");
   run_->setToolTip(tr("Replan from the fault with the chosen planner (Ctrl+R)"));
@@ -86,6 +106,9 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
   auto* limits = new QFormLayout;
   limits->addRow(tr("Time limit"), time_limit_);
   limits->addRow(tr("Max simulator calls"), max_calls_);
+  limits->addRow(risk_aware_);
+  limits->addRow(tr("Risk"), risk_);
+  limits->addRow(tr("Planning samples"), risk_samples_);
   params_layout->addLayout(limits);
 
   auto* buttons = new QHBoxLayout;
@@ -160,6 +183,10 @@ PlanRequest PlannerPanel::request() const {
   r.params = form_->values();
   r.time_limit_s = time_limit_->value();
   r.max_calls = max_calls_->value();
+  if (uncertainty_ && risk_aware_->isChecked()) {
+    r.risk = risk_->value();
+    r.risk_samples = risk_samples_->value();
+  }
   return r;
 }
 
@@ -171,6 +198,9 @@ void PlannerPanel::setRunning(bool running) {
   form_->setEnabled(!running);
   time_limit_->setEnabled(!running);
   max_calls_->setEnabled(!running);
+  risk_aware_->setEnabled(!running && uncertainty_);
+  risk_->setEnabled(!running && uncertainty_ && risk_aware_->isChecked());
+  risk_samples_->setEnabled(!running && uncertainty_ && risk_aware_->isChecked());
   if (running) {
     progress_->setRange(0, 0);  // busy until a report gives a fraction
     calls_->setText("0");
@@ -189,6 +219,21 @@ void PlannerPanel::setBeforeTakeOff(bool before_take_off) {
                                     : tr("Replanning after the fault: the rest of the mission"));
   run_->setToolTip(before_take_off ? tr("Plan the whole mission before take-off with the chosen planner (Ctrl+R)")
                                    : tr("Replan from the fault with the chosen planner (Ctrl+R)"));
+}
+
+void PlannerPanel::setUncertainty(bool available, double risk, int samples) {
+  // Defaults when uncertainty appears (a preset or a file): afterwards the operator's values stay.
+  if (available && !uncertainty_) {
+    risk_->setValue(risk);
+    risk_samples_->setValue(std::min(samples, risk_samples_->maximum()));
+    risk_aware_->setChecked(true);  // a stochastic mission plans risk-aware by default (FORMATS.md section 4)
+  }
+  uncertainty_ = available;
+  risk_aware_->setToolTip(available ? tr("Plan on samples of the mission's uncertainty: the route may fail on "
+                                         "at most the risk's share of them")
+                                    : tr("The mission has no uncertainty: choose a preset in the Uncertainty "
+                                         "panel to plan risk-aware"));
+  setRunning(running_);
 }
 
 void PlannerPanel::clearResult() {

@@ -12,6 +12,7 @@
 #include "planning/planner_registry.h"
 #include "planning/progress_sink.h"
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -48,6 +49,9 @@ class PlannerPanel : public QWidget {
   // What the planner will plan: the whole mission before take-off (no fault), or the rest of it after the
   // fault; shown above the planner choice.
   void setBeforeTakeOff(bool before_take_off);
+  // Whether the mission has an uncertainty block (risk-aware planning possible); when it newly has one, its
+  // risk and samples become the fields' values and Risk-aware is ticked.
+  void setUncertainty(bool available, double risk, int samples);
   void requestRun();
 
  signals:
@@ -71,6 +75,10 @@ class PlannerPanel : public QWidget {
   PlannerParamForm* form_;
   QDoubleSpinBox* time_limit_;
   QSpinBox* max_calls_;
+  QCheckBox* risk_aware_;
+  QDoubleSpinBox* risk_;
+  QSpinBox* risk_samples_;
+  bool uncertainty_ = false;
   QPushButton* run_;
   QPushButton* cancel_;
   QProgressBar* progress_;

@@ -114,7 +114,7 @@ bool drawAnytimeFigure(const std::vector<AnytimeCurve>& curves, const std::strin
 bool drawFrontierFigure(const std::vector<FrontierCurve>& curves, const std::string& path, std::string* error) {
   const OffscreenApplication app;
   gui::TimeSeriesPlot plot;
-  plot.setTitle("Reward against P(failure): risk-aware optima (risk 0.01, 0.05, 0.1) and the deterministic one (x)");
+  plot.setTitle("Reward against P(failure): risk-aware optima (risk 0.01, 0.05, 0.1) and the deterministic one (dot)");
   plot.setAxisLabels("out-of-sample P(failure)", "reward R");
   const QColor colors[] = {QColor(31, 119, 180), QColor(44, 160, 44), QColor(255, 127, 14), QColor(214, 39, 40),
                            QColor(148, 103, 189), QColor(140, 86, 75), QColor(227, 119, 194), QColor(127, 127, 127)};

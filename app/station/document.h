@@ -17,7 +17,7 @@ class Document : public QObject {
   Q_OBJECT
 
  public:
-  enum class Change { All, Waypoints, Faults };
+  enum class Change { All, Waypoints, Faults, Uncertainty };
   Q_ENUM(Change)
 
   explicit Document(QObject* parent = nullptr);

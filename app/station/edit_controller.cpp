@@ -8,6 +8,7 @@
 #include "edit_fault_command.h"
 #include "edit_waypoint_field_command.h"
 #include "move_waypoint_command.h"
+#include "set_uncertainty_command.h"
 #include "remove_fault_command.h"
 #include "remove_waypoint_command.h"
 #include "scenario_edits.h"
@@ -75,6 +76,15 @@ void EditController::removeFault(int index) {
   Scenario next = doc_->scenario();
   next.faults.erase(next.faults.begin() + index);
   pushChecked(new RemoveFaultCommand(doc_, static_cast<std::size_t>(index)), next);
+}
+
+void EditController::setUncertaintyPreset(UncertaintyPreset preset) {
+  auto* command = new SetUncertaintyCommand(doc_, preset);
+  if (!command->changes()) {
+    delete command;
+    return;
+  }
+  pushChecked(command, withUncertaintyPreset(doc_->scenario(), preset));
 }
 
 bool EditController::pushChecked(QUndoCommand* command, const Scenario& result) {

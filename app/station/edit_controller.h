@@ -10,6 +10,7 @@
 
 #include "core_metatypes.h"
 #include "document.h"
+#include "uncertainty/uncertainty_preset.h"
 #include "waypoint_field.h"
 
 class QUndoCommand;
@@ -30,6 +31,7 @@ class EditController : public QObject {
   void addFault(const pdm::MotorFault& fault);
   void editFault(int index, const pdm::MotorFault& fault);
   void removeFault(int index);
+  void setUncertaintyPreset(pdm::UncertaintyPreset preset);
 
  signals:
   void applied(const QString& description);

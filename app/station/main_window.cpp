@@ -31,6 +31,7 @@
 #include "route_export_controller.h"
 #include "settings_dialog.h"
 #include "station_actions.h"
+#include "uncertainty_panel.h"
 #include "waypoint_table_model.h"
 
 namespace pdm::station {
@@ -49,7 +50,7 @@ MainWindow::MainWindow(const Options& options) : options_(options) {
   buildViews();
   buildDocks();
   presenter_ = std::make_unique<MissionPresenter>(
-      &doc_, MissionPresenter::Views{map_, table_model_, faults_, planner_, candidates_, curves_, legs_});
+      &doc_, MissionPresenter::Views{map_, table_model_, faults_, planner_, candidates_, curves_, legs_, uncertainty_});
   route_export_ = std::make_unique<RouteExportController>(presenter_.get(), this);
   connect(&doc_, &Document::filePathChanged, route_export_.get(), &RouteExportController::setMissionPath);
   route_export_->setInteractive(options_.interactive);
@@ -104,6 +105,8 @@ void MainWindow::buildViews() {
   candidates_->setObjectName("candidateList");
   legs_ = new gui::LegTable(this);
   legs_->setObjectName("legTable");
+  uncertainty_ = new gui::UncertaintyPanel(this);
+  uncertainty_->setObjectName("uncertaintyPanel");
 
   cursor_label_ = new QLabel(this);
   cursor_label_->setObjectName("cursorPosition");
@@ -122,11 +125,15 @@ void MainWindow::buildDocks() {
   };
   QDockWidget* waypoints = dock(tr("Waypoints"), "waypointsDock", table_, Qt::LeftDockWidgetArea);
   QDockWidget* faults = dock(tr("Faults"), "faultsDock", faults_, Qt::LeftDockWidgetArea);
+  QDockWidget* uncertainty = dock(tr("Uncertainty"), "uncertaintyDock", uncertainty_, Qt::LeftDockWidgetArea);
   QDockWidget* planner = dock(tr("Planner"), "plannerDock", planner_, Qt::RightDockWidgetArea);
   QDockWidget* candidates = dock(tr("Candidates"), "candidatesDock", candidates_, Qt::BottomDockWidgetArea);
   // Beside the candidates, so that a route and its legs are read together: the bottom row spans the window.
   QDockWidget* legs = dock(tr("Legs"), "legsDock", legs_, Qt::BottomDockWidgetArea);
   splitDockWidget(waypoints, faults, Qt::Vertical);
+  // The fault and what is uncertain about it are read together: one tab each.
+  tabifyDockWidget(faults, uncertainty);
+  faults->raise();
   splitDockWidget(candidates, legs, Qt::Horizontal);
   resizeDocks({waypoints, planner}, {440, 320}, Qt::Horizontal);
   resizeDocks({candidates, legs}, {900, 500}, Qt::Horizontal);
@@ -183,6 +190,7 @@ void MainWindow::connectIntents() {
   connect(faults_, &gui::FaultPanel::faultAddRequested, edits_.get(), &EditController::addFault);
   connect(faults_, &gui::FaultPanel::faultEditRequested, edits_.get(), &EditController::editFault);
   connect(faults_, &gui::FaultPanel::faultRemoveRequested, edits_.get(), &EditController::removeFault);
+  connect(uncertainty_, &gui::UncertaintyPanel::presetChosen, edits_.get(), &EditController::setUncertaintyPreset);
   connect(edits_.get(), &EditController::applied, this, [this](const QString& t) { showStatus(t, 3000); });
   connect(edits_.get(), &EditController::rejected, this, [this](const QString& t) { showStatus(t, 10000); });
   connect(table_model_, &gui::WaypointTableModel::editRejected, this,

@@ -20,6 +20,7 @@ class FaultPanel;
 class LegTable;
 class MapView;
 class PlannerPanel;
+class UncertaintyPanel;
 class WaypointTableModel;
 }  // namespace pdm::gui
 
@@ -59,6 +60,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] gui::PlannerPanel* plannerPanel() const { return planner_; }
   [[nodiscard]] gui::CandidateList* candidateList() const { return candidates_; }
   [[nodiscard]] gui::LegTable* legTable() const { return legs_; }
+  [[nodiscard]] gui::UncertaintyPanel* uncertaintyPanel() const { return uncertainty_; }
   [[nodiscard]] QTableView* waypointTable() const { return table_; }
   void showTab(Tab tab);
   void applySettings(const StationSettings& settings);
@@ -96,6 +98,7 @@ class MainWindow : public QMainWindow {
   gui::PlannerPanel* planner_ = nullptr;
   gui::CandidateList* candidates_ = nullptr;
   gui::LegTable* legs_ = nullptr;
+  gui::UncertaintyPanel* uncertainty_ = nullptr;
   QLabel* cursor_label_ = nullptr;
   QString cursor_xy_text_;  // the local part of the cursor label
   std::unique_ptr<MissionPresenter> presenter_;  // after the views it drives

@@ -15,6 +15,8 @@ gui::MapTrack predictedTrack(const RoutePrediction& prediction, double from_t_s,
     track.no_return = QPointF(prediction.no_return.x_m, prediction.no_return.y_m);
     track.no_return_t_s = prediction.no_return.t_s;
   }
+  if (prediction.uncertain)
+    for (const UncertainPrediction::Point& f : prediction.uncertain->failures) track.failures << QPointF(f.x_m, f.y_m);
   return track;
 }
 

@@ -13,6 +13,7 @@
 #include "map_view.h"
 #include "planner_panel.h"
 #include "route_palette.h"
+#include "uncertainty_panel.h"
 #include "waypoint_table_model.h"
 
 namespace pdm::station {
@@ -53,6 +54,11 @@ MissionPresenter::MissionPresenter(Document* doc, const Views& views, QObject* p
     connect(views_.candidates, &gui::CandidateList::selectionChanged, this,
             &MissionPresenter::onSelectionChanged);
   if (views_.curves) views_.curves->setMotorTempLimit(doc_->scenario().vehicle.motor_temp_limit_c);
+  if (views_.uncertainty) {
+    prediction_samples_ = views_.uncertainty->predictionSamples();
+    connect(views_.uncertainty, &gui::UncertaintyPanel::predictionSamplesChanged, this,
+            &MissionPresenter::setPredictionSamples);
+  }
 }
 
 MissionPresenter::~MissionPresenter() {
@@ -64,6 +70,12 @@ void MissionPresenter::setCurveDt(double dt_s) {
   if (dt_s == curve_dt_s_) return;
   curve_dt_s_ = dt_s;
   baseline_timer_.start();
+}
+
+void MissionPresenter::setPredictionSamples(int samples) {
+  if (samples == prediction_samples_) return;
+  prediction_samples_ = samples;
+  if (doc_->scenario().uncertainty) baseline_timer_.start();
 }
 
 bool MissionPresenter::runPlan(const gui::PlanRequest& request) {
@@ -83,7 +95,8 @@ PlanOutcomePtr MissionPresenter::planNow(const gui::PlanRequest& request) {
 void MissionPresenter::refreshBaselineNow() {
   baseline_timer_.stop();
   baseline_generation_ = generation_;
-  showBaseline(std::make_shared<const MissionBaseline>(predictBaseline(doc_->scenario(), curve_dt_s_)));
+  showBaseline(std::make_shared<const MissionBaseline>(
+      predictBaseline(doc_->scenario(), curve_dt_s_, prediction_samples_)));
 }
 
 const RoutePrediction* MissionPresenter::predictionFor(int row) const {
@@ -109,6 +122,10 @@ void MissionPresenter::onDocumentChanged(Document::Change what) {
     views_.faults->setFaults(s.faults);
   }
   if (views_.curves) views_.curves->setMotorTempLimit(s.vehicle.motor_temp_limit_c);
+  if (views_.uncertainty) views_.uncertainty->setScenario(s);
+  const UncertaintySettings u = s.uncertainty.value_or(UncertaintySettings{});
+  if (views_.planner) views_.planner->setUncertainty(s.uncertainty.has_value(), u.risk, u.samples);
+  if (views_.candidates) views_.candidates->setUncertaintyColumnsVisible(s.uncertainty.has_value());
   if (outcome_ || runner_.isRunning()) {
     clearPlan();
     if (views_.planner) {
@@ -127,7 +144,7 @@ void MissionPresenter::startBaseline() {
     return;
   }
   baseline_generation_ = generation_;
-  baseline_watcher_.setFuture(QtConcurrent::run(predictBaseline, doc_->scenario(), curve_dt_s_));
+  baseline_watcher_.setFuture(QtConcurrent::run(predictBaseline, doc_->scenario(), curve_dt_s_, prediction_samples_));
 }
 
 void MissionPresenter::onBaselineReady() {
@@ -153,7 +170,14 @@ void MissionPresenter::showBaseline(std::shared_ptr<const MissionBaseline> basel
 void MissionPresenter::showNoReturn() {
   if (!views_.candidates) return;
   for (int row = 0; row < views_.candidates->rowCount(); ++row)
-    if (const RoutePrediction* p = predictionFor(row)) views_.candidates->setNoReturn(row, p->no_return);
+    if (const RoutePrediction* p = predictionFor(row)) {
+      views_.candidates->setNoReturn(row, p->no_return);
+      if (p->uncertain)
+        views_.candidates->setFailureProbability(row, p->uncertain->summary.p_failure,
+                                                 p->uncertain->summary.p_failure_upper, p->uncertain->summary.samples);
+      else
+        views_.candidates->setFailureProbability(row, std::nullopt, std::nullopt, 0);
+    }
 }
 
 void MissionPresenter::showLegs() {
@@ -224,8 +248,11 @@ void MissionPresenter::onSelectionChanged(const QList<int>& rows) {
       chosen_route_ = p->summary.route;
       chosen_row_ = row;
     }
+    // The bands share the prediction's lifetime (aliasing: no copy of the curves).
+    std::shared_ptr<const BandedCurves> bands;
+    if (p->uncertain) bands = std::shared_ptr<const BandedCurves>(p->uncertain, &p->uncertain->curves);
     curves.push_back({row == gui::kInitialRouteRow ? tr("initial") : QStringLiteral("#%1").arg(row),
-                      gui::routeColor(row), p->trajectory});
+                      gui::routeColor(row), p->trajectory, bands});
   }
   if (views_.curves) views_.curves->setCurves(curves);
   showLegs();
@@ -296,6 +323,9 @@ PlanJob MissionPresenter::makeJob(const gui::PlanRequest& request) const {
   job.params = request.params;
   job.curve_dt_s = curve_dt_s_;
   job.baseline = baseline_;  // the job takes its problem when it is of this very scenario
+  job.risk = request.risk;
+  job.risk_samples = request.risk_samples;
+  job.prediction_samples = prediction_samples_;
   if (request.time_limit_s > 0.0)
     job.stop = job.stop | StopCondition::after(std::chrono::duration<double>(request.time_limit_s));
   if (request.max_calls > 0) job.stop = job.stop | StopCondition::maxCalls(request.max_calls);

@@ -6,7 +6,8 @@
 // row 0 of the candidates, and hands its replanning problem to a plan of the same mission; a plan run
 // (PlannerRunner) gives the ranked candidates, the chosen route, and for the selected rows the curves, the
 // predicted tracks on the map and (for the chosen one) the leg table; the points of no return come with the
-// predictions. An edit makes the last plan stale: it is cleared. GUI thread only; owns the runner, not the
+// predictions, and so, under the mission's uncertainty, P(failure), the bands and the failed samples' marks.
+// An edit makes the last plan stale: it is cleared. GUI thread only; owns the runner, not the
 // document or the views.
 #include <QFutureWatcher>
 #include <QObject>
@@ -27,6 +28,7 @@ class FaultPanel;
 class LegTable;
 class MapView;
 class PlannerPanel;
+class UncertaintyPanel;
 class WaypointTableModel;
 }  // namespace pdm::gui
 
@@ -44,12 +46,15 @@ class MissionPresenter : public QObject {
     gui::CandidateList* candidates = nullptr;
     gui::CurvePanel* curves = nullptr;
     gui::LegTable* legs = nullptr;
+    gui::UncertaintyPanel* uncertainty = nullptr;
   };
 
   MissionPresenter(Document* doc, const Views& views, QObject* parent = nullptr);
   ~MissionPresenter() override;
 
   void setCurveDt(double dt_s);
+  // Monte-Carlo flights per route under uncertainty (the baseline's and the next plan's).
+  void setPredictionSamples(int samples);
   [[nodiscard]] PlannerRunner* runner() { return &runner_; }
   [[nodiscard]] PlanOutcomePtr outcome() const { return outcome_; }
   // The last baseline shown (possibly of an earlier state while a newer one is computed); null before any.
@@ -92,6 +97,7 @@ class MissionPresenter : public QObject {
   Views views_;
   PlannerRunner runner_;
   double curve_dt_s_ = StationSettings{}.curve_dt_s;
+  int prediction_samples_ = 200;
 
   long generation_ = 0;        // counts document changes
   long plan_generation_ = -1;  // the generation the running plan was started at

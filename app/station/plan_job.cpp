@@ -2,11 +2,51 @@
 #include "plan_job.h"
 
 #include <algorithm>
+#include <atomic>
 #include <exception>
 
+#include "parallel/worker_pool.h"
 #include "planning/planner_registry.h"
+#include "uncertainty/chance_constrained_problem.h"
 
 namespace pdm::station {
+namespace {
+
+// The initial route (unless the baseline has it) and the first kUncertainCandidates candidates under the
+// scenario's uncertainty, reporting the share done; a cancel drops every uncertain prediction (partial bands
+// would mislead).
+void predictUnderUncertainty(const PlanJob& job, const std::shared_ptr<const ReplanningProblem>& nominal,
+                             bool baseline_has_initial, ProgressSink* progress, PlanOutcome& out) {
+  std::vector<RoutePrediction*> routes;
+  if (!baseline_has_initial) routes.push_back(&out.initial);
+  for (std::size_t i = 0; i < std::min(kUncertainCandidates, out.candidates.size()); ++i)
+    routes.push_back(&out.candidates[i]);
+  std::atomic<bool> cancel{false};
+  ProgressReport report;
+  report.calls = out.result.counters.calls;
+  report.legs = out.result.counters.legs;
+  report.has_solution = out.result.has_solution;
+  report.best_reward = out.result.best_reward;
+  report.best_route = out.result.best_route;
+  const double total = static_cast<double>(routes.size()) * job.prediction_samples;
+  for (std::size_t k = 0; k < routes.size() && !cancel.load(); ++k) {
+    UncertainOptions o;
+    o.samples = job.prediction_samples;
+    o.curve_dt_s = job.curve_dt_s;
+    o.cancel = &cancel;
+    o.progress = [&](int done, int) {
+      if (job.stop.stopRequested()) cancel = true;
+      report.fraction = (static_cast<double>(k) * job.prediction_samples + done) / total;
+      if (progress && !progress->report(report)) cancel = true;
+    };
+    const std::vector<int>& route = routes[k] == &out.initial ? remainingInitialRoute(*nominal) : routes[k]->summary.route;
+    routes[k]->uncertain = predictUncertain(nominal, route, o);
+  }
+  if (cancel.load())
+    for (RoutePrediction* r : routes) r->uncertain.reset();
+}
+
+}  // namespace
 
 PlanOutcome executePlanJob(const PlanJob& job, ProgressSink* progress) {
   PlanOutcome out;
@@ -24,7 +64,18 @@ PlanOutcome executePlanJob(const PlanJob& job, ProgressSink* progress) {
       }
     const bool reuse =
         job.baseline && job.baseline->problem && job.baseline->problem->scenario == job.scenario;
-    out.problem = reuse ? job.baseline->problem : buildReplanningProblem(job.scenario);
+    const std::shared_ptr<const ReplanningProblem> nominal =
+        reuse ? job.baseline->problem : buildReplanningProblem(job.scenario);
+    out.problem = nominal;
+    const auto& uncertainty = job.scenario.uncertainty;
+    if (job.risk > 0.0 && uncertainty) {
+      ChanceOptions chance;
+      chance.risk = job.risk;
+      chance.samples = job.risk_samples;
+      chance.seed = job.scenario.simulation.seed;
+      chance.threads = WorkerPool::hardwareThreads();
+      out.problem = chanceConstrainedProblem(nominal, *uncertainty, chance);
+    }
     auto planner = registry.create(job.planner, params);
     out.result = planner->solve(out.problem, job.stop, progress);
     out.result.planner = job.planner;
@@ -39,13 +90,17 @@ PlanOutcome executePlanJob(const PlanJob& job, ProgressSink* progress) {
       else
         std::rotate(ranked.begin(), it, it + 1);
     }
-    if (reuse && job.baseline->dt_s == job.curve_dt_s)
+    const bool same_baseline = reuse && job.baseline->dt_s == job.curve_dt_s;
+    if (same_baseline)
       out.initial = job.baseline->initial;
     else
-      out.initial = predictInitialRoute(*out.problem, job.curve_dt_s);
+      out.initial = predictInitialRoute(*nominal, job.curve_dt_s);
     const std::size_t n = std::min(job.predicted_candidates, out.result.candidates.size());
     for (std::size_t i = 0; i < n; ++i)
-      out.candidates.push_back(predictCandidate(*out.problem, out.result.candidates[i], job.curve_dt_s));
+      out.candidates.push_back(predictCandidate(*nominal, out.result.candidates[i], job.curve_dt_s));
+    if (uncertainty && job.prediction_samples > 0 && !job.stop.stopRequested())
+      predictUnderUncertainty(job, nominal, same_baseline && job.baseline->uncertain_samples == job.prediction_samples,
+                              progress, out);
   } catch (const std::exception& e) {
     out.error = e.what();
   }

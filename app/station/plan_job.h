@@ -33,10 +33,20 @@ struct PlanJob {
   // initial prediction) is used instead of flying take-off -> fault again. Ignored unless it was built from
   // a scenario equal to `scenario`. Immutable, so the planner thread may read it while the GUI does.
   std::shared_ptr<const MissionBaseline> baseline;
+  // Risk-aware planning (UNCERTAINTY.md section 4), when risk > 0 and the scenario has an uncertainty block:
+  // at most floor(risk K) of K planning samples may fail on the route. 0: the deterministic problem.
+  double risk = 0.0;
+  int risk_samples = 100;
+  // Monte-Carlo samples of each route's prediction under uncertainty (the evaluation stream); 0: none.
+  int prediction_samples = 200;
 };
 
+// Ranked candidates predicted under uncertainty (the rest show no P(failure)): each costs
+// prediction_samples flights.
+inline constexpr std::size_t kUncertainCandidates = 10;
+
 struct PlanOutcome {
-  std::shared_ptr<const ReplanningProblem> problem;
+  std::shared_ptr<const ReplanningProblem> problem;  // the planner's (with its samples when risk-aware)
   PlanResult result;
   RoutePrediction initial;
   std::vector<RoutePrediction> candidates;  // for result.candidates[0 .. n)

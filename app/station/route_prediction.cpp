@@ -91,12 +91,19 @@ std::vector<int> remainingInitialRoute(const ReplanningProblem& problem) {
   return {route.begin() + static_cast<std::ptrdiff_t>(std::min(i, route.size())), route.end()};
 }
 
-MissionBaseline predictBaseline(const Scenario& scenario, double dt_s) {
+MissionBaseline predictBaseline(const Scenario& scenario, double dt_s, int uncertain_samples) {
   MissionBaseline b;
   b.dt_s = dt_s;
   try {
     b.problem = buildReplanningProblem(scenario);
     b.initial = predictInitialRoute(*b.problem, dt_s);
+    if (scenario.uncertainty && uncertain_samples > 0) {
+      UncertainOptions o;
+      o.samples = uncertain_samples;
+      o.curve_dt_s = dt_s;
+      b.initial.uncertain = predictUncertain(b.problem, remainingInitialRoute(*b.problem), o);
+      b.uncertain_samples = uncertain_samples;
+    }
   } catch (const std::exception& e) {
     b.problem.reset();
     b.error = e.what();

@@ -14,6 +14,7 @@
 #include "mission/replanning_problem.h"
 #include "planning/plan_result.h"
 #include "sim/trajectory.h"
+#include "uncertain_prediction.h"
 
 namespace pdm::station {
 
@@ -23,6 +24,8 @@ struct RoutePrediction {
   // The legs after the fault for a planned route; every leg from take-off for the initial route.
   std::vector<LegRow> legs;
   PointOfNoReturn no_return;  // at the scenario's dt, whatever the curves' output interval
+  // Under the scenario's uncertainty (null without an uncertainty block): P(failure), bands, failed samples.
+  std::shared_ptr<const UncertainPrediction> uncertain;
 };
 
 // dt_s > 0 overrides the output interval of the part after the fault (denser or sparser curves).
@@ -43,8 +46,10 @@ struct MissionBaseline {
   std::shared_ptr<const ReplanningProblem> problem;
   RoutePrediction initial;
   double dt_s = 0.0;  // the output interval `initial` was predicted with (0: the scenario's)
+  int uncertain_samples = 0;  // the Monte-Carlo samples of initial.uncertain (0: none)
   std::string error;  // the scenario could not be flown (e.g. no home); problem is null then
 };
-[[nodiscard]] MissionBaseline predictBaseline(const Scenario& scenario, double dt_s = 0.0);
+// `uncertain_samples` > 0 and an uncertainty block: the initial route also under uncertainty.
+[[nodiscard]] MissionBaseline predictBaseline(const Scenario& scenario, double dt_s = 0.0, int uncertain_samples = 0);
 
 }  // namespace pdm::station

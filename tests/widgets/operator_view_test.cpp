@@ -206,7 +206,10 @@ class OperatorViewTest : public QObject {
     list.setNoReturn(2, pdm::PointOfNoReturn{});
     list.setNoReturn(7, at);  // no such row: ignored
     QTableWidget* t = list.table();
-    const int column = t->columnCount() - 1;
+    int column = -1;  // found by its header: the P(failure) columns follow it
+    for (int c = 0; c < t->columnCount(); ++c)
+      if (t->horizontalHeaderItem(c)->text() == "No return (s)") column = c;
+    QVERIFY(column >= 0);
     QCOMPARE(t->horizontalHeaderItem(column)->text(), QString("No return (s)"));
     QVERIFY(!t->horizontalHeaderItem(column)->toolTip().isEmpty());
     QCOMPARE(t->item(0, column)->text(), QString("412"));

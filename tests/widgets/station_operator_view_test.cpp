@@ -49,7 +49,10 @@ class StationOperatorViewTest : public QObject {
 
     // Every row has its point of no return: the initial route's at its failure, the best route needs none.
     QTableWidget* candidates = w.candidateList()->table();
-    const int column = candidates->columnCount() - 1;
+    int column = -1;  // found by its header: the P(failure) columns follow it
+    for (int c = 0; c < candidates->columnCount(); ++c)
+      if (candidates->horizontalHeaderItem(c)->text() == "No return (s)") column = c;
+    QVERIFY(column >= 0);
     for (int row = 0; row < candidates->rowCount(); ++row) QVERIFY(candidates->item(row, column));
     const pdm::Candidate* initial = w.candidateList()->candidateAt(0);
     QCOMPARE(candidates->item(0, column)->text(), QString::number(initial->failure_time_s, 'f', 0));

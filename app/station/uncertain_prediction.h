@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// A route's prediction under the scenario's uncertainty, for the candidate list (P(failure) and its bound),
+// the curves (5-95 % bands, the median, the alive fraction) and the map (where the failed samples ended):
+// Monte Carlo on the evaluation stream (out of sample for a risk-aware plan, which uses the planning stream),
+// from the replanning point, on the core's worker pool. Depends on (scenario, route, samples) only, not on
+// the thread count. Qt-free; any thread.
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "mission/replanning_problem.h"
+#include "uncertainty/banded_curves.h"
+#include "uncertainty/prediction_summary.h"
+
+namespace pdm::station {
+
+struct UncertainPrediction {
+  PredictionSummary summary;
+  BandedCurves curves;  // from the replanning point
+  struct Point {
+    double x_m, y_m;
+  };
+  std::vector<Point> failures;  // where each failed sample ended
+};
+
+struct UncertainOptions {
+  int samples = 200;
+  double curve_dt_s = 0.0;                          // 0: the scenario's dt
+  const std::atomic<bool>* cancel = nullptr;        // set: stop; the result is then null
+  std::function<void(int done, int total)> progress;  // serialised
+};
+
+// Null when the scenario has no uncertainty block or the run was cancelled.
+[[nodiscard]] std::shared_ptr<const UncertainPrediction> predictUncertain(
+    const std::shared_ptr<const ReplanningProblem>& nominal, const std::vector<int>& route,
+    const UncertainOptions& options);
+
+}  // namespace pdm::station
