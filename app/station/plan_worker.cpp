@@ -3,10 +3,30 @@
 
 namespace pdm::station {
 
-void PlanWorker::run(const PlanJob& job) {
-  stop_ = job.stop;
-  auto outcome = std::make_shared<PlanOutcome>(executePlanJob(job, this));
-  emit finished(std::move(outcome));
+void PlanWorker::submit(PlanJob job) {
+  const std::lock_guard lock(handover_);
+  job_ = std::move(job);
+}
+
+void PlanWorker::runSubmitted() {
+  std::optional<PlanJob> job;
+  {
+    const std::lock_guard lock(handover_);
+    job.swap(job_);
+  }
+  if (!job) return;
+  stop_ = job->stop;
+  auto outcome = std::make_shared<const PlanOutcome>(executePlanJob(*job, this));
+  {
+    const std::lock_guard lock(handover_);
+    outcome_ = std::move(outcome);
+  }
+  emit finished();
+}
+
+std::shared_ptr<const PlanOutcome> PlanWorker::takeOutcome() {
+  const std::lock_guard lock(handover_);
+  return std::move(outcome_);
 }
 
 bool PlanWorker::report(const ProgressReport& p) {

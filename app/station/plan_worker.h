@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The object that lives on the planner thread: run() executes one PlanJob there and reports through
-// signals, which reach the GUI thread as queued calls. It is the job's ProgressSink: report() is called on
-// the planner thread and emits progress(); it asks the planner to stop once a stop was requested.
-// Owned by the PlannerRunner; never touched from the GUI thread while a job runs.
+// The object that lives on the planner thread: runSubmitted() executes the job submit() left there and
+// reports through signals, which reach the GUI thread as queued calls. The job and its outcome cross the
+// threads through mutex-guarded slots (submit / runSubmitted, finished / takeOutcome): the posted-event
+// queue orders them too, but with a lock ThreadSanitizer cannot see, so the hand-over is made visible here.
+// It is the job's ProgressSink: report() is called on the planner thread and emits progress(); it asks the
+// planner to stop once a stop was requested. Owned by the PlannerRunner.
 #include <QObject>
 #include <memory>
+#include <mutex>
+#include <optional>
 
 #include "core_metatypes.h"
 #include "plan_job.h"
@@ -19,18 +23,23 @@ class PlanWorker : public QObject, public ProgressSink {
  public:
   using QObject::QObject;
 
-  // Planner thread only.
-  void run(const PlanJob& job);
+  // Any thread: leaves the job for the next runSubmitted().
+  void submit(PlanJob job);
+  // Planner thread only: runs the submitted job, if any.
+  void runSubmitted();
   bool report(const ProgressReport& progress) override;
+  // Any thread, after finished(): the outcome of the last job (null when taken already).
+  [[nodiscard]] std::shared_ptr<const PlanOutcome> takeOutcome();
 
  signals:
   void progress(const pdm::ProgressReport& progress);
-  void finished(std::shared_ptr<const pdm::station::PlanOutcome> outcome);
+  void finished();
 
  private:
-  StopCondition stop_;
+  StopCondition stop_;  // planner thread only
+  std::mutex handover_;
+  std::optional<PlanJob> job_;                 // guarded by handover_
+  std::shared_ptr<const PlanOutcome> outcome_;  // guarded by handover_
 };
 
 }  // namespace pdm::station
-
-Q_DECLARE_METATYPE(std::shared_ptr<const pdm::station::PlanOutcome>)

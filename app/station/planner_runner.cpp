@@ -5,7 +5,6 @@ namespace pdm::station {
 
 PlannerRunner::PlannerRunner(QObject* parent) : QObject(parent), worker_(new PlanWorker) {
   gui::registerCoreMetaTypes();
-  qRegisterMetaType<PlanOutcomePtr>();
   thread_.setObjectName("planner");
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
@@ -26,8 +25,8 @@ bool PlannerRunner::start(PlanJob job) {
   running_ = true;
   stop_ = job.stop;
   const QString planner = QString::fromStdString(job.planner);
-  QMetaObject::invokeMethod(
-      worker_, [worker = worker_, job = std::move(job)] { worker->run(job); }, Qt::QueuedConnection);
+  worker_->submit(std::move(job));
+  QMetaObject::invokeMethod(worker_, &PlanWorker::runSubmitted, Qt::QueuedConnection);
   emit started(planner);
   return true;
 }
@@ -36,9 +35,10 @@ void PlannerRunner::cancel() {
   if (running_) stop_.requestStop();
 }
 
-void PlannerRunner::onWorkerFinished(PlanOutcomePtr outcome) {
+void PlannerRunner::onWorkerFinished() {
   running_ = false;
-  last_ = std::move(outcome);
+  last_ = worker_->takeOutcome();
+  if (!last_) return;
   if (!last_->ok()) {
     emit failed(QString::fromStdString(last_->error));
     return;

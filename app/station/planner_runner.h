@@ -39,7 +39,7 @@ class PlannerRunner : public QObject {
   void failed(const QString& message);  // the job could not run (bad parameter, unflyable scenario)
 
  private:
-  void onWorkerFinished(PlanOutcomePtr outcome);
+  void onWorkerFinished();
 
   QThread thread_;
   PlanWorker* worker_;  // lives on thread_, deleted when the thread finishes
