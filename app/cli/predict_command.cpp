@@ -7,10 +7,12 @@
 
 #include "io/number_text.h"
 #include "mission/replanning_problem.h"
+#include "no_return_report.h"
 #include "parallel/worker_pool.h"
 #include "prediction_json.h"
 #include "scenario_argument.h"
 #include "uncertainty/monte_carlo_predictor.h"
+#include "uncertainty/risk_point_of_no_return.h"
 #include "uncertainty/sample_problem.h"
 #include "uncertainty/unscented_predictor.h"
 
@@ -29,6 +31,7 @@ struct PredictArgs {
   std::optional<double> risk;
   std::string csv;
   bool json = false;
+  bool no_return = false;
 };
 
 void printHuman(const PredictionSummary& p, const std::string& what) {
@@ -128,6 +131,10 @@ int run(const PredictArgs& a) {
     what = "route " + idListText(routes.front()) + (replanning->fault_occurred ? " after the fault" : " from take-off");
   }
 
+  if (a.no_return && a.method != "mc") {
+    std::cerr << "pdm predict: --no-return: needs --method mc (it is a quantile over the samples)\n";
+    return kExitBadInput;
+  }
   if (a.method == "ut") {
     std::cerr << "pdm predict: the unscented transform covers the scalar Gaussian sources only";
     if (settings.wind.gust_sigma_mps > 0 || settings.process_noise.soc_per_sqrt_s > 0 ||
@@ -161,6 +168,15 @@ int run(const PredictArgs& a) {
       curves = std::move(r.curves);
     }
     all_within = all_within && summary.within_risk;
+    std::optional<PointOfNoReturn> no_return;
+    if (a.no_return) {
+      RiskNoReturnOptions o;
+      o.samples = samples;
+      o.seed = seed;
+      o.risk = risk;
+      o.threads = threads;
+      no_return = pointOfNoReturnAtRisk(nominal, settings, route, o);
+    }
     if (curves) {
       std::ofstream out(a.csv, std::ios::binary);
       if (!out) {
@@ -172,9 +188,20 @@ int run(const PredictArgs& a) {
     if (a.json || lines) {
       nlohmann::ordered_json j = predictionJson(summary);
       if (lines) j["route"] = route;
+      if (no_return) j["point_of_no_return"] = pointOfNoReturnJson(*no_return);
       std::cout << (lines ? j.dump() : j.dump(2)) << "\n";
     } else {
       printHuman(summary, what);
+      if (no_return) {
+        std::cout << "  point of no return at risk " << risk << ": ";
+        switch (no_return->kind) {
+          case PointOfNoReturn::Kind::At:
+            std::cout << no_return->t_s << " s at (" << no_return->x_m << ", " << no_return->y_m << ")\n";
+            break;
+          case PointOfNoReturn::Kind::Always: std::cout << "always (a direct return gets home from every point)\n"; break;
+          case PointOfNoReturn::Kind::Never: std::cout << "never\n"; break;
+        }
+      }
     }
   }
   if (lines) return kExitOk;
@@ -205,6 +232,9 @@ void addPredictCommand(CLI::App& app, CommandContext& ctx) {
   sub->add_option("--risk", args->risk, "allowed probability of failure (default: uncertainty.risk, 0.05)");
   sub->add_option("--csv", args->csv, "write the 5/50/95 % and mean curves and the alive fraction to FILE");
   sub->add_flag("--json", args->json, "print exactly one JSON object on stdout");
+  sub->add_flag("--no-return", args->no_return,
+                "also the point of no return at the risk level: the latest time from which a direct return gets "
+                "home on all but floor(risk N) samples (--method mc; a search per sample, so slower)");
   sub->callback([&ctx, args] { runGuarded(ctx, "predict", [&] { return run(*args); }); });
 }
 

@@ -37,7 +37,7 @@ PointOfNoReturn pointOfNoReturnAtRisk(const std::shared_ptr<const ReplanningProb
   std::vector<long> per(n, 0);
   WorkerPool pool(options.threads);
   pool.parallelFor(n, [&](std::size_t i) {
-    const auto sample = SampleSet::makeSample(*nominal, drawer, settings, options.seed, SampleStream::Planning, i);
+    const auto sample = SampleSet::makeSample(*nominal, drawer, settings, options.seed, options.stream, i);
     const PointOfNoReturn p = pointOfNoReturnAfterFault(*sample, route);
     t[i] = asTime(p);
     per[i] = p.direct_returns;

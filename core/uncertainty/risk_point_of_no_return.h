@@ -13,17 +13,20 @@
 #include "mission/point_of_no_return.h"
 #include "mission/replanning_problem.h"
 #include "mission/uncertainty_settings.h"
+#include "uncertainty/sample_streams.h"
 
 namespace pdm {
 
 struct RiskNoReturnOptions {
   int samples = 100;
   std::uint64_t seed = 1;
+  SampleStream stream = SampleStream::Planning;
   double risk = 0.05;
   int threads = 1;
 };
 
-// Searched from problem.start along `route` (ids after it, ending at home).
+// Searched from problem.start along `route` (ids after it, ending at home). `direct_returns` is the total
+// over the samples.
 [[nodiscard]] PointOfNoReturn pointOfNoReturnAtRisk(const std::shared_ptr<const ReplanningProblem>& nominal,
                                                     const UncertaintySettings& settings,
                                                     const std::vector<int>& route,
