@@ -109,7 +109,7 @@ void CandidateList::setCandidates(const std::optional<Candidate>& initial,
   table_->setVerticalHeaderLabels(labels);
 }
 
-void CandidateList::setNoReturn(int row, const PointOfNoReturn& p) {
+void CandidateList::setNoReturn(int row, const PointOfNoReturn& p, const QString& note) {
   if (row < 0 || row >= table_->rowCount() || !candidateAt(row)) return;
   QTableWidgetItem* item = nullptr;
   switch (p.kind) {
@@ -128,6 +128,12 @@ void CandidateList::setNoReturn(int row, const PointOfNoReturn& p) {
       break;
   }
   item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  if (!note.isEmpty()) {
+    QFont f = item->font();
+    f.setItalic(true);
+    item->setFont(f);
+    item->setToolTip(item->toolTip() + QStringLiteral("\n") + note);
+  }
   table_->setItem(row, kNoReturn, item);
 }
 

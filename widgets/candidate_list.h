@@ -26,8 +26,9 @@ class CandidateList : public QWidget {
   // Row 0: the initial route (when given); rows 1..n: `ranked` in order (best first).
   void setCandidates(const std::optional<Candidate>& initial, const std::vector<Candidate>& ranked);
   void clear();
-  // Fills the point-of-no-return cell of a row shown by setCandidates (row 0: the initial route).
-  void setNoReturn(int row, const PointOfNoReturn& no_return);
+  // Fills the point-of-no-return cell of a row shown by setCandidates (row 0: the initial route). A
+  // non-empty `note` (the point at a risk level) is shown in italics and added to the tool tip.
+  void setNoReturn(int row, const PointOfNoReturn& no_return, const QString& note = {});
   // Fills the P(failure) cells of a row: the Monte-Carlo estimate over `samples` flights and its one-sided
   // 95 % Clopper-Pearson bound; nullopt: not predicted under uncertainty ("-").
   void setFailureProbability(int row, std::optional<double> p_failure, std::optional<double> upper, int samples);

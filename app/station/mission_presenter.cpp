@@ -22,6 +22,23 @@ namespace {
 constexpr int kBaselineDelayMs = 150;    // coalesces a burst of edits into one prediction
 constexpr std::size_t kRoutesOnMap = 6;  // ranked candidates drawn besides the chosen one
 
+// The tool tip of a point of no return at a risk level: how it was found, and the deterministic one.
+QString noReturnNote(const RoutePrediction& p) {
+  const UncertainPrediction& u = *p.uncertain;
+  QString deterministic;
+  switch (p.no_return.kind) {
+    case PointOfNoReturn::Kind::At: deterministic = QObject::tr("%1 s").arg(p.no_return.t_s, 0, 'f', 0); break;
+    case PointOfNoReturn::Kind::Always: deterministic = QObject::tr("always"); break;
+    case PointOfNoReturn::Kind::Never: deterministic = QObject::tr("never"); break;
+  }
+  return QObject::tr("Under uncertainty, at risk %1: a direct return started then gets home on all but %2 of %3 "
+                     "samples (deterministic: %4)")
+      .arg(u.risk, 0, 'g', 3)
+      .arg(UncertaintySettings::allowedFailures(u.risk, u.no_return_samples))
+      .arg(u.no_return_samples)
+      .arg(deterministic);
+}
+
 }  // namespace
 
 MissionPresenter::MissionPresenter(Document* doc, const Views& views, QObject* parent)
@@ -171,7 +188,10 @@ void MissionPresenter::showNoReturn() {
   if (!views_.candidates) return;
   for (int row = 0; row < views_.candidates->rowCount(); ++row)
     if (const RoutePrediction* p = predictionFor(row)) {
-      views_.candidates->setNoReturn(row, p->no_return);
+      if (p->uncertain && p->uncertain->no_return_at_risk)
+        views_.candidates->setNoReturn(row, *p->uncertain->no_return_at_risk, noReturnNote(*p));
+      else
+        views_.candidates->setNoReturn(row, p->no_return);
       if (p->uncertain)
         views_.candidates->setFailureProbability(row, p->uncertain->summary.p_failure,
                                                  p->uncertain->summary.p_failure_upper, p->uncertain->summary.samples);

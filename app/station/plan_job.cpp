@@ -33,6 +33,11 @@ void predictUnderUncertainty(const PlanJob& job, const std::shared_ptr<const Rep
     UncertainOptions o;
     o.samples = job.prediction_samples;
     o.curve_dt_s = job.curve_dt_s;
+    o.risk = job.risk;
+    // The initial route and the planner's answer (row 1) also get their point of no return at the risk.
+    const bool first_candidate = !out.candidates.empty() && routes[k] == &out.candidates.front();
+    if (routes[k] == &out.initial || first_candidate)
+      o.no_return_samples = std::min(kNoReturnSamples, job.prediction_samples);
     o.cancel = &cancel;
     o.progress = [&](int done, int) {
       if (job.stop.stopRequested()) cancel = true;

@@ -45,6 +45,7 @@ struct PlanJob {
 // prediction_samples flights.
 inline constexpr std::size_t kUncertainCandidates = 10;
 
+
 struct PlanOutcome {
   std::shared_ptr<const ReplanningProblem> problem;  // the planner's (with its samples when risk-aware)
   PlanResult result;

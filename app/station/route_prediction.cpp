@@ -101,6 +101,7 @@ MissionBaseline predictBaseline(const Scenario& scenario, double dt_s, int uncer
       UncertainOptions o;
       o.samples = uncertain_samples;
       o.curve_dt_s = dt_s;
+      o.no_return_samples = std::min(kNoReturnSamples, uncertain_samples);
       b.initial.uncertain = predictUncertain(b.problem, remainingInitialRoute(*b.problem), o);
       b.uncertain_samples = uncertain_samples;
     }

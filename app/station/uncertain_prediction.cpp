@@ -3,6 +3,7 @@
 
 #include "parallel/worker_pool.h"
 #include "uncertainty/monte_carlo_predictor.h"
+#include "uncertainty/risk_point_of_no_return.h"
 
 namespace pdm::station {
 
@@ -16,7 +17,7 @@ std::shared_ptr<const UncertainPrediction> predictUncertain(const std::shared_pt
   mc.seed = nominal->scenario.simulation.seed;
   mc.stream = SampleStream::Evaluation;
   mc.threads = WorkerPool::hardwareThreads();
-  mc.risk = settings->risk;
+  mc.risk = options.risk > 0.0 ? options.risk : settings->risk;
   mc.curves = true;
   mc.curve_dt_s = options.curve_dt_s;
   mc.cancel = options.cancel;
@@ -28,6 +29,17 @@ std::shared_ptr<const UncertainPrediction> predictUncertain(const std::shared_pt
   out->curves = std::move(*r.curves);
   for (const SampleOutcome& o : r.outcomes)
     if (o.failed()) out->failures.push_back({o.end_x_m, o.end_y_m});
+  out->risk = mc.risk;
+  if (options.no_return_samples > 0 && !(options.cancel && options.cancel->load())) {
+    RiskNoReturnOptions n;
+    n.samples = options.no_return_samples;
+    n.seed = mc.seed;
+    n.stream = SampleStream::Evaluation;
+    n.risk = mc.risk;
+    n.threads = mc.threads;
+    out->no_return_at_risk = pointOfNoReturnAtRisk(nominal, *settings, route, n);
+    out->no_return_samples = n.samples;
+  }
   return out;
 }
 

@@ -8,8 +8,10 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
+#include "mission/point_of_no_return.h"
 #include "mission/replanning_problem.h"
 #include "uncertainty/banded_curves.h"
 #include "uncertainty/prediction_summary.h"
@@ -23,11 +25,23 @@ struct UncertainPrediction {
     double x_m, y_m;
   };
   std::vector<Point> failures;  // where each failed sample ended
+  // The point of no return at the risk level (uncertainty/risk_point_of_no_return.h), when asked for.
+  std::optional<PointOfNoReturn> no_return_at_risk;
+  int no_return_samples = 0;
+  double risk = 0.05;
 };
+
+// Samples of the point of no return at the risk level, which the station computes for the initial route
+// and the best candidate only (each sample is a search of up to a few hundred direct returns).
+inline constexpr int kNoReturnSamples = 50;
 
 struct UncertainOptions {
   int samples = 200;
   double curve_dt_s = 0.0;                          // 0: the scenario's dt
+  double risk = 0.0;                                // 0: the scenario's uncertainty.risk
+  // > 0: also the point of no return at the risk level over this many samples (a search per sample, so a
+  // few dozen; 0: none).
+  int no_return_samples = 0;
   const std::atomic<bool>* cancel = nullptr;        // set: stop; the result is then null
   std::function<void(int done, int total)> progress;  // serialised
 };

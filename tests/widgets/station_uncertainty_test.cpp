@@ -2,7 +2,7 @@
 // The station under uncertainty (issue 10, item 7): a preset from the Uncertainty panel is one undo step; a
 // risk-aware plan predicts every shown route on the evaluation samples, off the GUI thread, and shows
 // P(failure) with its bound, the 5-95 % bands, the median and the alive fraction, and where samples failed;
-// the figures are the core's Monte-Carlo prediction's (common random numbers: the same for any thread
+// the point of no return at the plan's risk for the initial route and the answer; the figures are the core's Monte-Carlo prediction's (common random numbers: the same for any thread
 // count); a cancelled prediction leaves no partial bands.
 #include <QComboBox>
 #include <QTableWidget>
@@ -99,6 +99,15 @@ class StationUncertaintyTest : public QObject {
     QCOMPARE(shown, QString::number(100.0 * *core.summary.p_failure, 'f', 1) + " %");
     QVERIFY(!table->item(1, column(table, "P(fail) ≤"))->text().isEmpty());
 
+    // The point of no return at the plan's risk for the initial route and the answer, not for the others.
+    QVERIFY(best->uncertain->no_return_at_risk.has_value());
+    QCOMPARE(best->uncertain->no_return_samples, std::min(kNoReturnSamples, kSamples));
+    QVERIFY(table->item(1, column(table, "No return (s)"))->font().italic());
+    QVERIFY(table->item(1, column(table, "No return (s)"))->toolTip().contains("at risk"));
+    const RoutePrediction* second = w.presenter()->predictionFor(2);
+    QVERIFY(second && second->uncertain && !second->uncertain->no_return_at_risk);
+    QVERIFY(!table->item(2, column(table, "No return (s)"))->font().italic());
+
     // Rows 1 and 0 selected: a band per quantity and route, the medians, the alive fractions.
     w.candidateList()->selectRows({1, 0});
     auto* battery = w.curvePanel()->plot(pdm::gui::CurvePanel::kBatteryPlot);
@@ -111,6 +120,7 @@ class StationUncertaintyTest : public QObject {
     const RoutePrediction* initial = w.presenter()->predictionFor(0);
     QVERIFY(initial && initial->uncertain);
     QCOMPARE(*initial->uncertain->summary.failures, kSamples);
+    QVERIFY(initial->uncertain->no_return_at_risk.has_value());
     int marks = 0;
     for (const pdm::gui::MapTrack& t : w.mapView()->scene().tracks) marks += static_cast<int>(t.failures.size());
     QCOMPARE(marks, kSamples + *core.summary.failures);
