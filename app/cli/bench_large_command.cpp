@@ -12,7 +12,7 @@
 #include "bench_figures.h"
 #include "bench_runner.h"
 #include "mission/route_prediction.h"
-#include "mission/scenario_generator.h"
+#include "io/scenario_generator.h"
 #include "planning/paper_benchmark.h"
 #include "scenario_argument.h"
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "io/scenario_io.h"
-#include "mission/scenario_generator.h"
+#include "io/scenario_generator.h"
 
 namespace pdm::cli {
 namespace {

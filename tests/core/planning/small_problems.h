@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "mission/replanning_problem.h"
-#include "mission/scenario_generator.h"
+#include "io/scenario_generator.h"
 #include "support/test_scenarios.h"
 
 namespace pdm::test {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "mission/scenario_generator.h"
+#include "io/scenario_generator.h"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,8 @@
 // bundled edge540, the initial route 1, 2, ..., N, 1 and motor 2 failing half-way along the leg 2 -> 3 —
 // or, `healthy`, no fault at all: the mission is then planned before take-off (paper Section 5, an empty
 // fault set). The same options always give the same scenario (own RNG, no std distributions); the fault
-// never changes the draws, so a healthy scenario has the waypoints of its faulted twin. A pure function.
+// never changes the draws, so a healthy scenario has the waypoints of its faulted twin. A pure function. In
+// io/ because it takes the vehicle from the bundled files (io/bundled_vehicles.h).
 #include <cstdint>
 #include <optional>
 #include <string>
