@@ -30,8 +30,21 @@ std::shared_ptr<const PlanOutcome> PlanWorker::takeOutcome() {
 }
 
 bool PlanWorker::report(const ProgressReport& p) {
-  emit progress(p);
+  bool was_empty = false;
+  {
+    const std::lock_guard lock(handover_);
+    was_empty = !progress_.has_value();
+    progress_ = p;
+  }
+  if (was_empty) emit progressAvailable();
   return !stop_.stopRequested();
+}
+
+std::optional<ProgressReport> PlanWorker::takeProgress() {
+  const std::lock_guard lock(handover_);
+  std::optional<ProgressReport> p;
+  p.swap(progress_);
+  return p;
 }
 
 }  // namespace pdm::station

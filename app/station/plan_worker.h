@@ -4,8 +4,10 @@
 // reports through signals, which reach the GUI thread as queued calls. The job and its outcome cross the
 // threads through mutex-guarded slots (submit / runSubmitted, finished / takeOutcome): the posted-event
 // queue orders them too, but with a lock ThreadSanitizer cannot see, so the hand-over is made visible here.
-// It is the job's ProgressSink: report() is called on the planner thread and emits progress(); it asks the
-// planner to stop once a stop was requested. Owned by the PlannerRunner.
+// It is the job's ProgressSink: report() is called on the planner thread, keeps the latest report in a
+// mutex-guarded slot and emits progressAvailable() when the slot was empty (the GUI takes the latest with
+// takeProgress(), so a fast planner never floods the event queue); it asks the planner to stop once a stop
+// was requested. Owned by the PlannerRunner.
 #include <QObject>
 #include <memory>
 #include <mutex>
@@ -30,9 +32,11 @@ class PlanWorker : public QObject, public ProgressSink {
   bool report(const ProgressReport& progress) override;
   // Any thread, after finished(): the outcome of the last job (null when taken already).
   [[nodiscard]] std::shared_ptr<const PlanOutcome> takeOutcome();
+  // Any thread, after progressAvailable(): the latest report not yet taken.
+  [[nodiscard]] std::optional<ProgressReport> takeProgress();
 
  signals:
-  void progress(const pdm::ProgressReport& progress);
+  void progressAvailable();
   void finished();
 
  private:
@@ -40,6 +44,7 @@ class PlanWorker : public QObject, public ProgressSink {
   std::mutex handover_;
   std::optional<PlanJob> job_;                 // guarded by handover_
   std::shared_ptr<const PlanOutcome> outcome_;  // guarded by handover_
+  std::optional<ProgressReport> progress_;      // guarded by handover_
 };
 
 }  // namespace pdm::station

@@ -9,7 +9,12 @@ PlannerRunner::PlannerRunner(QObject* parent) : QObject(parent), worker_(new Pla
   worker_->moveToThread(&thread_);
   connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
   // Emitted on the planner thread, delivered here on the GUI thread.
-  connect(worker_, &PlanWorker::progress, this, &PlannerRunner::progress, Qt::QueuedConnection);
+  connect(
+      worker_, &PlanWorker::progressAvailable, this,
+      [this] {
+        if (auto p = worker_->takeProgress()) emit progress(*p);
+      },
+      Qt::QueuedConnection);
   connect(worker_, &PlanWorker::finished, this, &PlannerRunner::onWorkerFinished, Qt::QueuedConnection);
   thread_.start();
 }
@@ -37,6 +42,7 @@ void PlannerRunner::cancel() {
 
 void PlannerRunner::onWorkerFinished() {
   running_ = false;
+  if (auto p = worker_->takeProgress()) emit progress(*p);  // the last report, before the result
   last_ = worker_->takeOutcome();
   if (!last_) return;
   if (!last_->ok()) {
