@@ -92,6 +92,7 @@ void readSensors(JsonObjectReader& root, Scenario& s) {
   sigma(*r, "current_sigma_a", x.current_sigma_a);
   sigma(*r, "temp_sigma_c", x.temp_sigma_c);
   sigma(*r, "position_sigma_m", x.position_sigma_m);
+  sigma(*r, "airspeed_sigma_mps", x.airspeed_sigma_mps);
   r->finish();
   s.sensors = x;
 }
@@ -116,6 +117,25 @@ void readDm(JsonObjectReader& root, Scenario& s) {
   if (auto v = r->number("min_replan_interval_s", kOpt, R::nonNegative())) d.min_replan_interval_s = *v;
   r->finish();
   s.dm = d;
+}
+
+void readTruth(JsonObjectReader& root, Scenario& s) {
+  auto r = root.object("truth", kOpt);
+  if (!r) return;
+  TruthSettings t;
+  // A relative offset of -1 would leave no battery (or no cooling): the lower end is open.
+  constexpr ValueRange kRelative = R::openClosed(-1.0, 1.0);
+  if (auto b = r->object("battery", kOpt)) {
+    if (auto v = b->number("capacity_rel", kOpt, kRelative)) t.capacity_rel = *v;
+    if (auto v = b->number("resistance_rel", kOpt, kRelative)) t.resistance_rel = *v;
+    b->finish();
+  }
+  if (auto b = r->object("motor", kOpt)) {
+    if (auto v = b->number("heat_transfer_rel", kOpt, kRelative)) t.heat_transfer_rel = *v;
+    b->finish();
+  }
+  r->finish();
+  s.truth = t;
 }
 
 }  // namespace pdm

@@ -44,7 +44,8 @@ J sensorsJson(const SensorSettings& s) {
           {"voltage_sigma_v", jsonNumber(s.voltage_sigma_v)},
           {"current_sigma_a", jsonNumber(s.current_sigma_a)},
           {"temp_sigma_c", jsonNumber(s.temp_sigma_c)},
-          {"position_sigma_m", jsonNumber(s.position_sigma_m)}};
+          {"position_sigma_m", jsonNumber(s.position_sigma_m)},
+          {"airspeed_sigma_mps", jsonNumber(s.airspeed_sigma_mps)}};
 }
 
 J dmJson(const DmSettings& d) {
@@ -52,6 +53,16 @@ J dmJson(const DmSettings& d) {
           {"deviation_band", J::array({jsonNumber(d.deviation_band[0]), jsonNumber(d.deviation_band[1])})},
           {"deviation_samples", d.deviation_samples},
           {"min_replan_interval_s", jsonNumber(d.min_replan_interval_s)}};
+}
+
+J truthJson(const TruthSettings& t) {
+  J j = J::object();
+  J battery = J::object();
+  if (t.capacity_rel) battery["capacity_rel"] = jsonNumber(*t.capacity_rel);
+  if (t.resistance_rel) battery["resistance_rel"] = jsonNumber(*t.resistance_rel);
+  if (!battery.empty()) j["battery"] = std::move(battery);
+  if (t.heat_transfer_rel) j["motor"] = {{"heat_transfer_rel", jsonNumber(*t.heat_transfer_rel)}};
+  return j;
 }
 
 }  // namespace pdm

@@ -13,5 +13,6 @@ namespace pdm {
 [[nodiscard]] nlohmann::ordered_json uncertaintyJson(const UncertaintySettings& u);
 [[nodiscard]] nlohmann::ordered_json sensorsJson(const SensorSettings& s);
 [[nodiscard]] nlohmann::ordered_json dmJson(const DmSettings& d);
+[[nodiscard]] nlohmann::ordered_json truthJson(const TruthSettings& t);  // only the values given
 
 }  // namespace pdm

@@ -306,6 +306,7 @@ ScenarioLoadResult parseScenarioJson(const nlohmann::json& j, const std::filesys
     readUncertainty(root, s);
     readSensors(root, s);
     readDm(root, s);
+    readTruth(root, s);
     for (const auto& [key, value] : root.finish()) s.extensions[key] = value->dump();
   }
   ScenarioLoadResult r;

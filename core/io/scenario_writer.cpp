@@ -86,6 +86,7 @@ nlohmann::ordered_json scenarioToJson(const Scenario& s) {
   if (s.uncertainty) j["uncertainty"] = uncertaintyJson(*s.uncertainty);
   if (s.sensors) j["sensors"] = sensorsJson(*s.sensors);
   if (s.dm) j["dm"] = dmJson(*s.dm);
+  if (s.truth) j["truth"] = truthJson(*s.truth);
   for (const auto& [key, text] : s.extensions) j[key] = extensionJson(text);
   return j;
 }

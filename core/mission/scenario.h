@@ -57,6 +57,7 @@ struct Scenario {
   std::optional<UncertaintySettings> uncertainty;
   std::optional<SensorSettings> sensors;
   std::optional<DmSettings> dm;
+  std::optional<TruthSettings> truth;   // the hidden values a flight's truth fixes (mission loop only)
   // "x-..." keys of the file, kept verbatim (serialised JSON) so a save does not lose them.
   std::map<std::string, std::string> extensions;
 

@@ -37,8 +37,11 @@ double bandValue(const TrajectorySample& s, BandQuantity q) {
   return 0.0;
 }
 
-BandedCurves bandedCurves(const std::vector<SampleTrack>& tracks, double t0_s, double dt_s) {
+BandedCurves bandedCurves(const std::vector<SampleTrack>& tracks, double t0_s, double dt_s,
+                          const std::vector<double>& quantiles) {
   BandedCurves c;
+  c.quantiles = quantiles;
+  for (Band& b : c.bands) b.quantiles.resize(quantiles.size());
   double t_end = t0_s;
   for (const SampleTrack& tr : tracks)
     if (!tr.trajectory.samples.empty()) t_end = std::max(t_end, tr.trajectory.samples.back().t_s);
@@ -61,12 +64,19 @@ BandedCurves bandedCurves(const std::vector<SampleTrack>& tracks, double t0_s, d
     }
     c.alive_fraction.push_back(n ? static_cast<double>(alive) / static_cast<double>(n) : 1.0);
     for (std::size_t q = 0; q < kBandQuantities; ++q) {
-      const std::optional<Summary> s = summarize(at[q]);
+      std::vector<double>& values = at[q];
       Band& b = c.bands[q];
-      b.p5.push_back(s ? s->p5 : 0.0);
-      b.p50.push_back(s ? s->p50 : 0.0);
-      b.p95.push_back(s ? s->p95 : 0.0);
-      b.mean.push_back(s ? s->mean : 0.0);
+      if (values.empty()) {
+        for (auto* v : {&b.p5, &b.p50, &b.p95, &b.mean}) v->push_back(0.0);
+        for (auto& v : b.quantiles) v.push_back(0.0);
+        continue;
+      }
+      std::sort(values.begin(), values.end());
+      b.p5.push_back(quantileOfSorted(values, 0.05));
+      b.p50.push_back(quantileOfSorted(values, 0.50));
+      b.p95.push_back(quantileOfSorted(values, 0.95));
+      b.mean.push_back(std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size()));
+      for (std::size_t j = 0; j < quantiles.size(); ++j) b.quantiles[j].push_back(quantileOfSorted(values, quantiles[j]));
     }
   }
   return c;

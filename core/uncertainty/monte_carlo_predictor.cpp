@@ -27,7 +27,9 @@ MonteCarloResult predictMonteCarlo(const std::shared_ptr<const ReplanningProblem
   WorkerPool pool(options.threads);
   pool.parallelFor(n, [&](std::size_t i) {
     if (options.cancel && options.cancel->load()) return;
-    const auto sample = SampleSet::makeSample(*nominal, drawer, settings, options.seed, options.stream, i);
+    const auto sample = options.sample
+                            ? options.sample(i)
+                            : SampleSet::makeSample(*nominal, drawer, settings, options.seed, options.stream, i);
     auto sim = sample->makeSimulator(options.curves ? options.curve_dt_s : 0.0);
     Trajectory* record = options.curves ? &tracks[i].trajectory : nullptr;
     const RouteOutcome flight = flyRoute(*sim, sample->scenario, sample->start, route, record);
@@ -48,7 +50,7 @@ MonteCarloResult predictMonteCarlo(const std::shared_ptr<const ReplanningProblem
   r.summary = summarizeOutcomes(r.outcomes, options.seed, options.risk);
   if (options.curves && !r.cancelled) {
     const double dt = options.curve_dt_s > 0.0 ? options.curve_dt_s : nominal->sim_options.dt_s;
-    r.curves = bandedCurves(tracks, nominal->start.t_s, dt);
+    r.curves = bandedCurves(tracks, nominal->start.t_s, dt, options.band_quantiles);
   }
   r.summary.threads = options.threads;
   r.summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -29,6 +29,10 @@ struct MonteCarloOptions {
   double risk = 0.05;
   bool curves = false;       // record trajectories and build the banded curves
   double curve_dt_s = 0.0;   // their output interval; 0: the scenario's dt
+  std::vector<double> band_quantiles;  // further quantiles of the curves (the loop's deviation band)
+  // When set, sample i is sample(i) instead of the draw (seed, stream, i) of `settings`: the mission loop
+  // predicts from its belief. Called from the worker threads: must be thread-safe and a pure function of i.
+  std::function<std::shared_ptr<const ReplanningProblem>(std::size_t i)> sample;
   const std::atomic<bool>* cancel = nullptr;        // set to stop early (the result is then partial)
   std::function<void(int done, int total)> progress;  // called after each sample, serialised
   [[nodiscard]] bool valid() const { return samples >= 1 && threads >= 1 && risk > 0.0 && risk < 1.0; }

@@ -47,6 +47,17 @@ std::shared_ptr<const DisturbancePath> makeDisturbancePath(const UncertaintySett
   return std::make_shared<const DisturbancePath>(origin_s, gusts, noise, generator);
 }
 
+VehicleParams sampleVehicle(VehicleParams v, double capacity_scale, double resistance_scale, double ambient_c) {
+  v.ambient_temp_c = ambient_c;
+  if (capacity_scale != 1.0) {
+    v.pack_charge_c *= capacity_scale;
+    v.resistance_scale *= capacity_scale;
+    v.capacitance_scale /= capacity_scale;
+  }
+  if (resistance_scale != 1.0) v.resistance_scale *= resistance_scale;
+  return v;
+}
+
 std::shared_ptr<const ReplanningProblem> makeSampleProblem(const ReplanningProblem& nominal, const SampleDraw& d,
                                                            std::shared_ptr<const DisturbancePath> path) {
   auto p = std::make_shared<ReplanningProblem>();
@@ -60,16 +71,7 @@ std::shared_ptr<const ReplanningProblem> makeSampleProblem(const ReplanningProbl
   p->home_id = nominal.home_id;
   p->disturbance = std::move(path);
 
-  // The vehicle: a pack of another capacity keeps its voltage curve and, through the compensation of the
-  // parallel factor, its resistances and time constants; the resistances then take their own factor.
-  VehicleParams v = nominal.model->params();
-  v.ambient_temp_c = d.ambient_c;
-  if (d.capacity_scale != 1.0) {
-    v.pack_charge_c *= d.capacity_scale;
-    v.resistance_scale *= d.capacity_scale;
-    v.capacitance_scale /= d.capacity_scale;
-  }
-  if (d.resistance_scale != 1.0) v.resistance_scale *= d.resistance_scale;
+  const VehicleParams v = sampleVehicle(nominal.model->params(), d.capacity_scale, d.resistance_scale, d.ambient_c);
   p->model = std::make_shared<const VehicleModel>(v, nominal.sim_options.home_alt_amsl_m, d.heat_transfer_scale);
 
   p->timed_faults = nominal.timed_faults;

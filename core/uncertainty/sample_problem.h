@@ -20,6 +20,12 @@ namespace pdm {
                                                                          double origin_s, std::uint64_t seed,
                                                                          SampleStream stream, std::uint64_t index);
 
+// The vehicle of a draw: a pack of another capacity keeps its voltage curve and, through the compensation of
+// the parallel factor, its resistances and time constants; the resistances then take their own factor; the
+// ambient replaces the vehicle's. (The heat-transfer factor goes to VehicleModel's constructor.)
+[[nodiscard]] VehicleParams sampleVehicle(VehicleParams nominal, double capacity_scale, double resistance_scale,
+                                          double ambient_c);
+
 // With the nominal draw and no path, the result flies exactly as `nominal`.
 [[nodiscard]] std::shared_ptr<const ReplanningProblem> makeSampleProblem(
     const ReplanningProblem& nominal, const SampleDraw& draw, std::shared_ptr<const DisturbancePath> path);

@@ -2,8 +2,8 @@
 #pragma once
 // Common random numbers (UNCERTAINTY.md section 2, FORMATS.md section 5): every random value of sample i is
 // drawn from its own generator, seeded by domain-separated hashing of (seed, stream, i, source[, cell]).
-// Planning samples, evaluation samples and the truth of a flight are separate streams, so none equals
-// another; each uncertain source has its own generator, so a source whose sigma is 0 draws nothing and
+// Planning samples, evaluation samples, the truth of a flight, its sensor noise and its belief filter are
+// separate streams, so none equals another; each uncertain source has its own generator, so a source whose sigma is 0 draws nothing and
 // changes no other draw; and sample i is the same for every route, planner and thread count.
 #include <cstdint>
 
@@ -15,6 +15,8 @@ enum class SampleStream : std::uint64_t {
   Planning = 1,    // pdm plan --risk, pdm predict
   Evaluation = 2,  // out-of-sample evaluation (plan --eval-samples)
   Truth = 3,       // the hidden truth of a flight (pdm fly)
+  Sensors = 4,     // the telemetry noise of a flight (seeded from its truth seed)
+  Filter = 5,      // the belief filter's own choices in a flight: resampling and jitter
 };
 
 // Source keys of the scalar draws (with a fault index added for per-fault sources) and of the paths.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The optional scenario blocks of FORMATS.md section 4 (environment, uncertainty, sensors, dm) and a fault's
+// The optional scenario blocks of FORMATS.md section 4 (environment, uncertainty, sensors, dm) and the loop's truth block and a fault's
 // growth: every key is optional with its default, every range is enforced under the key's JSON pointer,
 // unknown keys are errors, stochastic mode needs the uncertainty block, and Save writes them back unchanged.
 #include <gtest/gtest.h>
@@ -29,8 +29,10 @@ json blocks() {
       "ambient": {"temp_sigma_c": 2},
       "process_noise": {"soc_per_sqrt_s": 0.0001, "temp_c_per_sqrt_s": 0.02}
     },
-    "sensors": {"rate_hz": 1, "voltage_sigma_v": 0.05, "current_sigma_a": 0.2, "temp_sigma_c": 0.5, "position_sigma_m": 2},
-    "dm": {"latency_s": 2, "deviation_band": [0.01, 0.99], "deviation_samples": 5, "min_replan_interval_s": 30}
+    "sensors": {"rate_hz": 1, "voltage_sigma_v": 0.05, "current_sigma_a": 0.2, "temp_sigma_c": 0.5, "position_sigma_m": 2,
+                "airspeed_sigma_mps": 0.5},
+    "dm": {"latency_s": 2, "deviation_band": [0.01, 0.99], "deviation_samples": 5, "min_replan_interval_s": 30},
+    "truth": {"battery": {"capacity_rel": -0.15, "resistance_rel": 0.1}, "motor": {"heat_transfer_rel": -0.05}}
   })");
 }
 
@@ -71,8 +73,10 @@ TEST(MissionBlocksReader, TheFormatsExampleHasItsValues) {
   EXPECT_EQ(u.wind, (UncertaintySettings::Wind{1.5, 20, 1, 30}));
   EXPECT_EQ(u.ambient.temp_sigma_c, 2);
   EXPECT_EQ(u.process_noise, (UncertaintySettings::ProcessNoise{0.0001, 0.02}));
-  EXPECT_EQ(*s.sensors, (SensorSettings{1, 0.05, 0.2, 0.5, 2}));
+  EXPECT_EQ(*s.sensors, (SensorSettings{1, 0.05, 0.2, 0.5, 2, 0.5}));
   EXPECT_EQ(*s.dm, (DmSettings{2, {0.01, 0.99}, 5, 30}));
+  ASSERT_TRUE(s.truth);
+  EXPECT_EQ(*s.truth, (TruthSettings{-0.15, 0.1, -0.05}));
 }
 
 TEST(MissionBlocksReader, AbsentBlocksStayAbsent) {
@@ -172,6 +176,11 @@ TEST(MissionBlocksReader, EveryOutOfRangeValueNamesItsKey) {
       {"/sensors/current_sigma_a", -1, "must be >= 0"},
       {"/sensors/temp_sigma_c", -1, "must be >= 0"},
       {"/sensors/position_sigma_m", -1, "must be >= 0"},
+      {"/sensors/airspeed_sigma_mps", -1, "must be >= 0"},
+      {"/truth/battery/capacity_rel", -1, "must be in (-1, 1]"},
+      {"/truth/battery/capacity_rel", 1.5, "must be in (-1, 1]"},
+      {"/truth/battery/resistance_rel", -2, "must be in (-1, 1]"},
+      {"/truth/motor/heat_transfer_rel", -1, "must be in (-1, 1]"},
       {"/dm/latency_s", -1, "must be >= 0"},
       {"/dm/deviation_band", json::array({0.5, 0.5}), "must have lo < hi"},
       {"/dm/deviation_band", json::array({0.99, 0.01}), "must have lo < hi"},
@@ -202,11 +211,14 @@ TEST(MissionBlocksReader, UnknownKeysAreErrorsInEveryBlock) {
   j["uncertainty"]["wind"]["shear"] = 1;
   j["sensors"]["gps_sigma"] = 1;
   j["dm"]["planner"] = 1;
+  j["truth"]["wind"] = 1;
+  j["truth"]["battery"]["age"] = 1;
   const auto r = parseScenario(j);
   for (const char* p : {"/environment/humidity", "/environment/wind/gust", "/uncertainty/seed",
-                        "/uncertainty/battery/age", "/uncertainty/wind/shear", "/sensors/gps_sigma", "/dm/planner"})
+                        "/uncertainty/battery/age", "/uncertainty/wind/shear", "/sensors/gps_sigma", "/dm/planner",
+                        "/truth/wind", "/truth/battery/age"})
     EXPECT_TRUE(test::hasIssue(r.issues, p, "unknown key")) << p << describe(r.issues);
-  EXPECT_EQ(r.issues.size(), 7u) << describe(r.issues);
+  EXPECT_EQ(r.issues.size(), 9u) << describe(r.issues);
 }
 
 TEST(MissionBlocksReader, StochasticModeNeedsTheUncertaintyBlock) {
@@ -234,13 +246,15 @@ TEST(MissionBlocksReader, SaveWritesEveryBlockBackUnchanged) {
   ASSERT_TRUE(back.ok()) << describe(back.issues);
   EXPECT_EQ(*back.scenario, *r.scenario);
   const json written = json::parse(text);
-  for (const char* key : {"environment", "uncertainty", "sensors", "dm"}) EXPECT_EQ(written[key], j[key]) << key;
+  for (const char* key : {"environment", "uncertainty", "sensors", "dm", "truth"})
+    EXPECT_EQ(written[key], j[key]) << key;
   EXPECT_EQ(written["faults"][0]["growth_per_min"], 0.25);
   EXPECT_FALSE(written["uncertainty"]["fault"].contains("growth_per_min_mean"));
   // A scenario without the blocks writes none of them.
   const auto plain = parseScenario(paperScenarioJson());
   const json plain_written = json::parse(writeScenarioText(*plain.scenario));
-  for (const char* key : {"environment", "uncertainty", "sensors", "dm"}) EXPECT_FALSE(plain_written.contains(key));
+  for (const char* key : {"environment", "uncertainty", "sensors", "dm", "truth"})
+    EXPECT_FALSE(plain_written.contains(key));
   EXPECT_FALSE(plain_written["faults"][0].contains("growth_per_min"));
 }
 

@@ -166,8 +166,9 @@ TEST(ScenarioIo, RoundTripKeepsEveryFieldExactly) {
   u.process_noise = {1e-4, 0.03125};
   s.uncertainty = u;
   s.environment = Environment{WindForecast{4.5, 359.5}, -12.25};
-  s.sensors = SensorSettings{10.0, 0.01, 0.1, 0.25, 1.5};
+  s.sensors = SensorSettings{10.0, 0.01, 0.1, 0.25, 1.5, 0.75};
   s.dm = DmSettings{0.5, {0.05, 0.95}, 3, 12.5};
+  s.truth = TruthSettings{-0.15, std::nullopt, 0.25};
   s.objective = {0.5, 0.125, 2.0};
   s.extensions["x-editor"] =
       R"({"layers":["a","b"],"zoom":3.5})";  // as loading stores it: compact, keys sorted
