@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// DX's detection and isolation (MISSION_LOOP.md section 2): the nominal (healthy) vehicle splits the pack
+// current equally between its motors, so the residual of each motor's measured current against that
+// prediction is zero-mean noise while healthy, and a motor that loses power shows a negative residual with
+// its twin's positive. For each motor j a one-sided CUSUM (Page) on g_j = (I_other - I_j) / (sqrt 2 sigma_I)
+// - k accumulates evidence that j failed; it alarms when the sum stays above h for `persistence`
+// consecutive samples, which isolates j. The magnitude and the surviving efficiency are then estimated from
+// the samples since the change point: the share of the current j lost, and the drive efficiency implied
+// by the measured pack current against the healthy current the commanded thrust needs. The current noise
+// is always given explicitly. One detection per flight (one motor fault); not thread-safe.
+#include <deque>
+#include <optional>
+
+#include "loop/telemetry_sample.h"
+#include "model/propulsion.h"
+#include "model/vehicle_params.h"
+
+namespace pdm {
+
+struct FaultDetectorOptions {
+  // k, the CUSUM's reference value, in standard deviations of the residual: shifts well above 2k are
+  // detected within a few samples, smaller ones slowly.
+  double drift = 2.0;
+  // h, in standard deviations. With k = 2 and h = 10 the in-control average run length (Siegmund's
+  // approximation) is about 1e18 samples: no false alarm from Gaussian noise in any campaign.
+  double threshold = 10.0;
+  int persistence = 3;              // consecutive samples above h before the alarm
+  double min_current_sigma_a = 0.01;  // the residual's scale when the sensor is perfect (sigma 0)
+  [[nodiscard]] bool valid() const {
+    return drift > 0.0 && threshold > 0.0 && persistence >= 1 && min_current_sigma_a > 0.0;
+  }
+};
+
+struct FaultDiagnosis {
+  double t_s = 0.0;                  // when the alarm was raised
+  int motor = 0;                     // isolated: the motor that lost power (1 or 2)
+  double onset_estimate_s = 0.0;     // the change point: the last sample at which the CUSUM was zero
+  double magnitude_estimate = 1.0;   // in [0, 1]
+  double efficiency_estimate = 0.0;  // the surviving efficiency when fully developed (the descriptor's)
+  double statistic = 0.0;            // the CUSUM at the alarm, in standard deviations
+};
+
+class FaultDetector {
+ public:
+  // Throws std::invalid_argument for invalid options or a negative sigma.
+  FaultDetector(const VehicleParams& vehicle, double current_sigma_a, FaultDetectorOptions options = {});
+
+  // Feeds one telemetry sample (in time order); returns the diagnosis on the sample that raises the alarm.
+  std::optional<FaultDiagnosis> update(const TelemetrySample& z);
+  [[nodiscard]] bool detected() const { return detected_; }
+  // The CUSUM of "motor j failed" (j = 1, 2), in standard deviations.
+  [[nodiscard]] double statistic(int motor) const { return cusum_[motor == 1 ? 0 : 1]; }
+  // The healthy pack current the commanded thrust needs at the measured voltage (the nominal prediction).
+  [[nodiscard]] double healthyCurrentA(const TelemetrySample& z) const;
+
+ private:
+  [[nodiscard]] FaultDiagnosis diagnose(int motor, double t_s) const;
+
+  VehicleParams vehicle_;
+  Propulsion propulsion_;
+  double sigma_d_;
+  FaultDetectorOptions options_;
+  double cusum_[2] = {0.0, 0.0};
+  int above_[2] = {0, 0};
+  double last_zero_s_[2] = {0.0, 0.0};
+  std::deque<TelemetrySample> recent_;
+  bool detected_ = false;
+};
+
+}  // namespace pdm
