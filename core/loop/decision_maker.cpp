@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "loop/decision_maker.h"
+
+#include <stdexcept>
+
+#include "planning/planner_registry.h"
+#include "uncertainty/monte_carlo_predictor.h"
+#include "uncertainty/sample_streams.h"
+
+namespace pdm {
+namespace {
+
+// Source keys of the seeds derived per decision and per band from the flight's seed.
+constexpr std::uint64_t kDecisionSeedSource = 0x444d;  // "DM"
+constexpr std::uint64_t kBandSeedSource = 0x4241;      // "BA"
+
+std::uint64_t derivedSeed(std::uint64_t seed, std::uint64_t source, int n) {
+  return cellRandom(seed, SampleStream::Planning, 0, source, static_cast<std::uint64_t>(n)).next();
+}
+
+}  // namespace
+
+DecisionMaker::DecisionMaker(std::shared_ptr<const ReplanningProblem> base, DecisionMakerOptions options)
+    : base_(std::move(base)), options_(std::move(options)), trigger_(options_.dm) {
+  if (!options_.valid()) throw std::invalid_argument("decision maker: risk in (0, 1), samples >= 1, threads >= 1");
+  const PlannerRegistry registry = makePlannerRegistry();
+  if (!registry.find(options_.planner)) throw std::invalid_argument("unknown planner '" + options_.planner + "'");
+  if (options_.params.specs().empty()) options_.params = registry.paramsFor(options_.planner);
+}
+
+std::uint64_t DecisionMaker::decisionSeed() const { return derivedSeed(options_.seed, kDecisionSeedSource, decisions_); }
+
+void DecisionMaker::storeBand(const std::vector<int>& route, const VehicleState& nav, const BeliefFilter& belief,
+                              const std::optional<KnownFault>& fault) {
+  const auto nominal = beliefNominalProblem(*base_, nav, belief, fault);
+  const std::uint64_t seed = derivedSeed(options_.seed, kBandSeedSource, bands_++);
+  const auto particles = belief.draw(options_.band_samples, 1 + static_cast<std::uint64_t>(bands_));
+  std::vector<std::shared_ptr<const ReplanningProblem>> samples;
+  samples.reserve(particles.size());
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    samples.push_back(beliefSampleProblem(*nominal, options_.uncertainty, particles[i], seed,
+                                          SampleStream::Evaluation, i));
+  MonteCarloOptions o;
+  o.samples = static_cast<int>(samples.size());
+  o.seed = seed;
+  o.stream = SampleStream::Evaluation;
+  o.threads = options_.threads;
+  o.risk = options_.risk;
+  o.curves = true;
+  o.curve_dt_s = options_.band_dt_s;
+  o.band_quantiles = {options_.dm.deviation_band[0], options_.dm.deviation_band[1]};
+  o.sample = [&samples](std::size_t i) { return samples[i]; };
+  const MonteCarloResult r = predictMonteCarlo(nominal, options_.uncertainty, route, o);
+  if (r.curves) trigger_.setBand(*r.curves);
+}
+
+Decision DecisionMaker::replan(const std::string& reason, const VehicleState& nav, const BeliefFilter& belief,
+                               const std::optional<KnownFault>& fault) {
+  Decision d;
+  d.t_s = nav.t_s;
+  d.reason = reason;
+  d.belief = belief.summary();
+  const auto nominal = beliefNominalProblem(*base_, nav, belief, fault);
+  const std::uint64_t seed = decisionSeed();
+  const auto particles = belief.draw(options_.samples, 0);
+  auto chance = std::make_shared<ChanceConstraint>();
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    chance->samples.push_back(
+        beliefSampleProblem(*nominal, options_.uncertainty, particles[i], seed, SampleStream::Planning, i));
+  chance->risk = options_.risk;
+  chance->allowed = UncertaintySettings::allowedFailures(options_.risk, options_.samples);
+  chance->seed = seed;
+  chance->threads = options_.threads;
+  auto problem = std::make_shared<ReplanningProblem>(*nominal);
+  problem->chance = chance;
+  ++decisions_;
+
+  const PlannerRegistry registry = makePlannerRegistry();
+  auto planner = registry.create(options_.planner, options_.params);
+  StopCondition stop;
+  if (options_.max_calls > 0) stop = stop | StopCondition::maxCalls(options_.max_calls);
+  const PlanResult r = planner->solve(problem, stop, nullptr);
+  d.status = std::string(planStatusName(r.status));
+  d.samples = options_.samples;
+  d.allowed = chance->allowed;
+  d.calls = r.counters.calls;
+  d.planner_wall_s = r.wall_s;
+  d.has_solution = r.has_solution;
+  if (r.has_solution) {
+    d.route = r.best_route;
+    d.predicted_reward = r.best_reward;
+    d.failures = r.best.failures;
+  } else {
+    // No route meets the risk: the least bad choice a pilot has is the direct way home.
+    d.route = {base_->home_id};
+  }
+  storeBand(d.route, nav, belief, fault);
+  return d;
+}
+
+}  // namespace pdm

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// What one rehearsed flight produced (FORMATS.md section 6, `pdm fly`): outcome, reward, the truth's fault
+// schedule revealed, DX's detections, DM's replannings, the event log as JSON Lines (no wall-clock value,
+// so the same seed gives the same log byte for byte), the observed telemetry and the estimation errors.
+// Plain data.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "loop/telemetry_sample.h"
+#include "sim/simulator.h"
+
+namespace pdm {
+
+struct DetectionRecord {
+  double t_s = 0.0;
+  int motor = 0;
+  double efficiency_estimate = 0.0;
+  bool false_alarm = false;   // raised before any fault's onset
+};
+
+struct ReplanRecord {
+  double t_s = 0.0;
+  std::string reason;         // "fault_detected" | "deviation"
+  std::vector<int> route;
+  double planner_wall_s = 0.0;
+};
+
+struct FlightResult {
+  std::uint64_t seed = 0;
+  std::string outcome;        // "home" or a failure reason
+  double reward = 0.0;        // the mission reward when home, else 0
+  double reward_collected = 0.0;
+  std::vector<int> visited;
+  double duration_s = 0.0;
+  std::vector<TimedFault> faults;  // the truth schedule
+  std::vector<DetectionRecord> detections;
+  std::optional<double> detection_delay_s;  // first detection minus first onset
+  int false_alarms = 0;
+  bool isolated_correctly = false;          // the first detection after onset named the failed motor
+  std::vector<ReplanRecord> replans;
+  std::vector<std::string> log;             // JSON Lines, time order
+  std::vector<TelemetrySample> telemetry;
+  // Estimation errors against the truth over the flight (root mean square), and of the efficiency at the
+  // detection (null without one).
+  double soc_rmse = 0.0;
+  std::optional<double> efficiency_error;
+  [[nodiscard]] bool home() const { return outcome == "home"; }
+};
+
+}  // namespace pdm

@@ -1,0 +1,213 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "loop/flight_runner.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "loop/flight_log.h"
+#include "loop/sensor_model.h"
+#include "loop/truth_vehicle.h"
+#include "uncertainty/sample_problem.h"
+
+namespace pdm {
+namespace {
+
+constexpr double kTimeEps = 1e-9;
+
+struct PendingRoute {
+  double t_s = 0.0;
+  std::vector<int> route;
+};
+
+// The flight in progress: the truth and its observers, stepped on the telemetry grid.
+class Flight {
+ public:
+  Flight(const Scenario& sc, std::uint64_t seed, const FlightOptions& o)
+      : options_(o),
+        sensors_(sc.sensors.value_or(SensorSettings{})),
+        dm_settings_(sc.dm.value_or(DmSettings{})),
+        prior_(sc.uncertainty.value_or(UncertaintySettings{})),
+        dt_s_(1.0 / sensors_.rate_hz),
+        truth_(sc, seed, sensors_.rate_hz),
+        sensor_(sensors_, seed),
+        base_(dmBase(sc)),
+        filter_(*base_, prior_, sensors_, seed, o.filter),
+        dx_(base_->model->params(), sensors_.current_sigma_a, o.dx),
+        dm_(base_, dmOptions(o, seed)),
+        log_(o.record_log) {
+    result_.seed = seed;
+    result_.faults = truth_.faults();
+  }
+
+  FlightResult run() {
+    long k = 0;
+    std::vector<TruthSample> samples;
+    std::vector<TruthEvent> events;
+    while (!truth_.ended()) {
+      double next = static_cast<double>(k) * dt_s_;
+      const bool grid = !(pending_ && pending_->t_s < next - kTimeEps);
+      if (!grid) next = pending_->t_s;
+      samples.clear();
+      events.clear();
+      truth_.advanceTo(next, samples, events);
+      // Events and samples in time order; an event at a sample's time first (the sample sees its effect).
+      std::size_t j = 0;
+      for (const TruthSample& s : samples) {
+        for (; j < events.size() && events[j].t_s <= s.state.t_s + kTimeEps; ++j) log_.truthEvent(events[j]);
+        observe(s);
+      }
+      for (; j < events.size(); ++j) log_.truthEvent(events[j]);
+      if (pending_ && !truth_.ended() && truth_.time() >= pending_->t_s - kTimeEps) {
+        truth_.command(pending_->route);
+        log_.routeCommanded(truth_.time(), pending_->route);
+        pending_.reset();
+      }
+      if (grid) ++k;
+    }
+    return finish();
+  }
+
+ private:
+  static std::shared_ptr<const ReplanningProblem> dmBase(const Scenario& sc) {
+    // DM's world: the scenario without what only the truth knows.
+    Scenario dm = sc;
+    dm.faults.clear();
+    dm.truth.reset();
+    return takeOffProblem(*buildReplanningProblem(dm));
+  }
+
+  DecisionMakerOptions dmOptions(const FlightOptions& o, std::uint64_t seed) const {
+    DecisionMakerOptions d = o.dm;
+    d.seed = seed;
+    d.dm = dm_settings_;
+    d.uncertainty = prior_;
+    d.band_dt_s = dt_s_;
+    return d;
+  }
+
+  [[nodiscard]] bool onsetBy(double t_s) const {
+    for (const TimedFault& f : result_.faults)
+      if (f.onset_s <= t_s + kTimeEps) return true;
+    return false;
+  }
+
+  void observe(const TruthSample& s) {
+    const TelemetrySample z = sensor_.measure(s);
+    if (options_.record_telemetry) result_.telemetry.push_back(z);
+    filter_.update(z);
+    const BeliefSummary b = filter_.summary();
+    soc_sq_ += (b.soc_mean - s.state.soc) * (b.soc_mean - s.state.soc);
+    ++soc_n_;
+    if (!band_stored_) {
+      // The initial route is DM's first choice: its band lets the deviation trigger watch it too.
+      dm_.storeBand(truth_.route(), truth_.navigation(), filter_, known_);
+      band_stored_ = true;
+    }
+    if (options_.open_loop) {
+      if (!known_ && onsetBy(z.t_s)) knowExactly(z.t_s);
+      return;
+    }
+    if (!dx_.detected()) {
+      if (auto d = dx_.update(z)) {
+        detect(*d, s);
+        return;
+      }
+    }
+    const DeviationObservation o{z.t_s,  b.soc_mean, b.motor1_temp_c,    b.motor2_temp_c,
+                                 b.soc_sd, b.motor1_temp_sd_c, b.motor2_temp_sd_c};
+    if (auto f = dm_.trigger().update(o, last_replan_s_)) {
+      log_.deviation(*f);
+      decide("deviation", z.t_s);
+    }
+  }
+
+  void detect(const FaultDiagnosis& d, const TruthSample& s) {
+    DetectionRecord r{d.t_s, d.motor, d.efficiency_estimate, !onsetBy(d.t_s)};
+    result_.detections.push_back(r);
+    log_.detection(d, r.false_alarm);
+    if (r.false_alarm) {
+      ++result_.false_alarms;
+    } else {
+      const double onset = firstOnset();
+      if (!result_.detection_delay_s) result_.detection_delay_s = d.t_s - onset;
+      result_.isolated_correctly = s.drive.motor1_share < s.drive.motor2_share ? d.motor == 1 : d.motor == 2;
+      if (s.fault_efficiency > 0.0) result_.efficiency_error = d.efficiency_estimate - s.fault_efficiency;
+    }
+    known_ = KnownFault{d, prior_.fault.growth_per_min_mean.value_or(0.0)};
+    filter_.diagnose(d, known_->growth_per_min);
+    decide("fault_detected", d.t_s);
+  }
+
+  [[nodiscard]] double firstOnset() const {
+    double t = INFINITY;
+    for (const TimedFault& f : result_.faults) t = std::min(t, f.onset_s);
+    return t;
+  }
+
+  // The paper's setting: the fault as it really is, told to DM at its onset (the first sample after it).
+  void knowExactly(double t_s) {
+    const TimedFault* first = nullptr;
+    for (const TimedFault& f : result_.faults)
+      if (!first || f.onset_s < first->onset_s) first = &f;
+    FaultDiagnosis d;
+    d.t_s = t_s;
+    d.motor = first->motor;
+    d.onset_estimate_s = first->onset_s;
+    d.magnitude_estimate = first->magnitude;
+    d.efficiency_estimate = first->efficiency;
+    known_ = KnownFault{d, first->growth_per_s * 60.0};
+    filter_.diagnose(d, known_->growth_per_min, 0.0);
+    decide("fault_detected", t_s);
+  }
+
+  void decide(const std::string& reason, double t_s) {
+    const Decision d = dm_.replan(reason, truth_.navigation(), filter_, known_);
+    last_replan_s_ = t_s;
+    const double latency = options_.latency_wall ? d.planner_wall_s : dm_settings_.latency_s;
+    pending_ = PendingRoute{t_s + latency, d.route};
+    result_.replans.push_back({d.t_s, d.reason, d.route, d.planner_wall_s});
+    log_.replan(d, pending_->t_s);
+  }
+
+  FlightResult finish() {
+    result_.outcome = truth_.landed() ? "home" : std::string(failureReasonName(truth_.failure()));
+    result_.reward_collected = truth_.reward();
+    result_.reward = truth_.landed() ? truth_.reward() : 0.0;
+    result_.visited = truth_.visited();
+    result_.duration_s = truth_.time();
+    result_.soc_rmse = soc_n_ ? std::sqrt(soc_sq_ / soc_n_) : 0.0;
+    result_.log = log_.take();
+    return std::move(result_);
+  }
+
+  FlightOptions options_;
+  SensorSettings sensors_;
+  DmSettings dm_settings_;
+  UncertaintySettings prior_;
+  double dt_s_;
+  TruthVehicle truth_;
+  SensorModel sensor_;
+  std::shared_ptr<const ReplanningProblem> base_;
+  BeliefFilter filter_;
+  FaultDetector dx_;
+  DecisionMaker dm_;
+  FlightLog log_;
+  FlightResult result_;
+  std::optional<PendingRoute> pending_;
+  std::optional<KnownFault> known_;
+  double last_replan_s_ = 0.0;
+  bool band_stored_ = false;
+  double soc_sq_ = 0.0;
+  long soc_n_ = 0;
+};
+
+}  // namespace
+
+FlightResult flyMission(const Scenario& scenario, std::uint64_t seed, const FlightOptions& options) {
+  const SensorSettings sensors = scenario.sensors.value_or(SensorSettings{});
+  if (!(sensors.rate_hz > 0.0)) throw std::invalid_argument("sensors.rate_hz must be > 0");
+  Flight flight(scenario, seed, options);
+  return flight.run();
+}
+
+}  // namespace pdm

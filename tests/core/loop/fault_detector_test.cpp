@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "loop/fault_detector.h"
+
+#include <gtest/gtest.h>
+
+#include <optional>
+
+#include "loop/sensor_model.h"
+#include "loop/truth_vehicle.h"
+#include "mission/mission_flight.h"
+#include "support/test_scenarios.h"
+
+namespace pdm {
+namespace {
+
+struct DetectorRun {
+  std::optional<FaultDiagnosis> diagnosis;
+  double onset_s = -1.0;
+  int samples = 0;
+};
+
+// Flies the initial route of `sc` as the truth of `seed` and feeds its telemetry to a fresh detector.
+DetectorRun runDetector(const Scenario& sc, std::uint64_t seed) {
+  const SensorSettings sensors = sc.sensors.value_or(SensorSettings{});
+  TruthVehicle truth(sc, seed, sensors.rate_hz);
+  const SensorModel sensor(sensors, seed);
+  FaultDetector dx(missionVehicle(sc), sensors.current_sigma_a);
+  DetectorRun r;
+  if (!truth.faults().empty()) r.onset_s = truth.faults().front().onset_s;
+  std::vector<TruthSample> samples;
+  std::vector<TruthEvent> events;
+  for (long k = 0; !truth.ended() && !r.diagnosis; ++k) {
+    samples.clear();
+    truth.advanceTo(static_cast<double>(k) / sensors.rate_hz, samples, events);
+    for (const TruthSample& s : samples) {
+      ++r.samples;
+      if (auto d = dx.update(sensor.measure(s))) {
+        r.diagnosis = d;
+        break;
+      }
+    }
+  }
+  return r;
+}
+
+// A healthy flight never triggers DX: with k = 2 and h = 10 (in sigmas) the in-control run length is far
+// beyond a flight, so any alarm here is a residual the model gets wrong, not noise. Ten seeds, each the whole
+// mission (about 1,000 samples at 1 Hz).
+TEST(FaultDetector, HealthyFlightNeverTriggers) {
+  Scenario sc = test::bundledScenario("paper-10wp-uncertain");
+  sc.faults.clear();
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const DetectorRun r = runDetector(sc, seed);
+    EXPECT_FALSE(r.diagnosis.has_value()) << "seed " << seed << " alarm at t = " << r.diagnosis->t_s;
+    EXPECT_GT(r.samples, 300) << "seed " << seed;
+  }
+}
+
+TEST(FaultDetector, SeededFaultIsDetectedAndIsolatedToTheRightMotor) {
+  for (int motor : {1, 2}) {
+    Scenario sc = test::bundledScenario("paper-10wp-uncertain");
+    sc.faults.front().motor = motor;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      const DetectorRun r = runDetector(sc, seed);
+      ASSERT_TRUE(r.diagnosis.has_value()) << "motor " << motor << " seed " << seed;
+      EXPECT_EQ(r.diagnosis->motor, motor) << "seed " << seed;
+      EXPECT_GE(r.diagnosis->t_s, r.onset_s);
+      EXPECT_LE(r.diagnosis->t_s - r.onset_s, 10.0) << "the issue's target: within 10 s at 1 Hz";
+      // The paper's fault: motor fully off (magnitude 1), surviving efficiency 0.4.
+      EXPECT_NEAR(r.diagnosis->magnitude_estimate, 1.0, 0.05);
+      EXPECT_NEAR(r.diagnosis->efficiency_estimate, 0.4, 0.08);
+    }
+  }
+}
+
+TEST(FaultDetector, RejectsInvalidOptions) {
+  FaultDetectorOptions o;
+  o.persistence = 0;
+  EXPECT_THROW(FaultDetector(missionVehicle(test::bundledScenario("paper-10wp")), 0.2, o), std::invalid_argument);
+  EXPECT_THROW(FaultDetector(missionVehicle(test::bundledScenario("paper-10wp")), -1.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pdm

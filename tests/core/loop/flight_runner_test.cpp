@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "loop/flight_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "support/test_scenarios.h"
+
+namespace pdm {
+namespace {
+
+// A small DM so the tests stay fast: few planning and band samples (the band's 1st-99th percentiles from
+// 200 samples rest on two samples beyond each; the flights below only need it to be a band).
+FlightOptions fastOptions() {
+  FlightOptions o;
+  o.dm.samples = 20;
+  o.dm.band_samples = 200;
+  o.dm.threads = 2;
+  return o;
+}
+
+TEST(FlightRunner, SameSeedSameFlightLog) {
+  const Scenario sc = test::bundledScenario("paper-10wp-uncertain");
+  FlightOptions one = fastOptions();
+  one.dm.threads = 1;
+  const FlightResult a = flyMission(sc, 5, one);
+  const FlightResult b = flyMission(sc, 5, fastOptions());  // and whatever the thread count
+  ASSERT_FALSE(a.log.empty());
+  EXPECT_EQ(a.log, b.log);
+  EXPECT_EQ(a.outcome, b.outcome);
+  const FlightResult c = flyMission(sc, 6, fastOptions());
+  EXPECT_NE(a.log, c.log) << "another seed is another truth";
+}
+
+TEST(FlightRunner, DetectsTheFaultAndReplansOnIt) {
+  const Scenario sc = test::bundledScenario("paper-10wp-uncertain");
+  const FlightResult r = flyMission(sc, 1, fastOptions());
+  ASSERT_EQ(r.faults.size(), 1u);
+  ASSERT_FALSE(r.detections.empty());
+  EXPECT_EQ(r.detections.front().motor, 2);
+  EXPECT_EQ(r.false_alarms, 0);
+  ASSERT_TRUE(r.detection_delay_s.has_value());
+  EXPECT_GE(*r.detection_delay_s, 0.0);
+  EXPECT_LE(*r.detection_delay_s, 10.0);
+  ASSERT_FALSE(r.replans.empty());
+  EXPECT_EQ(r.replans.front().reason, "fault_detected");
+  EXPECT_EQ(r.replans.front().route.back(), 1);
+  // The log is in time order and names the events.
+  double last = -1.0;
+  bool onset = false, detection = false, replan = false, end = false;
+  for (const std::string& line : r.log) {
+    const auto j = nlohmann::json::parse(line);
+    EXPECT_GE(j.at("t_s").get<double>(), last - 1e-9) << line;
+    last = j.at("t_s").get<double>();
+    const std::string type = j.at("type");
+    onset |= type == "fault_onset";
+    detection |= type == "detection";
+    replan |= type == "replan";
+    end |= type == "landed" || type == "failure";
+    EXPECT_EQ(j.count("planner_wall_s"), 0u) << "no wall-clock value in the log";
+  }
+  EXPECT_TRUE(onset && detection && replan && end);
+}
+
+TEST(FlightRunner, HealthyFlightNeverTriggersDxNorReplans) {
+  Scenario sc = test::bundledScenario("paper-10wp-uncertain");
+  sc.faults.clear();
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const FlightResult r = flyMission(sc, seed, fastOptions());
+    EXPECT_TRUE(r.detections.empty()) << "seed " << seed;
+    EXPECT_TRUE(r.replans.empty()) << "seed " << seed;
+    EXPECT_EQ(r.outcome, "home") << "seed " << seed;
+    EXPECT_LT(r.soc_rmse, 0.02) << "seed " << seed;
+  }
+}
+
+TEST(FlightRunner, OpenLoopReplansOnceAtTheOnset) {
+  const Scenario sc = test::bundledScenario("paper-10wp-uncertain");
+  FlightOptions o = fastOptions();
+  o.open_loop = true;
+  const FlightResult r = flyMission(sc, 1, o);
+  ASSERT_EQ(r.replans.size(), 1u);
+  EXPECT_TRUE(r.detections.empty());
+  EXPECT_LE(r.replans.front().t_s - r.faults.front().onset_s, 1.0);  // the first sample after the onset
+}
+
+}  // namespace
+}  // namespace pdm
