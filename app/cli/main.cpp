@@ -6,8 +6,10 @@
 
 #include "battery_command.h"
 #include "bench_command.h"
+#include "campaign_command.h"
 #include "command_context.h"
 #include "export_command.h"
+#include "fly_command.h"
 #include "generate_command.h"
 #include "import_command.h"
 #include "pdm_version.h"
@@ -26,6 +28,8 @@ int main(int argc, char** argv) {
   pdm::cli::addSimulateCommand(app, ctx);
   pdm::cli::addPredictCommand(app, ctx);
   pdm::cli::addPlanCommand(app, ctx);
+  pdm::cli::addFlyCommand(app, ctx);
+  pdm::cli::addCampaignCommand(app, ctx);
   pdm::cli::addBenchCommand(app, ctx);
   pdm::cli::addBatteryCommand(app, ctx);
   pdm::cli::addExportCommand(app, ctx);

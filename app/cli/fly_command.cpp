@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "fly_command.h"
+
+#include <chrono>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "flight_arguments.h"
+#include "io/atomic_file_write.h"
+#include "io/number_text.h"
+#include "parallel/worker_pool.h"
+#include "scenario_argument.h"
+
+namespace pdm::cli {
+namespace {
+
+struct FlyArgs {
+  std::string scenario;
+  FlightArgs flight;
+  std::string log_path, csv_path;
+  std::optional<int> threads;
+  bool json = false;
+};
+
+std::string telemetryCsv(const std::vector<TelemetrySample>& t) {
+  std::string out =
+      "t_s,x_m,y_m,z_m,airspeed_mps,voltage_v,current_a,motor1_current_a,motor2_current_a,battery_temp_c,"
+      "motor1_temp_c,motor2_temp_c\n";
+  for (const TelemetrySample& z : t) {
+    for (double v : {z.t_s, z.x_m, z.y_m, z.z_m, z.airspeed_mps, z.voltage_v, z.current_a, z.motor1_current_a,
+                     z.motor2_current_a, z.battery_temp_c, z.motor1_temp_c})
+      out += shortestNumber(v) + ",";
+    out += shortestNumber(z.motor2_temp_c) + "\n";
+  }
+  return out;
+}
+
+bool writeOrReport(const std::string& text, const std::string& path, const char* flag) {
+  if (auto failure = writeFileAtomically(text, path)) {
+    std::cerr << "pdm fly: " << flag << ": " << failure->message << "\n";
+    return false;
+  }
+  return true;
+}
+
+nlohmann::json flightJson(const FlightResult& r, double wall_s) {
+  using J = nlohmann::json;
+  J faults = J::array();
+  for (const TimedFault& f : r.faults)
+    faults.push_back({{"motor", f.motor}, {"onset_s", f.onset_s}, {"efficiency", f.efficiency},
+                      {"magnitude", f.magnitude}, {"growth_per_min", f.growth_per_s * 60.0}});
+  J detections = J::array();
+  for (const DetectionRecord& d : r.detections)
+    detections.push_back({{"t_s", d.t_s}, {"motor", d.motor}, {"efficiency_estimate", d.efficiency_estimate}});
+  J replans = J::array();
+  for (const ReplanRecord& p : r.replans)
+    replans.push_back({{"t_s", p.t_s}, {"reason", p.reason}, {"route", p.route}, {"planner_wall_s", p.planner_wall_s}});
+  J j;
+  j["outcome"] = r.outcome;
+  j["reward"] = r.reward;
+  j["reward_collected"] = r.reward_collected;
+  j["visited"] = r.visited;
+  j["duration_s"] = r.duration_s;
+  j["seed"] = r.seed;
+  j["faults"] = faults;
+  j["detections"] = detections;
+  j["detection_delay_s"] = r.detection_delay_s ? J(*r.detection_delay_s) : J(nullptr);
+  j["false_alarms"] = r.false_alarms;
+  j["replans"] = replans;
+  j["soc_rmse"] = r.soc_rmse;
+  j["efficiency_error"] = r.efficiency_error ? J(*r.efficiency_error) : J(nullptr);
+  j["wall_s"] = wall_s;
+  return j;
+}
+
+int run(const FlyArgs& a) {
+  const auto scenario = loadScenarioOrReport(a.scenario, "fly");
+  if (!scenario) return kExitBadInput;
+  auto setup = flightSetupOrReport(a.flight, *scenario, "fly");
+  if (!setup) return kExitBadInput;
+  if (a.threads && *a.threads < 1) {
+    std::cerr << "pdm fly: --threads: must be >= 1\n";
+    return kExitBadInput;
+  }
+  setup->options.dm.threads = a.threads.value_or(WorkerPool::hardwareThreads());
+  setup->options.record_log = !a.log_path.empty();
+  setup->options.record_telemetry = !a.csv_path.empty();
+  const auto started = std::chrono::steady_clock::now();
+  const FlightResult r = flyMission(*scenario, setup->seed, setup->options);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (!a.log_path.empty()) {
+    std::string text;
+    for (const std::string& line : r.log) text += line + "\n";
+    if (!writeOrReport(text, a.log_path, "--log")) return kExitBadInput;
+  }
+  if (!a.csv_path.empty() && !writeOrReport(telemetryCsv(r.telemetry), a.csv_path, "--csv")) return kExitBadInput;
+  if (a.json) {
+    std::cout << flightJson(r, wall_s).dump(2) << "\n";
+  } else {
+    std::cout << "outcome " << r.outcome << ", reward " << r.reward << " (collected " << r.reward_collected
+              << "), " << r.duration_s << " s of flight, seed " << r.seed << "\n";
+    for (const DetectionRecord& d : r.detections)
+      std::cout << "  detection at " << d.t_s << " s: motor " << d.motor << ", efficiency "
+                << d.efficiency_estimate << (d.false_alarm ? " (false alarm)" : "") << "\n";
+    if (r.detection_delay_s) std::cout << "  detection delay " << *r.detection_delay_s << " s\n";
+    for (const ReplanRecord& p : r.replans)
+      std::cout << "  replan at " << p.t_s << " s (" << p.reason << "): " << idListText(p.route) << "\n";
+    std::cout << "  " << wall_s << " s of wall time\n";
+  }
+  return r.home() ? kExitOk : kExitFailed;
+}
+
+}  // namespace
+
+void addFlyCommand(CLI::App& app, CommandContext& ctx) {
+  auto args = std::make_shared<FlyArgs>();
+  auto* sub = app.add_subcommand(
+      "fly",
+      "Rehearse one mission in simulation: the truth vehicle flies, DX watches its telemetry, DM replans on a "
+      "detected fault and on a deviation from the predicted band. Exit 0 home, 1 failed, 2 bad input.");
+  sub->add_option("SCENARIO", args->scenario, "scenario file (pdm-scenario JSON)")->required();
+  sub->add_option("--planner", args->flight.planner, "DM's planner (default beam)");
+  sub->add_option("--risk", args->flight.risk, "DM's allowed risk (default uncertainty.risk)");
+  sub->add_option("--seed", args->flight.seed, "the truth seed (default simulation.seed)");
+  sub->add_option("--param", args->flight.params,
+                  "NAME=VALUE: a planner parameter, or samples=K, band_samples=N, max_calls=N, latency=wall "
+                  "(the planner's wall time as latency: not reproducible)");
+  sub->add_option("--log", args->log_path, "the event log, JSON Lines (no wall-clock value in it)");
+  sub->add_option("--csv", args->csv_path, "the observed telemetry, one row per sample");
+  sub->add_option("--threads", args->threads, "worker threads of DM's planner (results do not depend on them)");
+  sub->add_flag("--json", args->json, "print exactly one JSON object on stdout");
+  sub->callback([&ctx, args] { runGuarded(ctx, "fly", [&] { return run(*args); }); });
+}
+
+}  // namespace pdm::cli
