@@ -8,6 +8,7 @@
 
 #include "bench_figures.h"
 #include "bench_large_command.h"
+#include "bench_loop_command.h"
 #include "bench_risk_command.h"
 #include "bench_runner.h"
 #include "io/scenario_io.h"
@@ -109,6 +110,7 @@ void addBenchCommand(CLI::App& app, CommandContext& ctx) {
   paper->callback([&ctx, args] { runGuarded(ctx, "bench", [&] { return run(*args); }); });
   addBenchLargeCommand(*bench, ctx);
   addBenchRiskCommand(*bench, ctx);
+  addBenchLoopCommand(*bench, ctx);
 }
 
 }  // namespace pdm::cli

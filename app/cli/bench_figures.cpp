@@ -90,10 +90,15 @@ bool drawPaperFigures(const PaperBenchmark& bench, const std::string& dir, std::
 
 bool drawAnytimeFigure(const std::vector<AnytimeCurve>& curves, const std::string& title, const std::string& path,
                        std::string* error) {
+  return drawCurveFigure(curves, title, "legs integrated", "best reward found", path, error);
+}
+
+bool drawCurveFigure(const std::vector<AnytimeCurve>& curves, const std::string& title, const std::string& x_label,
+                     const std::string& y_label, const std::string& path, std::string* error) {
   const OffscreenApplication app;
   gui::TimeSeriesPlot plot;
   plot.setTitle(QString::fromStdString(title));
-  plot.setAxisLabels("legs integrated", "best reward found");
+  plot.setAxisLabels(QString::fromStdString(x_label), QString::fromStdString(y_label));
   const QColor colors[] = {QColor(31, 119, 180), QColor(44, 160, 44), QColor(255, 127, 14), QColor(214, 39, 40),
                            QColor(148, 103, 189), QColor(140, 86, 75)};
   int i = 0;
@@ -157,6 +162,12 @@ bool drawPaperFigures(const PaperBenchmark&, const std::string&, std::string* er
   return false;
 }
 bool drawAnytimeFigure(const std::vector<AnytimeCurve>&, const std::string&, const std::string&, std::string* error) {
+  if (error) *error = "figures need the GUI libraries (configure with PDM_BUILD_GUI=ON)";
+  return false;
+}
+
+bool drawCurveFigure(const std::vector<AnytimeCurve>&, const std::string&, const std::string&, const std::string&,
+                     const std::string&, std::string* error) {
   if (error) *error = "figures need the GUI libraries (configure with PDM_BUILD_GUI=ON)";
   return false;
 }

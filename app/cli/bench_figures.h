@@ -31,6 +31,9 @@ bool figuresAvailable();
 bool drawPaperFigures(const PaperBenchmark& bench, const std::string& dir, std::string* error);
 bool drawAnytimeFigure(const std::vector<AnytimeCurve>& curves, const std::string& title, const std::string& path,
                        std::string* error);
+// Any x-y curves (AnytimeCurve's legs as x, best_reward as y) with the axis labels given.
+bool drawCurveFigure(const std::vector<AnytimeCurve>& curves, const std::string& title, const std::string& x_label,
+                     const std::string& y_label, const std::string& path, std::string* error);
 bool drawFrontierFigure(const std::vector<FrontierCurve>& curves, const std::string& path, std::string* error);
 
 }  // namespace pdm::cli

@@ -72,7 +72,7 @@ Decision DecisionMaker::replan(const std::string& reason, const VehicleState& na
   chance->seed = seed;
   chance->threads = options_.threads;
   auto problem = std::make_shared<ReplanningProblem>(*nominal);
-  problem->chance = chance;
+  if (options_.risk_aware) problem->chance = chance;
   ++decisions_;
 
   const PlannerRegistry registry = makePlannerRegistry();
@@ -81,8 +81,8 @@ Decision DecisionMaker::replan(const std::string& reason, const VehicleState& na
   if (options_.max_calls > 0) stop = stop | StopCondition::maxCalls(options_.max_calls);
   const PlanResult r = planner->solve(problem, stop, nullptr);
   d.status = std::string(planStatusName(r.status));
-  d.samples = options_.samples;
-  d.allowed = chance->allowed;
+  d.samples = options_.risk_aware ? options_.samples : 1;
+  d.allowed = options_.risk_aware ? chance->allowed : 0;
   d.calls = r.counters.calls;
   d.planner_wall_s = r.wall_s;
   d.has_solution = r.has_solution;

@@ -33,6 +33,7 @@ struct DecisionMakerOptions {
   std::uint64_t seed = 1;        // the flight's seed: decision d draws its samples from a seed derived from it
   double band_dt_s = 1.0;        // the band's grid: the telemetry interval
   long max_calls = 0;            // a budget of simulator calls per replanning (0: none)
+  bool risk_aware = true;        // false: plan on the belief's mean alone (the deterministic planner)
   DmSettings dm;
   UncertaintySettings uncertainty;
   [[nodiscard]] bool valid() const {

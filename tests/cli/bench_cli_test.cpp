@@ -3,6 +3,7 @@
 // paper's figures beside ours, and exit 2 on bad options.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 
@@ -47,12 +48,26 @@ TEST(BenchCli, LargeProvesTheBundledOptimaAndComparesTheHeuristicWithThem) {
   EXPECT_NE(readWholeFile(dir / "out/anytime_random-25wp-s1.csv").find("beam,"), std::string::npos);
 }
 
+// A tiny `bench loop`: one truth seed, few samples; the figures themselves come from `--runs 200`.
+TEST(BenchCli, LoopWritesItsTables) {
+  const test::CliTempDir dir("bench_loop");
+  const auto r = runPdm("bench loop --runs 1 --samples 2 --band-samples 20 --threads 2 --out " + dir.quoted("out"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = test::readWholeFile(dir / "out" / "loop_tables.md");
+  for (const char* row : {"| paper-10wp | 1 / 1 |", "| paper-10wp | closed loop |", "| paper-10wp | open loop |",
+                          "| random-20wp-s1 | deterministic planner |"})
+    EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
+  const std::string csv = test::readWholeFile(dir / "out" / "loop_tables.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);  // header + 2 scenarios x 3 modes
+}
+
 TEST(BenchCli, BadOptionsExitTwo) {
   CliTempDir dir("bench_bad");
   EXPECT_EQ(runPdm("bench paper --runs 0 --out " + dir.quoted("o")).exit_code, 2);
   EXPECT_EQ(runPdm("bench large --budget 0 --out " + dir.quoted("o")).exit_code, 2);
   EXPECT_EQ(runPdm("bench large --waypoints 2 --out " + dir.quoted("o")).exit_code, 2);
   EXPECT_EQ(runPdm("bench").exit_code, 2);
+  EXPECT_EQ(runPdm("bench loop --runs 0 --out " + dir.quoted("o")).exit_code, 2);
 }
 
 }  // namespace

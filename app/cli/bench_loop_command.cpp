@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "bench_loop_command.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <mutex>
+
+#include "bench_figures.h"
+#include "bench_runner.h"
+#include "io/number_text.h"
+#include "loop/flight_runner.h"
+#include "loop/loop_statistics.h"
+#include "parallel/worker_pool.h"
+#include "scenario_argument.h"
+
+namespace pdm::cli {
+namespace {
+
+struct LoopBenchArgs {
+  std::string out = "bench-out";
+  int runs = 200;
+  int threads = 0;
+  int samples = 100;
+  int band_samples = 500;
+  std::uint64_t seed = 1;
+  std::string scenarios = PDM_SOURCE_DIR "/scenarios";
+};
+
+struct ScenarioFigures {
+  std::string name;
+  std::vector<ModeStatistics> modes;  // closed loop, open loop, deterministic planner
+  DetectionStatistics dx;
+  std::vector<double> delays;         // sorted, for the figure
+  double wall_s = 0.0;
+};
+
+// Flights seed .. seed + runs - 1 of `sc`, in parallel, one thread each (slot k written by flight k only).
+std::vector<FlightResult> flyAll(const Scenario& sc, FlightOptions o, const LoopBenchArgs& a, int threads,
+                                 const std::string& label) {
+  o.dm.threads = 1;
+  o.record_log = false;
+  o.record_telemetry = false;
+  std::vector<FlightResult> out(static_cast<std::size_t>(a.runs));
+  std::mutex m;
+  int done = 0;
+  WorkerPool pool(threads);
+  pool.parallelFor(out.size(), [&](std::size_t k) {
+    out[k] = flyMission(sc, a.seed + k, o);
+    std::lock_guard<std::mutex> lock(m);
+    std::fprintf(stderr, "\r  %s: %d of %d   ", label.c_str(), ++done, a.runs);
+  });
+  std::fprintf(stderr, "\n");
+  return out;
+}
+
+std::string opt(const std::optional<double>& v) { return v ? shortestNumber(*v) : ""; }
+std::string fixed(const std::optional<double>& v, int d) { return v ? fixedNumber(*v, d) : "-"; }
+
+void writeMarkdown(const std::vector<ScenarioFigures>& rows, const LoopBenchArgs& a, std::ostream& md) {
+  md << "# The mission loop (`pdm bench loop`)\n\n"
+     << a.runs << " truth seeds from " << a.seed << " per scenario and mode, the uncertainty preset of "
+     << "paper-10wp-uncertain.json; DM: beam at the preset's risk on " << a.samples << " belief samples, "
+     << a.band_samples << "-sample deviation bands; 1 Hz telemetry.\n\n"
+     << "## DX\n\n| scenario | detected | delay p50 s | delay p95 s | delay max s | isolation | false alarms "
+        "(healthy flights, hours) | SoC RMSE | efficiency abs error |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const ScenarioFigures& s : rows)
+    md << "| " << s.name << " | " << s.dx.detected << " / " << s.dx.faulty_flights << " | "
+       << fixed(s.dx.delay_p50_s, 2) << " | " << fixed(s.dx.delay_p95_s, 2) << " | " << fixed(s.dx.delay_max_s, 2)
+       << " | " << fixedNumber(s.dx.isolation_accuracy, 3) << " | " << s.dx.false_alarms << " ("
+       << s.dx.healthy_flights << ", " << fixedNumber(s.dx.healthy_hours, 1) << " h) | "
+       << fixedNumber(s.dx.soc_rmse_mean, 4) << " | " << fixed(s.dx.efficiency_abs_error_mean, 4) << " |\n";
+  md << "\n## DM: closed loop, open loop (the paper's setting), deterministic planner (same seeds)\n\n"
+     << "| scenario | mode | home | P(home) | lower 95 % | mean reward | replans per flight |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  for (const ScenarioFigures& s : rows)
+    for (const ModeStatistics& m : s.modes)
+      md << "| " << s.name << " | " << m.mode << " | " << m.home << " / " << m.runs << " | "
+         << fixedNumber(m.p_home, 3) << " | " << fixedNumber(m.p_home_lower, 3) << " | "
+         << fixedNumber(m.reward_mean, 1) << " | " << fixedNumber(m.replans_per_flight, 2) << " |\n";
+  md << "\n";
+  for (const ScenarioFigures& s : rows) md << "- " << s.name << ": " << fixedNumber(s.wall_s, 0) << " s of wall time\n";
+}
+
+void writeCsv(const std::vector<ScenarioFigures>& rows, std::ostream& csv) {
+  csv << "scenario,mode,runs,home,p_home,p_home_lower,reward_mean,replans_per_flight,detected,delay_p50_s,"
+         "delay_p95_s,isolation_accuracy,healthy_flights,false_alarms,soc_rmse_mean,efficiency_abs_error_mean\n";
+  for (const ScenarioFigures& s : rows)
+    for (const ModeStatistics& m : s.modes)
+      csv << s.name << "," << m.mode << "," << m.runs << "," << m.home << "," << shortestNumber(m.p_home) << ","
+          << shortestNumber(m.p_home_lower) << "," << shortestNumber(m.reward_mean) << ","
+          << shortestNumber(m.replans_per_flight) << "," << s.dx.detected << "," << opt(s.dx.delay_p50_s) << ","
+          << opt(s.dx.delay_p95_s) << "," << shortestNumber(s.dx.isolation_accuracy) << ","
+          << s.dx.healthy_flights << "," << s.dx.false_alarms << "," << shortestNumber(s.dx.soc_rmse_mean) << ","
+          << opt(s.dx.efficiency_abs_error_mean) << "\n";
+}
+
+int run(const LoopBenchArgs& a) {
+  if (a.runs < 1 || a.runs > 100000 || a.samples < 1 || a.band_samples < 1) {
+    std::cerr << "pdm bench loop: --runs, --samples and --band-samples must be >= 1\n";
+    return kExitBadInput;
+  }
+  auto tables = openBenchTables(a.out, "loop_tables");
+  if (!tables) return kExitBadInput;
+  const auto preset = loadScenarioOrReport(a.scenarios + "/paper-10wp-uncertain.json", "bench loop");
+  if (!preset) return kExitBadInput;
+  const int threads = benchThreads(a.threads);
+  std::vector<ScenarioFigures> rows;
+  for (const char* name : {"paper-10wp", "random-20wp-s1"}) {
+    auto sc = loadScenarioOrReport(a.scenarios + "/" + name + ".json", "bench loop");
+    if (!sc) return kExitBadInput;
+    sc->environment = preset->environment;
+    sc->uncertainty = preset->uncertainty;
+    const auto started = std::chrono::steady_clock::now();
+    FlightOptions closed;
+    closed.dm.samples = a.samples;
+    closed.dm.band_samples = a.band_samples;
+    closed.dm.risk = preset->uncertainty->risk;
+    FlightOptions open = closed;
+    open.open_loop = true;
+    FlightOptions deterministic = closed;
+    deterministic.dm.risk_aware = false;
+    Scenario healthy = *sc;
+    healthy.faults.clear();
+    ScenarioFigures s;
+    s.name = name;
+    const auto c = flyAll(*sc, closed, a, threads, std::string(name) + " closed loop");
+    const auto o = flyAll(*sc, open, a, threads, std::string(name) + " open loop");
+    const auto d = flyAll(*sc, deterministic, a, threads, std::string(name) + " deterministic");
+    const auto h = flyAll(healthy, closed, a, threads, std::string(name) + " healthy");
+    s.modes = {modeStatistics("closed loop", c), modeStatistics("open loop", o),
+               modeStatistics("deterministic planner", d)};
+    s.dx = detectionStatistics(c, h);
+    for (const FlightResult& f : c)
+      if (f.detection_delay_s) s.delays.push_back(*f.detection_delay_s);
+    std::sort(s.delays.begin(), s.delays.end());
+    s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    rows.push_back(std::move(s));
+  }
+  auto& [md, csv] = *tables;
+  writeMarkdown(rows, a, md);
+  writeCsv(rows, csv);
+  writeMarkdown(rows, a, std::cout);
+  if (figuresAvailable()) {
+    // The empirical distribution of the detection delay: share of detections within x seconds.
+    std::vector<AnytimeCurve> curves;
+    for (const ScenarioFigures& s : rows) {
+      AnytimeCurve cdf;
+      cdf.label = s.name;
+      for (std::size_t i = 0; i < s.delays.size(); ++i) {
+        cdf.legs.push_back(s.delays[i]);
+        cdf.best_reward.push_back(static_cast<double>(i + 1) / static_cast<double>(s.delays.size()));
+      }
+      curves.push_back(std::move(cdf));
+    }
+    std::string error;
+    if (!drawCurveFigure(curves, "Detection delay after the fault's onset (1 Hz telemetry)",
+                         "detection delay after onset, s", "share of faulty flights detected",
+                         a.out + "/loop_detection_delay.png", &error)) {
+      std::cerr << "pdm bench loop: " << error << "\n";
+      return kExitFailed;
+    }
+  }
+  std::cerr << "pdm bench loop: wrote " << a.out << "/loop_tables.{md,csv}"
+            << (figuresAvailable() ? ", loop_detection_delay.png" : "") << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void addBenchLoopCommand(CLI::App& bench, CommandContext& ctx) {
+  auto args = std::make_shared<LoopBenchArgs>();
+  auto* sub = bench.add_subcommand(
+      "loop",
+      "The mission loop on paper-10 and random-20wp-s1 with the uncertainty preset: detection delay, "
+      "isolation, false alarms, estimation errors, and the closed loop against the open loop and the "
+      "deterministic planner on the same truth seeds");
+  sub->add_option("--out", args->out, "directory for loop_tables.md / .csv and loop_detection_delay.png")
+      ->capture_default_str();
+  sub->add_option("--runs", args->runs, "truth seeds per scenario and mode")->capture_default_str();
+  sub->add_option("--seed", args->seed, "the first truth seed")->capture_default_str();
+  sub->add_option("--samples", args->samples, "DM's planning samples")->capture_default_str();
+  sub->add_option("--band-samples", args->band_samples, "samples of each deviation band")->capture_default_str();
+  sub->add_option("--threads", args->threads, "flights in parallel (default: all cores)");
+  sub->add_option("--scenarios", args->scenarios, "directory of the bundled scenarios")->capture_default_str();
+  sub->callback([&ctx, args] { runGuarded(ctx, "bench", [&] { return run(*args); }); });
+}
+
+}  // namespace pdm::cli
