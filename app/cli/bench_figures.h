@@ -32,6 +32,9 @@ bool drawPaperFigures(const PaperBenchmark& bench, const std::string& dir, std::
 // `x_label`: what the curves' x values are (AnytimeCurve::legs holds them).
 bool drawAnytimeFigure(const std::vector<AnytimeCurve>& curves, const std::string& title, const std::string& path,
                        std::string* error, const std::string& x_label = "legs integrated");
+// Any x-y curves (AnytimeCurve's legs as x, best_reward as y) with the axis labels given.
+bool drawCurveFigure(const std::vector<AnytimeCurve>& curves, const std::string& title, const std::string& x_label,
+                     const std::string& y_label, const std::string& path, std::string* error);
 bool drawFrontierFigure(const std::vector<FrontierCurve>& curves, const std::string& path, std::string* error);
 
 }  // namespace pdm::cli
