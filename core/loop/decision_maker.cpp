@@ -51,7 +51,10 @@ void DecisionMaker::storeBand(const std::vector<int>& route, const VehicleState&
   o.band_quantiles = {options_.dm.deviation_band[0], options_.dm.deviation_band[1]};
   o.sample = [&samples](std::size_t i) { return samples[i]; };
   const MonteCarloResult r = predictMonteCarlo(nominal, options_.uncertainty, route, o);
-  if (r.curves) trigger_.setBand(*r.curves);
+  if (r.curves) {
+    trigger_.setBand(*r.curves);
+    last_band_ = std::make_shared<const BandedCurves>(*r.curves);
+  }
 }
 
 Decision DecisionMaker::replan(const std::string& reason, const VehicleState& nav, const BeliefFilter& belief,

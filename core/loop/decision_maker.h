@@ -70,6 +70,8 @@ class DecisionMaker {
                  const std::optional<KnownFault>& fault);
 
   [[nodiscard]] DeviationTrigger& trigger() { return trigger_; }
+  // The curves of the band stored last (null before the first).
+  [[nodiscard]] std::shared_ptr<const BandedCurves> lastBand() const { return last_band_; }
   [[nodiscard]] const DecisionMakerOptions& options() const { return options_; }
   [[nodiscard]] int decisions() const { return decisions_; }
 
@@ -79,6 +81,7 @@ class DecisionMaker {
   std::shared_ptr<const ReplanningProblem> base_;
   DecisionMakerOptions options_;
   DeviationTrigger trigger_;
+  std::shared_ptr<const BandedCurves> last_band_;
   int decisions_ = 0;
   int bands_ = 0;
 };

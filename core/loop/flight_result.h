@@ -5,12 +5,14 @@
 // so the same seed gives the same log byte for byte), the observed telemetry and the estimation errors.
 // Plain data.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "loop/telemetry_sample.h"
 #include "sim/simulator.h"
+#include "uncertainty/banded_curves.h"
 
 namespace pdm {
 
@@ -28,6 +30,15 @@ struct ReplanRecord {
   double planner_wall_s = 0.0;
 };
 
+// A predicted band DM stored for a route (the initial route at take-off, then each route it chose): the
+// curves of its belief samples from the decision's time on, with the deviation band's quantiles. Kept only
+// with FlightOptions::record_bands (the station's Fly mode draws the observed telemetry over them).
+struct BandRecord {
+  double t_s = 0.0;
+  std::vector<int> route;
+  std::shared_ptr<const BandedCurves> curves;
+};
+
 struct FlightResult {
   std::uint64_t seed = 0;
   std::string outcome;        // "home" or a failure reason
@@ -43,6 +54,7 @@ struct FlightResult {
   std::vector<ReplanRecord> replans;
   std::vector<std::string> log;             // JSON Lines, time order
   std::vector<TelemetrySample> telemetry;
+  std::vector<BandRecord> bands;            // with record_bands, time order
   // Estimation errors against the truth over the flight (root mean square), and of the efficiency at the
   // detection (null without one).
   double soc_rmse = 0.0;

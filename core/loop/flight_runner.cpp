@@ -102,6 +102,7 @@ class Flight {
       // The initial route is DM's first choice: its band lets the deviation trigger watch it too.
       dm_.storeBand(truth_.route(), truth_.navigation(), filter_, known_);
       band_stored_ = true;
+      recordBand(z.t_s, truth_.route());
     }
     if (options_.open_loop) {
       if (!known_ && onsetBy(z.t_s)) knowExactly(z.t_s);
@@ -166,7 +167,12 @@ class Flight {
     const double latency = options_.latency_wall ? d.planner_wall_s : dm_settings_.latency_s;
     pending_ = PendingRoute{t_s + latency, d.route};
     result_.replans.push_back({d.t_s, d.reason, d.route, d.planner_wall_s});
+    recordBand(d.t_s, d.route);
     log_.replan(d, pending_->t_s);
+  }
+
+  void recordBand(double t_s, const std::vector<int>& route) {
+    if (options_.record_bands && dm_.lastBand()) result_.bands.push_back({t_s, route, dm_.lastBand()});
   }
 
   FlightResult finish() {

@@ -26,6 +26,7 @@ struct FlightOptions {
   bool latency_wall = false;
   bool record_telemetry = true;
   bool record_log = true;
+  bool record_bands = false;     // FlightResult::bands: DM's stored band of every route
 };
 
 // Throws std::invalid_argument for a scenario the loop cannot fly (no home, bad rates) or bad options.
