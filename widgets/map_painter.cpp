@@ -86,6 +86,7 @@ void MapPainter::paint(QPainter& p, const MapScene& scene, const MapTransform& t
   drawRunway(p, scene, t);
   drawWaypoints(p, scene, t, o);
   drawFault(p, scene, t);
+  drawVehicle(p, scene, t);
   drawSampleFailures(p, scene, t);
   drawNoReturn(p, scene, t);
   drawScaleBar(p, t, o.units);
@@ -261,6 +262,21 @@ void MapPainter::drawFault(QPainter& p, const MapScene& scene, const MapTransfor
   p.drawText(c + QPointF(10, 14), tr("fault"));
 }
 
+void MapPainter::drawVehicle(QPainter& p, const MapScene& scene, const MapTransform& t) const {
+  if (!scene.vehicle) return;
+  const QPointF c = t.toScreen(*scene.vehicle);
+  // An arrowhead along the heading (screen y points down, the heading is clockwise from north).
+  p.save();
+  p.translate(c);
+  p.rotate(scene.vehicle_heading_deg);
+  QPolygonF body;
+  body << QPointF(0, -13) << QPointF(9, 10) << QPointF(0, 5) << QPointF(-9, 10);
+  p.setPen(QPen(Qt::white, 2.0));
+  p.setBrush(kVehicle);
+  p.drawPolygon(body);
+  p.restore();
+}
+
 void MapPainter::drawScaleBar(QPainter& p, const MapTransform& t, const DisplayUnits& units) const {
   const double px_per_display_unit = t.scale() * units.lengthFromDisplay(1.0);
   const double length = niceStep(100.0 / px_per_display_unit);
@@ -304,9 +320,13 @@ void MapPainter::drawLegend(QPainter& p, const MapScene& scene, const MapTransfo
     bool cross = false;    // the x of a sample's failure
   };
   QVector<Entry> entries{{tr("initial route"), QPen(kInitialRoute, 1.6, Qt::DashLine)}};
-  if (scene.fault_point) entries.push_back({tr("flown before the fault"), QPen(kFlownTrack, 2.6)});
+  const auto named = [](const QString& label, const QString& planning) {
+    return label.isEmpty() ? planning : label;
+  };
+  if (scene.fault_point || (!scene.flown_label.isEmpty() && !scene.flown_track.isEmpty()))
+    entries.push_back({named(scene.flown_label, tr("flown before the fault")), QPen(kFlownTrack, 2.6)});
   if (!scene.candidate_routes.empty())
-    entries.push_back({tr("other candidates"), QPen(kCandidateRoute, 1.3, Qt::DashDotLine)});
+    entries.push_back({named(scene.candidate_label, tr("other candidates")), QPen(kCandidateRoute, 1.3, Qt::DashDotLine)});
   const MapTrack* chosen_track = nullptr;
   for (const MapTrack& track : scene.tracks)
     if (track.chosen) chosen_track = &track;
@@ -319,7 +339,7 @@ void MapPainter::drawLegend(QPainter& p, const MapScene& scene, const MapTransfo
       entries.push_back({tr("chosen route, straight legs"), QPen(guide, 1.6)});
     }
   } else if (!scene.chosen_route.empty()) {
-    entries.push_back({tr("chosen route"), QPen(scene.chosen_color, 4.0)});
+    entries.push_back({named(scene.chosen_label, tr("chosen route")), QPen(scene.chosen_color, 4.0)});
   }
   for (const MapTrack& track : scene.tracks)
     if (track.no_return) {

@@ -3,7 +3,8 @@
 // Draws a MapScene through a MapTransform: metre grid with labels, scale bar, north arrow, runway at home,
 // waypoints with id/reward/altitude labels, the initial route, the flown track, the fault point, candidate
 // routes and the chosen route, each in its own style; with predicted tracks shown, the tracks in their
-// routes' colours over the straight legs, which stay as faint guides; the points of no return. Draws the
+// routes' colours over the straight legs, which stay as faint guides; the points of no return; in the Fly
+// mode the aircraft. Draws the
 // track points it is given (the map view simplifies them first). Stateless apart from its options; GUI
 // thread.
 #include <QColor>
@@ -34,6 +35,7 @@ class MapPainter {
   static inline const QColor kFault{213, 40, 0};
   static inline const QColor kWaypoint{0, 114, 178};
   static inline const QColor kVisitedWaypoint{150, 150, 150};
+  static inline const QColor kVehicle{230, 159, 0};
   static constexpr double kWaypointRadiusPx = 9.0;
   static constexpr double kTrackWidthPx = 2.4, kChosenTrackWidthPx = 3.4;
   static constexpr int kGuideAlpha = 105;  // the straight legs under the tracks
@@ -47,6 +49,7 @@ class MapPainter {
   void drawRunway(QPainter& p, const MapScene& scene, const MapTransform& t) const;
   void drawWaypoints(QPainter& p, const MapScene& scene, const MapTransform& t, const Options& o) const;
   void drawFault(QPainter& p, const MapScene& scene, const MapTransform& t) const;
+  void drawVehicle(QPainter& p, const MapScene& scene, const MapTransform& t) const;
   void drawTracks(QPainter& p, const MapScene& scene, const MapTransform& t) const;
   void drawNoReturn(QPainter& p, const MapScene& scene, const MapTransform& t) const;
   void drawSampleFailures(QPainter& p, const MapScene& scene, const MapTransform& t) const;
