@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The Fly mode's controls and event timeline: the truth seed and a Fly button (fly the mission again),
+// play / pause, step (one telemetry sample), the replay speed (1x, 5x, 20x, 100x of mission time), a time
+// slider, the outcome, and the events of the flight up to the replay time (newest last, click to seek).
+// Emits intents only; the owner moves the replay and calls back setTime(). GUI thread only.
+#include <QString>
+#include <QWidget>
+#include <cstdint>
+#include <vector>
+
+class QComboBox;
+class QLabel;
+class QListWidget;
+class QPushButton;
+class QSlider;
+class QSpinBox;
+
+namespace pdm::gui {
+
+struct TimelineEntry {
+  double t_s = 0.0;
+  QString text;
+};
+
+class FlyPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  static constexpr double kSpeeds[] = {1.0, 5.0, 20.0, 100.0};
+
+  explicit FlyPanel(QWidget* parent = nullptr);
+
+  void setSeed(std::uint64_t seed);
+  [[nodiscard]] std::uint64_t seed() const;
+  [[nodiscard]] double speed() const;
+  void setSpeed(double speed);
+  // A new recording: its length and every event (the list shows those up to the replay time).
+  void setFlight(double duration_s, const std::vector<TimelineEntry>& events, const QString& outcome);
+  void clearFlight(const QString& status);
+  void setTime(double t_s);
+  void setPlaying(bool playing);
+  [[nodiscard]] int shownEvents() const;
+  [[nodiscard]] QListWidget* timeline() const { return timeline_; }
+  [[nodiscard]] QPushButton* playButton() const { return play_; }
+  [[nodiscard]] QString timeText() const;
+
+ signals:
+  void flyRequested(std::uint64_t seed);
+  void playToggled();
+  void stepRequested();
+  void speedChanged(double speed);
+  void seekRequested(double t_s);
+
+ private:
+  QSpinBox* seed_ = nullptr;
+  QPushButton* fly_ = nullptr;
+  QPushButton* play_ = nullptr;
+  QPushButton* step_ = nullptr;
+  QComboBox* speed_ = nullptr;
+  QSlider* slider_ = nullptr;
+  QLabel* time_ = nullptr;
+  QLabel* status_ = nullptr;
+  QListWidget* timeline_ = nullptr;
+  std::vector<TimelineEntry> events_;
+  double duration_s_ = 0.0;
+  double t_s_ = 0.0;
+  bool updating_ = false;
+};
+
+}  // namespace pdm::gui
