@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // pdm-station [SCENARIO] [--plan PLANNER] [--screenshot FILE] [--tab map|curves] [--size WxH] [--tiles DIR]
-//             [--select ROWS]
+//             [--select ROWS] [--fly [--seed S] [--at T]]
 // Without --screenshot: the desktop application (SCENARIO, a recovered session, or the bundled example).
 // With --screenshot: loads SCENARIO (default: the bundled paper-10wp.json), plans with PLANNER on this
 // thread when asked, selects the candidate rows ROWS (e.g. 1,0), renders the main window offscreen into
-// FILE and exits (0, or 2 for bad input).
+// FILE and exits (0, or 2 for bad input). With --fly: the Fly mode, the mission flown with the truth seed S
+// (default simulation.seed) and the replay at mission time T (default the end) in the screenshot.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -17,6 +18,8 @@
 #include "candidate_list.h"
 #include "default_scenario.h"
 #include "file_controller.h"
+#include "fly_controller.h"
+#include "fly_view.h"
 #include "main_window.h"
 #include "mission_presenter.h"
 #include "pdm_version.h"
@@ -38,7 +41,21 @@ bool hasArgument(int argc, char** argv, std::initializer_list<const char*> names
 QString argumentProblem(const QCommandLineParser& args) {
   if (args.positionalArguments().size() > 1) return QStringLiteral("one SCENARIO at most");
   const QString tab = args.value("tab");
-  if (tab != "map" && tab != "curves") return QStringLiteral("--tab: '%1' is neither map nor curves").arg(tab);
+  if (tab != "map" && tab != "curves" && tab != "fly")
+    return QStringLiteral("--tab: '%1' is not map, curves or fly").arg(tab);
+  if (args.isSet("seed")) {
+    bool ok = false;
+    args.value("seed").toULongLong(&ok);
+    if (!ok || args.value("seed").startsWith('-'))
+      return QStringLiteral("--seed: '%1' is not a non-negative integer").arg(args.value("seed"));
+  }
+  if (args.isSet("at")) {
+    bool ok = false;
+    const double t = args.value("at").toDouble(&ok);
+    if (!ok || !(t >= 0.0)) return QStringLiteral("--at: '%1' is not a mission time in seconds >= 0").arg(args.value("at"));
+  }
+  if ((args.isSet("seed") || args.isSet("at")) && !args.isSet("fly") && tab != "fly")
+    return QStringLiteral("--seed and --at need --fly");
   const QStringList wh = args.value("size").split('x');
   bool w_ok = false, h_ok = false;
   if (wh.size() != 2 || wh[0].toInt(&w_ok) <= 0 || wh[1].toInt(&h_ok) <= 0 || !w_ok || !h_ok)
@@ -71,6 +88,21 @@ int runScreenshot(pdm::station::MainWindow& window, const QCommandLineParser& ar
       return 2;
     }
   }
+  const bool fly = args.isSet("fly") || tab == "fly";
+  if (fly) {
+    pdm::station::FlyView* view = window.flyView();
+    const std::uint64_t seed =
+        args.isSet("seed") ? args.value("seed").toULongLong() : window.document()->scenario().simulation.seed;
+    QString problem;
+    QObject::connect(view->controller(), &pdm::station::FlyController::flightFailed, view,
+                     [&problem](const QString& p) { problem = p; });
+    if (!view->flyNow(seed)) {
+      std::fprintf(stderr, "pdm-station: --fly: %s\n", qPrintable(problem));
+      return 2;
+    }
+    const auto* replay = view->controller()->replay();
+    view->controller()->seek(args.isSet("at") ? args.value("at").toDouble() : replay->durationS());
+  }
   if (args.isSet("select")) {
     QList<int> rows;
     for (const QString& row : args.value("select").split(',')) rows << row.toInt();
@@ -80,9 +112,13 @@ int runScreenshot(pdm::station::MainWindow& window, const QCommandLineParser& ar
   const QStringList wh = args.value("size").split('x');
   const QSize size(std::max(1400, wh[0].toInt()), std::max(900, wh[1].toInt()));
   window.resize(size);
-  window.showTab(tab == "curves" ? MainWindow::kCurvesTab : MainWindow::kMapTab);
+  window.showTab(fly ? MainWindow::kFlyTab : tab == "curves" ? MainWindow::kCurvesTab : MainWindow::kMapTab);
   window.show();
   for (int i = 0; i < 5; ++i) QCoreApplication::processEvents();
+  if (fly) {
+    window.flyView()->refreshNow();
+    for (int i = 0; i < 5; ++i) QCoreApplication::processEvents();
+  }
   const QImage image = window.grab().toImage();
   const QString file = args.value("screenshot");
   if (!image.save(file)) {
@@ -117,7 +153,10 @@ int main(int argc, char** argv) {
   args.addOption(
       {"plan", "plan with PLANNER (bt, bt-safe, pf, exact, ...) before the screenshot", "PLANNER"});
   args.addOption({"screenshot", "render the main window offscreen into FILE and exit", "FILE"});
-  args.addOption({"tab", "the view shown in the screenshot: map or curves", "TAB", "map"});
+  args.addOption({"tab", "the view shown in the screenshot: map, curves or fly", "TAB", "map"});
+  args.addOption({"fly", "with --screenshot: fly the mission in the Fly mode and show its replay"});
+  args.addOption({"seed", "with --fly: the truth seed (default the scenario's simulation.seed)", "S"});
+  args.addOption({"at", "with --fly: the replay's mission time in seconds (default the end)", "T"});
   args.addOption({"size", "screenshot size, at least 1400x900", "WxH", "1400x900"});
   args.addOption(
       {"tiles", "offline map tiles {z}/{x}/{y}.png for this run (the saved setting stays)", "DIR"});
@@ -153,6 +192,11 @@ int main(int argc, char** argv) {
   if (screenshot) {
     window.presenter()->refreshBaselineNow();
     return runScreenshot(window, args);
+  }
+  if (args.isSet("fly")) {  // the desktop opens in the Fly mode, flying off the GUI thread
+    window.showTab(pdm::station::MainWindow::kFlyTab);
+    window.flyView()->fly(args.isSet("seed") ? args.value("seed").toULongLong()
+                                             : window.document()->scenario().simulation.seed);
   }
   window.show();
   return app.exec();

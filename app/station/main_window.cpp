@@ -21,6 +21,7 @@
 #include "edit_controller.h"
 #include "fault_panel.h"
 #include "file_controller.h"
+#include "fly_view.h"
 #include "io/scenario_io.h"
 #include "leg_table.h"
 #include "map_view.h"
@@ -81,9 +82,14 @@ void MainWindow::buildViews() {
   tabs_->setObjectName("viewTabs");
   tabs_->addTab(map_, tr("Map"));
   tabs_->addTab(curves_, tr("Curves"));
+  fly_ = new FlyView(&doc_, this);
+  fly_->setObjectName("flyView");
+  tabs_->addTab(fly_, tr("Fly"));
   tabs_->setTabToolTip(kMapTab, tr("Waypoints, routes and the fault in the local frame (Ctrl+1)"));
   tabs_->setTabToolTip(kCurvesTab, tr("Predicted curves of the selected candidates (Ctrl+2)"));
+  tabs_->setTabToolTip(kFlyTab, tr("Rehearse the mission: DX, DM and replanning in simulation, replayed (Ctrl+3)"));
   setCentralWidget(tabs_);
+  connect(tabs_, &QTabWidget::currentChanged, this, [this](int index) { setFlyLayout(index == kFlyTab); });
 
   table_model_ = new gui::WaypointTableModel(this);
   table_ = new QTableView(this);
@@ -161,7 +167,7 @@ void MainWindow::buildMenus() {
   edit->addSeparator();
   edit->addAction(a.settings);
   QMenu* view = menuBar()->addMenu(tr("&View"));
-  view->addActions({a.show_map, a.show_curves});
+  view->addActions({a.show_map, a.show_curves, a.show_fly});
   view->addSeparator();
   view->addActions({a.fit_map, a.zoom_in, a.zoom_out, a.show_tracks});
   view->addSeparator();
@@ -275,6 +281,7 @@ void MainWindow::connectActions() {
   connect(a.show_tracks, &QAction::toggled, this, &MainWindow::setTracksShown);
   connect(a.show_map, &QAction::triggered, this, [this] { showTab(kMapTab); });
   connect(a.show_curves, &QAction::triggered, this, [this] { showTab(kCurvesTab); });
+  connect(a.show_fly, &QAction::triggered, this, [this] { showTab(kFlyTab); });
   connect(a.run, &QAction::triggered, planner_, &gui::PlannerPanel::requestRun);
   connect(a.cancel, &QAction::triggered, presenter_->runner(), &PlannerRunner::cancel);
   connect(a.about, &QAction::triggered, this, [this] { AboutDialog(this).exec(); });
@@ -312,6 +319,8 @@ void MainWindow::applySettings(const StationSettings& settings) {
   settings_ = settings;
   map_->setUnits(settings.units);
   map_->setTileDirectory(settings.tile_directory);
+  fly_->mapView()->setUnits(settings.units);
+  fly_->mapView()->setTileDirectory(settings.tile_directory);
   map_->setTracksVisible(settings.show_tracks);
   {
     const QSignalBlocker block(actions_->show_tracks);  // the settings are being applied, not changed
@@ -323,11 +332,25 @@ void MainWindow::applySettings(const StationSettings& settings) {
   route_export_->setMissionEnd(settings.export_land, settings.export_firmware);
 }
 
+void MainWindow::setFlyLayout(bool fly) {
+  // The Fly mode needs the width for its map and plots, and the planning docks do not act on a replay:
+  // they are hidden in its tab and come back as they were when another tab is shown.
+  if (fly == fly_layout_) return;
+  fly_layout_ = fly;
+  if (fly) {
+    planning_state_ = saveState();
+    for (QDockWidget* d : findChildren<QDockWidget*>()) d->hide();
+  } else {
+    restoreState(planning_state_);
+  }
+}
+
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (!files_->maybeSave()) {
     event->ignore();
     return;
   }
+  setFlyLayout(false);  // the saved window state is the planning layout
   presenter_->runner()->cancel();
   if (options_.interactive) {
     QSettings settings;

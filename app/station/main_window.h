@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The station's main window: map and curves as tabs, docks for the waypoint table, the faults, the planner
+// The station's main window: map, curves and the Fly mode as tabs, docks for the waypoint table, the faults, the planner
 // and the candidates, menus, toolbar and status bar. Wiring only: the document, the edit, file, autosave
 // controllers and the presenter do the work. Owns all of them; GUI thread only.
 #include <QMainWindow>
@@ -27,6 +27,7 @@ class WaypointTableModel;
 namespace pdm::station {
 
 class AutosaveManager;
+class FlyView;
 class EditController;
 class FileController;
 class MissionPresenter;
@@ -41,7 +42,7 @@ class MainWindow : public QMainWindow {
   struct Options {
     bool interactive = true;  // dialogs, saved window state, autosave and crash recovery
   };
-  enum Tab { kMapTab = 0, kCurvesTab = 1 };
+  enum Tab { kMapTab = 0, kCurvesTab = 1, kFlyTab = 2 };
 
   explicit MainWindow(const Options& options);
   ~MainWindow() override;
@@ -62,6 +63,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] gui::LegTable* legTable() const { return legs_; }
   [[nodiscard]] gui::UncertaintyPanel* uncertaintyPanel() const { return uncertainty_; }
   [[nodiscard]] QTableView* waypointTable() const { return table_; }
+  [[nodiscard]] FlyView* flyView() const { return fly_; }
   void showTab(Tab tab);
   void applySettings(const StationSettings& settings);
   [[nodiscard]] const StationSettings& settings() const { return settings_; }
@@ -77,6 +79,7 @@ class MainWindow : public QMainWindow {
   void connectActions();
   void editSettings();
   void setTracksShown(bool shown);
+  void setFlyLayout(bool fly);
   void updateTitle();
   void showStatus(const QString& text, int timeout_ms = 6000);
 
@@ -92,6 +95,7 @@ class MainWindow : public QMainWindow {
   QTabWidget* tabs_ = nullptr;
   gui::MapView* map_ = nullptr;
   gui::CurvePanel* curves_ = nullptr;
+  FlyView* fly_ = nullptr;  // the Fly mode's tab
   QTableView* table_ = nullptr;
   gui::WaypointTableModel* table_model_ = nullptr;
   gui::FaultPanel* faults_ = nullptr;
@@ -101,6 +105,8 @@ class MainWindow : public QMainWindow {
   gui::UncertaintyPanel* uncertainty_ = nullptr;
   QLabel* cursor_label_ = nullptr;
   QString cursor_xy_text_;  // the local part of the cursor label
+  QByteArray planning_state_;  // the docks as they were before the Fly tab hid them
+  bool fly_layout_ = false;
   std::unique_ptr<MissionPresenter> presenter_;  // after the views it drives
   std::unique_ptr<RouteExportController> route_export_;
 };

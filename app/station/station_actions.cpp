@@ -75,6 +75,8 @@ StationActions::StationActions(QObject* owner, QUndoStack* undo_stack) {
       make(owner, QObject::tr("&Map"), QKeySequence(Qt::CTRL | Qt::Key_1), QObject::tr("Show the map"));
   show_curves = make(owner, QObject::tr("&Curves"), QKeySequence(Qt::CTRL | Qt::Key_2),
                      QObject::tr("Show the predicted battery, temperature and index curves"));
+  show_fly = make(owner, QObject::tr("&Fly"), QKeySequence(Qt::CTRL | Qt::Key_3),
+                  QObject::tr("Rehearse the mission in the Fly mode: fly, then replay the flight"));
 
   run = make(owner, QObject::tr("&Run Planner"), QKeySequence(Qt::CTRL | Qt::Key_R),
              QObject::tr("Replan from the fault with the chosen planner"), QIcon(":/icons/run.svg"));

@@ -29,6 +29,7 @@ struct StationActions {
   QAction* show_tracks;  // checkable
   QAction* show_map;
   QAction* show_curves;
+  QAction* show_fly;
   QAction* run;
   QAction* cancel;
   QAction* about;
