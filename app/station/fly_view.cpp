@@ -87,7 +87,7 @@ void plotQuantities(gui::TimeSeriesPlot* plot, const FlightReplay& replay, doubl
     if (d.t_s <= t_s) plot->addVerticalMarker(d.t_s, QString(), kDetection);  // unlabelled: the replan's follows
   plot->addVerticalMarker(t_s, QObject::tr("now"), kNow);
   plot->rescale();
-  plot->setXRange(0.0, std::max(1.0, replay.durationS()));
+  plot->setXRange(0.0, std::max(1.0, replay.durationS() * 1.03));  // room for the "now" label at the end
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // the flight runs off the GUI thread and the same seed replays the same flight; pause holds the time, step
 // moves one telemetry sample, speed scales the clock; `pdm-station --fly --at T --screenshot` writes a PNG.
 #include <QImage>
+#include <cmath>
 #include <QListWidget>
 #include <QObject>
 #include <QProcess>
@@ -79,6 +80,19 @@ class FlyModeTest : public QObject {
         QVERIFY(view()->voltagePlot()->markerPositions().contains(first.t_s));
       }
     }
+  }
+
+  void eachRoutesBandStartsAtItsDecision() {
+    const auto& bands = flight().bands;
+    QCOMPARE(bands.size(), flight().replans.size() + 1);  // take-off's, then one per replanning
+    QCOMPARE(bands.front().route, window_->document()->scenario().initial_route);
+    for (std::size_t k = 0; k < bands.size(); ++k) {
+      QVERIFY(bands[k].curves && !bands[k].curves->t_s.empty());
+      QVERIFY(std::abs(bands[k].curves->t_s.front() - bands[k].t_s) <= clock()->replay()->sampleIntervalS() + 1e-9);
+      if (k > 0) QCOMPARE(bands[k].route, flight().replans[k - 1].route);
+    }
+    QCOMPARE(clock()->replay()->bandIndexAt(0.0), 0);
+    QCOMPARE(clock()->replay()->bandIndexAt(flight().replans.front().t_s), 1);
   }
 
   void sameSeedGivesTheSameReplayOffTheGuiThread() {
