@@ -30,7 +30,8 @@ FlyPanel::FlyPanel(QWidget* parent) : QWidget(parent) {
   seed_->setObjectName(QStringLiteral("flySeed"));
   seed_->setRange(0, 2147483647);
   seed_->setValue(1);
-  seed_->setToolTip(tr("The truth seed: the hidden truth, the sensors' noise and DM's samples follow from it"));
+  seed_->setToolTip(
+      tr("The truth seed: the hidden truth, the sensors' noise and DM's samples follow from it"));
   fly_ = new QPushButton(tr("Fly"), this);
   fly_->setObjectName(QStringLiteral("flyButton"));
   fly_->setToolTip(tr("Rehearse the mission with this seed (computed off the GUI thread)"));
@@ -80,12 +81,10 @@ FlyPanel::FlyPanel(QWidget* parent) : QWidget(parent) {
   connect(slider_, &QSlider::valueChanged, this, [this](int v) {
     if (!updating_) emit seekRequested(static_cast<double>(v) / kSliderStepsPerS);
   });
-  connect(timeline_, &QListWidget::itemActivated, this, [this](QListWidgetItem* item) {
-    emit seekRequested(item->data(Qt::UserRole).toDouble());
-  });
-  connect(timeline_, &QListWidget::itemClicked, this, [this](QListWidgetItem* item) {
-    emit seekRequested(item->data(Qt::UserRole).toDouble());
-  });
+  connect(timeline_, &QListWidget::itemActivated, this,
+          [this](QListWidgetItem* item) { emit seekRequested(item->data(Qt::UserRole).toDouble()); });
+  connect(timeline_, &QListWidget::itemClicked, this,
+          [this](QListWidgetItem* item) { emit seekRequested(item->data(Qt::UserRole).toDouble()); });
   clearFlight(status_->text());
 }
 
@@ -106,14 +105,16 @@ void FlyPanel::setSpeed(double speed) {
   if (i >= 0) speed_->setCurrentIndex(i);
 }
 
-void FlyPanel::setFlight(double duration_s, const std::vector<TimelineEntry>& events, const QString& outcome) {
+void FlyPanel::setFlight(double duration_s, const std::vector<TimelineEntry>& events,
+                         const QString& outcome) {
   events_ = events;
   duration_s_ = duration_s;
   status_->setText(outcome);
   updating_ = true;
   slider_->setRange(0, static_cast<int>(std::ceil(duration_s * kSliderStepsPerS)));
   updating_ = false;
-  for (QWidget* w : {static_cast<QWidget*>(play_), static_cast<QWidget*>(step_), static_cast<QWidget*>(slider_)})
+  for (QWidget* w :
+       {static_cast<QWidget*>(play_), static_cast<QWidget*>(step_), static_cast<QWidget*>(slider_)})
     w->setEnabled(true);
   timeline_->clear();
   t_s_ = -1.0;
@@ -125,7 +126,8 @@ void FlyPanel::clearFlight(const QString& status) {
   duration_s_ = 0.0;
   status_->setText(status);
   timeline_->clear();
-  for (QWidget* w : {static_cast<QWidget*>(play_), static_cast<QWidget*>(step_), static_cast<QWidget*>(slider_)})
+  for (QWidget* w :
+       {static_cast<QWidget*>(play_), static_cast<QWidget*>(step_), static_cast<QWidget*>(slider_)})
     w->setEnabled(false);
   time_->setText(QString());
 }
@@ -139,7 +141,8 @@ void FlyPanel::setTime(double t_s) {
   // The events up to now, newest last: the list grows as the replay goes on and shrinks on a seek back.
   std::size_t shown = 0;
   while (shown < events_.size() && events_[shown].t_s <= t_s + 1e-9) ++shown;
-  while (static_cast<std::size_t>(timeline_->count()) > shown) delete timeline_->takeItem(timeline_->count() - 1);
+  while (static_cast<std::size_t>(timeline_->count()) > shown)
+    delete timeline_->takeItem(timeline_->count() - 1);
   for (auto i = static_cast<std::size_t>(timeline_->count()); i < shown; ++i) {
     auto* item = new QListWidgetItem(events_[i].text, timeline_);
     item->setData(Qt::UserRole, events_[i].t_s);

@@ -326,7 +326,8 @@ void MapPainter::drawLegend(QPainter& p, const MapScene& scene, const MapTransfo
   if (scene.fault_point || (!scene.flown_label.isEmpty() && !scene.flown_track.isEmpty()))
     entries.push_back({named(scene.flown_label, tr("flown before the fault")), QPen(kFlownTrack, 2.6)});
   if (!scene.candidate_routes.empty())
-    entries.push_back({named(scene.candidate_label, tr("other candidates")), QPen(kCandidateRoute, 1.3, Qt::DashDotLine)});
+    entries.push_back(
+        {named(scene.candidate_label, tr("other candidates")), QPen(kCandidateRoute, 1.3, Qt::DashDotLine)});
   const MapTrack* chosen_track = nullptr;
   for (const MapTrack& track : scene.tracks)
     if (track.chosen) chosen_track = &track;

@@ -35,7 +35,9 @@ FlightEvent flightEventFromLog(const std::string& line) {
     return QString::number(o.value(QLatin1String(key)).toDouble(), 'f', digits);
   };
   if (e.type == QLatin1String("fault_onset")) {
-    e.text = QObject::tr("truth: motor %1 fault, efficiency %2").arg(o.value("motor").toInt()).arg(num("efficiency", 2));
+    e.text = QObject::tr("truth: motor %1 fault, efficiency %2")
+                 .arg(o.value("motor").toInt())
+                 .arg(num("efficiency", 2));
   } else if (e.type == QLatin1String("detection")) {
     e.text = QObject::tr("DX: fault detected on motor %1, efficiency ≈ %2%3")
                  .arg(o.value("motor").toInt())
@@ -45,7 +47,8 @@ FlightEvent flightEventFromLog(const std::string& line) {
     e.text = QObject::tr("DM: %1 left its band (%2)").arg(o.value("quantity").toString(), num("value", 3));
   } else if (e.type == QLatin1String("replan")) {
     e.text = QObject::tr("DM: replan (%1): %2, predicted reward %3")
-                 .arg(o.value("reason").toString(), routeText(o.value("route").toArray()), num("predicted_reward", 1));
+                 .arg(o.value("reason").toString(), routeText(o.value("route").toArray()),
+                      num("predicted_reward", 1));
   } else if (e.type == QLatin1String("route_commanded")) {
     e.text = QObject::tr("route commanded: %1").arg(routeText(o.value("route").toArray()));
   } else if (e.type == QLatin1String("waypoint_reached")) {

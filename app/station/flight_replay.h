@@ -15,7 +15,8 @@ namespace pdm::station {
 
 struct FlightEvent {
   double t_s = 0.0;
-  QString type;  // the log's: fault_onset, detection, deviation, replan, route_commanded, waypoint_reached, ...
+  QString
+      type;  // the log's: fault_onset, detection, deviation, replan, route_commanded, waypoint_reached, ...
   QString text;  // one line for the timeline
   int id = 0;    // waypoint_reached: the waypoint
 };

@@ -36,7 +36,8 @@ FlyController::~FlyController() {
 
 FlyController::Outcome FlyController::fly(const Scenario& scenario, std::uint64_t seed) {
   try {
-    return {std::make_shared<const FlightResult>(flyMission(scenario, seed, stationFlightOptions(scenario))), {}};
+    return {std::make_shared<const FlightResult>(flyMission(scenario, seed, stationFlightOptions(scenario))),
+            {}};
   } catch (const std::exception& e) {
     return {nullptr, QString::fromStdString(e.what())};
   }

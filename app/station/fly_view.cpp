@@ -25,7 +25,8 @@ const QColor kDetection(213, 40, 0);
 constexpr int kBandAlpha = 50;
 
 QVector<double> slice(const std::vector<double>& v, std::size_t from, std::size_t to) {
-  return QVector<double>(v.begin() + static_cast<std::ptrdiff_t>(from), v.begin() + static_cast<std::ptrdiff_t>(to));
+  return QVector<double>(v.begin() + static_cast<std::ptrdiff_t>(from),
+                         v.begin() + static_cast<std::ptrdiff_t>(to));
 }
 
 struct Quantity {
@@ -84,7 +85,8 @@ void plotQuantities(gui::TimeSeriesPlot* plot, const FlightReplay& replay, doubl
     plot->addVerticalMarker(r.t_s, r.reason == "deviation" ? QObject::tr("deviation") : QObject::tr("replan"),
                             kReplan);
   for (const DetectionRecord& d : replay.flight().detections)
-    if (d.t_s <= t_s) plot->addVerticalMarker(d.t_s, QString(), kDetection);  // unlabelled: the replan's follows
+    if (d.t_s <= t_s)
+      plot->addVerticalMarker(d.t_s, QString(), kDetection);  // unlabelled: the replan's follows
   plot->addVerticalMarker(t_s, QObject::tr("now"), kNow);
   plot->rescale();
   plot->setXRange(0.0, std::max(1.0, replay.durationS() * 1.03));  // room for the "now" label at the end
@@ -119,6 +121,8 @@ FlyView::FlyView(Document* doc, QWidget* parent)
   split->setStretchFactor(1, 1);
   split->setStretchFactor(2, 1);
   split->setSizes({300, 560, 540});
+  // The tab must not widen the main window (its planning tabs need less): below this the splitter clips.
+  setMinimumSize(400, 300);
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(split);
@@ -137,8 +141,9 @@ FlyView::FlyView(Document* doc, QWidget* parent)
   connect(c, &FlyController::flightStarted, this, [this] {
     panel_->clearFlight(tr("Flying the mission with seed %1 (off the GUI thread)…").arg(controller_->seed()));
   });
-  connect(c, &FlyController::flightFailed, this,
-          [this](const QString& problem) { panel_->clearFlight(tr("The loop cannot fly this mission: %1").arg(problem)); });
+  connect(c, &FlyController::flightFailed, this, [this](const QString& problem) {
+    panel_->clearFlight(tr("The loop cannot fly this mission: %1").arg(problem));
+  });
   connect(c, &FlyController::flightReady, this, &FlyView::showFlight);
   connect(c, &FlyController::timeChanged, this, &FlyView::showTime);
   connect(c, &FlyController::playingChanged, panel_, &gui::FlyPanel::setPlaying);
@@ -176,7 +181,8 @@ void FlyView::showFlight() {
                         .arg(QString::fromStdString(f.outcome))
                         .arg(f.reward, 0, 'g', 4)
                         .arg(f.replans.size());
-  if (f.detection_delay_s) outcome += tr(", fault detected %1 s after onset").arg(*f.detection_delay_s, 0, 'f', 1);
+  if (f.detection_delay_s)
+    outcome += tr(", fault detected %1 s after onset").arg(*f.detection_delay_s, 0, 'f', 1);
   panel_->setFlight(r.durationS(), events, outcome);
   plotted_t_s_ = -1.0;
   refreshNow();
@@ -227,7 +233,8 @@ void FlyView::updateMap(double t_s) {
       if (d.t_s <= t_s && !scene.fault_point) {
         const int i = r.sampleIndexAt(d.t_s);
         if (i >= 0)
-          scene.fault_point = QPointF(telemetry[static_cast<std::size_t>(i)].x_m, telemetry[static_cast<std::size_t>(i)].y_m);
+          scene.fault_point =
+              QPointF(telemetry[static_cast<std::size_t>(i)].x_m, telemetry[static_cast<std::size_t>(i)].y_m);
       }
   }
   for (const FlightEvent& e : r.events())
@@ -239,11 +246,13 @@ void FlyView::updatePlots(double t_s) {
   if (!controller_->replay() || t_s == plotted_t_s_) return;
   plotted_t_s_ = t_s;
   const FlightReplay& r = *controller_->replay();
-  plotQuantities(voltage_, r, t_s, {{BandQuantity::Voltage, &TelemetrySample::voltage_v, kVoltage, tr("voltage")}});
-  plotQuantities(temps_, r, t_s,
-                 {{BandQuantity::Motor1Temp, &TelemetrySample::motor1_temp_c, kMotor1, tr("motor 1")},
-                  {BandQuantity::Motor2Temp, &TelemetrySample::motor2_temp_c, kMotor2, tr("motor 2")},
-                  {BandQuantity::BatteryTemp, &TelemetrySample::battery_temp_c, kBatteryTemp, tr("battery")}});
+  plotQuantities(voltage_, r, t_s,
+                 {{BandQuantity::Voltage, &TelemetrySample::voltage_v, kVoltage, tr("voltage")}});
+  plotQuantities(
+      temps_, r, t_s,
+      {{BandQuantity::Motor1Temp, &TelemetrySample::motor1_temp_c, kMotor1, tr("motor 1")},
+       {BandQuantity::Motor2Temp, &TelemetrySample::motor2_temp_c, kMotor2, tr("motor 2")},
+       {BandQuantity::BatteryTemp, &TelemetrySample::battery_temp_c, kBatteryTemp, tr("battery")}});
 }
 
 }  // namespace pdm::station

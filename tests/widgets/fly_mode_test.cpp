@@ -4,7 +4,6 @@
 // the flight runs off the GUI thread and the same seed replays the same flight; pause holds the time, step
 // moves one telemetry sample, speed scales the clock; `pdm-station --fly --at T --screenshot` writes a PNG.
 #include <QImage>
-#include <cmath>
 #include <QListWidget>
 #include <QObject>
 #include <QProcess>
@@ -12,6 +11,7 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <cmath>
 
 #include "fly_controller.h"
 #include "fly_panel.h"
@@ -58,7 +58,8 @@ class FlyModeTest : public QObject {
       QVERIFY(i >= 0);
       const pdm::TelemetrySample& z = telemetry[static_cast<std::size_t>(i)];
       QVERIFY(z.t_s <= t + 1e-9);
-      QVERIFY(static_cast<std::size_t>(i) + 1 == telemetry.size() || telemetry[static_cast<std::size_t>(i) + 1].t_s > t);
+      QVERIFY(static_cast<std::size_t>(i) + 1 == telemetry.size() ||
+              telemetry[static_cast<std::size_t>(i) + 1].t_s > t);
       const pdm::gui::MapScene& scene = view()->mapView()->scene();
       QVERIFY(scene.vehicle.has_value());
       QCOMPARE(scene.vehicle->x(), z.x_m);
@@ -85,10 +86,13 @@ class FlyModeTest : public QObject {
   void eachRoutesBandStartsAtItsDecision() {
     const auto& bands = flight().bands;
     QCOMPARE(bands.size(), flight().replans.size() + 1);  // take-off's, then one per replanning
-    QCOMPARE(bands.front().route, window_->document()->scenario().initial_route);
+    // The take-off band is the initial route's still to fly: without the home it starts from.
+    const std::vector<int>& initial = window_->document()->scenario().initial_route;
+    QCOMPARE(bands.front().route, std::vector<int>(initial.begin() + 1, initial.end()));
     for (std::size_t k = 0; k < bands.size(); ++k) {
       QVERIFY(bands[k].curves && !bands[k].curves->t_s.empty());
-      QVERIFY(std::abs(bands[k].curves->t_s.front() - bands[k].t_s) <= clock()->replay()->sampleIntervalS() + 1e-9);
+      QVERIFY(std::abs(bands[k].curves->t_s.front() - bands[k].t_s) <=
+              clock()->replay()->sampleIntervalS() + 1e-9);
       if (k > 0) QCOMPARE(bands[k].route, flight().replans[k - 1].route);
     }
     QCOMPARE(clock()->replay()->bandIndexAt(0.0), 0);
@@ -153,8 +157,8 @@ class FlyModeTest : public QObject {
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert("QT_QPA_PLATFORM", "offscreen");
     p.setProcessEnvironment(env);
-    p.start(QStringLiteral(PDM_STATION_BINARY), {pdm::test::scenarioPath("paper-10wp-uncertain.json"), "--fly",
-                                                  "--seed", "1", "--at", "300", "--screenshot", png});
+    p.start(QStringLiteral(PDM_STATION_BINARY), {pdm::test::scenarioPath("paper-10wp-uncertain.json"),
+                                                 "--fly", "--seed", "1", "--at", "300", "--screenshot", png});
     QVERIFY(p.waitForFinished(240000));
     QCOMPARE(p.exitCode(), 0);
     const QImage image(png);
@@ -162,8 +166,8 @@ class FlyModeTest : public QObject {
     QCOMPARE(image.size(), QSize(1400, 900));
     pdm::test::keepScreenshot(image, "fly_at_300");
 
-    p.start(QStringLiteral(PDM_STATION_BINARY),
-            {pdm::test::scenarioPath("paper-10wp-uncertain.json"), "--fly", "--at", "soon", "--screenshot", png});
+    p.start(QStringLiteral(PDM_STATION_BINARY), {pdm::test::scenarioPath("paper-10wp-uncertain.json"),
+                                                 "--fly", "--at", "soon", "--screenshot", png});
     QVERIFY(p.waitForFinished(60000));
     QCOMPARE(p.exitCode(), 2);
     QVERIFY(QString::fromUtf8(p.readAllStandardError()).contains("--at"));
