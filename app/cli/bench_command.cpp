@@ -8,8 +8,9 @@
 
 #include "bench_figures.h"
 #include "bench_large_command.h"
-#include "bench_risk_command.h"
+#include "bench_loop_command.h"
 #include "bench_preflight_command.h"
+#include "bench_risk_command.h"
 #include "bench_runner.h"
 #include "io/scenario_io.h"
 #include "planning/paper_benchmark.h"
@@ -111,6 +112,7 @@ void addBenchCommand(CLI::App& app, CommandContext& ctx) {
   addBenchLargeCommand(*bench, ctx);
   addBenchRiskCommand(*bench, ctx);
   addBenchPreflightCommand(*bench, ctx);
+  addBenchLoopCommand(*bench, ctx);
 }
 
 }  // namespace pdm::cli
