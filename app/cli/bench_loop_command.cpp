@@ -26,13 +26,14 @@ struct LoopBenchArgs {
   int band_samples = 500;
   std::uint64_t seed = 1;
   std::string scenarios = PDM_SOURCE_DIR "/scenarios";
+  std::vector<std::string> names = {"paper-10wp", "random-20wp-s1"};
 };
 
 struct ScenarioFigures {
   std::string name;
   std::vector<ModeStatistics> modes;  // closed loop, open loop, deterministic planner
   DetectionStatistics dx;
-  std::vector<double> delays;         // sorted, for the figure
+  std::vector<double> delays;  // sorted, for the figure
   double wall_s = 0.0;
 };
 
@@ -55,8 +56,12 @@ std::vector<FlightResult> flyAll(const Scenario& sc, FlightOptions o, const Loop
   return out;
 }
 
-std::string opt(const std::optional<double>& v) { return v ? shortestNumber(*v) : ""; }
-std::string fixed(const std::optional<double>& v, int d) { return v ? fixedNumber(*v, d) : "-"; }
+std::string opt(const std::optional<double>& v) {
+  return v ? shortestNumber(*v) : "";
+}
+std::string fixed(const std::optional<double>& v, int d) {
+  return v ? fixedNumber(*v, d) : "-";
+}
 
 void writeMarkdown(const std::vector<ScenarioFigures>& rows, const LoopBenchArgs& a, std::ostream& md) {
   md << "# The mission loop (`pdm bench loop`)\n\n"
@@ -64,13 +69,15 @@ void writeMarkdown(const std::vector<ScenarioFigures>& rows, const LoopBenchArgs
      << "paper-10wp-uncertain.json; DM: beam at the preset's risk on " << a.samples << " belief samples, "
      << a.band_samples << "-sample deviation bands; 1 Hz telemetry.\n\n"
      << "## DX\n\n| scenario | detected | delay p50 s | delay p95 s | delay max s | isolation | false alarms "
-        "(healthy flights, hours) | SoC RMSE | efficiency abs error |\n|---|---|---|---|---|---|---|---|---|\n";
+        "(healthy flights, hours) | SoC RMSE | efficiency abs error "
+        "|\n|---|---|---|---|---|---|---|---|---|\n";
   for (const ScenarioFigures& s : rows)
     md << "| " << s.name << " | " << s.dx.detected << " / " << s.dx.faulty_flights << " | "
-       << fixed(s.dx.delay_p50_s, 2) << " | " << fixed(s.dx.delay_p95_s, 2) << " | " << fixed(s.dx.delay_max_s, 2)
-       << " | " << fixedNumber(s.dx.isolation_accuracy, 3) << " | " << s.dx.false_alarms << " ("
-       << s.dx.healthy_flights << ", " << fixedNumber(s.dx.healthy_hours, 1) << " h) | "
-       << fixedNumber(s.dx.soc_rmse_mean, 4) << " | " << fixed(s.dx.efficiency_abs_error_mean, 4) << " |\n";
+       << fixed(s.dx.delay_p50_s, 2) << " | " << fixed(s.dx.delay_p95_s, 2) << " | "
+       << fixed(s.dx.delay_max_s, 2) << " | " << fixedNumber(s.dx.isolation_accuracy, 3) << " | "
+       << s.dx.false_alarms << " (" << s.dx.healthy_flights << ", " << fixedNumber(s.dx.healthy_hours, 1)
+       << " h) | " << fixedNumber(s.dx.soc_rmse_mean, 4) << " | " << fixed(s.dx.efficiency_abs_error_mean, 4)
+       << " |\n";
   md << "\n## DM: closed loop, open loop (the paper's setting), deterministic planner (same seeds)\n\n"
      << "| scenario | mode | home | P(home) | lower 95 % | mean reward | replans per flight |\n"
      << "|---|---|---|---|---|---|---|\n";
@@ -80,20 +87,22 @@ void writeMarkdown(const std::vector<ScenarioFigures>& rows, const LoopBenchArgs
          << fixedNumber(m.p_home, 3) << " | " << fixedNumber(m.p_home_lower, 3) << " | "
          << fixedNumber(m.reward_mean, 1) << " | " << fixedNumber(m.replans_per_flight, 2) << " |\n";
   md << "\n";
-  for (const ScenarioFigures& s : rows) md << "- " << s.name << ": " << fixedNumber(s.wall_s, 0) << " s of wall time\n";
+  for (const ScenarioFigures& s : rows)
+    md << "- " << s.name << ": " << fixedNumber(s.wall_s, 0) << " s of wall time\n";
 }
 
 void writeCsv(const std::vector<ScenarioFigures>& rows, std::ostream& csv) {
   csv << "scenario,mode,runs,home,p_home,p_home_lower,reward_mean,replans_per_flight,detected,delay_p50_s,"
-         "delay_p95_s,isolation_accuracy,healthy_flights,false_alarms,soc_rmse_mean,efficiency_abs_error_mean\n";
+         "delay_p95_s,isolation_accuracy,healthy_flights,false_alarms,soc_rmse_mean,efficiency_abs_error_"
+         "mean\n";
   for (const ScenarioFigures& s : rows)
     for (const ModeStatistics& m : s.modes)
-      csv << s.name << "," << m.mode << "," << m.runs << "," << m.home << "," << shortestNumber(m.p_home) << ","
-          << shortestNumber(m.p_home_lower) << "," << shortestNumber(m.reward_mean) << ","
-          << shortestNumber(m.replans_per_flight) << "," << s.dx.detected << "," << opt(s.dx.delay_p50_s) << ","
-          << opt(s.dx.delay_p95_s) << "," << shortestNumber(s.dx.isolation_accuracy) << ","
-          << s.dx.healthy_flights << "," << s.dx.false_alarms << "," << shortestNumber(s.dx.soc_rmse_mean) << ","
-          << opt(s.dx.efficiency_abs_error_mean) << "\n";
+      csv << s.name << "," << m.mode << "," << m.runs << "," << m.home << "," << shortestNumber(m.p_home)
+          << "," << shortestNumber(m.p_home_lower) << "," << shortestNumber(m.reward_mean) << ","
+          << shortestNumber(m.replans_per_flight) << "," << s.dx.detected << "," << opt(s.dx.delay_p50_s)
+          << "," << opt(s.dx.delay_p95_s) << "," << shortestNumber(s.dx.isolation_accuracy) << ","
+          << s.dx.healthy_flights << "," << s.dx.false_alarms << "," << shortestNumber(s.dx.soc_rmse_mean)
+          << "," << opt(s.dx.efficiency_abs_error_mean) << "\n";
 }
 
 int run(const LoopBenchArgs& a) {
@@ -107,7 +116,7 @@ int run(const LoopBenchArgs& a) {
   if (!preset) return kExitBadInput;
   const int threads = benchThreads(a.threads);
   std::vector<ScenarioFigures> rows;
-  for (const char* name : {"paper-10wp", "random-20wp-s1"}) {
+  for (const std::string& name : a.names) {
     auto sc = loadScenarioOrReport(a.scenarios + "/" + name + ".json", "bench loop");
     if (!sc) return kExitBadInput;
     sc->environment = preset->environment;
@@ -125,10 +134,10 @@ int run(const LoopBenchArgs& a) {
     healthy.faults.clear();
     ScenarioFigures s;
     s.name = name;
-    const auto c = flyAll(*sc, closed, a, threads, std::string(name) + " closed loop");
-    const auto o = flyAll(*sc, open, a, threads, std::string(name) + " open loop");
-    const auto d = flyAll(*sc, deterministic, a, threads, std::string(name) + " deterministic");
-    const auto h = flyAll(healthy, closed, a, threads, std::string(name) + " healthy");
+    const auto c = flyAll(*sc, closed, a, threads, name + " closed loop");
+    const auto o = flyAll(*sc, open, a, threads, name + " open loop");
+    const auto d = flyAll(*sc, deterministic, a, threads, name + " deterministic");
+    const auto h = flyAll(healthy, closed, a, threads, name + " healthy");
     s.modes = {modeStatistics("closed loop", c), modeStatistics("open loop", o),
                modeStatistics("deterministic planner", d)};
     s.dx = detectionStatistics(c, h);
@@ -137,6 +146,8 @@ int run(const LoopBenchArgs& a) {
     std::sort(s.delays.begin(), s.delays.end());
     s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     rows.push_back(std::move(s));
+    // Each scenario's figures as soon as it is done: a long run stopped later keeps them.
+    writeMarkdown({rows.back()}, a, std::cerr);
   }
   auto& [md, csv] = *tables;
   writeMarkdown(rows, a, md);
@@ -181,9 +192,11 @@ void addBenchLoopCommand(CLI::App& bench, CommandContext& ctx) {
   sub->add_option("--runs", args->runs, "truth seeds per scenario and mode")->capture_default_str();
   sub->add_option("--seed", args->seed, "the first truth seed")->capture_default_str();
   sub->add_option("--samples", args->samples, "DM's planning samples")->capture_default_str();
-  sub->add_option("--band-samples", args->band_samples, "samples of each deviation band")->capture_default_str();
+  sub->add_option("--band-samples", args->band_samples, "samples of each deviation band")
+      ->capture_default_str();
   sub->add_option("--threads", args->threads, "flights in parallel (default: all cores)");
-  sub->add_option("--scenarios", args->scenarios, "directory of the bundled scenarios")->capture_default_str();
+  sub->add_option("--scenarios", args->scenarios, "directory of the bundled scenarios")
+      ->capture_default_str();
   sub->callback([&ctx, args] { runGuarded(ctx, "bench", [&] { return run(*args); }); });
 }
 

@@ -80,7 +80,8 @@ int runCampaign(const CampaignArgs& a) {
   if (!a.shard.empty()) {
     const auto shard = parseShard(a.shard);
     if (!shard) {
-      std::cerr << "pdm campaign: --shard: expected I/N with N >= 1 and 0 <= I < N (found '" << a.shard << "')\n";
+      std::cerr << "pdm campaign: --shard: expected I/N with N >= 1 and 0 <= I < N (found '" << a.shard
+                << "')\n";
       return kExitBadInput;
     }
     o.shard_index = shard->first;
@@ -96,7 +97,8 @@ int runCampaign(const CampaignArgs& a) {
   const auto setup = flightSetupOrReport(a.flight, *scenario, "campaign");
   if (!setup) return kExitBadInput;
   if (setup->options.latency_wall) {
-    std::cerr << "pdm campaign: --param latency=wall: a campaign must be reproducible (shards merge exactly)\n";
+    std::cerr
+        << "pdm campaign: --param latency=wall: a campaign must be reproducible (shards merge exactly)\n";
     return kExitBadInput;
   }
   o.seed = setup->seed;
@@ -150,27 +152,31 @@ int runMerge(const MergeArgs& a) {
 void addCampaignCommand(CLI::App& app, CommandContext& ctx) {
   auto args = std::make_shared<CampaignArgs>();
   auto merge_args = std::make_shared<MergeArgs>();
-  auto* sub = app.add_subcommand(
-      "campaign",
-      "Fly N rehearsed missions over truth seeds S + k and summarise them in DIR/runs.csv and DIR/summary.json; "
-      "--shard I/N flies the k with k mod N = I; 'campaign merge' joins shards. Exit 0 once written, 2 on bad "
-      "input.");
+  auto* sub = app.add_subcommand("campaign",
+                                 "Fly N rehearsed missions over truth seeds S + k and summarise them in "
+                                 "DIR/runs.csv and DIR/summary.json; "
+                                 "--shard I/N flies the k with k mod N = I; 'campaign merge' joins shards. "
+                                 "Exit 0 once written, 2 on bad "
+                                 "input.");
   sub->add_option("SCENARIO", args->scenario, "scenario file (pdm-scenario JSON)");
   sub->add_option("--runs", args->runs, "N, the flights");
-  sub->add_option("--seed", args->flight.seed, "S: flight k flies truth seed S + k (default simulation.seed)");
+  sub->add_option("--seed", args->flight.seed,
+                  "S: flight k flies truth seed S + k (default simulation.seed)");
   sub->add_option("--planner", args->flight.planner, "DM's planner (default beam)");
   sub->add_option("--risk", args->flight.risk, "DM's allowed risk (default uncertainty.risk)");
   sub->add_option("--param", args->flight.params,
                   "NAME=VALUE: a planner parameter, or samples=K, band_samples=N, max_calls=N");
-  sub->add_flag("--open-loop", args->open_loop,
-                "the paper's setting: the fault known exactly at its onset, one replanning, no deviation trigger");
+  sub->add_flag(
+      "--open-loop", args->open_loop,
+      "the paper's setting: the fault known exactly at its onset, one replanning, no deviation trigger");
   sub->add_option("--shard", args->shard, "I/N: fly only the flights k with k mod N = I");
   sub->add_option("--threads", args->threads, "flights in parallel (results do not depend on it)");
   sub->add_option("--out", args->out, "output directory");
   auto* merge = sub->add_subcommand("merge", "Join the runs.csv of shard directories into one campaign.");
   merge->add_option("DIR", merge_args->dirs, "shard output directories")->required();
   merge->add_option("--out", merge_args->out, "output directory")->required();
-  merge->callback([&ctx, merge_args] { runGuarded(ctx, "campaign merge", [&] { return runMerge(*merge_args); }); });
+  merge->callback(
+      [&ctx, merge_args] { runGuarded(ctx, "campaign merge", [&] { return runMerge(*merge_args); }); });
   sub->callback([&ctx, args, merge] {
     if (merge->parsed()) return;
     runGuarded(ctx, "campaign", [&] { return runCampaign(*args); });

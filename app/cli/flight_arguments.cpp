@@ -21,7 +21,8 @@ std::optional<long> positiveInteger(const std::string& text) {
 
 }  // namespace
 
-std::optional<FlightSetup> flightSetupOrReport(const FlightArgs& a, const Scenario& scenario, const char* command) {
+std::optional<FlightSetup> flightSetupOrReport(const FlightArgs& a, const Scenario& scenario,
+                                               const char* command) {
   const std::string where = std::string("pdm ") + command + ": ";
   const PlannerRegistry registry = makePlannerRegistry();
   FlightSetup s;
@@ -61,14 +62,16 @@ std::optional<FlightSetup> flightSetupOrReport(const FlightArgs& a, const Scenar
     const std::string name = p.substr(0, eq), value = p.substr(eq + 1);
     if (name == "latency") {
       if (value != "wall") {
-        std::cerr << where << "--param latency: the only value is 'wall' (mission-time latency is dm.latency_s)\n";
+        std::cerr << where
+                  << "--param latency: the only value is 'wall' (mission-time latency is dm.latency_s)\n";
         return std::nullopt;
       }
       s.options.latency_wall = true;
     } else if (name == "samples" || name == "band_samples" || name == "max_calls") {
       const auto v = positiveInteger(value);
       if (!v || (name != "max_calls" && *v > 1000000)) {
-        std::cerr << where << "--param " << name << ": must be an integer in [1, 1000000] (found '" << value << "')\n";
+        std::cerr << where << "--param " << name << ": must be an integer in [1, 1000000] (found '" << value
+                  << "')\n";
         return std::nullopt;
       }
       if (name == "samples") dm.samples = static_cast<int>(*v);

@@ -28,6 +28,7 @@ struct FlightSetup {
 };
 
 // nullopt after printing "pdm COMMAND: --flag: problem" on stderr.
-std::optional<FlightSetup> flightSetupOrReport(const FlightArgs& a, const Scenario& scenario, const char* command);
+std::optional<FlightSetup> flightSetupOrReport(const FlightArgs& a, const Scenario& scenario,
+                                               const char* command);
 
 }  // namespace pdm::cli

@@ -47,14 +47,19 @@ nlohmann::json flightJson(const FlightResult& r, double wall_s) {
   using J = nlohmann::json;
   J faults = J::array();
   for (const TimedFault& f : r.faults)
-    faults.push_back({{"motor", f.motor}, {"onset_s", f.onset_s}, {"efficiency", f.efficiency},
-                      {"magnitude", f.magnitude}, {"growth_per_min", f.growth_per_s * 60.0}});
+    faults.push_back({{"motor", f.motor},
+                      {"onset_s", f.onset_s},
+                      {"efficiency", f.efficiency},
+                      {"magnitude", f.magnitude},
+                      {"growth_per_min", f.growth_per_s * 60.0}});
   J detections = J::array();
   for (const DetectionRecord& d : r.detections)
-    detections.push_back({{"t_s", d.t_s}, {"motor", d.motor}, {"efficiency_estimate", d.efficiency_estimate}});
+    detections.push_back(
+        {{"t_s", d.t_s}, {"motor", d.motor}, {"efficiency_estimate", d.efficiency_estimate}});
   J replans = J::array();
   for (const ReplanRecord& p : r.replans)
-    replans.push_back({{"t_s", p.t_s}, {"reason", p.reason}, {"route", p.route}, {"planner_wall_s", p.planner_wall_s}});
+    replans.push_back(
+        {{"t_s", p.t_s}, {"reason", p.reason}, {"route", p.route}, {"planner_wall_s", p.planner_wall_s}});
   J j;
   j["outcome"] = r.outcome;
   j["reward"] = r.reward;
@@ -93,7 +98,8 @@ int run(const FlyArgs& a) {
     for (const std::string& line : r.log) text += line + "\n";
     if (!writeOrReport(text, a.log_path, "--log")) return kExitBadInput;
   }
-  if (!a.csv_path.empty() && !writeOrReport(telemetryCsv(r.telemetry), a.csv_path, "--csv")) return kExitBadInput;
+  if (!a.csv_path.empty() && !writeOrReport(telemetryCsv(r.telemetry), a.csv_path, "--csv"))
+    return kExitBadInput;
   if (a.json) {
     std::cout << flightJson(r, wall_s).dump(2) << "\n";
   } else {
@@ -116,7 +122,8 @@ void addFlyCommand(CLI::App& app, CommandContext& ctx) {
   auto args = std::make_shared<FlyArgs>();
   auto* sub = app.add_subcommand(
       "fly",
-      "Rehearse one mission in simulation: the truth vehicle flies, DX watches its telemetry, DM replans on a "
+      "Rehearse one mission in simulation: the truth vehicle flies, DX watches its telemetry, DM replans on "
+      "a "
       "detected fault and on a deviation from the predicted band. Exit 0 home, 1 failed, 2 bad input.");
   sub->add_option("SCENARIO", args->scenario, "scenario file (pdm-scenario JSON)")->required();
   sub->add_option("--planner", args->flight.planner, "DM's planner (default beam)");
@@ -127,7 +134,8 @@ void addFlyCommand(CLI::App& app, CommandContext& ctx) {
                   "(the planner's wall time as latency: not reproducible)");
   sub->add_option("--log", args->log_path, "the event log, JSON Lines (no wall-clock value in it)");
   sub->add_option("--csv", args->csv_path, "the observed telemetry, one row per sample");
-  sub->add_option("--threads", args->threads, "worker threads of DM's planner (results do not depend on them)");
+  sub->add_option("--threads", args->threads,
+                  "worker threads of DM's planner (results do not depend on them)");
   sub->add_flag("--json", args->json, "print exactly one JSON object on stdout");
   sub->callback([&ctx, args] { runGuarded(ctx, "fly", [&] { return run(*args); }); });
 }

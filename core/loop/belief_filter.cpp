@@ -16,9 +16,13 @@ namespace {
 // Source keys of the filter stream's generators (index = particle, cell = update count).
 enum FilterSource : std::uint64_t { kNoise = 1, kResample = 2, kDiagnosis = 3, kDraw = 4 };
 
-double gaussLog(double residual, double sigma) { return -0.5 * (residual * residual) / (sigma * sigma); }
+double gaussLog(double residual, double sigma) {
+  return -0.5 * (residual * residual) / (sigma * sigma);
+}
 
-double sigmaWithFloor(double sensor, double floor) { return std::sqrt(sensor * sensor + floor * floor); }
+double sigmaWithFloor(double sensor, double floor) {
+  return std::sqrt(sensor * sensor + floor * floor);
+}
 
 // Systematic resampling: N equally spaced pointers into the cumulative weights, offset by one uniform u.
 std::vector<std::size_t> systematic(const std::vector<double>& w, std::size_t n, double u) {
@@ -39,7 +43,8 @@ std::vector<std::size_t> systematic(const std::vector<double>& w, std::size_t n,
 BeliefFilter::BeliefFilter(const ReplanningProblem& takeoff, const UncertaintySettings& prior,
                            const SensorSettings& sensors, std::uint64_t seed, BeliefFilterOptions options)
     : sensors_(sensors), prior_(prior), options_(options), seed_(seed) {
-  if (!options.valid()) throw std::invalid_argument("belief filter: particles >= 1, resample_below in [0, 1]");
+  if (!options.valid())
+    throw std::invalid_argument("belief filter: particles >= 1, resample_below in [0, 1]");
   eta_nominal_ = takeoff.model->params().eta_m_nominal;
   const SampleDrawer drawer(takeoff, prior);
   const auto n = static_cast<std::size_t>(options.particles);
@@ -70,7 +75,8 @@ double BeliefFilter::logLikelihood(const PredictedMeasurement& m, const Telemetr
 
 void BeliefFilter::addProcessNoise(BeliefParticle& p, double dt_s, SeededRandom& rng) const {
   const double root = std::sqrt(dt_s);
-  const double soc_sigma = std::max(prior_.process_noise.soc_per_sqrt_s, options_.soc_noise_per_sqrt_s) * root;
+  const double soc_sigma =
+      std::max(prior_.process_noise.soc_per_sqrt_s, options_.soc_noise_per_sqrt_s) * root;
   const double temp_sigma =
       std::max(prior_.process_noise.temp_c_per_sqrt_s, options_.temp_noise_c_per_sqrt_s) * root;
   const BatteryParams& b = p.model->battery().params();
@@ -90,7 +96,8 @@ void BeliefFilter::update(const TelemetrySample& z) {
     BeliefParticle& p = particles_[i];
     if (propagate) {
       propagator_.propagate(p, last_, z, failed_motor_);
-      SeededRandom rng = cellRandom(seed_, SampleStream::Filter, i, kNoise, static_cast<std::uint64_t>(updates_));
+      SeededRandom rng =
+          cellRandom(seed_, SampleStream::Filter, i, kNoise, static_cast<std::uint64_t>(updates_));
       addProcessNoise(p, z.t_s - last_.t_s, rng);
     }
     log_w[i] = std::log(std::max(weights_[i], 1e-300)) +
@@ -111,7 +118,8 @@ void BeliefFilter::resampleIfDegenerate() {
   const double sq = std::inner_product(weights_.begin(), weights_.end(), weights_.begin(), 0.0);
   const double n = static_cast<double>(particles_.size());
   if (1.0 / sq >= options_.resample_below * n) return;
-  SeededRandom rng = cellRandom(seed_, SampleStream::Filter, 0, kResample, static_cast<std::uint64_t>(updates_));
+  SeededRandom rng =
+      cellRandom(seed_, SampleStream::Filter, 0, kResample, static_cast<std::uint64_t>(updates_));
   const auto idx = systematic(weights_, particles_.size(), rng.uniform01());
   std::vector<BeliefParticle> next;
   next.reserve(idx.size());
@@ -120,9 +128,10 @@ void BeliefFilter::resampleIfDegenerate() {
   weights_.assign(particles_.size(), 1.0 / n);
 }
 
-void BeliefFilter::diagnose(const FaultDiagnosis& d, double growth_per_min, std::optional<double> efficiency_sigma) {
+void BeliefFilter::diagnose(const FaultDiagnosis& d, double growth_per_min,
+                            std::optional<double> efficiency_sigma) {
   failed_motor_ = d.motor;
-  const double sigma = efficiency_sigma ? std::max(0.0, *efficiency_sigma)
+  const double sigma = efficiency_sigma                      ? std::max(0.0, *efficiency_sigma)
                        : prior_.fault.efficiency_sigma > 0.0 ? prior_.fault.efficiency_sigma
                                                              : options_.efficiency_sigma_at_diagnosis;
   for (std::size_t i = 0; i < particles_.size(); ++i) {

@@ -17,8 +17,8 @@
 #include "loop/particle_propagator.h"
 #include "loop/telemetry_sample.h"
 #include "mission/loop_settings.h"
-#include "mission/seeded_random.h"
 #include "mission/replanning_problem.h"
+#include "mission/seeded_random.h"
 #include "mission/uncertainty_settings.h"
 
 namespace pdm {
@@ -39,7 +39,9 @@ struct BeliefFilterOptions {
   double efficiency_noise_per_sqrt_s = 0.002;
   // The spread of the efficiency around DX's estimate at diagnosis, when the prior's efficiency_sigma is 0.
   double efficiency_sigma_at_diagnosis = 0.05;
-  [[nodiscard]] bool valid() const { return particles >= 1 && resample_below >= 0.0 && resample_below <= 1.0; }
+  [[nodiscard]] bool valid() const {
+    return particles >= 1 && resample_below >= 0.0 && resample_below <= 1.0;
+  }
 };
 
 struct BeliefSummary {
@@ -56,8 +58,8 @@ class BeliefFilter {
  public:
   // `takeoff`: the decision maker's nominal problem at take-off (no fault known). Throws
   // std::invalid_argument for invalid options.
-  BeliefFilter(const ReplanningProblem& takeoff, const UncertaintySettings& prior, const SensorSettings& sensors,
-               std::uint64_t seed, BeliefFilterOptions options = {});
+  BeliefFilter(const ReplanningProblem& takeoff, const UncertaintySettings& prior,
+               const SensorSettings& sensors, std::uint64_t seed, BeliefFilterOptions options = {});
 
   // Propagates to z.t_s (from the previous sample) and weights by z.
   void update(const TelemetrySample& z);

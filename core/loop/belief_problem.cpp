@@ -40,7 +40,8 @@ VehicleState startAt(const VehicleState& nav, const VehicleModel& model, const B
 
 }  // namespace
 
-std::shared_ptr<const ReplanningProblem> beliefNominalProblem(const ReplanningProblem& base, const VehicleState& nav,
+std::shared_ptr<const ReplanningProblem> beliefNominalProblem(const ReplanningProblem& base,
+                                                              const VehicleState& nav,
                                                               const BeliefFilter& belief,
                                                               const std::optional<KnownFault>& fault) {
   auto p = std::make_shared<ReplanningProblem>(base);
@@ -73,8 +74,8 @@ std::shared_ptr<const ReplanningProblem> beliefNominalProblem(const ReplanningPr
 }
 
 std::shared_ptr<const ReplanningProblem> beliefSampleProblem(const ReplanningProblem& nominal,
-                                                             const UncertaintySettings& u, const BeliefParticle& part,
-                                                             std::uint64_t seed,
+                                                             const UncertaintySettings& u,
+                                                             const BeliefParticle& part, std::uint64_t seed,
                                                              SampleStream stream, std::uint64_t index) {
   auto p = std::make_shared<ReplanningProblem>(nominal);
   // The wind is the one source the filter does not estimate: drawn as any sample's.
@@ -90,7 +91,8 @@ std::shared_ptr<const ReplanningProblem> beliefSampleProblem(const ReplanningPro
     f.growth_per_s = part.growth_per_s;
     f.drive = DriveConfig::withMotorFault(part.model->params(), f.motor, f.efficiency, f.magnitude);
   }
-  p->start = startAt(nominal.start, *p->model, part.battery, part.motor1_temp_k, part.motor2_temp_k, p->timed_faults);
+  p->start = startAt(nominal.start, *p->model, part.battery, part.motor1_temp_k, part.motor2_temp_k,
+                     p->timed_faults);
   return p;
 }
 

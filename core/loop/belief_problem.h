@@ -34,11 +34,8 @@ struct KnownFault {
 
 // Sample `index` of stream (seed, stream): particle `p` at the nominal's start, with the stream's wind and
 // gust path (its sigmas from `u`).
-[[nodiscard]] std::shared_ptr<const ReplanningProblem> beliefSampleProblem(const ReplanningProblem& nominal,
-                                                                           const UncertaintySettings& u,
-                                                                           const BeliefParticle& p,
-                                                                           std::uint64_t seed,
-                                                                           SampleStream stream,
-                                                                           std::uint64_t index);
+[[nodiscard]] std::shared_ptr<const ReplanningProblem> beliefSampleProblem(
+    const ReplanningProblem& nominal, const UncertaintySettings& u, const BeliefParticle& p,
+    std::uint64_t seed, SampleStream stream, std::uint64_t index);
 
 }  // namespace pdm

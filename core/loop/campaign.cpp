@@ -53,12 +53,15 @@ std::string campaignSummaryJson(const std::string& runs_csv) {
   j["p_home"] = n ? jsonNumber(static_cast<double>(home) / n) : J(nullptr);
   j["p_home_lower"] = n ? jsonNumber(home == 0 ? 0.0 : clopperPearsonLower(home, n)) : J(nullptr);
   if (const auto s = summarize(rewards))
-    j["reward"] = {{"mean", jsonNumber(s->mean)}, {"p5", jsonNumber(s->p5)}, {"p50", jsonNumber(s->p50)},
+    j["reward"] = {{"mean", jsonNumber(s->mean)},
+                   {"p5", jsonNumber(s->p5)},
+                   {"p50", jsonNumber(s->p50)},
                    {"p95", jsonNumber(s->p95)}};
   else
     j["reward"] = nullptr;
   if (const auto s = summarize(delays))
-    j["detection_delay_s"] = {{"mean", jsonNumber(s->mean)}, {"p50", jsonNumber(s->p50)}, {"p95", jsonNumber(s->p95)}};
+    j["detection_delay_s"] = {
+        {"mean", jsonNumber(s->mean)}, {"p50", jsonNumber(s->p50)}, {"p95", jsonNumber(s->p95)}};
   else
     j["detection_delay_s"] = nullptr;
   j["replans_per_flight"] = n ? jsonNumber(static_cast<double>(replans) / n) : J(nullptr);

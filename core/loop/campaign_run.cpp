@@ -25,8 +25,8 @@ T parseField(const std::string& text, int line, const char* name) {
   T value{};
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size() || text.empty())
-    throw std::invalid_argument("runs.csv line " + std::to_string(line) + ": field " + name + ": not a number ('" +
-                                text + "')");
+    throw std::invalid_argument("runs.csv line " + std::to_string(line) + ": field " + name +
+                                ": not a number ('" + text + "')");
   return value;
 }
 
@@ -45,12 +45,14 @@ CampaignRun campaignRun(const FlightResult& f) {
 }
 
 std::string runsCsvText(std::vector<CampaignRun> runs) {
-  std::sort(runs.begin(), runs.end(), [](const CampaignRun& a, const CampaignRun& b) { return a.seed < b.seed; });
+  std::sort(runs.begin(), runs.end(),
+            [](const CampaignRun& a, const CampaignRun& b) { return a.seed < b.seed; });
   std::string out = std::string(kRunsCsvHeader) + "\n";
   for (const CampaignRun& r : runs) {
     out += std::to_string(r.seed) + "," + r.outcome + "," + shortestNumber(r.reward) + "," +
-           shortestNumber(r.duration_s) + "," + (r.detection_delay_s ? shortestNumber(*r.detection_delay_s) : "") +
-           "," + std::to_string(r.replans) + "," + std::to_string(r.false_alarms) + "\n";
+           shortestNumber(r.duration_s) + "," +
+           (r.detection_delay_s ? shortestNumber(*r.detection_delay_s) : "") + "," +
+           std::to_string(r.replans) + "," + std::to_string(r.false_alarms) + "\n";
   }
   return out;
 }
@@ -69,7 +71,8 @@ std::vector<CampaignRun> parseRunsCsv(const std::string& text) {
     CampaignRun r;
     r.seed = parseField<std::uint64_t>(f[0], n, "seed");
     r.outcome = f[1];
-    if (r.outcome.empty()) throw std::invalid_argument("runs.csv line " + std::to_string(n) + ": empty outcome");
+    if (r.outcome.empty())
+      throw std::invalid_argument("runs.csv line " + std::to_string(n) + ": empty outcome");
     r.reward = parseField<double>(f[2], n, "reward");
     r.duration_s = parseField<double>(f[3], n, "duration_s");
     if (!f[4].empty()) r.detection_delay_s = parseField<double>(f[4], n, "detection_delay_s");

@@ -24,7 +24,8 @@ struct CampaignRun {
   bool operator==(const CampaignRun&) const = default;
 };
 
-inline constexpr const char* kRunsCsvHeader = "seed,outcome,reward,duration_s,detection_delay_s,replans,false_alarms";
+inline constexpr const char* kRunsCsvHeader =
+    "seed,outcome,reward,duration_s,detection_delay_s,replans,false_alarms";
 
 [[nodiscard]] CampaignRun campaignRun(const FlightResult& f);
 // The runs sorted by seed, as the file's text.

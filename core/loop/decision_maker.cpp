@@ -22,24 +22,28 @@ std::uint64_t derivedSeed(std::uint64_t seed, std::uint64_t source, int n) {
 
 DecisionMaker::DecisionMaker(std::shared_ptr<const ReplanningProblem> base, DecisionMakerOptions options)
     : base_(std::move(base)), options_(std::move(options)), trigger_(options_.dm) {
-  if (!options_.valid()) throw std::invalid_argument("decision maker: risk in (0, 1), samples >= 1, threads >= 1");
+  if (!options_.valid())
+    throw std::invalid_argument("decision maker: risk in (0, 1), samples >= 1, threads >= 1");
   const PlannerRegistry registry = makePlannerRegistry();
-  if (!registry.find(options_.planner)) throw std::invalid_argument("unknown planner '" + options_.planner + "'");
+  if (!registry.find(options_.planner))
+    throw std::invalid_argument("unknown planner '" + options_.planner + "'");
   if (options_.params.specs().empty()) options_.params = registry.paramsFor(options_.planner);
 }
 
-std::uint64_t DecisionMaker::decisionSeed() const { return derivedSeed(options_.seed, kDecisionSeedSource, decisions_); }
+std::uint64_t DecisionMaker::decisionSeed() const {
+  return derivedSeed(options_.seed, kDecisionSeedSource, decisions_);
+}
 
-void DecisionMaker::storeBand(const std::vector<int>& route, const VehicleState& nav, const BeliefFilter& belief,
-                              const std::optional<KnownFault>& fault) {
+void DecisionMaker::storeBand(const std::vector<int>& route, const VehicleState& nav,
+                              const BeliefFilter& belief, const std::optional<KnownFault>& fault) {
   const auto nominal = beliefNominalProblem(*base_, nav, belief, fault);
   const std::uint64_t seed = derivedSeed(options_.seed, kBandSeedSource, bands_++);
   const auto particles = belief.draw(options_.band_samples, 1 + static_cast<std::uint64_t>(bands_));
   std::vector<std::shared_ptr<const ReplanningProblem>> samples;
   samples.reserve(particles.size());
   for (std::size_t i = 0; i < particles.size(); ++i)
-    samples.push_back(beliefSampleProblem(*nominal, options_.uncertainty, particles[i], seed,
-                                          SampleStream::Evaluation, i));
+    samples.push_back(
+        beliefSampleProblem(*nominal, options_.uncertainty, particles[i], seed, SampleStream::Evaluation, i));
   MonteCarloOptions o;
   o.samples = static_cast<int>(samples.size());
   o.seed = seed;

@@ -25,15 +25,15 @@ namespace pdm {
 
 struct DecisionMakerOptions {
   std::string planner = "beam";
-  PlannerParams params;          // the planner's, from the registry (empty: its defaults)
+  PlannerParams params;  // the planner's, from the registry (empty: its defaults)
   double risk = 0.05;
-  int samples = 100;             // planning samples, from the belief
-  int band_samples = 500;        // for the 1st-99th percentile band: ~5 samples beyond each quantile
+  int samples = 100;       // planning samples, from the belief
+  int band_samples = 500;  // for the 1st-99th percentile band: ~5 samples beyond each quantile
   int threads = 1;
-  std::uint64_t seed = 1;        // the flight's seed: decision d draws its samples from a seed derived from it
-  double band_dt_s = 1.0;        // the band's grid: the telemetry interval
-  long max_calls = 0;            // a budget of simulator calls per replanning (0: none)
-  bool risk_aware = true;        // false: plan on the belief's mean alone (the deterministic planner)
+  std::uint64_t seed = 1;  // the flight's seed: decision d draws its samples from a seed derived from it
+  double band_dt_s = 1.0;  // the band's grid: the telemetry interval
+  long max_calls = 0;      // a budget of simulator calls per replanning (0: none)
+  bool risk_aware = true;  // false: plan on the belief's mean alone (the deterministic planner)
   DmSettings dm;
   UncertaintySettings uncertainty;
   [[nodiscard]] bool valid() const {
@@ -43,17 +43,17 @@ struct DecisionMakerOptions {
 
 struct Decision {
   double t_s = 0.0;
-  std::string reason;          // "fault_detected" or "deviation"
+  std::string reason;  // "fault_detected" or "deviation"
   BeliefSummary belief;
-  bool has_solution = false;   // false: no route met the risk; DM heads home directly
-  std::vector<int> route;      // ids to fly, ending at home
-  std::string status;          // the planner's
+  bool has_solution = false;  // false: no route met the risk; DM heads home directly
+  std::vector<int> route;     // ids to fly, ending at home
+  std::string status;         // the planner's
   double predicted_reward = 0.0;
-  int failures = 0;            // of the planning samples, on the chosen route
+  int failures = 0;  // of the planning samples, on the chosen route
   int allowed = 0;
   int samples = 0;
   long calls = 0;
-  double planner_wall_s = 0.0; // wall clock: reported by pdm fly --json, never logged
+  double planner_wall_s = 0.0;  // wall clock: reported by pdm fly --json, never logged
 };
 
 class DecisionMaker {

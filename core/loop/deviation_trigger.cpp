@@ -7,7 +7,8 @@
 namespace pdm {
 namespace {
 
-constexpr BandQuantity kQuantities[3] = {BandQuantity::Soc, BandQuantity::Motor1Temp, BandQuantity::Motor2Temp};
+constexpr BandQuantity kQuantities[3] = {BandQuantity::Soc, BandQuantity::Motor1Temp,
+                                         BandQuantity::Motor2Temp};
 constexpr const char* kNames[3] = {"soc", "motor1_temp_c", "motor2_temp_c"};
 
 }  // namespace

@@ -25,15 +25,15 @@ struct DeviationObservation {
   double soc = 0.0;
   double motor1_temp_c = 0.0;
   double motor2_temp_c = 0.0;
-  double soc_sd = 0.0;            // the estimates' standard deviations
+  double soc_sd = 0.0;  // the estimates' standard deviations
   double motor1_temp_sd_c = 0.0;
   double motor2_temp_sd_c = 0.0;
 };
 
 struct DeviationMargins {
   double sds = 3.0;
-  double soc_floor = 0.03;        // 3 % of charge: about three times the filter's error on a matching truth
-  double temp_floor_c = 1.0;      // two sensor sigmas of 0.5 C
+  double soc_floor = 0.03;    // 3 % of charge: about three times the filter's error on a matching truth
+  double temp_floor_c = 1.0;  // two sensor sigmas of 0.5 C
 };
 
 struct DeviationFiring {
@@ -41,7 +41,7 @@ struct DeviationFiring {
   std::string quantity;  // "soc", "motor1_temp_c" or "motor2_temp_c"
   double value = 0.0;
   double band_lo = 0.0, band_hi = 0.0;
-  double margin = 0.0;   // the widening it was judged with
+  double margin = 0.0;  // the widening it was judged with
 };
 
 class DeviationTrigger {

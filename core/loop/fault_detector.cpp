@@ -13,7 +13,8 @@ constexpr std::size_t kRecent = 256;
 
 }  // namespace
 
-FaultDetector::FaultDetector(const VehicleParams& vehicle, double current_sigma_a, FaultDetectorOptions options)
+FaultDetector::FaultDetector(const VehicleParams& vehicle, double current_sigma_a,
+                             FaultDetectorOptions options)
     : vehicle_(vehicle), propulsion_(vehicle_), options_(options) {
   if (!options.valid()) throw std::invalid_argument("fault detector: drift, threshold > 0, persistence >= 1");
   if (!(current_sigma_a >= 0.0)) throw std::invalid_argument("fault detector: current sigma must be >= 0");
@@ -43,7 +44,8 @@ std::optional<FaultDiagnosis> FaultDetector::update(const TelemetrySample& z) {
   for (int j = 0; j < 2; ++j) {
     // Both can only alarm together if the currents swap sign within the persistence: take the stronger.
     const int other = 1 - j;
-    if (above_[j] >= options_.persistence && !(above_[other] >= options_.persistence && cusum_[other] > cusum_[j])) {
+    if (above_[j] >= options_.persistence &&
+        !(above_[other] >= options_.persistence && cusum_[other] > cusum_[j])) {
       detected_ = true;
       return diagnose(j + 1, z.t_s);
     }

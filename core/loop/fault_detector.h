@@ -25,7 +25,7 @@ struct FaultDetectorOptions {
   // h, in standard deviations. With k = 2 and h = 10 the in-control average run length (Siegmund's
   // approximation) is about 1e18 samples: no false alarm from Gaussian noise in any campaign.
   double threshold = 10.0;
-  int persistence = 3;              // consecutive samples above h before the alarm
+  int persistence = 3;                // consecutive samples above h before the alarm
   double min_current_sigma_a = 0.01;  // the residual's scale when the sensor is perfect (sigma 0)
   [[nodiscard]] bool valid() const {
     return drift > 0.0 && threshold > 0.0 && persistence >= 1 && min_current_sigma_a > 0.0;

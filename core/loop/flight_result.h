@@ -18,20 +18,20 @@ struct DetectionRecord {
   double t_s = 0.0;
   int motor = 0;
   double efficiency_estimate = 0.0;
-  bool false_alarm = false;   // raised before any fault's onset
+  bool false_alarm = false;  // raised before any fault's onset
 };
 
 struct ReplanRecord {
   double t_s = 0.0;
-  std::string reason;         // "fault_detected" | "deviation"
+  std::string reason;  // "fault_detected" | "deviation"
   std::vector<int> route;
   double planner_wall_s = 0.0;
 };
 
 struct FlightResult {
   std::uint64_t seed = 0;
-  std::string outcome;        // "home" or a failure reason
-  double reward = 0.0;        // the mission reward when home, else 0
+  std::string outcome;  // "home" or a failure reason
+  double reward = 0.0;  // the mission reward when home, else 0
   double reward_collected = 0.0;
   std::vector<int> visited;
   double duration_s = 0.0;
@@ -39,9 +39,9 @@ struct FlightResult {
   std::vector<DetectionRecord> detections;
   std::optional<double> detection_delay_s;  // first detection minus first onset
   int false_alarms = 0;
-  bool isolated_correctly = false;          // the first detection after onset named the failed motor
+  bool isolated_correctly = false;  // the first detection after onset named the failed motor
   std::vector<ReplanRecord> replans;
-  std::vector<std::string> log;             // JSON Lines, time order
+  std::vector<std::string> log;  // JSON Lines, time order
   std::vector<TelemetrySample> telemetry;
   // Estimation errors against the truth over the flight (root mean square), and of the efficiency at the
   // detection (null without one).

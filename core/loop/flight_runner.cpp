@@ -113,7 +113,7 @@ class Flight {
         return;
       }
     }
-    const DeviationObservation o{z.t_s,  b.soc_mean, b.motor1_temp_c,    b.motor2_temp_c,
+    const DeviationObservation o{z.t_s,    b.soc_mean,         b.motor1_temp_c,   b.motor2_temp_c,
                                  b.soc_sd, b.motor1_temp_sd_c, b.motor2_temp_sd_c};
     if (auto f = dm_.trigger().update(o, last_replan_s_)) {
       log_.deviation(*f);

@@ -19,7 +19,7 @@
 namespace pdm {
 
 struct FlightOptions {
-  DecisionMakerOptions dm;       // planner, risk, samples, threads (seed and settings filled per flight)
+  DecisionMakerOptions dm;  // planner, risk, samples, threads (seed and settings filled per flight)
   FaultDetectorOptions dx;
   BeliefFilterOptions filter;
   bool open_loop = false;
@@ -29,6 +29,7 @@ struct FlightOptions {
 };
 
 // Throws std::invalid_argument for a scenario the loop cannot fly (no home, bad rates) or bad options.
-[[nodiscard]] FlightResult flyMission(const Scenario& scenario, std::uint64_t seed, const FlightOptions& options);
+[[nodiscard]] FlightResult flyMission(const Scenario& scenario, std::uint64_t seed,
+                                      const FlightOptions& options);
 
 }  // namespace pdm

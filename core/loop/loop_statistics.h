@@ -24,17 +24,18 @@ struct ModeStatistics {
 
 struct DetectionStatistics {
   int faulty_flights = 0;
-  int detected = 0;                     // detections after an onset
+  int detected = 0;  // detections after an onset
   std::optional<double> delay_p50_s, delay_p95_s, delay_max_s;
-  double isolation_accuracy = 0.0;      // share of the detected with the right motor
+  double isolation_accuracy = 0.0;  // share of the detected with the right motor
   int healthy_flights = 0;
-  int false_alarms = 0;                 // on the healthy flights
+  int false_alarms = 0;  // on the healthy flights
   double healthy_hours = 0.0;
-  double soc_rmse_mean = 0.0;           // over the faulty flights
+  double soc_rmse_mean = 0.0;  // over the faulty flights
   std::optional<double> efficiency_abs_error_mean;
 };
 
-[[nodiscard]] ModeStatistics modeStatistics(const std::string& mode, const std::vector<FlightResult>& flights);
+[[nodiscard]] ModeStatistics modeStatistics(const std::string& mode,
+                                            const std::vector<FlightResult>& flights);
 [[nodiscard]] DetectionStatistics detectionStatistics(const std::vector<FlightResult>& faulty,
                                                       const std::vector<FlightResult>& healthy);
 

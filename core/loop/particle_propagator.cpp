@@ -65,10 +65,12 @@ void ParticlePropagator::propagate(BeliefParticle& p, const TelemetrySample& fro
   p.battery = {y[0], y[1], y[2], y[3]};
   p.motor1_temp_k = y[4];
   p.motor2_temp_k = y[5];
-  if (failed_motor != 0 && p.growth_per_s > 0.0) p.magnitude = std::min(1.0, p.magnitude + p.growth_per_s * span);
+  if (failed_motor != 0 && p.growth_per_s > 0.0)
+    p.magnitude = std::min(1.0, p.magnitude + p.growth_per_s * span);
 }
 
-PredictedMeasurement ParticlePropagator::predict(const BeliefParticle& p, const TelemetrySample& z, int failed_motor) {
+PredictedMeasurement ParticlePropagator::predict(const BeliefParticle& p, const TelemetrySample& z,
+                                                 int failed_motor) {
   const DriveConfig drive = p.drive(failed_motor);
   PredictedMeasurement m;
   m.voltage_v = p.model->battery().terminalVoltage(p.battery);

@@ -31,7 +31,8 @@ class ParticlePropagator {
   [[nodiscard]] static double electricalPowerW(const VehicleModel& model, const TelemetrySample& z,
                                                const DriveConfig& drive);
   // Integrates `p` from `from.t_s` to `to.t_s` with motor `failed_motor` diagnosed (0: none).
-  void propagate(BeliefParticle& p, const TelemetrySample& from, const TelemetrySample& to, int failed_motor) const;
+  void propagate(BeliefParticle& p, const TelemetrySample& from, const TelemetrySample& to,
+                 int failed_motor) const;
   [[nodiscard]] static PredictedMeasurement predict(const BeliefParticle& p, const TelemetrySample& z,
                                                     int failed_motor);
 

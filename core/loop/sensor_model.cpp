@@ -5,7 +5,8 @@
 
 namespace pdm {
 
-SensorModel::SensorModel(const SensorSettings& settings, std::uint64_t seed) : settings_(settings), seed_(seed) {}
+SensorModel::SensorModel(const SensorSettings& settings, std::uint64_t seed)
+    : settings_(settings), seed_(seed) {}
 
 TelemetrySample SensorModel::measure(const TruthSample& truth) const {
   // One generator per sample, its draws in a fixed channel order.

@@ -11,19 +11,19 @@
 namespace pdm {
 
 struct TelemetrySample {
-  long index = 0;     // k: the sample at t_s = k / rate_hz
+  long index = 0;  // k: the sample at t_s = k / rate_hz
   double t_s = 0.0;
   double x_m = 0.0, y_m = 0.0, z_m = 0.0;
   double airspeed_mps = 0.0;
   double voltage_v = 0.0;
-  double current_a = 0.0;         // pack
+  double current_a = 0.0;  // pack
   double motor1_current_a = 0.0;
   double motor2_current_a = 0.0;
   double battery_temp_c = 0.0;
   double motor1_temp_c = 0.0;
   double motor2_temp_c = 0.0;
   // Guidance (noise-free).
-  double heading_deg = 0.0;       // navigation convention: from north, clockwise
+  double heading_deg = 0.0;  // navigation convention: from north, clockwise
   double commanded_airspeed_mps = 0.0;
   double commanded_thrust_n = 0.0;
 };

@@ -24,11 +24,11 @@ struct TruthEvent {
   enum class Type { FaultOnset, WaypointReached, Landed, Failure };
   Type type = Type::WaypointReached;
   double t_s = 0.0;
-  int id = 0;                      // waypoint id (WaypointReached), motor (FaultOnset)
+  int id = 0;                                  // waypoint id (WaypointReached), motor (FaultOnset)
   FailureReason reason = FailureReason::None;  // Failure
-  double efficiency = 0.0;         // FaultOnset: the descriptor's surviving efficiency
-  double magnitude = 0.0;          // FaultOnset: its magnitude at onset
-  double growth_per_min = 0.0;     // FaultOnset
+  double efficiency = 0.0;                     // FaultOnset: the descriptor's surviving efficiency
+  double magnitude = 0.0;                      // FaultOnset: its magnitude at onset
+  double growth_per_min = 0.0;                 // FaultOnset
 };
 
 }  // namespace pdm

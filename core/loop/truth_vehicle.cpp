@@ -45,8 +45,10 @@ DriveConfig driveAt(const std::vector<TimedFault>& faults, const VehicleParams& 
   return DriveConfig::withMotorFault(vehicle, active->motor, active->efficiency, active->magnitudeAt(t_s));
 }
 
-TruthVehicle::TruthVehicle(const Scenario& scenario, std::uint64_t seed, double rate_hz) : dt_s_(1.0 / rate_hz) {
-  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) throw std::invalid_argument("truth vehicle: rate_hz must be > 0");
+TruthVehicle::TruthVehicle(const Scenario& scenario, std::uint64_t seed, double rate_hz)
+    : dt_s_(1.0 / rate_hz) {
+  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz))
+    throw std::invalid_argument("truth vehicle: rate_hz must be > 0");
   const auto nominal = buildReplanningProblem(scenario);
   const auto takeoff = takeOffProblem(*nominal);
   draw_ = truthDraw(scenario, *takeoff, seed);
@@ -66,7 +68,8 @@ TruthVehicle::TruthVehicle(const Scenario& scenario, std::uint64_t seed, double 
   leg_start_ = problem_->start;
   visited_ = leg_start_.visited;
   reward_ = leg_start_.reward;
-  route_.assign(scenario.initial_route.begin() + (scenario.initial_route.empty() ? 0 : 1), scenario.initial_route.end());
+  route_.assign(scenario.initial_route.begin() + (scenario.initial_route.empty() ? 0 : 1),
+                scenario.initial_route.end());
   if (route_.empty()) route_ = {problem_->home_id};
 }
 

@@ -70,7 +70,7 @@ class TruthVehicle {
 };
 
 // The drive in force at time t under `faults` (the latest onset at or before t, its magnitude then).
-[[nodiscard]] DriveConfig driveAt(const std::vector<TimedFault>& faults, const VehicleParams& vehicle, double t_s,
-                                  const TimedFault** active = nullptr);
+[[nodiscard]] DriveConfig driveAt(const std::vector<TimedFault>& faults, const VehicleParams& vehicle,
+                                  double t_s, const TimedFault** active = nullptr);
 
 }  // namespace pdm

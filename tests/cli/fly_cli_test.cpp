@@ -64,13 +64,34 @@ TEST(FlyCli, BadSensorsAndDmValuesExitTwoNamingTheProblem) {
     std::function<void(nlohmann::json&)> edit;
   };
   const std::vector<Case> cases = {
-      {"/sensors/rate_hz", [](nlohmann::json& j) { j["sensors"] = {{"rate_hz", 0}}; }},
-      {"/sensors/rate_hz", [](nlohmann::json& j) { j["sensors"] = {{"rate_hz", 101}}; }},
-      {"/sensors/voltage_sigma_v", [](nlohmann::json& j) { j["sensors"] = {{"voltage_sigma_v", -0.1}}; }},
-      {"/dm/latency_s", [](nlohmann::json& j) { j["dm"] = {{"latency_s", -1}}; }},
-      {"/dm/deviation_band", [](nlohmann::json& j) { j["dm"] = {{"deviation_band", {0.9, 0.1}}}; }},
-      {"/dm/deviation_samples", [](nlohmann::json& j) { j["dm"] = {{"deviation_samples", 0}}; }},
-      {"/dm/min_replan_interval_s", [](nlohmann::json& j) { j["dm"] = {{"min_replan_interval_s", -5}}; }},
+      {"/sensors/rate_hz",
+       [](nlohmann::json& j) {
+         j["sensors"] = {{"rate_hz", 0}};
+       }},
+      {"/sensors/rate_hz",
+       [](nlohmann::json& j) {
+         j["sensors"] = {{"rate_hz", 101}};
+       }},
+      {"/sensors/voltage_sigma_v",
+       [](nlohmann::json& j) {
+         j["sensors"] = {{"voltage_sigma_v", -0.1}};
+       }},
+      {"/dm/latency_s",
+       [](nlohmann::json& j) {
+         j["dm"] = {{"latency_s", -1}};
+       }},
+      {"/dm/deviation_band",
+       [](nlohmann::json& j) {
+         j["dm"] = {{"deviation_band", {0.9, 0.1}}};
+       }},
+      {"/dm/deviation_samples",
+       [](nlohmann::json& j) {
+         j["dm"] = {{"deviation_samples", 0}};
+       }},
+      {"/dm/min_replan_interval_s",
+       [](nlohmann::json& j) {
+         j["dm"] = {{"min_replan_interval_s", -5}};
+       }},
   };
   int n = 0;
   for (const Case& c : cases) {
@@ -87,7 +108,8 @@ TEST(FlyCli, BadSensorsAndDmValuesExitTwoNamingTheProblem) {
 TEST(CampaignCli, BadShardExitsTwo) {
   const CliTempDir dir("campaign_shard");
   for (const char* shard : {"3/3", "0/0", "1", "a/3", "-1/3", "1/3/4", "2/1"}) {
-    const auto r = runPdm("campaign \"" + kUncertain + "\" --runs 3 --shard " + shard + " --out " + dir.quoted("o"));
+    const auto r =
+        runPdm("campaign \"" + kUncertain + "\" --runs 3 --shard " + shard + " --out " + dir.quoted("o"));
     EXPECT_EQ(r.exit_code, 2) << shard;
     EXPECT_NE(r.err.find("--shard"), std::string::npos) << shard << ": " << r.err;
   }
@@ -103,8 +125,8 @@ TEST(CampaignCli, MergeOfThreeShardsEqualsTheUnshardedRunByteForByte) {
                               dir.quoted("s" + std::to_string(i)));
     ASSERT_EQ(shard.exit_code, 0) << shard.err;
   }
-  const auto merge = runPdm("campaign merge " + dir.quoted("s2") + " " + dir.quoted("s0") + " " + dir.quoted("s1") +
-                            " --out " + dir.quoted("merged"));
+  const auto merge = runPdm("campaign merge " + dir.quoted("s2") + " " + dir.quoted("s0") + " " +
+                            dir.quoted("s1") + " --out " + dir.quoted("merged"));
   ASSERT_EQ(merge.exit_code, 0) << merge.err;
   const std::string runs = readWholeFile(dir / "whole" / "runs.csv");
   EXPECT_EQ(runs.rfind("seed,outcome,reward,duration_s,detection_delay_s,replans,false_alarms\n", 0), 0u);
@@ -118,12 +140,12 @@ TEST(CampaignCli, MergeOfThreeShardsEqualsTheUnshardedRunByteForByte) {
   EXPECT_EQ(std::count(s1.begin(), s1.end(), '\n'), 3);
   const auto summary = nlohmann::json::parse(readWholeFile(dir / "whole" / "summary.json"));
   EXPECT_EQ(summary["runs"], 5);
-  for (const char* key : {"home", "p_home", "p_home_lower", "reward", "detection_delay_s", "replans_per_flight",
-                          "false_alarms"})
+  for (const char* key : {"home", "p_home", "p_home_lower", "reward", "detection_delay_s",
+                          "replans_per_flight", "false_alarms"})
     EXPECT_TRUE(summary.contains(key)) << key;
   // Merging a shard twice is an error, not a double count.
-  const auto twice = runPdm("campaign merge " + dir.quoted("s0") + " " + dir.quoted("s0") + " --out " +
-                            dir.quoted("bad"));
+  const auto twice =
+      runPdm("campaign merge " + dir.quoted("s0") + " " + dir.quoted("s0") + " --out " + dir.quoted("bad"));
   EXPECT_EQ(twice.exit_code, 2);
 }
 

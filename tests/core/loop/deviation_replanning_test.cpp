@@ -20,7 +20,7 @@ Scenario loopScenario(const std::string& name) {
 
 FlightOptions fastOptions() {
   FlightOptions o;
-  o.dm.samples = 20;        // the planner's samples; the band keeps 200 (two beyond each 1 % quantile)
+  o.dm.samples = 20;  // the planner's samples; the band keeps 200 (two beyond each 1 % quantile)
   o.dm.band_samples = 200;
   o.dm.threads = 2;
   return o;
@@ -51,7 +51,8 @@ TEST(DeviationReplanning, AMatchingBatteryNeverTriggers) {
   const Scenario sc = loopScenario("capacity-matching.json");
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     const FlightResult r = flyMission(sc, seed, fastOptions());
-    EXPECT_TRUE(r.replans.empty()) << "seed " << seed << ": " << (r.replans.empty() ? "" : r.replans.front().reason);
+    EXPECT_TRUE(r.replans.empty()) << "seed " << seed << ": "
+                                   << (r.replans.empty() ? "" : r.replans.front().reason);
     EXPECT_EQ(r.outcome, "home") << "seed " << seed;
   }
 }

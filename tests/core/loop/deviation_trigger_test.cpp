@@ -62,7 +62,8 @@ TEST(DeviationTrigger, WaitsForTheMinimumIntervalAndRearmsOnlyAfterReturning) {
   for (int k = 200; k < 205; ++k) EXPECT_FALSE(t.update({static_cast<double>(k), 0.5, 30.0, 30.0}, 30.0));
   EXPECT_TRUE(t.armed());
   std::optional<DeviationFiring> second;
-  for (int k = 205; k < 215 && !second; ++k) second = t.update({static_cast<double>(k), 0.5, 45.0, 30.0}, 30.0);
+  for (int k = 205; k < 215 && !second; ++k)
+    second = t.update({static_cast<double>(k), 0.5, 45.0, 30.0}, 30.0);
   ASSERT_TRUE(second);
   EXPECT_EQ(second->quantity, "motor1_temp_c");
   EXPECT_DOUBLE_EQ(second->t_s, 209.0);
@@ -79,7 +80,8 @@ TEST(DeviationTrigger, AnEstimateWithinItsMarginDoesNotFire) {
     EXPECT_FALSE(t.update({static_cast<double>(k), 0.35, 30.0, 30.0, 0.02, 0.1, 0.1}, 0.0));
   // ...but a confident one is.
   std::optional<DeviationFiring> f;
-  for (int k = 300; k < 310 && !f; ++k) f = t.update({static_cast<double>(k), 0.35, 30.0, 30.0, 0.001, 0.1, 0.1}, 0.0);
+  for (int k = 300; k < 310 && !f; ++k)
+    f = t.update({static_cast<double>(k), 0.35, 30.0, 30.0, 0.001, 0.1, 0.1}, 0.0);
   ASSERT_TRUE(f);
   EXPECT_DOUBLE_EQ(f->margin, 0.03);
 }

@@ -76,8 +76,10 @@ TEST(FaultDetector, SeededFaultIsDetectedAndIsolatedToTheRightMotor) {
 TEST(FaultDetector, RejectsInvalidOptions) {
   FaultDetectorOptions o;
   o.persistence = 0;
-  EXPECT_THROW(FaultDetector(missionVehicle(test::bundledScenario("paper-10wp")), 0.2, o), std::invalid_argument);
-  EXPECT_THROW(FaultDetector(missionVehicle(test::bundledScenario("paper-10wp")), -1.0), std::invalid_argument);
+  EXPECT_THROW(FaultDetector(missionVehicle(test::bundledScenario("paper-10wp")), 0.2, o),
+               std::invalid_argument);
+  EXPECT_THROW(FaultDetector(missionVehicle(test::bundledScenario("paper-10wp")), -1.0),
+               std::invalid_argument);
 }
 
 }  // namespace
