@@ -66,9 +66,12 @@ TEST(FaultDetector, SeededFaultIsDetectedAndIsolatedToTheRightMotor) {
       EXPECT_EQ(r.diagnosis->motor, motor) << "seed " << seed;
       EXPECT_GE(r.diagnosis->t_s, r.onset_s);
       EXPECT_LE(r.diagnosis->t_s - r.onset_s, 10.0) << "the issue's target: within 10 s at 1 Hz";
-      // The paper's fault: motor fully off (magnitude 1), surviving efficiency 0.4.
+      // The paper's fault: motor fully off (magnitude 1), surviving efficiency 0.4. Both estimates average
+      // the n >= 3 samples since the change point; with 0.2 A of noise on ~15 A currents noise alone moves
+      // them by about 0.4 x 0.2 / (15 sqrt 3) = 0.003 (efficiency) and 0.2 / (15 sqrt 3) = 0.008 (magnitude),
+      // so these tolerances (6 sd and more) would catch a biased estimator, not noise.
       EXPECT_NEAR(r.diagnosis->magnitude_estimate, 1.0, 0.05);
-      EXPECT_NEAR(r.diagnosis->efficiency_estimate, 0.4, 0.08);
+      EXPECT_NEAR(r.diagnosis->efficiency_estimate, 0.4, 0.02);
     }
   }
 }

@@ -71,7 +71,9 @@ TEST(FlightRunner, HealthyFlightNeverTriggersDxNorReplans) {
     EXPECT_TRUE(r.detections.empty()) << "seed " << seed;
     EXPECT_TRUE(r.replans.empty()) << "seed " << seed;
     EXPECT_EQ(r.outcome, "home") << "seed " << seed;
-    EXPECT_LT(r.soc_rmse, 0.02) << "seed " << seed;
+    // The prior's SoC sigma is 0.01 at take-off; a filter that learnt nothing from the voltage would keep
+    // about that error and more as the capacity spread (2 %) grows with the charge drawn.
+    EXPECT_LT(r.soc_rmse, 0.01) << "seed " << seed;
   }
 }
 
