@@ -197,6 +197,8 @@ void addBenchLoopCommand(CLI::App& bench, CommandContext& ctx) {
   sub->add_option("--threads", args->threads, "flights in parallel (default: all cores)");
   sub->add_option("--scenarios", args->scenarios, "directory of the bundled scenarios")
       ->capture_default_str();
+  sub->add_option("--scenario", args->names,
+                  "a bundled scenario's name (repeatable; default: paper-10wp and random-20wp-s1)");
   sub->callback([&ctx, args] { runGuarded(ctx, "bench", [&] { return run(*args); }); });
 }
 

@@ -68,6 +68,7 @@ TEST(BenchCli, BadOptionsExitTwo) {
   EXPECT_EQ(runPdm("bench large --waypoints 2 --out " + dir.quoted("o")).exit_code, 2);
   EXPECT_EQ(runPdm("bench").exit_code, 2);
   EXPECT_EQ(runPdm("bench loop --runs 0 --out " + dir.quoted("o")).exit_code, 2);
+  EXPECT_EQ(runPdm("bench loop --scenario no-such-scenario --out " + dir.quoted("o")).exit_code, 2);
 }
 
 }  // namespace
