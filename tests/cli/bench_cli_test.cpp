@@ -92,6 +92,7 @@ TEST(BenchCli, BadOptionsExitTwo) {
   EXPECT_EQ(runPdm("bench preflight --scenario paper-10wp --out " + dir.quoted("o")).exit_code, 2);
   EXPECT_EQ(runPdm("bench").exit_code, 2);
   EXPECT_EQ(runPdm("bench loop --runs 0 --out " + dir.quoted("o")).exit_code, 2);
+  EXPECT_EQ(runPdm("bench loop --scenario no-such-scenario --out " + dir.quoted("o")).exit_code, 2);
 }
 
 }  // namespace
