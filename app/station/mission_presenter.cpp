@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mission_presenter.h"
 
-#include <QtConcurrent/QtConcurrentRun>
 #include <chrono>
 
 #include "candidate_list.h"
@@ -46,8 +45,6 @@ MissionPresenter::MissionPresenter(Document* doc, const Views& views, QObject* p
   baseline_timer_.setSingleShot(true);
   baseline_timer_.setInterval(kBaselineDelayMs);
   connect(&baseline_timer_, &QTimer::timeout, this, &MissionPresenter::startBaseline);
-  connect(&baseline_watcher_, &QFutureWatcher<MissionBaseline>::finished, this,
-          &MissionPresenter::onBaselineReady);
   connect(doc_, &Document::changed, this, &MissionPresenter::onDocumentChanged);
 
   connect(&runner_, &PlannerRunner::started, this, [this] {
@@ -80,7 +77,7 @@ MissionPresenter::MissionPresenter(Document* doc, const Views& views, QObject* p
 
 MissionPresenter::~MissionPresenter() {
   runner_.cancel();
-  baseline_watcher_.waitForFinished();
+  if (baseline_thread_.joinable()) baseline_thread_.join();
 }
 
 void MissionPresenter::setCurveDt(double dt_s) {
@@ -156,16 +153,24 @@ void MissionPresenter::onDocumentChanged(Document::Change what) {
 }
 
 void MissionPresenter::startBaseline() {
-  if (baseline_watcher_.isRunning()) {
+  if (baseline_job_ && !baseline_job_->done()) {
     baseline_timer_.start();  // one prediction at a time; try again shortly
     return;
   }
   baseline_generation_ = generation_;
-  baseline_watcher_.setFuture(QtConcurrent::run(predictBaseline, doc_->scenario(), curve_dt_s_, prediction_samples_));
+  if (baseline_thread_.joinable()) baseline_thread_.join();  // finished: done() said so
+  baseline_job_ = std::make_shared<BaselineJob>(doc_->scenario(), curve_dt_s_, prediction_samples_);
+  // A thread of our own (its start orders the hand-over for ThreadSanitizer; QtConcurrent's does not), which
+  // tells the GUI thread when it is done.
+  baseline_thread_ = std::thread([this, job = baseline_job_] {
+    job->run();
+    QMetaObject::invokeMethod(this, &MissionPresenter::onBaselineReady, Qt::QueuedConnection);
+  });
 }
 
 void MissionPresenter::onBaselineReady() {
-  auto baseline = std::make_shared<const MissionBaseline>(baseline_watcher_.result());
+  auto baseline = baseline_job_ ? baseline_job_->take() : nullptr;
+  if (!baseline) return;
   if (baseline_generation_ != generation_) return;  // the mission changed meanwhile: a newer one follows
   showBaseline(std::move(baseline));
 }

@@ -2,19 +2,20 @@
 #pragma once
 // Keeps the views in step with the mission: the document (waypoints, route, faults) goes to the map, the
 // table and the fault panel; a baseline prediction (the initial route flown on with the fault, computed off
-// the GUI thread with QtConcurrent, coalesced on a short timer) gives the flown track, the fault point and
+// the GUI thread on a thread of its own, coalesced on a short timer) gives the flown track, the fault point and
 // row 0 of the candidates, and hands its replanning problem to a plan of the same mission; a plan run
 // (PlannerRunner) gives the ranked candidates, the chosen route, and for the selected rows the curves, the
 // predicted tracks on the map and (for the chosen one) the leg table; the points of no return come with the
 // predictions, and so, under the mission's uncertainty, P(failure), the bands and the failed samples' marks.
 // An edit makes the last plan stale: it is cleared. GUI thread only; owns the runner, not the
 // document or the views.
-#include <QFutureWatcher>
 #include <QObject>
 #include <QTimer>
 #include <memory>
 #include <optional>
+#include <thread>
 
+#include "baseline_job.h"
 #include "document.h"
 #include "plan_request.h"
 #include "planner_runner.h"
@@ -102,7 +103,8 @@ class MissionPresenter : public QObject {
   long generation_ = 0;        // counts document changes
   long plan_generation_ = -1;  // the generation the running plan was started at
   QTimer baseline_timer_;
-  QFutureWatcher<MissionBaseline> baseline_watcher_;
+  std::shared_ptr<BaselineJob> baseline_job_;  // the running (or last) background baseline
+  std::thread baseline_thread_;                // runs baseline_job_; joined before the next and at the end
   long baseline_generation_ = -1;
   std::shared_ptr<const MissionBaseline> baseline_;
 

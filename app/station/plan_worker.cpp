@@ -3,6 +3,13 @@
 
 namespace pdm::station {
 
+PlanWorker::~PlanWorker() {
+  const std::lock_guard lock(handover_);
+  job_.reset();
+  outcome_.reset();
+  progress_.reset();
+}
+
 void PlanWorker::submit(PlanJob job) {
   const std::lock_guard lock(handover_);
   job_ = std::move(job);

@@ -24,6 +24,9 @@ class PlanWorker : public QObject, public ProgressSink {
 
  public:
   using QObject::QObject;
+  // Destroyed on the planner thread when it finishes (deleteLater): it takes the hand-over lock, since the
+  // GUI thread last wrote the slots under it.
+  ~PlanWorker() override;
 
   // Any thread: leaves the job for the next runSubmitted().
   void submit(PlanJob job);
