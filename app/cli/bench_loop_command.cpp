@@ -13,6 +13,7 @@
 #include "loop/flight_runner.h"
 #include "loop/loop_statistics.h"
 #include "parallel/worker_pool.h"
+#include "planning/planner_registry.h"
 #include "scenario_argument.h"
 
 namespace pdm::cli {
@@ -27,6 +28,7 @@ struct LoopBenchArgs {
   std::uint64_t seed = 1;
   std::string scenarios = PDM_SOURCE_DIR "/scenarios";
   std::vector<std::string> names = {"paper-10wp", "random-20wp-s1"};
+  std::vector<std::string> params;  // NAME=VALUE: the DM's beam parameters (e.g. max_width=8)
 };
 
 struct ScenarioFigures {
@@ -67,7 +69,13 @@ void writeMarkdown(const std::vector<ScenarioFigures>& rows, const LoopBenchArgs
   md << "# The mission loop (`pdm bench loop`)\n\n"
      << a.runs << " truth seeds from " << a.seed << " per scenario and mode, the uncertainty preset of "
      << "paper-10wp-uncertain.json; DM: beam at the preset's risk on " << a.samples << " belief samples, "
-     << a.band_samples << "-sample deviation bands; 1 Hz telemetry.\n\n"
+     << a.band_samples << "-sample deviation bands; 1 Hz telemetry.";
+  if (!a.params.empty()) {
+    md << " Beam's parameters:";
+    for (const std::string& p : a.params) md << " `" << p << "`";
+    md << ".";
+  }
+  md << "\n\n"
      << "## DX\n\n| scenario | detected | delay p50 s | delay p95 s | delay max s | isolation | false alarms "
         "(healthy flights, hours) | SoC RMSE | efficiency abs error "
         "|\n|---|---|---|---|---|---|---|---|---|\n";
@@ -115,6 +123,17 @@ int run(const LoopBenchArgs& a) {
   const auto preset = loadScenarioOrReport(a.scenarios + "/paper-10wp-uncertain.json", "bench loop");
   if (!preset) return kExitBadInput;
   const int threads = benchThreads(a.threads);
+  PlannerParams beam_params = makePlannerRegistry().paramsFor("beam");
+  for (const std::string& p : a.params) {
+    const auto eq = p.find('=');
+    const auto error = eq == std::string::npos || eq == 0
+                           ? std::optional<std::string>("expected NAME=VALUE, got '" + p + "'")
+                           : beam_params.set(p.substr(0, eq), p.substr(eq + 1));
+    if (error) {
+      std::cerr << "pdm bench loop: --param: " << *error << " (planner beam)\n";
+      return kExitBadInput;
+    }
+  }
   std::vector<ScenarioFigures> rows;
   for (const std::string& name : a.names) {
     auto sc = loadScenarioOrReport(a.scenarios + "/" + name + ".json", "bench loop");
@@ -126,6 +145,7 @@ int run(const LoopBenchArgs& a) {
     closed.dm.samples = a.samples;
     closed.dm.band_samples = a.band_samples;
     closed.dm.risk = preset->uncertainty->risk;
+    closed.dm.params = beam_params;
     FlightOptions open = closed;
     open.open_loop = true;
     FlightOptions deterministic = closed;
@@ -199,6 +219,8 @@ void addBenchLoopCommand(CLI::App& bench, CommandContext& ctx) {
       ->capture_default_str();
   sub->add_option("--scenario", args->names,
                   "a bundled scenario's name (repeatable; default: paper-10wp and random-20wp-s1)");
+  sub->add_option("--param", args->params,
+                  "NAME=VALUE: a parameter of the DM's beam planner in every mode (e.g. max_width=8)");
   sub->callback([&ctx, args] { runGuarded(ctx, "bench", [&] { return run(*args); }); });
 }
 
