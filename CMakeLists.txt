@@ -29,7 +29,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 if(PDM_BUILD_GUI)
   # Qt and QCustomPlot reach widgets/ and app/station only; pdm_core stays Qt-free (checked below).
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Gui Concurrent PrintSupport Svg Test)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Gui PrintSupport Svg Test)
   find_package(QCustomPlotQt6 REQUIRED)
 endif()
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Builds the `tsan` preset (gcc, -fsanitize=thread) and runs the whole suite under ThreadSanitizer: the
-# planner runner thread, the PF workers, QtConcurrent jobs and every later worker pool. A report stops its
+# planner runner thread, the PF workers, the baseline and flight threads and every later worker pool. A report stops its
 # test (halt_on_error=1). tests/tsan.supp names the Qt-internal frames whose synchronisation TSan cannot
 # see in Debian's Qt (not built with TSan); it never names our code (docs/hardening.md). Not part of CI.
 # Extra arguments go to ctest (e.g. -L widgets, -R planner). Works from any directory.

@@ -1,67 +1,63 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "fly_controller.h"
 
-#include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
-#include <exception>
-
-#include "loop/flight_runner.h"
-#include "parallel/worker_pool.h"
-#include "planning/planner_registry.h"
 
 namespace pdm::station {
-
-FlightOptions stationFlightOptions(const Scenario& scenario) {
-  FlightOptions o;
-  o.dm.planner = "beam";
-  o.dm.params = makePlannerRegistry().paramsFor(o.dm.planner);
-  const UncertaintySettings u = scenario.uncertainty.value_or(UncertaintySettings{});
-  o.dm.risk = u.risk;
-  o.dm.samples = std::min(u.samples, 100);
-  o.dm.threads = WorkerPool::hardwareThreads();
-  o.record_bands = true;
-  return o;
-}
 
 FlyController::FlyController(QObject* parent) : QObject(parent) {
   timer_.setInterval(kTickMs);
   connect(&timer_, &QTimer::timeout, this, &FlyController::tick);
-  connect(&watcher_, &QFutureWatcher<Outcome>::finished, this,
-          [this] { accept(watcher_.result(), pending_initial_route_); });
 }
 
 FlyController::~FlyController() {
-  watcher_.waitForFinished();  // the worker holds only copies, but its result must not outlive us
-}
-
-FlyController::Outcome FlyController::fly(const Scenario& scenario, std::uint64_t seed) {
-  try {
-    return {std::make_shared<const FlightResult>(flyMission(scenario, seed, stationFlightOptions(scenario))),
-            {}};
-  } catch (const std::exception& e) {
-    return {nullptr, QString::fromStdString(e.what())};
-  }
+  if (thread_.joinable()) thread_.join();  // the job holds only copies, but it reports to us
 }
 
 void FlyController::start(const Scenario& scenario, std::uint64_t seed) {
   pause();
-  // A flight still running cannot be cancelled (it takes seconds); the watcher stops watching it and its
-  // result, computed on copies, is dropped.
   seed_ = seed;
   pending_initial_route_ = scenario.initial_route;
   emit flightStarted();
-  watcher_.setFuture(QtConcurrent::run(&FlyController::fly, scenario, seed));
+  if (job_) {
+    queued_.emplace(scenario, seed);  // flies once the running one is done; its result is dropped
+    return;
+  }
+  launch(scenario, seed);
+}
+
+void FlyController::launch(const Scenario& scenario, std::uint64_t seed) {
+  if (thread_.joinable()) thread_.join();  // finished: it reported
+  job_ = std::make_shared<FlightJob>(scenario, seed);
+  // A thread of our own: its start and join order the hand-over for ThreadSanitizer.
+  thread_ = std::thread([this, job = job_] {
+    job->run();
+    QMetaObject::invokeMethod(this, &FlyController::onFlightDone, Qt::QueuedConnection);
+  });
+}
+
+void FlyController::onFlightDone() {
+  if (!job_ || !job_->done()) return;
+  const std::optional<FlightOutcome> outcome = job_->take();
+  job_.reset();
+  if (queued_) {
+    auto [scenario, seed] = std::move(*queued_);
+    queued_.reset();
+    launch(scenario, seed);
+    return;
+  }
+  if (outcome) accept(*outcome, pending_initial_route_);
 }
 
 bool FlyController::flyNow(const Scenario& scenario, std::uint64_t seed) {
   pause();
   seed_ = seed;
-  const Outcome outcome = fly(scenario, seed);
+  const FlightOutcome outcome = flyForStation(scenario, seed);
   accept(outcome, scenario.initial_route);
   return outcome.flight != nullptr;
 }
 
-void FlyController::accept(const Outcome& outcome, const std::vector<int>& initial_route) {
+void FlyController::accept(const FlightOutcome& outcome, const std::vector<int>& initial_route) {
   if (!outcome.flight) {
     emit flightFailed(outcome.error);
     return;

@@ -1,23 +1,21 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The Fly mode's flight job and replay clock: flies the mission once (flyMission, a pure function of the
-// scenario and the seed) on a worker thread with QtConcurrent, then replays the recording on a QTimer at
+// scenario and the seed) on a thread of its own (flight_job.h), then replays the recording on a QTimer at
 // the chosen speed (mission seconds per wall second). Play, pause, step (one telemetry sample) and seek
 // only move the replay time, so they are cheap and deterministic. GUI thread only; the worker gets copies.
-#include <QFutureWatcher>
 #include <QObject>
 #include <QTimer>
 #include <memory>
+#include <optional>
+#include <thread>
+#include <utility>
 
+#include "flight_job.h"
 #include "flight_replay.h"
-#include "loop/flight_runner.h"
 #include "mission/scenario.h"
 
 namespace pdm::station {
-
-// The loop's options for a scenario as `pdm fly` sets them by default (planner beam at the scenario's risk,
-// min(uncertainty.samples, 100) planning samples), with DM's band of every route recorded for the plots.
-[[nodiscard]] FlightOptions stationFlightOptions(const Scenario& scenario);
 
 class FlyController : public QObject {
   Q_OBJECT
@@ -28,12 +26,13 @@ class FlyController : public QObject {
   explicit FlyController(QObject* parent = nullptr);
   ~FlyController() override;
 
-  // Flies on a worker thread; flightReady() or flightFailed() follows. A running flight's result is dropped.
+  // Flies on the flight thread; flightReady() or flightFailed() follows. A flight still running cannot be
+  // stopped (it takes seconds): its result is dropped and the newest request flies after it.
   void start(const Scenario& scenario, std::uint64_t seed);
   // Flies on this thread (the screenshot, tests); false with flightFailed() on a scenario the loop refuses.
   bool flyNow(const Scenario& scenario, std::uint64_t seed);
 
-  [[nodiscard]] bool running() const { return watcher_.isRunning(); }
+  [[nodiscard]] bool running() const { return job_ != nullptr; }
   [[nodiscard]] const FlightReplay* replay() const { return replay_.get(); }
   [[nodiscard]] double time() const { return time_s_; }
   [[nodiscard]] bool playing() const { return timer_.isActive(); }
@@ -59,14 +58,13 @@ class FlyController : public QObject {
   void playingChanged(bool playing);
 
  private:
-  struct Outcome {
-    std::shared_ptr<const FlightResult> flight;
-    QString error;
-  };
-  static Outcome fly(const Scenario& scenario, std::uint64_t seed);
-  void accept(const Outcome& outcome, const std::vector<int>& initial_route);
+  void launch(const Scenario& scenario, std::uint64_t seed);
+  void onFlightDone();
+  void accept(const FlightOutcome& outcome, const std::vector<int>& initial_route);
 
-  QFutureWatcher<Outcome> watcher_;
+  std::shared_ptr<FlightJob> job_;  // the flight in the air (null when none is)
+  std::thread thread_;              // runs job_; joined before the next and at the end
+  std::optional<std::pair<Scenario, std::uint64_t>> queued_;  // asked for while job_ ran
   std::vector<int> pending_initial_route_;
   std::unique_ptr<FlightReplay> replay_;
   QTimer timer_;

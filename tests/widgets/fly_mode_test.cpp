@@ -104,10 +104,16 @@ class FlyModeTest : public QObject {
     const auto telemetry = clock()->replay()->flight().telemetry;
     QSignalSpy started(clock(), &FlyController::flightStarted);
     QSignalSpy ready(clock(), &FlyController::flightReady);
+    // Fly pressed twice: the first flight cannot be stopped, its result is dropped and the newest request
+    // (kSeed) flies after it; only that one is shown.
+    view()->fly(kSeed + 1);
     view()->fly(kSeed);
-    QCOMPARE(started.count(), 1);
+    QCOMPARE(started.count(), 2);
     QVERIFY(clock()->running());  // the GUI thread is free while the flight is computed
     QVERIFY(ready.wait(240000));
+    QCOMPARE(ready.count(), 1);
+    QVERIFY(!clock()->running());
+    QCOMPARE(clock()->seed(), kSeed);
     QCOMPARE(flight().log, before);
     QCOMPARE(flight().telemetry.size(), telemetry.size());
     for (std::size_t k = 0; k < telemetry.size(); k += 50) {
