@@ -23,48 +23,38 @@ Crab crabOnTrack(double track_rad, double v_h, const WindVector& w) {
   return c;
 }
 
-AimedStraight aimLastStraight(const FlightSegment& planned, const Kinematics& from, const Waypoint& target,
-                              const WindVector& wind) {
-  if (!wind.calm()) {
-    AimedStraight a;
-    a.segment = planned;
-    a.heading_rad = from.heading_rad;
-    const double dx = target.x_m - from.x_m, dy = target.y_m - from.y_m;
-    const double len = std::hypot(dx, dy);
-    if (len <= 1.0) {
-      a.segment.duration_s = 0.0;
-      return a;
-    }
-    const double track = std::atan2(dy, dx);
-    const double dz = target.z_m - from.z_m;
-    const double v = planned.start_speed_mps;
-    // The climb angle in the air mass that spreads dz over the flight time, which itself depends on it.
-    double gamma = std::atan(dz / len);
-    Crab c;
-    for (int i = 0; i < 8; ++i) {
-      c = crabOnTrack(track, v * std::cos(gamma), wind);
-      if (!(c.ground_speed_mps > 1.0)) {
-        a.wind_failure = true;
-        return a;
-      }
-      gamma = std::asin(std::clamp(dz * c.ground_speed_mps / (v * len), -0.9, 0.9));
-    }
+namespace {
+
+// Tracks the ground line to the target: crabs into the wind, with the climb angle in the air mass that
+// spreads dz over the flight time, which itself depends on it (a fixed-point iteration).
+void aimInWind(AimedStraight& a, double dx, double dy, double len, double dz, const WindVector& wind) {
+  const double track = std::atan2(dy, dx);
+  const double v = a.segment.start_speed_mps;
+  double gamma = std::atan(dz / len);
+  Crab c;
+  for (int i = 0; i <= 8; ++i) {
     c = crabOnTrack(track, v * std::cos(gamma), wind);
     if (!(c.ground_speed_mps > 1.0)) {
       a.wind_failure = true;
-      return a;
+      return;
     }
-    a.heading_rad = c.air_heading_rad;
-    a.length_m = len;
-    a.ground_speed_mps = c.ground_speed_mps;
-    a.segment.gamma_rad = gamma;
-    a.segment.duration_s = len / c.ground_speed_mps;
-    a.segment.tracks_ground = true;
-    a.segment.track_heading_rad = track;
-    a.segment.track_length_m = len;
-    a.segment.track_climb_m = dz;
-    return a;
+    if (i < 8) gamma = std::asin(std::clamp(dz * c.ground_speed_mps / (v * len), -0.9, 0.9));
   }
+  a.heading_rad = c.air_heading_rad;
+  a.length_m = len;
+  a.ground_speed_mps = c.ground_speed_mps;
+  a.segment.gamma_rad = gamma;
+  a.segment.duration_s = len / c.ground_speed_mps;
+  a.segment.tracks_ground = true;
+  a.segment.track_heading_rad = track;
+  a.segment.track_length_m = len;
+  a.segment.track_climb_m = dz;
+}
+
+}  // namespace
+
+AimedStraight aimLastStraight(const FlightSegment& planned, const Kinematics& from, const Waypoint& target,
+                              const WindVector& wind) {
   AimedStraight a;
   a.segment = planned;
   a.heading_rad = from.heading_rad;
@@ -74,8 +64,13 @@ AimedStraight aimLastStraight(const FlightSegment& planned, const Kinematics& fr
     a.segment.duration_s = 0.0;
     return a;
   }
+  const double dz = target.z_m - from.z_m;
+  if (!wind.calm()) {
+    aimInWind(a, dx, dy, len, dz, wind);
+    return a;
+  }
   a.heading_rad = std::atan2(dy, dx);
-  a.segment.gamma_rad = std::atan((target.z_m - from.z_m) / len);
+  a.segment.gamma_rad = std::atan(dz / len);
   a.length_m = len / std::cos(a.segment.gamma_rad);
   a.segment.duration_s = a.length_m / planned.start_speed_mps;
   a.ground_speed_mps = planned.start_speed_mps;
