@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Installs the Debian (bookworm) packages that only the separate hardening and packaging scripts need, so
-# that packaging/install-deps.sh (the CI build) stays lean. Usage: install-tool-deps.sh fuzz|tsan|package...
+# that packaging/install-deps.sh (the CI build) stays lean. Usage: install-tool-deps.sh fuzz|tsan|package|campaign...
 #   fuzz     clang 14 with libFuzzer and its sanitizer runtimes (tools/fuzz.sh)
 #   tsan     gcc's ThreadSanitizer runtime (tools/tsan.sh)
 #   package  the .deb build and its checks: dpkg-shlibdeps, fakeroot, help2man for the man pages, lintian,
 #            desktop-file-validate, appstreamcli (tools/package.sh, packaging/check-package.sh)
+#   campaign GNU parallel for tools/campaign-parallel.sh (which falls back to xargs -P without it)
 # Idempotent: when every package is already installed it changes nothing and calls no package manager.
 set -euo pipefail
 
@@ -15,8 +16,9 @@ for set in "$@"; do
     fuzz) packages+=(clang-14 libclang-rt-14-dev) ;;
     tsan) packages+=(libtsan2) ;;
     package) packages+=(dpkg-dev fakeroot file help2man lintian desktop-file-utils appstream) ;;
+    campaign) packages+=(parallel) ;;
     *)
-      echo "install-tool-deps: unknown set '$set' (fuzz, tsan, package)" >&2
+      echo "install-tool-deps: unknown set '$set' (fuzz, tsan, package, campaign)" >&2
       exit 2
       ;;
   esac
