@@ -35,6 +35,10 @@ FlyPanel::FlyPanel(QWidget* parent) : QWidget(parent) {
   fly_ = new QPushButton(tr("Fly"), this);
   fly_->setObjectName(QStringLiteral("flyButton"));
   fly_->setToolTip(tr("Rehearse the mission with this seed (computed off the GUI thread)"));
+  cancel_ = new QPushButton(tr("Cancel"), this);
+  cancel_->setObjectName(QStringLiteral("flyCancel"));
+  cancel_->setToolTip(tr("Stop computing the flight; the previous replay stays"));
+  cancel_->setEnabled(false);
   play_ = new QPushButton(tr("Play"), this);
   play_->setObjectName(QStringLiteral("flyPlay"));
   step_ = new QPushButton(tr("Step"), this);
@@ -61,6 +65,7 @@ FlyPanel::FlyPanel(QWidget* parent) : QWidget(parent) {
   controls->addWidget(new QLabel(tr("Seed"), this), 0, 0);
   controls->addWidget(seed_, 0, 1);
   controls->addWidget(fly_, 0, 2);
+  controls->addWidget(cancel_, 0, 3);
   controls->addWidget(play_, 1, 0);
   controls->addWidget(step_, 1, 1);
   controls->addWidget(speed_, 1, 2);
@@ -75,6 +80,7 @@ FlyPanel::FlyPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(timeline_, 1);
 
   connect(fly_, &QPushButton::clicked, this, [this] { emit flyRequested(seed()); });
+  connect(cancel_, &QPushButton::clicked, this, &FlyPanel::cancelRequested);
   connect(play_, &QPushButton::clicked, this, &FlyPanel::playToggled);
   connect(step_, &QPushButton::clicked, this, &FlyPanel::stepRequested);
   connect(speed_, &QComboBox::currentIndexChanged, this, [this] { emit speedChanged(speed()); });
@@ -119,6 +125,10 @@ void FlyPanel::setFlight(double duration_s, const std::vector<TimelineEntry>& ev
   timeline_->clear();
   t_s_ = -1.0;
   setTime(0.0);
+}
+
+void FlyPanel::setFlying(bool flying) {
+  cancel_->setEnabled(flying);
 }
 
 void FlyPanel::clearFlight(const QString& status) {

@@ -40,13 +40,17 @@ class FlyPanel : public QWidget {
   void clearFlight(const QString& status);
   void setTime(double t_s);
   void setPlaying(bool playing);
+  // A flight is being computed: Cancel is offered.
+  void setFlying(bool flying);
   [[nodiscard]] int shownEvents() const;
   [[nodiscard]] QListWidget* timeline() const { return timeline_; }
   [[nodiscard]] QPushButton* playButton() const { return play_; }
+  [[nodiscard]] QPushButton* cancelButton() const { return cancel_; }
   [[nodiscard]] QString timeText() const;
 
  signals:
   void flyRequested(std::uint64_t seed);
+  void cancelRequested();
   void playToggled();
   void stepRequested();
   void speedChanged(double speed);
@@ -55,6 +59,7 @@ class FlyPanel : public QWidget {
  private:
   QSpinBox* seed_ = nullptr;
   QPushButton* fly_ = nullptr;
+  QPushButton* cancel_ = nullptr;
   QPushButton* play_ = nullptr;
   QPushButton* step_ = nullptr;
   QComboBox* speed_ = nullptr;

@@ -21,10 +21,13 @@ FlightOptions stationFlightOptions(const Scenario& scenario) {
   return o;
 }
 
-FlightOutcome flyForStation(const Scenario& scenario, std::uint64_t seed) {
+FlightOutcome flyForStation(const Scenario& scenario, std::uint64_t seed, const StopCondition& stop) {
+  FlightOptions options = stationFlightOptions(scenario);
+  options.stop = stop;
   try {
-    return {std::make_shared<const FlightResult>(flyMission(scenario, seed, stationFlightOptions(scenario))),
-            {}};
+    return {std::make_shared<const FlightResult>(flyMission(scenario, seed, options)), {}};
+  } catch (const FlightCancelled&) {
+    return {nullptr, {}, true};
   } catch (const std::exception& e) {
     return {nullptr, QString::fromStdString(e.what())};
   }
@@ -42,7 +45,7 @@ void FlightJob::run() {
     scenario.swap(scenario_);
   }
   std::optional<FlightOutcome> outcome;
-  if (scenario) outcome = flyForStation(*scenario, seed_);
+  if (scenario) outcome = flyForStation(*scenario, seed_, stop_);
   const std::lock_guard lock(mutex_);
   outcome_ = std::move(outcome);
   done_ = true;

@@ -20,7 +20,8 @@ void FlyController::start(const Scenario& scenario, std::uint64_t seed) {
   pending_initial_route_ = scenario.initial_route;
   emit flightStarted();
   if (job_) {
-    queued_.emplace(scenario, seed);  // flies once the running one is done; its result is dropped
+    job_->cancel();
+    queued_.emplace(scenario, seed);  // flies once the running one has stopped
     return;
   }
   launch(scenario, seed);
@@ -36,6 +37,12 @@ void FlyController::launch(const Scenario& scenario, std::uint64_t seed) {
   });
 }
 
+void FlyController::cancel() {
+  if (!job_) return;
+  job_->cancel();
+  queued_.reset();
+}
+
 void FlyController::onFlightDone() {
   if (!job_ || !job_->done()) return;
   const std::optional<FlightOutcome> outcome = job_->take();
@@ -44,6 +51,11 @@ void FlyController::onFlightDone() {
     auto [scenario, seed] = std::move(*queued_);
     queued_.reset();
     launch(scenario, seed);
+    return;
+  }
+  if (outcome && outcome->cancelled) {
+    if (replay_) seed_ = replay_->flight().seed;  // the replay shown is the previous flight
+    emit flightCancelled();
     return;
   }
   if (outcome) accept(*outcome, pending_initial_route_);

@@ -26,8 +26,8 @@ class FlyController : public QObject {
   explicit FlyController(QObject* parent = nullptr);
   ~FlyController() override;
 
-  // Flies on the flight thread; flightReady() or flightFailed() follows. A flight still running cannot be
-  // stopped (it takes seconds): its result is dropped and the newest request flies after it.
+  // Flies on the flight thread; flightReady() or flightFailed() follows. A flight still running is
+  // cancelled and the newest request flies once it has stopped.
   void start(const Scenario& scenario, std::uint64_t seed);
   // Flies on this thread (the screenshot, tests); false with flightFailed() on a scenario the loop refuses.
   bool flyNow(const Scenario& scenario, std::uint64_t seed);
@@ -40,6 +40,9 @@ class FlyController : public QObject {
   [[nodiscard]] std::uint64_t seed() const { return seed_; }
 
  public slots:
+  // Stops the flight in the air (within a telemetry sample or a replanning); flightCancelled() follows and
+  // the previous replay, if any, stays.
+  void cancel();
   void play();
   void pause();
   void togglePlay();
@@ -54,6 +57,7 @@ class FlyController : public QObject {
   void flightStarted();
   void flightReady();
   void flightFailed(const QString& problem);
+  void flightCancelled();
   void timeChanged(double t_s);
   void playingChanged(bool playing);
 

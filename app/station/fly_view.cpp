@@ -138,13 +138,29 @@ FlyView::FlyView(Document* doc, QWidget* parent)
   connect(panel_, &gui::FlyPanel::speedChanged, c, &FlyController::setSpeed);
   connect(panel_, &gui::FlyPanel::seekRequested, c, &FlyController::seek);
   c->setSpeed(panel_->speed());
+  connect(panel_, &gui::FlyPanel::cancelRequested, c, &FlyController::cancel);
   connect(c, &FlyController::flightStarted, this, [this] {
+    panel_->setFlying(true);
     panel_->clearFlight(tr("Flying the mission with seed %1 (off the GUI thread)…").arg(controller_->seed()));
   });
   connect(c, &FlyController::flightFailed, this, [this](const QString& problem) {
+    panel_->setFlying(false);
     panel_->clearFlight(tr("The loop cannot fly this mission: %1").arg(problem));
   });
-  connect(c, &FlyController::flightReady, this, &FlyView::showFlight);
+  connect(c, &FlyController::flightCancelled, this, [this] {
+    panel_->setFlying(false);
+    if (!controller_->replay()) {
+      panel_->clearFlight(tr("Flight cancelled. Press Fly to rehearse the mission."));
+      return;
+    }
+    panel_->setSeed(controller_->seed());
+    showFlight();  // the previous flight, as it was
+  });
+  connect(c, &FlyController::flightReady, this, [this] {
+    panel_->setFlying(false);
+    flown_ = requested_;
+    showFlight();
+  });
   connect(c, &FlyController::timeChanged, this, &FlyView::showTime);
   connect(c, &FlyController::playingChanged, panel_, &gui::FlyPanel::setPlaying);
 }
@@ -153,14 +169,14 @@ FlyView::~FlyView() = default;
 
 void FlyView::fly(std::uint64_t seed) {
   panel_->setSeed(seed);
-  flown_ = doc_->scenario();
-  controller_->start(flown_, seed);
+  requested_ = doc_->scenario();
+  controller_->start(requested_, seed);
 }
 
 bool FlyView::flyNow(std::uint64_t seed) {
   panel_->setSeed(seed);
-  flown_ = doc_->scenario();
-  return controller_->flyNow(flown_, seed);
+  requested_ = doc_->scenario();
+  return controller_->flyNow(requested_, seed);  // flightReady() makes it flown_
 }
 
 void FlyView::showFlight() {

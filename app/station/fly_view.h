@@ -56,6 +56,7 @@ class FlyView : public QWidget {
   gui::TimeSeriesPlot* voltage_ = nullptr;
   gui::TimeSeriesPlot* temps_ = nullptr;
   Scenario flown_;      // the mission as it was when flown (the document may have changed since)
+  Scenario requested_;  // the mission of the flight being computed (flown_ once it is ready)
   gui::MapScene base_;  // its waypoints, home and initial route
   QTimer plot_timer_;
   double plotted_t_s_ = -1.0;

@@ -84,7 +84,7 @@ Decision DecisionMaker::replan(const std::string& reason, const VehicleState& na
 
   const PlannerRegistry registry = makePlannerRegistry();
   auto planner = registry.create(options_.planner, options_.params);
-  StopCondition stop;
+  StopCondition stop = options_.stop;
   if (options_.max_calls > 0) stop = stop | StopCondition::maxCalls(options_.max_calls);
   const PlanResult r = planner->solve(problem, stop, nullptr);
   d.status = std::string(planStatusName(r.status));

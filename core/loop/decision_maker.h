@@ -20,6 +20,7 @@
 #include "mission/replanning_problem.h"
 #include "mission/uncertainty_settings.h"
 #include "planning/planner_params.h"
+#include "planning/stop_condition.h"
 
 namespace pdm {
 
@@ -34,6 +35,7 @@ struct DecisionMakerOptions {
   double band_dt_s = 1.0;  // the band's grid: the telemetry interval
   long max_calls = 0;      // a budget of simulator calls per replanning (0: none)
   bool risk_aware = true;  // false: plan on the belief's mean alone (the deterministic planner)
+  StopCondition stop;      // a Cancel of the whole flight also stops a replanning (copies share the flag)
   DmSettings dm;
   UncertaintySettings uncertainty;
   [[nodiscard]] bool valid() const {

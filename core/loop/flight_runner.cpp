@@ -44,6 +44,7 @@ class Flight {
     std::vector<TruthSample> samples;
     std::vector<TruthEvent> events;
     while (!truth_.ended()) {
+      if (options_.stop.stopRequested()) throw FlightCancelled();
       double next = static_cast<double>(k) * dt_s_;
       const bool grid = !(pending_ && pending_->t_s < next - kTimeEps);
       if (!grid) next = pending_->t_s;
@@ -82,6 +83,7 @@ class Flight {
     d.dm = dm_settings_;
     d.uncertainty = prior_;
     d.band_dt_s = dt_s_;
+    d.stop = o.stop;
     return d;
   }
 

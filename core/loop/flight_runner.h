@@ -9,6 +9,7 @@
 // fault known exactly at its onset, one replanning, no deviation trigger. A pure function of (scenario,
 // seed, options) unless `latency_wall`; results do not depend on the thread count.
 #include <cstdint>
+#include <stdexcept>
 
 #include "loop/belief_filter.h"
 #include "loop/decision_maker.h"
@@ -27,9 +28,19 @@ struct FlightOptions {
   bool record_telemetry = true;
   bool record_log = true;
   bool record_bands = false;     // FlightResult::bands: DM's stored band of every route
+  // requestStop() from any thread (the station's Cancel) ends the flight at its next telemetry sample and
+  // stops a replanning in progress; flyMission then throws FlightCancelled.
+  StopCondition stop;
 };
 
-// Throws std::invalid_argument for a scenario the loop cannot fly (no home, bad rates) or bad options.
+// What flyMission throws when options.stop was requested: the flight was given up, nothing to score.
+class FlightCancelled : public std::runtime_error {
+ public:
+  FlightCancelled() : std::runtime_error("the flight was cancelled") {}
+};
+
+// Throws std::invalid_argument for a scenario the loop cannot fly (no home, bad rates) or bad options, and
+// FlightCancelled once options.stop is requested.
 [[nodiscard]] FlightResult flyMission(const Scenario& scenario, std::uint64_t seed,
                                       const FlightOptions& options);
 

@@ -104,14 +104,16 @@ class FlyModeTest : public QObject {
     const auto telemetry = clock()->replay()->flight().telemetry;
     QSignalSpy started(clock(), &FlyController::flightStarted);
     QSignalSpy ready(clock(), &FlyController::flightReady);
-    // Fly pressed twice: the first flight cannot be stopped, its result is dropped and the newest request
-    // (kSeed) flies after it; only that one is shown.
+    QSignalSpy cancelled(clock(), &FlyController::flightCancelled);
+    // Fly pressed twice: the first flight is cancelled and the newest request (kSeed) flies once it has
+    // stopped; only that one is shown.
     view()->fly(kSeed + 1);
     view()->fly(kSeed);
     QCOMPARE(started.count(), 2);
     QVERIFY(clock()->running());  // the GUI thread is free while the flight is computed
     QVERIFY(ready.wait(240000));
     QCOMPARE(ready.count(), 1);
+    QCOMPARE(cancelled.count(), 0);  // replaced, not cancelled by the operator
     QVERIFY(!clock()->running());
     QCOMPARE(clock()->seed(), kSeed);
     QCOMPARE(flight().log, before);
@@ -120,6 +122,24 @@ class FlyModeTest : public QObject {
       QCOMPARE(flight().telemetry[k].x_m, telemetry[k].x_m);
       QCOMPARE(flight().telemetry[k].voltage_v, telemetry[k].voltage_v);
     }
+  }
+
+  void cancelStopsTheFlightAndKeepsThePreviousReplay() {
+    const auto before = flight().log;
+    QSignalSpy cancelled(clock(), &FlyController::flightCancelled);
+    QSignalSpy ready(clock(), &FlyController::flightReady);
+    QVERIFY(!view()->panel()->cancelButton()->isEnabled());
+    view()->fly(kSeed + 2);
+    QVERIFY(clock()->running());
+    QVERIFY(view()->panel()->cancelButton()->isEnabled());
+    view()->panel()->cancelButton()->click();  // seconds before the flight could end
+    QVERIFY(cancelled.wait(240000));
+    QCOMPARE(ready.count(), 0);
+    QVERIFY(!clock()->running());
+    QVERIFY(!view()->panel()->cancelButton()->isEnabled());
+    QCOMPARE(clock()->seed(), kSeed);  // the replay shown is still the previous flight
+    QCOMPARE(flight().log, before);
+    QVERIFY(view()->panel()->playButton()->isEnabled());
   }
 
   void pauseHoldsTheTimeStepMovesOneSampleSpeedScalesTheClock() {

@@ -33,6 +33,14 @@ TEST(FlightRunner, SameSeedSameFlightLog) {
   EXPECT_NE(a.log, c.log) << "another seed is another truth";
 }
 
+TEST(FlightRunner, AStopRequestedCancelsTheFlight) {
+  const Scenario sc = test::bundledScenario("paper-10wp-uncertain");
+  FlightOptions o = fastOptions();
+  const StopCondition cancel = o.stop;  // a copy shares the flag, as the station's Cancel holds one
+  cancel.requestStop();
+  EXPECT_THROW((void)flyMission(sc, 1, o), FlightCancelled);
+}
+
 TEST(FlightRunner, DetectsTheFaultAndReplansOnIt) {
   const Scenario sc = test::bundledScenario("paper-10wp-uncertain");
   const FlightResult r = flyMission(sc, 1, fastOptions());
