@@ -72,9 +72,11 @@ TEST(BenchCli, PreflightWritesTheTableTheFractionsOfTheBestKnownAndTheAnytimeCur
 // A tiny `bench loop`: one truth seed, few samples; the figures themselves come from `--runs 200`.
 TEST(BenchCli, LoopWritesItsTables) {
   const test::CliTempDir dir("bench_loop");
-  const auto r = runPdm("bench loop --runs 1 --samples 2 --band-samples 20 --threads 2 --out " + dir.quoted("out"));
+  const auto r = runPdm("bench loop --runs 1 --samples 2 --band-samples 20 --threads 2 --param max_width=8 --out " +
+                        dir.quoted("out"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string md = test::readWholeFile(dir / "out" / "loop_tables.md");
+  EXPECT_NE(md.find("Beam's parameters: `max_width=8`."), std::string::npos) << md;
   for (const char* row : {"| paper-10wp | 1 / 1 |", "| paper-10wp | closed loop |", "| paper-10wp | open loop |",
                           "| random-20wp-s1 | deterministic planner |"})
     EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
@@ -93,6 +95,10 @@ TEST(BenchCli, BadOptionsExitTwo) {
   EXPECT_EQ(runPdm("bench").exit_code, 2);
   EXPECT_EQ(runPdm("bench loop --runs 0 --out " + dir.quoted("o")).exit_code, 2);
   EXPECT_EQ(runPdm("bench loop --scenario no-such-scenario --out " + dir.quoted("o")).exit_code, 2);
+  const auto bad_param = runPdm("bench loop --param max_width=zero --out " + dir.quoted("o"));
+  EXPECT_EQ(bad_param.exit_code, 2);
+  EXPECT_NE(bad_param.err.find("--param"), std::string::npos) << bad_param.err;
+  EXPECT_NE(bad_param.err.find("max_width"), std::string::npos) << bad_param.err;
 }
 
 }  // namespace
