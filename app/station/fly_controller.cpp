@@ -11,6 +11,7 @@ FlyController::FlyController(QObject* parent) : QObject(parent) {
 }
 
 FlyController::~FlyController() {
+  if (job_) job_->cancel();               // closing the window does not wait for the flight's end
   if (thread_.joinable()) thread_.join();  // the job holds only copies, but it reports to us
 }
 
