@@ -51,30 +51,17 @@ std::string percent(double part, double whole) {
   return buf;
 }
 
-std::string num(double v, const char* f = "%.3g") {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 void writeTable(const std::vector<ScenarioRow>& rows, const LargeArgs& a, std::ostream& md, std::ostream& csv) {
-  md << "| scenario | N | best known | exact (" << num(kBestKnownFactor * a.budget_s) << " s) | exact s | exact legs "
-     << "| beam (" << num(a.budget_s) << " s) | beam / best | beam s | beam legs | PF K=10 | PF / best | PF calls |\n"
+  md << "| scenario | N | best known | exact (" << tableNumber(kBestKnownFactor * a.budget_s) << " s) | exact s | exact legs "
+     << "| beam (" << tableNumber(a.budget_s) << " s) | beam / best | beam s | beam legs | PF K=10 | PF / best | PF calls |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   csv << "scenario,waypoints,best_known,exact_reward,exact_status,exact_wall_s,exact_legs,beam_reward,"
          "beam_fraction,beam_wall_s,beam_legs,pf_reward,pf_fraction,pf_calls\n";
   for (const ScenarioRow& r : rows) {
     const double best = r.bestKnown();
     md << "| " << r.name << " | " << r.waypoints << " | " << best << " | " << r.exact->reward << " ("
-       << planStatusName(r.exact->status) << ") | " << num(r.exact->wall_s) << " | " << r.exact->counters.legs
-       << " | " << r.beam->reward << " | " << percent(r.beam->reward, best) << " | " << num(r.beam->wall_s)
+       << planStatusName(r.exact->status) << ") | " << tableNumber(r.exact->wall_s) << " | " << r.exact->counters.legs
+       << " | " << r.beam->reward << " | " << percent(r.beam->reward, best) << " | " << tableNumber(r.beam->wall_s)
        << " | " << r.beam->counters.legs
        << " | " << r.pf->reward << " | " << percent(r.pf->reward, best) << " | " << r.pf->counters.calls << " |\n";
     csv << r.name << "," << r.waypoints << "," << best << "," << r.exact->reward << ","
@@ -105,9 +92,9 @@ void writeSummary(const std::vector<ScenarioRow>& rows, const LargeArgs& a, std:
   }
   md << "\n- exact proved the optimum on " << proven << " of " << rows.size() << " scenarios";
   if (!exact15.empty())
-    md << "; on the 15-waypoint ones in at most " << num(*std::max_element(exact15.begin(), exact15.end()))
-       << " s (median " << num(median(exact15)) << " s)";
-  md << ".\n- beam with " << num(a.budget_s) << " s: mean " << percent(beam_sum / rows.size(), 1.0)
+    md << "; on the 15-waypoint ones in at most " << tableNumber(*std::max_element(exact15.begin(), exact15.end()))
+       << " s (median " << tableNumber(median(exact15)) << " s)";
+  md << ".\n- beam with " << tableNumber(a.budget_s) << " s: mean " << percent(beam_sum / rows.size(), 1.0)
      << " of the best known, lowest " << percent(beam_min, 1.0) << "; within 1 % on " << beam_within << " of "
      << rows.size() << " (25 waypoints and more: " << beam25_within << " of " << n25 << ").\n";
 }

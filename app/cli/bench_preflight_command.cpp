@@ -37,19 +37,6 @@ struct Scenario {
   std::string best_by;
 };
 
-std::string num(double v, const char* f = "%.3g") {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 // The best reward a run had found after `seconds` (the planners are anytime: a budget of that many seconds
 // would have stopped it there).
 double bestAfter(const BenchmarkRun& r, double seconds) {
@@ -75,18 +62,18 @@ AnytimeCurve timeCurve(const std::string& label, const BenchmarkRun& r, double u
 void writeTables(const std::vector<Scenario>& rows, const std::vector<std::string>& heuristics,
                  const std::vector<double>& budgets, const PreflightArgs& a, std::ostream& md,
                  std::ostream& csv) {
-  md << "| scenario | N | best known | found by | exact (" << num(a.long_s) << " s) | exact s | exact legs |";
+  md << "| scenario | N | best known | found by | exact (" << tableNumber(a.long_s) << " s) | exact s | exact legs |";
   std::string rule = "|---|---|---|---|---|---|---|";
   for (const std::string& h : heuristics)
     for (double b : budgets) {
-      md << " " << h << " " << num(b) << " s |";
+      md << " " << h << " " << tableNumber(b) << " s |";
       rule += "---|";
     }
   md << "\n" << rule << "\n";
   csv << "scenario,waypoints,best_known,planner,budget_s,reward,fraction,status,wall_s,calls,legs\n";
   for (const Scenario& r : rows) {
     md << "| " << r.name << " | " << r.waypoints << " | " << r.best << " | " << r.best_by << " | "
-       << r.exact->reward << " " << planStatusName(r.exact->status) << " | " << num(r.exact->wall_s) << " | "
+       << r.exact->reward << " " << planStatusName(r.exact->status) << " | " << tableNumber(r.exact->wall_s) << " | "
        << r.exact->counters.legs << " |";
     auto row = [&](const BenchmarkRun& run, const std::string& planner, double budget, double reward) {
       csv << r.name << "," << r.waypoints << "," << r.best << "," << planner << "," << budget << "," << reward
@@ -98,7 +85,7 @@ void writeTables(const std::vector<Scenario>& rows, const std::vector<std::strin
     for (std::size_t h = 0; h < heuristics.size(); ++h)
       for (double b : budgets) {
         const double reward = bestAfter(*r.timed[h], b);
-        md << " " << num(r.best > 0 ? 100.0 * reward / r.best : 0.0, "%.1f") << " % |";
+        md << " " << tableNumber(r.best > 0 ? 100.0 * reward / r.best : 0.0, "%.1f") << " % |";
         row(*r.timed[h], heuristics[h], b, reward);
       }
     md << "\n";
@@ -117,19 +104,19 @@ void writeSummary(const std::vector<Scenario>& rows, const std::vector<double>& 
   }
   md << "\n- exact proved the optimum on " << proven << " of " << rows.size() << " scenarios";
   if (!proof15.empty())
-    md << "; the 15-waypoint ones in at most " << num(*std::max_element(proof15.begin(), proof15.end()))
-       << " s (median " << num(median(proof15)) << " s)";
+    md << "; the 15-waypoint ones in at most " << tableNumber(*std::max_element(proof15.begin(), proof15.end()))
+       << " s (median " << tableNumber(median(proof15)) << " s)";
   for (const Scenario& r : rows)
     if (r.waypoints == 20 && r.exact->status == PlanStatus::Optimal)
-      md << "; " << r.name << " in " << num(r.exact->wall_s) << " s";
+      md << "; " << r.name << " in " << tableNumber(r.exact->wall_s) << " s";
   md << ".\n";
   const auto alns = std::find(heuristics.begin(), heuristics.end(), "alns");
   if (alns == heuristics.end()) return;
   const std::size_t h = static_cast<std::size_t>(alns - heuristics.begin());
   for (double b : budgets) {
-    md << "- alns with " << num(b) << " s:";
+    md << "- alns with " << tableNumber(b) << " s:";
     for (const Scenario& r : rows)
-      md << " " << r.name << " " << num(r.best > 0 ? 100.0 * bestAfter(*r.timed[h], b) / r.best : 0.0, "%.1f")
+      md << " " << r.name << " " << tableNumber(r.best > 0 ? 100.0 * bestAfter(*r.timed[h], b) / r.best : 0.0, "%.1f")
          << " %" << (&r == &rows.back() ? "" : ",");
     md << " of the best known.\n";
   }
@@ -211,9 +198,9 @@ int run(const PreflightArgs& a) {
       }
     };
     consider(*r.exact, std::string("exact (") + std::string(planStatusName(r.exact->status)) + ")");
-    consider(*r.alns, "alns " + num(a.long_s) + " s");
+    consider(*r.alns, "alns " + tableNumber(a.long_s) + " s");
     for (std::size_t h = 0; h < heuristics.size(); ++h)
-      consider(*r.timed[h], heuristics[h] + " " + num(budgets.back()) + " s");
+      consider(*r.timed[h], heuristics[h] + " " + tableNumber(budgets.back()) + " s");
   }
   auto& [md, csv] = *tables;
   std::ostringstream table;

@@ -29,6 +29,12 @@ namespace pdm::cli {
 // planner,legs,best_reward rows.
 void writeAnytimeCsv(const std::vector<AnytimeCurve>& curves, std::ostream& out);
 
+// A figure for a table cell, printf-formatted (default: 3 significant digits).
+[[nodiscard]] std::string tableNumber(double v, const char* format = "%.3g");
+
+// The median of the values (the mean of the middle two for an even count); 0 for none.
+[[nodiscard]] double median(std::vector<double> v);
+
 // A subcommand's tables, <out>/<stem>.md and <out>/<stem>.csv.
 struct BenchTableFiles {
   std::ofstream md;
