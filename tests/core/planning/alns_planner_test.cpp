@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "brute_force.h"
+#include "expect_flies.h"
 #include "mission/seeded_random.h"
 #include "planning/battery_energy_budget.h"
 #include "planning/planned_route.h"
@@ -18,14 +19,6 @@ namespace {
 PlanResult runAlns(const std::shared_ptr<const ReplanningProblem>& problem, AlnsPlanner::Options o,
                    const StopCondition& stop = {}) {
   return AlnsPlanner(o).solve(problem, stop, nullptr);
-}
-
-void expectFlies(const std::shared_ptr<const ReplanningProblem>& problem, const PlanResult& r) {
-  ASSERT_TRUE(r.has_solution);
-  RouteEvaluator ev(problem);
-  const Evaluation e = ev.evaluate(r.best_route);
-  EXPECT_TRUE(e.feasible) << failureReasonName(e.failure);
-  EXPECT_DOUBLE_EQ(e.reward, r.best_reward);
 }
 
 }  // namespace
@@ -101,7 +94,7 @@ TEST(AlnsPlanner, TheSameSeedGivesTheSameRoutesOnOneAndTwoThreads) {
   o.seed = 6;
   const PlanResult other = runAlns(problem, o);
   EXPECT_NE(other.counters.calls, one.counters.calls);  // another seed walks elsewhere
-  expectFlies(problem, one);
+  test::expectFlies(problem, one);
 }
 
 TEST(AlnsPlanner, ReachesTheOptimumOfSmallHealthyMissions) {
@@ -111,7 +104,7 @@ TEST(AlnsPlanner, ReachesTheOptimumOfSmallHealthyMissions) {
     AlnsPlanner::Options o;
     o.rounds = 40;
     const PlanResult r = runAlns(problem, o);
-    expectFlies(problem, r);
+    test::expectFlies(problem, r);
     EXPECT_DOUBLE_EQ(r.best_reward, brute.best_reward);
     EXPECT_EQ(r.status, PlanStatus::Feasible);  // a heuristic never claims the optimum
   }
@@ -121,7 +114,7 @@ TEST(AlnsPlanner, ACallBudgetStopsItWithTheBestRouteSoFar) {
   const auto problem = buildReplanningProblem(test::bundledScenario("preflight-25wp-s1"));
   const PlanResult r = runAlns(problem, {}, StopCondition::maxCalls(30));
   EXPECT_EQ(r.status, PlanStatus::Stopped);
-  expectFlies(problem, r);
+  test::expectFlies(problem, r);
   EXPECT_GE(r.counters.calls, 30);
   ASSERT_FALSE(r.history.empty());
   for (std::size_t i = 1; i < r.history.size(); ++i)

@@ -64,4 +64,12 @@ inline BruteForceResult bruteForce(const std::shared_ptr<const ReplanningProblem
   return out;
 }
 
+// The candidates a prefix has not visited yet, in the problem's order.
+inline std::vector<int> unvisitedAfter(const ReplanningProblem& problem, const std::vector<int>& prefix) {
+  std::vector<int> open;
+  for (int id : problem.candidates)
+    if (std::find(prefix.begin(), prefix.end(), id) == prefix.end()) open.push_back(id);
+  return open;
+}
+
 }  // namespace pdm::test

@@ -175,9 +175,7 @@ TEST(RouteBoundsWithTable, NodeChildAndMarginBoundsHoldAgainstBruteForceAndCutMo
       const Evaluation e = ev.evaluatePrefix(prefix);
       if (!e.feasible) continue;
       ++nodes;
-      std::vector<int> open;
-      for (int id : problem->candidates)
-        if (std::find(prefix.begin(), prefix.end(), id) == prefix.end()) open.push_back(id);
+      const std::vector<int> open = test::unvisitedAfter(*problem, prefix);
       const RouteBounds::NodeBounds nb = tabled.evaluate(*e.end, open);
       const RouteBounds::NodeBounds np = plain.evaluate(*e.end, open);
       EXPECT_GE(nb.upper_bound, best) << "prefix of " << prefix.size();

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "brute_force.h"
+#include "expect_flies.h"
 #include "planning/backtracking_planner.h"
 #include "small_problems.h"
 
@@ -15,15 +16,6 @@ namespace {
 PlanResult solveWith(Planner&& planner, const std::shared_ptr<const ReplanningProblem>& problem,
                      const StopCondition& stop = {}) {
   return planner.solve(problem, stop, nullptr);
-}
-
-// The route a planner returns must really earn its reward.
-void expectFlies(const std::shared_ptr<const ReplanningProblem>& problem, const PlanResult& r) {
-  ASSERT_TRUE(r.has_solution);
-  RouteEvaluator ev(problem);
-  const Evaluation e = ev.evaluate(r.best_route);
-  EXPECT_TRUE(e.feasible) << failureReasonName(e.failure);
-  EXPECT_DOUBLE_EQ(e.reward, r.best_reward);
 }
 
 }  // namespace
@@ -57,7 +49,7 @@ TEST(ExactPlanner, MatchesBruteForceAndBacktrackingOnRandomSmallScenarios) {
     EXPECT_EQ(bt.best_route, brute.widest_route);
     EXPECT_EQ(unbounded.best_route, brute.widest_route);
     EXPECT_DOUBLE_EQ(exact.best.margin, brute.best_margin);
-    expectFlies(problem, exact);
+    test::expectFlies(problem, exact);
     EXPECT_LE(exact.counters.legs, unbounded.counters.legs);
     EXPECT_LE(exact.counters.legs, bt.counters.legs);
   }
@@ -87,7 +79,7 @@ TEST(ExactPlanner, WithTheCompletionTableMatchesBruteForceBeforeTakeOffAndAfterA
     EXPECT_DOUBLE_EQ(tabled.best_reward, brute.best_reward);
     EXPECT_EQ(tabled.best_route, brute.widest_route);  // ties to the larger margin, as without the table
     EXPECT_EQ(tabled.best_route, plain.best_route);
-    expectFlies(problem, tabled);
+    test::expectFlies(problem, tabled);
     if (label.find("healthy") != std::string::npos) {
       EXPECT_LE(tabled.counters.legs, plain.counters.legs);
     }
@@ -105,7 +97,7 @@ TEST(ExactPlanner, MatchesBacktrackingOnThePaperScenariosWithFewerLegs) {
     ASSERT_TRUE(bt.has_solution);
     EXPECT_EQ(exact.status, PlanStatus::Optimal);
     EXPECT_DOUBLE_EQ(exact.best_reward, bt.best_reward);
-    expectFlies(problem, exact);
+    test::expectFlies(problem, exact);
     if (std::string(name) == "paper-08wp") {
       EXPECT_LT(exact.counters.legs, bt.counters.legs);
       EXPECT_LT(exact.counters.calls, bt.counters.calls);
@@ -143,7 +135,7 @@ TEST(ExactPlanner, StoppedEarlyReturnsTheBestFeasibleRouteSoFar) {
   EXPECT_EQ(cut.status, PlanStatus::Stopped);
   EXPECT_LE(cut.counters.legs, full.counters.legs / 2 + 2);  // stops within a leg or two of the budget
   if (cut.has_solution) {
-    expectFlies(problem, cut);
+    test::expectFlies(problem, cut);
     EXPECT_LE(cut.best_reward, full.best_reward);
   }
   // The history of improvements rises strictly and ends at the optimum.
