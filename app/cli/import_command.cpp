@@ -5,6 +5,7 @@
 
 #include "io/mission_import.h"
 #include "io/number_text.h"
+#include "io/op_instance.h"
 #include "io/scenario_io.h"
 
 namespace pdm::cli {
@@ -18,7 +19,38 @@ struct ImportArgs {
   std::string name;
 };
 
+// An orienteering instance of the literature (FORMATS.md section 9): a kinematic scenario, node n as waypoint
+// n.
+int runOpInstance(const ImportArgs& a) {
+  const OpReadResult read = readOpInstanceFile(a.input);
+  if (!read.ok()) {
+    for (const LoadIssue& issue : read.issues)
+      std::cerr << "pdm import: " << a.input << ": " << issue.toString() << "\n";
+    return kExitBadInput;
+  }
+  Scenario scenario = opInstanceScenario(*read.instance);
+  if (!a.name.empty()) scenario.name = a.name;
+  // What is written must load: every rule of the scenario loader, checked on the text itself.
+  const ScenarioLoadResult check = parseScenarioText(writeScenarioText(scenario), ".");
+  if (!check.ok()) {
+    for (const LoadIssue& issue : check.issues)
+      std::cerr << "pdm import: " << a.input << ": the scenario would break a rule: " << issue.toString()
+                << "\n";
+    return kExitBadInput;
+  }
+  std::string error;
+  if (!saveScenarioFile(scenario, a.output, &error)) {
+    std::cerr << "pdm import: -o: " << error << "\n";
+    return kExitBadInput;
+  }
+  const KinematicSettings& k = *scenario.kinematic;
+  std::cout << "wrote " << a.output << " (" << scenario.waypoints.size() << " waypoints from " << a.input
+            << ", kinematic, budget " << shortestNumber(k.budget) << ", ends at " << k.end_id << ")\n";
+  return kExitOk;
+}
+
 int run(const ImportArgs& a) {
+  if (isOpInstanceFile(a.input)) return runOpInstance(a);
   MissionImportOptions options;
   options.name = a.name;
   options.vehicle = a.vehicle;
@@ -64,10 +96,17 @@ void addImportCommand(CLI::App& app, CommandContext& ctx) {
                                  "or QGC WPL 110 .waypoints): the "
                                  "file's home becomes waypoint 1 and the anchor of the local frame, its "
                                  "waypoints become 2..n+1 with the "
-                                 "initial route 1..n+1,1 and no fault. Exit 0 when written, 2 on bad input.");
-  sub->add_option("FILE", args->input, "mission file: FILE.plan or FILE.waypoints")->required();
+                                 "initial route 1..n+1,1 and no fault. Or from an orienteering instance of "
+                                 "the literature (FILE.txt in the Tsiligirides / Chao layout, FILE.oplib "
+                                 "from OPLib): a kinematic scenario whose waypoint n is the file's node n "
+                                 "(docs/formats.md). Exit 0 when written, 2 on bad input.");
+  sub->add_option("FILE", args->input,
+                  "mission file: FILE.plan or FILE.waypoints; orienteering instance: FILE.txt or FILE.oplib")
+      ->required();
   sub->add_option("-o,--output", args->output, "the scenario file to write")->required();
-  sub->add_option("--reward", args->reward, "reward of every imported waypoint (home gets 0)")
+  sub->add_option(
+         "--reward", args->reward,
+         "reward of every imported waypoint (home gets 0); an orienteering instance keeps its scores")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--vehicle", args->vehicle, "bundled vehicle of the scenario")->capture_default_str();

@@ -12,6 +12,7 @@
 #include "io/bundled_vehicles.h"
 #include "io/file_header.h"
 #include "io/json_object_reader.h"
+#include "io/kinematic_settings_io.h"
 #include "io/mission_blocks_reader.h"
 #include "io/vehicle_io.h"
 #include "io/waypoint_limits.h"
@@ -41,6 +42,15 @@ bool readVehicle(JsonObjectReader& root, const std::filesystem::path& base_dir, 
   const auto* v = root.find("vehicle", kReq);
   if (!v) return false;
   const std::string path = root.pathOf("vehicle");
+  // The kinematic rung: a point with no physical parameters (FORMATS.md section 9). Not "usable" for the
+  // waypoints' airspeed checks, which concern an aircraft.
+  const bool kinematic_object =
+      v->is_object() && v->size() == 1 && v->contains("model") && (*v)["model"] == kKinematicVehicleName;
+  if ((v->is_string() && *v == kKinematicVehicleName) || kinematic_object) {
+    s.vehicle_ref = kKinematicVehicleName;
+    s.kinematic = KinematicSettings{};
+    return false;
+  }
   if (v->is_object()) {
     auto r = parseVehicleJson(*v, path);
     issues.append(r.issues);
@@ -177,7 +187,8 @@ bool readRoute(JsonObjectReader& root, const WaypointIds& defined, Scenario& s) 
     const auto& last = list->back();
     if (first.is_number_integer() && first != 1)
       issues.add(jsonPointerChild(path, std::size_t{0}), "must be 1: the route starts at home");
-    if (last.is_number_integer() && last != 1)
+    // A kinematic route ends at planning.end_id, checked once that is read (io/kinematic_settings_io.h).
+    if (last.is_number_integer() && last != 1 && !s.kinematic)
       issues.add(jsonPointerChild(path, list->size() - 1), "must be 1: the route ends at home");
   }
   return issues.size() == before;
@@ -270,7 +281,8 @@ void readSimulation(JsonObjectReader& root, SimulationSettings& sim) {
   r->finish();
 }
 
-void readPlanning(JsonObjectReader& root, Objective& objective) {
+void readPlanning(JsonObjectReader& root, Scenario& s) {
+  Objective& objective = s.objective;
   auto r = root.object("planning", kOpt);
   if (!r) return;
   if (auto o = r->object("objective", kOpt)) {
@@ -279,6 +291,7 @@ void readPlanning(JsonObjectReader& root, Objective& objective) {
     if (auto x = o->number("energy_cost", kOpt, R::nonNegative())) objective.energy_cost = *x;
     o->finish();
   }
+  readKinematicPlanning(*r, s);
   r->finish();
 }
 
@@ -301,12 +314,13 @@ ScenarioLoadResult parseScenarioJson(const nlohmann::json& j, const std::filesys
     const bool route_ok = readRoute(root, ids, s);
     readFaults(root, route_ok, s);
     readSimulation(root, s.simulation);
-    readPlanning(root, s.objective);
+    readPlanning(root, s);
     readEnvironment(root, s);
     readUncertainty(root, s);
     readSensors(root, s);
     readDm(root, s);
     readTruth(root, s);
+    checkKinematicScenario(root, j, s);
     for (const auto& [key, value] : root.finish()) s.extensions[key] = value->dump();
   }
   ScenarioLoadResult r;

@@ -2,6 +2,7 @@
 #include "io/scenario_writer.h"
 
 #include "io/json_pretty_writer.h"
+#include "io/kinematic_settings_io.h"
 #include "io/mission_blocks_writer.h"
 #include "io/scenario_io.h"
 #include "io/vehicle_io.h"
@@ -11,15 +12,18 @@ namespace {
 
 using J = nlohmann::ordered_json;
 
-J waypointJson(const Waypoint& w) {
+// A kinematic waypoint is a point with a reward: the aircraft's airspeed and bank mean nothing there.
+J waypointJson(const Waypoint& w, bool kinematic) {
   J j = J::object();
   j["id"] = w.id;
   if (!w.name.empty()) j["name"] = w.name;
   j["x_m"] = jsonNumber(w.x_m);
   j["y_m"] = jsonNumber(w.y_m);
   j["z_m"] = jsonNumber(w.z_m);
-  j["airspeed_mps"] = jsonNumber(w.airspeed_mps);
-  j["bank_deg"] = jsonNumber(w.bank_deg);
+  if (!kinematic) {
+    j["airspeed_mps"] = jsonNumber(w.airspeed_mps);
+    j["bank_deg"] = jsonNumber(w.bank_deg);
+  }
   j["reward"] = jsonNumber(w.reward);
   return j;
 }
@@ -66,12 +70,14 @@ nlohmann::ordered_json scenarioToJson(const Scenario& s) {
   j["fileType"] = "pdm-scenario";
   j["version"] = kScenarioFormatVersion;
   j["name"] = s.name;
-  j["vehicle"] = s.vehicle_ref.empty() ? vehicleToJson(s.vehicle, false) : J(s.vehicle_ref);
+  j["vehicle"] = s.kinematic             ? J(kKinematicVehicleName)
+                 : s.vehicle_ref.empty() ? vehicleToJson(s.vehicle, false)
+                                         : J(s.vehicle_ref);
   j["home"] = {{"lat_deg", jsonNumber(s.home.lat_deg)},
                {"lon_deg", jsonNumber(s.home.lon_deg)},
                {"alt_amsl_m", jsonNumber(s.home.alt_amsl_m)}};
   J waypoints = J::array();
-  for (const auto& w : s.waypoints) waypoints.push_back(waypointJson(w));
+  for (const auto& w : s.waypoints) waypoints.push_back(waypointJson(w, s.kinematic.has_value()));
   j["waypoints"] = std::move(waypoints);
   j["initial_route"] = s.initial_route;
   J faults = J::array();
@@ -82,6 +88,7 @@ nlohmann::ordered_json scenarioToJson(const Scenario& s) {
                     {{"reward", jsonNumber(s.objective.reward)},
                      {"health_cost", jsonNumber(s.objective.health_cost)},
                      {"energy_cost", jsonNumber(s.objective.energy_cost)}}}};
+  if (s.kinematic) addKinematicPlanningJson(*s.kinematic, s.waypoints.size(), j["planning"]);
   if (s.environment) j["environment"] = environmentJson(*s.environment);
   if (s.uncertainty) j["uncertainty"] = uncertaintyJson(*s.uncertainty);
   if (s.sensors) j["sensors"] = sensorsJson(*s.sensors);

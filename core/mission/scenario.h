@@ -8,11 +8,12 @@
 #include <vector>
 
 #include "mission/environment.h"
+#include "mission/kinematic_settings.h"
 #include "mission/loop_settings.h"
 #include "mission/motor_fault.h"
 #include "mission/uncertainty_settings.h"
-#include "sim/waypoint.h"
 #include "model/vehicle_params.h"
+#include "sim/waypoint.h"
 
 namespace pdm {
 
@@ -58,6 +59,9 @@ struct Scenario {
   std::optional<SensorSettings> sensors;
   std::optional<DmSettings> dm;
   std::optional<TruthSettings> truth;   // the hidden values a flight's truth fixes (mission loop only)
+  // Set when "vehicle" is "kinematic" (FORMATS.md section 9): a point on straight legs instead of the
+  // physics; `vehicle` then holds defaults that nothing uses.
+  std::optional<KinematicSettings> kinematic;
   // "x-..." keys of the file, kept verbatim (serialised JSON) so a save does not lose them.
   std::map<std::string, std::string> extensions;
 
@@ -66,6 +70,8 @@ struct Scenario {
       if (w.id == id) return &w;
     return nullptr;
   }
+  // Where every route ends: home, or planning.end_id of a kinematic vehicle.
+  [[nodiscard]] int endId() const { return kinematic ? kinematic->end_id : 1; }
   bool operator==(const Scenario&) const = default;
 };
 
