@@ -11,12 +11,16 @@ list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 # Boost.Math (header-only): the Clopper-Pearson bounds of core/uncertainty/sample_statistics.cpp.
 find_package(Boost 1.74 REQUIRED)
+# COIN-OR CLP (Debian coinor-libclp-dev, pkg-config only): the orienteering LP relaxation of
+# core/planning/orienteering_lp.cpp, the one file that includes it.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 
 add_library(pdm_core STATIC ${PDM_CORE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/bundled_vehicles_data.cpp)
 target_include_directories(pdm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pdm_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
-          ${GeographicLib_LIBRARIES} Boost::headers)
+          ${GeographicLib_LIBRARIES} Boost::headers PkgConfig::CLP)
 target_include_directories(pdm_core PRIVATE ${GeographicLib_INCLUDE_DIRS})
 set_target_properties(pdm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

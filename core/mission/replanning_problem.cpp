@@ -24,10 +24,38 @@ std::unique_ptr<Simulator> ReplanningProblem::makeSimulator(double dt_s) const {
   return sim;
 }
 
+namespace {
+
+// The kinematic point plans its whole mission from home at take-off (it has no faults): the start is home,
+// reached, its reward collected; the simulator is never built.
+std::shared_ptr<const ReplanningProblem> kinematicProblem(const Scenario& scenario) {
+  auto problem = std::make_shared<ReplanningProblem>();
+  problem->scenario = scenario;
+  problem->terminal_id = scenario.endId();
+  if (!scenario.findWaypoint(problem->terminal_id))
+    throw std::invalid_argument("planning.end_id " + std::to_string(problem->terminal_id) +
+                                " is not defined");
+  const Waypoint& home = *scenario.findWaypoint(1);
+  VehicleState& s = problem->start;
+  s.x_m = home.x_m;
+  s.y_m = home.y_m;
+  s.z_m = home.z_m;
+  s.visited = {home.id};
+  s.reward = home.reward;
+  s.last_waypoint_id = home.id;
+  s.min_margin = 1.0;
+  for (const Waypoint& w : scenario.waypoints)
+    if (w.id != problem->home_id && w.id != problem->terminal_id) problem->candidates.push_back(w.id);
+  return problem;
+}
+
+}  // namespace
+
 std::shared_ptr<const ReplanningProblem> buildReplanningProblem(const Scenario& scenario) {
   if (!scenario.findWaypoint(1)) throw std::invalid_argument("scenario has no home waypoint (id 1)");
   if (scenario.initial_route.empty() || scenario.initial_route.front() != 1)
     throw std::invalid_argument("the initial route must start at home (id 1)");
+  if (scenario.kinematic) return kinematicProblem(scenario);
   auto problem = std::make_shared<ReplanningProblem>();
   problem->scenario = scenario;
   problem->model = std::make_shared<const VehicleModel>(missionVehicle(scenario), scenario.home.alt_amsl_m);

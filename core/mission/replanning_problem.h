@@ -2,8 +2,10 @@
 #pragma once
 // The replanning problem of the paper (Sections 4, 8; PLANNING.md section 1): the scenario, and the state of
 // the vehicle when the first fault is diagnosed, found by flying the initial route until the fault's onset.
-// Candidates are the waypoints not yet reached; routes are written as those ids ending with home.
-// Immutable once built and shared (std::shared_ptr<const>) by the evaluator and planner threads.
+// Candidates are the waypoints not yet reached; routes are written as those ids ending at the terminal
+// (home; a kinematic scenario's planning.end_id). A kinematic scenario (FORMATS.md section 9) has no physics:
+// no vehicle model, and the start is home at take-off. Immutable once built and shared
+// (std::shared_ptr<const>) by the evaluator and planner threads.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -31,15 +33,17 @@ struct ChanceConstraint {
 
 struct ReplanningProblem {
   Scenario scenario;
-  std::shared_ptr<const VehicleModel> model;
+  std::shared_ptr<const VehicleModel> model;  // null for a kinematic scenario
   SimulatorOptions sim_options;
   std::vector<TimedFault> timed_faults;   // every fault with its onset time (leg onsets resolved)
   VehicleState start;                     // at the fault's onset (or mission start when no fault occurs)
   bool fault_occurred = false;
   double fault_time_s = 0.0;
   FailureReason initial_failure = FailureReason::None;   // without a fault: how the initial route fails, if it does
-  std::vector<int> candidates;            // waypoint ids still to be reached (home excluded)
+  std::vector<int> candidates;  // waypoint ids still to be reached (home and the terminal excluded)
   int home_id = 1;
+  // Where every route ends: the one place that says so (home, or planning.end_id of a kinematic vehicle).
+  int terminal_id = 1;
   Trajectory pre_fault;                   // the flight from take-off to `start`
   // An uncertainty sample's gusts and process noise from `start` on (nullptr: none; the nominal problem).
   std::shared_ptr<const DisturbancePath> disturbance;

@@ -1,46 +1,73 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mission/route_evaluator.h"
 
-#include "sim/state_indices.h"
+#include "planning/flight_model_factory.h"
 
 namespace pdm {
+namespace {
 
-// Borrows a simulator from the pool for one leg and gives it back.
-class RouteEvaluator::SimulatorLease {
+// Two independent 64-bit hashes of a path (FNV-1a and a multiply-xorshift mix).
+std::pair<std::uint64_t, std::uint64_t> digest(const std::vector<int>& path) {
+  std::uint64_t a = 1469598103934665603ull, b = 0x9E3779B97F4A7C15ull ^ path.size();
+  for (int id : path) {
+    const auto x = static_cast<std::uint64_t>(static_cast<std::uint32_t>(id));
+    a = (a ^ x) * 1099511628211ull;
+    b = (b ^ (x + 0x632BE59BD9B4E019ull)) * 0xD1B54A32D192ED03ull;
+    b ^= b >> 29;
+  }
+  return {a, b};
+}
+
+}  // namespace
+
+// Borrows a leg flyer from the pool for one path and gives it back.
+class RouteEvaluator::FlyerLease {
  public:
-  explicit SimulatorLease(RouteEvaluator& owner) : owner_(owner) {
+  explicit FlyerLease(RouteEvaluator& owner) : owner_(owner) {
     {
       std::lock_guard lock(owner_.mutex_);
-      if (!owner_.idle_simulators_.empty()) {
-        sim_ = std::move(owner_.idle_simulators_.back());
-        owner_.idle_simulators_.pop_back();
+      if (!owner_.idle_flyers_.empty()) {
+        flyer_ = std::move(owner_.idle_flyers_.back());
+        owner_.idle_flyers_.pop_back();
       }
     }
-    if (!sim_) sim_ = owner_.problem_->makeSimulator();
+    if (!flyer_) flyer_ = owner_.model_->makeFlyer();
   }
-  ~SimulatorLease() {
+  ~FlyerLease() {
     std::lock_guard lock(owner_.mutex_);
-    owner_.idle_simulators_.push_back(std::move(sim_));
+    owner_.idle_flyers_.push_back(std::move(flyer_));
   }
-  Simulator& operator*() { return *sim_; }
-  Simulator* operator->() { return sim_.get(); }
+  LegFlyer& operator*() { return *flyer_; }
+  LegFlyer* operator->() { return flyer_.get(); }
 
  private:
   RouteEvaluator& owner_;
-  std::unique_ptr<Simulator> sim_;
+  std::unique_ptr<LegFlyer> flyer_;
 };
 
-RouteEvaluator::RouteEvaluator(std::shared_ptr<const ReplanningProblem> problem) : problem_(std::move(problem)) {
+RouteEvaluator::RouteEvaluator(std::shared_ptr<const ReplanningProblem> problem)
+    : RouteEvaluator(problem, makeFlightModel(problem)) {}
+
+RouteEvaluator::RouteEvaluator(std::shared_ptr<const ReplanningProblem> problem,
+                               std::shared_ptr<const FlightModel> model)
+    : problem_(std::move(problem)), model_(std::move(model)) {
   auto root = std::make_shared<Node>();
   root->state = std::make_shared<const VehicleState>(problem_->start);
   root_ = root;
-  start_energy_index_ = energyIndex(*problem_->model, problem_->start);
-  start_health_index_ = healthIndex(*problem_->model, problem_->start);
+  start_energy_index_ = model_->energyIndex(problem_->start);
+  start_health_index_ = model_->healthIndex(problem_->start);
+  for (const Waypoint& w : problem_->scenario.waypoints) waypoints_.emplace(w.id, &w);
 }
 
 RouteEvaluator::~RouteEvaluator() = default;
 
+const Waypoint* RouteEvaluator::waypoint(int id) const {
+  const auto it = waypoints_.find(id);
+  return it == waypoints_.end() ? nullptr : it->second;
+}
+
 std::shared_ptr<const RouteEvaluator::Node> RouteEvaluator::nodeFor(const std::vector<int>& path) {
+  if (!model_->cachesPrefixes()) return flyAfresh(path);
   // Longest cached prefix first, then one leg per missing waypoint.
   std::size_t known = 0;
   std::shared_ptr<const Node> node = root_;
@@ -59,18 +86,18 @@ std::shared_ptr<const RouteEvaluator::Node> RouteEvaluator::nodeFor(const std::v
   }
   if (node->failure != FailureReason::None || known == path.size()) return node;
 
-  SimulatorLease sim(*this);
+  FlyerLease flyer(*this);
   std::vector<int> key(path.begin(), path.begin() + static_cast<long>(known));
   for (std::size_t k = known; k < path.size(); ++k) {
     auto next = std::make_shared<Node>();
-    const Waypoint* target = problem_->scenario.findWaypoint(path[k]);
-    const long steps_before = sim->integratorSteps();
+    const Waypoint* target = waypoint(path[k]);
+    const long steps_before = flyer->integratorSteps();
     if (!target) {
       next->failure = FailureReason::NotHome;
       next->failure_time_s = node->state->t_s;
       next->state = node->state;
     } else {
-      LegOutcome leg = sim->flyLeg(*node->state, *target);
+      LegOutcome leg = flyer->fly(*node->state, *target);
       next->failure = leg.failure;
       next->failure_time_s = leg.failure_time_s;
       next->state = std::make_shared<const VehicleState>(std::move(leg.end));
@@ -79,12 +106,42 @@ std::shared_ptr<const RouteEvaluator::Node> RouteEvaluator::nodeFor(const std::v
     {
       std::lock_guard lock(mutex_);
       counters_.legs += target ? 1 : 0;
-      counters_.integrator_steps += sim->integratorSteps() - steps_before;
+      counters_.integrator_steps += flyer->integratorSteps() - steps_before;
       auto [it, inserted] = cache_.emplace(key, next);
       node = it->second;   // another thread may have cached it first: keep one copy
     }
     if (node->failure != FailureReason::None) break;
   }
+  return node;
+}
+
+std::shared_ptr<const RouteEvaluator::Node> RouteEvaluator::flyAfresh(const std::vector<int>& path) {
+  if (path.empty()) return root_;
+  auto node = std::make_shared<Node>();
+  FlyerLease flyer(*this);
+  VehicleState state = problem_->start;
+  long legs = 0;
+  const long steps_before = flyer->integratorSteps();
+  for (int id : path) {
+    const Waypoint* target = waypoint(id);
+    if (!target) {
+      node->failure = FailureReason::NotHome;
+      node->failure_time_s = state.t_s;
+      break;
+    }
+    ++legs;
+    double failure_time_s = 0.0;
+    const FailureReason failure = flyer->flyInPlace(state, *target, failure_time_s);
+    if (failure != FailureReason::None) {
+      node->failure = failure;
+      node->failure_time_s = failure_time_s;
+      break;
+    }
+  }
+  node->state = std::make_shared<const VehicleState>(std::move(state));
+  std::lock_guard lock(mutex_);
+  counters_.legs += legs;
+  counters_.integrator_steps += flyer->integratorSteps() - steps_before;
   return node;
 }
 
@@ -99,8 +156,8 @@ Evaluation RouteEvaluator::toEvaluation(const Node& node, bool ends_home) const 
   e.feasible = e.failure == FailureReason::None;
   e.reward = node.state->reward;
   e.end = node.state;
-  e.energy_index_end = energyIndex(*problem_->model, *node.state);
-  e.health_index_end = healthIndex(*problem_->model, *node.state);
+  e.energy_index_end = model_->energyIndex(*node.state);
+  e.health_index_end = model_->healthIndex(*node.state);
   e.margin = node.state->min_margin;
   e.margin_bound = node.state->min_margin;
   e.failures = e.feasible ? 0 : 1;
@@ -114,9 +171,11 @@ Evaluation RouteEvaluator::evaluate(const std::vector<int>& path) {
     std::lock_guard lock(mutex_);
     ++counters_.calls;
     counters_.legs_uncached += static_cast<long>(path.size());
-    if (evaluated_.insert(path).second) ++counters_.calls_unique;
+    const bool fresh = model_->cachesPrefixes() ? evaluated_.insert(path).second
+                                                : evaluated_digests_.insert(digest(path)).second;
+    if (fresh) ++counters_.calls_unique;
   }
-  const bool ends_home = !path.empty() && path.back() == problem_->home_id;
+  const bool ends_home = !path.empty() && path.back() == problem_->terminal_id;
   return toEvaluation(*nodeFor(path), ends_home);
 }
 
@@ -135,6 +194,7 @@ void RouteEvaluator::resetCounters() {
   std::lock_guard lock(mutex_);
   counters_ = {};
   evaluated_.clear();
+  evaluated_digests_.clear();
 }
 
 std::size_t RouteEvaluator::cachedPrefixes() const {

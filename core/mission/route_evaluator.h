@@ -1,24 +1,35 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The black box the planners call (PLANNING.md section 2): evaluate(path) flies the path after the start
-// state of the replanning problem, ending at home, and returns feasibility, failure, R, C_e, C_h and the end
-// state. End states of every prefix are cached, so a one-waypoint extension integrates one new leg plus
-// the return. Counts calls, unique calls, legs integrated, the legs an uncached simulator would integrate,
-// and integrator steps. Thread-safe: any number of threads may call evaluate() concurrently (the cache is
-// guarded by a mutex; each thread borrows its own simulator from a pool).
+// state of the replanning problem, ending at the problem's terminal (home), and returns feasibility,
+// failure, R, C_e, C_h and the end state. It flies with the rung of the model ladder it holds
+// (mission/flight_model.h: the simulator, or the kinematic point), which planners never see. With the
+// simulator the end states of every prefix are cached, so a one-waypoint extension integrates one new leg
+// plus the return; a rung whose legs are a table look-up is flown afresh. Counts calls, unique calls, legs
+// flown, the legs an uncached evaluator would fly, and integrator steps. Thread-safe: any number of threads
+// may call evaluate() concurrently (the cache is guarded by a mutex; each thread borrows its own leg flyer
+// from a pool).
 #include <atomic>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
+#include "mission/flight_model.h"
 #include "mission/replanning_problem.h"
 #include "sim/failure_reason.h"
 #include "sim/route_hash.h"
 #include "sim/vehicle_state.h"
 
 namespace pdm {
+
+struct DigestHash {
+  std::size_t operator()(const std::pair<std::uint64_t, std::uint64_t>& d) const noexcept {
+    return static_cast<std::size_t>(d.first ^ (d.second * 0x9E3779B97F4A7C15ull));
+  }
+};
 
 struct EvaluationCounters {
   long calls = 0;          // every evaluation asked for (the paper's n)
@@ -57,10 +68,12 @@ struct Evaluation {
 
 class RouteEvaluator {
  public:
+  // With the rung planning/flight_model_factory.h chooses for the problem.
   explicit RouteEvaluator(std::shared_ptr<const ReplanningProblem> problem);
+  RouteEvaluator(std::shared_ptr<const ReplanningProblem> problem, std::shared_ptr<const FlightModel> model);
   ~RouteEvaluator();
 
-  // `path`: waypoint ids after the start state; a feasible path ends with home.
+  // `path`: waypoint ids after the start state; a feasible path ends with the terminal.
   Evaluation evaluate(const std::vector<int>& path);
   // Flies only the forward legs of `prefix` (no return home): for planners that extend prefixes. Counted
   // in legs, not in calls.
@@ -69,6 +82,8 @@ class RouteEvaluator {
   [[nodiscard]] EvaluationCounters counters() const;
   void resetCounters();
   [[nodiscard]] const ReplanningProblem& problem() const { return *problem_; }
+  [[nodiscard]] const FlightModel& model() const { return *model_; }
+  [[nodiscard]] const std::shared_ptr<const FlightModel>& sharedModel() const { return model_; }
   [[nodiscard]] std::size_t cachedPrefixes() const;
 
  private:
@@ -77,12 +92,17 @@ class RouteEvaluator {
     double failure_time_s = 0.0;
     std::shared_ptr<const VehicleState> state;
   };
-  class SimulatorLease;
+  class FlyerLease;
 
   std::shared_ptr<const Node> nodeFor(const std::vector<int>& path);
+  // Without a prefix cache: every leg of the path, flown from the start.
+  std::shared_ptr<const Node> flyAfresh(const std::vector<int>& path);
   Evaluation toEvaluation(const Node& node, bool ends_home) const;
+  [[nodiscard]] const Waypoint* waypoint(int id) const;
 
   std::shared_ptr<const ReplanningProblem> problem_;
+  std::shared_ptr<const FlightModel> model_;
+  std::unordered_map<int, const Waypoint*> waypoints_;  // by id, into problem_->scenario
   std::shared_ptr<const Node> root_;
   double start_energy_index_ = 0.0;
   double start_health_index_ = 0.0;
@@ -90,7 +110,10 @@ class RouteEvaluator {
   mutable std::mutex mutex_;
   std::unordered_map<std::vector<int>, std::shared_ptr<const Node>, RouteHash> cache_;
   std::unordered_set<std::vector<int>, RouteHash> evaluated_;
-  std::vector<std::unique_ptr<Simulator>> idle_simulators_;
+  // Without a prefix cache the paths can be long (hundreds of waypoints): the distinct ones are counted
+  // by a 128-bit digest instead of being kept.
+  std::unordered_set<std::pair<std::uint64_t, std::uint64_t>, DigestHash> evaluated_digests_;
+  std::vector<std::unique_ptr<LegFlyer>> idle_flyers_;
   EvaluationCounters counters_;
 };
 

@@ -6,7 +6,6 @@
 
 #include "parallel/worker_pool.h"
 #include "planning/alns_walker.h"
-#include "planning/leg_energy_matrix.h"
 #include "planning/search_context.h"
 
 namespace pdm {
@@ -36,9 +35,8 @@ std::optional<std::string> AlnsPlanner::Options::problem() const {
 long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopCondition& stop) {
   if (const auto why = o.problem()) throw std::invalid_argument("alns: " + *why);
   const ReplanningProblem& problem = ctx.problem();
-  const RouteEnergyModel energy(problem);
-  const LegEnergyMatrix legs(problem);
-  const BatteryEnergyBudget budget(problem.model->battery(), problem.start.battery.q_b);
+  const std::unique_ptr<LegEstimator> energy = ctx.model().makeEstimator();
+  const LegCostMatrix legs = ctx.model().legCostLowerBounds();
   AlnsWalker::Settings settings;
   settings.removal_share = o.removal_share;
   settings.noise = o.noise;
@@ -47,8 +45,7 @@ long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditi
     // Walkers explore at different strengths: the insertion noise grows with the walker's number.
     AlnsWalker::Settings mine = settings;
     mine.noise = std::min(0.9, settings.noise * (0.5 + 0.5 * w));
-    walkers.push_back(
-        std::make_unique<AlnsWalker>(ctx, energy, legs, budget, stop, walkerSeed(o.seed, w), mine));
+    walkers.push_back(std::make_unique<AlnsWalker>(ctx, *energy, legs, stop, walkerSeed(o.seed, w), mine));
   }
   WorkerPool pool(o.threads > 0 ? o.threads : WorkerPool::hardwareThreads());
   const long calls_at_start = ctx.evaluator().counters().calls;

@@ -11,13 +11,11 @@ namespace pdm {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kStart = LegEnergyMatrix::kStart;
+constexpr int kStart = LegCostMatrix::kStart;
 // Insertion options priced with the energy model per step (the best by reward per detour second first).
 constexpr std::size_t kPriced = 24;
 // Reorderings the model must find at least this much cheaper (share of the route's energy) to be simulated.
 constexpr double kReorderGain = 0.002;
-// The share of the energy budget a route is assumed to be able to spend until one runs out.
-constexpr double kUsablePrior = 0.97;
 constexpr std::size_t kReorderPriced = 10;
 constexpr double kReorderChance = 0.5;
 // Annealing temperatures, in units of the mean reward of a waypoint.
@@ -32,20 +30,20 @@ constexpr double kKickShare = 0.5, kKickNoise = 0.6;
 
 }  // namespace
 
-AlnsWalker::AlnsWalker(SearchContext& ctx, const RouteEnergyModel& energy, const LegEnergyMatrix& legs,
-                       const BatteryEnergyBudget& budget, const StopCondition& stop, std::uint64_t seed,
-                       const Settings& settings)
+AlnsWalker::AlnsWalker(SearchContext& ctx, const LegEstimator& energy, const LegCostMatrix& legs,
+                       const StopCondition& stop, std::uint64_t seed, const Settings& settings)
     : ctx_(ctx),
       problem_(ctx.problem()),
       memo_legs_(energy),
       legs_(legs),
-      budget_(budget),
+      model_(ctx.model()),
       stop_(stop),
       settings_(settings),
       rng_(seed),
-      current_(memo_legs_, ctx.problem().home_id) {
-  budget_j_ = budget_.energyAbove(problem_.start.battery.q_b);
-  failed_spent_j_ = kUsablePrior * budget_j_;
+      current_(memo_legs_, ctx.problem().terminal_id) {
+  budget_j_ = model_.costBudget(problem_.start);
+  // The share of the budget a route is assumed to be able to spend until one runs out.
+  failed_spent_j_ = model_.usableBudgetShare() * budget_j_;
   usable_j_ = failed_spent_j_;
   double sum = 0.0;
   for (int id : problem_.candidates) sum += reward(id);
@@ -70,7 +68,7 @@ std::vector<AlnsWalker::Found> AlnsWalker::takeFound() {
 
 const Evaluation* AlnsWalker::simulate(const std::vector<int>& body, double model_j) {
   std::vector<int> route = body;
-  route.push_back(problem_.home_id);
+  route.push_back(problem_.terminal_id);
   if (auto it = memo_.find(route); it != memo_.end()) return &it->second;
   // Only the deadline and stop requests are looked at here: budgets of calls or legs are the planner's,
   // between rounds, so that they cut every walker at the same point whatever the thread count.
@@ -82,12 +80,12 @@ const Evaluation* AlnsWalker::simulate(const std::vector<int>& body, double mode
   const Evaluation& e = it->second;
   // Calibration: how much budget a modelled joule costs, and how much budget a route can spend.
   if (e.end) {
-    const double spent = budget_j_ - budget_.energyAbove(e.end->battery.q_b);
+    const double spent = budget_j_ - model_.costBudget(*e.end);
     if (e.feasible) {
       found_.push_back({route, e});
       if (model_j > 0.0 && std::isfinite(model_j)) kappa_ = std::clamp(spent / model_j, 1.0, 2.0);
       feasible_spent_j_ = std::max(feasible_spent_j_, spent);
-    } else if (e.failure == FailureReason::EndOfDischarge) {
+    } else if (e.failure == FailureReason::EndOfDischarge || e.failure == FailureReason::Budget) {
       failed_spent_j_ = std::min(failed_spent_j_, spent);
     }
     usable_j_ = std::max(feasible_spent_j_, failed_spent_j_);
@@ -122,7 +120,7 @@ std::vector<int> AlnsWalker::insertGreedily(PlannedRoute& plan, double noise) {
       std::size_t where[2] = {0, 0};
       for (std::size_t pos = 0; pos <= body.size(); ++pos) {
         const int prev = pos == 0 ? kStart : body[pos - 1];
-        const int next = pos == body.size() ? problem_.home_id : body[pos];
+        const int next = pos == body.size() ? problem_.terminal_id : body[pos];
         const double detour = legs_.leg(prev, u) + legs_.leg(u, next) - legs_.leg(prev, next);
         if (detour < best[0]) {
           best[1] = best[0], where[1] = where[0];
@@ -226,7 +224,7 @@ double AlnsWalker::staticEnergy(const std::vector<int>& body) const {
     e += legs_.leg(from, id);
     from = id;
   }
-  return e + legs_.leg(from, problem_.home_id);
+  return e + legs_.leg(from, problem_.terminal_id);
 }
 
 std::vector<int> AlnsWalker::destroy(int op, const PlannedRoute& plan, double share) {
@@ -272,17 +270,17 @@ std::vector<int> AlnsWalker::destroy(int op, const PlannedRoute& plan, double sh
 }
 
 void AlnsWalker::construct(double noise_scale) {
-  PlannedRoute plan(memo_legs_, problem_.home_id);
+  PlannedRoute plan(memo_legs_, problem_.terminal_id);
   const Evaluation* home = simulate({}, plan.energy());
   if (!home) return;
   std::vector<int> inserted = insertGreedily(plan, settings_.noise * noise_scale);
   const Evaluation* e = settle(plan, inserted);
   if (e && e->feasible) {
     std::vector<int> route = plan.body();
-    route.push_back(problem_.home_id);
+    route.push_back(problem_.terminal_id);
     adopt({route, *e});
   } else if (home->feasible) {
-    adopt({{problem_.home_id}, *home});
+    adopt({{problem_.terminal_id}, *home});
   }
 }
 
@@ -356,7 +354,7 @@ void AlnsWalker::iterate() {
   if (best) since_best_ = 0;
   if (best) {
     std::vector<int> route = plan.body();
-    route.push_back(problem_.home_id);
+    route.push_back(problem_.terminal_id);
     best_ = {route, *e};
     has_best_ = true;
   }

@@ -5,7 +5,8 @@
 // iteration removes waypoints (at random, the worst by reward per energy saved, a stretch of the route, or a
 // waypoint with its nearest neighbours on the route — chosen by adaptive weights), re-inserts the best by
 // reward per joule and reorders where that is cheaper, all priced with the kinematic energy model
-// (planning/planned_route.h) against an energy capacity calibrated on the routes simulated so far (the
+// (planning/planned_route.h, the rung's fast model: mission/flight_model.h) against an energy capacity
+// calibrated on the routes simulated so far (the
 // spent-to-modelled ratio of the last feasible route, the budget at which a route last ran out), and then
 // simulates the one route that results, dropping its last insertions if it does not get home. Acceptance is
 // simulated annealing on reward with the margin as tie-break. Its random numbers are its own (seeded) and it
@@ -15,9 +16,9 @@
 #include <unordered_map>
 #include <vector>
 
+#include "mission/flight_model.h"
+#include "mission/leg_cost_matrix.h"
 #include "mission/seeded_random.h"
-#include "planning/battery_energy_budget.h"
-#include "planning/leg_energy_matrix.h"
 #include "planning/planned_route.h"
 #include "planning/search_context.h"
 #include "sim/route_hash.h"
@@ -36,9 +37,9 @@ class AlnsWalker {
     Evaluation evaluation;
   };
 
-  AlnsWalker(SearchContext& ctx, const RouteEnergyModel& energy, const LegEnergyMatrix& legs,
-             const BatteryEnergyBudget& budget, const StopCondition& stop, std::uint64_t seed,
-             const Settings& settings);
+  // `energy` and `legs`: the fast model of the rung the context's evaluator flies (mission/flight_model.h).
+  AlnsWalker(SearchContext& ctx, const LegEstimator& energy, const LegCostMatrix& legs,
+             const StopCondition& stop, std::uint64_t seed, const Settings& settings);
 
   // Greedy insertion from the empty route, with the insertion noise scaled by `noise_scale`.
   void construct(double noise_scale);
@@ -83,8 +84,8 @@ class AlnsWalker {
   SearchContext& ctx_;
   const ReplanningProblem& problem_;
   LegMemo memo_legs_;  // before current_, which borrows it
-  const LegEnergyMatrix& legs_;
-  const BatteryEnergyBudget& budget_;
+  const LegCostMatrix& legs_;
+  const FlightModel& model_;  // the rung: the budget a state has left
   StopCondition stop_;
   Settings settings_;
   SeededRandom rng_;

@@ -11,7 +11,10 @@ namespace {
 class Search {
  public:
   Search(SearchContext& ctx, BacktrackingPlanner::Pruning pruning)
-      : ctx_(ctx), pruning_(pruning), candidates_(ctx.problem().candidates), home_(ctx.problem().home_id) {}
+      : ctx_(ctx),
+        pruning_(pruning),
+        candidates_(ctx.problem().candidates),
+        home_(ctx.problem().terminal_id) {}
 
   void run() {
     std::vector<int> path;

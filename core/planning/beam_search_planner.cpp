@@ -30,7 +30,7 @@ struct Node {
   Evaluation eval;
   std::shared_ptr<const VehicleState> state;  // eval.end: the (representative) end state
   std::vector<int> open;           // candidates not in the prefix, in the problem's order
-  RouteBounds::NodeBounds bounds;  // child_bound is empty without bounds
+  NodeBounds bounds;               // child_bound is empty without bounds
   double margin = 0.0;             // at the last waypoint (RouteArchive::margin)
 };
 using NodePtr = std::shared_ptr<const Node>;
@@ -43,7 +43,7 @@ class Run {
         bounds_(bounds),
         problem_(ctx.problem()),
         archive_(ctx),
-        times_(ctx.problem()),
+        times_(ctx.model().legTimeEstimates(), ctx.problem().terminal_id),
         local_(archive_, ctx.problem(), times_, childBound()) {}
 
   // Passes of doubling width until the widest, a pass that left nothing out, or the stop condition.
@@ -110,7 +110,7 @@ class Run {
   bool complete(const Node& n) {
     if (!mayImprove(n.eval) || (bounds_ && !n.bounds.home_reachable)) return true;
     std::vector<int> route = n.prefix;
-    route.push_back(problem_.home_id);
+    route.push_back(problem_.terminal_id);
     return archive_.evaluate(route) != nullptr || stop();
   }
 

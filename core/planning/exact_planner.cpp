@@ -27,14 +27,14 @@ class Search {
         problem_(std::move(problem)),
         options_(options),
         candidates_(ctx.problem().candidates),
-        home_(ctx.problem().home_id) {
+        home_(ctx.problem().terminal_id) {
     if (options_.bound == ExactPlanner::Bound::None) return;
     // Before take-off the routes are long and energy binds: the table pays for itself at once. After a fault
     // routes are a few waypoints long and heat binds, where the knapsack's thermal bound does the work.
     const bool long_routes = !problem_->fault_occurred;
-    RouteBounds::Options b = boundOptions();
-    b.completion_table = options_.table == ExactPlanner::Table::On ||
-                         (options_.table == ExactPlanner::Table::Auto && long_routes);
+    BoundOptions b = boundOptions();
+    b.strong = options_.table == ExactPlanner::Table::On ||
+               (options_.table == ExactPlanner::Table::Auto && long_routes);
     bounds_ = std::make_unique<SampledBounds>(problem_, b);
   }
 
@@ -45,11 +45,11 @@ class Search {
   [[nodiscard]] long nodes() const { return nodes_; }
 
  private:
-  [[nodiscard]] RouteBounds::Options boundOptions() const {
-    RouteBounds::Options b;
+  [[nodiscard]] BoundOptions boundOptions() const {
+    BoundOptions b;
     b.threads = options_.threads > 0 ? options_.threads : WorkerPool::hardwareThreads();
-    b.table.sectors = options_.table_sectors;
-    b.table.max_bytes = static_cast<std::size_t>(options_.table_mb) << 20;
+    b.table_sectors = options_.table_sectors;
+    b.table_max_bytes = static_cast<std::size_t>(options_.table_mb) << 20;
     return b;
   }
   // Returns false when the search must stop.
@@ -61,7 +61,7 @@ class Search {
     if (ctx_.shouldStop()) return false;
 
     const std::vector<int> open = unvisitedCandidates(candidates_, prefix);
-    RouteBounds::NodeBounds nb;
+    NodeBounds nb;
     if (bounds_) nb = bounds_->evaluate(node, open, ctx_.hasSolution() ? ctx_.bestReward() : -kInf);
 
     // Every completion's margin is at most the node's (a running minimum): ties with a larger margin can

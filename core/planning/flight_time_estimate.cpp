@@ -8,7 +8,6 @@ namespace pdm {
 namespace {
 
 constexpr double kMinAirspeed = 1.0;  // m/s, guards a zero in the table
-constexpr std::size_t kNoSlot = static_cast<std::size_t>(-1);
 
 struct Point {
   double x, y, z;
@@ -16,33 +15,26 @@ struct Point {
 
 }  // namespace
 
-FlightTimeEstimate::FlightTimeEstimate(const ReplanningProblem& problem) : home_(problem.home_id) {
+FlightTimeEstimate::FlightTimeEstimate(const ReplanningProblem& problem)
+    : FlightTimeEstimate(table(problem), problem.terminal_id) {}
+
+LegCostMatrix FlightTimeEstimate::table(const ReplanningProblem& problem) {
   const auto& wps = problem.scenario.waypoints;
-  rows_ = wps.size() + 1;
+  const std::size_t rows = wps.size() + 1;
   std::vector<Point> at{{problem.start.x_m, problem.start.y_m, problem.start.z_m}};
-  slot_[kStartId] = 0;
-  for (std::size_t i = 0; i < wps.size(); ++i) {
-    slot_[wps[i].id] = i + 1;
-    at.push_back({wps[i].x_m, wps[i].y_m, wps[i].z_m});
+  std::vector<int> ids;
+  for (const Waypoint& w : wps) {
+    ids.push_back(w.id);
+    at.push_back({w.x_m, w.y_m, w.z_m});
   }
-  time_s_.assign(rows_ * rows_, 0.0);
-  for (std::size_t i = 0; i < rows_; ++i) {
-    for (std::size_t j = 1; j < rows_; ++j) {
+  std::vector<double> time_s(rows * rows, 0.0);
+  for (std::size_t i = 0; i < rows; ++i) {
+    for (std::size_t j = 1; j < rows; ++j) {
       const double d = std::hypot(at[j].x - at[i].x, at[j].y - at[i].y, at[j].z - at[i].z);
-      time_s_[i * rows_ + j] = d / std::max(kMinAirspeed, wps[j - 1].airspeed_mps);
+      time_s[i * rows + j] = d / std::max(kMinAirspeed, wps[j - 1].airspeed_mps);
     }
   }
-}
-
-std::size_t FlightTimeEstimate::slot(int id) const {
-  const auto it = slot_.find(id);
-  return it == slot_.end() ? kNoSlot : it->second;
-}
-
-double FlightTimeEstimate::legTime(int from, int to) const {
-  const std::size_t a = slot(from), b = slot(to);
-  if (a == kNoSlot || b == kNoSlot) return 0.0;
-  return time_s_[a * rows_ + b];
+  return LegCostMatrix(ids, std::move(time_s));
 }
 
 double FlightTimeEstimate::routeTime(const std::vector<int>& body) const {
@@ -52,7 +44,7 @@ double FlightTimeEstimate::routeTime(const std::vector<int>& body) const {
     t += legTime(from, id);
     from = id;
   }
-  return t + legTime(from, home_);
+  return t + legTime(from, end_);
 }
 
 }  // namespace pdm

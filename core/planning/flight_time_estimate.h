@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// A cheap stand-in for the simulator that heuristics use to decide what is worth simulating: a leg takes
-// its 3-D straight-line length over the airspeed commanded for the waypoint it goes to (no turns, climbs or
-// heating). Tabulated once per problem; immutable afterwards, so thread-safe to read.
+// A cheap stand-in for the evaluator that heuristics use to decide what is worth evaluating: the time of
+// each leg from a rung's table (mission/flight_model.h, legTimeEstimates()). The simulator's table takes a
+// leg's 3-D straight-line length over the airspeed commanded for the waypoint it goes to (no turns, climbs
+// or heating; table()); the kinematic point's is its length. Immutable after construction, thread-safe.
 #include <limits>
-#include <unordered_map>
 #include <vector>
 
+#include "mission/leg_cost_matrix.h"
 #include "mission/replanning_problem.h"
 
 namespace pdm {
@@ -15,20 +16,24 @@ class FlightTimeEstimate {
  public:
   static constexpr int kStartId = std::numeric_limits<int>::min();  // the start state, as a 'from'
 
+  // The simulator's table of `problem`, ending at its terminal.
   explicit FlightTimeEstimate(const ReplanningProblem& problem);
+  // A rung's table; routes end at `end_id`.
+  FlightTimeEstimate(LegCostMatrix times_s, int end_id) : end_(end_id), times_(std::move(times_s)) {}
+
+  // The straight-line table of a problem (row and column 0 the start state).
+  [[nodiscard]] static LegCostMatrix table(const ReplanningProblem& problem);
 
   // Seconds from `from` (a waypoint id or kStartId) to waypoint `to`; 0 for an unknown id.
-  [[nodiscard]] double legTime(int from, int to) const;
-  // Seconds of start -> body... -> home.
+  [[nodiscard]] double legTime(int from, int to) const {
+    return times_.leg(from == kStartId ? LegCostMatrix::kStart : from, to);
+  }
+  // Seconds of start -> body... -> end.
   [[nodiscard]] double routeTime(const std::vector<int>& body) const;
 
  private:
-  [[nodiscard]] std::size_t slot(int id) const;
-
-  int home_;
-  std::unordered_map<int, std::size_t> slot_;  // id -> row; row 0 is the start state
-  std::vector<double> time_s_;                 // rows x rows
-  std::size_t rows_ = 0;
+  int end_;
+  LegCostMatrix times_;
 };
 
 }  // namespace pdm

@@ -6,8 +6,9 @@
 
 namespace pdm {
 
-RouteEnergyModel::Leg LegMemo::leg(int from_id, const Kinematics& from, int to_id) {
-  if (from_id < 0 || to_id < 0 || from_id >= (1 << 20) || to_id >= (1 << 20)) return model_->leg(from, to_id);
+LegEstimate LegMemo::leg(int from_id, const Kinematics& from, int to_id) {
+  if (from_id < 0 || to_id < 0 || from_id >= (1 << 20) || to_id >= (1 << 20))
+    return model_->leg(from_id, from, to_id);
   constexpr double kBins = 1u << 20;
   const double turns = from.heading_rad / (2.0 * std::numbers::pi);
   const double bin = std::floor((turns - std::floor(turns)) * kBins + 0.5);
@@ -18,7 +19,7 @@ RouteEnergyModel::Leg LegMemo::leg(int from_id, const Kinematics& from, int to_i
   if (legs_.size() >= kMaxEntries) legs_.clear();
   Kinematics snapped = from;
   snapped.heading_rad = bin / kBins * 2.0 * std::numbers::pi;
-  return legs_.emplace(key, model_->leg(snapped, to_id)).first->second;
+  return legs_.emplace(key, model_->leg(from_id, snapped, to_id)).first->second;
 }
 
 }  // namespace pdm

@@ -57,7 +57,7 @@ class Run {
         stop_(stop),
         options_(options),
         candidates_(problem_->candidates),
-        home_(problem_->home_id),
+        home_(problem_->terminal_id),
         particles_(static_cast<std::size_t>(std::max(1, options.particles))),
         workers_(std::clamp(options.threads, 1, static_cast<int>(particles_))),
         theta_reward_(options.theta_reward.value_or(problem_->scenario.objective.reward)),

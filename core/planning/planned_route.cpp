@@ -25,8 +25,8 @@ void PlannedRoute::set(const std::vector<int>& body) {
   leg_j_.resize(body_.size() + 1);
   flyable_ = true;
   for (std::size_t i = same; i <= body_.size(); ++i) {
-    const RouteEnergyModel::Leg leg = legs_->leg(idBefore(i), arrivalBefore(i), idAt(i));
-    leg_j_[i] = leg.flyable ? leg.energy_j : kInf;
+    const LegEstimate leg = legs_->leg(idBefore(i), arrivalBefore(i), idAt(i));
+    leg_j_[i] = leg.flyable ? leg.cost : kInf;
     if (i < body_.size()) at_[i] = leg.flyable ? leg.end : arrivalBefore(i);
   }
   energy_j_ = 0.0;
@@ -37,26 +37,26 @@ void PlannedRoute::set(const std::vector<int>& body) {
 }
 
 double PlannedRoute::insertionEnergy(int id, std::size_t pos) const {
-  const RouteEnergyModel::Leg in = legs_->leg(idBefore(pos), arrivalBefore(pos), id);
+  const LegEstimate in = legs_->leg(idBefore(pos), arrivalBefore(pos), id);
   if (!in.flyable) return kInf;
-  const RouteEnergyModel::Leg out = legs_->leg(id, in.end, idAt(pos));
+  const LegEstimate out = legs_->leg(id, in.end, idAt(pos));
   if (!out.flyable) return kInf;
-  double delta = in.energy_j + out.energy_j - leg_j_[pos];
+  double delta = in.cost + out.cost - leg_j_[pos];
   if (pos < body_.size()) {  // the leg after, from the heading the new one arrives with
-    const RouteEnergyModel::Leg next = legs_->leg(idAt(pos), out.end, idAt(pos + 1));
+    const LegEstimate next = legs_->leg(idAt(pos), out.end, idAt(pos + 1));
     if (!next.flyable) return kInf;
-    delta += next.energy_j - leg_j_[pos + 1];
+    delta += next.cost - leg_j_[pos + 1];
   }
   return delta;
 }
 
 double PlannedRoute::removalSaving(std::size_t pos) const {
-  const RouteEnergyModel::Leg across = legs_->leg(idBefore(pos), arrivalBefore(pos), idAt(pos + 1));
+  const LegEstimate across = legs_->leg(idBefore(pos), arrivalBefore(pos), idAt(pos + 1));
   if (!across.flyable) return -kInf;
-  double saving = leg_j_[pos] + leg_j_[pos + 1] - across.energy_j;
+  double saving = leg_j_[pos] + leg_j_[pos + 1] - across.cost;
   if (pos + 1 < body_.size()) {
-    const RouteEnergyModel::Leg next = legs_->leg(idAt(pos + 1), across.end, idAt(pos + 2));
-    if (next.flyable) saving += leg_j_[pos + 2] - next.energy_j;
+    const LegEstimate next = legs_->leg(idAt(pos + 1), across.end, idAt(pos + 2));
+    if (next.flyable) saving += leg_j_[pos + 2] - next.cost;
   }
   return saving;
 }

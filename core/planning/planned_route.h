@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// A route as the kinematic energy model (planning/route_energy_model.h) sees it: the state the aircraft
+// A route as a rung's fast model (mission/flight_model.h, LegEstimator) sees it: the state the aircraft
 // reaches each waypoint in and the energy of every leg, kept up to date from the first changed position on,
 // so that a heuristic can price inserting, removing or reordering waypoints without the simulator. A value
 // type; borrows the leg memo (which must outlive it and be used by one thread).
@@ -12,7 +12,7 @@ namespace pdm {
 
 class PlannedRoute {
  public:
-  PlannedRoute(LegMemo& legs, int home_id) : legs_(&legs), home_(home_id) { set({}); }
+  PlannedRoute(LegMemo& legs, int terminal_id) : legs_(&legs), home_(terminal_id) { set({}); }
 
   // Replaces the waypoints (home excluded) and replans from the first one that differs.
   void set(const std::vector<int>& body);

@@ -3,8 +3,6 @@
 
 #include <algorithm>
 
-#include "sim/state_indices.h"
-
 namespace pdm {
 namespace {
 
@@ -15,12 +13,12 @@ constexpr double kMinIndex = 1e-6;
 
 RouteArchive::RouteArchive(SearchContext& ctx)
     : ctx_(ctx),
-      start_energy_index_(std::max(kMinIndex, energyIndex(*ctx.problem().model, ctx.problem().start))),
-      start_health_index_(std::max(kMinIndex, healthIndex(*ctx.problem().model, ctx.problem().start))) {}
+      start_energy_index_(std::max(kMinIndex, ctx.model().energyIndex(ctx.problem().start))),
+      start_health_index_(std::max(kMinIndex, ctx.model().healthIndex(ctx.problem().start))) {}
 
 double RouteArchive::margin(const VehicleState& s) const {
-  const VehicleModel& model = *ctx_.problem().model;
-  return std::min(energyIndex(model, s) / start_energy_index_, healthIndex(model, s) / start_health_index_);
+  const FlightModel& model = ctx_.model();
+  return std::min(model.energyIndex(s) / start_energy_index_, model.healthIndex(s) / start_health_index_);
 }
 
 const Evaluation* RouteArchive::evaluate(const std::vector<int>& route) {

@@ -54,7 +54,7 @@ RouteBounds::RouteBounds(std::shared_ptr<const ReplanningProblem> problem, const
       legs_(*problem_) {
   const auto& wps = problem_->scenario.waypoints;
   n_ = wps.size();
-  home_ = indexOf(problem_->home_id);
+  home_ = indexOf(problem_->terminal_id);
   for (const Waypoint& w : wps) reward_.push_back(w.reward);
   noise_ = problem_->disturbance && problem_->disturbance->hasNoise();
 

@@ -13,6 +13,7 @@
 #include <memory>
 #include <vector>
 
+#include "mission/node_bounds.h"
 #include "mission/replanning_problem.h"
 #include "planning/battery_energy_budget.h"
 #include "planning/leg_cost_bound.h"
@@ -23,7 +24,7 @@ namespace pdm {
 class HeadingLegBound;
 class SubsetCompletionBound;
 
-class RouteBounds {
+class RouteBounds : public NodeBoundSource {
  public:
   struct Options {
     // Build the completion table when the problem allows it: no fault still to come (the table's leg
@@ -36,24 +37,11 @@ class RouteBounds {
   explicit RouteBounds(std::shared_ptr<const ReplanningProblem> problem)
       : RouteBounds(std::move(problem), Options()) {}
   RouteBounds(std::shared_ptr<const ReplanningProblem> problem, const Options& options);
-  ~RouteBounds();
+  ~RouteBounds() override;
   // Whether the completion table was built (Options::completion_table and the problem allowed it).
   [[nodiscard]] bool hasCompletionTable() const { return table_ != nullptr; }
 
-  struct NodeBounds {
-    // >= the reward of every feasible route through the node (its own reward included); -inf: none exists.
-    double upper_bound = 0.0;
-    // False when the node's direct return home certainly fails (so it need not be simulated).
-    bool home_reachable = true;
-    // Per entry of `unvisited`: >= the reward of every feasible route whose next waypoint is that one,
-    // before its leg is flown; -inf when that leg cannot be flown or cannot be afforded.
-    std::vector<double> child_bound;
-    // >= the margin (route_score.h) of every feasible route through the node whose reward equals
-    // upper_bound; likewise per child (empty: +inf each), and of the node's direct return home.
-    double margin_bound = std::numeric_limits<double>::infinity();
-    std::vector<double> child_margin_bound;
-    double home_margin_bound = std::numeric_limits<double>::infinity();
-  };
+  using NodeBounds = pdm::NodeBounds;  // mission/node_bounds.h
   // `unvisited`: candidate ids not yet reached (home excluded) from the node's end state `state`.
   [[nodiscard]] NodeBounds evaluate(const VehicleState& state, const std::vector<int>& unvisited) const {
     return evaluate(state, unvisited, -std::numeric_limits<double>::infinity());
@@ -61,7 +49,7 @@ class RouteBounds {
   // The same, for a search that only needs to know which bounds reach `cutoff` (its best reward): a bound
   // below it may be reported as any value below it, which saves the completion table most of its work.
   [[nodiscard]] NodeBounds evaluate(const VehicleState& state, const std::vector<int>& unvisited,
-                                    double cutoff) const;
+                                    double cutoff) const override;
 
   // The pieces, for tests: budgets at a state, and the leg bounds the relaxation uses.
   [[nodiscard]] double energyBudget(const VehicleState& s) const {

@@ -33,12 +33,12 @@ RouteEnergyModel::Leg RouteEnergyModel::leg(const Kinematics& from, int to_id) c
     if (seg.kind == SegmentKind::Accelerate) {
       // Simpson's rule over the linear change of speed.
       const double v0 = seg.start_speed_mps, v1 = v0 + seg.accel_mps2 * t;
-      out.energy_j +=
+      out.cost +=
           t / 6.0 *
           (segmentPower(model, seg, v0, drive) + 4.0 * segmentPower(model, seg, 0.5 * (v0 + v1), drive) +
            segmentPower(model, seg, v1, drive));
     } else {
-      out.energy_j += segmentPower(model, seg, seg.start_speed_mps, drive) * t;
+      out.cost += segmentPower(model, seg, seg.start_speed_mps, drive) * t;
     }
     out.duration_s += t;
     k = kinematicsAfter(seg, k, t);

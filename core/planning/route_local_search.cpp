@@ -45,7 +45,7 @@ std::vector<std::pair<std::size_t, double>> RouteLocalSearch::insertionPlaces(co
   std::vector<std::pair<std::size_t, double>> places;
   for (std::size_t pos = 0; pos <= body.size(); ++pos) {
     const int prev = pos == 0 ? kStartId : body[pos - 1];
-    const int next = pos == body.size() ? problem_.home_id : body[pos];
+    const int next = pos == body.size() ? problem_.terminal_id : body[pos];
     places.emplace_back(pos,
                         times_.legTime(prev, id) + times_.legTime(id, next) - times_.legTime(prev, next));
   }
@@ -72,7 +72,7 @@ std::vector<int> RouteLocalSearch::improve(const std::vector<int>& route) {
     if (insertMove(cur) || replaceMove(cur)) continue;
     if (stopped_ || !reorderMove(cur)) break;
   }
-  cur.body.push_back(problem_.home_id);
+  cur.body.push_back(problem_.terminal_id);
   return cur.body;
 }
 
@@ -96,7 +96,7 @@ bool RouteLocalSearch::tryMove(Current& cur, const std::vector<int>& body, bool 
   }
   if (!forward.feasible) return false;
   std::vector<int> route = body;
-  route.push_back(problem_.home_id);
+  route.push_back(problem_.terminal_id);
   const Evaluation* e = archive_.evaluate(route);
   if (!e) {
     stopped_ = true;

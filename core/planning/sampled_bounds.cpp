@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "parallel/worker_pool.h"
+#include "planning/flight_model_factory.h"
 
 namespace pdm {
 namespace {
@@ -22,26 +23,28 @@ double kthLargest(std::vector<double>& values, int k) {
 
 }  // namespace
 
-SampledBounds::SampledBounds(std::shared_ptr<const ReplanningProblem> problem, const RouteBounds::Options& options) {
+SampledBounds::SampledBounds(std::shared_ptr<const ReplanningProblem> problem, const BoundOptions& options) {
   if (!problem->chance || problem->chance->samples.empty()) {
-    bounds_.push_back(std::make_unique<RouteBounds>(problem, options));
+    bounds_.push_back(makeFlightModel(problem)->makeBounds(options));
     return;
   }
   const auto& samples = problem->chance->samples;
   bounds_.resize(samples.size());
   needed_ = static_cast<int>(samples.size()) - problem->chance->allowed;
   WorkerPool pool(problem->chance->threads);
-  pool.parallelFor(samples.size(), [&](std::size_t i) { bounds_[i] = std::make_unique<RouteBounds>(samples[i]); });
+  pool.parallelFor(samples.size(), [&](std::size_t i) {
+    bounds_[i] = makeFlightModel(samples[i])->makeBounds(BoundOptions());
+  });
 }
 
-RouteBounds::NodeBounds SampledBounds::evaluate(const Evaluation& node, const std::vector<int>& unvisited,
-                                                double cutoff) const {
+NodeBounds SampledBounds::evaluate(const Evaluation& node, const std::vector<int>& unvisited,
+                                   double cutoff) const {
   if (!node.sample_ends) return bounds_.front()->evaluate(*node.end, unvisited, cutoff);
   const SampleEnds& ends = *node.sample_ends;
-  std::vector<RouteBounds::NodeBounds> per;
+  std::vector<NodeBounds> per;
   for (std::size_t i = 0; i < ends.states.size() && i < bounds_.size(); ++i)
     if (!ends.failed[i]) per.push_back(bounds_[i]->evaluate(*ends.states[i], unvisited, cutoff));
-  RouteBounds::NodeBounds out;
+  NodeBounds out;
   out.child_bound.assign(unvisited.size(), kNone);
   std::vector<double> v;
   for (const auto& b : per) v.push_back(b.upper_bound);

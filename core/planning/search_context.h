@@ -29,6 +29,8 @@ class SearchContext {
 
   [[nodiscard]] const ReplanningProblem& problem() const { return *problem_; }
   [[nodiscard]] SampledEvaluator& evaluator() { return evaluator_; }
+  // The rung of the model ladder the evaluator flies (mission/flight_model.h): its fast model and bounds.
+  [[nodiscard]] const FlightModel& model() const { return evaluator_.model(); }
   // The admissible bounds of a node (per sample under a chance constraint), built on first use.
   [[nodiscard]] const SampledBounds& bounds();
 

@@ -31,6 +31,9 @@ struct VehicleState {
   // Running minimum of min(h_e, h_h) (SIMULATOR.md section 6) since the flight began or since the replanning
   // start reset it: the route's safety margin (FORMATS.md section 3, `margin`). Updated by the simulator.
   double min_margin = 1.0;
+  // The waypoint the state is at or last reached (0: not tracked). The kinematic rung's legs start there
+  // (its lengths are a table by waypoint); the simulator flies from the continuous state and leaves it 0.
+  int last_waypoint_id = 0;
 
   [[nodiscard]] std::array<double, kStateSize> toArray() const {
     return {battery.q_b, battery.q_cp, battery.q_cs, battery.temp_k, motor1_temp_k, motor2_temp_k};

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "planning/flight_model_factory.h"
+
 namespace pdm {
 
 SampledEvaluator::SampledEvaluator(std::shared_ptr<const ReplanningProblem> problem) : problem_(std::move(problem)) {
@@ -16,6 +18,7 @@ SampledEvaluator::SampledEvaluator(std::shared_ptr<const ReplanningProblem> prob
     sample_problems_ = {problem_};
   }
   for (const auto& p : sample_problems_) evaluators_.push_back(std::make_unique<RouteEvaluator>(p));
+  model_ = sampled_ ? makeFlightModel(problem_) : evaluators_.front()->sharedModel();
 }
 
 void SampledEvaluator::count(const std::vector<int>& path) {
@@ -29,7 +32,7 @@ Evaluation SampledEvaluator::evaluate(const std::vector<int>& path) {
   count(path);
   std::vector<Evaluation> per(evaluators_.size());
   pool_->parallelFor(per.size(), [&](std::size_t i) { per[i] = evaluators_[i]->evaluate(path); });
-  return aggregate(per, !path.empty() && path.back() == problem_->home_id);
+  return aggregate(per, !path.empty() && path.back() == problem_->terminal_id);
 }
 
 Evaluation SampledEvaluator::evaluatePrefix(const std::vector<int>& prefix) {

@@ -32,6 +32,8 @@ class SampledEvaluator {
   [[nodiscard]] int allowed() const { return allowed_; }
   [[nodiscard]] bool sampled() const { return sampled_; }
   [[nodiscard]] const ReplanningProblem& problem() const { return *problem_; }
+  // The rung of the model ladder of the nominal problem (what heuristics price moves with).
+  [[nodiscard]] const FlightModel& model() const { return *model_; }
   [[nodiscard]] const std::shared_ptr<const ReplanningProblem>& sampleProblem(std::size_t i) const {
     return sample_problems_[i];
   }
@@ -41,6 +43,7 @@ class SampledEvaluator {
   void count(const std::vector<int>& path);
 
   std::shared_ptr<const ReplanningProblem> problem_;
+  std::shared_ptr<const FlightModel> model_;
   std::vector<std::shared_ptr<const ReplanningProblem>> sample_problems_;
   std::vector<std::unique_ptr<RouteEvaluator>> evaluators_;
   int allowed_ = 0;

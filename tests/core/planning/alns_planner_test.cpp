@@ -11,6 +11,7 @@
 #include "mission/seeded_random.h"
 #include "planning/battery_energy_budget.h"
 #include "planning/planned_route.h"
+#include "planning/route_energy_model.h"
 #include "small_problems.h"
 
 namespace pdm {

@@ -1,0 +1,512 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "planning/orienteering_lp.h"
+
+#include <ClpSimplex.hpp>
+#include <CoinPackedMatrix.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "planning/orienteering_cuts.h"
+
+namespace pdm {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kViolation = 1e-4;  // a cut violated by less is not added
+constexpr double kBig = 1e30;        // CLP's infinite bounds are COIN_DBL_MAX; anything beyond this is one
+constexpr std::size_t kCoversPerRound = 60;
+
+bool infinite(double v) {
+  return std::abs(v) >= kBig;
+}
+
+// Room for rounding on a capacity: a path that fits must never be cut off.
+double withSlack(double cap) {
+  return cap + 1e-9 * std::max(1.0, std::abs(cap)) + 1e-9;
+}
+
+}  // namespace
+
+// A row of the pool. Inner: the subtour elimination constraint x(A(S)) - y(S \ {k}) <= 0 (valid for every
+// path with distinct ends, and for a cycle whose node is outside S). Into: the same as x(delta^-(S)) - y_k
+// >= 0 (fewer coefficients when S is large; valid while the start is outside S). Cover: sum_S y <= |S| - 1,
+// valid while no path from the query's start to the end through S fits a capacity.
+struct OrienteeringLp::Cut {
+  enum Kind { Inner, Into, Cover } kind = Inner;
+  std::vector<char> member;        // S, per node
+  std::vector<std::size_t> nodes;  // Cover: S as a list
+};
+
+struct OrienteeringLp::Impl {
+  std::size_t n = 0;
+  std::size_t end = 0;
+  std::vector<double> reward;
+  std::vector<Resource> resources;
+  std::vector<std::vector<double>> shortest;  // per resource, arc costs closed under shortest paths
+  std::vector<double> objective;              // per column
+  std::vector<char> arc_exists;               // per column
+  std::vector<Cut> cuts;                      // row 2n + R + c
+  std::set<std::vector<std::size_t>> cover_sets;
+  ClpSimplex lp;
+  Multipliers last;             // of the last solve
+  std::vector<int> fixed_arcs;  // arc columns whose bounds the last query changed
+
+  [[nodiscard]] int y(std::size_t i) const { return static_cast<int>(i); }
+  [[nodiscard]] int arc(std::size_t i, std::size_t j) const {
+    return static_cast<int>(n + i * (n - 1) + (j < i ? j : j - 1));
+  }
+  [[nodiscard]] int outRow(std::size_t i) const { return static_cast<int>(i); }
+  [[nodiscard]] int inRow(std::size_t i) const { return static_cast<int>(n + i); }
+  [[nodiscard]] int resourceRow(std::size_t r) const { return static_cast<int>(2 * n + r); }
+  [[nodiscard]] int cutRow(std::size_t c) const { return static_cast<int>(2 * n + resources.size() + c); }
+
+  [[nodiscard]] bool forced(const Query& q, std::size_t i) const {
+    return i == q.start || i == end || (i < q.forced.size() && q.forced[i]);
+  }
+  [[nodiscard]] bool open(const Query& q, std::size_t i) const {
+    return forced(q, i) || (i < q.open.size() && q.open[i]);
+  }
+  [[nodiscard]] double capacity(const Query& q, std::size_t r) const {
+    return r < q.capacity.size() ? q.capacity[r] : kInf;
+  }
+  // Whether a cut holds for every path of the query.
+  [[nodiscard]] bool valid(const Cut& cut, const Query& q) const;
+
+  void build();
+  void prepare(const Query& q);
+  [[nodiscard]] Multipliers multipliers(double sign) const;
+  [[nodiscard]] Result evaluate(const Query& q, const Multipliers& m) const;
+  std::size_t separate(const Query& q);
+  void addSubtourCut(const SubtourSet& s);
+  void addCoverCut(std::vector<std::size_t> nodes);
+  void describeSolution(Result& r) const;
+  void purge();
+};
+
+bool OrienteeringLp::Impl::valid(const Cut& cut, const Query& q) const {
+  const bool start_inside = cut.member[q.start] != 0;
+  switch (cut.kind) {
+    case Cut::Inner:
+      return q.start != end || !start_inside;
+    case Cut::Into:
+      return !start_inside;
+    case Cut::Cover:
+      for (std::size_t r = 0; r < resources.size(); ++r) {
+        const double cap = capacity(q, r);
+        if (std::isfinite(cap) && leastCostThrough(shortest[r], n, q.start, end, cut.nodes) > withSlack(cap))
+          return true;
+      }
+      return false;
+  }
+  return false;
+}
+
+void OrienteeringLp::Impl::build() {
+  const std::size_t cols = n + n * (n - 1);
+  const std::size_t rows = 2 * n + resources.size();
+  objective.assign(cols, 0.0);
+  arc_exists.assign(cols, 1);
+  std::vector<CoinBigIndex> starts{0};
+  std::vector<int> index;
+  std::vector<double> value;
+  std::vector<double> col_lo(cols, 0.0), col_hi(cols, 1.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    objective[static_cast<std::size_t>(y(i))] = reward[i];
+    index.insert(index.end(), {outRow(i), inRow(i)});
+    value.insert(value.end(), {-1.0, -1.0});
+    starts.push_back(static_cast<CoinBigIndex>(index.size()));
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j) continue;
+      const auto c = static_cast<std::size_t>(arc(i, j));
+      index.insert(index.end(), {outRow(i), inRow(j)});
+      value.insert(value.end(), {1.0, 1.0});
+      for (std::size_t r = 0; r < resources.size(); ++r) {
+        const double cost = resources[r].arc_cost[i * n + j];
+        if (!std::isfinite(cost)) {
+          arc_exists[c] = 0;
+          col_hi[c] = 0.0;
+        } else if (cost != 0.0) {
+          index.push_back(resourceRow(r));
+          value.push_back(cost);
+        }
+      }
+      starts.push_back(static_cast<CoinBigIndex>(index.size()));
+    }
+  std::vector<double> row_lo(rows, 0.0), row_hi(rows, 0.0);
+  for (std::size_t r = 0; r < resources.size(); ++r) {
+    row_lo[static_cast<std::size_t>(resourceRow(r))] = -COIN_DBL_MAX;
+    row_hi[static_cast<std::size_t>(resourceRow(r))] = COIN_DBL_MAX;
+  }
+  std::vector<int> lengths(cols);
+  for (std::size_t c = 0; c < cols; ++c) lengths[c] = static_cast<int>(starts[c + 1] - starts[c]);
+  const CoinPackedMatrix matrix(true, static_cast<int>(rows), static_cast<int>(cols),
+                                static_cast<CoinBigIndex>(index.size()), value.data(), index.data(),
+                                starts.data(), lengths.data());
+  lp.setLogLevel(0);
+  lp.messageHandler()->setLogLevel(0);
+  lp.loadProblem(matrix, col_lo.data(), col_hi.data(), objective.data(), row_lo.data(), row_hi.data());
+  lp.setOptimizationDirection(-1.0);  // maximise the reward
+  lp.scaling(0);  // 0/1 coefficients and costs of one kind: scaling buys nothing and costs every solve
+  for (const Resource& r : resources) {
+    std::vector<double> sp = r.arc_cost;
+    for (std::size_t i = 0; i < n; ++i) sp[i * n + i] = 0.0;
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < n; ++j)
+          sp[i * n + j] = std::min(sp[i * n + j], sp[i * n + k] + sp[k * n + j]);
+    shortest.push_back(std::move(sp));
+  }
+}
+
+void OrienteeringLp::Impl::prepare(const Query& q) {
+  for (std::size_t i = 0; i < n; ++i)
+    lp.setColumnBounds(y(i), forced(q, i) ? 1.0 : 0.0, open(q, i) ? 1.0 : 0.0);
+  for (int c : fixed_arcs) lp.setColumnBounds(c, 0.0, arc_exists[static_cast<std::size_t>(c)] ? 1.0 : 0.0);
+  fixed_arcs.clear();
+  for (const auto& [i, j] : q.arcs_off) {
+    fixed_arcs.push_back(arc(i, j));
+    lp.setColumnBounds(arc(i, j), 0.0, 0.0);
+  }
+  for (const auto& [i, j] : q.arcs_on) {
+    fixed_arcs.push_back(arc(i, j));
+    if (arc_exists[static_cast<std::size_t>(arc(i, j))]) lp.setColumnBounds(arc(i, j), 1.0, 1.0);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    lp.setRowBounds(outRow(i), 0.0, 0.0);
+    lp.setRowBounds(inRow(i), 0.0, 0.0);
+  }
+  if (q.start != end) {  // a path: nothing enters the start, nothing leaves the end
+    lp.setRowBounds(inRow(q.start), -1.0, -1.0);
+    lp.setRowBounds(outRow(end), -1.0, -1.0);
+  }
+  for (std::size_t r = 0; r < resources.size(); ++r) {
+    const double cap = capacity(q, r);
+    lp.setRowBounds(resourceRow(r), -COIN_DBL_MAX, std::isfinite(cap) ? withSlack(cap) : COIN_DBL_MAX);
+  }
+  for (std::size_t c = 0; c < cuts.size(); ++c) {
+    const Cut& cut = cuts[c];
+    const bool ok = valid(cut, q);
+    if (cut.kind == Cut::Into)
+      lp.setRowBounds(cutRow(c), ok ? 0.0 : -COIN_DBL_MAX, COIN_DBL_MAX);
+    else
+      lp.setRowBounds(cutRow(c), -COIN_DBL_MAX,
+                      !ok                      ? COIN_DBL_MAX
+                      : cut.kind == Cut::Cover ? static_cast<double>(cut.nodes.size()) - 1.0
+                                               : 0.0);
+  }
+}
+
+// The current LP duals (times `sign`), made valid multipliers: one whose side of its row is unbounded would
+// make the bound infinite, and 0 is as valid. With them the reduced costs d = r - A^T pi.
+OrienteeringLp::Multipliers OrienteeringLp::Impl::multipliers(double sign) const {
+  const int rows = lp.numberRows(), cols = lp.numberColumns();
+  const double* price = lp.getRowPrice();
+  const double* row_lo = lp.getRowLower();
+  const double* row_hi = lp.getRowUpper();
+  Multipliers m;
+  m.pi.resize(static_cast<std::size_t>(rows));
+  for (int r = 0; r < rows; ++r) {
+    double p = sign * price[r];
+    if (p > 0.0 && infinite(row_hi[r])) p = 0.0;
+    if (p < 0.0 && infinite(row_lo[r])) p = 0.0;
+    m.pi[static_cast<std::size_t>(r)] = p;
+  }
+  const CoinPackedMatrix* a = lp.matrix();
+  const CoinBigIndex* start = a->getVectorStarts();
+  const int* length = a->getVectorLengths();
+  const int* index = a->getIndices();
+  const double* element = a->getElements();
+  m.d.resize(static_cast<std::size_t>(cols));
+  for (int c = 0; c < cols; ++c) {
+    double v = objective[static_cast<std::size_t>(c)];
+    for (CoinBigIndex k = start[c]; k < start[c] + length[c]; ++k)
+      v -= element[k] * m.pi[static_cast<std::size_t>(index[k])];
+    m.d[static_cast<std::size_t>(c)] = v;
+  }
+  return m;
+}
+
+// For any row multipliers pi: r.x = pi.Ax + d.x, so over the box of every row activity and column value,
+// r.x <= sum_rows max(pi_r a_r) + sum_cols max(d_j x_j): an upper bound whatever pi is. The boxes are those
+// every path of the query lies in: y fixed for the start, the end and forced nodes, 0 for closed ones; an arc
+// 0 when it touches a closed node, enters the start, leaves the end or is fixed off, 1 when fixed on, else
+// [0, 1].
+OrienteeringLp::Result OrienteeringLp::Impl::evaluate(const Query& q, const Multipliers& m) const {
+  const bool cycle = q.start == end;
+  auto pi = [&](int row) {
+    return static_cast<std::size_t>(row) < m.pi.size() ? m.pi[static_cast<std::size_t>(row)] : 0.0;
+  };
+  double bound = 0.0;
+  if (!cycle) bound += -pi(inRow(q.start)) - pi(outRow(end));
+  for (std::size_t r = 0; r < resources.size(); ++r) {
+    const double p = pi(resourceRow(r));
+    if (p == 0.0) continue;
+    const double cap = capacity(q, r);
+    if (!std::isfinite(cap)) return Result();  // a price on an unbounded row: no bound from these multipliers
+    bound += p * withSlack(cap);
+  }
+  for (std::size_t c = 0; c < cuts.size(); ++c) {
+    const double p = pi(cutRow(c));
+    if (p == 0.0) continue;
+    if (!valid(cuts[c], q)) return Result();  // a price on a row this query must leave out
+    if (cuts[c].kind == Cut::Cover) bound += p * (static_cast<double>(cuts[c].nodes.size()) - 1.0);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = m.d[static_cast<std::size_t>(y(i))];
+    if (forced(q, i))
+      bound += d;
+    else if (open(q, i))
+      bound += std::max(0.0, d);
+  }
+  std::vector<signed char> arc_box;  // per column: -1 the box [0, 1], 0 fixed off, 1 fixed on
+  if (!q.arcs_off.empty() || !q.arcs_on.empty()) {
+    arc_box.assign(m.d.size(), -1);
+    for (const auto& [i, j] : q.arcs_off) arc_box[static_cast<std::size_t>(arc(i, j))] = 0;
+    for (const auto& [i, j] : q.arcs_on) arc_box[static_cast<std::size_t>(arc(i, j))] = 1;
+  }
+  auto arcTerm = [&](std::size_t c) {
+    const double d = m.d[c];
+    if (arc_box.empty() || arc_box[c] < 0) return std::max(0.0, d);
+    return arc_box[c] == 1 ? d : 0.0;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!open(q, i) || (i == end && !cycle)) continue;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i || !open(q, j) || (j == q.start && !cycle) ||
+          !arc_exists[static_cast<std::size_t>(arc(i, j))])
+        continue;
+      bound += arcTerm(static_cast<std::size_t>(arc(i, j)));
+    }
+  }
+  Result out;
+  out.solved = true;
+  // The start's reward is on every path and not the completion's; likewise the end's when it is counted.
+  const double known = reward[q.start] + (!cycle && !q.count_end ? reward[end] : 0.0);
+  out.bound = bound - known;
+  out.first_arc.assign(n, -kInf);
+  for (std::size_t j = 0; j < n; ++j) {
+    if (j == q.start || !open(q, j)) continue;
+    const auto c = static_cast<std::size_t>(arc(q.start, j));
+    if (!arc_exists[c] || (!arc_box.empty() && arc_box[c] == 0)) continue;
+    out.first_arc[j] = out.bound - arcTerm(c) + m.d[c];
+  }
+  for (std::size_t r = 0; r < resources.size(); ++r)
+    out.capacity_price.push_back(std::max(0.0, pi(resourceRow(r))));
+  return out;
+}
+
+void OrienteeringLp::Impl::addSubtourCut(const SubtourSet& s) {
+  std::size_t size = 0;
+  for (char b : s.member) size += b ? 1 : 0;
+  Cut cut;
+  cut.member = s.member;
+  cut.kind = size * (size - 1) <= size * (n - size) ? Cut::Inner : Cut::Into;
+  std::vector<int> index;
+  std::vector<double> value;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool from_inside = cut.member[i] != 0;
+    if (cut.kind == Cut::Inner ? !from_inside : from_inside)
+      continue;  // inner: arcs within S; into: from outside
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i && cut.member[j]) {
+        index.push_back(arc(i, j));
+        value.push_back(1.0);
+      }
+  }
+  if (cut.kind == Cut::Inner) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (cut.member[i] && i != s.k) {
+        index.push_back(y(i));
+        value.push_back(-1.0);
+      }
+    lp.addRow(static_cast<int>(index.size()), index.data(), value.data(), -COIN_DBL_MAX, 0.0);
+  } else {
+    index.push_back(y(s.k));
+    value.push_back(-1.0);
+    lp.addRow(static_cast<int>(index.size()), index.data(), value.data(), 0.0, COIN_DBL_MAX);
+  }
+  cuts.push_back(std::move(cut));
+}
+
+void OrienteeringLp::Impl::addCoverCut(std::vector<std::size_t> nodes) {
+  std::sort(nodes.begin(), nodes.end());
+  if (!cover_sets.insert(nodes).second) return;
+  Cut cut;
+  cut.kind = Cut::Cover;
+  cut.member.assign(n, 0);
+  std::vector<int> index;
+  std::vector<double> value(nodes.size(), 1.0);
+  for (std::size_t v : nodes) {
+    cut.member[v] = 1;
+    index.push_back(y(v));
+  }
+  cut.nodes = std::move(nodes);
+  lp.addRow(static_cast<int>(index.size()), index.data(), value.data(), -COIN_DBL_MAX,
+            static_cast<double>(cut.nodes.size()) - 1.0);
+  cuts.push_back(std::move(cut));
+}
+
+std::size_t OrienteeringLp::Impl::separate(const Query& q) {
+  const double* x = lp.getColSolution();
+  std::vector<double> arc_value(n * n, 0.0), yv(x, x + n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j)
+      if (i != j) arc_value[i * n + j] = x[arc(i, j)];
+  std::vector<char> alive(n);
+  for (std::size_t i = 0; i < n; ++i) alive[i] = open(q, i) ? 1 : 0;
+  std::size_t added = 0;
+  for (const SubtourSet& s : separateSubtours(n, arc_value, yv, q.start, alive, kViolation)) {
+    addSubtourCut(s);
+    ++added;
+  }
+  std::vector<double> caps;
+  for (std::size_t r = 0; r < resources.size(); ++r) caps.push_back(withSlack(capacity(q, r)));
+  for (auto& nodes : separateCovers(n, yv, q.start, end, shortest, caps, kViolation, kCoversPerRound)) {
+    const std::size_t before = cuts.size();
+    addCoverCut(std::move(nodes));
+    added += cuts.size() - before;
+  }
+  return added;
+}
+
+void OrienteeringLp::Impl::describeSolution(Result& r) const {
+  const double* x = lp.getColSolution();
+  constexpr double kWhole = 1e-6;
+  r.y.assign(x, x + n);
+  double most = -1.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double f = std::min(x[i], 1.0 - x[i]);
+    // The most fractional node, the larger reward first among equals.
+    if (f > kWhole && (f > most + 1e-9 || (std::abs(f - most) <= 1e-9 && r.branch_node < n &&
+                                           reward[i] > reward[r.branch_node]))) {
+      most = f;
+      r.branch_node = i;
+    }
+  }
+  if (most > 0.0) return;
+  double arc_most = -1.0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j) continue;
+      const double v = x[arc(i, j)], f = std::min(v, 1.0 - v);
+      if (f > kWhole && f > arc_most) {
+        arc_most = f;
+        r.branch_arc = {i, j};
+      }
+    }
+  r.integral = arc_most < 0.0;
+}
+
+// Cuts the pool no longer needs: once it has grown past its cap, those slack in the last solution.
+void OrienteeringLp::Impl::purge() {
+  const std::size_t cap = 4 * n + 200;
+  if (cuts.size() <= cap) return;
+  const double* activity = lp.getRowActivity();
+  const double* row_lo = lp.getRowLower();
+  const double* row_hi = lp.getRowUpper();
+  std::vector<int> gone;
+  std::vector<Cut> kept;
+  for (std::size_t c = 0; c < cuts.size(); ++c) {
+    const int row = cutRow(c);
+    const double slack = cuts[c].kind == Cut::Into
+                             ? (infinite(row_lo[row]) ? 1.0 : activity[row] - row_lo[row])
+                             : (infinite(row_hi[row]) ? 1.0 : row_hi[row] - activity[row]);
+    if (slack > 1e-3 && gone.size() + cap / 2 < cuts.size()) {
+      gone.push_back(row);
+      if (cuts[c].kind == Cut::Cover) cover_sets.erase(cuts[c].nodes);
+    } else {
+      kept.push_back(std::move(cuts[c]));
+    }
+  }
+  if (gone.empty()) return;
+  lp.deleteRows(static_cast<int>(gone.size()), gone.data());
+  cuts = std::move(kept);
+  last = Multipliers();  // its rows are gone
+}
+
+OrienteeringLp::OrienteeringLp(std::vector<double> rewards, std::vector<Resource> resources, std::size_t end)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->n = rewards.size();
+  impl_->end = end;
+  impl_->reward = std::move(rewards);
+  impl_->resources = std::move(resources);
+  impl_->build();
+}
+
+OrienteeringLp::~OrienteeringLp() = default;
+
+std::size_t OrienteeringLp::poolSize() const {
+  return impl_->cuts.size();
+}
+
+OrienteeringLp::Result OrienteeringLp::quickBound(const Query& q) const {
+  if (impl_->last.d.empty()) return Result();
+  Result r = impl_->evaluate(q, impl_->last);
+  if (r.solved && q.start == impl_->end) r.bound = std::max(r.bound, 0.0);
+  return r;
+}
+
+OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
+  Impl& m = *impl_;
+  const std::size_t pool_before = m.cuts.size();
+  m.prepare(q);
+  Result best;
+  int rounds = 0;
+  std::vector<double> history;
+  bool clean = false;  // the last solution violates no cut the separation knows
+  for (;;) {
+    m.lp.dual();
+    ++rounds;
+    if (m.lp.isProvenPrimalInfeasible()) {
+      best = Result();
+      best.solved = true;
+      best.feasible = false;
+      best.bound = -kInf;
+      best.first_arc.assign(m.n, -kInf);
+      best.capacity_price.assign(m.resources.size(), 0.0);
+      break;
+    }
+    if (!m.lp.isProvenOptimal()) {
+      best = Result();
+      break;
+    }
+    // Weak duality holds for any multipliers: whichever sign convention the solver uses, the smaller wins.
+    Multipliers plus = m.multipliers(1.0), minus = m.multipliers(-1.0);
+    Result r = m.evaluate(q, plus);
+    const Result flipped = m.evaluate(q, minus);
+    const bool use_minus = flipped.solved && (!r.solved || flipped.bound < r.bound);
+    if (use_minus) r = flipped;
+    if (r.solved && (!best.solved || r.bound <= best.bound)) {
+      best = r;
+      m.last = use_minus ? std::move(minus) : std::move(plus);
+    }
+    history.push_back(best.bound);
+    if (best.bound < q.cutoff || rounds >= q.max_rounds) break;
+    if (history.size() > 3 &&
+        history[history.size() - 4] - best.bound < q.tailing * std::max(1.0, std::abs(best.bound)))
+      break;
+    if (m.separate(q) == 0) {
+      clean = true;
+      break;
+    }
+  }
+  if (best.solved && best.feasible) {
+    m.describeSolution(best);
+    best.integral = best.integral && clean;  // a whole solution is a path only if it breaks no cut
+  }
+  // A cycle may also stay at its start: the empty completion, which the degree equations leave out.
+  if (best.solved && q.start == m.end) {
+    best.feasible = true;
+    best.bound = std::max(best.bound, 0.0);
+  }
+  best.rounds = rounds;
+  best.cuts_added = static_cast<int>(m.cuts.size() - pool_before);
+  m.purge();
+  return best;
+}
+
+}  // namespace pdm

@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The linear-programming relaxation of the orienteering problem on a directed graph, after the branch and
+// cut of Fischetti, Salazar-Gonzalez and Toth (1998): a path from a start node to an end node (a cycle when
+// they coincide) through some of the other nodes, collecting the rewards of the nodes it visits, within the
+// capacity of every resource whose cost per arc is given: lengths for the kinematic point, or lower bounds
+// on each leg's energy and heat for the simulator (any arc costs that bound the true ones from below keep
+// the relaxation a relaxation). Variables y_i (node i visited) and x_ij (arc i -> j flown) in [0, 1]; the
+// degree equations; one row per resource; and the generalised subtour elimination constraints
+// x(A(S)) <= y(S) - y_k (k in S), separated by maximum flow on the LP solution and kept in a pool for every
+// later solve. solve() returns, for a start, the nodes still open and the capacities left, an upper bound on
+// the reward every such path collects after its start, the same bound for each first arc (by its reduced
+// cost) and each resource's dual price; all three from a dual solution checked by weak duality, so the
+// solver's numerical error can only loosen them. The one file that includes COIN-OR CLP. Not thread-safe:
+// one LP, warm-started from solve to solve.
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <vector>
+
+namespace pdm {
+
+class OrienteeringLp {
+ public:
+  struct Resource {
+    std::vector<double> arc_cost;  // n x n row-major (from, to); +inf: the arc cannot be flown
+  };
+
+  // `rewards`: per node (n of them); every path ends at `end`.
+  OrienteeringLp(std::vector<double> rewards, std::vector<Resource> resources, std::size_t end);
+  ~OrienteeringLp();
+  OrienteeringLp(const OrienteeringLp&) = delete;
+  OrienteeringLp& operator=(const OrienteeringLp&) = delete;
+
+  struct Query {
+    std::size_t start = 0;
+    std::vector<char> open;    // per node: may be visited (start and end are on every path anyway)
+    std::vector<char> forced;  // per node (empty: none): must be visited (a branch of a search)
+    std::vector<std::pair<std::size_t, std::size_t>> arcs_off, arcs_on;  // arcs fixed to 0 / to 1
+    std::vector<double> capacity;  // per resource: what the path may spend
+    bool count_end = true;         // the end's reward is collected by the path (not yet by its prefix)
+    // Bounds below the cutoff may be reported as any value below it (the cut loop stops there).
+    double cutoff = -std::numeric_limits<double>::infinity();
+    int max_rounds = 40;  // separation rounds at most
+    // The cut loop also stops when three rounds lowered the bound by less than this share of it.
+    double tailing = 1e-4;
+  };
+  struct Result {
+    bool solved = false;   // false: the solver gave no answer (the bounds are +inf)
+    bool feasible = true;  // false: no path from start to end fits the capacities
+    // >= the reward collected after the start (start excluded, end included when count_end) by every path
+    // that fits.
+    double bound = std::numeric_limits<double>::infinity();
+    // Per node j: the same for the paths whose first arc is start -> j (-inf: no such path).
+    std::vector<double> first_arc;
+    // Per resource, >= 0: a path that fits and spends s_r of resource r collects at most
+    // bound - sum_r price_r (capacity_r - s_r).
+    std::vector<double> capacity_price;
+    int rounds = 0;      // LP solves
+    int cuts_added = 0;  // to the pool by this query
+    // The LP solution (solve() only): y per node, and whether it is a path (y and x whole, every cut held);
+    // else a node or an arc to branch on (y fractional: `branch_node` < n; else the arc).
+    std::vector<double> y;
+    bool integral = false;
+    std::size_t branch_node = static_cast<std::size_t>(-1);
+    std::pair<std::size_t, std::size_t> branch_arc{0, 0};
+  };
+  // Re-optimises the LP for the query (warm-started), separating cuts, and keeps its dual multipliers.
+  Result solve(const Query& query);
+  // The bounds of the query from the multipliers of the last solve() alone (no simplex: one pass over the
+  // rows and the open part of the graph); weaker than solve() but valid all the same. Unsolved before the
+  // first solve().
+  [[nodiscard]] Result quickBound(const Query& query) const;
+
+  [[nodiscard]] std::size_t poolSize() const;
+
+ private:
+  struct Multipliers {  // one per row of the LP when they were taken, and the columns' reduced costs
+    std::vector<double> pi, d;
+  };
+  struct Cut;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pdm
