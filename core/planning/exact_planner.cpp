@@ -7,6 +7,7 @@
 
 #include "parallel/worker_pool.h"
 #include "planning/alns_planner.h"
+#include "planning/lns_planner.h"
 #include "planning/sampled_bounds.h"
 #include "planning/search_context.h"
 #include "planning/unvisited_candidates.h"
@@ -125,12 +126,22 @@ PlanResult ExactPlanner::solve(std::shared_ptr<const ReplanningProblem> problem,
   SearchContext ctx(problem, stop, progress, name());
   const bool warm =
       options_.warm_start == Table::On || (options_.warm_start == Table::Auto && !problem->fault_occurred);
+  using Heuristic = Options::Heuristic;
   if (warm && options_.bound == Bound::Full && options_.warm_start_calls > 0) {
-    AlnsPlanner::Options heuristic;
-    heuristic.max_calls = options_.warm_start_calls;
-    heuristic.patience = kWarmStartPatience;
-    heuristic.threads = options_.threads;
-    AlnsPlanner::search(ctx, heuristic, stop);
+    if (options_.warm_start_heuristic != Heuristic::Alns) {
+      LnsPlanner::Options lns;
+      lns.max_calls = options_.warm_start_calls;
+      lns.patience = options_.warm_start_lns_patience;
+      lns.threads = options_.threads;
+      LnsPlanner::search(ctx, lns, stop);
+    }
+    if (options_.warm_start_heuristic != Heuristic::Lns && !ctx.shouldStop()) {
+      AlnsPlanner::Options heuristic;
+      heuristic.max_calls = options_.warm_start_calls;
+      heuristic.patience = kWarmStartPatience;
+      heuristic.threads = options_.threads;
+      AlnsPlanner::search(ctx, heuristic, stop);
+    }
   }
   Search search(ctx, problem, options_);
   if (!ctx.shouldStop()) search.run();
@@ -158,7 +169,11 @@ PlannerInfo exactPlannerInfo() {
       choiceParam(
           "warm_start", {"auto", "on", "off"},
           "run the alns heuristic first for a good incumbent: auto before take-off, on always, off never"),
-      intParam("warm_start_calls", 0, 1000000, "400", "simulator calls the warm start may spend"),
+      intParam("warm_start_calls", 0, 1000000, "400", "simulator calls each warm-start heuristic may spend"),
+      choiceParam(
+          "warm_start_with", {"both", "lns", "alns"},
+          "the warm start's heuristics: lns (the fast model's leg costs; exact for the kinematic point), "
+          "alns (the simulator's leg model), or both (lns first)"),
       intParam("table_sectors", 1, 360, "24",
                "heading sectors of the table (fewer when the table would not fit)"),
       intParam("table_mb", 1, 65536, "256", "the table's memory cap in MiB"),
@@ -178,6 +193,10 @@ PlannerInfo exactPlannerInfo() {
     o.table = choice(table);
     o.warm_start = choice(params.getChoice("warm_start"));
     o.warm_start_calls = params.getInt("warm_start_calls");
+    const std::string with = params.getChoice("warm_start_with");
+    o.warm_start_heuristic = with == "lns"    ? ExactPlanner::Options::Heuristic::Lns
+                             : with == "alns" ? ExactPlanner::Options::Heuristic::Alns
+                                              : ExactPlanner::Options::Heuristic::Both;
     o.threads = static_cast<int>(params.getInt("threads"));
     o.table_sectors = static_cast<int>(params.getInt("table_sectors"));
     o.table_mb = params.getInt("table_mb");

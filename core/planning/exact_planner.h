@@ -25,6 +25,11 @@ class ExactPlanner : public Planner {
     // On always, Off never; with at most warm_start_calls simulator calls (deterministic: seed 1).
     Table warm_start = Table::Auto;
     long warm_start_calls = 400;
+    // Which heuristics warm-start: the `alns` walkers (priced with the simulator's leg model), the `lns`
+    // walkers (the rung's static leg costs: the kinematic point's exact lengths), or both, lns first.
+    enum class Heuristic { Alns, Lns, Both };
+    Heuristic warm_start_heuristic = Heuristic::Both;
+    long warm_start_lns_patience = 0;  // rounds of lns without a better route (0: lns's default)
     int threads = 0;         // worker threads of the warm start and of the table (0: every hardware thread)
     int table_sectors = 24;  // heading sectors of the table, at most (SectorCompletionTable::Options)
     long table_mb = 256;     // the table's memory cap

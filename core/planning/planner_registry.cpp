@@ -7,6 +7,7 @@
 #include "planning/backtracking_planner.h"
 #include "planning/beam_search_planner.h"
 #include "planning/exact_planner.h"
+#include "planning/lns_planner.h"
 #include "planning/particle_filter_planner.h"
 
 namespace pdm {
@@ -43,6 +44,7 @@ PlannerRegistry makePlannerRegistry() {
   r.add(exactPlannerInfo());
   r.add(beamSearchPlannerInfo());
   r.add(alnsPlannerInfo());
+  r.add(lnsPlannerInfo());
   r.default_planner = "exact";
   return r;
 }

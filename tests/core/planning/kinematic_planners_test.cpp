@@ -2,7 +2,8 @@
 // The kinematic rung (planning/kinematic_model.h) under the planners: the evaluator flies a point whose
 // cost is the route's length; on random orienteering instances (TSPLIB-rounded lengths, a path to a
 // different end and a cycle) exact proves the optimum that an independent Held-Karp dynamic programme finds,
-// the LP bound of the kinematic rung is never below it, alns returns routes within the budget.
+// the LP bound of the kinematic rung is never below it, lns and alns return routes within the budget and
+// lns reaches the optimum and gives the same route on 1 and 2 threads.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include "planning/alns_planner.h"
 #include "planning/exact_planner.h"
 #include "planning/kinematic_model.h"
+#include "planning/lns_planner.h"
 
 namespace pdm {
 namespace {
@@ -150,6 +152,17 @@ TEST(KinematicModel, HeuristicsReturnRoutesWithinTheBudgetWhateverTheThreads) {
     const Scenario s = instance(c.n, c.end_id, c.budget, c.seed);
     const double optimum = heldKarpOptimum(s);
     const auto problem = buildReplanningProblem(s);
+    LnsPlanner::Options lo;
+    lo.rounds = 300;
+    lo.threads = 1;
+    const PlanResult one = LnsPlanner(lo).solve(problem, {}, nullptr);
+    lo.threads = 2;
+    const PlanResult two = LnsPlanner(lo).solve(problem, {}, nullptr);
+    ASSERT_TRUE(one.has_solution);
+    EXPECT_EQ(one.best_route, two.best_route);
+    EXPECT_LE(routeLength(s, one.best_route), c.budget);
+    EXPECT_EQ(one.best_reward, optimum) << "lns on a dozen points";
+
     AlnsPlanner::Options ao;
     ao.rounds = 300;
     ao.threads = 1;
