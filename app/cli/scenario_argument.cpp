@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <iostream>
+#include <string_view>
 
 #include "io/scenario_io.h"
 
@@ -10,6 +11,12 @@ namespace pdm::cli {
 
 std::optional<Scenario> loadScenarioOrReport(const std::string& path, const char* command) {
   ScenarioLoadResult r = loadScenarioFile(path);
+  // The kinematic vehicle (docs/formats.md) is a point with a length budget: it can be planned, not flown.
+  if (r.ok() && r.scenario->kinematic && std::string_view(command) != "plan") {
+    std::cerr << "pdm " << command << ": " << path
+              << ": the kinematic vehicle has no physics to fly or predict (use pdm plan)\n";
+    return std::nullopt;
+  }
   if (r.ok()) return std::move(r.scenario);
   for (const LoadIssue& issue : r.issues) std::cerr << "pdm " << command << ": " << path << ": " << issue.toString() << "\n";
   return std::nullopt;

@@ -10,7 +10,8 @@
 
 namespace pdm::cli {
 
-// Loads and validates; on failure prints "pdm COMMAND: PATH: problem" lines to stderr and returns nullopt.
+// Loads and validates (a kinematic scenario only for `plan`); on failure prints "pdm COMMAND: PATH: problem"
+// lines to stderr and returns nullopt.
 std::optional<Scenario> loadScenarioOrReport(const std::string& path, const char* command);
 
 // Parses "4,5,8,1" into ids; nullopt with *error set for an empty list, a non-integer or a non-positive id.
