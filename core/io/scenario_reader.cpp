@@ -222,7 +222,7 @@ void readOnset(JsonObjectReader& onset, const std::set<std::pair<int, int>>* leg
   onset.finish();
 }
 
-void readFaults(JsonObjectReader& root, bool route_ok, Scenario& s) {
+void readFaults(JsonObjectReader& root, bool route_ok, bool vehicle_ok, Scenario& s) {
   auto& issues = root.issues();
   const auto* list = root.array("faults", kOpt);
   if (!list) return;
@@ -240,7 +240,15 @@ void readFaults(JsonObjectReader& root, bool route_ok, Scenario& s) {
     }
     MotorFault f;
     if (auto m = r.integer("motor", kReq, R::closed(1.0, 2.0))) f.motor = static_cast<int>(*m);
-    if (auto e = r.number("efficiency", kReq, R::fraction())) f.efficiency = *e;
+    // A fault cannot make the survivor better than a healthy motor: e in (0, eta_m_nominal] (docs/formats.md).
+    const double eta_nominal = vehicle_ok ? s.vehicle.eta_m_nominal : 1.0;
+    if (auto e = r.number("efficiency", kReq, R::fraction())) {
+      if (*e > eta_nominal)
+        issues.add(r.pathOf("efficiency"), "must be <= the vehicle's nominal motor efficiency eta_m_nominal " +
+                                               formatNumber(eta_nominal) + " (a fault cannot improve a motor)");
+      else
+        f.efficiency = *e;
+    }
     if (auto m = r.number("magnitude", kOpt, R::closed(0.0, 1.0))) f.magnitude = *m;
     if (auto g = r.number("growth_per_min", kOpt, R::nonNegative())) f.growth_per_min = *g;
     if (auto onset = r.object("onset", kReq)) readOnset(*onset, route_ok ? &legs : nullptr, f.onset);
@@ -299,7 +307,7 @@ ScenarioLoadResult parseScenarioJson(const nlohmann::json& j, const std::filesys
     readHome(root, s.home);
     const auto ids = readWaypoints(root, vehicle_ok, s);
     const bool route_ok = readRoute(root, ids, s);
-    readFaults(root, route_ok, s);
+    readFaults(root, route_ok, vehicle_ok, s);
     readSimulation(root, s.simulation);
     readPlanning(root, s.objective);
     readEnvironment(root, s);

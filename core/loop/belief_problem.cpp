@@ -10,14 +10,13 @@
 namespace pdm {
 namespace {
 
-TimedFault diagnosedFault(const KnownFault& f, const VehicleParams& v, double efficiency, double magnitude) {
+TimedFault diagnosedFault(const KnownFault& f, double efficiency, double magnitude) {
   TimedFault t;
   t.onset_s = f.diagnosis.onset_estimate_s;
   t.motor = f.diagnosis.motor;
   t.efficiency = efficiency;
   t.magnitude = magnitude;
   t.growth_per_s = std::max(0.0, f.growth_per_min) / 60.0;
-  t.drive = DriveConfig::withMotorFault(v, t.motor, efficiency, magnitude);
   t.descriptor = -1;  // not a scenario fault: the uncertainty draws leave it alone
   return t;
 }
@@ -30,10 +29,7 @@ VehicleState startAt(const VehicleState& nav, const VehicleModel& model, const B
   s.motor1_temp_k = motor1_k;
   s.motor2_temp_k = motor2_k;
   s.max_motor_temp_k = std::max({nav.max_motor_temp_k, motor1_k, motor2_k});
-  s.drive = DriveConfig::healthy(model.params());
-  for (const TimedFault& f : faults)
-    if (f.onset_s <= s.t_s + 1e-9)
-      s.drive = DriveConfig::withMotorFault(model.params(), f.motor, f.efficiency, f.magnitudeAt(s.t_s));
+  s.drive = driveAt(faults, model.params(), s.t_s);
   s.min_margin = marginIndex(model, s);
   return s;
 }
@@ -63,7 +59,7 @@ std::shared_ptr<const ReplanningProblem> beliefNominalProblem(const ReplanningPr
     mag += w[i] * parts[i].magnitude;
   }
   p->timed_faults.clear();
-  if (fault) p->timed_faults.push_back(diagnosedFault(*fault, p->model->params(), eff, mag));
+  if (fault) p->timed_faults.push_back(diagnosedFault(*fault, eff, mag));
   p->start = startAt(nav, *p->model, b, m1, m2, p->timed_faults);
   p->fault_occurred = fault.has_value();
   p->fault_time_s = nav.t_s;
@@ -89,7 +85,6 @@ std::shared_ptr<const ReplanningProblem> beliefSampleProblem(const ReplanningPro
     f.efficiency = part.efficiency;
     f.magnitude = part.magnitude;
     f.growth_per_s = part.growth_per_s;
-    f.drive = DriveConfig::withMotorFault(part.model->params(), f.motor, f.efficiency, f.magnitude);
   }
   p->start = startAt(nominal.start, *p->model, part.battery, part.motor1_temp_k, part.motor2_temp_k,
                      p->timed_faults);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "loop/truth_vehicle.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -35,16 +36,6 @@ SampleDraw truthDraw(const Scenario& sc, const ReplanningProblem& takeoff, std::
 
 }  // namespace
 
-DriveConfig driveAt(const std::vector<TimedFault>& faults, const VehicleParams& vehicle, double t_s,
-                    const TimedFault** active_out) {
-  const TimedFault* active = nullptr;
-  for (const TimedFault& f : faults)
-    if (f.onset_s <= t_s + kTimeEps && (!active || f.onset_s >= active->onset_s)) active = &f;
-  if (active_out) *active_out = active;
-  if (!active) return DriveConfig::healthy(vehicle);
-  return DriveConfig::withMotorFault(vehicle, active->motor, active->efficiency, active->magnitudeAt(t_s));
-}
-
 TruthVehicle::TruthVehicle(const Scenario& scenario, std::uint64_t seed, double rate_hz)
     : dt_s_(1.0 / rate_hz) {
   if (!(rate_hz > 0.0) || !std::isfinite(rate_hz))
@@ -77,11 +68,12 @@ TruthSample TruthVehicle::truthSample(const TrajectorySample& s, long index) con
   TruthSample t;
   t.index = index;
   t.state = s;
-  const TimedFault* active = nullptr;
-  t.drive = driveAt(problem_->timed_faults, problem_->model->params(), s.t_s, &active);
-  if (active) {
-    t.fault_magnitude = active->magnitudeAt(s.t_s);
-    t.fault_efficiency = active->efficiency;
+  t.drive = driveAt(problem_->timed_faults, problem_->model->params(), s.t_s);
+  // The faults in force compose (sim/timed_fault.h): the largest magnitude, the lowest efficiency.
+  for (const TimedFault& f : problem_->timed_faults) {
+    if (f.onset_s > s.t_s + kTimeEps) continue;
+    t.fault_magnitude = std::max(t.fault_magnitude, f.magnitudeAt(s.t_s));
+    t.fault_efficiency = t.fault_efficiency > 0.0 ? std::min(t.fault_efficiency, f.efficiency) : f.efficiency;
   }
   return t;
 }

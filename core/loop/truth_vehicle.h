@@ -69,8 +69,4 @@ class TruthVehicle {
   double reward_ = 0.0;
 };
 
-// The drive in force at time t under `faults` (the latest onset at or before t, its magnitude then).
-[[nodiscard]] DriveConfig driveAt(const std::vector<TimedFault>& faults, const VehicleParams& vehicle,
-                                  double t_s, const TimedFault** active = nullptr);
-
 }  // namespace pdm

@@ -24,16 +24,11 @@ VehicleParams missionVehicle(const Scenario& scenario) {
   return v;
 }
 
-DriveConfig driveAfter(const MotorFault& fault, const VehicleParams& vehicle) {
-  return DriveConfig::withMotorFault(vehicle, fault.motor, fault.efficiency, fault.magnitude);
-}
-
-TimedFault timedFault(const MotorFault& fault, double onset_s, const VehicleParams& vehicle, int descriptor) {
+TimedFault timedFault(const MotorFault& fault, double onset_s, int descriptor) {
   TimedFault t;
   t.descriptor = descriptor;
   t.onset_s = onset_s;
   t.motor = fault.motor;
-  t.drive = driveAfter(fault, vehicle);
   t.efficiency = fault.efficiency;
   t.magnitude = fault.magnitude;
   t.growth_per_s = fault.growth_per_min / 60.0;
@@ -45,7 +40,7 @@ std::vector<TimedFault> timeOnsetFaults(const Scenario& scenario) {
   for (std::size_t i = 0; i < scenario.faults.size(); ++i) {
     const MotorFault& f = scenario.faults[i];
     if (f.onset.kind == FaultOnset::Kind::Time)
-      out.push_back(timedFault(f, f.onset.time_s, scenario.vehicle, static_cast<int>(i)));
+      out.push_back(timedFault(f, f.onset.time_s, static_cast<int>(i)));
   }
   return out;
 }
@@ -108,7 +103,7 @@ InitialFlight flyInitialRoute(Simulator& sim, const Scenario& scenario, bool sto
         continue;
       const LegPlan plan = sim.planLeg(state, *target);
       faults.push_back(
-          timedFault(f, state.t_s + f.onset.fraction * plan.duration_s, scenario.vehicle, static_cast<int>(j)));
+          timedFault(f, state.t_s + f.onset.fraction * plan.duration_s, static_cast<int>(j)));
       added = true;
     }
     if (added) sim.setTimedFaults(faults);
@@ -124,12 +119,10 @@ InitialFlight flyInitialRoute(Simulator& sim, const Scenario& scenario, bool sto
         flight.outcome.failure_time_s = part.failure_time_s;
         if (!part.ok()) return flight;
         // The replanning moment: the fault is diagnosed at its onset and applied to the state.
-        for (const TimedFault& f : faults) {
-          if (f.onset_s == t_fault) {
-            flight.outcome.end.drive = f.drive;
-            if (record) record->events.push_back({TrajectoryEvent::Type::FaultOnset, t_fault, f.motor, FailureReason::None});
-          }
-        }
+        flight.outcome.end.drive = driveAt(faults, scenario.vehicle, t_fault);
+        for (const TimedFault& f : faults)
+          if (f.onset_s == t_fault && record)
+            record->events.push_back({TrajectoryEvent::Type::FaultOnset, t_fault, f.motor, FailureReason::None});
         flight.stopped_at_fault = true;
         flight.fault_time_s = t_fault;
         return flight;

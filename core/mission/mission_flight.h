@@ -23,11 +23,8 @@ struct RouteOutcome {
 [[nodiscard]] SimulatorOptions simulatorOptions(const Scenario& scenario);
 // The vehicle as flown in this scenario: its parameters with the `environment`'s ambient temperature.
 [[nodiscard]] VehicleParams missionVehicle(const Scenario& scenario);
-// The drive at a fault's onset (its magnitude then).
-[[nodiscard]] DriveConfig driveAfter(const MotorFault& fault, const VehicleParams& vehicle);
 // The fault as the simulator switches it at `onset_s`, growth included.
-[[nodiscard]] TimedFault timedFault(const MotorFault& fault, double onset_s, const VehicleParams& vehicle,
-                                    int descriptor = -1);
+[[nodiscard]] TimedFault timedFault(const MotorFault& fault, double onset_s, int descriptor = -1);
 // Faults whose onset is a mission time.
 [[nodiscard]] std::vector<TimedFault> timeOnsetFaults(const Scenario& scenario);
 

@@ -46,7 +46,7 @@ VehicleState stateOfFlightAt(Simulator& sim, const std::vector<FlownLeg>& legs, 
       s = sim.flyLegFor(leg.start, leg.target, t_s - leg.start.t_s).end;
     // flyLegFor stops at t_s before it applies a fault due exactly then; the flight applies it at once.
     for (const TimedFault& f : sim.timedFaults())
-      if (std::abs(f.onset_s - s.t_s) < kSameTime_s) s.drive = f.drive;
+      if (std::abs(f.onset_s - s.t_s) < kSameTime_s) s.drive = driveAt(sim.timedFaults(), sim.model().params(), f.onset_s);
     return s;
   }
   throw std::out_of_range("stateOfFlightAt: the time is after the flight's end");

@@ -8,8 +8,13 @@ namespace pdm {
 DriveConfig DriveConfig::withMotorFault(const VehicleParams& v, int failed_motor, double efficiency,
                                         double magnitude) {
   const double m = std::clamp(magnitude, 0.0, 1.0);
+  return withSurvivor(failed_motor, v.eta_m_nominal - m * (v.eta_m_nominal - efficiency), m);
+}
+
+DriveConfig DriveConfig::withSurvivor(int failed_motor, double eta, double loss) {
+  const double m = std::clamp(loss, 0.0, 1.0);
   DriveConfig d;
-  d.efficiency = v.eta_m_nominal - m * (v.eta_m_nominal - efficiency);
+  d.efficiency = eta;
   // The failed motor's current fades with the magnitude; its rotor is then dragged by the survivor.
   const double failed_share = 0.5 * (1.0 - m);
   d.motor1_share = failed_motor == 1 ? failed_share : 1.0 - failed_share;

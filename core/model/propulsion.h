@@ -16,8 +16,13 @@ struct DriveConfig {
   double power_capacity = 2.0;   // in units of one motor's maximum power
 
   static DriveConfig healthy(const VehicleParams& v) { return {v.eta_m_nominal, 0.5, 0.5, 2.0}; }
-  // Motor `failed_motor` (1 or 2) loses power with `magnitude` in [0, 1]; the survivor runs at `efficiency`.
+  // Motor `failed_motor` (1 or 2) loses power with `magnitude` in [0, 1]; the survivor's efficiency when the
+  // fault is fully developed is `efficiency`, interpolated: eta = eta_nominal - magnitude (eta_nominal - e).
   static DriveConfig withMotorFault(const VehicleParams& v, int failed_motor, double efficiency, double magnitude);
+  // Motor `failed_motor` has lost the share `loss` in [0, 1] of its power and the drive works at `eta`.
+  static DriveConfig withSurvivor(int failed_motor, double eta, double loss);
+  // Both motors failed: nothing drives the shaft (no thrust at all); `eta` only prices a current of zero.
+  static DriveConfig noDrive(double eta) { return {eta, 0.5, 0.5, 0.0}; }
   bool operator==(const DriveConfig&) const = default;
 };
 

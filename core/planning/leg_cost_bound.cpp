@@ -60,7 +60,7 @@ LegCostBound::LegCostBound(const ReplanningProblem& problem)
   // The drive can still change at a later fault: take the most favourable of the present one and those.
   std::vector<DriveConfig> drives{problem.start.drive};
   for (const TimedFault& f : problem.timed_faults)
-    if (f.onset_s > problem.start.t_s) drives.push_back(f.drive);
+    if (f.onset_s > problem.start.t_s) drives.push_back(driveAt(problem.timed_faults, p, f.onset_s));
   eta_m_ = 0.0;
   double share1 = kInf, share2 = kInf;
   for (const DriveConfig& d : drives) {

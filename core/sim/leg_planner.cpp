@@ -148,7 +148,8 @@ LegPlan LegPlanner::plan(const VehicleState& start, const Waypoint& target) cons
     s.density_kgpm3 = atm.density_kgpm3;
     s.kinematic_viscosity_m2ps = atm.kinematic_viscosity_m2ps;
     if (stalls(std::min(v0, vb), 0.0, z0)) plan.failure = FailureReason::Stall;
-    if (s.accel_mps2 > 0 && tooMuchThrust(vb, 0.0, 0.0, s.accel_mps2, z0)) plan.failure = FailureReason::Thrust;
+    // Speeding up needs the most thrust at the end speed; slowing down, at the start (the most drag).
+    if (tooMuchThrust(s.accel_mps2 > 0 ? vb : v0, 0.0, 0.0, s.accel_mps2, z0)) plan.failure = FailureReason::Thrust;
     const double dist = 0.5 * (v0 + vb) * s.duration_s;
     px += dist * std::cos(psi) + wind_.east_mps * s.duration_s;
     py += dist * std::sin(psi) + wind_.north_mps * s.duration_s;
@@ -230,9 +231,11 @@ LegPlan LegPlanner::plan(const VehicleState& start, const Waypoint& target) cons
   addSegment(SegmentKind::Straight, geom.straight_m, 0, 0.0, z);
   plan.segments.back().ends_at_target = true;
 
+  // Every constant segment must be flyable with the present drive, level and descending ones too: after
+  // both motors have failed (docs/simulator.md, "Several faults") nothing can hold even level flight.
   for (const FlightSegment& s : plan.segments) {
     if (s.kind == SegmentKind::Accelerate) continue;
-    if (gamma > 0 && tooMuchThrust(vb, gamma, s.bank_rad, 0.0, z_mid)) {
+    if (tooMuchThrust(vb, gamma, s.bank_rad, 0.0, z_mid)) {
       plan.failure = FailureReason::Thrust;
       return plan;
     }

@@ -107,17 +107,8 @@ LegOutcome Simulator::flyLegFor(const VehicleState& start, const Waypoint& targe
   return fly(start, target, duration_s, record);
 }
 
-double TimedFault::magnitudeAt(double t_s) const {
-  if (!grows()) return magnitude;
-  const double cells = std::floor((t_s - onset_s) * (1.0 + 1e-12) + 1e-9);  // whole seconds since onset
-  return std::min(1.0, magnitude + growth_per_s * std::max(0.0, cells));
-}
-
-const TimedFault* Simulator::activeFault(double t_s) const {
-  const TimedFault* active = nullptr;
-  for (const TimedFault& f : faults_)
-    if (f.onset_s <= t_s + kTimeEps && (!active || f.onset_s >= active->onset_s)) active = &f;
-  return active;
+bool Simulator::flyable(const FlightSegment& seg, double airspeed_mps, const DriveConfig& drive) const {
+  return segmentThrust(*model_, seg, airspeed_mps) <= model_->propulsion().maxThrust(airspeed_mps, drive) * (1.0 + 1e-9);
 }
 
 double Simulator::nextGridStop(double t_s) const {
@@ -126,10 +117,7 @@ double Simulator::nextGridStop(double t_s) const {
     const double origin = disturbance_->origin();
     next = t_s < origin - kTimeEps ? origin : disturbance_->cellStart(disturbance_->cellIndex(t_s) + 1);
   }
-  const TimedFault* f = activeFault(t_s);
-  if (f && f->grows() && f->magnitudeAt(t_s) < 1.0)
-    next = std::min(next, f->onset_s + std::floor(t_s - f->onset_s + 1e-9) + 1.0);
-  return next;
+  return std::min(next, nextGrowthStep(faults_, t_s));
 }
 
 void Simulator::applyGrid(VehicleState& s) {
@@ -137,8 +125,8 @@ void Simulator::applyGrid(VehicleState& s) {
     const bool started = s.t_s >= disturbance_->origin() - kTimeEps;
     dynamics_.setNoise(started ? disturbance_->cell(disturbance_->cellIndex(s.t_s)) : DisturbanceCell{}, started);
   }
-  if (const TimedFault* f = activeFault(s.t_s); f && f->grows()) {
-    s.drive = DriveConfig::withMotorFault(model_->params(), f->motor, f->efficiency, f->magnitudeAt(s.t_s));
+  if (std::any_of(faults_.begin(), faults_.end(), [](const TimedFault& f) { return f.grows(); })) {
+    s.drive = driveAt(faults_, model_->params(), s.t_s);
     dynamics_.setDrive(s.drive);
   }
 }
@@ -170,6 +158,137 @@ Kinematics Simulator::groundKinematics(const FlightSegment& seg, const Kinematic
   return k;
 }
 
+Simulator::SegmentEnd Simulator::flySegment(const std::vector<FlightSegment>& plan, std::size_t index,
+                                             const Waypoint& target, double t_stop, Trajectory* record,
+                                             VehicleState& s, FailureReason& failure) {
+  FlightSegment seg = plan[index];
+  auto failed = [&](FailureReason reason) {
+    failure = reason;
+    return SegmentEnd::Failed;
+  };
+  bool watch_target = false;
+  double target_length_m = 0.0;
+  std::optional<TrackProgress> track;
+  if (seg.ends_at_target) {
+    const AimedStraight aim = aimLastStraight(seg, s.kinematics(), target, options_.wind);
+    if (aim.wind_failure) return failed(FailureReason::Wind);
+    seg = aim.segment;
+    s.heading_rad = aim.heading_rad;
+    target_length_m = aim.length_m;
+    watch_target = aim.aimed();
+    if (watch_target && seg.tracks_ground) {
+      track.emplace(s.t_s, aim.length_m, seg.track_heading_rad, seg.start_speed_mps * std::cos(seg.gamma_rad),
+                    options_.wind, disturbance_.get());
+      if (std::isfinite(track->arrivalTime())) seg.duration_s = track->arrivalTime() - s.t_s;
+    }
+  }
+  const auto y = s.toArray();
+  const Kinematics k0 = s.kinematics();
+  const double t0 = s.t_s;
+  current_segment_ = seg;
+  dynamics_.setSegment(seg, s.drive, t0);
+  dynamics_.setTarget(watch_target, target_length_m, track ? &*track : nullptr);
+  applyGrid(s);
+  // The thrust, hence the current, jumps between segments: restart the multistep history.
+  integrator_.reset(t0, y.data());
+  ++segment_counter_;
+  // With the target watched, allow a margin past the planned end for the root to be located.
+  const double wind_stop = track ? track->windFailureTime() : std::numeric_limits<double>::infinity();
+  const double seg_end = std::min(t0 + seg.duration_s + (watch_target ? 1.0 : 0.0), wind_stop);
+  bool arrived = !watch_target && seg.ends_at_target;
+
+  while (true) {
+    double t_next = std::min(seg_end, t_stop);
+    // An onset that leaves the drive as it is (a weaker fault of the failed motor) changes nothing: the
+    // integrator does not even stop there unless the flight is recorded (for its event), so that adding
+    // such a fault gives the same numbers bit for bit.
+    double onset = std::numeric_limits<double>::infinity();
+    for (const TimedFault& f : faults_)
+      if (f.onset_s > s.t_s + kTimeEps && f.onset_s <= t_next && f.onset_s < onset &&
+          (record || driveChangesAt(f.onset_s)))
+        onset = f.onset_s;
+    t_next = std::min(t_next, onset);
+    const double grid = nextGridStop(s.t_s);
+    if (grid < t_next - kTimeEps) t_next = grid;
+    if (record) {
+      const double next_sample = (std::floor(s.t_s / options_.dt_s + kTimeEps) + 1.0) * options_.dt_s;
+      if (next_sample < t_next - kTimeEps) t_next = next_sample;
+    }
+    const bool at_onset = std::abs(t_next - onset) < kTimeEps;
+    const CvodeIntegrator::Advance adv = integrator_.advance(t_next);
+    s.t_s = adv.t;
+    s.setContinuous(integrator_.state());
+    s.setKinematics(groundKinematics(seg, k0, t0, s.t_s, track ? &*track : nullptr));
+    s.min_margin = std::min(s.min_margin, marginIndex(*model_, s));
+    if (adv.status == CvodeIntegrator::Status::Error) return failed(FailureReason::Integration);
+    if (adv.status == CvodeIntegrator::Status::Root) {
+      const FailureReason reason = failureFromRoots(adv.roots);
+      if (reason != FailureReason::None) return failed(reason);
+      if (watch_target && adv.roots[kRootTarget] < 0) {
+        arrived = true;
+        break;
+      }
+      continue;   // a limit crossed upward (cooling, recharging): nothing happens
+    }
+    if (s.t_s >= t_stop - kTimeEps) {
+      if (record) recordSample(s, *record);
+      return SegmentEnd::Stopped;
+    }
+    if (at_onset && std::abs(s.t_s - onset) < kTimeEps) {
+      const DriveConfig drive = driveAt(faults_, model_->params(), s.t_s);
+      if (drive != s.drive) {
+        s.drive = drive;
+        dynamics_.setDrive(s.drive);
+        const auto now = s.toArray();
+        integrator_.reset(s.t_s, now.data());
+      }
+      if (record) {
+        recordSample(s, *record);
+        for (const TimedFault& f : faults_)
+          if (std::abs(f.onset_s - onset) < kTimeEps)
+            record->events.push_back({TrajectoryEvent::Type::FaultOnset, s.t_s, f.motor, FailureReason::None});
+      }
+      if (!restFlyable(seg, dynamics_.airspeedAt(s.t_s), plan, index, s.drive)) {
+        s.heading_rad = wrapAngle(s.heading_rad);
+        return SegmentEnd::Replan;
+      }
+      continue;
+    }
+    if (std::abs(s.t_s - grid) < kTimeEps) {
+      // A new cell of process noise or of a growing fault: the right-hand side changes here.
+      applyGrid(s);
+      if (!flyable(seg, dynamics_.airspeedAt(s.t_s), s.drive)) return failed(FailureReason::Thrust);
+      const auto now = s.toArray();
+      integrator_.reset(s.t_s, now.data());
+      if (record) recordSample(s, *record);
+      continue;
+    }
+    if (record) recordSample(s, *record);
+    if (s.t_s >= wind_stop - kTimeEps) return failed(FailureReason::Wind);
+    if (s.t_s >= seg_end - kTimeEps) break;
+  }
+  s.heading_rad = wrapAngle(s.heading_rad);
+  if (seg.ends_at_target && !arrived) return failed(FailureReason::NotHome);
+  return SegmentEnd::Done;
+}
+
+bool Simulator::driveChangesAt(double t_s) const {
+  return driveAt(faults_, model_->params(), t_s) != driveAt(faults_, model_->params(), t_s - 1e-6);
+}
+
+bool Simulator::restFlyable(const FlightSegment& current, double airspeed_mps, const std::vector<FlightSegment>& plan,
+                            std::size_t index, const DriveConfig& drive) const {
+  if (!flyable(current, airspeed_mps, drive)) return false;
+  for (std::size_t k = index + 1; k < plan.size(); ++k) {
+    const FlightSegment& seg = plan[k];
+    if (!flyable(seg, seg.start_speed_mps, drive)) return false;
+    if (seg.kind == SegmentKind::Accelerate &&
+        !flyable(seg, seg.start_speed_mps + seg.accel_mps2 * seg.duration_s, drive))
+      return false;
+  }
+  return true;
+}
+
 LegOutcome Simulator::fly(const VehicleState& start, const Waypoint& target, double stop_after_s,
                           Trajectory* record) {
   LegOutcome out;
@@ -194,106 +313,21 @@ LegOutcome Simulator::fly(const VehicleState& start, const Waypoint& target, dou
     recordSample(s, *record);
   }
 
-  for (FlightSegment seg : plan.segments) {
-    bool watch_target = false;
-    double target_length_m = 0.0;
-    std::optional<TrackProgress> track;
-    if (seg.ends_at_target) {
-      const AimedStraight aim = aimLastStraight(seg, s.kinematics(), target, options_.wind);
-      if (aim.wind_failure) return fail(FailureReason::Wind);
-      seg = aim.segment;
-      s.heading_rad = aim.heading_rad;
-      target_length_m = aim.length_m;
-      watch_target = aim.aimed();
-      if (watch_target && seg.tracks_ground) {
-        track.emplace(s.t_s, aim.length_m, seg.track_heading_rad, seg.start_speed_mps * std::cos(seg.gamma_rad),
-                      options_.wind, disturbance_.get());
-        if (std::isfinite(track->arrivalTime())) seg.duration_s = track->arrivalTime() - s.t_s;
-      }
+  std::size_t next = 0;
+  while (next < plan.segments.size()) {
+    FailureReason reason = FailureReason::None;
+    switch (flySegment(plan.segments, next++, target, t_stop, record, s, reason)) {
+      case SegmentEnd::Done: break;
+      case SegmentEnd::Stopped: return out;
+      case SegmentEnd::Failed: return fail(reason);
+      case SegmentEnd::Replan:
+        // A fault changed the drive and the planned rest of the leg needs more thrust than it gives: the
+        // rest is planned again from here with the new drive (a shallower climb, or no leg at all).
+        plan = planner_.plan(s, target);
+        if (!plan.ok()) return fail(plan.failure);
+        next = 0;
+        break;
     }
-    const auto y = s.toArray();
-    const Kinematics k0 = s.kinematics();
-    const double t0 = s.t_s;
-    current_segment_ = seg;
-    dynamics_.setSegment(seg, s.drive, t0);
-    dynamics_.setTarget(watch_target, target_length_m, track ? &*track : nullptr);
-    applyGrid(s);
-    // The thrust, hence the current, jumps between segments: restart the multistep history.
-    integrator_.reset(t0, y.data());
-    ++segment_counter_;
-    // With the target watched, allow a margin past the planned end for the root to be located.
-    const double wind_stop = track ? track->windFailureTime() : std::numeric_limits<double>::infinity();
-    const double seg_end = std::min(t0 + seg.duration_s + (watch_target ? 1.0 : 0.0), wind_stop);
-    bool arrived = !watch_target && seg.ends_at_target;
-
-    while (true) {
-      double t_next = std::min(seg_end, t_stop);
-      const TimedFault* fault_here = nullptr;
-      for (const TimedFault& f : faults_) {
-        if (f.onset_s > s.t_s + kTimeEps && f.onset_s <= t_next) {
-          t_next = f.onset_s;
-          fault_here = &f;
-        }
-      }
-      const double grid = nextGridStop(s.t_s);
-      if (grid < t_next - kTimeEps) {
-        t_next = grid;
-        fault_here = nullptr;
-      }
-      if (record) {
-        const double next_sample = (std::floor(s.t_s / options_.dt_s + kTimeEps) + 1.0) * options_.dt_s;
-        if (next_sample < t_next - kTimeEps) {
-          t_next = next_sample;
-          fault_here = nullptr;
-        }
-      }
-      const CvodeIntegrator::Advance adv = integrator_.advance(t_next);
-      s.t_s = adv.t;
-      s.setContinuous(integrator_.state());
-      s.setKinematics(groundKinematics(seg, k0, t0, s.t_s, track ? &*track : nullptr));
-      s.min_margin = std::min(s.min_margin, marginIndex(*model_, s));
-      if (adv.status == CvodeIntegrator::Status::Error) return fail(FailureReason::Integration);
-      if (adv.status == CvodeIntegrator::Status::Root) {
-        const FailureReason reason = failureFromRoots(adv.roots);
-        if (reason != FailureReason::None) return fail(reason);
-        if (watch_target && adv.roots[kRootTarget] < 0) {
-          arrived = true;
-          break;
-        }
-        continue;   // a limit crossed upward (cooling, recharging): nothing happens
-      }
-      if (s.t_s >= t_stop - kTimeEps) {
-        if (record) recordSample(s, *record);
-        return out;
-      }
-      if (fault_here && std::abs(s.t_s - fault_here->onset_s) < kTimeEps) {
-        s.drive = fault_here->drive;
-        dynamics_.setDrive(s.drive);
-        const auto now = s.toArray();
-        integrator_.reset(s.t_s, now.data());
-        if (record) {
-          recordSample(s, *record);
-          record->events.push_back({TrajectoryEvent::Type::FaultOnset, s.t_s, fault_here->motor, FailureReason::None});
-        }
-        continue;
-      }
-      if (std::abs(s.t_s - grid) < kTimeEps) {
-        // A new cell of process noise or of a growing fault: the right-hand side changes here.
-        applyGrid(s);
-        if (segmentThrust(*model_, seg, dynamics_.airspeedAt(s.t_s)) >
-            model_->propulsion().maxThrust(dynamics_.airspeedAt(s.t_s), s.drive) * (1.0 + 1e-9))
-          return fail(FailureReason::Thrust);
-        const auto now = s.toArray();
-        integrator_.reset(s.t_s, now.data());
-        if (record) recordSample(s, *record);
-        continue;
-      }
-      if (record) recordSample(s, *record);
-      if (s.t_s >= wind_stop - kTimeEps) return fail(FailureReason::Wind);
-      if (s.t_s >= seg_end - kTimeEps) break;
-    }
-    s.heading_rad = wrapAngle(s.heading_rad);
-    if (seg.ends_at_target && !arrived) return fail(FailureReason::NotHome);
   }
 
   const bool within = std::abs(s.x_m - target.x_m) <= options_.tolerance_x_m &&

@@ -2,7 +2,8 @@
 #pragma once
 // The vehicle simulator (paper Section 6): flies one leg at a time from a predicted state, integrating the
 // continuous state with CVODE (BDF) and stopping at the first failure event. Legs are cut into constant
-// segments by the LegPlanner; faults switch the drive at their onset time. Owns one integrator: one
+// segments by the LegPlanner; faults switch the drive at their onset time (sim/timed_fault.h: several
+// compose), and when the new drive cannot fly the rest of the planned leg that rest is planned again. Owns one integrator: one
 // Simulator per thread; the vehicle model is shared read-only.
 #include <memory>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "sim/disturbance_path.h"
 #include "sim/flight_dynamics.h"
 #include "sim/leg_planner.h"
+#include "sim/timed_fault.h"
 #include "sim/trajectory.h"
 #include "sim/vehicle_state.h"
 #include "sim/waypoint.h"
@@ -32,22 +34,6 @@ struct SimulatorOptions {
     return dt_s > 0 && rtol > 0 && voltage_tolerance_v > 0 && temperature_tolerance_k > 0 && tolerance_x_m > 0 &&
            tolerance_y_m > 0 && tolerance_z_m > 0;
   }
-};
-
-// A fault that switches the drive at an absolute mission time. With growth its magnitude rises after onset
-// by growth_per_s, held constant within each 1 s cell from the onset (so the integrator restarts on that
-// grid only while it grows), capped at 1.
-struct TimedFault {
-  double onset_s = 0.0;
-  int motor = 2;
-  DriveConfig drive;           // at onset
-  double efficiency = 0.4;     // the fault descriptor, for the drive as it grows
-  double magnitude = 1.0;
-  double growth_per_s = 0.0;
-  int descriptor = -1;         // index of the scenario fault it comes from (-1: none)
-  [[nodiscard]] bool grows() const { return growth_per_s > 0.0 && magnitude < 1.0; }
-  // The magnitude in force at time t >= onset.
-  [[nodiscard]] double magnitudeAt(double t_s) const;
 };
 
 struct LegOutcome {
@@ -88,7 +74,19 @@ class Simulator {
   void recordSample(const VehicleState& s, Trajectory& record) const;
 
  private:
+  enum class SegmentEnd { Done, Stopped, Failed, Replan };
+
   LegOutcome fly(const VehicleState& start, const Waypoint& target, double stop_after_s, Trajectory* record);
+  // Flies segment `index` of `plan` from `s` (updated in place) until its end, the stop time, a failure
+  // (`failure` set) or a fault onset after which the planned rest of the leg cannot be flown (Replan).
+  SegmentEnd flySegment(const std::vector<FlightSegment>& plan, std::size_t index, const Waypoint& target,
+                        double t_stop, Trajectory* record, VehicleState& s, FailureReason& failure);
+  // Whether a fault's onset at t_s changes the drive in force just before it.
+  [[nodiscard]] bool driveChangesAt(double t_s) const;
+  // Whether `drive` can fly the rest of the current segment (at `airspeed_mps`) and the segments after it.
+  [[nodiscard]] bool restFlyable(const FlightSegment& current, double airspeed_mps,
+                                 const std::vector<FlightSegment>& plan, std::size_t index,
+                                 const DriveConfig& drive) const;
   // Ground position, heading and speed `t - t0` into a segment that began at k0 (drift and gusts added).
   [[nodiscard]] Kinematics groundKinematics(const FlightSegment& seg, const Kinematics& k0, double t0, double t,
                                             const TrackProgress* track) const;
@@ -96,7 +94,8 @@ class Simulator {
   [[nodiscard]] double nextGridStop(double t_s) const;
   // Applies the grid cell that starts at t: noise rates and the drive of a growing fault.
   void applyGrid(VehicleState& s);
-  [[nodiscard]] const TimedFault* activeFault(double t_s) const;
+  // Whether the drive `s.drive` can give the thrust `seg` needs at its present airspeed.
+  [[nodiscard]] bool flyable(const FlightSegment& seg, double airspeed_mps, const DriveConfig& drive) const;
 
   std::shared_ptr<const VehicleModel> model_;
   SimulatorOptions options_;

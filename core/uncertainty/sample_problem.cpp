@@ -80,7 +80,6 @@ std::shared_ptr<const ReplanningProblem> makeSampleProblem(const ReplanningProbl
     const auto i = static_cast<std::size_t>(f.descriptor);
     if (i < d.fault_efficiency.size()) f.efficiency = d.fault_efficiency[i];
     if (i < d.fault_growth_per_min.size()) f.growth_per_s = d.fault_growth_per_min[i] / 60.0;
-    f.drive = DriveConfig::withMotorFault(v, f.motor, f.efficiency, f.magnitude);
   }
 
   // The start: the forecast state with the sample's battery (the same charge drawn) and belief offsets.
@@ -95,11 +94,9 @@ std::shared_ptr<const ReplanningProblem> makeSampleProblem(const ReplanningProbl
   s.battery.temp_k += d.battery_temp_offset_k;
   s.motor1_temp_k += d.motor1_temp_offset_k;
   s.motor2_temp_k += d.motor2_temp_offset_k;
-  const TimedFault* active = nullptr;
-  for (const TimedFault& f : p->timed_faults)
-    if (f.onset_s <= s.t_s + 1e-9 && (!active || f.onset_s >= active->onset_s)) active = &f;
-  if (active)
-    s.drive = DriveConfig::withMotorFault(v, active->motor, active->efficiency, active->magnitudeAt(s.t_s));
+  if (std::any_of(p->timed_faults.begin(), p->timed_faults.end(),
+                  [&](const TimedFault& f) { return f.onset_s <= s.t_s + 1e-9; }))
+    s.drive = driveAt(p->timed_faults, v, s.t_s);
   s.max_motor_temp_k = std::max(nominal.start.max_motor_temp_k, std::max(s.motor1_temp_k, s.motor2_temp_k));
   s.min_margin = marginIndex(*p->model, s);
   p->start = std::move(s);

@@ -287,6 +287,7 @@ TEST(ScenarioReader, EveryOutOfRangeValueIsAnError) {
       {"/faults/0/motor", 0, "must be in [1, 2]"},
       {"/faults/0/efficiency", 0, "must be in (0, 1]"},
       {"/faults/0/efficiency", 1.2, "must be in (0, 1]"},
+      {"/faults/0/efficiency", 0.9, "must be <= the vehicle's nominal motor efficiency eta_m_nominal 0.85"},
       {"/faults/0/magnitude", 1.01, "must be in [0, 1]"},
       {"/faults/0/magnitude", -0.1, "must be in [0, 1]"},
       {"/faults/0/onset/fraction", 1.5, "must be in [0, 1]"},
@@ -319,7 +320,7 @@ TEST(ScenarioReader, BoundaryValuesAreAccepted) {
   const std::vector<std::pair<const char*, json>> cases = {
       {"/waypoints/2/bank_deg", 60},      {"/waypoints/2/reward", 0},
       {"/waypoints/2/x_m", -1e6},         {"/waypoints/2/z_m", -500},
-      {"/faults/0/efficiency", 1},        {"/faults/0/magnitude", 0},
+      {"/faults/0/efficiency", 0.85},     {"/faults/0/magnitude", 0},  // 0.85: edge540 eta_m_nominal
       {"/faults/0/onset/fraction", 0},    {"/faults/0/onset/fraction", 1},
       {"/simulation/dt_s", 60},           {"/simulation/seed", 18446744073709551615ULL},
       {"/home/lat_deg", -90},
