@@ -19,7 +19,8 @@ FaultDetector::FaultDetector(const VehicleParams& vehicle, double current_sigma_
   if (!options.valid()) throw std::invalid_argument("fault detector: drift, threshold > 0, persistence >= 1");
   if (!(current_sigma_a >= 0.0)) throw std::invalid_argument("fault detector: current sigma must be >= 0");
   // The difference of two independent measurements with the same noise.
-  sigma_d_ = std::sqrt(2.0) * std::max(current_sigma_a, options.min_current_sigma_a);
+  sigma_i_ = std::max(current_sigma_a, options.min_current_sigma_a);
+  sigma_d_ = std::sqrt(2.0) * sigma_i_;
 }
 
 double FaultDetector::healthyCurrentA(const TelemetrySample& z) const {
@@ -31,9 +32,9 @@ double FaultDetector::healthyCurrentA(const TelemetrySample& z) const {
 }
 
 std::optional<FaultDiagnosis> FaultDetector::update(const TelemetrySample& z) {
-  if (detected_) return std::nullopt;
   recent_.push_back(z);
   if (recent_.size() > kRecent) recent_.pop_front();
+  if (detected_) return watchFurther(z);
   const double d = z.motor1_current_a - z.motor2_current_a;  // > 0 when motor 2 lost power
   const double g[2] = {-d / sigma_d_, d / sigma_d_};
   for (int j = 0; j < 2; ++j) {
@@ -47,17 +48,44 @@ std::optional<FaultDiagnosis> FaultDetector::update(const TelemetrySample& z) {
     if (above_[j] >= options_.persistence &&
         !(above_[other] >= options_.persistence && cusum_[other] > cusum_[j])) {
       detected_ = true;
-      return diagnose(j + 1, z.t_s);
+      ++diagnoses_;
+      failed_motor_ = j + 1;
+      return diagnose(j + 1, z.t_s, last_zero_s_[j]);
     }
   }
   return std::nullopt;
 }
 
-FaultDiagnosis FaultDetector::diagnose(int motor, double t_s) const {
+std::optional<FaultDiagnosis> FaultDetector::watchFurther(const TelemetrySample& z) {
+  const double healthy = healthyCurrentA(z);
+  if (!(healthy > 0.0) || !(z.current_a > 1e-6)) return std::nullopt;  // no thrust asked: nothing to compare
+  if (ratio_n_ < options_.reference_samples) {
+    ratio_sum_ += z.current_a / healthy;
+    ++ratio_n_;
+    further_zero_s_ = z.t_s;
+    return std::nullopt;
+  }
+  const double expected = ratio_sum_ / ratio_n_ * healthy;
+  further_cusum_ = std::max(0.0, further_cusum_ + (z.current_a - expected) / sigma_i_ - options_.drift);
+  if (further_cusum_ == 0.0) further_zero_s_ = z.t_s;
+  further_above_ = further_cusum_ > options_.threshold ? further_above_ + 1 : 0;
+  if (further_above_ < options_.persistence) return std::nullopt;
+  FaultDiagnosis d = diagnose(failed_motor_, z.t_s, further_zero_s_);
+  d.statistic = further_cusum_;
+  ++diagnoses_;
+  // Start again from the new drive: a new reference, a new sum.
+  ratio_sum_ = 0.0;
+  ratio_n_ = 0;
+  further_cusum_ = 0.0;
+  further_above_ = 0;
+  return d;
+}
+
+FaultDiagnosis FaultDetector::diagnose(int motor, double t_s, double change_point_s) const {
   FaultDiagnosis f;
   f.t_s = t_s;
   f.motor = motor;
-  f.onset_estimate_s = last_zero_s_[motor - 1];
+  f.onset_estimate_s = change_point_s;
   f.statistic = cusum_[motor - 1];
   // Estimates from the samples after the change point.
   double share_sum = 0.0, eta_sum = 0.0;

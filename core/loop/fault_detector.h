@@ -8,7 +8,14 @@
 // consecutive samples, which isolates j. The magnitude and the surviving efficiency are then estimated from
 // the samples since the change point: the share of the current j lost, and the drive efficiency implied
 // by the measured pack current against the healthy current the commanded thrust needs. The current noise
-// is always given explicitly. One detection per flight (one motor fault); not thread-safe.
+// is always given explicitly.
+// Several faults (docs/simulator.md, "Several faults"): after the first alarm a second stage watches the
+// pack current against the diagnosed drive (its ratio to the healthy current, learnt over a reference
+// window) with a one-sided CUSUM of the same drift, threshold and persistence; a further loss of
+// efficiency of the failed motor (a second fault of it, or growth) raises a further diagnosis of the same
+// motor, re-estimated from the samples after the new change point, and the stage starts again. A fault of
+// the other motor leaves no motor driving: the flight fails at its onset, so there is nothing to detect.
+// Not thread-safe.
 #include <deque>
 #include <optional>
 
@@ -27,8 +34,13 @@ struct FaultDetectorOptions {
   double threshold = 10.0;
   int persistence = 3;                // consecutive samples above h before the alarm
   double min_current_sigma_a = 0.01;  // the residual's scale when the sensor is perfect (sigma 0)
+  // After a diagnosis: samples that set the second stage's reference ratio of pack current to healthy
+  // current. Its mean of n noisy ratios carries an error of about sigma_I / sqrt(n) in current: 20 keeps
+  // that below a quarter of the drift.
+  int reference_samples = 20;
   [[nodiscard]] bool valid() const {
-    return drift > 0.0 && threshold > 0.0 && persistence >= 1 && min_current_sigma_a > 0.0;
+    return drift > 0.0 && threshold > 0.0 && persistence >= 1 && min_current_sigma_a > 0.0 &&
+           reference_samples >= 1;
   }
 };
 
@@ -46,16 +58,21 @@ class FaultDetector {
   // Throws std::invalid_argument for invalid options or a negative sigma.
   FaultDetector(const VehicleParams& vehicle, double current_sigma_a, FaultDetectorOptions options = {});
 
-  // Feeds one telemetry sample (in time order); returns the diagnosis on the sample that raises the alarm.
+  // Feeds one telemetry sample (in time order); returns the diagnosis on the sample that raises an alarm
+  // (the first, or a further one of the same motor).
   std::optional<FaultDiagnosis> update(const TelemetrySample& z);
   [[nodiscard]] bool detected() const { return detected_; }
+  [[nodiscard]] int diagnoses() const { return diagnoses_; }
+  // The second stage's CUSUM (a further efficiency loss), in standard deviations of the pack current.
+  [[nodiscard]] double furtherStatistic() const { return further_cusum_; }
   // The CUSUM of "motor j failed" (j = 1, 2), in standard deviations.
   [[nodiscard]] double statistic(int motor) const { return cusum_[motor == 1 ? 0 : 1]; }
   // The healthy pack current the commanded thrust needs at the measured voltage (the nominal prediction).
   [[nodiscard]] double healthyCurrentA(const TelemetrySample& z) const;
 
  private:
-  [[nodiscard]] FaultDiagnosis diagnose(int motor, double t_s) const;
+  [[nodiscard]] FaultDiagnosis diagnose(int motor, double t_s, double change_point_s) const;
+  std::optional<FaultDiagnosis> watchFurther(const TelemetrySample& z);
 
   VehicleParams vehicle_;
   Propulsion propulsion_;
@@ -66,6 +83,15 @@ class FaultDetector {
   double last_zero_s_[2] = {0.0, 0.0};
   std::deque<TelemetrySample> recent_;
   bool detected_ = false;
+  int diagnoses_ = 0;
+  int failed_motor_ = 0;
+  double sigma_i_ = 0.0;  // of one pack-current measurement
+  // The second stage: the reference ratio (mean of ratio_sum_ over ratio_n_ samples), then its CUSUM.
+  double ratio_sum_ = 0.0;
+  int ratio_n_ = 0;
+  double further_cusum_ = 0.0;
+  int further_above_ = 0;
+  double further_zero_s_ = 0.0;
 };
 
 }  // namespace pdm

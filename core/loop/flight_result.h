@@ -20,7 +20,7 @@ struct DetectionRecord {
   double t_s = 0.0;
   int motor = 0;
   double efficiency_estimate = 0.0;
-  bool false_alarm = false;  // raised before any fault's onset
+  bool false_alarm = false;  // no truth fault that DX had not found yet had begun by then
 };
 
 struct ReplanRecord {

@@ -87,10 +87,12 @@ class Flight {
     return d;
   }
 
-  [[nodiscard]] bool onsetBy(double t_s) const {
+  [[nodiscard]] bool onsetBy(double t_s) const { return faultsBegunBy(t_s) > 0; }
+  [[nodiscard]] int faultsBegunBy(double t_s) const {
+    int n = 0;
     for (const TimedFault& f : result_.faults)
-      if (f.onset_s <= t_s + kTimeEps) return true;
-    return false;
+      if (f.onset_s <= t_s + kTimeEps) ++n;
+    return n;
   }
 
   void observe(const TruthSample& s) {
@@ -110,11 +112,9 @@ class Flight {
       if (!known_ && onsetBy(z.t_s)) knowExactly(z.t_s);
       return;
     }
-    if (!dx_.detected()) {
-      if (auto d = dx_.update(z)) {
-        detect(*d, s);
-        return;
-      }
+    if (auto d = dx_.update(z)) {
+      detect(*d, s);
+      return;
     }
     const DeviationObservation o{z.t_s,    b.soc_mean,         b.motor1_temp_c,   b.motor2_temp_c,
                                  b.soc_sd, b.motor1_temp_sd_c, b.motor2_temp_sd_c};
@@ -124,15 +124,18 @@ class Flight {
     }
   }
 
+  // A detection is true when more truth faults have begun by then than DX had truly found before it; the
+  // first true one gives the delay, the isolation and the efficiency error. A further detection (the failed
+  // motor lost more efficiency) replaces the known fault: faults of one motor compose to the lowest
+  // efficiency (sim/timed_fault.h), so the latest estimate is the drive in force.
   void detect(const FaultDiagnosis& d, const TruthSample& s) {
-    DetectionRecord r{d.t_s, d.motor, d.efficiency_estimate, !onsetBy(d.t_s)};
+    DetectionRecord r{d.t_s, d.motor, d.efficiency_estimate, faultsBegunBy(d.t_s) <= true_detections_};
     result_.detections.push_back(r);
     log_.detection(d, r.false_alarm);
     if (r.false_alarm) {
       ++result_.false_alarms;
-    } else {
-      const double onset = firstOnset();
-      if (!result_.detection_delay_s) result_.detection_delay_s = d.t_s - onset;
+    } else if (++true_detections_ == 1) {
+      result_.detection_delay_s = d.t_s - firstOnset();
       result_.isolated_correctly = s.drive.motor1_share < s.drive.motor2_share ? d.motor == 1 : d.motor == 2;
       if (s.fault_efficiency > 0.0) result_.efficiency_error = d.efficiency_estimate - s.fault_efficiency;
     }
@@ -207,6 +210,7 @@ class Flight {
   bool band_stored_ = false;
   double soc_sq_ = 0.0;
   long soc_n_ = 0;
+  int true_detections_ = 0;
 };
 
 }  // namespace

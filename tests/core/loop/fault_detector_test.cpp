@@ -87,3 +87,52 @@ TEST(FaultDetector, RejectsInvalidOptions) {
 
 }  // namespace
 }  // namespace pdm
+
+namespace pdm {
+namespace {
+
+// Every diagnosis DX raises over the truth's whole flight of the initial route of `sc`.
+std::vector<FaultDiagnosis> allDiagnoses(const Scenario& sc, std::uint64_t seed) {
+  const SensorSettings sensors = sc.sensors.value_or(SensorSettings{});
+  TruthVehicle truth(sc, seed, sensors.rate_hz);
+  const SensorModel sensor(sensors, seed);
+  FaultDetector dx(missionVehicle(sc), sensors.current_sigma_a);
+  std::vector<FaultDiagnosis> out;
+  std::vector<TruthSample> samples;
+  std::vector<TruthEvent> events;
+  for (long k = 0; !truth.ended(); ++k) {
+    samples.clear();
+    truth.advanceTo(static_cast<double>(k) / sensors.rate_hz, samples, events);
+    for (const TruthSample& s : samples)
+      if (auto d = dx.update(sensor.measure(s))) out.push_back(*d);
+  }
+  return out;
+}
+
+}  // namespace
+
+// The second stage: after the paper's fault, a second fault of the same motor at 0.3 (a third more pack
+// current) is diagnosed as such, and without it the stage stays silent for the rest of the flight.
+TEST(FaultDetector, ASecondFaultOfTheFailedMotorIsDiagnosedAndOnlyThen) {
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    Scenario sc = test::bundledScenario("paper-10wp-uncertain");
+    const std::vector<FaultDiagnosis> single = allDiagnoses(sc, seed);
+    ASSERT_EQ(single.size(), 1u) << "seed " << seed << ": no further alarm without a further fault";
+    MotorFault second;
+    second.motor = 2;
+    second.efficiency = 0.3;
+    second.onset.kind = FaultOnset::Kind::Time;
+    second.onset.time_s = single.front().t_s + 60.0;
+    sc.faults.push_back(second);
+    const std::vector<FaultDiagnosis> both = allDiagnoses(sc, seed);
+    ASSERT_GE(both.size(), 2u) << "seed " << seed;
+    EXPECT_EQ(both[1].motor, 2);
+    EXPECT_GE(both[1].t_s, second.onset.time_s);
+    EXPECT_LE(both[1].t_s - second.onset.time_s, 10.0);
+    EXPECT_NEAR(both[1].onset_estimate_s, second.onset.time_s, 2.0) << "the change point";
+    // As for the first diagnosis, noise moves the estimate by a few thousandths; 0.01 catches a bias.
+    EXPECT_NEAR(both[1].efficiency_estimate, 0.3, 0.01) << "seed " << seed;
+  }
+}
+
+}  // namespace pdm
