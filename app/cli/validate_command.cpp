@@ -7,6 +7,7 @@
 #include <string>
 
 #include "io/scenario_io.h"
+#include "io/waypoint_limits.h"
 
 namespace pdm::cli {
 
@@ -21,7 +22,10 @@ void addValidateCommand(CLI::App& app, CommandContext& ctx) {
       "On success prints \"SCENARIO: valid (N waypoints, vehicle NAME)\" and exits 0.\n"
       "Otherwise prints every problem at once to stderr, one per line as \"PATH: MESSAGE\", where PATH is\n"
       "the JSON pointer of the offending value (e.g. \"/waypoints/3/airspeed_mps: must be > stall speed\n"
-      "18.2\"), or the file name for problems of the whole file (unreadable, not JSON), and exits 2.");
+      "18.2\"), or the file name for problems of the whole file (unreadable, not JSON), and exits 2.\n"
+      "A valid file may still get warnings on stderr, \"PATH: warning: MESSAGE\", for values the vehicle\n"
+      "cannot fly as planned (a turn that stalls in thin air, a height the pack cannot climb to; see\n"
+      "docs/formats.md, \"Plausibility warnings\"); they do not change the exit code.");
   sub->callback([&ctx, scenario] {
     runGuarded(ctx, "validate", [&] {
       const auto result = loadScenarioFile(*scenario);
@@ -30,6 +34,10 @@ void addValidateCommand(CLI::App& app, CommandContext& ctx) {
           std::cerr << (issue.path.empty() ? *scenario : issue.path) << ": " << issue.message << "\n";
         return kExitBadInput;
       }
+      const Scenario& s = *result.scenario;
+      for (std::size_t i = 0; i < s.waypoints.size(); ++i)
+        for (const WaypointWarning& w : waypointWarnings(s.vehicle, s.home.alt_amsl_m, s.waypoints[i]))
+          std::cerr << "/waypoints/" << i << "/" << w.key << ": warning: " << w.message << "\n";
       std::cout << *scenario << ": valid (" << result.scenario->waypoints.size() << " waypoints, vehicle "
                 << result.scenario->vehicle.name << ")\n";
       return kExitOk;

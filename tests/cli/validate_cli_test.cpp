@@ -2,9 +2,12 @@
 // `pdm validate` end to end: exit codes, the success line on stdout, every problem on stderr.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "io/vehicle_io.h"
@@ -66,6 +69,32 @@ TEST(ValidateCli, InvalidScenarioListsEveryProblemAndExitsTwo) {
       "/simulation/dt_s: must be in (0, 60]\n"
       "/colour: unknown key (only keys starting with \"x-\" may be added)\n";
   EXPECT_EQ(r.err, expected);
+}
+
+// A value the loader accepts but the aircraft cannot fly: a warning on stderr under the value's JSON path,
+// and still exit 0 with the summary (docs/formats.md, "Plausibility warnings").
+TEST(ValidateCli, AWaypointOutOfReachWarnsAndStillExitsZero) {
+  auto j = nlohmann::json::parse(test::readWholeFile(kScenarios + "paper-10wp.json"));
+  j["waypoints"][3]["z_m"] = 15000.0;
+  j["waypoints"][3]["airspeed_mps"] = 45.0;  // above the stall speed of the thin air there
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("pdm_validate_warn_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "high.json").string();
+  std::ofstream(path) << j.dump(2);
+  const auto r = runPdm("validate \"" + path + "\"");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, path + ": valid (10 waypoints, vehicle edge540)\n");
+  EXPECT_EQ(r.err.rfind("/waypoints/3/z_m: warning: the climb to 15000 m above home", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  // At 30 m/s the air there is too thin for level flight: an error, as FORMATS.md section 1 says.
+  j["waypoints"][3]["airspeed_mps"] = 30.0;
+  std::ofstream(path) << j.dump(2);
+  const auto refused = runPdm("validate \"" + path + "\"");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("/waypoints/3/airspeed_mps: must be > stall speed"), std::string::npos)
+      << refused.err;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ValidateCli, NewerVersionSaysSo) {

@@ -354,8 +354,10 @@ TEST(ScenarioReader, AirspeedMustExceedTheStallSpeedAtTheWaypointAltitude) {
   j["waypoints"][3]["z_m"] = 15000;
   EXPECT_ISSUE(parseScenario(j).issues, "/waypoints/3/airspeed_mps",
                "must be > stall speed " + oneDecimal(high));
-  // Home altitude counts too.
+  // Home altitude counts too: a speed that flies at z = 0 above a sea-level home stalls above a 9 km one.
   j["waypoints"][3]["z_m"] = 0;
+  j["waypoints"][3]["airspeed_mps"] = (low + stallSpeed(v, 9000)) / 2;
+  EXPECT_TRUE(parseScenario(j).ok());
   j["home"]["alt_amsl_m"] = 9000;
   EXPECT_ISSUE(parseScenario(j).issues, "/waypoints/3/airspeed_mps",
                "must be > stall speed " + oneDecimal(stallSpeed(v, 9000)));
