@@ -6,8 +6,9 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/failure_reason.h"
 #include "mission/route_evaluator.h"
+#include "planning/route_score.h"
+#include "sim/failure_reason.h"
 
 namespace pdm {
 
@@ -59,6 +60,9 @@ struct PlanResult {
   std::vector<int> best_route;      // ending at home; empty without a solution
   double best_reward = 0.0;         // the whole mission's reward
   Candidate best;                   // details of best_route
+  // How best_route won a tie of reward (planning/route_score.h): the paper's first-found rule (`bt`, `pf`)
+  // or fewer failures, then the larger margin. `candidates` are always ranked by the margin rule.
+  TieRule tie_rule = TieRule::Margin;
   std::vector<Candidate> candidates;   // distinct feasible routes, best first
   EvaluationCounters counters;
   long iterations = 0;

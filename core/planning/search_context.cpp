@@ -132,6 +132,7 @@ PlanResult SearchContext::finish(bool proven_optimal, long iterations) {
   reportProgress(iterations, 1.0, true);
   PlanResult r;
   r.planner = planner_;
+  r.tie_rule = tie_rule_;
   std::lock_guard lock(mutex_);
   r.has_solution = has_solution_;
   if (stopped_) {
