@@ -10,6 +10,13 @@ Document::Document(QObject* parent) : QObject(parent) {
   connect(&undo_, &QUndoStack::cleanChanged, this, [this] { setDirty(dirty_); });
 }
 
+Document::~Document() {
+  // The undo stack is destroyed after the file path and emits cleanChanged() while it goes: nothing may
+  // reach the title (which reads the path) or anyone else from a half-destroyed document.
+  QObject::disconnect(&undo_, nullptr, this, nullptr);
+  blockSignals(true);
+}
+
 QString Document::displayName() const {
   if (!file_path_.isEmpty()) return QFileInfo(file_path_).fileName();
   return scenario_.name.empty() ? tr("Untitled") : QString::fromStdString(scenario_.name);

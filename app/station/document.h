@@ -21,6 +21,7 @@ class Document : public QObject {
   Q_ENUM(Change)
 
   explicit Document(QObject* parent = nullptr);
+  ~Document() override;
 
   [[nodiscard]] const Scenario& scenario() const { return scenario_; }
   [[nodiscard]] QUndoStack* undoStack() { return &undo_; }
