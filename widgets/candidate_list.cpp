@@ -7,13 +7,28 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "failure_text.h"
 #include "io/number_text.h"
+#include "ranking_note.h"
 #include "route_palette.h"
 
 namespace pdm::gui {
 namespace {
 
-enum Column { kRoute, kReward, kOutcome, kEnergy, kHealth, kMotorTemp, kDuration, kNoReturn, kPFail, kPFailUpper, kColumns };
+enum Column {
+  kRoute,
+  kReward,
+  kMargin,
+  kOutcome,
+  kEnergy,
+  kHealth,
+  kMotorTemp,
+  kDuration,
+  kNoReturn,
+  kPFail,
+  kPFailUpper,
+  kColumns
+};
 
 // "4 → 8 → 1"
 QString routeText(const std::vector<int>& route) {
@@ -38,11 +53,16 @@ QIcon swatch(const QColor& c) {
 CandidateList::CandidateList(QWidget* parent) : QWidget(parent), table_(new QTableWidget(this)) {
   table_->setObjectName("candidateTable");
   table_->setColumnCount(kColumns);
-  table_->setHorizontalHeaderLabels({tr("Route after the fault"), tr("Reward"), tr("Outcome"),
+  table_->setHorizontalHeaderLabels({tr("Route after the fault"), tr("Reward"), tr("Margin"), tr("Outcome"),
                                      tr("Energy end"), tr("Health end"), tr("Max motor °C"),
                                      tr("Duration (s)"), tr("No return (s)"), tr("P(fail)"),
                                      tr("P(fail) ≤")});
   setBeforeTakeOff(false);
+  table_->horizontalHeaderItem(kMargin)->setToolTip(
+      tr("Safety margin: the lowest min(h_e, h_h) over the flight after the fault (from take-off for the "
+         "initial route), as pdm simulate --json reports it; under risk-aware planning, over the planning "
+         "samples that get home. Routes of equal reward are ranked by it (the larger first); hover a route "
+         "for why it stands where it does"));
   table_->horizontalHeaderItem(kEnergy)->setToolTip(tr("Energy index h_e at landing (or failure)"));
   table_->horizontalHeaderItem(kHealth)->setToolTip(tr("Health index h_h at landing (or failure)"));
   table_->horizontalHeaderItem(kNoReturn)->setToolTip(
@@ -72,10 +92,13 @@ CandidateList::CandidateList(QWidget* parent) : QWidget(parent), table_(new QTab
 }
 
 void CandidateList::setCandidates(const std::optional<Candidate>& initial,
-                                  const std::vector<Candidate>& ranked) {
+                                  const std::vector<Candidate>& ranked, TieRule tie_rule,
+                                  const QString& planner) {
   const QSignalBlocker block(table_);
   initial_ = initial;
   ranked_ = ranked;
+  tie_rule_ = tie_rule;
+  planner_ = planner;
   table_->clearContents();
   table_->setRowCount(static_cast<int>(ranked_.size()) + 1);
   QStringList labels;
@@ -89,17 +112,20 @@ void CandidateList::setCandidates(const std::optional<Candidate>& initial,
       continue;
     }
     auto* route = new QTableWidgetItem(swatch(routeColor(row)), routeText(c->route));
-    if (row == kInitialRouteRow)
-      route->setToolTip(before_take_off_ ? tr("The initial route as planned, for comparison")
-                                         : tr("The initial route flown on with the fault, for comparison"));
+    const QString note = rankingNote(row);
     table_->setItem(row, kRoute, route);
     table_->setItem(row, kReward, number(c->reward, 0));
-    const QString outcome = c->feasible ? tr("home")
-                                        : tr("%1 at %2 s")
-                                              .arg(QString::fromUtf8(failureReasonName(c->failure).data()))
-                                              .arg(c->failure_time_s, 0, 'f', 0);
+    table_->setItem(row, kMargin, number(c->margin, 3));
+    for (int column : {kRoute, kReward, kMargin}) table_->item(row, column)->setToolTip(note);
+    const QString outcome = c->feasible ? tr("home") : failureText(c->failure, c->failure_time_s);
     auto* outcome_item = new QTableWidgetItem(outcome);
-    if (!c->feasible) outcome_item->setForeground(QColor(190, 30, 30));
+    if (!c->feasible) {
+      outcome_item->setForeground(QColor(190, 30, 30));
+      outcome_item->setToolTip(
+          tr("%1 s of mission time (%2)")
+              .arg(c->failure_time_s, 0, 'f', 1)
+              .arg(QString::fromUtf8(failureReasonName(c->failure).data())));  // the name pdm prints
+    }
     table_->setItem(row, kOutcome, outcome_item);
     table_->setItem(row, kEnergy, number(c->energy_index_end, 3));
     table_->setItem(row, kHealth, number(c->health_index_end, 3));
@@ -173,6 +199,17 @@ void CandidateList::setBeforeTakeOff(bool before_take_off) {
 
 void CandidateList::clear() {
   setCandidates(std::nullopt, {});
+}
+
+QString CandidateList::rankingNote(int row) const {
+  if (row == kInitialRouteRow)
+    return initial_ ? (before_take_off_
+                           ? tr("The initial route as planned, for comparison (not ranked)")
+                           : tr("The initial route flown on with the fault, for comparison (not ranked)"))
+                    : QString();
+  if (row < 1 || row > static_cast<int>(ranked_.size())) return {};
+  return QStringLiteral("#%1: ").arg(row) +
+         gui::rankingNote(ranked_, static_cast<std::size_t>(row - 1), tie_rule_, planner_);
 }
 
 int CandidateList::rowCount() const {

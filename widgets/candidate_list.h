@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The ranked candidate routes of a plan, with the initial route (flown on with the fault) as row 0 for
-// comparison: route, reward, outcome, energy and health indices at the end, hottest motor, duration, the
-// point of no return and, under uncertainty, P(failure) with its bound (given per row once predicted), and the colour the route has on the map and in the
-// curves. Selecting rows emits selectionChanged(rows).
+// comparison: route, reward, margin (the tie-break of equal rewards), outcome in words, energy and health
+// indices at the end, hottest motor, duration, the point of no return and, under uncertainty, P(failure) with
+// its bound (given per row once predicted), and the colour the route has on the map and in the curves. Each
+// ranked row's tool tip says which rule put it where it is (ranking_note.h). Selecting rows emits
+// selectionChanged(rows).
 // Shows copies; GUI thread only.
 #include <QList>
 #include <QWidget>
@@ -23,8 +25,10 @@ class CandidateList : public QWidget {
  public:
   explicit CandidateList(QWidget* parent = nullptr);
 
-  // Row 0: the initial route (when given); rows 1..n: `ranked` in order (best first).
-  void setCandidates(const std::optional<Candidate>& initial, const std::vector<Candidate>& ranked);
+  // Row 0: the initial route (when given); rows 1..n: `ranked` in order (best first), #1 chosen by `tie_rule`
+  // among equal rewards by the planner named `planner` (PlanResult::tie_rule and planner).
+  void setCandidates(const std::optional<Candidate>& initial, const std::vector<Candidate>& ranked,
+                     TieRule tie_rule = TieRule::Margin, const QString& planner = {});
   void clear();
   // Fills the point-of-no-return cell of a row shown by setCandidates (row 0: the initial route). A
   // non-empty `note` (the point at a risk level) is shown in italics and added to the tool tip.
@@ -39,6 +43,9 @@ class CandidateList : public QWidget {
   [[nodiscard]] int rowCount() const;
   // The candidate of a row (row 0 is the initial route), nullptr when absent.
   [[nodiscard]] const Candidate* candidateAt(int row) const;
+  // Why the route of `row` stands where it does (its tool tip), e.g. "#2: same reward as #1; ranked lower:
+  // smaller margin 0.12 < 0.19"; empty for an empty row.
+  [[nodiscard]] QString rankingNote(int row) const;
   [[nodiscard]] QList<int> selectedRows() const;
   void selectRows(const QList<int>& rows);
   [[nodiscard]] QTableWidget* table() const { return table_; }
@@ -49,6 +56,8 @@ class CandidateList : public QWidget {
  private:
   std::optional<Candidate> initial_;
   std::vector<Candidate> ranked_;
+  TieRule tie_rule_ = TieRule::Margin;
+  QString planner_;
   bool before_take_off_ = false;
   QTableWidget* table_;
 };

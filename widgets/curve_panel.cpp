@@ -3,9 +3,12 @@
 
 #include <QSplitter>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 #include <functional>
 
 #include "curve_quantities.h"
+#include "failure_text.h"
 #include "time_series_plot.h"
 
 namespace pdm::gui {
@@ -25,6 +28,8 @@ const QColor kStyleKey(70, 70, 70);
 // visible); the median is thinner than the nominal curve.
 constexpr int kBandAlpha = 45;
 constexpr double kMedianWidth_px = 0.9;
+// Events of two routes this close in time are the same event (the simulator's own "same time").
+constexpr double kSameEvent_s = 1e-6;
 
 // One row of legend up to six entries; more (bands and several routes on the index plot) wrap into two
 // rows rather than squeeze their names.
@@ -174,30 +179,56 @@ void CurvePanel::setCurves(const std::vector<CurveSet>& curves) {
     }
     plot->setLegendColumns(legendColumns(static_cast<int>(plot_quantities.size() + curves.size()) + band_keys));
   }
-  if (!curves.empty()) {
-    // Markers of the first route only: more would hide the curves.
-    for (const TrajectoryEvent& e : curves.front().trajectory.events) {
-      QString label;
-      QColor color(120, 120, 120);
-      switch (e.type) {
-        case TrajectoryEvent::Type::WaypointReached:
-          label = QString::number(e.id);
-          break;
-        case TrajectoryEvent::Type::FaultOnset:
-          label = tr("fault");
-          color = QColor(213, 40, 0);
-          break;
-        case TrajectoryEvent::Type::Failure:
-          label = QString::fromUtf8(failureReasonName(e.reason).data());
-          color = QColor(190, 30, 30);
-          break;
-      }
-      for (TimeSeriesPlot* p : plots_) p->addVerticalMarker(e.t_s, label, color);
-    }
-  }
+  addEventMarkers(curves);
   for (TimeSeriesPlot* p : plots_) p->rescale();
   plots_[kBatteryPlot]->setYRange(0.0, 1.05);
   plots_[kIndexPlot]->setYRange(0.0, 1.05);
+}
+
+void CurvePanel::addEventMarkers(const std::vector<CurveSet>& curves) {
+  // Every route's waypoint arrivals and failure in its colour (one route: in grey); an event that several
+  // routes share at the same time (the flight before the fault, a common first leg) once, in grey.
+  struct Mark {
+    const TrajectoryEvent* event;
+    std::size_t route;
+    int routes = 1;  // how many of the curves have it
+  };
+  std::vector<Mark> marks;
+  for (std::size_t k = 0; k < curves.size(); ++k)
+    for (const TrajectoryEvent& e : curves[k].trajectory.events) {
+      auto same = std::find_if(marks.begin(), marks.end(), [&](const Mark& m) {
+        return m.event->type == e.type && m.event->id == e.id && m.event->reason == e.reason &&
+               std::abs(m.event->t_s - e.t_s) < kSameEvent_s;
+      });
+      if (same != marks.end() && same->route != k)
+        ++same->routes;
+      else if (same == marks.end())
+        marks.push_back({&e, k});
+    }
+  const QColor shared(120, 120, 120);
+  const auto onsets = std::count_if(marks.begin(), marks.end(), [](const Mark& m) {
+    return m.event->type == TrajectoryEvent::Type::FaultOnset;
+  });
+  for (const Mark& m : marks) {
+    const TrajectoryEvent& e = *m.event;
+    const QColor own = curves.size() == 1 || m.routes > 1 ? shared : curves[m.route].color;
+    QString label;
+    QColor color = own;
+    switch (e.type) {
+      case TrajectoryEvent::Type::WaypointReached:
+        label = QString::number(e.id);
+        break;
+      case TrajectoryEvent::Type::FaultOnset:
+        label = onsets > 1 ? tr("fault, motor %1").arg(e.id) : tr("fault");  // several faults: which one
+        color = QColor(213, 40, 0);
+        break;
+      case TrajectoryEvent::Type::Failure:
+        label = failureReasonText(e.reason);
+        color = curves.size() == 1 ? QColor(190, 30, 30) : own;
+        break;
+    }
+    for (TimeSeriesPlot* p : plots_) p->addVerticalMarker(e.t_s, label, color);
+  }
 }
 
 void CurvePanel::syncTimeAxes(double lower, double upper) {

@@ -2,7 +2,8 @@
 #pragma once
 // The predicted curves of one or more routes against mission time, in three stacked plots sharing the time
 // axis: state of charge and terminal voltage; motor and battery temperatures with the 70 C housing limit;
-// energy and health indices. Markers at the waypoint arrivals and the fault onset of the first route.
+// energy and health indices. Markers at every route's waypoint arrivals and failure, in its colour, and at
+// the fault onset; their labels are laid out clear of each other and of the marker lines.
 // One route: a colour per quantity. Several: one colour per route (its map colour), one line style per
 // quantity (curve_quantities.h), and per plot a one-row legend of the styles and the routes, above the data.
 // Under uncertainty each curve has its 5-95 % band and median, and the index plot the alive fraction.
@@ -45,6 +46,7 @@ class CurvePanel : public QWidget {
 
  private:
   void syncTimeAxes(double lower, double upper);
+  void addEventMarkers(const std::vector<CurveSet>& curves);
 
   std::vector<TimeSeriesPlot*> plots_;
   double motor_limit_c_ = 70.0;

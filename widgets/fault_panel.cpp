@@ -2,6 +2,7 @@
 #include "fault_panel.h"
 
 #include <QButtonGroup>
+#include <QColor>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -18,8 +19,9 @@ FaultPanel::FaultPanel(QWidget* parent) : QWidget(parent) {
   list_ = new QListWidget(this);
   list_->setObjectName("faultList");
   list_->setToolTip(tr("The motor faults of the scenario; select one to edit it"));
-  list_->setMinimumHeight(48);
-  list_->setMaximumHeight(120);
+  // A fixed height (four faults), so that a message appearing below does not shrink it and move the editor
+  // under the pointer while a value is typed.
+  list_->setFixedHeight(4 * list_->fontMetrics().height() + 12);
 
   motor_ = new QComboBox(this);
   motor_->setObjectName("faultMotor");
@@ -34,7 +36,9 @@ FaultPanel::FaultPanel(QWidget* parent) : QWidget(parent) {
   efficiency_->setDecimals(3);
   efficiency_->setValue(0.4);
   efficiency_->setToolTip(
-      tr("Efficiency of the surviving motor once the fault has fully developed, in (0, 1]"));
+      tr("Efficiency of the surviving motor once the fault has fully developed, in (0, %1] "
+         "(the vehicle's healthy efficiency)")
+          .arg(eta_nominal_));
 
   magnitude_ = new QDoubleSpinBox(this);
   magnitude_->setObjectName("faultMagnitude");
@@ -80,8 +84,17 @@ FaultPanel::FaultPanel(QWidget* parent) : QWidget(parent) {
   remove_->setObjectName("faultRemove");
   remove_->setToolTip(tr("Remove the selected fault"));
   hint_ = new QLabel(this);
+  hint_->setObjectName("faultHint");
   hint_->setWordWrap(true);
   hint_->setStyleSheet("color: #666;");
+  message_ = new QLabel(this);
+  message_->setObjectName("faultMessage");
+  message_->setWordWrap(true);
+  message_->setStyleSheet("color: #be1e1e;");
+  // Three lines kept free whether or not there is a message: one appearing must not squeeze or move the
+  // editor while a value is typed (the dock is short).
+  message_->setMinimumHeight(3 * message_->fontMetrics().lineSpacing());
+  message_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
 
   auto* leg_row = new QHBoxLayout;
   leg_row->addWidget(leg_, 1);
@@ -101,6 +114,7 @@ FaultPanel::FaultPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(list_);
   layout->addLayout(form);
   layout->addLayout(buttons);
+  layout->addWidget(message_);  // below the buttons, its room kept: its lines come and go, the editor stays
   layout->addWidget(hint_);
   layout->addStretch(1);
 
@@ -110,9 +124,25 @@ FaultPanel::FaultPanel(QWidget* parent) : QWidget(parent) {
     updateEnabled();
   });
   connect(on_leg_, &QRadioButton::toggled, this, &FaultPanel::updateEnabled);
-  connect(add_, &QPushButton::clicked, this, [this] { emit faultAddRequested(editorFault()); });
+  // Any change of the editor re-checks it (and forgets an earlier refusal, which was of other values).
+  auto edited = [this] {
+    refusal_.clear();
+    updateEnabled();
+  };
+  for (QDoubleSpinBox* box : {efficiency_, magnitude_, fraction_, time_})
+    connect(box, &QDoubleSpinBox::valueChanged, this, edited);
+  connect(motor_, &QComboBox::currentIndexChanged, this, edited);
+  connect(leg_, &QComboBox::currentIndexChanged, this, edited);
+  connect(on_leg_, &QRadioButton::toggled, this, edited);
+  connect(add_, &QPushButton::clicked, this, [this] {
+    if (!problems(editorFault()).isEmpty()) return;
+    select_added_ = true;  // the owner answers with setFaults() during the emit when it accepts
+    emit faultAddRequested(editorFault());
+    select_added_ = false;
+  });
   connect(apply_, &QPushButton::clicked, this, [this] {
-    if (currentIndex() >= 0) emit faultEditRequested(currentIndex(), editorFault());
+    if (currentIndex() >= 0 && problems(editorFault()).isEmpty())
+      emit faultEditRequested(currentIndex(), editorFault());
   });
   connect(remove_, &QPushButton::clicked, this, [this] {
     if (currentIndex() >= 0) emit faultRemoveRequested(currentIndex());
@@ -122,11 +152,20 @@ FaultPanel::FaultPanel(QWidget* parent) : QWidget(parent) {
 
 void FaultPanel::setFaults(const std::vector<MotorFault>& faults) {
   const int keep = currentIndex();
+  const bool added = select_added_ && faults.size() == faults_.size() + 1;
   faults_ = faults;
   const QSignalBlocker block(list_);
   list_->clear();
-  for (const MotorFault& f : faults_) list_->addItem(describe(f));
-  const int row = keep >= 0 && keep < list_->count() ? keep : (list_->count() > 0 ? 0 : -1);
+  for (std::size_t i = 0; i < faults_.size(); ++i) {
+    auto* item = new QListWidgetItem(QStringLiteral("#%1  %2").arg(i + 1).arg(describe(faults_[i])), list_);
+    const QStringList wrong = problems(faults_[i]);
+    if (!wrong.isEmpty()) {
+      item->setForeground(QColor(190, 30, 30));
+      item->setToolTip(wrong.join(QLatin1Char('\n')));
+    }
+  }
+  int row = keep >= 0 && keep < list_->count() ? keep : (list_->count() > 0 ? 0 : -1);
+  if (added) row = list_->count() - 1;  // the fault just added, so that its own values can be edited
   list_->setCurrentRow(row);
   if (row >= 0) setEditorFault(faults_[static_cast<std::size_t>(row)]);
   updateEnabled();
@@ -206,12 +245,77 @@ void FaultPanel::updateEnabled() {
   fraction_->setEnabled(leg);
   time_->setEnabled(!leg);
   const bool selected = currentIndex() >= 0;
-  apply_->setEnabled(selected);
+  const QStringList wrong = problems(editorFault());
+  apply_->setEnabled(selected && wrong.isEmpty());
   remove_->setEnabled(selected);
-  add_->setEnabled(!leg || leg_->count() > 0);
-  hint_->setText(faults_.empty()
-                     ? tr("No fault: the planner replans the whole mission from take-off.")
-                     : (faults_.size() > 1 ? tr("Replanning starts at the first onset.") : QString()));
+  add_->setEnabled((!leg || leg_->count() > 0) && wrong.isEmpty());
+  QStringList shown = wrong;
+  if (!refusal_.isEmpty()) shown.prepend(refusal_);  // the owner's answer to the last Add / Apply first
+  message_->setText(shown.join(QLatin1Char('\n')));
+  efficiency_->setStyleSheet(wrong.isEmpty() ? QString() : QStringLiteral("background: #ffd6d6;"));
+  hint_->setText(faults_.empty() ? tr("No fault: the planner replans the whole mission from take-off.")
+                                 : compositionNote(faults_));
+}
+
+void FaultPanel::setVehicle(const QString& name, double eta_nominal) {
+  vehicle_name_ = name.isEmpty() ? tr("the vehicle") : name;
+  eta_nominal_ = eta_nominal;
+  efficiency_->setToolTip(
+      tr("Efficiency of the surviving motor once the fault has fully developed, in (0, %1] "
+         "(%2's healthy efficiency: a fault cannot make a motor better)")
+          .arg(eta_nominal_)
+          .arg(vehicle_name_));
+  updateEnabled();
+}
+
+QStringList FaultPanel::problems(const MotorFault& f) const {
+  QStringList out;
+  if (!(f.efficiency > 0.0)) out << tr("The surviving efficiency must be above 0.");
+  // A fault leaves the survivor at most as good as healthy (docs/formats.md); the loader refuses more.
+  if (f.efficiency > eta_nominal_ + 1e-12)
+    out << tr("Surviving efficiency %1 is above %2's nominal motor efficiency %3: a fault cannot make the "
+              "motor better than healthy. Enter at most %3.")
+               .arg(f.efficiency, 0, 'f', 3)
+               .arg(vehicle_name_)
+               .arg(eta_nominal_, 0, 'f', 3);
+  if (f.onset.kind == FaultOnset::Kind::Leg) {
+    bool found = false;
+    for (std::size_t i = 1; i < route_.size(); ++i)
+      found = found || (route_[i - 1] == f.onset.leg_from && route_[i] == f.onset.leg_to);
+    if (!found)
+      out << tr("Leg %1 → %2 is not a leg of the initial route.").arg(f.onset.leg_from).arg(f.onset.leg_to);
+  }
+  return out;
+}
+
+QString FaultPanel::messageText() const {
+  return message_->text();
+}
+
+void FaultPanel::showEditProblem(int index, const QString& message) {
+  refusal_ = index >= 0 ? tr("Fault #%1 was not changed: %2").arg(index + 1).arg(message)
+                        : tr("The fault was not added: %1").arg(message);
+  updateEnabled();
+}
+
+QString FaultPanel::compositionNote(const std::vector<MotorFault>& faults) {
+  if (faults.size() < 2) return {};
+  int per_motor[3] = {0, 0, 0};
+  for (const MotorFault& f : faults)
+    if (f.motor == 1 || f.motor == 2) ++per_motor[f.motor];
+  QStringList lines;
+  if (per_motor[1] > 0 && per_motor[2] > 0)
+    lines << tr(
+        "Both motors fail: from the later of their onsets no motor drives, and the flight fails "
+        "(not enough thrust) unless it has landed.");
+  for (int m : {1, 2})
+    if (per_motor[m] > 1)
+      lines << tr("Motor %1 fails %2 times: from each onset the surviving motor drives at the lowest "
+                  "efficiency among the faults begun.")
+                   .arg(m)
+                   .arg(per_motor[m]);
+  lines << tr("Each fault acts from its own onset; replanning starts at the first.");
+  return lines.join(QLatin1Char(' '));
 }
 
 void FaultPanel::selectLeg(int from, int to) {

@@ -7,20 +7,19 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
-#include <QSlider>
 #include <QSpinBox>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
 
+#include "failure_text.h"
+#include "replay_slider.h"
+
 namespace pdm::gui {
 namespace {
 
-constexpr int kSliderStepsPerS = 10;
-
 QString clockText(double t_s) {
-  const int s = static_cast<int>(std::floor(t_s));
-  return QStringLiteral("%1:%2").arg(s / 60).arg(s % 60, 2, 10, QLatin1Char('0'));
+  return missionClock(t_s);
 }
 
 }  // namespace
@@ -48,9 +47,15 @@ FlyPanel::FlyPanel(QWidget* parent) : QWidget(parent) {
   speed_->setObjectName(QStringLiteral("flySpeed"));
   for (double s : kSpeeds) speed_->addItem(QStringLiteral("%1×").arg(s), s);
   speed_->setCurrentIndex(1);
-  slider_ = new QSlider(Qt::Horizontal, this);
+  time_bar_ = new QWidget(this);
+  time_bar_->setObjectName(QStringLiteral("flyTimeBar"));
+  slider_ = new ReplaySlider(time_bar_);
   slider_->setObjectName(QStringLiteral("flySlider"));
-  time_ = new QLabel(this);
+  slider_->setSingleStep(kSliderStepsPerS);     // an arrow key: one second
+  slider_->setPageStep(60 * kSliderStepsPerS);  // Page Up / Down: a minute
+  slider_->setToolTip(
+      tr("Replay time: drag, click anywhere on the groove to go there, arrow keys for a second"));
+  time_ = new QLabel(time_bar_);
   time_->setObjectName(QStringLiteral("flyTime"));
   time_->setMinimumWidth(110);
   status_ = new QLabel(tr("Press Fly to rehearse the mission"), this);
@@ -69,12 +74,13 @@ FlyPanel::FlyPanel(QWidget* parent) : QWidget(parent) {
   controls->addWidget(play_, 1, 0);
   controls->addWidget(step_, 1, 1);
   controls->addWidget(speed_, 1, 2);
-  auto* time_row = new QHBoxLayout;
+  auto* time_row = new QHBoxLayout(time_bar_);
+  time_row->setContentsMargins(0, 0, 0, 0);
   time_row->addWidget(slider_, 1);
   time_row->addWidget(time_);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(controls);
-  layout->addLayout(time_row);
+  layout->addWidget(time_bar_);
   layout->addWidget(status_);
   layout->addWidget(new QLabel(tr("Events"), this));
   layout->addWidget(timeline_, 1);
@@ -92,6 +98,11 @@ FlyPanel::FlyPanel(QWidget* parent) : QWidget(parent) {
   connect(timeline_, &QListWidget::itemClicked, this,
           [this](QListWidgetItem* item) { emit seekRequested(item->data(Qt::UserRole).toDouble()); });
   clearFlight(status_->text());
+}
+
+QWidget* FlyPanel::takeTimeBar() {
+  layout()->removeWidget(time_bar_);
+  return time_bar_;
 }
 
 void FlyPanel::setSeed(std::uint64_t seed) {

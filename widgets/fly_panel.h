@@ -2,8 +2,10 @@
 #pragma once
 // The Fly mode's controls and event timeline: the truth seed and a Fly button (fly the mission again),
 // play / pause, step (one telemetry sample), the replay speed (1x, 5x, 20x, 100x of mission time), a time
-// slider, the outcome, and the events of the flight up to the replay time (newest last, click to seek).
-// Emits intents only; the owner moves the replay and calls back setTime(). GUI thread only.
+// bar (a slider in tenths of a second: a click on the groove goes there, an arrow key steps a second; with
+// the replay's clock), the outcome, and the events of the flight up to the replay time (newest last, click
+// to seek). The owner may take the time bar out (takeTimeBar) and lay it out wider than the panel. Emits
+// intents only; the owner moves the replay and calls back setTime(). GUI thread only.
 #include <QString>
 #include <QWidget>
 #include <cstdint>
@@ -13,10 +15,11 @@ class QComboBox;
 class QLabel;
 class QListWidget;
 class QPushButton;
-class QSlider;
 class QSpinBox;
 
 namespace pdm::gui {
+
+class ReplaySlider;
 
 struct TimelineEntry {
   double t_s = 0.0;
@@ -47,6 +50,10 @@ class FlyPanel : public QWidget {
   [[nodiscard]] QPushButton* playButton() const { return play_; }
   [[nodiscard]] QPushButton* cancelButton() const { return cancel_; }
   [[nodiscard]] QString timeText() const;
+  [[nodiscard]] ReplaySlider* slider() const { return slider_; }
+  // Removes the time bar (slider and clock) from the panel's layout and hands it to the caller's layout.
+  [[nodiscard]] QWidget* takeTimeBar();
+  static constexpr int kSliderStepsPerS = 10;
 
  signals:
   void flyRequested(std::uint64_t seed);
@@ -63,7 +70,8 @@ class FlyPanel : public QWidget {
   QPushButton* play_ = nullptr;
   QPushButton* step_ = nullptr;
   QComboBox* speed_ = nullptr;
-  QSlider* slider_ = nullptr;
+  QWidget* time_bar_ = nullptr;
+  ReplaySlider* slider_ = nullptr;
   QLabel* time_ = nullptr;
   QLabel* status_ = nullptr;
   QListWidget* timeline_ = nullptr;

@@ -2,7 +2,6 @@
 #include "label_placer.h"
 
 #include <algorithm>
-#include <array>
 #include <limits>
 
 namespace pdm::gui {
@@ -53,7 +52,7 @@ double LabelPlacer::overlap(const QRectF& box) const {
 QRectF LabelPlacer::place(const QPointF& c, double r, const QSizeF& size) {
   const double w = size.width(), h = size.height();
   // Diagonal positions tuck in towards the marker (they clear its circle), side ones keep a small gap.
-  const std::array<QPointF, 8> corners{{
+  const QPointF corners[] = {
       {c.x() + r + 1, c.y() - r - h + 4},      // north-east
       {c.x() + r + 1, c.y() + r - 4},          // south-east
       {c.x() - r - 1 - w, c.y() - r - h + 4},  // north-west
@@ -62,11 +61,16 @@ QRectF LabelPlacer::place(const QPointF& c, double r, const QSizeF& size) {
       {c.x() - r - 3 - w, c.y() - h / 2},      // west
       {c.x() - w / 2, c.y() - r - 2 - h},      // north
       {c.x() - w / 2, c.y() + r + 2},          // south
-  }};
+  };
+  QVector<QRectF> boxes;
+  for (const QPointF& corner : corners) boxes.push_back(QRectF(corner, size));
+  return placeAmong(boxes);
+}
+
+QRectF LabelPlacer::placeAmong(const QVector<QRectF>& candidates) {
   QRectF best;
   double best_overlap = std::numeric_limits<double>::infinity();
-  for (const QPointF& corner : corners) {
-    const QRectF box(corner, size);
+  for (const QRectF& box : candidates) {
     const double o = overlap(box);
     if (o < best_overlap) {
       best = box;
@@ -74,7 +78,7 @@ QRectF LabelPlacer::place(const QPointF& c, double r, const QSizeF& size) {
       if (o <= 0.0) break;
     }
   }
-  taken_.push_back(best);
+  if (!candidates.isEmpty()) taken_.push_back(best);
   return best;
 }
 

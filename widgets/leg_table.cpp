@@ -7,6 +7,8 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "failure_text.h"
+
 namespace pdm::gui {
 namespace {
 
@@ -25,10 +27,8 @@ QTableWidgetItem* text(const QString& s, Qt::Alignment align = Qt::AlignRight | 
   return item;
 }
 
-QString failureText(const LegRow& r) {
-  return QObject::tr("%1 at %2 s: the leg does not arrive")
-      .arg(QString::fromUtf8(failureReasonName(r.failure).data()))
-      .arg(r.end_t_s, 0, 'f', 0);
+QString legFailureText(const LegRow& r) {
+  return QObject::tr("%1: the leg does not arrive").arg(failureText(r.failure, r.end_t_s));
 }
 
 }  // namespace
@@ -89,7 +89,7 @@ void LegTable::setLegs(const QString& route_label, const QColor& color, const st
       failed = &r;
       for (int c : {kSoc, kMotorTemp}) {
         QTableWidgetItem* item = text(tr("fails"));
-        item->setToolTip(failureText(r));
+        item->setToolTip(legFailureText(r));
         table_->setItem(row, c, item);
       }
     }
@@ -103,10 +103,7 @@ void LegTable::setLegs(const QString& route_label, const QColor& color, const st
                      .arg(duration_s, 0, 'f', 0)
                      .arg(energy_wh, 0, 'f', 1)
                      .arg(margin, 0, 'f', 3);
-  if (failed)
-    line += tr(" · fails: %1 at %2 s")
-                .arg(QString::fromUtf8(failureReasonName(failed->failure).data()))
-                .arg(failed->end_t_s, 0, 'f', 0);
+  if (failed) line += tr(" · fails: %1").arg(failureText(failed->failure, failed->end_t_s));
   summary_text_ = line;
   // The square in the route's colour ties the table to its track and curves.
   summary_->setText(

@@ -105,17 +105,27 @@ void MapPainter::drawTracks(QPainter& p, const MapScene& scene, const MapTransfo
                   false);
 }
 
-// A small x per failed sample, in the route's colour, darker so it stands out on its own track.
+// An x per failed sample on a white halo, in a dark shade of the route's colour: on the route's own track
+// (same hue, as wide as the cross's strokes) a plain x in the track colour could not be told from the line.
 void MapPainter::drawSampleFailures(QPainter& p, const MapScene& scene, const MapTransform& t) const {
-  constexpr double kHalf = 3.0;
+  const QPen halo(QColor(255, 255, 255, 235), kFailureCrossWidthPx + 2.4, Qt::SolidLine, Qt::RoundCap);
   for (const MapTrack& track : scene.tracks) {
-    p.setPen(QPen(track.color.darker(150), 1.4));
-    for (const QPointF& f : track.failures) {
-      const QPointF c = t.toScreen(f);
-      p.drawLine(c + QPointF(-kHalf, -kHalf), c + QPointF(kHalf, kHalf));
-      p.drawLine(c + QPointF(-kHalf, kHalf), c + QPointF(kHalf, -kHalf));
+    const QPen cross(failureCrossColor(track.color), kFailureCrossWidthPx, Qt::SolidLine, Qt::RoundCap);
+    for (const QPen& pen : {halo, cross}) {
+      p.setPen(pen);
+      for (const QPointF& f : track.failures) {
+        const QPointF c = t.toScreen(f);
+        p.drawLine(c + QPointF(-kFailureCrossHalfPx, -kFailureCrossHalfPx),
+                   c + QPointF(kFailureCrossHalfPx, kFailureCrossHalfPx));
+        p.drawLine(c + QPointF(-kFailureCrossHalfPx, kFailureCrossHalfPx),
+                   c + QPointF(kFailureCrossHalfPx, -kFailureCrossHalfPx));
+      }
     }
   }
+}
+
+QColor MapPainter::failureCrossColor(const QColor& route) {
+  return route.darker(230);
 }
 
 void MapPainter::drawNoReturn(QPainter& p, const MapScene& scene, const MapTransform& t) const {
@@ -349,7 +359,8 @@ void MapPainter::drawLegend(QPainter& p, const MapScene& scene, const MapTransfo
     }
   for (const MapTrack& track : scene.tracks)
     if (!track.failures.isEmpty()) {
-      entries.push_back({tr("where a sample failed"), QPen(track.color.darker(150), 1.4), false, true});
+      entries.push_back({tr("where a sample failed"),
+                         QPen(failureCrossColor(track.color), kFailureCrossWidthPx), false, true});
       break;
     }
   QFont f = p.font();
@@ -369,8 +380,9 @@ void MapPainter::drawLegend(QPainter& p, const MapScene& scene, const MapTransfo
     } else if (entries[i].cross) {
       p.setPen(entries[i].pen);
       const QPointF c(box.left() + 23, y);
-      p.drawLine(c + QPointF(-3, -3), c + QPointF(3, 3));
-      p.drawLine(c + QPointF(-3, 3), c + QPointF(3, -3));
+      const double h = kFailureCrossHalfPx;
+      p.drawLine(c + QPointF(-h, -h), c + QPointF(h, h));
+      p.drawLine(c + QPointF(-h, h), c + QPointF(h, -h));
     } else {
       p.setPen(entries[i].pen);
       p.drawLine(QPointF(box.left() + 8, y), QPointF(box.left() + 38, y));

@@ -39,6 +39,9 @@ class MapPainter {
   static constexpr double kWaypointRadiusPx = 9.0;
   static constexpr double kTrackWidthPx = 2.4, kChosenTrackWidthPx = 3.4;
   static constexpr int kGuideAlpha = 105;  // the straight legs under the tracks
+  static constexpr double kFailureCrossHalfPx = 4.0, kFailureCrossWidthPx = 2.0;
+  // The colour of the crosses where a route's samples failed: darker than its track, on a white halo.
+  [[nodiscard]] static QColor failureCrossColor(const QColor& route);
 
   void paint(QPainter& p, const MapScene& scene, const MapTransform& t, const Options& options) const;
 

@@ -27,6 +27,12 @@ QString routeText(const std::vector<int>& route) {
   return QString::fromStdString(idListText(route, " → "));
 }
 
+// A finished search is often faster than the running display's tenths: milliseconds then.
+QString seconds(double t_s) {
+  return t_s < 1.0 ? QStringLiteral("%1 ms").arg(1000.0 * t_s, 0, 'f', 0)
+                   : QStringLiteral("%1 s").arg(t_s, 0, 'f', 1);
+}
+
 }  // namespace
 
 PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
@@ -136,6 +142,10 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(status_);
   layout->addStretch(1);
 
+  tick_.setInterval(kTickMs);
+  connect(&tick_, &QTimer::timeout, this, &PlannerPanel::tick);
+  clock_ = [this] { return run_timer_.isValid() ? run_timer_.elapsed() : qint64{0}; };
+
   connect(planner_, &QComboBox::currentIndexChanged, this, &PlannerPanel::onPlannerChosen);
   connect(run_, &QPushButton::clicked, this, &PlannerPanel::requestRun);
   connect(cancel_, &QPushButton::clicked, this, &PlannerPanel::cancelRequested);
@@ -190,7 +200,22 @@ PlanRequest PlannerPanel::request() const {
   return r;
 }
 
+bool PlannerPanel::riskAware() const {
+  return uncertainty_ && risk_aware_->isChecked();
+}
+
+void PlannerPanel::tick() {
+  if (running_) elapsed_->setText(QStringLiteral("%1 s").arg(clock_() / 1000.0, 0, 'f', 1));
+}
+
 void PlannerPanel::setRunning(bool running) {
+  if (running && !running_) {
+    run_timer_.start();
+    clock_ran_ = true;
+    tick_.start();
+  } else if (!running) {
+    tick_.stop();
+  }
   running_ = running;
   run_->setEnabled(!running && !planners_.empty());
   cancel_->setEnabled(running);
@@ -221,13 +246,20 @@ void PlannerPanel::setBeforeTakeOff(bool before_take_off) {
                                    : tr("Replan from the fault with the chosen planner (Ctrl+R)"));
 }
 
-void PlannerPanel::setUncertainty(bool available, double risk, int samples) {
-  // Defaults when uncertainty appears (a preset or a file): afterwards the operator's values stay.
-  if (available && !uncertainty_) {
-    risk_->setValue(risk);
-    risk_samples_->setValue(std::min(samples, risk_samples_->maximum()));
-    risk_aware_->setChecked(true);  // a stochastic mission plans risk-aware by default (FORMATS.md section 4)
+void PlannerPanel::setUncertainty(bool available, double risk, int samples, bool risk_aware_default,
+                                  bool reset) {
+  // The mission's defaults when uncertainty appears or goes, its default changes (a preset sets the mode) or
+  // another mission is opened; afterwards the operator's values stay.
+  if (reset || available != uncertainty_ || risk_aware_default != risk_default_) {
+    if (available) {
+      risk_->setValue(risk);
+      risk_samples_->setValue(std::min(samples, risk_samples_->maximum()));
+    }
+    // A stochastic mission plans risk-aware by default (docs/formats.md); a deterministic one does not.
+    const QSignalBlocker block(risk_aware_);
+    risk_aware_->setChecked(available && risk_aware_default);
   }
+  risk_default_ = risk_aware_default;
   uncertainty_ = available;
   risk_aware_->setToolTip(available ? tr("Plan on samples of the mission's uncertainty: the route may fail on "
                                          "at most the risk's share of them")
@@ -237,6 +269,7 @@ void PlannerPanel::setUncertainty(bool available, double risk, int samples) {
 }
 
 void PlannerPanel::clearResult() {
+  clock_ran_ = false;
   for (QLabel* l : {calls_, legs_, elapsed_, best_}) l->setText("-");
   progress_->setRange(0, 1000);
   progress_->setValue(0);
@@ -245,7 +278,11 @@ void PlannerPanel::clearResult() {
 void PlannerPanel::showProgress(const pdm::ProgressReport& p) {
   calls_->setText(QLocale().toString(static_cast<qlonglong>(p.calls)));
   legs_->setText(QLocale().toString(static_cast<qlonglong>(p.legs)));
-  elapsed_->setText(QStringLiteral("%1 s").arg(p.elapsed_s, 0, 'f', 1));
+  // While running the panel's own clock: the reports after the search (the predictions) carry no time.
+  if (running_)
+    tick();
+  else
+    elapsed_->setText(QStringLiteral("%1 s").arg(p.elapsed_s, 0, 'f', 1));
   best_->setText(p.has_solution
                      ? tr("reward %1: %2").arg(p.best_reward, 0, 'g', 6).arg(routeText(p.best_route))
                      : tr("no route home yet"));
@@ -260,9 +297,13 @@ void PlannerPanel::showResult(const pdm::PlanResult& r) {
   progress_->setValue(r.status == PlanStatus::Stopped ? progress_->value() : 1000);
   calls_->setText(QLocale().toString(static_cast<qlonglong>(r.counters.calls)));
   legs_->setText(QLocale().toString(static_cast<qlonglong>(r.counters.legs)));
-  // A finished search is often faster than the progress display's tenths: show milliseconds then.
-  elapsed_->setText(r.wall_s < 1.0 ? QStringLiteral("%1 ms").arg(1000.0 * r.wall_s, 0, 'f', 0)
-                                   : QStringLiteral("%1 s").arg(r.wall_s, 0, 'f', 1));
+  // The run as the panel timed it (the search, then the predictions of the candidates), and the search's own
+  // time when they differ; a plan on the calling thread has only the search's.
+  const double total_s = clock_ran_ ? clock_() / 1000.0 : 0.0;
+  elapsed_->setText(clock_ran_ && total_s >= r.wall_s + 0.05
+                        ? tr("%1 (search %2)").arg(seconds(total_s), seconds(r.wall_s))
+                        : seconds(r.wall_s));
+  clock_ran_ = false;
   best_->setText(r.has_solution
                      ? tr("reward %1: %2").arg(r.best_reward, 0, 'g', 6).arg(routeText(r.best_route))
                      : tr("no route gets home"));

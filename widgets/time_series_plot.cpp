@@ -12,6 +12,8 @@
 #include <cmath>
 #include <limits>
 
+#include "marker_label_layout.h"
+
 namespace pdm::gui {
 namespace {
 
@@ -74,6 +76,8 @@ TimeSeriesPlot::TimeSeriesPlot(QWidget* parent) : QWidget(parent), plot_(new QCu
   connect(plot_->xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), this,
           [this](const QCPRange& r) { emit xRangeChanged(r.lower, r.upper); });
   connect(plot_, &QCustomPlot::mouseDoubleClick, this, [this](QMouseEvent*) { rescale(); });
+  // The axis rectangle and ranges of this redraw are known after its layout step, before anything is drawn.
+  connect(plot_, &QCustomPlot::afterLayout, this, &TimeSeriesPlot::placeMarkerLabels);
   plot_->setContextMenuPolicy(Qt::CustomContextMenu);
   connect(plot_, &QWidget::customContextMenuRequested, this, &TimeSeriesPlot::showContextMenu);
   setToolTip(tr("Drag to pan, wheel to zoom, double-click to fit"));
@@ -232,28 +236,77 @@ void TimeSeriesPlot::addVerticalMarker(double x, const QString& label, const QCo
   line->point1->setCoords(x, 0.0);
   line->point2->setCoords(x, 1.0);
   line->setPen(QPen(color, 1.0, Qt::DotLine));
-  marker_items_.push_back(line);
+  QCPItemText* text = nullptr;
   if (!label.isEmpty()) {
-    auto* text = new QCPItemText(plot_);
-    text->position->setTypeX(QCPItemPosition::ptPlotCoords);
-    text->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
-    text->position->setCoords(x, 0.0);
-    text->setPositionAlignment(Qt::AlignHCenter | Qt::AlignTop);
+    text = new QCPItemText(plot_);
+    // Placed in pixels by placeMarkerLabels() once the layout of each redraw is known.
+    text->position->setType(QCPItemPosition::ptAbsolute);
+    text->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
     text->setText(label);
     text->setColor(color.darker(130));
     text->setFont(QFont(font().family(), 7));
+    text->setPadding(QMargins(1, 0, 1, 0));
     text->setClipToAxisRect(true);
-    marker_items_.push_back(text);
   }
-  marker_x_.push_back(x);
+  markers_.push_back({x, label, color, line, text});
   scheduleReplot();
 }
 
 void TimeSeriesPlot::clearMarkers() {
-  for (QCPAbstractItem* item : marker_items_) plot_->removeItem(item);
-  marker_items_.clear();
-  marker_x_.clear();
+  for (const Marker& m : markers_) {
+    plot_->removeItem(m.line);
+    if (m.text) plot_->removeItem(m.text);
+  }
+  markers_.clear();
   scheduleReplot();
+}
+
+void TimeSeriesPlot::placeMarkerLabels() {
+  const QRectF area = plot_->axisRect()->rect();
+  QVector<double> xs;
+  QVector<QSizeF> sizes;
+  for (const Marker& m : markers_) {
+    xs << plot_->xAxis->coordToPixel(m.x);
+    sizes << (m.text ? QSizeF(QFontMetricsF(m.text->font()).horizontalAdvance(m.label) + 2.0,
+                              QFontMetricsF(m.text->font()).height())
+                     : QSizeF());
+  }
+  const QVector<QRectF> boxes = layOutMarkerLabels(area, xs, sizes);
+  for (int i = 0; i < markers_.size(); ++i)
+    if (markers_[i].text) markers_[i].text->position->setCoords(boxes[i].topLeft());
+}
+
+QVector<double> TimeSeriesPlot::markerPositions() const {
+  QVector<double> out;
+  for (const Marker& m : markers_) out << m.x;
+  return out;
+}
+
+QVector<QColor> TimeSeriesPlot::markerColors() const {
+  QVector<QColor> out;
+  for (const Marker& m : markers_) out << m.color;
+  return out;
+}
+
+QStringList TimeSeriesPlot::markerLabels() const {
+  QStringList out;
+  for (const Marker& m : markers_) out << m.label;
+  return out;
+}
+
+QVector<QRectF> TimeSeriesPlot::markerLabelRects() const {
+  QVector<QRectF> out;
+  for (const Marker& m : markers_) {
+    if (!m.text) {
+      out << QRectF();
+      continue;
+    }
+    const QPointF tl = m.text->position->pixelPosition();
+    const QSizeF size(QFontMetricsF(m.text->font()).horizontalAdvance(m.label) + 2.0,
+                      QFontMetricsF(m.text->font()).height());
+    out << QRectF(tl, size).translated(plot_->pos());
+  }
+  return out;
 }
 
 void TimeSeriesPlot::clear() {

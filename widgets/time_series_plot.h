@@ -10,6 +10,7 @@
 #include <QColor>
 #include <QImage>
 #include <QPointF>
+#include <QRectF>
 #include <QSize>
 #include <QString>
 #include <QStringList>
@@ -21,6 +22,7 @@ class QCustomPlot;
 class QCPGraph;
 class QCPAbstractItem;
 class QCPTextElement;
+class QCPItemText;
 
 namespace pdm::gui {
 
@@ -60,7 +62,8 @@ class TimeSeriesPlot : public QWidget {
   // A horizontal line across the plot at `y` on the left axis.
   void setLimitLine(double y, const QString& label, const QColor& color = QColor(214, 39, 40));
   void clearLimitLine();
-  // A vertical line at `x` with an optional label at its top.
+  // A vertical line at `x` with an optional label near its top; the labels of all markers are laid out at
+  // each redraw so that none covers another or crosses a marker line (marker_label_layout.h).
   void addVerticalMarker(double x, const QString& label = {}, const QColor& color = QColor(120, 120, 120));
   void clearMarkers();
   // Removes everything (series, markers, limit line); keeps title and labels.
@@ -88,7 +91,11 @@ class TimeSeriesPlot : public QWidget {
   [[nodiscard]] QRect legendRect() const;
   [[nodiscard]] QRect plotAreaRect() const;
   [[nodiscard]] std::optional<double> limitLine() const { return limit_y_; }
-  [[nodiscard]] QVector<double> markerPositions() const { return marker_x_; }
+  [[nodiscard]] QVector<double> markerPositions() const;
+  [[nodiscard]] QVector<QColor> markerColors() const;
+  [[nodiscard]] QStringList markerLabels() const;
+  // Widget pixels of each marker's label after the last redraw (empty for an unlabelled marker).
+  [[nodiscard]] QVector<QRectF> markerLabelRects() const;
   // Pixel position of a data point in the widget at its current size (after replotNow()).
   [[nodiscard]] QPointF toPixel(double x, double y, bool right_axis = false) const;
 
@@ -106,6 +113,7 @@ class TimeSeriesPlot : public QWidget {
  private:
   void scheduleReplot();
   void showContextMenu(const QPoint& pos);
+  void placeMarkerLabels();
 
   QCustomPlot* plot_;                // child widget, owned by Qt parenting
   QCPTextElement* title_ = nullptr;  // owned by the plot's layout
@@ -123,8 +131,14 @@ class TimeSeriesPlot : public QWidget {
   };
   QVector<Band> bands_;
   QVector<QCPGraph*> legend_only_;
-  QVector<QCPAbstractItem*> marker_items_;
-  QVector<double> marker_x_;
+  struct Marker {
+    double x;
+    QString label;
+    QColor color;
+    QCPAbstractItem* line;
+    QCPItemText* text;  // null without a label
+  };
+  QVector<Marker> markers_;
   QVector<QCPAbstractItem*> limit_items_;
   std::optional<double> limit_y_;
   bool replot_pending_ = false;

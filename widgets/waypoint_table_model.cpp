@@ -46,17 +46,49 @@ void WaypointTableModel::setWaypoints(const std::vector<Waypoint>& waypoints) {
   if (waypoints.size() == waypoints_.size()) {
     // Same rows: keep the view's selection and scroll position.
     waypoints_ = waypoints;
+    updateWarnings();
     if (!waypoints_.empty()) emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1));
     return;
   }
   beginResetModel();
   waypoints_ = waypoints;
+  updateWarnings();
   endResetModel();
 }
 
 void WaypointTableModel::setVehicle(const VehicleParams& vehicle, double home_alt_amsl_m) {
   vehicle_ = vehicle;
   home_alt_amsl_m_ = home_alt_amsl_m;
+  updateWarnings();
+  if (!waypoints_.empty()) emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1));
+}
+
+std::vector<WaypointWarning> WaypointTableModel::warningsOf(const Waypoint& w) const {
+  return vehicle_ ? waypointWarnings(*vehicle_, home_alt_amsl_m_, w) : std::vector<WaypointWarning>{};
+}
+
+void WaypointTableModel::updateWarnings() {
+  warnings_.clear();
+  for (const Waypoint& w : waypoints_) warnings_.push_back(warningsOf(w));
+}
+
+QStringList WaypointTableModel::warnings(int row) const {
+  QStringList out;
+  if (row < 0 || row >= static_cast<int>(warnings_.size())) return out;
+  for (const WaypointWarning& w : warnings_[static_cast<std::size_t>(row)])
+    out << QString::fromStdString(w.message);
+  return out;
+}
+
+QStringList WaypointTableModel::warnings(int row, WaypointField field) const {
+  QStringList out;
+  if (row < 0 || row >= static_cast<int>(warnings_.size())) return out;
+  const char* key = field == WaypointField::Z          ? "z_m"
+                    : field == WaypointField::Airspeed ? "airspeed_mps"
+                                                       : "";
+  for (const WaypointWarning& w : warnings_[static_cast<std::size_t>(row)])
+    if (w.key == key) out << QString::fromStdString(w.message);
+  return out;
 }
 
 void WaypointTableModel::setUnits(const DisplayUnits& units) {
@@ -160,9 +192,15 @@ QVariant WaypointTableModel::data(const QModelIndex& index, int role) const {
         return bold;
       }
       return {};
-    case Qt::ToolTipRole:
+    case Qt::BackgroundRole:
+      if (!warnings(index.row(), f).isEmpty()) return kWarningBackground;
+      return {};
+    case Qt::ToolTipRole: {
+      const QStringList warned = warnings(index.row(), f);
+      if (!warned.isEmpty()) return tr("Warning: %1").arg(warned.join(QStringLiteral("\nWarning: ")));
       if (w.id == 1) return tr("Waypoint 1 is home, the origin of the local frame");
       return {};
+    }
     default:
       return {};
   }
@@ -254,7 +292,13 @@ bool WaypointTableModel::setData(const QModelIndex& index, const QVariant& value
     return false;
   }
   if (waypointFieldValue(w, f) == si) return true;  // nothing changes: no undo step
-  emit editRequested(w.id, f, si);
+  Waypoint edited = w;
+  setWaypointField(edited, f, si);
+  const std::vector<WaypointWarning> warned = warningsOf(edited);
+  const int id = w.id;  // the request may replace waypoints_
+  emit editRequested(id, f, si);
+  for (const WaypointWarning& warning : warned)
+    emit editWarned(tr("Waypoint %1: %2").arg(id).arg(QString::fromStdString(warning.message)));
   return true;
 }
 

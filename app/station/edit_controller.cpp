@@ -60,7 +60,7 @@ void EditController::removeWaypoint(int id) {
 void EditController::addFault(const MotorFault& fault) {
   Scenario next = doc_->scenario();
   next.faults.push_back(fault);
-  pushChecked(new AddFaultCommand(doc_, fault), next);
+  pushFaultEdit(new AddFaultCommand(doc_, fault), next, -1);
 }
 
 void EditController::editFault(int index, const MotorFault& fault) {
@@ -68,14 +68,14 @@ void EditController::editFault(int index, const MotorFault& fault) {
   Scenario next = doc_->scenario();
   next.faults[static_cast<std::size_t>(index)] = fault;
   if (next.faults == doc_->scenario().faults) return;
-  pushChecked(new EditFaultCommand(doc_, static_cast<std::size_t>(index), fault), next);
+  pushFaultEdit(new EditFaultCommand(doc_, static_cast<std::size_t>(index), fault), next, index);
 }
 
 void EditController::removeFault(int index) {
   if (index < 0 || index >= static_cast<int>(doc_->scenario().faults.size())) return;
   Scenario next = doc_->scenario();
   next.faults.erase(next.faults.begin() + index);
-  pushChecked(new RemoveFaultCommand(doc_, static_cast<std::size_t>(index)), next);
+  pushFaultEdit(new RemoveFaultCommand(doc_, static_cast<std::size_t>(index)), next, index);
 }
 
 void EditController::setUncertaintyPreset(UncertaintyPreset preset) {
@@ -87,12 +87,18 @@ void EditController::setUncertaintyPreset(UncertaintyPreset preset) {
   pushChecked(command, withUncertaintyPreset(doc_->scenario(), preset));
 }
 
-bool EditController::pushChecked(QUndoCommand* command, const Scenario& result) {
+void EditController::pushFaultEdit(QUndoCommand* command, const Scenario& result, int index) {
+  QString problems;
+  if (!pushChecked(command, result, &problems)) emit faultEditRejected(index, problems);
+}
+
+bool EditController::pushChecked(QUndoCommand* command, const Scenario& result, QString* problems) {
   std::unique_ptr<QUndoCommand> owned(command);
   const std::vector<LoadIssue> issues = validateScenario(result);
   if (!issues.empty()) {
     QStringList lines;
     for (const LoadIssue& i : issues) lines << QString::fromStdString(i.toString());
+    if (problems) *problems = lines.join(QStringLiteral("; "));
     emit rejected(tr("%1 was not applied: %2").arg(owned->text(), lines.join(QStringLiteral("; "))));
     return false;
   }

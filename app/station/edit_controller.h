@@ -36,10 +36,14 @@ class EditController : public QObject {
  signals:
   void applied(const QString& description);
   void rejected(const QString& message);
+  // A fault edit was refused (besides rejected()): `index` the fault, -1 for one being added; `problems` the
+  // loader's messages, without the command's name.
+  void faultEditRejected(int index, const QString& problems);
 
  private:
   // Pushes `command` when `result` passes the checks; deletes it otherwise. Returns whether it was pushed.
-  bool pushChecked(QUndoCommand* command, const Scenario& result);
+  bool pushChecked(QUndoCommand* command, const Scenario& result, QString* problems = nullptr);
+  void pushFaultEdit(QUndoCommand* command, const Scenario& result, int index);
 
   Document* doc_;
 };

@@ -8,6 +8,7 @@
 
 #include "io/mission_import.h"
 #include "io/scenario_io.h"
+#include "io/waypoint_limits.h"
 #include "recent_files.h"
 
 namespace pdm::station {
@@ -24,6 +25,13 @@ Scenario newScenario() {
                  {2, "", 1500, 1500, 400, s.vehicle.default_airspeed_mps, s.vehicle.default_bank_deg, 50}};
   s.initial_route = {1, 2, 1};
   return s;
+}
+
+// How many plausibility warnings (docs/formats.md) the mission's waypoints have.
+int plausibilityWarnings(const Scenario& s) {
+  std::size_t n = 0;
+  for (const Waypoint& w : s.waypoints) n += waypointWarnings(s.vehicle, s.home.alt_amsl_m, w).size();
+  return static_cast<int>(n);
 }
 
 }  // namespace
@@ -69,7 +77,31 @@ bool FileController::openFile(const QString& path) {
   doc_->reset(*result.scenario, QFileInfo(path).absoluteFilePath());
   if (recent_) recent_->add(path);
   emit loaded(path);
-  emit message(tr("Opened %1").arg(QDir::toNativeSeparators(path)));
+  const int warned = plausibilityWarnings(*result.scenario);
+  emit message(warned == 0
+                   ? tr("Opened %1").arg(QDir::toNativeSeparators(path))
+                   : tr("Opened %1: %n waypoint value(s) the vehicle cannot fly as planned (amber in the "
+                        "Waypoints table; the cell's tool tip says why)",
+                        nullptr, warned)
+                         .arg(QDir::toNativeSeparators(path)));
+  return true;
+}
+
+bool FileController::openExample(const QString& path) {
+  const ScenarioLoadResult result = loadScenarioFile(path.toStdString());
+  if (!result.ok()) {
+    QStringList problems;
+    for (const LoadIssue& i : result.issues) problems << QString::fromStdString(i.toString());
+    reportLoadFailure(path, tr("Cannot open the example"), problems);
+    return false;
+  }
+  Scenario s = *result.scenario;
+  // A vehicle named by a path relative to the example's folder goes inline: the mission has no folder yet.
+  if (s.vehicle_ref.find('/') != std::string::npos || s.vehicle_ref.ends_with(".json")) s.vehicle_ref.clear();
+  doc_->reset(s, QString());
+  emit loaded(path);
+  emit message(tr("Opened the example mission %1 (File > Save As keeps your changes)")
+                   .arg(QFileInfo(path).fileName()));
   return true;
 }
 

@@ -31,6 +31,9 @@ class FileController : public QObject {
   bool newDocument();
   bool open();  // asks for a file
   bool openFile(const QString& path);
+  // Opens the bundled example (a file of the installation or of the source tree) as a new, untitled
+  // mission: Save asks where, so the example is never overwritten, and it does not join Open Recent.
+  bool openExample(const QString& path);
   bool importMission();  // asks about unsaved changes, then for a .plan / .waypoints file
   // Makes the document's scenario from a mission file as `pdm import` does (core importMissionFile); a file
   // with problems is refused and the document stays. The new document has no file name and is modified.

@@ -8,6 +8,8 @@
 #include <QStringList>
 #include <algorithm>
 
+#include "failure_text.h"
+
 namespace pdm::station {
 namespace {
 
@@ -57,7 +59,7 @@ FlightEvent flightEventFromLog(const std::string& line) {
   } else if (e.type == QLatin1String("landed")) {
     e.text = QObject::tr("landed at home");
   } else if (e.type == QLatin1String("failure")) {
-    e.text = QObject::tr("failure: %1").arg(o.value("reason").toString());
+    e.text = QObject::tr("failure: %1").arg(gui::failureReasonText(o.value("reason").toString()));
   } else {
     e.text = e.type;
   }

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "fly_view.h"
 
-#include <QHBoxLayout>
 #include <QSplitter>
+#include <QVBoxLayout>
 #include <QVector>
 #include <algorithm>
 #include <cmath>
 
+#include "failure_text.h"
 #include "fly_controller.h"
 #include "fly_panel.h"
 #include "map_view.h"
@@ -123,9 +124,12 @@ FlyView::FlyView(Document* doc, QWidget* parent)
   split->setSizes({300, 560, 540});
   // The tab must not widen the main window (its planning tabs need less): below this the splitter clips.
   setMinimumSize(400, 300);
-  auto* layout = new QHBoxLayout(this);
-  layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(split);
+  // The time bar spans the whole tab under the map and the plots: a 15-minute flight gets more than a pixel
+  // per second of slider at the window's 1400 pixels, the panel's 300 would give a third of that.
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 4);
+  layout->addWidget(split, 1);
+  layout->addWidget(panel_->takeTimeBar());
 
   plot_timer_.setSingleShot(true);
   plot_timer_.setInterval(kPlotRefreshMs);
@@ -163,6 +167,24 @@ FlyView::FlyView(Document* doc, QWidget* parent)
   });
   connect(c, &FlyController::timeChanged, this, &FlyView::showTime);
   connect(c, &FlyController::playingChanged, panel_, &gui::FlyPanel::setPlaying);
+  // Before the first flight the map shows the mission that Fly would rehearse.
+  connect(doc_, &Document::changed, this, [this] {
+    if (!controller_->replay()) showMission();
+  });
+  showMission();
+}
+
+void FlyView::showMission() {
+  const Scenario& sc = doc_->scenario();
+  gui::MapScene scene;
+  scene.waypoints = sc.waypoints;
+  scene.initial_route = sc.initial_route;
+  scene.home = sc.home;
+  // The route the truth vehicle sets off on: the initial route, drawn as the route flown now is.
+  if (sc.initial_route.size() >= 2)
+    scene.chosen_route.assign(sc.initial_route.begin() + 1, sc.initial_route.end());
+  scene.chosen_label = tr("to be flown (press Fly)");
+  map_->setScene(scene);  // the view fits itself to the mission until the user zooms or pans
 }
 
 FlyView::~FlyView() = default;
@@ -192,9 +214,14 @@ void FlyView::showFlight() {
   const FlightResult& f = r.flight();
   std::vector<gui::TimelineEntry> events;
   for (const FlightEvent& e : r.events()) events.push_back({e.t_s, e.text});
+  // In words, with the time of a failure: "motor too hot at 12:40".
+  const QString ending = f.home() ? tr("home at %1").arg(gui::missionClock(f.duration_s))
+                                  : tr("%1 at %2")
+                                        .arg(gui::failureReasonText(QString::fromStdString(f.outcome)),
+                                             gui::missionClock(f.duration_s));
   QString outcome = tr("Seed %1: %2, reward %3, %4 replanning(s)")
                         .arg(f.seed)
-                        .arg(QString::fromStdString(f.outcome))
+                        .arg(ending)
                         .arg(f.reward, 0, 'g', 4)
                         .arg(f.replans.size());
   if (f.detection_delay_s)

@@ -4,7 +4,8 @@
 // telemetry position, the track flown so far, the route DM wants flown now starting where it was decided,
 // the routes it superseded) and the observed telemetry (battery voltage, motor and battery temperatures)
 // over the 5-95 % bands DM stored for each route when it chose it, each band shown from its decision on.
-// Only what happened by the replay time is shown. The flight runs in the FlyController, off the GUI thread;
+// Only what happened by the replay time is shown; before the first flight, the mission itself (waypoints,
+// home, the initial route it would set off on). The flight runs in the FlyController, off the GUI thread;
 // plots are redrawn at most every kPlotRefreshMs while playing. GUI thread only; reads the document.
 #include <QTimer>
 #include <QWidget>
@@ -44,6 +45,7 @@ class FlyView : public QWidget {
   void refreshNow();
 
  private:
+  void showMission();  // before any flight: the document's waypoints, home and initial route
   void showFlight();
   void showTime(double t_s);
   void updateMap(double t_s);

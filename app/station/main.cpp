@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // pdm-station [SCENARIO] [--plan PLANNER] [--screenshot FILE] [--tab map|curves] [--size WxH] [--tiles DIR]
 //             [--select ROWS] [--fly [--seed S] [--at T]]
-// Without --screenshot: the desktop application (SCENARIO, a recovered session, or the bundled example).
+// Without --screenshot: the desktop application (SCENARIO, a recovered session, the last file opened, or the
+// bundled example, untitled).
 // With --screenshot: loads SCENARIO (default: the bundled paper-10wp.json), plans with PLANNER on this
 // thread when asked, selects the candidate rows ROWS (e.g. 1,0), renders the main window offscreen into
 // FILE and exits (0, or 2 for bad input). With --fly: the Fly mode, the mission flown with the truth seed S
@@ -25,6 +26,7 @@
 #include "pdm_version.h"
 #include "plan_request.h"
 #include "planner_panel.h"
+#include "startup_scenario.h"
 
 namespace {
 
@@ -185,9 +187,18 @@ int main(int argc, char** argv) {
   QString path = args.positionalArguments().value(0);
   const bool recovered = !screenshot && path.isEmpty() && window.offerRecovery();
   if (!recovered) {
-    if (path.isEmpty()) path = pdm::station::findBundledScenario();
-    if (!path.isEmpty() && !window.files()->openFile(path) && screenshot) return 2;
-    if (path.isEmpty()) window.files()->newDocument();
+    bool example = false;
+    if (path.isEmpty() && screenshot) {
+      path = pdm::station::findBundledScenario();
+    } else if (path.isEmpty()) {
+      const pdm::station::StartupScenario start = pdm::station::startupScenario(window.recentFiles());
+      path = start.path;
+      example = start.example;
+    }
+    const bool opened =
+        !path.isEmpty() && (example ? window.files()->openExample(path) : window.files()->openFile(path));
+    if (!path.isEmpty() && !opened && screenshot) return 2;
+    if (!opened) window.files()->newDocument();
   }
   if (screenshot) {
     window.presenter()->refreshBaselineNow();

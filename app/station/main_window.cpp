@@ -142,7 +142,7 @@ void MainWindow::buildDocks() {
   faults->raise();
   splitDockWidget(candidates, legs, Qt::Horizontal);
   resizeDocks({waypoints, planner}, {440, 320}, Qt::Horizontal);
-  resizeDocks({candidates, legs}, {900, 500}, Qt::Horizontal);
+  resizeDocks({candidates, legs}, {930, 470}, Qt::Horizontal);  // the candidates have the more columns
   resizeDocks({waypoints, faults}, {420, 300}, Qt::Vertical);
   resizeDocks({candidates}, {220}, Qt::Vertical);
   setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
@@ -196,11 +196,14 @@ void MainWindow::connectIntents() {
   connect(faults_, &gui::FaultPanel::faultAddRequested, edits_.get(), &EditController::addFault);
   connect(faults_, &gui::FaultPanel::faultEditRequested, edits_.get(), &EditController::editFault);
   connect(faults_, &gui::FaultPanel::faultRemoveRequested, edits_.get(), &EditController::removeFault);
+  connect(edits_.get(), &EditController::faultEditRejected, faults_, &gui::FaultPanel::showEditProblem);
   connect(uncertainty_, &gui::UncertaintyPanel::presetChosen, edits_.get(), &EditController::setUncertaintyPreset);
   connect(edits_.get(), &EditController::applied, this, [this](const QString& t) { showStatus(t, 3000); });
   connect(edits_.get(), &EditController::rejected, this, [this](const QString& t) { showStatus(t, 10000); });
   connect(table_model_, &gui::WaypointTableModel::editRejected, this,
           [this](const QString& t) { showStatus(t, 10000); });
+  connect(table_model_, &gui::WaypointTableModel::editWarned, this,
+          [this](const QString& t) { showStatus(tr("Warning: %1").arg(t), 15000); });
 
   // Selection follows between the map and the table.
   connect(map_, &gui::MapView::waypointSelected, this, [this](int id) {
@@ -379,7 +382,9 @@ void MainWindow::setTracksShown(bool shown) {
 }
 
 void MainWindow::updateTitle() {
-  setWindowTitle(tr("%1[*] — PDM Station").arg(doc_.displayName()));
+  // The vehicle in the title: every prediction is of it, and a scenario may name any vehicle file.
+  setWindowTitle(tr("%1[*] — %2 — PDM Station")
+                     .arg(doc_.displayName(), QString::fromStdString(doc_.scenario().vehicle.name)));
   setWindowModified(doc_.isModified());
 }
 

@@ -56,6 +56,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] MissionPresenter* presenter() { return presenter_.get(); }
   [[nodiscard]] RouteExportController* routeExport() { return route_export_.get(); }
   [[nodiscard]] StationActions* actions() { return actions_.get(); }
+  [[nodiscard]] RecentFiles* recentFiles() { return recent_.get(); }
   [[nodiscard]] gui::MapView* mapView() const { return map_; }
   [[nodiscard]] gui::CurvePanel* curvePanel() const { return curves_; }
   [[nodiscard]] gui::PlannerPanel* plannerPanel() const { return planner_; }

@@ -126,26 +126,31 @@ const RoutePrediction* MissionPresenter::predictionFor(int row) const {
 
 void MissionPresenter::onDocumentChanged(Document::Change what) {
   ++generation_;
+  const bool plan_stale_now = outcome_ || runner_.isRunning();
+  if (what == Document::Change::All) opened_generation_ = generation_;
   const Scenario& s = doc_->scenario();
   if (views_.table) {
     views_.table->setVehicle(s.vehicle, s.home.alt_amsl_m);
     views_.table->setWaypoints(s.waypoints);
   }
   if (views_.faults) {
+    views_.faults->setVehicle(QString::fromStdString(s.vehicle.name), s.vehicle.eta_m_nominal);
     views_.faults->setInitialRoute(s.initial_route);
     views_.faults->setFaults(s.faults);
   }
   if (views_.curves) views_.curves->setMotorTempLimit(s.vehicle.motor_temp_limit_c);
   if (views_.uncertainty) views_.uncertainty->setScenario(s);
   const UncertaintySettings u = s.uncertainty.value_or(UncertaintySettings{});
-  if (views_.planner) views_.planner->setUncertainty(s.uncertainty.has_value(), u.risk, u.samples);
+  if (views_.planner)
+    views_.planner->setUncertainty(s.uncertainty.has_value(), u.risk, u.samples,
+                                   s.simulation.mode == "stochastic", what == Document::Change::All);
   if (views_.candidates) views_.candidates->setUncertaintyColumnsVisible(s.uncertainty.has_value());
-  if (outcome_ || runner_.isRunning()) {
-    clearPlan();
-    if (views_.planner) {
-      views_.planner->clearResult();
-      views_.planner->showMessage(tr("The mission changed: run the planner again."));
-    }
+  if (plan_stale_now) clearPlan();
+  // An edit makes the last plan stale and says so; another mission (open, new, recover) has none yet.
+  if (views_.planner && (plan_stale_now || what == Document::Change::All)) {
+    views_.planner->clearResult();
+    views_.planner->showMessage(
+        what == Document::Change::All ? QString() : tr("The mission changed: run the planner again."));
   }
   updateMap();
   if (what == Document::Change::All && views_.map) views_.map->fitToMission();
@@ -229,7 +234,8 @@ void MissionPresenter::applyOutcome(PlanOutcomePtr outcome) {
     return;
   }
   if (plan_generation_ != generation_) {
-    if (views_.planner)
+    // A plan of a mission that was closed since says nothing about the one open now.
+    if (views_.planner && plan_generation_ >= opened_generation_)
       views_.planner->showMessage(tr("The mission changed while planning: result discarded."));
     return;
   }
@@ -238,7 +244,8 @@ void MissionPresenter::applyOutcome(PlanOutcomePtr outcome) {
   const PlanResult& r = outcome_->result;
   if (views_.planner) views_.planner->showResult(r);
   if (views_.candidates) {
-    views_.candidates->setCandidates(outcome_->initial.summary, r.candidates);
+    views_.candidates->setCandidates(outcome_->initial.summary, r.candidates, r.tie_rule,
+                                     QString::fromStdString(r.planner));
     showNoReturn();
     views_.candidates->selectRows({r.candidates.empty() ? gui::kInitialRouteRow : 1});
   }

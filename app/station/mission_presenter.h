@@ -102,6 +102,7 @@ class MissionPresenter : public QObject {
 
   long generation_ = 0;        // counts document changes
   long plan_generation_ = -1;  // the generation the running plan was started at
+  long opened_generation_ = 0;  // the generation at which the open mission was opened (or made new)
   QTimer baseline_timer_;
   std::shared_ptr<BaselineJob> baseline_job_;  // the running (or last) background baseline
   std::thread baseline_thread_;                // runs baseline_job_; joined before the next and at the end

@@ -7,6 +7,7 @@
 #include <QMessageBox>
 #include <QRegularExpression>
 
+#include "failure_text.h"
 #include "io/number_text.h"
 #include "io/predicted_route_export.h"
 #include "mission_presenter.h"
@@ -15,8 +16,7 @@ namespace pdm::station {
 namespace {
 
 QString reasonText(FailureReason reason) {
-  const std::string_view name = failureReasonName(reason);
-  return QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
+  return gui::failureReasonText(reason);
 }
 
 }  // namespace

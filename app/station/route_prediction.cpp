@@ -41,6 +41,7 @@ Candidate summariseInitial(const ReplanningProblem& problem, const RouteOutcome&
   c.reward = outcome.end.reward;
   c.max_motor_temp_c = outcome.end.max_motor_temp_k - kCelsiusToKelvin;
   c.duration_s = outcome.ok() ? outcome.end.t_s : outcome.failure_time_s;
+  c.margin = outcome.end.min_margin;  // from take-off, as `pdm simulate --initial --json` reports it
   if (!t.samples.empty()) {
     c.energy_index_end = t.samples.back().energy_index;
     c.health_index_end = t.samples.back().health_index;

@@ -20,6 +20,13 @@ QAction* make(QObject* owner, const QString& text, const QKeySequence& key, cons
   return a;
 }
 
+// The platform's key for `key`, or `fallback` where it has none: a plain X11 session (no desktop's theme)
+// binds neither Save As nor Preferences.
+QKeySequence standardOr(QKeySequence::StandardKey key, const QKeySequence& fallback) {
+  const QKeySequence platform(key);
+  return platform.isEmpty() ? fallback : platform;
+}
+
 QIcon standard(QStyle::StandardPixmap p) {
   return QApplication::style()->standardIcon(p);
 }
@@ -33,7 +40,8 @@ StationActions::StationActions(QObject* owner, QUndoStack* undo_stack) {
               standard(QStyle::SP_DialogOpenButton));
   save = make(owner, QObject::tr("&Save"), QKeySequence::Save, QObject::tr("Save the mission"),
               standard(QStyle::SP_DialogSaveButton));
-  save_as = make(owner, QObject::tr("Save &As..."), QKeySequence::SaveAs,
+  save_as = make(owner, QObject::tr("Save &As..."),
+                 standardOr(QKeySequence::SaveAs, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)),
                  QObject::tr("Save the mission under a new name"));
   import_mission = make(owner, QObject::tr("&Import Mission..."), QKeySequence(Qt::CTRL | Qt::Key_I),
                         QObject::tr("Make a new mission from a QGroundControl .plan or Mission Planner "
@@ -43,7 +51,8 @@ StationActions::StationActions(QObject* owner, QUndoStack* undo_stack) {
                                   ".kml, .geojson or .csv with the predictions"));
   // Enabled once a plan has a chosen route (the main window follows the export controller).
   export_route->setEnabled(false);
-  quit = make(owner, QObject::tr("&Quit"), QKeySequence::Quit, QObject::tr("Leave PDM Station"));
+  quit = make(owner, QObject::tr("&Quit"), standardOr(QKeySequence::Quit, QKeySequence(Qt::CTRL | Qt::Key_Q)),
+              QObject::tr("Leave PDM Station"));
   quit->setMenuRole(QAction::QuitRole);
 
   undo = undo_stack->createUndoAction(owner, QObject::tr("&Undo"));
@@ -57,7 +66,8 @@ StationActions::StationActions(QObject* owner, QUndoStack* undo_stack) {
                       QIcon(":/icons/waypoint-add.svg"));
   remove_waypoint = make(owner, QObject::tr("&Remove Waypoint"), QKeySequence(Qt::CTRL | Qt::Key_Delete),
                          QObject::tr("Remove the selected waypoint (or press Delete on the map)"));
-  settings = make(owner, QObject::tr("Se&ttings..."), QKeySequence::Preferences,
+  settings = make(owner, QObject::tr("Se&ttings..."),
+                  standardOr(QKeySequence::Preferences, QKeySequence(Qt::CTRL | Qt::Key_Comma)),
                   QObject::tr("Default planner, curve sample interval, units, autosave"));
   settings->setMenuRole(QAction::PreferencesRole);
 

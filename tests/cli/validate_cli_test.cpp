@@ -87,7 +87,7 @@ TEST(ValidateCli, AWaypointOutOfReachWarnsAndStillExitsZero) {
   EXPECT_EQ(r.out, path + ": valid (10 waypoints, vehicle edge540)\n");
   EXPECT_EQ(r.err.rfind("/waypoints/3/z_m: warning: the climb to 15000 m above home", 0), 0u) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  // At 30 m/s the air there is too thin for level flight: an error, as FORMATS.md section 1 says.
+  // At 30 m/s the air there is too thin for level flight: an error, as docs/formats.md says.
   j["waypoints"][3]["airspeed_mps"] = 30.0;
   std::ofstream(path) << j.dump(2);
   const auto refused = runPdm("validate \"" + path + "\"");

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The fault panel lists the scenario's faults, loads the selected one into its editor and turns Add, Apply
 // and Remove into intents carrying the edited fault, without rounding a file's values.
+#include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
 #include <QRadioButton>
@@ -124,6 +126,119 @@ class FaultPanelTest : public QObject {
     panel.setFaults({});
     QVERIFY(!child<QPushButton>(panel, "faultRemove")->isEnabled());
     QVERIFY(!child<QPushButton>(panel, "faultApply")->isEnabled());
+  }
+
+  // docs/formats.md: e in (0, eta_nominal]. A survivor better than a healthy motor would make a second
+  // fault improve the mission; the panel refuses it before the loader does, and says why.
+  void anEfficiencyAboveTheVehiclesNominalIsRefusedWithAMessage() {
+    FaultPanel panel;
+    panel.setVehicle("edge540", 0.85);
+    panel.setInitialRoute({1, 2, 3, 4, 1});
+    panel.setFaults(twoFaults());
+    QSignalSpy add(&panel, &FaultPanel::faultAddRequested);
+    QSignalSpy edit(&panel, &FaultPanel::faultEditRequested);
+    auto* efficiency = child<QDoubleSpinBox>(panel, "faultEfficiency");
+    efficiency->setValue(0.9);
+    QVERIFY(!panel.addButton()->isEnabled());
+    QVERIFY(!panel.applyButton()->isEnabled());
+    QVERIFY2(panel.messageText().contains("0.900") && panel.messageText().contains("edge540") &&
+                 panel.messageText().contains("0.850"),
+             qPrintable(panel.messageText()));
+    QTest::mouseClick(panel.addButton(), Qt::LeftButton);
+    QTest::mouseClick(panel.applyButton(), Qt::LeftButton);
+    QCOMPARE(add.count() + edit.count(), 0);
+    efficiency->setValue(0.85);  // the nominal itself is allowed: a fault of magnitude 0
+    QVERIFY(panel.addButton()->isEnabled());
+    QVERIFY(panel.messageText().isEmpty());
+    // A vehicle with a lower nominal makes a listed fault wrong: marked in the list, with the reason.
+    panel.setVehicle("weak", 0.6);
+    panel.setFaults(twoFaults());  // #2 has 0.7
+    QListWidgetItem* second = panel.list()->item(1);
+    QVERIFY(second->toolTip().contains("weak's nominal motor efficiency 0.600"));
+    QVERIFY(panel.list()->item(0)->toolTip().isEmpty());
+  }
+
+  // In a dock of fixed height the refusal's lines must not move the field being typed in (they appear below
+  // the buttons, the list keeps its height).
+  void theMessageDoesNotMoveTheEditor() {
+    FaultPanel panel;
+    panel.setVehicle("edge540", 0.85);
+    panel.setInitialRoute({1, 2, 3, 4, 1});
+    panel.setFaults(twoFaults());
+    panel.resize(380, 330);
+    panel.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&panel));
+    auto* efficiency = child<QDoubleSpinBox>(panel, "faultEfficiency");
+    const QRect before = efficiency->geometry();
+    const QRect list_before = panel.list()->geometry();
+    efficiency->setValue(0.95);
+    QApplication::processEvents();
+    QVERIFY(!panel.messageText().isEmpty());
+    QCOMPARE(efficiency->geometry(), before);
+    QCOMPARE(panel.list()->geometry(), list_before);
+    QVERIFY(child<QLabel>(panel, "faultMessage")->geometry().top() > panel.addButton()->geometry().bottom());
+  }
+
+  // The owner accepts an Add by showing the longer list: the new fault is then the selected one, so that
+  // its own onset can be edited at once, and Apply changes it alone.
+  void aSecondFaultIsSelectedOnceAddedAndEditedOnItsOwn() {
+    FaultPanel panel;
+    panel.setVehicle("edge540", 0.85);
+    panel.setInitialRoute({1, 2, 3, 4, 1});
+    std::vector<MotorFault> faults{twoFaults()[0]};
+    panel.setFaults(faults);
+    QObject::connect(&panel, &FaultPanel::faultAddRequested, &panel, [&](const MotorFault& f) {
+      faults.push_back(f);
+      panel.setFaults(faults);
+    });
+    QObject::connect(&panel, &FaultPanel::faultEditRequested, &panel, [&](int i, const MotorFault& f) {
+      faults[static_cast<std::size_t>(i)] = f;
+      panel.setFaults(faults);
+    });
+    child<QComboBox>(panel, "faultMotor")->setCurrentIndex(0);  // motor 1
+    child<QDoubleSpinBox>(panel, "faultEfficiency")->setValue(0.6);
+    child<QRadioButton>(panel, "faultAtTime")->setChecked(true);
+    child<QDoubleSpinBox>(panel, "faultTime")->setValue(400.0);
+    QTest::mouseClick(panel.addButton(), Qt::LeftButton);
+    QCOMPARE(faults.size(), std::size_t{2});
+    QCOMPARE(panel.currentIndex(), 1);
+    QCOMPARE(panel.editorFault(), faults[1]);
+    QVERIFY(panel.list()->item(1)->text().startsWith("#2"));
+    // Its own onset: a later time for #2 leaves #1 on its leg.
+    child<QDoubleSpinBox>(panel, "faultTime")->setValue(520.0);
+    QTest::mouseClick(panel.applyButton(), Qt::LeftButton);
+    QCOMPARE(faults[1].onset.time_s, 520.0);
+    QCOMPARE(faults[0], twoFaults()[0]);
+    QCOMPARE(panel.currentIndex(), 1);
+    // Both motors now fail: the note says what that means.
+    QVERIFY2(child<QLabel>(panel, "faultHint")->text().contains("Both motors fail"),
+             qPrintable(child<QLabel>(panel, "faultHint")->text()));
+  }
+
+  void theNoteSaysHowSeveralFaultsAct() {
+    MotorFault a, b;
+    b.efficiency = 0.3;
+    b.onset.kind = pdm::FaultOnset::Kind::Time;
+    b.onset.time_s = 400.0;
+    QVERIFY(FaultPanel::compositionNote({a}).isEmpty());
+    const QString same = FaultPanel::compositionNote({a, b});
+    QVERIFY2(same.contains("Motor 2 fails 2 times") && same.contains("lowest efficiency"), qPrintable(same));
+    QVERIFY(!same.contains("Both motors"));
+    b.motor = 1;
+    QVERIFY(FaultPanel::compositionNote({a, b}).contains("no motor drives"));
+  }
+
+  // A refusal from the owner's check (the loader's rules) is shown under the editor until it changes.
+  void aRefusedEditIsShownUntilTheEditorChanges() {
+    FaultPanel panel;
+    panel.setInitialRoute({1, 2, 3, 4, 1});
+    panel.setFaults(twoFaults());
+    panel.showEditProblem(1, "/faults/1/efficiency: must be <= 0.85");
+    QVERIFY(panel.messageText().startsWith("Fault #2 was not changed: /faults/1/efficiency"));
+    child<QDoubleSpinBox>(panel, "faultMagnitude")->setValue(0.75);
+    QVERIFY(panel.messageText().isEmpty());
+    panel.showEditProblem(-1, "no");
+    QVERIFY(panel.messageText().startsWith("The fault was not added"));
   }
 };
 

@@ -239,7 +239,7 @@ class OperatorViewTest : public QObject {
     const int last = legs.rowCount() - 1;
     QCOMPARE(t->item(last, pdm::gui::LegTable::kSoc)->text(), QString("fails"));
     QVERIFY(t->item(last, pdm::gui::LegTable::kSoc)->toolTip().contains("thrust"));
-    QVERIFY(legs.summary().contains("fails: thrust"));
+    QVERIFY(legs.summary().contains("fails: not enough thrust"));
     legs.clear();
     QCOMPARE(legs.rowCount(), 0);
   }

@@ -73,7 +73,7 @@ class StationOperatorViewTest : public QObject {
     QVERIFY2(legs->summary().startsWith("#1"), "the legs stay the chosen route's");
     w.candidateList()->selectRows({0});
     QVERIFY(legs->summary().startsWith("initial"));
-    QVERIFY(legs->summary().contains("fails: thrust"));
+    QVERIFY(legs->summary().contains("fails: not enough thrust"));
     show(w);
     pdm::test::keepScreenshot(w.grab().toImage(), "station_operator_view");
   }

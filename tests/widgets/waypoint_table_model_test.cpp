@@ -185,6 +185,57 @@ class WaypointTableModelTest : public QObject {
     QVERIFY(rejected[1][0].toString().contains("twice the cruise speed"));
   }
 
+  // 15000 m for the 16 kg electric Edge 540: at 35 m/s the thin air there cannot carry it (refused, as the
+  // loader refuses it); at 45 m/s it could fly level, but the climb alone needs more than the pack stores:
+  // accepted with a warning, and the cell stays marked with the reason once the document has it.
+  void anAltitudeOutOfReachIsAcceptedWithAWarning() {
+    WaypointTableModel m;
+    prepare(m);
+    QSignalSpy edits(&m, &WaypointTableModel::editRequested);
+    QSignalSpy rejected(&m, &WaypointTableModel::editRejected);
+    QSignalSpy warned(&m, &WaypointTableModel::editWarned);
+    QVERIFY(!m.setData(cell(m, 3, WaypointField::Z), 15000.0));  // 35 m/s
+    QCOMPARE(rejected.count(), 1);
+    QVERIFY2(rejected[0][0].toString().contains("stall speed 35."), qPrintable(rejected[0][0].toString()));
+    QVERIFY(m.setData(cell(m, 5, WaypointField::Z), 15000.0));  // 45 m/s
+    QCOMPARE(edits.count(), 1);
+    QCOMPARE(warned.count(), 1);
+    QVERIFY2(warned[0][0].toString().startsWith("Waypoint 5: the climb to 15000 m above home"),
+             qPrintable(warned[0][0].toString()));
+    // Nothing is marked before the owner applies the edit.
+    QVERIFY(!m.data(cell(m, 5, WaypointField::Z), Qt::BackgroundRole).isValid());
+    std::vector<pdm::Waypoint> edited = m.waypoints();
+    edited[static_cast<std::size_t>(m.rowOf(5))].z_m = 15000.0;
+    m.setWaypoints(edited);
+    QCOMPARE(m.data(cell(m, 5, WaypointField::Z), Qt::BackgroundRole).value<QColor>(),
+             WaypointTableModel::kWarningBackground);
+    QVERIFY(m.data(cell(m, 5, WaypointField::Z), Qt::ToolTipRole).toString().contains("cannot reach it"));
+    QVERIFY(!m.data(cell(m, 5, WaypointField::Airspeed), Qt::BackgroundRole).isValid());
+    QVERIFY(!m.data(cell(m, 4, WaypointField::Z), Qt::BackgroundRole).isValid());
+    QCOMPARE(m.warnings(m.rowOf(5)).size(), 1);
+    // Back down to a height the pack can climb to: the mark goes.
+    edited[static_cast<std::size_t>(m.rowOf(5))].z_m = 750.0;
+    m.setWaypoints(edited);
+    QVERIFY(!m.data(cell(m, 5, WaypointField::Z), Qt::BackgroundRole).isValid());
+  }
+
+  // A turn that stalls: the airspeed cell is marked. 6000 m above home, 50 degrees of bank, between the
+  // level and the turning stall speed there.
+  void aTurnThatStallsMarksTheAirspeed() {
+    WaypointTableModel m;
+    std::vector<pdm::Waypoint> wps = scenario_.waypoints;
+    pdm::Waypoint& w = wps[static_cast<std::size_t>(5)];
+    w.z_m = 6000.0;
+    w.bank_deg = 50.0;
+    const auto window = pdm::waypointAirspeedWindow(scenario_.vehicle, scenario_.home.alt_amsl_m + w.z_m);
+    w.airspeed_mps = window.stall_mps * 1.1;  // the turn's stall speed is 1 / sqrt(cos 50) = 1.25 times it
+    m.setVehicle(scenario_.vehicle, scenario_.home.alt_amsl_m);
+    m.setWaypoints(wps);
+    const QModelIndex speed = m.index(5, static_cast<int>(WaypointField::Airspeed));
+    QCOMPARE(m.data(speed, Qt::BackgroundRole).value<QColor>(), WaypointTableModel::kWarningBackground);
+    QVERIFY(m.data(speed, Qt::ToolTipRole).toString().contains("stalls below"));
+  }
+
   void idAndHomePositionAreReadOnly() {
     WaypointTableModel m;
     prepare(m);

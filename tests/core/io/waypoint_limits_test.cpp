@@ -101,7 +101,7 @@ TEST(WaypointWarnings, ValuesTheLoaderRefusesGetNoWarning) {
 }
 
 // Above 11 km the loader's stall rule used to see 11 km's air: 30 m/s at 15 km passed although the level
-// stall speed there is 35 m/s (FORMATS.md section 1 makes that an error).
+// stall speed there is 35 m/s (docs/formats.md makes that an error).
 TEST(WaypointLimits, TheStallRuleSeesTheStratosphere) {
   const VehicleParams v = edge540();
   const AirspeedWindow window = waypointAirspeedWindow(v, 15000.0);
