@@ -15,6 +15,8 @@
 namespace pdm::gui {
 namespace {
 
+constexpr int kHeaderPadding_px = 14;  // the header's margins around its text
+
 enum Column {
   kRoute,
   kReward,
@@ -79,9 +81,20 @@ CandidateList::CandidateList(QWidget* parent) : QWidget(parent), table_(new QTab
   table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->verticalHeader()->setDefaultSectionSize(22);
+  // The route takes what the figures leave; their headers wrap at spaces ("Max motor / °C") so that the
+  // columns are as wide as their numbers, not their one-line titles, and the route stays readable beside
+  // eleven columns in a 900-pixel dock.
   table_->horizontalHeader()->setSectionResizeMode(kRoute, QHeaderView::Stretch);
   for (int c = kReward; c < kColumns; ++c)
-    table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::Interactive);
+  table_->horizontalHeader()->setDefaultAlignment(Qt::AlignCenter |
+                                                  static_cast<Qt::Alignment>(Qt::TextWordWrap));
+  // The header's height is its first row of text otherwise: room for the second line of a wrapped title.
+  table_->horizontalHeader()->setMinimumHeight(2 * table_->horizontalHeader()->fontMetrics().lineSpacing() +
+                                               8);
+  fit_timer_.setSingleShot(true);
+  connect(&fit_timer_, &QTimer::timeout, this, &CandidateList::fitColumns);
+  fitColumns();
   table_->setToolTip(
       tr("Select one or more routes (Ctrl/Shift) to compare them on the map and in the curves"));
   auto* layout = new QVBoxLayout(this);
@@ -133,6 +146,7 @@ void CandidateList::setCandidates(const std::optional<Candidate>& initial,
     table_->setItem(row, kDuration, number(c->duration_s, 0));
   }
   table_->setVerticalHeaderLabels(labels);
+  fit_timer_.start(0);  // after the points of no return and P(failure) of the rows are filled in
 }
 
 void CandidateList::setNoReturn(int row, const PointOfNoReturn& p, const QString& note) {
@@ -161,6 +175,7 @@ void CandidateList::setNoReturn(int row, const PointOfNoReturn& p, const QString
     item->setToolTip(item->toolTip() + QStringLiteral("\n") + note);
   }
   table_->setItem(row, kNoReturn, item);
+  fit_timer_.start(0);
 }
 
 void CandidateList::setFailureProbability(int row, std::optional<double> p_failure, std::optional<double> upper,
@@ -181,6 +196,7 @@ void CandidateList::setFailureProbability(int row, std::optional<double> p_failu
   if (p_failure && *p_failure > 0.0) p->setForeground(QColor(190, 30, 30));
   table_->setItem(row, kPFail, p);
   table_->setItem(row, kPFailUpper, percent(upper));
+  fit_timer_.start(0);
 }
 
 void CandidateList::setUncertaintyColumnsVisible(bool visible) {
@@ -210,6 +226,22 @@ QString CandidateList::rankingNote(int row) const {
   if (row < 1 || row > static_cast<int>(ranked_.size())) return {};
   return QStringLiteral("#%1: ").arg(row) +
          gui::rankingNote(ranked_, static_cast<std::size_t>(row - 1), tie_rule_, planner_);
+}
+
+void CandidateList::fitColumns() {
+  QHeaderView* header = table_->horizontalHeader();
+  const QFontMetrics metrics(header->font());
+  for (int c = kReward; c < kColumns; ++c) {
+    // The narrowest width that sets the title on two lines at most: the best place to break it.
+    const QStringList words = table_->horizontalHeaderItem(c)->text().split(QLatin1Char(' '));
+    int title = metrics.horizontalAdvance(words.join(QLatin1Char(' ')));
+    for (qsizetype k = 1; k < words.size(); ++k)
+      title = std::min(title, std::max(metrics.horizontalAdvance(words.mid(0, k).join(QLatin1Char(' '))),
+                                       metrics.horizontalAdvance(words.mid(k).join(QLatin1Char(' ')))));
+    // QTableView hides the public QAbstractItemView::sizeHintForColumn.
+    const int cells = static_cast<const QAbstractItemView*>(table_)->sizeHintForColumn(c);
+    header->resizeSection(c, std::max(cells, title + kHeaderPadding_px));
+  }
 }
 
 int CandidateList::rowCount() const {

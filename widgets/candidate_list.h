@@ -8,6 +8,7 @@
 // selectionChanged(rows).
 // Shows copies; GUI thread only.
 #include <QList>
+#include <QTimer>
 #include <QWidget>
 #include <optional>
 #include <vector>
@@ -49,6 +50,9 @@ class CandidateList : public QWidget {
   [[nodiscard]] QList<int> selectedRows() const;
   void selectRows(const QList<int>& rows);
   [[nodiscard]] QTableWidget* table() const { return table_; }
+  // Sizes the figures' columns to their contents and their headers' widest word (the headers wrap); done
+  // on the next event-loop turn after a change.
+  void fitColumns();
 
  signals:
   void selectionChanged(const QList<int>& rows);
@@ -60,6 +64,7 @@ class CandidateList : public QWidget {
   QString planner_;
   bool before_take_off_ = false;
   QTableWidget* table_;
+  QTimer fit_timer_;
 };
 
 }  // namespace pdm::gui
