@@ -13,7 +13,8 @@ find_package(GeographicLib REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 
 add_library(pdm_core STATIC ${PDM_CORE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/bundled_vehicles_data.cpp)
-target_include_directories(pdm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# core/ holds the internal headers; include/ the public ones (<pdm/...>), which core/ may include.
+target_include_directories(pdm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pdm_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense

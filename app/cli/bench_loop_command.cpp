@@ -126,9 +126,13 @@ int run(const LoopBenchArgs& a) {
   PlannerParams beam_params = makePlannerRegistry().paramsFor("beam");
   for (const std::string& p : a.params) {
     const auto eq = p.find('=');
-    const auto error = eq == std::string::npos || eq == 0
-                           ? std::optional<std::string>("expected NAME=VALUE, got '" + p + "'")
-                           : beam_params.set(p.substr(0, eq), p.substr(eq + 1));
+    std::optional<std::string> error;
+    if (eq == std::string::npos || eq == 0) error = "expected NAME=VALUE, got '" + p + "'";
+    try {
+      if (!error) beam_params.set(p.substr(0, eq), p.substr(eq + 1));
+    } catch (const ConfigurationError& e) {
+      error = e.what();
+    }
     if (error) {
       std::cerr << "pdm bench loop: --param: " << *error << " (planner beam)\n";
       return kExitBadInput;

@@ -77,9 +77,13 @@ std::optional<FlightSetup> flightSetupOrReport(const FlightArgs& a, const Scenar
       if (name == "samples") dm.samples = static_cast<int>(*v);
       if (name == "band_samples") dm.band_samples = static_cast<int>(*v);
       if (name == "max_calls") dm.max_calls = *v;
-    } else if (auto error = dm.params.set(name, value)) {
-      std::cerr << where << "--param: " << *error << " (planner " << dm.planner << ")\n";
-      return std::nullopt;
+    } else {
+      try {
+        dm.params.set(name, value);
+      } catch (const ConfigurationError& e) {
+        std::cerr << where << "--param: " << e.what() << " (planner " << dm.planner << ")\n";
+        return std::nullopt;
+      }
     }
   }
   return s;

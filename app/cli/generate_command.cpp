@@ -46,9 +46,10 @@ int run(const GenerateArgs& a) {
   }
   options.healthy = a.healthy;
   const Scenario scenario = generateScenario(options);
-  std::string error;
-  if (!saveScenarioFile(scenario, a.output, &error)) {
-    std::cerr << "pdm generate: -o: cannot write " << a.output << ": " << error << "\n";
+  try {
+    saveScenarioFile(scenario, a.output);
+  } catch (const FileError& e) {
+    std::cerr << "pdm generate: -o: cannot write " << a.output << ": " << e.what() << "\n";
     return kExitBadInput;
   }
   std::cout << a.output << ": " << scenario.name << "\n";

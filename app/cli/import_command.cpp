@@ -43,9 +43,10 @@ int run(const ImportArgs& a) {
     return kExitBadInput;
   }
   const Scenario& scenario = *imported.scenario;
-  std::string error;
-  if (!saveScenarioFile(scenario, a.output, &error)) {
-    std::cerr << "pdm import: -o: " << error << "\n";
+  try {
+    saveScenarioFile(scenario, a.output);
+  } catch (const FileError& e) {
+    std::cerr << "pdm import: -o: " << e.what() << "\n";
     return kExitBadInput;
   }
   const GeoHome& h = scenario.home;

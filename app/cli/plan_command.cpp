@@ -71,8 +71,10 @@ int run(const PlanArgs& a) {
   }
   PlannerParams params = registry.paramsFor(name);
   auto setParam = [&](const std::string& key, const std::string& value, const std::string& flag) -> bool {
-    if (auto error = params.set(key, value)) {
-      std::cerr << "pdm plan: " << flag << ": " << *error << " (planner " << name << ")\n";
+    try {
+      params.set(key, value);
+    } catch (const ConfigurationError& e) {
+      std::cerr << "pdm plan: " << flag << ": " << e.what() << " (planner " << name << ")\n";
       return false;
     }
     return true;

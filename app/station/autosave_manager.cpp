@@ -50,11 +50,14 @@ QString AutosaveManager::directory() {
 
 bool AutosaveManager::saveNow() {
   if (!doc_->isModified()) return false;
-  std::string error;
   // The vehicle goes inline, so the recovery file loads wherever the original lives.
   Scenario s = doc_->scenario();
   if (s.vehicle_ref.find('/') != std::string::npos || s.vehicle_ref.ends_with(".json")) s.vehicle_ref.clear();
-  if (!saveScenarioFile(s, path_.toStdString(), &error)) return false;
+  try {
+    saveScenarioFile(s, path_.toStdString());
+  } catch (const FileError&) {
+    return false;
+  }
   QFile source(sourceFileOf(path_));
   if (source.open(QIODevice::WriteOnly | QIODevice::Truncate)) source.write(doc_->filePath().toUtf8());
   return true;

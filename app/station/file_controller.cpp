@@ -119,7 +119,12 @@ bool FileController::saveTo(const QString& path) {
   if (moved && (s.vehicle_ref.find('/') != std::string::npos || s.vehicle_ref.ends_with(".json")))
     s.vehicle_ref.clear();
   std::string error;
-  if (!saveScenarioFile(s, path.toStdString(), &error)) {
+  try {
+    saveScenarioFile(s, path.toStdString());
+  } catch (const FileError& e) {
+    error = e.what();
+  }
+  if (!error.empty()) {
     const QString reason = QString::fromStdString(error);
     emit saveFailed(path, reason);
     emit message(tr("Saving failed: %1").arg(reason));

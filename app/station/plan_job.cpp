@@ -62,11 +62,7 @@ PlanOutcome executePlanJob(const PlanJob& job, ProgressSink* progress) {
       return out;
     }
     PlannerParams params = registry.paramsFor(job.planner);
-    for (const auto& [name, value] : job.params)
-      if (auto error = params.set(name, value)) {
-        out.error = *error;
-        return out;
-      }
+    for (const auto& [name, value] : job.params) params.set(name, value);  // the catch below reports it
     const bool reuse =
         job.baseline && job.baseline->problem && job.baseline->problem->scenario == job.scenario;
     const std::shared_ptr<const ReplanningProblem> nominal =

@@ -7,6 +7,7 @@
 
 #include "io/bundled_vehicles.h"
 #include "mission/seeded_random.h"
+#include "pdm/error.h"
 
 namespace pdm {
 namespace {
@@ -39,7 +40,8 @@ std::optional<std::string> GeneratorOptions::problem() const {
 }
 
 Scenario generateScenario(const GeneratorOptions& o) {
-  if (const auto why = o.problem()) throw std::invalid_argument("scenario generator: " + *why);
+  if (const auto why = o.problem())
+    throw ConfigurationError("scenario generator: " + *why, "GeneratorOptions");
   const auto vehicle = bundledVehicle("edge540");
   if (!vehicle) throw std::runtime_error("scenario generator: the bundled vehicle edge540 does not load");
 

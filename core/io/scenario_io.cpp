@@ -27,12 +27,9 @@ std::string writeScenarioText(const Scenario& scenario) {
   return prettyJson(scenarioToJson(scenario));
 }
 
-bool saveScenarioFile(const Scenario& scenario, const std::filesystem::path& path, std::string* error) {
-  if (const auto failure = writeFileAtomically(writeScenarioText(scenario), path)) {
-    if (error) *error = failure->message;
-    return false;
-  }
-  return true;
+void saveScenarioFile(const Scenario& scenario, const std::filesystem::path& path) {
+  if (const auto failure = writeFileAtomically(writeScenarioText(scenario), path))
+    throw FileError(failure->message, path.string());
 }
 
 }  // namespace pdm

@@ -12,6 +12,7 @@
 
 #include "io/load_issue.h"
 #include "mission/scenario.h"
+#include "pdm/error.h"
 
 namespace pdm {
 
@@ -33,7 +34,7 @@ ScenarioLoadResult loadScenarioFile(const std::filesystem::path& path);
 // "x-..." keys inside other objects are accepted but not kept).
 std::string writeScenarioText(const Scenario& scenario);
 // Writes a temporary file in the target's directory and renames it over the target, so that a crash never
-// leaves a half-written scenario. On failure returns false with the reason in *error (when not null).
-bool saveScenarioFile(const Scenario& scenario, const std::filesystem::path& path, std::string* error);
+// leaves a half-written scenario. Throws pdm::FileError (where(): the path) with the reason.
+void saveScenarioFile(const Scenario& scenario, const std::filesystem::path& path);
 
 }  // namespace pdm

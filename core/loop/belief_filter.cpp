@@ -6,6 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "pdm/error.h"
 #include "uncertainty/sample_drawer.h"
 #include "uncertainty/sample_problem.h"
 #include "uncertainty/sample_streams.h"
@@ -44,7 +45,8 @@ BeliefFilter::BeliefFilter(const ReplanningProblem& takeoff, const UncertaintySe
                            const SensorSettings& sensors, std::uint64_t seed, BeliefFilterOptions options)
     : sensors_(sensors), prior_(prior), options_(options), seed_(seed) {
   if (!options.valid())
-    throw std::invalid_argument("belief filter: particles >= 1, resample_below in [0, 1]");
+    throw ConfigurationError("belief filter: particles >= 1, resample_below in [0, 1]",
+                             "BeliefFilterOptions");
   eta_nominal_ = takeoff.model->params().eta_m_nominal;
   const SampleDrawer drawer(takeoff, prior);
   const auto n = static_cast<std::size_t>(options.particles);

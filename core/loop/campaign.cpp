@@ -7,13 +7,15 @@
 
 #include "io/json_pretty_writer.h"
 #include "parallel/worker_pool.h"
+#include "pdm/error.h"
 #include "uncertainty/sample_statistics.h"
 
 namespace pdm {
 
 std::vector<CampaignRun> flyCampaign(const Scenario& scenario, const CampaignOptions& o,
                                      const std::function<void(int, int)>& progress) {
-  if (!o.valid()) throw std::invalid_argument("campaign: runs >= 1, threads >= 1, shard 0 <= I < N");
+  if (!o.valid())
+    throw ConfigurationError("campaign: runs >= 1, threads >= 1, shard 0 <= I < N", "CampaignOptions");
   std::vector<int> ks;
   for (int k = o.shard_index; k < o.runs; k += o.shard_count) ks.push_back(k);
   std::vector<CampaignRun> runs(ks.size());

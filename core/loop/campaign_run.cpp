@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "io/number_text.h"
+#include "pdm/error.h"
 
 namespace pdm {
 namespace {
@@ -25,8 +26,8 @@ T parseField(const std::string& text, int line, const char* name) {
   T value{};
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size() || text.empty())
-    throw std::invalid_argument("runs.csv line " + std::to_string(line) + ": field " + name +
-                                ": not a number ('" + text + "')");
+    throw InputError("runs.csv", {{"line " + std::to_string(line),
+                                   std::string("field ") + name + ": not a number ('" + text + "')"}});
   return value;
 }
 
@@ -61,18 +62,17 @@ std::vector<CampaignRun> parseRunsCsv(const std::string& text) {
   std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line) || line != kRunsCsvHeader)
-    throw std::invalid_argument(std::string("runs.csv: the first line must be '") + kRunsCsvHeader + "'");
+    throw InputError("runs.csv", {{"line 1", std::string("must be '") + kRunsCsvHeader + "'"}});
   std::vector<CampaignRun> runs;
   for (int n = 2; std::getline(in, line); ++n) {
     const auto f = splitFields(line);
     if (f.size() != 7)
-      throw std::invalid_argument("runs.csv line " + std::to_string(n) + ": expected 7 fields, found " +
-                                  std::to_string(f.size()));
+      throw InputError("runs.csv", {{"line " + std::to_string(n),
+                                     "expected 7 fields, found " + std::to_string(f.size())}});
     CampaignRun r;
     r.seed = parseField<std::uint64_t>(f[0], n, "seed");
     r.outcome = f[1];
-    if (r.outcome.empty())
-      throw std::invalid_argument("runs.csv line " + std::to_string(n) + ": empty outcome");
+    if (r.outcome.empty()) throw InputError("runs.csv", {{"line " + std::to_string(n), "empty outcome"}});
     r.reward = parseField<double>(f[2], n, "reward");
     r.duration_s = parseField<double>(f[3], n, "duration_s");
     if (!f[4].empty()) r.detection_delay_s = parseField<double>(f[4], n, "detection_delay_s");

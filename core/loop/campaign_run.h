@@ -30,7 +30,8 @@ inline constexpr const char* kRunsCsvHeader =
 [[nodiscard]] CampaignRun campaignRun(const FlightResult& f);
 // The runs sorted by seed, as the file's text.
 [[nodiscard]] std::string runsCsvText(std::vector<CampaignRun> runs);
-// Throws std::invalid_argument naming the line and the field for a text that is not such a file.
+// Throws pdm::InputError (a std::invalid_argument) naming the line and the field for a text that is not
+// such a file.
 [[nodiscard]] std::vector<CampaignRun> parseRunsCsv(const std::string& text);
 
 }  // namespace pdm

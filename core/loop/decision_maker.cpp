@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "pdm/error.h"
 #include "planning/planner_registry.h"
 #include "uncertainty/monte_carlo_predictor.h"
 #include "uncertainty/sample_streams.h"
@@ -23,10 +24,11 @@ std::uint64_t derivedSeed(std::uint64_t seed, std::uint64_t source, int n) {
 DecisionMaker::DecisionMaker(std::shared_ptr<const ReplanningProblem> base, DecisionMakerOptions options)
     : base_(std::move(base)), options_(std::move(options)), trigger_(options_.dm) {
   if (!options_.valid())
-    throw std::invalid_argument("decision maker: risk in (0, 1), samples >= 1, threads >= 1");
+    throw ConfigurationError("decision maker: risk in (0, 1), samples >= 1, threads >= 1",
+                             "DecisionMakerOptions");
   const PlannerRegistry registry = makePlannerRegistry();
   if (!registry.find(options_.planner))
-    throw std::invalid_argument("unknown planner '" + options_.planner + "'");
+    throw ConfigurationError("unknown planner '" + options_.planner + "'", "planner");
   if (options_.params.specs().empty()) options_.params = registry.paramsFor(options_.planner);
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include "pdm/error.h"
 
 namespace pdm {
 namespace {
@@ -16,8 +17,11 @@ constexpr std::size_t kRecent = 256;
 FaultDetector::FaultDetector(const VehicleParams& vehicle, double current_sigma_a,
                              FaultDetectorOptions options)
     : vehicle_(vehicle), propulsion_(vehicle_), options_(options) {
-  if (!options.valid()) throw std::invalid_argument("fault detector: drift, threshold > 0, persistence >= 1");
-  if (!(current_sigma_a >= 0.0)) throw std::invalid_argument("fault detector: current sigma must be >= 0");
+  if (!options.valid())
+    throw ConfigurationError("fault detector: drift, threshold > 0, persistence >= 1",
+                             "FaultDetectorOptions");
+  if (!(current_sigma_a >= 0.0))
+    throw ConfigurationError("fault detector: current sigma must be >= 0", "current_sigma_a");
   // The difference of two independent measurements with the same noise.
   sigma_d_ = std::sqrt(2.0) * std::max(current_sigma_a, options.min_current_sigma_a);
 }

@@ -7,6 +7,7 @@
 #include "loop/flight_log.h"
 #include "loop/sensor_model.h"
 #include "loop/truth_vehicle.h"
+#include "pdm/error.h"
 #include "uncertainty/sample_problem.h"
 
 namespace pdm {
@@ -213,7 +214,7 @@ class Flight {
 
 FlightResult flyMission(const Scenario& scenario, std::uint64_t seed, const FlightOptions& options) {
   const SensorSettings sensors = scenario.sensors.value_or(SensorSettings{});
-  if (!(sensors.rate_hz > 0.0)) throw std::invalid_argument("sensors.rate_hz must be > 0");
+  if (!(sensors.rate_hz > 0.0)) throw ConfigurationError("sensors.rate_hz must be > 0", "/sensors/rate_hz");
   Flight flight(scenario, seed, options);
   return flight.run();
 }

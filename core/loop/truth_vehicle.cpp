@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "mission/mission_flight.h"
+#include "pdm/error.h"
 #include "uncertainty/sample_drawer.h"
 #include "uncertainty/sample_problem.h"
 
@@ -48,7 +49,7 @@ DriveConfig driveAt(const std::vector<TimedFault>& faults, const VehicleParams& 
 TruthVehicle::TruthVehicle(const Scenario& scenario, std::uint64_t seed, double rate_hz)
     : dt_s_(1.0 / rate_hz) {
   if (!(rate_hz > 0.0) || !std::isfinite(rate_hz))
-    throw std::invalid_argument("truth vehicle: rate_hz must be > 0");
+    throw ConfigurationError("truth vehicle: rate_hz must be > 0", "/sensors/rate_hz");
   const auto nominal = buildReplanningProblem(scenario);
   const auto takeoff = takeOffProblem(*nominal);
   draw_ = truthDraw(scenario, *takeoff, seed);

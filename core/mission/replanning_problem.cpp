@@ -5,6 +5,7 @@
 #include <string>
 
 #include "mission/mission_flight.h"
+#include "pdm/error.h"
 #include "sim/state_indices.h"
 
 namespace pdm {
@@ -25,9 +26,10 @@ std::unique_ptr<Simulator> ReplanningProblem::makeSimulator(double dt_s) const {
 }
 
 std::shared_ptr<const ReplanningProblem> buildReplanningProblem(const Scenario& scenario) {
-  if (!scenario.findWaypoint(1)) throw std::invalid_argument("scenario has no home waypoint (id 1)");
+  if (!scenario.findWaypoint(1))
+    throw ConfigurationError("scenario has no home waypoint (id 1)", "/waypoints");
   if (scenario.initial_route.empty() || scenario.initial_route.front() != 1)
-    throw std::invalid_argument("the initial route must start at home (id 1)");
+    throw ConfigurationError("the initial route must start at home (id 1)", "/initial_route");
   auto problem = std::make_shared<ReplanningProblem>();
   problem->scenario = scenario;
   problem->model = std::make_shared<const VehicleModel>(missionVehicle(scenario), scenario.home.alt_amsl_m);

@@ -7,19 +7,23 @@
 #include <numbers>
 #include <stdexcept>
 #include <utility>
+#include "pdm/error.h"
 
 namespace pdm {
 namespace {
 
 void requireIncreasing(const std::vector<double>& axis, const char* name) {
-  if (axis.empty()) throw std::invalid_argument(std::string("ProfileDragTable: ") + name + " is empty");
+  if (axis.empty())
+    throw ConfigurationError(std::string("ProfileDragTable: ") + name + " is empty", "profile_drag");
   for (std::size_t i = 0; i < axis.size(); ++i) {
     if (!std::isfinite(axis[i]))
-      throw std::invalid_argument(std::string("ProfileDragTable: ") + name + "[" + std::to_string(i) +
-                                  "] is not finite");
+      throw ConfigurationError(
+          std::string("ProfileDragTable: ") + name + "[" + std::to_string(i) + "] is not finite",
+          "profile_drag");
     if (i > 0 && !(axis[i] > axis[i - 1]))
-      throw std::invalid_argument(std::string("ProfileDragTable: ") + name +
-                                  " is not strictly increasing at index " + std::to_string(i));
+      throw ConfigurationError(std::string("ProfileDragTable: ") + name +
+                                   " is not strictly increasing at index " + std::to_string(i),
+                               "profile_drag");
   }
 }
 
@@ -43,17 +47,19 @@ ProfileDragTable::ProfileDragTable(std::vector<double> alpha_deg, std::vector<do
   requireIncreasing(alpha_deg_, "alpha_deg");
   requireIncreasing(reynolds_, "reynolds");
   if (cd_.size() != reynolds_.size())
-    throw std::invalid_argument("ProfileDragTable: cd has " + std::to_string(cd_.size()) +
-                                " rows, reynolds has " + std::to_string(reynolds_.size()) + " values");
+    throw ConfigurationError("ProfileDragTable: cd has " + std::to_string(cd_.size()) +
+                                 " rows, reynolds has " + std::to_string(reynolds_.size()) + " values",
+                             "profile_drag");
   for (std::size_t i = 0; i < cd_.size(); ++i) {
     if (cd_[i].size() != alpha_deg_.size())
-      throw std::invalid_argument("ProfileDragTable: cd row " + std::to_string(i) + " has " +
-                                  std::to_string(cd_[i].size()) + " values, alpha_deg has " +
-                                  std::to_string(alpha_deg_.size()));
+      throw ConfigurationError("ProfileDragTable: cd row " + std::to_string(i) + " has " +
+                                   std::to_string(cd_[i].size()) + " values, alpha_deg has " +
+                                   std::to_string(alpha_deg_.size()),
+                               "profile_drag");
     for (double v : cd_[i])
       if (!std::isfinite(v))
-        throw std::invalid_argument("ProfileDragTable: cd row " + std::to_string(i) +
-                                    " has a non-finite value");
+        throw ConfigurationError("ProfileDragTable: cd row " + std::to_string(i) + " has a non-finite value",
+                                 "profile_drag");
   }
 }
 

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "parallel/worker_pool.h"
+#include "pdm/error.h"
 #include "planning/alns_walker.h"
 #include "planning/leg_energy_matrix.h"
 #include "planning/search_context.h"
@@ -34,7 +35,7 @@ std::optional<std::string> AlnsPlanner::Options::problem() const {
 }
 
 long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopCondition& stop) {
-  if (const auto why = o.problem()) throw std::invalid_argument("alns: " + *why);
+  if (const auto why = o.problem()) throw ConfigurationError("alns: " + *why, "alns");
   const ReplanningProblem& problem = ctx.problem();
   const RouteEnergyModel energy(problem);
   const LegEnergyMatrix legs(problem);

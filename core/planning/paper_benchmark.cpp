@@ -32,8 +32,7 @@ BenchmarkRun runBenchmark(const BenchmarkJob& job, std::shared_ptr<const Replann
     params.set("particles", std::to_string(job.particles));
     params.set("seed", std::to_string(job.seed));
   }
-  for (const auto& [name, value] : job.params)
-    if (const auto error = params.set(name, value)) throw std::invalid_argument("bench: " + name + ": " + *error);
+  for (const auto& [name, value] : job.params) params.set(name, value);  // ConfigurationError names it
   auto planner = registry.create(job.planner, params);
   // The deadline counts from here, so a queued job gets its whole budget.
   const StopCondition stop = job.time_limit_s > 0.0

@@ -62,10 +62,11 @@ ParamSpec choiceParam(std::string name, std::vector<std::string> choices, std::s
 const ParamSpec& PlannerParams::spec(const std::string& name) const {
   for (const ParamSpec& s : specs_)
     if (s.name == name) return s;
-  throw std::invalid_argument("no planner parameter '" + name + "'");
+  throw ConfigurationError("no planner parameter '" + name + "'", name);
 }
 
-std::optional<std::string> PlannerParams::set(const std::string& name, const std::string& value) {
+// The rule NAME=VALUE breaks, or nullopt.
+std::optional<std::string> PlannerParams::problem(const std::string& name, const std::string& value) const {
   const auto it = std::find_if(specs_.begin(), specs_.end(), [&](const ParamSpec& s) { return s.name == name; });
   if (it == specs_.end()) {
     std::string known;
@@ -97,8 +98,12 @@ std::optional<std::string> PlannerParams::set(const std::string& name, const std
       }
       break;
   }
-  values_[name] = value;
   return std::nullopt;
+}
+
+void PlannerParams::set(const std::string& name, const std::string& value) {
+  if (auto why = problem(name, value)) throw ConfigurationError(*why, name);
+  values_[name] = value;
 }
 
 std::string PlannerParams::text(const std::string& name) const {

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "pdm/error.h"
+
 namespace pdm {
 
 struct ParamSpec {
@@ -35,8 +37,9 @@ class PlannerParams {
   PlannerParams() = default;
   explicit PlannerParams(std::vector<ParamSpec> specs) : specs_(std::move(specs)) {}
 
-  // Sets NAME=VALUE; returns an error message (naming the parameter and the rule) or nullopt.
-  std::optional<std::string> set(const std::string& name, const std::string& value);
+  // Sets NAME=VALUE. Throws pdm::ConfigurationError (a std::invalid_argument) whose message names the
+  // parameter and the rule and whose where() is NAME; the value is then left as it was.
+  void set(const std::string& name, const std::string& value);
 
   [[nodiscard]] long getInt(const std::string& name) const;
   [[nodiscard]] double getDouble(const std::string& name) const;
@@ -47,6 +50,7 @@ class PlannerParams {
 
  private:
   [[nodiscard]] const ParamSpec& spec(const std::string& name) const;
+  [[nodiscard]] std::optional<std::string> problem(const std::string& name, const std::string& value) const;
   [[nodiscard]] std::string text(const std::string& name) const;
 
   std::vector<ParamSpec> specs_;

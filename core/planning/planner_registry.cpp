@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "pdm/error.h"
 #include "planning/alns_planner.h"
 #include "planning/backtracking_planner.h"
 #include "planning/beam_search_planner.h"
@@ -25,13 +26,13 @@ std::vector<std::string> PlannerRegistry::names() const {
 
 PlannerParams PlannerRegistry::paramsFor(const std::string& name) const {
   const PlannerInfo* p = find(name);
-  if (!p) throw std::invalid_argument("unknown planner '" + name + "'");
+  if (!p) throw ConfigurationError("unknown planner '" + name + "'", "planner");
   return PlannerParams(p->params);
 }
 
 std::unique_ptr<Planner> PlannerRegistry::create(const std::string& name, const PlannerParams& params) const {
   const PlannerInfo* p = find(name);
-  if (!p) throw std::invalid_argument("unknown planner '" + name + "'");
+  if (!p) throw ConfigurationError("unknown planner '" + name + "'", "planner");
   return p->make(params);
 }
 

@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include "pdm/error.h"
 
 namespace pdm {
 namespace {
@@ -65,9 +66,11 @@ void SectorCompletionTable::sectors(const HeadingInterval& in, int& first, int& 
 SectorCompletionTable::SectorCompletionTable(const ReplanningProblem& problem, const HeadingLegBound& legs,
                                              const Options& options, WorkerPool* pool)
     : m_(problem.candidates.size()), q_(sectorsFor(problem.candidates.size(), options)) {
-  if (const auto why = options.problem()) throw std::invalid_argument("SectorCompletionTable: " + *why);
+  if (const auto why = options.problem())
+    throw ConfigurationError("SectorCompletionTable: " + *why, "SectorCompletionOptions");
   if (!fits(m_, options))
-    throw std::invalid_argument("SectorCompletionTable: the table does not fit the memory cap");
+    throw ConfigurationError("SectorCompletionTable: the table does not fit the memory cap",
+                             "SectorCompletionOptions");
   const auto& wps = problem.scenario.waypoints;
   auto indexOf = [&](int id) {
     for (std::size_t i = 0; i < wps.size(); ++i)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "model/battery_model.h"
+#include "pdm/error.h"
 #include "sim/cvode_integrator.h"
 #include "sim/ode_system.h"
 
@@ -62,7 +63,7 @@ bool DischargeOptions::validate(std::string* error) const {
 DischargeResult simulateConstantCurrentDischarge(const BatteryParams& params,
                                                  const DischargeOptions& options) {
   if (std::string error; !options.validate(&error))
-    throw std::invalid_argument("simulateConstantCurrentDischarge: " + error);
+    throw ConfigurationError("simulateConstantCurrentDischarge: " + error, "DischargeOptions");
 
   const BatteryModel model(params);
   ConstantCurrentBattery system(model, options.current_a);

@@ -9,6 +9,7 @@
 
 #include <stdexcept>
 #include <string>
+#include "pdm/error.h"
 
 namespace pdm {
 namespace {
@@ -53,9 +54,9 @@ struct CvodeIntegrator::Impl {
 
 CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorOptions& options)
     : impl_(std::make_unique<Impl>()), system_(system), n_(system.size()) {
-  if (!options.valid()) throw std::invalid_argument("CvodeIntegrator: invalid options");
+  if (!options.valid()) throw ConfigurationError("CvodeIntegrator: invalid options", "IntegratorOptions");
   if (!options.atol.empty() && static_cast<int>(options.atol.size()) != n_)
-    throw std::invalid_argument("CvodeIntegrator: atol needs one value per state");
+    throw ConfigurationError("CvodeIntegrator: atol needs one value per state", "IntegratorOptions.atol");
   Impl& m = *impl_;
   check(SUNContext_Create(nullptr, &m.ctx), "SUNContext_Create");
   m.y = N_VNew_Serial(n_, m.ctx);

@@ -12,6 +12,7 @@
 #include <numbers>
 #include <optional>
 #include <stdexcept>
+#include "pdm/error.h"
 
 namespace pdm {
 namespace {
@@ -20,7 +21,8 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr double kTimeEps = 1e-9;
 
 IntegratorOptions integratorOptions(const SimulatorOptions& o, const VehicleModel& model) {
-  if (!o.valid()) throw std::invalid_argument("SimulatorOptions: dt, rtol and tolerances must be > 0");
+  if (!o.valid())
+    throw ConfigurationError("SimulatorOptions: dt, rtol and tolerances must be > 0", "SimulatorOptions");
   IntegratorOptions io;
   io.rtol = o.rtol;
   io.max_step_s = o.dt_s;

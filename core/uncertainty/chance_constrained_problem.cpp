@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "pdm/error.h"
 #include "uncertainty/sample_set.h"
 
 namespace pdm {
@@ -10,7 +11,8 @@ namespace pdm {
 std::shared_ptr<const ReplanningProblem> chanceConstrainedProblem(
     const std::shared_ptr<const ReplanningProblem>& nominal, const UncertaintySettings& settings,
     const ChanceOptions& options) {
-  if (!options.valid()) throw std::invalid_argument("risk-aware planning: samples >= 1, risk in (0, 1)");
+  if (!options.valid())
+    throw ConfigurationError("risk-aware planning: samples >= 1, risk in (0, 1)", "ChanceOptions");
   const SampleSet set(nominal, settings, options.seed, SampleStream::Planning, options.samples);
   auto chance = std::make_shared<ChanceConstraint>();
   for (std::size_t i = 0; i < set.size(); ++i) chance->samples.push_back(set.problem(i));

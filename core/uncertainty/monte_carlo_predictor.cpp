@@ -7,6 +7,7 @@
 
 #include "mission/mission_flight.h"
 #include "parallel/worker_pool.h"
+#include "pdm/error.h"
 #include "uncertainty/sample_drawer.h"
 #include "uncertainty/sample_set.h"
 
@@ -15,7 +16,8 @@ namespace pdm {
 MonteCarloResult predictMonteCarlo(const std::shared_ptr<const ReplanningProblem>& nominal,
                                    const UncertaintySettings& settings, const std::vector<int>& route,
                                    const MonteCarloOptions& options) {
-  if (!options.valid()) throw std::invalid_argument("Monte Carlo: samples, threads >= 1 and risk in (0, 1)");
+  if (!options.valid())
+    throw ConfigurationError("Monte Carlo: samples, threads >= 1 and risk in (0, 1)", "MonteCarloOptions");
   const auto started = std::chrono::steady_clock::now();
   const SampleDrawer drawer(*nominal, settings);
   const auto n = static_cast<std::size_t>(options.samples);

@@ -129,8 +129,11 @@ class PlotsTest : public QObject {
       pdm::PlannerParams params = registry.paramsFor(info.name);
       for (const auto& [name, value] : request.params) {
         QVERIFY(panel.form()->editorFor(name));
-        const auto error = params.set(name, value);
-        QVERIFY2(!error, error ? error->c_str() : "");
+        try {
+          params.set(name, value);
+        } catch (const pdm::ConfigurationError& e) {
+          QFAIL(e.what());
+        }
       }
     }
     QSignalSpy run(&panel, &pdm::gui::PlannerPanel::runRequested);

@@ -282,8 +282,7 @@ class StationTest : public QObject {
   void aCrashedSessionsFileIsOfferedForRecovery() {
     QDir().mkpath(AutosaveManager::directory());
     const QString left = QDir(AutosaveManager::directory()).filePath("autosave-crashed.json");
-    std::string error;
-    QVERIFY(pdm::saveScenarioFile(pdm::test::loadBundled("paper-07wp.json"), left.toStdString(), &error));
+    pdm::saveScenarioFile(pdm::test::loadBundled("paper-07wp.json"), left.toStdString());
     QFile source(left + ".source");
     QVERIFY(source.open(QIODevice::WriteOnly));
     source.write("/missions/paper-07wp.json");

@@ -145,8 +145,8 @@ Score evaluate(const std::vector<pdm::Scenario>& base, const std::vector<Knob>& 
       double reward = 0, calls = 0;
       for (int seed = 1; seed <= g_pf_runs; ++seed) {
         pdm::PlannerParams params = registry.paramsFor("pf");
-        (void)params.set("particles", "10");
-        (void)params.set("seed", std::to_string(seed));
+        params.set("particles", "10");
+        params.set("seed", std::to_string(seed));
         auto pf = registry.create("pf", params);
         const pdm::PlanResult r = pf->solve(problem, pdm::StopCondition::after(std::chrono::seconds(20)), nullptr);
         reward += r.has_solution ? r.best_reward : 0.0;

@@ -195,8 +195,7 @@ TEST(ScenarioIo, ExtensionsAreWrittenBackAfterTheStandardKeys) {
 TEST_F(ScratchDir, SaveThenLoadGivesAnEqualScenario) {
   const auto s = *loadScenarioFile(test::kSourceDir / "scenarios" / "paper-09wp.json").scenario;
   const auto path = dir_ / "saved.json";
-  std::string error;
-  ASSERT_TRUE(saveScenarioFile(s, path, &error)) << error;
+  ASSERT_NO_THROW(saveScenarioFile(s, path));
   const auto r = loadScenarioFile(path);
   ASSERT_TRUE(r.ok()) << describe(r.issues);
   EXPECT_EQ(*r.scenario, s);
@@ -208,7 +207,7 @@ TEST_F(ScratchDir, SaveReplacesAnExistingFileAndLeavesNoTemporaryFile) {
   { std::ofstream(path) << "old contents"; }
   Scenario s = *loadScenarioFile(test::kSourceDir / "scenarios" / "paper-07wp.json").scenario;
   s.name = "replaced";
-  ASSERT_TRUE(saveScenarioFile(s, path, nullptr));
+  ASSERT_NO_THROW(saveScenarioFile(s, path));
   EXPECT_EQ(loadScenarioFile(path).scenario->name, "replaced");
   std::vector<std::string> entries;
   for (const auto& e : fs::directory_iterator(dir_)) entries.push_back(e.path().filename().string());
@@ -217,10 +216,15 @@ TEST_F(ScratchDir, SaveReplacesAnExistingFileAndLeavesNoTemporaryFile) {
 
 TEST_F(ScratchDir, SaveIntoAMissingDirectoryFailsWithAReason) {
   const auto s = *loadScenarioFile(test::kSourceDir / "scenarios" / "paper-07wp.json").scenario;
-  std::string error;
-  EXPECT_FALSE(saveScenarioFile(s, dir_ / "no" / "such" / "dir.json", &error));
-  EXPECT_NE(error.find("cannot create"), std::string::npos) << error;
-  EXPECT_FALSE(saveScenarioFile(s, dir_ / "no" / "x.json", nullptr));
+  const auto path = dir_ / "no" / "such" / "dir.json";
+  try {
+    saveScenarioFile(s, path);
+    ADD_FAILURE() << "saved into a missing directory";
+  } catch (const FileError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot create"), std::string::npos) << e.what();
+    EXPECT_EQ(e.where(), path.string());
+  }
+  EXPECT_THROW(saveScenarioFile(s, dir_ / "no" / "x.json"), Error);
 }
 
 TEST(ScenarioIo, MissingFileAndDirectoryAreIssues) {

@@ -130,8 +130,8 @@ TEST(AlnsPlanner, IsRegisteredWithItsParameters) {
   EXPECT_FALSE(info->exact);
   PlannerParams params = registry.paramsFor("alns");
   EXPECT_EQ(params.getInt("seed"), 1);
-  EXPECT_FALSE(params.set("walkers", "8").has_value());
-  EXPECT_TRUE(params.set("walkers", "0").has_value());
+  EXPECT_NO_THROW(params.set("walkers", "8"));
+  EXPECT_THROW(params.set("walkers", "0"), ConfigurationError);
   EXPECT_EQ(registry.create("alns", params)->name(), "alns");
   EXPECT_FALSE(AlnsPlanner::Options().problem().has_value());
   AlnsPlanner::Options bad;

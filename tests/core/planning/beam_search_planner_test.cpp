@@ -49,7 +49,7 @@ PlanResult plan(const std::string& planner, const std::shared_ptr<const Replanni
                 const std::map<std::string, std::string>& params = {}) {
   const PlannerRegistry reg = makePlannerRegistry();
   PlannerParams p = reg.paramsFor(planner);
-  for (const auto& [k, v] : params) EXPECT_FALSE(p.set(k, v).has_value()) << k;
+  for (const auto& [k, v] : params) EXPECT_NO_THROW(p.set(k, v)) << k;
   return reg.create(planner, p)->solve(problem, stop, sink);
 }
 
@@ -226,9 +226,9 @@ TEST(BeamSearchPlanner, RegistryDeclaresItsParameters) {
   EXPECT_EQ(p.getInt("width"), 8);
   EXPECT_TRUE(p.getBool("local_search"));
   EXPECT_GE(p.getInt("max_width"), p.getInt("width"));
-  EXPECT_TRUE(p.set("width", "0").has_value());  // out of range
-  EXPECT_TRUE(p.set("nosuch", "1").has_value());
-  EXPECT_FALSE(p.set("local_search", "false").has_value());
+  EXPECT_THROW(p.set("width", "0"), ConfigurationError);  // out of range
+  EXPECT_THROW(p.set("nosuch", "1"), ConfigurationError);
+  EXPECT_NO_THROW(p.set("local_search", "false"));
   const auto options = BeamSearchPlanner::optionsFrom(p);
   EXPECT_FALSE(options.local_search);
   EXPECT_EQ(reg.create("beam", p)->name(), "beam");

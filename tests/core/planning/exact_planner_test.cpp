@@ -154,8 +154,8 @@ TEST(ExactPlanner, IsRegisteredAsTheDefaultExactPlanner) {
   EXPECT_EQ(registry.default_planner, "exact");
   PlannerParams params = registry.paramsFor("exact");
   EXPECT_EQ(params.getChoice("bound"), "full");
-  EXPECT_FALSE(params.set("bound", "none").has_value());
-  EXPECT_TRUE(params.set("bound", "sometimes").has_value());
+  EXPECT_NO_THROW(params.set("bound", "none"));
+  EXPECT_THROW(params.set("bound", "sometimes"), ConfigurationError);
   EXPECT_EQ(registry.create("exact", params)->name(), "exact");
 }
 

@@ -214,8 +214,8 @@ TEST(ParticleFilterPlanner, IsRegisteredWithItsParameters) {
   EXPECT_EQ(params.getChoice("result"), "best-seen");
   EXPECT_EQ(params.getChoice("resample"), "systematic");
   EXPECT_TRUE(params.getBool("memoize"));
-  EXPECT_FALSE(params.set("particles", "20").has_value());
-  EXPECT_FALSE(params.set("theta_health", "2.5").has_value());
+  EXPECT_NO_THROW(params.set("particles", "20"));
+  EXPECT_NO_THROW(params.set("theta_health", "2.5"));
   const ParticleFilterPlanner::Options o = ParticleFilterPlanner::optionsFrom(params);
   EXPECT_EQ(o.particles, 20);
   EXPECT_FALSE(o.theta_reward.has_value());  // unset: taken from the scenario's objective
@@ -229,9 +229,13 @@ TEST(ParticleFilterPlanner, RejectsBadParametersNamingThem) {
       {"particles", "0"},  {"particles", "2.5"},   {"iterations", "-1"}, {"threads", "65"},
       {"resample", "foo"}, {"weight", "heaviest"}, {"memoize", "yes"},   {"seed", "-3"}};
   for (const auto& [name, value] : bad) {
-    const auto error = params.set(name, value);
-    ASSERT_TRUE(error.has_value()) << name << "=" << value;
-    EXPECT_NE(error->find("'" + name + "'"), std::string::npos) << *error;
+    try {
+      params.set(name, value);
+      ADD_FAILURE() << name << "=" << value << " was accepted";
+    } catch (const ConfigurationError& e) {
+      EXPECT_EQ(e.where(), name);
+      EXPECT_NE(std::string(e.what()).find("'" + name + "'"), std::string::npos) << e.what();
+    }
   }
   EXPECT_EQ(params.getInt("particles"), 10);  // a rejected value leaves the default
 }

@@ -21,7 +21,7 @@ TEST(PlannerParams, DefaultsUntilSet) {
   EXPECT_DOUBLE_EQ(p.getDouble("theta"), 0.5);
   EXPECT_TRUE(p.getBool("memo"));
   EXPECT_EQ(p.getChoice("resample"), "systematic");
-  EXPECT_FALSE(p.set("particles", "30"));
+  EXPECT_NO_THROW(p.set("particles", "30"));
   EXPECT_EQ(p.getInt("particles"), 30);
   EXPECT_TRUE(p.isSet("particles"));
 }
@@ -31,13 +31,20 @@ TEST(PlannerParams, RejectsBadValuesWithTheParameterNamed) {
   for (const auto& [name, value] : std::vector<std::pair<std::string, std::string>>{
            {"particles", "0"}, {"particles", "2.5"}, {"particles", "ten"}, {"particles", "1e9"}, {"theta", "nan"},
            {"theta", "1.5"}, {"memo", "yes"}, {"resample", "stratified"}}) {
-    const auto error = p.set(name, value);
-    ASSERT_TRUE(error.has_value()) << name << "=" << value;
-    EXPECT_NE(error->find(name), std::string::npos) << *error;
+    try {
+      p.set(name, value);
+      ADD_FAILURE() << name << "=" << value << " was accepted";
+    } catch (const ConfigurationError& e) {
+      EXPECT_EQ(e.where(), name);
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
   }
-  const auto unknown = p.set("depth", "3");
-  ASSERT_TRUE(unknown);
-  EXPECT_NE(unknown->find("particles"), std::string::npos);   // lists what the planner takes
+  try {
+    p.set("depth", "3");
+    ADD_FAILURE() << "depth was accepted";
+  } catch (const std::invalid_argument& e) {                                // a ConfigurationError is one
+    EXPECT_NE(std::string(e.what()).find("particles"), std::string::npos);  // lists what the planner takes
+  }
   EXPECT_EQ(p.getInt("particles"), 10);                        // nothing changed
 }
 
