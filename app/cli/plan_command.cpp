@@ -11,6 +11,7 @@
 #include "io/number_text.h"
 #include "mission/replanning_problem.h"
 #include "parallel/worker_pool.h"
+#include "planning/plan_termination.h"
 #include "planning/planner_registry.h"
 #include "uncertainty/chance_constrained_problem.h"
 #include "uncertainty/monte_carlo_predictor.h"
@@ -171,6 +172,8 @@ int run(const PlanArgs& a) {
   nlohmann::json j;
   j["planner"] = name;
   j["status"] = planStatusName(r.status);
+  const PlanTermination termination = planTermination(r, stop, false, a.max_calls.has_value());
+  j["termination"] = planTerminationName(termination);  // what ended the search (docs/api.md)
   j["route"] = r.best_route;
   j["reward"] = r.has_solution ? r.best_reward : 0.0;
   std::vector<int> visited = problem->start.visited;
@@ -205,6 +208,7 @@ int run(const PlanArgs& a) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::cout << name << ": " << planStatusName(r.status);
+    if (r.status == PlanStatus::Stopped) std::cout << " (" << planTerminationName(termination) << ")";
     if (r.has_solution) std::cout << ", route " << idListText(r.best_route) << ", reward " << r.best_reward;
     std::cout << "\n  " << r.counters.calls << " simulator calls (" << r.counters.calls_unique
               << " distinct), " << r.counters.legs

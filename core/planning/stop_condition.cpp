@@ -50,4 +50,12 @@ bool StopCondition::shouldStop(const EvaluationCounters& c) const {
   return deadline_ && Clock::now() >= *deadline_;
 }
 
+StopReason StopCondition::reason(const EvaluationCounters& c) const {
+  if (stopRequested()) return StopReason::Requested;
+  if (max_calls_ >= 0 && c.calls >= max_calls_) return StopReason::Calls;
+  if (max_legs_ >= 0 && c.legs >= max_legs_) return StopReason::Legs;
+  if (deadline_ && Clock::now() >= *deadline_) return StopReason::Time;
+  return StopReason::None;
+}
+
 }  // namespace pdm

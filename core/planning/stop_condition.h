@@ -13,6 +13,9 @@
 
 namespace pdm {
 
+// Which condition holds (the first of: a stop request, the call budget, the leg budget, the deadline).
+enum class StopReason { None, Requested, Calls, Legs, Time };
+
 class StopCondition {
  public:
   using Clock = std::chrono::steady_clock;
@@ -30,6 +33,9 @@ class StopCondition {
   [[nodiscard]] bool stopRequested() const;
   // True when any condition holds for these counters (now, for the deadline).
   [[nodiscard]] bool shouldStop(const EvaluationCounters& counters) const;
+  // Which condition holds for these counters; every condition, once it holds, keeps holding, so after a
+  // stopped search this says what stopped it.
+  [[nodiscard]] StopReason reason(const EvaluationCounters& counters) const;
 
  private:
   std::vector<std::shared_ptr<std::atomic<bool>>> flags_;
