@@ -20,4 +20,12 @@ target_link_libraries(pdm_core
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
           ${GeographicLib_LIBRARIES} Boost::headers)
 target_include_directories(pdm_core PRIVATE ${GeographicLib_INCLUDE_DIRS})
-set_target_properties(pdm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Hidden visibility: of the core, the shared library libpdmcore exports only what the public headers mark
+# PDM_API (include/pdm/export.h); the programs link this static library and see everything.
+set_target_properties(pdm_core PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
+                                          VISIBILITY_INLINES_HIDDEN ON)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/api/version.cpp PROPERTIES
+                            COMPILE_DEFINITIONS PDM_PROJECT_VERSION="${PROJECT_VERSION}")
+
+# The embeddable core: libpdmcore (target PdmCore::core), its public headers and CMake package (docs/api.md).
+include(${PROJECT_SOURCE_DIR}/cmake/PdmCorePackage.cmake)

@@ -24,3 +24,6 @@ if(PDM_CLI_TEST_SOURCES)
   endif()
   gtest_discover_tests(pdm_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 endif()
+
+# The public API from outside: gtest suites linking only PdmCore::core (tests/api/).
+add_subdirectory(api)

@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// pdm::api::fly: the rehearsed flight of `pdm fly` (app/cli/fly_command.cpp, flight_arguments.cpp).
+#include "pdm/fly.h"
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+
+#include "api/api_support.h"
+#include "api/scenario_data.h"
+#include "loop/flight_runner.h"
+#include "pdm/error.h"
+#include "planning/planner_registry.h"
+
+namespace pdm::api {
+namespace {
+
+long loopInteger(const std::string& name, const std::string& value, long max) {
+  long v = 0;
+  const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
+  if (value.empty() || ec != std::errc() || end != value.data() + value.size() || v < 1 || v > max)
+    throw ConfigurationError(
+        name + " must be an integer in [1, " + std::to_string(max) + "] (found '" + value + "')", name);
+  return v;
+}
+
+// The flight options of `fly`: the decision maker's planner and risk, and `params` split between the
+// planner and the loop's own (samples, band_samples, max_calls, latency).
+FlightOptions flightOptions(const FlyRequest& req, const pdm::Scenario& scenario) {
+  const PlannerRegistry registry = makePlannerRegistry();
+  FlightOptions o;
+  DecisionMakerOptions& dm = o.dm;
+  dm.planner = req.planner.empty() ? "beam" : req.planner;
+  if (!registry.find(dm.planner)) {
+    std::string known;
+    for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
+    throw ConfigurationError("unknown planner '" + dm.planner + "' (available: " + known + ")", "planner");
+  }
+  dm.params = registry.paramsFor(dm.planner);
+  const UncertaintySettings u = scenario.uncertainty.value_or(UncertaintySettings{});
+  dm.risk = req.risk.value_or(u.risk);
+  require(dm.risk > 0.0 && dm.risk < 1.0, "risk", "must be in (0, 1)");
+  dm.samples = std::min(u.samples, 100);
+  for (const auto& [name, value] : req.params) {
+    if (name == "latency") {
+      if (value != "wall")
+        throw ConfigurationError("latency: the only value is 'wall' (mission-time latency is dm.latency_s)",
+                                 "latency");
+      o.latency_wall = true;
+    } else if (name == "samples") {
+      dm.samples = static_cast<int>(loopInteger(name, value, 1000000));
+    } else if (name == "band_samples") {
+      dm.band_samples = static_cast<int>(loopInteger(name, value, 1000000));
+    } else if (name == "max_calls") {
+      dm.max_calls = loopInteger(name, value, std::numeric_limits<long>::max());
+    } else {
+      dm.params.set(name, value);  // ConfigurationError, where(): the name
+    }
+  }
+  require(req.threads >= 0, "threads", "must be >= 0 (0: the machine's)");
+  dm.threads = threadsOr(req.threads);
+  o.record_log = req.log;
+  o.record_telemetry = req.telemetry;
+  return o;
+}
+
+Table telemetryTable(const std::vector<TelemetrySample>& t) {
+  Table out;
+  out.names = {"t_s",
+               "x_m",
+               "y_m",
+               "z_m",
+               "airspeed_mps",
+               "voltage_v",
+               "current_a",
+               "motor1_current_a",
+               "motor2_current_a",
+               "battery_temp_c",
+               "motor1_temp_c",
+               "motor2_temp_c"};
+  out.columns.assign(out.names.size(), std::vector<double>(t.size()));
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const TelemetrySample& z = t[k];
+    const double row[] = {z.t_s,
+                          z.x_m,
+                          z.y_m,
+                          z.z_m,
+                          z.airspeed_mps,
+                          z.voltage_v,
+                          z.current_a,
+                          z.motor1_current_a,
+                          z.motor2_current_a,
+                          z.battery_temp_c,
+                          z.motor1_temp_c,
+                          z.motor2_temp_c};
+    for (std::size_t c = 0; c < out.names.size(); ++c) out.columns[c][k] = row[c];
+  }
+  return out;
+}
+
+FlyReport publicReport(FlightResult r, double wall_s) {
+  FlyReport out;
+  out.outcome = r.outcome;
+  out.reward = r.reward;
+  out.reward_collected = r.reward_collected;
+  out.visited = r.visited;
+  out.duration_s = r.duration_s;
+  out.seed = r.seed;
+  for (const TimedFault& f : r.faults)
+    out.faults.push_back({f.motor, f.onset_s, f.efficiency, f.magnitude, f.growth_per_s * 60.0});
+  for (const pdm::DetectionRecord& d : r.detections)
+    out.detections.push_back({d.t_s, d.motor, d.efficiency_estimate, d.false_alarm});
+  out.detection_delay_s = r.detection_delay_s;
+  out.false_alarms = r.false_alarms;
+  for (const pdm::ReplanRecord& p : r.replans)
+    out.replans.push_back({p.t_s, p.reason, p.route, p.planner_wall_s});
+  out.soc_rmse = r.soc_rmse;
+  out.efficiency_error = r.efficiency_error;
+  out.wall_s = wall_s;
+  out.telemetry = telemetryTable(r.telemetry);
+  out.log = std::move(r.log);
+  return out;
+}
+
+}  // namespace
+
+FlyReport fly(const FlyRequest& req) {
+  const pdm::Scenario& scenario = req.scenario.data().scenario;
+  FlightOptions options = flightOptions(req, scenario);
+  const std::uint64_t seed = req.seed.value_or(scenario.simulation.seed);
+  const StopCondition stop = options.stop;
+  const std::stop_callback cancel(req.stop, [stop] { stop.requestStop(); });
+  const auto started = std::chrono::steady_clock::now();
+  FlightResult r;
+  try {
+    r = flyMission(scenario, seed, options);
+  } catch (const FlightCancelled&) {
+    throw Cancelled("the flight was cancelled");
+  }
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return publicReport(std::move(r), wall_s);
+}
+
+}  // namespace pdm::api

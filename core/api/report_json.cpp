@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The JSON objects of `pdm simulate --json`, `predict --json`, `fly --json` and `battery --json`
+// (docs/formats.md), written from the public reports with the keys and key order the command line uses.
+#include <nlohmann/json.hpp>
+
+#include "pdm/battery.h"
+#include "pdm/fly.h"
+#include "pdm/predict.h"
+#include "pdm/simulate.h"
+
+namespace pdm::api {
+namespace {
+
+template <typename J, typename T>
+J orNull(const std::optional<T>& v) {
+  return v ? J(*v) : J(nullptr);
+}
+
+template <typename J>
+J noReturnJson(const PointOfNoReturn& p) {
+  switch (p.kind) {
+    case PointOfNoReturn::Kind::Never:
+      return J(nullptr);
+    case PointOfNoReturn::Kind::Always:
+      return J{{"always", true}};
+    case PointOfNoReturn::Kind::At:
+      return J{{"t_s", p.t_s}, {"x_m", p.x_m}, {"y_m", p.y_m}};
+  }
+  return J(nullptr);
+}
+
+nlohmann::ordered_json summaryJson(const Summary& s) {
+  return {{"mean", s.mean}, {"p5", s.p5}, {"p50", s.p50}, {"p95", s.p95}};
+}
+
+}  // namespace
+
+std::string toJson(const Flight& f, int indent) {
+  using J = nlohmann::json;
+  J j;
+  j["status"] = f.status;
+  j["failure"] = f.failure ? J{{"reason", *f.failure}, {"t_s", f.failure_t_s.value_or(0.0)}} : J(nullptr);
+  j["reward"] = f.reward;
+  j["visited"] = f.visited;
+  j["duration_s"] = f.duration_s;
+  j["max_motor_temp_c"] = f.max_motor_temp_c;
+  j["soc_end"] = f.soc_end;
+  j["energy_index_end"] = f.energy_index_end;
+  j["health_index_end"] = f.health_index_end;
+  j["margin"] = f.margin;
+  J events = J::array();
+  for (const FlightEvent& e : f.events) {
+    J ev{{"type", e.type}, {"t_s", e.t_s}};
+    if (e.type == "failure")
+      ev["reason"] = e.reason;
+    else
+      ev["id"] = e.id;
+    events.push_back(ev);
+  }
+  j["events"] = events;
+  j["energy_wh"] = f.energy_wh;
+  j["point_of_no_return"] = noReturnJson<J>(f.point_of_no_return);
+  return j.dump(indent);
+}
+
+std::string toJson(const Prediction& p, int indent) {
+  using J = nlohmann::ordered_json;
+  J j;
+  j["method"] = p.method;
+  j["samples"] = p.samples;
+  j["seed"] = p.seed;
+  j["risk"] = p.risk;
+  j["failures"] = orNull<J>(p.failures);
+  j["allowed"] = orNull<J>(p.allowed);
+  j["p_failure"] = orNull<J>(p.p_failure);
+  j["p_failure_upper"] = orNull<J>(p.p_failure_upper);
+  if (p.method == "mc") {
+    J reasons = J::object();
+    for (const auto& [reason, count] : p.failure_reasons) reasons[reason] = count;
+    j["failure_reasons"] = reasons;
+  } else {
+    j["failure_reasons"] = nullptr;
+  }
+  j["reward"] = summaryJson(p.reward);
+  j["reward_collected"] = summaryJson(p.reward_collected);
+  j["soc_end"] = summaryJson(p.soc_end);
+  j["max_motor_temp_c"] = summaryJson(p.max_motor_temp_c);
+  j["duration_s"] = summaryJson(p.duration_s);
+  j["energy_index_end"] = summaryJson(p.energy_index_end);
+  j["health_index_end"] = summaryJson(p.health_index_end);
+  j["margin"] = summaryJson(p.margin);
+  j["failure_time_s"] = p.failure_time_s ? summaryJson(*p.failure_time_s) : J(nullptr);
+  j["wall_s"] = p.wall_s;
+  j["threads"] = p.threads;
+  if (p.point_of_no_return) j["point_of_no_return"] = noReturnJson<J>(*p.point_of_no_return);
+  return j.dump(indent);
+}
+
+std::string toJson(const FlyReport& r, int indent) {
+  using J = nlohmann::json;
+  J faults = J::array();
+  for (const FaultRecord& f : r.faults)
+    faults.push_back({{"motor", f.motor},
+                      {"onset_s", f.onset_s},
+                      {"efficiency", f.efficiency},
+                      {"magnitude", f.magnitude},
+                      {"growth_per_min", f.growth_per_min}});
+  J detections = J::array();
+  for (const DetectionRecord& d : r.detections)
+    detections.push_back(
+        {{"t_s", d.t_s}, {"motor", d.motor}, {"efficiency_estimate", d.efficiency_estimate}});
+  J replans = J::array();
+  for (const ReplanRecord& p : r.replans)
+    replans.push_back(
+        {{"t_s", p.t_s}, {"reason", p.reason}, {"route", p.route}, {"planner_wall_s", p.planner_wall_s}});
+  J j;
+  j["outcome"] = r.outcome;
+  j["reward"] = r.reward;
+  j["reward_collected"] = r.reward_collected;
+  j["visited"] = r.visited;
+  j["duration_s"] = r.duration_s;
+  j["seed"] = r.seed;
+  j["faults"] = faults;
+  j["detections"] = detections;
+  j["detection_delay_s"] = orNull<J>(r.detection_delay_s);
+  j["false_alarms"] = r.false_alarms;
+  j["replans"] = replans;
+  j["soc_rmse"] = r.soc_rmse;
+  j["efficiency_error"] = orNull<J>(r.efficiency_error);
+  j["wall_s"] = r.wall_s;
+  return j.dump(indent);
+}
+
+std::string toJson(const BatteryReport& r, int indent) {
+  using J = nlohmann::ordered_json;
+  if (r.samples == 0) return J{{"eod_s", orNull<J>(r.eod_s)}}.dump(indent);
+  J j;
+  j["eod_s"] = r.eod_summary ? J{{"mean", r.eod_summary->mean}, {"p5", r.eod_summary->p5},
+                                 {"p25", r.eod_summary->p25},   {"p50", r.eod_summary->p50},
+                                 {"p75", r.eod_summary->p75},   {"p95", r.eod_summary->p95}}
+                             : J(nullptr);
+  j["samples"] = r.samples;
+  j["seed"] = r.seed;
+  j["not_reached"] = r.not_reached;
+  return j.dump(indent);
+}
+
+}  // namespace pdm::api
