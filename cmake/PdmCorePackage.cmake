@@ -49,3 +49,6 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/PdmCoreConfigVersio
   VERSION ${PROJECT_VERSION} COMPATIBILITY ${pdm_compatibility})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/PdmCoreConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/PdmCoreConfigVersion.cmake
         DESTINATION ${pdm_cmake_dir} COMPONENT dev)
+# The example a stranger starts from, where Debian keeps a -dev package's examples.
+install(FILES ${PROJECT_SOURCE_DIR}/examples/embed/CMakeLists.txt ${PROJECT_SOURCE_DIR}/examples/embed/main.cpp
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/libpdmcore-dev/examples/embed COMPONENT dev)

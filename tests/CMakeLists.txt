@@ -25,5 +25,7 @@ if(PDM_CLI_TEST_SOURCES)
   gtest_discover_tests(pdm_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 endif()
 
-# The public API from outside: gtest suites linking only PdmCore::core (tests/api/).
+# The public API from outside: gtest suites linking only PdmCore::core (tests/api/), and the embed example
+# built against an install (tests/embed/).
 add_subdirectory(api)
+add_subdirectory(embed)
