@@ -20,6 +20,13 @@ option(PDM_BUILD_GUI "Build the Qt 6 widgets and the pdm-station desktop applica
 option(PDM_FUZZ "Build the libFuzzer targets (clang) instead of their replay tests" OFF)
 # The `package` preset: the programs find their bundled data only where it is installed (no source paths).
 option(PDM_INSTALLED_DATA_ONLY "Programs look for bundled data only under the install prefix" OFF)
+# The Python module `pdm` (pybind11, docs/python.md), over the shared library libpdmcore.
+option(PDM_BUILD_PYTHON "Build the Python module pdm" ON)
+# Debian's interpreter, whose python3-numpy and python3-pytest packaging/install-deps.sh installs (a pyenv or
+# virtualenv python3 earlier on PATH may lack them); -DPython3_EXECUTABLE=... chooses another.
+if(PDM_BUILD_PYTHON AND NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -51,6 +58,9 @@ if(PDM_BUILD_TESTS)
   if(PDM_BUILD_GUI)
     add_subdirectory(tests/widgets)   # QtTest, offscreen; CTest label "widgets"
   endif()
+endif()
+if(PDM_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(PDM_BUILD_TESTS OR PDM_FUZZ)
   add_subdirectory(tests/fuzz)        # fuzz targets, or their replay tests (CTest label "fuzz")

@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev libsundials-dev nlohmann-json3-dev libgeographiclib-dev libcli11-dev libboost-math-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   locales xvfb xauth fonts-dejavu-core
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 bash "$(dirname "$0")/apt-install-missing.sh" install-deps "${packages[@]}"
