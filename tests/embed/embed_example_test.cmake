@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DPDM=... -DCXX=... -DGENERATOR=... -P embed_example_test.cmake
+# cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DPDM=... -DCXX=... -DGENERATOR=... [-DCXX_FLAGS=...]
+#       [-DLINKER_FLAGS=...] -P embed_example_test.cmake
 # (tests/embed/CMakeLists.txt). Fails with a message naming the step.
 cmake_minimum_required(VERSION 3.25)
 set(prefix ${WORK_DIR}/prefix)
@@ -38,7 +39,9 @@ endforeach()
 
 # 2. A stranger's project: only the installed prefix, nothing of the source tree or the build.
 run("configure examples/embed" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/embed -B ${build} -G ${GENERATOR}
-    -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
+    -DCMAKE_CXX_COMPILER=${CXX} -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
+    # the build's own flags, so that a sanitizer build (asan, tsan) links its example with the same runtime
+    "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${LINKER_FLAGS}")
 run("build examples/embed" ${CMAKE_COMMAND} --build ${build})
 
 # 3. Its JSON against the command line's, wall_s aside (the planner's own time differs run to run).
