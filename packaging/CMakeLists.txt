@@ -6,6 +6,9 @@
 #   share/pdm-station/{scenarios,vehicles}     the bundled scenarios and vehicle files
 #   share/man/man1/{pdm,pdm-station}.1.gz      made by help2man from --help (PDM_MAN_PAGES)
 #   share/doc/pdm-station                      README, docs/, copyright, changelog
+# and, beside them, the packages of the embeddable core (cmake/PdmCorePackage.cmake, python/): the shared library
+# (component lib), its headers and CMake package (dev) and the Python module (python), each with its own
+# share/doc/PACKAGE/{copyright,changelog.gz}.
 include(GNUInstallDirs)
 set(PDM_DOC_DIR ${CMAKE_INSTALL_DATADIR}/doc/pdm-station)   # the package name (the project is pdm_station)
 set(pdm_out ${CMAKE_CURRENT_BINARY_DIR})
@@ -56,6 +59,16 @@ add_custom_command(OUTPUT ${pdm_out}/changelog.gz
   DEPENDS ${pdm_out}/changelog VERBATIM)
 add_custom_target(pdm_changelog ALL DEPENDS ${pdm_out}/changelog.gz)
 install(FILES ${pdm_out}/changelog.gz DESTINATION ${PDM_DOC_DIR})
+# Every binary package carries the copyright and changelog of the source it is built from.
+set(pdm_core_packages lib ${PDM_LIB_PACKAGE} dev libpdmcore-dev)
+if(PDM_BUILD_PYTHON)
+  list(APPEND pdm_core_packages python python3-pdm)
+endif()
+while(pdm_core_packages)
+  list(POP_FRONT pdm_core_packages component package)
+  install(FILES copyright ${pdm_out}/changelog.gz DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/${package}
+          COMPONENT ${component})
+endwhile()
 
 # Man pages from the programs' own --help and --version, so they never drift from the options.
 # AUTO: when help2man is installed; ON (tools/package.sh): required.
@@ -87,34 +100,87 @@ if(PDM_HELP2MAN AND NOT PDM_MAN_PAGES STREQUAL "OFF")
   add_custom_target(pdm_man_pages ALL DEPENDS ${pdm_man_pages})
 endif()
 
-# --- the Debian package ---------------------------------------------------------------------------------
+# --- the Debian packages --------------------------------------------------------------------------------
+# One per component, as Debian names them (docs/packaging.md): pdm-station (the programs and their data: the
+# component of every install rule that names none), PDM_LIB_PACKAGE (the shared library, named after its
+# SONAME), libpdmcore-dev (headers, the .so link, the CMake package) and python3-pdm (the module).
 set(CPACK_GENERATOR DEB)
+set(CPACK_DEB_COMPONENT_INSTALL ON)
 set(CPACK_PACKAGE_NAME pdm-station)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_VENDOR "PDM Station developers")
 set(CPACK_PACKAGE_CONTACT "${PDM_PACKAGE_MAINTAINER}")
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "ground station for UAV mission replanning after a motor fault")
-# Debian's extended description (CPack puts the summary first and indents each line; an empty line becomes
-# a paragraph break " ."): what it does, for whom; lines of at most 80 characters.
-set(CPACK_PACKAGE_DESCRIPTION "PDM Station implements prognostic decision making for unmanned aircraft: after
+# CPack puts CPACK_PACKAGE_DESCRIPTION_SUMMARY before every package's description unless it is its default
+# text; each package below writes its own summary as the first line of its description instead.
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${CMAKE_PROJECT_NAME} built using CMake")
+# Debian's extended descriptions (CPack indents each line; an empty line becomes a paragraph break " ."): what
+# it does, for whom; lines of at most 80 characters.
+set(pdm_about "PDM Station implements prognostic decision making for unmanned aircraft: after
 an in-flight motor fault is diagnosed it predicts how the battery, the motor
 temperatures and the energy and health indices evolve along candidate routes,
 and replans the mission to collect the most reward while still bringing the
-aircraft home.
+aircraft home.")
+set(CPACK_DEBIAN_UNSPECIFIED_PACKAGE_NAME pdm-station)
+set(CPACK_DEBIAN_UNSPECIFIED_DESCRIPTION "ground station for UAV mission replanning after a motor fault
+${pdm_about}
 
 The package holds the desktop application pdm-station (map and table editing
 with undo, planners run in the background, predicted curves, export for
 QGroundControl, Mission Planner and Google Earth) and the command line pdm
 (validate, simulate, plan, benchmark, export and import missions), with the
 scenarios of the paper it implements.")
-set(CPACK_DEBIAN_PACKAGE_SECTION science)
-set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
-# Depends: computed by dpkg-shlibdeps from the installed ELF files, never written by hand.
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_UNSPECIFIED_PACKAGE_SECTION science)
 # Qt loads the SVG icon engine and image plugins (libqt6svg6) at run time, where shlibdeps cannot see them:
 # without them the toolbar and window icons are blank but everything works, so Recommends, not Depends.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS libqt6svg6)
-set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)   # pdm-station_VERSION_ARCH.deb
+set(CPACK_DEBIAN_UNSPECIFIED_PACKAGE_RECOMMENDS libqt6svg6)
+set(CPACK_DEBIAN_UNSPECIFIED_PACKAGE_SUGGESTS "python3-pdm, libpdmcore-dev")
+
+set(CPACK_DEBIAN_LIB_PACKAGE_NAME ${PDM_LIB_PACKAGE})
+set(CPACK_DEBIAN_LIB_PACKAGE_SECTION libs)
+set(CPACK_DEBIAN_LIB_DESCRIPTION "prognostic decision making for UAV replanning (shared library)
+${pdm_about}
+
+This package holds the shared library libpdmcore: scenarios, the flight
+simulator, the planners, prediction under uncertainty and the mission loop
+behind a C++ API.")
+# The shlibs file names this package for the SONAME, so that programs linked against it depend on it.
+set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)  # global in CPack; only the library has a SONAME
+# The ldconfig cache is refreshed by libc's trigger (Debian policy 8.1.1). CPack 3.25 also writes postinst and
+# postrm scripts that call ldconfig themselves; tools/package.sh drops them from this package.
+set(CPACK_DEBIAN_LIB_PACKAGE_CONTROL_EXTRA ${CMAKE_CURRENT_SOURCE_DIR}/triggers)
+set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS_POLICY ">=")
+
+set(CPACK_DEBIAN_DEV_PACKAGE_NAME libpdmcore-dev)
+set(CPACK_DEBIAN_DEV_PACKAGE_SECTION libdevel)
+set(CPACK_DEBIAN_DEV_PACKAGE_DEPENDS "${PDM_LIB_PACKAGE} (= ${PROJECT_VERSION})")
+set(CPACK_DEBIAN_DEV_DESCRIPTION "prognostic decision making for UAV replanning (development files)
+${pdm_about}
+
+This package holds what a C++ program needs to use the library: the headers
+<pdm/pdm.h> and the CMake package PdmCore (find_package(PdmCore CONFIG),
+target PdmCore::core).")
+
+set(CPACK_DEBIAN_PYTHON_PACKAGE_NAME python3-pdm)
+set(CPACK_DEBIAN_PYTHON_PACKAGE_SECTION python)
+# dpkg-shlibdeps sees the C and C++ runtimes; the library of this same build it finds in the build tree (below)
+# but knows no package of (it is not installed yet), and it cannot see the Python ABI the module was built for,
+# nor numpy, which the module imports at run time: those are written here.
+find_package(Python3 COMPONENTS Interpreter)
+math(EXPR pdm_python_next "${Python3_VERSION_MINOR} + 1")
+set(CPACK_DEBIAN_PYTHON_PACKAGE_DEPENDS
+    "${PDM_LIB_PACKAGE} (= ${PROJECT_VERSION}), python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}~), python3 (<< ${Python3_VERSION_MAJOR}.${pdm_python_next}), python3-numpy")
+set(CPACK_DEBIAN_PYTHON_DESCRIPTION "prognostic decision making for UAV replanning (Python 3 module)
+${pdm_about}
+
+This package holds the Python 3 module pdm: load a scenario, simulate, plan,
+predict under uncertainty and rehearse flights from scripts, with trajectories
+and curves as numpy arrays.")
+
+set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+# Depends: computed by dpkg-shlibdeps from the installed ELF files; only what it cannot see is written above.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS_PRIVATE_DIRS ${PROJECT_BINARY_DIR}/lib)  # where libpdmcore is built
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)   # PACKAGE_VERSION_ARCH.deb
 set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_INSTALL_DEFAULT_DIRECTORY_PERMISSIONS
