@@ -4,12 +4,14 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "pdm/error.h"
+
 namespace pdm {
 
 LegCostMatrix::LegCostMatrix(const std::vector<int>& ids, std::vector<double> values)
     : rows_(ids.size() + 1), values_(std::move(values)) {
   if (values_.size() != rows_ * rows_)
-    throw std::invalid_argument("LegCostMatrix: values are not (n+1) x (n+1)");
+    throw ConfigurationError("LegCostMatrix: values are not (n+1) x (n+1)", "values");
   int max_id = 0;
   for (int id : ids) max_id = std::max(max_id, id);
   // A dense table by id unless the ids are far larger than their count.

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "mission/scenario.h"
+#include "pdm/error.h"
 
 namespace pdm {
 namespace {
@@ -69,15 +70,15 @@ double pointDistance(DistanceKind kind, const Waypoint& a, const Waypoint& b) {
     case DistanceKind::Matrix:
       break;
   }
-  throw std::invalid_argument("pointDistance: an explicit matrix has no distance function");
+  throw ConfigurationError("pointDistance: an explicit matrix has no distance function", "distance");
 }
 
 std::vector<double> legLengthTable(const Scenario& scenario) {
-  if (!scenario.kinematic) throw std::invalid_argument("legLengthTable: the scenario is not kinematic");
+  if (!scenario.kinematic) throw ConfigurationError("legLengthTable: the scenario is not kinematic", "/vehicle");
   const KinematicSettings& k = *scenario.kinematic;
   const std::size_t n = scenario.waypoints.size();
   if (k.distance == DistanceKind::Matrix) {
-    if (k.matrix.size() != n * n) throw std::invalid_argument("legLengthTable: the matrix is not n x n");
+    if (k.matrix.size() != n * n) throw ConfigurationError("legLengthTable: the matrix is not n x n", "/planning/distance/matrix");
     std::vector<double> table = k.matrix;
     for (std::size_t i = 0; i < n; ++i) table[i * n + i] = 0.0;
     return table;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "mission/mission_flight.h"
+#include "pdm/error.h"
 #include "sim/state_indices.h"
 
 namespace pdm {
@@ -33,8 +34,8 @@ std::shared_ptr<const ReplanningProblem> kinematicProblem(const Scenario& scenar
   problem->scenario = scenario;
   problem->terminal_id = scenario.endId();
   if (!scenario.findWaypoint(problem->terminal_id))
-    throw std::invalid_argument("planning.end_id " + std::to_string(problem->terminal_id) +
-                                " is not defined");
+    throw ConfigurationError("planning.end_id " + std::to_string(problem->terminal_id) + " is not defined",
+                             "/planning/end_id");
   const Waypoint& home = *scenario.findWaypoint(1);
   VehicleState& s = problem->start;
   s.x_m = home.x_m;
@@ -52,9 +53,10 @@ std::shared_ptr<const ReplanningProblem> kinematicProblem(const Scenario& scenar
 }  // namespace
 
 std::shared_ptr<const ReplanningProblem> buildReplanningProblem(const Scenario& scenario) {
-  if (!scenario.findWaypoint(1)) throw std::invalid_argument("scenario has no home waypoint (id 1)");
+  if (!scenario.findWaypoint(1))
+    throw ConfigurationError("scenario has no home waypoint (id 1)", "/waypoints");
   if (scenario.initial_route.empty() || scenario.initial_route.front() != 1)
-    throw std::invalid_argument("the initial route must start at home (id 1)");
+    throw ConfigurationError("the initial route must start at home (id 1)", "/initial_route");
   if (scenario.kinematic) return kinematicProblem(scenario);
   auto problem = std::make_shared<ReplanningProblem>();
   problem->scenario = scenario;

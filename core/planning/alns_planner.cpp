@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "parallel/worker_pool.h"
+#include "pdm/error.h"
 #include "planning/alns_walker.h"
 #include "planning/search_context.h"
 
@@ -33,7 +34,7 @@ std::optional<std::string> AlnsPlanner::Options::problem() const {
 }
 
 long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopCondition& stop) {
-  if (const auto why = o.problem()) throw std::invalid_argument("alns: " + *why);
+  if (const auto why = o.problem()) throw ConfigurationError("alns: " + *why, "alns");
   const ReplanningProblem& problem = ctx.problem();
   const std::unique_ptr<LegEstimator> energy = ctx.model().makeEstimator();
   const LegCostMatrix legs = ctx.model().legCostLowerBounds();

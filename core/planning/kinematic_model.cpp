@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "mission/point_distance.h"
+#include "pdm/error.h"
 #include "planning/kinematic_bounds.h"
 
 namespace pdm {
@@ -91,7 +92,7 @@ class KinematicEstimator : public LegEstimator {
 KinematicModel::KinematicModel(std::shared_ptr<const ReplanningProblem> problem)
     : problem_(std::move(problem)) {
   const Scenario& s = problem_->scenario;
-  if (!s.kinematic) throw std::invalid_argument("KinematicModel: the scenario's vehicle is not kinematic");
+  if (!s.kinematic) throw ConfigurationError("KinematicModel: the scenario's vehicle is not kinematic", "/vehicle");
   n_ = s.waypoints.size();
   lengths_ = legLengthTable(s);
   for (std::size_t i = 0; i < n_; ++i) index_.emplace(s.waypoints[i].id, i);

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "parallel/worker_pool.h"
+#include "pdm/error.h"
 #include "planning/lns_walker.h"
 #include "planning/search_context.h"
 
@@ -30,7 +31,7 @@ std::optional<std::string> LnsPlanner::Options::problem() const {
 }
 
 long LnsPlanner::search(SearchContext& ctx, const Options& o, const StopCondition& stop) {
-  if (const auto why = o.problem()) throw std::invalid_argument("lns: " + *why);
+  if (const auto why = o.problem()) throw ConfigurationError("lns: " + *why, "lns");
   const ReplanningProblem& problem = ctx.problem();
   const FlightModel& model = ctx.model();
   const SurrogateGraph graph(problem, model);

@@ -287,6 +287,7 @@ TEST(ScenarioReader, EveryOutOfRangeValueIsAnError) {
       {"/faults/0/motor", 0, "must be in [1, 2]"},
       {"/faults/0/efficiency", 0, "must be in (0, 1]"},
       {"/faults/0/efficiency", 1.2, "must be in (0, 1]"},
+      {"/faults/0/efficiency", 0.9, "must be <= the vehicle's nominal motor efficiency eta_m_nominal 0.85"},
       {"/faults/0/magnitude", 1.01, "must be in [0, 1]"},
       {"/faults/0/magnitude", -0.1, "must be in [0, 1]"},
       {"/faults/0/onset/fraction", 1.5, "must be in [0, 1]"},
@@ -319,7 +320,7 @@ TEST(ScenarioReader, BoundaryValuesAreAccepted) {
   const std::vector<std::pair<const char*, json>> cases = {
       {"/waypoints/2/bank_deg", 60},      {"/waypoints/2/reward", 0},
       {"/waypoints/2/x_m", -1e6},         {"/waypoints/2/z_m", -500},
-      {"/faults/0/efficiency", 1},        {"/faults/0/magnitude", 0},
+      {"/faults/0/efficiency", 0.85},     {"/faults/0/magnitude", 0},  // 0.85: edge540 eta_m_nominal
       {"/faults/0/onset/fraction", 0},    {"/faults/0/onset/fraction", 1},
       {"/simulation/dt_s", 60},           {"/simulation/seed", 18446744073709551615ULL},
       {"/home/lat_deg", -90},
@@ -354,8 +355,10 @@ TEST(ScenarioReader, AirspeedMustExceedTheStallSpeedAtTheWaypointAltitude) {
   j["waypoints"][3]["z_m"] = 15000;
   EXPECT_ISSUE(parseScenario(j).issues, "/waypoints/3/airspeed_mps",
                "must be > stall speed " + oneDecimal(high));
-  // Home altitude counts too.
+  // Home altitude counts too: a speed that flies at z = 0 above a sea-level home stalls above a 9 km one.
   j["waypoints"][3]["z_m"] = 0;
+  j["waypoints"][3]["airspeed_mps"] = (low + stallSpeed(v, 9000)) / 2;
+  EXPECT_TRUE(parseScenario(j).ok());
   j["home"]["alt_amsl_m"] = 9000;
   EXPECT_ISSUE(parseScenario(j).issues, "/waypoints/3/airspeed_mps",
                "must be > stall speed " + oneDecimal(stallSpeed(v, 9000)));
