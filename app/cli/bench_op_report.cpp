@@ -143,7 +143,8 @@ void OpBenchReport::writeExact(std::ostream& md) const {
     for (std::size_t i = 0; i < instances_.size(); ++i)
       any_proof_run |= cell(i, p).run->status == PlanStatus::Optimal;
     if (!any_proof_run) continue;
-    md << "\n### Proofs of " << planners_[p] << " (within " << tableNumber(budgets_.back()) << " s)\n\n";
+    md << "\n### Proofs of " << planners_[p] << " (run with a budget of " << tableNumber(budgets_.back())
+       << " s; the wall time it took)\n\n";
     md << "| set | instances | proven | longest proof s | median proof s |\n|---|---|---|---|---|\n";
     for (const std::string& s : sets()) {
       std::vector<double> times;
