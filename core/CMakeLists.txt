@@ -11,12 +11,14 @@ list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 # Boost.Math (header-only): the Clopper-Pearson bounds of core/uncertainty/sample_statistics.cpp.
 find_package(Boost 1.74 REQUIRED)
+# Ceres Solver: the battery fit's least squares, used by core/identification/least_squares.cpp only.
+find_package(Ceres 2.1 REQUIRED)
 
 add_library(pdm_core STATIC ${PDM_CORE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/bundled_vehicles_data.cpp)
 target_include_directories(pdm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pdm_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
-          ${GeographicLib_LIBRARIES} Boost::headers)
+          ${GeographicLib_LIBRARIES} Boost::headers Ceres::ceres)
 target_include_directories(pdm_core PRIVATE ${GeographicLib_INCLUDE_DIRS})
 set_target_properties(pdm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

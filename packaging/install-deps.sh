@@ -9,6 +9,7 @@ packages=(
   qt6-base-dev qt6-base-dev-tools qt6-svg-dev qt6-qpa-plugins libqt6svg6
   libqcustomplot-dev
   libeigen3-dev libsundials-dev nlohmann-json3-dev libgeographiclib-dev libcli11-dev libboost-math-dev
+  libceres-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   locales xvfb xauth fonts-dejavu-core
 )
