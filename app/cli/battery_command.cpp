@@ -1,20 +1,28 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `pdm battery` (FORMATS.md section 3): a constant-current discharge of one battery to end of discharge,
-// as a CSV on stdout (--csv) or a short summary.
+// `pdm battery` (FORMATS.md sections 3 and 7): a constant-current discharge of one battery to end of
+// discharge, or the replay of a measured current profile (--profile), as a CSV on stdout (--csv) or a short
+// summary; `pdm battery fit` and `pdm battery aging` are subcommands beside it (battery_fit_command.cpp,
+// battery_aging_command.cpp).
 #include "battery_command.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <system_error>
 
+#include "battery_aging_command.h"
+#include "battery_fit_command.h"
+#include "identification/cell_fit.h"
+#include "io/battery_cell_file.h"
+#include "io/discharge_csv_reader.h"
 #include "model/battery_param_names.h"
 #include "model/battery_params.h"
 #include "sim/battery_discharge.h"
@@ -29,7 +37,8 @@ constexpr double kMaxDtS = 3600.0;
 struct BatteryArgs {
   std::string params_file;
   std::string cell = "default";
-  double current_a = 0.0;
+  std::optional<double> current_a;
+  std::string profile;
   double dt_s = 1.0;
   bool csv = false;
   std::optional<double> initial_soc;
@@ -44,30 +53,11 @@ struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The default cell with the file's values laid over it; every key is checked against the parameter table.
-BatteryParams loadParams(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw BadInput(path + ": cannot open the file");
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {  // syntax errors and numbers out of range
-    throw BadInput(path + ": not valid JSON: " + e.what());
-  }
-  if (!doc.is_object()) throw BadInput(path + ": expected a JSON object of battery parameters");
-  BatteryParams params = BatteryParams::defaultCell();
-  for (const auto& [key, value] : doc.items()) {
-    const BatteryParamName* entry = findBatteryParam(key);
-    if (!entry)
-      throw BadInput(path + ": unknown battery parameter \"" + key + "\" (known: " + batteryParamNameList() +
-                     ")");
-    if (!value.is_number()) throw BadInput(path + ": " + key + " must be a number");
-    const double v = value.get<double>();
-    if (auto error = checkBatteryParam(*entry, v); !error.empty()) throw BadInput(path + ": " + error);
-    params.*entry->member = v;
-  }
-  if (auto error = checkBatteryParams(params); !error.empty()) throw BadInput(path + ": " + error);
-  return params;
+// The default cell with the file's values (and its initial_soc) laid over it.
+BatteryCellFile loadParams(const std::string& path) {
+  BatteryCellLoad r = loadBatteryCellFile(path);
+  if (!r.cell) throw BadInput(r.error);
+  return *r.cell;
 }
 
 // Locale-independent: a comma-decimal locale must not change the CSV.
@@ -88,7 +78,7 @@ void writeSummary(std::ostream& out, const BatteryArgs& args, const DischargeRes
   const auto& first = result.samples.front();
   const auto& last = result.samples.back();
   out << "pdm battery: " << (args.params_file.empty() ? "default cell" : args.params_file) << ", constant "
-      << args.current_a << " A, sampled every " << args.dt_s << " s\n";
+      << *args.current_a << " A, sampled every " << args.dt_s << " s\n";
   out << std::fixed;
   out << "  initial voltage   " << std::setprecision(4) << first.voltage_v << " V\n";
   if (result.reached_eod)
@@ -115,15 +105,15 @@ int runSampled(const BatteryArgs& args, const BatteryParams& params, const Disch
   const auto s = summarize(d.eod_s);
   if (args.json) {
     nlohmann::ordered_json j;
-    j["eod_s"] = s ? nlohmann::ordered_json{{"mean", s->mean}, {"p5", s->p5}, {"p25", s->p25}, {"p50", s->p50},
-                                            {"p75", s->p75}, {"p95", s->p95}}
+    j["eod_s"] = s ? nlohmann::ordered_json{{"mean", s->mean}, {"p5", s->p5},   {"p25", s->p25},
+                                            {"p50", s->p50},   {"p75", s->p75}, {"p95", s->p95}}
                    : nlohmann::ordered_json(nullptr);
     j["samples"] = *args.samples;
     j["seed"] = args.seed;
     j["not_reached"] = d.not_reached;
     std::cout << j.dump(2) << "\n";
   } else {
-    std::cout << "pdm battery: " << *args.samples << " discharges at " << args.current_a << " A from SoC "
+    std::cout << "pdm battery: " << *args.samples << " discharges at " << *args.current_a << " A from SoC "
               << options.initial_soc << " +- " << *args.soc_sigma << " (seed " << args.seed << ")\n";
     if (s)
       std::cout << "  end of discharge: mean " << s->mean << " s, 5 % " << s->p5 << ", 25 % " << s->p25
@@ -132,19 +122,57 @@ int runSampled(const BatteryArgs& args, const BatteryParams& params, const Disch
   return d.not_reached == 0 ? kExitOk : kExitFailed;
 }
 
+// --profile: the measured current of a discharge file replayed through the cell, at the file's rows (t = 0
+// at its first loaded row; the simulation starts load_lead_s earlier, as the fit's does).
+int runProfile(const BatteryArgs& args, const BatteryCellFile& cell) {
+  if (args.current_a) throw BadInput("--profile and --current exclude each other");
+  if (args.samples || args.soc_sigma || args.json)
+    throw BadInput("--profile prints the CSV (--csv) or a summary");
+  DischargeReadResult read = readDischargeCsv(args.profile);
+  if (!read.discharge) throw BadInput(read.error);
+  for (const auto& note : read.notes) std::cerr << "pdm battery: " << note << "\n";
+  const MeasuredDischarge& d = *read.discharge;
+  const std::vector<double> v = simulateMeasuredDischarge(cell, d);
+  if (v.empty()) {
+    std::cerr << "pdm battery: the cell cannot be simulated through " << args.profile << "\n";
+    return kExitFailed;
+  }
+  if (args.csv) {
+    std::cout << "t_s,voltage_v,measured_v\n";
+    for (std::size_t i = 0; i < d.size(); ++i)
+      std::cout << formatNumber(d.t_s[i], 12) << ',' << formatNumber(v[i], 10) << ','
+                << formatNumber(d.voltage_v[i], 10) << '\n';
+    return kExitOk;
+  }
+  const FitWindow w = fitWindow(d, cell.params.VEOD);
+  double sq = 0.0;
+  for (std::size_t i = w.first; i < w.end; ++i) sq += (v[i] - d.voltage_v[i]) * (v[i] - d.voltage_v[i]);
+  std::cout << "pdm battery: " << (args.params_file.empty() ? "default cell" : args.params_file)
+            << " through " << args.profile << " (" << d.size() << " rows under load)\n"
+            << std::fixed << std::setprecision(2) << "  RMSE against the measured voltage, rows "
+            << w.first + 1 << ".." << w.end
+            << " (down to VEOD): " << 1000.0 * std::sqrt(sq / std::max<std::size_t>(1, w.end - w.first))
+            << " mV\n";
+  return kExitOk;
+}
+
 int runBattery(const BatteryArgs& args) {
-  if (!(std::isfinite(args.current_a) && args.current_a > 0.0))
+  const BatteryCellFile cell = args.params_file.empty() ? BatteryCellFile{} : loadParams(args.params_file);
+  const BatteryParams& params = cell.params;
+  if (!args.profile.empty()) return runProfile(args, cell);
+  if (!args.current_a) throw BadInput("--current is required (amperes, discharging), or --profile FILE");
+  if (!(std::isfinite(*args.current_a) && *args.current_a > 0.0))
     throw BadInput("--current must be a finite number > 0 (amperes, discharging)");
   if (!(std::isfinite(args.dt_s) && args.dt_s > 0.0 && args.dt_s <= kMaxDtS))
     throw BadInput("--dt must be in (0, 3600] seconds");
-  const BatteryParams params =
-      args.params_file.empty() ? BatteryParams::defaultCell() : loadParams(args.params_file);
 
   DischargeOptions options;
-  options.current_a = args.current_a;
+  options.current_a = *args.current_a;
   options.dt_s = args.dt_s;
+  options.initial_soc = cell.initial_soc;
   if (args.initial_soc) {
-    if (!(*args.initial_soc > 0.0 && *args.initial_soc <= 1.0)) throw BadInput("--initial-soc must be in (0, 1]");
+    if (!(*args.initial_soc > 0.0 && *args.initial_soc <= 1.0))
+      throw BadInput("--initial-soc must be in (0, 1]");
     options.initial_soc = *args.initial_soc;
   }
   if (args.samples || args.soc_sigma) return runSampled(args, params, options);
@@ -185,8 +213,13 @@ void addBatteryCommand(CLI::App& app, CommandContext& ctx) {
       "--params FILE holds a JSON object such as {\"qMax\": 15712.65, \"Rs\": 0.02}; the names are\n"
       "those of SIMULATOR.md section 4: " +
       batteryParamNameList() +
-      ".\nMissing ones come from the default cell.\n"
-      "Example: pdm battery --current 4 --dt 10 --csv > discharge.csv\n");
+      ",\nand initial_soc (the SoC a discharge starts from; what `pdm battery fit -o` writes). Missing ones "
+      "come\n"
+      "from the default cell (docs/battery.md).\n"
+      "Examples: pdm battery --current 4 --dt 10 --csv > discharge.csv\n"
+      "          pdm battery --params cell.json --profile measured.csv --csv   (the fitted curve, replayed)\n"
+      "Subcommands: pdm battery fit MEASURED.csv... -o CELL.json; pdm battery aging HISTORY.csv --train N "
+      "--eol AH\n");
   // CLI11 binds the options to storage that must outlive parse(); the callback shares it with the app.
   auto args = std::make_shared<BatteryArgs>();
   auto* params = sub->add_option("--params", args->params_file,
@@ -196,9 +229,16 @@ void addBatteryCommand(CLI::App& app, CommandContext& ctx) {
                    ->type_name("NAME")
                    ->check(CLI::IsMember({"default"}));
   params->excludes(cell);
-  sub->add_option("--current", args->current_a, "Constant discharge current in A (> 0)")
-      ->type_name("AMPS")
-      ->required();
+  auto* current = sub->add_option("--current", args->current_a,
+                                  "Constant discharge current in A (> 0); required "
+                                  "unless --profile")
+                      ->type_name("AMPS");
+  sub->add_option(
+         "--profile", args->profile,
+         "replay the measured current of a discharge CSV (as `pdm battery fit` reads it) and print the "
+         "voltage at its rows")
+      ->type_name("FILE")
+      ->excludes(current);
   sub->add_option("--dt", args->dt_s, "Sample period and largest integrator step in s, in (0, 3600]")
       ->type_name("SECONDS")
       ->capture_default_str();
@@ -213,8 +253,15 @@ void addBatteryCommand(CLI::App& app, CommandContext& ctx) {
   sub->add_option("--soc-sigma", args->soc_sigma, "standard deviation of the initial SoC (with --samples)")
       ->type_name("SIGMA");
   sub->add_option("--seed", args->seed, "seed of the sampled SoCs")->capture_default_str();
-  sub->add_flag("--json", args->json, "print one JSON object: eod_s (with --samples: its mean and quantiles)");
-  sub->callback([&ctx, args] { runGuarded(ctx, "battery", [&] { return runBattery(*args); }); });
+  sub->add_flag("--json", args->json,
+                "print one JSON object: eod_s (with --samples: its mean and quantiles)");
+  CLI::App* fit = addBatteryFitCommand(*sub, ctx);
+  CLI::App* aging = addBatteryAgingCommand(*sub, ctx);
+  sub->require_subcommand(0, 1);
+  sub->callback([&ctx, args, fit, aging] {
+    if (fit->parsed() || aging->parsed()) return;  // they ran their own callbacks
+    runGuarded(ctx, "battery", [&] { return runBattery(*args); });
+  });
 }
 
 }  // namespace pdm::cli
