@@ -40,7 +40,7 @@ bool drawAgainstSize(const PaperBenchmark& b, bool calls, const std::string& pat
       std::vector<double> v;
       for (const auto* r : runs) v.push_back(calls ? static_cast<double>(r->counters.calls) : r->reward);
       const MeanStd m = meanStd(v);
-      px.push_back(b.waypoint_counts[i] + 0.08 * (t - 1));  // side by side, like the paper's dots
+      px.push_back(b.waypoint_counts[i] + 0.08 * (t - 1));   // side by side, like the paper's dots
       mean.push_back(m.mean);
       sd.push_back(m.std);
     }
@@ -60,9 +60,7 @@ bool drawAgainstSize(const PaperBenchmark& b, bool calls, const std::string& pat
 
 }  // namespace
 
-bool figuresAvailable() {
-  return true;
-}
+bool figuresAvailable() { return true; }
 
 bool drawPaperFigures(const PaperBenchmark& bench, const std::string& dir, std::string* error) {
   const OffscreenApplication app;
@@ -70,20 +68,19 @@ bool drawPaperFigures(const PaperBenchmark& bench, const std::string& dir, std::
          drawAgainstSize(bench, true, dir + "/figure5_calls.png", error);
 }
 
-bool drawAnytimeFigure(const std::vector<AnytimeCurve>& curves, const std::string& title,
-                       const std::string& path, std::string* error, const std::string& x_label) {
+bool drawAnytimeFigure(const std::vector<AnytimeCurve>& curves, const std::string& title, const std::string& path,
+                       std::string* error, const std::string& x_label) {
   return drawCurveFigure(curves, title, x_label, "best reward found", path, error);
 }
 
-bool drawCurveFigure(const std::vector<AnytimeCurve>& curves, const std::string& title,
-                     const std::string& x_label, const std::string& y_label, const std::string& path,
-                     std::string* error) {
+bool drawCurveFigure(const std::vector<AnytimeCurve>& curves, const std::string& title, const std::string& x_label,
+                     const std::string& y_label, const std::string& path, std::string* error) {
   const OffscreenApplication app;
   gui::TimeSeriesPlot plot;
   plot.setTitle(QString::fromStdString(title));
   plot.setAxisLabels(QString::fromStdString(x_label), QString::fromStdString(y_label));
-  const QColor colors[] = {QColor(31, 119, 180), QColor(44, 160, 44),   QColor(255, 127, 14),
-                           QColor(214, 39, 40),  QColor(148, 103, 189), QColor(140, 86, 75)};
+  const QColor colors[] = {QColor(31, 119, 180), QColor(44, 160, 44), QColor(255, 127, 14), QColor(214, 39, 40),
+                           QColor(148, 103, 189), QColor(140, 86, 75)};
   int i = 0;
   for (const AnytimeCurve& c : curves) {
     gui::SeriesStyle s;
@@ -99,16 +96,13 @@ bool drawCurveFigure(const std::vector<AnytimeCurve>& curves, const std::string&
   return true;
 }
 
-bool drawFrontierFigure(const std::vector<FrontierCurve>& curves, const std::string& path,
-                        std::string* error) {
+bool drawFrontierFigure(const std::vector<FrontierCurve>& curves, const std::string& path, std::string* error) {
   const OffscreenApplication app;
   gui::TimeSeriesPlot plot;
-  plot.setTitle(
-      "Reward against P(failure): risk-aware optima (risk 0.01, 0.05, 0.1) and the deterministic one (dot)");
+  plot.setTitle("Reward against P(failure): risk-aware optima (risk 0.01, 0.05, 0.1) and the deterministic one (dot)");
   plot.setAxisLabels("out-of-sample P(failure)", "reward R");
-  const QColor colors[] = {QColor(31, 119, 180),  QColor(44, 160, 44),   QColor(255, 127, 14),
-                           QColor(214, 39, 40),   QColor(148, 103, 189), QColor(140, 86, 75),
-                           QColor(227, 119, 194), QColor(127, 127, 127)};
+  const QColor colors[] = {QColor(31, 119, 180), QColor(44, 160, 44), QColor(255, 127, 14), QColor(214, 39, 40),
+                           QColor(148, 103, 189), QColor(140, 86, 75), QColor(227, 119, 194), QColor(127, 127, 127)};
   int i = 0;
   for (const FrontierCurve& c : curves) {
     gui::SeriesStyle s;
@@ -138,9 +132,7 @@ bool drawFrontierFigure(const std::vector<FrontierCurve>& curves, const std::str
 
 #else
 
-bool figuresAvailable() {
-  return false;
-}
+bool figuresAvailable() { return false; }
 bool drawFrontierFigure(const std::vector<FrontierCurve>&, const std::string&, std::string* error) {
   if (error) *error = "figures need the GUI libraries (configure with PDM_BUILD_GUI=ON)";
   return false;
@@ -149,14 +141,14 @@ bool drawPaperFigures(const PaperBenchmark&, const std::string&, std::string* er
   if (error) *error = "figures need the GUI libraries (configure with PDM_BUILD_GUI=ON)";
   return false;
 }
-bool drawAnytimeFigure(const std::vector<AnytimeCurve>&, const std::string&, const std::string&,
-                       std::string* error, const std::string&) {
+bool drawAnytimeFigure(const std::vector<AnytimeCurve>&, const std::string&, const std::string&, std::string* error,
+                       const std::string&) {
   if (error) *error = "figures need the GUI libraries (configure with PDM_BUILD_GUI=ON)";
   return false;
 }
 
-bool drawCurveFigure(const std::vector<AnytimeCurve>&, const std::string&, const std::string&,
-                     const std::string&, const std::string&, std::string* error) {
+bool drawCurveFigure(const std::vector<AnytimeCurve>&, const std::string&, const std::string&, const std::string&,
+                     const std::string&, std::string* error) {
   if (error) *error = "figures need the GUI libraries (configure with PDM_BUILD_GUI=ON)";
   return false;
 }
