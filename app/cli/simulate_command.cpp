@@ -64,6 +64,12 @@ nlohmann::json report(const VehicleModel& model, const RouteOutcome& outcome, co
     events.push_back(ev);
   }
   j["events"] = events;
+  // The pack flown (FORMATS.md section 7): its capacity (qMax) after the scenario's battery_health.
+  const VehicleParams& v = model.params();
+  j["battery"] = {{"capacity_ah", model.battery().params().qMax / 3600.0},
+                  {"capacity_fraction", v.capacity_fraction},
+                  {"resistance_factor", v.resistance_factor},
+                  {"cell", v.fittedCell() ? v.battery_cell_file : std::string("bundled")}};
   return j;
 }
 
@@ -77,7 +83,10 @@ void printSummary(const nlohmann::json& j, const std::string& what) {
             << j["max_motor_temp_c"].get<double>() << " C, SoC at end " << j["soc_end"].get<double>()
             << "\n  energy index " << j["energy_index_end"].get<double>() << ", health index "
             << j["health_index_end"].get<double>() << "\n  energy used " << j["energy_wh"].get<double>()
-            << " Wh, margin " << j["margin"].get<double>() << "\n";
+            << " Wh, margin " << j["margin"].get<double>() << "\n  battery "
+            << j["battery"]["capacity_ah"].get<double>() << " Ah (cell " << j["battery"]["cell"].get<std::string>()
+            << ", capacity x " << j["battery"]["capacity_fraction"].get<double>() << ", resistance x "
+            << j["battery"]["resistance_factor"].get<double>() << ")\n";
 }
 
 bool writeFile(const std::string& path, const char* option, const std::function<void(std::ostream&)>& write) {

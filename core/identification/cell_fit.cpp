@@ -91,16 +91,6 @@ double chargeScale(const BatteryCellFile& cell, const std::vector<MeasuredDischa
   }
 }
 
-// qMax, CMax and the bulk capacitance polynomial x f: the same voltage curve over a charge f times as large.
-void scaleCharges(BatteryParams& p, double f) {
-  p.qMax *= f;
-  p.CMax *= f;
-  p.Cbp0 *= f;
-  p.Cbp1 *= f;
-  p.Cbp2 *= f;
-  p.Cbp3 *= f;
-}
-
 double rms(double sum_sq, std::size_t n) {
   return n ? std::sqrt(sum_sq / static_cast<double>(n)) : 0.0;
 }
@@ -138,10 +128,10 @@ CellFitResult fitCell(const std::vector<MeasuredDischarge>& discharges, const Ce
   }
   const std::vector<std::string> names =
       options.names.empty() ? CellFitParameters::defaultNames() : options.names;
-  if (std::find(names.begin(), names.end(), "qMax") != names.end()) {
+  if (options.scale_start_to_data && std::find(names.begin(), names.end(), "qMax") != names.end()) {
     const double f = chargeScale(start, discharges);
     if (std::isfinite(f) && f > 0.0) {
-      scaleCharges(start.params, f);
+      start.params = start.params.withHealth(f, 1.0);  // the same voltage curve over f x the charge
       result.notes.push_back("the start cell's charges scaled by " + std::to_string(f) +
                              " to the charge the files deliver down to VEOD");
     }
@@ -187,7 +177,8 @@ CellFitResult fitCell(const std::vector<MeasuredDischarge>& discharges, const Ce
     std::size_t at = 0;
     for (const auto& b : problem.blocks) {
       if (!b.evaluate(params.start().data(), r0.data() + at))
-        throw std::runtime_error("the start point cannot be simulated (C_b not positive or CVODE failed)");
+        throw std::runtime_error("the start cell cannot be simulated: its bulk capacitance C_b is not positive "
+                                 "for every SoC in [0, 1]");
       at += static_cast<std::size_t>(b.size);
     }
   }

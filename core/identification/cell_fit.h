@@ -26,6 +26,9 @@ struct CellFitOptions {
   std::vector<std::string> names;  // empty: CellFitParameters::defaultNames()
   // Ta from the files' temperature before the load (their mean), when they have a temperature column.
   bool ambient_from_data = true;
+  // When qMax is fitted, first scale the start's qMax, CMax and Cbp0..Cbp3 so that it delivers the files'
+  // charge down to VEOD (docs/battery.md: a start of the wrong size falls into local minima).
+  bool scale_start_to_data = true;
   int max_iterations = 100;
   double rtol = 1e-7;  // CVODE relative tolerance of each simulated discharge
   std::function<bool(const CellFitProgress&)> progress;  // false stops the fit (the best point is kept)

@@ -42,7 +42,7 @@ bool readVehicle(JsonObjectReader& root, const std::filesystem::path& base_dir, 
   if (!v) return false;
   const std::string path = root.pathOf("vehicle");
   if (v->is_object()) {
-    auto r = parseVehicleJson(*v, path);
+    auto r = parseVehicleJson(*v, path, base_dir);
     issues.append(r.issues);
     if (!r.vehicle) return false;
     s.vehicle = std::move(*r.vehicle);
@@ -270,6 +270,17 @@ void readSimulation(JsonObjectReader& root, SimulationSettings& sim) {
   r->finish();
 }
 
+// FORMATS.md section 7: the pack's health, both factors required when the block is given.
+void readBatteryHealth(JsonObjectReader& root, Scenario& s) {
+  auto r = root.object("battery_health", kOpt);
+  if (!r) return;
+  BatteryHealth h;
+  if (auto f = r->number("capacity_fraction", kReq, R::openClosed(0.0, 1.5))) h.capacity_fraction = *f;
+  if (auto f = r->number("resistance_factor", kReq, R::closed(0.5, 5.0))) h.resistance_factor = *f;
+  r->finish();
+  s.battery_health = h;
+}
+
 void readPlanning(JsonObjectReader& root, Objective& objective) {
   auto r = root.object("planning", kOpt);
   if (!r) return;
@@ -302,6 +313,7 @@ ScenarioLoadResult parseScenarioJson(const nlohmann::json& j, const std::filesys
     readFaults(root, route_ok, s);
     readSimulation(root, s.simulation);
     readPlanning(root, s.objective);
+    readBatteryHealth(root, s);
     readEnvironment(root, s);
     readUncertainty(root, s);
     readSensors(root, s);

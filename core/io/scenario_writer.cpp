@@ -82,6 +82,9 @@ nlohmann::ordered_json scenarioToJson(const Scenario& s) {
                     {{"reward", jsonNumber(s.objective.reward)},
                      {"health_cost", jsonNumber(s.objective.health_cost)},
                      {"energy_cost", jsonNumber(s.objective.energy_cost)}}}};
+  if (s.battery_health)
+    j["battery_health"] = {{"capacity_fraction", jsonNumber(s.battery_health->capacity_fraction)},
+                           {"resistance_factor", jsonNumber(s.battery_health->resistance_factor)}};
   if (s.environment) j["environment"] = environmentJson(*s.environment);
   if (s.uncertainty) j["uncertainty"] = uncertaintyJson(*s.uncertainty);
   if (s.sensors) j["sensors"] = sensorsJson(*s.sensors);

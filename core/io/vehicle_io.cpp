@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "io/battery_cell_file.h"
 #include "io/file_header.h"
 #include "io/json_document.h"
 #include "io/json_object_reader.h"
@@ -25,7 +26,7 @@ void readParameters(JsonObjectReader& root, VehicleParams& v) {
   auto params = root.object("parameters", Presence::Required);
   if (!params) return;
   for (const auto& spec : vehicleParamSpecs()) {
-    auto entry = params->object(spec.name, Presence::Required);
+    auto entry = params->object(spec.name, spec.optional ? Presence::Optional : Presence::Required);
     if (!entry) continue;
     readUnit(*entry, spec.unit);
     if (auto source = entry->string("source", Presence::Required); source && !source->empty())
@@ -40,7 +41,30 @@ void readParameters(JsonObjectReader& root, VehicleParams& v) {
   params->finish();
 }
 
-void readBatteryCell(JsonObjectReader& root, VehicleParams& v) {
+// `battery_cell` as a path: the cell file laid over the default cell, its initial_soc kept.
+void readBatteryCellFile(JsonObjectReader& root, const std::filesystem::path& base_dir, VehicleParams& v) {
+  const std::string ref = root.find("battery_cell", Presence::Required)->get<std::string>();
+  if (ref.empty()) {
+    root.issues().add(root.pathOf("battery_cell"), "must name a cell file or be an object of cell parameters");
+    return;
+  }
+  const std::filesystem::path where = std::filesystem::absolute(base_dir / ref);
+  BatteryCellLoad r = loadBatteryCellFile(where);
+  if (!r.cell) {
+    root.issues().add(root.pathOf("battery_cell"), r.error);
+    return;
+  }
+  v.cell = r.cell->params;
+  v.cell_initial_soc = r.cell->initial_soc;
+  v.battery_cell_file = ref;
+  v.battery_cell_path = where.lexically_normal().string();
+}
+
+void readBatteryCell(JsonObjectReader& root, const std::filesystem::path& base_dir, VehicleParams& v) {
+  if (const auto* ref = root.find("battery_cell", Presence::Optional); ref && ref->is_string()) {
+    readBatteryCellFile(root, base_dir, v);
+    return;
+  }
   auto cell = root.object("battery_cell", Presence::Required);
   if (!cell) return;
   if (auto source = cell->string("source", Presence::Required); source && !source->empty())
@@ -105,7 +129,8 @@ void readProfileDrag(JsonObjectReader& root, VehicleParams& v) {
   }
 }
 
-VehicleLoadResult parseVehicleObject(const nlohmann::json& j, const std::string& prefix, Presence header) {
+VehicleLoadResult parseVehicleObject(const nlohmann::json& j, const std::string& prefix, Presence header,
+                                     const std::filesystem::path& base_dir) {
   IssueList issues;
   VehicleParams v;
   v.parameter_sources.clear();
@@ -119,7 +144,7 @@ VehicleLoadResult parseVehicleObject(const nlohmann::json& j, const std::string&
     }
     if (auto description = root.string("description", Presence::Optional)) v.description = *description;
     readParameters(root, v);
-    readBatteryCell(root, v);
+    readBatteryCell(root, base_dir, v);
     readProfileDrag(root, v);
     root.finish();
   }
@@ -142,22 +167,23 @@ nlohmann::ordered_json numbers(const std::vector<double>& xs) {
 
 }  // namespace
 
-VehicleLoadResult parseVehicleJson(const nlohmann::json& j, const std::string& path_prefix) {
-  return parseVehicleObject(j, path_prefix, Presence::Optional);
+VehicleLoadResult parseVehicleJson(const nlohmann::json& j, const std::string& path_prefix,
+                                   const std::filesystem::path& base_dir) {
+  return parseVehicleObject(j, path_prefix, Presence::Optional, base_dir);
 }
 
-VehicleLoadResult parseVehicleText(std::string_view text) {
+VehicleLoadResult parseVehicleText(std::string_view text, const std::filesystem::path& base_dir) {
   IssueList issues;
   const auto j = parseJsonDocument(text, issues);
   if (!j) return {std::nullopt, issues.take()};
-  return parseVehicleObject(*j, "", Presence::Required);
+  return parseVehicleObject(*j, "", Presence::Required, base_dir);
 }
 
 VehicleLoadResult loadVehicleFile(const std::filesystem::path& path) {
   IssueList issues;
   const auto text = readDocumentFile(path, issues);
   if (!text) return {std::nullopt, issues.take()};
-  return parseVehicleText(*text);
+  return parseVehicleText(*text, path.parent_path());
 }
 
 nlohmann::ordered_json vehicleToJson(const VehicleParams& v, bool as_document) {
@@ -171,16 +197,21 @@ nlohmann::ordered_json vehicleToJson(const VehicleParams& v, bool as_document) {
   auto params = nlohmann::ordered_json::object();
   for (const auto& spec : vehicleParamSpecs()) {
     const std::string name(spec.name);
+    if (spec.optional && spec.real && !(v.*spec.real > 0.0)) continue;
     params[name] = {{"value", spec.real ? jsonNumber(v.*spec.real) : nlohmann::ordered_json(v.*spec.integer)},
                     {"unit", spec.unit},
                     {"source", sourceOf(v, name)}};
   }
   j["parameters"] = std::move(params);
-  auto cell = nlohmann::ordered_json::object();
-  cell["source"] = sourceOf(v, kBatteryCellSourceKey);
-  for (const auto& spec : cellParamSpecs())
-    cell[std::string(spec.name)] = {{"value", jsonNumber(v.cell.*spec.member)}, {"unit", spec.unit}};
-  j["battery_cell"] = std::move(cell);
+  if (v.fittedCell()) {
+    j["battery_cell"] = v.battery_cell_file;
+  } else {
+    auto cell = nlohmann::ordered_json::object();
+    cell["source"] = sourceOf(v, kBatteryCellSourceKey);
+    for (const auto& spec : cellParamSpecs())
+      cell[std::string(spec.name)] = {{"value", jsonNumber(v.cell.*spec.member)}, {"unit", spec.unit}};
+    j["battery_cell"] = std::move(cell);
+  }
   auto rows = nlohmann::ordered_json::array();
   for (const auto& row : v.profile_drag.values()) rows.push_back(numbers(row));
   j["profile_drag"] = {{"source", v.profile_drag.source()},

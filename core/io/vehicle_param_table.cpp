@@ -44,6 +44,7 @@ constexpr std::array kVehicleParams = {
     real("battery_temp_limit_c", "degC", &V::battery_temp_limit_c, kTemperature_c),
     real("initial_motor_temp_c", "degC", &V::initial_motor_temp_c, kTemperature_c),
     VehicleParamSpec{"cells_series", "-", nullptr, &V::cells_series, R::closed(1.0, 1000.0)},
+    VehicleParamSpec{"cells_parallel", "-", &V::cells_parallel, nullptr, R::positive(), true},
     real("pack_charge_c", "C", &V::pack_charge_c, R::positive()),
     real("resistance_scale", "-", &V::resistance_scale, R::positive()),
     real("capacitance_scale", "-", &V::capacitance_scale, R::positive()),

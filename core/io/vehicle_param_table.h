@@ -18,6 +18,7 @@ struct VehicleParamSpec {
   double VehicleParams::*real = nullptr;  // exactly one of real and integer is set
   int VehicleParams::*integer = nullptr;
   ValueRange range;
+  bool optional = false;  // may be absent (value 0 then; written only when set)
 };
 
 struct CellParamSpec {

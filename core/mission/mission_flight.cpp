@@ -21,6 +21,10 @@ SimulatorOptions simulatorOptions(const Scenario& scenario) {
 VehicleParams missionVehicle(const Scenario& scenario) {
   VehicleParams v = scenario.vehicle;
   if (scenario.environment && scenario.environment->ambient_temp_c) v.ambient_temp_c = *scenario.environment->ambient_temp_c;
+  if (scenario.battery_health) {
+    v.capacity_fraction = scenario.battery_health->capacity_fraction;
+    v.resistance_factor = scenario.battery_health->resistance_factor;
+  }
   return v;
 }
 

@@ -21,7 +21,8 @@ struct RouteOutcome {
 
 // Simulator options from the scenario's settings, with the forecast wind of its `environment`.
 [[nodiscard]] SimulatorOptions simulatorOptions(const Scenario& scenario);
-// The vehicle as flown in this scenario: its parameters with the `environment`'s ambient temperature.
+// The vehicle as flown in this scenario: its parameters with the `environment`'s ambient temperature and the
+// pack's `battery_health`.
 [[nodiscard]] VehicleParams missionVehicle(const Scenario& scenario);
 // The drive at a fault's onset (its magnitude then).
 [[nodiscard]] DriveConfig driveAfter(const MotorFault& fault, const VehicleParams& vehicle);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "mission/battery_health.h"
 #include "mission/environment.h"
 #include "mission/loop_settings.h"
 #include "mission/motor_fault.h"
@@ -58,6 +59,7 @@ struct Scenario {
   std::optional<SensorSettings> sensors;
   std::optional<DmSettings> dm;
   std::optional<TruthSettings> truth;   // the hidden values a flight's truth fixes (mission loop only)
+  std::optional<BatteryHealth> battery_health;   // the pack's health (FORMATS.md section 7); absent: as built
   // "x-..." keys of the file, kept verbatim (serialised JSON) so a save does not lose them.
   std::map<std::string, std::string> extensions;
 

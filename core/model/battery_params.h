@@ -54,6 +54,27 @@ struct BatteryParams {
     return p;
   }
 
+  // The same cell (or pack) aged: qMax, CMax and Cbp0..Cbp3 x capacity_fraction (the voltage curve over a
+  // charge that much smaller), Rs, Rcp0 and Rcp1 x resistance_factor (FORMATS.md section 7). 1, 1: unchanged.
+  [[nodiscard]] BatteryParams withHealth(double capacity_fraction, double resistance_factor) const {
+    BatteryParams p = *this;
+    if (capacity_fraction != 1.0) {
+      const double f = capacity_fraction;
+      p.qMax *= f;
+      p.CMax *= f;
+      p.Cbp0 *= f;
+      p.Cbp1 *= f;
+      p.Cbp2 *= f;
+      p.Cbp3 *= f;
+    }
+    if (resistance_factor != 1.0) {
+      p.Rs *= resistance_factor;
+      p.Rcp0 *= resistance_factor;
+      p.Rcp1 *= resistance_factor;
+    }
+    return p;
+  }
+
   bool operator==(const BatteryParams&) const = default;
 };
 

@@ -45,13 +45,24 @@ struct VehicleParams {
   double battery_temp_limit_c = 60.0;              // Li-Po limit
   double initial_motor_temp_c = 45.0;              // housing temperature when the mission starts (airborne)
 
-  // Battery: the published cell, its LiPo adjustment, and the pack.
+  // Battery: the published cell (or a fitted one), its LiPo adjustment, and the pack (docs/battery.md).
   BatteryParams cell = BatteryParams::defaultCell();
+  // The cell file the vehicle file's `battery_cell` names (a path relative to the vehicle file, as written);
+  // empty when the cell is given inline (the bundled ProgPy cell). A named (fitted) cell is a real cell:
+  // resistance_scale and capacitance_scale do not apply to it.
+  std::string battery_cell_file;
+  std::string battery_cell_path;         // where that file was found when read (absolute); not written
+  double cell_initial_soc = 1.0;         // the cell file's initial_soc: the model SoC of a charged cell
   int cells_series = 10;
+  double cells_parallel = 0.0;           // > 0: given; 0: pack_charge_c / cell.qMax
   double pack_charge_c = 43200.0;        // [P] total stored charge = qMax of the pack
-  double resistance_scale = 0.1;         // applied to Rs, Rcp0, Rcp1 of the cell (LiPo-like)
-  double capacitance_scale = 10.0;       // applied to Cs, Ccp (keeps the RC time constants)
-  double initial_soc = 1.0;
+  double resistance_scale = 0.1;         // applied to Rs, Rcp0, Rcp1 of the bundled cell (LiPo-like)
+  double capacitance_scale = 10.0;       // applied to Cs, Ccp of the bundled cell (keeps the RC time constants)
+  double initial_soc = 1.0;              // at take-off, as a fraction of the charged cell
+  // The pack's health (scenario `battery_health`, FORMATS.md section 7): after the pack's scaling, qMax,
+  // CMax and Cbp0..Cbp3 x capacity_fraction, Rs, Rcp0 and Rcp1 x resistance_factor. 1 and 1: as built.
+  double capacity_fraction = 1.0;
+  double resistance_factor = 1.0;
 
   ProfileDragTable profile_drag;
 
@@ -60,10 +71,12 @@ struct VehicleParams {
   std::map<std::string, std::string> parameter_sources;
 
   [[nodiscard]] double aspectRatio() const { return wing_span_m * wing_span_m / wing_area_m2; }
-  [[nodiscard]] double parallelFactor() const { return pack_charge_c / cell.qMax; }
-  // The cell after the LiPo adjustment, before pack scaling.
+  [[nodiscard]] double parallelFactor() const { return cells_parallel > 0.0 ? cells_parallel : pack_charge_c / cell.qMax; }
+  [[nodiscard]] bool fittedCell() const { return !battery_cell_file.empty(); }
+  // The cell after the LiPo adjustment (the bundled cell only), before pack scaling.
   [[nodiscard]] BatteryParams adjustedCell() const {
     BatteryParams c = cell;
+    if (fittedCell()) return c;
     c.Rs *= resistance_scale;
     c.Rcp0 *= resistance_scale;
     c.Rcp1 *= resistance_scale;
@@ -71,7 +84,14 @@ struct VehicleParams {
     c.Ccp *= capacitance_scale;
     return c;
   }
-  [[nodiscard]] BatteryParams packParams() const { return adjustedCell().pack(cells_series, parallelFactor()); }
+  // The pack as flown: the adjusted cell scaled to cells_series x parallelFactor(), then its health.
+  [[nodiscard]] BatteryParams packParams() const {
+    return adjustedCell().pack(cells_series, parallelFactor()).withHealth(capacity_fraction, resistance_factor);
+  }
+  // The model SoC at take-off: initial_soc below the charged cell's own SoC (1 for the bundled cell).
+  [[nodiscard]] double startSoc() const {
+    return cell_initial_soc == 1.0 ? initial_soc : initial_soc - (1.0 - cell_initial_soc);
+  }
 
   bool operator==(const VehicleParams&) const = default;
 };

@@ -11,9 +11,9 @@
 namespace pdm {
 namespace {
 
-// y = (q_b, q_cp, q_cs, T_b) under the interpolated current. A state where the bulk capacitance is not
-// positive (the cubic C_b of a fitted cell evaluated beyond where it was fitted) has no voltage: the system
-// flags it and returns zero derivatives, and the caller reports the run as failed.
+// y = (q_b, q_cp, q_cs, T_b) under the interpolated current. Past its charge (q_b <= 0, or a fitted cell's
+// cubic C_b no longer positive) the cell has no voltage: its charge still drains, its RC branches hold, and
+// the caller reads the run as exhausted from the first output time that lands there.
 class ProfileBattery final : public OdeSystem {
  public:
   ProfileBattery(const BatteryModel& model, const std::vector<double>& t_s, const std::vector<double>& i_a)
@@ -22,9 +22,9 @@ class ProfileBattery final : public OdeSystem {
   [[nodiscard]] int size() const override { return 4; }
   void derivatives(double t, const double* y, double* ydot) override {
     const BatteryState s{y[0], y[1], y[2], y[3]};
-    if (!(model_.bulkCapacitance(model_.soc(s.q_b)) > 0.0)) {
-      out_of_domain_ = true;
+    if (!inDomain(model_, s)) {
       std::fill(ydot, ydot + 4, 0.0);
+      ydot[0] = -currentAt(t);
       return;
     }
     BatteryState ds;
@@ -34,7 +34,9 @@ class ProfileBattery final : public OdeSystem {
     ydot[2] = ds.q_cs;
     ydot[3] = ds.temp_k;
   }
-  [[nodiscard]] bool outOfDomain() const { return out_of_domain_; }
+  static bool inDomain(const BatteryModel& m, const BatteryState& s) {
+    return s.q_b > 0.0 && m.bulkCapacitance(m.soc(s.q_b)) > 0.0;
+  }
 
  private:
   double currentAt(double t) const {
@@ -49,7 +51,6 @@ class ProfileBattery final : public OdeSystem {
   const BatteryModel& model_;
   const std::vector<double>& t_;
   const std::vector<double>& i_;
-  bool out_of_domain_ = false;
 };
 
 }  // namespace
@@ -81,21 +82,25 @@ ProfileDischargeResult simulateProfileDischarge(const BatteryParams& params, con
   r.soc.reserve(t_s.size());
   for (double t : t_s) {
     const double* y = y0;
-    if (t > 0.0) {
+    if (t > 0.0 && !r.exhausted_from) {
       const auto step = integrator.advance(t);
-      if (step.status != CvodeIntegrator::Status::ReachedTime || system.outOfDomain()) {
-        r.error = system.outOfDomain() ? "the bulk capacitance C_b is not positive at the state reached"
-                                       : "CVODE failed near t = " + std::to_string(step.t) + " s";
-        r.steps = integrator.totalSteps();
-        return r;
-      }
       y = integrator.state();
+      if (step.status != CvodeIntegrator::Status::ReachedTime ||
+          !ProfileBattery::inDomain(model, {y[0], y[1], y[2], y[3]}))
+        r.exhausted_from = r.voltage_v.size();
+    }
+    if (r.exhausted_from) {  // a dead cell reads 0 V from here on
+      r.voltage_v.push_back(0.0);
+      r.soc.push_back(r.soc.empty() ? 0.0 : r.soc.back());
+      continue;
     }
     const BatteryState s{y[0], y[1], y[2], y[3]};
     const double v = model.terminalVoltage(s);
     if (!std::isfinite(v)) {
-      r.error = "the terminal voltage is not finite at t = " + std::to_string(t) + " s";
-      return r;
+      r.exhausted_from = r.voltage_v.size();
+      r.voltage_v.push_back(0.0);
+      r.soc.push_back(model.soc(s.q_b));
+      continue;
     }
     r.voltage_v.push_back(v);
     r.soc.push_back(model.soc(s.q_b));

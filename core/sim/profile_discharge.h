@@ -4,7 +4,10 @@
 // sampled at the measured times: what the battery fit compares with the measured voltage, and what
 // `pdm battery --profile` replays. The current is interpolated linearly between the given times (held at
 // its first value before the first), so the right-hand side stays continuous and CVODE needs no restarts.
-// No end-of-discharge stop: the model runs through the whole profile. A pure function, thread-safe.
+// No end-of-discharge stop: the model runs through the whole profile; a cell that runs out of charge on the
+// way (q_b <= 0, or a fitted cubic C_b no longer positive; or CVODE giving up there) reads 0 V from that
+// row on, so that a fit is pushed away from a cell too small for its data. A pure function, thread-safe.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,8 +22,9 @@ struct ProfileDischargeOptions {
 };
 
 struct ProfileDischargeResult {
-  bool ok = false;  // false: the parameters left the model's domain or CVODE failed
+  bool ok = false;  // false: the inputs were invalid (error says why)
   std::string error;
+  std::optional<std::size_t> exhausted_from;  // the first row of a cell out of charge (0 V from there)
   std::vector<double> voltage_v;  // V, terminal voltage at each time
   std::vector<double> soc;        // eq 19
   long steps = 0;                 // CVODE steps taken

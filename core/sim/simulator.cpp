@@ -59,7 +59,7 @@ VehicleState Simulator::missionStart(const Waypoint& home, const Waypoint& first
   s.z_m = home.z_m;
   s.heading_rad = std::atan2(first.y_m - home.y_m, first.x_m - home.x_m);
   s.airspeed_mps = first.airspeed_mps;
-  s.battery = model_->battery().initialState(p.initial_soc);
+  s.battery = model_->battery().initialState(p.startSoc());
   s.motor1_temp_k = s.motor2_temp_k = s.max_motor_temp_k = p.initial_motor_temp_c + kCelsiusToKelvin;
   s.drive = DriveConfig::healthy(p);
   s.visited = {home.id};

@@ -49,6 +49,11 @@ std::shared_ptr<const DisturbancePath> makeDisturbancePath(const UncertaintySett
 
 VehicleParams sampleVehicle(VehicleParams v, double capacity_scale, double resistance_scale, double ambient_c) {
   v.ambient_temp_c = ambient_c;
+  if (v.fittedCell()) {  // no LiPo scales to compensate through: the health factors carry the draw
+    v.capacity_fraction *= capacity_scale;
+    v.resistance_factor *= resistance_scale;
+    return v;
+  }
   if (capacity_scale != 1.0) {
     v.pack_charge_c *= capacity_scale;
     v.resistance_scale *= capacity_scale;

@@ -22,7 +22,8 @@ namespace pdm {
 
 // The vehicle of a draw: a pack of another capacity keeps its voltage curve and, through the compensation of
 // the parallel factor, its resistances and time constants; the resistances then take their own factor; the
-// ambient replaces the vehicle's. (The heat-transfer factor goes to VehicleModel's constructor.)
+// ambient replaces the vehicle's. With a fitted cell (no LiPo scales) the draw multiplies the pack's health
+// factors instead (FORMATS.md section 7). (The heat-transfer factor goes to VehicleModel's constructor.)
 [[nodiscard]] VehicleParams sampleVehicle(VehicleParams nominal, double capacity_scale, double resistance_scale,
                                           double ambient_c);
 

@@ -56,8 +56,11 @@ TEST(VehicleIo, Edge540ValuesAndProvenanceComeFromTheFile) {
 
 TEST(VehicleIo, TheParameterTableMatchesTheBundledFile) {
   const json j = edge540Json();
-  EXPECT_EQ(j["parameters"].size(), vehicleParamSpecs().size());
+  std::size_t required = 0;
+  for (const auto& spec : vehicleParamSpecs()) required += spec.optional ? 0 : 1;
+  EXPECT_EQ(j["parameters"].size(), required);
   for (const auto& spec : vehicleParamSpecs()) {
+    if (spec.optional) continue;  // cells_parallel: edge540 derives it from pack_charge_c
     ASSERT_TRUE(j["parameters"].contains(spec.name)) << spec.name;
     EXPECT_EQ(j["parameters"][std::string(spec.name)]["unit"], spec.unit) << spec.name;
     EXPECT_NE(spec.real == nullptr, spec.integer == nullptr) << spec.name;
@@ -355,6 +358,7 @@ TEST(VehicleIo, WriterGivesEveryParameterWithValueUnitAndSource) {
   EXPECT_EQ(j["fileType"], "pdm-vehicle");
   EXPECT_EQ(j["version"], 1);
   for (const auto& spec : vehicleParamSpecs()) {
+    if (spec.optional) continue;  // written only when set (cells_parallel)
     const auto& e = j["parameters"][std::string(spec.name)];
     EXPECT_TRUE(e.contains("value") && e.contains("unit") && e.contains("source")) << spec.name;
     EXPECT_EQ(e["unit"], spec.unit);
