@@ -16,6 +16,8 @@ struct DischargeCurve {
   std::string label;
   std::vector<double> t_s, voltage_v;
   bool measured = false;  // points; else a line
+  bool dashed = false;    // a line dashed (a second model beside the first)
+  int colour = -1;        // >= 0: this colour; else a measured curve starts the next, a line follows it
 };
 
 bool drawDischargeFigure(const std::vector<DischargeCurve>& curves, const std::string& title,

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "bench_battery_command.h"
 #include "bench_figures.h"
 #include "bench_large_command.h"
 #include "bench_loop_command.h"
@@ -113,6 +114,7 @@ void addBenchCommand(CLI::App& app, CommandContext& ctx) {
   addBenchRiskCommand(*bench, ctx);
   addBenchPreflightCommand(*bench, ctx);
   addBenchLoopCommand(*bench, ctx);
+  addBenchBatteryCommand(*bench, ctx);
 }
 
 }  // namespace pdm::cli
