@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// pdm-station [SCENARIO] [--plan PLANNER] [--screenshot FILE] [--tab map|curves] [--size WxH] [--tiles DIR]
-//             [--select ROWS] [--fly [--seed S] [--at T]]
+// pdm-station [SCENARIO] [--plan PLANNER] [--screenshot FILE] [--tab map|curves|fly|vehicle|battery] [--size WxH]
+//             [--tiles DIR] [--select ROWS] [--fly [--seed S] [--at T]] [--discharges FILES] [--history FILE [--train N]]
 // Without --screenshot: the desktop application (SCENARIO, a recovered session, or the bundled example).
 // With --screenshot: loads SCENARIO (default: the bundled paper-10wp.json), plans with PLANNER on this
 // thread when asked, selects the candidate rows ROWS (e.g. 1,0), renders the main window offscreen into
@@ -20,6 +20,7 @@
 #include "file_controller.h"
 #include "fly_controller.h"
 #include "fly_view.h"
+#include "battery_page.h"
 #include "main_window.h"
 #include "mission_presenter.h"
 #include "pdm_version.h"
@@ -41,8 +42,10 @@ bool hasArgument(int argc, char** argv, std::initializer_list<const char*> names
 QString argumentProblem(const QCommandLineParser& args) {
   if (args.positionalArguments().size() > 1) return QStringLiteral("one SCENARIO at most");
   const QString tab = args.value("tab");
-  if (tab != "map" && tab != "curves" && tab != "fly")
-    return QStringLiteral("--tab: '%1' is not map, curves or fly").arg(tab);
+  if (tab != "map" && tab != "curves" && tab != "fly" && tab != "vehicle" && tab != "battery")
+    return QStringLiteral("--tab: '%1' is not map, curves, fly, vehicle or battery").arg(tab);
+  if ((args.isSet("discharges") || args.isSet("history")) && tab != "battery")
+    return QStringLiteral("--discharges and --history need --tab battery");
   if (args.isSet("seed")) {
     bool ok = false;
     args.value("seed").toULongLong(&ok);
@@ -67,6 +70,25 @@ QString argumentProblem(const QCommandLineParser& args) {
         return QStringLiteral("--select: '%1' is not a list of row numbers").arg(args.value("select"));
     }
   return {};
+}
+
+// --discharges: load and fit them; --history: forecast it from --train cycles and set the pack's health
+// from the forecast at the history's last cycle, as the tab's buttons do.
+bool prepareBatteryTab(pdm::station::BatteryPage& page, const QCommandLineParser& args) {
+  QString problem;
+  QObject::connect(&page, &pdm::station::BatteryPage::message, &page, [&problem](const QString& m) { problem = m; });
+  if (args.isSet("discharges") && !(page.loadDischarges(args.value("discharges").split(',')) && page.fitNow())) {
+    std::fprintf(stderr, "pdm-station: --discharges: %s\n", qPrintable(problem));
+    return false;
+  }
+  if (args.isSet("history")) {
+    page.setTrainCycles(args.value("train").toInt());
+    if (!(page.loadHistory(args.value("history")) && page.healthFromForecast() && page.applyHealth())) {
+      std::fprintf(stderr, "pdm-station: --history: %s\n", qPrintable(problem));
+      return false;
+    }
+  }
+  return true;
 }
 
 int runScreenshot(pdm::station::MainWindow& window, const QCommandLineParser& args) {
@@ -103,6 +125,7 @@ int runScreenshot(pdm::station::MainWindow& window, const QCommandLineParser& ar
     const auto* replay = view->controller()->replay();
     view->controller()->seek(args.isSet("at") ? args.value("at").toDouble() : replay->durationS());
   }
+  if (tab == "battery" && !prepareBatteryTab(*window.batteryPage(), args)) return 2;
   if (args.isSet("select")) {
     QList<int> rows;
     for (const QString& row : args.value("select").split(',')) rows << row.toInt();
@@ -112,7 +135,11 @@ int runScreenshot(pdm::station::MainWindow& window, const QCommandLineParser& ar
   const QStringList wh = args.value("size").split('x');
   const QSize size(std::max(1400, wh[0].toInt()), std::max(900, wh[1].toInt()));
   window.resize(size);
-  window.showTab(fly ? MainWindow::kFlyTab : tab == "curves" ? MainWindow::kCurvesTab : MainWindow::kMapTab);
+  window.showTab(fly                ? MainWindow::kFlyTab
+                 : tab == "curves"  ? MainWindow::kCurvesTab
+                 : tab == "vehicle" ? MainWindow::kVehicleTab
+                 : tab == "battery" ? MainWindow::kBatteryTab
+                                    : MainWindow::kMapTab);
   window.show();
   for (int i = 0; i < 5; ++i) QCoreApplication::processEvents();
   if (fly) {
@@ -153,7 +180,10 @@ int main(int argc, char** argv) {
   args.addOption(
       {"plan", "plan with PLANNER (bt, bt-safe, pf, exact, ...) before the screenshot", "PLANNER"});
   args.addOption({"screenshot", "render the main window offscreen into FILE and exit", "FILE"});
-  args.addOption({"tab", "the view shown in the screenshot: map, curves or fly", "TAB", "map"});
+  args.addOption({"tab", "the view shown in the screenshot: map, curves, fly, vehicle or battery", "TAB", "map"});
+  args.addOption({"discharges", "with --tab battery: measured discharge CSVs (FILE,FILE) loaded and fitted", "FILES"});
+  args.addOption({"history", "with --tab battery: a capacity history forecast and set as the pack's health", "FILE"});
+  args.addOption({"train", "with --history: the cycles the forecast is trained on", "N", "60"});
   args.addOption({"fly", "with --screenshot: fly the mission in the Fly mode and show its replay"});
   args.addOption({"seed", "with --fly: the truth seed (default the scenario's simulation.seed)", "S"});
   args.addOption({"at", "with --fly: the replay's mission time in seconds (default the end)", "T"});

@@ -16,6 +16,7 @@
 
 #include "about_dialog.h"
 #include "autosave_manager.h"
+#include "battery_page.h"
 #include "candidate_list.h"
 #include "curve_panel.h"
 #include "edit_controller.h"
@@ -33,6 +34,7 @@
 #include "settings_dialog.h"
 #include "station_actions.h"
 #include "uncertainty_panel.h"
+#include "vehicle_page.h"
 #include "waypoint_table_model.h"
 
 namespace pdm::station {
@@ -85,11 +87,23 @@ void MainWindow::buildViews() {
   fly_ = new FlyView(&doc_, this);
   fly_->setObjectName("flyView");
   tabs_->addTab(fly_, tr("Fly"));
+  vehicle_ = new VehiclePage(&doc_, this);
+  vehicle_->setObjectName("vehiclePage");
+  vehicle_->setInteractive(options_.interactive);
+  tabs_->addTab(vehicle_, tr("Vehicle"));
+  battery_ = new BatteryPage(&doc_, this);
+  battery_->setObjectName("batteryPage");
+  battery_->setInteractive(options_.interactive);
+  tabs_->addTab(battery_, tr("Battery"));
   tabs_->setTabToolTip(kMapTab, tr("Waypoints, routes and the fault in the local frame (Ctrl+1)"));
   tabs_->setTabToolTip(kCurvesTab, tr("Predicted curves of the selected candidates (Ctrl+2)"));
   tabs_->setTabToolTip(kFlyTab, tr("Rehearse the mission: DX, DM and replanning in simulation, replayed (Ctrl+3)"));
+  tabs_->setTabToolTip(kVehicleTab, tr("The mission's vehicle: every parameter with its unit and source"));
+  tabs_->setTabToolTip(kBatteryTab, tr("Fit the cell from measured discharges, forecast its aging, set the pack's health"));
   setCentralWidget(tabs_);
-  connect(tabs_, &QTabWidget::currentChanged, this, [this](int index) { setFlyLayout(index == kFlyTab); });
+  // The Fly, Vehicle and Battery tabs need the window's width; the planning docks come back elsewhere.
+  connect(tabs_, &QTabWidget::currentChanged, this,
+          [this](int index) { setFlyLayout(index == kFlyTab || index == kVehicleTab || index == kBatteryTab); });
 
   table_model_ = new gui::WaypointTableModel(this);
   table_ = new QTableView(this);
@@ -199,6 +213,8 @@ void MainWindow::connectIntents() {
   connect(uncertainty_, &gui::UncertaintyPanel::presetChosen, edits_.get(), &EditController::setUncertaintyPreset);
   connect(edits_.get(), &EditController::applied, this, [this](const QString& t) { showStatus(t, 3000); });
   connect(edits_.get(), &EditController::rejected, this, [this](const QString& t) { showStatus(t, 10000); });
+  connect(vehicle_, &VehiclePage::message, this, [this](const QString& t) { showStatus(t, 10000); });
+  connect(battery_, &BatteryPage::message, this, [this](const QString& t) { showStatus(t, 10000); });
   connect(table_model_, &gui::WaypointTableModel::editRejected, this,
           [this](const QString& t) { showStatus(t, 10000); });
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The station's main window: map, curves and the Fly mode as tabs, docks for the waypoint table, the faults, the planner
+// The station's main window: map, curves, the Fly mode, the vehicle and the battery as tabs, docks for the waypoint table, the faults, the planner
 // and the candidates, menus, toolbar and status bar. Wiring only: the document, the edit, file, autosave
 // controllers and the presenter do the work. Owns all of them; GUI thread only.
 #include <QMainWindow>
@@ -27,6 +27,7 @@ class WaypointTableModel;
 namespace pdm::station {
 
 class AutosaveManager;
+class BatteryPage;
 class FlyView;
 class EditController;
 class FileController;
@@ -34,6 +35,7 @@ class MissionPresenter;
 class RecentFiles;
 class RouteExportController;
 struct StationActions;
+class VehiclePage;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -42,7 +44,7 @@ class MainWindow : public QMainWindow {
   struct Options {
     bool interactive = true;  // dialogs, saved window state, autosave and crash recovery
   };
-  enum Tab { kMapTab = 0, kCurvesTab = 1, kFlyTab = 2 };
+  enum Tab { kMapTab = 0, kCurvesTab = 1, kFlyTab = 2, kVehicleTab = 3, kBatteryTab = 4 };
 
   explicit MainWindow(const Options& options);
   ~MainWindow() override;
@@ -64,6 +66,8 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] gui::UncertaintyPanel* uncertaintyPanel() const { return uncertainty_; }
   [[nodiscard]] QTableView* waypointTable() const { return table_; }
   [[nodiscard]] FlyView* flyView() const { return fly_; }
+  [[nodiscard]] VehiclePage* vehiclePage() const { return vehicle_; }
+  [[nodiscard]] BatteryPage* batteryPage() const { return battery_; }
   void showTab(Tab tab);
   void applySettings(const StationSettings& settings);
   [[nodiscard]] const StationSettings& settings() const { return settings_; }
@@ -96,6 +100,8 @@ class MainWindow : public QMainWindow {
   gui::MapView* map_ = nullptr;
   gui::CurvePanel* curves_ = nullptr;
   FlyView* fly_ = nullptr;  // the Fly mode's tab
+  VehiclePage* vehicle_ = nullptr;
+  BatteryPage* battery_ = nullptr;
   QTableView* table_ = nullptr;
   gui::WaypointTableModel* table_model_ = nullptr;
   gui::FaultPanel* faults_ = nullptr;

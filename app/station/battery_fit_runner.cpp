@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "battery_fit_runner.h"
+
+#include <QMetaObject>
+
+namespace pdm::station {
+
+BatteryFitRunner::BatteryFitRunner(QObject* parent) : QObject(parent) {}
+
+BatteryFitRunner::~BatteryFitRunner() {
+  cancel();
+  if (thread_) thread_->wait();
+}
+
+bool BatteryFitRunner::start(std::vector<MeasuredDischarge> discharges, CellFitOptions options) {
+  if (thread_) return false;
+  stop_ = std::make_shared<std::atomic<bool>>(false);
+  auto stop = stop_;
+  // Progress reaches the GUI through queued calls on this object: dropped if it is gone by then.
+  options.progress = [this, stop](const CellFitProgress& p) {
+    QMetaObject::invokeMethod(
+        this, [this, p] { emit progress(p.iteration, p.rmse_mv, p.evaluations); }, Qt::QueuedConnection);
+    return !stop->load();
+  };
+  thread_.reset(QThread::create([this, d = std::move(discharges), o = std::move(options)] {
+    std::shared_ptr<const CellFitResult> result;
+    QString error;
+    try {
+      result = std::make_shared<const CellFitResult>(fitCell(d, o));
+    } catch (const std::exception& e) {
+      error = QString::fromStdString(e.what());
+    }
+    QMetaObject::invokeMethod(
+        this, [this, result, error] { onThreadDone(result, error); }, Qt::QueuedConnection);
+  }));
+  thread_->start();
+  return true;
+}
+
+void BatteryFitRunner::cancel() {
+  if (stop_) stop_->store(true);
+}
+
+void BatteryFitRunner::onThreadDone(std::shared_ptr<const CellFitResult> result, const QString& error) {
+  if (thread_) thread_->wait();
+  thread_.reset();
+  if (!result) {
+    emit failed(error);
+    return;
+  }
+  last_ = std::move(result);
+  emit finished();
+}
+
+}  // namespace pdm::station
