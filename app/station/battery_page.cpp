@@ -28,7 +28,7 @@
 #include "io/capacity_history_reader.h"
 #include "io/discharge_csv_reader.h"
 #include "model/battery_param_names.h"
-#include "scenario_edit_command.h"
+#include "pack_health_panel.h"
 #include "time_series_plot.h"
 
 namespace pdm::station {
@@ -90,11 +90,36 @@ BatteryPage::BatteryPage(Document* doc, QWidget* parent)
     emit message(tr("Fit: %1").arg(m));
     emit fitFinished();
   });
-  connect(doc_, &Document::changed, this, [this] { refreshHealth(); });
-  refreshHealth();
 }
 
 BatteryPage::~BatteryPage() = default;
+
+QGroupBox* BatteryPage::buildAgingGroup(QWidget* panel) {
+  auto* aging = new QGroupBox(tr("Aging"), panel);
+  auto* a = new QFormLayout(aging);
+  history_label_ = new QLabel(tr("no history"), aging);
+  history_label_->setWordWrap(true);
+  auto* load_history = new QPushButton(tr("Load history…"), aging);
+  connect(load_history, &QPushButton::clicked, this, [this] { loadHistory(); });
+  a->addRow(load_history, history_label_);
+  train_ = new QSpinBox(aging);
+  train_->setRange(3, 100000);
+  train_->setValue(60);
+  connect(train_, &QSpinBox::editingFinished, this, [this] { train_chosen_ = true; });
+  a->addRow(tr("Train on the first"), train_);
+  eol_ = new QDoubleSpinBox(aging);
+  eol_->setRange(0.001, 1000.0);
+  eol_->setDecimals(3);
+  eol_->setValue(1.4);
+  eol_->setSuffix(" Ah");
+  a->addRow(tr("End of life below"), eol_);
+  auto* forecast = new QPushButton(tr("Forecast"), aging);
+  connect(forecast, &QPushButton::clicked, this, [this] { runForecast(); });
+  forecast_label_ = new QLabel(aging);
+  forecast_label_->setWordWrap(true);
+  a->addRow(forecast, forecast_label_);
+  return aging;
+}
 
 QWidget* BatteryPage::buildControls() {
   auto* panel = new QWidget;
@@ -144,73 +169,17 @@ QWidget* BatteryPage::buildControls() {
   m->addLayout(save_row);
   col->addWidget(measured);
 
-  auto* aging = new QGroupBox(tr("Aging"), panel);
-  auto* a = new QFormLayout(aging);
-  history_label_ = new QLabel(tr("no history"), aging);
-  history_label_->setWordWrap(true);
-  auto* load_history = new QPushButton(tr("Load history…"), aging);
-  connect(load_history, &QPushButton::clicked, this, [this] { loadHistory(); });
-  a->addRow(load_history, history_label_);
-  train_ = new QSpinBox(aging);
-  train_->setRange(3, 100000);
-  train_->setValue(60);
-  connect(train_, &QSpinBox::editingFinished, this, [this] { train_chosen_ = true; });
-  a->addRow(tr("Train on the first"), train_);
-  eol_ = new QDoubleSpinBox(aging);
-  eol_->setRange(0.001, 1000.0);
-  eol_->setDecimals(3);
-  eol_->setValue(1.4);
-  eol_->setSuffix(" Ah");
-  a->addRow(tr("End of life below"), eol_);
-  auto* forecast = new QPushButton(tr("Forecast"), aging);
-  connect(forecast, &QPushButton::clicked, this, [this] { runForecast(); });
-  forecast_label_ = new QLabel(aging);
-  forecast_label_->setWordWrap(true);
-  a->addRow(forecast, forecast_label_);
-  col->addWidget(aging);
+  col->addWidget(buildAgingGroup(panel));
 
-  auto* health = new QGroupBox(tr("The pack you fly"), panel);
-  auto* h = new QFormLayout(health);
-  pack_cycle_ = new QSpinBox(health);
-  pack_cycle_->setObjectName("packCycle");
-  pack_cycle_->setRange(1, 100000);
-  pack_cycle_->setToolTip(
-      tr("How many cycles the pack has done: its capacity is read from the forecast there"));
-  h->addRow(tr("Pack at cycle"), pack_cycle_);
-  capacity_ = new QDoubleSpinBox(health);
-  capacity_->setObjectName("capacityFraction");
-  capacity_->setRange(0.01, 1.5);
-  capacity_->setDecimals(3);
-  capacity_->setSingleStep(0.01);
-  capacity_->setValue(1.0);
-  h->addRow(tr("Capacity fraction"), capacity_);
-  resistance_ = new QDoubleSpinBox(health);
-  resistance_->setObjectName("resistanceFactor");
-  resistance_->setRange(0.5, 5.0);
-  resistance_->setDecimals(3);
-  resistance_->setSingleStep(0.05);
-  resistance_->setValue(1.0);
-  h->addRow(tr("Resistance factor"), resistance_);
-  auto* fill = new QHBoxLayout;
-  connect(addButton(panel, fill, tr("From forecast"),
-                    tr("Capacity at the pack's cycle over the history's first")),
-          &QPushButton::clicked, this, [this] { healthFromForecast(); });
-  connect(addButton(panel, fill, tr("From fit"),
-                    tr("The fitted cell against the vehicle's own fitted cell: capacity and resistance")),
-          &QPushButton::clicked, this, [this] { healthFromFit(); });
-  h->addRow(fill);
-  auto* apply = new QHBoxLayout;
-  connect(addButton(panel, apply, tr("Apply to the mission"), tr("Set battery_health: one undo step")),
-          &QPushButton::clicked, this, [this] { applyHealth(); });
-  connect(addButton(panel, apply, tr("As built"),
-                    tr("Remove battery_health: the pack as the vehicle file has it")),
-          &QPushButton::clicked, this, [this] { clearHealth(); });
-  h->addRow(apply);
-  health_label_ = new QLabel(health);
-  health_label_->setObjectName("healthLabel");
-  health_label_->setWordWrap(true);
-  h->addRow(health_label_);
-  col->addWidget(health);
+  health_ = new PackHealthPanel(doc_, panel);
+  connect(health_, &PackHealthPanel::message, this, &BatteryPage::message);
+  connect(health_, &PackHealthPanel::fillRequested, this, [this](PackHealthPanel::Source source) {
+    if (source == PackHealthPanel::Source::Forecast)
+      healthFromForecast();
+    else
+      healthFromFit();
+  });
+  col->addWidget(health_);
   col->addStretch(1);
   return panel;
 }
@@ -341,7 +310,7 @@ bool BatteryPage::loadHistory(const QString& given) {
   train_->setMaximum(static_cast<int>(history_->size()));  // clamps a larger choice to every row
   if (!train_chosen_)
     train_->setValue(static_cast<int>(history_->size()));  // a pack's forecast uses all it knows
-  pack_cycle_->setValue(history_->cycle.back());
+  health_->setPackCycle(history_->cycle.back());
   return runForecast();
 }
 
@@ -384,15 +353,14 @@ void BatteryPage::setTrainCycles(int cycles) {
 }
 
 double BatteryPage::capacityFraction() const {
-  return capacity_->value();
+  return health_->capacityFraction();
 }
 double BatteryPage::resistanceFactor() const {
-  return resistance_->value();
+  return health_->resistanceFactor();
 }
 
 void BatteryPage::setHealthFields(double capacity_fraction, double resistance_factor) {
-  capacity_->setValue(capacity_fraction);
-  resistance_->setValue(resistance_factor);
+  health_->setFields(capacity_fraction, resistance_factor);
 }
 
 bool BatteryPage::healthFromForecast() {
@@ -401,7 +369,7 @@ bool BatteryPage::healthFromForecast() {
     return false;
   }
   // Measured where the history has the cycle, the forecast's median past its end; over the first cycle's.
-  const int c = pack_cycle_->value();
+  const int c = health_->packCycle();
   double capacity = capacityAt(*history_, c);
   if (c > history_->cycle.back()) {
     const auto band = std::find_if(forecast_->predicted.begin(), forecast_->predicted.end(),
@@ -412,11 +380,11 @@ bool BatteryPage::healthFromForecast() {
     }
     capacity = band->p50;
   }
-  capacity_->setValue(capacity / history_->capacity_ah.front());
+  health_->setCapacityFraction(capacity / history_->capacity_ah.front());
   emit message(tr("Capacity at cycle %1: %2 Ah, %3 of the first cycle's")
                    .arg(c)
                    .arg(capacity, 0, 'f', 3)
-                   .arg(capacity_->value(), 0, 'f', 3));
+                   .arg(health_->capacityFraction(), 0, 'f', 3));
   return true;
 }
 
@@ -427,45 +395,16 @@ bool BatteryPage::healthFromFit() {
     return false;
   }
   const BatteryParams& now = fit_->cell.params;
-  capacity_->setValue(now.qMax / v.cell.qMax);
-  resistance_->setValue((now.Rs + now.Rcp0) / (v.cell.Rs + v.cell.Rcp0));
-  return true;
-}
-
-bool BatteryPage::pushHealth(const std::optional<BatteryHealth>& health, const QString& what) {
-  Scenario after = doc_->scenario();
-  after.battery_health = health;
-  if (after == doc_->scenario()) return true;
-  doc_->undoStack()->push(new ScenarioEditCommand(doc_, after, what));
-  emit message(what);
+  health_->setFields(now.qMax / v.cell.qMax, (now.Rs + now.Rcp0) / (v.cell.Rs + v.cell.Rcp0));
   return true;
 }
 
 bool BatteryPage::applyHealth() {
-  return pushHealth(BatteryHealth{capacity_->value(), resistance_->value()},
-                    tr("Battery health: capacity x %1, resistance x %2")
-                        .arg(capacity_->value(), 0, 'f', 3)
-                        .arg(resistance_->value(), 0, 'f', 3));
+  return health_->apply();
 }
 
 bool BatteryPage::clearHealth() {
-  return pushHealth(std::nullopt, tr("Battery health: as built"));
-}
-
-void BatteryPage::refreshHealth() {
-  const Scenario& s = doc_->scenario();
-  const BatteryParams as_built =
-      s.vehicle.adjustedCell().pack(s.vehicle.cells_series, s.vehicle.parallelFactor());
-  if (!s.battery_health) {
-    health_label_->setText(
-        tr("The mission flies the pack as built: %1 Ah.").arg(as_built.qMax / 3600.0, 0, 'f', 2));
-    return;
-  }
-  health_label_->setText(tr("The mission flies %1 Ah (%2 % of %3 Ah as built), resistance x %4.")
-                             .arg(as_built.qMax * s.battery_health->capacity_fraction / 3600.0, 0, 'f', 2)
-                             .arg(100.0 * s.battery_health->capacity_fraction, 0, 'f', 1)
-                             .arg(as_built.qMax / 3600.0, 0, 'f', 2)
-                             .arg(s.battery_health->resistance_factor, 0, 'f', 3));
+  return health_->clear();
 }
 
 }  // namespace pdm::station

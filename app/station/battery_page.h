@@ -19,6 +19,7 @@
 #include "identification/cell_fit.h"
 
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
 class QListWidget;
 class QProgressBar;
@@ -33,6 +34,7 @@ class TimeSeriesPlot;
 namespace pdm::station {
 
 class BatteryFitRunner;
+class PackHealthPanel;
 
 class BatteryPage : public QWidget {
   Q_OBJECT
@@ -75,11 +77,10 @@ class BatteryPage : public QWidget {
 
  private:
   QWidget* buildControls();
+  QGroupBox* buildAgingGroup(QWidget* panel);
   void onFitDone();
   void showFit();
   void showForecast();
-  void refreshHealth();
-  bool pushHealth(const std::optional<BatteryHealth>& health, const QString& what);
 
   Document* doc_;
   std::unique_ptr<BatteryFitRunner> runner_;
@@ -100,10 +101,7 @@ class BatteryPage : public QWidget {
   QSpinBox* train_ = nullptr;
   QDoubleSpinBox* eol_ = nullptr;
   QLabel* forecast_label_ = nullptr;
-  QSpinBox* pack_cycle_ = nullptr;
-  QDoubleSpinBox* capacity_ = nullptr;
-  QDoubleSpinBox* resistance_ = nullptr;
-  QLabel* health_label_ = nullptr;
+  PackHealthPanel* health_ = nullptr;
   gui::TimeSeriesPlot* voltage_plot_ = nullptr;
   gui::TimeSeriesPlot* residual_plot_ = nullptr;
   gui::TimeSeriesPlot* fade_plot_ = nullptr;

@@ -188,6 +188,33 @@ TEST(BatteryCli, CurrentStillWorksBesideTheSubcommands) {
   EXPECT_EQ(runPdm("battery --current 2 --profile " + kCycle1).exit_code, 2);
 }
 
+TEST(BenchBatteryCli, RunsOnAFolderLaidOutLikeThePcoeRecords) {
+  CliTempDir dir("bench_battery");
+  std::filesystem::create_directories(dir / "data/CELLX");
+  std::filesystem::copy_file(kData + "/b0005_cycle1.csv", dir / "data/CELLX/dis_1_cap_1.856.csv");
+  std::filesystem::copy_file(kData + "/b0005_cycle2.csv", dir / "data/CELLX/dis_2_cap_1.846.csv");
+  std::filesystem::copy_file(kData + "/b0005_capacity.csv", dir / "data/CELLX_discharge.csv");
+  const PdmRun r = runPdm("bench battery --data " + dir.quoted("data") + " --out " + dir.quoted("out"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = readWholeFile(dir / "out/battery_tables.md");
+  EXPECT_NE(md.find("| CELLX | 2 | fit of cycle 1 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| CELLX | 2 | bundled |"), std::string::npos) << md;
+  for (const char* n : {"| CELLX | 40 |", "| CELLX | 60 |", "| CELLX | 80 |"})
+    EXPECT_NE(md.find(n), std::string::npos) << n;
+  EXPECT_NE(md.find("| CELLX | 1 | 173 |"), std::string::npos) << md;  // the fit of cycle 1 and its rows
+  EXPECT_NE(readWholeFile(dir / "out/battery_tables.csv").find("aging,CELLX,60,"), std::string::npos);
+#ifdef PDM_HAVE_FIGURES
+  for (const char* png :
+       {"CELLX_cycle1_fit.png", "CELLX_fade_40.png", "CELLX_fade_60.png", "CELLX_fade_80.png"})
+    EXPECT_GT(std::filesystem::file_size(dir / ("out/" + std::string(png))), 5000u) << png;
+#endif
+  std::filesystem::create_directories(dir / "empty");
+  EXPECT_EQ(runPdm("bench battery --data " + dir.quoted("empty") + " --out " + dir.quoted("o")).exit_code, 2);
+  const PdmRun missing = runPdm("bench battery --data /nonexistent/cells --out " + dir.quoted("o"));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("/nonexistent/cells"), std::string::npos);
+}
+
 TEST(SimulateCli, ReportsThePackFlownWithItsHealth) {
   CliTempDir dir("health");
   nlohmann::json s =
