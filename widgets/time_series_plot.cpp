@@ -31,6 +31,14 @@ struct Extent {
   }
 };
 
+// A legend item is clipped to its own rectangle, which Qt's font metrics make one or two pixels shorter than
+// the glyphs below the baseline: an underscore in a file name vanished. A few pixels under each entry keep
+// it.
+void padLegendItem(QCPLegend* legend, const QCPAbstractPlottable* plottable) {
+  if (QCPPlottableLegendItem* item = legend->itemWithPlottable(plottable))
+    item->setMargins(QMargins(0, 0, 0, 3));
+}
+
 }  // namespace
 
 TimeSeriesPlot::TimeSeriesPlot(QWidget* parent) : QWidget(parent), plot_(new QCustomPlot(this)) {
@@ -126,7 +134,10 @@ int TimeSeriesPlot::addSeries(const QString& name, const QVector<double>& x, con
     bars->setData(style.error_bars.mid(0, n));
     bars->setPen(QPen(style.color, 1.0));
   }
-  if (!style.in_legend) graph->removeFromLegend();
+  if (style.in_legend)
+    padLegendItem(plot_->legend, graph);
+  else
+    graph->removeFromLegend();
   series_.push_back({name, graph, style.right_axis, style.error_bars.mid(0, n)});
   scheduleReplot();
   return static_cast<int>(series_.size()) - 1;
@@ -161,6 +172,7 @@ void TimeSeriesPlot::addLegendEntry(const QString& name, const SeriesStyle& styl
   if (style.dashed) pen.setStyle(Qt::DashLine);
   if (style.dotted) pen.setStyle(Qt::DotLine);
   g->setPen(pen);
+  padLegendItem(plot_->legend, g);
   legend_only_.push_back(g);
   scheduleReplot();
 }

@@ -112,9 +112,18 @@ void VehiclePage::refresh() {
     table_->setItem(r, kUnit, item(row.unit, false));
     table_->setItem(r, kSource, item(row.source, row.source_editable));
     table_->item(r, kSource)->setToolTip(text(row.source));
-    if (row.key == "cells_parallel" && row.value.empty())
-      table_->item(r, kValue)->setToolTip(
-          tr("empty: pack_charge_c / qMax = %1").arg(v.parallelFactor(), 0, 'g', 5));
+    if (row.key == "cells_parallel" && row.value.empty()) {
+      // Absent is a value of its own (the pack from pack_charge_c): say so where a blank row looked lost.
+      const QString derived =
+          tr("optional; empty: pack_charge_c / qMax = %1").arg(v.parallelFactor(), 0, 'g', 5);
+      table_->item(r, kValue)->setToolTip(derived);
+      if (row.source.empty()) {
+        QTableWidgetItem* source = table_->item(r, kSource);
+        source->setText(derived);
+        source->setFlags(source->flags() & ~Qt::ItemIsEditable);
+        source->setForeground(palette().color(QPalette::Disabled, QPalette::Text));
+      }
+    }
   }
   refreshing_ = false;
 }

@@ -53,6 +53,7 @@ class VehiclePageTest : public QObject {
     QCOMPARE(cell(page, "mass_kg", VehiclePage::kValue), QString("15.9"));
     QVERIFY(cell(page, "mass_kg", VehiclePage::kSource).contains("calibrated"));
     QCOMPARE(cell(page, "cells_parallel", VehiclePage::kValue), QString());  // derived from pack_charge_c
+    QVERIFY(cell(page, "cells_parallel", VehiclePage::kSource).contains("pack_charge_c / qMax"));  // says so
   }
 
   void anEditIsOneUndoStepAndThePlannerSeesIt() {
