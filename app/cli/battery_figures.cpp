@@ -33,7 +33,7 @@ bool drawDischargeFigure(const std::vector<DischargeCurve>& curves, const std::s
   gui::TimeSeriesPlot plot;
   plot.setTitle(QString::fromStdString(title));
   plot.setAxisLabels("time since the load began (s)", "terminal voltage (V)");
-  plot.setLegendColumns(3);
+  plot.setLegendColumns(4);  // even: a measured curve and its prediction stay side by side in a row
   // A measured curve and the prediction that follows it share a colour: points, then a line.
   int colour = -1;
   for (const DischargeCurve& c : curves) {
