@@ -54,8 +54,10 @@ BatteryPage::BatteryPage(Document* doc, QWidget* parent)
   auto* scroll = new QScrollArea(split);
   scroll->setWidget(buildControls());
   scroll->setWidgetResizable(true);
-  scroll->setMinimumWidth(480);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  // Narrow enough that the main window, docks beside it, still fits 1400 px (a QTabWidget is as wide as its
+  // widest page); the splitter gives the controls their natural width when there is room.
+  scroll->setMinimumWidth(300);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
   auto* plots = new QWidget(split);
   auto* plot_layout = new QVBoxLayout(plots);
   voltage_plot_ = new gui::TimeSeriesPlot(plots);
@@ -74,6 +76,7 @@ BatteryPage::BatteryPage(Document* doc, QWidget* parent)
   plot_layout->addWidget(residual_plot_, 2);
   plot_layout->addWidget(fade_plot_, 3);
   split->setStretchFactor(1, 1);
+  split->setSizes({480, 920});
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(split);
