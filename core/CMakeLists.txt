@@ -15,10 +15,19 @@ find_package(Boost 1.74 REQUIRED)
 find_package(Ceres 2.1 REQUIRED)
 
 add_library(pdm_core STATIC ${PDM_CORE_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/bundled_vehicles_data.cpp)
-target_include_directories(pdm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# core/ holds the internal headers; include/ the public ones (<pdm/...>), which core/ may include.
+target_include_directories(pdm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(pdm_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
           ${GeographicLib_LIBRARIES} Boost::headers Ceres::ceres)
 target_include_directories(pdm_core PRIVATE ${GeographicLib_INCLUDE_DIRS})
-set_target_properties(pdm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Hidden visibility: of the core, the shared library libpdmcore exports only what the public headers mark
+# PDM_API (include/pdm/export.h); the programs link this static library and see everything.
+set_target_properties(pdm_core PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden
+                                          VISIBILITY_INLINES_HIDDEN ON)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/api/version.cpp PROPERTIES
+                            COMPILE_DEFINITIONS PDM_PROJECT_VERSION="${PROJECT_VERSION}")
+
+# The embeddable core: libpdmcore (target PdmCore::core), its public headers and CMake package (docs/api.md).
+include(${PROJECT_SOURCE_DIR}/cmake/PdmCorePackage.cmake)

@@ -12,6 +12,7 @@ packages=(
   libceres-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   locales xvfb xauth fonts-dejavu-core
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 bash "$(dirname "$0")/apt-install-missing.sh" install-deps "${packages[@]}"

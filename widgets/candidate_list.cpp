@@ -7,13 +7,30 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "failure_text.h"
 #include "io/number_text.h"
+#include "ranking_note.h"
 #include "route_palette.h"
 
 namespace pdm::gui {
 namespace {
 
-enum Column { kRoute, kReward, kOutcome, kEnergy, kHealth, kMotorTemp, kDuration, kNoReturn, kPFail, kPFailUpper, kColumns };
+constexpr int kHeaderPadding_px = 14;  // the header's margins around its text
+
+enum Column {
+  kRoute,
+  kReward,
+  kMargin,
+  kOutcome,
+  kEnergy,
+  kHealth,
+  kMotorTemp,
+  kDuration,
+  kNoReturn,
+  kPFail,
+  kPFailUpper,
+  kColumns
+};
 
 // "4 → 8 → 1"
 QString routeText(const std::vector<int>& route) {
@@ -38,11 +55,16 @@ QIcon swatch(const QColor& c) {
 CandidateList::CandidateList(QWidget* parent) : QWidget(parent), table_(new QTableWidget(this)) {
   table_->setObjectName("candidateTable");
   table_->setColumnCount(kColumns);
-  table_->setHorizontalHeaderLabels({tr("Route after the fault"), tr("Reward"), tr("Outcome"),
+  table_->setHorizontalHeaderLabels({tr("Route after the fault"), tr("Reward"), tr("Margin"), tr("Outcome"),
                                      tr("Energy end"), tr("Health end"), tr("Max motor °C"),
                                      tr("Duration (s)"), tr("No return (s)"), tr("P(fail)"),
                                      tr("P(fail) ≤")});
   setBeforeTakeOff(false);
+  table_->horizontalHeaderItem(kMargin)->setToolTip(
+      tr("Safety margin: the lowest min(h_e, h_h) over the flight after the fault (from take-off for the "
+         "initial route), as pdm simulate --json reports it; under risk-aware planning, over the planning "
+         "samples that get home. Routes of equal reward are ranked by it (the larger first); hover a route "
+         "for why it stands where it does"));
   table_->horizontalHeaderItem(kEnergy)->setToolTip(tr("Energy index h_e at landing (or failure)"));
   table_->horizontalHeaderItem(kHealth)->setToolTip(tr("Health index h_h at landing (or failure)"));
   table_->horizontalHeaderItem(kNoReturn)->setToolTip(
@@ -59,9 +81,20 @@ CandidateList::CandidateList(QWidget* parent) : QWidget(parent), table_(new QTab
   table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->verticalHeader()->setDefaultSectionSize(22);
+  // The route takes what the figures leave; their headers wrap at spaces ("Max motor / °C") so that the
+  // columns are as wide as their numbers, not their one-line titles, and the route stays readable beside
+  // eleven columns in a 900-pixel dock.
   table_->horizontalHeader()->setSectionResizeMode(kRoute, QHeaderView::Stretch);
   for (int c = kReward; c < kColumns; ++c)
-    table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::Interactive);
+  table_->horizontalHeader()->setDefaultAlignment(Qt::AlignCenter |
+                                                  static_cast<Qt::Alignment>(Qt::TextWordWrap));
+  // The header's height is its first row of text otherwise: room for the second line of a wrapped title.
+  table_->horizontalHeader()->setMinimumHeight(2 * table_->horizontalHeader()->fontMetrics().lineSpacing() +
+                                               8);
+  fit_timer_.setSingleShot(true);
+  connect(&fit_timer_, &QTimer::timeout, this, &CandidateList::fitColumns);
+  fitColumns();
   table_->setToolTip(
       tr("Select one or more routes (Ctrl/Shift) to compare them on the map and in the curves"));
   auto* layout = new QVBoxLayout(this);
@@ -72,10 +105,13 @@ CandidateList::CandidateList(QWidget* parent) : QWidget(parent), table_(new QTab
 }
 
 void CandidateList::setCandidates(const std::optional<Candidate>& initial,
-                                  const std::vector<Candidate>& ranked) {
+                                  const std::vector<Candidate>& ranked, TieRule tie_rule,
+                                  const QString& planner) {
   const QSignalBlocker block(table_);
   initial_ = initial;
   ranked_ = ranked;
+  tie_rule_ = tie_rule;
+  planner_ = planner;
   table_->clearContents();
   table_->setRowCount(static_cast<int>(ranked_.size()) + 1);
   QStringList labels;
@@ -89,17 +125,20 @@ void CandidateList::setCandidates(const std::optional<Candidate>& initial,
       continue;
     }
     auto* route = new QTableWidgetItem(swatch(routeColor(row)), routeText(c->route));
-    if (row == kInitialRouteRow)
-      route->setToolTip(before_take_off_ ? tr("The initial route as planned, for comparison")
-                                         : tr("The initial route flown on with the fault, for comparison"));
+    const QString note = rankingNote(row);
     table_->setItem(row, kRoute, route);
     table_->setItem(row, kReward, number(c->reward, 0));
-    const QString outcome = c->feasible ? tr("home")
-                                        : tr("%1 at %2 s")
-                                              .arg(QString::fromUtf8(failureReasonName(c->failure).data()))
-                                              .arg(c->failure_time_s, 0, 'f', 0);
+    table_->setItem(row, kMargin, number(c->margin, 3));
+    for (int column : {kRoute, kReward, kMargin}) table_->item(row, column)->setToolTip(note);
+    const QString outcome = c->feasible ? tr("home") : failureText(c->failure, c->failure_time_s);
     auto* outcome_item = new QTableWidgetItem(outcome);
-    if (!c->feasible) outcome_item->setForeground(QColor(190, 30, 30));
+    if (!c->feasible) {
+      outcome_item->setForeground(QColor(190, 30, 30));
+      outcome_item->setToolTip(
+          tr("%1 s of mission time (%2)")
+              .arg(c->failure_time_s, 0, 'f', 1)
+              .arg(QString::fromUtf8(failureReasonName(c->failure).data())));  // the name pdm prints
+    }
     table_->setItem(row, kOutcome, outcome_item);
     table_->setItem(row, kEnergy, number(c->energy_index_end, 3));
     table_->setItem(row, kHealth, number(c->health_index_end, 3));
@@ -107,6 +146,7 @@ void CandidateList::setCandidates(const std::optional<Candidate>& initial,
     table_->setItem(row, kDuration, number(c->duration_s, 0));
   }
   table_->setVerticalHeaderLabels(labels);
+  fit_timer_.start(0);  // after the points of no return and P(failure) of the rows are filled in
 }
 
 void CandidateList::setNoReturn(int row, const PointOfNoReturn& p, const QString& note) {
@@ -135,6 +175,7 @@ void CandidateList::setNoReturn(int row, const PointOfNoReturn& p, const QString
     item->setToolTip(item->toolTip() + QStringLiteral("\n") + note);
   }
   table_->setItem(row, kNoReturn, item);
+  fit_timer_.start(0);
 }
 
 void CandidateList::setFailureProbability(int row, std::optional<double> p_failure, std::optional<double> upper,
@@ -155,6 +196,7 @@ void CandidateList::setFailureProbability(int row, std::optional<double> p_failu
   if (p_failure && *p_failure > 0.0) p->setForeground(QColor(190, 30, 30));
   table_->setItem(row, kPFail, p);
   table_->setItem(row, kPFailUpper, percent(upper));
+  fit_timer_.start(0);
 }
 
 void CandidateList::setUncertaintyColumnsVisible(bool visible) {
@@ -173,6 +215,33 @@ void CandidateList::setBeforeTakeOff(bool before_take_off) {
 
 void CandidateList::clear() {
   setCandidates(std::nullopt, {});
+}
+
+QString CandidateList::rankingNote(int row) const {
+  if (row == kInitialRouteRow)
+    return initial_ ? (before_take_off_
+                           ? tr("The initial route as planned, for comparison (not ranked)")
+                           : tr("The initial route flown on with the fault, for comparison (not ranked)"))
+                    : QString();
+  if (row < 1 || row > static_cast<int>(ranked_.size())) return {};
+  return QStringLiteral("#%1: ").arg(row) +
+         gui::rankingNote(ranked_, static_cast<std::size_t>(row - 1), tie_rule_, planner_);
+}
+
+void CandidateList::fitColumns() {
+  QHeaderView* header = table_->horizontalHeader();
+  const QFontMetrics metrics(header->font());
+  for (int c = kReward; c < kColumns; ++c) {
+    // The narrowest width that sets the title on two lines at most: the best place to break it.
+    const QStringList words = table_->horizontalHeaderItem(c)->text().split(QLatin1Char(' '));
+    int title = metrics.horizontalAdvance(words.join(QLatin1Char(' ')));
+    for (qsizetype k = 1; k < words.size(); ++k)
+      title = std::min(title, std::max(metrics.horizontalAdvance(words.mid(0, k).join(QLatin1Char(' '))),
+                                       metrics.horizontalAdvance(words.mid(k).join(QLatin1Char(' ')))));
+    // QTableView hides the public QAbstractItemView::sizeHintForColumn.
+    const int cells = static_cast<const QAbstractItemView*>(table_)->sizeHintForColumn(c);
+    header->resizeSection(c, std::max(cells, title + kHeaderPadding_px));
+  }
 }
 
 int CandidateList::rowCount() const {

@@ -9,6 +9,7 @@
 
 #include "identification/capacity_fade_filter.h"
 #include "mission/seeded_random.h"
+#include "pdm/error.h"
 #include "uncertainty/sample_statistics.h"
 
 namespace pdm {
@@ -105,11 +106,11 @@ std::optional<int> firstCycleBelow(const CapacityHistory& h, double eol_ah) {
 
 AgingForecast forecastAging(const CapacityHistory& h, const AgingOptions& o) {
   if (o.train < 3 || static_cast<std::size_t>(o.train) > h.size())
-    throw std::invalid_argument("--train must be in [3, " + std::to_string(h.size()) +
-                                "] (the history's rows)");
+    throw ConfigurationError("--train must be in [3, " + std::to_string(h.size()) + "] (the history's rows)",
+                             "train");
   if (!(o.eol_ah > 0.0) || !std::isfinite(o.eol_ah))
-    throw std::invalid_argument("--eol must be a capacity > 0 Ah");
-  if (o.samples < 1) throw std::invalid_argument("--samples must be >= 1");
+    throw ConfigurationError("--eol must be a capacity > 0 Ah", "eol_ah");
+  if (o.samples < 1) throw ConfigurationError("--samples must be >= 1", "samples");
   const auto n = static_cast<std::size_t>(o.train);
   AgingForecast f;
   f.train = o.train;
@@ -117,8 +118,9 @@ AgingForecast forecastAging(const CapacityHistory& h, const AgingOptions& o) {
   f.eol_ah = o.eol_ah;
   f.horizon_cycle = o.horizon_cycle > 0 ? o.horizon_cycle : 3 * h.cycle.back();
   if (f.horizon_cycle <= f.last_train_cycle)
-    throw std::invalid_argument("--horizon must be after the last training cycle " +
-                                std::to_string(f.last_train_cycle));
+    throw ConfigurationError(
+        "--horizon must be after the last training cycle " + std::to_string(f.last_train_cycle),
+        "horizon_cycle");
 
   const TrainingStats st = trainingStats(h, n);
   f.noise_ah = st.noise_ah;

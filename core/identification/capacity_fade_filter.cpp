@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "mission/seeded_random.h"
+#include "pdm/error.h"
 
 namespace pdm {
 namespace {
@@ -41,7 +42,7 @@ FadeFilterResult filterCapacityFade(const CapacityHistory& h, int train, const s
                                     const std::vector<double>& rise_ah, const FadeFilterSettings& s) {
   const auto n = static_cast<std::size_t>(train);
   if (train < 2 || n > h.size() || rest_rows.size() < n || rise_ah.size() < n || s.particles < 1)
-    throw std::invalid_argument("filterCapacityFade: sizes disagree");
+    throw ConfigurationError("filterCapacityFade: sizes disagree");
   SeededRandom rng(s.seed);
   FadeFilterResult r;
   std::vector<FadeParticle>& ps = r.particles;

@@ -12,6 +12,7 @@
 #include "model/battery_model.h"
 #include "model/battery_param_names.h"
 #include "model/vehicle_model.h"
+#include "pdm/error.h"
 #include "sim/battery_discharge.h"
 #include "sim/profile_discharge.h"
 
@@ -112,7 +113,7 @@ std::vector<double> simulateMeasuredDischarge(const BatteryCellFile& cell, const
 
 CellFitResult fitCell(const std::vector<MeasuredDischarge>& discharges, const CellFitOptions& options) {
   const auto started = std::chrono::steady_clock::now();
-  if (discharges.empty()) throw std::invalid_argument("no measured discharge to fit");
+  if (discharges.empty()) throw ConfigurationError("no measured discharge to fit", "discharges");
   CellFitResult result;
   BatteryCellFile start = options.start;
   bool all_have_temperature = true;
@@ -149,14 +150,15 @@ CellFitResult fitCell(const std::vector<MeasuredDischarge>& discharges, const Ce
   for (const auto& d : discharges) {
     const FitWindow w = fitWindow(d, start.params.VEOD);
     if (w.end - w.first < 2)
-      throw std::invalid_argument(d.file + ": fewer than two rows under load above VEOD = " +
-                                  std::to_string(start.params.VEOD) + " V");
+      throw InputError(
+          d.file,
+          {{"", "fewer than two rows under load above VEOD = " + std::to_string(start.params.VEOD) + " V"}});
     windows.push_back(w);
     profiles.push_back(profileOf(d, w.end));
     residuals += w.end - w.first + (std::isfinite(d.rest_voltage_v) ? 1 : 0);
   }
   if (residuals <= static_cast<std::size_t>(params.size()))
-    throw std::invalid_argument("fewer measured rows than parameters to fit");
+    throw ConfigurationError("fewer measured rows than parameters to fit", "names");
   for (std::size_t f = 0; f < discharges.size(); ++f) {
     const MeasuredDischarge& d = discharges[f];
     const FitWindow w = windows[f];
@@ -177,8 +179,10 @@ CellFitResult fitCell(const std::vector<MeasuredDischarge>& discharges, const Ce
     std::size_t at = 0;
     for (const auto& b : problem.blocks) {
       if (!b.evaluate(params.start().data(), r0.data() + at))
-        throw std::runtime_error("the start cell cannot be simulated: its bulk capacitance C_b is not positive "
-                                 "for every SoC in [0, 1]");
+        throw ConfigurationError(
+            "the start cell cannot be simulated: its bulk capacitance C_b is not positive for every SoC in "
+            "[0, 1]",
+            "Cbp0");
       at += static_cast<std::size_t>(b.size);
     }
   }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "model/battery_param_names.h"
+#include "pdm/error.h"
 
 namespace pdm {
 namespace {
@@ -83,12 +84,12 @@ std::string CellFitParameters::fittableNameList() {
 
 CellFitParameters::CellFitParameters(std::vector<std::string> names, const BatteryCellFile& start)
     : names_(std::move(names)), start_(start) {
-  if (names_.empty()) throw std::invalid_argument("no parameters to fit");
+  if (names_.empty()) throw ConfigurationError("no parameters to fit", "fit");
   for (std::size_t i = 0; i < names_.size(); ++i) {
     const std::string& name = names_[i];
     if (std::find(names_.begin(), names_.begin() + static_cast<long>(i), name) !=
         names_.begin() + static_cast<long>(i))
-      throw std::invalid_argument("--fit names " + name + " twice");
+      throw ConfigurationError("--fit names " + name + " twice", name);
     Entry e{FitScale::Linear};
     double z = 0.0, h = kLogStep;
     if (name == kInitialSocName) {
@@ -101,7 +102,7 @@ CellFitParameters::CellFitParameters(std::vector<std::string> names, const Batte
       e.resistance = s->resistance;
       const double x = start.params.*s->member;
       if (s->scale == FitScale::Log) {
-        if (!(x > 0.0)) throw std::invalid_argument(name + " must start > 0 to be fitted on a log scale");
+        if (!(x > 0.0)) throw ConfigurationError(name + " must start > 0 to be fitted on a log scale", name);
         z = std::log(x);
       } else if (s->scale == FitScale::TimeConstant) {
         z = unsqueeze(std::log(x * start.params.*s->resistance), kLogTauLo, kLogTauHi);
@@ -112,12 +113,13 @@ CellFitParameters::CellFitParameters(std::vector<std::string> names, const Batte
         h = kCbpRelativeStep * (std::abs(p.Cbp0) + std::abs(p.Cbp1) + std::abs(p.Cbp2) + std::abs(p.Cbp3));
       }
     } else if (findBatteryParam(name)) {
-      throw std::invalid_argument(
+      throw ConfigurationError(
           name + " cannot be fitted: the terminal voltage does not depend on it (fittable: " +
-          fittableNameList() + ")");
+              fittableNameList() + ")",
+          name);
     } else {
-      throw std::invalid_argument("unknown battery parameter \"" + name +
-                                  "\" (fittable: " + fittableNameList() + ")");
+      throw ConfigurationError(
+          "unknown battery parameter \"" + name + "\" (fittable: " + fittableNameList() + ")", name);
     }
     entries_.push_back(e);
     z0_.push_back(z);

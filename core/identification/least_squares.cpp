@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The one file that includes Ceres Solver (ARCHITECTURE.md: every third-party API behind one file).
 #include "identification/least_squares.h"
+#include "pdm/error.h"
 
 #include <ceres/ceres.h>
 
@@ -88,11 +89,11 @@ void quietGlog() {
 void checkProblem(const LeastSquaresProblem& p, const std::vector<double>& x0) {
   const auto n = static_cast<std::size_t>(p.parameters);
   if (p.parameters < 1 || x0.size() != n || p.lower.size() != n || p.upper.size() != n || p.step.size() != n)
-    throw std::invalid_argument("solveLeastSquares: parameter sizes disagree");
+    throw ConfigurationError("solveLeastSquares: parameter sizes disagree");
   for (std::size_t j = 0; j < n; ++j)
     if (!(p.step[j] > 0.0) || !(x0[j] >= p.lower[j] && x0[j] <= p.upper[j]))
-      throw std::invalid_argument("solveLeastSquares: start outside the bounds or step not positive");
-  if (p.blocks.empty()) throw std::invalid_argument("solveLeastSquares: no residuals");
+      throw ConfigurationError("solveLeastSquares: start outside the bounds or step not positive");
+  if (p.blocks.empty()) throw ConfigurationError("solveLeastSquares: no residuals");
 }
 
 }  // namespace

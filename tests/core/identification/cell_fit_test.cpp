@@ -12,6 +12,7 @@
 #include "mission/seeded_random.h"
 #include "model/battery_model.h"
 #include "model/battery_param_names.h"
+#include "pdm/error.h"
 
 namespace pdm {
 namespace {
@@ -164,7 +165,12 @@ TEST(CellFit, NamesThatTheVoltageDoesNotShowAreRejected) {
   for (const char* bad : {"VEOD", "Jt", "ha", "capacity"}) {
     CellFitOptions o;
     o.names = {"qMax", bad};
-    EXPECT_THROW((void)fitCell({d}, o), std::invalid_argument) << bad;
+    try {
+      (void)fitCell({d}, o);
+      ADD_FAILURE() << bad << " was accepted";
+    } catch (const pdm::ConfigurationError& e) {
+      EXPECT_EQ(e.where(), bad);  // the name refused, for a program to point at
+    }
   }
   CellFitOptions twice;
   twice.names = {"Rs", "Rs"};
