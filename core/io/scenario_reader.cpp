@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "io/bundled_vehicles.h"
+#include "io/fence_blocks_reader.h"
 #include "io/file_header.h"
 #include "io/json_object_reader.h"
 #include "io/mission_blocks_reader.h"
@@ -307,6 +308,8 @@ ScenarioLoadResult parseScenarioJson(const nlohmann::json& j, const std::filesys
     readSensors(root, s);
     readDm(root, s);
     readTruth(root, s);
+    readGeofence(root, s);
+    readRallyPoints(root, ids.ids, s);
     for (const auto& [key, value] : root.finish()) s.extensions[key] = value->dump();
   }
   ScenarioLoadResult r;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "io/scenario_writer.h"
 
+#include "io/fence_blocks_writer.h"
 #include "io/json_pretty_writer.h"
 #include "io/mission_blocks_writer.h"
 #include "io/scenario_io.h"
@@ -87,6 +88,8 @@ nlohmann::ordered_json scenarioToJson(const Scenario& s) {
   if (s.sensors) j["sensors"] = sensorsJson(*s.sensors);
   if (s.dm) j["dm"] = dmJson(*s.dm);
   if (s.truth) j["truth"] = truthJson(*s.truth);
+  if (s.geofence) j["geofence"] = geofenceJson(*s.geofence);
+  if (!s.rally_points.empty()) j["rally_points"] = rallyPointsJson(s.rally_points);
   for (const auto& [key, text] : s.extensions) j[key] = extensionJson(text);
   return j;
 }

@@ -8,11 +8,13 @@
 #include <vector>
 
 #include "mission/environment.h"
+#include "mission/geofence.h"
 #include "mission/loop_settings.h"
 #include "mission/motor_fault.h"
+#include "mission/rally_point.h"
 #include "mission/uncertainty_settings.h"
-#include "sim/waypoint.h"
 #include "model/vehicle_params.h"
+#include "sim/waypoint.h"
 
 namespace pdm {
 
@@ -58,12 +60,21 @@ struct Scenario {
   std::optional<SensorSettings> sensors;
   std::optional<DmSettings> dm;
   std::optional<TruthSettings> truth;   // the hidden values a flight's truth fixes (mission loop only)
+  // FORMATS.md section 8: the zones the track keeps to after the replanning point, and the alternate
+  // landing sites a route may end at (absent = today's behaviour).
+  std::optional<Geofence> geofence;
+  std::vector<RallyPoint> rally_points;
   // "x-..." keys of the file, kept verbatim (serialised JSON) so a save does not lose them.
   std::map<std::string, std::string> extensions;
 
   [[nodiscard]] const Waypoint* findWaypoint(int id) const {
     for (const auto& w : waypoints)
       if (w.id == id) return &w;
+    return nullptr;
+  }
+  [[nodiscard]] const RallyPoint* findRallyPoint(int id) const {
+    for (const auto& r : rally_points)
+      if (r.id == id) return &r;
     return nullptr;
   }
   bool operator==(const Scenario&) const = default;
