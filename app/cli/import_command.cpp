@@ -16,6 +16,7 @@ struct ImportArgs {
   double reward = 10.0;
   std::string vehicle = "edge540";
   std::string name;
+  bool strict = false;
 };
 
 int run(const ImportArgs& a) {
@@ -23,6 +24,7 @@ int run(const ImportArgs& a) {
   options.name = a.name;
   options.vehicle = a.vehicle;
   options.reward = a.reward;
+  options.strict = a.strict;
   options.scenario_dir = std::filesystem::absolute(a.output).parent_path();
   const MissionImportResult imported = importMissionFile(a.input, options);
   for (const LoadIssue& note : imported.file.notes)
@@ -59,12 +61,14 @@ int run(const ImportArgs& a) {
 
 void addImportCommand(CLI::App& app, CommandContext& ctx) {
   auto args = std::make_shared<ImportArgs>();
-  auto* sub = app.add_subcommand("import",
-                                 "Make a scenario from a ground-station mission file (QGroundControl .plan "
-                                 "or QGC WPL 110 .waypoints): the "
-                                 "file's home becomes waypoint 1 and the anchor of the local frame, its "
-                                 "waypoints become 2..n+1 with the "
-                                 "initial route 1..n+1,1 and no fault. Exit 0 when written, 2 on bad input.");
+  auto* sub =
+      app.add_subcommand("import",
+                         "Make a scenario from a ground-station mission file (QGroundControl .plan "
+                         "or QGC WPL 110 .waypoints): the "
+                         "file's home becomes waypoint 1 and the anchor of the local frame, its "
+                         "waypoints become 2..n+1 with the "
+                         "initial route 1..n+1,1 and no fault; a .plan's geofence and rally points come "
+                         "along (docs/formats.md). Exit 0 when written, 2 on bad input.");
   sub->add_option("FILE", args->input, "mission file: FILE.plan or FILE.waypoints")->required();
   sub->add_option("-o,--output", args->output, "the scenario file to write")->required();
   sub->add_option("--reward", args->reward, "reward of every imported waypoint (home gets 0)")
@@ -72,6 +76,9 @@ void addImportCommand(CLI::App& app, CommandContext& ctx) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--vehicle", args->vehicle, "bundled vehicle of the scenario")->capture_default_str();
   sub->add_option("--name", args->name, "scenario name (default: \"Imported from FILE\")");
+  sub->add_flag("--strict", args->strict,
+                "refuse items whose altitude is above terrain (frame 10, or QGroundControl's AltitudeMode 3 "
+                "without a terrain height) instead of taking it above home with a note");
   sub->callback([&ctx, args] { runGuarded(ctx, "import", [&] { return run(*args); }); });
 }
 

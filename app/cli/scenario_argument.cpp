@@ -35,9 +35,18 @@ std::optional<std::vector<int>> parseRouteList(const std::string& text, std::str
 }
 
 std::optional<std::string> routeProblem(const Scenario& scenario, const std::vector<int>& route) {
-  for (int id : route)
-    if (!scenario.findWaypoint(id)) return "route names waypoint " + std::to_string(id) + ", which the scenario does not define";
-  if (route.empty() || route.back() != 1) return std::string("route must end at home (waypoint 1)");
+  for (std::size_t i = 0; i < route.size(); ++i) {
+    const int id = route[i];
+    if (scenario.findRallyPoint(id)) {
+      if (i + 1 < route.size())
+        return "rally point " + std::to_string(id) + " can only end the route (the aircraft lands there)";
+      continue;
+    }
+    if (!scenario.findWaypoint(id))
+      return "route names waypoint " + std::to_string(id) + ", which the scenario does not define";
+  }
+  if (route.empty() || (route.back() != 1 && !scenario.findRallyPoint(route.back())))
+    return std::string("route must end at home (waypoint 1) or at a rally point");
   return std::nullopt;
 }
 

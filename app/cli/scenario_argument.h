@@ -16,7 +16,8 @@ std::optional<Scenario> loadScenarioOrReport(const std::string& path, const char
 // Parses "4,5,8,1" into ids; nullopt with *error set for an empty list, a non-integer or a non-positive id.
 std::optional<std::vector<int>> parseRouteList(const std::string& text, std::string* error);
 
-// A route to fly after the fault must end at home and name only waypoints of the scenario.
+// A route to fly after the fault names waypoints of the scenario and ends at home or at one of its rally
+// points (docs/formats.md, "Geofences and rally points").
 std::optional<std::string> routeProblem(const Scenario& scenario, const std::vector<int>& route);
 
 }  // namespace pdm::cli

@@ -27,16 +27,16 @@ std::string writeGeoJson(const RouteExport& e) {
   Json features = Json::array();
 
   Json line = Json::array(), amsl = Json::array(), rel = Json::array();
-  for (const RoutePoint& p : points) {
+  for (const RoutePoint& p : trackPoints(e)) {
     line.push_back(position(p.geo));
     amsl.push_back(p.geo.alt_amsl_m);
-    rel.push_back(p.waypoint->z_m);
+    rel.push_back(p.waypoint.z_m);
   }
   Json route_props;
   route_props["kind"] = "route";
   route_props["name"] = e.scenario.name;
   route_props["route"] = e.route;
-  route_props["end"] = e.options.land ? "land" : "return_to_launch";
+  route_props["end"] = routeEndName(e);
   route_props["alt_amsl_m"] = amsl;  // one per position, in order
   route_props["alt_rel_m"] = rel;
   route_props["home"] = {{"lat_deg", e.scenario.home.lat_deg},
@@ -49,14 +49,14 @@ std::string writeGeoJson(const RouteExport& e) {
   std::set<int> written;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const RoutePoint& p = points[i];
-    const Waypoint& w = *p.waypoint;
+    const Waypoint& w = p.waypoint;
     if (!written.insert(w.id).second) continue;
     Json props;
-    props["kind"] = "waypoint";
+    props["kind"] = p.rally ? "rally_point" : "waypoint";
     props["id"] = w.id;
     props["name"] = w.name;
     props["sequence"] = i;  // position in the route, from 0
-    props["reward"] = w.reward;
+    props["reward"] = p.rally ? 0.0 : w.reward;
     props["alt_amsl_m"] = p.geo.alt_amsl_m;
     props["alt_rel_m"] = w.z_m;
     props["airspeed_mps"] = w.airspeed_mps;

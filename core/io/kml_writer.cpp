@@ -54,30 +54,36 @@ std::string writeKml(const RouteExport& e) {
   out += "  <Document>\n";
   out += "    <name>" + xmlEscaped(e.scenario.name.empty() ? "PDM Station route" : e.scenario.name) +
          "</name>\n";
+  const std::string_view end = routeEndName(e);
   out += "    <description>Route " + idListText(e.route) + " after the fault, then " +
-         (e.options.land ? "land at home" : "return to launch") + "</description>\n";
+         (end == "land_at_rally" ? "land at rally point " + integerText(e.route.back())
+          : end == "land"        ? std::string("land at home")
+                                 : std::string("return to launch")) +
+         "</description>\n";
   out += "    <Placemark>\n";
   out += "      <name>Route " + idListText(e.route) + "</name>\n";
   out += "      <LineString>\n";
   out += "        <altitudeMode>absolute</altitudeMode>\n";
   out += "        <coordinates>";
-  for (std::size_t i = 0; i < points.size(); ++i) out += (i == 0 ? "" : " ") + tuple(points[i].geo);
+  const std::vector<RoutePoint> track = trackPoints(e);
+  for (std::size_t i = 0; i < track.size(); ++i) out += (i == 0 ? "" : " ") + tuple(track[i].geo);
   out += "</coordinates>\n";
   out += "      </LineString>\n";
   out += "    </Placemark>\n";
 
   std::set<int> written;
   for (const RoutePoint& p : points) {
-    const Waypoint& w = *p.waypoint;
+    const Waypoint& w = p.waypoint;
     if (!written.insert(w.id).second) continue;
     const std::string label = integerText(w.id) + (w.name.empty() ? "" : " " + w.name);
     out += "    <Placemark>\n";
     out += "      <name>" + xmlEscaped(label) + "</name>\n";
-    out += "      <description>waypoint " + xmlEscaped(label) + ", reward " + shortestNumber(w.reward) +
-           "</description>\n";
+    const double reward = p.rally ? 0.0 : w.reward;
+    out += "      <description>" + std::string(p.rally ? "rally point " : "waypoint ") + xmlEscaped(label) +
+           ", reward " + shortestNumber(reward) + "</description>\n";
     out += "      <ExtendedData>\n";
     out += "        <Data name=\"id\"><value>" + integerText(w.id) + "</value></Data>\n";
-    out += "        <Data name=\"reward\"><value>" + shortestNumber(w.reward) + "</value></Data>\n";
+    out += "        <Data name=\"reward\"><value>" + shortestNumber(reward) + "</value></Data>\n";
     out += "        <Data name=\"alt_rel_m\"><value>" + shortestNumber(w.z_m) + "</value></Data>\n";
     out += "      </ExtendedData>\n";
     out += "      <Point>\n";

@@ -14,6 +14,11 @@ inline constexpr int kMavCmdNavLand = 21;
 inline constexpr int kMavCmdNavTakeoff = 22;
 inline constexpr int kMavCmdNavLoiterToAlt = 31;
 inline constexpr int kMavCmdNavSplineWaypoint = 82;
+inline constexpr int kMavCmdDoChangeSpeed =
+    178;  // param1 speed type (0 airspeed, 1 ground speed), param2 m/s
+
+inline constexpr int kSpeedTypeAirspeed = 0;
+inline constexpr int kSpeedTypeGroundSpeed = 1;
 
 inline constexpr int kMavFrameGlobal = 0;             // altitude AMSL
 inline constexpr int kMavFrameMission = 2;            // no position (return-to-launch)

@@ -38,7 +38,9 @@ std::vector<std::string> MissionImportResult::problems() const {
 MissionImportResult importMissionFile(const std::filesystem::path& path,
                                       const MissionImportOptions& options) {
   MissionImportResult result;
-  result.file = importRouteFile(path);
+  RouteImportOptions read;
+  read.strict = options.strict;
+  result.file = importRouteFile(path, read);
   if (!result.file.ok()) return result;
   const VehicleLoadResult vehicle = loadBundledVehicle(options.vehicle);
   if (!vehicle.ok()) {
@@ -53,7 +55,7 @@ MissionImportResult importMissionFile(const std::filesystem::path& path,
   from.vehicle_ref = options.vehicle;
   from.vehicle = *vehicle.vehicle;
   from.reward = options.reward;
-  Scenario scenario = scenarioFromImport(result.file, from);
+  Scenario scenario = scenarioFromImport(result.file, from, &result.file.notes);
 
   // Written and read back: the imported scenario obeys exactly the loader's rules.
   const ScenarioLoadResult check = parseScenarioText(writeScenarioText(scenario), options.scenario_dir);

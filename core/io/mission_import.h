@@ -21,6 +21,7 @@ struct MissionImportOptions {
   double reward = 10.0;             // of every imported waypoint; home gets 0
   // Where the scenario would be saved (relative vehicle paths resolve from here); "" = the current directory.
   std::filesystem::path scenario_dir;
+  bool strict = false;  // items that need terrain data are problems instead of notes
 };
 
 struct MissionImportResult {

@@ -10,19 +10,24 @@
 namespace pdm {
 namespace {
 
-bool isWaypointCommand(int command) {
-  switch (command) {
-    case kMavCmdNavWaypoint:
-    case kMavCmdNavSplineWaypoint:
-    case kMavCmdNavLoiterUnlimited:
-    case kMavCmdNavLoiterTurns:
-    case kMavCmdNavLoiterTime:
-    case kMavCmdNavLoiterToAlt:
-      return true;
-    default:
-      return false;
-  }
+bool isLoiterCommand(int command) {
+  return command == kMavCmdNavLoiterUnlimited || command == kMavCmdNavLoiterTurns ||
+         command == kMavCmdNavLoiterTime || command == kMavCmdNavLoiterToAlt;
 }
+
+bool isWaypointCommand(int command) {
+  return command == kMavCmdNavWaypoint || command == kMavCmdNavSplineWaypoint || isLoiterCommand(command);
+}
+
+bool isTerrainFrame(int frame) {
+  return frame == kMavFrameGlobalTerrainAlt || frame == kMavFrameGlobalTerrainAltInt;
+}
+
+// QGroundControl's AltitudeMode values (QGroundControlQmlGlobal::AltitudeMode).
+constexpr int kAltitudeModeRelative = 1;
+constexpr int kAltitudeModeAbsolute = 2;
+constexpr int kAltitudeModeCalcAboveTerrain = 3;
+constexpr int kAltitudeModeTerrainFrame = 4;
 
 std::string text(double v) {
   return shortestNumber(v);
@@ -53,44 +58,100 @@ bool MissionItemImporter::setHome(double lat_deg, double lon_deg, double alt_ams
   return true;
 }
 
+void MissionItemImporter::changeSpeed(const MissionItemFields& item, const std::string& where) {
+  const int type = static_cast<int>(item.param1);
+  if (!(std::isfinite(item.param2) && item.param2 > 0.0))
+    return note(where, "DO_CHANGE_SPEED without a speed (" + text(item.param2) + "): the speed is unchanged");
+  if (type != kSpeedTypeAirspeed && type != kSpeedTypeGroundSpeed)
+    return note(where,
+                "DO_CHANGE_SPEED of speed type " + text(item.param1) +
+                    " (climb or descent) skipped: only airspeed and ground speed set a waypoint's airspeed");
+  if (type == kSpeedTypeGroundSpeed)
+    note(where, "DO_CHANGE_SPEED sets a ground speed of " + text(item.param2) +
+                    " m/s: taken as the airspeed of the waypoints after it (calm air)");
+  airspeed_mps_ = item.param2;
+  airspeed_source_ = where;
+}
+
+std::optional<double> MissionItemImporter::heightAboveHome(const MissionItemFields& item,
+                                                           const MissionItemSource& source) {
+  const std::string& where = source.item;
+  enum class Ref { Amsl, Relative, Terrain };
+  Ref ref = Ref::Relative;
+  double alt = item.alt_m;
+  const bool amsl = item.frame == kMavFrameGlobal || item.frame == kMavFrameGlobalInt;
+  const bool relative =
+      item.frame == kMavFrameGlobalRelativeAlt || item.frame == kMavFrameGlobalRelativeAltInt;
+  if (!amsl && !relative && !isTerrainFrame(item.frame)) {
+    issue(where, "frame " + integerText(item.frame) +
+                     " is not supported (expected 0 AMSL, 3 relative or 10 terrain)");
+    return std::nullopt;
+  }
+  ref = amsl ? Ref::Amsl : relative ? Ref::Relative : Ref::Terrain;
+  if (!std::isfinite(alt) && item.altitude) {
+    // QGroundControl keeps the altitude it shows in `Altitude` and may leave params[6] null.
+    alt = *item.altitude;
+    const int mode = item.altitude_mode.value_or(kAltitudeModeRelative);
+    if (mode == kAltitudeModeAbsolute)
+      ref = Ref::Amsl;
+    else if (mode == kAltitudeModeRelative)
+      ref = Ref::Relative;
+    else if (mode == kAltitudeModeCalcAboveTerrain && item.amsl_alt_above_terrain)
+      alt = *item.amsl_alt_above_terrain, ref = Ref::Amsl;
+    else if (mode == kAltitudeModeCalcAboveTerrain || mode == kAltitudeModeTerrainFrame)
+      ref = Ref::Terrain;
+  }
+  if (!std::isfinite(alt)) {
+    issue(source.alt, "altitude must be a finite number");
+    return std::nullopt;
+  }
+  if (ref == Ref::Terrain) {
+    const std::string what = isTerrainFrame(item.frame)
+                                 ? "frame " + integerText(item.frame) + " (above terrain)"
+                                 : "AltitudeMode " + integerText(*item.altitude_mode) + " (above terrain)";
+    if (strict_) {
+      issue(where,
+            what + " cannot be converted without terrain data (--strict); use relative (3) or AMSL (0)");
+      return std::nullopt;
+    }
+    note(where, what + ": the altitude " + text(alt) + " m is taken above home (no terrain data)");
+    return alt;
+  }
+  return ref == Ref::Amsl ? alt - (home_ ? home_->alt_amsl_m : 0.0) : alt;
+}
+
 void MissionItemImporter::add(const MissionItemFields& item, const MissionItemSource& source) {
   const std::string& where = source.item;
   const std::string cmd = integerText(item.command);
   if (item.command == kMavCmdNavTakeoff)
     return note(where, "take-off (command 22) skipped: the aircraft is airborne");
   if (item.command == kMavCmdNavLand)
-    return note(where, "land (command 21) skipped: every route ends at home");
+    return note(where, "land (command 21) skipped: every route ends at home or a rally point");
   if (item.command == kMavCmdNavReturnToLaunch)
-    return note(where, "return-to-launch (command 20) skipped: every route ends at home");
+    return note(where, "return-to-launch (command 20) skipped: every route ends at home or a rally point");
+  if (item.command == kMavCmdDoChangeSpeed) return changeSpeed(item, where);
   if (!isWaypointCommand(item.command)) return note(where, "command " + cmd + " has no position; skipped");
 
-  const bool amsl = item.frame == kMavFrameGlobal || item.frame == kMavFrameGlobalInt;
-  const bool relative =
-      item.frame == kMavFrameGlobalRelativeAlt || item.frame == kMavFrameGlobalRelativeAltInt;
-  if (item.frame == kMavFrameGlobalTerrainAlt || item.frame == kMavFrameGlobalTerrainAltInt)
-    return issue(where,
-                 "frame " + integerText(item.frame) +
-                     " (altitude above terrain) cannot be converted without terrain data; use relative (3) "
-                     "or AMSL (0)");
-  if (!amsl && !relative)
-    return issue(where,
-                 "frame " + integerText(item.frame) + " is not supported (expected 0 AMSL or 3 relative)");
-
+  const std::optional<double> height = heightAboveHome(item, source);
+  if (!height) return;
   if (!std::isfinite(item.lat_deg) || std::abs(item.lat_deg) > 90.0)
     return issue(source.lat, "latitude must be in [-90, 90] (found " + text(item.lat_deg) + ")");
   if (!std::isfinite(item.lon_deg) || std::abs(item.lon_deg) > 180.0)
     return issue(source.lon, "longitude must be in [-180, 180] (found " + text(item.lon_deg) + ")");
-  if (!std::isfinite(item.alt_m)) return issue(source.alt, "altitude must be a finite number");
   if (item.lat_deg == 0.0 && item.lon_deg == 0.0)
     return note(where, "waypoint at 0, 0 (ArduPilot: the current position) skipped");
   if (!home_) return;  // reported where the home was read
+  if (isLoiterCommand(item.command))
+    note(where,
+         "loiter (command " + cmd + ") imported as a waypoint at its position: the route flies through it");
 
   const LocalFrame frame(*home_);
-  const double alt_amsl_m = relative ? home_->alt_amsl_m + item.alt_m : item.alt_m;
   ImportedWaypoint w;
-  w.position = frame.toLocal(item.lat_deg, item.lon_deg, alt_amsl_m);
+  w.position = frame.toLocal(item.lat_deg, item.lon_deg, home_->alt_amsl_m + *height);
   w.sequence = item.sequence;
   w.source = where;
+  w.airspeed_mps = airspeed_mps_;
+  w.airspeed_source = airspeed_source_;
   if (!(kWaypointXYRange_m.contains(w.position.x_m) && kWaypointXYRange_m.contains(w.position.y_m)))
     return issue(source.lat, "position is " +
                                  text(std::round(std::hypot(w.position.x_m, w.position.y_m) / 1000.0)) +

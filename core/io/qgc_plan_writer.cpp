@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "io/geodesy.h"
 #include "io/mav_command.h"
 #include "io/route_export.h"
 
@@ -45,26 +46,68 @@ Json item(int sequence, int command, int frame, const std::array<double, 7>& par
   return j;
 }
 
+// geoFence version 2 and rallyPoints version 2 as QGroundControl's GeoFenceController and
+// RallyPointController save them (rally altitudes relative to home).
+Json geoFenceJson(const Scenario& s) {
+  Json polygons = Json::array(), circles = Json::array();
+  if (s.geofence) {
+    const LocalFrame frame(s.home);
+    for (const FencePolygon& p : s.geofence->polygons) {
+      Json vertices = Json::array();
+      for (const FencePoint& q : p.points) {
+        const GeodeticPoint g = frame.toGeodetic(q.x_m, q.y_m, 0.0);
+        vertices.push_back(Json::array({g.lat_deg, g.lon_deg}));
+      }
+      polygons.push_back({{"inclusion", p.inclusion}, {"polygon", vertices}, {"version", 1}});
+    }
+    for (const FenceCircle& c : s.geofence->circles) {
+      const GeodeticPoint g = frame.toGeodetic(c.x_m, c.y_m, 0.0);
+      circles.push_back(
+          {{"circle", {{"center", Json::array({g.lat_deg, g.lon_deg})}, {"radius", c.radius_m}}},
+           {"inclusion", c.inclusion},
+           {"version", 1}});
+    }
+  }
+  return Json{{"circles", circles}, {"polygons", polygons}, {"version", 2}};
+}
+
+Json rallyPointsJson(const Scenario& s) {
+  Json points = Json::array();
+  const LocalFrame frame(s.home);
+  for (const RallyPoint& r : s.rally_points) {
+    const GeodeticPoint g = frame.toGeodetic(r.x_m, r.y_m, r.z_m);
+    points.push_back(Json::array({g.lat_deg, g.lon_deg, r.z_m}));
+  }
+  return Json{{"points", points}, {"version", 2}};
+}
+
 }  // namespace
 
 std::string writeQgcPlan(const RouteExport& e) {
-  const std::vector<RoutePoint> points = routePoints(e);
   const GeoHome& home = e.scenario.home;
-
   Json items = Json::array();
   int sequence = 1;  // 0 is the planned home position
-  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-    const RoutePoint& p = points[i];
-    // hold 0 s, default acceptance and pass radius, no yaw (a fixed wing cannot hold one)
-    items.push_back(item(sequence++, kMavCmdNavWaypoint, kMavFrameGlobalRelativeAlt,
-                         {0, 0, 0, kNaN, p.geo.lat_deg, p.geo.lon_deg, p.waypoint->z_m}, true));
-  }
-  if (e.options.land) {
-    items.push_back(item(sequence++, kMavCmdNavLand, kMavFrameGlobalRelativeAlt,
-                         {0, 0, 0, kNaN, home.lat_deg, home.lon_deg, 0.0}, true));
-  } else {
-    items.push_back(
-        item(sequence++, kMavCmdNavReturnToLaunch, kMavFrameMission, {0, 0, 0, 0, 0, 0, 0}, false));
+  for (const MissionStep& step : missionSteps(e)) {
+    switch (step.kind) {
+      case MissionStep::Kind::ChangeSpeed:
+        // speed type airspeed, the speed, throttle unchanged (-1); no position (frame 2)
+        items.push_back(item(sequence++, kMavCmdDoChangeSpeed, kMavFrameMission,
+                             {kSpeedTypeAirspeed, step.airspeed_mps, -1, 0, 0, 0, 0}, false));
+        break;
+      case MissionStep::Kind::Waypoint:
+        // hold 0 s, default acceptance and pass radius, no yaw (a fixed wing cannot hold one)
+        items.push_back(item(sequence++, kMavCmdNavWaypoint, kMavFrameGlobalRelativeAlt,
+                             {0, 0, 0, kNaN, step.geo.lat_deg, step.geo.lon_deg, step.alt_rel_m}, true));
+        break;
+      case MissionStep::Kind::Land:
+        items.push_back(item(sequence++, kMavCmdNavLand, kMavFrameGlobalRelativeAlt,
+                             {0, 0, 0, kNaN, step.geo.lat_deg, step.geo.lon_deg, step.alt_rel_m}, true));
+        break;
+      case MissionStep::Kind::ReturnToLaunch:
+        items.push_back(
+            item(sequence++, kMavCmdNavReturnToLaunch, kMavFrameMission, {0, 0, 0, 0, 0, 0, 0}, false));
+        break;
+    }
   }
 
   const double cruise =
@@ -84,8 +127,8 @@ std::string writeQgcPlan(const RouteExport& e) {
   plan["version"] = 1;
   plan["groundStation"] = e.options.ground_station;
   plan["mission"] = mission;
-  plan["geoFence"] = Json{{"version", 2}, {"circles", Json::array()}, {"polygons", Json::array()}};
-  plan["rallyPoints"] = Json{{"version", 2}, {"points", Json::array()}};
+  plan["geoFence"] = geoFenceJson(e.scenario);
+  plan["rallyPoints"] = rallyPointsJson(e.scenario);
   return plan.dump(4, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 

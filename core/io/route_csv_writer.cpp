@@ -31,11 +31,11 @@ std::string optionalNumber(const WaypointArrival* a, std::optional<double> Waypo
 std::string writeRouteCsv(const RouteExport& e) {
   std::string out = std::string(kRouteCsvHeader) + "\n";
   for (const RoutePoint& p : routePoints(e)) {
-    const Waypoint& w = *p.waypoint;
+    const Waypoint& w = p.waypoint;
     out += integerText(w.id) + ',' + csvField(w.name) + ',' + shortestNumber(w.x_m) + ',' +
            shortestNumber(w.y_m) + ',' + shortestNumber(w.z_m) + ',' + fixedNumber(p.geo.lat_deg, 8) + ',' +
            fixedNumber(p.geo.lon_deg, 8) + ',' + shortestNumber(w.z_m) + ',' +
-           shortestNumber(w.airspeed_mps) + ',' + shortestNumber(w.reward) + ',' +
+           shortestNumber(w.airspeed_mps) + ',' + shortestNumber(p.rally ? 0.0 : w.reward) + ',' +
            optionalNumber(p.arrival, &WaypointArrival::t_s) + ',' +
            optionalNumber(p.arrival, &WaypointArrival::soc) + ',' +
            optionalNumber(p.arrival, &WaypointArrival::motor_temp_c) + '\n';

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "io/atomic_file_write.h"
+#include "mission/route_target.h"
 
 namespace pdm {
 namespace {
@@ -62,18 +63,26 @@ std::optional<RouteFormat> formatFromPath(const std::filesystem::path& path) {
 std::optional<std::string> routeExportProblem(const RouteExport& e) {
   const Scenario& s = e.scenario;
   if (e.route.empty()) return std::string("the route is empty");
-  for (int id : e.route)
-    if (!s.findWaypoint(id))
+  for (std::size_t i = 0; i < e.route.size(); ++i) {
+    const int id = e.route[i];
+    if (s.findRallyPoint(id) && i + 1 < e.route.size())
+      return "rally point " + std::to_string(id) + " can only end the route (the aircraft lands there)";
+    if (!s.findWaypoint(id) && !s.findRallyPoint(id))
       return "the route names waypoint " + std::to_string(id) + ", which the scenario does not define";
-  if (e.route.back() != 1) return std::string("the route must end at home (waypoint 1)");
+  }
+  if (e.route.back() != 1 && !s.findRallyPoint(e.route.back()))
+    return std::string("the route must end at home (waypoint 1) or at a rally point");
   if (!e.arrivals.empty() && e.arrivals.size() != e.route.size())
     return "arrivals hold " + std::to_string(e.arrivals.size()) + " entries for a route of " +
+           std::to_string(e.route.size());
+  if (!e.detours.empty() && e.detours.size() != e.route.size())
+    return "detours hold " + std::to_string(e.detours.size()) + " entries for a route of " +
            std::to_string(e.route.size());
   if (!(std::abs(s.home.lat_deg) <= 90.0) || !std::isfinite(s.home.lon_deg) ||
       !std::isfinite(s.home.alt_amsl_m))
     return std::string("home must have a latitude in [-90, 90] and a finite longitude and altitude");
   for (int id : e.route) {
-    const Waypoint& w = *s.findWaypoint(id);
+    const Waypoint w = *routeTarget(s, id);
     if (!std::isfinite(w.x_m) || !std::isfinite(w.y_m) || !std::isfinite(w.z_m))
       return "waypoint " + std::to_string(id) + " has a non-finite position";
   }
@@ -86,12 +95,77 @@ std::vector<RoutePoint> routePoints(const RouteExport& e) {
   points.reserve(e.route.size());
   for (std::size_t i = 0; i < e.route.size(); ++i) {
     RoutePoint p;
-    p.waypoint = e.scenario.findWaypoint(e.route[i]);
-    p.geo = frame.toGeodetic(p.waypoint->x_m, p.waypoint->y_m, p.waypoint->z_m);
+    p.waypoint = *routeTarget(e.scenario, e.route[i]);
+    p.rally = e.scenario.findRallyPoint(e.route[i]) != nullptr;
+    p.geo = frame.toGeodetic(p.waypoint.x_m, p.waypoint.y_m, p.waypoint.z_m);
     if (!e.arrivals.empty()) p.arrival = &e.arrivals[i];
     points.push_back(p);
   }
   return points;
+}
+
+std::vector<RoutePoint> trackPoints(const RouteExport& e) {
+  const LocalFrame frame(e.scenario.home);
+  std::vector<RoutePoint> out;
+  const std::vector<RoutePoint> points = routePoints(e);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!e.detours.empty()) {
+      for (const LocalPoint& d : e.detours[i]) {
+        RoutePoint p;
+        p.waypoint = points[i].waypoint;
+        p.waypoint.id = 0;
+        p.waypoint.name.clear();
+        p.waypoint.reward = 0.0;
+        p.waypoint.x_m = d.x_m;
+        p.waypoint.y_m = d.y_m;
+        p.waypoint.z_m = d.z_m;
+        p.geo = frame.toGeodetic(d.x_m, d.y_m, d.z_m);
+        p.detour = true;
+        out.push_back(p);
+      }
+    }
+    out.push_back(points[i]);
+  }
+  return out;
+}
+
+std::string_view routeEndName(const RouteExport& e) {
+  if (!e.route.empty() && e.scenario.findRallyPoint(e.route.back())) return "land_at_rally";
+  return e.options.land ? "land" : "return_to_launch";
+}
+
+std::vector<MissionStep> missionSteps(const RouteExport& e) {
+  const LocalFrame frame(e.scenario.home);
+  const std::vector<RoutePoint> points = routePoints(e);
+  std::vector<MissionStep> steps;
+  double speed = -1.0;  // the aircraft's commanded airspeed is not known before the first item
+  auto legInto = [&](std::size_t i) {
+    // Every leg flies at its target's airspeed (SIMULATOR.md section 2), its detour points too.
+    if (points[i].waypoint.airspeed_mps != speed) {
+      speed = points[i].waypoint.airspeed_mps;
+      steps.push_back({MissionStep::Kind::ChangeSpeed, speed, {}, 0.0});
+    }
+    if (e.detours.empty()) return;
+    for (const LocalPoint& d : e.detours[i])
+      steps.push_back({MissionStep::Kind::Waypoint, 0.0, frame.toGeodetic(d.x_m, d.y_m, d.z_m), d.z_m});
+  };
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    legInto(i);
+    steps.push_back({MissionStep::Kind::Waypoint, 0.0, points[i].geo, points[i].waypoint.z_m});
+  }
+  const RoutePoint& last = points.back();
+  const GeoHome& home = e.scenario.home;
+  if (last.rally) {
+    legInto(points.size() - 1);
+    steps.push_back({MissionStep::Kind::Land, 0.0, last.geo, last.waypoint.z_m});
+  } else if (e.options.land) {
+    legInto(points.size() - 1);
+    steps.push_back({MissionStep::Kind::Land, 0.0, {home.lat_deg, home.lon_deg, home.alt_amsl_m}, 0.0});
+  } else {
+    legInto(points.size() - 1);
+    steps.push_back({MissionStep::Kind::ReturnToLaunch, 0.0, {}, 0.0});
+  }
+  return steps;
 }
 
 std::string writeRouteText(const RouteExport& e) {

@@ -31,8 +31,11 @@ struct RouteExportOptions {
 
 struct RouteExport {
   Scenario scenario;
-  std::vector<int> route;                 // ids still to fly after the fault, ending at home (1)
+  std::vector<int> route;  // ids still to fly after the fault, ending at home (1) or a rally id
   std::vector<WaypointArrival> arrivals;  // empty, or one per entry of route (the CSV's predictions)
+  // Empty, or one list per entry of route: the detour points the leg into that entry flies through to keep
+  // the geofence (FlownLeg::detour), written as waypoint items before it.
+  std::vector<std::vector<LocalPoint>> detours;
   RouteExportOptions options;
 };
 
@@ -42,9 +45,23 @@ inline constexpr std::string_view kRouteCsvHeader =
 
 // One entry of the route with its position in both frames.
 struct RoutePoint {
-  const Waypoint* waypoint = nullptr;  // points into RouteExport::scenario
+  Waypoint waypoint;  // the scenario's, or a rally point as its landing target (mission/route_target.h)
   GeodeticPoint geo;
   const WaypointArrival* arrival = nullptr;  // nullptr when no prediction was given
+  bool rally = false;                        // a rally point (the route's last entry)
+  bool detour = false;                       // a detour point (trackPoints only; waypoint.id 0)
+};
+
+// What the .plan and .waypoints writers put in the mission, in order (FORMATS.md section 2): a
+// DO_CHANGE_SPEED before the first waypoint and wherever the next leg's airspeed changes, the detour points
+// and the waypoints of the route, then return-to-launch, a land item at home (--land) or a land item at the
+// rally point the route ends at.
+struct MissionStep {
+  enum class Kind { ChangeSpeed, Waypoint, ReturnToLaunch, Land };
+  Kind kind = Kind::Waypoint;
+  double airspeed_mps = 0.0;  // ChangeSpeed
+  GeodeticPoint geo;          // Waypoint, Land
+  double alt_rel_m = 0.0;     // Waypoint, Land: height above home
 };
 
 // "plan", "waypoints", "kml", "geojson", "csv".
@@ -61,6 +78,12 @@ struct RoutePoint {
 [[nodiscard]] std::optional<std::string> routeExportProblem(const RouteExport& e);
 // Every entry of the route, final home included. Requires routeExportProblem(e) to be empty.
 [[nodiscard]] std::vector<RoutePoint> routePoints(const RouteExport& e);
+// The route's entries with the detour points before each (the line the aircraft flies, for KML and GeoJSON).
+[[nodiscard]] std::vector<RoutePoint> trackPoints(const RouteExport& e);
+// How the route ends: "return_to_launch", "land" (at home) or "land_at_rally".
+[[nodiscard]] std::string_view routeEndName(const RouteExport& e);
+// The mission the ground-station formats carry. Requires routeExportProblem(e) to be empty.
+[[nodiscard]] std::vector<MissionStep> missionSteps(const RouteExport& e);
 
 // The writers; each requires routeExportProblem(e) to be empty.
 [[nodiscard]] std::string writeQgcPlan(const RouteExport& e);

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "io/json_document.h"
+#include "io/number_text.h"
+#include "io/waypoint_limits.h"
 
 namespace pdm {
 namespace {
@@ -18,7 +20,7 @@ double tenthMillimetre(double v) {
 
 }  // namespace
 
-RouteImportResult importRouteFile(const std::filesystem::path& path) {
+RouteImportResult importRouteFile(const std::filesystem::path& path, const RouteImportOptions& options) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -35,10 +37,11 @@ RouteImportResult importRouteFile(const std::filesystem::path& path) {
     r.issues = issues.take();
     return r;
   }
-  return ext == ".plan" ? parsePlanText(*text) : parseWaypointsText(*text);
+  return ext == ".plan" ? parsePlanText(*text, options) : parseWaypointsText(*text, options);
 }
 
-Scenario scenarioFromImport(const RouteImportResult& result, const ScenarioFromImportOptions& options) {
+Scenario scenarioFromImport(const RouteImportResult& result, const ScenarioFromImportOptions& options,
+                            std::vector<LoadIssue>* notes) {
   Scenario s;
   s.name = options.name;
   s.vehicle_ref = options.vehicle_ref;
@@ -61,12 +64,41 @@ Scenario scenarioFromImport(const RouteImportResult& result, const ScenarioFromI
     w.y_m = tenthMillimetre(iw.position.y_m);
     w.z_m = tenthMillimetre(iw.position.z_m);
     w.airspeed_mps = options.vehicle.default_airspeed_mps;
+    if (iw.airspeed_mps) {
+      const AirspeedWindow window = waypointAirspeedWindow(options.vehicle, s.home.alt_amsl_m + w.z_m);
+      if (window.aboveStall(*iw.airspeed_mps) && window.belowMax(*iw.airspeed_mps))
+        w.airspeed_mps = *iw.airspeed_mps;
+      else if (notes)
+        notes->push_back(
+            {iw.airspeed_source, "speed " + shortestNumber(*iw.airspeed_mps) + " m/s is outside what " +
+                                     "the vehicle flies at " + iw.source + " (stall " +
+                                     fixedNumber(window.stall_mps, 1) + ", twice cruise " +
+                                     fixedNumber(window.max_mps, 1) + "): waypoint " + std::to_string(w.id) +
+                                     " keeps the default " + shortestNumber(w.airspeed_mps) + " m/s"});
+    }
     w.bank_deg = options.vehicle.default_bank_deg;
     w.reward = options.reward;
     s.waypoints.push_back(w);
     s.initial_route.push_back(w.id);
   }
   s.initial_route.push_back(1);
+  if (result.geofence) {
+    Geofence fence = *result.geofence;
+    for (FencePolygon& p : fence.polygons)
+      for (FencePoint& q : p.points) q = {tenthMillimetre(q.x_m), tenthMillimetre(q.y_m)};
+    for (FenceCircle& c : fence.circles) {
+      c.x_m = tenthMillimetre(c.x_m);
+      c.y_m = tenthMillimetre(c.y_m);
+      c.radius_m = tenthMillimetre(c.radius_m);
+    }
+    s.geofence = std::move(fence);
+  }
+  int rally_id = ((id - 1) / 100 + 1) * 100 + 1;  // id - 1: the last waypoint id
+  for (std::size_t i = 0; i < result.rally_points.size(); ++i) {
+    const ImportedRallyPoint& r = result.rally_points[i];
+    s.rally_points.push_back({rally_id++, "Rally " + std::to_string(i + 1), tenthMillimetre(r.position.x_m),
+                              tenthMillimetre(r.position.y_m), tenthMillimetre(r.position.z_m)});
+  }
   return s;
 }
 

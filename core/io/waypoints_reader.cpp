@@ -60,9 +60,9 @@ std::string lineName(std::size_t n) {
 
 }  // namespace
 
-RouteImportResult parseWaypointsText(std::string_view text) {
+RouteImportResult parseWaypointsText(std::string_view text, const RouteImportOptions& options) {
   IssueList issues;
-  MissionItemImporter importer(issues);
+  MissionItemImporter importer(issues, options.strict);
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a UTF-8 byte order mark
 
   std::size_t line_no = 0, pos = 0;
@@ -125,6 +125,8 @@ RouteImportResult parseWaypointsText(std::string_view text) {
     item.sequence = static_cast<int>(ints[0]);
     item.frame = static_cast<int>(ints[2]);
     item.command = static_cast<int>(ints[3]);
+    item.param1 = reals[4];
+    item.param2 = reals[5];
     item.lat_deg = reals[8];
     item.lon_deg = reals[9];
     item.alt_m = reals[10];

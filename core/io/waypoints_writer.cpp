@@ -19,13 +19,14 @@ struct Row {
   int frame = kMavFrameGlobalRelativeAlt;
   int command = kMavCmdNavWaypoint;
   double lat_deg = 0.0, lon_deg = 0.0, alt_m = 0.0;
+  double p1 = 0.0, p2 = 0.0, p3 = 0.0;
 };
 
 void appendRow(std::string& out, int index, const Row& r) {
   // index, current, frame, command, p1..p4, lat, lon, alt, autocontinue
   out += integerText(index) + '\t' + integerText(r.current) + '\t' + integerText(r.frame) + '\t' +
          integerText(r.command);
-  for (int i = 0; i < 4; ++i) out += '\t' + fixedNumber(0.0, kOtherDecimals);
+  for (double p : {r.p1, r.p2, r.p3, 0.0}) out += '\t' + fixedNumber(p, kOtherDecimals);
   out += '\t' + fixedNumber(r.lat_deg, kLatLonDecimals) + '\t' + fixedNumber(r.lon_deg, kLatLonDecimals) +
          '\t' + fixedNumber(r.alt_m, kOtherDecimals) + '\t' + integerText(1) + '\n';
 }
@@ -33,22 +34,33 @@ void appendRow(std::string& out, int index, const Row& r) {
 }  // namespace
 
 std::string writeWaypointsFile(const RouteExport& e) {
-  const std::vector<RoutePoint> points = routePoints(e);
   const GeoHome& home = e.scenario.home;
   std::string out = "QGC WPL 110\n";
   int index = 0;
   appendRow(out, index++,
             {1, kMavFrameGlobal, kMavCmdNavWaypoint, home.lat_deg, home.lon_deg, home.alt_amsl_m});
-  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-    const RoutePoint& p = points[i];
-    appendRow(
-        out, index++,
-        {0, kMavFrameGlobalRelativeAlt, kMavCmdNavWaypoint, p.geo.lat_deg, p.geo.lon_deg, p.waypoint->z_m});
+  for (const MissionStep& step : missionSteps(e)) {
+    switch (step.kind) {
+      case MissionStep::Kind::ChangeSpeed:
+        appendRow(out, index++,
+                  {0, kMavFrameMission, kMavCmdDoChangeSpeed, 0.0, 0.0, 0.0, kSpeedTypeAirspeed,
+                   step.airspeed_mps, -1.0});
+        break;
+      case MissionStep::Kind::Waypoint:
+        appendRow(out, index++,
+                  {0, kMavFrameGlobalRelativeAlt, kMavCmdNavWaypoint, step.geo.lat_deg, step.geo.lon_deg,
+                   step.alt_rel_m});
+        break;
+      case MissionStep::Kind::Land:
+        appendRow(out, index++,
+                  {0, kMavFrameGlobalRelativeAlt, kMavCmdNavLand, step.geo.lat_deg, step.geo.lon_deg,
+                   step.alt_rel_m});
+        break;
+      case MissionStep::Kind::ReturnToLaunch:
+        appendRow(out, index++, {0, kMavFrameMission, kMavCmdNavReturnToLaunch, 0.0, 0.0, 0.0});
+        break;
+    }
   }
-  if (e.options.land)
-    appendRow(out, index++, {0, kMavFrameGlobalRelativeAlt, kMavCmdNavLand, home.lat_deg, home.lon_deg, 0.0});
-  else
-    appendRow(out, index++, {0, kMavFrameMission, kMavCmdNavReturnToLaunch, 0.0, 0.0, 0.0});
   return out;
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mission/mission_flight.h"
 
+#include "mission/route_target.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -55,9 +57,11 @@ RouteOutcome flyRoute(Simulator& sim, const Scenario& scenario, const VehicleSta
   RouteOutcome out;
   out.end = start;
   int from_id = 0;
-  for (int id : ids) {
-    const Waypoint* w = scenario.findWaypoint(id);
-    if (!w) {
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const int id = ids[k];
+    // A rally point ends the flight (the aircraft lands there): one in the middle is not a route.
+    const std::optional<Waypoint> w = routeTarget(scenario, id);
+    if (!w || (scenario.findRallyPoint(id) && k + 1 < ids.size())) {
       out.failure = FailureReason::NotHome;
       out.failure_time_s = out.end.t_s;
       return out;

@@ -31,7 +31,8 @@ struct RouteOutcome {
 // Faults whose onset is a mission time.
 [[nodiscard]] std::vector<TimedFault> timeOnsetFaults(const Scenario& scenario);
 
-// Flies `ids` in order from `start`; stops at the first failure. Unknown ids fail with NotHome. With `legs`,
+// Flies `ids` in order from `start`; stops at the first failure. Unknown ids (and a rally point before the
+// last entry) fail with NotHome; a rally id is flown to as mission/route_target.h says. With `legs`,
 // appends each leg flown (the first with from_id 0: it leaves `start`, not a waypoint).
 RouteOutcome flyRoute(Simulator& sim, const Scenario& scenario, const VehicleState& start,
                       const std::vector<int>& ids, Trajectory* record = nullptr,

@@ -78,7 +78,9 @@ TEST(QgcPlanWriter, FirmwareTypeAndCruiseSpeedFollowTheOptions) {
 TEST(QgcPlanWriter, EveryItemHasTheRequiredKeysSevenParamsAndABoolean) {
   for (bool land : {false, true}) {
     const json items = planJson(land)["mission"]["items"];
-    ASSERT_EQ(items.size(), 4u);  // 3 waypoints (final home excluded) + RTL or land
+    // 3 waypoints (final home excluded), each after a DO_CHANGE_SPEED to its airspeed (40, 35, 30 m/s;
+    // home's 30 needs none), + RTL or land
+    ASSERT_EQ(items.size(), 7u);
     for (std::size_t i = 0; i < items.size(); ++i) {
       const json& it = items[i];
       const std::string where = "/mission/items/" + std::to_string(i);
@@ -103,7 +105,11 @@ TEST(QgcPlanWriter, EveryItemHasTheRequiredKeysSevenParamsAndABoolean) {
 
 TEST(QgcPlanWriter, WaypointItemsCarryTheRouteInOrderRelativeToHome) {
   const RouteExport e = exportOf(RouteFormat::QgcPlan);
-  const json items = json::parse(writeQgcPlan(e))["mission"]["items"];
+  const json plan = json::parse(writeQgcPlan(e));
+  json items = json::array();
+  for (const json& it : plan["mission"]["items"])
+    if (it["command"] == 16) items.push_back(it);
+  ASSERT_EQ(items.size(), e.route.size() - 1);
   const LocalFrame frame(e.scenario.home);
   for (std::size_t i = 0; i + 1 < e.route.size(); ++i) {
     const Waypoint& w = *e.scenario.findWaypoint(e.route[i]);
@@ -145,13 +151,15 @@ TEST(QgcPlanWriter, LandEndsWithALandItemAtHome) {
   EXPECT_EQ(last["AltitudeMode"], 1);
 }
 
-TEST(QgcPlanWriter, RouteStraightHomeHasOnlyTheFinalItem) {
+TEST(QgcPlanWriter, RouteStraightHomeHasTheSpeedOfTheReturnAndTheFinalItem) {
   RouteExport e = exportOf(RouteFormat::QgcPlan);
   e.route = {1};
   const json items = json::parse(writeQgcPlan(e))["mission"]["items"];
-  ASSERT_EQ(items.size(), 1u);
-  EXPECT_EQ(items[0]["command"], 20);
-  EXPECT_EQ(items[0]["doJumpId"], 1);
+  ASSERT_EQ(items.size(), 2u);
+  EXPECT_EQ(items[0]["command"], 178);
+  EXPECT_EQ(items[0]["params"], json::parse("[0, 30, -1, 0, 0, 0, 0]"));
+  EXPECT_EQ(items[1]["command"], 20);
+  EXPECT_EQ(items[1]["doJumpId"], 2);
 }
 
 }  // namespace

@@ -108,7 +108,7 @@ TEST(RouteExport, EveryFormatUsesADecimalPointUnderAGermanLocale) {
   // JSON formats parse to the same numbers.
   const auto j = nlohmann::json::parse(plan);
   EXPECT_DOUBLE_EQ(j["mission"]["plannedHomePosition"][0].get<double>(), 37.086);
-  EXPECT_DOUBLE_EQ(j["mission"]["items"][1]["Altitude"].get<double>(), 1234.5);
+  EXPECT_DOUBLE_EQ(j["mission"]["items"][3]["Altitude"].get<double>(), 1234.5);  // after 2 speeds, 1 waypoint
   const auto g = nlohmann::json::parse(geojson);
   EXPECT_DOUBLE_EQ(g["features"][2]["properties"]["alt_rel_m"].get<double>(), 1234.5);
   // And the texts equal those written in the C locale.

@@ -44,8 +44,8 @@ TEST(RouteImport, PlanRoundTripKeepsPositionsWithinAMillimetre) {
     const RouteImportResult r = parsePlanText(writeQgcPlan(e));
     expectRoundTrip(e, r, 1e-3);
     EXPECT_EQ(r.home, e.scenario.home);
-    ASSERT_EQ(r.notes.size(), 1u) << "the final RTL or land item";
-    EXPECT_EQ(r.notes[0].path, "/mission/items/3");
+    ASSERT_EQ(r.notes.size(), 1u) << "the final RTL or land item (the speed changes are understood)";
+    EXPECT_EQ(r.notes[0].path, "/mission/items/6");
   }
 }
 
@@ -55,7 +55,7 @@ TEST(RouteImport, WaypointsRoundTripKeepsPositionsWithinAMillimetre) {
   const RouteImportResult r = parseWaypointsText(writeWaypointsFile(e));
   expectRoundTrip(e, r, 1e-3);
   EXPECT_EQ(r.home, e.scenario.home);
-  EXPECT_EQ(r.waypoints[0].source, "line 3");
+  EXPECT_EQ(r.waypoints[0].source, "line 4") << "after home (line 2) and the first DO_CHANGE_SPEED (line 3)";
 }
 
 TEST(RouteImport, WaypointsRoundTripWithAHomeThatEightDecimalsRound) {
@@ -121,25 +121,26 @@ TEST(RouteImport, PlanRequiredKeysRemovedInTurnAreNamed) {
 }
 
 TEST(RouteImport, PlanItemTypesAreChecked) {
+  // Item 1 is the first waypoint (item 0 its DO_CHANGE_SPEED).
   json j = json::parse(planText());
-  j["mission"]["items"][0]["params"].erase(6);
-  EXPECT_ISSUE(parsePlanText(j.dump()).issues, "/mission/items/0/params", "exactly 7");
+  j["mission"]["items"][1]["params"].erase(6);
+  EXPECT_ISSUE(parsePlanText(j.dump()).issues, "/mission/items/1/params", "exactly 7");
 
   j = json::parse(planText());
-  j["mission"]["items"][0]["params"][4] = "37.1";
-  EXPECT_ISSUE(parsePlanText(j.dump()).issues, "/mission/items/0/params/4", "number or null");
+  j["mission"]["items"][1]["params"][4] = "37.1";
+  EXPECT_ISSUE(parsePlanText(j.dump()).issues, "/mission/items/1/params/4", "number or null");
 
   j = json::parse(planText());
-  j["mission"]["items"][0]["params"][5] = nullptr;  // NaN longitude
-  EXPECT_ISSUE(parsePlanText(j.dump()).issues, "/mission/items/0/params/5", "longitude");
+  j["mission"]["items"][1]["params"][5] = nullptr;  // NaN longitude
+  EXPECT_ISSUE(parsePlanText(j.dump()).issues, "/mission/items/1/params/5", "longitude");
 
   j = json::parse(planText());
-  j["mission"]["items"][0]["autoContinue"] = 1;
-  EXPECT_ISSUE(parsePlanText(j.dump()).issues, "/mission/items/0/autoContinue", "JSON boolean");
+  j["mission"]["items"][1]["autoContinue"] = 1;
+  EXPECT_ISSUE(parsePlanText(j.dump()).issues, "/mission/items/1/autoContinue", "JSON boolean");
 
   j = json::parse(planText());
-  j["mission"]["items"][0]["command"] = 16.5;
-  EXPECT_ISSUE(parsePlanText(j.dump()).issues, "/mission/items/0/command", "integer");
+  j["mission"]["items"][1]["command"] = 16.5;
+  EXPECT_ISSUE(parsePlanText(j.dump()).issues, "/mission/items/1/command", "integer");
 
   j = json::parse(planText());
   j["mission"]["items"][2]["type"] = "Waypoint";
@@ -150,12 +151,16 @@ TEST(RouteImport, PlanItemTypesAreChecked) {
   EXPECT_ISSUE(parsePlanText(j.dump()).issues, "/mission/plannedHomePosition", "[lat, lon, alt AMSL]");
 }
 
-TEST(RouteImport, PlanTerrainFrameAndUnknownFramesAreErrors) {
+TEST(RouteImport, PlanTerrainFrameIsANoteUnlessStrictAndUnknownFramesAreErrors) {
   json j = json::parse(planText());
-  j["mission"]["items"][0]["frame"] = 10;
-  EXPECT_ISSUE(parsePlanText(j.dump()).issues, "/mission/items/0", "terrain");
-  j["mission"]["items"][0]["frame"] = 1;  // MAV_FRAME_LOCAL_NED
-  EXPECT_ISSUE(parsePlanText(j.dump()).issues, "/mission/items/0", "frame 1 is not supported");
+  j["mission"]["items"][1]["frame"] = 10;  // the first waypoint (item 0 is its DO_CHANGE_SPEED)
+  const RouteImportResult r = parsePlanText(j.dump());
+  ASSERT_TRUE(r.ok()) << describe(r.issues);
+  EXPECT_ISSUE(r.notes, "/mission/items/1", "taken above home");
+  EXPECT_NEAR(r.waypoints[0].position.z_m, j["mission"]["items"][1]["params"][6].get<double>(), 1e-9);
+  EXPECT_ISSUE(parsePlanText(j.dump(), {true}).issues, "/mission/items/1", "terrain");
+  j["mission"]["items"][1]["frame"] = 1;  // MAV_FRAME_LOCAL_NED
+  EXPECT_ISSUE(parsePlanText(j.dump()).issues, "/mission/items/1", "frame 1 is not supported");
 }
 
 TEST(RouteImport, PlanHomeAtZeroZeroIsAnError) {
@@ -166,10 +171,10 @@ TEST(RouteImport, PlanHomeAtZeroZeroIsAnError) {
 
 TEST(RouteImport, PlanItemsWithoutAPositionAreSkippedWithANote) {
   json j = json::parse(planText());
-  json takeoff = j["mission"]["items"][0];
+  json takeoff = j["mission"]["items"][1];
   takeoff["command"] = 22;
-  json speed = j["mission"]["items"][0];
-  speed["command"] = 178;  // DO_CHANGE_SPEED
+  json speed = j["mission"]["items"][1];
+  speed["command"] = 178;  // DO_CHANGE_SPEED of speed 0: no change
   json survey = {{"type", "ComplexItem"}, {"complexItemType", "survey"}};
   auto& items = j["mission"]["items"];
   items.insert(items.begin(), takeoff);
@@ -179,7 +184,7 @@ TEST(RouteImport, PlanItemsWithoutAPositionAreSkippedWithANote) {
   ASSERT_TRUE(r.ok()) << describe(r.issues);
   EXPECT_EQ(r.waypoints.size(), 3u);
   EXPECT_ISSUE(r.notes, "/mission/items/0", "take-off");
-  EXPECT_ISSUE(r.notes, "/mission/items/2", "command 178 has no position");
+  EXPECT_ISSUE(r.notes, "/mission/items/2", "DO_CHANGE_SPEED without a speed");
   EXPECT_ISSUE(r.notes, "/mission/items/3", "complex item (survey)");
 }
 
@@ -261,7 +266,8 @@ TEST(RouteImport, WaypointsRangeErrorsNameTheLine) {
   EXPECT_ISSUE(r.issues, "line 3", "latitude must be in [-90, 90]");
   EXPECT_ISSUE(r.issues, "line 4", "km from home");
   EXPECT_ISSUE(r.issues, "line 5", "must be in [-500, 20000]");
-  EXPECT_ISSUE(r.issues, "line 6", "terrain");
+  EXPECT_ISSUE(r.notes, "line 6", "taken above home");
+  EXPECT_ISSUE(parseWaypointsText(rows, {true}).issues, "line 6", "terrain");
 }
 
 TEST(RouteImport, WaypointsHomeAtZeroZeroIsAnError) {
@@ -301,10 +307,10 @@ TEST(RouteImport, ScenarioFromImportIsValidWithHomeFirstAndTheRouteThroughEveryW
   EXPECT_EQ(s.waypoints[0].name, "Home");
   EXPECT_EQ(s.waypoints[0].x_m, 0.0);
   EXPECT_EQ(s.waypoints[1].id, 2);
-  EXPECT_EQ(s.waypoints[1].name, "WP 1");
+  EXPECT_EQ(s.waypoints[1].name, "WP 2") << "its item's sequence number (after a DO_CHANGE_SPEED)";
   EXPECT_EQ(s.waypoints[1].x_m, -2300.0) << "rounded to 0.1 mm";
   EXPECT_EQ(s.waypoints[3].reward, 7.5);
-  EXPECT_EQ(s.waypoints[3].airspeed_mps, o.vehicle.default_airspeed_mps);
+  EXPECT_EQ(s.waypoints[3].airspeed_mps, 30.0) << "the DO_CHANGE_SPEED before it";
   EXPECT_EQ(s.initial_route, (std::vector<int>{1, 2, 3, 4, 1}));
   EXPECT_TRUE(s.faults.empty());
   EXPECT_EQ(s.home, r.home);

@@ -77,14 +77,19 @@ TEST(WaypointsWriter, RowZeroIsHomeInAmsl) {
 
 TEST(WaypointsWriter, RouteRowsAreRelativeWaypointsInOrderThenReturnToLaunch) {
   const RouteExport e = exportOf(RouteFormat::Waypoints);
-  const auto r = rows(writeWaypointsFile(e));
-  ASSERT_EQ(r.size(), e.route.size() + 1);  // home row + route without final home + RTL
+  const auto all = rows(writeWaypointsFile(e));
+  // home row + route without final home, each waypoint after its DO_CHANGE_SPEED, + RTL
+  ASSERT_EQ(all.size(), 2 * e.route.size());
+  for (std::size_t i = 0; i < all.size(); ++i) EXPECT_EQ(all[i][0], std::to_string(i)) << "indices count up";
+  std::vector<std::vector<std::string>> r{all[0]};
+  for (const auto& f : all)
+    if (f[3] == "16" && f[0] != "0") r.push_back(f);
+  r.push_back(all.back());
   const LocalFrame frame(e.scenario.home);
   for (std::size_t i = 0; i + 1 < e.route.size(); ++i) {
     const Waypoint& w = *e.scenario.findWaypoint(e.route[i]);
     const GeodeticPoint g = frame.toGeodetic(w.x_m, w.y_m, w.z_m);
     const auto& f = r[i + 1];
-    EXPECT_EQ(f[0], std::to_string(i + 1));
     EXPECT_EQ(f[1], "0");
     EXPECT_EQ(f[2], "3");
     EXPECT_EQ(f[3], "16");
@@ -94,7 +99,6 @@ TEST(WaypointsWriter, RouteRowsAreRelativeWaypointsInOrderThenReturnToLaunch) {
     EXPECT_EQ(f[11], "1");
   }
   EXPECT_EQ(r.back()[3], "20");
-  EXPECT_EQ(r.back()[0], std::to_string(e.route.size()));
 }
 
 TEST(WaypointsWriter, LandRowIsAtHomeAtZeroRelativeAltitude) {
