@@ -1,18 +1,40 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mission/replanning_problem.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
 #include "mission/mission_flight.h"
+#include "mission/route_target.h"
 #include "sim/state_indices.h"
 
 namespace pdm {
 
 const Waypoint& ReplanningProblem::waypoint(int id) const {
-  const Waypoint* w = scenario.findWaypoint(id);
+  const Waypoint* w = findPlace(id);
   if (!w) throw std::out_of_range("no waypoint with id " + std::to_string(id));
   return *w;
+}
+
+const Waypoint* ReplanningProblem::findPlace(int id) const {
+  for (const Waypoint& w : places)
+    if (w.id == id) return &w;
+  // A problem built by hand (tests) may leave places empty: the scenario's waypoints then.
+  return places.empty() ? scenario.findWaypoint(id) : nullptr;
+}
+
+bool ReplanningProblem::isTerminal(int id) const {
+  return std::find(terminals.begin(), terminals.end(), id) != terminals.end();
+}
+
+void ReplanningProblem::setPlaces() {
+  places = scenario.waypoints;
+  terminals = {home_id};
+  for (const RallyPoint& r : scenario.rally_points) {
+    places.push_back(rallyTarget(scenario, r));
+    terminals.push_back(r.id);
+  }
 }
 
 std::unique_ptr<Simulator> ReplanningProblem::makeSimulator(double dt_s) const {
@@ -30,6 +52,7 @@ std::shared_ptr<const ReplanningProblem> buildReplanningProblem(const Scenario& 
     throw std::invalid_argument("the initial route must start at home (id 1)");
   auto problem = std::make_shared<ReplanningProblem>();
   problem->scenario = scenario;
+  problem->setPlaces();
   problem->model = std::make_shared<const VehicleModel>(missionVehicle(scenario), scenario.home.alt_amsl_m);
   problem->sim_options = simulatorOptions(scenario);
 

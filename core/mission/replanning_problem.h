@@ -2,7 +2,8 @@
 #pragma once
 // The replanning problem of the paper (Sections 4, 8; PLANNING.md section 1): the scenario, and the state of
 // the vehicle when the first fault is diagnosed, found by flying the initial route until the fault's onset.
-// Candidates are the waypoints not yet reached; routes are written as those ids ending with home.
+// Candidates are the waypoints not yet reached; routes are written as those ids ending at a terminal: home,
+// or one of the scenario's rally points (FORMATS.md section 8).
 // Immutable once built and shared (std::shared_ptr<const>) by the evaluator and planner threads.
 #include <cstdint>
 #include <memory>
@@ -40,13 +41,25 @@ struct ReplanningProblem {
   FailureReason initial_failure = FailureReason::None;   // without a fault: how the initial route fails, if it does
   std::vector<int> candidates;            // waypoint ids still to be reached (home excluded)
   int home_id = 1;
+  // Where a route may end: home first, then the scenario's rally points (docs/formats.md, "Geofences and
+  // rally points"). The one place that says so: planners try each where they would end a route
+  // (SearchContext::terminals); the evaluator counts a path as complete when it ends at one of them.
+  std::vector<int> terminals{1};
+  // What a route may name: the scenario's waypoints, then its rally points as landing targets
+  // (mission/route_target.h). The index space of the planners' leg tables.
+  std::vector<Waypoint> places;
   Trajectory pre_fault;                   // the flight from take-off to `start`
   // An uncertainty sample's gusts and process noise from `start` on (nullptr: none; the nominal problem).
   std::shared_ptr<const DisturbancePath> disturbance;
   // Set for risk-aware planning: planners then evaluate every path on these samples.
   std::shared_ptr<const ChanceConstraint> chance;
 
+  // The place with this id (a waypoint or a rally point's landing target); throws std::out_of_range.
   [[nodiscard]] const Waypoint& waypoint(int id) const;
+  [[nodiscard]] const Waypoint* findPlace(int id) const;
+  [[nodiscard]] bool isTerminal(int id) const;
+  // Sets places and terminals from `scenario` (home and its rally points).
+  void setPlaces();
   // A simulator configured for this problem (faults set); one per thread. dt_s > 0 replaces the scenario's
   // output interval (denser or sparser recorded curves; the integrator also stops at each output time).
   [[nodiscard]] std::unique_ptr<Simulator> makeSimulator(double dt_s = 0.0) const;

@@ -63,9 +63,11 @@ std::shared_ptr<const RouteEvaluator::Node> RouteEvaluator::nodeFor(const std::v
   std::vector<int> key(path.begin(), path.begin() + static_cast<long>(known));
   for (std::size_t k = known; k < path.size(); ++k) {
     auto next = std::make_shared<Node>();
-    const Waypoint* target = problem_->scenario.findWaypoint(path[k]);
+    const Waypoint* target = problem_->findPlace(path[k]);
     const long steps_before = sim->integratorSteps();
-    if (!target) {
+    // Landing at a rally point ends the flight: nothing can follow it.
+    const bool landed_before = k > 0 && path[k - 1] != problem_->home_id && problem_->isTerminal(path[k - 1]);
+    if (!target || landed_before) {
       next->failure = FailureReason::NotHome;
       next->failure_time_s = node->state->t_s;
       next->state = node->state;
@@ -116,7 +118,7 @@ Evaluation RouteEvaluator::evaluate(const std::vector<int>& path) {
     counters_.legs_uncached += static_cast<long>(path.size());
     if (evaluated_.insert(path).second) ++counters_.calls_unique;
   }
-  const bool ends_home = !path.empty() && path.back() == problem_->home_id;
+  const bool ends_home = !path.empty() && problem_->isTerminal(path.back());
   return toEvaluation(*nodeFor(path), ends_home);
 }
 

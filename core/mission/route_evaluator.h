@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The black box the planners call (PLANNING.md section 2): evaluate(path) flies the path after the start
-// state of the replanning problem, ending at home, and returns feasibility, failure, R, C_e, C_h and the end
-// state. End states of every prefix are cached, so a one-waypoint extension integrates one new leg plus
-// the return. Counts calls, unique calls, legs integrated, the legs an uncached simulator would integrate,
-// and integrator steps. Thread-safe: any number of threads may call evaluate() concurrently (the cache is
-// guarded by a mutex; each thread borrows its own simulator from a pool).
+// state of the replanning problem, ending at a terminal (home or a rally point:
+// ReplanningProblem::terminals), and returns feasibility, failure, R, C_e, C_h and the end state. End states
+// of every prefix are cached, so a one-waypoint extension integrates one new leg plus the return. Counts
+// calls, unique calls, legs integrated, the legs an uncached simulator would integrate, and integrator steps.
+// Thread-safe: any number of threads may call evaluate() concurrently (the cache is guarded by a mutex; each
+// thread borrows its own simulator from a pool).
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -60,7 +61,8 @@ class RouteEvaluator {
   explicit RouteEvaluator(std::shared_ptr<const ReplanningProblem> problem);
   ~RouteEvaluator();
 
-  // `path`: waypoint ids after the start state; a feasible path ends with home.
+  // `path`: waypoint ids after the start state; a feasible path ends at a terminal (home's reward counts
+  // only when it ends at home: mission/route_target.h).
   Evaluation evaluate(const std::vector<int>& path);
   // Flies only the forward legs of `prefix` (no return home): for planners that extend prefixes. Counted
   // in legs, not in calls.

@@ -69,8 +69,23 @@ std::vector<AlnsWalker::Found> AlnsWalker::takeFound() {
 }
 
 const Evaluation* AlnsWalker::simulate(const std::vector<int>& body, double model_j) {
+  // body + home, and + each rally point where the scenario has them: the best completion stands for the body.
+  const Evaluation* best = nullptr;
   std::vector<int> route = body;
-  route.push_back(problem_.home_id);
+  route.push_back(0);
+  for (int end : problem_.terminals) {
+    route.back() = end;
+    const Evaluation* e = simulateRoute(route, model_j);
+    if (!e) return nullptr;
+    if (!best || SearchContext::betterCompletion(*e, *best)) {
+      best = e;
+      last_route_ = route;
+    }
+  }
+  return best;
+}
+
+const Evaluation* AlnsWalker::simulateRoute(const std::vector<int>& route, double model_j) {
   if (auto it = memo_.find(route); it != memo_.end()) return &it->second;
   // Only the deadline and stop requests are looked at here: budgets of calls or legs are the planner's,
   // between rounds, so that they cut every walker at the same point whatever the thread count.
@@ -275,14 +290,13 @@ void AlnsWalker::construct(double noise_scale) {
   PlannedRoute plan(memo_legs_, problem_.home_id);
   const Evaluation* home = simulate({}, plan.energy());
   if (!home) return;
+  const std::vector<int> direct = last_route_;  // straight to home (or to the best rally point)
   std::vector<int> inserted = insertGreedily(plan, settings_.noise * noise_scale);
   const Evaluation* e = settle(plan, inserted);
   if (e && e->feasible) {
-    std::vector<int> route = plan.body();
-    route.push_back(problem_.home_id);
-    adopt({route, *e});
+    adopt({last_route_, *e});
   } else if (home->feasible) {
-    adopt({{problem_.home_id}, *home});
+    adopt({direct, *home});
   }
 }
 
@@ -355,9 +369,7 @@ void AlnsWalker::iterate() {
   current_.eval = *e;
   if (best) since_best_ = 0;
   if (best) {
-    std::vector<int> route = plan.body();
-    route.push_back(problem_.home_id);
-    best_ = {route, *e};
+    best_ = {last_route_, *e};
     has_best_ = true;
   }
   if (iteration_ % kWeightPeriod == 0) {

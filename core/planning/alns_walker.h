@@ -61,8 +61,11 @@ class AlnsWalker {
   };
   enum Destroy { kRandom, kWorst, kStretch, kRelated, kDestroyOps };
 
-  // Simulates body + home (memoised) and calibrates on it; nullptr when the search must stop.
+  // Simulates body + each terminal (home, rally points; memoised) and calibrates on them; the best
+  // completion, its route in last_route_; nullptr when the search must stop.
   const Evaluation* simulate(const std::vector<int>& body, double model_j);
+  // One route (memoised); nullptr when the search must stop.
+  const Evaluation* simulateRoute(const std::vector<int>& route, double model_j);
   // Model joules a route may draw: the usable budget over the spent-to-modelled ratio.
   [[nodiscard]] double capacity() const { return usable_j_ / kappa_; }
   // Inserts by reward per joule while the capacity allows; returns the waypoints inserted, in order.
@@ -95,6 +98,7 @@ class AlnsWalker {
   double kappa_ = 1.0;          // budget spent per model joule on the last feasible route
   double margin_weight_ = 0.0;  // reward one unit of margin is worth in the annealing objective
   double mean_reward_ = 1.0;
+  std::vector<int> last_route_;  // the route of simulate()'s last answer
   State current_;
   bool has_current_ = false;
   Found best_;

@@ -11,7 +11,7 @@ namespace {
 class Search {
  public:
   Search(SearchContext& ctx, BacktrackingPlanner::Pruning pruning)
-      : ctx_(ctx), pruning_(pruning), candidates_(ctx.problem().candidates), home_(ctx.problem().home_id) {}
+      : ctx_(ctx), pruning_(pruning), candidates_(ctx.problem().candidates) {}
 
   void run() {
     std::vector<int> path;
@@ -26,9 +26,8 @@ class Search {
     if (pruning_ == BacktrackingPlanner::Pruning::OnPrefixFailure && !prefix.empty() &&
         !ctx_.evaluatePrefix(prefix).feasible)
       return true;
-    std::vector<int> test = prefix;
-    test.push_back(home_);
-    const Evaluation e = ctx_.evaluate(test);
+    // The node's call: prefix + home (and + each rally point, where the scenario has them).
+    const Evaluation e = ctx_.evaluateCompletions(prefix);
     ++nodes_;
     const double fraction = prefix.empty() ? 0.0 : static_cast<double>(top_branch) / candidates_.size();
     ctx_.reportProgress(nodes_, fraction);
@@ -48,7 +47,6 @@ class Search {
   SearchContext& ctx_;
   BacktrackingPlanner::Pruning pruning_;
   const std::vector<int>& candidates_;
-  int home_;
   long nodes_ = 0;
 };
 

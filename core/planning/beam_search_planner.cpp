@@ -108,10 +108,19 @@ class Run {
   // Lazy return: prefix + home is flown only when it would beat the best route and the bounds do not rule
   // the direct return out. False when the search must stop.
   bool complete(const Node& n) {
-    if (!mayImprove(n.eval) || (bounds_ && !n.bounds.home_reachable)) return true;
-    std::vector<int> route = n.prefix;
-    route.push_back(problem_.home_id);
-    return archive_.evaluate(route) != nullptr || stop();
+    // Each terminal: home, and the rally points (whose routes earn no home reward).
+    const double home_reward = problem_.waypoint(problem_.home_id).reward;
+    for (std::size_t t = 0; t < problem_.terminals.size(); ++t) {
+      const double reward = t == 0 ? n.eval.reward : n.eval.reward - home_reward;
+      const bool reachable =
+          !bounds_ ||
+          (n.bounds.terminal_reachable.empty() ? n.bounds.home_reachable : n.bounds.terminal_reachable[t]);
+      if (!mayImprove(reward, n.eval) || !reachable) continue;
+      std::vector<int> route = n.prefix;
+      route.push_back(problem_.terminals[t]);
+      if (!archive_.evaluate(route)) return stop();
+    }
+    return true;
   }
 
   // One beam search from the start state; true when it cut and merged nothing (so it was exhaustive).

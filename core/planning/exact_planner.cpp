@@ -27,7 +27,7 @@ class Search {
         problem_(std::move(problem)),
         options_(options),
         candidates_(ctx.problem().candidates),
-        home_(ctx.problem().home_id) {
+        home_reward_(ctx.problem().waypoint(ctx.problem().home_id).reward) {
     if (options_.bound == ExactPlanner::Bound::None) return;
     // Before take-off the routes are long and energy binds: the table pays for itself at once. After a fault
     // routes are a few waypoints long and heat binds, where the knapsack's thermal bound does the work.
@@ -70,11 +70,17 @@ class Search {
     // only grow along a path.
     const double margin = node.margin_bound;
     const int failures_lb = node.failures;
-    // Lazy return: the route 'prefix + home' earns the node's reward, so it matters only if it could win.
-    if (ctx_.mayImprove(node.reward, std::min(margin, nb.home_margin_bound), failures_lb) &&
-        (!bounds_ || nb.home_reachable)) {
+    // Lazy return: the route 'prefix + home' earns the node's reward, so it matters only if it could win;
+    // 'prefix + rally point' earns it without home's reward.
+    const std::vector<int>& ends = ctx_.terminals();
+    for (std::size_t t = 0; t < ends.size(); ++t) {
+      const double reward = t == 0 ? node.reward : node.reward - home_reward_;
+      const bool reachable =
+          !bounds_ || (nb.terminal_reachable.empty() ? nb.home_reachable : nb.terminal_reachable[t]);
+      const double margin_ub = t == 0 ? std::min(margin, nb.home_margin_bound) : margin;
+      if (!reachable || !ctx_.mayImprove(reward, margin_ub, failures_lb)) continue;
       std::vector<int> test = prefix;
-      test.push_back(home_);
+      test.push_back(ends[t]);
       ctx_.evaluate(test);
       if (ctx_.shouldStop()) return false;
     }
@@ -114,7 +120,7 @@ class Search {
   const Options& options_;
   std::unique_ptr<SampledBounds> bounds_;
   const std::vector<int>& candidates_;
-  int home_;
+  double home_reward_;  // forfeited by a route that ends at a rally point
   long nodes_ = 0;
 };
 

@@ -42,7 +42,8 @@ void shuffle(std::vector<int>& v, SeededRandom& rng) {
 
 // One particle's pass of an iteration (Algorithm 2, lines 7-17).
 struct Rollout {
-  std::vector<std::pair<std::vector<int>, Evaluation>> tests;  // P_k + tau[1..l] + home for l = 0, 1, ...
+  // P_k + tau[1..l] + home (then + each rally point) for l = 0, 1, ...
+  std::vector<std::pair<std::vector<int>, Evaluation>> tests;
   double weight = kMinWeight;
   bool extend = false;  // P_k grows by `first`
   int first = 0;        // tau[1]
@@ -57,7 +58,6 @@ class Run {
         stop_(stop),
         options_(options),
         candidates_(problem_->candidates),
-        home_(problem_->home_id),
         particles_(static_cast<std::size_t>(std::max(1, options.particles))),
         workers_(std::clamp(options.threads, 1, static_cast<int>(particles_))),
         theta_reward_(options.theta_reward.value_or(problem_->scenario.objective.reward)),
@@ -128,24 +128,31 @@ class Run {
     std::optional<double> last;
     std::size_t l_fail = kNever;
     bool complete = true;
-    std::vector<int> test = prefix;
-    test.push_back(home_);
+    std::vector<int> body = prefix;
     // l runs to |tau| at most: the printed loop has no guard once tau runs out.
-    for (std::size_t l = 0; l <= tau.size(); ++l) {
-      if (l > 0) {
-        test.back() = tau[l - 1];
-        test.push_back(home_);
+    for (std::size_t l = 0; l <= tau.size() && complete; ++l) {
+      if (l > 0) body.push_back(tau[l - 1]);
+      // The test path body + home; where the scenario has rally points, body + each of them too, the best
+      // one standing for the step (one call each).
+      std::optional<Evaluation> step;
+      std::vector<int> test = body;
+      test.push_back(0);
+      for (int end : problem_->terminals) {
+        if (!beginCall()) {
+          complete = false;
+          break;
+        }
+        test.back() = end;
+        const Evaluation e =
+            sample_count_ > 0 ? ctx_.evaluateSample(sampleFor(iteration, k), test) : simulate(test);
+        if (offer_inline_) offer(test, e);
+        out.tests.emplace_back(test, e);
+        if (!step || SearchContext::betterCompletion(e, *step)) step = e;
       }
-      if (!beginCall()) {
-        complete = false;
-        break;
-      }
-      const Evaluation e = sample_count_ > 0 ? ctx_.evaluateSample(sampleFor(iteration, k), test) : simulate(test);
-      if (offer_inline_) offer(test, e);
-      out.tests.emplace_back(test, e);
+      if (!step || !complete) break;
       // PF2: literally w_k is overwritten on every pass, so it would end as the failed path's score.
-      if (e.feasible || options_.weight == ParticleFilterPlanner::Weight::Literal) last = score(e);
-      if (!e.feasible) {
+      if (step->feasible || options_.weight == ParticleFilterPlanner::Weight::Literal) last = score(*step);
+      if (!step->feasible) {
         l_fail = l;
         break;
       }
@@ -219,7 +226,7 @@ class Run {
   // Usually one of its own test paths; a route that does not get home is not kept.
   void record(const std::vector<int>& prefix, const Rollout& r) {
     std::vector<int> route = prefix;
-    route.push_back(home_);
+    route.push_back(problem_->home_id);
     for (const auto& [path, e] : r.tests) {
       if (path != route) continue;
       if (e.feasible) recorded_.emplace(route, e);
@@ -265,7 +272,6 @@ class Run {
   const StopCondition& stop_;
   const Options& options_;
   const std::vector<int>& candidates_;
-  int home_;
   std::size_t particles_;
   int workers_;
   double theta_reward_, theta_health_, theta_energy_;

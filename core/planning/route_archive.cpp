@@ -32,6 +32,22 @@ const Evaluation* RouteArchive::evaluate(const std::vector<int>& route) {
   return &e;
 }
 
+const Evaluation* RouteArchive::evaluateCompletions(const std::vector<int>& body, std::vector<int>* route) {
+  const Evaluation* best = nullptr;
+  std::vector<int> test = body;
+  test.push_back(0);
+  for (int t : ctx_.terminals()) {
+    test.back() = t;
+    const Evaluation* e = evaluate(test);
+    if (!e) return nullptr;
+    if (!best || SearchContext::betterCompletion(*e, *best)) {
+      best = e;
+      if (route) *route = test;
+    }
+  }
+  return best;
+}
+
 bool RouteArchive::evaluatePrefix(const std::vector<int>& prefix, Evaluation& out) {
   if (ctx_.shouldStop()) return false;
   out = ctx_.evaluatePrefix(prefix);

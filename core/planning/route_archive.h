@@ -28,6 +28,9 @@ class RouteArchive {
   // The evaluation of `route` (ending at home); a repeat is answered from the memo without a call. nullptr
   // when the search must stop: nothing is evaluated once the stop condition holds. Pointers stay valid.
   const Evaluation* evaluate(const std::vector<int>& route);
+  // body + t for each of the problem's terminals t (home alone without rally points), each as evaluate();
+  // the best (SearchContext::betterCompletion) with its route in *route; nullptr when the search must stop.
+  const Evaluation* evaluateCompletions(const std::vector<int>& body, std::vector<int>* route);
   // The forward legs of `prefix` (cached by the evaluator); false when the search must stop.
   bool evaluatePrefix(const std::vector<int>& prefix, Evaluation& out);
 

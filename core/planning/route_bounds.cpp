@@ -33,6 +33,11 @@ struct TwoBest {
   [[nodiscard]] double without(int pos) const { return arg == pos ? second : first; }
 };
 
+// The problem's places (waypoints, then rally points); a problem built by hand may only have its scenario.
+const std::vector<Waypoint>& placesOf(const ReplanningProblem& p) {
+  return p.places.empty() ? p.scenario.waypoints : p.places;
+}
+
 }  // namespace
 
 // What the relaxation needs at one node, per unvisited waypoint (by position in `items`).
@@ -52,9 +57,10 @@ RouteBounds::RouteBounds(std::shared_ptr<const ReplanningProblem> problem, const
     : problem_(std::move(problem)),
       battery_(problem_->model->battery(), problem_->start.battery.q_b),
       legs_(*problem_) {
-  const auto& wps = problem_->scenario.waypoints;
+  const auto& wps = placesOf(*problem_);
   n_ = wps.size();
   home_ = indexOf(problem_->home_id);
+  for (int t : problem_->terminals) terminals_.push_back(static_cast<std::size_t>(indexOf(t)));
   for (const Waypoint& w : wps) reward_.push_back(w.reward);
   noise_ = problem_->disturbance && problem_->disturbance->hasNoise();
 
@@ -93,9 +99,10 @@ RouteBounds::RouteBounds(std::shared_ptr<const ReplanningProblem> problem, const
       std::any_of(problem_->timed_faults.begin(), problem_->timed_faults.end(),
                   [&](const TimedFault& f) { return f.onset_s > problem_->start.t_s; });
   const std::size_t m = problem_->candidates.size();
-  // The table's leg geometry is calm air's and knows no process noise.
-  if (options.completion_table && !fault_to_come && legs_.calm() && !noise_ &&
-      SectorCompletionTable::fits(m, options.table)) {
+  // The table's leg geometry is calm air's direct legs ending at home, and knows no process noise.
+  const bool fenced = problem_->scenario.geofence && !problem_->scenario.geofence->empty();
+  if (options.completion_table && !fault_to_come && legs_.calm() && !noise_ && !fenced &&
+      problem_->terminals.size() == 1 && SectorCompletionTable::fits(m, options.table)) {
     candidate_position_.assign(n_, -1);
     std::vector<double> rewards;
     for (std::size_t i = 0; i < m; ++i) {
@@ -110,7 +117,7 @@ RouteBounds::RouteBounds(std::shared_ptr<const ReplanningProblem> problem, const
 }
 
 int RouteBounds::indexOf(int id) const {
-  const auto& wps = problem_->scenario.waypoints;
+  const auto& wps = placesOf(*problem_);
   for (std::size_t i = 0; i < wps.size(); ++i)
     if (wps[i].id == id) return static_cast<int>(i);
   throw std::out_of_range("RouteBounds: no waypoint with id " + std::to_string(id));
@@ -120,6 +127,12 @@ std::size_t RouteBounds::bandFor(double max_voltage_v) const {
   std::size_t b = 0;
   while (b + 1 < band_voltage_.size() && band_voltage_[b + 1] >= max_voltage_v) ++b;
   return b;
+}
+
+double RouteBounds::toTerminal(const std::vector<double>& table, std::size_t a) const {
+  double best = kInf;
+  for (std::size_t t : terminals_) best = std::min(best, table[a * n_ + t]);
+  return best;
 }
 
 LegCost RouteBounds::firstLeg(const VehicleState& s, int to_id) const {
@@ -153,7 +166,7 @@ double RouteBounds::relaxation(const Weights& w, int skip, double energy_cap, do
     const std::size_t k = static_cast<std::size_t>(w.items[i]);
     const bool reach =
         node ? w.reachable[i]
-             : shortest_[static_cast<std::size_t>(w.items[skip]) * n_ + k] + shortest_[k * n_ + home_] <=
+             : shortest_[static_cast<std::size_t>(w.items[skip]) * n_ + k] + toTerminal(shortest_, k) <=
                    energy_cap;
     ok[i] = reach && std::isfinite(ein[i]) && std::isfinite(eout[i]);
   }
@@ -225,7 +238,7 @@ RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s, const std::
   const double v_max = battery_.maxVoltage(s.battery.q_b);
   const std::size_t band = bandFor(v_max);
   const std::vector<double>& heat = heat_[band];
-  const auto& wps = problem_->scenario.waypoints;
+  const auto& wps = placesOf(*problem_);
 
   Weights w;
   const std::size_t m = unvisited.size();
@@ -240,7 +253,13 @@ RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s, const std::
   w.e1.resize(m);
   w.h1.resize(m);
   for (std::size_t i = 0; i < m; ++i) first(static_cast<std::size_t>(w.items[i]), w.e1[i], w.h1[i]);
-  first(static_cast<std::size_t>(home_), w.e1_home, w.h1_home);
+  // The way out of the node into any terminal: the cheapest (energy and heat each) bounds whichever is taken.
+  std::vector<double> e1_end(terminals_.size()), h1_end(terminals_.size());
+  for (std::size_t t = 0; t < terminals_.size(); ++t) {
+    first(terminals_[t], e1_end[t], h1_end[t]);
+    w.e1_home = std::min(w.e1_home, e1_end[t]);
+    w.h1_home = std::min(w.h1_home, h1_end[t]);
+  }
 
   w.e_in.assign(m, kInf);
   w.h_in.assign(m, kInf);
@@ -256,10 +275,10 @@ RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s, const std::
       w.e_out[i].add(energy_[a * n_ + b], static_cast<int>(j));
       w.h_out[i].add(heat[a * n_ + b], static_cast<int>(j));
     }
-    w.e_out[i].add(energy_[a * n_ + home_], kHome);
-    w.h_out[i].add(heat[a * n_ + home_], kHome);
-    w.e_home_in = std::min(w.e_home_in, energy_[a * n_ + home_]);
-    w.h_home_in = std::min(w.h_home_in, heat[a * n_ + home_]);
+    w.e_out[i].add(toTerminal(energy_, a), kHome);
+    w.h_out[i].add(toTerminal(heat, a), kHome);
+    w.e_home_in = std::min(w.e_home_in, toTerminal(energy_, a));
+    w.h_home_in = std::min(w.h_home_in, toTerminal(heat, a));
   }
   w.reachable.assign(m, false);
   for (std::size_t i = 0; i < m; ++i) {
@@ -267,12 +286,14 @@ RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s, const std::
     double to = kInf;
     for (std::size_t j = 0; j < m; ++j)
       to = std::min(to, w.e1[j] + shortest_[static_cast<std::size_t>(w.items[j]) * n_ + a]);
-    w.reachable[i] = to + shortest_[a * n_ + home_] <= energy_cap;
+    w.reachable[i] = to + toTerminal(shortest_, a) <= energy_cap;
   }
 
   NodeBounds out;
-  out.home_reachable =
-      std::isfinite(w.e1_home) && w.e1_home <= energy_cap && (!use_heat || w.h1_home <= heat_cap);
+  for (std::size_t t = 0; t < terminals_.size(); ++t)
+    out.terminal_reachable.push_back(std::isfinite(e1_end[t]) && e1_end[t] <= energy_cap &&
+                                     (!use_heat || h1_end[t] <= heat_cap));
+  out.home_reachable = out.terminal_reachable.front();
   out.upper_bound = s.reward + relaxation(w, -1, energy_cap, heat_cap, use_heat);
   out.child_bound.assign(m, -kInf);
   for (std::size_t i = 0; i < m; ++i) {
@@ -290,7 +311,7 @@ RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s, const std::
 // the one taken.
 void RouteBounds::tableBounds(const VehicleState& s, const Weights& w, double energy_cap, double cutoff,
                               NodeBounds& out) const {
-  const auto& wps = problem_->scenario.waypoints;
+  const auto& wps = placesOf(*problem_);
   std::uint32_t open = 0;
   for (int idx : w.items) {
     const int pos = candidate_position_[static_cast<std::size_t>(idx)];

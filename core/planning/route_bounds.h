@@ -7,8 +7,11 @@
 // tabulated once. Optionally (Options::completion_table, for long routes such as planning before take-off)
 // also the completion table of planning/sector_completion_table.h, whose bound knows the order-dependent
 // turns and helix circles and leaves out whole waypoints, with a margin bound that cuts ties (the smaller
-// of both bounds is taken). Shares the problem (shared_ptr<const>); immutable after construction,
-// thread-safe.
+// of both bounds is taken). Routes may end at any of the problem's terminals (home or a rally point): every
+// leg "home" of the relaxation is the cheapest leg to any terminal, which keeps it admissible; the
+// completion table assumes home is the only end and is built only then, and only without a geofence (its
+// heading geometry is the direct legs', which detours change). Shares the problem (shared_ptr<const>);
+// immutable after construction, thread-safe.
 #include <limits>
 #include <memory>
 #include <vector>
@@ -45,6 +48,8 @@ class RouteBounds {
     double upper_bound = 0.0;
     // False when the node's direct return home certainly fails (so it need not be simulated).
     bool home_reachable = true;
+    // The same per terminal of the problem (ReplanningProblem::terminals; [0] is home); empty: all true.
+    std::vector<bool> terminal_reachable;
     // Per entry of `unvisited`: >= the reward of every feasible route whose next waypoint is that one,
     // before its leg is flown; -inf when that leg cannot be flown or cannot be afforded.
     std::vector<double> child_bound;
@@ -78,12 +83,15 @@ class RouteBounds {
   [[nodiscard]] std::size_t bandFor(double max_voltage_v) const;
   [[nodiscard]] double relaxation(const Weights& w, int skip, double energy_cap, double heat_cap,
                                   bool use_heat) const;
+  // The least of `table` (n x n) from index a to any terminal.
+  [[nodiscard]] double toTerminal(const std::vector<double>& table, std::size_t a) const;
 
   std::shared_ptr<const ReplanningProblem> problem_;
   BatteryEnergyBudget battery_;
   LegCostBound legs_;
-  std::size_t n_ = 0;  // waypoints, indexed as in scenario.waypoints
+  std::size_t n_ = 0;  // places, indexed as in problem.places (waypoints, then rally points)
   int home_ = 0;       // index of home
+  std::vector<std::size_t> terminals_;  // indices of the problem's terminals, home first
   std::vector<double> reward_;
   std::vector<double> band_voltage_;       // descending upper bounds on the terminal voltage
   std::vector<double> energy_;             // n x n: static leg energy bounds (J)

@@ -65,6 +65,7 @@ std::vector<int> RouteLocalSearch::improve(const std::vector<int>& route) {
   if (!e->feasible || route.empty()) return route;
   Current cur;
   cur.body.assign(route.begin(), route.end() - 1);
+  cur.end = route.back();
   cur.reward = e->reward;
   cur.margin = archive_.margin(*e);
   cur.time_s = times_.routeTime(cur.body);
@@ -72,7 +73,7 @@ std::vector<int> RouteLocalSearch::improve(const std::vector<int>& route) {
     if (insertMove(cur) || replaceMove(cur)) continue;
     if (stopped_ || !reorderMove(cur)) break;
   }
-  cur.body.push_back(problem_.home_id);
+  cur.body.push_back(cur.end);
   return cur.body;
 }
 
@@ -95,9 +96,8 @@ bool RouteLocalSearch::tryMove(Current& cur, const std::vector<int>& body, bool 
     return false;
   }
   if (!forward.feasible) return false;
-  std::vector<int> route = body;
-  route.push_back(problem_.home_id);
-  const Evaluation* e = archive_.evaluate(route);
+  std::vector<int> route;
+  const Evaluation* e = archive_.evaluateCompletions(body, &route);
   if (!e) {
     stopped_ = true;
     return false;
@@ -108,6 +108,7 @@ bool RouteLocalSearch::tryMove(Current& cur, const std::vector<int>& body, bool 
                                   : e->reward > cur.reward + kRewardEps;
   if (!better) return false;
   cur.body = body;
+  cur.end = route.back();
   cur.reward = e->reward;
   cur.margin = m;
   cur.time_s = times_.routeTime(body);

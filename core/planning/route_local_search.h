@@ -33,7 +33,8 @@ class RouteLocalSearch {
 
  private:
   struct Current {
-    std::vector<int> body;  // the route without the final home
+    std::vector<int> body;  // the route without its final terminal
+    int end = 1;            // that terminal (home or a rally point)
     double reward = 0.0;
     double margin = 0.0;
     double time_s = 0.0;  // estimated flight time of body + home
@@ -42,7 +43,8 @@ class RouteLocalSearch {
   bool insertMove(Current& cur);
   bool replaceMove(Current& cur);
   bool reorderMove(Current& cur);
-  // Flies `body` + home and takes it when it is feasible and better: more reward, or (when `same_reward`)
+  // Flies `body` + each terminal (home, rally points) and takes the best when it is feasible and better: more
+  // reward, or (when `same_reward`)
   // the same reward and a margin larger by kMarginStep.
   bool tryMove(Current& cur, const std::vector<int>& body, bool same_reward);
   // Whether a change of the estimated flight time by `extra_s` may still leave a feasible route, assuming

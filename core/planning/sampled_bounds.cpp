@@ -48,6 +48,12 @@ RouteBounds::NodeBounds SampledBounds::evaluate(const Evaluation& node, const st
   out.upper_bound = kthLargest(v, needed_);
   const auto reachable = std::count_if(per.begin(), per.end(), [](const auto& b) { return b.home_reachable; });
   out.home_reachable = reachable >= needed_;
+  const std::size_t terminals = per.empty() ? 0 : per.front().terminal_reachable.size();
+  for (std::size_t t = 0; t < terminals; ++t) {
+    const auto n =
+        std::count_if(per.begin(), per.end(), [t](const auto& b) { return b.terminal_reachable[t]; });
+    out.terminal_reachable.push_back(n >= needed_);
+  }
   for (std::size_t c = 0; c < unvisited.size(); ++c) {
     v.clear();
     for (const auto& b : per) v.push_back(b.child_bound[c]);

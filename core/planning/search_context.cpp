@@ -59,6 +59,27 @@ Evaluation SearchContext::evaluate(const std::vector<int>& path) {
   return e;
 }
 
+bool SearchContext::betterCompletion(const Evaluation& a, const Evaluation& b) {
+  if (a.feasible != b.feasible) return a.feasible;
+  return scoreBetter({a.reward, a.failures, a.margin}, {b.reward, b.failures, b.margin}, TieRule::Margin);
+}
+
+Evaluation SearchContext::evaluateCompletions(const std::vector<int>& prefix, std::vector<int>* route) {
+  std::vector<int> test = prefix;
+  test.push_back(terminals().front());
+  Evaluation best = evaluate(test);
+  if (route) *route = test;
+  for (std::size_t t = 1; t < terminals().size(); ++t) {
+    test.back() = terminals()[t];
+    Evaluation e = evaluate(test);
+    if (betterCompletion(e, best)) {
+      best = std::move(e);
+      if (route) *route = test;
+    }
+  }
+  return best;
+}
+
 void SearchContext::offer(const std::vector<int>& path, const Evaluation& e) {
   if (!e.feasible) return;
   std::lock_guard lock(mutex_);

@@ -32,8 +32,17 @@ class SearchContext {
   // The admissible bounds of a node (per sample under a chance constraint), built on first use.
   [[nodiscard]] const SampledBounds& bounds();
 
-  // A simulator call (path ending at home): counted, and offered as a solution when feasible.
+  // Where a route may end (ReplanningProblem::terminals): home first, then the rally points. A planner
+  // ends a route at each of them where it would end it at home (evaluateCompletions).
+  [[nodiscard]] const std::vector<int>& terminals() const { return problem_->terminals; }
+  // A simulator call (path ending at a terminal): counted, and offered as a solution when feasible.
   Evaluation evaluate(const std::vector<int>& path);
+  // prefix + t for every terminal t, each a counted call offered when feasible; the best of them (a
+  // feasible one first, then by reward, failures and margin; the one ending at home when none is
+  // feasible), with its route in *route. With home the only terminal: exactly evaluate(prefix + home).
+  Evaluation evaluateCompletions(const std::vector<int>& prefix, std::vector<int>* route = nullptr);
+  // Whether `a` is the better completion of a prefix than `b`, as evaluateCompletions ranks them.
+  [[nodiscard]] static bool betterCompletion(const Evaluation& a, const Evaluation& b);
   // Evaluates without offering (for planners that offer in their own order).
   Evaluation evaluateOnly(const std::vector<int>& path) { return evaluator_.evaluate(path); }
   // Forward legs only (no return): counted in legs, never a solution.

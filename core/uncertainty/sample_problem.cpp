@@ -69,6 +69,8 @@ std::shared_ptr<const ReplanningProblem> makeSampleProblem(const ReplanningProbl
   p->initial_failure = nominal.initial_failure;
   p->candidates = nominal.candidates;
   p->home_id = nominal.home_id;
+  p->terminals = nominal.terminals;
+  p->places = nominal.places;
   p->disturbance = std::move(path);
 
   const VehicleParams v = sampleVehicle(nominal.model->params(), d.capacity_scale, d.resistance_scale, d.ambient_c);

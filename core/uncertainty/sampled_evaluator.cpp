@@ -29,7 +29,7 @@ Evaluation SampledEvaluator::evaluate(const std::vector<int>& path) {
   count(path);
   std::vector<Evaluation> per(evaluators_.size());
   pool_->parallelFor(per.size(), [&](std::size_t i) { per[i] = evaluators_[i]->evaluate(path); });
-  return aggregate(per, !path.empty() && path.back() == problem_->home_id);
+  return aggregate(per, !path.empty() && problem_->isTerminal(path.back()));
 }
 
 Evaluation SampledEvaluator::evaluatePrefix(const std::vector<int>& prefix) {
