@@ -113,7 +113,7 @@ int run(const FlyArgs& a) {
       std::cout << "  replan at " << p.t_s << " s (" << p.reason << "): " << idListText(p.route) << "\n";
     std::cout << "  " << wall_s << " s of wall time\n";
   }
-  return r.home() ? kExitOk : kExitFailed;
+  return r.landed() ? kExitOk : kExitFailed;  // home, or safely at a rally point
 }
 
 }  // namespace

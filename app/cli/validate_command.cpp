@@ -7,6 +7,7 @@
 #include <string>
 
 #include "io/scenario_io.h"
+#include "mission/fence_warnings.h"
 
 namespace pdm::cli {
 
@@ -21,7 +22,10 @@ void addValidateCommand(CLI::App& app, CommandContext& ctx) {
       "On success prints \"SCENARIO: valid (N waypoints, vehicle NAME)\" and exits 0.\n"
       "Otherwise prints every problem at once to stderr, one per line as \"PATH: MESSAGE\", where PATH is\n"
       "the JSON pointer of the offending value (e.g. \"/waypoints/3/airspeed_mps: must be > stall speed\n"
-      "18.2\"), or the file name for problems of the whole file (unreadable, not JSON), and exits 2.");
+      "18.2\"), or the file name for problems of the whole file (unreadable, not JSON), and exits 2.\n"
+      "Warnings (exit 0) go to stderr as \"SCENARIO: warning: PATH: MESSAGE\": a waypoint or rally point "
+      "outside\n"
+      "an inclusion zone or inside an exclusion zone, the initial route crossing a zone before the fault.");
   sub->callback([&ctx, scenario] {
     runGuarded(ctx, "validate", [&] {
       const auto result = loadScenarioFile(*scenario);
@@ -30,6 +34,9 @@ void addValidateCommand(CLI::App& app, CommandContext& ctx) {
           std::cerr << (issue.path.empty() ? *scenario : issue.path) << ": " << issue.message << "\n";
         return kExitBadInput;
       }
+      // Geofence warnings (docs/formats.md, "Geofences and rally points"): the file is valid all the same.
+      for (const auto& w : fenceWarnings(*result.scenario))
+        std::cerr << *scenario << ": warning: " << w.path << ": " << w.message << "\n";
       std::cout << *scenario << ": valid (" << result.scenario->waypoints.size() << " waypoints, vehicle "
                 << result.scenario->vehicle.name << ")\n";
       return kExitOk;

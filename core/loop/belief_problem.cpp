@@ -61,6 +61,8 @@ std::shared_ptr<const ReplanningProblem> beliefNominalProblem(const ReplanningPr
   p->timed_faults.clear();
   if (fault) p->timed_faults.push_back(diagnosedFault(*fault, eff, mag));
   p->start = startAt(nav, *p->model, b, m1, m2, p->timed_faults);
+  // The fence holds from this replanning on at the latest (docs/formats.md, "Geofences and rally points").
+  p->sim_options.fence_from_s = std::min(p->sim_options.fence_from_s, p->start.t_s);
   p->fault_occurred = fault.has_value();
   p->fault_time_s = nav.t_s;
   p->candidates.clear();

@@ -38,10 +38,11 @@ std::string campaignSummaryJson(const std::string& runs_csv) {
   using J = nlohmann::ordered_json;
   const std::vector<CampaignRun> runs = parseRunsCsv(runs_csv);
   const int n = static_cast<int>(runs.size());
-  int home = 0, replans = 0, false_alarms = 0;
+  int home = 0, rally = 0, replans = 0, false_alarms = 0;
   std::vector<double> rewards, delays;
   for (const CampaignRun& r : runs) {
     home += r.outcome == "home" ? 1 : 0;
+    rally += r.outcome == "rally" ? 1 : 0;
     replans += r.replans;
     false_alarms += r.false_alarms;
     rewards.push_back(r.reward);
@@ -50,6 +51,7 @@ std::string campaignSummaryJson(const std::string& runs_csv) {
   J j;
   j["runs"] = n;
   j["home"] = home;
+  j["rally"] = rally;  // landed safely at a rally point, counted apart from home
   j["p_home"] = n ? jsonNumber(static_cast<double>(home) / n) : J(nullptr);
   j["p_home_lower"] = n ? jsonNumber(home == 0 ? 0.0 : clopperPearsonLower(home, n)) : J(nullptr);
   if (const auto s = summarize(rewards))

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "loop/decision_maker.h"
 
+#include <optional>
 #include <stdexcept>
 
+#include "mission/route_evaluator.h"
 #include "planning/planner_registry.h"
 #include "uncertainty/monte_carlo_predictor.h"
 #include "uncertainty/sample_streams.h"
@@ -98,8 +100,25 @@ Decision DecisionMaker::replan(const std::string& reason, const VehicleState& na
     d.predicted_reward = r.best_reward;
     d.failures = r.best.failures;
   } else {
-    // No route meets the risk: the least bad choice a pilot has is the direct way home.
+    // No route meets the risk: the least bad choice a pilot has is the direct way to the landing site that
+    // the nominal prediction gives the best chance, home or a rally point (the one it reaches, else the one
+    // it fails latest on the way to).
     d.route = {base_->home_id};
+    if (nominal->terminals.size() > 1) {
+      RouteEvaluator direct(nominal);
+      std::optional<Evaluation> best;
+      for (int t : nominal->terminals) {
+        Evaluation e = direct.evaluate({t});
+        const bool better =
+            !best || (e.feasible && !best->feasible) ||
+            (e.feasible == best->feasible &&
+             (e.feasible ? e.reward > best->reward : e.failure_time_s > best->failure_time_s));
+        if (better) {
+          best = e;
+          d.route = {t};
+        }
+      }
+    }
   }
   storeBand(d.route, nav, belief, fault);
   return d;

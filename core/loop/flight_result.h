@@ -60,6 +60,7 @@ struct FlightResult {
   double soc_rmse = 0.0;
   std::optional<double> efficiency_error;
   [[nodiscard]] bool home() const { return outcome == "home"; }
+  [[nodiscard]] bool landed() const { return outcome == "home" || outcome == "rally"; }  // safe, either way
 };
 
 }  // namespace pdm

@@ -181,7 +181,11 @@ class Flight {
   }
 
   FlightResult finish() {
-    result_.outcome = truth_.landed() ? "home" : std::string(failureReasonName(truth_.failure()));
+    // Landing at a rally point is safe but earns no home reward: an outcome of its own
+    // (docs/mission_loop.md).
+    const bool at_home = truth_.landedAt() == 1;
+    result_.outcome =
+        truth_.landed() ? (at_home ? "home" : "rally") : std::string(failureReasonName(truth_.failure()));
     result_.reward_collected = truth_.reward();
     result_.reward = truth_.landed() ? truth_.reward() : 0.0;
     result_.visited = truth_.visited();

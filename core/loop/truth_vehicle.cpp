@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "loop/truth_vehicle.h"
 
+#include <limits>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -54,6 +56,9 @@ TruthVehicle::TruthVehicle(const Scenario& scenario, std::uint64_t seed, double 
     (void)flyInitialRoute(resolve, scenario, false);
     truth->timed_faults = resolve.timedFaults();
   }
+  // The initial route is flown as planned; the fence holds from the first route the decision maker
+  // commands on (the replanning point, docs/formats.md "Geofences and rally points").
+  truth->sim_options.fence_from_s = std::numeric_limits<double>::infinity();
   problem_ = truth;
   sim_ = problem_->makeSimulator(dt_s_);
   leg_start_ = problem_->start;
@@ -83,7 +88,7 @@ void TruthVehicle::startLeg() {
   sample_cursor_ = 0;
   event_cursor_ = 0;
   leg_active_ = true;
-  const Waypoint* target = problem_->scenario.findWaypoint(route_.front());
+  const Waypoint* target = problem_->findPlace(route_.front());
   if (!target) {
     leg_outcome_ = {};
     leg_outcome_.failure = FailureReason::NotHome;
@@ -96,7 +101,7 @@ void TruthVehicle::startLeg() {
 
 VehicleState TruthVehicle::stateAt(double t_s) {
   if (!leg_active_ || t_s - leg_start_.t_s < kTimeEps) return leg_start_;
-  const Waypoint* target = problem_->scenario.findWaypoint(route_.front());
+  const Waypoint* target = problem_->findPlace(route_.front());
   if (!target) return leg_start_;
   // Re-fly the leg's beginning with the same output grid, so the integrator stops where the recorded flight
   // stopped and the state is the one that flight passed through.
@@ -156,10 +161,11 @@ void TruthVehicle::advanceTo(double t_s, std::vector<TruthSample>& samples, std:
     leg_active_ = false;
     const int reached = route_.front();
     route_.erase(route_.begin());
-    if (route_.empty()) {
+    if (route_.empty() || (reached != problem_->home_id && problem_->isTerminal(reached))) {
       ended_ = true;
-      if (reached == problem_->home_id) {
-        events.push_back({TruthEvent::Type::Landed, leg_end, problem_->home_id});
+      if (problem_->isTerminal(reached)) {
+        landed_at_ = reached;
+        events.push_back({TruthEvent::Type::Landed, leg_end, reached});
       } else {
         failure_ = FailureReason::NotHome;
         events.push_back({TruthEvent::Type::Failure, leg_end, 0, failure_});
@@ -178,6 +184,7 @@ void TruthVehicle::command(const std::vector<int>& route) {
   leg_start_ = stateAt(time_);
   route_ = route;
   leg_active_ = false;
+  sim_->setFenceFrom(std::min(sim_->options().fence_from_s, time_));
 }
 
 }  // namespace pdm

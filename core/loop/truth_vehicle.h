@@ -25,6 +25,8 @@ class TruthVehicle {
   [[nodiscard]] double time() const { return time_; }
   [[nodiscard]] bool ended() const { return ended_; }
   [[nodiscard]] bool landed() const { return ended_ && failure_ == FailureReason::None; }
+  // Where it landed: home's id, or a rally point's (0 before landing).
+  [[nodiscard]] int landedAt() const { return landed() ? landed_at_ : 0; }
   [[nodiscard]] FailureReason failure() const { return failure_; }
   [[nodiscard]] const std::vector<int>& route() const { return route_; }  // still to fly; front = target
   [[nodiscard]] const std::vector<int>& visited() const { return visited_; }
@@ -65,6 +67,7 @@ class TruthVehicle {
   double time_ = 0.0;
   bool ended_ = false;
   FailureReason failure_ = FailureReason::None;
+  int landed_at_ = 0;
   std::vector<int> visited_;
   double reward_ = 0.0;
 };

@@ -17,7 +17,7 @@ LegOutcome flyLoggedLeg(Simulator& sim, const VehicleState& start, const Waypoin
   LegOutcome out = sim.flyLeg(leg_start, target, record);
   const double leg_margin = out.end.min_margin;
   out.end.min_margin = std::min(start.min_margin, leg_margin);
-  log->push_back({from_id, target, start, out.end, out.failure, leg_margin});
+  log->push_back({from_id, target, start, out.end, out.failure, leg_margin, out.detour});
   return out;
 }
 

@@ -20,6 +20,7 @@ struct FlownLeg {
   // min over this leg alone (start to end) of min(h_e, h_h) at the simulator's evaluation points; the
   // minimum over a flight's legs is the flight's margin (VehicleState::min_margin).
   double margin = 1.0;
+  std::vector<Waypoint> detour;  // the detour points flown through before the target (geofence)
   [[nodiscard]] bool arrived() const { return failure == FailureReason::None; }
 };
 

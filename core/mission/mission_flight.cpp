@@ -17,6 +17,8 @@ SimulatorOptions simulatorOptions(const Scenario& scenario) {
   o.home_alt_amsl_m = scenario.home.alt_amsl_m;
   if (scenario.environment && scenario.environment->wind)
     o.wind = WindVector::fromForecast(scenario.environment->wind->speed_mps, scenario.environment->wind->from_deg);
+  if (scenario.geofence && !scenario.geofence->empty())
+    o.fence = std::make_shared<const FenceGeometry>(*scenario.geofence);
   return o;
 }
 

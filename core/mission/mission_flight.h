@@ -19,7 +19,8 @@ struct RouteOutcome {
   [[nodiscard]] bool ok() const { return failure == FailureReason::None; }
 };
 
-// Simulator options from the scenario's settings, with the forecast wind of its `environment`.
+// Simulator options from the scenario's settings, with the forecast wind of its `environment` and its
+// geofence, in force from take-off (fence_from_s 0; the replanning problem moves it to the replanning point).
 [[nodiscard]] SimulatorOptions simulatorOptions(const Scenario& scenario);
 // The vehicle as flown in this scenario: its parameters with the `environment`'s ambient temperature.
 [[nodiscard]] VehicleParams missionVehicle(const Scenario& scenario);

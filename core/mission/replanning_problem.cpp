@@ -2,6 +2,7 @@
 #include "mission/replanning_problem.h"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -56,7 +57,11 @@ std::shared_ptr<const ReplanningProblem> buildReplanningProblem(const Scenario& 
   problem->model = std::make_shared<const VehicleModel>(missionVehicle(scenario), scenario.home.alt_amsl_m);
   problem->sim_options = simulatorOptions(scenario);
 
-  Simulator sim(problem->model, problem->sim_options);
+  // The initial route up to the fault is history, flown as planned: the fence constrains the flight only
+  // from the replanning point on (the fault's onset; take-off when none occurs).
+  SimulatorOptions before = problem->sim_options;
+  before.fence_from_s = std::numeric_limits<double>::infinity();
+  Simulator sim(problem->model, before);
   const InitialFlight flight = flyInitialRoute(sim, scenario, true, &problem->pre_fault);
   problem->timed_faults = sim.timedFaults();
   if (flight.stopped_at_fault) {
@@ -73,8 +78,9 @@ std::shared_ptr<const ReplanningProblem> buildReplanningProblem(const Scenario& 
     const Waypoint* first = scenario.findWaypoint(first_id);
     problem->start = sim.missionStart(home, first ? *first : home);
   }
-  // The route's margin counts from the replanning moment (FORMATS.md section 3).
+  // The route's margin counts from the replanning moment (FORMATS.md section 3), and so does the fence.
   problem->start.min_margin = marginIndex(*problem->model, problem->start);
+  problem->sim_options.fence_from_s = problem->start.t_s;
   for (const Waypoint& w : scenario.waypoints)
     if (w.id != problem->home_id && !problem->start.hasVisited(w.id)) problem->candidates.push_back(w.id);
   return problem;

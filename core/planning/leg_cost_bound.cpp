@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "model/atmosphere.h"
+#include "sim/detour_planner.h"
 #include "sim/last_straight.h"
 #include "sim/segment_kinematics.h"
 #include "sim/segment_power.h"
@@ -235,27 +236,8 @@ LegProfile LegCostBound::profileBetween(const Waypoint& from, const Waypoint& to
   return profile;
 }
 
-LegProfile LegCostBound::profileFromState(const VehicleState& start, const Waypoint& to) const {
-  if (gusts_) {
-    // Gusts move the aircraft off the planned segments: bound the leg as from a waypoint at this state.
-    if (!planner_.plan(start, to).ok()) {
-      LegProfile refused;
-      refused.flyable = false;
-      return refused;
-    }
-    Waypoint here;
-    here.x_m = start.x_m;
-    here.y_m = start.y_m;
-    here.z_m = start.z_m;
-    here.airspeed_mps = start.airspeed_mps;
-    return profileBetween(here, to);
-  }
-  const LegPlan plan = planner_.plan(start, to);
-  LegProfile profile;
-  if (!plan.ok()) {
-    profile.flyable = false;
-    return profile;
-  }
+bool LegCostBound::addPlan(const VehicleState& start, const LegPlan& plan, const Waypoint& to,
+                           LegProfile& profile) const {
   // The most favourable drive (the same as the simulator's unless a fault is still to come).
   DriveConfig drive = start.drive;
   drive.efficiency = eta_m_;
@@ -273,10 +255,7 @@ LegProfile LegCostBound::profileFromState(const VehicleState& start, const Waypo
     } else if (seg.ends_at_target) {
       // Re-aimed from where the turn really ended (the same closed-form kinematics as the simulator's).
       const AimedStraight last = aimLastStraight(seg, k, to, problem_->sim_options.wind);
-      if (last.wind_failure) {
-        profile.flyable = false;
-        return profile;
-      }
+      if (last.wind_failure) return false;
       if (last.aimed()) addExact(last.segment);
     } else {
       addExact(seg);
@@ -285,6 +264,48 @@ LegProfile LegCostBound::profileFromState(const VehicleState& start, const Waypo
     k = kinematicsAfter(seg, k, seg.duration_s);
     k.x_m += w.east_mps * seg.duration_s;  // the steady wind carries the aircraft (0 in calm air)
     k.y_m += w.north_mps * seg.duration_s;
+  }
+  return true;
+}
+
+LegProfile LegCostBound::profileFromState(const VehicleState& start, const Waypoint& to) const {
+  if (gusts_) {
+    // Gusts move the aircraft off the planned segments: bound the leg as from a waypoint at this state.
+    if (!planner_.plan(start, to).ok()) {
+      LegProfile refused;
+      refused.flyable = false;
+      return refused;
+    }
+    Waypoint here;
+    here.x_m = start.x_m;
+    here.y_m = start.y_m;
+    here.z_m = start.z_m;
+    here.airspeed_mps = start.airspeed_mps;
+    return profileBetween(here, to);
+  }
+  // Where the fence is in force, the leg is the chain of legs through the simulator's own detour points
+  // (sim/detour_planner.h: the same points from the same state).
+  LegProfile profile;
+  std::vector<Waypoint> targets;
+  const SimulatorOptions& o = problem_->sim_options;
+  if (o.fence && !o.fence->empty() && start.t_s >= o.fence_from_s - 1e-9) {
+    const DetourPlanner detours(planner_, *o.fence, o.wind);
+    const DetourPlan d = detours.plan(start, to);
+    if (!d.ok()) {
+      profile.flyable = false;
+      return profile;
+    }
+    targets = d.vias;
+  }
+  targets.push_back(to);
+  VehicleState s = start;
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const LegPlan plan = planner_.plan(s, targets[i]);
+    if (!plan.ok() || !addPlan(s, plan, targets[i], profile)) {
+      profile.flyable = false;
+      return profile;
+    }
+    if (i + 1 < targets.size()) s = DetourPlanner(planner_, *o.fence, o.wind).trace(s, plan, targets[i]).end;
   }
   return profile;
 }

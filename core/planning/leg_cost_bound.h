@@ -52,7 +52,8 @@ class LegCostBound {
   // known of the path (every value of it must hold for the leg the simulator flies).
   [[nodiscard]] LegProfile profileBetween(const Waypoint& from, const Waypoint& to,
                                           const LegShape& shape = {}) const;
-  // Leg from a predicted state, using the segments the simulator will fly from it (exact up to a margin).
+  // Leg from a predicted state, using the segments the simulator will fly from it (exact up to a margin),
+  // through the detour points it flies where a geofence is in force.
   [[nodiscard]] LegProfile profileFromState(const VehicleState& start, const Waypoint& to) const;
   // The bounds of a profile when `max_voltage_v` bounds the terminal voltage over the leg (a larger value
   // gives a smaller, still valid, heat bound).
@@ -77,6 +78,8 @@ class LegCostBound {
 
  private:
   void addSpeedChange(double v0, double v1, double z_lo_m, double z_hi_m, LegProfile& profile) const;
+  // Adds the segments of `plan` (from `start` to `to`) as flown exactly; false when the wind stops the leg.
+  bool addPlan(const VehicleState& start, const LegPlan& plan, const Waypoint& to, LegProfile& profile) const;
   // `extra_work_j`: drag work beyond drag_lb_n * length_lb_m that the stretch certainly does (turns).
   void addStretch(const LegProfile::Stretch& s, LegProfile& profile, double extra_work_j = 0.0) const;
 

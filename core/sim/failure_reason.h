@@ -15,6 +15,7 @@ enum class FailureReason {
   NotHome,             // the route does not end at home or a waypoint was missed
   Wind,                // the wind leaves an along-track ground speed <= 1 m/s: the leg cannot be flown
   Integration,         // the integrator could not continue (reported, never expected)
+  Geofence,            // the track would leave an inclusion zone or enter an exclusion zone (by the margin)
 };
 
 [[nodiscard]] constexpr std::string_view failureReasonName(FailureReason r) {
@@ -28,6 +29,8 @@ enum class FailureReason {
     case FailureReason::NotHome: return "not_home";
     case FailureReason::Wind: return "wind";
     case FailureReason::Integration: return "integration";
+    case FailureReason::Geofence:
+      return "geofence";
   }
   return "none";
 }

@@ -4,6 +4,7 @@
 #include "sim/last_straight.h"
 #include "sim/segment_power.h"
 #include "sim/state_indices.h"
+#include "sim/track_fence_check.h"
 #include "sim/track_progress.h"
 
 #include <algorithm>
@@ -49,7 +50,50 @@ Simulator::Simulator(std::shared_ptr<const VehicleModel> model, const SimulatorO
       options_(options),
       planner_(*model_, options.home_alt_amsl_m, options.wind),
       dynamics_(*model_),
-      integrator_(dynamics_, integratorOptions(options, *model_)) {}
+      integrator_(dynamics_, integratorOptions(options, *model_)) {
+  if (options_.fence && !options_.fence->empty()) detours_.emplace(planner_, *options_.fence, options_.wind);
+}
+
+bool Simulator::fenceActive(double t_s) const {
+  return detours_.has_value() && t_s >= options_.fence_from_s - kTimeEps;
+}
+
+DetourPlan Simulator::planDetour(const VehicleState& start, const Waypoint& target) const {
+  return fenceActive(start.t_s) ? detours_->plan(start, target) : DetourPlan{};
+}
+
+double Simulator::fenceBreachTime(const FlightSegment& seg, const Kinematics& k0, double t0, double end_s,
+                                  const TrackProgress* track, const Waypoint& target) const {
+  if (!fenceActive(t0)) return std::numeric_limits<double>::infinity();
+  SegmentTrack t;
+  const bool gusts = disturbance_ && disturbance_->hasGusts();
+  if (seg.ends_at_target) {
+    // The re-aimed last straight holds the ground line to the target, gusts or not.
+    const Vec2 a{k0.x_m, k0.y_m}, b{target.x_m, target.y_m};
+    t.duration_s = std::max(0.0, end_s - t0);
+    const double d = t.duration_s;
+    t.ground = [a, b, d](double s) {
+      const double f = d > 0.0 ? std::min(1.0, s / d) : 1.0;
+      return Vec2{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y)};
+    };
+  } else if (!gusts) {
+    t = steadyTrack(seg, k0, end_s - t0, options_.wind);
+  } else {
+    // Gusts push the aircraft off the steady track: the track as flown, by chords, with a bow allowance
+    // of the steady turn's curvature plus a little for the gusts' own.
+    t = steadyTrack(seg, k0, end_s - t0, options_.wind);
+    if (t.shape == SegmentTrack::Shape::Line) t.curvature_per_m = 0.0;
+    t.shape = SegmentTrack::Shape::Curve;
+    t.curvature_per_m += 1.0 / 500.0;
+    t.ground_speed_mps += disturbance_->maxGust(7200);
+    t.ground = [this, seg, k0, t0, track](double s) {
+      const Kinematics k = groundKinematics(seg, k0, t0, t0 + s, track);
+      return Vec2{k.x_m, k.y_m};
+    };
+  }
+  const std::optional<double> at = trackBreach(*options_.fence, t);
+  return at ? t0 + *at : std::numeric_limits<double>::infinity();
+}
 
 VehicleState Simulator::missionStart(const Waypoint& home, const Waypoint& first) const {
   const VehicleParams& p = model_->params();
@@ -99,12 +143,40 @@ void Simulator::recordSample(const VehicleState& s, Trajectory& record) const {
 }
 
 LegOutcome Simulator::flyLeg(const VehicleState& start, const Waypoint& target, Trajectory* record) {
-  return fly(start, target, std::numeric_limits<double>::infinity(), record);
+  return flyDetoured(start, target, std::numeric_limits<double>::infinity(), record);
 }
 
 LegOutcome Simulator::flyLegFor(const VehicleState& start, const Waypoint& target, double duration_s,
                                 Trajectory* record) {
-  return fly(start, target, duration_s, record);
+  return flyDetoured(start, target, duration_s, record);
+}
+
+LegOutcome Simulator::flyDetoured(const VehicleState& start, const Waypoint& target, double stop_after_s,
+                                  Trajectory* record) {
+  const DetourPlan detour = planDetour(start, target);
+  if (!detour.ok()) {
+    LegOutcome out;
+    out.end = start;
+    out.failure = detour.failure;
+    out.failure_time_s = start.t_s;
+    if (record) {
+      recordSample(start, *record);
+      record->events.push_back({TrajectoryEvent::Type::Failure, start.t_s, target.id, detour.failure});
+    }
+    return out;
+  }
+  // The same detour points for the same start: flyLegFor of a part of the leg flies what flyLeg flew.
+  const double t_stop = start.t_s + stop_after_s;
+  VehicleState s = start;
+  for (const Waypoint& via : detour.vias) {
+    LegOutcome part = fly(s, via, t_stop - s.t_s, record);
+    part.detour = detour.vias;
+    if (!part.ok() || part.end.t_s >= t_stop - kTimeEps) return part;
+    s = std::move(part.end);
+  }
+  LegOutcome out = fly(s, target, t_stop - s.t_s, record);
+  out.detour = detour.vias;
+  return out;
 }
 
 bool Simulator::flyable(const FlightSegment& seg, double airspeed_mps, const DriveConfig& drive) const {
@@ -196,9 +268,12 @@ Simulator::SegmentEnd Simulator::flySegment(const std::vector<FlightSegment>& pl
   const double wind_stop = track ? track->windFailureTime() : std::numeric_limits<double>::infinity();
   const double seg_end = std::min(t0 + seg.duration_s + (watch_target ? 1.0 : 0.0), wind_stop);
   bool arrived = !watch_target && seg.ends_at_target;
+  // Where the track would break the fence, the flight fails there (the segment is known in advance).
+  const double fence_stop = fenceBreachTime(seg, k0, t0, seg.ends_at_target ? t0 + seg.duration_s : seg_end,
+                                            track ? &*track : nullptr, target);
 
   while (true) {
-    double t_next = std::min(seg_end, t_stop);
+    double t_next = std::min({seg_end, t_stop, fence_stop});
     // An onset that leaves the drive as it is (a weaker fault of the failed motor) changes nothing: the
     // integrator does not even stop there unless the flight is recorded (for its event), so that adding
     // such a fault gives the same numbers bit for bit.
@@ -230,6 +305,7 @@ Simulator::SegmentEnd Simulator::flySegment(const std::vector<FlightSegment>& pl
       }
       continue;   // a limit crossed upward (cooling, recharging): nothing happens
     }
+    if (s.t_s >= fence_stop - kTimeEps && fence_stop < t_stop) return failed(FailureReason::Geofence);
     if (s.t_s >= t_stop - kTimeEps) {
       if (record) recordSample(s, *record);
       return SegmentEnd::Stopped;
@@ -334,13 +410,16 @@ LegOutcome Simulator::fly(const VehicleState& start, const Waypoint& target, dou
                       std::abs(s.y_m - target.y_m) <= options_.tolerance_y_m &&
                       std::abs(s.z_m - target.z_m) <= options_.tolerance_z_m;
   if (!within) return fail(FailureReason::NotHome);
-  if (!s.hasVisited(target.id)) {
+  // A detour point (id 0) is no waypoint: nothing is visited there.
+  if (target.id > 0 && !s.hasVisited(target.id)) {
     s.visited.push_back(target.id);
     s.reward += target.reward;
   }
   if (record) {
     recordSample(s, *record);
-    record->events.push_back({TrajectoryEvent::Type::WaypointReached, s.t_s, target.id, FailureReason::None});
+    if (target.id > 0)
+      record->events.push_back(
+          {TrajectoryEvent::Type::WaypointReached, s.t_s, target.id, FailureReason::None});
   }
   return out;
 }

@@ -6,11 +6,13 @@
 // compose), and when the new drive cannot fly the rest of the planned leg that rest is planned again. Owns one integrator: one
 // Simulator per thread; the vehicle model is shared read-only.
 #include <memory>
+#include <optional>
 #include <vector>
 
-#include "sim/waypoint.h"
+#include "mission/fence_geometry.h"
 #include "model/vehicle_model.h"
 #include "sim/cvode_integrator.h"
+#include "sim/detour_planner.h"
 #include "sim/disturbance_path.h"
 #include "sim/flight_dynamics.h"
 #include "sim/leg_planner.h"
@@ -30,6 +32,10 @@ struct SimulatorOptions {
   double tolerance_x_m = 50.0, tolerance_y_m = 50.0, tolerance_z_m = 20.0;
   double home_alt_amsl_m = 0.0;
   WindVector wind;                   // the steady (mean) wind: the forecast, or a sample's
+  // The geofence (docs/simulator.md, "Geofences"; nullptr: none), kept by every leg that starts at or after
+  // fence_from_s: detoured around its zones, failing with Geofence where the track would still break it.
+  std::shared_ptr<const FenceGeometry> fence;
+  double fence_from_s = 0.0;
   [[nodiscard]] bool valid() const {
     return dt_s > 0 && rtol > 0 && voltage_tolerance_v > 0 && temperature_tolerance_k > 0 && tolerance_x_m > 0 &&
            tolerance_y_m > 0 && tolerance_z_m > 0;
@@ -40,6 +46,7 @@ struct LegOutcome {
   FailureReason failure = FailureReason::None;
   double failure_time_s = 0.0;
   VehicleState end;               // at arrival, or at the failure
+  std::vector<Waypoint> detour;   // the detour points the leg flew through before its target (id 0)
   [[nodiscard]] bool ok() const { return failure == FailureReason::None; }
 };
 
@@ -59,11 +66,18 @@ class Simulator {
   [[nodiscard]] LegPlan planLeg(const VehicleState& start, const Waypoint& target) const {
     return planner_.plan(start, target);
   }
-  // Flies start -> target. With `record`, appends samples every dt and at events.
+  // Flies start -> target (through detour points where the fence needs them). With `record`, appends
+  // samples every dt and at events.
   LegOutcome flyLeg(const VehicleState& start, const Waypoint& target, Trajectory* record = nullptr);
   // Flies only the first `duration_s` of the leg start -> target (the initial route up to a fault).
   LegOutcome flyLegFor(const VehicleState& start, const Waypoint& target, double duration_s,
                        Trajectory* record = nullptr);
+  // The detour points a leg from `start` would fly through (none without a fence in force then).
+  [[nodiscard]] DetourPlan planDetour(const VehicleState& start, const Waypoint& target) const;
+  // Legs starting at or after t_s keep the fence (the mission loop moves it to its first replanning).
+  void setFenceFrom(double t_s) { options_.fence_from_s = t_s; }
+  // Whether the fence constrains a flight at mission time t_s.
+  [[nodiscard]] bool fenceActive(double t_s) const;
 
   [[nodiscard]] const VehicleModel& model() const { return *model_; }
   [[nodiscard]] const SimulatorOptions& options() const { return options_; }
@@ -77,6 +91,13 @@ class Simulator {
   enum class SegmentEnd { Done, Stopped, Failed, Replan };
 
   LegOutcome fly(const VehicleState& start, const Waypoint& target, double stop_after_s, Trajectory* record);
+  // The leg through its detour points, each flown by fly().
+  LegOutcome flyDetoured(const VehicleState& start, const Waypoint& target, double stop_after_s,
+                         Trajectory* record);
+  // When the ground track of `seg` from k0 at t0 first breaks the fence (+inf: never, or no fence then).
+  [[nodiscard]] double fenceBreachTime(const FlightSegment& seg, const Kinematics& k0, double t0,
+                                       double end_s, const TrackProgress* track,
+                                       const Waypoint& target) const;
   // Flies segment `index` of `plan` from `s` (updated in place) until its end, the stop time, a failure
   // (`failure` set) or a fault onset after which the planned rest of the leg cannot be flown (Replan).
   SegmentEnd flySegment(const std::vector<FlightSegment>& plan, std::size_t index, const Waypoint& target,
@@ -100,6 +121,7 @@ class Simulator {
   std::shared_ptr<const VehicleModel> model_;
   SimulatorOptions options_;
   LegPlanner planner_;
+  std::optional<DetourPlanner> detours_;  // with a fence
   FlightDynamics dynamics_;
   CvodeIntegrator integrator_;
   std::vector<TimedFault> faults_;

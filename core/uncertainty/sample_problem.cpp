@@ -113,6 +113,7 @@ std::shared_ptr<const ReplanningProblem> takeOffProblem(const ReplanningProblem&
   const Waypoint* first = sc.findWaypoint(first_id);
   Simulator sim(nominal.model, nominal.sim_options);
   p->start = sim.missionStart(home, first ? *first : home);
+  p->sim_options.fence_from_s = 0.0;  // planning before take-off: the fence holds from take-off
   p->fault_occurred = false;
   p->fault_time_s = 0.0;
   p->pre_fault = {};

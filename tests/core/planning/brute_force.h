@@ -32,20 +32,27 @@ inline BruteForceResult bruteForce(const std::shared_ptr<const ReplanningProblem
   BruteForceResult out;
   std::vector<int> prefix;
   std::function<double()> visit = [&]() {
-    std::vector<int> route = prefix;
-    route.push_back(problem->home_id);
-    const Evaluation e = ev.evaluate(route);
-    ++out.routes;
-    double best = e.feasible ? e.reward : -std::numeric_limits<double>::infinity();
-    double margin = e.feasible ? e.margin : -std::numeric_limits<double>::infinity();
-    if (e.feasible && e.reward > out.best_reward) {
-      out.best_reward = e.reward;
-      out.best_route = route;
-      out.best_margin = -std::numeric_limits<double>::infinity();
-    }
-    if (e.feasible && e.reward == out.best_reward && e.margin > out.best_margin) {
-      out.best_margin = e.margin;
-      out.widest_route = route;
+    double best = -std::numeric_limits<double>::infinity();
+    double margin = -std::numeric_limits<double>::infinity();
+    // Every terminal ends the prefix in turn: home, then the rally points (home alone without them).
+    for (int end : problem->terminals) {
+      std::vector<int> route = prefix;
+      route.push_back(end);
+      const Evaluation e = ev.evaluate(route);
+      ++out.routes;
+      if (e.feasible && (e.reward > best || (e.reward == best && e.margin > margin))) {
+        best = e.reward;
+        margin = e.margin;
+      }
+      if (e.feasible && e.reward > out.best_reward) {
+        out.best_reward = e.reward;
+        out.best_route = route;
+        out.best_margin = -std::numeric_limits<double>::infinity();
+      }
+      if (e.feasible && e.reward == out.best_reward && e.margin > out.best_margin) {
+        out.best_margin = e.margin;
+        out.widest_route = route;
+      }
     }
     for (int id : problem->candidates) {
       if (std::find(prefix.begin(), prefix.end(), id) != prefix.end()) continue;
