@@ -41,12 +41,12 @@ void addExportCommand(CLI::App& app, CommandContext& ctx) {
   auto args = std::make_shared<ExportArgs>();
   auto* sub = app.add_subcommand(
       "export",
-      "Write the route to fly after the fault (ending at home) for a ground station: QGroundControl .plan, "
+      "Write the route to fly after the fault (ending at home or a rally point) for a ground station: QGroundControl .plan, "
       "QGC WPL 110 .waypoints (Mission Planner), KML (Google Earth), GeoJSON, or CSV with the simulator's "
       "predictions at each waypoint. A route predicted to fail is still written, with a warning. Exit 0 when "
       "written, 2 on bad input.");
   sub->add_option("SCENARIO", args->scenario, "scenario file (pdm-scenario JSON)")->required();
-  sub->add_option("--route", args->route, "waypoints to fly after the fault, ending at home, e.g. 4,5,8,1")
+  sub->add_option("--route", args->route, "waypoints to fly after the fault, ending at home or a rally point, e.g. 4,5,8,1")
       ->required();
   sub->add_option("--format", args->request.format,
                   "plan | waypoints | kml | geojson | csv (default: from the extension of -o)");

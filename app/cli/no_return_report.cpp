@@ -17,12 +17,14 @@ nlohmann::json pointOfNoReturnJson(const PointOfNoReturn& p) {
   return nullptr;
 }
 
-std::string pointOfNoReturnText(const PointOfNoReturn& p) {
+std::string pointOfNoReturnText(const PointOfNoReturn& p, const std::string& rally) {
   switch (p.kind) {
     case PointOfNoReturn::Kind::Never:
-      return "none (a direct return home never gets there)";
+      return rally.empty() ? "none (a direct return home never gets there)"
+                           : "none (a direct flight to " + rally + " never lands there)";
     case PointOfNoReturn::Kind::Always:
-      return "none needed (a direct return gets home from every point)";
+      return rally.empty() ? "none needed (a direct return gets home from every point)"
+                           : "none needed (a direct flight lands at " + rally + " from every point)";
     case PointOfNoReturn::Kind::At:
       return "t = " + fixedNumber(p.t_s, 0) + " s at x " + fixedNumber(p.x_m, 0) + " m, y " +
              fixedNumber(p.y_m, 0) + " m";

@@ -10,6 +10,7 @@
 namespace pdm::cli {
 
 [[nodiscard]] nlohmann::json pointOfNoReturnJson(const PointOfNoReturn& p);
-[[nodiscard]] std::string pointOfNoReturnText(const PointOfNoReturn& p);
+// `rally` names the landing site when the search was toward a rally point instead of home.
+[[nodiscard]] std::string pointOfNoReturnText(const PointOfNoReturn& p, const std::string& rally = {});
 
 }  // namespace pdm::cli

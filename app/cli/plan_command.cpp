@@ -220,7 +220,7 @@ int run(const PlanArgs& a) {
                 << *eval->p_failure << ", 95 % upper bound " << *eval->p_failure_upper << "\n";
   }
   if (export_options && !r.has_solution)
-    std::cerr << "pdm plan: --export: no route gets home; nothing written\n";
+    std::cerr << "pdm plan: --export: no route gets home (or to a rally point); nothing written\n";
   if (export_options && r.has_solution)
     return exportRoute(*problem, r.best_route, *export_options, a.export_path, "plan",
                        a.json ? std::cerr : std::cout);
@@ -234,8 +234,9 @@ void addPlanCommand(CLI::App& app, CommandContext& ctx) {
   auto* sub = app.add_subcommand(
       "plan",
       "Replan the mission after the fault (before take-off when the scenario has none): the route (ids "
-      "after the fault, ending at home) with the highest reward that still gets home. Exit 0 with a route, "
-      "1 when no route gets home, 2 on bad input.");
+      "after the fault, ending at home or at a rally point) with the highest reward that still lands safely; "
+      "home's reward counts only at home (docs/formats.md). Exit 0 with a route, "
+      "1 when no route lands safely, 2 on bad input.");
   sub->add_option("SCENARIO", args->scenario, "scenario file (pdm-scenario JSON); required unless --list-planners");
   sub->add_flag("--list-planners", args->list_planners, "print the planners' names, one per line, and exit");
   sub->add_option("--planner", args->planner,

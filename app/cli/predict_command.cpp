@@ -218,7 +218,7 @@ void addPredictCommand(CLI::App& app, CommandContext& ctx) {
       "Clopper-Pearson bound, percentiles of reward, SoC, temperatures, duration, margin) or the unscented "
       "transform (means and spreads). Exit 0 when the failures are within the risk, 1 otherwise, 2 on bad input.");
   sub->add_option("SCENARIO", args->scenario, "scenario file (pdm-scenario JSON)")->required();
-  auto* route = sub->add_option("--route", args->route, "waypoints to fly after the fault, ending at home, e.g. 4,8,9,1");
+  auto* route = sub->add_option("--route", args->route, "waypoints to fly after the fault, ending at home or a rally point, e.g. 4,8,9,1");
   auto* routes = sub->add_option("--routes", args->routes_file,
                                  "FILE with one route per line: one JSON object per line, all on the same samples")
                      ->excludes(route);

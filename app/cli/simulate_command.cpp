@@ -5,6 +5,7 @@
 #include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "io/leg_csv.h"
 #include "io/trajectory_csv.h"
@@ -113,6 +114,7 @@ int run(const SimulateArgs& a) {
   std::vector<FlownLeg> legs;
   std::optional<int> first_from;
   PointOfNoReturn no_return;
+  std::vector<LandingNoReturn> fields;  // the same toward each rally point
   const auto problem = buildReplanningProblem(*scenario);
   if (route) {
     model = problem->model;
@@ -121,6 +123,7 @@ int run(const SimulateArgs& a) {
     outcome = flyRoute(*sim, *scenario, problem->start, *route, &trajectory, &legs);
     if (!problem->fault_occurred) first_from = problem->home_id;
     no_return = pointOfNoReturnAfterFault(*problem, *route);
+    fields = rallyPointsOfNoReturn(*problem, *route);
     what = "route " + a.route + (problem->fault_occurred ? " after the fault" : " from take-off");
   } else {
     model = std::make_shared<const VehicleModel>(missionVehicle(*scenario), scenario->home.alt_amsl_m);
@@ -139,11 +142,21 @@ int run(const SimulateArgs& a) {
   nlohmann::json j = report(*model, outcome, trajectory);
   j["energy_wh"] = legs.empty() ? 0.0 : energyUsedWh(*model, legs.front().start, outcome.end);
   j["point_of_no_return"] = pointOfNoReturnJson(no_return);
+  if (!fields.empty()) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const LandingNoReturn& f : fields)
+      list.push_back({{"id", f.id}, {"name", f.name}, {"point_of_no_return", pointOfNoReturnJson(f.point)}});
+    j["rally_points_of_no_return"] = list;
+  }
   if (a.json) {
     std::cout << j.dump(2) << "\n";
   } else {
     printSummary(j, what);
     std::cout << "  point of no return: " << pointOfNoReturnText(no_return) << "\n";
+    for (const LandingNoReturn& f : fields) {
+      const std::string field = "rally point " + std::to_string(f.id) + (f.name.empty() ? "" : " (" + f.name + ")");
+      std::cout << "  point of no return to " << field << ": " << pointOfNoReturnText(f.point, field) << "\n";
+    }
   }
   return outcome.ok() ? kExitOk : kExitFailed;
 }
@@ -155,10 +168,10 @@ void addSimulateCommand(CLI::App& app, CommandContext& ctx) {
   auto* sub = app.add_subcommand(
       "simulate",
       "Predict a flight: the initial route with its faults from take-off, or (--route) a route flown after the "
-      "fault is diagnosed. Exit 0 when the flight gets home, 1 when it fails, 2 on bad input.");
+      "fault is diagnosed. Exit 0 when the flight lands (home, or the rally point --route ends at), 1 when it fails (reasons include geofence), 2 on bad input.");
   sub->add_option("SCENARIO", args->scenario, "scenario file (pdm-scenario JSON)")->required();
   auto* route = sub->add_option("--route", args->route,
-                                "waypoints to fly after the fault, ending at home, e.g. 4,5,8,1");
+                                "waypoints to fly after the fault, ending at home or a rally point (it lands there), e.g. 4,5,8,1");
   sub->add_flag("--initial", args->initial, "fly the scenario's initial route from take-off (the default)")
       ->excludes(route);
   sub->add_option("--csv", args->csv, "write one row per output sample (every dt and at every event) to FILE");

@@ -23,3 +23,22 @@ PointOfNoReturn pointOfNoReturnOfInitialRoute(const ReplanningProblem& problem,
 }
 
 }  // namespace pdm
+
+namespace pdm {
+
+std::vector<LandingNoReturn> rallyPointsOfNoReturn(const ReplanningProblem& problem,
+                                                   const std::vector<int>& route,
+                                                   const NoReturnOptions& options) {
+  std::vector<LandingNoReturn> out;
+  if (problem.terminals.size() < 2) return out;
+  auto sim = problem.makeSimulator();
+  std::vector<FlownLeg> legs;
+  (void)flyRoute(*sim, problem.scenario, problem.start, route, nullptr, &legs);
+  for (std::size_t t = 1; t < problem.terminals.size(); ++t) {
+    const Waypoint& field = problem.waypoint(problem.terminals[t]);
+    out.push_back({field.id, field.name, findPointOfNoReturn(*sim, field, legs, problem.start.t_s, options)});
+  }
+  return out;
+}
+
+}  // namespace pdm
