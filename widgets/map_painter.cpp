@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fence_painter.h"
 #include "label_placer.h"
 
 namespace pdm::gui {
@@ -61,6 +62,7 @@ void MapPainter::paint(QPainter& p, const MapScene& scene, const MapTransform& t
   p.setRenderHint(QPainter::Antialiasing, true);
   if (!o.over_tiles) p.fillRect(QRectF(QPointF(0, 0), t.size()), kBackground);
   drawGrid(p, t, o.units, o.over_tiles);
+  FencePainter::drawZones(p, scene, t);
 
   QVector<QPointF> initial;
   for (int id : scene.initial_route)
@@ -85,6 +87,7 @@ void MapPainter::paint(QPainter& p, const MapScene& scene, const MapTransform& t
 
   drawRunway(p, scene, t);
   drawWaypoints(p, scene, t, o);
+  FencePainter::drawRallyPoints(p, scene, t);
   drawFault(p, scene, t);
   drawVehicle(p, scene, t);
   drawSampleFailures(p, scene, t);

@@ -35,13 +35,34 @@ struct MapScene {
   std::optional<QPointF> vehicle;
   double vehicle_heading_deg = 0.0;
   QString flown_label, candidate_label, chosen_label;
+  // The geofence and the rally points (docs/station.md, "Geofences and rally points"), and per route that
+  // detours around a zone the detour points of each of its legs (the leg into route[i] flies detours[i]).
+  std::optional<Geofence> geofence;
+  std::vector<RallyPoint> rally_points;
+  struct RouteDetours {
+    std::vector<int> route;
+    std::vector<std::vector<QPointF>> detours;
+  };
+  std::vector<RouteDetours> route_detours;
+  // The chosen route's points of no return toward the rally points ("Field B reachable until 5:40").
+  struct LandingNoReturn {
+    QPointF point;
+    QString label;
+  };
+  std::vector<LandingNoReturn> rally_no_return;
 
   [[nodiscard]] const Waypoint* find(int id) const {
     for (const Waypoint& w : waypoints)
       if (w.id == id) return &w;
     return nullptr;
   }
-  // The polyline of a route after the fault: fault point (or home), then each waypoint.
+  [[nodiscard]] const RallyPoint* findRally(int id) const {
+    for (const RallyPoint& r : rally_points)
+      if (r.id == id) return &r;
+    return nullptr;
+  }
+  // The polyline of a route after the fault: fault point (or home), then each waypoint (or the rally point
+  // it ends at), through the detour points of a route that detours.
   [[nodiscard]] QVector<QPointF> routeAfterFault(const std::vector<int>& ids) const {
     QVector<QPointF> points;
     if (route_origin)
@@ -50,8 +71,17 @@ struct MapScene {
       points << *fault_point;
     else if (const Waypoint* home = find(1))
       points << QPointF(home->x_m, home->y_m);
-    for (int id : ids)
-      if (const Waypoint* w = find(id)) points << QPointF(w->x_m, w->y_m);
+    const RouteDetours* d = nullptr;
+    for (const RouteDetours& r : route_detours)
+      if (r.route == ids) d = &r;
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      if (d && i < d->detours.size())
+        for (const QPointF& via : d->detours[i]) points << via;
+      if (const Waypoint* w = find(ids[i]))
+        points << QPointF(w->x_m, w->y_m);
+      else if (const RallyPoint* r = findRally(ids[i]))
+        points << QPointF(r->x_m, r->y_m);
+    }
     return points;
   }
 };

@@ -9,6 +9,7 @@
 #include <QWheelEvent>
 #include <cmath>
 
+#include "fence_painter.h"
 #include "polyline_simplifier.h"
 
 namespace pdm::gui {
@@ -21,6 +22,7 @@ constexpr int kHomeId = 1;  // home is the origin of the local frame: never move
 // half, so a dropped sample is never more than half a pixel off the drawn line.
 constexpr double kTrackTolerancePx = 1.0 / 3.0;
 constexpr double kTrackRezoomFactor = 1.5;
+constexpr double kFenceHandlePx = 7.0;  // how close a press must be to a fence handle
 
 }  // namespace
 
@@ -32,6 +34,7 @@ MapView::MapView(QWidget* parent) : QWidget(parent) {
   setToolTip(
       tr("Drag a waypoint to move it, double-click to add one, Delete to remove the selected one;\n"
          "drag the ground to pan, wheel to zoom"));
+  connect(&fence_, &FenceEditor::changed, this, qOverload<>(&QWidget::update));
 }
 
 void MapView::setScene(const MapScene& scene) {
@@ -40,6 +43,9 @@ void MapView::setScene(const MapScene& scene) {
   simplified_scale_ = 0.0;
   frame_.reset();
   if (scene_.home) frame_.emplace(*scene_.home);
+  std::vector<int> ids;
+  for (const Waypoint& w : scene_.waypoints) ids.push_back(w.id);
+  fence_.setFence(scene_.geofence, scene_.rally_points, ids);
   if (selected_id_ != 0 && !scene_.find(selected_id_)) selected_id_ = 0;
   if (!fitted_ && !scene_.waypoints.empty()) {
     fitToMission();
@@ -171,18 +177,22 @@ void MapView::paintEvent(QPaintEvent*) {
     tiles_.paint(p, transform_, *frame_);
     options.over_tiles = true;
   }
+  MapScene preview = sceneToPaint();
   if (gesture_ == Gesture::DraggingWaypoint) {
     // Preview the move without touching the owner's data: the scene is redrawn with the waypoint here.
-    MapScene preview = sceneToPaint();
     for (Waypoint& w : preview.waypoints)
       if (w.id == drag_id_) {
         w.x_m = drag_world_.x();
         w.y_m = drag_world_.y();
       }
-    painter_.paint(p, preview, transform_, options);
-  } else {
-    painter_.paint(p, sceneToPaint(), transform_, options);
   }
+  if (fence_.active()) {
+    // A fence gesture in progress is drawn as it would leave the fence.
+    if (preview.geofence || !fence_.previewFence().empty()) preview.geofence = fence_.previewFence();
+    preview.rally_points = fence_.previewRally();
+  }
+  painter_.paint(p, preview, transform_, options);
+  FencePainter::drawEditing(p, fence_, transform_);
 }
 
 void MapView::resizeEvent(QResizeEvent*) {
@@ -198,6 +208,10 @@ void MapView::mousePressEvent(QMouseEvent* event) {
   if (event->button() != Qt::LeftButton) return QWidget::mousePressEvent(event);
   setFocus(Qt::MouseFocusReason);
   press_pos_ = last_pos_ = event->position();
+  if (fence_.press(transform_.toWorld(press_pos_), kFenceHandlePx / transform_.scale())) {
+    gesture_ = Gesture::Fence;
+    return;
+  }
   drag_id_ = waypointAt(press_pos_);
   selectWaypoint(drag_id_);
   gesture_ = Gesture::Pressed;
@@ -208,6 +222,10 @@ void MapView::mouseMoveEvent(QMouseEvent* event) {
   const QPointF world = transform_.toWorld(pos);
   emit cursorMoved(world.x(), world.y());
   if (const auto geo = geodeticAt(pos)) emit cursorGeodeticMoved(geo->lat_deg, geo->lon_deg);
+  if (gesture_ == Gesture::Fence) {
+    fence_.move(world);
+    return;
+  }
   if (gesture_ == Gesture::Pressed) {
     const QPointF d = pos - press_pos_;
     if (std::hypot(d.x(), d.y()) < kDragThresholdPx) return;
@@ -231,12 +249,20 @@ void MapView::mouseReleaseEvent(QMouseEvent* event) {
   const int id = drag_id_;
   const QPointF world = transform_.toWorld(event->position());
   cancelGesture();
+  if (finished == Gesture::Fence) {
+    fence_.release(world);
+    return;
+  }
   if (finished == Gesture::DraggingWaypoint) emit waypointMoved(id, world.x(), world.y());
 }
 
 void MapView::mouseDoubleClickEvent(QMouseEvent* event) {
   if (event->button() != Qt::LeftButton) return;
   cancelGesture();
+  if (fence_.active()) {
+    fence_.doubleClick(transform_.toWorld(event->position()));
+    return;  // with the fence tool a double-click never adds a waypoint
+  }
   const int id = waypointAt(event->position());
   if (id != 0) {
     emit waypointActivated(id);
@@ -256,6 +282,7 @@ void MapView::wheelEvent(QWheelEvent* event) {
 }
 
 void MapView::keyPressEvent(QKeyEvent* event) {
+  if (fence_.key(event->key())) return;
   switch (event->key()) {
     case Qt::Key_Delete:
     case Qt::Key_Backspace:

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "display_units.h"
+#include "fence_editor.h"
 #include "io/geodesy.h"
 #include "map_painter.h"
 #include "map_scene.h"
@@ -50,6 +51,9 @@ class MapView : public QWidget {
   // Id of the waypoint drawn at `pos`, 0 when none.
   [[nodiscard]] int waypointAt(QPointF pos) const;
   [[nodiscard]] QSize sizeHint() const override { return {900, 700}; }
+  // The fence tool (widgets/fence_editor.h): with a tool chosen it takes the gestures it can use first;
+  // the scene's geofence and rally points are handed to it on every setScene().
+  [[nodiscard]] FenceEditor* fenceEditor() { return &fence_; }
 
  public slots:
   void setSelectedWaypoint(int id);
@@ -79,7 +83,7 @@ class MapView : public QWidget {
   void contextMenuEvent(QContextMenuEvent* event) override;
 
  private:
-  enum class Gesture { None, Pressed, DraggingWaypoint, Panning };
+  enum class Gesture { None, Pressed, DraggingWaypoint, Panning, Fence };
   void selectWaypoint(int id);
   void cancelGesture();
   [[nodiscard]] QRectF missionBounds() const;
@@ -87,6 +91,7 @@ class MapView : public QWidget {
   [[nodiscard]] MapScene sceneToPaint() const;
 
   MapScene scene_;
+  FenceEditor fence_;
   std::optional<LocalFrame> frame_;  // from scene_.home
   MapTransform transform_;
   MapPainter painter_;

@@ -20,6 +20,7 @@
 #include "curve_panel.h"
 #include "edit_controller.h"
 #include "fault_panel.h"
+#include "fence_tools.h"
 #include "file_controller.h"
 #include "fly_view.h"
 #include "io/scenario_io.h"
@@ -172,6 +173,8 @@ void MainWindow::buildMenus() {
   view->addActions({a.fit_map, a.zoom_in, a.zoom_out, a.show_tracks});
   view->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+  fence_tools_ = std::make_unique<FenceTools>(&doc_, map_, this);
+  fence_tools_->install(menuBar()->addMenu(tr("Fen&ce")), nullptr);
   QMenu* plan = menuBar()->addMenu(tr("&Plan"));
   plan->addActions({a.run, a.cancel});
   menuBar()->addMenu(tr("&Help"))->addAction(a.about);
@@ -184,6 +187,10 @@ void MainWindow::buildMenus() {
   bar->addActions({a.undo, a.redo, a.add_waypoint});
   bar->addSeparator();
   bar->addActions({a.fit_map, a.run, a.cancel});
+  QToolBar* fence = addToolBar(tr("Fence"));
+  fence->setObjectName("fenceToolBar");
+  fence_tools_->install(nullptr, fence);
+  connect(fence_tools_.get(), &FenceTools::message, this, [this](const QString& t) { showStatus(t, 10000); });
 }
 
 void MainWindow::connectIntents() {

@@ -29,6 +29,7 @@ namespace pdm::station {
 class AutosaveManager;
 class FlyView;
 class EditController;
+class FenceTools;
 class FileController;
 class MissionPresenter;
 class RecentFiles;
@@ -64,6 +65,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] gui::UncertaintyPanel* uncertaintyPanel() const { return uncertainty_; }
   [[nodiscard]] QTableView* waypointTable() const { return table_; }
   [[nodiscard]] FlyView* flyView() const { return fly_; }
+  [[nodiscard]] FenceTools* fenceTools() const { return fence_tools_.get(); }
   void showTab(Tab tab);
   void applySettings(const StationSettings& settings);
   [[nodiscard]] const StationSettings& settings() const { return settings_; }
@@ -109,6 +111,7 @@ class MainWindow : public QMainWindow {
   bool fly_layout_ = false;
   std::unique_ptr<MissionPresenter> presenter_;  // after the views it drives
   std::unique_ptr<RouteExportController> route_export_;
+  std::unique_ptr<FenceTools> fence_tools_;  // the Fence menu: the map's fence tool and its undo commands
 };
 
 }  // namespace pdm::station

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mission_presenter.h"
 
+#include "fence_scene.h"
+
 #include <chrono>
 
 #include "candidate_list.h"
@@ -196,7 +198,7 @@ void MissionPresenter::showNoReturn() {
       if (p->uncertain && p->uncertain->no_return_at_risk)
         views_.candidates->setNoReturn(row, *p->uncertain->no_return_at_risk, noReturnNote(*p));
       else
-        views_.candidates->setNoReturn(row, p->no_return);
+        views_.candidates->setNoReturn(row, p->no_return, rallyNoReturnNote(*p));
       if (p->uncertain)
         views_.candidates->setFailureProbability(row, p->uncertain->summary.p_failure,
                                                  p->uncertain->summary.p_failure_upper, p->uncertain->summary.samples);
@@ -302,6 +304,8 @@ void MissionPresenter::updateMap() {
   scene.waypoints = s.waypoints;
   scene.initial_route = s.initial_route;
   scene.home = s.home;
+  scene.geofence = s.geofence;
+  scene.rally_points = s.rally_points;
   const ReplanningProblem* problem = baseline_ && baseline_->problem ? baseline_->problem.get() : nullptr;
   if (outcome_ && outcome_->problem) problem = outcome_->problem.get();
   if (problem && problem->fault_occurred) {
@@ -319,6 +323,9 @@ void MissionPresenter::updateMap() {
     const auto& ranked = outcome_->result.candidates;
     for (std::size_t i = 0; i < std::min(ranked.size(), kRoutesOnMap); ++i)
       scene.candidate_routes.push_back(ranked[i].route);
+    std::vector<std::vector<int>> routes;
+    for (const Candidate& c : ranked) routes.push_back(c.route);
+    addFenceDetails(scene, routes, outcome_->candidates, chosen_row_ - 1);
     scene.chosen_route = chosen_route_;
     scene.chosen_color = gui::routeColor(chosen_row_);
   } else if (!live_best_route_.empty()) {

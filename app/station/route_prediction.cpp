@@ -65,6 +65,9 @@ RoutePrediction predictCandidate(const ReplanningProblem& problem, const Candida
   p.legs = legTable(*problem.model, flown.legs,
                     problem.fault_occurred ? std::nullopt : std::optional<int>(problem.home_id));
   p.no_return = pointOfNoReturnAfterFault(problem, candidate.route);
+  p.rally_no_return = rallyPointsOfNoReturn(problem, candidate.route);
+  if (std::any_of(flown.legs.begin(), flown.legs.end(), [](const FlownLeg& l) { return !l.detour.empty(); }))
+    for (const FlownLeg& l : flown.legs) p.detours.push_back(l.detour);
   return p;
 }
 

@@ -12,6 +12,7 @@
 #include "mission/leg_table.h"
 #include "mission/point_of_no_return.h"
 #include "mission/replanning_problem.h"
+#include "mission/route_no_return.h"
 #include "planning/plan_result.h"
 #include "sim/trajectory.h"
 #include "uncertain_prediction.h"
@@ -24,6 +25,10 @@ struct RoutePrediction {
   // The legs after the fault for a planned route; every leg from take-off for the initial route.
   std::vector<LegRow> legs;
   PointOfNoReturn no_return;  // at the scenario's dt, whatever the curves' output interval
+  // A planned route's points of no return toward each rally point (empty without rally points), and the
+  // detour points each of its legs flies around the geofence (empty: none detours).
+  std::vector<LandingNoReturn> rally_no_return;
+  std::vector<std::vector<Waypoint>> detours;
   // Under the scenario's uncertainty (null without an uncertainty block): P(failure), bands, failed samples.
   std::shared_ptr<const UncertainPrediction> uncertain;
 };
