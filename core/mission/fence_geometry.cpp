@@ -9,14 +9,35 @@ namespace {
 
 constexpr double kTouch_m = 1e-6;
 
-// The least distance from a piece to the edges of a polygon.
+// Axis-aligned bounding boxes: a piece whose box lies more than c from an edge's box lies more than c from
+// the edge, so most edges are passed over without the exact distance (the answer is the same).
+struct Box {
+  double x0, y0, x1, y1;
+};
+Box box(Vec2 p) {
+  return {p.x, p.y, p.x, p.y};
+}
+Box box(const Segment2& s) {
+  return {std::min(s.a.x, s.b.x), std::min(s.a.y, s.b.y), std::max(s.a.x, s.b.x), std::max(s.a.y, s.b.y)};
+}
+Box box(const Arc2& a) {  // the whole circle's: enough for a bound
+  return {a.center.x - a.radius_m, a.center.y - a.radius_m, a.center.x + a.radius_m, a.center.y + a.radius_m};
+}
+bool apart(const Box& a, const Box& b, double c) {
+  return a.x0 > b.x1 + c || b.x0 > a.x1 + c || a.y0 > b.y1 + c || b.y0 > a.y1 + c;
+}
+
+// Whether a piece keeps at least c from every edge of a polygon.
 template <class Piece, class EdgeDistance>
-double edgeDistance(const Piece& piece, const std::vector<Vec2>& polygon, EdgeDistance dist) {
-  double best = std::numeric_limits<double>::infinity();
+bool clearOfEdges(const Piece& piece, const std::vector<Vec2>& polygon, double c, EdgeDistance dist) {
+  const Box p = box(piece);
   const std::size_t n = polygon.size();
-  for (std::size_t i = 0; i < n; ++i)
-    best = std::min(best, dist(piece, Segment2{polygon[i], polygon[(i + 1) % n]}));
-  return best;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Segment2 e{polygon[i], polygon[(i + 1) % n]};
+    if (apart(p, box(e), c)) continue;
+    if (dist(piece, e) < c) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -56,9 +77,8 @@ int FenceGeometry::breachedBy(Vec2 p, double extra_m) const {
       ok = z.inclusion ? d <= z.radius_m - c : d >= z.radius_m + c;
     } else {
       const bool inside = pointInPolygon(p, z.points);
-      ok = inside == z.inclusion && edgeDistance(p, z.points, [](Vec2 q, const Segment2& e) {
-                                      return distancePointSegment(q, e);
-                                    }) >= c;
+      ok = inside == z.inclusion &&
+           clearOfEdges(p, z.points, c, [](Vec2 q, const Segment2& e) { return distancePointSegment(q, e); });
     }
     if (!ok) return static_cast<int>(k);
   }
@@ -76,9 +96,8 @@ int FenceGeometry::breachedBy(const Segment2& s, double extra_m) const {
     } else {
       // Clear of every edge and one end on the right side: the whole segment is (it cannot cross an edge).
       ok = pointInPolygon(s.a, z.points) == z.inclusion &&
-           edgeDistance(s, z.points, [](const Segment2& a, const Segment2& e) {
-             return distanceSegmentSegment(a, e);
-           }) >= c;
+           clearOfEdges(s, z.points, c,
+                        [](const Segment2& a, const Segment2& e) { return distanceSegmentSegment(a, e); });
     }
     if (!ok) return static_cast<int>(k);
   }
@@ -95,8 +114,8 @@ int FenceGeometry::breachedBy(const Arc2& a, double extra_m) const {
                        : distancePointArc(z.center, a) >= z.radius_m + c;
     } else {
       ok = pointInPolygon(arcStart(a), z.points) == z.inclusion &&
-           edgeDistance(a, z.points,
-                        [](const Arc2& arc, const Segment2& e) { return distanceArcSegment(arc, e); }) >= c;
+           clearOfEdges(a, z.points, c,
+                        [](const Arc2& arc, const Segment2& e) { return distanceArcSegment(arc, e); });
     }
     if (!ok) return static_cast<int>(k);
   }

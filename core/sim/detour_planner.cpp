@@ -45,49 +45,79 @@ void pushCorner(Vec2 v, Vec2 n1, Vec2 n2, double o, std::vector<Vec2>& out) {
   out.push_back(add(v, unit(add(n2, m)), o * std::numbers::sqrt2));
 }
 
-// Simple paths from node 0 to node 1 of a visibility graph, shortest first, found depth first with the
-// length bounded by `limit`.
+// The kPathsPerTry shortest simple paths from node 0 to node 1 of a visibility graph, shortest first: a
+// depth-first branch and bound over the lengths, cut at `limit` and, once that many are found, at the
+// longest of them (a path that cannot beat it cannot be among the shortest), so the answer is that of an
+// exhaustive search while the search stays within kSearchBudget on the 12-gons of circles.
 class PathSearch {
  public:
   PathSearch(const std::vector<Vec2>& nodes, const std::vector<std::vector<bool>>& sees, double limit)
-      : nodes_(nodes), sees_(sees), limit_(limit), used_(nodes.size(), false) {}
+      : sees_(sees), limit_(limit), used_(nodes.size(), false) {
+    const std::size_t n = nodes.size();
+    dist_.assign(n, std::vector<double>(n, 0.0));
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) dist_[i][j] = dist_[j][i] = distance(nodes[i], nodes[j]);
+  }
   std::vector<std::vector<std::size_t>> run() {
     std::vector<std::size_t> path{0};
     used_[0] = true;
     visit(path, 0.0);
     std::sort(found_.begin(), found_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<std::vector<std::size_t>> out;
-    for (std::size_t i = 0; i < found_.size() && i < kPathsPerTry; ++i) out.push_back(found_[i].second);
+    for (auto& f : found_) out.push_back(std::move(f.second));
     return out;
   }
 
  private:
+  // The length a path must not exceed to matter.
+  [[nodiscard]] double bound() const { return found_.size() < kPathsPerTry ? limit_ : found_.front().first; }
+  static bool longer(const std::pair<double, std::vector<std::size_t>>& a,
+                     const std::pair<double, std::vector<std::size_t>>& b) {
+    return a.first < b.first;  // a max-heap on the length: the longest kept path in front
+  }
+  void keep(std::vector<std::size_t> path, double length) {
+    found_.push_back({length, std::move(path)});
+    std::push_heap(found_.begin(), found_.end(), longer);
+    if (found_.size() > kPathsPerTry) {
+      std::pop_heap(found_.begin(), found_.end(), longer);
+      found_.pop_back();
+    }
+  }
   void visit(std::vector<std::size_t>& path, double length) {
     if (++expansions_ > kSearchBudget) return;
     const std::size_t at = path.back();
-    for (std::size_t next = 1; next < nodes_.size(); ++next) {
-      if (used_[next] || !sees_[at][next]) continue;
-      const double l = length + distance(nodes_[at], nodes_[next]);
-      if (l + distance(nodes_[next], nodes_[1]) > limit_) continue;
-      if (next == 1) {
-        found_.push_back({l, path});
-        found_.back().second.push_back(1);
+    // The nodes in reach, most promising first, so that short paths are found early and cut the rest.
+    std::vector<std::pair<double, std::size_t>> next;
+    for (std::size_t k = 1; k < dist_.size(); ++k) {
+      if (used_[k] || !sees_[at][k]) continue;
+      const double l = length + dist_[at][k];
+      if (l + dist_[k][1] <= bound()) next.push_back({l, k});
+    }
+    std::sort(next.begin(), next.end(), [this](const auto& a, const auto& b) {
+      return a.first + dist_[a.second][1] < b.first + dist_[b.second][1];
+    });
+    for (const auto& [l, k] : next) {
+      if (l + dist_[k][1] > bound()) break;  // sorted: none after it can matter either
+      if (k == 1) {
+        std::vector<std::size_t> done = path;
+        done.push_back(1);
+        keep(std::move(done), l);
         continue;
       }
       if (path.size() > kMaxVias) continue;
-      used_[next] = true;
-      path.push_back(next);
+      used_[k] = true;
+      path.push_back(k);
       visit(path, l);
       path.pop_back();
-      used_[next] = false;
+      used_[k] = false;
     }
   }
-  const std::vector<Vec2>& nodes_;
   const std::vector<std::vector<bool>>& sees_;
   double limit_;
+  std::vector<std::vector<double>> dist_;
   std::vector<bool> used_;
   long expansions_ = 0;
-  std::vector<std::pair<double, std::vector<std::size_t>>> found_;
+  std::vector<std::pair<double, std::vector<std::size_t>>> found_;  // a heap while searching
 };
 
 }  // namespace
