@@ -24,3 +24,8 @@ if(PDM_CLI_TEST_SOURCES)
   endif()
   gtest_discover_tests(pdm_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 endif()
+
+# The public API from outside: gtest suites linking only PdmCore::core (tests/api/), and the embed example
+# built against an install (tests/embed/).
+add_subdirectory(api)
+add_subdirectory(embed)

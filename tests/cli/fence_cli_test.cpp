@@ -80,7 +80,7 @@ TEST(FenceCli, ValidateWarnsAboutWaypointsInZonesAndRefusesHomeInOne) {
   std::ofstream(path) << s.dump();
   const PdmRun warn = runPdm("validate \"" + path.string() + "\"");
   EXPECT_EQ(warn.exit_code, 0) << warn.err;
-  EXPECT_NE(warn.err.find("warning: /waypoints/3"), std::string::npos) << warn.err;
+  EXPECT_NE(warn.err.find("/waypoints/3: warning:"), std::string::npos) << warn.err;
   EXPECT_NE(warn.err.find("/geofence/circles/1"), std::string::npos) << warn.err;
   s["geofence"]["circles"].push_back({{"inclusion", false}, {"x_m", 100}, {"y_m", 0}, {"radius_m", 200}});
   std::ofstream(path) << s.dump();
