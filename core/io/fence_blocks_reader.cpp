@@ -71,26 +71,30 @@ std::optional<FenceCircle> readCircle(const nlohmann::json& j, const std::string
   return c;
 }
 
-// Home takes off and lands: it must lie inside every inclusion zone and outside every exclusion zone.
-void checkHome(const Geofence& fence, const std::string& path, IssueList& issues) {
-  const Vec2 home{0.0, 0.0};
+// A landing site (home, a rally point) must lie inside every inclusion zone and outside every exclusion
+// zone: `report(kind, index, inside)` is called for each zone it breaks ("polygons" or "circles").
+template <class Report>
+void checkLandingSite(const Geofence& fence, Vec2 site, Report report) {
   for (std::size_t i = 0; i < fence.polygons.size(); ++i) {
     std::vector<Vec2> v;
     for (const FencePoint& q : fence.polygons[i].points) v.push_back({q.x_m, q.y_m});
-    const bool inside = pointInPolygon(home, v);
-    if (inside != fence.polygons[i].inclusion)
-      issues.add(jsonPointerChild(jsonPointerChild(path, "polygons"), i),
-                 inside ? "home (0, 0) lies inside this exclusion zone"
-                        : "home (0, 0) lies outside this inclusion zone");
+    const bool inside = pointInPolygon(site, v);
+    if (inside != fence.polygons[i].inclusion) report("polygons", i, inside);
   }
   for (std::size_t i = 0; i < fence.circles.size(); ++i) {
     const FenceCircle& c = fence.circles[i];
-    const bool inside = distance(home, {c.x_m, c.y_m}) < c.radius_m;
-    if (inside != c.inclusion)
-      issues.add(jsonPointerChild(jsonPointerChild(path, "circles"), i),
-                 inside ? "home (0, 0) lies inside this exclusion zone"
-                        : "home (0, 0) lies outside this inclusion zone");
+    const bool inside = distance(site, {c.x_m, c.y_m}) < c.radius_m;
+    if (inside != c.inclusion) report("circles", i, inside);
   }
+}
+
+// Home takes off and lands: the issue is the zone's.
+void checkHome(const Geofence& fence, const std::string& path, IssueList& issues) {
+  checkLandingSite(fence, {0.0, 0.0}, [&](const char* kind, std::size_t i, bool inside) {
+    issues.add(jsonPointerChild(jsonPointerChild(path, kind), i),
+               inside ? "home (0, 0) lies inside this exclusion zone"
+                      : "home (0, 0) lies outside this inclusion zone");
+  });
 }
 
 }  // namespace
@@ -143,6 +147,16 @@ void readRallyPoints(JsonObjectReader& root, const std::set<int>& waypoint_ids, 
     if (auto y = r.number("y_m", kReq, kWaypointXYRange_m)) p.y_m = *y;
     if (auto z = r.number("z_m", kReq, kWaypointZRange_m)) p.z_m = *z;
     r.finish();
+    // A landing site in a no-fly zone (or outside an inclusion zone) is refused, as home there is; one
+    // only within the margin is a warning of `validate` (mission/fence_warnings.h).
+    if (s.geofence)
+      checkLandingSite(*s.geofence, {p.x_m, p.y_m}, [&](const char* kind, std::size_t zone, bool inside) {
+        issues.add(jsonPointerChild(list_path, i),
+                   "rally point " + std::to_string(p.id) + " lies " +
+                       (inside ? "inside the exclusion zone " : "outside the inclusion zone ") +
+                       "/geofence/" + kind + "/" + std::to_string(zone) +
+                       ": a landing site must be clear of every no-fly zone");
+      });
     s.rally_points.push_back(std::move(p));
   }
 }

@@ -42,7 +42,11 @@ TEST(ExportCli, WritesEveryFormatChosenByTheExtension) {
   }
   const auto plan = nlohmann::json::parse(readWholeFile(dir / "r.plan"));
   EXPECT_EQ(plan["fileType"], "Plan");
-  EXPECT_EQ(plan["mission"]["items"].size(), 2u);  // waypoint 8, RTL
+  // DO_CHANGE_SPEED to waypoint 8's 30 m/s (the first leg always sets it), waypoint 8, RTL; home's
+  // airspeed is 8's, so no second change.
+  ASSERT_EQ(plan["mission"]["items"].size(), 3u);
+  EXPECT_EQ(plan["mission"]["items"][0]["command"], 178);
+  EXPECT_EQ(plan["mission"]["items"][1]["command"], 16);
   EXPECT_EQ(readWholeFile(dir / "r.waypoints").rfind("QGC WPL 110\n0\t1\t0\t16\t", 0), 0u);
   EXPECT_NE(readWholeFile(dir / "r.kml").find("<altitudeMode>absolute</altitudeMode>"), std::string::npos);
   EXPECT_EQ(nlohmann::json::parse(readWholeFile(dir / "r.geojson"))["type"], "FeatureCollection");
@@ -139,7 +143,16 @@ TEST(PlanCli, ExportWritesTheBestRoute) {
   ASSERT_FALSE(route.empty());
   const auto plan = nlohmann::json::parse(readWholeFile(dir / "best.plan"));
   const auto& items = plan["mission"]["items"];
-  ASSERT_EQ(items.size(), route.size());  // route without the final home, plus RTL
+  // One waypoint item per id of the route but the final home, each leg at a new airspeed after a
+  // DO_CHANGE_SPEED (docs/formats.md, "Ground-station files"), then RTL.
+  std::size_t waypoints = 0, speeds = 0;
+  for (const auto& it : items) {
+    waypoints += it["command"] == 16 ? 1 : 0;
+    speeds += it["command"] == 178 ? 1 : 0;
+  }
+  EXPECT_EQ(waypoints + 1, route.size());
+  EXPECT_GE(speeds, 1u);
+  EXPECT_EQ(waypoints + speeds + 1, items.size());
   EXPECT_EQ(items.back()["command"], 20);
   EXPECT_NE(r.err.find("wrote "), std::string::npos) << r.err;
 }

@@ -87,6 +87,16 @@ TEST(FenceCli, ValidateWarnsAboutWaypointsInZonesAndRefusesHomeInOne) {
   const PdmRun refuse = runPdm("validate \"" + path.string() + "\"");
   EXPECT_EQ(refuse.exit_code, 2);
   EXPECT_NE(refuse.err.find("/geofence/circles/2"), std::string::npos) << refuse.err;
+  // A rally point in a no-fly zone is refused as home there is, naming the point and the zone.
+  s["geofence"]["circles"].erase(2);
+  s["rally_points"][0]["x_m"] = 2800;
+  s["rally_points"][0]["y_m"] = 370;
+  std::ofstream(path) << s.dump();
+  const PdmRun rally = runPdm("validate \"" + path.string() + "\"");
+  EXPECT_EQ(rally.exit_code, 2);
+  EXPECT_NE(rally.err.find("/rally_points/0: rally point 101 lies inside the exclusion zone /geofence/circles/0"),
+            std::string::npos)
+      << rally.err;
 }
 
 TEST(FenceCli, QgroundcontrolsFixedWingTestPlansImportWholeUnlessStrict) {

@@ -70,9 +70,10 @@ TEST(ImportCli, RoundTripUnderAGermanLocale) {
 TEST(ImportCli, SkippedItemsAreNotedOnStderr) {
   CliTempDir dir("import_notes");
   ASSERT_EQ(runPdm("export " + kPaper10 + " --route 8,1 --land -o " + dir.quoted("r.plan")).exit_code, 0);
+  // Items: DO_CHANGE_SPEED, waypoint 8, land.
   const auto r = runPdm("import " + dir.quoted("r.plan") + " -o " + dir.quoted("s.json"));
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("note: /mission/items/1: land (command 21) skipped"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("note: /mission/items/2: land (command 21) skipped"), std::string::npos) << r.err;
 }
 
 TEST(ImportCli, RewardVehicleAndName) {
