@@ -20,7 +20,8 @@ constexpr std::array kReasons{FailureReason::None,
                               FailureReason::Thrust,
                               FailureReason::NotHome,
                               FailureReason::Wind,
-                              FailureReason::Integration};
+                              FailureReason::Integration,
+                              FailureReason::Geofence};
 
 }  // namespace
 
@@ -44,6 +45,8 @@ QString failureReasonText(FailureReason reason) {
       return tr("wind too strong to make headway");
     case FailureReason::Integration:
       return tr("simulation failed");
+    case FailureReason::Geofence:
+      return tr("breaks the geofence");
   }
   return tr("home");
 }
@@ -53,6 +56,7 @@ QString failureReasonText(const QString& name) {
     const std::string_view n = failureReasonName(r);
     if (name == QLatin1String(n.data(), static_cast<qsizetype>(n.size()))) return failureReasonText(r);
   }
+  if (name == QLatin1String("rally")) return tr("landed at a rally point");
   return name == QLatin1String("home") ? tr("home") : name;
 }
 

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "bench_battery_command.h"
+#include "bench_fences_command.h"
 #include "bench_figures.h"
 #include "bench_large_command.h"
 #include "bench_loop_command.h"
@@ -115,6 +116,7 @@ void addBenchCommand(CLI::App& app, CommandContext& ctx) {
   addBenchPreflightCommand(*bench, ctx);
   addBenchLoopCommand(*bench, ctx);
   addBenchBatteryCommand(*bench, ctx);
+  addBenchFencesCommand(*bench, ctx);
 }
 
 }  // namespace pdm::cli

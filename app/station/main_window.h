@@ -30,6 +30,7 @@ class AutosaveManager;
 class BatteryPage;
 class FlyView;
 class EditController;
+class FenceTools;
 class FileController;
 class MissionPresenter;
 class RecentFiles;
@@ -69,6 +70,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] FlyView* flyView() const { return fly_; }
   [[nodiscard]] VehiclePage* vehiclePage() const { return vehicle_; }
   [[nodiscard]] BatteryPage* batteryPage() const { return battery_; }
+  [[nodiscard]] FenceTools* fenceTools() const { return fence_tools_.get(); }
   void showTab(Tab tab);
   void applySettings(const StationSettings& settings);
   [[nodiscard]] const StationSettings& settings() const { return settings_; }
@@ -116,6 +118,7 @@ class MainWindow : public QMainWindow {
   bool fly_layout_ = false;
   std::unique_ptr<MissionPresenter> presenter_;  // after the views it drives
   std::unique_ptr<RouteExportController> route_export_;
+  std::unique_ptr<FenceTools> fence_tools_;  // the Fence menu: the map's fence tool and its undo commands
 };
 
 }  // namespace pdm::station

@@ -1,19 +1,42 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mission/replanning_problem.h"
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "mission/mission_flight.h"
+#include "mission/route_target.h"
 #include "pdm/error.h"
 #include "sim/state_indices.h"
 
 namespace pdm {
 
 const Waypoint& ReplanningProblem::waypoint(int id) const {
-  const Waypoint* w = scenario.findWaypoint(id);
+  const Waypoint* w = findPlace(id);
   if (!w) throw std::out_of_range("no waypoint with id " + std::to_string(id));
   return *w;
+}
+
+const Waypoint* ReplanningProblem::findPlace(int id) const {
+  for (const Waypoint& w : places)
+    if (w.id == id) return &w;
+  // A problem built by hand (tests) may leave places empty: the scenario's waypoints then.
+  return places.empty() ? scenario.findWaypoint(id) : nullptr;
+}
+
+bool ReplanningProblem::isTerminal(int id) const {
+  return std::find(terminals.begin(), terminals.end(), id) != terminals.end();
+}
+
+void ReplanningProblem::setPlaces() {
+  places = scenario.waypoints;
+  terminals = {home_id};
+  for (const RallyPoint& r : scenario.rally_points) {
+    places.push_back(rallyTarget(scenario, r));
+    terminals.push_back(r.id);
+  }
 }
 
 std::unique_ptr<Simulator> ReplanningProblem::makeSimulator(double dt_s) const {
@@ -32,10 +55,15 @@ std::shared_ptr<const ReplanningProblem> buildReplanningProblem(const Scenario& 
     throw ConfigurationError("the initial route must start at home (id 1)", "/initial_route");
   auto problem = std::make_shared<ReplanningProblem>();
   problem->scenario = scenario;
+  problem->setPlaces();
   problem->model = std::make_shared<const VehicleModel>(missionVehicle(scenario), scenario.home.alt_amsl_m);
   problem->sim_options = simulatorOptions(scenario);
 
-  Simulator sim(problem->model, problem->sim_options);
+  // The initial route up to the fault is history, flown as planned: the fence constrains the flight only
+  // from the replanning point on (the fault's onset; take-off when none occurs).
+  SimulatorOptions before = problem->sim_options;
+  before.fence_from_s = std::numeric_limits<double>::infinity();
+  Simulator sim(problem->model, before);
   const InitialFlight flight = flyInitialRoute(sim, scenario, true, &problem->pre_fault);
   problem->timed_faults = sim.timedFaults();
   if (flight.stopped_at_fault) {
@@ -52,8 +80,9 @@ std::shared_ptr<const ReplanningProblem> buildReplanningProblem(const Scenario& 
     const Waypoint* first = scenario.findWaypoint(first_id);
     problem->start = sim.missionStart(home, first ? *first : home);
   }
-  // The route's margin counts from the replanning moment (FORMATS.md section 3).
+  // The route's margin counts from the replanning moment (FORMATS.md section 3), and so does the fence.
   problem->start.min_margin = marginIndex(*problem->model, problem->start);
+  problem->sim_options.fence_from_s = problem->start.t_s;
   for (const Waypoint& w : scenario.waypoints)
     if (w.id != problem->home_id && !problem->start.hasVisited(w.id)) problem->candidates.push_back(w.id);
   return problem;

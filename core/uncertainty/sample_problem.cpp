@@ -74,6 +74,8 @@ std::shared_ptr<const ReplanningProblem> makeSampleProblem(const ReplanningProbl
   p->initial_failure = nominal.initial_failure;
   p->candidates = nominal.candidates;
   p->home_id = nominal.home_id;
+  p->terminals = nominal.terminals;
+  p->places = nominal.places;
   p->disturbance = std::move(path);
 
   const VehicleParams v = sampleVehicle(nominal.model->params(), d.capacity_scale, d.resistance_scale, d.ambient_c);
@@ -116,6 +118,7 @@ std::shared_ptr<const ReplanningProblem> takeOffProblem(const ReplanningProblem&
   const Waypoint* first = sc.findWaypoint(first_id);
   Simulator sim(nominal.model, nominal.sim_options);
   p->start = sim.missionStart(home, first ? *first : home);
+  p->sim_options.fence_from_s = 0.0;  // planning before take-off: the fence holds from take-off
   p->fault_occurred = false;
   p->fault_time_s = 0.0;
   p->pre_fault = {};
