@@ -18,6 +18,7 @@ namespace {
 struct PreflightArgs {
   std::string out = "bench-out";
   double long_s = 600.0;  // the best known's runs
+  long long_legs = 0;     // and their budget of legs; 0: none
   std::string budgets = "1,5,30";
   int threads = 0;
   std::vector<std::string> only;
@@ -167,9 +168,10 @@ int run(const PreflightArgs& a) {
   // time with the whole machine.
   std::vector<BenchmarkJob> long_jobs;
   for (int i = 0; i < static_cast<int>(problems.size()); ++i) {
-    long_jobs.push_back({i, "exact", 0, 0, a.long_s, {{"threads", "1"}}});
+    long_jobs.push_back({i, "exact", 0, 0, a.long_s, {{"threads", "1"}}, a.long_legs});
     // Its whole budget, not until it stalls: the best known should be as good as it gets.
-    long_jobs.push_back({i, "alns", 0, 0, a.long_s, {{"threads", "1"}, {"patience", "100000000"}}});
+    long_jobs.push_back(
+        {i, "alns", 0, 0, a.long_s, {{"threads", "1"}, {"patience", "100000000"}}, a.long_legs});
   }
   const int threads = benchThreads(a.threads);
   std::fprintf(stderr, "pdm bench preflight: %zu long runs of %g s on %d threads\n", long_jobs.size(),
@@ -245,6 +247,10 @@ void addBenchPreflightCommand(CLI::App& bench, CommandContext& ctx) {
   sub->add_option("--out", args->out, "directory for the tables and figures")->capture_default_str();
   sub->add_option("--long", args->long_s, "seconds of the best known's runs (exact, alns)")
       ->capture_default_str();
+  sub->add_option("--long-legs", args->long_legs,
+                  "and a budget of legs integrated for them, whichever ends first (reproducible on any "
+                  "machine; default: none)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_option("--budgets", args->budgets, "the heuristics' budgets in seconds, comma-separated")
       ->capture_default_str();
   sub->add_option("--threads", args->threads, "threads for the long runs (default: all cores)");

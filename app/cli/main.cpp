@@ -2,6 +2,7 @@
 // pdm: batch front end of PDM Station. Each subcommand lives in its own *_command.cpp.
 #include <CLI/CLI.hpp>
 
+#include <clocale>
 #include <string>
 
 #include "battery_command.h"
@@ -19,6 +20,11 @@
 #include "validate_command.h"
 
 int main(int argc, char** argv) {
+  // The user's locale for text (the terminal's encoding, file names), but every number pdm reads or writes
+  // belongs to a file format or a command line, so LC_NUMERIC stays "C" (docs/formats.md). The tests that run
+  // pdm under LC_ALL=de_DE.UTF-8 (tests/cli) fail if a number ever follows the user's decimal comma.
+  std::setlocale(LC_ALL, "");
+  std::setlocale(LC_NUMERIC, "C");
   CLI::App app{"pdm - prognostic decision making for UAV mission replanning (PDM Station command line)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("pdm ") + PDM_VERSION_STRING, "print the version and exit");

@@ -35,9 +35,9 @@ BenchmarkRun runBenchmark(const BenchmarkJob& job, std::shared_ptr<const Replann
   for (const auto& [name, value] : job.params) params.set(name, value);  // ConfigurationError names it
   auto planner = registry.create(job.planner, params);
   // The deadline counts from here, so a queued job gets its whole budget.
-  const StopCondition stop = job.time_limit_s > 0.0
-                                 ? StopCondition::after(std::chrono::duration<double>(job.time_limit_s))
-                                 : StopCondition();
+  StopCondition stop;
+  if (job.time_limit_s > 0.0) stop = StopCondition::after(std::chrono::duration<double>(job.time_limit_s));
+  if (job.max_legs > 0) stop = stop | StopCondition::maxLegs(job.max_legs);
   const PlanResult r = planner->solve(std::move(problem), stop, nullptr);
   BenchmarkRun run;
   run.job = job;

@@ -27,6 +27,7 @@ struct BenchmarkJob {
   long seed = 0;              // PF only
   double time_limit_s = 0.0;  // wall-time budget from the start of the run; 0: none
   std::vector<std::pair<std::string, std::string>> params = {};  // more planner parameters, NAME=VALUE
+  long max_legs = 0;  // budget of legs integrated (deterministic, unlike the wall time); 0: none
 };
 
 struct BenchmarkRun {

@@ -7,9 +7,10 @@ namespace pdm {
 
 StopCondition::StopCondition() : flags_{std::make_shared<std::atomic<bool>>(false)} {}
 
-StopCondition StopCondition::after(std::chrono::duration<double> time_limit) {
+StopCondition StopCondition::after(std::chrono::duration<double> time_limit, NowFunction now) {
   StopCondition s;
-  s.deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(time_limit);
+  const Clock::time_point start = now ? now() : Clock::now();
+  s.deadlines_.push_back({start + std::chrono::duration_cast<Clock::duration>(time_limit), std::move(now)});
   return s;
 }
 
@@ -28,7 +29,7 @@ StopCondition StopCondition::maxLegs(long legs) {
 StopCondition StopCondition::operator|(const StopCondition& other) const {
   StopCondition s = *this;
   s.flags_.insert(s.flags_.end(), other.flags_.begin(), other.flags_.end());
-  if (other.deadline_) s.deadline_ = s.deadline_ ? std::min(*s.deadline_, *other.deadline_) : other.deadline_;
+  s.deadlines_.insert(s.deadlines_.end(), other.deadlines_.begin(), other.deadlines_.end());
   auto tighter = [](long a, long b) { return a < 0 ? b : (b < 0 ? a : std::min(a, b)); };
   s.max_calls_ = tighter(max_calls_, other.max_calls_);
   s.max_legs_ = tighter(max_legs_, other.max_legs_);
@@ -40,22 +41,27 @@ void StopCondition::requestStop() const {
 }
 
 bool StopCondition::stopRequested() const {
-  return std::any_of(flags_.begin(), flags_.end(), [](const auto& f) { return f->load(std::memory_order_relaxed); });
+  return std::any_of(flags_.begin(), flags_.end(),
+                     [](const auto& f) { return f->load(std::memory_order_relaxed); });
 }
 
 bool StopCondition::shouldStop(const EvaluationCounters& c) const {
   if (stopRequested()) return true;
   if (max_calls_ >= 0 && c.calls >= max_calls_) return true;
   if (max_legs_ >= 0 && c.legs >= max_legs_) return true;
-  return deadline_ && Clock::now() >= *deadline_;
+  return deadlinePassed();
 }
 
 StopReason StopCondition::reason(const EvaluationCounters& c) const {
   if (stopRequested()) return StopReason::Requested;
   if (max_calls_ >= 0 && c.calls >= max_calls_) return StopReason::Calls;
   if (max_legs_ >= 0 && c.legs >= max_legs_) return StopReason::Legs;
-  if (deadline_ && Clock::now() >= *deadline_) return StopReason::Time;
+  if (deadlinePassed()) return StopReason::Time;
   return StopReason::None;
+}
+
+bool StopCondition::deadlinePassed() const {
+  return std::any_of(deadlines_.begin(), deadlines_.end(), [](const Deadline& d) { return d.passed(); });
 }
 
 }  // namespace pdm

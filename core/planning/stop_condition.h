@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// When a planner must stop (PLANNING.md section 7): a deadline, a budget of simulator calls or of legs
-// integrated, and an external stop request. A cheap copyable value; copies share the stop flags, so
+// When a planner must stop (docs/planning.md): a deadline, a budget of simulator calls or of legs
+// integrated, and an external stop request. A deadline reads a clock that tests may replace, so that no
+// test's verdict depends on the machine's speed. A cheap copyable value; copies share the stop flags, so
 // requestStop() from any thread (a Cancel button) stops every planner holding a copy. Combine with `|`.
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <memory>
-#include <optional>
 #include <vector>
 
 #include "mission/route_evaluator.h"
@@ -19,10 +20,12 @@ enum class StopReason { None, Requested, Calls, Legs, Time };
 class StopCondition {
  public:
   using Clock = std::chrono::steady_clock;
+  // Reads the time a deadline is measured against; empty means Clock::now.
+  using NowFunction = std::function<Clock::time_point()>;
 
-  StopCondition();   // never stops on its own; requestStop() still works
+  StopCondition();  // never stops on its own; requestStop() still works
 
-  static StopCondition after(std::chrono::duration<double> time_limit);
+  static StopCondition after(std::chrono::duration<double> time_limit, NowFunction now = {});
   static StopCondition maxCalls(long calls);
   static StopCondition maxLegs(long legs);
 
@@ -39,7 +42,14 @@ class StopCondition {
 
  private:
   std::vector<std::shared_ptr<std::atomic<bool>>> flags_;
-  std::optional<Clock::time_point> deadline_;
+  struct Deadline {
+    Clock::time_point at;
+    NowFunction now;  // empty: Clock::now
+    [[nodiscard]] bool passed() const { return (now ? now() : Clock::now()) >= at; }
+  };
+  [[nodiscard]] bool deadlinePassed() const;
+
+  std::vector<Deadline> deadlines_;
   long max_calls_ = -1;
   long max_legs_ = -1;
 };

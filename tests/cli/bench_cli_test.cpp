@@ -48,21 +48,23 @@ TEST(BenchCli, LargeProvesTheBundledOptimaAndComparesTheHeuristicWithThem) {
   EXPECT_NE(readWholeFile(dir / "out/anytime_random-25wp-s1.csv").find("beam,"), std::string::npos);
 }
 
-// exact proves this optimum in about 0.5 s on an idle machine; the 10 s of --long leave room for a loaded
-// one (with 2 s the proof sometimes did not finish while other builds ran).
+// exact proves this optimum after 1328 legs (docs/benchmarks.md); the long runs get 3000 legs (and 600 s),
+// so the verdict depends on the legs, not on how fast (or loaded, or sanitized) the machine is.
 TEST(BenchCli, PreflightWritesTheTableTheFractionsOfTheBestKnownAndTheAnytimeCurves) {
   CliTempDir dir("bench_preflight");
-  const auto r = runPdm("bench preflight --long 10 --budgets 0.2,0.4 --scenario preflight-15wp-s2 --threads 2 --out " +
-                        dir.quoted("out"));
+  const auto r = runPdm(
+      "bench preflight --long 600 --long-legs 3000 --budgets 0.2,0.4 --scenario preflight-15wp-s2 --threads 2 "
+      "--out " +
+      dir.quoted("out"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string md = readWholeFile(dir / "out/preflight_tables.md");
   EXPECT_NE(md.find("| preflight-15wp-s2 | 15 | 1053 |"), std::string::npos) << md;
-  for (const char* column : {"alns 0.2 s", "alns 0.4 s", "beam 0.4 s", "pf 0.2 s", "exact (10 s)"})
+  for (const char* column : {"alns 0.2 s", "alns 0.4 s", "beam 0.4 s", "pf 0.2 s", "exact (600 s)"})
     EXPECT_NE(md.find(column), std::string::npos) << column << " missing from\n" << md;
   EXPECT_NE(md.find("exact proved the optimum on 1 of 1 scenarios"), std::string::npos) << md;
   const std::string csv = readWholeFile(dir / "out/preflight_tables.csv");
   EXPECT_EQ(csv.rfind("scenario,waypoints,best_known,planner,budget_s,reward,fraction,status", 0), 0u) << csv;
-  EXPECT_NE(csv.find("preflight-15wp-s2,15,1053,exact,10,1053,1,optimal"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("preflight-15wp-s2,15,1053,exact,600,1053,1,optimal"), std::string::npos) << csv;
   EXPECT_EQ(readWholeFile(dir / "out/anytime_preflight-15wp-s2.csv").rfind("planner,seconds,best_reward\n", 0), 0u);
 #ifdef PDM_HAVE_FIGURES
   EXPECT_GT(std::filesystem::file_size(dir / "out/anytime_preflight-15wp-s2.png"), 5000u);

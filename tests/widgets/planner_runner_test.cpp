@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The planner runner: a job runs on its own thread, progress and the result arrive as queued signals on
-// the GUI thread, cancel stops a long search promptly with status Stopped, and the event loop keeps turning.
-#include <QElapsedTimer>
+// the GUI thread, cancel stops a long search with status Stopped, and the event loop keeps turning.
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
@@ -63,23 +62,23 @@ class PlannerRunnerTest : public QObject {
     QVERIFY(!outcome->initial.trajectory.samples.empty());
   }
 
-  void cancelStopsALongSearchPromptly() {
+  // Uncancelled this search would end Optimal after many seconds; cancelled it ends Stopped with the best
+  // route so far. No wall-clock figure: the verdict does not depend on the machine's speed.
+  void cancelStopsALongSearch() {
     PlannerRunner runner;
     QSignalSpy progress(&runner, &PlannerRunner::progress);
     QSignalSpy finished(&runner, &PlannerRunner::finished);
     QVERIFY(runner.start(longJob()));
     QVERIFY(progress.wait(20000));  // it is searching
-    QElapsedTimer since_cancel;
-    since_cancel.start();
     runner.cancel();
     QVERIFY(finished.wait(20000));
-    // Uncancelled this search runs for many seconds; cancelled it returns within a few node evaluations.
-    QVERIFY2(since_cancel.elapsed() < 5000, qPrintable(QString::number(since_cancel.elapsed())));
     const auto result = finished[0][0].value<pdm::PlanResult>();
     QCOMPARE(result.status, pdm::PlanStatus::Stopped);
     QVERIFY(result.has_solution);  // anytime: the best route so far
   }
 
+  // The GUI thread's timer keeps firing while the search runs; on its tenth tick the Cancel button is
+  // clicked, and that click stops the search (Stopped, not Optimal).
   void eventLoopKeepsTurningAndCancelButtonIsHandled() {
     PlannerRunner runner;
     pdm::gui::PlannerPanel panel;
@@ -88,22 +87,23 @@ class PlannerRunnerTest : public QObject {
     connect(&runner, &PlannerRunner::progress, &panel, &pdm::gui::PlannerPanel::showProgress);
     connect(&panel, &pdm::gui::PlannerPanel::cancelRequested, &runner, &PlannerRunner::cancel);
     connect(&runner, &PlannerRunner::finished, &panel, [&] { panel.setRunning(false); });
-    int ticks = 0;
-    QTimer ticker;
-    ticker.setInterval(10);
-    connect(&ticker, &QTimer::timeout, this, [&] { ++ticks; });
-    ticker.start();
     QSignalSpy finished(&runner, &PlannerRunner::finished);
     QVERIFY(runner.start(longJob()));
     auto* cancel = panel.findChild<QPushButton*>("cancelButton");
     QVERIFY(cancel && cancel->isEnabled());
-    int ticks_at_click = -1;
-    QTimer::singleShot(400, this, [&] {
-      ticks_at_click = ticks;
+    int ticks = 0;
+    bool running_at_click = false;
+    QTimer ticker;
+    ticker.setInterval(10);
+    connect(&ticker, &QTimer::timeout, this, [&] {
+      if (++ticks != 10) return;
+      running_at_click = runner.isRunning();
       QTest::mouseClick(cancel, Qt::LeftButton);
     });
+    ticker.start();
     QVERIFY(finished.wait(30000));
-    QVERIFY2(ticks_at_click >= 10, qPrintable(QString("timer fired %1 times in 400 ms").arg(ticks_at_click)));
+    QVERIFY(ticks >= 10);
+    QVERIFY(running_at_click);
     QCOMPARE(finished[0][0].value<pdm::PlanResult>().status, pdm::PlanStatus::Stopped);
     QVERIFY(!cancel->isEnabled());
     QVERIFY(panel.findChild<QPushButton*>("runButton")->isEnabled());

@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <condition_variable>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -24,18 +27,21 @@ TEST(WorkerPool, RunsEveryTaskOnceForAnyThreadCount) {
   }
 }
 
+// Every task waits until two tasks are inside at once: with two threads that happens, with one the test would
+// hang (and ctest's timeout fail it). No sleep, so the verdict does not depend on the machine's speed.
 TEST(WorkerPool, UsesMoreThanOneThreadWhenAsked) {
   WorkerPool pool(2);
-  std::atomic<int> inside{0}, most{0};
+  std::mutex mutex;
+  std::condition_variable two_inside;
+  int inside = 0, most = 0;
   pool.parallelFor(64, [&](std::size_t) {
-    const int now = ++inside;
-    int seen = most.load();
-    while (now > seen && !most.compare_exchange_weak(seen, now)) {
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    std::unique_lock lock(mutex);
+    most = std::max(most, ++inside);
+    if (most >= 2) two_inside.notify_all();
+    two_inside.wait(lock, [&] { return most >= 2; });
     --inside;
   });
-  EXPECT_EQ(most.load(), 2);
+  EXPECT_EQ(most, 2);
 }
 
 TEST(WorkerPool, NestedCallsRunInlineWithoutDeadlock) {

@@ -20,11 +20,32 @@ TEST(StopCondition, BudgetsAndCombination) {
   EXPECT_TRUE((StopCondition::maxLegs(100) | StopCondition()).shouldStop(c));
 }
 
-TEST(StopCondition, DeadlinePasses) {
-  const StopCondition s = StopCondition::after(std::chrono::milliseconds(20));
+// The deadline reads an injected clock, so the verdict never depends on how fast the machine is.
+TEST(StopCondition, DeadlinePassesOnItsClock) {
+  auto now = std::make_shared<StopCondition::Clock::time_point>();
+  const StopCondition::NowFunction clock = [now] { return *now; };
+  const StopCondition s = StopCondition::after(std::chrono::milliseconds(20), clock);
   EXPECT_FALSE(s.shouldStop({}));
-  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  *now += std::chrono::milliseconds(19);
+  EXPECT_FALSE(s.shouldStop({}));
+  EXPECT_EQ(s.reason({}), StopReason::None);
+  *now += std::chrono::milliseconds(1);
   EXPECT_TRUE(s.shouldStop({}));
+  EXPECT_EQ(s.reason({}), StopReason::Time);
+}
+
+TEST(StopCondition, TheEarlierOfTwoDeadlinesStops) {
+  auto now = std::make_shared<StopCondition::Clock::time_point>();
+  const StopCondition::NowFunction clock = [now] { return *now; };
+  const StopCondition s = StopCondition::after(std::chrono::seconds(5), clock) |
+                          StopCondition::after(std::chrono::seconds(2), clock) | StopCondition::maxCalls(10);
+  *now += std::chrono::seconds(1);
+  EXPECT_FALSE(s.shouldStop({}));
+  *now += std::chrono::seconds(1);
+  EXPECT_EQ(s.reason({}), StopReason::Time);
+  EvaluationCounters c;
+  c.calls = 10;
+  EXPECT_EQ(s.reason(c), StopReason::Calls);  // the budget is named before the deadline
 }
 
 TEST(StopCondition, CopiesShareTheStopRequest) {
@@ -34,7 +55,7 @@ TEST(StopCondition, CopiesShareTheStopRequest) {
   std::thread([&] { copy.requestStop(); }).join();
   EXPECT_TRUE(original.stopRequested());
   EXPECT_TRUE(combined.shouldStop({}));
-  EXPECT_FALSE(StopCondition().stopRequested());   // a new condition has its own flag
+  EXPECT_FALSE(StopCondition().stopRequested());  // a new condition has its own flag
 }
 
 }  // namespace pdm
