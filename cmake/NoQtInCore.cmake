@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Fails the configure step when a Qt target reaches the link line of pdm_core (ARCHITECTURE.md: the core
+# Fails the configure step when a Qt target reaches the link line of pdm_core (docs/architecture.md: the core
 # builds and tests with no Qt). Walks the target's link libraries transitively.
 function(pdm_collect_links target out_var)
   set(seen ${${out_var}})
@@ -27,7 +27,7 @@ function(pdm_assert_no_qt target)
   pdm_collect_links(${target} all)
   foreach(lib IN LISTS all)
     if(lib MATCHES "Qt[0-9]*::|[Qq]t[56]?(Core|Gui|Widgets)|QCustomPlot")
-      message(FATAL_ERROR "${target} must not link Qt, but its link line reaches '${lib}' (ARCHITECTURE.md)")
+      message(FATAL_ERROR "${target} must not link Qt, but its link line reaches '${lib}' (docs/architecture.md)")
     endif()
   endforeach()
 endfunction()

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The mission's uncertainty (UNCERTAINTY.md section 1): a preset (none, the paper's fault uncertain, a windy
+// The mission's uncertainty (docs/uncertainty.md section 1): a preset (none, the paper's fault uncertain, a windy
 // day; uncertainty/uncertainty_preset.h) or the scenario's own blocks, a summary of what is uncertain, and
 // the Monte-Carlo samples behind the P(failure) column, the bands and the failure marks. Emits the
 // operator's intents (presetChosen, predictionSamplesChanged); never edits the scenario. GUI thread only.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// `pdm battery aging HISTORY.csv --train N --eol AH` (FORMATS.md section 7, docs/battery.md): the capacity
+// `pdm battery aging HISTORY.csv --train N --eol AH` (docs/battery.md, docs/battery.md): the capacity
 // forecast with its band and the end-of-life cycle from the first N cycles of a capacity history.
 #include <CLI/CLI.hpp>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `pdm battery` (FORMATS.md sections 3 and 7): a constant-current discharge of one battery to end of
+// `pdm battery` (docs/formats.md): a constant-current discharge of one battery to end of
 // discharge, or the replay of a measured current profile (--profile), as a CSV on stdout (--csv) or a short
 // summary; `pdm battery fit` and `pdm battery aging` are subcommands beside it (battery_fit_command.cpp,
 // battery_aging_command.cpp).
@@ -206,12 +206,12 @@ int runBattery(const BatteryArgs& args) {
 void addBatteryCommand(CLI::App& app, CommandContext& ctx) {
   auto* sub = app.add_subcommand("battery",
                                  "Discharge one battery at a constant current down to end of discharge "
-                                 "(Daigle et al. circuit model, SIMULATOR.md section 4)");
+                                 "(Daigle et al. circuit model, docs/simulator.md#battery-and-temperatures)");
   sub->footer(
       "Exit codes: 0 end of discharge reached; 1 not reached within 1e6 s or the integration failed;\n"
       "2 bad usage or bad input (the message names the option or parameter).\n"
       "--params FILE holds a JSON object such as {\"qMax\": 15712.65, \"Rs\": 0.02}; the names are\n"
-      "those of SIMULATOR.md section 4: " +
+      "those of docs/simulator.md#battery-and-temperatures: " +
       batteryParamNameList() +
       ",\nand initial_soc (the SoC a discharge starts from; what `pdm battery fit -o` writes). Missing ones "
       "come\n"

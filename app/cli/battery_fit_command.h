@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// `pdm battery fit MEASURED.csv... -o CELL.json` (FORMATS.md section 7, docs/battery.md): identifies a cell
+// `pdm battery fit MEASURED.csv... -o CELL.json` (docs/battery.md, docs/battery.md): identifies a cell
 // from measured discharges with the Ceres fit of core/identification and writes the cell file.
 #include <CLI/CLI.hpp>
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// `pdm bench paper` (FORMATS.md section 3): Tables 2-5 and Figures 4-5 of the paper, ours beside theirs,
+// `pdm bench paper` (docs/formats.md#command-line): Tables 2-5 and Figures 4-5 of the paper, ours beside theirs,
 // and anytime curves.
 #include <CLI/CLI.hpp>
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// `pdm bench preflight`: planning before take-off (PLANNING.md section 8) on the bundled preflight-*
+// `pdm bench preflight`: planning before take-off (docs/planning.md section 8) on the bundled preflight-*
 // scenarios. For each: the best known reward (the best of `exact` and `alns` run for --long seconds and of
 // every heuristic's longest budget), exact's status, time and legs, and every heuristic of the registry at
 // each --budgets time as a fraction of the best known; tables (preflight_tables.md, .csv) and anytime curves

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// `pdm bench risk` (issue 10, FORMATS.md section 5): why uncertainty matters. On paper-07..10 and the
+// `pdm bench risk` (issue 10, docs/formats.md#prediction-under-uncertainty-the-command-line): why uncertainty matters. On paper-07..10 and the
 // bundled 15/20/25-waypoint scenarios, each with the uncertainty preset of scenarios/paper-10wp-uncertain.json
 // (the paper's fault with its efficiency uncertain, the belief, battery and cooling uncertain, mild wind):
 // the deterministic optimum's out-of-sample P(failure), beside the risk-aware optimum's reward and

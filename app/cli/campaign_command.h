@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// `pdm campaign` and `pdm campaign merge` (FORMATS.md section 6): many rehearsed missions over truth
+// `pdm campaign` and `pdm campaign merge` (docs/formats.md#flights-and-campaigns): many rehearsed missions over truth
 // seeds, shardable across processes or machines, and the exact merge of the shards.
 #include <CLI/CLI.hpp>
 

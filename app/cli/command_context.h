@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// What every pdm subcommand shares: the exit code it leaves (FORMATS.md section 3: 0 success, 1 the work
+// What every pdm subcommand shares: the exit code it leaves (docs/formats.md#command-line: 0 success, 1 the work
 // failed, 2 bad usage or bad input) and a guard that turns an escaped exception into exit code 2.
 #include <exception>
 #include <iostream>

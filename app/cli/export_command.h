@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// `pdm export` (FORMATS.md sections 2-3): the route to fly after the fault as a ground-station file, with
+// `pdm export` (docs/formats.md): the route to fly after the fault as a ground-station file, with
 // the simulator's predictions in the CSV. Registers a subcommand whose callback sets
 // CommandContext::exit_code.
 #include <CLI/CLI.hpp>

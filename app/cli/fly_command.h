@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// `pdm fly` (FORMATS.md section 6): one rehearsed mission of the loop.
+// `pdm fly` (docs/formats.md#flights-and-campaigns): one rehearsed mission of the loop.
 #include <CLI/CLI.hpp>
 
 #include "command_context.h"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// `pdm generate --waypoints N --seed S -o SCENARIO` (FORMATS.md section 3): a seeded random scenario.
+// `pdm generate --waypoints N --seed S -o SCENARIO` (docs/formats.md#command-line): a seeded random scenario.
 #include <CLI/CLI.hpp>
 
 #include "command_context.h"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// `pdm import` (FORMATS.md sections 2-3): a ground-station mission file (.plan, .waypoints) becomes a pdm
+// `pdm import` (docs/formats.md): a ground-station mission file (.plan, .waypoints) becomes a pdm
 // scenario. Registers a subcommand whose callback sets CommandContext::exit_code.
 #include <CLI/CLI.hpp>
 

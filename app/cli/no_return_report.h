@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The point of no return as `simulate --json` writes it (FORMATS.md section 3): {"t_s", "x_m", "y_m"},
+// The point of no return as `simulate --json` writes it (docs/formats.md#command-line): {"t_s", "x_m", "y_m"},
 // {"always": true}, or null; and as one line for people.
 #include <nlohmann/json.hpp>
 #include <string>

@@ -35,7 +35,7 @@ struct PlanArgs {
   std::optional<int> samples, eval_samples, threads;
 };
 
-// The risk-aware part of a plan (FORMATS.md section 5): the planning samples and, out of sample, the chosen
+// The risk-aware part of a plan (docs/formats.md#prediction-under-uncertainty-the-command-line): the planning samples and, out of sample, the chosen
 // route on the evaluation stream.
 struct RiskReport {
   ChanceOptions chance;
@@ -54,7 +54,7 @@ class TerminalProgress : public ProgressSink {
 
 int run(const PlanArgs& a) {
   const PlannerRegistry registry = makePlannerRegistry();
-  if (a.list_planners) {  // FORMATS.md section 3: one name per line, for scripts that try every planner
+  if (a.list_planners) {  // docs/formats.md#command-line: one name per line, for scripts that try every planner
     for (const std::string& n : registry.names()) std::cout << n << "\n";
     return kExitOk;
   }
@@ -107,7 +107,7 @@ int run(const PlanArgs& a) {
   std::shared_ptr<const ReplanningProblem> problem = buildReplanningProblem(*scenario);
   const std::shared_ptr<const ReplanningProblem> nominal = problem;
 
-  // Risk-aware with --risk, or by default in a stochastic scenario (FORMATS.md section 4).
+  // Risk-aware with --risk, or by default in a stochastic scenario (docs/formats.md#uncertainty-wind-and-the-mission-loop-scenario-keys).
   const UncertaintySettings settings = scenario->uncertainty.value_or(UncertaintySettings{});
   std::optional<RiskReport> risk;
   if (a.risk || scenario->simulation.mode == "stochastic") {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// `pdm predict` (FORMATS.md section 5): a route's prediction under the scenario's uncertainty.
+// `pdm predict` (docs/formats.md#prediction-under-uncertainty-the-command-line): a route's prediction under the scenario's uncertainty.
 #include <CLI/CLI.hpp>
 
 #include "command_context.h"

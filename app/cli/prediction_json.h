@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The JSON of a prediction under uncertainty (FORMATS.md section 5, `predict --json`) and the CSV of its
+// The JSON of a prediction under uncertainty (docs/formats.md#prediction-under-uncertainty-the-command-line, `predict --json`) and the CSV of its
 // banded curves (`predict --csv`). Shared by `pdm predict` and `pdm bench risk`.
 #include <nlohmann/json.hpp>
 #include <ostream>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Route export shared by `pdm export` and `pdm plan --export` (FORMATS.md sections 2-3): the format from a
+// Route export shared by `pdm export` and `pdm plan --export` (docs/formats.md): the format from a
 // flag or the file's extension, the simulator's predictions at each waypoint, a warning on stderr when the
 // route is predicted to fail (it is still written), and the file itself. Messages start "pdm COMMAND: ".
 #include <optional>

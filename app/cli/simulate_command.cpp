@@ -65,7 +65,7 @@ nlohmann::json report(const VehicleModel& model, const RouteOutcome& outcome, co
     events.push_back(ev);
   }
   j["events"] = events;
-  // The pack flown (FORMATS.md section 7): its capacity (qMax) after the scenario's battery_health.
+  // The pack flown (docs/battery.md): its capacity (qMax) after the scenario's battery_health.
   const VehicleParams& v = model.params();
   j["battery"] = {{"capacity_ah", model.battery().params().qMax / 3600.0},
                   {"capacity_fraction", v.capacity_fraction},

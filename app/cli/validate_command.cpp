@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `pdm validate SCENARIO`: loads a scenario with every rule of FORMATS.md section 1 and reports the result.
+// `pdm validate SCENARIO`: loads a scenario with every rule of docs/formats.md#scenario-files-pdm-scenario-version-1 and reports the result.
 #include "validate_command.h"
 
 #include <iostream>
@@ -16,7 +16,7 @@ void addValidateCommand(CLI::App& app, CommandContext& ctx) {
   auto* sub = app.add_subcommand(
       "validate",
       "Check a scenario file: keys, types, units, ranges, waypoint ids, route, faults and vehicle "
-      "(FORMATS.md section 1)");
+      "(docs/formats.md#scenario-files-pdm-scenario-version-1)");
   auto scenario = std::make_shared<std::string>();
   sub->add_option("SCENARIO", *scenario, "scenario file (JSON, \"fileType\": \"pdm-scenario\")")->required();
   sub->footer(

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// `pdm validate` (FORMATS.md section 3).
+// `pdm validate` (docs/formats.md#command-line).
 #include <CLI/CLI.hpp>
 
 #include "command_context.h"

@@ -33,7 +33,7 @@ struct PlanJob {
   // initial prediction) is used instead of flying take-off -> fault again. Ignored unless it was built from
   // a scenario equal to `scenario`. Immutable, so the planner thread may read it while the GUI does.
   std::shared_ptr<const MissionBaseline> baseline;
-  // Risk-aware planning (UNCERTAINTY.md section 4), when risk > 0 and the scenario has an uncertainty block:
+  // Risk-aware planning (docs/uncertainty.md section 5), when risk > 0 and the scenario has an uncertainty block:
   // at most floor(risk K) of K planning samples may fail on the route. 0: the deterministic problem.
   double risk = 0.0;
   int risk_samples = 100;

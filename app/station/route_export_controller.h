@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // File > Export route: writes the route chosen in the candidate list (ids after the fault, ending at home)
-// with core io/route_export, in the format the file name's extension says (FORMATS.md section 2), with the
+// with core io/route_export, in the format the file name's extension says (docs/formats.md#route-files-in-the-station-file-menu), with the
 // simulator's predictions at each waypoint for the CSV. A route predicted to fail is written with a warning,
 // as `pdm export` does. exportRoute(path) is the dialog-free part the action and the tests call; with
 // interactive off no dialog is shown. GUI thread only; owns nothing.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Checks an edited scenario against every rule of the loader (FORMATS.md section 1) by writing it and
+// Checks an edited scenario against every rule of the loader (docs/formats.md#scenario-files-pdm-scenario-version-1) by writing it and
 // reading it back, so the editor and the file format can never disagree. Qt-free, stateless.
 #include <vector>
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// `pdm battery aging` (FORMATS.md section 7, docs/battery.md): the capacity-fade particle filter
+// `pdm battery aging` (docs/battery.md, docs/battery.md): the capacity-fade particle filter
 // (capacity_fade_filter.h) fitted on the first N cycles of a history, then run forward to a horizon: the
 // 5/50/95 % capacity of every later cycle and the cycle at which capacity first falls below a threshold.
 // The measurement noise comes from the spread of cycle-to-cycle changes (median absolute deviation); rests

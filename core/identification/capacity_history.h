@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// A cell's measured capacity cycle after cycle (`pdm battery aging`, FORMATS.md section 7). Plain value
+// A cell's measured capacity cycle after cycle (`pdm battery aging`, docs/battery.md). Plain value
 // type; io/capacity_history_reader fills it. Cycle numbers are the file's (increasing, not necessarily
 // consecutive); capacities in Ah.
 #include <string>

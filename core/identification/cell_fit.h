@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Identifies a cell's parameters from measured discharges (`pdm battery fit`, FORMATS.md section 7,
+// Identifies a cell's parameters from measured discharges (`pdm battery fit`, docs/battery.md,
 // docs/battery.md): nonlinear least squares on the terminal voltage simulated by the CVODE cell model under
 // each file's measured current, at its measured times, from the second loaded row down to VEOD; all files
 // share one parameter set. Standard errors from the covariance at the solution scaled by the residual

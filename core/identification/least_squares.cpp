@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The one file that includes Ceres Solver (ARCHITECTURE.md: every third-party API behind one file).
+// The one file that includes Ceres Solver (docs/architecture.md: every third-party API behind one file).
 #include "identification/least_squares.h"
 #include "pdm/error.h"
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// One measured discharge of a cell as the battery fit uses it (FORMATS.md section 7): the rows from the
+// One measured discharge of a cell as the battery fit uses it (docs/battery.md): the rows from the
 // load's start to its end, time from the first loaded row, current positive while discharging. Plain value
 // type; io/discharge_csv_reader fills it from a CSV file. SI units (s, A, V) and degrees Celsius for
 // temperature.

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The cell file of `pdm battery --params` and of `pdm battery fit -o` (FORMATS.md section 7,
-// docs/battery.md): a plain JSON object of battery parameter names (SIMULATOR.md section 4, SI units) laid
+// The cell file of `pdm battery --params` and of `pdm battery fit -o` (docs/battery.md,
+// docs/battery.md): a plain JSON object of battery parameter names (docs/simulator.md#battery-and-temperatures, SI units) laid
 // over the default cell, plus `initial_soc`, the cell's state of charge when a measured discharge starts (a
 // fitted cell that a charger leaves not quite at the model's SoC 1). A vehicle's `battery_cell` may name such
 // a file. Plain value type and stateless functions, thread-safe.

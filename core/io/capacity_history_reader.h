@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Reads a capacity history CSV (FORMATS.md section 7): a header, the cycle in `cycle` | `discharge`, the
+// Reads a capacity history CSV (docs/battery.md): a header, the cycle in `cycle` | `discharge`, the
 // capacity in `capacity_ah` | `capacity` (Ah), found ignoring case; other columns are ignored (the NASA
 // `B0005_discharge.csv` reads as it is). Cycles must be increasing integers, capacities finite and > 0;
 // errors name the file, row and column. Stateless functions, thread-safe.

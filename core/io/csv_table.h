@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A comma-separated text file with a header line, read for its numeric columns (the measured-battery files
-// of FORMATS.md section 7). Cells stay text until a reader asks for a column, so columns it ignores may hold
+// of docs/battery.md). Cells stay text until a reader asks for a column, so columns it ignores may hold
 // anything (the NASA files end with an empty `ic`). Errors name the file, the data row (1-based, the header
 // excluded), its line and the column. Plain value type and stateless functions, thread-safe.
 #include <filesystem>

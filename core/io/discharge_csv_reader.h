@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Reads one measured discharge from a CSV file (FORMATS.md section 7; docs/battery.md): columns found by
+// Reads one measured discharge from a CSV file (docs/battery.md; docs/battery.md): columns found by
 // name ignoring case (time `time_s` | `t_s` | `time` | `discharge_time`, current `current_a` | `current` |
 // `current_measured`, voltage `voltage_v` | `voltage` | `voltage_measured`, optional temperature
 // `temperature_c` | `temperature` | `temperature_measured`) or named by the caller; a negative median

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Writes the scenario keys of FORMATS.md section 8 (`geofence`, `rally_points`) in the key order of the
+// Writes the scenario keys of docs/formats.md#geofences-and-rally-points-geofence-rally_points (`geofence`, `rally_points`) in the key order of the
 // format. Part of the scenario writer; pure functions.
 #include <nlohmann/json.hpp>
 

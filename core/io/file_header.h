@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The "fileType" and "version" keys that open every pdm file (FORMATS.md: files carry a type and a version;
+// The "fileType" and "version" keys that open every pdm file (docs/formats.md: files carry a type and a version;
 // loading a newer version says so). Stateless, thread-safe.
 #include <string_view>
 

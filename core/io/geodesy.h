@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The local frame of a scenario (FORMATS.md section 2): x east, y north, z up in metres, anchored at the
+// The local frame of a scenario (docs/formats.md#route-files-in-the-station-file-menu): x east, y north, z up in metres, anchored at the
 // scenario's home, to and from WGS84. Horizontal positions follow GeographicLib::LocalCartesian; heights stay
 // "flat" (alt AMSL = home AMSL + z), as ground stations read relative altitudes. The only user of
 // GeographicLib. A small value type; const methods, safe to share between threads.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// GeoJSON (RFC 7946; FORMATS.md section 2): positions [lon, lat] only, because a third coordinate means
+// GeoJSON (RFC 7946; docs/formats.md#route-files-in-the-station-file-menu): positions [lon, lat] only, because a third coordinate means
 // height above the WGS84 ellipsoid there; altitudes AMSL and relative to home go in `properties`.
 #include <nlohmann/json.hpp>
 

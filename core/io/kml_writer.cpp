@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// KML 2.2 (FORMATS.md section 2) as Google Earth reads it: the route as one LineString, a Point per
+// KML 2.2 (docs/formats.md#route-files-in-the-station-file-menu) as Google Earth reads it: the route as one LineString, a Point per
 // waypoint; `altitudeMode` absolute (above sea level) with alt = home AMSL + z; coordinate tuples
 // "lon,lat,alt" with no space inside a tuple (a space separates tuples).
 #include <set>

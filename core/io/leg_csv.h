@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Writes a flight's leg table as CSV (FORMATS.md section 3, `simulate --legs`): one row per leg in order,
+// Writes a flight's leg table as CSV (docs/formats.md#command-line, `simulate --legs`): one row per leg in order,
 // numbers in their shortest round-trip form with '.' whatever the locale. An empty `from` is the flight's
 // start away from a waypoint (the fault point); empty arrival values mark a leg that failed.
 #include <ostream>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// One problem found while loading a file (FORMATS.md section 1): the JSON pointer of the offending value
+// One problem found while loading a file (docs/formats.md#scenario-files-pdm-scenario-version-1): the JSON pointer of the offending value
 // ("" for the document as a whole, e.g. a parse error) and the rule it breaks. IssueList collects every
 // problem of one load so that all of them are reported at once. Plain value types, not thread-safe.
 #include <cstddef>

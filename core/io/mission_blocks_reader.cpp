@@ -7,7 +7,7 @@ namespace {
 using R = ValueRange;
 constexpr Presence kOpt = Presence::Optional;
 
-// A sigma: optional, >= 0 (FORMATS.md section 4: every uncertainty.*_sigma* >= 0).
+// A sigma: optional, >= 0 (docs/formats.md#uncertainty-wind-and-the-mission-loop-scenario-keys: every uncertainty.*_sigma* >= 0).
 void sigma(JsonObjectReader& r, std::string_view key, double& out) {
   if (auto v = r.number(key, kOpt, R::nonNegative())) out = *v;
 }

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Reads the optional scenario blocks of FORMATS.md section 4 — `environment`, `uncertainty`, `sensors`, `dm`
+// Reads the optional scenario blocks of docs/formats.md#uncertainty-wind-and-the-mission-loop-scenario-keys — `environment`, `uncertainty`, `sensors`, `dm`
 // and the loop's `truth` — against their ranges, reporting each problem under its JSON pointer. Part of the scenario reader;
 // stateless, thread-safe.
 #include "io/json_object_reader.h"

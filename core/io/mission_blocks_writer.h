@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Writes the optional scenario blocks of FORMATS.md section 4 (`environment`, `uncertainty`, `sensors`,
+// Writes the optional scenario blocks of docs/formats.md#uncertainty-wind-and-the-mission-loop-scenario-keys (`environment`, `uncertainty`, `sensors`,
 // `dm`) in the key order of the format, every key with its value so that a saved file shows what can be
 // set. Part of the scenario writer; pure functions.
 #include <nlohmann/json.hpp>

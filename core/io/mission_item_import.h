@@ -4,7 +4,7 @@
 // waypoints (loiters become waypoints at their position, with a note), which frames can be converted (an
 // altitude above terrain is taken above home, with a note, unless strict: there is no terrain data), the
 // airspeed a DO_CHANGE_SPEED sets for the waypoints after it, the home check, and the position ranges of a
-// scenario (FORMATS.md sections 1, 2). Collects into a caller-owned IssueList; not thread-safe.
+// scenario (docs/formats.md). Collects into a caller-owned IssueList; not thread-safe.
 #include <optional>
 #include <string>
 

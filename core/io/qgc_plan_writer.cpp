@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// QGroundControl .plan (FORMATS.md section 2), the keys QGroundControl's PlanMasterController,
+// QGroundControl .plan (docs/formats.md#route-files-in-the-station-file-menu), the keys QGroundControl's PlanMasterController,
 // MissionController and SimpleMissionItem loaders require, with the types they check.
 #include <nlohmann/json.hpp>
 

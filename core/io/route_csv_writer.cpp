@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The route as CSV (FORMATS.md section 2): one row per entry of the route in order, final home included,
+// The route as CSV (docs/formats.md#route-files-in-the-station-file-menu): one row per entry of the route in order, final home included,
 // with the simulator's predicted arrival time, SoC and motor temperature (empty when not predicted or not
 // reached). RFC 4180 quoting for names; '.' decimal point whatever the locale.
 #include <string>

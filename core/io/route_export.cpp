@@ -140,7 +140,7 @@ std::vector<MissionStep> missionSteps(const RouteExport& e) {
   std::vector<MissionStep> steps;
   double speed = -1.0;  // the aircraft's commanded airspeed is not known before the first item
   auto legInto = [&](std::size_t i) {
-    // Every leg flies at its target's airspeed (SIMULATOR.md section 2), its detour points too.
+    // Every leg flies at its target's airspeed (docs/simulator.md#forces-power-and-current), its detour points too.
     if (points[i].waypoint.airspeed_mps != speed) {
       speed = points[i].waypoint.airspeed_mps;
       steps.push_back({MissionStep::Kind::ChangeSpeed, speed, {}, 0.0});

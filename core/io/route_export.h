@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Export of the route the aircraft flies next (FORMATS.md section 2) to QGroundControl .plan, QGC WPL 110
+// Export of the route the aircraft flies next (docs/formats.md#route-files-in-the-station-file-menu) to QGroundControl .plan, QGC WPL 110
 // .waypoints, KML, GeoJSON and CSV. RouteExport holds everything a writer needs, by value; each writer is a
 // pure function of it (one file per format) returning the file's text, with '.' decimal points whatever the
 // locale. Positions go through LocalFrame (io/geodesy.h). Stateless functions, thread-safe.
@@ -52,7 +52,7 @@ struct RoutePoint {
   bool detour = false;                       // a detour point (trackPoints only; waypoint.id 0)
 };
 
-// What the .plan and .waypoints writers put in the mission, in order (FORMATS.md section 2): a
+// What the .plan and .waypoints writers put in the mission, in order (docs/formats.md#route-files-in-the-station-file-menu): a
 // DO_CHANGE_SPEED before the first waypoint and wherever the next leg's airspeed changes, the detour points
 // and the waypoints of the route, then return-to-launch, a land item at home (--land) or a land item at the
 // rally point the route ends at.

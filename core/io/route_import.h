@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Import of ground-station mission files (FORMATS.md section 2): a QGroundControl .plan or a QGC WPL 110
+// Import of ground-station mission files (docs/formats.md#route-files-in-the-station-file-menu): a QGroundControl .plan or a QGC WPL 110
 // .waypoints file becomes a home and waypoints in local metres relative to that home (io/geodesy.h), the
 // start of a scenario. Problems name the JSON pointer (.plan) or the line (.waypoints) and never crash on
 // hostile input; items that are not waypoints (take-off, land, return-to-launch, commands without a

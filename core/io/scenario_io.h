@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Reads, validates and writes `pdm-scenario` files (FORMATS.md section 1). Loading reports every problem at
+// Reads, validates and writes `pdm-scenario` files (docs/formats.md#scenario-files-pdm-scenario-version-1). Loading reports every problem at
 // once, each with its JSON pointer and rule, and never crashes or hangs on hostile input. Writing gives
-// stable text (2-space indent, keys in FORMATS.md order) that loads back to an equal Scenario.
+// stable text (2-space indent, keys in docs/formats.md order) that loads back to an equal Scenario.
 // Stateless functions, safe to call from any thread.
 #include <filesystem>
 #include <optional>

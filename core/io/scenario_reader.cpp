@@ -279,7 +279,7 @@ void readSimulation(JsonObjectReader& root, SimulationSettings& sim) {
   r->finish();
 }
 
-// FORMATS.md section 7: the pack's health, both factors required when the block is given.
+// docs/battery.md: the pack's health, both factors required when the block is given.
 void readBatteryHealth(JsonObjectReader& root, Scenario& s) {
   auto r = root.object("battery_health", kOpt);
   if (!r) return;

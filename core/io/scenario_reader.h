@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The rules of FORMATS.md section 1 applied to a parsed scenario document: resolves the vehicle, fills
+// The rules of docs/formats.md#scenario-files-pdm-scenario-version-1 applied to a parsed scenario document: resolves the vehicle, fills
 // defaults, and reports every problem under its JSON pointer. Used by scenario_io; stateless, thread-safe.
 #include <nlohmann/json.hpp>
 

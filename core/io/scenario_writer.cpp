@@ -37,7 +37,7 @@ J faultJson(const MotorFault& f) {
   j["type"] = "motor_failure";
   j["motor"] = f.motor;
   j["efficiency"] = jsonNumber(f.efficiency);
-  if (f.magnitude != 1.0) j["magnitude"] = jsonNumber(f.magnitude);  // 1 (the default) as in FORMATS.md
+  if (f.magnitude != 1.0) j["magnitude"] = jsonNumber(f.magnitude);  // 1 (the default) as in docs/formats.md
   if (f.growth_per_min != 0.0) j["growth_per_min"] = jsonNumber(f.growth_per_min);
   j["onset"] = std::move(onset);
   return j;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Writes a recorded trajectory as CSV with the columns of FORMATS.md section 3 (`simulate --csv`), always
+// Writes a recorded trajectory as CSV with the columns of docs/formats.md#command-line (`simulate --csv`), always
 // with '.' as the decimal point whatever the process locale.
 #include <ostream>
 #include <string_view>

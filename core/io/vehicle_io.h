@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Reads and writes `pdm-vehicle` files (FORMATS.md section 1; example scenarios/vehicles/edge540.json):
+// Reads and writes `pdm-vehicle` files (docs/formats.md#scenario-files-pdm-scenario-version-1; example scenarios/vehicles/edge540.json):
 // every VehicleParams and BatteryParams field with its value, unit and source, and the profile drag table.
 // `battery_cell` is the cell inline (an object of every cell parameter) or the path of a cell file
 // (`pdm battery fit -o`, relative to the vehicle file). Every parameter but cells_parallel is required, units must match, unknown keys other than "x-..." are errors, and every

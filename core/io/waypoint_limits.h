@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The values a waypoint may take (FORMATS.md section 1), in one place for everything that checks them: the
+// The values a waypoint may take (docs/formats.md#scenario-files-pdm-scenario-version-1), in one place for everything that checks them: the
 // scenario loader, which reports a breach under its JSON path, the mission import, and the station's
 // waypoint table, which refuses such an edit. Beside the hard limits, the plausibility warnings: values the
 // loader accepts but the vehicle cannot fly as planned (docs/formats.md "Plausibility warnings"), which

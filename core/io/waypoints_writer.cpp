@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// QGC WPL 110 .waypoints (FORMATS.md section 2) as Mission Planner, QGroundControl and pymavlink read it:
+// QGC WPL 110 .waypoints (docs/formats.md#route-files-in-the-station-file-menu) as Mission Planner, QGroundControl and pymavlink read it:
 // exactly 12 TAB-separated fields a line (pymavlink's int() rejects "16.0" in an integer field), row 0 the
 // home position in AMSL, no comment or blank line (QGroundControl reads every line as an item).
 #include <string>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// DX's belief (MISSION_LOOP.md section 2): a bootstrap particle filter over the battery circuit's charges
+// DX's belief (docs/mission_loop.md#dx-detection-isolation-belief): a bootstrap particle filter over the battery circuit's charges
 // (hence SoC), the pack and motor temperatures and, once a fault is diagnosed, the surviving efficiency.
 // Particles start as prior draws of the scenario's `uncertainty` block (the filter stream of the flight's
 // seed); each telemetry sample propagates them (ParticlePropagator), adds process noise and multiplies each

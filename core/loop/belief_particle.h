@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// One hypothesis of the belief filter (MISSION_LOOP.md section 2): the continuous state (the battery
+// One hypothesis of the belief filter (docs/mission_loop.md#dx-detection-isolation-belief): the continuous state (the battery
 // circuit's charges, the pack and motor temperatures), the vehicle it assumes (capacity, resistance and
 // cooling factors, ambient: a prior draw, refined by the filter) and the diagnosed fault's magnitude,
 // surviving efficiency and growth. Its model is shared, immutable, between copies. Plain data.

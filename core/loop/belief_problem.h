@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The decision maker's view of the present (MISSION_LOOP.md section 3): replanning problems built from the
+// The decision maker's view of the present (docs/mission_loop.md#dm-decisions): replanning problems built from the
 // autopilot's navigation state (position, heading, airspeed, waypoints reached: what the autopilot knows)
 // and the belief filter's particles (battery, temperatures, the vehicle's factors, the diagnosed fault),
 // never from the truth's hidden values. The nominal problem carries the belief's weighted mean; each

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// A campaign (MISSION_LOOP.md section 4, FORMATS.md section 6): N rehearsed flights over truth seeds
+// A campaign (docs/mission_loop.md#campaigns, docs/formats.md#flights-and-campaigns): N rehearsed flights over truth seeds
 // S + k, k = 0..N-1, of which shard I of M flies exactly the k with k mod M = I; and its summary, a pure
 // function of the runs (computed from runs.csv's text, so a merge of shards gives the very same bytes).
 // Flights run in parallel on the core's worker pool, one thread each, every flight writing only its own

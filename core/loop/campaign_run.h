@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// One line of a campaign's runs.csv (FORMATS.md section 6) and the file's text both ways: the header
+// One line of a campaign's runs.csv (docs/formats.md#flights-and-campaigns) and the file's text both ways: the header
 // `seed,outcome,reward,duration_s,detection_delay_s,replans,false_alarms`, lines sorted by seed, numbers in
 // their shortest round-trip form, a null as an empty field, every line ending in a newline. Reading the
 // text back gives the same values, so shards merge exactly. Pure functions.

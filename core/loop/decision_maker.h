@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// DM (MISSION_LOOP.md section 3): replans from the belief with the selected planner (default `beam`) at
+// DM (docs/mission_loop.md#dm-decisions): replans from the belief with the selected planner (default `beam`) at
 // risk, the planning samples being the belief filter's particles (each with a wind and gust path of its
 // own), and stores the chosen route's predicted deviation band (dm.deviation_band quantiles of >= 500
 // belief samples) in its deviation trigger. Decisions are plain data carrying everything the flight log

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// DM's second trigger (MISSION_LOOP.md section 3): the chosen route's predicted band (dm.deviation_band
+// DM's second trigger (docs/mission_loop.md#dm-decisions): the chosen route's predicted band (dm.deviation_band
 // quantiles of SoC and of each motor's temperature, stored when the route was chosen) against the belief's
 // estimates as the flight goes on. The band is that of the vehicle's paths; an estimate carries its own
 // error besides (the filter's spread, the propagator's model error), so the band is widened by a margin:

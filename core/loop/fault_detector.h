@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// DX's detection and isolation (MISSION_LOOP.md section 2): the nominal (healthy) vehicle splits the pack
+// DX's detection and isolation (docs/mission_loop.md#dx-detection-isolation-belief): the nominal (healthy) vehicle splits the pack
 // current equally between its motors, so the residual of each motor's measured current against that
 // prediction is zero-mean noise while healthy, and a motor that loses power shows a negative residual with
 // its twin's positive. For each motor j a one-sided CUSUM (Page) on g_j = (I_other - I_j) / (sqrt 2 sigma_I)

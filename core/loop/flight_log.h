@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The event log of a flight (FORMATS.md section 6, `pdm fly --log`): one JSON object per line, in time
+// The event log of a flight (docs/formats.md#flights-and-campaigns, `pdm fly --log`): one JSON object per line, in time
 // order, each with a `type` and `t_s`. Only mission-time values go in (never a wall-clock value), and
 // numbers are written in their shortest round-trip form, so the same seed gives the same log byte for
 // byte. Not thread-safe.

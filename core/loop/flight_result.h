@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// What one rehearsed flight produced (FORMATS.md section 6, `pdm fly`): outcome, reward, the truth's fault
+// What one rehearsed flight produced (docs/formats.md#flights-and-campaigns, `pdm fly`): outcome, reward, the truth's fault
 // schedule revealed, DX's detections, DM's replannings, the event log as JSON Lines (no wall-clock value,
 // so the same seed gives the same log byte for byte), the observed telemetry and the estimation errors.
 // Plain data.

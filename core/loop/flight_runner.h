@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Flies one mission of the loop (MISSION_LOOP.md, paper Figure 1): the truth vehicle sends telemetry on the
+// Flies one mission of the loop (docs/mission_loop.md, paper Figure 1): the truth vehicle sends telemetry on the
 // sensors' grid; DX (the fault detector) and the belief filter read it; DM replans on a detected fault and
 // on the deviation trigger; each new route reaches the vehicle dm.latency_s of mission time after the
 // decision (or the planner's wall time with `latency_wall`, which is then not reproducible), the vehicle

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The belief filter's process and measurement models (MISSION_LOOP.md section 2): between two telemetry
+// The belief filter's process and measurement models (docs/mission_loop.md#dx-detection-isolation-belief): between two telemetry
 // samples a particle's battery circuit and temperatures are integrated (classical Runge-Kutta, steps of at
 // most `max_step_s`, well inside the stability of the 1 s polarisation time constant) under the electrical
 // power the commanded thrust needs through the particle's drive, taken linear in time between the two

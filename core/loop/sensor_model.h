@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The vehicle's sensors (MISSION_LOOP.md section 1): adds independent Gaussian noise of the `sensors`
+// The vehicle's sensors (docs/mission_loop.md#what-is-simulated): adds independent Gaussian noise of the `sensors`
 // block's standard deviations to each measured value of a truth sample; the guidance state passes through
 // noise-free. Sample k's noise is a pure function of (seed, k) on the sensors stream, so the telemetry does
 // not depend on how the flight is stepped. Immutable; thread-safe.

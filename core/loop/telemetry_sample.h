@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// One telemetry message of the vehicle (MISSION_LOOP.md section 1), at sensors.rate_hz: position, airspeed,
+// One telemetry message of the vehicle (docs/mission_loop.md#what-is-simulated), at sensors.rate_hz: position, airspeed,
 // battery voltage and current, each motor's current and temperature and the battery temperature, each with
 // its Gaussian sensor noise; and the autopilot's guidance state, noise-free because it is what the
 // autopilot commands, not a measurement (as MAVLink's NAV_CONTROLLER_OUTPUT and VFR_HUD report it): the

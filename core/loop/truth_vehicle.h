@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The vehicle of a rehearsed flight (MISSION_LOOP.md section 1): the simulator flying what the decision
+// The vehicle of a rehearsed flight (docs/mission_loop.md#what-is-simulated): the simulator flying what the decision
 // maker commands, with hidden true values. The scenario's `faults` are the schedule that really happens
 // (leg onsets resolved on the truth's own flight of the initial route); capacity, resistance, cooling,
 // wind, ambient, the take-off state offsets and the gust and noise paths are drawn from the `uncertainty`

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The forecast operating conditions of a mission (FORMATS.md section 4, `environment`): the mean wind and
+// The forecast operating conditions of a mission (docs/formats.md#uncertainty-wind-and-the-mission-loop-scenario-keys, `environment`): the mean wind and
 // the ambient temperature. Absent values keep today's behaviour (calm air, the vehicle's ambient). Plain data.
 #include <optional>
 

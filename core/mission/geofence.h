@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The geofence of a scenario (FORMATS.md section 8, docs/formats.md): inclusion and exclusion zones,
+// The geofence of a scenario (docs/formats.md#geofences-and-rally-points-geofence-rally_points, docs/formats.md): inclusion and exclusion zones,
 // polygons and circles, in the scenario's local frame (x east, y north, metres from home), and the margin
 // by which the predicted ground track must keep inside every inclusion zone and outside every exclusion
 // zone. Plain value types; mission/fence_geometry.h answers the geometric questions.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The mission loop's settings (MISSION_LOOP.md, FORMATS.md section 4): the telemetry the vehicle sends
+// The mission loop's settings (docs/mission_loop.md, docs/formats.md#uncertainty-wind-and-the-mission-loop-scenario-keys): the telemetry the vehicle sends
 // (`sensors`: rate and Gaussian noise of each measurement) and the decision maker's triggers (`dm`).
 // Defaults resemble a small autopilot's sensors (docs/mission_loop.md). `truth` fixes hidden values of
 // every flight of the scenario instead of drawing them (what the vehicle really is; DX and DM never read

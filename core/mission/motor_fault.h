@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// A motor fault descriptor (FORMATS.md section 1): motor `motor` stops producing power (its rotor still
+// A motor fault descriptor (docs/formats.md#scenario-files-pdm-scenario-version-1): motor `motor` stops producing power (its rotor still
 // turns) and the surviving motor works at efficiency eta = eta_nominal - magnitude (eta_nominal - efficiency).
 // The onset is either a fraction of a leg of the initial route or an absolute mission time.
 

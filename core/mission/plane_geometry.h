@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Exact planar geometry of the pieces a predicted ground track is made of (SIMULATOR.md section 2): straight
+// Exact planar geometry of the pieces a predicted ground track is made of (docs/simulator.md#forces-power-and-current): straight
 // segments and circular arcs (turns; a helix seen from above is a full circle), against points, segments and
 // polygons. Metres in the local frame (x east, y north); angles in radians from east, counter-clockwise.
 // Pure functions on value types, thread-safe.

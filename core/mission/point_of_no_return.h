@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The point of no return of a simulated flight (FORMATS.md section 3): the end of the first interval after
+// The point of no return of a simulated flight (docs/formats.md#command-line): the end of the first interval after
 // `from_t_s` (the fault's onset, or take-off) in which a direct return home - one leg from the predicted
 // state straight to waypoint 1 under its constraints - is still predicted to get home.
 //

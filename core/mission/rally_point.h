@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// A rally point (FORMATS.md section 8, docs/formats.md): an alternate landing site, in the local frame. A
+// A rally point (docs/formats.md#geofences-and-rally-points-geofence-rally_points, docs/formats.md): an alternate landing site, in the local frame. A
 // route may end at home or at one rally point; its id is distinct from every waypoint's. Plain value type.
 #include <string>
 

@@ -80,7 +80,7 @@ std::shared_ptr<const ReplanningProblem> buildReplanningProblem(const Scenario& 
     const Waypoint* first = scenario.findWaypoint(first_id);
     problem->start = sim.missionStart(home, first ? *first : home);
   }
-  // The route's margin counts from the replanning moment (FORMATS.md section 3), and so does the fence.
+  // The route's margin counts from the replanning moment (docs/formats.md#command-line), and so does the fence.
   problem->start.min_margin = marginIndex(*problem->model, problem->start);
   problem->sim_options.fence_from_s = problem->start.t_s;
   for (const Waypoint& w : scenario.waypoints)

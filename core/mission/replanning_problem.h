@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The replanning problem of the paper (Sections 4, 8; PLANNING.md section 1): the scenario, and the state of
+// The replanning problem of the paper (Sections 4, 8; docs/planning.md section 1): the scenario, and the state of
 // the vehicle when the first fault is diagnosed, found by flying the initial route until the fault's onset.
 // Candidates are the waypoints not yet reached; routes are written as those ids ending at a terminal: home,
-// or one of the scenario's rally points (FORMATS.md section 8).
+// or one of the scenario's rally points (docs/formats.md#geofences-and-rally-points-geofence-rally_points).
 // Immutable once built and shared (std::shared_ptr<const>) by the evaluator and planner threads.
 #include <cstdint>
 #include <memory>
@@ -19,7 +19,7 @@ namespace pdm {
 
 struct ReplanningProblem;
 
-// Risk-aware planning (UNCERTAINTY.md section 4): the chance constraint P(failure) <= risk by sample-average
+// Risk-aware planning (docs/uncertainty.md section 5): the chance constraint P(failure) <= risk by sample-average
 // approximation on K common samples, each a replanning problem of its own (uncertainty/sample_set.h); a
 // route is feasible when at most `allowed` = floor(risk K + 1e-9) of them fail. Immutable, shared.
 struct ChanceConstraint {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The black box the planners call (PLANNING.md section 2): evaluate(path) flies the path after the start
+// The black box the planners call (docs/planning.md section 2): evaluate(path) flies the path after the start
 // state of the replanning problem, ending at a terminal (home or a rally point:
 // ReplanningProblem::terminals), and returns feasibility, failure, R, C_e, C_h and the end state. End states
 // of every prefix are cached, so a one-waypoint extension integrates one new leg plus the return. Counts

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The world of one mission (FORMATS.md section 1): vehicle, home anchor, waypoints, initial route, faults,
+// The world of one mission (docs/formats.md#scenario-files-pdm-scenario-version-1): vehicle, home anchor, waypoints, initial route, faults,
 // simulation and planning settings. A plain value type; io/scenario_io reads and writes it.
 #include <map>
 #include <optional>
@@ -55,14 +55,14 @@ struct Scenario {
   std::vector<MotorFault> faults;
   SimulationSettings simulation;
   Objective objective;
-  // The optional blocks of FORMATS.md section 4; absent = today's behaviour.
+  // The optional blocks of docs/formats.md#uncertainty-wind-and-the-mission-loop-scenario-keys; absent = today's behaviour.
   std::optional<Environment> environment;
   std::optional<UncertaintySettings> uncertainty;
   std::optional<SensorSettings> sensors;
   std::optional<DmSettings> dm;
   std::optional<TruthSettings> truth;   // the hidden values a flight's truth fixes (mission loop only)
-  std::optional<BatteryHealth> battery_health;   // the pack's health (FORMATS.md section 7); absent: as built
-  // FORMATS.md section 8: the zones the track keeps to after the replanning point, and the alternate
+  std::optional<BatteryHealth> battery_health;   // the pack's health (docs/battery.md); absent: as built
+  // docs/formats.md#geofences-and-rally-points-geofence-rally_points: the zones the track keeps to after the replanning point, and the alternate
   // landing sites a route may end at (absent = today's behaviour).
   std::optional<Geofence> geofence;
   std::vector<RallyPoint> rally_points;

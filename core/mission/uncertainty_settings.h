@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The scenario's `uncertainty` block (UNCERTAINTY.md section 1, FORMATS.md section 4): the standard deviation
+// The scenario's `uncertainty` block (docs/uncertainty.md section 1, docs/formats.md#uncertainty-wind-and-the-mission-loop-scenario-keys): the standard deviation
 // of every uncertain quantity, by the paper's three sources (state estimation, action effects, future
 // operating conditions) plus process noise, and the sample count and allowed risk of risk-aware planning.
 // Every sigma defaults to 0 (that source is certain). Plain data; io/scenario_reader checks the ranges.
@@ -57,7 +57,7 @@ struct UncertaintySettings {
     bool operator==(const ProcessNoise&) const = default;
   } process_noise;
 
-  // The allowed failures among `count` samples: floor(risk * count + 1e-9) (FORMATS.md section 5).
+  // The allowed failures among `count` samples: floor(risk * count + 1e-9) (docs/formats.md#prediction-under-uncertainty-the-command-line).
   [[nodiscard]] static int allowedFailures(double risk, int count);
 
   bool operator==(const UncertaintySettings&) const = default;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The Daigle et al. equivalent-circuit battery (SIMULATOR.md section 4): bulk capacitor, ohmic and
+// The Daigle et al. equivalent-circuit battery (docs/simulator.md#battery-and-temperatures): bulk capacitor, ohmic and
 // concentration-polarisation RC pairs, parasitic resistance, lumped temperature. Stateless apart from its
 // parameters: the state lives in the caller's vector, so one model serves many threads.
 

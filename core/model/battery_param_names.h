@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The one table of battery parameter names (as in SIMULATOR.md section 4 and FORMATS.md section 3) with a
+// The one table of battery parameter names (as in docs/simulator.md#battery-and-temperatures and docs/formats.md#command-line) with a
 // pointer to the BatteryParams member and the range physics allows. File readers (`pdm battery --params`,
 // scenario files) look names up here and check values with checkBatteryParam(); the table is immutable
 // static data, safe from any thread. Values are SI, exactly as stored in BatteryParams.

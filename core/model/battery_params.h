@@ -30,7 +30,7 @@ struct BatteryParams {
 
   static BatteryParams defaultCell() { return {}; }
 
-  // Pack of `cells_series` cells in series and `parallel_factor` in parallel (SIMULATOR.md section 4).
+  // Pack of `cells_series` cells in series and `parallel_factor` in parallel (docs/simulator.md#battery-and-temperatures).
   [[nodiscard]] BatteryParams pack(int cells_series, double parallel_factor) const {
     BatteryParams p = *this;
     const double ns = cells_series;
@@ -55,7 +55,7 @@ struct BatteryParams {
   }
 
   // The same cell (or pack) aged: qMax, CMax and Cbp0..Cbp3 x capacity_fraction (the voltage curve over a
-  // charge that much smaller), Rs, Rcp0 and Rcp1 x resistance_factor (FORMATS.md section 7). 1, 1: unchanged.
+  // charge that much smaller), Rs, Rcp0 and Rcp1 x resistance_factor (docs/battery.md). 1, 1: unchanged.
   [[nodiscard]] BatteryParams withHealth(double capacity_fraction, double resistance_factor) const {
     BatteryParams p = *this;
     if (capacity_fraction != 1.0) {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Every physical parameter of the vehicle (SIMULATOR.md sections 2-7), SI units with the unit in the name.
+// Every physical parameter of the vehicle (docs/simulator.md), SI units with the unit in the name.
 // A plain value type loaded from a `pdm-vehicle` file; the file holds each value with its unit and source.
 #include <map>
 #include <string>
@@ -59,7 +59,7 @@ struct VehicleParams {
   double resistance_scale = 0.1;         // applied to Rs, Rcp0, Rcp1 of the bundled cell (LiPo-like)
   double capacitance_scale = 10.0;       // applied to Cs, Ccp of the bundled cell (keeps the RC time constants)
   double initial_soc = 1.0;              // at take-off, as a fraction of the charged cell
-  // The pack's health (scenario `battery_health`, FORMATS.md section 7): after the pack's scaling, qMax,
+  // The pack's health (scenario `battery_health`, docs/battery.md): after the pack's scaling, qMax,
   // CMax and Cbp0..Cbp3 x capacity_fraction, Rs, Rcp0 and Rcp1 x resistance_factor. 1 and 1: as built.
   double capacity_fraction = 1.0;
   double resistance_factor = 1.0;

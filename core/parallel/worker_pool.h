@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The one worker pool of the core (ARCHITECTURE.md): `threads` - 1 persistent worker threads plus the caller
+// The one worker pool of the core (docs/architecture.md): `threads` - 1 persistent worker threads plus the caller
 // run parallelFor's tasks. Results never depend on the thread count as long as task i writes only its own
 // output slot i: the pool decides only *who* runs a task, never what it computes. A parallelFor called from
 // inside a task (a planner's worker asking the sampled evaluator) runs inline on that thread, so nesting

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Anytime heuristic `alns` for long routes (PLANNING.md section 8: planning before take-off, 25-50
+// Anytime heuristic `alns` for long routes (docs/planning.md section 8: planning before take-off, 25-50
 // waypoints): adaptive large neighbourhood search for the orienteering problem with the simulator as cost.
 // A fixed number of walkers (planning/alns_walker.h), each seeded from `seed`, search in rounds: every round
 // each walker makes one iteration, the rounds' walkers run on the core's worker pool, and the routes they

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // One search trajectory of the `alns` planner (planning/alns_planner.h): adaptive large neighbourhood search
-// on one route for the orienteering problem with the simulator as cost (PLANNING.md section 8). Each
+// on one route for the orienteering problem with the simulator as cost (docs/planning.md section 8). Each
 // iteration removes waypoints (at random, the worst by reward per energy saved, a stretch of the route, or a
 // waypoint with its nearest neighbours on the route — chosen by adaptive weights), re-inserts the best by
 // reward per joule and reorders where that is cheaper, all priced with the kinematic energy model

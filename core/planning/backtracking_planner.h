@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Backtracking search (paper Algorithm 1, PLANNING.md section 3). Depth-first over waypoint orders; every
+// Backtracking search (paper Algorithm 1, docs/planning.md section 3). Depth-first over waypoint orders; every
 // node is one simulator call of prefix + home. Paper mode (`bt`) backtracks when that call fails, prefix or
 // return leg; `bt-safe` backtracks only when the prefix itself fails, so it is exact for any simulator
 // (a cooling detour can rescue a prefix whose direct return fails). Strict '>' keeps the first of equals.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Upper bounds, from the battery circuit alone, on what the pack can still give (PLANNING.md section 5):
+// Upper bounds, from the battery circuit alone, on what the pack can still give (docs/planning.md section 5):
 // the electrical energy it can deliver before end of discharge, and the highest terminal voltage it can
 // show, both as functions of the bulk charge q_b. Used by admissible route bounds, so every number here
 // errs on the large side. Built once per problem; immutable afterwards and safe to share between threads.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Exact branch and bound over waypoint orders (PLANNING.md sections 5 and 8), anytime. Depth-first; a node
+// Exact branch and bound over waypoint orders (docs/planning.md), anytime. Depth-first; a node
 // is a prefix with its cached end state; a child costs one forward leg and is dropped when that leg fails;
 // the return home is simulated only when the node's reward would beat the incumbent; a node or child is cut
 // when an admissible upper bound (planning/route_bounds.h) on its reward and margin cannot beat the

@@ -12,7 +12,7 @@
 // Why the bounds hold. A leg from the point A where the aircraft reached waypoint `from` (within kSlack_m
 // of it), with heading psi, is: a level speed change of length d_a along psi to P, possibly helix circles,
 // a turn of angle theta at radius r = v^2 cos(gamma) / (g tan(phi)) of the target's speed and bank, and a
-// straight to the target k along heading psi_f (SIMULATOR.md section 2; an extra straight first only when
+// straight to the target k along heading psi_f (docs/simulator.md#forces-power-and-current; an extra straight first only when
 // k is inside the turning circle, which |Ak| > d_a + 2 r rules out).
 //  - Turn: the chord of the arc points half-way between psi and psi_f, so the bearing of k from P lies
 //    between them and theta >= |bearing(P -> k) - psi| >= |bearing(A -> k) - psi| (moving forward along psi

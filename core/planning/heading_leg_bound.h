@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Admissible lower bounds on a leg's energy that know the heading the aircraft arrives with at the leg's
-// first waypoint (PLANNING.md section 8). The heading-free bound of planning/leg_cost_bound.h cannot see the
+// first waypoint (docs/planning.md section 8). The heading-free bound of planning/leg_cost_bound.h cannot see the
 // turn a leg must fly nor the helix circles a climb or descent certainly needs, and those are a fifth of a
 // healthy mission's energy. Here the leg planner's own geometry is sampled once per waypoint pair on a grid
 // of arrival headings; between grid headings the path length and the arrival heading at the far end move by

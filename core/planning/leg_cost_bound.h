@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Admissible lower bounds on what one leg costs (PLANNING.md section 5): the electrical energy drawn from
+// Admissible lower bounds on what one leg costs (docs/planning.md section 5): the electrical energy drawn from
 // the pack, and the thermal weight int (R I_m^2 - h (T_fail - T_a)) dt of the monitored motor. Built from
 // the power equation at the most favourable drive, drag, propeller efficiency and voltage the leg can see,
 // never from a fitted guess. In wind the air path may be shorter than the ground path (a tailwind): lengths

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The benchmark protocol of the paper (Section 8, PLANNING.md section 6): BT once per scenario, PF 30 seeded
+// The benchmark protocol of the paper (Section 8, docs/planning.md section 6): BT once per scenario, PF 30 seeded
 // runs for K = 10, 20, 30, on paper-07 .. paper-10; Tables 2-5 in the paper's form with the paper's figures
 // beside ours, plus legs integrated and wall time. One run is a plain function (runBenchmark), so callers
 // may run many in parallel; the tables are computed from the collected runs. Plain data, no threads.

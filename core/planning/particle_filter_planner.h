@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Particle filter planner `pf` (paper Algorithm 2, PLANNING.md section 4 with its switches PF1-PF5). K
+// Particle filter planner `pf` (paper Algorithm 2, docs/planning.md section 4 with its switches PF1-PF5). K
 // particles grow route prefixes over D iterations; each rolls out a random completion, is weighted by the
 // objective and resampled. Seeded and reproducible: every particle of every iteration draws from its own
 // stream, so the result does not depend on `threads`. solve() may run a few worker threads of its own; one

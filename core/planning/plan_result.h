@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// What a planner returns (PLANNING.md section 7): a status, the best route, ranked candidates with their
-// predicted reward and costs, the counters of PLANNING.md section 2, and the anytime history. Plain data.
+// What a planner returns (docs/planning.md section 7): a status, the best route, ranked candidates with their
+// predicted reward and costs, the counters of docs/planning.md section 2, and the anytime history. Plain data.
 #include <string>
 #include <string_view>
 #include <vector>

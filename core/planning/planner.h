@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The planner interface (PLANNING.md section 7): solve() takes the replanning problem, a stop condition and
+// The planner interface (docs/planning.md section 7): solve() takes the replanning problem, a stop condition and
 // an optional progress sink, and returns a PlanResult. Every planner is anytime: stopped early it returns
 // the best feasible route found so far with status Stopped. A planner never sees the physics, only a
 // RouteEvaluator; it never touches Qt. One solve() at a time per instance; instances are cheap.

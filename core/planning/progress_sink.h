@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Progress of a running planner (PLANNING.md section 7), as plain structs. The planner calls report() from
+// Progress of a running planner (docs/planning.md section 7), as plain structs. The planner calls report() from
 // its own thread; an implementation that forwards to a GUI must be thread-safe. Returning false asks the
 // planner to stop (it then returns the best route found so far).
 #include <vector>

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Admissible upper bounds on the reward a search node can still reach (PLANNING.md section 5): the node's
+// Admissible upper bounds on the reward a search node can still reach (docs/planning.md section 5): the node's
 // reward plus a fractional knapsack over the unvisited waypoints, whose weights are lower bounds on the
 // energy and thermal weight of the leg into (or out of) each one, against the battery's energy budget and the
 // motor's thermal capacity; plus energy reachability closed under shortest paths. Static leg bounds are

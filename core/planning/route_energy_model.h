@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// A fast stand-in for the simulator's energy use that heuristics rank moves with (PLANNING.md section 8).
+// A fast stand-in for the simulator's energy use that heuristics rank moves with (docs/planning.md section 8).
 // Position, heading and airspeed follow closed-form segments that do not depend on the battery, so a leg is
 // planned with the simulator's own leg planner from the kinematic state the previous leg ends in, and each
 // segment's electrical power is the simulator's (sim/segment_power.h): the energy a leg draws from the pack

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// How two routes compare (UNCERTAINTY.md section 4, FORMATS.md section 5 "Ties"): the higher reward wins;
+// How two routes compare (docs/uncertainty.md section 5, docs/formats.md#prediction-under-uncertainty-the-command-line "Ties"): the higher reward wins;
 // among equal rewards, with the margin rule, fewer failed samples and then the larger margin win. The
 // paper's rule (`bt`, `pf`) keeps the first route found among equal rewards. Plain values, pure functions.
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The admissible bounds of planning/route_bounds.h under a chance constraint (UNCERTAINTY.md section 4):
+// The admissible bounds of planning/route_bounds.h under a chance constraint (docs/uncertainty.md section 5):
 // one RouteBounds per sample, each on that sample's end state. A feasible completion must get home on at
 // least K - allowed samples, all alive at the node, and its reward is within each of their bounds; so the
 // node's bound is the (K - allowed)-th largest of the alive samples' bounds (-inf when fewer are alive),

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The cheapest way home through every set of candidates (PLANNING.md section 8): for each subset S of the
+// The cheapest way home through every set of candidates (docs/planning.md section 8): for each subset S of the
 // candidates, each candidate j outside it and each sector of headings the aircraft may reach j with, a lower
 // bound on the energy of the legs from j through all of S (in the best order) and home. A Held-Karp dynamic
 // programme over the leg bounds of planning/heading_leg_bound.h, where a leg flown from a heading sector

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The node bound of the completion table (PLANNING.md section 8). For a search node and the waypoint it
+// The node bound of the completion table (docs/planning.md section 8). For a search node and the waypoint it
 // would fly to next: the most reward a completion can still collect, found by trying the sets of open
 // waypoints to leave out in order of increasing reward — the first set whose completion's energy bound
 // (first leg + planning/sector_completion_table.h) fits the node's energy budget gives the bound, since

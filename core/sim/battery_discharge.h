@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Constant-current discharge of the Daigle et al. battery (SIMULATOR.md section 4) down to end of discharge:
+// Constant-current discharge of the Daigle et al. battery (docs/simulator.md#battery-and-temperatures) down to end of discharge:
 // the state (q_b, q_cp, q_cs, T_b) is integrated by CVODE with the sample period as largest step, and the
 // crossing V = VEOD is located by root finding. A pure function of its inputs, safe to call from any thread
 // (each call owns its integrator). SI units: s, V, A; SoC is a fraction (eq 19).

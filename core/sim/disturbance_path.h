@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The random paths of one uncertainty sample on a fixed 1 s grid from its origin (UNCERTAINTY.md section 2):
+// The random paths of one uncertainty sample on a fixed 1 s grid from its origin (docs/uncertainty.md section 3):
 // gusts (added to the mean wind) and process noise (random-walk rates of SoC and temperatures), held
 // constant within each cell. Cells are indexed by mission time, never by integrator step, so the same prefix
 // in the same sample always meets the same values and the prefix cache stays valid per sample. Cells are

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Why a predicted flight fails (SIMULATOR.md section 6); the names are the contract of FORMATS.md section 3.
+// Why a predicted flight fails (docs/simulator.md#indices-failure-reward); the names are the contract of docs/formats.md#command-line.
 #include <string_view>
 
 namespace pdm {

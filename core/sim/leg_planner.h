@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Cuts a leg from the present state to a target waypoint into constant segments (SIMULATOR.md section 2):
+// Cuts a leg from the present state to a target waypoint into constant segments (docs/simulator.md#forces-power-and-current):
 // change speed to the target's airspeed (level), turn at the target's bank in the quicker direction until
 // the heading points at the target along the circle's tangent (flying straight first when the target lies
 // inside the circle), then fly straight to it. The altitude change is spread over turn and straight at a

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// A discharge of the Daigle et al. battery (SIMULATOR.md section 4) under a measured current profile,
+// A discharge of the Daigle et al. battery (docs/simulator.md#battery-and-temperatures) under a measured current profile,
 // sampled at the measured times: what the battery fit compares with the measured voltage, and what
 // `pdm battery --profile` replays. The current is interpolated linearly between the given times (held at
 // its first value before the first), so the right-hand side stays continuous and CVODE needs no restarts.

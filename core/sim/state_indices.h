@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The normalised indices of a predicted state (paper Section 4, SIMULATOR.md section 6): energy index h_e
+// The normalised indices of a predicted state (paper Section 4, docs/simulator.md#indices-failure-reward): energy index h_e
 // from the battery and health index h_h = min over monitored components of (T_limit - T) / (T_limit - T_o).
 #include "model/vehicle_model.h"
 #include "sim/vehicle_state.h"

@@ -28,8 +28,8 @@ struct VehicleState {
   std::vector<int> visited;       // distinct waypoint ids reached, in order of first arrival
   double reward = 0.0;            // sum of the rewards of `visited`
   double max_motor_temp_k = 0.0;  // highest housing temperature so far
-  // Running minimum of min(h_e, h_h) (SIMULATOR.md section 6) since the flight began or since the replanning
-  // start reset it: the route's safety margin (FORMATS.md section 3, `margin`). Updated by the simulator.
+  // Running minimum of min(h_e, h_h) (docs/simulator.md#indices-failure-reward) since the flight began or since the replanning
+  // start reset it: the route's safety margin (docs/formats.md#command-line, `margin`). Updated by the simulator.
   double min_margin = 1.0;
 
   [[nodiscard]] std::array<double, kStateSize> toArray() const {

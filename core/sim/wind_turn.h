@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The turn of a leg in a steady wind (UNCERTAINTY.md section 1): the aircraft banks at constant airspeed, so
+// The turn of a leg in a steady wind (docs/uncertainty.md section 1): the aircraft banks at constant airspeed, so
 // in the ground frame its circle drifts with the wind, and it rolls out when its ground velocity (air
 // velocity plus wind) points at the target; the straight that follows is then flown crabbed along a fixed
 // ground track. In calm air this is the tangent construction of LegPlanner. Pure functions.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The predicted curves of a route under uncertainty (UNCERTAINTY.md section 3): on a common time grid, the
+// The predicted curves of a route under uncertainty (docs/uncertainty.md section 4): on a common time grid, the
 // 5 / 50 / 95 % quantiles and the mean of each quantity over all samples, plus any further quantiles asked
 // for (the mission loop's deviation band, 1 / 99 % by default), a sample held at its last value after it
 // failed or landed, and the share of samples not (yet) failed. Built from per-sample tracks by

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Turns a replanning problem into its risk-aware form (UNCERTAINTY.md section 4): K planning samples of the
+// Turns a replanning problem into its risk-aware form (docs/uncertainty.md section 5): K planning samples of the
 // scenario's uncertainty (the planning stream of `seed`) and the allowed failures floor(risk K + 1e-9); the
 // planners then evaluate every path on those samples. A pure function.
 #include <cstdint>

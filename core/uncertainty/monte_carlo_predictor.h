@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Monte-Carlo prediction of a route (UNCERTAINTY.md section 3; NASA ProgPy's MonteCarlo is the anchor): N
+// Monte-Carlo prediction of a route (docs/uncertainty.md section 4; NASA ProgPy's MonteCarlo is the anchor): N
 // samples of one stream flown on the core's worker pool, each from the replanning point (or take-off), sample
 // i the same whatever the thread count, so the result depends on (scenario, route, seed, N) only. Unlike
 // ProgPy, a failed sample stays in every statistic at its failure values (dropping it would bias the means

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The statistics of a route's prediction under uncertainty (UNCERTAINTY.md section 3, FORMATS.md section 5
+// The statistics of a route's prediction under uncertainty (docs/uncertainty.md section 4, docs/formats.md#prediction-under-uncertainty-the-command-line
 // `predict --json`): P(failure) with its one-sided 95 % Clopper-Pearson bound, failures by reason, and a
 // {mean, p5, p50, p95} summary of each outcome over all samples (failed ones at their failure values); the
 // time of failure over the failed ones. The unscented transform leaves the failure keys empty. Plain data.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// One draw of every scalar uncertain quantity (UNCERTAINTY.md section 1): the belief's state offsets, the
+// One draw of every scalar uncertain quantity (docs/uncertainty.md section 1): the belief's state offsets, the
 // fault's efficiency and growth, battery and cooling factors, the mean wind and the ambient. The expected
 // values form the nominal draw, which reproduces the deterministic flight exactly. Plain data.
 #include <vector>

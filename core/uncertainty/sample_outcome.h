@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// What one sample's flight of a route came to (UNCERTAINTY.md section 3): failure and its time, the mission
+// What one sample's flight of a route came to (docs/uncertainty.md section 4): failure and its time, the mission
 // reward (0 unless it gets home: a mission counts only at home), the reward collected either way, and the
 // end values; a failed sample keeps its values at the failure. Plain data.
 #include "mission/mission_flight.h"

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// One uncertainty sample as a replanning problem of its own (UNCERTAINTY.md section 2): the nominal problem
+// One uncertainty sample as a replanning problem of its own (docs/uncertainty.md section 3): the nominal problem
 // (the deterministic forecast up to the replanning point) with the sample's vehicle (battery capacity and
 // resistance, motor cooling, ambient), mean wind, fault efficiency and growth, the belief's state offsets at
 // the start, and its gust and process-noise paths on the 1 s grid from the start. The planners' evaluator,
@@ -23,7 +23,7 @@ namespace pdm {
 // The vehicle of a draw: a pack of another capacity keeps its voltage curve and, through the compensation of
 // the parallel factor, its resistances and time constants; the resistances then take their own factor; the
 // ambient replaces the vehicle's. With a fitted cell (no LiPo scales) the draw multiplies the pack's health
-// factors instead (FORMATS.md section 7). (The heat-transfer factor goes to VehicleModel's constructor.)
+// factors instead (docs/battery.md). (The heat-transfer factor goes to VehicleModel's constructor.)
 [[nodiscard]] VehicleParams sampleVehicle(VehicleParams nominal, double capacity_scale, double resistance_scale,
                                           double ambient_c);
 

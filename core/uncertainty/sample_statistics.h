@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Statistics of Monte-Carlo samples (UNCERTAINTY.md section 3): quantiles by linear interpolation between
+// Statistics of Monte-Carlo samples (docs/uncertainty.md section 4): quantiles by linear interpolation between
 // order statistics (Hyndman & Fan type 7, as numpy's default), a {mean, p5, p50, p95} summary, and the exact
 // one-sided Clopper-Pearson bounds of a binomial proportion (Boost.Math, never a hand-written inverse beta).
 // Pure functions.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Common random numbers (UNCERTAINTY.md section 2, FORMATS.md section 5): every random value of sample i is
+// Common random numbers (docs/uncertainty.md section 3, docs/formats.md#prediction-under-uncertainty-the-command-line): every random value of sample i is
 // drawn from its own generator, seeded by domain-separated hashing of (seed, stream, i, source[, cell]).
 // Planning samples, evaluation samples, the truth of a flight, its sensor noise and its belief filter are
 // separate streams, so none equals another; each uncertain source has its own generator, so a source whose sigma is 0 draws nothing and

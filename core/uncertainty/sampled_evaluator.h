@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The planners' black box under uncertainty (UNCERTAINTY.md section 4): a path is evaluated on every sample
+// The planners' black box under uncertainty (docs/uncertainty.md section 5): a path is evaluated on every sample
 // of the problem's chance constraint, each with its own prefix cache (a RouteEvaluator per sample), in
 // parallel on the core's worker pool; the result is feasible when at most `allowed` samples fail. Without a
 // chance constraint it is exactly the problem's RouteEvaluator (one sample, none allowed to fail), so the

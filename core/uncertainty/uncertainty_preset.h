@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The station's uncertainty presets (UNCERTAINTY.md section 1; docs/uncertainty.md): none (the paper's
+// The station's uncertainty presets (docs/uncertainty.md section 1; docs/uncertainty.md): none (the paper's
 // deterministic mode), the paper's fault uncertain (the preset of scenarios/paper-10wp-uncertain.json in
 // calm air: the fault's surviving efficiency, the battery, the motor cooling and the state at the fault),
 // and a windy day (the same plus 8 m/s from the west with gusts). Applying one sets the `simulation.mode`,

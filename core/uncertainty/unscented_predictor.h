@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The unscented transform of a route's prediction (UNCERTAINTY.md section 3; ProgPy's
+// The unscented transform of a route's prediction (docs/uncertainty.md section 4; ProgPy's
 // UnscentedTransformPredictor is the anchor): 2n + 1 sigma points over the n scalar Gaussian sources (gusts
 // and process noise are paths, not scalars, and are left out), each flown like a Monte-Carlo sample. Scaled
 // UT with alpha = 1, beta = 2, kappa = 0: points at +-sqrt(n) sigma, weights 1/(2n), the centre weighted 0 in

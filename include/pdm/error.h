@@ -46,7 +46,7 @@ struct PDM_API InputIssue {
   std::string message;
 };
 
-// A document is not valid: every problem found, each with its JSON pointer (FORMATS.md section 1).
+// A document is not valid: every problem found, each with its JSON pointer (docs/formats.md#scenario-files-pdm-scenario-version-1).
 // where(): the first problem's pointer; what(): "SOURCE: POINTER: RULE", one line per problem.
 class PDM_API InputError : public std::invalid_argument, public Error {
  public:

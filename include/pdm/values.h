@@ -28,7 +28,7 @@ struct Summary {
   double mean = 0.0, p5 = 0.0, p25 = 0.0, p50 = 0.0, p75 = 0.0, p95 = 0.0;
 };
 
-// The end of the first interval from which a direct return home is predicted to get home (FORMATS.md
+// The end of the first interval from which a direct return home is predicted to get home (docs/formats.md
 // section 3, `simulate --json` point_of_no_return).
 struct PointOfNoReturn {
   enum class Kind { At, Always, Never };

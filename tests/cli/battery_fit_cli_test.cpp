@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // End-to-end tests of `pdm battery fit`, `pdm battery aging` and the pack in `simulate --json`
-// (FORMATS.md section 7).
+// (docs/battery.md).
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 

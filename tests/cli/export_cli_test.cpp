@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `pdm export` and `pdm plan --export` end to end (FORMATS.md sections 2-3): every format by extension or
+// `pdm export` and `pdm plan --export` end to end (docs/formats.md): every format by extension or
 // flag, --land and --firmware, the CSV predictions, a failing route written with a warning, exit code 2 for
 // every kind of bad input, and byte-identical output under LC_ALL=de_DE.UTF-8.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `pdm fly` and `pdm campaign` end to end (FORMATS.md section 6): the JSON keys, the log's reproducibility,
+// `pdm fly` and `pdm campaign` end to end (docs/formats.md#flights-and-campaigns): the JSON keys, the log's reproducibility,
 // exit codes, bad `sensors` / `dm` values and bad `--shard`, and the byte-for-byte merge of shards.
 #include <gtest/gtest.h>
 

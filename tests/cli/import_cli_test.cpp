@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `pdm import` end to end (FORMATS.md sections 2-3): export -> import round trips within 1 mm that
+// `pdm import` end to end (docs/formats.md): export -> import round trips within 1 mm that
 // `pdm validate` accepts, --reward and --vehicle, errors naming the line or key of broken files with exit
 // code 2, and the same scenario under LC_ALL=de_DE.UTF-8.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// End-to-end tests of prediction under uncertainty (FORMATS.md section 5): `pdm predict --json` keys and exit
+// End-to-end tests of prediction under uncertainty (docs/formats.md#prediction-under-uncertainty-the-command-line): `pdm predict --json` keys and exit
 // codes, `--routes` on the same samples, the CRN property between `plan --risk` and `predict`, results that
 // do not depend on the thread count, the point of no return at the risk level, `battery --samples`, and
 // bad input. The sample counts are small: every assertion is exact (same samples), none statistical.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// End-to-end tests of `pdm simulate` (FORMATS.md section 3).
+// End-to-end tests of `pdm simulate` (docs/formats.md#command-line).
 #include <gtest/gtest.h>
 
 #include <filesystem>

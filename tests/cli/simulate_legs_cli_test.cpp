@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// End-to-end tests of what `pdm simulate` says about the operator's view (FORMATS.md section 3): the
+// End-to-end tests of what `pdm simulate` says about the operator's view (docs/formats.md#command-line): the
 // point of no return in --json, and the leg table of --legs whose energies add up to the route's.
 #include <gtest/gtest.h>
 

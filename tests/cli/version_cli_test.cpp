@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `pdm --version` end to end (FORMATS.md section 3): "pdm VERSION" on one line of stdout, exit 0, where
+// `pdm --version` end to end (docs/formats.md#command-line): "pdm VERSION" on one line of stdout, exit 0, where
 // VERSION is the CMake project version, plus "(git DESCRIBE)" in a checkout build.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Fuzz target of the scenario reader (FORMATS.md section 1, and every block added to it): any bytes give a
+// Fuzz target of the scenario reader (docs/formats.md#scenario-files-pdm-scenario-version-1, and every block added to it): any bytes give a
 // result without crashing, hanging or leaking, and a scenario that loads writes text that loads back to an
 // equal scenario. Vehicle paths resolve from tests/data/io, so the seeds that name a vehicle file work.
 #include <cstddef>

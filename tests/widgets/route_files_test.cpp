@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Route files from the station (FORMATS.md section 2), offscreen: File > Export route writes the chosen
+// Route files from the station (docs/formats.md#route-files-in-the-station-file-menu), offscreen: File > Export route writes the chosen
 // candidate route in the format of the file's extension and core's importer reads it back; without a chosen
 // route nothing is written and the action is disabled; File > Import mission makes the document's scenario
 // from a .plan / .waypoints file, and a broken file is refused with its problems while the document stays.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// pdm-station's version (FORMATS.md section 3): `pdm-station --version` prints "pdm-station VERSION" on one
+// pdm-station's version (docs/formats.md#command-line): `pdm-station --version` prints "pdm-station VERSION" on one
 // line and exits 0 without a display, and Help > About shows the same VERSION.
 #include <QLabel>
 #include <QObject>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // pdm-calibrate: searches the plausible box of the vehicle and fault parameters that the paper leaves open
 // for values that bring the optimal rewards of paper-07 .. paper-10 to Table 2 (236, 298, 383, 413) while
-// keeping the calibration targets of SIMULATOR.md section 7 (healthy paper-10 initial route lands with SoC
+// keeping the calibration targets of docs/calibration.md (healthy paper-10 initial route lands with SoC
 // in [0.1, 0.3]; straight cruise at v_c lasts >= 25 min). Random sampling, then a local search around the
 // best point. Deterministic for a seed. Prints every improvement and the best parameter set as JSON.
 //
@@ -124,7 +124,7 @@ Score evaluate(const std::vector<pdm::Scenario>& base, const std::vector<Knob>& 
   const auto leg = csim.flyLeg(csim.missionStart(cruise.waypoints[0], cruise.waypoints[1]), cruise.waypoints[1]);
   sc.cruise_min = leg.failure_time_s / 60.0;
   if (sc.cruise_min < 25) sc.error += 0.2 * (25 - sc.cruise_min);
-  if (sc.cruise_min > 35) sc.error += 0.2 * (sc.cruise_min - 35);  // SIMULATOR.md: about 25-35 min
+  if (sc.cruise_min > 35) sc.error += 0.2 * (sc.cruise_min - 35);  // docs/simulator.md: about 25-35 min
   // Target (2): the optima of the four paper scenarios; stop early once clearly off.
   for (int i = 0; i < 4; ++i) {
     pdm::Scenario s = base[i];

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The scenario keys of FORMATS.md section 8 (`geofence`, `rally_points`): values, defaults, each rule named
+// The scenario keys of docs/formats.md#geofences-and-rally-points-geofence-rally_points (`geofence`, `rally_points`): values, defaults, each rule named
 // under its JSON pointer, and a save that loads back equal.
 #include "io/fence_blocks_reader.h"
 

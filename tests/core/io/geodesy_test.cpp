@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // LocalFrame: round trips, known offsets against the WGS84 radii of curvature, and the "flat" heights of
-// FORMATS.md section 2.
+// docs/formats.md#route-files-in-the-station-file-menu.
 #include "io/geodesy.h"
 
 #include <gtest/gtest.h>

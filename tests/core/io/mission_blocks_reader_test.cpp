@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The optional scenario blocks of FORMATS.md section 4 (environment, uncertainty, sensors, dm) and the loop's truth block and a fault's
+// The optional scenario blocks of docs/formats.md#uncertainty-wind-and-the-mission-loop-scenario-keys (environment, uncertainty, sensors, dm) and the loop's truth block and a fault's
 // growth: every key is optional with its default, every range is enforced under the key's JSON pointer,
 // unknown keys are errors, stochastic mode needs the uncertainty block, and Save writes them back unchanged.
 #include <gtest/gtest.h>
@@ -15,7 +15,7 @@ using test::describe;
 using test::paperScenarioJson;
 using test::parseScenario;
 
-// The example of FORMATS.md section 4.
+// The example of docs/formats.md#uncertainty-wind-and-the-mission-loop-scenario-keys.
 json blocks() {
   return json::parse(R"({
     "environment": {"wind": {"speed_mps": 5, "from_deg": 250}, "ambient_temp_c": 20},

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Geofences, rally points, airspeeds and detours in the ground-station exports (FORMATS.md sections 2, 8):
+// Geofences, rally points, airspeeds and detours in the ground-station exports (docs/formats.md):
 // QGroundControl's geoFence / rallyPoints version 2 written and read back, the round trip .plan -> scenario
 // -> .plan within 1e-7 degrees, DO_CHANGE_SPEED before each leg at a new airspeed, detour points as waypoint
 // items, and a land item at the rally point a route ends at.

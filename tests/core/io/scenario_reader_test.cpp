@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The rules of FORMATS.md section 1, one at a time, on mutations of the bundled paper scenario.
+// The rules of docs/formats.md#scenario-files-pdm-scenario-version-1, one at a time, on mutations of the bundled paper scenario.
 #include "io/scenario_reader.h"
 
 #include <gtest/gtest.h>
@@ -27,7 +27,7 @@ std::string oneDecimal(double v) {
   return buf;
 }
 
-// Independent of the loader: FORMATS.md's formula with the ISA density at home altitude + z.
+// Independent of the loader: docs/formats.md's formula with the ISA density at home altitude + z.
 double stallSpeed(const VehicleParams& v, double altitude_amsl_m) {
   const double rho = isaAtmosphere(altitude_amsl_m).density_kgpm3;
   return std::sqrt(2.0 * v.mass_kg * kGravity_mps2 / (rho * v.wing_area_m2 * v.cl_max));

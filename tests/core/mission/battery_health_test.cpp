@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The pack you have (FORMATS.md section 7, docs/battery.md): battery_health and fitted cells flow through the
+// The pack you have (docs/battery.md, docs/battery.md): battery_health and fitted cells flow through the
 // vehicle model into every prediction, the uncertainty samples and the mission loop's truth vehicle.
 #include <gtest/gtest.h>
 

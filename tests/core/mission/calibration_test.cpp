@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The calibration targets of SIMULATOR.md section 7 for the bundled Edge 540 (paper Section 8): what the
+// The calibration targets of docs/calibration.md for the bundled Edge 540 (paper Section 8): what the
 // vehicle file's values must keep true when they are tuned further.
 #include <gtest/gtest.h>
 

@@ -21,7 +21,7 @@ TEST(BatteryEnergy, AFullEdge540PackHoldsItsChargeTimesItsVoltages) {
   const BatteryModel& b = model.battery();
   const BatteryState full = b.initialState(1.0);
   const double wh = storedEnergyJ(b, full) / kJoulesPerWattHour;
-  // 43200 C between the bulk voltages at empty and at full (SIMULATOR.md section 4: ten cells in series).
+  // 43200 C between the bulk voltages at empty and at full (docs/simulator.md#battery-and-temperatures: ten cells in series).
   const BatteryState empty{b.params().qMax - b.params().CMax, 0.0, 0.0, full.temp_k};
   const double v_full = b.terminalVoltage(full), v_empty = b.terminalVoltage(empty);
   EXPECT_GT(wh, b.params().CMax * v_empty / kJoulesPerWattHour);

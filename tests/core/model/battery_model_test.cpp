@@ -105,7 +105,7 @@ void expectPackMatchesCell(int ns, double k, double eod_tolerance_s) {
 TEST(BatteryModel, PackOfNsCellsAtKTimesCurrentGivesNsTimesCellVoltage) {
   // Power-of-two factors scale every floating-point operation exactly: the same discharge to the last bit.
   expectPackMatchesCell(4, 2.0, 0.0);
-  // The Edge 540 pack (SIMULATOR.md section 4): equal up to rounding, far inside the integrator's
+  // The Edge 540 pack (docs/simulator.md#battery-and-temperatures): equal up to rounding, far inside the integrator's
   // tolerance (rtol 1e-8 of 1830 s is 2e-5 s).
   expectPackMatchesCell(10, 43200.0 / 7856.3254, 1e-5);
   EXPECT_TRUE(checkBatteryParams(kCell.pack(10, 43200.0 / 7856.3254)).empty());

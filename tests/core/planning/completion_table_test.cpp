@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Property tests of the bounds behind planning before take-off (PLANNING.md section 8): the heading-aware
+// Property tests of the bounds behind planning before take-off (docs/planning.md section 8): the heading-aware
 // leg bounds, the arrival headings they propagate, the completion table and the node bounds built on it are
 // each checked against the simulated value they bound, on healthy missions where energy binds and on the
 // faulted small problems (tests/core/planning/small_problems.h).

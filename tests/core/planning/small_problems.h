@@ -57,7 +57,7 @@ inline std::vector<NamedProblem> smallProblems() {
   return out;
 }
 
-// Healthy missions planned before take-off (PLANNING.md section 8) where energy binds: 7 waypoints spread
+// Healthy missions planned before take-off (docs/planning.md section 8) where energy binds: 7 waypoints spread
 // over a 28 km box, so that the best route leaves some out.
 inline Scenario healthyScenario(int waypoints, std::uint64_t seed, double half_extent_m = 14000.0) {
   GeneratorOptions o;

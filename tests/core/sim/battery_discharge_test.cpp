@@ -19,7 +19,7 @@ DischargeResult discharge(double current_a, double dt_s,
   return simulateConstantCurrentDischarge(p, o);
 }
 
-// The NASA ProgPy BatteryCircuit reference (SIMULATOR.md section 4): one default cell at a constant 4 A.
+// The NASA ProgPy BatteryCircuit reference (docs/simulator.md#battery-and-temperatures): one default cell at a constant 4 A.
 TEST(BatteryDischarge, MatchesReferenceDischargeAt4A) {
   const DischargeResult r = discharge(4.0, 1.0);
   ASSERT_TRUE(r.reached_eod);

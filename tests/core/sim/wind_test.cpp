@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Wind physics of the simulator (UNCERTAINTY.md section 1): the aircraft flies its airspeed through the air
+// Wind physics of the simulator (docs/uncertainty.md section 1): the aircraft flies its airspeed through the air
 // mass and crabs to hold each leg's ground track, so a headwind leg takes distance / (V - w), the crab angle
 // is asin(crosswind / V), a closed circuit costs more energy in a steady wind than in calm air, the turns
 // drift, and a wind the aircraft cannot make headway against fails the leg with reason `wind`.

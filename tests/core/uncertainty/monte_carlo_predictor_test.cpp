@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Monte-Carlo and unscented prediction (UNCERTAINTY.md section 3): zero uncertainty is the deterministic
+// Monte-Carlo and unscented prediction (docs/uncertainty.md section 4): zero uncertainty is the deterministic
 // flight, the result does not depend on the thread count or the run, the planners' sampled evaluator counts
 // the same failures on the same samples (common random numbers), failed samples stay in the statistics, and
 // the unscented transform agrees with Monte Carlo on a mild case.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Common random numbers (UNCERTAINTY.md section 2): sample i is a pure function of (seed, stream, i), the
+// Common random numbers (docs/uncertainty.md section 3): sample i is a pure function of (seed, stream, i), the
 // streams are disjoint, a source with sigma 0 draws nothing and changes no other draw, and with every sigma
 // zero a sample is the deterministic problem exactly.
 #include "uncertainty/sample_set.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Risk-aware planning (UNCERTAINTY.md section 4): on K common samples a route is feasible when at most
+// Risk-aware planning (docs/uncertainty.md section 5): on K common samples a route is feasible when at most
 // floor(risk K) of them fail; exact proves the optimum of that problem (brute force over the same samples
 // agrees, tie-break by fewer failures and then the larger margin included), beam and bt-safe find it, the
 // result does not depend on the thread count, and on paper-10 the risk-aware optimum avoids the route at the
