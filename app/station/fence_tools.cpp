@@ -9,8 +9,7 @@
 
 #include "mission/fence_warnings.h"
 #include "scenario_validation.h"
-#include "set_geofence_command.h"
-#include "set_rally_points_command.h"
+#include "scenario_edit_command.h"
 
 namespace pdm::station {
 
@@ -97,17 +96,26 @@ void FenceTools::updateActions() {
 }
 
 void FenceTools::setGeofence(const Geofence& fence, const QString& what) {
-  auto command = std::make_unique<SetGeofenceCommand>(doc_, fence, what);
-  if (!command->changes()) return;
-  const Scenario next = command->after();
-  pushChecked(command.release(), next);
+  Scenario next = doc_->scenario();
+  if (fence.empty() && fence.margin_m == 0.0)  // no zone and no margin: no `geofence` at all
+    next.geofence.reset();
+  else
+    next.geofence = fence;
+  pushEdit(std::move(next), what);
 }
 
 void FenceTools::setRallyPoints(const std::vector<RallyPoint>& rally_points, const QString& what) {
-  auto command = std::make_unique<SetRallyPointsCommand>(doc_, rally_points, what);
+  Scenario next = doc_->scenario();
+  next.rally_points = rally_points;
+  pushEdit(std::move(next), what);
+}
+
+void FenceTools::pushEdit(Scenario next, const QString& what) {
+  auto command =
+      std::make_unique<ScenarioEditCommand>(doc_, std::move(next), what, Document::Change::Waypoints);
   if (!command->changes()) return;
-  const Scenario next = command->after();
-  pushChecked(command.release(), next);
+  const Scenario after = command->after();
+  pushChecked(command.release(), after);
 }
 
 void FenceTools::editMargin() {

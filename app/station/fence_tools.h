@@ -46,6 +46,8 @@ class FenceTools : public QObject {
   void message(const QString& text);
 
  private:
+  // Pushes the edited scenario as one undo step when it differs from the document's.
+  void pushEdit(Scenario next, const QString& what);
   // Pushes `command` when `result` passes the loader's rules; reports either way.
   bool pushChecked(QUndoCommand* command, const Scenario& result);
   void updateActions();

@@ -4,15 +4,19 @@
 namespace pdm::station {
 
 ScenarioEditCommand::ScenarioEditCommand(Document* doc, Scenario after, const QString& text,
-                                         QUndoCommand* parent)
-    : QUndoCommand(text, parent), doc_(doc), before_(doc->scenario()), after_(std::move(after)) {}
+                                         Document::Change change, QUndoCommand* parent)
+    : QUndoCommand(text, parent),
+      doc_(doc),
+      before_(doc->scenario()),
+      after_(std::move(after)),
+      change_(change) {}
 
 void ScenarioEditCommand::redo() {
-  doc_->setScenario(after_, Document::Change::All);
+  doc_->setScenario(after_, change_);
 }
 
 void ScenarioEditCommand::undo() {
-  doc_->setScenario(before_, Document::Change::All);
+  doc_->setScenario(before_, change_);
 }
 
 }  // namespace pdm::station
