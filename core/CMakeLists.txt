@@ -11,6 +11,8 @@ list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 # Boost.Math (header-only): the Clopper-Pearson bounds of core/uncertainty/sample_statistics.cpp.
 find_package(Boost 1.74 REQUIRED)
+# Ceres Solver: the battery fit's least squares, used by core/identification/least_squares.cpp only.
+find_package(Ceres 2.1 REQUIRED)
 # COIN-OR CLP (Debian coinor-libclp-dev, pkg-config only): the orienteering LP relaxation of
 # core/planning/orienteering_lp.cpp, the one file that includes it.
 find_package(PkgConfig REQUIRED)
@@ -22,7 +24,7 @@ target_include_directories(pdm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT
 target_link_libraries(pdm_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixdense
-          ${GeographicLib_LIBRARIES} Boost::headers PkgConfig::CLP)
+          ${GeographicLib_LIBRARIES} Boost::headers Ceres::ceres PkgConfig::CLP)
 target_include_directories(pdm_core PRIVATE ${GeographicLib_INCLUDE_DIRS})
 # Hidden visibility: of the core, the shared library libpdmcore exports only what the public headers mark
 # PDM_API (include/pdm/export.h); the programs link this static library and see everything.

@@ -48,6 +48,13 @@ void bindFlightReport(py::module_& m) {
       .def_readonly("margin", &F::margin)
       .def_readonly("energy_wh", &F::energy_wh)
       .def_property_readonly("point_of_no_return", [](const F& f) { return noReturn(f.point_of_no_return); })
+      .def_property_readonly("battery",
+                             [](const F& f) {
+                               return py::dict(py::arg("capacity_ah") = f.battery.capacity_ah,
+                                               py::arg("capacity_fraction") = f.battery.capacity_fraction,
+                                               py::arg("resistance_factor") = f.battery.resistance_factor,
+                                               py::arg("cell") = f.battery.cell);
+                             })
       .def_property_readonly("events",
                              [](const F& f) {
                                py::list out;

@@ -21,6 +21,7 @@ constexpr std::array kReasons{FailureReason::None,
                               FailureReason::NotHome,
                               FailureReason::Wind,
                               FailureReason::Integration,
+                              FailureReason::Geofence,
                               FailureReason::Budget};
 
 }  // namespace
@@ -45,6 +46,8 @@ QString failureReasonText(FailureReason reason) {
       return tr("wind too strong to make headway");
     case FailureReason::Integration:
       return tr("simulation failed");
+    case FailureReason::Geofence:
+      return tr("breaks the geofence");
     case FailureReason::Budget:
       return tr("longer than the length budget");
   }
@@ -56,6 +59,7 @@ QString failureReasonText(const QString& name) {
     const std::string_view n = failureReasonName(r);
     if (name == QLatin1String(n.data(), static_cast<qsizetype>(n.size()))) return failureReasonText(r);
   }
+  if (name == QLatin1String("rally")) return tr("landed at a rally point");
   return name == QLatin1String("home") ? tr("home") : name;
 }
 

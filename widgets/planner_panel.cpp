@@ -43,6 +43,9 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
   planner_ = new QComboBox(this);
   planner_->setObjectName("plannerCombo");
   planner_->setToolTip(tr("The planning algorithm"));
+  // The longest title must not widen the dock (and the window past 1400 px): the list shows titles whole.
+  planner_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  planner_->setMinimumContentsLength(32);
   description_ = new QLabel(this);
   description_->setWordWrap(true);
   description_->setStyleSheet("color: #555;");
@@ -64,8 +67,9 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
 
   risk_aware_ = new QCheckBox(tr("Risk-aware"), this);
   risk_aware_->setObjectName("riskAware");
-  risk_aware_->setToolTip(tr("Plan on samples of the mission's uncertainty: the route may fail on at most the "
-                             "risk's share of them (needs an uncertainty preset)"));
+  risk_aware_->setToolTip(
+      tr("Plan on samples of the mission's uncertainty: the route may fail on at most the "
+         "risk's share of them (needs an uncertainty preset)"));
   risk_ = new QDoubleSpinBox(this);
   risk_->setObjectName("risk");
   risk_->setRange(0.001, 0.5);
@@ -242,8 +246,9 @@ void PlannerPanel::setRunning(bool running) {
 void PlannerPanel::setBeforeTakeOff(bool before_take_off) {
   context_->setText(before_take_off ? tr("Planning before take-off: no fault, the whole mission from home")
                                     : tr("Replanning after the fault: the rest of the mission"));
-  run_->setToolTip(before_take_off ? tr("Plan the whole mission before take-off with the chosen planner (Ctrl+R)")
-                                   : tr("Replan from the fault with the chosen planner (Ctrl+R)"));
+  run_->setToolTip(before_take_off
+                       ? tr("Plan the whole mission before take-off with the chosen planner (Ctrl+R)")
+                       : tr("Replan from the fault with the chosen planner (Ctrl+R)"));
 }
 
 void PlannerPanel::setUncertainty(bool available, double risk, int samples, bool risk_aware_default,
@@ -261,10 +266,11 @@ void PlannerPanel::setUncertainty(bool available, double risk, int samples, bool
   }
   risk_default_ = risk_aware_default;
   uncertainty_ = available;
-  risk_aware_->setToolTip(available ? tr("Plan on samples of the mission's uncertainty: the route may fail on "
-                                         "at most the risk's share of them")
-                                    : tr("The mission has no uncertainty: choose a preset in the Uncertainty "
-                                         "panel to plan risk-aware"));
+  risk_aware_->setToolTip(available
+                              ? tr("Plan on samples of the mission's uncertainty: the route may fail on "
+                                   "at most the risk's share of them")
+                              : tr("The mission has no uncertainty: choose a preset in the Uncertainty "
+                                   "panel to plan risk-aware"));
   setRunning(running_);
 }
 

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <iostream>
 
+#include "bench_battery_command.h"
+#include "bench_fences_command.h"
 #include "bench_figures.h"
 #include "bench_large_command.h"
 #include "bench_loop_command.h"
@@ -90,7 +92,8 @@ int run(const BenchArgs& a) {
     std::cerr << "pdm bench: no figures: " << (drawPaperFigures(bench, a.out, &error), error) << "\n";
   }
   std::cerr << "pdm bench: wrote " << a.out << "/paper_tables.{md,csv}, anytime_paper-10wp.csv"
-            << (figuresAvailable() ? ", figure4_reward.png, figure5_calls.png, anytime_paper-10wp.png" : "") << "\n";
+            << (figuresAvailable() ? ", figure4_reward.png, figure5_calls.png, anytime_paper-10wp.png" : "")
+            << "\n";
   return kExitOk;
 }
 
@@ -102,9 +105,11 @@ void addBenchCommand(CLI::App& app, CommandContext& ctx) {
   bench->require_subcommand(1);
   auto* paper = bench->add_subcommand(
       "paper",
-      "The paper's benchmark: BT once and PF (K = 10, 20, 30) --runs seeded times on paper-07..10; prints and "
+      "The paper's benchmark: BT once and PF (K = 10, 20, 30) --runs seeded times on paper-07..10; prints "
+      "and "
       "writes Tables 2-5 with the paper's figures beside ours, Figures 4-5 and anytime curves as PNG");
-  paper->add_option("--runs", args->runs, "seeded PF runs per scenario and K (the paper: 30)")->capture_default_str();
+  paper->add_option("--runs", args->runs, "seeded PF runs per scenario and K (the paper: 30)")
+      ->capture_default_str();
   paper->add_option("--out", args->out, "directory for the tables and figures")->capture_default_str();
   paper->add_option("--threads", args->threads, "worker threads (default: all cores)");
   paper->add_option("--scenarios", args->scenarios, "directory holding paper-07wp.json .. paper-10wp.json")
@@ -114,6 +119,8 @@ void addBenchCommand(CLI::App& app, CommandContext& ctx) {
   addBenchRiskCommand(*bench, ctx);
   addBenchPreflightCommand(*bench, ctx);
   addBenchLoopCommand(*bench, ctx);
+  addBenchBatteryCommand(*bench, ctx);
+  addBenchFencesCommand(*bench, ctx);
   addBenchOpCommand(*bench, ctx);
 }
 

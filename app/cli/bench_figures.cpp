@@ -2,13 +2,11 @@
 #include "bench_figures.h"
 
 #ifdef PDM_HAVE_FIGURES
-#include <QApplication>
 #include <QColor>
 #include <QString>
 #include <QVector>
-#include <memory>
-#include <optional>
 
+#include "offscreen_application.h"
 #include "time_series_plot.h"
 #endif
 
@@ -16,24 +14,6 @@ namespace pdm::cli {
 
 #ifdef PDM_HAVE_FIGURES
 namespace {
-
-// The plot widget needs a QApplication; the command line has none, so each drawing makes one on the
-// offscreen platform for its own duration. Destroyed before exit, Qt (and fontconfig under it) releases
-// everything, which the leak sanitizer checks.
-class OffscreenApplication {
- public:
-  OffscreenApplication() {
-    if (QCoreApplication::instance()) return;
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-    app_.emplace(argc_, argv_);
-  }
-
- private:
-  int argc_ = 1;   // QApplication keeps references to these, so they are declared before it
-  char name_[4] = "pdm";
-  char* argv_[2] = {name_, nullptr};
-  std::optional<QApplication> app_;
-};
 
 const QColor kColors[3] = {QColor(31, 119, 180), QColor(44, 160, 44), QColor(255, 127, 14)};
 

@@ -35,7 +35,7 @@ struct PlanArgs {
   std::optional<int> samples, eval_samples, threads;
 };
 
-// The risk-aware part of a plan (FORMATS.md section 5): the planning samples and, out of sample, the chosen
+// The risk-aware part of a plan (docs/formats.md#prediction-under-uncertainty-the-command-line): the planning samples and, out of sample, the chosen
 // route on the evaluation stream.
 struct RiskReport {
   ChanceOptions chance;
@@ -54,7 +54,7 @@ class TerminalProgress : public ProgressSink {
 
 int run(const PlanArgs& a) {
   const PlannerRegistry registry = makePlannerRegistry();
-  if (a.list_planners) {  // FORMATS.md section 3: one name per line, for scripts that try every planner
+  if (a.list_planners) {  // docs/formats.md#command-line: one name per line, for scripts that try every planner
     for (const std::string& n : registry.names()) std::cout << n << "\n";
     return kExitOk;
   }
@@ -107,7 +107,7 @@ int run(const PlanArgs& a) {
   std::shared_ptr<const ReplanningProblem> problem = buildReplanningProblem(*scenario);
   const std::shared_ptr<const ReplanningProblem> nominal = problem;
 
-  // Risk-aware with --risk, or by default in a stochastic scenario (FORMATS.md section 4).
+  // Risk-aware with --risk, or by default in a stochastic scenario (docs/formats.md#uncertainty-wind-and-the-mission-loop-scenario-keys).
   const UncertaintySettings settings = scenario->uncertainty.value_or(UncertaintySettings{});
   std::optional<RiskReport> risk;
   if (a.risk || scenario->simulation.mode == "stochastic") {
@@ -226,7 +226,7 @@ int run(const PlanArgs& a) {
                 << *eval->p_failure << ", 95 % upper bound " << *eval->p_failure_upper << "\n";
   }
   if (export_options && !r.has_solution)
-    std::cerr << "pdm plan: --export: no route gets home; nothing written\n";
+    std::cerr << "pdm plan: --export: no route gets home (or to a rally point); nothing written\n";
   if (export_options && r.has_solution)
     return exportRoute(*problem, r.best_route, *export_options, a.export_path, "plan",
                        a.json ? std::cerr : std::cout);
@@ -240,8 +240,9 @@ void addPlanCommand(CLI::App& app, CommandContext& ctx) {
   auto* sub = app.add_subcommand(
       "plan",
       "Replan the mission after the fault (before take-off when the scenario has none): the route (ids "
-      "after the fault, ending at home) with the highest reward that still gets home. Exit 0 with a route, "
-      "1 when no route gets home, 2 on bad input.");
+      "after the fault, ending at home or at a rally point) with the highest reward that still lands safely; "
+      "home's reward counts only at home (docs/formats.md). Exit 0 with a route, "
+      "1 when no route lands safely, 2 on bad input.");
   sub->add_option("SCENARIO", args->scenario, "scenario file (pdm-scenario JSON); required unless --list-planners");
   sub->add_flag("--list-planners", args->list_planners, "print the planners' names, one per line, and exit");
   sub->add_option("--planner", args->planner,

@@ -18,7 +18,8 @@ std::optional<Scenario> loadScenarioOrReport(const std::string& path, const char
     return std::nullopt;
   }
   if (r.ok()) return std::move(r.scenario);
-  for (const LoadIssue& issue : r.issues) std::cerr << "pdm " << command << ": " << path << ": " << issue.toString() << "\n";
+  for (const LoadIssue& issue : r.issues)
+    std::cerr << "pdm " << command << ": " << path << ": " << issue.toString() << "\n";
   return std::nullopt;
 }
 
@@ -31,7 +32,8 @@ std::optional<std::vector<int>> parseRouteList(const std::string& text, std::str
     int id = 0;
     const auto [end, ec] = std::from_chars(item.data(), item.data() + item.size(), id);
     if (item.empty() || ec != std::errc() || end != item.data() + item.size() || id <= 0) {
-      if (error) *error = "route item '" + item + "' is not a positive waypoint id (expected a list like 4,5,8,1)";
+      if (error)
+        *error = "route item '" + item + "' is not a positive waypoint id (expected a list like 4,5,8,1)";
       return std::nullopt;
     }
     ids.push_back(id);
@@ -42,9 +44,18 @@ std::optional<std::vector<int>> parseRouteList(const std::string& text, std::str
 }
 
 std::optional<std::string> routeProblem(const Scenario& scenario, const std::vector<int>& route) {
-  for (int id : route)
-    if (!scenario.findWaypoint(id)) return "route names waypoint " + std::to_string(id) + ", which the scenario does not define";
-  if (route.empty() || route.back() != 1) return std::string("route must end at home (waypoint 1)");
+  for (std::size_t i = 0; i < route.size(); ++i) {
+    const int id = route[i];
+    if (scenario.findRallyPoint(id)) {
+      if (i + 1 < route.size())
+        return "rally point " + std::to_string(id) + " can only end the route (the aircraft lands there)";
+      continue;
+    }
+    if (!scenario.findWaypoint(id))
+      return "route names waypoint " + std::to_string(id) + ", which the scenario does not define";
+  }
+  if (route.empty() || (route.back() != 1 && !scenario.findRallyPoint(route.back())))
+    return std::string("route must end at home (waypoint 1) or at a rally point");
   return std::nullopt;
 }
 

@@ -16,10 +16,12 @@
 
 #include "about_dialog.h"
 #include "autosave_manager.h"
+#include "battery_page.h"
 #include "candidate_list.h"
 #include "curve_panel.h"
 #include "edit_controller.h"
 #include "fault_panel.h"
+#include "fence_tools.h"
 #include "file_controller.h"
 #include "fly_view.h"
 #include "io/scenario_io.h"
@@ -33,6 +35,7 @@
 #include "settings_dialog.h"
 #include "station_actions.h"
 #include "uncertainty_panel.h"
+#include "vehicle_page.h"
 #include "waypoint_table_model.h"
 
 namespace pdm::station {
@@ -85,11 +88,23 @@ void MainWindow::buildViews() {
   fly_ = new FlyView(&doc_, this);
   fly_->setObjectName("flyView");
   tabs_->addTab(fly_, tr("Fly"));
+  vehicle_ = new VehiclePage(&doc_, this);
+  vehicle_->setObjectName("vehiclePage");
+  vehicle_->setInteractive(options_.interactive);
+  tabs_->addTab(vehicle_, tr("Vehicle"));
+  battery_ = new BatteryPage(&doc_, this);
+  battery_->setObjectName("batteryPage");
+  battery_->setInteractive(options_.interactive);
+  tabs_->addTab(battery_, tr("Battery"));
   tabs_->setTabToolTip(kMapTab, tr("Waypoints, routes and the fault in the local frame (Ctrl+1)"));
   tabs_->setTabToolTip(kCurvesTab, tr("Predicted curves of the selected candidates (Ctrl+2)"));
   tabs_->setTabToolTip(kFlyTab, tr("Rehearse the mission: DX, DM and replanning in simulation, replayed (Ctrl+3)"));
+  tabs_->setTabToolTip(kVehicleTab, tr("The mission's vehicle: every parameter with its unit and source"));
+  tabs_->setTabToolTip(kBatteryTab, tr("Fit the cell from measured discharges, forecast its aging, set the pack's health"));
   setCentralWidget(tabs_);
-  connect(tabs_, &QTabWidget::currentChanged, this, [this](int index) { setFlyLayout(index == kFlyTab); });
+  // The Fly, Vehicle and Battery tabs need the window's width; the planning docks come back elsewhere.
+  connect(tabs_, &QTabWidget::currentChanged, this,
+          [this](int index) { setFlyLayout(index == kFlyTab || index == kVehicleTab || index == kBatteryTab); });
 
   table_model_ = new gui::WaypointTableModel(this);
   table_ = new QTableView(this);
@@ -172,6 +187,8 @@ void MainWindow::buildMenus() {
   view->addActions({a.fit_map, a.zoom_in, a.zoom_out, a.show_tracks});
   view->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+  fence_tools_ = std::make_unique<FenceTools>(&doc_, map_, this);
+  fence_tools_->install(menuBar()->addMenu(tr("Fen&ce")), nullptr);
   QMenu* plan = menuBar()->addMenu(tr("&Plan"));
   plan->addActions({a.run, a.cancel});
   menuBar()->addMenu(tr("&Help"))->addAction(a.about);
@@ -184,6 +201,10 @@ void MainWindow::buildMenus() {
   bar->addActions({a.undo, a.redo, a.add_waypoint});
   bar->addSeparator();
   bar->addActions({a.fit_map, a.run, a.cancel});
+  QToolBar* fence = addToolBar(tr("Fence"));
+  fence->setObjectName("fenceToolBar");
+  fence_tools_->install(nullptr, fence);
+  connect(fence_tools_.get(), &FenceTools::message, this, [this](const QString& t) { showStatus(t, 10000); });
 }
 
 void MainWindow::connectIntents() {
@@ -200,6 +221,8 @@ void MainWindow::connectIntents() {
   connect(uncertainty_, &gui::UncertaintyPanel::presetChosen, edits_.get(), &EditController::setUncertaintyPreset);
   connect(edits_.get(), &EditController::applied, this, [this](const QString& t) { showStatus(t, 3000); });
   connect(edits_.get(), &EditController::rejected, this, [this](const QString& t) { showStatus(t, 10000); });
+  connect(vehicle_, &VehiclePage::message, this, [this](const QString& t) { showStatus(t, 10000); });
+  connect(battery_, &BatteryPage::message, this, [this](const QString& t) { showStatus(t, 10000); });
   connect(table_model_, &gui::WaypointTableModel::editRejected, this,
           [this](const QString& t) { showStatus(t, 10000); });
   connect(table_model_, &gui::WaypointTableModel::editWarned, this,

@@ -60,6 +60,10 @@ std::string toJson(const Flight& f, int indent) {
   j["events"] = events;
   j["energy_wh"] = f.energy_wh;
   j["point_of_no_return"] = noReturnJson<J>(f.point_of_no_return);
+  j["battery"] = {{"capacity_ah", f.battery.capacity_ah},
+                  {"capacity_fraction", f.battery.capacity_fraction},
+                  {"resistance_factor", f.battery.resistance_factor},
+                  {"cell", f.battery.cell}};
   return j.dump(indent);
 }
 

@@ -111,6 +111,9 @@ Flight simulate(const SimulateRequest& req) {
   f.margin = end.min_margin;
   f.energy_wh = legs.empty() ? 0.0 : energyUsedWh(*model, legs.front().start, end);
   f.point_of_no_return = publicNoReturn(no_return);
+  const VehicleParams& v = model->params();
+  f.battery = {model->battery().params().qMax / 3600.0, v.capacity_fraction, v.resistance_factor,
+               v.fittedCell() ? v.battery_cell_file : std::string("bundled")};
   for (const TrajectoryEvent& e : trajectory.events)
     f.events.push_back(
         {eventName(e.type), e.t_s, e.type == TrajectoryEvent::Type::Failure ? 0 : e.id,

@@ -101,7 +101,10 @@ void checkKinematicScenario(JsonObjectReader& root, const nlohmann::json& j, con
                                                         {"environment", "wind or temperatures"},
                                                         {"sensors", "sensors"},
                                                         {"dm", "mission loop"},
-                                                        {"truth", "mission loop"}};
+                                                        {"truth", "mission loop"},
+                                                        {"battery_health", "battery"},
+                                                        {"geofence", "track to keep inside a fence"},
+                                                        {"rally_points", "landing site but planning.end_id"}};
   for (const auto& [key, what] : blocks)
     if (j.contains(key)) issues.add(root.pathOf(key), why + what + ")");
   if (s.simulation.mode == "stochastic")

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The scenario keys of the kinematic vehicle (FORMATS.md section 9, docs/formats.md): `planning.distance`,
+// The scenario keys of the kinematic vehicle (docs/formats.md#the-kinematic-vehicle-and-the-orienteering-literatures-files): `planning.distance`,
 // `planning.budget` and `planning.end_id`, read against their rules with every problem under its JSON
 // pointer, the rules a kinematic scenario keeps (no faults, uncertainty, wind or mission loop; the initial
 // route ends at end_id), and their JSON. Part of the scenario reader and writer; stateless, thread-safe.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Orienteering-problem instances of the literature (FORMATS.md section 9, docs/formats.md) and the kinematic
+// Orienteering-problem instances of the literature (docs/formats.md#the-kinematic-vehicle-and-the-orienteering-literatures-files) and the kinematic
 // scenario each becomes (`pdm import`, `pdm bench op`): the Tsiligirides / Chao text layout (first line
 // `Tmax P`, then `x y score` per point; point 1 the start, point 2 the end; Euclidean) and OPLib's `.oplib`
 // (a TSPLIB header with COST_LIMIT, NODE_COORD_SECTION or EDGE_WEIGHT_SECTION in any of TSPLIB's matrix

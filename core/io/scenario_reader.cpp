@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "io/bundled_vehicles.h"
+#include "io/fence_blocks_reader.h"
 #include "io/file_header.h"
 #include "io/json_object_reader.h"
 #include "io/kinematic_settings_io.h"
@@ -42,7 +43,8 @@ bool readVehicle(JsonObjectReader& root, const std::filesystem::path& base_dir, 
   const auto* v = root.find("vehicle", kReq);
   if (!v) return false;
   const std::string path = root.pathOf("vehicle");
-  // The kinematic rung: a point with no physical parameters (FORMATS.md section 9). Not "usable" for the
+  // The kinematic rung: a point with no physical parameters
+  // (docs/formats.md#the-kinematic-vehicle-and-the-orienteering-literatures-files). Not "usable" for the
   // waypoints' airspeed checks, which concern an aircraft.
   const bool kinematic_object =
       v->is_object() && v->size() == 1 && v->contains("model") && (*v)["model"] == kKinematicVehicleName;
@@ -52,7 +54,7 @@ bool readVehicle(JsonObjectReader& root, const std::filesystem::path& base_dir, 
     return false;
   }
   if (v->is_object()) {
-    auto r = parseVehicleJson(*v, path);
+    auto r = parseVehicleJson(*v, path, base_dir);
     issues.append(r.issues);
     if (!r.vehicle) return false;
     s.vehicle = std::move(*r.vehicle);
@@ -251,12 +253,14 @@ void readFaults(JsonObjectReader& root, bool route_ok, bool vehicle_ok, Scenario
     }
     MotorFault f;
     if (auto m = r.integer("motor", kReq, R::closed(1.0, 2.0))) f.motor = static_cast<int>(*m);
-    // A fault cannot make the survivor better than a healthy motor: e in (0, eta_m_nominal] (docs/formats.md).
+    // A fault cannot make the survivor better than a healthy motor: e in (0, eta_m_nominal]
+    // (docs/formats.md).
     const double eta_nominal = vehicle_ok ? s.vehicle.eta_m_nominal : 1.0;
     if (auto e = r.number("efficiency", kReq, R::fraction())) {
       if (*e > eta_nominal)
-        issues.add(r.pathOf("efficiency"), "must be <= the vehicle's nominal motor efficiency eta_m_nominal " +
-                                               formatNumber(eta_nominal) + " (a fault cannot improve a motor)");
+        issues.add(r.pathOf("efficiency"),
+                   "must be <= the vehicle's nominal motor efficiency eta_m_nominal " +
+                       formatNumber(eta_nominal) + " (a fault cannot improve a motor)");
       else
         f.efficiency = *e;
     }
@@ -287,6 +291,17 @@ void readSimulation(JsonObjectReader& root, SimulationSettings& sim) {
   }
   if (auto seed = r->unsignedInteger("seed", kOpt)) sim.seed = *seed;
   r->finish();
+}
+
+// docs/battery.md: the pack's health, both factors required when the block is given.
+void readBatteryHealth(JsonObjectReader& root, Scenario& s) {
+  auto r = root.object("battery_health", kOpt);
+  if (!r) return;
+  BatteryHealth h;
+  if (auto f = r->number("capacity_fraction", kReq, R::openClosed(0.0, 1.5))) h.capacity_fraction = *f;
+  if (auto f = r->number("resistance_factor", kReq, R::closed(0.5, 5.0))) h.resistance_factor = *f;
+  r->finish();
+  s.battery_health = h;
 }
 
 void readPlanning(JsonObjectReader& root, Scenario& s) {
@@ -323,11 +338,14 @@ ScenarioLoadResult parseScenarioJson(const nlohmann::json& j, const std::filesys
     readFaults(root, route_ok, vehicle_ok, s);
     readSimulation(root, s.simulation);
     readPlanning(root, s);
+    readBatteryHealth(root, s);
     readEnvironment(root, s);
     readUncertainty(root, s);
     readSensors(root, s);
     readDm(root, s);
     readTruth(root, s);
+    readGeofence(root, s);
+    readRallyPoints(root, ids.ids, s);
     checkKinematicScenario(root, j, s);
     for (const auto& [key, value] : root.finish()) s.extensions[key] = value->dump();
   }

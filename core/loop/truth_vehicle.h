@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The vehicle of a rehearsed flight (MISSION_LOOP.md section 1): the simulator flying what the decision
+// The vehicle of a rehearsed flight (docs/mission_loop.md#what-is-simulated): the simulator flying what the decision
 // maker commands, with hidden true values. The scenario's `faults` are the schedule that really happens
 // (leg onsets resolved on the truth's own flight of the initial route); capacity, resistance, cooling,
 // wind, ambient, the take-off state offsets and the gust and noise paths are drawn from the `uncertainty`
@@ -25,6 +25,8 @@ class TruthVehicle {
   [[nodiscard]] double time() const { return time_; }
   [[nodiscard]] bool ended() const { return ended_; }
   [[nodiscard]] bool landed() const { return ended_ && failure_ == FailureReason::None; }
+  // Where it landed: home's id, or a rally point's (0 before landing).
+  [[nodiscard]] int landedAt() const { return landed() ? landed_at_ : 0; }
   [[nodiscard]] FailureReason failure() const { return failure_; }
   [[nodiscard]] const std::vector<int>& route() const { return route_; }  // still to fly; front = target
   [[nodiscard]] const std::vector<int>& visited() const { return visited_; }
@@ -65,6 +67,7 @@ class TruthVehicle {
   double time_ = 0.0;
   bool ended_ = false;
   FailureReason failure_ = FailureReason::None;
+  int landed_at_ = 0;
   std::vector<int> visited_;
   double reward_ = 0.0;
 };

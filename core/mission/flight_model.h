@@ -62,7 +62,7 @@ class FlightModel {
   // Whether legs cost enough that the evaluator keeps the end state of every prefix it flew (the
   // simulator); a rung whose legs are a table look-up is cheaper to fly again.
   [[nodiscard]] virtual bool cachesPrefixes() const = 0;
-  // The normalised indices of a state (SIMULATOR.md section 6): h_e, the share of the budget left, and h_h.
+  // The normalised indices of a state (docs/simulator.md#indices-failure-reward): h_e, the share of the budget left, and h_h.
   [[nodiscard]] virtual double energyIndex(const VehicleState& s) const = 0;
   [[nodiscard]] virtual double healthIndex(const VehicleState& s) const = 0;
 

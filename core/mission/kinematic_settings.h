@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The kinematic vehicle of a scenario (FORMATS.md section 9, docs/formats.md): a point that flies straight
+// The kinematic vehicle of a scenario (docs/formats.md#the-kinematic-vehicle-and-the-orienteering-literatures-files): a point that flies straight
 // legs, a route's cost its length under `planning.distance`, the budget `planning.budget` a limit on that
 // length, and `planning.end_id` the waypoint every route ends at (the start is home, id 1). The lowest rung
 // of the model ladder (docs/planning.md). Plain data.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mission/mission_flight.h"
 
+#include "mission/route_target.h"
+
 #include <algorithm>
 #include <limits>
 
@@ -15,12 +17,18 @@ SimulatorOptions simulatorOptions(const Scenario& scenario) {
   o.home_alt_amsl_m = scenario.home.alt_amsl_m;
   if (scenario.environment && scenario.environment->wind)
     o.wind = WindVector::fromForecast(scenario.environment->wind->speed_mps, scenario.environment->wind->from_deg);
+  if (scenario.geofence && !scenario.geofence->empty())
+    o.fence = std::make_shared<const FenceGeometry>(*scenario.geofence);
   return o;
 }
 
 VehicleParams missionVehicle(const Scenario& scenario) {
   VehicleParams v = scenario.vehicle;
   if (scenario.environment && scenario.environment->ambient_temp_c) v.ambient_temp_c = *scenario.environment->ambient_temp_c;
+  if (scenario.battery_health) {
+    v.capacity_fraction = scenario.battery_health->capacity_fraction;
+    v.resistance_factor = scenario.battery_health->resistance_factor;
+  }
   return v;
 }
 
@@ -50,9 +58,11 @@ RouteOutcome flyRoute(Simulator& sim, const Scenario& scenario, const VehicleSta
   RouteOutcome out;
   out.end = start;
   int from_id = 0;
-  for (int id : ids) {
-    const Waypoint* w = scenario.findWaypoint(id);
-    if (!w) {
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const int id = ids[k];
+    // A rally point ends the flight (the aircraft lands there): one in the middle is not a route.
+    const std::optional<Waypoint> w = routeTarget(scenario, id);
+    if (!w || (scenario.findRallyPoint(id) && k + 1 < ids.size())) {
       out.failure = FailureReason::NotHome;
       out.failure_time_s = out.end.t_s;
       return out;

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Admissible bounds on what a search node can still reach (PLANNING.md section 5, docs/planning.md), as every
-// rung of the model ladder supplies them (mission/flight_model.h): the simulator's energy and heat
+// Admissible bounds on what a search node can still reach (docs/planning.md section 5, docs/planning.md), as
+// every rung of the model ladder supplies them (mission/flight_model.h): the simulator's energy and heat
 // relaxations (planning/route_bounds.h), the kinematic point's linear-programming relaxation
 // (planning/kinematic_bounds.h). Planners see only this interface. Implementations are immutable after
 // construction and thread-safe.
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -18,6 +19,9 @@ struct NodeBounds {
   double upper_bound = 0.0;
   // False when the node's direct route to the end certainly fails (so it need not be evaluated).
   bool home_reachable = true;
+  // The same per terminal of the problem (ReplanningProblem::terminals; [0] is home, or a kinematic
+  // scenario's end); empty: all true.
+  std::vector<bool> terminal_reachable;
   // Per entry of `unvisited`: >= the reward of every feasible route whose next waypoint is that one,
   // before its leg is flown; -inf when that leg cannot be flown or cannot be afforded.
   std::vector<double> child_bound;
@@ -37,6 +41,10 @@ struct BoundOptions {
   int table_sectors = 24;
   std::size_t table_max_bytes = std::size_t{64} << 20;
   int threads = 1;  // to build with (the bounds never depend on it)
+  // Asked between the steps of a long bound evaluation (the kinematic rung's LP branch and bound and its
+  // cut loop), so that a planner's deadline or a Cancel is kept inside one evaluation: a bound cut short
+  // is the weaker bound it had reached, still admissible. Empty: never. Called from any thread.
+  std::function<bool()> stop_requested;
 };
 
 class NodeBoundSource {

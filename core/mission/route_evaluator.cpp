@@ -56,7 +56,10 @@ RouteEvaluator::RouteEvaluator(std::shared_ptr<const ReplanningProblem> problem,
   root_ = root;
   start_energy_index_ = model_->energyIndex(problem_->start);
   start_health_index_ = model_->healthIndex(problem_->start);
-  for (const Waypoint& w : problem_->scenario.waypoints) waypoints_.emplace(w.id, &w);
+  // The places a route may name: waypoints and rally points' landing targets (a hand-built problem may
+  // leave places empty: the scenario's waypoints then).
+  const auto& places = problem_->places.empty() ? problem_->scenario.waypoints : problem_->places;
+  for (const Waypoint& w : places) waypoints_.emplace(w.id, &w);
 }
 
 RouteEvaluator::~RouteEvaluator() = default;
@@ -64,6 +67,11 @@ RouteEvaluator::~RouteEvaluator() = default;
 const Waypoint* RouteEvaluator::waypoint(int id) const {
   const auto it = waypoints_.find(id);
   return it == waypoints_.end() ? nullptr : it->second;
+}
+
+bool RouteEvaluator::landedBefore(const std::vector<int>& path, std::size_t k) const {
+  // Landing at a terminal other than home (a rally point, a kinematic end) ends the flight: nothing follows.
+  return k > 0 && path[k - 1] != problem_->home_id && problem_->isTerminal(path[k - 1]);
 }
 
 std::shared_ptr<const RouteEvaluator::Node> RouteEvaluator::nodeFor(const std::vector<int>& path) {
@@ -92,7 +100,7 @@ std::shared_ptr<const RouteEvaluator::Node> RouteEvaluator::nodeFor(const std::v
     auto next = std::make_shared<Node>();
     const Waypoint* target = waypoint(path[k]);
     const long steps_before = flyer->integratorSteps();
-    if (!target) {
+    if (!target || landedBefore(path, k)) {
       next->failure = FailureReason::NotHome;
       next->failure_time_s = node->state->t_s;
       next->state = node->state;
@@ -108,7 +116,7 @@ std::shared_ptr<const RouteEvaluator::Node> RouteEvaluator::nodeFor(const std::v
       counters_.legs += target ? 1 : 0;
       counters_.integrator_steps += flyer->integratorSteps() - steps_before;
       auto [it, inserted] = cache_.emplace(key, next);
-      node = it->second;   // another thread may have cached it first: keep one copy
+      node = it->second;  // another thread may have cached it first: keep one copy
     }
     if (node->failure != FailureReason::None) break;
   }
@@ -122,9 +130,9 @@ std::shared_ptr<const RouteEvaluator::Node> RouteEvaluator::flyAfresh(const std:
   VehicleState state = problem_->start;
   long legs = 0;
   const long steps_before = flyer->integratorSteps();
-  for (int id : path) {
-    const Waypoint* target = waypoint(id);
-    if (!target) {
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const Waypoint* target = waypoint(path[k]);
+    if (!target || landedBefore(path, k)) {
       node->failure = FailureReason::NotHome;
       node->failure_time_s = state.t_s;
       break;
@@ -175,7 +183,7 @@ Evaluation RouteEvaluator::evaluate(const std::vector<int>& path) {
                                                 : evaluated_digests_.insert(digest(path)).second;
     if (fresh) ++counters_.calls_unique;
   }
-  const bool ends_home = !path.empty() && path.back() == problem_->terminal_id;
+  const bool ends_home = !path.empty() && problem_->isTerminal(path.back());
   return toEvaluation(*nodeFor(path), ends_home);
 }
 

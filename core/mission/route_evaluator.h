@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The black box the planners call (PLANNING.md section 2): evaluate(path) flies the path after the start
-// state of the replanning problem, ending at the problem's terminal (home), and returns feasibility,
+// The black box the planners call (docs/planning.md section 2): evaluate(path) flies the path after the start
+// state of the replanning problem, ending at a terminal (home, a rally point or a kinematic end:
+// ReplanningProblem::terminals), and returns feasibility,
 // failure, R, C_e, C_h and the end state. It flies with the rung of the model ladder it holds
 // (mission/flight_model.h: the simulator, or the kinematic point), which planners never see. With the
 // simulator the end states of every prefix are cached, so a one-waypoint extension integrates one new leg
@@ -55,12 +56,12 @@ struct Evaluation {
   double health_cost = 0.0;  // C_h: drop of the health index
   double energy_index_end = 0.0;
   double health_index_end = 0.0;
-  double margin = 0.0;       // min over the flight from the start state of min(h_e, h_h) (to the failure);
-                             // over samples: the smallest among the samples that get home
+  double margin = 0.0;  // min over the flight from the start state of min(h_e, h_h) (to the failure);
+                        // over samples: the smallest among the samples that get home
   std::shared_ptr<const VehicleState> end;  // over samples: a representative (the first that gets home)
   // Risk-aware evaluation (uncertainty/sampled_evaluator.h); one sample and no failure allowed otherwise.
   int samples = 1;
-  int failures = 0;          // samples that failed on the path
+  int failures = 0;  // samples that failed on the path
   // An upper bound on the margin of every completion of the path that is feasible (ties, route_score.h).
   double margin_bound = 0.0;
   std::shared_ptr<const SampleEnds> sample_ends;  // per sample, when there are several
@@ -73,7 +74,8 @@ class RouteEvaluator {
   RouteEvaluator(std::shared_ptr<const ReplanningProblem> problem, std::shared_ptr<const FlightModel> model);
   ~RouteEvaluator();
 
-  // `path`: waypoint ids after the start state; a feasible path ends with the terminal.
+  // `path`: waypoint ids after the start state; a feasible path ends at a terminal (home's reward counts
+  // only when it ends at home: mission/route_target.h).
   Evaluation evaluate(const std::vector<int>& path);
   // Flies only the forward legs of `prefix` (no return home): for planners that extend prefixes. Counted
   // in legs, not in calls.
@@ -99,6 +101,7 @@ class RouteEvaluator {
   std::shared_ptr<const Node> flyAfresh(const std::vector<int>& path);
   Evaluation toEvaluation(const Node& node, bool ends_home) const;
   [[nodiscard]] const Waypoint* waypoint(int id) const;
+  [[nodiscard]] bool landedBefore(const std::vector<int>& path, std::size_t k) const;
 
   std::shared_ptr<const ReplanningProblem> problem_;
   std::shared_ptr<const FlightModel> model_;

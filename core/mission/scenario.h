@@ -1,16 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The world of one mission (FORMATS.md section 1): vehicle, home anchor, waypoints, initial route, faults,
-// simulation and planning settings. A plain value type; io/scenario_io reads and writes it.
+// The world of one mission (docs/formats.md#scenario-files-pdm-scenario-version-1): vehicle, home anchor,
+// waypoints, initial route, faults, simulation and planning settings. A plain value type; io/scenario_io
+// reads and writes it.
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "mission/battery_health.h"
 #include "mission/environment.h"
+#include "mission/geofence.h"
 #include "mission/kinematic_settings.h"
 #include "mission/loop_settings.h"
 #include "mission/motor_fault.h"
+#include "mission/rally_point.h"
 #include "mission/uncertainty_settings.h"
 #include "model/vehicle_params.h"
 #include "sim/waypoint.h"
@@ -25,9 +29,9 @@ struct GeoHome {
 };
 
 struct SimulationSettings {
-  std::string mode = "deterministic";   // or "stochastic": planning is risk-aware by default
-  double dt_s = 5.0;                    // output interval and largest internal step
-  double tolerance_x_m = 50.0;          // a waypoint is reached within these (paper Section 4)
+  std::string mode = "deterministic";  // or "stochastic": planning is risk-aware by default
+  double dt_s = 5.0;                   // output interval and largest internal step
+  double tolerance_x_m = 50.0;         // a waypoint is reached within these (paper Section 4)
   double tolerance_y_m = 50.0;
   double tolerance_z_m = 20.0;
   unsigned long long seed = 1;
@@ -35,9 +39,9 @@ struct SimulationSettings {
 };
 
 struct Objective {
-  double reward = 1.0;        // Theta of PF: weight of R
-  double health_cost = 0.0;   // weight of -C_h
-  double energy_cost = 0.0;   // weight of -C_e
+  double reward = 1.0;       // Theta of PF: weight of R
+  double health_cost = 0.0;  // weight of -C_h
+  double energy_cost = 0.0;  // weight of -C_e
   bool operator==(const Objective&) const = default;
 };
 
@@ -53,15 +57,22 @@ struct Scenario {
   std::vector<MotorFault> faults;
   SimulationSettings simulation;
   Objective objective;
-  // The optional blocks of FORMATS.md section 4; absent = today's behaviour.
+  // The optional blocks of docs/formats.md#uncertainty-wind-and-the-mission-loop-scenario-keys; absent =
+  // today's behaviour.
   std::optional<Environment> environment;
   std::optional<UncertaintySettings> uncertainty;
   std::optional<SensorSettings> sensors;
   std::optional<DmSettings> dm;
-  std::optional<TruthSettings> truth;   // the hidden values a flight's truth fixes (mission loop only)
-  // Set when "vehicle" is "kinematic" (FORMATS.md section 9): a point on straight legs instead of the
-  // physics; `vehicle` then holds defaults that nothing uses.
+  std::optional<TruthSettings> truth;  // the hidden values a flight's truth fixes (mission loop only)
+  // Set when "vehicle" is "kinematic"
+  // (docs/formats.md#the-kinematic-vehicle-and-the-orienteering-literatures-files): a point on straight legs
+  // instead of the physics; `vehicle` then holds defaults that nothing uses.
   std::optional<KinematicSettings> kinematic;
+  std::optional<BatteryHealth> battery_health;  // the pack's health (docs/battery.md); absent: as built
+  // docs/formats.md#geofences-and-rally-points-geofence-rally_points: the zones the track keeps to after the
+  // replanning point, and the alternate landing sites a route may end at (absent = today's behaviour).
+  std::optional<Geofence> geofence;
+  std::vector<RallyPoint> rally_points;
   // "x-..." keys of the file, kept verbatim (serialised JSON) so a save does not lose them.
   std::map<std::string, std::string> extensions;
 
@@ -72,6 +83,11 @@ struct Scenario {
   }
   // Where every route ends: home, or planning.end_id of a kinematic vehicle.
   [[nodiscard]] int endId() const { return kinematic ? kinematic->end_id : 1; }
+  [[nodiscard]] const RallyPoint* findRallyPoint(int id) const {
+    for (const auto& r : rally_points)
+      if (r.id == id) return &r;
+    return nullptr;
+  }
   bool operator==(const Scenario&) const = default;
 };
 

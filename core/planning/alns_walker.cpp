@@ -40,7 +40,7 @@ AlnsWalker::AlnsWalker(SearchContext& ctx, const LegEstimator& energy, const Leg
       stop_(stop),
       settings_(settings),
       rng_(seed),
-      current_(memo_legs_, ctx.problem().terminal_id) {
+      current_(memo_legs_, ctx.problem().terminals.front()) {
   budget_j_ = model_.costBudget(problem_.start);
   // The share of the budget a route is assumed to be able to spend until one runs out.
   failed_spent_j_ = model_.usableBudgetShare() * budget_j_;
@@ -67,8 +67,23 @@ std::vector<AlnsWalker::Found> AlnsWalker::takeFound() {
 }
 
 const Evaluation* AlnsWalker::simulate(const std::vector<int>& body, double model_j) {
+  // body + home, and + each rally point where the scenario has them: the best completion stands for the body.
+  const Evaluation* best = nullptr;
   std::vector<int> route = body;
-  route.push_back(problem_.terminal_id);
+  route.push_back(0);
+  for (int end : problem_.terminals) {
+    route.back() = end;
+    const Evaluation* e = simulateRoute(route, model_j);
+    if (!e) return nullptr;
+    if (!best || SearchContext::betterCompletion(*e, *best)) {
+      best = e;
+      last_route_ = route;
+    }
+  }
+  return best;
+}
+
+const Evaluation* AlnsWalker::simulateRoute(const std::vector<int>& route, double model_j) {
   if (auto it = memo_.find(route); it != memo_.end()) return &it->second;
   // Only the deadline and stop requests are looked at here: budgets of calls or legs are the planner's,
   // between rounds, so that they cut every walker at the same point whatever the thread count.
@@ -120,7 +135,7 @@ std::vector<int> AlnsWalker::insertGreedily(PlannedRoute& plan, double noise) {
       std::size_t where[2] = {0, 0};
       for (std::size_t pos = 0; pos <= body.size(); ++pos) {
         const int prev = pos == 0 ? kStart : body[pos - 1];
-        const int next = pos == body.size() ? problem_.terminal_id : body[pos];
+        const int next = pos == body.size() ? problem_.terminals.front() : body[pos];
         const double detour = legs_.leg(prev, u) + legs_.leg(u, next) - legs_.leg(prev, next);
         if (detour < best[0]) {
           best[1] = best[0], where[1] = where[0];
@@ -224,7 +239,7 @@ double AlnsWalker::staticEnergy(const std::vector<int>& body) const {
     e += legs_.leg(from, id);
     from = id;
   }
-  return e + legs_.leg(from, problem_.terminal_id);
+  return e + legs_.leg(from, problem_.terminals.front());
 }
 
 std::vector<int> AlnsWalker::destroy(int op, const PlannedRoute& plan, double share) {
@@ -270,17 +285,16 @@ std::vector<int> AlnsWalker::destroy(int op, const PlannedRoute& plan, double sh
 }
 
 void AlnsWalker::construct(double noise_scale) {
-  PlannedRoute plan(memo_legs_, problem_.terminal_id);
+  PlannedRoute plan(memo_legs_, problem_.terminals.front());
   const Evaluation* home = simulate({}, plan.energy());
   if (!home) return;
+  const std::vector<int> direct = last_route_;  // straight to home (or to the best rally point)
   std::vector<int> inserted = insertGreedily(plan, settings_.noise * noise_scale);
   const Evaluation* e = settle(plan, inserted);
   if (e && e->feasible) {
-    std::vector<int> route = plan.body();
-    route.push_back(problem_.terminal_id);
-    adopt({route, *e});
+    adopt({last_route_, *e});
   } else if (home->feasible) {
-    adopt({{problem_.terminal_id}, *home});
+    adopt({direct, *home});
   }
 }
 
@@ -353,9 +367,7 @@ void AlnsWalker::iterate() {
   current_.eval = *e;
   if (best) since_best_ = 0;
   if (best) {
-    std::vector<int> route = plan.body();
-    route.push_back(problem_.terminal_id);
-    best_ = {route, *e};
+    best_ = {last_route_, *e};
     has_best_ = true;
   }
   if (iteration_ % kWeightPeriod == 0) {

@@ -11,10 +11,7 @@ namespace {
 class Search {
  public:
   Search(SearchContext& ctx, BacktrackingPlanner::Pruning pruning)
-      : ctx_(ctx),
-        pruning_(pruning),
-        candidates_(ctx.problem().candidates),
-        home_(ctx.problem().terminal_id) {}
+      : ctx_(ctx), pruning_(pruning), candidates_(ctx.problem().candidates) {}
 
   void run() {
     std::vector<int> path;
@@ -29,9 +26,8 @@ class Search {
     if (pruning_ == BacktrackingPlanner::Pruning::OnPrefixFailure && !prefix.empty() &&
         !ctx_.evaluatePrefix(prefix).feasible)
       return true;
-    std::vector<int> test = prefix;
-    test.push_back(home_);
-    const Evaluation e = ctx_.evaluate(test);
+    // The node's call: prefix + home (and + each rally point, where the scenario has them).
+    const Evaluation e = ctx_.evaluateCompletions(prefix);
     ++nodes_;
     const double fraction = prefix.empty() ? 0.0 : static_cast<double>(top_branch) / candidates_.size();
     ctx_.reportProgress(nodes_, fraction);
@@ -51,14 +47,13 @@ class Search {
   SearchContext& ctx_;
   BacktrackingPlanner::Pruning pruning_;
   const std::vector<int>& candidates_;
-  int home_;
   long nodes_ = 0;
 };
 
 }  // namespace
 
-PlanResult BacktrackingPlanner::solve(std::shared_ptr<const ReplanningProblem> problem, const StopCondition& stop,
-                                      ProgressSink* progress) {
+PlanResult BacktrackingPlanner::solve(std::shared_ptr<const ReplanningProblem> problem,
+                                      const StopCondition& stop, ProgressSink* progress) {
   // The paper mode keeps Algorithm 1's first-found rule; the exact variant breaks ties by the margin.
   const TieRule ties = pruning_ == Pruning::OnCallFailure ? TieRule::FirstFound : TieRule::Margin;
   SearchContext ctx(std::move(problem), stop, progress, name(), ties);

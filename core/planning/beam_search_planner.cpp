@@ -29,9 +29,9 @@ struct Node {
   std::vector<int> prefix;
   Evaluation eval;
   std::shared_ptr<const VehicleState> state;  // eval.end: the (representative) end state
-  std::vector<int> open;           // candidates not in the prefix, in the problem's order
-  NodeBounds bounds;               // child_bound is empty without bounds
-  double margin = 0.0;             // at the last waypoint (RouteArchive::margin)
+  std::vector<int> open;                      // candidates not in the prefix, in the problem's order
+  NodeBounds bounds;                          // child_bound is empty without bounds
+  double margin = 0.0;                        // at the last waypoint (RouteArchive::margin)
 };
 using NodePtr = std::shared_ptr<const Node>;
 
@@ -43,7 +43,7 @@ class Run {
         bounds_(bounds),
         problem_(ctx.problem()),
         archive_(ctx),
-        times_(ctx.model().legTimeEstimates(), ctx.problem().terminal_id),
+        times_(ctx.model().legTimeEstimates(), ctx.problem().terminals.front()),
         local_(archive_, ctx.problem(), times_, childBound()) {}
 
   // Passes of doubling width until the widest, a pass that left nothing out, or the stop condition.
@@ -108,10 +108,19 @@ class Run {
   // Lazy return: prefix + home is flown only when it would beat the best route and the bounds do not rule
   // the direct return out. False when the search must stop.
   bool complete(const Node& n) {
-    if (!mayImprove(n.eval) || (bounds_ && !n.bounds.home_reachable)) return true;
-    std::vector<int> route = n.prefix;
-    route.push_back(problem_.terminal_id);
-    return archive_.evaluate(route) != nullptr || stop();
+    // Each terminal: home, and the rally points (whose routes earn no home reward).
+    const double home_reward = problem_.waypoint(problem_.home_id).reward;
+    for (std::size_t t = 0; t < problem_.terminals.size(); ++t) {
+      const double reward = t == 0 ? n.eval.reward : n.eval.reward - home_reward;
+      const bool reachable =
+          !bounds_ ||
+          (n.bounds.terminal_reachable.empty() ? n.bounds.home_reachable : n.bounds.terminal_reachable[t]);
+      if (!mayImprove(reward, n.eval) || !reachable) continue;
+      std::vector<int> route = n.prefix;
+      route.push_back(problem_.terminals[t]);
+      if (!archive_.evaluate(route)) return stop();
+    }
+    return true;
   }
 
   // One beam search from the start state; true when it cut and merged nothing (so it was exhaustive).

@@ -28,7 +28,7 @@ class Search {
         problem_(std::move(problem)),
         options_(options),
         candidates_(ctx.problem().candidates),
-        home_(ctx.problem().terminal_id) {
+        home_reward_(ctx.problem().waypoint(ctx.problem().home_id).reward) {
     if (options_.bound == ExactPlanner::Bound::None) return;
     // Before take-off the routes are long and energy binds: the table pays for itself at once. After a fault
     // routes are a few waypoints long and heat binds, where the knapsack's thermal bound does the work.
@@ -51,6 +51,7 @@ class Search {
     b.threads = options_.threads > 0 ? options_.threads : WorkerPool::hardwareThreads();
     b.table_sectors = options_.table_sectors;
     b.table_max_bytes = static_cast<std::size_t>(options_.table_mb) << 20;
+    b.stop_requested = [&ctx = ctx_] { return ctx.deadlineOrRequest(); };
     return b;
   }
   // Returns false when the search must stop.
@@ -71,15 +72,22 @@ class Search {
     // only grow along a path.
     const double margin = node.margin_bound;
     const int failures_lb = node.failures;
-    // Lazy return: the route 'prefix + home' earns the node's reward, so it matters only if it could win.
-    if (ctx_.mayImprove(node.reward, std::min(margin, nb.home_margin_bound), failures_lb) &&
-        (!bounds_ || nb.home_reachable)) {
+    // Lazy return: the route 'prefix + home' earns the node's reward, so it matters only if it could win;
+    // 'prefix + rally point' earns it without home's reward.
+    const std::vector<int>& ends = ctx_.terminals();
+    for (std::size_t t = 0; t < ends.size(); ++t) {
+      const double reward = t == 0 ? node.reward : node.reward - home_reward_;
+      const bool reachable =
+          !bounds_ || (nb.terminal_reachable.empty() ? nb.home_reachable : nb.terminal_reachable[t]);
+      const double margin_ub = t == 0 ? std::min(margin, nb.home_margin_bound) : margin;
+      if (!reachable || !ctx_.mayImprove(reward, margin_ub, failures_lb)) continue;
       std::vector<int> test = prefix;
-      test.push_back(home_);
+      test.push_back(ends[t]);
       ctx_.evaluate(test);
       if (ctx_.shouldStop()) return false;
     }
-    if (bounds_ && !ctx_.mayImprove(nb.upper_bound, std::min(margin, nb.margin_bound), failures_lb)) return true;
+    if (bounds_ && !ctx_.mayImprove(nb.upper_bound, std::min(margin, nb.margin_bound), failures_lb))
+      return true;
 
     // Children most promising first (bound, then margin bound, then reward), so that the incumbent rises
     // early and cuts the rest.
@@ -115,7 +123,7 @@ class Search {
   const Options& options_;
   std::unique_ptr<SampledBounds> bounds_;
   const std::vector<int>& candidates_;
-  int home_;
+  double home_reward_;  // forfeited by a route that ends at a rally point
   long nodes_ = 0;
 };
 

@@ -16,7 +16,7 @@ struct Point {
 }  // namespace
 
 FlightTimeEstimate::FlightTimeEstimate(const ReplanningProblem& problem)
-    : FlightTimeEstimate(table(problem), problem.terminal_id) {}
+    : FlightTimeEstimate(table(problem), problem.terminals.front()) {}
 
 LegCostMatrix FlightTimeEstimate::table(const ReplanningProblem& problem) {
   const auto& wps = problem.scenario.waypoints;

@@ -34,7 +34,8 @@ KinematicBounds::KinematicBounds(const KinematicModel& model, const BoundOptions
     ids_.push_back(w.id);
     reward_.push_back(w.reward);
   }
-  end_ = model.indexOf(p.terminal_id);
+  end_ = model.indexOf(p.terminals.front());
+  stop_requested_ = options.stop_requested;
   tolerance_ = 1e-9 * std::max(1.0, std::abs(budget_));
   reward_gcd_ = rewardGcd(reward_);
   shortest_ = length_;
@@ -115,6 +116,7 @@ void KinematicBounds::sharpen(const VehicleState& s, std::size_t v, const std::v
   q.capacity = {left};
   q.count_end = end_open;
   q.cutoff = cutoff - s.reward;
+  q.stop_requested = stop_requested_;
   const auto round = [this](double b) { return roundDown(b); };
   OrienteeringLp::Result r;
   double node_bound = kInf;

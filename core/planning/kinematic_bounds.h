@@ -9,6 +9,7 @@
 // their greatest common divisor). The margin of every route of the kinematic point is 1, so the margin
 // bounds stay +inf. Copies what it needs of the model; evaluate() may be
 // called from several threads (the LP is guarded by a mutex).
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -36,9 +37,10 @@ class KinematicBounds : public NodeBoundSource {
   std::vector<double> shortest_;  // n x n, closed under shortest paths (rounded lengths break the triangle)
   std::size_t end_ = 0;
   double budget_ = 0.0, tolerance_ = 0.0;
-  double reward_gcd_ = 0.0;             // > 0: every reward is a whole multiple of it
-  std::unique_ptr<OrienteeringLp> lp_;  // BoundOptions::strong only
-  long node_limit_ = 500;               // branch-and-bound nodes per bound
+  double reward_gcd_ = 0.0;               // > 0: every reward is a whole multiple of it
+  std::unique_ptr<OrienteeringLp> lp_;    // BoundOptions::strong only
+  long node_limit_ = 500;                 // branch-and-bound nodes per bound
+  std::function<bool()> stop_requested_;  // BoundOptions::stop_requested
   mutable std::mutex lp_mutex_;
 
   [[nodiscard]] std::size_t indexOf(int id) const;

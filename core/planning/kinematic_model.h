@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The lowest rung of the model ladder (mission/flight_model.h): the kinematic vehicle of FORMATS.md section
-// 9, a point that flies straight legs at unit speed, so that its time (VehicleState::t_s) is the length
-// flown, in the unit of planning.distance. A leg's cost is its length from the scenario's table
-// (mission/point_distance.h); a leg fails (FailureReason::Budget) once the route is longer than
-// planning.budget. Its fast model is itself (a leg's length does not depend on the heading) and its bounds
-// are planning/kinematic_bounds.h's. A point has no energy store and no temperatures: its energy and health
-// indices are 1, so is the margin of every route within the budget — the budget is a limit, not a reserve
-// — and routes of equal reward tie (the orienteering problem's optimum is its reward alone). What a route
-// leaves of the budget is costBudget() of its end state.
-// Shares the problem; immutable after construction, thread-safe.
+// The lowest rung of the model ladder (mission/flight_model.h): the kinematic vehicle of docs/formats.md
+// ("The kinematic vehicle"), a point that flies straight legs at unit speed, so that its time
+// (VehicleState::t_s) is the length flown, in the unit of planning.distance. A leg's cost is its length from
+// the scenario's table (mission/point_distance.h); a leg fails (FailureReason::Budget) once the route is
+// longer than planning.budget. Its fast model is itself (a leg's length does not depend on the heading) and
+// its bounds are planning/kinematic_bounds.h's. A point has no energy store and no temperatures: its energy
+// and health indices are 1, so is the margin of every route within the budget — the budget is a limit, not a
+// reserve — and routes of equal reward tie (the orienteering problem's optimum is its reward alone). What a
+// route leaves of the budget is costBudget() of its end state. Shares the problem; immutable after
+// construction, thread-safe.
 #include <memory>
 #include <unordered_map>
 #include <vector>

@@ -56,7 +56,7 @@ long LnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditio
         const SurrogateTour& t = w->takeBest();
         std::vector<int> route;
         for (std::size_t v : t.body()) route.push_back(graph.id(v));
-        route.push_back(problem.terminal_id);
+        route.push_back(problem.terminals.front());
         const double modelled = t.cost();
         const double reward = t.reward();
         const Evaluation e = ctx.evaluateOnly(route);
@@ -118,10 +118,9 @@ PlannerInfo lnsPlannerInfo() {
   info.title = "Large neighbourhood search on the fast model (heuristic)";
   info.description =
       "For the orienteering problem at scale (hundreds of waypoints): walkers remove waypoints (at random, "
-      "the "
-      "worst by reward per cost, a stretch, or a cluster), re-insert by reward per cost, shorten the route "
-      "by "
-      "2-opt and or-opt, swap waypoints for better ones and accept by simulated annealing, all on the fast "
+      "the worst by reward per cost, a stretch, or a cluster), re-insert by reward per cost, shorten the "
+      "route by 2-opt and or-opt, swap waypoints for better ones and accept by simulated annealing, all on "
+      "the fast "
       "model's leg costs; each better route is checked by the evaluator (on the simulator a refused route "
       "lowers the capacity the search keeps to). Anytime; deterministic for a seed and walker count, on any "
       "number of threads.";

@@ -29,7 +29,8 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
   std::priority_queue<Node, std::vector<Node>, ByBound> open;
   open.push({kInf, root_query});
   bool first = true;
-  while (!open.empty() && answer.nodes < node_limit) {
+  const auto stopped = [&] { return root_query.stop_requested && root_query.stop_requested(); };
+  while (!open.empty() && answer.nodes < node_limit && !(answer.nodes > 0 && stopped())) {
     Node node = open.top();
     open.pop();
     if (!(node.bound > incumbent)) continue;  // best first: every open node is worth at most this

@@ -4,9 +4,10 @@
 // Salazar-Gonzalez and Toth (1998): best first, each node the relaxation with some nodes forced in or out
 // (or, when every y is whole, an arc), cuts shared through the LP's pool. It answers one question: an upper
 // bound on what the best path from a start to the end collects, at most `node_limit` branch-and-bound nodes
-// later. When the search completes the bound is the optimum itself (or the given floor: nothing beats it);
-// stopped early, it is the largest bound of the nodes still open. Only upper bounds leave it, never paths,
-// so a rounding slip in the LP can only loosen what it reports. Borrows the LP; one thread at a time.
+// later (or once `query.stop_requested` says so). When the search completes the bound is the optimum itself
+// (or the given floor: nothing beats it); stopped early, it is the largest bound of the nodes still open.
+// Only upper bounds leave it, never paths, so a rounding slip in the LP can only loosen what it reports.
+// Borrows the LP; one thread at a time.
 #include <cstddef>
 #include <functional>
 #include <vector>

@@ -485,7 +485,7 @@ OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
       m.last = use_minus ? std::move(minus) : std::move(plus);
     }
     history.push_back(best.bound);
-    if (best.bound < q.cutoff || rounds >= q.max_rounds) break;
+    if (best.bound < q.cutoff || rounds >= q.max_rounds || (q.stop_requested && q.stop_requested())) break;
     if (history.size() > 3 &&
         history[history.size() - 4] - best.bound < q.tailing * std::max(1.0, std::abs(best.bound)))
       break;

@@ -14,6 +14,7 @@
 // solver's numerical error can only loosen them. The one file that includes COIN-OR CLP. Not thread-safe:
 // one LP, warm-started from solve to solve.
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -44,6 +45,8 @@ class OrienteeringLp {
     int max_rounds = 40;  // separation rounds at most
     // The cut loop also stops when three rounds lowered the bound by less than this share of it.
     double tailing = 1e-4;
+    // Asked after each round: true ends the loop with the bound reached so far (valid, only weaker).
+    std::function<bool()> stop_requested;
   };
   struct Result {
     bool solved = false;   // false: the solver gave no answer (the bounds are +inf)

@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Admissible upper bounds on the reward a search node can still reach (PLANNING.md section 5): the node's
-// reward plus a fractional knapsack over the unvisited waypoints, whose weights are lower bounds on the
-// energy and thermal weight of the leg into (or out of) each one, against the battery's energy budget and the
-// motor's thermal capacity; plus energy reachability closed under shortest paths. Static leg bounds are
+// Admissible upper bounds on the reward a search node can still reach (docs/planning.md section 5): the
+// node's reward plus a fractional knapsack over the unvisited waypoints, whose weights are lower bounds on
+// the energy and thermal weight of the leg into (or out of) each one, against the battery's energy budget and
+// the motor's thermal capacity; plus energy reachability closed under shortest paths. Static leg bounds are
 // tabulated once. Optionally (Options::completion_table, for long routes such as planning before take-off)
 // also the completion table of planning/sector_completion_table.h, whose bound knows the order-dependent
 // turns and helix circles and leaves out whole waypoints, with a margin bound that cuts ties (the smaller
-// of both bounds is taken). Shares the problem (shared_ptr<const>); immutable after construction,
-// thread-safe.
+// of both bounds is taken). Routes may end at any of the problem's terminals (home or a rally point): every
+// leg "home" of the relaxation is the cheapest leg to any terminal, which keeps it admissible; the
+// completion table assumes home is the only end and is built only then, and only without a geofence (its
+// heading geometry is the direct legs', which detours change). Shares the problem (shared_ptr<const>);
+// immutable after construction, thread-safe.
 #include <limits>
 #include <memory>
 #include <vector>
@@ -66,12 +69,15 @@ class RouteBounds : public NodeBoundSource {
   [[nodiscard]] std::size_t bandFor(double max_voltage_v) const;
   [[nodiscard]] double relaxation(const Weights& w, int skip, double energy_cap, double heat_cap,
                                   bool use_heat) const;
+  // The least of `table` (n x n) from index a to any terminal.
+  [[nodiscard]] double toTerminal(const std::vector<double>& table, std::size_t a) const;
 
   std::shared_ptr<const ReplanningProblem> problem_;
   BatteryEnergyBudget battery_;
   LegCostBound legs_;
-  std::size_t n_ = 0;  // waypoints, indexed as in scenario.waypoints
-  int home_ = 0;       // index of home
+  std::size_t n_ = 0;                   // places, indexed as in problem.places (waypoints, then rally points)
+  int home_ = 0;                        // index of home
+  std::vector<std::size_t> terminals_;  // indices of the problem's terminals, home first
   std::vector<double> reward_;
   std::vector<double> band_voltage_;       // descending upper bounds on the terminal voltage
   std::vector<double> energy_;             // n x n: static leg energy bounds (J)

@@ -45,7 +45,7 @@ std::vector<std::pair<std::size_t, double>> RouteLocalSearch::insertionPlaces(co
   std::vector<std::pair<std::size_t, double>> places;
   for (std::size_t pos = 0; pos <= body.size(); ++pos) {
     const int prev = pos == 0 ? kStartId : body[pos - 1];
-    const int next = pos == body.size() ? problem_.terminal_id : body[pos];
+    const int next = pos == body.size() ? problem_.terminals.front() : body[pos];
     places.emplace_back(pos,
                         times_.legTime(prev, id) + times_.legTime(id, next) - times_.legTime(prev, next));
   }
@@ -65,6 +65,7 @@ std::vector<int> RouteLocalSearch::improve(const std::vector<int>& route) {
   if (!e->feasible || route.empty()) return route;
   Current cur;
   cur.body.assign(route.begin(), route.end() - 1);
+  cur.end = route.back();
   cur.reward = e->reward;
   cur.margin = archive_.margin(*e);
   cur.time_s = times_.routeTime(cur.body);
@@ -72,7 +73,7 @@ std::vector<int> RouteLocalSearch::improve(const std::vector<int>& route) {
     if (insertMove(cur) || replaceMove(cur)) continue;
     if (stopped_ || !reorderMove(cur)) break;
   }
-  cur.body.push_back(problem_.terminal_id);
+  cur.body.push_back(cur.end);
   return cur.body;
 }
 
@@ -95,9 +96,8 @@ bool RouteLocalSearch::tryMove(Current& cur, const std::vector<int>& body, bool 
     return false;
   }
   if (!forward.feasible) return false;
-  std::vector<int> route = body;
-  route.push_back(problem_.terminal_id);
-  const Evaluation* e = archive_.evaluate(route);
+  std::vector<int> route;
+  const Evaluation* e = archive_.evaluateCompletions(body, &route);
   if (!e) {
     stopped_ = true;
     return false;
@@ -108,6 +108,7 @@ bool RouteLocalSearch::tryMove(Current& cur, const std::vector<int>& body, bool 
                                   : e->reward > cur.reward + kRewardEps;
   if (!better) return false;
   cur.body = body;
+  cur.end = route.back();
   cur.reward = e->reward;
   cur.margin = m;
   cur.time_s = times_.routeTime(body);

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The admissible bounds of a node (mission/node_bounds.h, from the rung of the model ladder the problem is
-// planned on: planning/route_bounds.h for the simulator) under a chance constraint (UNCERTAINTY.md section
-// 4): one bound source per sample, each on that sample's end state. A feasible completion must get home on at
-// least K - allowed samples, all alive at the node, and its reward is within each of their bounds; so the
-// node's bound is the (K - allowed)-th largest of the alive samples' bounds (-inf when fewer are alive),
-// and likewise for each child; the direct return is worth flying only when enough samples may get home.
-// Without a chance constraint it is exactly the problem's rung's bounds (with `options`: the completion
+// planned on: planning/route_bounds.h for the simulator) under a chance constraint (docs/uncertainty.md
+// section 5): one bound source per sample, each on that sample's end state. A feasible completion must get
+// home on at least K - allowed samples, all alive at the node, and its reward is within each of their bounds;
+// so the node's bound is the (K - allowed)-th largest of the alive samples' bounds (-inf when fewer are
+// alive), and likewise for each child; the direct return is worth flying only when enough samples may get
+// home. Without a chance constraint it is exactly the problem's rung's bounds (with `options`: the completion
 // table when asked for). With one, the samples' bounds are the knapsack only (a completion table per sample
 // would cost K times its memory) and the margin bounds stay +inf. Built once per solve() (in parallel over
 // the samples); immutable afterwards, thread-safe.
@@ -33,7 +33,7 @@ class SampledBounds {
 
  private:
   std::vector<std::unique_ptr<NodeBoundSource>> bounds_;  // per sample (one without a chance constraint)
-  int needed_ = 1;                                    // samples that must get home: K - allowed
+  int needed_ = 1;                                        // samples that must get home: K - allowed
 };
 
 }  // namespace pdm

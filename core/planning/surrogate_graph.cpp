@@ -16,7 +16,7 @@ SurrogateGraph::SurrogateGraph(const ReplanningProblem& problem, const FlightMod
     reward_.push_back(wps[i].reward);
     index.emplace(wps[i].id, i);
   }
-  end_ = index.at(problem.terminal_id);
+  end_ = index.at(problem.terminals.front());
   const LegCostMatrix legs = model.legCostLowerBounds();
   cost_.assign((n_ + 1) * n_, 0.0);
   for (std::size_t i = 0; i <= n_; ++i)

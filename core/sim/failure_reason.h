@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Why a predicted flight fails (SIMULATOR.md section 6); the names are the contract of FORMATS.md section 3.
+// Why a predicted flight fails (docs/simulator.md#indices-failure-reward); the names are the contract of
+// docs/formats.md#command-line.
 #include <string_view>
 
 namespace pdm {
@@ -15,20 +16,32 @@ enum class FailureReason {
   NotHome,             // the route does not end at home or a waypoint was missed
   Wind,                // the wind leaves an along-track ground speed <= 1 m/s: the leg cannot be flown
   Integration,         // the integrator could not continue (reported, never expected)
+  Geofence,            // the track would leave an inclusion zone or enter an exclusion zone (by the margin)
   Budget,              // the kinematic vehicle: the route is longer than planning.budget
 };
 
 [[nodiscard]] constexpr std::string_view failureReasonName(FailureReason r) {
   switch (r) {
-    case FailureReason::None: return "none";
-    case FailureReason::MotorTemperature: return "motor_temperature";
-    case FailureReason::BatteryTemperature: return "battery_temperature";
-    case FailureReason::EndOfDischarge: return "end_of_discharge";
-    case FailureReason::Stall: return "stall";
-    case FailureReason::Thrust: return "thrust";
-    case FailureReason::NotHome: return "not_home";
-    case FailureReason::Wind: return "wind";
-    case FailureReason::Integration: return "integration";
+    case FailureReason::None:
+      return "none";
+    case FailureReason::MotorTemperature:
+      return "motor_temperature";
+    case FailureReason::BatteryTemperature:
+      return "battery_temperature";
+    case FailureReason::EndOfDischarge:
+      return "end_of_discharge";
+    case FailureReason::Stall:
+      return "stall";
+    case FailureReason::Thrust:
+      return "thrust";
+    case FailureReason::NotHome:
+      return "not_home";
+    case FailureReason::Wind:
+      return "wind";
+    case FailureReason::Integration:
+      return "integration";
+    case FailureReason::Geofence:
+      return "geofence";
     case FailureReason::Budget:
       return "budget";
   }

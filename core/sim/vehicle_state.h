@@ -19,7 +19,7 @@ enum StateIndex : int { kQb = 0, kQcp, kQcs, kBatteryTemp, kMotor1Temp, kMotor2T
 struct VehicleState {
   double t_s = 0.0;
   double x_m = 0.0, y_m = 0.0, z_m = 0.0;
-  double heading_rad = 0.0;       // direction of flight, from east counter-clockwise (math convention)
+  double heading_rad = 0.0;  // direction of flight, from east counter-clockwise (math convention)
   double airspeed_mps = 0.0;
   BatteryState battery;
   double motor1_temp_k = 0.0;
@@ -28,8 +28,9 @@ struct VehicleState {
   std::vector<int> visited;       // distinct waypoint ids reached, in order of first arrival
   double reward = 0.0;            // sum of the rewards of `visited`
   double max_motor_temp_k = 0.0;  // highest housing temperature so far
-  // Running minimum of min(h_e, h_h) (SIMULATOR.md section 6) since the flight began or since the replanning
-  // start reset it: the route's safety margin (FORMATS.md section 3, `margin`). Updated by the simulator.
+  // Running minimum of min(h_e, h_h) (docs/simulator.md#indices-failure-reward) since the flight began or
+  // since the replanning start reset it: the route's safety margin (docs/formats.md#command-line, `margin`).
+  // Updated by the simulator.
   double min_margin = 1.0;
   // The waypoint the state is at or last reached (0: not tracked). The kinematic rung's legs start there
   // (its lengths are a table by waypoint); the simulator flies from the continuous state and leaves it 0.
@@ -52,7 +53,9 @@ struct VehicleState {
     heading_rad = k.heading_rad;
     airspeed_mps = k.airspeed_mps;
   }
-  [[nodiscard]] bool hasVisited(int id) const { return std::find(visited.begin(), visited.end(), id) != visited.end(); }
+  [[nodiscard]] bool hasVisited(int id) const {
+    return std::find(visited.begin(), visited.end(), id) != visited.end();
+  }
 };
 
 }  // namespace pdm

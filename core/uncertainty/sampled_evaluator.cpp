@@ -8,7 +8,8 @@
 
 namespace pdm {
 
-SampledEvaluator::SampledEvaluator(std::shared_ptr<const ReplanningProblem> problem) : problem_(std::move(problem)) {
+SampledEvaluator::SampledEvaluator(std::shared_ptr<const ReplanningProblem> problem)
+    : problem_(std::move(problem)) {
   if (problem_->chance && !problem_->chance->samples.empty()) {
     sampled_ = true;
     sample_problems_ = problem_->chance->samples;
@@ -32,7 +33,7 @@ Evaluation SampledEvaluator::evaluate(const std::vector<int>& path) {
   count(path);
   std::vector<Evaluation> per(evaluators_.size());
   pool_->parallelFor(per.size(), [&](std::size_t i) { per[i] = evaluators_[i]->evaluate(path); });
-  return aggregate(per, !path.empty() && path.back() == problem_->terminal_id);
+  return aggregate(per, !path.empty() && problem_->isTerminal(path.back()));
 }
 
 Evaluation SampledEvaluator::evaluatePrefix(const std::vector<int>& prefix) {
@@ -101,7 +102,8 @@ Evaluation SampledEvaluator::aggregate(std::vector<Evaluation>& per, bool ends_h
   if (slack < 0 || alive_minima.empty()) {
     e.margin_bound = -std::numeric_limits<double>::infinity();
   } else {
-    const auto idx = static_cast<std::size_t>(std::min<int>(slack, static_cast<int>(alive_minima.size()) - 1));
+    const auto idx =
+        static_cast<std::size_t>(std::min<int>(slack, static_cast<int>(alive_minima.size()) - 1));
     std::nth_element(alive_minima.begin(), alive_minima.begin() + static_cast<long>(idx), alive_minima.end());
     e.margin_bound = alive_minima[idx];
   }

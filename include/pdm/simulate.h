@@ -27,6 +27,14 @@ struct FlightEvent {
   std::string reason;  // failure: its reason
 };
 
+// The pack flown (docs/battery.md): its capacity after the scenario's battery_health and the factors applied.
+struct PackFlown {
+  double capacity_ah = 0.0;  // the pack's qMax after its health
+  double capacity_fraction = 1.0;
+  double resistance_factor = 1.0;
+  std::string cell;  // the vehicle's fitted cell file, or "bundled"
+};
+
 struct Flight {
   std::string status;  // "ok" or "failed"
   std::optional<std::string>
@@ -41,6 +49,7 @@ struct Flight {
   double margin = 0.0;     // min of min(h_e, h_h) after the fault (the whole flight for the initial route)
   double energy_wh = 0.0;  // used over that span
   PointOfNoReturn point_of_no_return;
+  PackFlown battery;
   std::vector<FlightEvent> events;  // in time order
   Table trajectory;                 // the columns of `simulate --csv`: t_s, x_m, ..., segment
   Table legs;                       // one row per leg: from, to, duration_s, energy_wh, soc_arrival, ...

@@ -24,6 +24,7 @@ def test_simulate_gives_the_json_and_columns_of_pdm_simulate(paper10, scenarios,
                    "--csv", tmp_path / "t.csv", "--legs", tmp_path / "l.csv")
     assert json.loads(flight.to_json()) == cli
     assert flight.status == cli["status"] and flight.reward == cli["reward"] and flight.events == cli["events"]
+    assert flight.battery == cli["battery"] and flight.battery["cell"] == "bundled"  # the pack flown
     for table, name in ((flight.trajectory, "t.csv"), (flight.legs, "l.csv")):
         names, cols = read_csv(tmp_path / name)
         assert list(table) == names

@@ -29,7 +29,7 @@ def test_a_scenario_and_its_waypoints(paper10):
 
 def test_planners_are_listed_with_their_parameters():
     names = [p.name for p in pdm.planners()]
-    assert names == ["bt", "bt-safe", "pf", "exact", "beam", "alns"]
+    assert names == ["bt", "bt-safe", "pf", "exact", "beam", "alns", "lns"]
     assert pdm.default_planner() == "exact"
     pf = next(p for p in pdm.planners() if p.name == "pf")
     particles = next(q for q in pf.parameters if q.name == "particles")

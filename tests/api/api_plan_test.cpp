@@ -176,7 +176,7 @@ TEST(ApiPlanners, AreTheRegistrysWithTheirParameters) {
   const std::vector<PlannerDescription> all = planners();
   std::vector<std::string> names;
   for (const PlannerDescription& p : all) names.push_back(p.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"bt", "bt-safe", "pf", "exact", "beam", "alns"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"bt", "bt-safe", "pf", "exact", "beam", "alns", "lns"}));
   const auto pf =
       std::find_if(all.begin(), all.end(), [](const PlannerDescription& p) { return p.name == "pf"; });
   ASSERT_NE(pf, all.end());

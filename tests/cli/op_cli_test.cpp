@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The orienteering literature end to end (FORMATS.md section 9, docs/benchmarks.md): `pdm import` of a
+// The orienteering literature end to end (docs/formats.md#the-kinematic-vehicle-and-the-orienteering-literatures-files, docs/benchmarks.md): `pdm import` of a
 // Tsiligirides / Chao .txt and of an .oplib into a kinematic scenario that `pdm validate` accepts and
 // `pdm plan` solves (its reward counts the start and the end); broken files exit 2 naming the file and the
 // line; `pdm bench op` on a folder with a references table: exact proves a tiny instance, every route is

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The kinematic vehicle's scenario keys (FORMATS.md section 9, io/kinematic_settings_io.h): "vehicle":
+// The kinematic vehicle's scenario keys (docs/formats.md#the-kinematic-vehicle-and-the-orienteering-literatures-files, io/kinematic_settings_io.h): "vehicle":
 // "kinematic" (or {"model": "kinematic"}) with planning.distance / budget / end_id; those keys refused
 // without it; the blocks a point cannot have refused with it; every problem under its JSON pointer.
 #include <gtest/gtest.h>

@@ -102,7 +102,7 @@ constexpr Case kCases[] = {{12, 2, 180, 1}, {12, 1, 220, 2}, {13, 2, 150, 3}, {1
 TEST(KinematicModel, EvaluatorFliesTheLengthAndStopsAtTheBudget) {
   const Scenario s = instance(6, 2, 150, 9);
   const auto problem = buildReplanningProblem(s);
-  EXPECT_EQ(problem->terminal_id, 2);
+  EXPECT_EQ(problem->terminals, std::vector<int>{2});
   EXPECT_EQ(problem->candidates, (std::vector<int>{3, 4, 5, 6}));
   RouteEvaluator ev(problem);
   const std::vector<int> route{4, 3, 2};
@@ -172,6 +172,39 @@ TEST(KinematicModel, HeuristicsReturnRoutesWithinTheBudgetWhateverTheThreads) {
     EXPECT_LE(alns.best_reward,
               optimum);  // alns, made for the simulator, may stop short (24 of 28 on seed 3)
     EXPECT_EQ(alns.best_route.back(), c.end_id);
+  }
+}
+
+// A deadline or a Cancel must be kept inside one bound evaluation (the LP's cut loop and its branch and
+// bound can run for seconds on 64 points): once BoundOptions::stop_requested says so the evaluation ends
+// within a step, and the bound it had reached is still admissible, only no tighter than the full one.
+TEST(KinematicModel, ABoundCutShortByAStopRequestStaysAdmissible) {
+  for (const Case& c : kCases) {
+    SCOPED_TRACE("seed " + std::to_string(c.seed));
+    const Scenario s = instance(c.n, c.end_id, c.budget, c.seed);
+    const double optimum = heldKarpOptimum(s);
+    const auto problem = buildReplanningProblem(s);
+    const KinematicModel model(problem);
+    const double no_cutoff = -std::numeric_limits<double>::infinity();
+    BoundOptions full;
+    full.strong = true;
+    const double full_bound =
+        model.makeBounds(full)->evaluate(problem->start, problem->candidates, no_cutoff).upper_bound;
+    for (const int answer_at : {1, 2, 4}) {
+      int asked = 0, asked_after = 0;
+      BoundOptions o;
+      o.strong = true;
+      o.stop_requested = [&] {
+        ++asked;
+        if (asked > answer_at) ++asked_after;
+        return asked >= answer_at;
+      };
+      const NodeBounds b = model.makeBounds(o)->evaluate(problem->start, problem->candidates, no_cutoff);
+      EXPECT_GE(b.upper_bound, optimum) << "stopped at question " << answer_at;
+      EXPECT_GE(b.upper_bound, full_bound) << "a bound cut short is never tighter than the full one";
+      // The cut loop ends at the first yes and the branch and bound at the next node: one more question.
+      EXPECT_LE(asked_after, 1) << "stopped at question " << answer_at;
+    }
   }
 }
 
