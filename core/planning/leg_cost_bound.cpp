@@ -53,7 +53,8 @@ double profileDragMin(const ProfileDragTable& t, double a_lo_rad, double a_hi_ra
 
 LegCostBound::LegCostBound(const ReplanningProblem& problem)
     : problem_(&problem),
-      planner_(*problem.model, problem.sim_options.home_alt_amsl_m, problem.sim_options.wind) {
+      planner_(*problem.model, problem.sim_options.home_alt_amsl_m, problem.sim_options.wind,
+               problem.sim_options.turn_solver) {
   gusts_ = problem.disturbance && problem.disturbance->hasGusts();
   wind_max_mps_ = problem.sim_options.wind.speed() + (gusts_ ? problem.disturbance->maxGust(kGustHorizonCells) : 0.0);
   const VehicleParams& p = problem.model->params();
@@ -97,9 +98,16 @@ double LegCostBound::heatCapacity(const VehicleState& s) const {
 
 double LegCostBound::dragLowerBound(double v_lo, double v_hi, double z_lo_m, double z_hi_m, double bank_rad,
                                     double gamma_cap_rad, double min_bank_rad) const {
-  const VehicleParams& p = problem_->model->params();
   const double home = problem_->sim_options.home_alt_amsl_m;
-  const AtmosphereSample a = isaAtmosphere(home + z_lo_m), b = isaAtmosphere(home + z_hi_m);
+  const AtmosphereSample a = isaAtmosphere(home + z_lo_m);
+  const AtmosphereSample b = z_hi_m == z_lo_m ? a : isaAtmosphere(home + z_hi_m);
+  return dragBetween(a, b, v_lo, v_hi, bank_rad, gamma_cap_rad, min_bank_rad);
+}
+
+double LegCostBound::dragBetween(const AtmosphereSample& a, const AtmosphereSample& b, double v_lo,
+                                 double v_hi, double bank_rad, double gamma_cap_rad,
+                                 double min_bank_rad) const {
+  const VehicleParams& p = problem_->model->params();
   const double rho_min = std::min(a.density_kgpm3, b.density_kgpm3);
   const double rho_max = std::max(a.density_kgpm3, b.density_kgpm3);
   const double nu_min = std::min(a.kinematic_viscosity_m2ps, b.kinematic_viscosity_m2ps);
@@ -127,6 +135,9 @@ void LegCostBound::addSpeedChange(double v0, double v1, double z_lo_m, double z_
   const VehicleParams& p = problem_->model->params();
   if (std::abs(v1 - v0) <= 1e-6) return;
   const double accel = v1 > v0 ? p.accel_mps2 : -p.accel_mps2;
+  const double home = problem_->sim_options.home_alt_amsl_m;
+  const AtmosphereSample atm_lo = isaAtmosphere(home + z_lo_m);
+  const AtmosphereSample atm_hi = z_hi_m == z_lo_m ? atm_lo : isaAtmosphere(home + z_hi_m);
   // Cut into speed bands: drag and propeller efficiency change with speed, and one band for the whole change
   // would take the drag at its least and the efficiency at its best over all of it.
   for (int k = 0; k < kSpeedBands; ++k) {
@@ -134,7 +145,7 @@ void LegCostBound::addSpeedChange(double v0, double v1, double z_lo_m, double z_
     const double v_lo = std::min(a, b), v_hi = std::max(a, b);
     const double t = (v_hi - v_lo) / p.accel_mps2;
     const double dist = 0.5 * (a + b) * t;
-    const double drag = dragLowerBound(v_lo, v_hi, z_lo_m, z_hi_m, 0.0, 0.0);
+    const double drag = dragBetween(atm_lo, atm_hi, v_lo, v_hi, 0.0, 0.0, 0.0);
     const double eta_p =
         problem_->model->propulsion().propellerEfficiency(std::clamp(p.cruise_speed_mps, v_lo, v_hi));
     if (!(eta_p > 0.0)) {

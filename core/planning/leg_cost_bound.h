@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "mission/replanning_problem.h"
+#include "model/atmosphere.h"
 #include "sim/leg_planner.h"
 
 namespace pdm {
@@ -77,6 +78,10 @@ class LegCostBound {
 
  private:
   void addSpeedChange(double v0, double v1, double z_lo_m, double z_hi_m, LegProfile& profile) const;
+  // dragLowerBound with the atmospheres at the two altitudes given (computed once for many speed bands).
+  [[nodiscard]] double dragBetween(const AtmosphereSample& at_lo, const AtmosphereSample& at_hi, double v_lo,
+                                   double v_hi, double bank_rad, double gamma_cap_rad,
+                                   double min_bank_rad) const;
   // `extra_work_j`: drag work beyond drag_lb_n * length_lb_m that the stretch certainly does (turns).
   void addStretch(const LegProfile::Stretch& s, LegProfile& profile, double extra_work_j = 0.0) const;
 

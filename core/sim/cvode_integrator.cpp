@@ -7,6 +7,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -96,7 +97,7 @@ void CvodeIntegrator::reset(double t0, const double* y0, double first_step_s) {
   since_reset_ = {};   // CVodeReInit zeroes CVODE's own counters
 }
 
-CvodeIntegrator::Advance CvodeIntegrator::advance(double t_end) {
+CvodeIntegrator::Advance CvodeIntegrator::advance(double t_end, double t_stop) {
   Impl& m = *impl_;
   Advance out;
   if (!(t_end > t_)) {
@@ -104,7 +105,7 @@ CvodeIntegrator::Advance CvodeIntegrator::advance(double t_end) {
     out.t = t_;
     return out;
   }
-  check(CVodeSetStopTime(m.mem, t_end), "CVodeSetStopTime");
+  check(CVodeSetStopTime(m.mem, std::max(t_end, t_stop)), "CVodeSetStopTime");
   double t_reached = t_;
   const int flag = CVode(m.mem, t_end, m.y, &t_reached, CV_NORMAL);
   const Stats now = readCounters();

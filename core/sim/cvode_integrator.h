@@ -38,7 +38,11 @@ class CvodeIntegrator {
   // `first_step_s` replaces CVODE's own estimate of the first step (0: let CVODE estimate it).
   void reset(double t0, const double* y0, double first_step_s = 0.0);
   // Integrates to t_end (never beyond), stopping early at an event.
-  Advance advance(double t_end);
+  Advance advance(double t_end) { return advance(t_end, t_end); }
+  // Returns the state at t_out <= t_stop, interpolated within CVODE's last step: the integrator may step
+  // beyond t_out (never beyond t_stop) and goes on from there at the next call, so sampling the state at
+  // t_out costs no restart and no step of its own. Stops early at an event.
+  Advance advance(double t_out, double t_stop);
 
   struct Stats {
     long steps = 0, rhs_evals = 0, newton_iters = 0, jacobian_evals = 0, error_test_fails = 0, root_evals = 0;

@@ -43,7 +43,16 @@ void FlightDynamics::refreshPower() {
   constant_transfer_w_per_k_ = model_.motorThermal().transferAt(segment_.start_speed_mps);
 }
 
-void FlightDynamics::derivatives(double t, const double* y, double* ydot) {
+const double* FlightDynamics::shifted(double t, const double* u, double* buffer) const {
+  if (!offset_ || !offset_->active()) return u;
+  for (int i = 0; i < kStateSize; ++i) buffer[i] = u[i];
+  offset_->apply(t, buffer, +1.0);
+  return buffer;
+}
+
+void FlightDynamics::derivatives(double t, const double* u, double* ydot) {
+  double buffer[kStateSize];
+  const double* y = shifted(t, u, buffer);
   const bool accelerating = segment_.kind == SegmentKind::Accelerate;
   const double airspeed = accelerating ? airspeedAt(t) : segment_.start_speed_mps;
   const double power_w = accelerating ? segmentPower(model_, segment_, airspeed, drive_) : constant_power_w_;
@@ -70,7 +79,9 @@ void FlightDynamics::derivatives(double t, const double* y, double* ydot) {
   ydot[kMotor2Temp] += noise_.motor2_temp_rate_kps;
 }
 
-void FlightDynamics::roots(double t, const double* y, double* g) {
+void FlightDynamics::roots(double t, const double* u, double* g) {
+  double buffer[kStateSize];
+  const double* y = shifted(t, u, buffer);
   const BatteryModel& battery = model_.battery();
   const BatteryState bs{y[kQb], y[kQcp], y[kQcs], y[kBatteryTemp]};
   g[kRootMotor1] = motor_limit_k_ - y[kMotor1Temp];

@@ -8,6 +8,7 @@
 #include "model/vehicle_model.h"
 #include "sim/disturbance_path.h"
 #include "sim/flight_segment.h"
+#include "sim/noise_offset.h"
 #include "sim/ode_system.h"
 #include "sim/track_progress.h"
 #include "sim/vehicle_state.h"
@@ -37,6 +38,9 @@ class FlightDynamics : public OdeSystem {
     noise_ = cell;
     has_noise_ = active;
   }
+  // Or the noise in closed form: the integrated state is then u = y - Z(t) (sim/noise_offset.h), and the
+  // right-hand side and events are those of y = u + Z(t). Borrowed; nullptr or inactive: none.
+  void setNoiseOffset(NoiseOffset* offset) { offset_ = offset; }
   [[nodiscard]] double airspeedAt(double t_s) const {
     return segment_.start_speed_mps + segment_.accel_mps2 * (t_s - segment_start_s_);
   }
@@ -66,6 +70,9 @@ class FlightDynamics : public OdeSystem {
   const TrackProgress* track_ = nullptr;
   DisturbanceCell noise_;
   bool has_noise_ = false;
+  NoiseOffset* offset_ = nullptr;
+  // y = u + Z(t) into `buffer` when the noise is in closed form, else u itself.
+  const double* shifted(double t, const double* u, double* buffer) const;
 };
 
 }  // namespace pdm

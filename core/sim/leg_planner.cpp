@@ -37,18 +37,22 @@ constexpr int kExtensionTries = 5;
 // The turn geometry in a steady wind, from (px, py) at air heading psi, after `drift_s` seconds of drift
 // already flown in place (helix circles). The quicker direction wins.
 TurnGeometry windTurnGeometry(double px, double py, double psi, double r, double rate, double v_h,
-                              const WindVector& w, double bx, double by) {
+                              const WindVector& w, double bx, double by, TurnSolver solver) {
   TurnGeometry best;
   best.wind_failure = true;
   double best_time = std::numeric_limits<double>::infinity();
   double extension = 0.0;
+  const double sin_psi = std::sin(psi), cos_psi = std::cos(psi);
   for (int attempt = 0; attempt < kExtensionTries && best.wind_failure; ++attempt) {
     const double t_ext = extension / v_h;
-    WindTurnInput in{px + extension * std::cos(psi) + w.east_mps * t_ext,
-                     py + extension * std::sin(psi) + w.north_mps * t_ext,
+    WindTurnInput in{px + extension * cos_psi + w.east_mps * t_ext,
+                     py + extension * sin_psi + w.north_mps * t_ext,
                      psi, r, rate, v_h, w, bx, by};
+    in.trig_known = true;
+    in.sin_heading = sin_psi;
+    in.cos_heading = cos_psi;
     for (int sign : {+1, -1}) {
-      const WindTurn t = windTurnToward(in, sign);
+      const WindTurn t = windTurnToward(in, sign, solver);
       if (!t.found || !(t.ground_speed_mps > kMinGroundSpeed_mps)) continue;
       const double time = t_ext + t.duration_s(in);
       if (time < best_time) {
@@ -167,6 +171,9 @@ LegPlan LegPlanner::plan(const VehicleState& start, const Waypoint& target) cons
   TurnGeometry geom;
   int helix_circles = 0;
   double r = 0.0;
+  // The inputs of the last wind geometry (its angle and helix count): the loop's last one often is final.
+  double geom_gamma = std::numeric_limits<double>::quiet_NaN();
+  int geom_helix = -1;
   const double rate = kGravity_mps2 * std::tan(bank) / vb;
   for (int iter = 0; iter < 6; ++iter) {
     r = Aerodynamics::turnRadius(vb, bank, gamma);
@@ -178,11 +185,13 @@ LegPlan LegPlanner::plan(const VehicleState& start, const Waypoint& target) cons
       // Helix circles come first and only drift the aircraft: the turn starts where they leave it.
       const double helix_s = helix_circles * kTwoPi / rate;
       geom = windTurnGeometry(px + wind_.east_mps * helix_s, py + wind_.north_mps * helix_s, psi, r, rate,
-                              vb * std::cos(gamma), wind_, target.x_m, target.y_m);
+                              vb * std::cos(gamma), wind_, target.x_m, target.y_m, solver_);
       if (geom.wind_failure) {
         plan.failure = FailureReason::Wind;
         return plan;
       }
+      geom_gamma = gamma;
+      geom_helix = helix_circles;
     }
     const double horizontal = geom.horizontal(r);
     const double lim = dz >= 0 ? climb_lim : descent_lim;
@@ -197,12 +206,13 @@ LegPlan LegPlanner::plan(const VehicleState& start, const Waypoint& target) cons
     gamma = next;
   }
   if (!plan.ok()) return plan;
-  if (!wind_.calm()) {
+  const bool same_inputs = gamma == geom_gamma && helix_circles == geom_helix;
+  if (!wind_.calm() && !(same_inputs && solver_ == TurnSolver::Newton)) {
     // The drift depends on the helix count the loop settled on: roll out from where those circles end.
     r = Aerodynamics::turnRadius(vb, bank, gamma);
     const double helix_s = helix_circles * kTwoPi / rate;
     geom = windTurnGeometry(px + wind_.east_mps * helix_s, py + wind_.north_mps * helix_s, psi, r, rate,
-                            vb * std::cos(gamma), wind_, target.x_m, target.y_m);
+                            vb * std::cos(gamma), wind_, target.x_m, target.y_m, solver_);
     if (geom.wind_failure) {
       plan.failure = FailureReason::Wind;
       return plan;

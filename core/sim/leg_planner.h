@@ -13,13 +13,16 @@
 #include "sim/flight_segment.h"
 #include "sim/vehicle_state.h"
 #include "sim/wind.h"
+#include "sim/wind_turn.h"
 
 namespace pdm {
 
 class LegPlanner {
  public:
-  LegPlanner(const VehicleModel& model, double home_alt_amsl_m, WindVector wind = {})
-      : model_(&model), home_alt_m_(home_alt_amsl_m), wind_(wind) {}
+  // `solver`: how the roll-out of a turn in wind is found (sim/wind_turn.h; the same turn either way).
+  LegPlanner(const VehicleModel& model, double home_alt_amsl_m, WindVector wind = {},
+             TurnSolver solver = TurnSolver::Newton)
+      : model_(&model), home_alt_m_(home_alt_amsl_m), wind_(wind), solver_(solver) {}
 
   [[nodiscard]] LegPlan plan(const VehicleState& start, const Waypoint& target) const;
 
@@ -33,6 +36,7 @@ class LegPlanner {
   const VehicleModel* model_;
   double home_alt_m_;
   WindVector wind_;
+  TurnSolver solver_;
 };
 
 }  // namespace pdm

@@ -47,7 +47,7 @@ FailureReason failureFromRoots(const std::vector<int>& roots) {
 Simulator::Simulator(std::shared_ptr<const VehicleModel> model, const SimulatorOptions& options)
     : model_(std::move(model)),
       options_(options),
-      planner_(*model_, options.home_alt_amsl_m, options.wind),
+      planner_(*model_, options.home_alt_amsl_m, options.wind, options.turn_solver),
       dynamics_(*model_),
       integrator_(dynamics_, integratorOptions(options, *model_)) {}
 
@@ -69,6 +69,27 @@ VehicleState Simulator::missionStart(const Waypoint& home, const Waypoint& first
 }
 
 double Simulator::healthIndex(const VehicleState& s) const { return pdm::healthIndex(*model_, s); }
+
+void Simulator::setDisturbance(std::shared_ptr<const DisturbancePath> path) {
+  disturbance_ = std::move(path);
+  const bool offset = options_.noise == NoiseIntegration::Offset && disturbance_ && disturbance_->hasNoise();
+  noise_offset_.setPath(offset ? disturbance_.get() : nullptr, model_->battery().params().CMax);
+  dynamics_.setNoiseOffset(offset ? &noise_offset_ : nullptr);
+}
+
+void Simulator::restartIntegrator(const VehicleState& s) {
+  auto y = s.toArray();
+  noise_offset_.apply(s.t_s, y.data(), -1.0);
+  integrator_.reset(s.t_s, y.data());
+}
+
+void Simulator::readIntegrator(VehicleState& s) {
+  std::array<double, kStateSize> y;
+  const double* u = integrator_.state();
+  for (int i = 0; i < kStateSize; ++i) y[static_cast<std::size_t>(i)] = u[i];
+  noise_offset_.apply(s.t_s, y.data(), +1.0);
+  s.setContinuous(y.data());
+}
 
 void Simulator::recordSample(const VehicleState& s, Trajectory& record) const {
   if (!record.samples.empty() && std::abs(record.samples.back().t_s - s.t_s) < kTimeEps) return;
@@ -113,15 +134,21 @@ bool Simulator::flyable(const FlightSegment& seg, double airspeed_mps, const Dri
 
 double Simulator::nextGridStop(double t_s) const {
   double next = std::numeric_limits<double>::infinity();
-  if (disturbance_ && disturbance_->hasNoise()) {
+  if (disturbance_ && disturbance_->hasNoise() && !noise_offset_.active()) {
     const double origin = disturbance_->origin();
     next = t_s < origin - kTimeEps ? origin : disturbance_->cellStart(disturbance_->cellIndex(t_s) + 1);
   }
   return std::min(next, nextGrowthStep(faults_, t_s));
 }
 
+double Simulator::nextNoiseSample(double t_s) const {
+  if (!noise_offset_.active()) return std::numeric_limits<double>::infinity();
+  const double origin = disturbance_->origin();
+  return t_s < origin - kTimeEps ? origin : disturbance_->cellStart(disturbance_->cellIndex(t_s) + 1);
+}
+
 void Simulator::applyGrid(VehicleState& s) {
-  if (disturbance_ && disturbance_->hasNoise()) {
+  if (disturbance_ && disturbance_->hasNoise() && !noise_offset_.active()) {
     const bool started = s.t_s >= disturbance_->origin() - kTimeEps;
     dynamics_.setNoise(started ? disturbance_->cell(disturbance_->cellIndex(s.t_s)) : DisturbanceCell{}, started);
   }
@@ -182,7 +209,6 @@ Simulator::SegmentEnd Simulator::flySegment(const std::vector<FlightSegment>& pl
       if (std::isfinite(track->arrivalTime())) seg.duration_s = track->arrivalTime() - s.t_s;
     }
   }
-  const auto y = s.toArray();
   const Kinematics k0 = s.kinematics();
   const double t0 = s.t_s;
   current_segment_ = seg;
@@ -190,7 +216,7 @@ Simulator::SegmentEnd Simulator::flySegment(const std::vector<FlightSegment>& pl
   dynamics_.setTarget(watch_target, target_length_m, track ? &*track : nullptr);
   applyGrid(s);
   // The thrust, hence the current, jumps between segments: restart the multistep history.
-  integrator_.reset(t0, y.data());
+  restartIntegrator(s);
   ++segment_counter_;
   // With the target watched, allow a margin past the planned end for the root to be located.
   const double wind_stop = track ? track->windFailureTime() : std::numeric_limits<double>::infinity();
@@ -214,10 +240,14 @@ Simulator::SegmentEnd Simulator::flySegment(const std::vector<FlightSegment>& pl
       const double next_sample = (std::floor(s.t_s / options_.dt_s + kTimeEps) + 1.0) * options_.dt_s;
       if (next_sample < t_next - kTimeEps) t_next = next_sample;
     }
-    const bool at_onset = std::abs(t_next - onset) < kTimeEps;
-    const CvodeIntegrator::Advance adv = integrator_.advance(t_next);
+    // Noise in closed form: the state is still sampled at every cell boundary (for the running maximum of
+    // the motor temperatures and the margin, as a restart per cell sees them), by interpolation only.
+    const double noise_cell = nextNoiseSample(s.t_s);
+    const double t_out = noise_cell < t_next - kTimeEps ? noise_cell : t_next;
+    const bool at_onset = std::abs(t_out - onset) < kTimeEps;
+    const CvodeIntegrator::Advance adv = integrator_.advance(t_out, t_next);
     s.t_s = adv.t;
-    s.setContinuous(integrator_.state());
+    readIntegrator(s);
     s.setKinematics(groundKinematics(seg, k0, t0, s.t_s, track ? &*track : nullptr));
     s.min_margin = std::min(s.min_margin, marginIndex(*model_, s));
     if (adv.status == CvodeIntegrator::Status::Error) return failed(FailureReason::Integration);
@@ -234,13 +264,16 @@ Simulator::SegmentEnd Simulator::flySegment(const std::vector<FlightSegment>& pl
       if (record) recordSample(s, *record);
       return SegmentEnd::Stopped;
     }
+    if (t_out < t_next - kTimeEps && std::abs(s.t_s - t_out) < kTimeEps) {
+      if (record) recordSample(s, *record);
+      continue;
+    }
     if (at_onset && std::abs(s.t_s - onset) < kTimeEps) {
       const DriveConfig drive = driveAt(faults_, model_->params(), s.t_s);
       if (drive != s.drive) {
         s.drive = drive;
         dynamics_.setDrive(s.drive);
-        const auto now = s.toArray();
-        integrator_.reset(s.t_s, now.data());
+        restartIntegrator(s);
       }
       if (record) {
         recordSample(s, *record);
@@ -258,8 +291,7 @@ Simulator::SegmentEnd Simulator::flySegment(const std::vector<FlightSegment>& pl
       // A new cell of process noise or of a growing fault: the right-hand side changes here.
       applyGrid(s);
       if (!flyable(seg, dynamics_.airspeedAt(s.t_s), s.drive)) return failed(FailureReason::Thrust);
-      const auto now = s.toArray();
-      integrator_.reset(s.t_s, now.data());
+      restartIntegrator(s);
       if (record) recordSample(s, *record);
       continue;
     }

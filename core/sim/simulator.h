@@ -22,6 +22,8 @@
 
 namespace pdm {
 
+enum class NoiseIntegration { Offset, RestartPerCell };
+
 struct SimulatorOptions {
   double dt_s = 5.0;                 // output interval and largest internal step (the paper: 5 s)
   double rtol = 1e-5;
@@ -30,6 +32,12 @@ struct SimulatorOptions {
   double tolerance_x_m = 50.0, tolerance_y_m = 50.0, tolerance_z_m = 20.0;
   double home_alt_amsl_m = 0.0;
   WindVector wind;                   // the steady (mean) wind: the forecast, or a sample's
+  // How the roll-out of a turn in wind is found (sim/wind_turn.h): Newton, or the reference scan.
+  TurnSolver turn_solver = TurnSolver::Newton;
+  // How an uncertainty sample's process noise (rates held per 1 s cell) is integrated: in closed form, the
+  // integrator carrying the state less the integrated noise and never restarting for it (sim/noise_offset.h),
+  // or with a restart of the integrator at every cell (the reference). docs/simulator.md, "Numerics".
+  NoiseIntegration noise = NoiseIntegration::Offset;
   [[nodiscard]] bool valid() const {
     return dt_s > 0 && rtol > 0 && voltage_tolerance_v > 0 && temperature_tolerance_k > 0 && tolerance_x_m > 0 &&
            tolerance_y_m > 0 && tolerance_z_m > 0;
@@ -49,7 +57,7 @@ class Simulator {
 
   void setTimedFaults(std::vector<TimedFault> faults) { faults_ = std::move(faults); }
   // The gusts and process noise of an uncertainty sample (nullptr: none). Shared, read-only.
-  void setDisturbance(std::shared_ptr<const DisturbancePath> path) { disturbance_ = std::move(path); }
+  void setDisturbance(std::shared_ptr<const DisturbancePath> path);
   [[nodiscard]] const std::shared_ptr<const DisturbancePath>& disturbance() const { return disturbance_; }
   [[nodiscard]] const std::vector<TimedFault>& timedFaults() const { return faults_; }
 
@@ -92,8 +100,15 @@ class Simulator {
                                             const TrackProgress* track) const;
   // The next time after t at which a 1 s grid changes the dynamics (process noise, a growing fault).
   [[nodiscard]] double nextGridStop(double t_s) const;
+  // The next cell boundary after t of noise in closed form, where the state is sampled without a restart
+  // (infinity otherwise).
+  [[nodiscard]] double nextNoiseSample(double t_s) const;
   // Applies the grid cell that starts at t: noise rates and the drive of a growing fault.
   void applyGrid(VehicleState& s);
+  // The integrator restarted from, and read back into, the state y (it carries y - Z(t) when the noise is
+  // in closed form).
+  void restartIntegrator(const VehicleState& s);
+  void readIntegrator(VehicleState& s);
   // Whether the drive `s.drive` can give the thrust `seg` needs at its present airspeed.
   [[nodiscard]] bool flyable(const FlightSegment& seg, double airspeed_mps, const DriveConfig& drive) const;
 
@@ -104,6 +119,7 @@ class Simulator {
   CvodeIntegrator integrator_;
   std::vector<TimedFault> faults_;
   std::shared_ptr<const DisturbancePath> disturbance_;
+  NoiseOffset noise_offset_;
   int segment_counter_ = 0;
   FlightSegment current_segment_;
 };
