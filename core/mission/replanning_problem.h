@@ -27,6 +27,11 @@ struct ChanceConstraint {
   int allowed = 0;
   std::uint64_t seed = 1;
   int threads = 1;  // workers of the sampled evaluator (results do not depend on them)
+  // The evaluation as before issue 21, the baseline of `pdm bench latency`: every sample of every path and
+  // the bounds one sample after another. False (the default): a path whose verdict is all a planner needs
+  // stops once more than `allowed` samples failed, and the bounds run on the worker pool
+  // (docs/uncertainty.md section 5). The answers are the same either way.
+  bool reference = false;
 };
 
 struct ReplanningProblem {

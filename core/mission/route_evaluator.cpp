@@ -137,6 +137,16 @@ void RouteEvaluator::resetCounters() {
   evaluated_.clear();
 }
 
+bool RouteEvaluator::knownToFail(const std::vector<int>& path) const {
+  std::lock_guard lock(mutex_);
+  std::vector<int> key(path);
+  for (std::size_t k = path.size(); k > 0; --k) {
+    key.resize(k);
+    if (auto it = cache_.find(key); it != cache_.end()) return it->second->failure != FailureReason::None;
+  }
+  return false;
+}
+
 std::size_t RouteEvaluator::cachedPrefixes() const {
   std::lock_guard lock(mutex_);
   return cache_.size();

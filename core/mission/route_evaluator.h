@@ -70,6 +70,8 @@ class RouteEvaluator {
   void resetCounters();
   [[nodiscard]] const ReplanningProblem& problem() const { return *problem_; }
   [[nodiscard]] std::size_t cachedPrefixes() const;
+  // Whether the cache already knows that `path` fails (its longest cached prefix failed): no leg flown.
+  [[nodiscard]] bool knownToFail(const std::vector<int>& path) const;
 
  private:
   struct Node {

@@ -30,17 +30,29 @@ SampledBounds::SampledBounds(std::shared_ptr<const ReplanningProblem> problem, c
   const auto& samples = problem->chance->samples;
   bounds_.resize(samples.size());
   needed_ = static_cast<int>(samples.size()) - problem->chance->allowed;
-  WorkerPool pool(problem->chance->threads);
-  pool.parallelFor(samples.size(), [&](std::size_t i) { bounds_[i] = std::make_unique<RouteBounds>(samples[i]); });
+  pool_ = std::make_unique<WorkerPool>(problem->chance->threads);
+  pool_->parallelFor(samples.size(),
+                     [&](std::size_t i) { bounds_[i] = std::make_unique<RouteBounds>(samples[i]); });
+  if (problem->chance->reference) pool_.reset();
 }
 
 RouteBounds::NodeBounds SampledBounds::evaluate(const Evaluation& node, const std::vector<int>& unvisited,
                                                 double cutoff) const {
   if (!node.sample_ends) return bounds_.front()->evaluate(*node.end, unvisited, cutoff);
   const SampleEnds& ends = *node.sample_ends;
-  std::vector<RouteBounds::NodeBounds> per;
+  std::vector<std::size_t> alive;
   for (std::size_t i = 0; i < ends.states.size() && i < bounds_.size(); ++i)
-    if (!ends.failed[i]) per.push_back(bounds_[i]->evaluate(*ends.states[i], unvisited, cutoff));
+    if (!ends.failed[i]) alive.push_back(i);
+  std::vector<RouteBounds::NodeBounds> per(alive.size());
+  auto bound = [&](std::size_t j) {
+    per[j] = bounds_[alive[j]]->evaluate(*ends.states[alive[j]], unvisited, cutoff);
+  };
+  std::unique_lock lock(pool_mutex_, std::try_to_lock);
+  if (pool_ && lock.owns_lock()) {
+    pool_->parallelFor(alive.size(), bound);
+  } else {
+    for (std::size_t j = 0; j < alive.size(); ++j) bound(j);
+  }
   RouteBounds::NodeBounds out;
   out.child_bound.assign(unvisited.size(), kNone);
   std::vector<double> v;

@@ -8,12 +8,16 @@
 // Without a chance constraint it is exactly the problem's RouteBounds (with `options`: the completion table
 // when asked for). With one, the samples' bounds are the knapsack only (a completion table per sample would
 // cost K times its memory) and the margin bounds stay +inf. Built once per solve() (in parallel over the
-// samples); immutable afterwards, thread-safe.
+// samples); immutable afterwards, thread-safe. A node's samples are bounded on a worker pool of the chance
+// constraint's threads (one after another with its `reference` path, or while another thread uses the
+// pool); each writes its own slot, so the bounds never depend on the thread count.
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "mission/route_evaluator.h"
+#include "parallel/worker_pool.h"
 #include "planning/route_bounds.h"
 
 namespace pdm {
@@ -33,6 +37,8 @@ class SampledBounds {
  private:
   std::vector<std::unique_ptr<RouteBounds>> bounds_;  // per sample (one without a chance constraint)
   int needed_ = 1;                                    // samples that must get home: K - allowed
+  std::unique_ptr<WorkerPool> pool_;                  // null: one sample after another
+  mutable std::mutex pool_mutex_;                     // one evaluate() at a time on the pool
 };
 
 }  // namespace pdm

@@ -54,7 +54,7 @@ Candidate SearchContext::candidateFor(const std::vector<int>& path, const Evalua
 }
 
 Evaluation SearchContext::evaluate(const std::vector<int>& path) {
-  Evaluation e = evaluator_.evaluate(path);
+  Evaluation e = evaluator_.evaluate(path, SampledEvaluator::Need::Verdict);
   offer(path, e);
   return e;
 }

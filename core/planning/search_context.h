@@ -32,12 +32,16 @@ class SearchContext {
   // The admissible bounds of a node (per sample under a chance constraint), built on first use.
   [[nodiscard]] const SampledBounds& bounds();
 
-  // A simulator call (path ending at home): counted, and offered as a solution when feasible.
+  // A simulator call (path ending at home): counted, and offered as a solution when feasible. Under a chance
+  // constraint an infeasible path may be rejected early (its failures then a lower bound, its other
+  // figures those of one failed sample): everything else of it is exact only when it is feasible.
   Evaluation evaluate(const std::vector<int>& path);
-  // Evaluates without offering (for planners that offer in their own order).
+  // Evaluates without offering (for planners that offer in their own order), every figure exact.
   Evaluation evaluateOnly(const std::vector<int>& path) { return evaluator_.evaluate(path); }
-  // Forward legs only (no return): counted in legs, never a solution.
-  Evaluation evaluatePrefix(const std::vector<int>& prefix) { return evaluator_.evaluatePrefix(prefix); }
+  // Forward legs only (no return): counted in legs, never a solution; rejected early like evaluate().
+  Evaluation evaluatePrefix(const std::vector<int>& prefix) {
+    return evaluator_.evaluatePrefix(prefix, SampledEvaluator::Need::Verdict);
+  }
   // One sample of the chance constraint alone (the PF's stochastic mode); never a solution by itself.
   Evaluation evaluateSample(std::size_t sample, const std::vector<int>& path) {
     return evaluator_.evaluateSample(sample, path);

@@ -7,18 +7,28 @@
 
 namespace pdm {
 
+std::shared_ptr<const ReplanningProblem> withReferenceNumerics(const ReplanningProblem& problem) {
+  auto p = std::make_shared<ReplanningProblem>(problem);
+  p->sim_options.turn_solver = TurnSolver::Reference;
+  p->sim_options.noise = NoiseIntegration::RestartPerCell;
+  return p;
+}
+
 std::shared_ptr<const ReplanningProblem> chanceConstrainedProblem(
     const std::shared_ptr<const ReplanningProblem>& nominal, const UncertaintySettings& settings,
     const ChanceOptions& options) {
   if (!options.valid()) throw std::invalid_argument("risk-aware planning: samples >= 1, risk in (0, 1)");
-  const SampleSet set(nominal, settings, options.seed, SampleStream::Planning, options.samples);
+  std::shared_ptr<const ReplanningProblem> base = nominal;
+  if (options.reference) base = withReferenceNumerics(*nominal);
+  const SampleSet set(base, settings, options.seed, SampleStream::Planning, options.samples);
   auto chance = std::make_shared<ChanceConstraint>();
   for (std::size_t i = 0; i < set.size(); ++i) chance->samples.push_back(set.problem(i));
   chance->risk = options.risk;
   chance->allowed = UncertaintySettings::allowedFailures(options.risk, options.samples);
   chance->seed = options.seed;
   chance->threads = options.threads;
-  auto p = std::make_shared<ReplanningProblem>(*nominal);
+  chance->reference = options.reference;
+  auto p = std::make_shared<ReplanningProblem>(*base);
   p->chance = std::move(chance);
   return p;
 }

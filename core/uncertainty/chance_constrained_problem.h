@@ -16,8 +16,16 @@ struct ChanceOptions {
   double risk = 0.05;
   std::uint64_t seed = 1;
   int threads = 1;
+  // The evaluation as before issue 21 (ChanceConstraint::reference) with the reference numerics of the
+  // simulator (the turn scan, a restart per noise cell): the baseline of `pdm bench latency`.
+  bool reference = false;
   [[nodiscard]] bool valid() const { return samples >= 1 && risk > 0.0 && risk < 1.0 && threads >= 1; }
 };
+
+// The problem with the simulator's reference numerics (SimulatorOptions: the turn scan, a restart per noise
+// cell), everything else as it is.
+[[nodiscard]] std::shared_ptr<const ReplanningProblem> withReferenceNumerics(
+    const ReplanningProblem& problem);
 
 // Throws std::invalid_argument for invalid options.
 [[nodiscard]] std::shared_ptr<const ReplanningProblem> chanceConstrainedProblem(
