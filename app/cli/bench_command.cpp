@@ -8,6 +8,7 @@
 
 #include "bench_figures.h"
 #include "bench_large_command.h"
+#include "bench_latency_command.h"
 #include "bench_loop_command.h"
 #include "bench_preflight_command.h"
 #include "bench_risk_command.h"
@@ -113,6 +114,7 @@ void addBenchCommand(CLI::App& app, CommandContext& ctx) {
   addBenchRiskCommand(*bench, ctx);
   addBenchPreflightCommand(*bench, ctx);
   addBenchLoopCommand(*bench, ctx);
+  addBenchLatencyCommand(*bench, ctx);
 }
 
 }  // namespace pdm::cli
