@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `pdm bench paper`, `pdm bench large` and `pdm bench preflight` end to end, on small settings: the files they promise, the
+// `pdm bench paper`, `large`, `preflight`, `loop` and `latency` end to end, on small settings: the files they promise, the
 // paper's figures beside ours, and exit 2 on bad options.
 #include <gtest/gtest.h>
 
@@ -82,6 +82,23 @@ TEST(BenchCli, LoopWritesItsTables) {
     EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
   const std::string csv = test::readWholeFile(dir / "out" / "loop_tables.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);  // header + 2 scenarios x 3 modes
+}
+
+TEST(BenchCli, LatencyComparesTodaysPathWithTheNewOneAndWritesItsTables) {
+  CliTempDir dir("bench_latency");
+  const auto r = runPdm("bench latency --scenario paper-10wp --generated 0 --planner exact --samples 10 --threads 2 "
+                        "--out " + dir.quoted("out"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = readWholeFile(dir / "out/latency_tables.md");
+  EXPECT_NE(md.find("| paper-10wp | 10 | exact | optimal |"), std::string::npos) << md;
+  EXPECT_NE(md.find("gusts and process noise"), std::string::npos);
+  EXPECT_NE(md.find("baseline: 1000 evaluations of the right-hand side"), std::string::npos);
+  const std::string csv = readWholeFile(dir / "out/latency_tables.csv");
+  EXPECT_NE(csv.find("replanning,paper-10wp,10,exact,today,optimal"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("replanning,paper-10wp,10,exact,new,optimal"), std::string::npos) << csv;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out/latency_costs.csv"));
+  EXPECT_EQ(runPdm("bench latency --samples 0 --out " + dir.quoted("o")).exit_code, 2);
+  EXPECT_EQ(runPdm("bench latency --planner no-such-planner --out " + dir.quoted("o")).exit_code, 2);
 }
 
 TEST(BenchCli, BadOptionsExitTwo) {
