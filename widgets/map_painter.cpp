@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fence_painter.h"
 #include "label_placer.h"
 
 namespace pdm::gui {
@@ -61,6 +62,7 @@ void MapPainter::paint(QPainter& p, const MapScene& scene, const MapTransform& t
   p.setRenderHint(QPainter::Antialiasing, true);
   if (!o.over_tiles) p.fillRect(QRectF(QPointF(0, 0), t.size()), kBackground);
   drawGrid(p, t, o.units, o.over_tiles);
+  FencePainter::drawZones(p, scene, t);
 
   QVector<QPointF> initial;
   for (int id : scene.initial_route)
@@ -85,6 +87,7 @@ void MapPainter::paint(QPainter& p, const MapScene& scene, const MapTransform& t
 
   drawRunway(p, scene, t);
   drawWaypoints(p, scene, t, o);
+  FencePainter::drawRallyPoints(p, scene, t);
   drawFault(p, scene, t);
   drawVehicle(p, scene, t);
   drawSampleFailures(p, scene, t);
@@ -105,17 +108,27 @@ void MapPainter::drawTracks(QPainter& p, const MapScene& scene, const MapTransfo
                   false);
 }
 
-// A small x per failed sample, in the route's colour, darker so it stands out on its own track.
+// An x per failed sample on a white halo, in a dark shade of the route's colour: on the route's own track
+// (same hue, as wide as the cross's strokes) a plain x in the track colour could not be told from the line.
 void MapPainter::drawSampleFailures(QPainter& p, const MapScene& scene, const MapTransform& t) const {
-  constexpr double kHalf = 3.0;
+  const QPen halo(QColor(255, 255, 255, 235), kFailureCrossWidthPx + 2.4, Qt::SolidLine, Qt::RoundCap);
   for (const MapTrack& track : scene.tracks) {
-    p.setPen(QPen(track.color.darker(150), 1.4));
-    for (const QPointF& f : track.failures) {
-      const QPointF c = t.toScreen(f);
-      p.drawLine(c + QPointF(-kHalf, -kHalf), c + QPointF(kHalf, kHalf));
-      p.drawLine(c + QPointF(-kHalf, kHalf), c + QPointF(kHalf, -kHalf));
+    const QPen cross(failureCrossColor(track.color), kFailureCrossWidthPx, Qt::SolidLine, Qt::RoundCap);
+    for (const QPen& pen : {halo, cross}) {
+      p.setPen(pen);
+      for (const QPointF& f : track.failures) {
+        const QPointF c = t.toScreen(f);
+        p.drawLine(c + QPointF(-kFailureCrossHalfPx, -kFailureCrossHalfPx),
+                   c + QPointF(kFailureCrossHalfPx, kFailureCrossHalfPx));
+        p.drawLine(c + QPointF(-kFailureCrossHalfPx, kFailureCrossHalfPx),
+                   c + QPointF(kFailureCrossHalfPx, -kFailureCrossHalfPx));
+      }
     }
   }
+}
+
+QColor MapPainter::failureCrossColor(const QColor& route) {
+  return route.darker(230);
 }
 
 void MapPainter::drawNoReturn(QPainter& p, const MapScene& scene, const MapTransform& t) const {
@@ -349,7 +362,8 @@ void MapPainter::drawLegend(QPainter& p, const MapScene& scene, const MapTransfo
     }
   for (const MapTrack& track : scene.tracks)
     if (!track.failures.isEmpty()) {
-      entries.push_back({tr("where a sample failed"), QPen(track.color.darker(150), 1.4), false, true});
+      entries.push_back({tr("where a sample failed"),
+                         QPen(failureCrossColor(track.color), kFailureCrossWidthPx), false, true});
       break;
     }
   QFont f = p.font();
@@ -369,8 +383,9 @@ void MapPainter::drawLegend(QPainter& p, const MapScene& scene, const MapTransfo
     } else if (entries[i].cross) {
       p.setPen(entries[i].pen);
       const QPointF c(box.left() + 23, y);
-      p.drawLine(c + QPointF(-3, -3), c + QPointF(3, 3));
-      p.drawLine(c + QPointF(-3, 3), c + QPointF(3, -3));
+      const double h = kFailureCrossHalfPx;
+      p.drawLine(c + QPointF(-h, -h), c + QPointF(h, h));
+      p.drawLine(c + QPointF(-h, h), c + QPointF(h, -h));
     } else {
       p.setPen(entries[i].pen);
       p.drawLine(QPointF(box.left() + 8, y), QPointF(box.left() + 38, y));

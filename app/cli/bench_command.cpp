@@ -6,6 +6,8 @@
 #include <fstream>
 #include <iostream>
 
+#include "bench_battery_command.h"
+#include "bench_fences_command.h"
 #include "bench_figures.h"
 #include "bench_large_command.h"
 #include "bench_latency_command.h"
@@ -114,6 +116,8 @@ void addBenchCommand(CLI::App& app, CommandContext& ctx) {
   addBenchRiskCommand(*bench, ctx);
   addBenchPreflightCommand(*bench, ctx);
   addBenchLoopCommand(*bench, ctx);
+  addBenchBatteryCommand(*bench, ctx);
+  addBenchFencesCommand(*bench, ctx);
   addBenchLatencyCommand(*bench, ctx);
 }
 

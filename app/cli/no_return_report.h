@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The point of no return as `simulate --json` writes it (FORMATS.md section 3): {"t_s", "x_m", "y_m"},
+// The point of no return as `simulate --json` writes it (docs/formats.md#command-line): {"t_s", "x_m", "y_m"},
 // {"always": true}, or null; and as one line for people.
 #include <nlohmann/json.hpp>
 #include <string>
@@ -10,6 +10,7 @@
 namespace pdm::cli {
 
 [[nodiscard]] nlohmann::json pointOfNoReturnJson(const PointOfNoReturn& p);
-[[nodiscard]] std::string pointOfNoReturnText(const PointOfNoReturn& p);
+// `rally` names the landing site when the search was toward a rally point instead of home.
+[[nodiscard]] std::string pointOfNoReturnText(const PointOfNoReturn& p, const std::string& rally = {});
 
 }  // namespace pdm::cli

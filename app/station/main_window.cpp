@@ -16,10 +16,12 @@
 
 #include "about_dialog.h"
 #include "autosave_manager.h"
+#include "battery_page.h"
 #include "candidate_list.h"
 #include "curve_panel.h"
 #include "edit_controller.h"
 #include "fault_panel.h"
+#include "fence_tools.h"
 #include "file_controller.h"
 #include "fly_view.h"
 #include "io/scenario_io.h"
@@ -33,6 +35,7 @@
 #include "settings_dialog.h"
 #include "station_actions.h"
 #include "uncertainty_panel.h"
+#include "vehicle_page.h"
 #include "waypoint_table_model.h"
 
 namespace pdm::station {
@@ -85,11 +88,23 @@ void MainWindow::buildViews() {
   fly_ = new FlyView(&doc_, this);
   fly_->setObjectName("flyView");
   tabs_->addTab(fly_, tr("Fly"));
+  vehicle_ = new VehiclePage(&doc_, this);
+  vehicle_->setObjectName("vehiclePage");
+  vehicle_->setInteractive(options_.interactive);
+  tabs_->addTab(vehicle_, tr("Vehicle"));
+  battery_ = new BatteryPage(&doc_, this);
+  battery_->setObjectName("batteryPage");
+  battery_->setInteractive(options_.interactive);
+  tabs_->addTab(battery_, tr("Battery"));
   tabs_->setTabToolTip(kMapTab, tr("Waypoints, routes and the fault in the local frame (Ctrl+1)"));
   tabs_->setTabToolTip(kCurvesTab, tr("Predicted curves of the selected candidates (Ctrl+2)"));
   tabs_->setTabToolTip(kFlyTab, tr("Rehearse the mission: DX, DM and replanning in simulation, replayed (Ctrl+3)"));
+  tabs_->setTabToolTip(kVehicleTab, tr("The mission's vehicle: every parameter with its unit and source"));
+  tabs_->setTabToolTip(kBatteryTab, tr("Fit the cell from measured discharges, forecast its aging, set the pack's health"));
   setCentralWidget(tabs_);
-  connect(tabs_, &QTabWidget::currentChanged, this, [this](int index) { setFlyLayout(index == kFlyTab); });
+  // The Fly, Vehicle and Battery tabs need the window's width; the planning docks come back elsewhere.
+  connect(tabs_, &QTabWidget::currentChanged, this,
+          [this](int index) { setFlyLayout(index == kFlyTab || index == kVehicleTab || index == kBatteryTab); });
 
   table_model_ = new gui::WaypointTableModel(this);
   table_ = new QTableView(this);
@@ -142,7 +157,7 @@ void MainWindow::buildDocks() {
   faults->raise();
   splitDockWidget(candidates, legs, Qt::Horizontal);
   resizeDocks({waypoints, planner}, {440, 320}, Qt::Horizontal);
-  resizeDocks({candidates, legs}, {900, 500}, Qt::Horizontal);
+  resizeDocks({candidates, legs}, {930, 470}, Qt::Horizontal);  // the candidates have the more columns
   resizeDocks({waypoints, faults}, {420, 300}, Qt::Vertical);
   resizeDocks({candidates}, {220}, Qt::Vertical);
   setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
@@ -172,6 +187,8 @@ void MainWindow::buildMenus() {
   view->addActions({a.fit_map, a.zoom_in, a.zoom_out, a.show_tracks});
   view->addSeparator();
   for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
+  fence_tools_ = std::make_unique<FenceTools>(&doc_, map_, this);
+  fence_tools_->install(menuBar()->addMenu(tr("Fen&ce")), nullptr);
   QMenu* plan = menuBar()->addMenu(tr("&Plan"));
   plan->addActions({a.run, a.cancel});
   menuBar()->addMenu(tr("&Help"))->addAction(a.about);
@@ -184,6 +201,10 @@ void MainWindow::buildMenus() {
   bar->addActions({a.undo, a.redo, a.add_waypoint});
   bar->addSeparator();
   bar->addActions({a.fit_map, a.run, a.cancel});
+  QToolBar* fence = addToolBar(tr("Fence"));
+  fence->setObjectName("fenceToolBar");
+  fence_tools_->install(nullptr, fence);
+  connect(fence_tools_.get(), &FenceTools::message, this, [this](const QString& t) { showStatus(t, 10000); });
 }
 
 void MainWindow::connectIntents() {
@@ -196,11 +217,16 @@ void MainWindow::connectIntents() {
   connect(faults_, &gui::FaultPanel::faultAddRequested, edits_.get(), &EditController::addFault);
   connect(faults_, &gui::FaultPanel::faultEditRequested, edits_.get(), &EditController::editFault);
   connect(faults_, &gui::FaultPanel::faultRemoveRequested, edits_.get(), &EditController::removeFault);
+  connect(edits_.get(), &EditController::faultEditRejected, faults_, &gui::FaultPanel::showEditProblem);
   connect(uncertainty_, &gui::UncertaintyPanel::presetChosen, edits_.get(), &EditController::setUncertaintyPreset);
   connect(edits_.get(), &EditController::applied, this, [this](const QString& t) { showStatus(t, 3000); });
   connect(edits_.get(), &EditController::rejected, this, [this](const QString& t) { showStatus(t, 10000); });
+  connect(vehicle_, &VehiclePage::message, this, [this](const QString& t) { showStatus(t, 10000); });
+  connect(battery_, &BatteryPage::message, this, [this](const QString& t) { showStatus(t, 10000); });
   connect(table_model_, &gui::WaypointTableModel::editRejected, this,
           [this](const QString& t) { showStatus(t, 10000); });
+  connect(table_model_, &gui::WaypointTableModel::editWarned, this,
+          [this](const QString& t) { showStatus(tr("Warning: %1").arg(t), 15000); });
 
   // Selection follows between the map and the table.
   connect(map_, &gui::MapView::waypointSelected, this, [this](int id) {
@@ -379,7 +405,9 @@ void MainWindow::setTracksShown(bool shown) {
 }
 
 void MainWindow::updateTitle() {
-  setWindowTitle(tr("%1[*] — PDM Station").arg(doc_.displayName()));
+  // The vehicle in the title: every prediction is of it, and a scenario may name any vehicle file.
+  setWindowTitle(tr("%1[*] — %2 — PDM Station")
+                     .arg(doc_.displayName(), QString::fromStdString(doc_.scenario().vehicle.name)));
   setWindowModified(doc_.isModified());
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mission_presenter.h"
 
+#include "fence_scene.h"
+
 #include <chrono>
 
 #include "candidate_list.h"
@@ -126,26 +128,31 @@ const RoutePrediction* MissionPresenter::predictionFor(int row) const {
 
 void MissionPresenter::onDocumentChanged(Document::Change what) {
   ++generation_;
+  const bool plan_stale_now = outcome_ || runner_.isRunning();
+  if (what == Document::Change::All) opened_generation_ = generation_;
   const Scenario& s = doc_->scenario();
   if (views_.table) {
     views_.table->setVehicle(s.vehicle, s.home.alt_amsl_m);
     views_.table->setWaypoints(s.waypoints);
   }
   if (views_.faults) {
+    views_.faults->setVehicle(QString::fromStdString(s.vehicle.name), s.vehicle.eta_m_nominal);
     views_.faults->setInitialRoute(s.initial_route);
     views_.faults->setFaults(s.faults);
   }
   if (views_.curves) views_.curves->setMotorTempLimit(s.vehicle.motor_temp_limit_c);
   if (views_.uncertainty) views_.uncertainty->setScenario(s);
   const UncertaintySettings u = s.uncertainty.value_or(UncertaintySettings{});
-  if (views_.planner) views_.planner->setUncertainty(s.uncertainty.has_value(), u.risk, u.samples);
+  if (views_.planner)
+    views_.planner->setUncertainty(s.uncertainty.has_value(), u.risk, u.samples,
+                                   s.simulation.mode == "stochastic", what == Document::Change::All);
   if (views_.candidates) views_.candidates->setUncertaintyColumnsVisible(s.uncertainty.has_value());
-  if (outcome_ || runner_.isRunning()) {
-    clearPlan();
-    if (views_.planner) {
-      views_.planner->clearResult();
-      views_.planner->showMessage(tr("The mission changed: run the planner again."));
-    }
+  if (plan_stale_now) clearPlan();
+  // An edit makes the last plan stale and says so; another mission (open, new, recover) has none yet.
+  if (views_.planner && (plan_stale_now || what == Document::Change::All)) {
+    views_.planner->clearResult();
+    views_.planner->showMessage(
+        what == Document::Change::All ? QString() : tr("The mission changed: run the planner again."));
   }
   updateMap();
   if (what == Document::Change::All && views_.map) views_.map->fitToMission();
@@ -196,7 +203,7 @@ void MissionPresenter::showNoReturn() {
       if (p->uncertain && p->uncertain->no_return_at_risk)
         views_.candidates->setNoReturn(row, *p->uncertain->no_return_at_risk, noReturnNote(*p));
       else
-        views_.candidates->setNoReturn(row, p->no_return);
+        views_.candidates->setNoReturn(row, p->no_return, rallyNoReturnNote(*p));
       if (p->uncertain)
         views_.candidates->setFailureProbability(row, p->uncertain->summary.p_failure,
                                                  p->uncertain->summary.p_failure_upper, p->uncertain->summary.samples);
@@ -229,7 +236,8 @@ void MissionPresenter::applyOutcome(PlanOutcomePtr outcome) {
     return;
   }
   if (plan_generation_ != generation_) {
-    if (views_.planner)
+    // A plan of a mission that was closed since says nothing about the one open now.
+    if (views_.planner && plan_generation_ >= opened_generation_)
       views_.planner->showMessage(tr("The mission changed while planning: result discarded."));
     return;
   }
@@ -238,7 +246,8 @@ void MissionPresenter::applyOutcome(PlanOutcomePtr outcome) {
   const PlanResult& r = outcome_->result;
   if (views_.planner) views_.planner->showResult(r);
   if (views_.candidates) {
-    views_.candidates->setCandidates(outcome_->initial.summary, r.candidates);
+    views_.candidates->setCandidates(outcome_->initial.summary, r.candidates, r.tie_rule,
+                                     QString::fromStdString(r.planner));
     showNoReturn();
     views_.candidates->selectRows({r.candidates.empty() ? gui::kInitialRouteRow : 1});
   }
@@ -302,6 +311,8 @@ void MissionPresenter::updateMap() {
   scene.waypoints = s.waypoints;
   scene.initial_route = s.initial_route;
   scene.home = s.home;
+  scene.geofence = s.geofence;
+  scene.rally_points = s.rally_points;
   const ReplanningProblem* problem = baseline_ && baseline_->problem ? baseline_->problem.get() : nullptr;
   if (outcome_ && outcome_->problem) problem = outcome_->problem.get();
   if (problem && problem->fault_occurred) {
@@ -319,6 +330,9 @@ void MissionPresenter::updateMap() {
     const auto& ranked = outcome_->result.candidates;
     for (std::size_t i = 0; i < std::min(ranked.size(), kRoutesOnMap); ++i)
       scene.candidate_routes.push_back(ranked[i].route);
+    std::vector<std::vector<int>> routes;
+    for (const Candidate& c : ranked) routes.push_back(c.route);
+    addFenceDetails(scene, routes, outcome_->candidates, chosen_row_ - 1);
     scene.chosen_route = chosen_route_;
     scene.chosen_color = gui::routeColor(chosen_row_);
   } else if (!live_best_route_.empty()) {

@@ -41,6 +41,7 @@ Candidate summariseInitial(const ReplanningProblem& problem, const RouteOutcome&
   c.reward = outcome.end.reward;
   c.max_motor_temp_c = outcome.end.max_motor_temp_k - kCelsiusToKelvin;
   c.duration_s = outcome.ok() ? outcome.end.t_s : outcome.failure_time_s;
+  c.margin = outcome.end.min_margin;  // from take-off, as `pdm simulate --initial --json` reports it
   if (!t.samples.empty()) {
     c.energy_index_end = t.samples.back().energy_index;
     c.health_index_end = t.samples.back().health_index;
@@ -65,6 +66,9 @@ RoutePrediction predictCandidate(const ReplanningProblem& problem, const Candida
   p.legs = legTable(*problem.model, flown.legs,
                     problem.fault_occurred ? std::nullopt : std::optional<int>(problem.home_id));
   p.no_return = pointOfNoReturnAfterFault(problem, candidate.route);
+  p.rally_no_return = rallyPointsOfNoReturn(problem, candidate.route);
+  if (std::any_of(flown.legs.begin(), flown.legs.end(), [](const FlownLeg& l) { return !l.detour.empty(); }))
+    for (const FlownLeg& l : flown.legs) p.detours.push_back(l.detour);
   return p;
 }
 

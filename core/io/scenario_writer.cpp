@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "io/scenario_writer.h"
 
+#include "io/fence_blocks_writer.h"
 #include "io/json_pretty_writer.h"
 #include "io/mission_blocks_writer.h"
 #include "io/scenario_io.h"
@@ -36,7 +37,7 @@ J faultJson(const MotorFault& f) {
   j["type"] = "motor_failure";
   j["motor"] = f.motor;
   j["efficiency"] = jsonNumber(f.efficiency);
-  if (f.magnitude != 1.0) j["magnitude"] = jsonNumber(f.magnitude);  // 1 (the default) as in FORMATS.md
+  if (f.magnitude != 1.0) j["magnitude"] = jsonNumber(f.magnitude);  // 1 (the default) as in docs/formats.md
   if (f.growth_per_min != 0.0) j["growth_per_min"] = jsonNumber(f.growth_per_min);
   j["onset"] = std::move(onset);
   return j;
@@ -82,11 +83,16 @@ nlohmann::ordered_json scenarioToJson(const Scenario& s) {
                     {{"reward", jsonNumber(s.objective.reward)},
                      {"health_cost", jsonNumber(s.objective.health_cost)},
                      {"energy_cost", jsonNumber(s.objective.energy_cost)}}}};
+  if (s.battery_health)
+    j["battery_health"] = {{"capacity_fraction", jsonNumber(s.battery_health->capacity_fraction)},
+                           {"resistance_factor", jsonNumber(s.battery_health->resistance_factor)}};
   if (s.environment) j["environment"] = environmentJson(*s.environment);
   if (s.uncertainty) j["uncertainty"] = uncertaintyJson(*s.uncertainty);
   if (s.sensors) j["sensors"] = sensorsJson(*s.sensors);
   if (s.dm) j["dm"] = dmJson(*s.dm);
   if (s.truth) j["truth"] = truthJson(*s.truth);
+  if (s.geofence) j["geofence"] = geofenceJson(*s.geofence);
+  if (!s.rally_points.empty()) j["rally_points"] = rallyPointsJson(s.rally_points);
   for (const auto& [key, text] : s.extensions) j[key] = extensionJson(text);
   return j;
 }

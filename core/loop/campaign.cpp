@@ -7,13 +7,15 @@
 
 #include "io/json_pretty_writer.h"
 #include "parallel/worker_pool.h"
+#include "pdm/error.h"
 #include "uncertainty/sample_statistics.h"
 
 namespace pdm {
 
 std::vector<CampaignRun> flyCampaign(const Scenario& scenario, const CampaignOptions& o,
                                      const std::function<void(int, int)>& progress) {
-  if (!o.valid()) throw std::invalid_argument("campaign: runs >= 1, threads >= 1, shard 0 <= I < N");
+  if (!o.valid())
+    throw ConfigurationError("campaign: runs >= 1, threads >= 1, shard 0 <= I < N", "CampaignOptions");
   std::vector<int> ks;
   for (int k = o.shard_index; k < o.runs; k += o.shard_count) ks.push_back(k);
   std::vector<CampaignRun> runs(ks.size());
@@ -38,10 +40,11 @@ std::string campaignSummaryJson(const std::string& runs_csv) {
   using J = nlohmann::ordered_json;
   const std::vector<CampaignRun> runs = parseRunsCsv(runs_csv);
   const int n = static_cast<int>(runs.size());
-  int home = 0, replans = 0, false_alarms = 0;
+  int home = 0, rally = 0, replans = 0, false_alarms = 0;
   std::vector<double> rewards, delays;
   for (const CampaignRun& r : runs) {
     home += r.outcome == "home" ? 1 : 0;
+    rally += r.outcome == "rally" ? 1 : 0;
     replans += r.replans;
     false_alarms += r.false_alarms;
     rewards.push_back(r.reward);
@@ -50,6 +53,7 @@ std::string campaignSummaryJson(const std::string& runs_csv) {
   J j;
   j["runs"] = n;
   j["home"] = home;
+  j["rally"] = rally;  // landed safely at a rally point, counted apart from home
   j["p_home"] = n ? jsonNumber(static_cast<double>(home) / n) : J(nullptr);
   j["p_home_lower"] = n ? jsonNumber(home == 0 ? 0.0 : clopperPearsonLower(home, n)) : J(nullptr);
   if (const auto s = summarize(rewards))

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "loop/decision_maker.h"
 
+#include <optional>
 #include <stdexcept>
 
+#include "mission/route_evaluator.h"
+#include "pdm/error.h"
 #include "planning/planner_registry.h"
 #include "uncertainty/monte_carlo_predictor.h"
 #include "uncertainty/sample_streams.h"
@@ -23,10 +26,11 @@ std::uint64_t derivedSeed(std::uint64_t seed, std::uint64_t source, int n) {
 DecisionMaker::DecisionMaker(std::shared_ptr<const ReplanningProblem> base, DecisionMakerOptions options)
     : base_(std::move(base)), options_(std::move(options)), trigger_(options_.dm) {
   if (!options_.valid())
-    throw std::invalid_argument("decision maker: risk in (0, 1), samples >= 1, threads >= 1");
+    throw ConfigurationError("decision maker: risk in (0, 1), samples >= 1, threads >= 1",
+                             "DecisionMakerOptions");
   const PlannerRegistry registry = makePlannerRegistry();
   if (!registry.find(options_.planner))
-    throw std::invalid_argument("unknown planner '" + options_.planner + "'");
+    throw ConfigurationError("unknown planner '" + options_.planner + "'", "planner");
   if (options_.params.specs().empty()) options_.params = registry.paramsFor(options_.planner);
 }
 
@@ -98,8 +102,25 @@ Decision DecisionMaker::replan(const std::string& reason, const VehicleState& na
     d.predicted_reward = r.best_reward;
     d.failures = r.best.failures;
   } else {
-    // No route meets the risk: the least bad choice a pilot has is the direct way home.
+    // No route meets the risk: the least bad choice a pilot has is the direct way to the landing site that
+    // the nominal prediction gives the best chance, home or a rally point (the one it reaches, else the one
+    // it fails latest on the way to).
     d.route = {base_->home_id};
+    if (nominal->terminals.size() > 1) {
+      RouteEvaluator direct(nominal);
+      std::optional<Evaluation> best;
+      for (int t : nominal->terminals) {
+        Evaluation e = direct.evaluate({t});
+        const bool better =
+            !best || (e.feasible && !best->feasible) ||
+            (e.feasible == best->feasible &&
+             (e.feasible ? e.reward > best->reward : e.failure_time_s > best->failure_time_s));
+        if (better) {
+          best = e;
+          d.route = {t};
+        }
+      }
+    }
   }
   storeBand(d.route, nav, belief, fault);
   return d;

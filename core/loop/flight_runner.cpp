@@ -7,6 +7,7 @@
 #include "loop/flight_log.h"
 #include "loop/sensor_model.h"
 #include "loop/truth_vehicle.h"
+#include "pdm/error.h"
 #include "uncertainty/sample_problem.h"
 
 namespace pdm {
@@ -181,7 +182,11 @@ class Flight {
   }
 
   FlightResult finish() {
-    result_.outcome = truth_.landed() ? "home" : std::string(failureReasonName(truth_.failure()));
+    // Landing at a rally point is safe but earns no home reward: an outcome of its own
+    // (docs/mission_loop.md).
+    const bool at_home = truth_.landedAt() == 1;
+    result_.outcome =
+        truth_.landed() ? (at_home ? "home" : "rally") : std::string(failureReasonName(truth_.failure()));
     result_.reward_collected = truth_.reward();
     result_.reward = truth_.landed() ? truth_.reward() : 0.0;
     result_.visited = truth_.visited();
@@ -217,7 +222,7 @@ class Flight {
 
 FlightResult flyMission(const Scenario& scenario, std::uint64_t seed, const FlightOptions& options) {
   const SensorSettings sensors = scenario.sensors.value_or(SensorSettings{});
-  if (!(sensors.rate_hz > 0.0)) throw std::invalid_argument("sensors.rate_hz must be > 0");
+  if (!(sensors.rate_hz > 0.0)) throw ConfigurationError("sensors.rate_hz must be > 0", "/sensors/rate_hz");
   Flight flight(scenario, seed, options);
   return flight.run();
 }

@@ -19,16 +19,19 @@ struct RouteOutcome {
   [[nodiscard]] bool ok() const { return failure == FailureReason::None; }
 };
 
-// Simulator options from the scenario's settings, with the forecast wind of its `environment`.
+// Simulator options from the scenario's settings, with the forecast wind of its `environment` and its
+// geofence, in force from take-off (fence_from_s 0; the replanning problem moves it to the replanning point).
 [[nodiscard]] SimulatorOptions simulatorOptions(const Scenario& scenario);
-// The vehicle as flown in this scenario: its parameters with the `environment`'s ambient temperature.
+// The vehicle as flown in this scenario: its parameters with the `environment`'s ambient temperature and the
+// pack's `battery_health`.
 [[nodiscard]] VehicleParams missionVehicle(const Scenario& scenario);
 // The fault as the simulator switches it at `onset_s`, growth included.
 [[nodiscard]] TimedFault timedFault(const MotorFault& fault, double onset_s, int descriptor = -1);
 // Faults whose onset is a mission time.
 [[nodiscard]] std::vector<TimedFault> timeOnsetFaults(const Scenario& scenario);
 
-// Flies `ids` in order from `start`; stops at the first failure. Unknown ids fail with NotHome. With `legs`,
+// Flies `ids` in order from `start`; stops at the first failure. Unknown ids (and a rally point before the
+// last entry) fail with NotHome; a rally id is flown to as mission/route_target.h says. With `legs`,
 // appends each leg flown (the first with from_id 0: it leaves `start`, not a waypoint).
 RouteOutcome flyRoute(Simulator& sim, const Scenario& scenario, const VehicleState& start,
                       const std::vector<int>& ids, Trajectory* record = nullptr,

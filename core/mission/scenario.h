@@ -1,18 +1,21 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The world of one mission (FORMATS.md section 1): vehicle, home anchor, waypoints, initial route, faults,
+// The world of one mission (docs/formats.md#scenario-files-pdm-scenario-version-1): vehicle, home anchor, waypoints, initial route, faults,
 // simulation and planning settings. A plain value type; io/scenario_io reads and writes it.
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "mission/battery_health.h"
 #include "mission/environment.h"
+#include "mission/geofence.h"
 #include "mission/loop_settings.h"
 #include "mission/motor_fault.h"
+#include "mission/rally_point.h"
 #include "mission/uncertainty_settings.h"
-#include "sim/waypoint.h"
 #include "model/vehicle_params.h"
+#include "sim/waypoint.h"
 
 namespace pdm {
 
@@ -52,18 +55,28 @@ struct Scenario {
   std::vector<MotorFault> faults;
   SimulationSettings simulation;
   Objective objective;
-  // The optional blocks of FORMATS.md section 4; absent = today's behaviour.
+  // The optional blocks of docs/formats.md#uncertainty-wind-and-the-mission-loop-scenario-keys; absent = today's behaviour.
   std::optional<Environment> environment;
   std::optional<UncertaintySettings> uncertainty;
   std::optional<SensorSettings> sensors;
   std::optional<DmSettings> dm;
   std::optional<TruthSettings> truth;   // the hidden values a flight's truth fixes (mission loop only)
+  std::optional<BatteryHealth> battery_health;   // the pack's health (docs/battery.md); absent: as built
+  // docs/formats.md#geofences-and-rally-points-geofence-rally_points: the zones the track keeps to after the replanning point, and the alternate
+  // landing sites a route may end at (absent = today's behaviour).
+  std::optional<Geofence> geofence;
+  std::vector<RallyPoint> rally_points;
   // "x-..." keys of the file, kept verbatim (serialised JSON) so a save does not lose them.
   std::map<std::string, std::string> extensions;
 
   [[nodiscard]] const Waypoint* findWaypoint(int id) const {
     for (const auto& w : waypoints)
       if (w.id == id) return &w;
+    return nullptr;
+  }
+  [[nodiscard]] const RallyPoint* findRallyPoint(int id) const {
+    for (const auto& r : rally_points)
+      if (r.id == id) return &r;
     return nullptr;
   }
   bool operator==(const Scenario&) const = default;

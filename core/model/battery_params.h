@@ -30,7 +30,7 @@ struct BatteryParams {
 
   static BatteryParams defaultCell() { return {}; }
 
-  // Pack of `cells_series` cells in series and `parallel_factor` in parallel (SIMULATOR.md section 4).
+  // Pack of `cells_series` cells in series and `parallel_factor` in parallel (docs/simulator.md#battery-and-temperatures).
   [[nodiscard]] BatteryParams pack(int cells_series, double parallel_factor) const {
     BatteryParams p = *this;
     const double ns = cells_series;
@@ -51,6 +51,27 @@ struct BatteryParams {
     p.VDropoff *= ns;
     p.Jt *= ns * k;
     p.ha *= ns * k;
+    return p;
+  }
+
+  // The same cell (or pack) aged: qMax, CMax and Cbp0..Cbp3 x capacity_fraction (the voltage curve over a
+  // charge that much smaller), Rs, Rcp0 and Rcp1 x resistance_factor (docs/battery.md). 1, 1: unchanged.
+  [[nodiscard]] BatteryParams withHealth(double capacity_fraction, double resistance_factor) const {
+    BatteryParams p = *this;
+    if (capacity_fraction != 1.0) {
+      const double f = capacity_fraction;
+      p.qMax *= f;
+      p.CMax *= f;
+      p.Cbp0 *= f;
+      p.Cbp1 *= f;
+      p.Cbp2 *= f;
+      p.Cbp3 *= f;
+    }
+    if (resistance_factor != 1.0) {
+      p.Rs *= resistance_factor;
+      p.Rcp0 *= resistance_factor;
+      p.Rcp1 *= resistance_factor;
+    }
     return p;
   }
 

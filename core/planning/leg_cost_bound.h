@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Admissible lower bounds on what one leg costs (PLANNING.md section 5): the electrical energy drawn from
+// Admissible lower bounds on what one leg costs (docs/planning.md section 5): the electrical energy drawn from
 // the pack, and the thermal weight int (R I_m^2 - h (T_fail - T_a)) dt of the monitored motor. Built from
 // the power equation at the most favourable drive, drag, propeller efficiency and voltage the leg can see,
 // never from a fitted guess. In wind the air path may be shorter than the ground path (a tailwind): lengths
@@ -53,7 +53,8 @@ class LegCostBound {
   // known of the path (every value of it must hold for the leg the simulator flies).
   [[nodiscard]] LegProfile profileBetween(const Waypoint& from, const Waypoint& to,
                                           const LegShape& shape = {}) const;
-  // Leg from a predicted state, using the segments the simulator will fly from it (exact up to a margin).
+  // Leg from a predicted state, using the segments the simulator will fly from it (exact up to a margin),
+  // through the detour points it flies where a geofence is in force.
   [[nodiscard]] LegProfile profileFromState(const VehicleState& start, const Waypoint& to) const;
   // The bounds of a profile when `max_voltage_v` bounds the terminal voltage over the leg (a larger value
   // gives a smaller, still valid, heat bound).
@@ -82,6 +83,8 @@ class LegCostBound {
   [[nodiscard]] double dragBetween(const AtmosphereSample& at_lo, const AtmosphereSample& at_hi, double v_lo,
                                    double v_hi, double bank_rad, double gamma_cap_rad,
                                    double min_bank_rad) const;
+  // Adds the segments of `plan` (from `start` to `to`) as flown exactly; false when the wind stops the leg.
+  bool addPlan(const VehicleState& start, const LegPlan& plan, const Waypoint& to, LegProfile& profile) const;
   // `extra_work_j`: drag work beyond drag_lb_n * length_lb_m that the stretch certainly does (turns).
   void addStretch(const LegProfile::Stretch& s, LegProfile& profile, double extra_work_j = 0.0) const;
 

@@ -32,13 +32,12 @@ BenchmarkRun runBenchmark(const BenchmarkJob& job, std::shared_ptr<const Replann
     params.set("particles", std::to_string(job.particles));
     params.set("seed", std::to_string(job.seed));
   }
-  for (const auto& [name, value] : job.params)
-    if (const auto error = params.set(name, value)) throw std::invalid_argument("bench: " + name + ": " + *error);
+  for (const auto& [name, value] : job.params) params.set(name, value);  // ConfigurationError names it
   auto planner = registry.create(job.planner, params);
   // The deadline counts from here, so a queued job gets its whole budget.
-  const StopCondition stop = job.time_limit_s > 0.0
-                                 ? StopCondition::after(std::chrono::duration<double>(job.time_limit_s))
-                                 : StopCondition();
+  StopCondition stop;
+  if (job.time_limit_s > 0.0) stop = StopCondition::after(std::chrono::duration<double>(job.time_limit_s));
+  if (job.max_legs > 0) stop = stop | StopCondition::maxLegs(job.max_legs);
   const PlanResult r = planner->solve(std::move(problem), stop, nullptr);
   BenchmarkRun run;
   run.job = job;

@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 
+#include "pdm/error.h"
 #include "uncertainty/sample_set.h"
 
 namespace pdm {
@@ -17,7 +18,8 @@ std::shared_ptr<const ReplanningProblem> withReferenceNumerics(const ReplanningP
 std::shared_ptr<const ReplanningProblem> chanceConstrainedProblem(
     const std::shared_ptr<const ReplanningProblem>& nominal, const UncertaintySettings& settings,
     const ChanceOptions& options) {
-  if (!options.valid()) throw std::invalid_argument("risk-aware planning: samples >= 1, risk in (0, 1)");
+  if (!options.valid())
+    throw ConfigurationError("risk-aware planning: samples >= 1, risk in (0, 1)", "ChanceOptions");
   std::shared_ptr<const ReplanningProblem> base = nominal;
   if (options.reference) base = withReferenceNumerics(*nominal);
   const SampleSet set(base, settings, options.seed, SampleStream::Planning, options.samples);

@@ -49,6 +49,11 @@ std::shared_ptr<const DisturbancePath> makeDisturbancePath(const UncertaintySett
 
 VehicleParams sampleVehicle(VehicleParams v, double capacity_scale, double resistance_scale, double ambient_c) {
   v.ambient_temp_c = ambient_c;
+  if (v.fittedCell()) {  // no LiPo scales to compensate through: the health factors carry the draw
+    v.capacity_fraction *= capacity_scale;
+    v.resistance_factor *= resistance_scale;
+    return v;
+  }
   if (capacity_scale != 1.0) {
     v.pack_charge_c *= capacity_scale;
     v.resistance_scale *= capacity_scale;
@@ -69,6 +74,8 @@ std::shared_ptr<const ReplanningProblem> makeSampleProblem(const ReplanningProbl
   p->initial_failure = nominal.initial_failure;
   p->candidates = nominal.candidates;
   p->home_id = nominal.home_id;
+  p->terminals = nominal.terminals;
+  p->places = nominal.places;
   p->disturbance = std::move(path);
 
   const VehicleParams v = sampleVehicle(nominal.model->params(), d.capacity_scale, d.resistance_scale, d.ambient_c);
@@ -111,6 +118,7 @@ std::shared_ptr<const ReplanningProblem> takeOffProblem(const ReplanningProblem&
   const Waypoint* first = sc.findWaypoint(first_id);
   Simulator sim(nominal.model, nominal.sim_options);
   p->start = sim.missionStart(home, first ? *first : home);
+  p->sim_options.fence_from_s = 0.0;  // planning before take-off: the fence holds from take-off
   p->fault_occurred = false;
   p->fault_time_s = 0.0;
   p->pre_fault = {};

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The rules of FORMATS.md section 1, one at a time, on mutations of the bundled paper scenario.
+// The rules of docs/formats.md#scenario-files-pdm-scenario-version-1, one at a time, on mutations of the bundled paper scenario.
 #include "io/scenario_reader.h"
 
 #include <gtest/gtest.h>
@@ -27,7 +27,7 @@ std::string oneDecimal(double v) {
   return buf;
 }
 
-// Independent of the loader: FORMATS.md's formula with the ISA density at home altitude + z.
+// Independent of the loader: docs/formats.md's formula with the ISA density at home altitude + z.
 double stallSpeed(const VehicleParams& v, double altitude_amsl_m) {
   const double rho = isaAtmosphere(altitude_amsl_m).density_kgpm3;
   return std::sqrt(2.0 * v.mass_kg * kGravity_mps2 / (rho * v.wing_area_m2 * v.cl_max));
@@ -355,8 +355,10 @@ TEST(ScenarioReader, AirspeedMustExceedTheStallSpeedAtTheWaypointAltitude) {
   j["waypoints"][3]["z_m"] = 15000;
   EXPECT_ISSUE(parseScenario(j).issues, "/waypoints/3/airspeed_mps",
                "must be > stall speed " + oneDecimal(high));
-  // Home altitude counts too.
+  // Home altitude counts too: a speed that flies at z = 0 above a sea-level home stalls above a 9 km one.
   j["waypoints"][3]["z_m"] = 0;
+  j["waypoints"][3]["airspeed_mps"] = (low + stallSpeed(v, 9000)) / 2;
+  EXPECT_TRUE(parseScenario(j).ok());
   j["home"]["alt_amsl_m"] = 9000;
   EXPECT_ISSUE(parseScenario(j).issues, "/waypoints/3/airspeed_mps",
                "must be > stall speed " + oneDecimal(stallSpeed(v, 9000)));
