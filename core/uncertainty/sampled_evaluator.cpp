@@ -123,7 +123,7 @@ Evaluation SampledEvaluator::run(const std::vector<int>& path, bool prefix, Need
 }
 
 Evaluation SampledEvaluator::aggregate(std::vector<Evaluation>& per) const {
-  // Each sample's evaluation already fails a path that does not end at home.
+  // Each sample's evaluation already fails a path that does not end at a terminal (home or a rally point).
   Evaluation e;
   const std::size_t k = per.size();
   e.samples = static_cast<int>(k);
@@ -131,7 +131,7 @@ Evaluation SampledEvaluator::aggregate(std::vector<Evaluation>& per) const {
   std::vector<double> alive_minima;
   double energy = 0.0, health = 0.0, e_cost = 0.0, h_cost = 0.0;
   double margin = std::numeric_limits<double>::infinity();
-  int home = 0;
+  int ok = 0;  // samples that did not fail
   const Evaluation* first_failure = nullptr;
   for (const Evaluation& s : per) {
     ends->states.push_back(s.end);
@@ -142,7 +142,7 @@ Evaluation SampledEvaluator::aggregate(std::vector<Evaluation>& per) const {
       continue;
     }
     alive_minima.push_back(s.margin);
-    ++home;
+    ++ok;
     energy += s.energy_index_end;
     health += s.health_index_end;
     e_cost += s.energy_cost;
@@ -154,11 +154,11 @@ Evaluation SampledEvaluator::aggregate(std::vector<Evaluation>& per) const {
     }
   }
   e.feasible = e.failures <= allowed_;
-  if (home > 0) {
-    e.energy_index_end = energy / home;
-    e.health_index_end = health / home;
-    e.energy_cost = e_cost / home;
-    e.health_cost = h_cost / home;
+  if (ok > 0) {
+    e.energy_index_end = energy / ok;
+    e.health_index_end = health / ok;
+    e.energy_cost = e_cost / ok;
+    e.health_cost = h_cost / ok;
     e.margin = margin;
   } else {
     e.end = per.front().end;
@@ -169,8 +169,8 @@ Evaluation SampledEvaluator::aggregate(std::vector<Evaluation>& per) const {
     e.failure = first_failure->failure;
     e.failure_time_s = first_failure->failure_time_s;
   }
-  // A feasible completion gets home on at least K - allowed samples, all alive now; its margin is at most
-  // the smallest of theirs, hence at most the (allowed - failures + 1)-th smallest running minimum.
+  // A feasible completion ends at a terminal on at least K - allowed samples, all alive now; its margin is
+  // at most the smallest of theirs, hence at most the (allowed - failures + 1)-th smallest running minimum.
   const int slack = allowed_ - e.failures;
   if (slack < 0 || alive_minima.empty()) {
     e.margin_bound = -std::numeric_limits<double>::infinity();
