@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The process noise of an uncertainty sample in closed form (docs/simulator.md, "Numerics"). Its rates are
+// The process noise of an uncertainty sample in closed form (docs/simulator.md#numerics). Its rates are
 // held per 1 s cell of the sample's DisturbancePath, so their integral Z(t) from the path's origin is
 // continuous and piecewise linear. The integrator carries u = y - Z(t) instead of the state y: du/dt =
 // f(t, u + Z(t)) has no jump where a cell begins (f the right-hand side without noise), so the integrator

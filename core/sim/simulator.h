@@ -38,7 +38,7 @@ struct SimulatorOptions {
   TurnSolver turn_solver = TurnSolver::Newton;
   // How an uncertainty sample's process noise (rates held per 1 s cell) is integrated: in closed form, the
   // integrator carrying the state less the integrated noise and never restarting for it (sim/noise_offset.h),
-  // or with a restart of the integrator at every cell (the reference). docs/simulator.md, "Numerics".
+  // or with a restart of the integrator at every cell (the reference). docs/simulator.md#numerics.
   NoiseIntegration noise = NoiseIntegration::Offset;
   // The geofence (docs/simulator.md, "Geofences"; nullptr: none), kept by every leg that starts at or after
   // fence_from_s: detoured around its zones, failing with Geofence where the track would still break it.

@@ -4,7 +4,7 @@
 // in the ground frame its circle drifts with the wind, and it rolls out when its ground velocity (air
 // velocity plus wind) points at the target; the straight that follows is then flown crabbed along a fixed
 // ground track. In calm air this is the tangent construction of LegPlanner. Pure functions.
-// Two solvers find the same roll-out (docs/simulator.md, "Numerics"): the reference scans the circle in
+// Two solvers find the same roll-out (docs/simulator.md#numerics): the reference scans the circle in
 // 15-degree brackets evaluating the full aim at each and closes the bracket by regula falsi; the default
 // scans the brackets by the sign of the cross product alone (sines by angle addition, certified against
 // rounding, else evaluated exactly) and closes the bracket by safeguarded Newton on that product, to

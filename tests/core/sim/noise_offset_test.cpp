@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Process noise in closed form (sim/noise_offset.h, docs/simulator.md "Numerics"): Z(t) is the integral of
+// Process noise in closed form (sim/noise_offset.h, docs/simulator.md#numerics): Z(t) is the integral of
 // the rates held per cell; a noisy sample flown with the integrator carrying y - Z(t) agrees with the
 // reference (a restart at every 1 s cell) within the integrator's own tolerance, both against a solution at
 // tolerances 10^4 times tighter; and it costs less than twice the integrator steps of the same sample calm,
