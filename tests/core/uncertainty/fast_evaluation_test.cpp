@@ -3,13 +3,14 @@
 // gives every path the verdict of a full evaluation (and a feasible path every figure of it) while flying
 // fewer legs, the same legs for any thread count; beam and exact find the same routes, rewards and failure
 // counts with the new path as with today's (the reference evaluation and numerics) on the same samples, on 1
-// and 2 threads alike; and on calm samples (no gusts, no process noise) every route fails on the same
-// samples.
+// and 2 threads alike; and on calm samples (no gusts, no process noise) every path has today's failure
+// count and fails on the same samples.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <string>
 
 #include "planning/planner_registry.h"
 #include "uncertainty/chance_constrained_problem.h"
@@ -51,6 +52,15 @@ std::vector<std::pair<std::vector<int>, bool>> shortPaths(const ReplanningProble
     }
   }
   return out;
+}
+
+// Whether every sample of the chance constraint is calm: no gusts and no process noise, so that the new
+// path differs from today's only in the turn solver (the noise is what the closed form changes).
+bool calmSamples(const ReplanningProblem& p) {
+  for (const auto& sample : p.chance->samples)
+    if (sample->disturbance && (sample->disturbance->hasGusts() || sample->disturbance->hasNoise()))
+      return false;
+  return true;
 }
 
 PlanResult solve(const std::string& planner, const std::shared_ptr<const ReplanningProblem>& p) {
@@ -114,14 +124,26 @@ TEST(FastEvaluation, BeamAndExactFindTodaysRoutesRewardsAndFailures) {
   for (const Case& c : cases) {
     for (const char* planner : {"beam", "exact"}) {
       SCOPED_TRACE(c.scenario.name + " " + planner);
-      const PlanResult today = solve(planner, chance(c.scenario, c.samples, 2, true));
-      const PlanResult fresh = solve(planner, chance(c.scenario, c.samples, 2, false));
+      const auto today_problem = chance(c.scenario, c.samples, 2, true);
+      const auto fresh_problem = chance(c.scenario, c.samples, 2, false);
+      // The preset's samples are calm: this is the issue's "on calm samples the same routes and failure
+      // counts as today", asserted exactly (routes, rewards, failures, status, calls).
+      ASSERT_TRUE(calmSamples(*today_problem));
+      ASSERT_TRUE(calmSamples(*fresh_problem));
+      const PlanResult today = solve(planner, today_problem);
+      const PlanResult fresh = solve(planner, fresh_problem);
       ASSERT_TRUE(today.has_solution);
       EXPECT_EQ(fresh.status, today.status);
       EXPECT_EQ(fresh.best_route, today.best_route);
       EXPECT_EQ(fresh.best_reward, today.best_reward);
       EXPECT_EQ(fresh.best.failures, today.best.failures);
-      EXPECT_NEAR(fresh.best.margin, today.best.margin, 1e-9);
+      // The margin is continuous: the two turn solvers agree to 1e-9 rad, but a flip of one of CVODE's
+      // step choices lets the two solutions differ by up to the integrator's relative tolerance (rtol,
+      // 1e-5 here; the margin is a ratio of indices of at most 1, so rtol bounds it absolutely too).
+      const double rtol = fresh_problem->sim_options.rtol;
+      EXPECT_NEAR(fresh.best.margin, today.best.margin, rtol);
+      std::cout << "[ figures  ] " << c.scenario.name << " " << planner << ": |margin today - new| "
+                << std::abs(fresh.best.margin - today.best.margin) << "\n";
       EXPECT_EQ(fresh.counters.calls, today.counters.calls);
       EXPECT_LT(fresh.counters.legs, today.counters.legs);
       // The new path on one thread: the same answer and the same legs flown.
@@ -135,13 +157,41 @@ TEST(FastEvaluation, BeamAndExactFindTodaysRoutesRewardsAndFailures) {
   }
 }
 
+TEST(FastEvaluation, OnCalmSamplesEveryPathHasTodaysVerdictAndFailureCount) {
+  // Every short path and prefix, fully evaluated on today's path (reference evaluation and numerics) and on
+  // the new one, on the same calm samples: the same failure count and the same failed samples, exactly;
+  // and the new path's early-rejection verdict is today's verdict.
+  const Scenario s = test::bundledScenario("paper-10wp-uncertain");
+  const auto today_problem = chance(s, 60, 2, true);
+  const auto fresh_problem = chance(s, 60, 2, false);
+  ASSERT_TRUE(calmSamples(*today_problem));
+  SampledEvaluator today(today_problem), fresh(fresh_problem), verdict(fresh_problem);
+  int failing = 0, feasible = 0;
+  for (const auto& [path, prefix] : shortPaths(*today_problem)) {
+    const Evaluation a = prefix ? today.evaluatePrefix(path) : today.evaluate(path);
+    const Evaluation b = prefix ? fresh.evaluatePrefix(path) : fresh.evaluate(path);
+    const auto need = SampledEvaluator::Need::Verdict;
+    const Evaluation v = prefix ? verdict.evaluatePrefix(path, need) : verdict.evaluate(path, need);
+    ASSERT_EQ(b.feasible, a.feasible);
+    ASSERT_EQ(v.feasible, a.feasible);
+    EXPECT_EQ(b.failures, a.failures);
+    EXPECT_EQ(b.reward, a.reward);
+    ASSERT_TRUE(a.sample_ends && b.sample_ends);
+    EXPECT_EQ(b.sample_ends->failed, a.sample_ends->failed);
+    failing += a.failures > 0 ? 1 : 0;
+    feasible += a.feasible ? 1 : 0;
+  }
+  EXPECT_GT(failing, 0);  // the agreement covers failed samples
+  EXPECT_GT(feasible, 0);
+}
+
 TEST(FastEvaluation, OnCalmSamplesEveryRouteFailsOnTheSameSamplesAsToday) {
   // Calm: the preset has no gusts and no process noise (only its parameters and mean wind are uncertain),
   // so the two paths differ only in the turn solver. The roll-outs agree to 1e-9 rad (wind_turn_test), but
   // CVODE's discrete choices (step sizes, order, error-test failures) can flip under any perturbation of a
   // segment's length, after which the two solutions differ by up to the integrator's own tolerance: rtol
-  // 1e-5 of the charge (SoC within 1e-5) and of the flight time, and temperature_tolerance_k (1 mK) per
-  // step. Failures, the discrete answer, must be the same on every sample.
+  // 1e-5 of the charge (SoC within 1e-5) and of the flight time, and temperature_tolerance_k (1 mK, the
+  // temperatures' atol) per step. Failures, the discrete answer, must be the same on every sample.
   const Scenario s = test::bundledScenario("paper-10wp-uncertain");
   ASSERT_EQ(s.uncertainty->wind.gust_sigma_mps, 0.0);
   ASSERT_EQ(s.uncertainty->process_noise.soc_per_sqrt_s, 0.0);
@@ -176,6 +226,72 @@ TEST(FastEvaluation, OnCalmSamplesEveryRouteFailsOnTheSameSamplesAsToday) {
   std::cout << "[ figures  ] calm, today vs new: worst |SoC| " << worst_soc << ", |hottest motor| K "
             << worst_temp << ", |duration| s " << worst_time << "\n";
   EXPECT_GT(failures, 0);  // some samples fail, so the agreement covers failures too
+}
+
+// Where a route may end at a rally point too (ReplanningProblem::terminals) and a fence is kept: every path
+// ending at any terminal, and a path that goes on after landing at a rally point (never a route), has the
+// verdict of its full evaluation under early rejection, and a feasible one every figure of it.
+TEST(FastEvaluation, EarlyRejectionKeepsTheVerdictOfPathsEndingAtAnyTerminal) {
+  int rally_feasible = 0;
+  for (const char* name : {"paper-10wp-fenced", "paper-10wp-severe-field"}) {
+    SCOPED_TRACE(name);
+    const auto p = chance(withPreset(name), 20, 2, false);
+    ASSERT_GT(p->terminals.size(), 1u);
+    SampledEvaluator verdict(p), full(p);
+    std::vector<std::vector<int>> paths;
+    for (int a : p->candidates) {
+      for (int t : p->terminals) paths.push_back({a, t});
+      for (std::size_t t = 1; t < p->terminals.size(); ++t) paths.push_back({p->terminals[t], a, p->home_id});
+    }
+    for (const auto& path : paths) {
+      const Evaluation v = verdict.evaluate(path, SampledEvaluator::Need::Verdict);
+      const Evaluation f = full.evaluate(path);
+      ASSERT_EQ(v.feasible, f.feasible);
+      if (f.feasible) {
+        EXPECT_EQ(v.failures, f.failures);
+        EXPECT_EQ(v.reward, f.reward);
+        EXPECT_EQ(v.margin, f.margin);
+        rally_feasible += path.back() != p->home_id ? 1 : 0;
+      } else {
+        EXPECT_GT(v.failures, p->chance->allowed);
+        EXPECT_LE(v.failures, f.failures);
+      }
+      if (p->isTerminal(path.front())) {
+        EXPECT_FALSE(f.feasible);  // landed, then went on: never a route
+      }
+    }
+  }
+  EXPECT_GT(rally_feasible, 0);  // some routes do end at a rally point
+}
+
+// With a fence and a rally point (and, severe, a fault that leaves the field as the only way down), the new
+// path's beam and exact find today's routes, rewards and failure counts, each ending at a terminal.
+TEST(FastEvaluation, WithFencesAndRallyPointsBeamAndExactFindTodaysRoutes) {
+  for (const char* name : {"paper-10wp-fenced", "paper-10wp-severe-field"}) {
+    const Scenario s = withPreset(name);
+    const auto today_problem = chance(s, 30, 2, true);
+    const auto fresh_problem = chance(s, 30, 2, false);
+    ASSERT_TRUE(calmSamples(*today_problem));
+    for (const char* planner : {"beam", "exact"}) {
+      SCOPED_TRACE(std::string(name) + " " + planner);
+      const PlanResult today = solve(planner, today_problem);
+      const PlanResult fresh = solve(planner, fresh_problem);
+      ASSERT_EQ(fresh.has_solution, today.has_solution);
+      EXPECT_EQ(fresh.status, today.status);
+      EXPECT_EQ(fresh.best_route, today.best_route);
+      EXPECT_EQ(fresh.best_reward, today.best_reward);
+      EXPECT_EQ(fresh.best.failures, today.best.failures);
+      EXPECT_EQ(fresh.counters.calls, today.counters.calls);
+      if (fresh.has_solution) {
+        EXPECT_TRUE(fresh_problem->isTerminal(fresh.best_route.back()));
+      }
+      std::cout << "[ figures  ] " << name << " " << planner << ": "
+                << (fresh.has_solution ? "route ending at " + std::to_string(fresh.best_route.back())
+                                       : std::string("no route"))
+                << ", failures " << fresh.best.failures << ", legs today " << today.counters.legs << ", new "
+                << fresh.counters.legs << "\n";
+    }
+  }
 }
 
 }  // namespace pdm
