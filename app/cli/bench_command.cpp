@@ -10,6 +10,7 @@
 #include "bench_fences_command.h"
 #include "bench_figures.h"
 #include "bench_large_command.h"
+#include "bench_latency_command.h"
 #include "bench_loop_command.h"
 #include "bench_op_command.h"
 #include "bench_preflight_command.h"
@@ -122,6 +123,7 @@ void addBenchCommand(CLI::App& app, CommandContext& ctx) {
   addBenchBatteryCommand(*bench, ctx);
   addBenchFencesCommand(*bench, ctx);
   addBenchOpCommand(*bench, ctx);
+  addBenchLatencyCommand(*bench, ctx);
 }
 
 }  // namespace pdm::cli

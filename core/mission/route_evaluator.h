@@ -87,6 +87,8 @@ class RouteEvaluator {
   [[nodiscard]] const FlightModel& model() const { return *model_; }
   [[nodiscard]] const std::shared_ptr<const FlightModel>& sharedModel() const { return model_; }
   [[nodiscard]] std::size_t cachedPrefixes() const;
+  // Whether the cache already knows that `path` fails (its longest cached prefix failed): no leg flown.
+  [[nodiscard]] bool knownToFail(const std::vector<int>& path) const;
 
  private:
   struct Node {

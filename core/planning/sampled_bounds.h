@@ -9,13 +9,17 @@
 // home. Without a chance constraint it is exactly the problem's rung's bounds (with `options`: the completion
 // table when asked for). With one, the samples' bounds are the knapsack only (a completion table per sample
 // would cost K times its memory) and the margin bounds stay +inf. Built once per solve() (in parallel over
-// the samples); immutable afterwards, thread-safe.
+// the samples); immutable afterwards, thread-safe. A node's samples are bounded on a worker pool of the
+// chance constraint's threads (one after another with its `reference` path, or while another thread uses the
+// pool); each writes its own slot, so the bounds never depend on the thread count.
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "mission/node_bounds.h"
 #include "mission/route_evaluator.h"
+#include "parallel/worker_pool.h"
 
 namespace pdm {
 
@@ -34,6 +38,8 @@ class SampledBounds {
  private:
   std::vector<std::unique_ptr<NodeBoundSource>> bounds_;  // per sample (one without a chance constraint)
   int needed_ = 1;                                        // samples that must get home: K - allowed
+  std::unique_ptr<WorkerPool> pool_;                      // null: one sample after another
+  mutable std::mutex pool_mutex_;                         // one evaluate() at a time on the pool
 };
 
 }  // namespace pdm

@@ -37,7 +37,9 @@ class SearchContext {
   // Where a route may end (ReplanningProblem::terminals): home first, then the rally points. A planner
   // ends a route at each of them where it would end it at home (evaluateCompletions).
   [[nodiscard]] const std::vector<int>& terminals() const { return problem_->terminals; }
-  // A simulator call (path ending at a terminal): counted, and offered as a solution when feasible.
+  // A simulator call (path ending at a terminal): counted, and offered as a solution when feasible. Under a
+  // chance constraint an infeasible path may be rejected early (its failures then a lower bound, its other
+  // figures those of one failed sample): everything else of it is exact only when it is feasible.
   Evaluation evaluate(const std::vector<int>& path);
   // prefix + t for every terminal t, each a counted call offered when feasible; the best of them (a
   // feasible one first, then by reward, failures and margin; the one ending at home when none is
@@ -45,10 +47,12 @@ class SearchContext {
   Evaluation evaluateCompletions(const std::vector<int>& prefix, std::vector<int>* route = nullptr);
   // Whether `a` is the better completion of a prefix than `b`, as evaluateCompletions ranks them.
   [[nodiscard]] static bool betterCompletion(const Evaluation& a, const Evaluation& b);
-  // Evaluates without offering (for planners that offer in their own order).
+  // Evaluates without offering (for planners that offer in their own order), every figure exact.
   Evaluation evaluateOnly(const std::vector<int>& path) { return evaluator_.evaluate(path); }
-  // Forward legs only (no return): counted in legs, never a solution.
-  Evaluation evaluatePrefix(const std::vector<int>& prefix) { return evaluator_.evaluatePrefix(prefix); }
+  // Forward legs only (no return): counted in legs, never a solution; rejected early like evaluate().
+  Evaluation evaluatePrefix(const std::vector<int>& prefix) {
+    return evaluator_.evaluatePrefix(prefix, SampledEvaluator::Need::Verdict);
+  }
   // One sample of the chance constraint alone (the PF's stochastic mode); never a solution by itself.
   Evaluation evaluateSample(std::size_t sample, const std::vector<int>& path) {
     return evaluator_.evaluateSample(sample, path);
