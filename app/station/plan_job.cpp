@@ -6,8 +6,7 @@
 #include <exception>
 
 #include "parallel/worker_pool.h"
-#include "planning/planner_registry.h"
-#include "uncertainty/chance_constrained_problem.h"
+#include "planning/plan_service.h"
 
 namespace pdm::station {
 namespace {
@@ -44,11 +43,34 @@ void predictUnderUncertainty(const PlanJob& job, const std::shared_ptr<const Rep
       report.fraction = (static_cast<double>(k) * job.prediction_samples + done) / total;
       if (progress && !progress->report(report)) cancel = true;
     };
-    const std::vector<int>& route = routes[k] == &out.initial ? remainingInitialRoute(*nominal) : routes[k]->summary.route;
+    const std::vector<int>& route =
+        routes[k] == &out.initial ? remainingInitialRoute(*nominal) : routes[k]->summary.route;
     routes[k]->uncertain = predictUncertain(nominal, route, o);
   }
   if (cancel.load())
     for (RoutePrediction* r : routes) r->uncertain.reset();
+}
+
+// The job as a request of the core's planning service (planning/plan_service.h): the parameters by name,
+// the scenario's planning samples when risk-aware. The planner and its parameters are checked here, before
+// the fault is flown to.
+PlanServiceRequest serviceRequest(const PlanJob& job, ProgressSink* progress) {
+  const PlannerRegistry registry = makePlannerRegistry();
+  PlanServiceRequest req;
+  req.planner = resolvePlanner(registry, job.planner);
+  req.params = plannerParams(registry, req.planner, std::nullopt, job.params);  // the catch reports it
+  req.stop = job.stop;
+  req.progress = progress;
+  if (job.risk > 0.0 && job.scenario.uncertainty) {
+    req.uncertainty = *job.scenario.uncertainty;
+    ChanceOptions chance;
+    chance.risk = job.risk;
+    chance.samples = job.risk_samples;
+    chance.seed = job.scenario.simulation.seed;
+    chance.threads = WorkerPool::hardwareThreads();
+    req.chance = chance;
+  }
+  return req;
 }
 
 }  // namespace
@@ -56,41 +78,16 @@ void predictUnderUncertainty(const PlanJob& job, const std::shared_ptr<const Rep
 PlanOutcome executePlanJob(const PlanJob& job, ProgressSink* progress) {
   PlanOutcome out;
   try {
-    const PlannerRegistry registry = makePlannerRegistry();
-    if (!registry.find(job.planner)) {
-      out.error = "unknown planner '" + job.planner + "'";
-      return out;
-    }
-    PlannerParams params = registry.paramsFor(job.planner);
-    for (const auto& [name, value] : job.params) params.set(name, value);  // the catch below reports it
+    PlanServiceRequest request = serviceRequest(job, progress);
     const bool reuse =
         job.baseline && job.baseline->problem && job.baseline->problem->scenario == job.scenario;
     const std::shared_ptr<const ReplanningProblem> nominal =
         reuse ? job.baseline->problem : buildReplanningProblem(job.scenario);
-    out.problem = nominal;
-    const auto& uncertainty = job.scenario.uncertainty;
-    if (job.risk > 0.0 && uncertainty) {
-      ChanceOptions chance;
-      chance.risk = job.risk;
-      chance.samples = job.risk_samples;
-      chance.seed = job.scenario.simulation.seed;
-      chance.threads = WorkerPool::hardwareThreads();
-      out.problem = chanceConstrainedProblem(nominal, *uncertainty, chance);
-    }
-    auto planner = registry.create(job.planner, params);
-    out.result = planner->solve(out.problem, job.stop, progress);
-    out.result.planner = job.planner;
-    // Row 1 of the candidate list is the planner's answer. The core ranks ties in reward by the energy left,
-    // while best_route keeps the first route found, so on a tie the two can differ: put best first.
-    auto& ranked = out.result.candidates;
-    if (out.result.has_solution) {
-      auto it = std::find_if(ranked.begin(), ranked.end(),
-                             [&](const Candidate& c) { return c.route == out.result.best_route; });
-      if (it == ranked.end())
-        ranked.insert(ranked.begin(), out.result.best);
-      else
-        std::rotate(ranked.begin(), it, it + 1);
-    }
+    request.problem = nominal;
+    PlanServiceResult run = runPlan(request);
+    out.problem = run.problem;
+    // Ranked by the service's one tie rule: row 1 of the candidate list is the planner's answer.
+    out.result = std::move(run.result);
     const bool same_baseline = reuse && job.baseline->dt_s == job.curve_dt_s;
     if (same_baseline)
       out.initial = job.baseline->initial;
@@ -99,8 +96,9 @@ PlanOutcome executePlanJob(const PlanJob& job, ProgressSink* progress) {
     const std::size_t n = std::min(job.predicted_candidates, out.result.candidates.size());
     for (std::size_t i = 0; i < n; ++i)
       out.candidates.push_back(predictCandidate(*nominal, out.result.candidates[i], job.curve_dt_s));
-    if (uncertainty && job.prediction_samples > 0 && !job.stop.stopRequested())
-      predictUnderUncertainty(job, nominal, same_baseline && job.baseline->uncertain_samples == job.prediction_samples,
+    if (job.scenario.uncertainty && job.prediction_samples > 0 && !job.stop.stopRequested())
+      predictUnderUncertainty(job, nominal,
+                              same_baseline && job.baseline->uncertain_samples == job.prediction_samples,
                               progress, out);
   } catch (const std::exception& e) {
     out.error = e.what();

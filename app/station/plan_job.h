@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // One planning run as data, and the function that executes it: build the replanning problem (or take the
-// baseline's, when it was built from the same scenario), create the planner from the registry with the
-// given parameter values, solve with the stop condition, then predict the full trajectories of the initial
+// baseline's, when it was built from the same scenario), run the core's planning service on it
+// (planning/plan_service.h: the planner from the registry with the given parameter values, the risk-aware
+// problem, the stop condition, the ranked candidates), then predict the full trajectories of the initial
 // route and of every ranked candidate for the curves. Qt-free; the planner runner calls executePlanJob() on
 // its worker thread, the offscreen mode calls it directly.
 #include <cstddef>

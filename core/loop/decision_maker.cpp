@@ -6,7 +6,7 @@
 
 #include "mission/route_evaluator.h"
 #include "pdm/error.h"
-#include "planning/planner_registry.h"
+#include "planning/plan_service.h"
 #include "uncertainty/monte_carlo_predictor.h"
 #include "uncertainty/sample_streams.h"
 
@@ -29,8 +29,7 @@ DecisionMaker::DecisionMaker(std::shared_ptr<const ReplanningProblem> base, Deci
     throw ConfigurationError("decision maker: risk in (0, 1), samples >= 1, threads >= 1",
                              "DecisionMakerOptions");
   const PlannerRegistry registry = makePlannerRegistry();
-  if (!registry.find(options_.planner))
-    throw ConfigurationError("unknown planner '" + options_.planner + "'", "planner");
+  options_.planner = resolvePlanner(registry, options_.planner);  // ConfigurationError for an unknown one
   if (options_.params.specs().empty()) options_.params = registry.paramsFor(options_.planner);
 }
 
@@ -82,15 +81,18 @@ Decision DecisionMaker::replan(const std::string& reason, const VehicleState& na
   chance->allowed = UncertaintySettings::allowedFailures(options_.risk, options_.samples);
   chance->seed = seed;
   chance->threads = options_.threads;
-  auto problem = std::make_shared<ReplanningProblem>(*nominal);
-  if (options_.risk_aware) problem->chance = chance;
   ++decisions_;
 
-  const PlannerRegistry registry = makePlannerRegistry();
-  auto planner = registry.create(options_.planner, options_.params);
-  StopCondition stop = options_.stop;
-  if (options_.max_calls > 0) stop = stop | StopCondition::maxCalls(options_.max_calls);
-  const PlanResult r = planner->solve(problem, stop, nullptr);
+  // The core's planning service (planning/plan_service.h) on the belief's samples.
+  PlanServiceRequest request;
+  request.problem = nominal;
+  request.planner = options_.planner;
+  request.params = options_.params;
+  request.stop = options_.stop;
+  if (options_.max_calls > 0) request.max_calls = options_.max_calls;
+  request.uncertainty = options_.uncertainty;
+  if (options_.risk_aware) request.chance_samples = chance;
+  const PlanResult r = runPlan(request).result;
   d.status = std::string(planStatusName(r.status));
   d.samples = options_.risk_aware ? options_.samples : 1;
   d.allowed = options_.risk_aware ? chance->allowed : 0;
