@@ -8,6 +8,7 @@
 
 #include "mission/mission_flight.h"
 #include "plan_job.h"
+#include "planning/plan_service.h"
 #include "route_prediction.h"
 #include "station_test_support.h"
 
@@ -126,6 +127,29 @@ class PlanJobTest : public QObject {
     for (std::size_t i = 0; i < out.candidates.size(); ++i) {
       QCOMPARE(out.candidates[i].summary.route, out.result.candidates[i].route);
       QVERIFY(out.candidates[i].trajectory.samples.size() > out.problem->pre_fault.samples.size());
+    }
+  }
+
+  // The job plans through the core's planning service: the same route and the same ranked rows as
+  // `pdm plan` and the public API get for the same planner, row 1 the planner's answer (the one tie rule).
+  void theJobRanksCandidatesAsThePlanningService() {
+    for (const char* planner : {"bt", "bt-safe", "exact"}) {
+      PlanJob job = jobFor(scenario_, 5.0);
+      job.planner = planner;
+      job.predicted_candidates = 0;
+      job.prediction_samples = 0;
+      const PlanOutcome out = executePlanJob(job, nullptr);
+      QVERIFY(out.ok());
+      pdm::PlanServiceRequest req;
+      req.problem = pdm::buildReplanningProblem(scenario_);
+      req.planner = planner;
+      const pdm::PlanServiceResult run = pdm::runPlan(req);
+      QCOMPARE(out.result.best_route, run.result.best_route);
+      QCOMPARE(out.result.candidates.size(), run.result.candidates.size());
+      for (std::size_t i = 0; i < run.result.candidates.size(); ++i)
+        QCOMPARE(out.result.candidates[i].route, run.result.candidates[i].route);
+      QVERIFY(!out.result.candidates.empty());
+      QCOMPARE(out.result.candidates.front().route, out.result.best_route);
     }
   }
 
