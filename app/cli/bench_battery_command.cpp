@@ -303,7 +303,7 @@ void addBenchBatteryCommand(CLI::App& bench, CommandContext& ctx) {
   sub->add_option(
          "--data", args->data,
          "folder of measured cells: <CELL>/dis_<cycle>_cap_<Ah>.csv and <CELL>_discharge.csv (default "
-         "$PDM_BATTERY_DATA, else the workstation's NASA PCoE folder when it exists)")
+         "$PDM_BATTERY_DATA; NASA's PCoE records are not part of the repository)")
       ->type_name("DIR");
   sub->add_option("--out", args->out, "directory for the tables and figures")->capture_default_str();
   sub->add_option("--eol", args->eol_ah, "end-of-life capacity of the aging forecasts (Ah)")

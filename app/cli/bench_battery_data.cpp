@@ -25,10 +25,8 @@ std::optional<int> cycleOf(const std::string& name) {
 }  // namespace
 
 std::string defaultBatteryDataDir() {
-  std::error_code ec;
   if (const char* env = std::getenv("PDM_BATTERY_DATA"); env && *env) return env;
-  const std::string shared = "/work/shared/data/nasa-battery";  // the workstation's copy of the PCoE records
-  return std::filesystem::is_directory(shared, ec) ? shared : std::string();
+  return std::string();  // no default folder: the measured records are not part of a clone
 }
 
 std::vector<CellRecords> findCellRecords(const std::string& dir, std::string* error) {

@@ -23,8 +23,8 @@ struct CellRecords {
 // folder does not exist or holds none.
 [[nodiscard]] std::vector<CellRecords> findCellRecords(const std::string& dir, std::string* error);
 
-// The bench's default --data: $PDM_BATTERY_DATA, else the workstation's NASA folder when it exists, else
-// empty.
+// The bench's default --data: $PDM_BATTERY_DATA, else empty (the measured records are not in a clone:
+// the bench then asks for --data).
 [[nodiscard]] std::string defaultBatteryDataDir();
 
 }  // namespace pdm::cli

@@ -17,7 +17,7 @@
 #include "bench_risk_command.h"
 #include "bench_runner.h"
 #include "io/scenario_io.h"
-#include "planning/paper_benchmark.h"
+#include "paper_benchmark.h"
 #include "scenario_argument.h"
 
 namespace pdm::cli {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "planning/paper_benchmark.h"
+#include "paper_benchmark.h"
 
 namespace pdm::cli {
 

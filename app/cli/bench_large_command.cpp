@@ -13,7 +13,7 @@
 #include "bench_runner.h"
 #include "mission/route_prediction.h"
 #include "io/scenario_generator.h"
-#include "planning/paper_benchmark.h"
+#include "paper_benchmark.h"
 #include "scenario_argument.h"
 
 namespace pdm::cli {

@@ -11,7 +11,7 @@
 #include "bench_runner.h"
 #include "io/number_text.h"
 #include "loop/flight_runner.h"
-#include "loop/loop_statistics.h"
+#include "loop_statistics.h"
 #include "parallel/worker_pool.h"
 #include "planning/planner_registry.h"
 #include "scenario_argument.h"

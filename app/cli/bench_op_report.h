@@ -16,7 +16,7 @@
 #include "io/op_instance.h"
 #include "io/op_route_check.h"
 #include "mission/replanning_problem.h"
-#include "planning/paper_benchmark.h"
+#include "paper_benchmark.h"
 
 namespace pdm::cli {
 

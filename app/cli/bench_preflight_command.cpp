@@ -9,7 +9,7 @@
 
 #include "bench_figures.h"
 #include "bench_runner.h"
-#include "planning/paper_benchmark.h"
+#include "paper_benchmark.h"
 #include "scenario_argument.h"
 
 namespace pdm::cli {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "bench_figures.h"
-#include "planning/paper_benchmark.h"
+#include "paper_benchmark.h"
 
 namespace pdm::cli {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "planning/paper_benchmark.h"
+#include "paper_benchmark.h"
 
 #include <stdexcept>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "loop/loop_statistics.h"
+#include "loop_statistics.h"
 
 #include <algorithm>
 #include <cmath>
