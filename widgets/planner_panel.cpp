@@ -12,6 +12,7 @@
 #include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSpinBox>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -112,7 +113,14 @@ PlannerPanel::PlannerPanel(QWidget* parent) : QWidget(parent) {
 
   auto* params_box = new QGroupBox(tr("Parameters"), this);
   auto* params_layout = new QVBoxLayout(params_box);
-  params_layout->addWidget(form_);
+  // A planner with many parameters (exact has eight) scrolls in the space the dock gives it, instead of
+  // squeezing its rows over each other.
+  form_scroll_ = new QScrollArea(params_box);
+  form_scroll_->setWidget(form_);
+  form_scroll_->setWidgetResizable(true);
+  form_scroll_->setFrameShape(QFrame::NoFrame);
+  form_scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  params_layout->addWidget(form_scroll_, 1);
   auto* limits = new QFormLayout;
   limits->addRow(tr("Time limit"), time_limit_);
   limits->addRow(tr("Max simulator calls"), max_calls_);
@@ -338,7 +346,7 @@ void PlannerPanel::onPlannerChosen(int index) {
   description_->setText(e.description + (caps.isEmpty() ? QString() : QStringLiteral(" (") + caps + ")"));
   planner_->setToolTip(e.description);
   form_->setSpecs(e.params);
-  form_->setVisible(!e.params.empty());
+  form_scroll_->setVisible(!e.params.empty());
 }
 
 }  // namespace pdm::gui

@@ -19,6 +19,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QScrollArea;
 class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
@@ -94,6 +95,7 @@ class PlannerPanel : public QWidget {
 
   QLabel* context_;
   QComboBox* planner_;
+  QScrollArea* form_scroll_;  // holds form_
   QLabel* description_;
   PlannerParamForm* form_;
   QDoubleSpinBox* time_limit_;
