@@ -203,7 +203,11 @@ void printPlanText(const PlanServiceRequest& req, const PlanServiceResult& run) 
             << r.counters.legs
             << " legs integrated (the calls alone, without caching: " << r.counters.legs_uncached << "), "
             << r.wall_s << " s\n";
-  if (r.has_solution)
+  // A kinematic point has no battery or motors: its end is the length flown against the budget.
+  if (r.has_solution && run.problem->scenario.kinematic)
+    std::cout << "  at the end: length " << r.best.duration_s << " of the budget "
+              << run.problem->scenario.kinematic->budget << "\n";
+  else if (r.has_solution)
     std::cout << "  at landing: energy index " << r.best.energy_index_end << ", health index "
               << r.best.health_index_end << ", highest motor temperature " << r.best.max_motor_temp_c
               << " C, margin " << r.best.margin << "\n";

@@ -27,7 +27,8 @@ RouteImportResult importRouteFile(const std::filesystem::path& path, const Route
   if (ext != ".plan" && ext != ".waypoints") {
     RouteImportResult r;
     r.issues.push_back({"", "cannot tell the format from the extension \"" + ext +
-                                "\": expected .plan (QGroundControl) or .waypoints (QGC WPL 110)"});
+                                "\": expected .plan (QGroundControl) or .waypoints (QGC WPL 110); pdm import also reads "
+                                "orienteering instances, .txt (Tsiligirides / Chao) and .oplib"});
     return r;
   }
   IssueList issues;
