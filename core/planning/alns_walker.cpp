@@ -21,8 +21,6 @@ constexpr double kReorderChance = 0.5;
 // Annealing temperatures, in units of the mean reward of a waypoint.
 constexpr double kHotTemperature = 0.3, kColdTemperature = 0.005;
 // Adaptive weights: scores for a new best, a better route, an accepted one; the reaction rate; the period.
-constexpr double kScoreBest = 3.0, kScoreBetter = 2.0, kScoreAccepted = 1.0, kReaction = 0.2;
-constexpr int kWeightPeriod = 50;
 // Iterations without a better route of its own after which a walker is kicked, how much of the best route
 // the kick removes, and its insertion noise.
 constexpr long kStagnation = 250;
@@ -330,12 +328,7 @@ void AlnsWalker::iterate() {
     kick();
     return;
   }
-  double total = 0.0;
-  for (double w : weights_) total += w;
-  double pick = rng_.uniform01() * total;
-  int op = 0;
-  while (op + 1 < kDestroyOps && pick >= weights_[op]) pick -= weights_[op++];
-  ++uses_[op];
+  const int op = weights_.draw(rng_);
 
   PlannedRoute plan = current_.plan;
   std::vector<int> inserted;
@@ -362,7 +355,7 @@ void AlnsWalker::iterate() {
   const double f = objective(*e);
   if (f <= f_now && f < threshold) return;
   const bool best = !has_best_ || f > objective(best_.evaluation);
-  scores_[op] += best ? kScoreBest : f > f_now ? kScoreBetter : kScoreAccepted;
+  weights_.credit(op, best ? Weights::Move::Best : f > f_now ? Weights::Move::Better : Weights::Move::Accepted);
   current_.plan = plan;
   current_.eval = *e;
   if (best) since_best_ = 0;
@@ -370,14 +363,7 @@ void AlnsWalker::iterate() {
     best_ = {last_route_, *e};
     has_best_ = true;
   }
-  if (iteration_ % kWeightPeriod == 0) {
-    for (int k = 0; k < kDestroyOps; ++k) {
-      if (uses_[k] > 0) weights_[k] = (1.0 - kReaction) * weights_[k] + kReaction * scores_[k] / uses_[k];
-      weights_[k] = std::max(0.05, weights_[k]);
-      scores_[k] = 0.0;
-      uses_[k] = 0;
-    }
-  }
+  weights_.endIteration(iteration_);
 }
 
 }  // namespace pdm

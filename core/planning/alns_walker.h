@@ -19,6 +19,7 @@
 #include "mission/flight_model.h"
 #include "mission/leg_cost_matrix.h"
 #include "mission/seeded_random.h"
+#include "planning/operator_weights.h"
 #include "planning/planned_route.h"
 #include "planning/search_context.h"
 #include "sim/route_hash.h"
@@ -107,9 +108,8 @@ class AlnsWalker {
   bool stopped_ = false;
   long iteration_ = 0;   // of the annealing cycle
   long since_best_ = 0;  // iterations since the best route improved
-  double weights_[kDestroyOps] = {1.0, 1.0, 1.0, 1.0};
-  double scores_[kDestroyOps] = {0.0, 0.0, 0.0, 0.0};
-  int uses_[kDestroyOps] = {0, 0, 0, 0};
+  using Weights = OperatorWeights<kDestroyOps>;
+  Weights weights_;  // of the destroy operators
   std::unordered_map<std::vector<int>, Evaluation, RouteHash> memo_;
   std::vector<Found> found_;
 };

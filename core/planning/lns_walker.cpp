@@ -12,8 +12,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Annealing temperatures in units of the mean reward of an open waypoint.
 constexpr double kHotTemperature = 3.0, kColdTemperature = 0.3;
 // Adaptive weights: scores for a new best, a better route, an accepted one; the reaction; the period.
-constexpr double kScoreBest = 3.0, kScoreBetter = 2.0, kScoreAccepted = 1.0, kReaction = 0.2;
-constexpr long kWeightPeriod = 50;
 constexpr double kKickShare = 0.4;
 // Now and then a destroy removes the whole route and the repair rebuilds it with more noise: short routes
 // cannot move to another region of the map one small destroy at a time.
@@ -249,12 +247,7 @@ void LnsWalker::iterate() {
     kick();
     return;
   }
-  double total = 0.0;
-  for (double w : weights_) total += w;
-  double pick = rng_.uniform01() * total;
-  int op = 0;
-  while (op + 1 < kDestroyOps && pick >= weights_[op]) pick -= weights_[op++];
-  ++uses_[op];
+  const int op = weights_.draw(rng_);
   SurrogateTour t = current_;
   const bool rebuild = rng_.uniform01() < kRebuildChance;
   const long most =
@@ -271,18 +264,11 @@ void LnsWalker::iterate() {
   const bool best = f > objective(best_) + 1e-12;
   const bool accept = f >= f_now || rng_.uniform01() < std::exp((f - f_now) / std::max(1e-12, temperature()));
   if (accept) {
-    scores_[op] += best ? kScoreBest : f > f_now ? kScoreBetter : kScoreAccepted;
+    weights_.credit(op, best ? Weights::Move::Best : f > f_now ? Weights::Move::Better : Weights::Move::Accepted);
     current_ = t;
     consider(t);
   }
-  if (iteration_ % kWeightPeriod == 0) {
-    for (int k = 0; k < kDestroyOps; ++k) {
-      if (uses_[k] > 0) weights_[k] = (1.0 - kReaction) * weights_[k] + kReaction * scores_[k] / uses_[k];
-      weights_[k] = std::max(0.05, weights_[k]);
-      scores_[k] = 0.0;
-      uses_[k] = 0;
-    }
-  }
+  weights_.endIteration(iteration_);
 }
 
 }  // namespace pdm

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "mission/seeded_random.h"
+#include "planning/operator_weights.h"
 #include "planning/surrogate_tour.h"
 
 namespace pdm {
@@ -75,9 +76,8 @@ class LnsWalker {
   bool improved_ = false;
   long iteration_ = 0, since_best_ = 0;
   double tie_weight_ = 0.0;  // reward one unit of unused capacity share is worth: ties only
-  double weights_[kDestroyOps] = {1.0, 1.0, 1.0, 1.0};
-  double scores_[kDestroyOps] = {0.0, 0.0, 0.0, 0.0};
-  int uses_[kDestroyOps] = {0, 0, 0, 0};
+  using Weights = OperatorWeights<kDestroyOps>;
+  Weights weights_;  // of the destroy operators
 };
 
 }  // namespace pdm
