@@ -121,137 +121,217 @@ double LegPlanner::descentLimit(double airspeed_mps, double altitude_amsl_m) con
   return std::min(gamma_max, 0.98 * std::asin(std::min(1.0, drag / (p.mass_kg * kGravity_mps2))));
 }
 
-LegPlan LegPlanner::plan(const VehicleState& start, const Waypoint& target) const {
-  const VehicleParams& p = model_->params();
-  const Aerodynamics& aero = model_->aero();
-  LegPlan plan;
-  const double vb = target.airspeed_mps;
-  const double bank = target.bank_deg * std::numbers::pi / 180.0;
-  const double z0 = start.z_m;
-  double px = start.x_m, py = start.y_m;
-  const double psi = start.heading_rad;
+namespace {
 
-  auto atmosphereAt = [&](double z_m) { return isaAtmosphere(home_alt_m_ + z_m); };
-  auto stalls = [&](double v, double bank_rad, double z_m) {
-    return v < aero.stallSpeed(atmosphereAt(z_m).density_kgpm3, bank_rad);
-  };
-  auto tooMuchThrust = [&](double v, double gamma, double bank_rad, double accel, double z_m) {
-    const FlightCondition fc{v, gamma, bank_rad, home_alt_m_ + z_m};
-    return model_->thrustRequired(fc, accel) > model_->propulsion().maxThrust(v, start.drive) * (1.0 + 1e-9);
-  };
+// One leg cut into segments, step by step: the state the steps share (the position after the speed change,
+// the angle and helix count the iteration settles on, the plan so far) lives here, not in one long function.
+// Built and used by one LegPlanner::plan call; borrows the planner's model.
+class LegBuilder {
+ public:
+  LegBuilder(const LegPlanner& planner, const VehicleModel& model, double home_alt_m, const WindVector& wind,
+             TurnSolver solver, const VehicleState& start, const Waypoint& target)
+      : planner_(planner),
+        model_(model),
+        home_alt_m_(home_alt_m),
+        wind_(wind),
+        solver_(solver),
+        start_(start),
+        target_(target),
+        vb_(target.airspeed_mps),
+        bank_(target.bank_deg * std::numbers::pi / 180.0),
+        z0_(start.z_m),
+        px_(start.x_m),
+        py_(start.y_m),
+        psi_(start.heading_rad) {}
 
-  // 1. Level speed change toward the target's airspeed.
-  const double v0 = start.airspeed_mps;
-  if (std::abs(vb - v0) > 1e-6) {
-    FlightSegment s;
-    s.kind = SegmentKind::Accelerate;
-    s.start_speed_mps = v0;
-    s.accel_mps2 = vb > v0 ? p.accel_mps2 : -p.accel_mps2;
-    s.duration_s = std::abs(vb - v0) / p.accel_mps2;
-    const auto atm = atmosphereAt(z0);
-    s.density_kgpm3 = atm.density_kgpm3;
-    s.kinematic_viscosity_m2ps = atm.kinematic_viscosity_m2ps;
-    if (stalls(std::min(v0, vb), 0.0, z0)) plan.failure = FailureReason::Stall;
-    // Speeding up needs the most thrust at the end speed; slowing down, at the start (the most drag).
-    if (tooMuchThrust(s.accel_mps2 > 0 ? vb : v0, 0.0, 0.0, s.accel_mps2, z0)) plan.failure = FailureReason::Thrust;
-    const double dist = 0.5 * (v0 + vb) * s.duration_s;
-    px += dist * std::cos(psi) + wind_.east_mps * s.duration_s;
-    py += dist * std::sin(psi) + wind_.north_mps * s.duration_s;
-    plan.segments.push_back(s);
+  LegPlan build();
+
+ private:
+  [[nodiscard]] AtmosphereSample atmosphereAt(double z_m) const { return isaAtmosphere(home_alt_m_ + z_m); }
+  [[nodiscard]] bool stalls(double v, double bank_rad, double z_m) const {
+    return v < model_.aero().stallSpeed(atmosphereAt(z_m).density_kgpm3, bank_rad);
   }
-  if (stalls(vb, bank, std::max(z0, target.z_m))) plan.failure = FailureReason::Stall;
+  [[nodiscard]] bool tooMuchThrust(double v, double gamma, double bank_rad, double accel, double z_m) const {
+    const FlightCondition fc{v, gamma, bank_rad, home_alt_m_ + z_m};
+    return model_.thrustRequired(fc, accel) > model_.propulsion().maxThrust(v, start_.drive) * (1.0 + 1e-9);
+  }
+  void changeSpeed();
+  bool settleFlightPathAngle();
+  bool rollOutAfterSettledHelix();
+  [[nodiscard]] TurnGeometry windGeometry() const;
+  double addSegment(SegmentKind kind, double horizontal_m, int sign, double seg_bank, double z_start);
+  void addConstantSegments();
+  [[nodiscard]] bool constantSegmentsFlyable() const;
 
-  // 2. Horizontal geometry and the flight-path angle, iterated because the radius depends on cos(gamma).
-  const double dz = target.z_m - z0;
-  const double z_mid = 0.5 * (z0 + target.z_m);
-  const double climb_lim = climbLimit(vb, bank, home_alt_m_ + z_mid, start.drive);
-  const double descent_lim = descentLimit(vb, home_alt_m_ + z_mid);
-  if (dz > 0 && climb_lim <= 0.0) plan.failure = FailureReason::Thrust;
-  double gamma = 0.0;
-  TurnGeometry geom;
-  int helix_circles = 0;
-  double r = 0.0;
+  const LegPlanner& planner_;
+  const VehicleModel& model_;
+  double home_alt_m_;
+  const WindVector& wind_;
+  TurnSolver solver_;
+  const VehicleState& start_;
+  const Waypoint& target_;
+  const double vb_;
+  const double bank_;
+  const double z0_;
+  double px_, py_;
+  const double psi_;
+  LegPlan plan_;
+  double z_mid_ = 0.0;
+  double gamma_ = 0.0;
+  TurnGeometry geom_;
+  bool same_inputs_ = false;  // the loop's last wind geometry had the settled angle and helix count
+  int helix_circles_ = 0;
+  double r_ = 0.0;
+  double rate_ = 0.0;
+};
+
+LegPlan LegBuilder::build() {
+  changeSpeed();
+  if (stalls(vb_, bank_, std::max(z0_, target_.z_m))) plan_.failure = FailureReason::Stall;
+  if (!settleFlightPathAngle()) return plan_;
+  if (!plan_.ok()) return plan_;
+  if (!rollOutAfterSettledHelix()) return plan_;
+  addConstantSegments();
+  if (!constantSegmentsFlyable()) {
+    plan_.failure = FailureReason::Thrust;
+    return plan_;
+  }
+  for (const FlightSegment& s : plan_.segments) plan_.duration_s += s.duration_s;
+  return plan_;
+}
+
+// 1. Level speed change toward the target's airspeed; it moves the point the turn starts from.
+void LegBuilder::changeSpeed() {
+  const VehicleParams& p = model_.params();
+  const double v0 = start_.airspeed_mps;
+  if (!(std::abs(vb_ - v0) > 1e-6)) return;
+  FlightSegment s;
+  s.kind = SegmentKind::Accelerate;
+  s.start_speed_mps = v0;
+  s.accel_mps2 = vb_ > v0 ? p.accel_mps2 : -p.accel_mps2;
+  s.duration_s = std::abs(vb_ - v0) / p.accel_mps2;
+  const auto atm = atmosphereAt(z0_);
+  s.density_kgpm3 = atm.density_kgpm3;
+  s.kinematic_viscosity_m2ps = atm.kinematic_viscosity_m2ps;
+  if (stalls(std::min(v0, vb_), 0.0, z0_)) plan_.failure = FailureReason::Stall;
+  // Speeding up needs the most thrust at the end speed; slowing down, at the start (the most drag).
+  if (tooMuchThrust(s.accel_mps2 > 0 ? vb_ : v0, 0.0, 0.0, s.accel_mps2, z0_))
+    plan_.failure = FailureReason::Thrust;
+  const double dist = 0.5 * (v0 + vb_) * s.duration_s;
+  px_ += dist * std::cos(psi_) + wind_.east_mps * s.duration_s;
+  py_ += dist * std::sin(psi_) + wind_.north_mps * s.duration_s;
+  plan_.segments.push_back(s);
+}
+
+// The roll-out in wind for the present radius, angle and helix count: helix circles come first and only
+// drift the aircraft, so the turn starts where they leave it.
+TurnGeometry LegBuilder::windGeometry() const {
+  const double helix_s = helix_circles_ * kTwoPi / rate_;
+  return windTurnGeometry(px_ + wind_.east_mps * helix_s, py_ + wind_.north_mps * helix_s, psi_, r_, rate_,
+                          vb_ * std::cos(gamma_), wind_, target_.x_m, target_.y_m, solver_);
+}
+
+// 2. Horizontal geometry and the flight-path angle, iterated because the radius depends on cos(gamma).
+// False when no roll-out exists in the wind (plan_.failure says so).
+bool LegBuilder::settleFlightPathAngle() {
+  const double dz = target_.z_m - z0_;
+  z_mid_ = 0.5 * (z0_ + target_.z_m);
+  const double climb_lim = planner_.climbLimit(vb_, bank_, home_alt_m_ + z_mid_, start_.drive);
+  const double descent_lim = planner_.descentLimit(vb_, home_alt_m_ + z_mid_);
+  if (dz > 0 && climb_lim <= 0.0) plan_.failure = FailureReason::Thrust;
   // The inputs of the last wind geometry (its angle and helix count): the loop's last one often is final.
   double geom_gamma = std::numeric_limits<double>::quiet_NaN();
   int geom_helix = -1;
-  const double rate = kGravity_mps2 * std::tan(bank) / vb;
+  rate_ = kGravity_mps2 * std::tan(bank_) / vb_;
   for (int iter = 0; iter < 6; ++iter) {
-    r = Aerodynamics::turnRadius(vb, bank, gamma);
+    r_ = Aerodynamics::turnRadius(vb_, bank_, gamma_);
     if (wind_.calm()) {
-      const TurnGeometry left = turnToward(px, py, psi, r, +1, target.x_m, target.y_m);
-      const TurnGeometry right = turnToward(px, py, psi, r, -1, target.x_m, target.y_m);
-      geom = left.horizontal(r) <= right.horizontal(r) ? left : right;
+      const TurnGeometry left = turnToward(px_, py_, psi_, r_, +1, target_.x_m, target_.y_m);
+      const TurnGeometry right = turnToward(px_, py_, psi_, r_, -1, target_.x_m, target_.y_m);
+      geom_ = left.horizontal(r_) <= right.horizontal(r_) ? left : right;
     } else {
-      // Helix circles come first and only drift the aircraft: the turn starts where they leave it.
-      const double helix_s = helix_circles * kTwoPi / rate;
-      geom = windTurnGeometry(px + wind_.east_mps * helix_s, py + wind_.north_mps * helix_s, psi, r, rate,
-                              vb * std::cos(gamma), wind_, target.x_m, target.y_m, solver_);
-      if (geom.wind_failure) {
-        plan.failure = FailureReason::Wind;
-        return plan;
+      geom_ = windGeometry();
+      if (geom_.wind_failure) {
+        plan_.failure = FailureReason::Wind;
+        return false;
       }
-      geom_gamma = gamma;
-      geom_helix = helix_circles;
+      geom_gamma = gamma_;
+      geom_helix = helix_circles_;
     }
-    const double horizontal = geom.horizontal(r);
+    const double horizontal = geom_.horizontal(r_);
     const double lim = dz >= 0 ? climb_lim : descent_lim;
-    helix_circles = 0;
+    helix_circles_ = 0;
     if (std::abs(dz) > 1e-9 && lim > 0.0) {
       const double needed = std::abs(dz) / std::tan(lim);
-      if (needed > horizontal) helix_circles = static_cast<int>(std::ceil((needed - horizontal) / (kTwoPi * r)));
+      if (needed > horizontal)
+        helix_circles_ = static_cast<int>(std::ceil((needed - horizontal) / (kTwoPi * r_)));
     }
-    const double total = horizontal + helix_circles * kTwoPi * r;
+    const double total = horizontal + helix_circles_ * kTwoPi * r_;
     const double next = total > 1e-9 ? std::atan(dz / total) : 0.0;
-    if (std::abs(next - gamma) < 1e-12) break;
-    gamma = next;
+    if (std::abs(next - gamma_) < 1e-12) break;
+    gamma_ = next;
   }
-  if (!plan.ok()) return plan;
-  const bool same_inputs = gamma == geom_gamma && helix_circles == geom_helix;
-  if (!wind_.calm() && !(same_inputs && solver_ == TurnSolver::Newton)) {
-    // The drift depends on the helix count the loop settled on: roll out from where those circles end.
-    r = Aerodynamics::turnRadius(vb, bank, gamma);
-    const double helix_s = helix_circles * kTwoPi / rate;
-    geom = windTurnGeometry(px + wind_.east_mps * helix_s, py + wind_.north_mps * helix_s, psi, r, rate,
-                            vb * std::cos(gamma), wind_, target.x_m, target.y_m, solver_);
-    if (geom.wind_failure) {
-      plan.failure = FailureReason::Wind;
-      return plan;
-    }
+  same_inputs_ = gamma_ == geom_gamma && helix_circles_ == geom_helix;
+  return true;
+}
+
+// The drift depends on the helix count the loop settled on: roll out from where those circles end (unless
+// the loop's last wind geometry already had these inputs and Newton, which is exact, found it).
+bool LegBuilder::rollOutAfterSettledHelix() {
+  if (wind_.calm() || (same_inputs_ && solver_ == TurnSolver::Newton)) return true;
+  r_ = Aerodynamics::turnRadius(vb_, bank_, gamma_);
+  geom_ = windGeometry();
+  if (geom_.wind_failure) {
+    plan_.failure = FailureReason::Wind;
+    return false;
   }
+  return true;
+}
 
-  const double v_h = vb * std::cos(gamma);
-  auto addSegment = [&](SegmentKind kind, double horizontal_m, int sign, double seg_bank, double z_start) {
-    FlightSegment s;
-    s.kind = kind;
-    s.start_speed_mps = vb;
-    s.gamma_rad = gamma;
-    s.bank_rad = seg_bank;
-    s.turn_sign = sign;
-    s.duration_s = horizontal_m / v_h;
-    const auto atm = atmosphereAt(z_start + 0.5 * horizontal_m * std::tan(gamma));
-    s.density_kgpm3 = atm.density_kgpm3;
-    s.kinematic_viscosity_m2ps = atm.kinematic_viscosity_m2ps;
-    plan.segments.push_back(s);
-    return z_start + horizontal_m * std::tan(gamma);
-  };
-  double z = z0;
-  if (geom.extension_m > 0.0) z = addSegment(SegmentKind::Straight, geom.extension_m, 0, 0.0, z);
-  if (helix_circles > 0) z = addSegment(SegmentKind::Helix, helix_circles * kTwoPi * r, geom.sign, bank, z);
-  if (geom.turn_rad > 1e-9) z = addSegment(SegmentKind::Turn, geom.turn_rad * r, geom.sign, bank, z);
-  addSegment(SegmentKind::Straight, geom.straight_m, 0, 0.0, z);
-  plan.segments.back().ends_at_target = true;
+// One constant segment of the leg at the settled angle; returns the height it ends at.
+double LegBuilder::addSegment(SegmentKind kind, double horizontal_m, int sign, double seg_bank,
+                              double z_start) {
+  const double v_h = vb_ * std::cos(gamma_);
+  FlightSegment s;
+  s.kind = kind;
+  s.start_speed_mps = vb_;
+  s.gamma_rad = gamma_;
+  s.bank_rad = seg_bank;
+  s.turn_sign = sign;
+  s.duration_s = horizontal_m / v_h;
+  const auto atm = atmosphereAt(z_start + 0.5 * horizontal_m * std::tan(gamma_));
+  s.density_kgpm3 = atm.density_kgpm3;
+  s.kinematic_viscosity_m2ps = atm.kinematic_viscosity_m2ps;
+  plan_.segments.push_back(s);
+  return z_start + horizontal_m * std::tan(gamma_);
+}
 
-  // Every constant segment must be flyable with the present drive, level and descending ones too: after
-  // both motors have failed (docs/simulator.md, "Several faults") nothing can hold even level flight.
-  for (const FlightSegment& s : plan.segments) {
+// 3. Extension, helix circles, turn and the final straight, in the order they are flown.
+void LegBuilder::addConstantSegments() {
+  double z = z0_;
+  if (geom_.extension_m > 0.0) z = addSegment(SegmentKind::Straight, geom_.extension_m, 0, 0.0, z);
+  if (helix_circles_ > 0)
+    z = addSegment(SegmentKind::Helix, helix_circles_ * kTwoPi * r_, geom_.sign, bank_, z);
+  if (geom_.turn_rad > 1e-9) z = addSegment(SegmentKind::Turn, geom_.turn_rad * r_, geom_.sign, bank_, z);
+  addSegment(SegmentKind::Straight, geom_.straight_m, 0, 0.0, z);
+  plan_.segments.back().ends_at_target = true;
+}
+
+// Every constant segment must be flyable with the present drive, level and descending ones too: after
+// both motors have failed (docs/simulator.md, "Several faults") nothing can hold even level flight.
+bool LegBuilder::constantSegmentsFlyable() const {
+  for (const FlightSegment& s : plan_.segments) {
     if (s.kind == SegmentKind::Accelerate) continue;
-    if (tooMuchThrust(vb, gamma, s.bank_rad, 0.0, z_mid)) {
-      plan.failure = FailureReason::Thrust;
-      return plan;
-    }
+    if (tooMuchThrust(vb_, gamma_, s.bank_rad, 0.0, z_mid_)) return false;
   }
-  for (const FlightSegment& s : plan.segments) plan.duration_s += s.duration_s;
-  return plan;
+  return true;
+}
+
+}  // namespace
+
+LegPlan LegPlanner::plan(const VehicleState& start, const Waypoint& target) const {
+  LegBuilder builder(*this, *model_, home_alt_m_, wind_, solver_, start, target);
+  return builder.build();
 }
 
 }  // namespace pdm

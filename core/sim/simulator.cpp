@@ -259,64 +259,108 @@ Kinematics Simulator::groundKinematics(const FlightSegment& seg, const Kinematic
   return k;
 }
 
-Simulator::SegmentEnd Simulator::flySegment(const std::vector<FlightSegment>& plan, std::size_t index,
-                                             const Waypoint& target, double t_stop, Trajectory* record,
-                                             VehicleState& s, FailureReason& failure) {
-  FlightSegment seg = plan[index];
-  auto failed = [&](FailureReason reason) {
-    failure = reason;
-    return SegmentEnd::Failed;
-  };
+struct Simulator::ActiveSegment {
+  FlightSegment seg;  // as planned, or as aimed when it is the last straight
   bool watch_target = false;
   double target_length_m = 0.0;
   std::optional<TrackProgress> track;
+  Kinematics k0;
+  double t0 = 0.0;
+  double wind_stop = 0.0;   // when a tracked straight can no longer hold its track (+inf: never)
+  double seg_end = 0.0;     // the planned end, with a margin for the target's root when it is watched
+  double fence_stop = 0.0;  // when the track breaks the fence (+inf: never)
+  bool arrived = false;
+  [[nodiscard]] const TrackProgress* trackOrNull() const { return track ? &*track : nullptr; }
+};
+
+bool Simulator::beginSegment(const FlightSegment& planned, const Waypoint& target, VehicleState& s,
+                             ActiveSegment& a) {
+  a.seg = planned;
+  FlightSegment& seg = a.seg;
   if (seg.ends_at_target) {
     const AimedStraight aim = aimLastStraight(seg, s.kinematics(), target, options_.wind);
-    if (aim.wind_failure) return failed(FailureReason::Wind);
+    if (aim.wind_failure) return false;
     seg = aim.segment;
     s.heading_rad = aim.heading_rad;
-    target_length_m = aim.length_m;
-    watch_target = aim.aimed();
-    if (watch_target && seg.tracks_ground) {
-      track.emplace(s.t_s, aim.length_m, seg.track_heading_rad, seg.start_speed_mps * std::cos(seg.gamma_rad),
-                    options_.wind, disturbance_.get());
-      if (std::isfinite(track->arrivalTime())) seg.duration_s = track->arrivalTime() - s.t_s;
+    a.target_length_m = aim.length_m;
+    a.watch_target = aim.aimed();
+    if (a.watch_target && seg.tracks_ground) {
+      a.track.emplace(s.t_s, aim.length_m, seg.track_heading_rad,
+                      seg.start_speed_mps * std::cos(seg.gamma_rad), options_.wind, disturbance_.get());
+      if (std::isfinite(a.track->arrivalTime())) seg.duration_s = a.track->arrivalTime() - s.t_s;
     }
   }
-  const Kinematics k0 = s.kinematics();
-  const double t0 = s.t_s;
+  a.k0 = s.kinematics();
+  a.t0 = s.t_s;
   current_segment_ = seg;
-  dynamics_.setSegment(seg, s.drive, t0);
-  dynamics_.setTarget(watch_target, target_length_m, track ? &*track : nullptr);
+  dynamics_.setSegment(seg, s.drive, a.t0);
+  dynamics_.setTarget(a.watch_target, a.target_length_m, a.trackOrNull());
   applyGrid(s);
   // The thrust, hence the current, jumps between segments: restart the multistep history.
   restartIntegrator(s);
   ++segment_counter_;
   // With the target watched, allow a margin past the planned end for the root to be located.
-  const double wind_stop = track ? track->windFailureTime() : std::numeric_limits<double>::infinity();
-  const double seg_end = std::min(t0 + seg.duration_s + (watch_target ? 1.0 : 0.0), wind_stop);
-  bool arrived = !watch_target && seg.ends_at_target;
+  a.wind_stop = a.track ? a.track->windFailureTime() : std::numeric_limits<double>::infinity();
+  a.seg_end = std::min(a.t0 + seg.duration_s + (a.watch_target ? 1.0 : 0.0), a.wind_stop);
+  a.arrived = !a.watch_target && seg.ends_at_target;
   // Where the track would break the fence, the flight fails there (the segment is known in advance).
-  const double fence_stop = fenceBreachTime(seg, k0, t0, seg.ends_at_target ? t0 + seg.duration_s : seg_end,
-                                            track ? &*track : nullptr, target);
+  a.fence_stop = fenceBreachTime(seg, a.k0, a.t0, seg.ends_at_target ? a.t0 + seg.duration_s : a.seg_end,
+                                 a.trackOrNull(), target);
+  return true;
+}
+
+double Simulator::nextStop(const ActiveSegment& a, const VehicleState& s, double t_stop,
+                           const Trajectory* record, double& onset, double& grid) const {
+  double t_next = std::min({a.seg_end, t_stop, a.fence_stop});
+  // An onset that leaves the drive as it is (a weaker fault of the failed motor) changes nothing: the
+  // integrator does not even stop there unless the flight is recorded (for its event), so that adding
+  // such a fault gives the same numbers bit for bit.
+  onset = std::numeric_limits<double>::infinity();
+  for (const TimedFault& f : faults_)
+    if (f.onset_s > s.t_s + kTimeEps && f.onset_s <= t_next && f.onset_s < onset &&
+        (record || driveChangesAt(f.onset_s)))
+      onset = f.onset_s;
+  t_next = std::min(t_next, onset);
+  grid = nextGridStop(s.t_s);
+  if (grid < t_next - kTimeEps) t_next = grid;
+  if (record) {
+    const double next_sample = (std::floor(s.t_s / options_.dt_s + kTimeEps) + 1.0) * options_.dt_s;
+    if (next_sample < t_next - kTimeEps) t_next = next_sample;
+  }
+  return t_next;
+}
+
+bool Simulator::applyOnset(const ActiveSegment& a, const std::vector<FlightSegment>& plan, std::size_t index,
+                           double onset_s, Trajectory* record, VehicleState& s) {
+  const DriveConfig drive = driveAt(faults_, model_->params(), s.t_s);
+  if (drive != s.drive) {
+    s.drive = drive;
+    dynamics_.setDrive(s.drive);
+    restartIntegrator(s);
+  }
+  if (record) {
+    recordSample(s, *record);
+    for (const TimedFault& f : faults_)
+      if (std::abs(f.onset_s - onset_s) < kTimeEps)
+        record->events.push_back({TrajectoryEvent::Type::FaultOnset, s.t_s, f.motor, FailureReason::None});
+  }
+  return !restFlyable(a.seg, dynamics_.airspeedAt(s.t_s), plan, index, s.drive);
+}
+
+Simulator::SegmentEnd Simulator::flySegment(const std::vector<FlightSegment>& plan, std::size_t index,
+                                            const Waypoint& target, double t_stop, Trajectory* record,
+                                            VehicleState& s, FailureReason& failure) {
+  auto failed = [&](FailureReason reason) {
+    failure = reason;
+    return SegmentEnd::Failed;
+  };
+  ActiveSegment a;
+  if (!beginSegment(plan[index], target, s, a)) return failed(FailureReason::Wind);
+  const FlightSegment& seg = a.seg;
 
   while (true) {
-    double t_next = std::min({seg_end, t_stop, fence_stop});
-    // An onset that leaves the drive as it is (a weaker fault of the failed motor) changes nothing: the
-    // integrator does not even stop there unless the flight is recorded (for its event), so that adding
-    // such a fault gives the same numbers bit for bit.
-    double onset = std::numeric_limits<double>::infinity();
-    for (const TimedFault& f : faults_)
-      if (f.onset_s > s.t_s + kTimeEps && f.onset_s <= t_next && f.onset_s < onset &&
-          (record || driveChangesAt(f.onset_s)))
-        onset = f.onset_s;
-    t_next = std::min(t_next, onset);
-    const double grid = nextGridStop(s.t_s);
-    if (grid < t_next - kTimeEps) t_next = grid;
-    if (record) {
-      const double next_sample = (std::floor(s.t_s / options_.dt_s + kTimeEps) + 1.0) * options_.dt_s;
-      if (next_sample < t_next - kTimeEps) t_next = next_sample;
-    }
+    double onset = 0.0, grid = 0.0;
+    const double t_next = nextStop(a, s, t_stop, record, onset, grid);
     // Noise in closed form: the state is still sampled at every cell boundary (for the running maximum of
     // the motor temperatures and the margin, as a restart per cell sees them), by interpolation only.
     const double noise_cell = nextNoiseSample(s.t_s);
@@ -325,19 +369,19 @@ Simulator::SegmentEnd Simulator::flySegment(const std::vector<FlightSegment>& pl
     const CvodeIntegrator::Advance adv = integrator_.advance(t_out, t_next);
     s.t_s = adv.t;
     readIntegrator(s);
-    s.setKinematics(groundKinematics(seg, k0, t0, s.t_s, track ? &*track : nullptr));
+    s.setKinematics(groundKinematics(seg, a.k0, a.t0, s.t_s, a.trackOrNull()));
     s.min_margin = std::min(s.min_margin, marginIndex(*model_, s));
     if (adv.status == CvodeIntegrator::Status::Error) return failed(FailureReason::Integration);
     if (adv.status == CvodeIntegrator::Status::Root) {
       const FailureReason reason = failureFromRoots(adv.roots);
       if (reason != FailureReason::None) return failed(reason);
-      if (watch_target && adv.roots[kRootTarget] < 0) {
-        arrived = true;
+      if (a.watch_target && adv.roots[kRootTarget] < 0) {
+        a.arrived = true;
         break;
       }
-      continue;   // a limit crossed upward (cooling, recharging): nothing happens
+      continue;  // a limit crossed upward (cooling, recharging): nothing happens
     }
-    if (s.t_s >= fence_stop - kTimeEps && fence_stop < t_stop) return failed(FailureReason::Geofence);
+    if (s.t_s >= a.fence_stop - kTimeEps && a.fence_stop < t_stop) return failed(FailureReason::Geofence);
     if (s.t_s >= t_stop - kTimeEps) {
       if (record) recordSample(s, *record);
       return SegmentEnd::Stopped;
@@ -347,19 +391,7 @@ Simulator::SegmentEnd Simulator::flySegment(const std::vector<FlightSegment>& pl
       continue;
     }
     if (at_onset && std::abs(s.t_s - onset) < kTimeEps) {
-      const DriveConfig drive = driveAt(faults_, model_->params(), s.t_s);
-      if (drive != s.drive) {
-        s.drive = drive;
-        dynamics_.setDrive(s.drive);
-        restartIntegrator(s);
-      }
-      if (record) {
-        recordSample(s, *record);
-        for (const TimedFault& f : faults_)
-          if (std::abs(f.onset_s - onset) < kTimeEps)
-            record->events.push_back({TrajectoryEvent::Type::FaultOnset, s.t_s, f.motor, FailureReason::None});
-      }
-      if (!restFlyable(seg, dynamics_.airspeedAt(s.t_s), plan, index, s.drive)) {
+      if (applyOnset(a, plan, index, onset, record, s)) {
         s.heading_rad = wrapAngle(s.heading_rad);
         return SegmentEnd::Replan;
       }
@@ -374,11 +406,11 @@ Simulator::SegmentEnd Simulator::flySegment(const std::vector<FlightSegment>& pl
       continue;
     }
     if (record) recordSample(s, *record);
-    if (s.t_s >= wind_stop - kTimeEps) return failed(FailureReason::Wind);
-    if (s.t_s >= seg_end - kTimeEps) break;
+    if (s.t_s >= a.wind_stop - kTimeEps) return failed(FailureReason::Wind);
+    if (s.t_s >= a.seg_end - kTimeEps) break;
   }
   s.heading_rad = wrapAngle(s.heading_rad);
-  if (seg.ends_at_target && !arrived) return failed(FailureReason::NotHome);
+  if (seg.ends_at_target && !a.arrived) return failed(FailureReason::NotHome);
   return SegmentEnd::Done;
 }
 

@@ -110,6 +110,20 @@ class Simulator {
   // (`failure` set) or a fault onset after which the planned rest of the leg cannot be flown (Replan).
   SegmentEnd flySegment(const std::vector<FlightSegment>& plan, std::size_t index, const Waypoint& target,
                         double t_stop, Trajectory* record, VehicleState& s, FailureReason& failure);
+  // What flySegment's steps share about the segment in flight (defined in simulator.cpp; it lives on
+  // flySegment's stack because the dynamics keep a pointer to its track).
+  struct ActiveSegment;
+  // Aims a last straight, hands the segment to the dynamics and the integrator, and finds the times the
+  // segment must stop at. False when no straight reaches the target in the wind.
+  bool beginSegment(const FlightSegment& planned, const Waypoint& target, VehicleState& s, ActiveSegment& a);
+  // The next time the integrator must stop at (segment end, stop time, fence, an onset, the grid, a sample);
+  // `onset` and `grid` receive the onset and grid times it considered.
+  [[nodiscard]] double nextStop(const ActiveSegment& a, const VehicleState& s, double t_stop,
+                                const Trajectory* record, double& onset, double& grid) const;
+  // The drive after a fault onset at `onset_s`, the onset recorded; true when the planned rest of the leg
+  // cannot be flown with it (a replan is needed).
+  bool applyOnset(const ActiveSegment& a, const std::vector<FlightSegment>& plan, std::size_t index,
+                  double onset_s, Trajectory* record, VehicleState& s);
   // Whether a fault's onset at t_s changes the drive in force just before it.
   [[nodiscard]] bool driveChangesAt(double t_s) const;
   // Whether `drive` can fly the rest of the current segment (at `airspeed_mps`) and the segments after it.
