@@ -104,7 +104,10 @@ std::optional<int> firstCycleBelow(const CapacityHistory& h, double eol_ah) {
   return std::nullopt;
 }
 
-AgingForecast forecastAging(const CapacityHistory& h, const AgingOptions& o) {
+namespace {
+
+// The options checked, and the forecast's frame: training rows, end-of-life capacity, horizon.
+AgingForecast forecastFrame(const CapacityHistory& h, const AgingOptions& o) {
   if (o.train < 3 || static_cast<std::size_t>(o.train) > h.size())
     throw ConfigurationError("--train must be in [3, " + std::to_string(h.size()) + "] (the history's rows)",
                              "train");
@@ -121,14 +124,13 @@ AgingForecast forecastAging(const CapacityHistory& h, const AgingOptions& o) {
     throw ConfigurationError(
         "--horizon must be after the last training cycle " + std::to_string(f.last_train_cycle),
         "horizon_cycle");
+  return f;
+}
 
-  const TrainingStats st = trainingStats(h, n);
-  f.noise_ah = st.noise_ah;
-  for (std::size_t i = 0; i < n; ++i)
-    if (st.rest[i]) f.rest_cycles.push_back(h.cycle[i]);
-  const double span = std::max(1, h.cycle[n - 1] - h.cycle[0]);
-  f.rest_rate_per_cycle = static_cast<double>(f.rest_cycles.size()) / span;
-
+// The filter over the training rows at every point of the (noise factor, rate drift, tau) grid; the most
+// likely one wins and its settings go into `f`.
+FadeFilterResult mostLikelyFilter(const CapacityHistory& h, const AgingOptions& o, const TrainingStats& st,
+                                  AgingForecast& f) {
   FadeFilterSettings s;
   s.noise_ah = st.noise_ah;
   s.initial_log_rate = std::log(st.rate_ah);
@@ -150,23 +152,13 @@ AgingForecast forecastAging(const CapacityHistory& h, const AgingOptions& o) {
           f.noise_ah = s.noise_ah;
         }
       }
+  return best;
+}
 
-  std::vector<double> rates;
-  for (const FadeParticle& p : best.particles) rates.push_back(std::exp(p.log_rate));
-  f.fade_rate_p50_ah = median(rates);
-
-  if (auto seen = firstCycleBelow({h.file,
-                                   {h.cycle.begin(), h.cycle.begin() + o.train},
-                                   {h.capacity_ah.begin(), h.capacity_ah.begin() + o.train}},
-                                  o.eol_ah)) {
-    f.eol_in_training = true;
-    f.eol_p5 = f.eol_p50 = f.eol_p95 = *seen;
-  }
-  std::vector<double> rises;
-  for (std::size_t i = 0; i < n; ++i)
-    if (st.rest[i]) rises.push_back(st.rise[i]);
-
-  // Forward: every particle its own path; a cycle's capacity is what one would measure (noise included).
+// Forward: every particle its own path; a cycle's capacity is what one would measure (noise included).
+// The quantiles per cycle and of the end-of-life cycle go into `f`.
+void forecastForward(const FadeFilterResult& best, const std::vector<double>& rises, const AgingOptions& o,
+                     AgingForecast& f) {
   const int cycles = f.horizon_cycle - f.last_train_cycle;
   const std::size_t k = best.particles.size();
   std::vector<std::vector<double>> by_cycle(static_cast<std::size_t>(cycles), std::vector<double>(k));
@@ -198,6 +190,37 @@ AgingForecast forecastAging(const CapacityHistory& h, const AgingOptions& o) {
     f.eol_p50 = quantileCycle(eol, 0.5);
     f.eol_p95 = quantileCycle(eol, 0.95);
   }
+}
+
+}  // namespace
+
+AgingForecast forecastAging(const CapacityHistory& h, const AgingOptions& o) {
+  AgingForecast f = forecastFrame(h, o);
+  const auto n = static_cast<std::size_t>(o.train);
+
+  const TrainingStats st = trainingStats(h, n);
+  f.noise_ah = st.noise_ah;
+  for (std::size_t i = 0; i < n; ++i)
+    if (st.rest[i]) f.rest_cycles.push_back(h.cycle[i]);
+  const double span = std::max(1, h.cycle[n - 1] - h.cycle[0]);
+  f.rest_rate_per_cycle = static_cast<double>(f.rest_cycles.size()) / span;
+
+  const FadeFilterResult best = mostLikelyFilter(h, o, st, f);
+  std::vector<double> rates;
+  for (const FadeParticle& p : best.particles) rates.push_back(std::exp(p.log_rate));
+  f.fade_rate_p50_ah = median(rates);
+
+  if (auto seen = firstCycleBelow({h.file,
+                                   {h.cycle.begin(), h.cycle.begin() + o.train},
+                                   {h.capacity_ah.begin(), h.capacity_ah.begin() + o.train}},
+                                  o.eol_ah)) {
+    f.eol_in_training = true;
+    f.eol_p5 = f.eol_p50 = f.eol_p95 = *seen;
+  }
+  std::vector<double> rises;
+  for (std::size_t i = 0; i < n; ++i)
+    if (st.rest[i]) rises.push_back(st.rise[i]);
+  forecastForward(best, rises, o, f);
   return f;
 }
 

@@ -111,10 +111,12 @@ std::vector<double> simulateMeasuredDischarge(const BatteryCellFile& cell, const
   return simulate(cell, profileOf(d, d.size()), rtol);
 }
 
-CellFitResult fitCell(const std::vector<MeasuredDischarge>& discharges, const CellFitOptions& options) {
-  const auto started = std::chrono::steady_clock::now();
-  if (discharges.empty()) throw ConfigurationError("no measured discharge to fit", "discharges");
-  CellFitResult result;
+namespace {
+
+// The start cell as the options and the files make it: the ambient from the files' rest temperature, the
+// charges scaled to what the files deliver (each noted in `notes`, which the report shows).
+BatteryCellFile startCellFor(const std::vector<MeasuredDischarge>& discharges, const CellFitOptions& options,
+                             const std::vector<std::string>& names, std::vector<std::string>& notes) {
   BatteryCellFile start = options.start;
   bool all_have_temperature = true;
   double rest_c = 0.0;
@@ -124,45 +126,55 @@ CellFitResult fitCell(const std::vector<MeasuredDischarge>& discharges, const Ce
   }
   if (options.ambient_from_data && all_have_temperature) {
     start.params.Ta = rest_c + kCelsiusToKelvin;
-    result.notes.push_back("Ta = " + std::to_string(rest_c) +
-                           " C from the files' temperature before the load");
+    notes.push_back("Ta = " + std::to_string(rest_c) + " C from the files' temperature before the load");
   }
-  const std::vector<std::string> names =
-      options.names.empty() ? CellFitParameters::defaultNames() : options.names;
   if (options.scale_start_to_data && std::find(names.begin(), names.end(), "qMax") != names.end()) {
     const double f = chargeScale(start, discharges);
     if (std::isfinite(f) && f > 0.0) {
       start.params = start.params.withHealth(f, 1.0);  // the same voltage curve over f x the charge
-      result.notes.push_back("the start cell's charges scaled by " + std::to_string(f) +
-                             " to the charge the files deliver down to VEOD");
+      notes.push_back("the start cell's charges scaled by " + std::to_string(f) +
+                      " to the charge the files deliver down to VEOD");
     }
   }
-  const CellFitParameters params(names, start);
+  return start;
+}
 
+// Each file's rows under load above VEOD, the profile simulated for them, and the residual count.
+struct FitRows {
   std::vector<FitWindow> windows;
   std::vector<Profile> profiles;
+  std::size_t residuals = 0;
+};
+
+FitRows fitRowsOf(const std::vector<MeasuredDischarge>& discharges, double veod_v, int parameters) {
+  FitRows rows;
+  for (const auto& d : discharges) {
+    const FitWindow w = fitWindow(d, veod_v);
+    if (w.end - w.first < 2)
+      throw InputError(
+          d.file, {{"", "fewer than two rows under load above VEOD = " + std::to_string(veod_v) + " V"}});
+    rows.windows.push_back(w);
+    rows.profiles.push_back(profileOf(d, w.end));
+    rows.residuals += w.end - w.first + (std::isfinite(d.rest_voltage_v) ? 1 : 0);
+  }
+  if (rows.residuals <= static_cast<std::size_t>(parameters))
+    throw ConfigurationError("fewer measured rows than parameters to fit", "names");
+  return rows;
+}
+
+// One residual block per file: the simulated minus the measured voltage on its window, and the rest voltage
+// when the file has one. The blocks borrow `discharges`, `rows`, `params` and `options`.
+LeastSquaresProblem problemOf(const std::vector<MeasuredDischarge>& discharges, const FitRows& rows,
+                              const CellFitParameters& params, const CellFitOptions& options) {
   LeastSquaresProblem problem;
   problem.parameters = params.size();
   problem.lower.assign(static_cast<std::size_t>(params.size()), -std::numeric_limits<double>::infinity());
   problem.upper.assign(static_cast<std::size_t>(params.size()), std::numeric_limits<double>::infinity());
   problem.step = params.step();
-  std::size_t residuals = 0;
-  for (const auto& d : discharges) {
-    const FitWindow w = fitWindow(d, start.params.VEOD);
-    if (w.end - w.first < 2)
-      throw InputError(
-          d.file,
-          {{"", "fewer than two rows under load above VEOD = " + std::to_string(start.params.VEOD) + " V"}});
-    windows.push_back(w);
-    profiles.push_back(profileOf(d, w.end));
-    residuals += w.end - w.first + (std::isfinite(d.rest_voltage_v) ? 1 : 0);
-  }
-  if (residuals <= static_cast<std::size_t>(params.size()))
-    throw ConfigurationError("fewer measured rows than parameters to fit", "names");
   for (std::size_t f = 0; f < discharges.size(); ++f) {
     const MeasuredDischarge& d = discharges[f];
-    const FitWindow w = windows[f];
-    const Profile& p = profiles[f];
+    const FitWindow w = rows.windows[f];
+    const Profile& p = rows.profiles[f];
     const bool rest = std::isfinite(d.rest_voltage_v);
     problem.blocks.push_back(
         {static_cast<int>(w.end - w.first) + (rest ? 1 : 0), [&, w, rest](const double* z, double* r) {
@@ -174,41 +186,41 @@ CellFitResult fitCell(const std::vector<MeasuredDischarge>& discharges, const Ce
            return true;
          }});
   }
+  return problem;
+}
+
+// A start the simulator cannot fly would only fail inside the solver with a less useful message.
+void requireSimulableStart(const LeastSquaresProblem& problem, const CellFitParameters& params,
+                           std::size_t residuals) {
   std::vector<double> r0(residuals);
-  {
-    std::size_t at = 0;
-    for (const auto& b : problem.blocks) {
-      if (!b.evaluate(params.start().data(), r0.data() + at))
-        throw ConfigurationError(
-            "the start cell cannot be simulated: its bulk capacitance C_b is not positive for every SoC in "
-            "[0, 1]",
-            "Cbp0");
-      at += static_cast<std::size_t>(b.size);
-    }
+  std::size_t at = 0;
+  for (const auto& b : problem.blocks) {
+    if (!b.evaluate(params.start().data(), r0.data() + at))
+      throw ConfigurationError(
+          "the start cell cannot be simulated: its bulk capacitance C_b is not positive for every SoC in "
+          "[0, 1]",
+          "Cbp0");
+    at += static_cast<std::size_t>(b.size);
   }
+}
 
-  LeastSquaresOptions lo;
-  lo.max_iterations = options.max_iterations;
-  if (options.progress)
-    lo.on_iteration = [&](const LeastSquaresIteration& it) {
-      return options.progress(
-          {it.iteration, 1000.0 * std::sqrt(2.0 * it.cost / static_cast<double>(residuals)), it.evaluations});
-    };
-  const LeastSquaresSummary s = solveLeastSquares(problem, params.start(), lo);
-
+// The fitted cell's curves and errors per file and overall, and the parameters' standard errors.
+void reportFit(const std::vector<MeasuredDischarge>& discharges, const FitRows& rows,
+               const CellFitParameters& params, const CellFitOptions& options, const LeastSquaresSummary& s,
+               CellFitResult& result) {
+  const std::size_t residuals = rows.residuals;
   result.cell = params.cellAt(s.x.data());
   result.names = params.names();
-  result.evaluations = s.evaluations + static_cast<long>(problem.blocks.size());
   result.iterations = s.iterations;
   result.converged = s.converged;
   result.stopped = s.stopped;
   result.message = s.message;
   double total_sq = 0.0, all_sq = 0.0;  // discharge rows; and every residual (the rest rows too)
-  std::size_t rows = 0;
+  std::size_t n_rows = 0;
   for (std::size_t f = 0; f < discharges.size(); ++f) {
     const MeasuredDischarge& d = discharges[f];
-    const FitWindow w = windows[f];
-    const std::vector<double> v = simulate(result.cell, profiles[f], options.rtol);
+    const FitWindow w = rows.windows[f];
+    const std::vector<double> v = simulate(result.cell, rows.profiles[f], options.rtol);
     FileFit ff;
     ff.file = d.file;
     ff.rows = static_cast<int>(w.end - w.first);
@@ -221,13 +233,13 @@ CellFitResult fitCell(const std::vector<MeasuredDischarge>& discharges, const Ce
       sq += (v[i] - d.voltage_v[i]) * (v[i] - d.voltage_v[i]);
     }
     total_sq += sq;
-    rows += w.end - w.first;
+    n_rows += w.end - w.first;
     all_sq += sq;
     if (std::isfinite(d.rest_voltage_v)) all_sq += std::pow(restVoltage(result.cell) - d.rest_voltage_v, 2);
     ff.rmse_mv = 1000.0 * rms(sq, w.end - w.first);
     result.files.push_back(std::move(ff));
   }
-  result.rmse_mv = 1000.0 * rms(total_sq, rows);
+  result.rmse_mv = 1000.0 * rms(total_sq, n_rows);
   // Cov z = s^2 (J^T J)^-1 with s^2 the residual variance per degree of freedom.
   std::vector<double> cov = s.covariance;
   const double dof = static_cast<double>(residuals) - params.size();
@@ -235,6 +247,34 @@ CellFitResult fitCell(const std::vector<MeasuredDischarge>& discharges, const Ce
   result.std_errors = params.standardErrors(result.cell, cov);
   if (result.std_errors.empty())
     result.std_errors.assign(params.names().size(), std::numeric_limits<double>::quiet_NaN());
+}
+
+}  // namespace
+
+CellFitResult fitCell(const std::vector<MeasuredDischarge>& discharges, const CellFitOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  if (discharges.empty()) throw ConfigurationError("no measured discharge to fit", "discharges");
+  CellFitResult result;
+  const std::vector<std::string> names =
+      options.names.empty() ? CellFitParameters::defaultNames() : options.names;
+  const BatteryCellFile start = startCellFor(discharges, options, names, result.notes);
+  const CellFitParameters params(names, start);
+  const FitRows rows = fitRowsOf(discharges, start.params.VEOD, params.size());
+  const std::size_t residuals = rows.residuals;
+  const LeastSquaresProblem problem = problemOf(discharges, rows, params, options);
+  requireSimulableStart(problem, params, residuals);
+
+  LeastSquaresOptions lo;
+  lo.max_iterations = options.max_iterations;
+  if (options.progress)
+    lo.on_iteration = [&](const LeastSquaresIteration& it) {
+      return options.progress(
+          {it.iteration, 1000.0 * std::sqrt(2.0 * it.cost / static_cast<double>(residuals)), it.evaluations});
+    };
+  const LeastSquaresSummary s = solveLeastSquares(problem, params.start(), lo);
+
+  reportFit(discharges, rows, params, options, s, result);
+  result.evaluations = s.evaluations + static_cast<long>(problem.blocks.size());
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }
