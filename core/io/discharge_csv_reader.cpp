@@ -51,43 +51,52 @@ double median(std::vector<double> v) {
   return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + n / 2));
 }
 
-}  // namespace
+// The file's columns found and read as numbers, time checked to increase.
+struct DischargeColumnsRead {
+  std::optional<std::size_t> ti, ci, vi, tci;  // column indices (temperature optional)
+  CsvNumbers time, current, voltage, temp;
+};
 
-DischargeReadResult readDischarge(const CsvTable& t, const DischargeColumns& cols) {
-  DischargeReadResult r;
-  const auto ti = column(t, kTimeNames, cols.time, "time", "--time-column", true, r.error);
-  if (!r.error.empty()) return r;
-  const auto ci = column(t, kCurrentNames, cols.current, "current", "--current-column", true, r.error);
-  if (!r.error.empty()) return r;
-  const auto vi = column(t, kVoltageNames, cols.voltage, "voltage", "--voltage-column", true, r.error);
-  if (!r.error.empty()) return r;
-  const auto tci =
-      column(t, kTemperatureNames, cols.temperature, "temperature", "--temperature-column", false, r.error);
-  if (!r.error.empty()) return r;
+// False with `error` set (naming the file, and the row and column where one is at fault).
+bool readColumns(const CsvTable& t, const DischargeColumns& cols, DischargeColumnsRead& c,
+                 std::string& error) {
+  c.ti = column(t, kTimeNames, cols.time, "time", "--time-column", true, error);
+  if (!error.empty()) return false;
+  c.ci = column(t, kCurrentNames, cols.current, "current", "--current-column", true, error);
+  if (!error.empty()) return false;
+  c.vi = column(t, kVoltageNames, cols.voltage, "voltage", "--voltage-column", true, error);
+  if (!error.empty()) return false;
+  c.tci = column(t, kTemperatureNames, cols.temperature, "temperature", "--temperature-column", false, error);
+  if (!error.empty()) return false;
   if (t.rows.size() < kMinDischargeRows) {
-    r.error = t.file + ": too few rows (" + std::to_string(t.rows.size()) + "; a discharge needs at least " +
-              std::to_string(kMinDischargeRows) + ")";
-    return r;
+    error = t.file + ": too few rows (" + std::to_string(t.rows.size()) + "; a discharge needs at least " +
+            std::to_string(kMinDischargeRows) + ")";
+    return false;
   }
-
-  CsvNumbers time = numberColumn(t, *ti), current = numberColumn(t, *ci), voltage = numberColumn(t, *vi);
-  CsvNumbers temp;
-  if (tci) temp = numberColumn(t, *tci);
-  for (const CsvNumbers* c : {&time, &current, &voltage, &temp})
-    if (!c->error.empty()) {
-      r.error = c->error;
-      return r;
+  c.time = numberColumn(t, *c.ti);
+  c.current = numberColumn(t, *c.ci);
+  c.voltage = numberColumn(t, *c.vi);
+  if (c.tci) c.temp = numberColumn(t, *c.tci);
+  for (const CsvNumbers* n : {&c.time, &c.current, &c.voltage, &c.temp})
+    if (!n->error.empty()) {
+      error = n->error;
+      return false;
     }
-  for (std::size_t i = 1; i < time.values.size(); ++i)
-    if (!(time.values[i] > time.values[i - 1])) {
+  const std::vector<double>& time = c.time.values;
+  for (std::size_t i = 1; i < time.size(); ++i)
+    if (!(time[i] > time[i - 1])) {
       std::ostringstream s;
-      s << t.where(i, *ti) << ": time must increase (" << time.values[i] << " after " << time.values[i - 1]
-        << ")";
-      r.error = s.str();
-      return r;
+      s << t.where(i, *c.ti) << ": time must increase (" << time[i] << " after " << time[i - 1] << ")";
+      error = s.str();
+      return false;
     }
+  return true;
+}
 
-  std::vector<double>& I = current.values;
+// The rows [first, end) under load: the current above half its median under load. A negative discharge
+// current (the other sign convention) is flipped in `I`, noted in `r` and in `sign_flipped`.
+bool findLoad(const CsvTable& t, std::vector<double>& I, const std::vector<double>& voltage,
+              std::size_t& first, std::size_t& end, bool& sign_flipped, DischargeReadResult& r) {
   double largest = 0.0;
   for (double x : I) largest = std::max(largest, std::abs(x));
   std::vector<double> loaded;
@@ -95,50 +104,71 @@ DischargeReadResult readDischarge(const CsvTable& t, const DischargeColumns& col
     if (std::abs(x) >= kLoadedFraction * largest) loaded.push_back(x);
   if (largest < kNoLoad_a) {
     r.error = t.file + ": no discharge (the current never exceeds " + std::to_string(kNoLoad_a) + " A)";
-    return r;
+    return false;
   }
-  MeasuredDischarge d;
-  d.file = t.file;
   if (median(loaded) < 0.0) {
     for (double& x : I) x = -x;
     for (double& x : loaded) x = -x;
-    d.sign_flipped = true;
+    sign_flipped = true;
     r.notes.push_back(t.file + ": the discharge current is negative in the file; its sign was flipped");
   }
   const double level = 0.5 * median(loaded);
-  std::size_t first = 0;
+  first = 0;
   while (first < I.size() && !(I[first] > level)) ++first;
-  std::size_t end = first;
+  end = first;
   while (end < I.size() && !(I[end] < level)) ++end;
   if (first >= I.size() || !(level > 0.0)) {
     r.error = t.file + ": no discharge (no row draws a positive current)";
-    return r;
+    return false;
   }
   if (end - first < kMinDischargeRows) {
     r.error = t.file + ": too few rows under load (" + std::to_string(end - first) + " from row " +
               std::to_string(first + 1) + "; a discharge needs at least " +
               std::to_string(kMinDischargeRows) + ")";
-    return r;
+    return false;
   }
-  if (!(voltage.values[end - 1] < voltage.values[first])) {
+  if (!(voltage[end - 1] < voltage[first])) {
     r.error = t.file + ": no discharge (the voltage does not fall under the load from row " +
               std::to_string(first + 1) + " to row " + std::to_string(end) + "; a charge?)";
-    return r;
+    return false;
   }
-  d.file_time_offset_s = time.values[first];
+  return true;
+}
+
+// The loaded rows as a discharge with t = 0 at the load's start; the row before it, when there is one, gives
+// the rest voltage and temperature and half its interval of load lead.
+void fillDischarge(const DischargeColumnsRead& c, const std::vector<double>& I, std::size_t first,
+                   std::size_t end, MeasuredDischarge& d) {
+  const std::vector<double>& time = c.time.values;
+  const std::vector<double>& voltage = c.voltage.values;
+  d.file_time_offset_s = time[first];
   d.first_row = static_cast<int>(first + 1);
   d.last_row = static_cast<int>(end);
   for (std::size_t i = first; i < end; ++i) {
-    d.t_s.push_back(time.values[i] - d.file_time_offset_s);
+    d.t_s.push_back(time[i] - d.file_time_offset_s);
     d.current_a.push_back(I[i]);
-    d.voltage_v.push_back(voltage.values[i]);
-    if (tci) d.temperature_c.push_back(temp.values[i]);
+    d.voltage_v.push_back(voltage[i]);
+    if (c.tci) d.temperature_c.push_back(c.temp.values[i]);
   }
-  if (tci) d.rest_temperature_c = temp.values[first > 0 ? first - 1 : 0];
+  if (c.tci) d.rest_temperature_c = c.temp.values[first > 0 ? first - 1 : 0];
   if (first > 0) {
-    d.load_lead_s = 0.5 * (time.values[first] - time.values[first - 1]);
-    d.rest_voltage_v = voltage.values[first - 1];
+    d.load_lead_s = 0.5 * (time[first] - time[first - 1]);
+    d.rest_voltage_v = voltage[first - 1];
   }
+}
+
+}  // namespace
+
+DischargeReadResult readDischarge(const CsvTable& t, const DischargeColumns& cols) {
+  DischargeReadResult r;
+  DischargeColumnsRead c;
+  if (!readColumns(t, cols, c, r.error)) return r;
+  std::vector<double>& I = c.current.values;
+  MeasuredDischarge d;
+  d.file = t.file;
+  std::size_t first = 0, end = 0;
+  if (!findLoad(t, I, c.voltage.values, first, end, d.sign_flipped, r)) return r;
+  fillDischarge(c, I, first, end, d);
   if (first > 0 || end < I.size())
     r.notes.push_back(t.file + ": the load runs from row " + std::to_string(first + 1) + " to row " +
                       std::to_string(end) + " of " + std::to_string(I.size()) + " (t = 0 at row " +
