@@ -223,27 +223,21 @@ double RouteBounds::relaxation(const Weights& w, int skip, double energy_cap, do
   return best;
 }
 
-RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s, const std::vector<int>& unvisited,
-                                              double cutoff) const {
-  if (noise_) {
-    NodeBounds out;
-    double all = s.reward;
-    for (int id : unvisited) all += reward_[static_cast<std::size_t>(indexOf(id))];
-    out.upper_bound = all;
-    out.child_bound.assign(unvisited.size(), all);
-    return out;
-  }
-  const double energy_cap = energyBudget(s);
-  const double heat_cap = heatBudget(s);
-  const double v_max = battery_.maxVoltage(s.battery.q_b);
-  const std::size_t band = bandFor(v_max);
-  const std::vector<double>& heat = heat_[band];
-  const auto& wps = placesOf(*problem_);
+RouteBounds::NodeBounds RouteBounds::rewardOnlyBounds(const VehicleState& s,
+                                                      const std::vector<int>& unvisited) const {
+  NodeBounds out;
+  double all = s.reward;
+  for (int id : unvisited) all += reward_[static_cast<std::size_t>(indexOf(id))];
+  out.upper_bound = all;
+  out.child_bound.assign(unvisited.size(), all);
+  return out;
+}
 
-  Weights w;
-  const std::size_t m = unvisited.size();
-  for (int id : unvisited) w.items.push_back(indexOf(id));
-  bool use_heat = heat_bounded_[band] && std::isfinite(heat_cap);
+void RouteBounds::firstLegWeights(const VehicleState& s, double v_max, Weights& w,
+                                  std::vector<double>& e1_end, std::vector<double>& h1_end,
+                                  bool& use_heat) const {
+  const auto& wps = placesOf(*problem_);
+  const std::size_t m = w.items.size();
   auto first = [&](std::size_t idx, double& e, double& h) {
     const LegCost c = legs_.fromState(s, wps[idx], v_max);
     e = c.flyable ? c.energy_j : kInf;
@@ -254,13 +248,17 @@ RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s, const std::
   w.h1.resize(m);
   for (std::size_t i = 0; i < m; ++i) first(static_cast<std::size_t>(w.items[i]), w.e1[i], w.h1[i]);
   // The way out of the node into any terminal: the cheapest (energy and heat each) bounds whichever is taken.
-  std::vector<double> e1_end(terminals_.size()), h1_end(terminals_.size());
+  e1_end.assign(terminals_.size(), 0.0);
+  h1_end.assign(terminals_.size(), 0.0);
   for (std::size_t t = 0; t < terminals_.size(); ++t) {
     first(terminals_[t], e1_end[t], h1_end[t]);
     w.e1_home = std::min(w.e1_home, e1_end[t]);
     w.h1_home = std::min(w.h1_home, h1_end[t]);
   }
+}
 
+void RouteBounds::staticLegWeights(const std::vector<double>& heat, Weights& w) const {
+  const std::size_t m = w.items.size();
   w.e_in.assign(m, kInf);
   w.h_in.assign(m, kInf);
   w.e_out.assign(m, {});
@@ -280,6 +278,10 @@ RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s, const std::
     w.e_home_in = std::min(w.e_home_in, toTerminal(energy_, a));
     w.h_home_in = std::min(w.h_home_in, toTerminal(heat, a));
   }
+}
+
+void RouteBounds::markReachable(double energy_cap, Weights& w) const {
+  const std::size_t m = w.items.size();
   w.reachable.assign(m, false);
   for (std::size_t i = 0; i < m; ++i) {
     const std::size_t a = static_cast<std::size_t>(w.items[i]);
@@ -288,6 +290,24 @@ RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s, const std::
       to = std::min(to, w.e1[j] + shortest_[static_cast<std::size_t>(w.items[j]) * n_ + a]);
     w.reachable[i] = to + toTerminal(shortest_, a) <= energy_cap;
   }
+}
+
+RouteBounds::NodeBounds RouteBounds::evaluate(const VehicleState& s, const std::vector<int>& unvisited,
+                                              double cutoff) const {
+  if (noise_) return rewardOnlyBounds(s, unvisited);
+  const double energy_cap = energyBudget(s);
+  const double heat_cap = heatBudget(s);
+  const double v_max = battery_.maxVoltage(s.battery.q_b);
+  const std::size_t band = bandFor(v_max);
+
+  Weights w;
+  const std::size_t m = unvisited.size();
+  for (int id : unvisited) w.items.push_back(indexOf(id));
+  bool use_heat = heat_bounded_[band] && std::isfinite(heat_cap);
+  std::vector<double> e1_end, h1_end;
+  firstLegWeights(s, v_max, w, e1_end, h1_end, use_heat);
+  staticLegWeights(heat_[band], w);
+  markReachable(energy_cap, w);
 
   NodeBounds out;
   for (std::size_t t = 0; t < terminals_.size(); ++t)

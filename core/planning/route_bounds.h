@@ -95,6 +95,16 @@ class RouteBounds : public NodeBoundSource {
   bool whole_rewards_ = true;            // every reward a whole number: a bound may be rounded down
   void tableBounds(const VehicleState& s, const Weights& w, double energy_cap, double cutoff,
                    NodeBounds& out) const;
+  // evaluate()'s steps. With process noise only the rewards left bound a node.
+  [[nodiscard]] NodeBounds rewardOnlyBounds(const VehicleState& s, const std::vector<int>& unvisited) const;
+  // The first legs from the node's state to each unvisited waypoint and to each terminal (`e1_end`,
+  // `h1_end`); `use_heat` turns false where a flyable first leg has no finite heat bound.
+  void firstLegWeights(const VehicleState& s, double v_max, Weights& w, std::vector<double>& e1_end,
+                       std::vector<double>& h1_end, bool& use_heat) const;
+  // The static legs in and out of each unvisited waypoint (among the unvisited and to the terminals).
+  void staticLegWeights(const std::vector<double>& heat, Weights& w) const;
+  // Which unvisited waypoints the energy left can reach and still get home (shortest-path closed).
+  void markReachable(double energy_cap, Weights& w) const;
 };
 
 }  // namespace pdm

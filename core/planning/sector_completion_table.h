@@ -54,6 +54,13 @@ class SectorCompletionTable {
   }
   // The sectors an interval covers: first sector and count (count q_ when it holds every heading).
   void sectors(const HeadingInterval& in, int& first, int& count) const;
+  // The legs out of every (candidate, sector) (defined in the .cpp): what the Held-Karp recursion reads.
+  struct SectorLegs;
+  [[nodiscard]] SectorLegs sectorLegs(const HeadingLegBound& legs, const std::vector<std::size_t>& wp,
+                                      WorkerPool* pool) const;
+  // The entries of one set (every j outside it, every sector) from those of the sets one smaller; `any`
+  // keeps each (set, j)'s minimum over the sectors.
+  void fillSet(std::uint32_t set, const SectorLegs& l, std::vector<float>& any);
 
   std::size_t m_ = 0;
   int q_ = 24;
