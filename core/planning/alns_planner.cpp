@@ -8,6 +8,7 @@
 #include "pdm/error.h"
 #include "planning/alns_walker.h"
 #include "planning/search_context.h"
+#include "planning/walker_search_params.h"
 
 namespace pdm {
 namespace {
@@ -24,13 +25,7 @@ bool better(const Evaluation& a, const Evaluation& b) {
 }  // namespace
 
 std::optional<std::string> AlnsPlanner::Options::problem() const {
-  if (walkers < 1 || walkers > 64) return std::string("walkers must be in [1, 64]");
-  if (threads < 0) return std::string("threads must be >= 0");
-  if (rounds < 0 || patience < 0) return std::string("rounds and patience must be >= 0");
-  if (sync_every < 0) return std::string("sync_every must be >= 0");
-  if (!(removal_share > 0.0 && removal_share <= 1.0)) return std::string("removal_share must be in (0, 1]");
-  if (!(noise >= 0.0 && noise < 1.0)) return std::string("noise must be in [0, 1)");
-  return std::nullopt;
+  return walkerSearchProblem(*this);
 }
 
 long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopCondition& stop) {
@@ -107,13 +102,7 @@ PlanResult AlnsPlanner::solve(std::shared_ptr<const ReplanningProblem> problem, 
 
 AlnsPlanner::Options AlnsPlanner::optionsFrom(const PlannerParams& p) {
   Options o;
-  o.seed = static_cast<std::uint64_t>(p.getInt("seed"));
-  o.walkers = static_cast<int>(p.getInt("walkers"));
-  o.threads = static_cast<int>(p.getInt("threads"));
-  o.rounds = p.getInt("rounds");
-  o.patience = p.getInt("patience");
-  o.removal_share = p.getDouble("removal_share");
-  o.noise = p.getDouble("noise");
+  readWalkerSearchParams(p, o);
   return o;
 }
 
@@ -130,23 +119,7 @@ PlannerInfo alnsPlannerInfo() {
       "cheaper, and accept by simulated annealing. Anytime; deterministic for a seed and walker count, on "
       "any "
       "number of threads.";
-  info.params = {
-      intParam("seed", 0, 1000000000, std::to_string(d.seed), "S, the random seed"),
-      intParam(
-          "walkers", 1, 64, std::to_string(d.walkers),
-          "independent search trajectories, run on the worker threads (the result depends on this, not on "
-          "the thread count)"),
-      intParam("threads", 0, 256, std::to_string(d.threads), "worker threads (0: every hardware thread)"),
-      intParam(
-          "rounds", 0, 100000000, std::to_string(d.rounds),
-          "rounds at most, one iteration per walker each (0: until `patience` rounds find nothing better)"),
-      intParam("patience", 0, 100000000, std::to_string(d.patience),
-               "rounds without a better route before it stops (0: 1000 + 100 per candidate)"),
-      doubleParam("removal_share", 0.01, 1, "0.3",
-                  "a destroy removes 1 .. this share of the route's waypoints"),
-      doubleParam("noise", 0, 0.99, "0.2",
-                  "insertion scores are multiplied by a random factor within this share"),
-  };
+  info.params = walkerSearchParams(d, {100000000, "1000 + 100 per candidate", "0.2", "insertion scores"});
   info.anytime = true;
   info.deterministic = true;
   info.exact = false;

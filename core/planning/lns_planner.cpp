@@ -8,6 +8,7 @@
 #include "pdm/error.h"
 #include "planning/lns_walker.h"
 #include "planning/search_context.h"
+#include "planning/walker_search_params.h"
 
 namespace pdm {
 namespace {
@@ -22,12 +23,7 @@ constexpr double kShrink = 0.02;
 }  // namespace
 
 std::optional<std::string> LnsPlanner::Options::problem() const {
-  if (walkers < 1 || walkers > 64) return std::string("walkers must be in [1, 64]");
-  if (threads < 0) return std::string("threads must be >= 0");
-  if (rounds < 0 || patience < 0) return std::string("rounds and patience must be >= 0");
-  if (!(removal_share > 0.0 && removal_share <= 1.0)) return std::string("removal_share must be in (0, 1]");
-  if (!(noise >= 0.0 && noise < 1.0)) return std::string("noise must be in [0, 1)");
-  return std::nullopt;
+  return walkerSearchProblem(*this);
 }
 
 long LnsPlanner::search(SearchContext& ctx, const Options& o, const StopCondition& stop) {
@@ -101,13 +97,7 @@ PlanResult LnsPlanner::solve(std::shared_ptr<const ReplanningProblem> problem, c
 
 LnsPlanner::Options LnsPlanner::optionsFrom(const PlannerParams& p) {
   Options o;
-  o.seed = static_cast<std::uint64_t>(p.getInt("seed"));
-  o.walkers = static_cast<int>(p.getInt("walkers"));
-  o.threads = static_cast<int>(p.getInt("threads"));
-  o.rounds = p.getInt("rounds");
-  o.patience = p.getInt("patience");
-  o.removal_share = p.getDouble("removal_share");
-  o.noise = p.getDouble("noise");
+  readWalkerSearchParams(p, o);
   return o;
 }
 
@@ -124,23 +114,7 @@ PlannerInfo lnsPlannerInfo() {
       "model's leg costs; each better route is checked by the evaluator (on the simulator a refused route "
       "lowers the capacity the search keeps to). Anytime; deterministic for a seed and walker count, on any "
       "number of threads.";
-  info.params = {
-      intParam("seed", 0, 1000000000, std::to_string(d.seed), "S, the random seed"),
-      intParam(
-          "walkers", 1, 64, std::to_string(d.walkers),
-          "independent search trajectories, run on the worker threads (the result depends on this, not on "
-          "the thread count)"),
-      intParam("threads", 0, 256, std::to_string(d.threads), "worker threads (0: every hardware thread)"),
-      intParam(
-          "rounds", 0, 1000000000, std::to_string(d.rounds),
-          "rounds at most, one iteration per walker each (0: until `patience` rounds find nothing better)"),
-      intParam("patience", 0, 1000000000, std::to_string(d.patience),
-               "rounds without a better route before it stops (0: 2000 + 40 per candidate)"),
-      doubleParam("removal_share", 0.01, 1, "0.3",
-                  "a destroy removes 1 .. this share of the route's waypoints"),
-      doubleParam("noise", 0, 0.99, "0.25",
-                  "insertion ratios are multiplied by a random factor within this share"),
-  };
+  info.params = walkerSearchParams(d, {1000000000, "2000 + 40 per candidate", "0.25", "insertion ratios"});
   info.anytime = true;
   info.deterministic = true;
   info.exact = false;
