@@ -99,6 +99,101 @@ void writeSummary(const std::vector<ScenarioRow>& rows, const LargeArgs& a, std:
      << rows.size() << " (25 waypoints and more: " << beam25_within << " of " << n25 << ").\n";
 }
 
+// The bundled scenarios and the generated ones, as planning problems.
+struct LargeProblems {
+  std::vector<std::string> names;
+  std::vector<int> sizes;  // waypoints
+  std::vector<std::shared_ptr<const ReplanningProblem>> problems;
+  std::vector<int> skipped;  // generated seeds without a route home
+};
+
+// False (after saying why) when a bundled scenario cannot be read.
+bool readProblems(const LargeArgs& a, LargeProblems& p) {
+  for (const char* name : kBundled) {
+    const auto scenario = loadScenarioOrReport(a.scenarios + "/" + name + ".json", "bench");
+    if (!scenario) return false;
+    p.names.emplace_back(name);
+    p.sizes.push_back(static_cast<int>(scenario->waypoints.size()));
+    p.problems.push_back(buildReplanningProblem(*scenario));
+  }
+  // Generated seeds start at 2: seed 1 of 25 waypoints is bundled as random-25wp-s1. A scenario where not
+  // even the direct return home is flyable after the fault (e.g. home's airspeed beyond the one motor's
+  // thrust) has no route at all and measures nothing: it is skipped and named.
+  const std::size_t wanted = std::size(kBundled) + static_cast<std::size_t>(a.generated);
+  for (int s = 2; p.problems.size() < wanted && s < 102 + 20 * a.generated; ++s) {
+    GeneratorOptions g;
+    g.waypoints = a.waypoints;
+    g.seed = static_cast<std::uint64_t>(s);
+    auto problem = buildReplanningProblem(generateScenario(g));
+    if (!predictRoute(*problem, {problem->home_id}).outcome.ok()) {
+      p.skipped.push_back(s);
+      continue;
+    }
+    p.names.push_back("generated-" + std::to_string(a.waypoints) + "wp-s" + std::to_string(s));
+    p.sizes.push_back(a.waypoints);
+    p.problems.push_back(std::move(problem));
+  }
+  if (!p.skipped.empty()) {
+    std::cerr << "pdm bench large: skipped generated seed(s)";
+    for (int s : p.skipped) std::cerr << " " << s;
+    std::cerr << ": no route gets home after the fault\n";
+  }
+  return true;
+}
+
+// Anytime curves on the bundled 25-waypoint scenario (index 4): PF per K over seeds; beam and exact run
+// with the table's jobs.
+constexpr int kAnytimeScenario = 4;
+
+// Per problem exact and beam with the long budget, beam with the budget, PF K=10 (four runs each, in that
+// order), then the anytime curves' PF runs.
+std::vector<BenchmarkRun> runPlanners(const LargeArgs& a, const LargeProblems& p,
+                                      const PlannerRegistry& registry) {
+  std::vector<BenchmarkJob> jobs;
+  const double long_s = kBestKnownFactor * a.budget_s;
+  for (int i = 0; i < static_cast<int>(p.problems.size()); ++i) {
+    jobs.push_back({i, "exact", 0, 0, long_s});
+    jobs.push_back({i, "beam", 0, 0, long_s});
+    jobs.push_back({i, "beam", 0, 0, a.budget_s});
+    jobs.push_back({i, "pf", 10, 1, 0.0});
+  }
+  for (int k : kPaperParticleCounts)
+    for (int s = 1; s <= a.runs; ++s) jobs.push_back({kAnytimeScenario, "pf", k, s, 0.0});
+
+  const int threads = benchThreads(a.threads);
+  std::fprintf(stderr, "pdm bench large: %zu runs on %d threads (%zu scenarios)\n", jobs.size(), threads,
+               p.problems.size());
+  return runAll(jobs, p.problems, registry, threads);
+}
+
+// The anytime curves' CSV, and their figure when the GUI libraries are built. False (after saying why)
+// when the figure cannot be drawn.
+bool writeAnytimeCurves(const LargeArgs& a, const LargeProblems& p, const std::vector<BenchmarkRun>& runs,
+                        const std::vector<ScenarioRow>& rows) {
+  std::vector<AnytimeCurve> curves;
+  for (int k : kPaperParticleCounts) {
+    std::vector<const BenchmarkRun*> pf;
+    for (std::size_t j = 4 * p.problems.size(); j < runs.size(); ++j)
+      if (runs[j].job.particles == k) pf.push_back(&runs[j]);
+    curves.push_back(
+        meanCurve("PF K=" + std::to_string(k) + " (mean of " + std::to_string(a.runs) + ")", pf));
+  }
+  curves.push_back(meanCurve("beam", {rows[kAnytimeScenario].beam_long}));
+  curves.push_back(meanCurve("exact", {rows[kAnytimeScenario].exact}));
+  const std::string stem = a.out + "/anytime_" + p.names[kAnytimeScenario];
+  std::ofstream any(stem + ".csv");
+  writeAnytimeCsv(curves, any);
+  std::string error;
+  if (figuresAvailable() &&
+      !drawAnytimeFigure(curves, "Anytime: " + p.names[kAnytimeScenario], stem + ".png", &error)) {
+    std::cerr << "pdm bench: " << error << "\n";
+    return false;
+  }
+  std::cerr << "pdm bench: wrote " << a.out << "/large_tables.{md,csv}, " << stem << ".csv"
+            << (figuresAvailable() ? ", .png" : " (no figure: built without the GUI libraries)") << "\n";
+  return true;
+}
+
 int run(const LargeArgs& a) {
   if (a.generated < 0 || a.generated > 1000 || a.waypoints < 3 || a.waypoints > 60 || a.budget_s <= 0.0 ||
       a.runs < 1 || a.runs > 100) {
@@ -107,62 +202,14 @@ int run(const LargeArgs& a) {
     return kExitBadInput;
   }
   const PlannerRegistry registry = makePlannerRegistry();
-  std::vector<std::string> names;
-  std::vector<int> sizes;
-  std::vector<std::shared_ptr<const ReplanningProblem>> problems;
-  for (const char* name : kBundled) {
-    const auto scenario = loadScenarioOrReport(a.scenarios + "/" + name + ".json", "bench");
-    if (!scenario) return kExitBadInput;
-    names.emplace_back(name);
-    sizes.push_back(static_cast<int>(scenario->waypoints.size()));
-    problems.push_back(buildReplanningProblem(*scenario));
-  }
-  // Generated seeds start at 2: seed 1 of 25 waypoints is bundled as random-25wp-s1. A scenario where not even
-  // the direct return home is flyable after the fault (e.g. home's airspeed beyond the one motor's thrust)
-  // has no route at all and measures nothing: it is skipped and named.
-  std::vector<int> skipped;
-  const std::size_t wanted = std::size(kBundled) + static_cast<std::size_t>(a.generated);
-  for (int s = 2; problems.size() < wanted && s < 102 + 20 * a.generated; ++s) {
-    GeneratorOptions g;
-    g.waypoints = a.waypoints;
-    g.seed = static_cast<std::uint64_t>(s);
-    auto problem = buildReplanningProblem(generateScenario(g));
-    if (!predictRoute(*problem, {problem->home_id}).outcome.ok()) {
-      skipped.push_back(s);
-      continue;
-    }
-    names.push_back("generated-" + std::to_string(a.waypoints) + "wp-s" + std::to_string(s));
-    sizes.push_back(a.waypoints);
-    problems.push_back(std::move(problem));
-  }
-  if (!skipped.empty()) {
-    std::cerr << "pdm bench large: skipped generated seed(s)";
-    for (int s : skipped) std::cerr << " " << s;
-    std::cerr << ": no route gets home after the fault\n";
-  }
+  LargeProblems p;
+  if (!readProblems(a, p)) return kExitBadInput;
+  const std::vector<BenchmarkRun> runs = runPlanners(a, p, registry);
 
-  std::vector<BenchmarkJob> jobs;
-  const double long_s = kBestKnownFactor * a.budget_s;
-  for (int i = 0; i < static_cast<int>(problems.size()); ++i) {
-    jobs.push_back({i, "exact", 0, 0, long_s});
-    jobs.push_back({i, "beam", 0, 0, long_s});
-    jobs.push_back({i, "beam", 0, 0, a.budget_s});
-    jobs.push_back({i, "pf", 10, 1, 0.0});
-  }
-  // Anytime curves on the bundled 25-waypoint scenario (index 4): PF per K over seeds; beam and exact run above.
-  const int anytime_scenario = 4;
-  for (int k : kPaperParticleCounts)
-    for (int s = 1; s <= a.runs; ++s) jobs.push_back({anytime_scenario, "pf", k, s, 0.0});
-
-  const int threads = benchThreads(a.threads);
-  std::fprintf(stderr, "pdm bench large: %zu runs on %d threads (%zu scenarios)\n", jobs.size(), threads,
-               problems.size());
-  const std::vector<BenchmarkRun> runs = runAll(jobs, problems, registry, threads);
-
-  std::vector<ScenarioRow> rows(problems.size());
-  for (std::size_t i = 0; i < problems.size(); ++i) {
-    rows[i].name = names[i];
-    rows[i].waypoints = sizes[i];
+  std::vector<ScenarioRow> rows(p.problems.size());
+  for (std::size_t i = 0; i < p.problems.size(); ++i) {
+    rows[i].name = p.names[i];
+    rows[i].waypoints = p.sizes[i];
     rows[i].exact = &runs[4 * i];
     rows[i].beam_long = &runs[4 * i + 1];
     rows[i].beam = &runs[4 * i + 2];
@@ -175,34 +222,14 @@ int run(const LargeArgs& a) {
   std::ostringstream table;
   writeTable(rows, a, table, csv);
   writeSummary(rows, a, table);
-  if (!skipped.empty()) {
+  if (!p.skipped.empty()) {
     table << "- skipped generated seed(s)";
-    for (int s : skipped) table << " " << s;
+    for (int s : p.skipped) table << " " << s;
     table << ": no route gets home after the fault.\n";
   }
   md << table.str();
   std::cout << table.str();
-
-  std::vector<AnytimeCurve> curves;
-  for (int k : kPaperParticleCounts) {
-    std::vector<const BenchmarkRun*> pf;
-    for (std::size_t j = 4 * problems.size(); j < runs.size(); ++j)
-      if (runs[j].job.particles == k) pf.push_back(&runs[j]);
-    curves.push_back(meanCurve("PF K=" + std::to_string(k) + " (mean of " + std::to_string(a.runs) + ")", pf));
-  }
-  curves.push_back(meanCurve("beam", {rows[anytime_scenario].beam_long}));
-  curves.push_back(meanCurve("exact", {rows[anytime_scenario].exact}));
-  const std::string stem = a.out + "/anytime_" + names[anytime_scenario];
-  std::ofstream any(stem + ".csv");
-  writeAnytimeCsv(curves, any);
-  std::string error;
-  if (figuresAvailable() && !drawAnytimeFigure(curves, "Anytime: " + names[anytime_scenario], stem + ".png", &error)) {
-    std::cerr << "pdm bench: " << error << "\n";
-    return kExitFailed;
-  }
-  std::cerr << "pdm bench: wrote " << a.out << "/large_tables.{md,csv}, " << stem << ".csv"
-            << (figuresAvailable() ? ", .png" : " (no figure: built without the GUI libraries)") << "\n";
-  return kExitOk;
+  return writeAnytimeCurves(a, p, runs, rows) ? kExitOk : kExitFailed;
 }
 
 }  // namespace

@@ -113,17 +113,8 @@ void writeCsv(const std::vector<ScenarioFigures>& rows, std::ostream& csv) {
           << "," << opt(s.dx.efficiency_abs_error_mean) << "\n";
 }
 
-int run(const LoopBenchArgs& a) {
-  if (a.runs < 1 || a.runs > 100000 || a.samples < 1 || a.band_samples < 1) {
-    std::cerr << "pdm bench loop: --runs, --samples and --band-samples must be >= 1\n";
-    return kExitBadInput;
-  }
-  auto tables = openBenchTables(a.out, "loop_tables");
-  if (!tables) return kExitBadInput;
-  const auto preset = loadScenarioOrReport(a.scenarios + "/paper-10wp-uncertain.json", "bench loop");
-  if (!preset) return kExitBadInput;
-  const int threads = benchThreads(a.threads);
-  PlannerParams beam_params = makePlannerRegistry().paramsFor("beam");
+// The DM's beam parameters with every --param applied; false (after saying why) when one is malformed.
+bool readBeamParams(const LoopBenchArgs& a, PlannerParams& beam_params) {
   for (const std::string& p : a.params) {
     const auto eq = p.find('=');
     std::optional<std::string> error;
@@ -135,41 +126,86 @@ int run(const LoopBenchArgs& a) {
     }
     if (error) {
       std::cerr << "pdm bench loop: --param: " << *error << " (planner beam)\n";
-      return kExitBadInput;
+      return false;
     }
   }
+  return true;
+}
+
+// One scenario flown in every mode on the same truth seeds (closed loop, open loop, the deterministic
+// planner) and without its faults (for the false alarms), with the preset's environment and uncertainty.
+ScenarioFigures flyScenario(Scenario sc, const Scenario& preset, const PlannerParams& beam_params,
+                            const LoopBenchArgs& a, int threads, const std::string& name) {
+  sc.environment = preset.environment;
+  sc.uncertainty = preset.uncertainty;
+  const auto started = std::chrono::steady_clock::now();
+  FlightOptions closed;
+  closed.dm.samples = a.samples;
+  closed.dm.band_samples = a.band_samples;
+  closed.dm.risk = preset.uncertainty->risk;
+  closed.dm.params = beam_params;
+  FlightOptions open = closed;
+  open.open_loop = true;
+  FlightOptions deterministic = closed;
+  deterministic.dm.risk_aware = false;
+  Scenario healthy = sc;
+  healthy.faults.clear();
+  ScenarioFigures s;
+  s.name = name;
+  const auto c = flyAll(sc, closed, a, threads, name + " closed loop");
+  const auto o = flyAll(sc, open, a, threads, name + " open loop");
+  const auto d = flyAll(sc, deterministic, a, threads, name + " deterministic");
+  const auto h = flyAll(healthy, closed, a, threads, name + " healthy");
+  s.modes = {modeStatistics("closed loop", c), modeStatistics("open loop", o),
+             modeStatistics("deterministic planner", d)};
+  s.dx = detectionStatistics(c, h);
+  for (const FlightResult& f : c)
+    if (f.detection_delay_s) s.delays.push_back(*f.detection_delay_s);
+  std::sort(s.delays.begin(), s.delays.end());
+  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return s;
+}
+
+// The empirical distribution of the detection delay: share of detections within x seconds. False (after
+// saying why) when the figure cannot be drawn.
+bool writeDelayFigure(const std::vector<ScenarioFigures>& rows, const LoopBenchArgs& a) {
+  std::vector<AnytimeCurve> curves;
+  for (const ScenarioFigures& s : rows) {
+    AnytimeCurve cdf;
+    cdf.label = s.name;
+    for (std::size_t i = 0; i < s.delays.size(); ++i) {
+      cdf.legs.push_back(s.delays[i]);
+      cdf.best_reward.push_back(static_cast<double>(i + 1) / static_cast<double>(s.delays.size()));
+    }
+    curves.push_back(std::move(cdf));
+  }
+  std::string error;
+  if (!drawCurveFigure(curves, "Detection delay after the fault's onset (1 Hz telemetry)",
+                       "detection delay after onset, s", "share of faulty flights detected",
+                       a.out + "/loop_detection_delay.png", &error)) {
+    std::cerr << "pdm bench loop: " << error << "\n";
+    return false;
+  }
+  return true;
+}
+
+int run(const LoopBenchArgs& a) {
+  if (a.runs < 1 || a.runs > 100000 || a.samples < 1 || a.band_samples < 1) {
+    std::cerr << "pdm bench loop: --runs, --samples and --band-samples must be >= 1\n";
+    return kExitBadInput;
+  }
+  auto tables = openBenchTables(a.out, "loop_tables");
+  if (!tables) return kExitBadInput;
+  const auto preset = loadScenarioOrReport(a.scenarios + "/paper-10wp-uncertain.json", "bench loop");
+  if (!preset) return kExitBadInput;
+  const int threads = benchThreads(a.threads);
+  PlannerParams beam_params = makePlannerRegistry().paramsFor("beam");
+  if (!readBeamParams(a, beam_params)) return kExitBadInput;
   std::vector<ScenarioFigures> rows;
   for (const std::string& name : a.names) {
     auto sc = loadScenarioOrReport(a.scenarios + "/" + name + ".json", "bench loop");
     if (!sc) return kExitBadInput;
-    sc->environment = preset->environment;
-    sc->uncertainty = preset->uncertainty;
-    const auto started = std::chrono::steady_clock::now();
-    FlightOptions closed;
-    closed.dm.samples = a.samples;
-    closed.dm.band_samples = a.band_samples;
-    closed.dm.risk = preset->uncertainty->risk;
-    closed.dm.params = beam_params;
-    FlightOptions open = closed;
-    open.open_loop = true;
-    FlightOptions deterministic = closed;
-    deterministic.dm.risk_aware = false;
-    Scenario healthy = *sc;
-    healthy.faults.clear();
-    ScenarioFigures s;
-    s.name = name;
-    const auto c = flyAll(*sc, closed, a, threads, name + " closed loop");
-    const auto o = flyAll(*sc, open, a, threads, name + " open loop");
-    const auto d = flyAll(*sc, deterministic, a, threads, name + " deterministic");
-    const auto h = flyAll(healthy, closed, a, threads, name + " healthy");
-    s.modes = {modeStatistics("closed loop", c), modeStatistics("open loop", o),
-               modeStatistics("deterministic planner", d)};
-    s.dx = detectionStatistics(c, h);
-    for (const FlightResult& f : c)
-      if (f.detection_delay_s) s.delays.push_back(*f.detection_delay_s);
-    std::sort(s.delays.begin(), s.delays.end());
-    s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    rows.push_back(std::move(s));
+    rows.push_back(flyScenario(std::move(*sc), *preset, beam_params, a, threads, name));
     // Each scenario's figures as soon as it is done: a long run stopped later keeps them.
     writeMarkdown({rows.back()}, a, std::cerr);
   }
@@ -177,26 +213,7 @@ int run(const LoopBenchArgs& a) {
   writeMarkdown(rows, a, md);
   writeCsv(rows, csv);
   writeMarkdown(rows, a, std::cout);
-  if (figuresAvailable()) {
-    // The empirical distribution of the detection delay: share of detections within x seconds.
-    std::vector<AnytimeCurve> curves;
-    for (const ScenarioFigures& s : rows) {
-      AnytimeCurve cdf;
-      cdf.label = s.name;
-      for (std::size_t i = 0; i < s.delays.size(); ++i) {
-        cdf.legs.push_back(s.delays[i]);
-        cdf.best_reward.push_back(static_cast<double>(i + 1) / static_cast<double>(s.delays.size()));
-      }
-      curves.push_back(std::move(cdf));
-    }
-    std::string error;
-    if (!drawCurveFigure(curves, "Detection delay after the fault's onset (1 Hz telemetry)",
-                         "detection delay after onset, s", "share of faulty flights detected",
-                         a.out + "/loop_detection_delay.png", &error)) {
-      std::cerr << "pdm bench loop: " << error << "\n";
-      return kExitFailed;
-    }
-  }
+  if (figuresAvailable() && !writeDelayFigure(rows, a)) return kExitFailed;
   std::cerr << "pdm bench loop: wrote " << a.out << "/loop_tables.{md,csv}"
             << (figuresAvailable() ? ", loop_detection_delay.png" : "") << "\n";
   return kExitOk;

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "bench_figures.h"
@@ -123,51 +124,62 @@ void writeSummary(const std::vector<Scenario>& rows, const std::vector<double>& 
   }
 }
 
-int run(const PreflightArgs& a) {
+// --budgets as sorted seconds; nullopt (after saying why) when one is not a positive number or --long is not.
+std::optional<std::vector<double>> readBudgets(const PreflightArgs& a) {
   std::vector<double> budgets;
-  {
-    std::stringstream ss(a.budgets);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-      try {
-        budgets.push_back(std::stod(item));
-      } catch (const std::exception&) {
-        budgets.push_back(-1.0);
-      }
+  std::stringstream ss(a.budgets);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      budgets.push_back(std::stod(item));
+    } catch (const std::exception&) {
+      budgets.push_back(-1.0);
     }
   }
   std::sort(budgets.begin(), budgets.end());
   if (budgets.empty() || budgets.front() <= 0.0 || !(a.long_s > 0.0)) {
     std::cerr << "pdm bench preflight: --budgets must be positive seconds (e.g. 1,5,30) and --long > 0\n";
-    return kExitBadInput;
+    return std::nullopt;
   }
-  const PlannerRegistry registry = makePlannerRegistry();
-  std::vector<std::string> heuristics;
-  for (const PlannerInfo& p : registry.planners())
-    if (!p.exact) heuristics.push_back(p.name);
+  return budgets;
+}
 
+// The preflight scenarios --scenario picks (all without it), read and made planning problems.
+struct PreflightProblems {
   std::vector<std::string> names;
   std::vector<std::shared_ptr<const ReplanningProblem>> problems;
-  std::vector<int> sizes;
+  std::vector<int> sizes;  // waypoints
+};
+
+// False (after saying why) when a scenario cannot be read or --scenario names none of them.
+bool readProblems(const PreflightArgs& a, PreflightProblems& p) {
   for (const char* name : kPreflight) {
     if (!a.only.empty() && std::find(a.only.begin(), a.only.end(), name) == a.only.end()) continue;
     const auto scenario = loadScenarioOrReport(a.scenarios + "/" + name + ".json", "bench");
-    if (!scenario) return kExitBadInput;
-    names.emplace_back(name);
-    sizes.push_back(static_cast<int>(scenario->waypoints.size()));
-    problems.push_back(buildReplanningProblem(*scenario));
+    if (!scenario) return false;
+    p.names.emplace_back(name);
+    p.sizes.push_back(static_cast<int>(scenario->waypoints.size()));
+    p.problems.push_back(buildReplanningProblem(*scenario));
   }
-  if (problems.empty()) {
+  if (p.problems.empty()) {
     std::cerr << "pdm bench preflight: --scenario names none of the preflight scenarios\n";
-    return kExitBadInput;
+    return false;
   }
-  auto tables = openBenchTables(a.out, "preflight_tables");
-  if (!tables) return kExitBadInput;
+  return true;
+}
 
-  // The long runs, side by side on the threads (each single-threaded), then the timed heuristics one at a
-  // time with the whole machine.
+struct PreflightRuns {
+  std::vector<BenchmarkRun> long_runs;   // per problem: exact, alns
+  std::vector<BenchmarkRun> timed_runs;  // per problem, per heuristic: the longest budget
+};
+
+// The long runs, side by side on the threads (each single-threaded), then the timed heuristics one at a
+// time with the whole machine.
+PreflightRuns runPlanners(const PreflightArgs& a, const PreflightProblems& p, const PlannerRegistry& registry,
+                          const std::vector<std::string>& heuristics, double longest_budget_s) {
+  PreflightRuns runs;
   std::vector<BenchmarkJob> long_jobs;
-  for (int i = 0; i < static_cast<int>(problems.size()); ++i) {
+  for (int i = 0; i < static_cast<int>(p.problems.size()); ++i) {
     long_jobs.push_back({i, "exact", 0, 0, a.long_s, {{"threads", "1"}}, a.long_legs});
     // Its whole budget, not until it stalls: the best known should be as good as it gets.
     long_jobs.push_back(
@@ -176,23 +188,29 @@ int run(const PreflightArgs& a) {
   const int threads = benchThreads(a.threads);
   std::fprintf(stderr, "pdm bench preflight: %zu long runs of %g s on %d threads\n", long_jobs.size(),
                a.long_s, threads);
-  const std::vector<BenchmarkRun> long_runs = runAll(long_jobs, problems, registry, threads);
+  runs.long_runs = runAll(long_jobs, p.problems, registry, threads);
   std::vector<BenchmarkJob> timed_jobs;
-  for (int i = 0; i < static_cast<int>(problems.size()); ++i)
-    for (const std::string& h : heuristics) timed_jobs.push_back({i, h, 10, 1, budgets.back(), {}});
+  for (int i = 0; i < static_cast<int>(p.problems.size()); ++i)
+    for (const std::string& h : heuristics) timed_jobs.push_back({i, h, 10, 1, longest_budget_s, {}});
   std::fprintf(stderr, "pdm bench preflight: %zu timed runs of %g s, one at a time\n", timed_jobs.size(),
-               budgets.back());
-  const std::vector<BenchmarkRun> timed_runs = runAll(timed_jobs, problems, registry, 1);
+               longest_budget_s);
+  runs.timed_runs = runAll(timed_jobs, p.problems, registry, 1);
+  return runs;
+}
 
-  std::vector<Scenario> rows(problems.size());
-  for (std::size_t i = 0; i < problems.size(); ++i) {
+// One row per scenario: its runs, and the best reward any of them found (and which).
+std::vector<Scenario> scenarioRows(const PreflightArgs& a, const PreflightProblems& p,
+                                   const PreflightRuns& runs, const std::vector<std::string>& heuristics,
+                                   double longest_budget_s) {
+  std::vector<Scenario> rows(p.problems.size());
+  for (std::size_t i = 0; i < p.problems.size(); ++i) {
     Scenario& r = rows[i];
-    r.name = names[i];
-    r.waypoints = sizes[i];
-    r.exact = &long_runs[2 * i];
-    r.alns = &long_runs[2 * i + 1];
+    r.name = p.names[i];
+    r.waypoints = p.sizes[i];
+    r.exact = &runs.long_runs[2 * i];
+    r.alns = &runs.long_runs[2 * i + 1];
     for (std::size_t h = 0; h < heuristics.size(); ++h)
-      r.timed.push_back(&timed_runs[i * heuristics.size() + h]);
+      r.timed.push_back(&runs.timed_runs[i * heuristics.size() + h]);
     auto consider = [&](const BenchmarkRun& run, const std::string& by) {
       if (run.reward > r.best) {
         r.best = run.reward;
@@ -202,21 +220,21 @@ int run(const PreflightArgs& a) {
     consider(*r.exact, std::string("exact (") + std::string(planStatusName(r.exact->status)) + ")");
     consider(*r.alns, "alns " + tableNumber(a.long_s) + " s");
     for (std::size_t h = 0; h < heuristics.size(); ++h)
-      consider(*r.timed[h], heuristics[h] + " " + tableNumber(budgets.back()) + " s");
+      consider(*r.timed[h], heuristics[h] + " " + tableNumber(longest_budget_s) + " s");
   }
-  auto& [md, csv] = *tables;
-  std::ostringstream table;
-  writeTables(rows, heuristics, budgets, a, table, csv);
-  writeSummary(rows, budgets, table, heuristics);
-  md << table.str();
-  std::cout << table.str();
+  return rows;
+}
 
+// Per scenario, the anytime curves (CSV, and a figure when the GUI libraries are built). False (after
+// saying why) when a figure cannot be drawn.
+bool writeAnytimeCurves(const std::vector<Scenario>& rows, const std::vector<std::string>& heuristics,
+                        double longest_budget_s, const PreflightArgs& a) {
   std::string error;
   for (const Scenario& r : rows) {
     std::vector<AnytimeCurve> curves;
     for (std::size_t h = 0; h < heuristics.size(); ++h)
-      curves.push_back(timeCurve(heuristics[h], *r.timed[h], budgets.back()));
-    curves.push_back(timeCurve("exact", *r.exact, budgets.back()));
+      curves.push_back(timeCurve(heuristics[h], *r.timed[h], longest_budget_s));
+    curves.push_back(timeCurve("exact", *r.exact, longest_budget_s));
     const std::string stem = a.out + "/anytime_" + r.name;
     std::ofstream any(stem + ".csv");
     any << "planner,seconds,best_reward\n";
@@ -226,9 +244,34 @@ int run(const PreflightArgs& a) {
     if (figuresAvailable() &&
         !drawAnytimeFigure(curves, "Before take-off: " + r.name, stem + ".png", &error, "seconds")) {
       std::cerr << "pdm bench: " << error << "\n";
-      return kExitFailed;
+      return false;
     }
   }
+  return true;
+}
+
+int run(const PreflightArgs& a) {
+  const auto budgets = readBudgets(a);
+  if (!budgets) return kExitBadInput;
+  const PlannerRegistry registry = makePlannerRegistry();
+  std::vector<std::string> heuristics;
+  for (const PlannerInfo& p : registry.planners())
+    if (!p.exact) heuristics.push_back(p.name);
+  PreflightProblems problems;
+  if (!readProblems(a, problems)) return kExitBadInput;
+  auto tables = openBenchTables(a.out, "preflight_tables");
+  if (!tables) return kExitBadInput;
+
+  const PreflightRuns runs = runPlanners(a, problems, registry, heuristics, budgets->back());
+  const std::vector<Scenario> rows = scenarioRows(a, problems, runs, heuristics, budgets->back());
+
+  auto& [md, csv] = *tables;
+  std::ostringstream table;
+  writeTables(rows, heuristics, *budgets, a, table, csv);
+  writeSummary(rows, *budgets, table, heuristics);
+  md << table.str();
+  std::cout << table.str();
+  if (!writeAnytimeCurves(rows, heuristics, budgets->back(), a)) return kExitFailed;
   std::cerr << "pdm bench: wrote " << a.out << "/preflight_tables.{md,csv} and anytime_preflight-*.csv"
             << (figuresAvailable() ? ", .png" : " (no figures: built without the GUI libraries)") << "\n";
   return kExitOk;
