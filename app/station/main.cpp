@@ -157,24 +157,17 @@ int runScreenshot(pdm::station::MainWindow& window, const QCommandLineParser& ar
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  const bool screenshot = hasArgument(argc, argv, {"--screenshot"});
-  // Offscreen needs no display; --help and --version should not need one either.
-  const bool headless =
-      screenshot || hasArgument(argc, argv, {"--help", "-h", "--help-all", "--version", "-v"});
-  if (headless && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-  QApplication app(argc, argv);
-  Q_INIT_RESOURCE(station);  // the icons live in the static pdm_station_lib
+// The names Qt's settings, the desktop and --version go by.
+void describeApplication() {
   QApplication::setOrganizationName("pdm-station");
   QApplication::setApplicationName("pdm-station");
   QApplication::setApplicationDisplayName("PDM Station");
   QApplication::setApplicationVersion(PDM_VERSION_STRING);  // --version: "pdm-station VERSION"
   QApplication::setWindowIcon(QIcon(":/icons/pdm-station.svg"));
   QApplication::setDesktopFileName("pdm-station");
+}
 
-  QCommandLineParser args;
+void addOptions(QCommandLineParser& args) {
   args.setApplicationDescription("PDM Station: prognostic decision making for UAV mission replanning.");
   args.addHelpOption();
   args.addVersionOption();
@@ -196,6 +189,45 @@ int main(int argc, char** argv) {
       {"select",
        "candidate rows to select before the screenshot, e.g. 1,0 (0: the initial route, 1: the best)",
        "ROWS"});
+}
+
+// SCENARIO, else a recovered session (desktop only), else the last file opened or the bundled example
+// (the bundled scenario for a screenshot), else an untitled document. False when a screenshot's file
+// cannot be opened (its problems were printed).
+bool openStartupDocument(pdm::station::MainWindow& window, const QCommandLineParser& args, bool screenshot) {
+  QString path = args.positionalArguments().value(0);
+  const bool recovered = !screenshot && path.isEmpty() && window.offerRecovery();
+  if (recovered) return true;
+  bool example = false;
+  if (path.isEmpty() && screenshot) {
+    path = pdm::station::findBundledScenario();
+  } else if (path.isEmpty()) {
+    const pdm::station::StartupScenario start = pdm::station::startupScenario(window.recentFiles());
+    path = start.path;
+    example = start.example;
+  }
+  const bool opened =
+      !path.isEmpty() && (example ? window.files()->openExample(path) : window.files()->openFile(path));
+  if (!path.isEmpty() && !opened && screenshot) return false;
+  if (!opened) window.files()->newDocument();
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool screenshot = hasArgument(argc, argv, {"--screenshot"});
+  // Offscreen needs no display; --help and --version should not need one either.
+  const bool headless =
+      screenshot || hasArgument(argc, argv, {"--help", "-h", "--help-all", "--version", "-v"});
+  if (headless && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+  QApplication app(argc, argv);
+  // Here, not in a helper: the macro declares a global function, which a namespace would hide.
+  Q_INIT_RESOURCE(station);  // the icons live in the static pdm_station_lib
+  describeApplication();
+
+  QCommandLineParser args;
+  addOptions(args);
   args.process(app);
   if (const QString problem = argumentProblem(args); !problem.isEmpty()) {
     std::fprintf(stderr, "pdm-station: %s (see --help)\n", qPrintable(problem));
@@ -214,22 +246,7 @@ int main(int argc, char** argv) {
     settings.tile_directory = args.value("tiles");
     window.applySettings(settings);
   }
-  QString path = args.positionalArguments().value(0);
-  const bool recovered = !screenshot && path.isEmpty() && window.offerRecovery();
-  if (!recovered) {
-    bool example = false;
-    if (path.isEmpty() && screenshot) {
-      path = pdm::station::findBundledScenario();
-    } else if (path.isEmpty()) {
-      const pdm::station::StartupScenario start = pdm::station::startupScenario(window.recentFiles());
-      path = start.path;
-      example = start.example;
-    }
-    const bool opened =
-        !path.isEmpty() && (example ? window.files()->openExample(path) : window.files()->openFile(path));
-    if (!path.isEmpty() && !opened && screenshot) return 2;
-    if (!opened) window.files()->newDocument();
-  }
+  if (!openStartupDocument(window, args, screenshot)) return 2;
   if (screenshot) {
     window.presenter()->refreshBaselineNow();
     return runScreenshot(window, args);
