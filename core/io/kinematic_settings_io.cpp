@@ -1,15 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "io/kinematic_settings_io.h"
 
-#include <climits>
-
 #include "io/json_pretty_writer.h"
+#include "io/scenario_rules.h"
 #include "mission/point_distance.h"
 
 namespace pdm {
 namespace {
 
-using R = ValueRange;
+namespace rules = scenario_rules;
 constexpr Presence kOpt = Presence::Optional;
 constexpr DistanceKind kNamedKinds[] = {DistanceKind::Euclidean, DistanceKind::Euc2d, DistanceKind::Ceil2d,
                                         DistanceKind::Att, DistanceKind::Geo};
@@ -45,7 +44,7 @@ void readMatrix(JsonObjectReader& distance, std::size_t n, KinematicSettings& k)
       continue;
     }
     for (std::size_t j = 0; j < n; ++j)
-      if (auto v = readNumber(row[j], jsonPointerChild(row_path, j), issues, R::nonNegative()))
+      if (auto v = readNumber(row[j], jsonPointerChild(row_path, j), issues, rules::kDistance_m))
         k.matrix[i * n + j] = *v;
   }
 }
@@ -86,37 +85,23 @@ void readKinematicPlanning(JsonObjectReader& planning, Scenario& s) {
   }
   KinematicSettings& k = *s.kinematic;
   readDistance(planning, s.waypoints.size(), k);
-  if (auto b = planning.number("budget", Presence::Required, R::nonNegative())) k.budget = *b;
-  if (auto e = planning.integer("end_id", kOpt, R::closed(1.0, INT_MAX))) k.end_id = static_cast<int>(*e);
+  if (auto b = planning.number("budget", Presence::Required, rules::kBudget)) k.budget = *b;
+  if (auto e = planning.integer("end_id", kOpt, rules::kId)) k.end_id = static_cast<int>(*e);
 }
 
 void checkKinematicScenario(JsonObjectReader& root, const nlohmann::json& j, const Scenario& s) {
   if (!s.kinematic) return;
-  auto& issues = root.issues();
-  const std::string why = "not with the kinematic vehicle (a point on straight legs has no ";
-  if (!j.contains("planning"))
-    issues.add(root.pathOf("planning"), "required with the kinematic vehicle (it holds the budget)");
-  if (!s.faults.empty()) issues.add(root.pathOf("faults"), why + "motors to fail): must be empty");
-  const std::pair<const char*, const char*> blocks[] = {{"uncertainty", "states to be uncertain"},
-                                                        {"environment", "wind or temperatures"},
-                                                        {"sensors", "sensors"},
-                                                        {"dm", "mission loop"},
-                                                        {"truth", "mission loop"},
-                                                        {"battery_health", "battery"},
-                                                        {"geofence", "track to keep inside a fence"},
-                                                        {"rally_points", "landing site but planning.end_id"}};
-  for (const auto& [key, what] : blocks)
-    if (j.contains(key)) issues.add(root.pathOf(key), why + what + ")");
-  if (s.simulation.mode == "stochastic")
-    issues.add(jsonPointerChild(root.pathOf("simulation"), "mode"),
-               why + "uncertainty): must be \"deterministic\"");
-  const int end = s.kinematic->end_id;
-  if (!s.waypoints.empty() && !s.findWaypoint(end))
-    issues.add(jsonPointerChild(root.pathOf("planning"), "end_id"),
-               "waypoint " + std::to_string(end) + " is not defined");
-  if (s.initial_route.size() >= 2 && s.initial_route.back() != end)
-    issues.add(jsonPointerChild(root.pathOf("initial_route"), s.initial_route.size() - 1),
-               "must be " + std::to_string(end) + ": the route ends at planning.end_id");
+  scenario_rules::KinematicBlocks present;
+  present.planning = j.contains("planning");
+  present.uncertainty = j.contains("uncertainty");
+  present.environment = j.contains("environment");
+  present.sensors = j.contains("sensors");
+  present.dm = j.contains("dm");
+  present.truth = j.contains("truth");
+  present.battery_health = j.contains("battery_health");
+  present.geofence = j.contains("geofence");
+  present.rally_points = j.contains("rally_points");
+  scenario_rules::checkKinematic(s, present, root.issues());
 }
 
 void addKinematicPlanningJson(const KinematicSettings& k, std::size_t n, nlohmann::ordered_json& planning) {

@@ -2,9 +2,7 @@
 #include "io/scenario_reader.h"
 
 #include <algorithm>
-#include <climits>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <set>
 #include <utility>
@@ -15,6 +13,7 @@
 #include "io/json_object_reader.h"
 #include "io/kinematic_settings_io.h"
 #include "io/mission_blocks_reader.h"
+#include "io/scenario_rules.h"
 #include "io/vehicle_io.h"
 #include "io/waypoint_limits.h"
 #include "model/atmosphere.h"
@@ -22,15 +21,9 @@
 namespace pdm {
 namespace {
 
-using R = ValueRange;
+namespace rules = scenario_rules;
 constexpr Presence kReq = Presence::Required;
 constexpr Presence kOpt = Presence::Optional;
-
-std::string oneDecimal(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
-  return buf;
-}
 
 bool looksLikePath(const std::string& ref) {
   return ref.find('/') != std::string::npos ||
@@ -97,20 +90,10 @@ bool readVehicle(JsonObjectReader& root, const std::filesystem::path& base_dir, 
 void readHome(JsonObjectReader& root, GeoHome& home) {
   auto h = root.object("home", kOpt);
   if (!h) return;
-  if (auto x = h->number("lat_deg", kReq, R::closed(-90.0, 90.0))) home.lat_deg = *x;
-  if (auto x = h->number("lon_deg", kReq, R::closed(-180.0, 180.0))) home.lon_deg = *x;
-  if (auto x = h->number("alt_amsl_m", kReq, R::closed(-500.0, 10000.0))) home.alt_amsl_m = *x;
+  if (auto x = h->number("lat_deg", kReq, rules::kHomeLat_deg)) home.lat_deg = *x;
+  if (auto x = h->number("lon_deg", kReq, rules::kHomeLon_deg)) home.lon_deg = *x;
+  if (auto x = h->number("alt_amsl_m", kReq, rules::kHomeAlt_m)) home.alt_amsl_m = *x;
   h->finish();
-}
-
-void checkAirspeed(const Waypoint& w, bool given, const Scenario& s, const std::string& path,
-                   IssueList& issues) {
-  const AirspeedWindow window = waypointAirspeedWindow(s.vehicle, s.home.alt_amsl_m + w.z_m);
-  const std::string which = given ? "" : "the vehicle's default airspeed " + oneDecimal(w.airspeed_mps) + " ";
-  if (!window.aboveStall(w.airspeed_mps))
-    issues.add(path, which + "must be > stall speed " + oneDecimal(window.stall_mps));
-  else if (!window.belowMax(w.airspeed_mps))
-    issues.add(path, which + "must be < twice the cruise speed (" + oneDecimal(window.max_mps) + ")");
 }
 
 struct WaypointIds {
@@ -137,11 +120,10 @@ WaypointIds readWaypoints(JsonObjectReader& root, bool vehicle_ok, Scenario& s) 
     Waypoint w;
     w.airspeed_mps = s.vehicle.default_airspeed_mps;
     w.bank_deg = s.vehicle.default_bank_deg;
-    if (auto id = r.integer("id", kReq, R::closed(1.0, INT_MAX))) {
+    if (auto id = r.integer("id", kReq, rules::kId)) {
       w.id = static_cast<int>(*id);
       if (auto [it, fresh] = first_index.emplace(w.id, i); !fresh)
-        issues.add(r.pathOf("id"), "duplicate id " + std::to_string(w.id) + " (also " +
-                                       jsonPointerChild(list_path, it->second) + ")");
+        issues.add(r.pathOf("id"), rules::duplicateId(w.id, jsonPointerChild(list_path, it->second)));
       ids.insert(w.id);
     } else {
       result.complete = false;
@@ -159,12 +141,12 @@ WaypointIds readWaypoints(JsonObjectReader& root, bool vehicle_ok, Scenario& s) 
     if (airspeed) w.airspeed_mps = *airspeed;
     if (auto bank = r.number("bank_deg", kOpt, kWaypointBankRange_deg)) w.bank_deg = *bank;
     if (vehicle_ok && z && (airspeed || !airspeed_given))
-      checkAirspeed(w, airspeed_given, s, r.pathOf("airspeed_mps"), issues);
+      rules::checkAirspeed(w, airspeed_given, s.vehicle, s.home.alt_amsl_m, r.pathOf("airspeed_mps"), issues);
     r.finish();
     s.waypoints.push_back(std::move(w));
   }
   if (!list->empty() && !first_index.empty() && !first_index.count(1))
-    issues.add(list_path, "must contain the home waypoint, id 1");
+    issues.add(list_path, rules::kMustContainHome);
   return result;
 }
 
@@ -176,22 +158,22 @@ bool readRoute(JsonObjectReader& root, const WaypointIds& defined, Scenario& s) 
   const std::string path = root.pathOf("initial_route");
   const std::size_t before = issues.size();
   for (std::size_t i = 0; i < list->size(); ++i) {
-    const auto id = readInteger((*list)[i], jsonPointerChild(path, i), issues, R::closed(1.0, INT_MAX));
+    const auto id = readInteger((*list)[i], jsonPointerChild(path, i), issues, rules::kId);
     if (!id) continue;
     if (defined.complete && !defined.ids.count(static_cast<int>(*id)))
-      issues.add(jsonPointerChild(path, i), "waypoint " + std::to_string(*id) + " is not defined");
+      issues.add(jsonPointerChild(path, i), rules::undefinedWaypoint(*id));
     s.initial_route.push_back(static_cast<int>(*id));
   }
   if (list->size() < 2) {
-    issues.add(path, "must start and end at home (id 1), e.g. [1, 2, 1]");
+    issues.add(path, rules::kRouteTooShort);
   } else {
     const auto& first = (*list)[0];
     const auto& last = list->back();
     if (first.is_number_integer() && first != 1)
-      issues.add(jsonPointerChild(path, std::size_t{0}), "must be 1: the route starts at home");
-    // A kinematic route ends at planning.end_id, checked once that is read (io/kinematic_settings_io.h).
+      issues.add(jsonPointerChild(path, std::size_t{0}), rules::kRouteStartsAtHome);
+    // A kinematic route ends at planning.end_id, checked once that is read (rules::checkKinematic).
     if (last.is_number_integer() && last != 1 && !s.kinematic)
-      issues.add(jsonPointerChild(path, list->size() - 1), "must be 1: the route ends at home");
+      issues.add(jsonPointerChild(path, list->size() - 1), rules::kRouteEndsAtHome);
   }
   return issues.size() == before;
 }
@@ -210,25 +192,21 @@ void readOnset(JsonObjectReader& onset, const std::set<std::pair<int, int>>* leg
     if (const auto* leg = onset.array("leg", kReq)) {
       const std::string path = onset.pathOf("leg");
       if (leg->size() != 2) {
-        issues.add(path, "must be a pair [a, b] of waypoint ids");
+        issues.add(path, rules::kLegNotPair);
       } else {
-        const auto a =
-            readInteger((*leg)[0], jsonPointerChild(path, std::size_t{0}), issues, R::closed(1, INT_MAX));
-        const auto b =
-            readInteger((*leg)[1], jsonPointerChild(path, std::size_t{1}), issues, R::closed(1, INT_MAX));
+        const auto a = readInteger((*leg)[0], jsonPointerChild(path, std::size_t{0}), issues, rules::kId);
+        const auto b = readInteger((*leg)[1], jsonPointerChild(path, std::size_t{1}), issues, rules::kId);
         if (a && b) {
           o.leg_from = static_cast<int>(*a);
           o.leg_to = static_cast<int>(*b);
-          if (legs && !legs->count({o.leg_from, o.leg_to}))
-            issues.add(path, std::to_string(*a) + " -> " + std::to_string(*b) +
-                                 " is not a leg of initial_route (a consecutive pair of it)");
+          if (legs && !legs->count({o.leg_from, o.leg_to})) issues.add(path, rules::notALeg(*a, *b));
         }
       }
     }
-    if (auto f = onset.number("fraction", kReq, R::closed(0.0, 1.0))) o.fraction = *f;
+    if (auto f = onset.number("fraction", kReq, rules::kOnsetFraction)) o.fraction = *f;
   } else if (by_time) {
     o.kind = FaultOnset::Kind::Time;
-    if (auto t = onset.number("time_s", kReq, R::nonNegative())) o.time_s = *t;
+    if (auto t = onset.number("time_s", kReq, rules::kOnsetTime_s)) o.time_s = *t;
   } else {
     issues.add(onset.path(), "must give either \"leg\" and \"fraction\" or \"time_s\"");
   }
@@ -252,20 +230,16 @@ void readFaults(JsonObjectReader& root, bool route_ok, bool vehicle_ok, Scenario
       continue;
     }
     MotorFault f;
-    if (auto m = r.integer("motor", kReq, R::closed(1.0, 2.0))) f.motor = static_cast<int>(*m);
-    // A fault cannot make the survivor better than a healthy motor: e in (0, eta_m_nominal]
-    // (docs/formats.md).
+    if (auto m = r.integer("motor", kReq, rules::kMotor)) f.motor = static_cast<int>(*m);
     const double eta_nominal = vehicle_ok ? s.vehicle.eta_m_nominal : 1.0;
-    if (auto e = r.number("efficiency", kReq, R::fraction())) {
+    if (auto e = r.number("efficiency", kReq, rules::kFaultEfficiency)) {
       if (*e > eta_nominal)
-        issues.add(r.pathOf("efficiency"),
-                   "must be <= the vehicle's nominal motor efficiency eta_m_nominal " +
-                       formatNumber(eta_nominal) + " (a fault cannot improve a motor)");
+        issues.add(r.pathOf("efficiency"), rules::efficiencyAboveNominal(eta_nominal));
       else
         f.efficiency = *e;
     }
-    if (auto m = r.number("magnitude", kOpt, R::closed(0.0, 1.0))) f.magnitude = *m;
-    if (auto g = r.number("growth_per_min", kOpt, R::nonNegative())) f.growth_per_min = *g;
+    if (auto m = r.number("magnitude", kOpt, rules::kFaultMagnitude)) f.magnitude = *m;
+    if (auto g = r.number("growth_per_min", kOpt, rules::kFaultGrowth_per_min)) f.growth_per_min = *g;
     if (auto onset = r.object("onset", kReq)) readOnset(*onset, route_ok ? &legs : nullptr, f.onset);
     r.finish();
     s.faults.push_back(f);
@@ -282,11 +256,11 @@ void readSimulation(JsonObjectReader& root, SimulationSettings& sim) {
       r->issues().add(r->pathOf("mode"),
                       "must be \"deterministic\" or \"stochastic\" (found \"" + *mode + "\")");
   }
-  if (auto dt = r->number("dt_s", kOpt, R::openClosed(0.0, 60.0))) sim.dt_s = *dt;
+  if (auto dt = r->number("dt_s", kOpt, rules::kDt_s)) sim.dt_s = *dt;
   if (auto tol = r->object("tolerance_m", kOpt)) {
-    if (auto x = tol->number("x", kOpt, R::positive())) sim.tolerance_x_m = *x;
-    if (auto y = tol->number("y", kOpt, R::positive())) sim.tolerance_y_m = *y;
-    if (auto z = tol->number("z", kOpt, R::positive())) sim.tolerance_z_m = *z;
+    if (auto x = tol->number("x", kOpt, rules::kTolerance_m)) sim.tolerance_x_m = *x;
+    if (auto y = tol->number("y", kOpt, rules::kTolerance_m)) sim.tolerance_y_m = *y;
+    if (auto z = tol->number("z", kOpt, rules::kTolerance_m)) sim.tolerance_z_m = *z;
     tol->finish();
   }
   if (auto seed = r->unsignedInteger("seed", kOpt)) sim.seed = *seed;
@@ -298,8 +272,8 @@ void readBatteryHealth(JsonObjectReader& root, Scenario& s) {
   auto r = root.object("battery_health", kOpt);
   if (!r) return;
   BatteryHealth h;
-  if (auto f = r->number("capacity_fraction", kReq, R::openClosed(0.0, 1.5))) h.capacity_fraction = *f;
-  if (auto f = r->number("resistance_factor", kReq, R::closed(0.5, 5.0))) h.resistance_factor = *f;
+  if (auto f = r->number("capacity_fraction", kReq, rules::kCapacityFraction)) h.capacity_fraction = *f;
+  if (auto f = r->number("resistance_factor", kReq, rules::kResistanceFactor)) h.resistance_factor = *f;
   r->finish();
   s.battery_health = h;
 }
@@ -309,9 +283,9 @@ void readPlanning(JsonObjectReader& root, Scenario& s) {
   auto r = root.object("planning", kOpt);
   if (!r) return;
   if (auto o = r->object("objective", kOpt)) {
-    if (auto x = o->number("reward", kOpt, R::nonNegative())) objective.reward = *x;
-    if (auto x = o->number("health_cost", kOpt, R::nonNegative())) objective.health_cost = *x;
-    if (auto x = o->number("energy_cost", kOpt, R::nonNegative())) objective.energy_cost = *x;
+    if (auto x = o->number("reward", kOpt, rules::kObjectiveWeight)) objective.reward = *x;
+    if (auto x = o->number("health_cost", kOpt, rules::kObjectiveWeight)) objective.health_cost = *x;
+    if (auto x = o->number("energy_cost", kOpt, rules::kObjectiveWeight)) objective.energy_cost = *x;
     o->finish();
   }
   readKinematicPlanning(*r, s);
