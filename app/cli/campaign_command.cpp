@@ -10,6 +10,7 @@
 #include <regex>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 #include "flight_arguments.h"
 #include "io/atomic_file_write.h"
@@ -105,9 +106,9 @@ int runCampaign(const CampaignArgs& a) {
   o.flight = setup->options;
   o.flight.open_loop = a.open_loop;
   const bool tty = ::isatty(STDERR_FILENO);
-  const auto runs = flyCampaign(*scenario, o, [tty](int done, int total) {
-    if (tty) std::fprintf(stderr, "\r  %d of %d flights   ", done, total);
-  });
+  const auto runs = flyCampaign(*scenario, o, WorkControl([tty](long done, long total, std::string_view) {
+    if (tty) std::fprintf(stderr, "\r  %ld of %ld flights   ", done, total);
+  }));
   if (tty) std::fprintf(stderr, "\n");
   return writeCampaign(runsCsvText(runs), a.out, "campaign");
 }

@@ -2,19 +2,12 @@
 #include "no_return_report.h"
 
 #include "io/number_text.h"
+#include "io/prediction_json.h"
 
 namespace pdm::cli {
 
 nlohmann::json pointOfNoReturnJson(const PointOfNoReturn& p) {
-  switch (p.kind) {
-    case PointOfNoReturn::Kind::Never:
-      return nullptr;
-    case PointOfNoReturn::Kind::Always:
-      return {{"always", true}};
-    case PointOfNoReturn::Kind::At:
-      return {{"t_s", p.t_s}, {"x_m", p.x_m}, {"y_m", p.y_m}};
-  }
-  return nullptr;
+  return pdm::pointOfNoReturnJson<nlohmann::json>(p);  // the writer the public API uses too
 }
 
 std::string pointOfNoReturnText(const PointOfNoReturn& p, const std::string& rally) {

@@ -41,10 +41,9 @@ struct PlanInputs {
 // A one-line progress display on a terminal's stderr.
 class TerminalProgress : public ProgressSink {
  public:
-  bool report(const ProgressReport& p) override {
+  void report(const ProgressReport& p) override {
     std::fprintf(stderr, "\r  %ld calls, %ld legs, %.1f s, best reward %s   ", p.calls, p.legs, p.elapsed_s,
                  p.has_solution ? std::to_string(static_cast<long>(p.best_reward)).c_str() : "-");
-    return true;
   }
 };
 

@@ -14,13 +14,12 @@ BatteryFitRunner::~BatteryFitRunner() {
 
 bool BatteryFitRunner::start(std::vector<MeasuredDischarge> discharges, CellFitOptions options) {
   if (thread_) return false;
-  stop_ = std::make_shared<std::atomic<bool>>(false);
-  auto stop = stop_;
+  options.control = WorkControl{};  // a token of this run's own: a copy of old options may hold a stopped one
+  stop_ = options.control;
   // Progress reaches the GUI through queued calls on this object: dropped if it is gone by then.
-  options.progress = [this, stop](const CellFitProgress& p) {
+  options.progress = [this](const CellFitProgress& p) {
     QMetaObject::invokeMethod(
         this, [this, p] { emit progress(p.iteration, p.rmse_mv, p.evaluations); }, Qt::QueuedConnection);
-    return !stop->load();
   };
   thread_.reset(QThread::create([this, d = std::move(discharges), o = std::move(options)] {
     std::shared_ptr<const CellFitResult> result;
@@ -38,7 +37,7 @@ bool BatteryFitRunner::start(std::vector<MeasuredDischarge> discharges, CellFitO
 }
 
 void BatteryFitRunner::cancel() {
-  if (stop_) stop_->store(true);
+  if (stop_) stop_->requestStop();
 }
 
 void BatteryFitRunner::onThreadDone(std::shared_ptr<const CellFitResult> result, const QString& error) {

@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Runs one battery fit (core/identification/cell_fit.h) off the GUI thread, on a QThread of its own, with
-// progress (iteration, RMSE, simulations) and cancel: cancel() sets an atomic flag that the fit's progress
-// callback reads, and the fit returns the best point so far. progress() and finished() arrive on the GUI
-// thread. Owns its thread; lives on, and is used from, the GUI thread only.
+// progress (iteration, RMSE, simulations) and cancel: cancel() stops the fit's WorkControl
+// (parallel/work_control.h), and the fit returns the best point so far. progress() and finished() arrive on
+// the GUI thread. Owns its thread; lives on, and is used from, the GUI thread only.
 #include <QObject>
 #include <QString>
 #include <QThread>
-#include <atomic>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "identification/cell_fit.h"
@@ -39,7 +39,7 @@ class BatteryFitRunner : public QObject {
   void onThreadDone(std::shared_ptr<const CellFitResult> result, const QString& error);
 
   std::unique_ptr<QThread> thread_;
-  std::shared_ptr<std::atomic<bool>> stop_;
+  std::optional<WorkControl> stop_;  // the running fit's
   std::shared_ptr<const CellFitResult> last_;
 };
 

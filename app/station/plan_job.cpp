@@ -2,8 +2,8 @@
 #include "plan_job.h"
 
 #include <algorithm>
-#include <atomic>
 #include <exception>
+#include <string_view>
 
 #include "parallel/worker_pool.h"
 #include "planning/plan_service.h"
@@ -20,7 +20,7 @@ void predictUnderUncertainty(const PlanJob& job, const std::shared_ptr<const Rep
   if (!baseline_has_initial) routes.push_back(&out.initial);
   for (std::size_t i = 0; i < std::min(kUncertainCandidates, out.candidates.size()); ++i)
     routes.push_back(&out.candidates[i]);
-  std::atomic<bool> cancel{false};
+  const WorkControl cancel;  // set when the job is cancelled during the predictions
   ProgressReport report;
   report.calls = out.result.counters.calls;
   report.legs = out.result.counters.legs;
@@ -28,7 +28,7 @@ void predictUnderUncertainty(const PlanJob& job, const std::shared_ptr<const Rep
   report.best_reward = out.result.best_reward;
   report.best_route = out.result.best_route;
   const double total = static_cast<double>(routes.size()) * job.prediction_samples;
-  for (std::size_t k = 0; k < routes.size() && !cancel.load(); ++k) {
+  for (std::size_t k = 0; k < routes.size() && !cancel.stopRequested(); ++k) {
     UncertainOptions o;
     o.samples = job.prediction_samples;
     o.curve_dt_s = job.curve_dt_s;
@@ -37,17 +37,16 @@ void predictUnderUncertainty(const PlanJob& job, const std::shared_ptr<const Rep
     const bool first_candidate = !out.candidates.empty() && routes[k] == &out.candidates.front();
     if (routes[k] == &out.initial || first_candidate)
       o.no_return_samples = std::min(kNoReturnSamples, job.prediction_samples);
-    o.cancel = &cancel;
-    o.progress = [&](int done, int) {
-      if (job.stop.stopRequested()) cancel = true;
-      report.fraction = (static_cast<double>(k) * job.prediction_samples + done) / total;
-      if (progress && !progress->report(report)) cancel = true;
-    };
+    o.control = cancel.withProgress([&](long done, long, std::string_view) {
+      if (job.stop.stopRequested()) cancel.requestStop();
+      report.fraction = (static_cast<double>(k) * job.prediction_samples + static_cast<double>(done)) / total;
+      if (progress) progress->report(report);
+    });
     const std::vector<int>& route =
         routes[k] == &out.initial ? remainingInitialRoute(*nominal) : routes[k]->summary.route;
     routes[k]->uncertain = predictUncertain(nominal, route, o);
   }
-  if (cancel.load())
+  if (cancel.stopRequested())
     for (RoutePrediction* r : routes) r->uncertain.reset();
 }
 

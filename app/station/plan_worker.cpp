@@ -22,7 +22,6 @@ void PlanWorker::runSubmitted() {
     job.swap(job_);
   }
   if (!job) return;
-  stop_ = job->stop;
   auto outcome = std::make_shared<const PlanOutcome>(executePlanJob(*job, this));
   {
     const std::lock_guard lock(handover_);
@@ -36,7 +35,7 @@ std::shared_ptr<const PlanOutcome> PlanWorker::takeOutcome() {
   return std::move(outcome_);
 }
 
-bool PlanWorker::report(const ProgressReport& p) {
+void PlanWorker::report(const ProgressReport& p) {
   bool was_empty = false;
   {
     const std::lock_guard lock(handover_);
@@ -44,7 +43,6 @@ bool PlanWorker::report(const ProgressReport& p) {
     progress_ = p;
   }
   if (was_empty) emit progressAvailable();
-  return !stop_.stopRequested();
 }
 
 std::optional<ProgressReport> PlanWorker::takeProgress() {

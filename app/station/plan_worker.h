@@ -6,8 +6,8 @@
 // queue orders them too, but with a lock ThreadSanitizer cannot see, so the hand-over is made visible here.
 // It is the job's ProgressSink: report() is called on the planner thread, keeps the latest report in a
 // mutex-guarded slot and emits progressAvailable() when the slot was empty (the GUI takes the latest with
-// takeProgress(), so a fast planner never floods the event queue); it asks the planner to stop once a stop
-// was requested. Owned by the PlannerRunner.
+// takeProgress(), so a fast planner never floods the event queue); the job's StopCondition is how it is
+// cancelled. Owned by the PlannerRunner.
 #include <QObject>
 #include <memory>
 #include <mutex>
@@ -32,7 +32,7 @@ class PlanWorker : public QObject, public ProgressSink {
   void submit(PlanJob job);
   // Planner thread only: runs the submitted job, if any.
   void runSubmitted();
-  bool report(const ProgressReport& progress) override;
+  void report(const ProgressReport& progress) override;
   // Any thread, after finished(): the outcome of the last job (null when taken already).
   [[nodiscard]] std::shared_ptr<const PlanOutcome> takeOutcome();
   // Any thread, after progressAvailable(): the latest report not yet taken.
@@ -43,7 +43,6 @@ class PlanWorker : public QObject, public ProgressSink {
   void finished();
 
  private:
-  StopCondition stop_;  // planner thread only
   std::mutex handover_;
   std::optional<PlanJob> job_;                 // guarded by handover_
   std::shared_ptr<const PlanOutcome> outcome_;  // guarded by handover_

@@ -20,8 +20,7 @@ std::shared_ptr<const UncertainPrediction> predictUncertain(const std::shared_pt
   mc.risk = options.risk > 0.0 ? options.risk : settings->risk;
   mc.curves = true;
   mc.curve_dt_s = options.curve_dt_s;
-  mc.cancel = options.cancel;
-  mc.progress = options.progress;
+  mc.control = options.control;
   MonteCarloResult r = predictMonteCarlo(nominal, *settings, route, mc);
   if (r.cancelled || !r.curves) return nullptr;
   auto out = std::make_shared<UncertainPrediction>();
@@ -30,7 +29,7 @@ std::shared_ptr<const UncertainPrediction> predictUncertain(const std::shared_pt
   for (const SampleOutcome& o : r.outcomes)
     if (o.failed()) out->failures.push_back({o.end_x_m, o.end_y_m});
   out->risk = mc.risk;
-  if (options.no_return_samples > 0 && !(options.cancel && options.cancel->load())) {
+  if (options.no_return_samples > 0 && !options.control.stopRequested()) {
     RiskNoReturnOptions n;
     n.samples = options.no_return_samples;
     n.seed = mc.seed;

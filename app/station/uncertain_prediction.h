@@ -5,14 +5,13 @@
 // Monte Carlo on the evaluation stream (out of sample for a risk-aware plan, which uses the planning stream),
 // from the replanning point, on the core's worker pool. Depends on (scenario, route, samples) only, not on
 // the thread count. Qt-free; any thread.
-#include <atomic>
-#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include "mission/point_of_no_return.h"
 #include "mission/replanning_problem.h"
+#include "parallel/work_control.h"
 #include "uncertainty/banded_curves.h"
 #include "uncertainty/prediction_summary.h"
 
@@ -42,8 +41,8 @@ struct UncertainOptions {
   // > 0: also the point of no return at the risk level over this many samples (a search per sample, so a
   // few dozen; 0: none).
   int no_return_samples = 0;
-  const std::atomic<bool>* cancel = nullptr;        // set: stop; the result is then null
-  std::function<void(int done, int total)> progress;  // serialised
+  // Its stop ends the run (the result is then null); report(done, samples) after each sample, serialised.
+  WorkControl control;
 };
 
 // Null when the scenario has no uncertainty block or the run was cancelled.

@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <stop_token>
+#include <utility>
 
 #include "api/api_support.h"
 #include "api/scenario_data.h"
@@ -15,17 +16,20 @@
 namespace pdm::api {
 namespace {
 
-// Forwards the planner's progress to the request's callback (the service records a stop it asks for).
+// Forwards the planner's progress to the request's callback; its false is a stop request of `stop`.
 class ProgressAdapter : public ProgressSink {
  public:
-  explicit ProgressAdapter(const std::function<bool(const PlanProgress&)>& f) : f_(f) {}
-  bool report(const ProgressReport& p) override {
-    return f_(
-        {p.iteration, p.calls, p.legs, p.elapsed_s, p.fraction, p.has_solution, p.best_reward, p.best_route});
+  ProgressAdapter(const std::function<bool(const PlanProgress&)>& f, StopCondition stop)
+      : f_(f), stop_(std::move(stop)) {}
+  void report(const ProgressReport& p) override {
+    if (!f_({p.iteration, p.calls, p.legs, p.elapsed_s, p.fraction, p.has_solution, p.best_reward,
+             p.best_route}))
+      stop_.requestStop();
   }
 
  private:
   const std::function<bool(const PlanProgress&)>& f_;
+  StopCondition stop_;
 };
 
 Termination publicTermination(PlanTermination t) {
@@ -150,9 +154,9 @@ PlanReport plan(const PlanRequest& req) {
   service.max_calls = req.max_calls;
   service.max_legs = req.max_legs;
   service.time_limit_s = req.time_limit_s;
-  const std::stop_callback cancel(req.stop, [stop = service.stop] { stop.requestStop(); });
+  const StopBridge cancel(req.stop, service.stop.control());
   std::optional<ProgressAdapter> progress;
-  if (req.progress) progress.emplace(req.progress);
+  if (req.progress) progress.emplace(req.progress, service.stop);
   service.progress = progress ? &*progress : nullptr;
   out.eval_requested = req.eval_samples.has_value();
   if (req.eval_samples)

@@ -38,7 +38,7 @@ Table curvesTable(const BandedCurves& c) {
 
 Prediction publicPrediction(const PredictionSummary& p) {
   Prediction out;
-  out.method = p.method;
+  out.method = std::string(predictionMethodName(p.method));
   out.samples = p.samples;
   out.seed = p.seed;
   out.risk = p.risk;
@@ -93,7 +93,7 @@ Prediction predict(const PredictRequest& req) {
   } else {
     checkRoute(scenario, route);
   }
-  const StopFlag stop(req.stop);
+  const StopBridge stop(req.stop);
   Prediction out;
   if (req.method == "mc") {
     MonteCarloOptions o;
@@ -102,7 +102,7 @@ Prediction predict(const PredictRequest& req) {
     o.threads = threads;
     o.risk = risk;
     o.curves = req.curves;
-    o.cancel = stop.flag();
+    o.control = stop.control();
     MonteCarloResult r = predictMonteCarlo(nominal, settings, route, o);
     if (r.cancelled || stop.stopped()) throw Cancelled("the prediction was cancelled");
     out = publicPrediction(r.summary);
@@ -112,7 +112,9 @@ Prediction predict(const PredictRequest& req) {
     o.threads = threads;
     o.risk = risk;
     o.curves = req.curves;
+    o.control = stop.control();
     UnscentedResult r = predictUnscented(nominal, settings, route, o);
+    if (r.cancelled || stop.stopped()) throw Cancelled("the prediction was cancelled");
     r.summary.seed = seed;
     out = publicPrediction(r.summary);
     if (r.curves) out.curves = curvesTable(*r.curves);

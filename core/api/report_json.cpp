@@ -3,6 +3,7 @@
 // (docs/formats.md), written from the public reports with the keys and key order the command line uses.
 #include <nlohmann/json.hpp>
 
+#include "io/prediction_json.h"
 #include "pdm/battery.h"
 #include "pdm/fly.h"
 #include "pdm/predict.h"
@@ -18,19 +19,7 @@ J orNull(const std::optional<T>& v) {
 
 template <typename J>
 J noReturnJson(const PointOfNoReturn& p) {
-  switch (p.kind) {
-    case PointOfNoReturn::Kind::Never:
-      return J(nullptr);
-    case PointOfNoReturn::Kind::Always:
-      return J{{"always", true}};
-    case PointOfNoReturn::Kind::At:
-      return J{{"t_s", p.t_s}, {"x_m", p.x_m}, {"y_m", p.y_m}};
-  }
-  return J(nullptr);
-}
-
-nlohmann::ordered_json summaryJson(const Summary& s) {
-  return {{"mean", s.mean}, {"p5", s.p5}, {"p50", s.p50}, {"p95", s.p95}};
+  return pointOfNoReturnJson<J>(p);
 }
 
 }  // namespace
@@ -69,33 +58,7 @@ std::string toJson(const Flight& f, int indent) {
 
 std::string toJson(const Prediction& p, int indent) {
   using J = nlohmann::ordered_json;
-  J j;
-  j["method"] = p.method;
-  j["samples"] = p.samples;
-  j["seed"] = p.seed;
-  j["risk"] = p.risk;
-  j["failures"] = orNull<J>(p.failures);
-  j["allowed"] = orNull<J>(p.allowed);
-  j["p_failure"] = orNull<J>(p.p_failure);
-  j["p_failure_upper"] = orNull<J>(p.p_failure_upper);
-  if (p.method == "mc") {
-    J reasons = J::object();
-    for (const auto& [reason, count] : p.failure_reasons) reasons[reason] = count;
-    j["failure_reasons"] = reasons;
-  } else {
-    j["failure_reasons"] = nullptr;
-  }
-  j["reward"] = summaryJson(p.reward);
-  j["reward_collected"] = summaryJson(p.reward_collected);
-  j["soc_end"] = summaryJson(p.soc_end);
-  j["max_motor_temp_c"] = summaryJson(p.max_motor_temp_c);
-  j["duration_s"] = summaryJson(p.duration_s);
-  j["energy_index_end"] = summaryJson(p.energy_index_end);
-  j["health_index_end"] = summaryJson(p.health_index_end);
-  j["margin"] = summaryJson(p.margin);
-  j["failure_time_s"] = p.failure_time_s ? summaryJson(*p.failure_time_s) : J(nullptr);
-  j["wall_s"] = p.wall_s;
-  j["threads"] = p.threads;
+  J j = predictionJson(p, p.method);  // the one writer `pdm predict` uses too
   if (p.point_of_no_return) j["point_of_no_return"] = noReturnJson<J>(*p.point_of_no_return);
   return j.dump(indent);
 }

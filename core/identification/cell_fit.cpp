@@ -189,11 +189,13 @@ CellFitResult fitCell(const std::vector<MeasuredDischarge>& discharges, const Ce
 
   LeastSquaresOptions lo;
   lo.max_iterations = options.max_iterations;
-  if (options.progress)
-    lo.on_iteration = [&](const LeastSquaresIteration& it) {
-      return options.progress(
+  lo.on_iteration = [&](const LeastSquaresIteration& it) {
+    if (options.progress)
+      options.progress(
           {it.iteration, 1000.0 * std::sqrt(2.0 * it.cost / static_cast<double>(residuals)), it.evaluations});
-    };
+    options.control.report(it.iteration, options.max_iterations);
+    return !options.control.stopRequested();
+  };
   const LeastSquaresSummary s = solveLeastSquares(problem, params.start(), lo);
 
   result.cell = params.cellAt(s.x.data());

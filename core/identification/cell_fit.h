@@ -5,13 +5,14 @@
 // each file's measured current, at its measured times, from the second loaded row down to VEOD; all files
 // share one parameter set. Standard errors from the covariance at the solution scaled by the residual
 // variance. A pure function of its inputs: deterministic, single-threaded, safe to call from any thread;
-// `progress` is called on the calling thread and may stop the fit.
+// `progress` is called on the calling thread; `control` (any thread) stops the fit.
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "identification/measured_discharge.h"
 #include "io/battery_cell_file.h"
+#include "parallel/work_control.h"
 
 namespace pdm {
 
@@ -31,7 +32,10 @@ struct CellFitOptions {
   bool scale_start_to_data = true;
   int max_iterations = 100;
   double rtol = 1e-7;  // CVODE relative tolerance of each simulated discharge
-  std::function<bool(const CellFitProgress&)> progress;  // false stops the fit (the best point is kept)
+  // Its stop ends the fit after the current iteration (the best point is kept, `stopped`); it also hears
+  // report(iteration, max_iterations) after each iteration.
+  WorkControl control;
+  std::function<void(const CellFitProgress&)> progress;  // each iteration's detail, on the calling thread
 };
 
 struct FileFit {

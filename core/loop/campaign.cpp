@@ -13,7 +13,7 @@
 namespace pdm {
 
 std::vector<CampaignRun> flyCampaign(const Scenario& scenario, const CampaignOptions& o,
-                                     const std::function<void(int, int)>& progress) {
+                                     const WorkControl& control) {
   if (!o.valid())
     throw ConfigurationError("campaign: runs >= 1, threads >= 1, shard 0 <= I < N", "CampaignOptions");
   std::vector<int> ks;
@@ -23,17 +23,22 @@ std::vector<CampaignRun> flyCampaign(const Scenario& scenario, const CampaignOpt
   flight.dm.threads = 1;  // parallel over flights, not inside them
   flight.record_telemetry = false;
   flight.record_log = false;
-  std::mutex progress_mutex;
-  int done = 0;
+  std::vector<char> flown(ks.size(), 0);  // char, not bool: each worker writes its own slot
+  std::mutex done_mutex;
+  long done = 0;
   WorkerPool pool(o.threads);
   pool.parallelFor(ks.size(), [&](std::size_t i) {
+    if (control.stopRequested()) return;
     runs[i] = campaignRun(flyMission(scenario, o.seed + static_cast<std::uint64_t>(ks[i]), flight));
-    if (progress) {
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      progress(++done, static_cast<int>(ks.size()));
-    }
+    flown[i] = 1;
+    const std::lock_guard<std::mutex> lock(done_mutex);
+    control.report(++done, static_cast<long>(ks.size()));
   });
-  return runs;
+  if (done == static_cast<long>(ks.size())) return runs;
+  std::vector<CampaignRun> flown_runs;
+  for (std::size_t i = 0; i < ks.size(); ++i)
+    if (flown[i]) flown_runs.push_back(runs[i]);
+  return flown_runs;
 }
 
 std::string campaignSummaryJson(const std::string& runs_csv) {

@@ -6,13 +6,13 @@
 // Flights run in parallel on the core's worker pool, one thread each, every flight writing only its own
 // slot: the result does not depend on the thread count.
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <vector>
 
 #include "loop/campaign_run.h"
 #include "loop/flight_runner.h"
 #include "mission/scenario.h"
+#include "parallel/work_control.h"
 
 namespace pdm {
 
@@ -28,9 +28,10 @@ struct CampaignOptions {
   }
 };
 
-// Throws std::invalid_argument for invalid options; `progress(done, total)` after each flight (serialised).
+// Throws std::invalid_argument for invalid options; `control` hears report(done, total) after each flight
+// (serialised); once it is stopped no further flight starts and only the flights flown are returned.
 [[nodiscard]] std::vector<CampaignRun> flyCampaign(const Scenario& scenario, const CampaignOptions& options,
-                                                   const std::function<void(int, int)>& progress = {});
+                                                   const WorkControl& control = {});
 
 // summary.json's text (2-space indented, ending in a newline) of the runs in `runs_csv`.
 [[nodiscard]] std::string campaignSummaryJson(const std::string& runs_csv);

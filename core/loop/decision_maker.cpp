@@ -93,7 +93,7 @@ Decision DecisionMaker::replan(const std::string& reason, const VehicleState& na
   request.uncertainty = options_.uncertainty;
   if (options_.risk_aware) request.chance_samples = chance;
   const PlanResult r = runPlan(request).result;
-  d.status = std::string(planStatusName(r.status));
+  d.status = r.status;
   d.samples = options_.risk_aware ? options_.samples : 1;
   d.allowed = options_.risk_aware ? chance->allowed : 0;
   d.calls = r.counters.calls;

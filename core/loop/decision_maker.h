@@ -19,6 +19,7 @@
 #include "mission/loop_settings.h"
 #include "mission/replanning_problem.h"
 #include "mission/uncertainty_settings.h"
+#include "planning/plan_result.h"
 #include "planning/planner_params.h"
 #include "planning/stop_condition.h"
 
@@ -35,7 +36,7 @@ struct DecisionMakerOptions {
   double band_dt_s = 1.0;  // the band's grid: the telemetry interval
   long max_calls = 0;      // a budget of simulator calls per replanning (0: none)
   bool risk_aware = true;  // false: plan on the belief's mean alone (the deterministic planner)
-  StopCondition stop;      // a Cancel of the whole flight also stops a replanning (copies share the flag)
+  StopCondition stop;      // a Cancel of the whole flight also stops a replanning (copies share the token)
   DmSettings dm;
   UncertaintySettings uncertainty;
   [[nodiscard]] bool valid() const {
@@ -49,7 +50,7 @@ struct Decision {
   BeliefSummary belief;
   bool has_solution = false;  // false: no route met the risk; DM heads home directly
   std::vector<int> route;     // ids to fly, ending at home
-  std::string status;         // the planner's
+  PlanStatus status = PlanStatus::Infeasible;  // the planner's (its name only in the flight log)
   double predicted_reward = 0.0;
   int failures = 0;  // of the planning samples, on the chosen route
   int allowed = 0;

@@ -70,7 +70,7 @@ void FlightLog::replan(const Decision& d, double effective_s) {
        {"reason", d.reason},
        {"effective_t_s", effective_s},
        {"route", d.route},
-       {"status", d.status},
+       {"status", std::string(planStatusName(d.status))},
        {"has_solution", d.has_solution},
        {"predicted_reward", d.predicted_reward},
        {"failures", d.failures},

@@ -2,7 +2,6 @@
 #include "planning/plan_service.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 
 #include "pdm/error.h"
@@ -11,22 +10,6 @@
 
 namespace pdm {
 namespace {
-
-// Forwards to the caller's sink and remembers whether it asked to stop (a Cancel, not a budget).
-class RecordingProgress : public ProgressSink {
- public:
-  explicit RecordingProgress(ProgressSink* sink) : sink_(sink) {}
-  bool report(const ProgressReport& p) override {
-    const bool go_on = sink_->report(p);
-    if (!go_on) stopped_ = true;
-    return go_on;
-  }
-  [[nodiscard]] bool stopped() const { return stopped_; }
-
- private:
-  ProgressSink* sink_;
-  std::atomic<bool> stopped_{false};
-};
 
 StopCondition withBudgets(const PlanServiceRequest& req) {
   StopCondition stop = req.stop;
@@ -114,13 +97,10 @@ PlanServiceResult runPlan(const PlanServiceRequest& req) {
   const PlannerParams params = req.params.specs().empty() ? registry.paramsFor(out.planner) : req.params;
   out.problem = solvedProblem(req);
   const StopCondition stop = withBudgets(req);
-  std::optional<RecordingProgress> progress;
-  if (req.progress) progress.emplace(req.progress);
   auto planner = registry.create(out.planner, params);
-  out.result = planner->solve(out.problem, stop, progress ? &*progress : nullptr);
+  out.result = planner->solve(out.problem, stop, req.progress);
   out.result.planner = out.planner;
-  out.termination =
-      planTermination(out.result, stop, progress && progress->stopped(), req.max_calls.has_value());
+  out.termination = planTermination(out.result, stop, req.max_calls.has_value());
   rankCandidates(out.result);
   out.visited = visitedWith(*out.problem, out.result);
   if (req.evaluation && out.result.has_solution) out.eval = evaluateOutOfSample(req, out.result.best_route);

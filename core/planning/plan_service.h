@@ -38,11 +38,11 @@ struct PlanServiceRequest {
   std::shared_ptr<const ReplanningProblem> problem;  // the nominal problem (required)
   std::string planner;                               // a name the registry knows (resolvePlanner)
   PlannerParams params;                              // the planner's; no specs: the registry's defaults
-  StopCondition stop;                                // copies share the stop flag: keep one to cancel
+  StopCondition stop;                                // copies share its token: keep one to cancel
   // Budgets added to `stop` (the first condition to hold ends the search).
   std::optional<long> max_calls, max_legs;
   std::optional<double> time_limit_s;
-  ProgressSink* progress = nullptr;  // may be null; returning false stops the search (termination Cancelled)
+  ProgressSink* progress = nullptr;  // may be null; to cancel, stop.requestStop() (termination Cancelled)
   // The scenario's uncertainty (its defaults when it has none): the planning samples of `chance` and the
   // evaluation samples are drawn from it.
   UncertaintySettings uncertainty;

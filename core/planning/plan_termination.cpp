@@ -3,8 +3,7 @@
 
 namespace pdm {
 
-PlanTermination planTermination(const PlanResult& r, const StopCondition& stop, bool progress_stopped,
-                                bool has_call_budget) {
+PlanTermination planTermination(const PlanResult& r, const StopCondition& stop, bool has_call_budget) {
   if (r.status == PlanStatus::Optimal) return PlanTermination::Optimal;
   if (r.status != PlanStatus::Stopped) return PlanTermination::Exhausted;
   switch (stop.reason(r.counters)) {
@@ -19,7 +18,6 @@ PlanTermination planTermination(const PlanResult& r, const StopCondition& stop, 
     case StopReason::None:
       break;
   }
-  if (progress_stopped) return PlanTermination::Cancelled;
   return has_call_budget ? PlanTermination::CallLimit : PlanTermination::Cancelled;
 }
 

@@ -11,11 +11,11 @@ namespace pdm {
 
 enum class PlanTermination { Optimal, Exhausted, TimeLimit, CallLimit, LegLimit, Cancelled };
 
-// `progress_stopped`: the progress sink returned false. A planner that reserves calls ahead of its workers
-// (PF) stops on a call budget before its counters reach it: a Stopped result that no condition explains is
-// then CallLimit when `stop` has a call budget, else Cancelled.
+// A planner that reserves calls ahead of its workers (PF) stops on a call budget before its counters reach
+// it: a Stopped result that no condition explains is then CallLimit when `stop` has a call budget, else
+// Cancelled.
 [[nodiscard]] PlanTermination planTermination(const PlanResult& result, const StopCondition& stop,
-                                              bool progress_stopped, bool has_call_budget);
+                                              bool has_call_budget);
 
 // "optimal", "exhausted", "time", "calls", "legs", "cancelled" (`pdm plan --json` termination).
 [[nodiscard]] std::string_view planTerminationName(PlanTermination t);

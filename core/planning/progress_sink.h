@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Progress of a running planner (docs/planning.md section 7), as plain structs. The planner calls report() from
-// its own thread; an implementation that forwards to a GUI must be thread-safe. Returning false asks the
-// planner to stop (it then returns the best route found so far).
+// its own thread; an implementation that forwards to a GUI must be thread-safe. A report only informs: to
+// stop, request a stop of the planner's StopCondition (its WorkControl token); a request made during a
+// report stops the search at once (it then returns the best route found so far).
 #include <vector>
 
 namespace pdm {
@@ -21,7 +22,7 @@ struct ProgressReport {
 class ProgressSink {
  public:
   virtual ~ProgressSink() = default;
-  virtual bool report(const ProgressReport& progress) = 0;
+  virtual void report(const ProgressReport& progress) = 0;
 };
 
 }  // namespace pdm

@@ -126,7 +126,8 @@ void SearchContext::reportProgress(long iteration, double fraction, bool force) 
     r.best_reward = best_.reward;
     r.best_route = best_.route;
   }
-  if (!progress_->report(r)) stopped_ = true;
+  progress_->report(r);
+  if (stop_.stopRequested()) stopped_ = true;  // the sink's owner may have asked (a Cancel)
 }
 
 bool SearchContext::mayImprove(double reward_ub, double margin_ub, int failures_lb) const {

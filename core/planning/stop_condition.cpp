@@ -2,10 +2,13 @@
 #include "planning/stop_condition.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace pdm {
 
-StopCondition::StopCondition() : flags_{std::make_shared<std::atomic<bool>>(false)} {}
+StopCondition::StopCondition() : StopCondition(WorkControl{}) {}
+
+StopCondition::StopCondition(WorkControl control) : controls_{std::move(control)} {}
 
 StopCondition StopCondition::after(std::chrono::duration<double> time_limit, NowFunction now) {
   StopCondition s;
@@ -28,7 +31,7 @@ StopCondition StopCondition::maxLegs(long legs) {
 
 StopCondition StopCondition::operator|(const StopCondition& other) const {
   StopCondition s = *this;
-  s.flags_.insert(s.flags_.end(), other.flags_.begin(), other.flags_.end());
+  s.controls_.insert(s.controls_.end(), other.controls_.begin(), other.controls_.end());
   s.deadlines_.insert(s.deadlines_.end(), other.deadlines_.begin(), other.deadlines_.end());
   auto tighter = [](long a, long b) { return a < 0 ? b : (b < 0 ? a : std::min(a, b)); };
   s.max_calls_ = tighter(max_calls_, other.max_calls_);
@@ -37,12 +40,12 @@ StopCondition StopCondition::operator|(const StopCondition& other) const {
 }
 
 void StopCondition::requestStop() const {
-  for (const auto& f : flags_) f->store(true, std::memory_order_relaxed);
+  for (const auto& c : controls_) c.requestStop();
 }
 
 bool StopCondition::stopRequested() const {
-  return std::any_of(flags_.begin(), flags_.end(),
-                     [](const auto& f) { return f->load(std::memory_order_relaxed); });
+  return std::any_of(controls_.begin(), controls_.end(),
+                     [](const WorkControl& c) { return c.stopRequested(); });
 }
 
 bool StopCondition::shouldStop(const EvaluationCounters& c) const {

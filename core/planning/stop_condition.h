@@ -2,15 +2,17 @@
 #pragma once
 // When a planner must stop (docs/planning.md): a deadline, a budget of simulator calls or of legs
 // integrated, and an external stop request. A deadline reads a clock that tests may replace, so that no
-// test's verdict depends on the machine's speed. A cheap copyable value; copies share the stop flags, so
-// requestStop() from any thread (a Cancel button) stops every planner holding a copy. Combine with `|`.
-#include <atomic>
+// test's verdict depends on the machine's speed. A cheap copyable value; the stop request is a WorkControl's
+// token (parallel/work_control.h, the one cancel of planners and predictors) that copies share, so
+// requestStop() from any thread (a Cancel button) stops every planner holding a copy, and a predictor given
+// control() stops with them. Combine with `|`.
 #include <chrono>
 #include <functional>
 #include <memory>
 #include <vector>
 
 #include "mission/route_evaluator.h"
+#include "parallel/work_control.h"
 
 namespace pdm {
 
@@ -23,7 +25,9 @@ class StopCondition {
   // Reads the time a deadline is measured against; empty means Clock::now.
   using NowFunction = std::function<Clock::time_point()>;
 
-  StopCondition();  // never stops on its own; requestStop() still works
+  StopCondition();  // never stops on its own; requestStop() still works (a fresh token)
+  // Stops when `control` is asked to stop (and never on its own).
+  explicit StopCondition(WorkControl control);
 
   static StopCondition after(std::chrono::duration<double> time_limit, NowFunction now = {});
   static StopCondition maxCalls(long calls);
@@ -31,6 +35,9 @@ class StopCondition {
 
   // Stops when either does.
   [[nodiscard]] StopCondition operator|(const StopCondition& other) const;
+
+  // The token of this condition (the first one's after `|`): hand it to work that should stop with it.
+  [[nodiscard]] const WorkControl& control() const { return controls_.front(); }
 
   void requestStop() const;
   [[nodiscard]] bool stopRequested() const;
@@ -41,7 +48,7 @@ class StopCondition {
   [[nodiscard]] StopReason reason(const EvaluationCounters& counters) const;
 
  private:
-  std::vector<std::shared_ptr<std::atomic<bool>>> flags_;
+  std::vector<WorkControl> controls_;  // never empty
   struct Deadline {
     Clock::time_point at;
     NowFunction now;  // empty: Clock::now

@@ -24,11 +24,11 @@ MonteCarloResult predictMonteCarlo(const std::shared_ptr<const ReplanningProblem
   std::vector<SampleOutcome> outcomes(n);
   std::vector<SampleTrack> tracks(options.curves ? n : 0);
   std::vector<bool> done(n, false);
-  std::mutex progress_mutex;
+  std::mutex done_mutex;
   int finished = 0;
   WorkerPool pool(options.threads);
   pool.parallelFor(n, [&](std::size_t i) {
-    if (options.cancel && options.cancel->load()) return;
+    if (options.control.stopRequested()) return;
     const auto sample = options.sample
                             ? options.sample(i)
                             : SampleSet::makeSample(*nominal, drawer, settings, options.seed, options.stream, i);
@@ -40,10 +40,10 @@ MonteCarloResult predictMonteCarlo(const std::shared_ptr<const ReplanningProblem
       tracks[i].failed = !flight.ok();
       tracks[i].failure_time_s = flight.failure_time_s;
     }
-    std::lock_guard lock(progress_mutex);
+    std::lock_guard lock(done_mutex);  // also keeps the reports in the order of `finished`
     done[i] = true;
     ++finished;
-    if (options.progress) options.progress(finished, options.samples);
+    options.control.report(finished, options.samples);
   });
   MonteCarloResult r;
   r.cancelled = finished < options.samples;

@@ -6,7 +6,6 @@
 // ProgPy, a failed sample stays in every statistic at its failure values (dropping it would bias the means
 // toward survivors), and an alive-fraction curve shows how many have not failed. Cancel and progress from any
 // thread. A pure function apart from those callbacks.
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -15,6 +14,7 @@
 
 #include "mission/replanning_problem.h"
 #include "mission/uncertainty_settings.h"
+#include "parallel/work_control.h"
 #include "uncertainty/banded_curves.h"
 #include "uncertainty/prediction_summary.h"
 #include "uncertainty/sample_streams.h"
@@ -33,8 +33,9 @@ struct MonteCarloOptions {
   // When set, sample i is sample(i) instead of the draw (seed, stream, i) of `settings`: the mission loop
   // predicts from its belief. Called from the worker threads: must be thread-safe and a pure function of i.
   std::function<std::shared_ptr<const ReplanningProblem>(std::size_t i)> sample;
-  const std::atomic<bool>* cancel = nullptr;        // set to stop early (the result is then partial)
-  std::function<void(int done, int total)> progress;  // called after each sample, serialised
+  // Its stop ends the run early (the result is then partial, `cancelled`); report(done, samples) after each
+  // sample, serialised.
+  WorkControl control;
   [[nodiscard]] bool valid() const { return samples >= 1 && threads >= 1 && risk > 0.0 && risk < 1.0; }
 };
 

@@ -7,9 +7,13 @@
 
 namespace pdm {
 
+std::string_view predictionMethodName(PredictionMethod m) {
+  return m == PredictionMethod::Unscented ? "ut" : "mc";
+}
+
 PredictionSummary summarizeOutcomes(const std::vector<SampleOutcome>& outcomes, std::uint64_t seed, double risk) {
   PredictionSummary p;
-  p.method = "mc";
+  p.method = PredictionMethod::MonteCarlo;
   p.samples = static_cast<int>(outcomes.size());
   p.seed = seed;
   p.risk = risk;

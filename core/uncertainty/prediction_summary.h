@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "uncertainty/sample_outcome.h"
@@ -15,8 +16,13 @@
 
 namespace pdm {
 
+enum class PredictionMethod { MonteCarlo, Unscented };
+
+// "mc" or "ut", as `pdm predict --method` and its JSON name them.
+[[nodiscard]] std::string_view predictionMethodName(PredictionMethod m);
+
 struct PredictionSummary {
-  std::string method = "mc";  // "mc" or "ut"
+  PredictionMethod method = PredictionMethod::MonteCarlo;
   int samples = 0;
   std::uint64_t seed = 0;
   double risk = 0.05;

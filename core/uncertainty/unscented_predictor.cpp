@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <mutex>
 
 #include "mission/mission_flight.h"
 #include "parallel/worker_pool.h"
@@ -48,6 +49,41 @@ Summary meanAndSpread(const std::vector<double>& y, const Weights& w) {
   return s;
 }
 
+// Each sigma point's track on a common grid (held after its end), then mean and spread per time.
+BandedCurves unscentedCurves(const ReplanningProblem& nominal, const std::vector<Trajectory>& tracks,
+                             const Weights& w, double curve_dt_s) {
+  const std::size_t points = tracks.size();
+  double t_end = nominal.start.t_s;
+  for (const Trajectory& t : tracks)
+    if (!t.samples.empty()) t_end = std::max(t_end, t.samples.back().t_s);
+  const double dt = curve_dt_s > 0.0 ? curve_dt_s : nominal.sim_options.dt_s;
+  BandedCurves c;
+  for (double t = nominal.start.t_s;; t += dt) {
+    c.t_s.push_back(std::min(t, t_end));
+    if (t >= t_end - 1e-9) break;
+  }
+  c.alive_fraction.assign(c.t_s.size(), 1.0);
+  std::vector<std::size_t> cursor(points, 0);
+  std::vector<std::vector<double>> y(kBandQuantities, std::vector<double>(points, 0.0));
+  for (std::size_t k = 0; k < c.t_s.size(); ++k) {
+    for (std::size_t p = 0; p < points; ++p) {
+      const auto& samples = tracks[p].samples;
+      std::size_t& j = cursor[p];
+      while (j + 1 < samples.size() && samples[j + 1].t_s <= c.t_s[k] + 1e-9) ++j;
+      for (std::size_t q = 0; q < kBandQuantities; ++q)
+        y[q][p] = samples.empty() ? 0.0 : bandValue(samples[j], static_cast<BandQuantity>(q));
+    }
+    for (std::size_t q = 0; q < kBandQuantities; ++q) {
+      const Summary m = meanAndSpread(y[q], w);
+      c.bands[q].p5.push_back(m.p5);
+      c.bands[q].p50.push_back(m.p50);
+      c.bands[q].p95.push_back(m.p95);
+      c.bands[q].mean.push_back(m.mean);
+    }
+  }
+  return c;
+}
+
 }  // namespace
 
 UnscentedResult predictUnscented(const std::shared_ptr<const ReplanningProblem>& nominal,
@@ -61,8 +97,11 @@ UnscentedResult predictUnscented(const std::shared_ptr<const ReplanningProblem>&
   const Weights w = weightsFor(n);
   std::vector<SampleOutcome> out(points);
   std::vector<Trajectory> tracks(options.curves ? points : 0);
+  std::mutex done_mutex;
+  long finished = 0;
   WorkerPool pool(options.threads);
   pool.parallelFor(points, [&](std::size_t p) {
+    if (options.control.stopRequested()) return;
     std::vector<double> z(n, 0.0);
     if (p > 0) z[(p - 1) % n] = p <= n ? spread : -spread;
     const auto sample = makeSampleProblem(*nominal, drawer.at(z), nullptr);
@@ -70,14 +109,17 @@ UnscentedResult predictUnscented(const std::shared_ptr<const ReplanningProblem>&
     const RouteOutcome flight =
         flyRoute(*sim, sample->scenario, sample->start, route, options.curves ? &tracks[p] : nullptr);
     out[p] = sampleOutcome(*sample->model, flight);
+    const std::lock_guard lock(done_mutex);
+    options.control.report(++finished, static_cast<long>(points));
   });
 
   UnscentedResult r;
+  r.cancelled = finished < static_cast<long>(points);
   r.sigma_points = static_cast<int>(points);
   r.left_out_paths = settings.wind.gust_sigma_mps > 0.0 || settings.process_noise.soc_per_sqrt_s > 0.0 ||
                      settings.process_noise.temp_c_per_sqrt_s > 0.0;
   PredictionSummary& s = r.summary;
-  s.method = "ut";
+  s.method = PredictionMethod::Unscented;
   s.samples = static_cast<int>(points);
   s.risk = options.risk;
   s.within_risk = !out[0].failed();
@@ -94,38 +136,7 @@ UnscentedResult predictUnscented(const std::shared_ptr<const ReplanningProblem>&
   s.energy_index_end = of([](const SampleOutcome& o) { return o.energy_index_end; });
   s.health_index_end = of([](const SampleOutcome& o) { return o.health_index_end; });
   s.margin = of([](const SampleOutcome& o) { return o.margin; });
-  if (options.curves) {
-    // Each sigma point's track on a common grid (held after its end), then mean and spread per time.
-    double t_end = nominal->start.t_s;
-    for (const Trajectory& t : tracks)
-      if (!t.samples.empty()) t_end = std::max(t_end, t.samples.back().t_s);
-    const double dt = options.curve_dt_s > 0.0 ? options.curve_dt_s : nominal->sim_options.dt_s;
-    BandedCurves c;
-    for (double t = nominal->start.t_s;; t += dt) {
-      c.t_s.push_back(std::min(t, t_end));
-      if (t >= t_end - 1e-9) break;
-    }
-    c.alive_fraction.assign(c.t_s.size(), 1.0);
-    std::vector<std::size_t> cursor(points, 0);
-    std::vector<std::vector<double>> y(kBandQuantities, std::vector<double>(points, 0.0));
-    for (std::size_t k = 0; k < c.t_s.size(); ++k) {
-      for (std::size_t p = 0; p < points; ++p) {
-        const auto& samples = tracks[p].samples;
-        std::size_t& j = cursor[p];
-        while (j + 1 < samples.size() && samples[j + 1].t_s <= c.t_s[k] + 1e-9) ++j;
-        for (std::size_t q = 0; q < kBandQuantities; ++q)
-          y[q][p] = samples.empty() ? 0.0 : bandValue(samples[j], static_cast<BandQuantity>(q));
-      }
-      for (std::size_t q = 0; q < kBandQuantities; ++q) {
-        const Summary m = meanAndSpread(y[q], w);
-        c.bands[q].p5.push_back(m.p5);
-        c.bands[q].p50.push_back(m.p50);
-        c.bands[q].p95.push_back(m.p95);
-        c.bands[q].mean.push_back(m.mean);
-      }
-    }
-    r.curves = std::move(c);
-  }
+  if (options.curves && !r.cancelled) r.curves = unscentedCurves(*nominal, tracks, w, options.curve_dt_s);
   s.threads = options.threads;
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return r;

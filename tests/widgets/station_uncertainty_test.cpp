@@ -7,7 +7,7 @@
 #include <QComboBox>
 #include <QTableWidget>
 #include <QTest>
-#include <atomic>
+#include <string_view>
 
 #include "candidate_list.h"
 #include "curve_panel.h"
@@ -129,20 +129,18 @@ class StationUncertaintyTest : public QObject {
   void aCancelledPredictionLeavesNoBands() {
     const pdm::Scenario s = pdm::test::loadBundled("paper-10wp-uncertain.json");
     auto problem = pdm::buildReplanningProblem(s);
-    std::atomic<bool> cancel{true};
     UncertainOptions o;
     o.samples = kSamples;
-    o.cancel = &cancel;
+    o.control.requestStop();
     QVERIFY(predictUncertain(problem, {4, 8, 9, 7, 1}, o) == nullptr);
-    cancel = false;
-    int last = 0;
-    o.progress = [&](int done, int total) {
-      QCOMPARE(total, kSamples);
+    long last = 0;
+    o.control = pdm::WorkControl([&](long done, long total, std::string_view) {
+      QCOMPARE(total, static_cast<long>(kSamples));
       last = done;
-    };
+    });
     const auto full = predictUncertain(problem, {4, 8, 9, 7, 1}, o);
     QVERIFY(full != nullptr);
-    QCOMPARE(last, kSamples);
+    QCOMPARE(last, static_cast<long>(kSamples));
     QCOMPARE(full->summary.samples, kSamples);
   }
 };

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <string_view>
 
 #include "identification/cell_fit_parameters.h"
 #include "identification/discharge_prediction.h"
@@ -178,19 +179,25 @@ TEST(CellFit, NamesThatTheVoltageDoesNotShowAreRejected) {
   EXPECT_THROW((void)fitCell({}, {}), std::invalid_argument);
 }
 
-TEST(CellFit, ProgressCanStopTheFitAndTheBestPointIsKept) {
+TEST(CellFit, ItsWorkControlStopsTheFitAndTheBestPointIsKept) {
   const MeasuredDischarge d = syntheticDischarge(knownCell(), 0.0, 1);
   CellFitOptions o;
   int calls = 0;
+  long reported = -1;
+  o.control = WorkControl([&](long done, long total, std::string_view) {
+    EXPECT_EQ(total, o.max_iterations);
+    reported = done;
+  });
   o.progress = [&](const CellFitProgress& p) {
     ++calls;
     EXPECT_GT(p.evaluations, 0);
-    return p.iteration < 2;
+    if (p.iteration >= 2) o.control.requestStop();  // a copy: the fit holds another
   };
   const CellFitResult r = fitCell({d}, o);
   EXPECT_TRUE(r.stopped);
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(calls, 3);
+  EXPECT_EQ(reported, 2);
   EXPECT_TRUE(std::isfinite(r.rmse_mv));
 }
 

@@ -67,17 +67,19 @@ namespace {
 
 class CountingSink : public ProgressSink {
  public:
-  explicit CountingSink(long stop_after = -1) : stop_after_(stop_after) {}
-  bool report(const ProgressReport& p) override {
+  explicit CountingSink(long stop_after = -1, StopCondition stop = {})
+      : stop_after_(stop_after), stop_(std::move(stop)) {}
+  void report(const ProgressReport& p) override {
     ++reports;
     last = p;
-    return stop_after_ < 0 || reports < stop_after_;
+    if (stop_after_ >= 0 && reports >= stop_after_) stop_.requestStop();
   }
   long reports = 0;
   ProgressReport last;
 
  private:
   long stop_after_;
+  StopCondition stop_;
 };
 
 }  // namespace
@@ -118,8 +120,9 @@ TEST(Backtracking, ExternalStopRequestAndProgressSink) {
   EXPECT_EQ(sink.last.calls, r.counters.calls);   // the final report is complete
   EXPECT_DOUBLE_EQ(sink.last.fraction, 1.0);
 
-  CountingSink stopper(1);   // asks to stop at its first report
-  const PlanResult stopped = bt.solve(problem, {}, &stopper);
+  const StopCondition cancel;
+  CountingSink stopper(1, cancel);  // asks to stop at its first report
+  const PlanResult stopped = bt.solve(problem, cancel, &stopper);
   EXPECT_EQ(stopped.status, PlanStatus::Stopped);
   EXPECT_LT(stopped.counters.calls, r.counters.calls);
 }

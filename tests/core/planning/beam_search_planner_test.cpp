@@ -64,15 +64,17 @@ void expectFeasible(const std::shared_ptr<const ReplanningProblem>& problem, con
 
 class Recorder : public ProgressSink {
  public:
-  explicit Recorder(int stop_after = -1) : stop_after_(stop_after) {}
-  bool report(const ProgressReport& p) override {
+  explicit Recorder(int stop_after = -1, StopCondition stop = {})
+      : stop_after_(stop_after), stop_(std::move(stop)) {}
+  void report(const ProgressReport& p) override {
     reports.push_back(p);
-    return stop_after_ < 0 || static_cast<int>(reports.size()) < stop_after_;
+    if (stop_after_ >= 0 && static_cast<int>(reports.size()) >= stop_after_) stop_.requestStop();
   }
   std::vector<ProgressReport> reports;
 
  private:
   int stop_after_;
+  StopCondition stop_;
 };
 
 }  // namespace
@@ -182,8 +184,9 @@ TEST(BeamSearchPlanner, ReportsProgressAndStopsWhenTheSinkAsks) {
   EXPECT_DOUBLE_EQ(sink.reports.back().fraction, 1.0);
   EXPECT_DOUBLE_EQ(sink.reports.back().best_reward, r.best_reward);
 
-  Recorder stopper(1);  // asks to stop at its first report
-  const PlanResult stopped = plan("beam", problem, {}, &stopper);
+  const StopCondition cancel;
+  Recorder stopper(1, cancel);  // asks to stop at its first report
+  const PlanResult stopped = plan("beam", problem, cancel, &stopper);
   EXPECT_EQ(stopped.status, PlanStatus::Stopped);
   EXPECT_LT(stopped.counters.legs, r.counters.legs);
   expectFeasible(problem, stopped);

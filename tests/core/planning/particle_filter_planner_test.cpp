@@ -38,10 +38,7 @@ ParticleFilterPlanner::Options withSeed(std::uint64_t seed, int particles = 10, 
 
 class Recorder : public ProgressSink {
  public:
-  bool report(const ProgressReport& p) override {
-    reports.push_back(p);
-    return true;
-  }
+  void report(const ProgressReport& p) override { reports.push_back(p); }
   std::vector<ProgressReport> reports;
 };
 
@@ -149,13 +146,18 @@ TEST(ParticleFilterPlanner, StoppedEarlyReturnsAFeasibleRouteFoundSoFar) {
   EXPECT_DOUBLE_EQ(e.reward, r.best_reward);
 }
 
-TEST(ParticleFilterPlanner, StopsWhenTheProgressSinkAsks) {
-  class StopAfterFirst : public ProgressSink {
+TEST(ParticleFilterPlanner, StopsWhenAStopIsRequestedDuringAReport) {
+  const StopCondition stop;
+  class StopAtFirst : public ProgressSink {
    public:
-    bool report(const ProgressReport&) override { return ++seen > 1; }  // stop at the first report
+    explicit StopAtFirst(StopCondition s) : stop(std::move(s)) {}
+    void report(const ProgressReport&) override {
+      if (++seen == 1) stop.requestStop();  // at the first report; a copy shares the planner's token
+    }
+    StopCondition stop;
     int seen = 0;
-  } sink;
-  const PlanResult r = runPf("paper-08wp", withSeed(4), {}, &sink);
+  } sink(stop);
+  const PlanResult r = runPf("paper-08wp", withSeed(4), stop, &sink);
   EXPECT_EQ(r.status, PlanStatus::Stopped);
   EXPECT_EQ(r.iterations, 1);
   EXPECT_TRUE(r.has_solution);

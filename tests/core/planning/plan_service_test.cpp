@@ -193,10 +193,7 @@ TEST(PlanService, SaysWhatEndedTheSearch) {
 TEST(PlanService, ForwardsProgressToTheCallersSink) {
   struct Counting : ProgressSink {
     int reports = 0;
-    bool report(const ProgressReport&) override {
-      ++reports;
-      return true;
-    }
+    void report(const ProgressReport&) override { ++reports; }
   } sink;
   PlanServiceRequest req = requestFor(buildReplanningProblem(test::bundledScenario("paper-07wp")), "bt");
   req.progress = &sink;
