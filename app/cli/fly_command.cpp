@@ -3,11 +3,12 @@
 
 #include <chrono>
 #include <iostream>
-#include <nlohmann/json.hpp>
 
+#include "api/fly_report.h"
 #include "flight_arguments.h"
 #include "io/atomic_file_write.h"
 #include "io/number_text.h"
+#include "loop/flight_log.h"
 #include "parallel/worker_pool.h"
 #include "scenario_argument.h"
 
@@ -43,41 +44,6 @@ bool writeOrReport(const std::string& text, const std::string& path, const char*
   return true;
 }
 
-nlohmann::json flightJson(const FlightResult& r, double wall_s) {
-  using J = nlohmann::json;
-  J faults = J::array();
-  for (const TimedFault& f : r.faults)
-    faults.push_back({{"motor", f.motor},
-                      {"onset_s", f.onset_s},
-                      {"efficiency", f.efficiency},
-                      {"magnitude", f.magnitude},
-                      {"growth_per_min", f.growth_per_s * 60.0}});
-  J detections = J::array();
-  for (const DetectionRecord& d : r.detections)
-    detections.push_back(
-        {{"t_s", d.t_s}, {"motor", d.motor}, {"efficiency_estimate", d.efficiency_estimate}});
-  J replans = J::array();
-  for (const ReplanRecord& p : r.replans)
-    replans.push_back(
-        {{"t_s", p.t_s}, {"reason", p.reason}, {"route", p.route}, {"planner_wall_s", p.planner_wall_s}});
-  J j;
-  j["outcome"] = r.outcome;
-  j["reward"] = r.reward;
-  j["reward_collected"] = r.reward_collected;
-  j["visited"] = r.visited;
-  j["duration_s"] = r.duration_s;
-  j["seed"] = r.seed;
-  j["faults"] = faults;
-  j["detections"] = detections;
-  j["detection_delay_s"] = r.detection_delay_s ? J(*r.detection_delay_s) : J(nullptr);
-  j["false_alarms"] = r.false_alarms;
-  j["replans"] = replans;
-  j["soc_rmse"] = r.soc_rmse;
-  j["efficiency_error"] = r.efficiency_error ? J(*r.efficiency_error) : J(nullptr);
-  j["wall_s"] = wall_s;
-  return j;
-}
-
 int run(const FlyArgs& a) {
   const auto scenario = loadScenarioOrReport(a.scenario, "fly");
   if (!scenario) return kExitBadInput;
@@ -94,23 +60,22 @@ int run(const FlyArgs& a) {
   const FlightResult r = flyMission(*scenario, setup->seed, setup->options);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (!a.log_path.empty()) {
-    std::string text;
-    for (const std::string& line : r.log) text += line + "\n";
-    if (!writeOrReport(text, a.log_path, "--log")) return kExitBadInput;
+    if (!writeOrReport(flightLogText(r.events), a.log_path, "--log")) return kExitBadInput;
   }
   if (!a.csv_path.empty() && !writeOrReport(telemetryCsv(r.telemetry), a.csv_path, "--csv"))
     return kExitBadInput;
   if (a.json) {
-    std::cout << flightJson(r, wall_s).dump(2) << "\n";
+    std::cout << api::toJson(api::flyReport(r, wall_s)) << "\n";
   } else {
-    std::cout << "outcome " << r.outcome << ", reward " << r.reward << " (collected " << r.reward_collected
-              << "), " << r.duration_s << " s of flight, seed " << r.seed << "\n";
+    std::cout << "outcome " << missionOutcomeName(r.outcome) << ", reward " << r.reward << " (collected "
+              << r.reward_collected << "), " << r.duration_s << " s of flight, seed " << r.seed << "\n";
     for (const DetectionRecord& d : r.detections)
       std::cout << "  detection at " << d.t_s << " s: motor " << d.motor << ", efficiency "
                 << d.efficiency_estimate << (d.false_alarm ? " (false alarm)" : "") << "\n";
     if (r.detection_delay_s) std::cout << "  detection delay " << *r.detection_delay_s << " s\n";
     for (const ReplanRecord& p : r.replans)
-      std::cout << "  replan at " << p.t_s << " s (" << p.reason << "): " << idListText(p.route) << "\n";
+      std::cout << "  replan at " << p.t_s << " s (" << replanReasonName(p.reason)
+                << "): " << idListText(p.route) << "\n";
     std::cout << "  " << wall_s << " s of wall time\n";
   }
   return r.landed() ? kExitOk : kExitFailed;  // home, or safely at a rally point

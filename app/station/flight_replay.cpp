@@ -1,9 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "flight_replay.h"
 
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <QObject>
 #include <QStringList>
 #include <algorithm>
@@ -15,9 +12,9 @@ namespace {
 
 constexpr double kTimeEps = 1e-9;
 
-QString routeText(const QJsonArray& route) {
+QString routeText(const std::vector<int>& route) {
   QStringList ids;
-  for (const QJsonValue& v : route) ids << QString::number(v.toInt());
+  for (const int id : route) ids << QString::number(id);
   return ids.join(QStringLiteral(" → "));
 }
 
@@ -25,54 +22,60 @@ QString seconds(double t_s) {
   return QString::number(t_s, 'f', t_s < 100.0 ? 1 : 0) + QStringLiteral(" s");
 }
 
+QString fixed(double v, int digits) {
+  return QString::number(v, 'f', digits);
+}
+
+// One overload per event type: what the timeline says of it.
+QString eventText(const FaultOnsetEvent& e) {
+  return QObject::tr("truth: motor %1 fault, efficiency %2").arg(e.motor).arg(fixed(e.efficiency, 2));
+}
+
+QString eventText(const DetectionEvent& e) {
+  return QObject::tr("DX: fault detected on motor %1, efficiency ≈ %2%3")
+      .arg(e.motor)
+      .arg(fixed(e.efficiency_estimate, 2))
+      .arg(e.false_alarm ? QObject::tr(" (false alarm)") : QString());
+}
+
+QString eventText(const DeviationEvent& e) {
+  return QObject::tr("DM: %1 left its band (%2)").arg(QString::fromStdString(e.quantity), fixed(e.value, 3));
+}
+
+QString eventText(const ReplanEvent& e) {
+  return QObject::tr("DM: replan (%1): %2, predicted reward %3")
+      .arg(QLatin1String(replanReasonName(e.reason)), routeText(e.route), fixed(e.predicted_reward, 1));
+}
+
+QString eventText(const RouteCommandedEvent& e) {
+  return QObject::tr("route commanded: %1").arg(routeText(e.route));
+}
+
+QString eventText(const WaypointReachedEvent& e) {
+  return QObject::tr("waypoint %1 reached").arg(e.id);
+}
+
+QString eventText(const LandedEvent&) {
+  return QObject::tr("landed at home");
+}
+
+QString eventText(const FailureEvent& e) {
+  return QObject::tr("failure: %1").arg(gui::failureReasonText(e.reason));
+}
+
 }  // namespace
 
-FlightEvent flightEventFromLog(const std::string& line) {
-  const QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(line)).object();
-  FlightEvent e;
-  if (!o.contains(QStringLiteral("type")) || !o.contains(QStringLiteral("t_s"))) return e;
-  e.type = o.value(QStringLiteral("type")).toString();
-  e.t_s = o.value(QStringLiteral("t_s")).toDouble();
-  const auto num = [&o](const char* key, int digits) {
-    return QString::number(o.value(QLatin1String(key)).toDouble(), 'f', digits);
-  };
-  if (e.type == QLatin1String("fault_onset")) {
-    e.text = QObject::tr("truth: motor %1 fault, efficiency %2")
-                 .arg(o.value("motor").toInt())
-                 .arg(num("efficiency", 2));
-  } else if (e.type == QLatin1String("detection")) {
-    e.text = QObject::tr("DX: fault detected on motor %1, efficiency ≈ %2%3")
-                 .arg(o.value("motor").toInt())
-                 .arg(num("efficiency_estimate", 2))
-                 .arg(o.value("false_alarm").toBool() ? QObject::tr(" (false alarm)") : QString());
-  } else if (e.type == QLatin1String("deviation")) {
-    e.text = QObject::tr("DM: %1 left its band (%2)").arg(o.value("quantity").toString(), num("value", 3));
-  } else if (e.type == QLatin1String("replan")) {
-    e.text = QObject::tr("DM: replan (%1): %2, predicted reward %3")
-                 .arg(o.value("reason").toString(), routeText(o.value("route").toArray()),
-                      num("predicted_reward", 1));
-  } else if (e.type == QLatin1String("route_commanded")) {
-    e.text = QObject::tr("route commanded: %1").arg(routeText(o.value("route").toArray()));
-  } else if (e.type == QLatin1String("waypoint_reached")) {
-    e.id = o.value("id").toInt();
-    e.text = QObject::tr("waypoint %1 reached").arg(e.id);
-  } else if (e.type == QLatin1String("landed")) {
-    e.text = QObject::tr("landed at home");
-  } else if (e.type == QLatin1String("failure")) {
-    e.text = QObject::tr("failure: %1").arg(gui::failureReasonText(o.value("reason").toString()));
-  } else {
-    e.text = e.type;
-  }
-  e.text = seconds(e.t_s) + QStringLiteral("  ") + e.text;
-  return e;
+TimelineEvent timelineEvent(const FlightEvent& event) {
+  const double t_s = eventTime(event);
+  const QString text = std::visit([](const auto& e) { return eventText(e); }, event);
+  return {event, t_s, seconds(t_s) + QStringLiteral("  ") + text};
 }
 
 FlightReplay::FlightReplay(std::shared_ptr<const FlightResult> flight, std::vector<int> initial_route)
     : flight_(std::move(flight)), initial_route_(std::move(initial_route)) {
-  for (const std::string& line : flight_->log)
-    if (FlightEvent e = flightEventFromLog(line); !e.type.isEmpty()) events_.push_back(std::move(e));
+  for (const FlightEvent& e : flight_->events) events_.push_back(timelineEvent(e));
   std::stable_sort(events_.begin(), events_.end(),
-                   [](const FlightEvent& a, const FlightEvent& b) { return a.t_s < b.t_s; });
+                   [](const TimelineEvent& a, const TimelineEvent& b) { return a.t_s < b.t_s; });
 }
 
 double FlightReplay::durationS() const {
@@ -122,7 +125,7 @@ int FlightReplay::bandIndexAt(double t_s) const {
 
 int FlightReplay::eventCountBy(double t_s) const {
   return static_cast<int>(std::count_if(events_.begin(), events_.end(),
-                                        [t_s](const FlightEvent& e) { return e.t_s <= t_s + kTimeEps; }));
+                                        [t_s](const TimelineEvent& e) { return e.t_s <= t_s + kTimeEps; }));
 }
 
 }  // namespace pdm::station

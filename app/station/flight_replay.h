@@ -2,7 +2,8 @@
 #pragma once
 // A recorded flight (flyMission's FlightResult) read back at a mission time T, for the Fly mode: the
 // telemetry sample at T, the routes DM had decided by T (the initial route before any), the band stored for
-// the active route, the event timeline up to T from the flight's JSON-Lines log. A pure function of the
+// the active route, the event timeline up to T from the flight's typed events (loop/flight_event.h). A pure
+// function of the
 // recording and T, so play, pause, step and seek are cheap and two replays of one seed agree. Immutable
 // after construction; safe to share between threads as a const snapshot.
 #include <QString>
@@ -13,12 +14,10 @@
 
 namespace pdm::station {
 
-struct FlightEvent {
+struct TimelineEvent {
+  FlightEvent event;  // the flight's
   double t_s = 0.0;
-  QString
-      type;  // the log's: fault_onset, detection, deviation, replan, route_commanded, waypoint_reached, ...
   QString text;  // one line for the timeline
-  int id = 0;    // waypoint_reached: the waypoint
 };
 
 class FlightReplay {
@@ -40,16 +39,16 @@ class FlightReplay {
   // Index in flight().bands of the band stored last at or before T (the take-off band at T = 0); -1
   // without bands.
   [[nodiscard]] int bandIndexAt(double t_s) const;
-  [[nodiscard]] const std::vector<FlightEvent>& events() const { return events_; }
+  [[nodiscard]] const std::vector<TimelineEvent>& events() const { return events_; }
   [[nodiscard]] int eventCountBy(double t_s) const;  // events with t_s <= T
 
  private:
   std::shared_ptr<const FlightResult> flight_;
   std::vector<int> initial_route_;
-  std::vector<FlightEvent> events_;
+  std::vector<TimelineEvent> events_;
 };
 
-// The timeline's line for one JSON-Lines log entry; empty type when the line is not an event.
-[[nodiscard]] FlightEvent flightEventFromLog(const std::string& line);
+// The timeline's line for one event of the flight: "12.5 s  waypoint 3 reached".
+[[nodiscard]] TimelineEvent timelineEvent(const FlightEvent& event);
 
 }  // namespace pdm::station

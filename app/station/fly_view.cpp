@@ -25,6 +25,13 @@ const QColor kReplan(0, 158, 115);
 const QColor kDetection(213, 40, 0);
 constexpr int kBandAlpha = 50;
 
+// How the flight ended, in words: "landed at a rally point", "motor too hot", ... ("home" for home).
+QString outcomeText(const MissionOutcome& o) {
+  if (o.kind == MissionOutcome::Kind::Rally) return gui::failureReasonText(QStringLiteral("rally"));
+  return o.kind == MissionOutcome::Kind::Home ? gui::failureReasonText(FailureReason::None)
+                                              : gui::failureReasonText(o.failure);
+}
+
 QVector<double> slice(const std::vector<double>& v, std::size_t from, std::size_t to) {
   return QVector<double>(v.begin() + static_cast<std::ptrdiff_t>(from),
                          v.begin() + static_cast<std::ptrdiff_t>(to));
@@ -83,8 +90,9 @@ void plotQuantities(gui::TimeSeriesPlot* plot, const FlightReplay& replay, doubl
   band_key.width_px = 7.0;
   plot->addLegendEntry(QObject::tr("DM's 5–95 %"), band_key);
   for (const ReplanRecord& r : replay.replansBy(t_s))
-    plot->addVerticalMarker(r.t_s, r.reason == "deviation" ? QObject::tr("deviation") : QObject::tr("replan"),
-                            kReplan);
+    plot->addVerticalMarker(
+        r.t_s, r.reason == ReplanReason::Deviation ? QObject::tr("deviation") : QObject::tr("replan"),
+        kReplan);
   for (const DetectionRecord& d : replay.flight().detections)
     if (d.t_s <= t_s)
       plot->addVerticalMarker(d.t_s, QString(), kDetection);  // unlabelled: the replan's follows
@@ -213,12 +221,11 @@ void FlyView::showFlight() {
   const FlightReplay& r = *controller_->replay();
   const FlightResult& f = r.flight();
   std::vector<gui::TimelineEntry> events;
-  for (const FlightEvent& e : r.events()) events.push_back({e.t_s, e.text});
+  for (const TimelineEvent& e : r.events()) events.push_back({e.t_s, e.text});
   // In words, with the time of a failure: "motor too hot at 12:40".
-  const QString ending = f.home() ? tr("home at %1").arg(gui::missionClock(f.duration_s))
-                                  : tr("%1 at %2")
-                                        .arg(gui::failureReasonText(QString::fromStdString(f.outcome)),
-                                             gui::missionClock(f.duration_s));
+  const QString ending = f.home()
+                             ? tr("home at %1").arg(gui::missionClock(f.duration_s))
+                             : tr("%1 at %2").arg(outcomeText(f.outcome), gui::missionClock(f.duration_s));
   QString outcome = tr("Seed %1: %2, reward %3, %4 replanning(s)")
                         .arg(f.seed)
                         .arg(ending)
@@ -280,8 +287,9 @@ void FlyView::updateMap(double t_s) {
               QPointF(telemetry[static_cast<std::size_t>(i)].x_m, telemetry[static_cast<std::size_t>(i)].y_m);
       }
   }
-  for (const FlightEvent& e : r.events())
-    if (e.t_s <= t_s && e.type == QLatin1String("waypoint_reached")) scene.visited.push_back(e.id);
+  for (const TimelineEvent& e : r.events())
+    if (const auto* reached = std::get_if<WaypointReachedEvent>(&e.event); reached && e.t_s <= t_s)
+      scene.visited.push_back(reached->id);
   map_->setScene(scene);
 }
 

@@ -7,6 +7,7 @@
 #include <chrono>
 
 #include "api/api_support.h"
+#include "api/fly_report.h"
 #include "api/scenario_data.h"
 #include "loop/flight_runner.h"
 #include "pdm/error.h"
@@ -64,64 +65,6 @@ FlightOptions flightOptions(const FlyRequest& req, const pdm::Scenario& scenario
   return o;
 }
 
-Table telemetryTable(const std::vector<TelemetrySample>& t) {
-  Table out;
-  out.names = {"t_s",
-               "x_m",
-               "y_m",
-               "z_m",
-               "airspeed_mps",
-               "voltage_v",
-               "current_a",
-               "motor1_current_a",
-               "motor2_current_a",
-               "battery_temp_c",
-               "motor1_temp_c",
-               "motor2_temp_c"};
-  out.columns.assign(out.names.size(), std::vector<double>(t.size()));
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    const TelemetrySample& z = t[k];
-    const double row[] = {z.t_s,
-                          z.x_m,
-                          z.y_m,
-                          z.z_m,
-                          z.airspeed_mps,
-                          z.voltage_v,
-                          z.current_a,
-                          z.motor1_current_a,
-                          z.motor2_current_a,
-                          z.battery_temp_c,
-                          z.motor1_temp_c,
-                          z.motor2_temp_c};
-    for (std::size_t c = 0; c < out.names.size(); ++c) out.columns[c][k] = row[c];
-  }
-  return out;
-}
-
-FlyReport publicReport(FlightResult r, double wall_s) {
-  FlyReport out;
-  out.outcome = r.outcome;
-  out.reward = r.reward;
-  out.reward_collected = r.reward_collected;
-  out.visited = r.visited;
-  out.duration_s = r.duration_s;
-  out.seed = r.seed;
-  for (const TimedFault& f : r.faults)
-    out.faults.push_back({f.motor, f.onset_s, f.efficiency, f.magnitude, f.growth_per_s * 60.0});
-  for (const pdm::DetectionRecord& d : r.detections)
-    out.detections.push_back({d.t_s, d.motor, d.efficiency_estimate, d.false_alarm});
-  out.detection_delay_s = r.detection_delay_s;
-  out.false_alarms = r.false_alarms;
-  for (const pdm::ReplanRecord& p : r.replans)
-    out.replans.push_back({p.t_s, p.reason, p.route, p.planner_wall_s});
-  out.soc_rmse = r.soc_rmse;
-  out.efficiency_error = r.efficiency_error;
-  out.wall_s = wall_s;
-  out.telemetry = telemetryTable(r.telemetry);
-  out.log = std::move(r.log);
-  return out;
-}
-
 }  // namespace
 
 FlyReport fly(const FlyRequest& req) {
@@ -141,7 +84,7 @@ FlyReport fly(const FlyRequest& req) {
     throw Cancelled("the flight was cancelled");
   }
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  return publicReport(std::move(r), wall_s);
+  return flyReport(r, wall_s);
 }
 
 }  // namespace pdm::api

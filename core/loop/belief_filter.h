@@ -52,6 +52,7 @@ struct BeliefSummary {
   double motor1_temp_sd_c = 0.0, motor2_temp_sd_c = 0.0;
   double efficiency_mean = 0.0, efficiency_sd = 0.0;  // 0 before a diagnosis
   double ess = 0.0;                                   // effective sample size
+  bool operator==(const BeliefSummary&) const = default;
 };
 
 class BeliefFilter {

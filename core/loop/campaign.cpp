@@ -43,8 +43,8 @@ std::string campaignSummaryJson(const std::string& runs_csv) {
   int home = 0, rally = 0, replans = 0, false_alarms = 0;
   std::vector<double> rewards, delays;
   for (const CampaignRun& r : runs) {
-    home += r.outcome == "home" ? 1 : 0;
-    rally += r.outcome == "rally" ? 1 : 0;
+    home += r.outcome.kind == MissionOutcome::Kind::Home ? 1 : 0;
+    rally += r.outcome.kind == MissionOutcome::Kind::Rally ? 1 : 0;
     replans += r.replans;
     false_alarms += r.false_alarms;
     rewards.push_back(r.reward);

@@ -50,8 +50,8 @@ std::string runsCsvText(std::vector<CampaignRun> runs) {
             [](const CampaignRun& a, const CampaignRun& b) { return a.seed < b.seed; });
   std::string out = std::string(kRunsCsvHeader) + "\n";
   for (const CampaignRun& r : runs) {
-    out += std::to_string(r.seed) + "," + r.outcome + "," + shortestNumber(r.reward) + "," +
-           shortestNumber(r.duration_s) + "," +
+    out += std::to_string(r.seed) + "," + std::string(missionOutcomeName(r.outcome)) + "," +
+           shortestNumber(r.reward) + "," + shortestNumber(r.duration_s) + "," +
            (r.detection_delay_s ? shortestNumber(*r.detection_delay_s) : "") + "," +
            std::to_string(r.replans) + "," + std::to_string(r.false_alarms) + "\n";
   }
@@ -71,8 +71,12 @@ std::vector<CampaignRun> parseRunsCsv(const std::string& text) {
                                      "expected 7 fields, found " + std::to_string(f.size())}});
     CampaignRun r;
     r.seed = parseField<std::uint64_t>(f[0], n, "seed");
-    r.outcome = f[1];
-    if (r.outcome.empty()) throw InputError("runs.csv", {{"line " + std::to_string(n), "empty outcome"}});
+    if (f[1].empty()) throw InputError("runs.csv", {{"line " + std::to_string(n), "empty outcome"}});
+    const auto outcome = parseMissionOutcome(f[1]);
+    if (!outcome)
+      throw InputError("runs.csv",
+                       {{"line " + std::to_string(n), "field outcome: unknown outcome ('" + f[1] + "')"}});
+    r.outcome = *outcome;
     r.reward = parseField<double>(f[2], n, "reward");
     r.duration_s = parseField<double>(f[3], n, "duration_s");
     if (!f[4].empty()) r.detection_delay_s = parseField<double>(f[4], n, "detection_delay_s");

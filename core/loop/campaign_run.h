@@ -15,7 +15,7 @@ namespace pdm {
 
 struct CampaignRun {
   std::uint64_t seed = 0;
-  std::string outcome;
+  MissionOutcome outcome;
   double reward = 0.0;
   double duration_s = 0.0;
   std::optional<double> detection_delay_s;
@@ -31,7 +31,7 @@ inline constexpr const char* kRunsCsvHeader =
 // The runs sorted by seed, as the file's text.
 [[nodiscard]] std::string runsCsvText(std::vector<CampaignRun> runs);
 // Throws pdm::InputError (a std::invalid_argument) naming the line and the field for a text that is not
-// such a file.
+// such a file (an outcome other than "home", "rally" or a failure reason's name included).
 [[nodiscard]] std::vector<CampaignRun> parseRunsCsv(const std::string& text);
 
 }  // namespace pdm

@@ -64,7 +64,7 @@ void DecisionMaker::storeBand(const std::vector<int>& route, const VehicleState&
   }
 }
 
-Decision DecisionMaker::replan(const std::string& reason, const VehicleState& nav, const BeliefFilter& belief,
+Decision DecisionMaker::replan(ReplanReason reason, const VehicleState& nav, const BeliefFilter& belief,
                                const std::optional<KnownFault>& fault) {
   Decision d;
   d.t_s = nav.t_s;

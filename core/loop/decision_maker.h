@@ -16,6 +16,7 @@
 #include "loop/belief_filter.h"
 #include "loop/belief_problem.h"
 #include "loop/deviation_trigger.h"
+#include "loop/replan_reason.h"
 #include "mission/loop_settings.h"
 #include "mission/replanning_problem.h"
 #include "mission/uncertainty_settings.h"
@@ -45,7 +46,7 @@ struct DecisionMakerOptions {
 
 struct Decision {
   double t_s = 0.0;
-  std::string reason;  // "fault_detected" or "deviation"
+  ReplanReason reason = ReplanReason::FaultDetected;
   BeliefSummary belief;
   bool has_solution = false;  // false: no route met the risk; DM heads home directly
   std::vector<int> route;     // ids to fly, ending at home
@@ -64,7 +65,7 @@ class DecisionMaker {
   // invalid options or an unknown planner.
   DecisionMaker(std::shared_ptr<const ReplanningProblem> base, DecisionMakerOptions options);
 
-  Decision replan(const std::string& reason, const VehicleState& nav, const BeliefFilter& belief,
+  Decision replan(ReplanReason reason, const VehicleState& nav, const BeliefFilter& belief,
                   const std::optional<KnownFault>& fault);
   // Predicts `route` from `nav` on the belief and stores its band in the trigger (the initial route at
   // take-off; replan() does it for every route it chooses).

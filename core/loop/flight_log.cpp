@@ -1,15 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "loop/flight_log.h"
 
+#include <nlohmann/json.hpp>
+
 namespace pdm {
+namespace {
 
 using J = nlohmann::ordered_json;
 
-void FlightLog::add(const J& j) {
-  if (enabled_) lines_.push_back(j.dump());
-}
-
-J FlightLog::belief(const BeliefSummary& b) {
+J belief(const BeliefSummary& b) {
   return {{"soc_mean", b.soc_mean},
           {"soc_sd", b.soc_sd},
           {"battery_temp_c", b.battery_temp_c},
@@ -20,67 +19,83 @@ J FlightLog::belief(const BeliefSummary& b) {
           {"ess", b.ess}};
 }
 
-void FlightLog::truthEvent(const TruthEvent& e) {
-  switch (e.type) {
-    case TruthEvent::Type::FaultOnset:
-      add({{"type", "fault_onset"},
-           {"t_s", e.t_s},
-           {"motor", e.id},
-           {"efficiency", e.efficiency},
-           {"magnitude", e.magnitude},
-           {"growth_per_min", e.growth_per_min}});
-      break;
-    case TruthEvent::Type::WaypointReached:
-      add({{"type", "waypoint_reached"}, {"t_s", e.t_s}, {"id", e.id}});
-      break;
-    case TruthEvent::Type::Landed:
-      add({{"type", "landed"}, {"t_s", e.t_s}, {"id", e.id}});
-      break;
-    case TruthEvent::Type::Failure:
-      add({{"type", "failure"}, {"t_s", e.t_s}, {"reason", std::string(failureReasonName(e.reason))}});
-      break;
-  }
+// One overload per event type; the keys and their order are the contract of docs/formats.md.
+J toJson(const FaultOnsetEvent& e) {
+  return {{"type", "fault_onset"},    {"t_s", e.t_s},
+          {"motor", e.motor},         {"efficiency", e.efficiency},
+          {"magnitude", e.magnitude}, {"growth_per_min", e.growth_per_min}};
 }
 
-void FlightLog::detection(const FaultDiagnosis& d, bool false_alarm) {
-  add({{"type", "detection"},
-       {"t_s", d.t_s},
-       {"motor", d.motor},
-       {"onset_estimate_s", d.onset_estimate_s},
-       {"magnitude_estimate", d.magnitude_estimate},
-       {"efficiency_estimate", d.efficiency_estimate},
-       {"statistic", d.statistic},
-       {"false_alarm", false_alarm}});
+J toJson(const DetectionEvent& e) {
+  return {{"type", "detection"},
+          {"t_s", e.t_s},
+          {"motor", e.motor},
+          {"onset_estimate_s", e.onset_estimate_s},
+          {"magnitude_estimate", e.magnitude_estimate},
+          {"efficiency_estimate", e.efficiency_estimate},
+          {"statistic", e.statistic},
+          {"false_alarm", e.false_alarm}};
 }
 
-void FlightLog::deviation(const DeviationFiring& f) {
-  add({{"type", "deviation"},
-       {"t_s", f.t_s},
-       {"quantity", f.quantity},
-       {"value", f.value},
-       {"band", {f.band_lo, f.band_hi}},
-       {"margin", f.margin}});
+J toJson(const DeviationEvent& e) {
+  return {{"type", "deviation"},
+          {"t_s", e.t_s},
+          {"quantity", e.quantity},
+          {"value", e.value},
+          {"band", {e.band_lo, e.band_hi}},
+          {"margin", e.margin}};
 }
 
-void FlightLog::replan(const Decision& d, double effective_s) {
-  // planner_wall_s stays out (a wall-clock value would make two runs of one seed differ), and so do the
-  // planner's call counters, which a parallel evaluator's cache may shift with the thread count.
-  add({{"type", "replan"},
-       {"t_s", d.t_s},
-       {"reason", d.reason},
-       {"effective_t_s", effective_s},
-       {"route", d.route},
-       {"status", d.status},
-       {"has_solution", d.has_solution},
-       {"predicted_reward", d.predicted_reward},
-       {"failures", d.failures},
-       {"allowed", d.allowed},
-       {"samples", d.samples},
-       {"belief", belief(d.belief)}});
+J toJson(const ReplanEvent& e) {
+  // The planner's wall time and call counters are not in the event: a wall-clock value would make two runs
+  // of one seed differ, and a parallel evaluator's cache may shift the counters with the thread count.
+  return {{"type", "replan"},
+          {"t_s", e.t_s},
+          {"reason", replanReasonName(e.reason)},
+          {"effective_t_s", e.effective_t_s},
+          {"route", e.route},
+          {"status", e.status},
+          {"has_solution", e.has_solution},
+          {"predicted_reward", e.predicted_reward},
+          {"failures", e.failures},
+          {"allowed", e.allowed},
+          {"samples", e.samples},
+          {"belief", belief(e.belief)}};
 }
 
-void FlightLog::routeCommanded(double t_s, const std::vector<int>& route) {
-  add({{"type", "route_commanded"}, {"t_s", t_s}, {"route", route}});
+J toJson(const RouteCommandedEvent& e) {
+  return {{"type", "route_commanded"}, {"t_s", e.t_s}, {"route", e.route}};
+}
+
+J toJson(const WaypointReachedEvent& e) {
+  return {{"type", "waypoint_reached"}, {"t_s", e.t_s}, {"id", e.id}};
+}
+
+J toJson(const LandedEvent& e) {
+  return {{"type", "landed"}, {"t_s", e.t_s}, {"id", e.id}};
+}
+
+J toJson(const FailureEvent& e) {
+  return {{"type", "failure"}, {"t_s", e.t_s}, {"reason", failureReasonName(e.reason)}};
+}
+
+}  // namespace
+
+std::string flightLogLine(const FlightEvent& event) {
+  return std::visit([](const auto& e) { return toJson(e).dump(); }, event);
+}
+
+std::vector<std::string> flightLogLines(const std::vector<FlightEvent>& events) {
+  std::vector<std::string> out;
+  out.reserve(events.size());
+  for (const FlightEvent& e : events) out.push_back(flightLogLine(e));
+  return out;
+}
+
+std::string flightLogText(const std::vector<FlightEvent>& events) {
+  std::string out;
+  for (const FlightEvent& e : events) out += flightLogLine(e) + "\n";
+  return out;
 }
 
 }  // namespace pdm

@@ -1,15 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // What one rehearsed flight produced (docs/formats.md#flights-and-campaigns, `pdm fly`): outcome, reward, the truth's fault
-// schedule revealed, DX's detections, DM's replannings, the event log as JSON Lines (no wall-clock value,
-// so the same seed gives the same log byte for byte), the observed telemetry and the estimation errors.
-// Plain data.
+// schedule revealed, DX's detections, DM's replannings, the typed event log (loop/flight_event.h: no
+// wall-clock value, so the same seed gives the same log; loop/flight_log.h writes its JSON Lines), the
+// observed telemetry and the estimation errors. Plain data.
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "loop/flight_event.h"
+#include "loop/mission_outcome.h"
+#include "loop/replan_reason.h"
 #include "loop/telemetry_sample.h"
 #include "sim/simulator.h"
 #include "uncertainty/banded_curves.h"
@@ -25,7 +28,7 @@ struct DetectionRecord {
 
 struct ReplanRecord {
   double t_s = 0.0;
-  std::string reason;  // "fault_detected" | "deviation"
+  ReplanReason reason = ReplanReason::FaultDetected;
   std::vector<int> route;
   double planner_wall_s = 0.0;
 };
@@ -41,7 +44,7 @@ struct BandRecord {
 
 struct FlightResult {
   std::uint64_t seed = 0;
-  std::string outcome;  // "home" or a failure reason
+  MissionOutcome outcome;
   double reward = 0.0;  // the mission reward when home, else 0
   double reward_collected = 0.0;
   std::vector<int> visited;
@@ -52,15 +55,15 @@ struct FlightResult {
   int false_alarms = 0;
   bool isolated_correctly = false;  // the first detection after onset named the failed motor
   std::vector<ReplanRecord> replans;
-  std::vector<std::string> log;  // JSON Lines, time order
+  std::vector<FlightEvent> events;  // with record_log, in the order they happened
   std::vector<TelemetrySample> telemetry;
   std::vector<BandRecord> bands;            // with record_bands, time order
   // Estimation errors against the truth over the flight (root mean square), and of the efficiency at the
   // detection (null without one).
   double soc_rmse = 0.0;
   std::optional<double> efficiency_error;
-  [[nodiscard]] bool home() const { return outcome == "home"; }
-  [[nodiscard]] bool landed() const { return outcome == "home" || outcome == "rally"; }  // safe, either way
+  [[nodiscard]] bool home() const { return outcome.kind == MissionOutcome::Kind::Home; }
+  [[nodiscard]] bool landed() const { return outcome.landed(); }  // safe, either way
 };
 
 }  // namespace pdm

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "loop/flight_log.h"
 #include "loop/sensor_model.h"
 #include "loop/truth_vehicle.h"
 #include "pdm/error.h"
@@ -34,8 +33,7 @@ class Flight {
         base_(dmBase(sc)),
         filter_(*base_, prior_, sensors_, seed, o.filter),
         dx_(base_->model->params(), sensors_.current_sigma_a, o.dx),
-        dm_(base_, dmOptions(o, seed)),
-        log_(o.record_log) {
+        dm_(base_, dmOptions(o, seed)) {
     result_.seed = seed;
     result_.faults = truth_.faults();
   }
@@ -55,13 +53,14 @@ class Flight {
       // Events and samples in time order; an event at a sample's time first (the sample sees its effect).
       std::size_t j = 0;
       for (const TruthSample& s : samples) {
-        for (; j < events.size() && events[j].t_s <= s.state.t_s + kTimeEps; ++j) log_.truthEvent(events[j]);
+        for (; j < events.size() && events[j].t_s <= s.state.t_s + kTimeEps; ++j)
+          record(truthEvent(events[j]));
         observe(s);
       }
-      for (; j < events.size(); ++j) log_.truthEvent(events[j]);
+      for (; j < events.size(); ++j) record(truthEvent(events[j]));
       if (pending_ && !truth_.ended() && truth_.time() >= pending_->t_s - kTimeEps) {
         truth_.command(pending_->route);
-        log_.routeCommanded(truth_.time(), pending_->route);
+        record(RouteCommandedEvent{truth_.time(), pending_->route});
         pending_.reset();
       }
       if (grid) ++k;
@@ -70,6 +69,24 @@ class Flight {
   }
 
  private:
+  void record(FlightEvent e) {
+    if (options_.record_log) result_.events.push_back(std::move(e));
+  }
+
+  static FlightEvent truthEvent(const TruthEvent& e) {
+    switch (e.type) {
+      case TruthEvent::Type::FaultOnset:
+        return FaultOnsetEvent{e.t_s, e.id, e.efficiency, e.magnitude, e.growth_per_min};
+      case TruthEvent::Type::WaypointReached:
+        return WaypointReachedEvent{e.t_s, e.id};
+      case TruthEvent::Type::Landed:
+        return LandedEvent{e.t_s, e.id};
+      case TruthEvent::Type::Failure:
+        break;
+    }
+    return FailureEvent{e.t_s, e.reason};
+  }
+
   static std::shared_ptr<const ReplanningProblem> dmBase(const Scenario& sc) {
     // DM's world: the scenario without what only the truth knows.
     Scenario dm = sc;
@@ -120,8 +137,8 @@ class Flight {
     const DeviationObservation o{z.t_s,    b.soc_mean,         b.motor1_temp_c,   b.motor2_temp_c,
                                  b.soc_sd, b.motor1_temp_sd_c, b.motor2_temp_sd_c};
     if (auto f = dm_.trigger().update(o, last_replan_s_)) {
-      log_.deviation(*f);
-      decide("deviation", z.t_s);
+      record(DeviationEvent{f->t_s, f->quantity, f->value, f->band_lo, f->band_hi, f->margin});
+      decide(ReplanReason::Deviation, z.t_s);
     }
   }
 
@@ -132,7 +149,8 @@ class Flight {
   void detect(const FaultDiagnosis& d, const TruthSample& s) {
     DetectionRecord r{d.t_s, d.motor, d.efficiency_estimate, faultsBegunBy(d.t_s) <= true_detections_};
     result_.detections.push_back(r);
-    log_.detection(d, r.false_alarm);
+    record(DetectionEvent{d.t_s, d.motor, d.onset_estimate_s, d.magnitude_estimate, d.efficiency_estimate,
+                          d.statistic, r.false_alarm});
     if (r.false_alarm) {
       ++result_.false_alarms;
     } else if (++true_detections_ == 1) {
@@ -142,7 +160,7 @@ class Flight {
     }
     known_ = KnownFault{d, prior_.fault.growth_per_min_mean.value_or(0.0)};
     filter_.diagnose(d, known_->growth_per_min);
-    decide("fault_detected", d.t_s);
+    decide(ReplanReason::FaultDetected, d.t_s);
   }
 
   [[nodiscard]] double firstOnset() const {
@@ -164,17 +182,18 @@ class Flight {
     d.efficiency_estimate = first->efficiency;
     known_ = KnownFault{d, first->growth_per_s * 60.0};
     filter_.diagnose(d, known_->growth_per_min, 0.0);
-    decide("fault_detected", t_s);
+    decide(ReplanReason::FaultDetected, t_s);
   }
 
-  void decide(const std::string& reason, double t_s) {
+  void decide(ReplanReason reason, double t_s) {
     const Decision d = dm_.replan(reason, truth_.navigation(), filter_, known_);
     last_replan_s_ = t_s;
     const double latency = options_.latency_wall ? d.planner_wall_s : dm_settings_.latency_s;
     pending_ = PendingRoute{t_s + latency, d.route};
     result_.replans.push_back({d.t_s, d.reason, d.route, d.planner_wall_s});
     recordBand(d.t_s, d.route);
-    log_.replan(d, pending_->t_s);
+    record(ReplanEvent{d.t_s, d.reason, pending_->t_s, d.route, d.status, d.has_solution, d.predicted_reward,
+                       d.failures, d.allowed, d.samples, d.belief});
   }
 
   void recordBand(double t_s, const std::vector<int>& route) {
@@ -185,14 +204,13 @@ class Flight {
     // Landing at a rally point is safe but earns no home reward: an outcome of its own
     // (docs/mission_loop.md).
     const bool at_home = truth_.landedAt() == 1;
-    result_.outcome =
-        truth_.landed() ? (at_home ? "home" : "rally") : std::string(failureReasonName(truth_.failure()));
+    result_.outcome = truth_.landed() ? (at_home ? MissionOutcome::home() : MissionOutcome::rally())
+                                      : MissionOutcome::failed(truth_.failure());
     result_.reward_collected = truth_.reward();
     result_.reward = truth_.landed() ? truth_.reward() : 0.0;
     result_.visited = truth_.visited();
     result_.duration_s = truth_.time();
     result_.soc_rmse = soc_n_ ? std::sqrt(soc_sq_ / soc_n_) : 0.0;
-    result_.log = log_.take();
     return std::move(result_);
   }
 
@@ -207,7 +225,6 @@ class Flight {
   BeliefFilter filter_;
   FaultDetector dx_;
   DecisionMaker dm_;
-  FlightLog log_;
   FlightResult result_;
   std::optional<PendingRoute> pending_;
   std::optional<KnownFault> known_;

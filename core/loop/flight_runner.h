@@ -26,7 +26,7 @@ struct FlightOptions {
   bool open_loop = false;
   bool latency_wall = false;
   bool record_telemetry = true;
-  bool record_log = true;
+  bool record_log = true;        // FlightResult::events (the event log; the JSON Lines are written from it)
   bool record_bands = false;     // FlightResult::bands: DM's stored band of every route
   // requestStop() from any thread (the station's Cancel) ends the flight at its next telemetry sample and
   // stops a replanning in progress; flyMission then throws FlightCancelled.

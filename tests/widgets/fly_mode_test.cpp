@@ -100,7 +100,7 @@ class FlyModeTest : public QObject {
   }
 
   void sameSeedGivesTheSameReplayOffTheGuiThread() {
-    const auto before = clock()->replay()->flight().log;
+    const auto before = clock()->replay()->flight().events;
     const auto telemetry = clock()->replay()->flight().telemetry;
     QSignalSpy started(clock(), &FlyController::flightStarted);
     QSignalSpy ready(clock(), &FlyController::flightReady);
@@ -116,7 +116,7 @@ class FlyModeTest : public QObject {
     QCOMPARE(cancelled.count(), 0);  // replaced, not cancelled by the operator
     QVERIFY(!clock()->running());
     QCOMPARE(clock()->seed(), kSeed);
-    QCOMPARE(flight().log, before);
+    QVERIFY(flight().events == before);
     QCOMPARE(flight().telemetry.size(), telemetry.size());
     for (std::size_t k = 0; k < telemetry.size(); k += 50) {
       QCOMPARE(flight().telemetry[k].x_m, telemetry[k].x_m);
@@ -125,7 +125,7 @@ class FlyModeTest : public QObject {
   }
 
   void cancelStopsTheFlightAndKeepsThePreviousReplay() {
-    const auto before = flight().log;
+    const auto before = flight().events;
     QSignalSpy cancelled(clock(), &FlyController::flightCancelled);
     QSignalSpy ready(clock(), &FlyController::flightReady);
     QVERIFY(!view()->panel()->cancelButton()->isEnabled());
@@ -138,7 +138,7 @@ class FlyModeTest : public QObject {
     QVERIFY(!clock()->running());
     QVERIFY(!view()->panel()->cancelButton()->isEnabled());
     QCOMPARE(clock()->seed(), kSeed);  // the replay shown is still the previous flight
-    QCOMPARE(flight().log, before);
+    QVERIFY(flight().events == before);
     QVERIFY(view()->panel()->playButton()->isEnabled());
   }
 

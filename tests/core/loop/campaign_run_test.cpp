@@ -12,9 +12,9 @@ namespace pdm {
 namespace {
 
 std::vector<CampaignRun> someRuns() {
-  return {{7, "home", 377.0, 857.8253946746544, 2.2764905213596194, 1, 0},
-          {3, "end_of_discharge", 0.0, 1229.33, std::nullopt, 0, 1},
-          {5, "home", 412.5, 900.0, 0.1, 2, 0}};
+  return {{7, MissionOutcome::home(), 377.0, 857.8253946746544, 2.2764905213596194, 1, 0},
+          {3, MissionOutcome::failed(FailureReason::EndOfDischarge), 0.0, 1229.33, std::nullopt, 0, 1},
+          {5, MissionOutcome::home(), 412.5, 900.0, 0.1, 2, 0}};
 }
 
 TEST(CampaignRun, CsvIsSortedBySeedAndReadsBackExactly) {
@@ -30,6 +30,16 @@ TEST(CampaignRun, CsvIsSortedBySeedAndReadsBackExactly) {
   EXPECT_EQ(runsCsvText(parseRunsCsv(text)), text);
 }
 
+TEST(CampaignRun, ARallyLandingReadsBackAsARally) {
+  const std::vector<CampaignRun> runs = {{9, MissionOutcome::rally(), 0.0, 700.5, std::nullopt, 1, 0}};
+  const std::string text = runsCsvText(runs);
+  EXPECT_EQ(text, std::string(kRunsCsvHeader) + "\n9,rally,0,700.5,,1,0\n");
+  EXPECT_EQ(parseRunsCsv(text), runs);
+  const auto j = nlohmann::json::parse(campaignSummaryJson(text));
+  EXPECT_EQ(j["home"], 0);
+  EXPECT_EQ(j["rally"], 1);
+}
+
 TEST(CampaignRun, MalformedFilesNameTheLineAndField) {
   EXPECT_THROW((void)parseRunsCsv("seed,outcome\n"), std::invalid_argument);
   const std::string header = std::string(kRunsCsvHeader) + "\n";
@@ -38,6 +48,12 @@ TEST(CampaignRun, MalformedFilesNameTheLineAndField) {
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("line 2: field reward"), std::string::npos) << e.what();
+  }
+  try {
+    (void)parseRunsCsv(header + "3,landed,1,2,,0,0\n");
+    FAIL() << "an outcome that is neither home, rally nor a failure reason";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("line 2: field outcome"), std::string::npos) << e.what();
   }
   // Each field removed in turn is an error, never a silently shifted line.
   const std::string line = "3,home,1,2,3,4,5";

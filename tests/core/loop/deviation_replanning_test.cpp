@@ -35,14 +35,14 @@ TEST(DeviationReplanning, LessCapacityThanBelievedReplansBeforeTheBatteryRunsOut
     off.deviation_samples = 1000000000;
     untriggered.dm = off;
     const FlightResult blind = flyMission(untriggered, seed, fastOptions());
-    ASSERT_EQ(blind.outcome, "end_of_discharge") << "seed " << seed;
+    ASSERT_EQ(blind.outcome, MissionOutcome::failed(FailureReason::EndOfDischarge)) << "seed " << seed;
     EXPECT_TRUE(blind.replans.empty());
 
     const FlightResult r = flyMission(sc, seed, fastOptions());
     ASSERT_FALSE(r.replans.empty()) << "seed " << seed;
-    EXPECT_EQ(r.replans.front().reason, "deviation");
+    EXPECT_EQ(r.replans.front().reason, ReplanReason::Deviation);
     EXPECT_LT(r.replans.front().t_s, blind.duration_s - 300.0) << "with time left to act";
-    EXPECT_EQ(r.outcome, "home") << "seed " << seed;
+    EXPECT_EQ(r.outcome, MissionOutcome::home()) << "seed " << seed;
     EXPECT_TRUE(r.detections.empty()) << "a small battery is no motor fault";
   }
 }
@@ -52,8 +52,8 @@ TEST(DeviationReplanning, AMatchingBatteryNeverTriggers) {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     const FlightResult r = flyMission(sc, seed, fastOptions());
     EXPECT_TRUE(r.replans.empty()) << "seed " << seed << ": "
-                                   << (r.replans.empty() ? "" : r.replans.front().reason);
-    EXPECT_EQ(r.outcome, "home") << "seed " << seed;
+                                   << (r.replans.empty() ? "" : replanReasonName(r.replans.front().reason));
+    EXPECT_EQ(r.outcome, MissionOutcome::home()) << "seed " << seed;
   }
 }
 

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "loop/flight_log.h"
 #include "support/test_scenarios.h"
 
 namespace pdm {
@@ -26,11 +27,12 @@ TEST(FlightRunner, SameSeedSameFlightLog) {
   one.dm.threads = 1;
   const FlightResult a = flyMission(sc, 5, one);
   const FlightResult b = flyMission(sc, 5, fastOptions());  // and whatever the thread count
-  ASSERT_FALSE(a.log.empty());
-  EXPECT_EQ(a.log, b.log);
+  ASSERT_FALSE(a.events.empty());
+  EXPECT_EQ(flightLogLines(a.events), flightLogLines(b.events));
+  EXPECT_TRUE(a.events == b.events);
   EXPECT_EQ(a.outcome, b.outcome);
   const FlightResult c = flyMission(sc, 6, fastOptions());
-  EXPECT_NE(a.log, c.log) << "another seed is another truth";
+  EXPECT_NE(flightLogLines(a.events), flightLogLines(c.events)) << "another seed is another truth";
 }
 
 TEST(FlightRunner, AStopRequestedCancelsTheFlight) {
@@ -52,12 +54,12 @@ TEST(FlightRunner, DetectsTheFaultAndReplansOnIt) {
   EXPECT_GE(*r.detection_delay_s, 0.0);
   EXPECT_LE(*r.detection_delay_s, 10.0);
   ASSERT_FALSE(r.replans.empty());
-  EXPECT_EQ(r.replans.front().reason, "fault_detected");
+  EXPECT_EQ(r.replans.front().reason, ReplanReason::FaultDetected);
   EXPECT_EQ(r.replans.front().route.back(), 1);
   // The log is in time order and names the events.
   double last = -1.0;
   bool onset = false, detection = false, replan = false, end = false;
-  for (const std::string& line : r.log) {
+  for (const std::string& line : flightLogLines(r.events)) {
     const auto j = nlohmann::json::parse(line);
     EXPECT_GE(j.at("t_s").get<double>(), last - 1e-9) << line;
     last = j.at("t_s").get<double>();
@@ -78,7 +80,7 @@ TEST(FlightRunner, HealthyFlightNeverTriggersDxNorReplans) {
     const FlightResult r = flyMission(sc, seed, fastOptions());
     EXPECT_TRUE(r.detections.empty()) << "seed " << seed;
     EXPECT_TRUE(r.replans.empty()) << "seed " << seed;
-    EXPECT_EQ(r.outcome, "home") << "seed " << seed;
+    EXPECT_EQ(r.outcome, MissionOutcome::home()) << "seed " << seed;
     // The prior's SoC sigma is 0.01 at take-off; a filter that learnt nothing from the voltage would keep
     // about that error and more as the capacity spread (2 %) grows with the charge drawn.
     EXPECT_LT(r.soc_rmse, 0.01) << "seed " << seed;

@@ -50,7 +50,7 @@ TEST(SecondFaultLoop, ASecondFaultOfTheFailedMotorIsDetectedAndReplannedOn) {
   EXPECT_NEAR(second.efficiency_estimate, 0.3, 0.01);
   int on_faults = 0;
   for (const auto& replan : r.replans)
-    if (replan.reason == "fault_detected") ++on_faults;
+    if (replan.reason == ReplanReason::FaultDetected) ++on_faults;
   EXPECT_GE(on_faults, 2);
 }
 
@@ -58,7 +58,7 @@ TEST(SecondFaultLoop, AFaultOfTheOtherMotorLeavesNoDriveAndTheFlightFailsAtItsOn
   double onset = 0.0;
   const Scenario sc = withSecondFault(1, 0.6, 120.0, &onset);
   const FlightResult r = flyMission(sc, 1, fastOptions());
-  EXPECT_EQ(r.outcome, "thrust");
+  EXPECT_EQ(r.outcome, MissionOutcome::failed(FailureReason::Thrust));
   EXPECT_NEAR(r.duration_s, onset, 1e-6);
   EXPECT_EQ(r.detections.size(), 1u) << "nothing flies long enough to show the second fault";
 }
