@@ -3,9 +3,8 @@
 // A recorded flight (flyMission's FlightResult) read back at a mission time T, for the Fly mode: the
 // telemetry sample at T, the routes DM had decided by T (the initial route before any), the band stored for
 // the active route, the event timeline up to T from the flight's typed events (loop/flight_event.h). A pure
-// function of the
-// recording and T, so play, pause, step and seek are cheap and two replays of one seed agree. Immutable
-// after construction; safe to share between threads as a const snapshot.
+// function of the recording and T, so play, pause, step and seek are cheap and two replays of one seed
+// agree. Immutable after construction; safe to share between threads as a const snapshot.
 #include <QString>
 #include <memory>
 #include <vector>
