@@ -132,7 +132,7 @@ std::optional<std::vector<std::pair<std::string, Scenario>>> scenarios(const Lat
   for (auto& [name, sc] : out) {
     sc.environment = preset.environment;
     sc.uncertainty = preset.uncertainty;
-    sc.simulation.mode = "stochastic";
+    sc.simulation.mode = SimulationMode::Stochastic;
   }
   return out;
 }

@@ -104,7 +104,7 @@ std::vector<LegCostRow> measureLegCosts(const Scenario& preset) {
   Scenario still = preset;
   still.environment.reset();
   still.uncertainty.reset();
-  still.simulation.mode = "deterministic";
+  still.simulation.mode = SimulationMode::Deterministic;
   UncertaintySettings rough = *preset.uncertainty;
   rough.wind.gust_sigma_mps = 1.0;
   rough.process_noise = {1e-4, 0.02};

@@ -88,7 +88,7 @@ bool readPlanner(const PlanArgs& a, const PlannerRegistry& registry, PlanService
 // out-of-sample evaluation of --eval-samples. False after printing what is wrong.
 bool readRisk(const PlanArgs& a, const Scenario& scenario, PlanServiceRequest& out) {
   out.uncertainty = scenario.uncertainty.value_or(UncertaintySettings{});
-  if (a.risk || scenario.simulation.mode == "stochastic") {
+  if (a.risk || scenario.simulation.mode == SimulationMode::Stochastic) {
     ChanceOptions chance;
     chance.risk = a.risk.value_or(out.uncertainty.risk);
     chance.samples = a.samples.value_or(out.uncertainty.samples);

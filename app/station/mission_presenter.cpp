@@ -145,7 +145,8 @@ void MissionPresenter::onDocumentChanged(Document::Change what) {
   const UncertaintySettings u = s.uncertainty.value_or(UncertaintySettings{});
   if (views_.planner)
     views_.planner->setUncertainty(s.uncertainty.has_value(), u.risk, u.samples,
-                                   s.simulation.mode == "stochastic", what == Document::Change::All);
+                                   s.simulation.mode == SimulationMode::Stochastic,
+                                   what == Document::Change::All);
   if (views_.candidates) views_.candidates->setUncertaintyColumnsVisible(s.uncertainty.has_value());
   if (plan_stale_now) clearPlan();
   // An edit makes the last plan stale and says so; another mission (open, new, recover) has none yet.

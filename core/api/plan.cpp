@@ -114,7 +114,7 @@ void fillResult(const PlanServiceResult& run, PlanReport& out) {
 // Risk-aware with `risk`, or by default in a stochastic scenario (docs/formats.md section 4).
 void requestChance(const PlanRequest& req, const pdm::Scenario& scenario, int threads,
                    PlanServiceRequest& service, PlanReport& out) {
-  if (!req.risk && scenario.simulation.mode != "stochastic") {
+  if (!req.risk && scenario.simulation.mode != SimulationMode::Stochastic) {
     require(!req.samples, "samples", "only with risk (or a stochastic scenario)");
     return;
   }

@@ -51,7 +51,7 @@ int Scenario::faultCount() const {
   return static_cast<int>(data().scenario.faults.size());
 }
 bool Scenario::stochastic() const {
-  return data().scenario.simulation.mode == "stochastic";
+  return data().scenario.simulation.mode == SimulationMode::Stochastic;
 }
 bool Scenario::hasUncertainty() const {
   return data().scenario.uncertainty.has_value();

@@ -35,7 +35,7 @@ void readEnvironment(JsonObjectReader& root, Scenario& s) {
 void readUncertainty(JsonObjectReader& root, Scenario& s) {
   auto r = root.object("uncertainty", kOpt);
   if (!r) {
-    if (s.simulation.mode == "stochastic")
+    if (s.simulation.mode == SimulationMode::Stochastic)
       root.issues().add(root.pathOf("uncertainty"), rules::kUncertaintyRequired);
     return;
   }

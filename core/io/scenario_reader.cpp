@@ -250,8 +250,8 @@ void readSimulation(JsonObjectReader& root, SimulationSettings& sim) {
   auto r = root.object("simulation", kOpt);
   if (!r) return;
   if (auto mode = r->string("mode", kOpt)) {
-    if (*mode == "deterministic" || *mode == "stochastic")
-      sim.mode = *mode;
+    if (auto known = simulationModeFromName(*mode))
+      sim.mode = *known;
     else
       r->issues().add(r->pathOf("mode"),
                       "must be \"deterministic\" or \"stochastic\" (found \"" + *mode + "\")");

@@ -114,7 +114,7 @@ void checkKinematic(const Scenario& s, const KinematicBlocks& present, IssueList
       {present.rally_points, {"rally_points", "landing site but planning.end_id"}}};
   for (const auto& [given, block] : blocks)
     if (given) issues.add(jsonPointerChild("", block.first), why + block.second + ")");
-  if (s.simulation.mode == "stochastic")
+  if (s.simulation.mode == SimulationMode::Stochastic)
     issues.add("/simulation/mode", why + "uncertainty): must be \"deterministic\"");
   const int end = s.kinematic->end_id;
   if (!s.waypoints.empty() && !s.findWaypoint(end)) issues.add("/planning/end_id", undefinedWaypoint(end));

@@ -146,7 +146,7 @@ void validateBlocks(const Scenario& s, const std::set<int>& waypoint_ids, IssueL
   if (s.environment) validateEnvironment(*s.environment, issues);
   if (s.uncertainty)
     validateUncertainty(*s.uncertainty, issues);
-  else if (s.simulation.mode == "stochastic")
+  else if (s.simulation.mode == SimulationMode::Stochastic)
     issues.add("/uncertainty", rules::kUncertaintyRequired);
   if (s.sensors) validateSensors(*s.sensors, issues);
   if (s.dm) validateDm(*s.dm, issues);

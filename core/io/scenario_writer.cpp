@@ -49,7 +49,7 @@ J faultJson(const MotorFault& f) {
 
 J simulationJson(const SimulationSettings& sim) {
   J j = J::object();
-  j["mode"] = sim.mode;
+  j["mode"] = std::string(simulationModeName(sim.mode));
   j["dt_s"] = jsonNumber(sim.dt_s);
   j["tolerance_m"] = {{"x", jsonNumber(sim.tolerance_x_m)},
                       {"y", jsonNumber(sim.tolerance_y_m)},

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "mission/battery_health.h"
@@ -28,10 +29,24 @@ struct GeoHome {
   bool operator==(const GeoHome&) const = default;
 };
 
+// How a scenario is planned: stochastic means risk-aware by default (the uncertainty block says what is
+// uncertain). Files and the public API spell it "deterministic" / "stochastic".
+enum class SimulationMode { Deterministic, Stochastic };
+
+[[nodiscard]] constexpr std::string_view simulationModeName(SimulationMode mode) {
+  return mode == SimulationMode::Stochastic ? "stochastic" : "deterministic";
+}
+// The mode a file names; nullopt for any other word.
+[[nodiscard]] constexpr std::optional<SimulationMode> simulationModeFromName(std::string_view name) {
+  if (name == "deterministic") return SimulationMode::Deterministic;
+  if (name == "stochastic") return SimulationMode::Stochastic;
+  return std::nullopt;
+}
+
 struct SimulationSettings {
-  std::string mode = "deterministic";  // or "stochastic": planning is risk-aware by default
-  double dt_s = 5.0;                   // output interval and largest internal step
-  double tolerance_x_m = 50.0;         // a waypoint is reached within these (paper Section 4)
+  SimulationMode mode = SimulationMode::Deterministic;
+  double dt_s = 5.0;            // output interval and largest internal step
+  double tolerance_x_m = 50.0;  // a waypoint is reached within these (paper Section 4)
   double tolerance_y_m = 50.0;
   double tolerance_z_m = 20.0;
   unsigned long long seed = 1;

@@ -33,17 +33,17 @@ Scenario withUncertaintyPreset(const Scenario& scenario, UncertaintyPreset prese
   Environment env = s.environment.value_or(Environment{});
   switch (preset) {
     case UncertaintyPreset::None:
-      s.simulation.mode = "deterministic";
+      s.simulation.mode = SimulationMode::Deterministic;
       s.uncertainty.reset();
       env.wind.reset();
       break;
     case UncertaintyPreset::PaperFault:
-      s.simulation.mode = "stochastic";
+      s.simulation.mode = SimulationMode::Stochastic;
       s.uncertainty = paperFault();
       env.wind.reset();
       break;
     case UncertaintyPreset::WindyDay: {
-      s.simulation.mode = "stochastic";
+      s.simulation.mode = SimulationMode::Stochastic;
       UncertaintySettings u = paperFault();
       u.wind = {1.5, 20.0, 1.5, 30.0};
       s.uncertainty = u;

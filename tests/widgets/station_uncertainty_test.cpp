@@ -50,7 +50,7 @@ class StationUncertaintyTest : public QObject {
     QVERIFY(windy >= 0);
     emit preset->activated(windy);
     const pdm::Scenario& after = w.document()->scenario();
-    QCOMPARE(after.simulation.mode, std::string("stochastic"));
+    QVERIFY(after.simulation.mode == pdm::SimulationMode::Stochastic);
     QVERIFY(after.uncertainty.has_value());
     QVERIFY(after.environment && after.environment->wind);
     QCOMPARE(after.environment->wind->speed_mps, 8.0);

@@ -230,7 +230,7 @@ TEST(MissionBlocksReader, StochasticModeNeedsTheUncertaintyBlock) {
   j["uncertainty"] = json::object();
   r = parseScenario(j);
   ASSERT_TRUE(r.ok()) << describe(r.issues);
-  EXPECT_EQ(r.scenario->simulation.mode, "stochastic");
+  EXPECT_EQ(r.scenario->simulation.mode, SimulationMode::Stochastic);
   EXPECT_EQ(*r.scenario->uncertainty, UncertaintySettings{});
 }
 

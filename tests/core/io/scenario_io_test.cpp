@@ -74,7 +74,7 @@ TEST(ScenarioIo, PaperScenariosHoldTable1) {
     EXPECT_EQ(s.waypoints[6], (Waypoint{7, "", 1100, 4000, 400, 30, 20, 33}));
     ASSERT_EQ(s.faults.size(), 1u);
     EXPECT_EQ(s.faults[0], (MotorFault{2, 0.4, 1.0, FaultOnset{FaultOnset::Kind::Leg, 2, 3, 0.325, 0.0}}));
-    EXPECT_EQ(s.simulation, (SimulationSettings{"deterministic", 5, 50, 50, 20, 1}));
+    EXPECT_EQ(s.simulation, (SimulationSettings{SimulationMode::Deterministic, 5, 50, 50, 20, 1}));
     EXPECT_EQ(s.vehicle_ref, "edge540");
   }
   const auto ten = *loadScenarioFile(test::kSourceDir / "scenarios" / "paper-10wp.json").scenario;
@@ -152,7 +152,7 @@ TEST(ScenarioIo, RoundTripKeepsEveryFieldExactly) {
   timed.onset.kind = FaultOnset::Kind::Time;
   timed.onset.time_s = 612.5;
   s.faults.push_back(timed);
-  s.simulation = {"stochastic", 0.25, 12.5, 13.5, 7.25, 18446744073709551615ULL};
+  s.simulation = {SimulationMode::Stochastic, 0.25, 12.5, 13.5, 7.25, 18446744073709551615ULL};
   s.faults[0].growth_per_min = 0.125;
   UncertaintySettings u;
   u.samples = 321;

@@ -51,7 +51,7 @@ TEST(ScenarioReader, PaperScenarioHasTheValuesOfTheFile) {
   EXPECT_EQ(s.faults[0].efficiency, 0.4);
   EXPECT_EQ(s.faults[0].magnitude, 1.0);
   EXPECT_EQ(s.faults[0].onset, (FaultOnset{FaultOnset::Kind::Leg, 2, 3, 0.325, 0.0}));
-  EXPECT_EQ(s.simulation, (SimulationSettings{"deterministic", 5, 50, 50, 20, 1}));
+  EXPECT_EQ(s.simulation, (SimulationSettings{SimulationMode::Deterministic, 5, 50, 50, 20, 1}));
   EXPECT_EQ(s.objective, (Objective{1, 0, 0}));
   EXPECT_TRUE(s.extensions.empty());
 }

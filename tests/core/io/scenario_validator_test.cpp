@@ -141,7 +141,7 @@ TEST(ScenarioValidator, ReportsFaultsOnMissingMotorsLegsAndImprovingEfficiency) 
 
 TEST(ScenarioValidator, ReportsUncertaintySettings) {
   Scenario s = paper();
-  s.simulation.mode = "stochastic";
+  s.simulation.mode = SimulationMode::Stochastic;
   s.uncertainty.reset();
   expectIssue(s, "/uncertainty", "is required when simulation.mode is \"stochastic\"");
   s.uncertainty = UncertaintySettings{};
@@ -204,7 +204,7 @@ TEST(ScenarioValidator, ReportsKinematicSettings) {
   expectIssue(s, "/initial_route/1", "must be 7: the route ends at planning.end_id");
   s = kinematic();
   s.faults.push_back(MotorFault{});
-  s.simulation.mode = "stochastic";
+  s.simulation.mode = SimulationMode::Stochastic;
   s.uncertainty = UncertaintySettings{};
   s.kinematic->budget = -1.0;
   expectIssue(s, "/faults", "motors to fail): must be empty");
