@@ -17,6 +17,13 @@ std::uint64_t walkerSeed(std::uint64_t seed, int walker) {
   return seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(walker) * 0xD1B54A32D192ED03ull + 1u;
 }
 
+// Insertion noise of a restart's constructions, in units of each walker's own: far from the last routes.
+constexpr double kRestartNoise = 2.0;
+// By default the walkers start over after a sixth of the patience without a better route: walkers that
+// have all settled on one local optimum rarely leave it, and a new start costs less than the rounds they
+// would spend there (docs/planning.md section 8 gives the measurements).
+constexpr long kRestartsPerPatience = 6;
+
 bool better(const Evaluation& a, const Evaluation& b) {
   return a.reward != b.reward ? a.reward > b.reward : a.margin > b.margin;
 }
@@ -26,6 +33,7 @@ bool better(const Evaluation& a, const Evaluation& b) {
 std::optional<std::string> AlnsPlanner::Options::problem() const {
   if (walkers < 1 || walkers > 64) return std::string("walkers must be in [1, 64]");
   if (threads < 0) return std::string("threads must be >= 0");
+  if (restart_after < -1) return std::string("restart_after must be >= -1");
   if (rounds < 0 || patience < 0) return std::string("rounds and patience must be >= 0");
   if (sync_every < 0) return std::string("sync_every must be >= 0");
   if (!(removal_share > 0.0 && removal_share <= 1.0)) return std::string("removal_share must be in (0, 1]");
@@ -66,11 +74,18 @@ long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditi
   pool.parallelFor(walkers.size(), [&](std::size_t i) { walkers[i]->construct(i == 0 ? 0.0 : 1.0); });
   offer();
   long round = 0, quiet = 0;
+  long since_restart = 0;  // rounds without a better route since the last restart
+  const long restart_after = o.restart_after >= 0 ? o.restart_after : patience / kRestartsPerPatience;
   Evaluation best_seen;
   bool has_best = false;
   while (!outOfBudget()) {
     if (o.rounds > 0 && round >= o.rounds) break;
     if (quiet >= patience) break;
+    if (restart_after > 0 && since_restart >= restart_after) {
+      since_restart = 0;
+      pool.parallelFor(walkers.size(), [&](std::size_t i) { walkers[i]->restart(kRestartNoise); });
+      offer();
+    }
     ++round;
     pool.parallelFor(walkers.size(), [&](std::size_t i) { walkers[i]->iterate(); });
     offer();
@@ -85,8 +100,10 @@ long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditi
       best_seen = leader->best().evaluation;
       has_best = true;
       quiet = 0;
+      since_restart = 0;
     } else {
       ++quiet;
+      ++since_restart;
     }
     if (leader && o.sync_every > 0 && round % o.sync_every == 0) {
       const AlnsWalker::Found lead = leader->best();
@@ -112,6 +129,7 @@ AlnsPlanner::Options AlnsPlanner::optionsFrom(const PlannerParams& p) {
   o.threads = static_cast<int>(p.getInt("threads"));
   o.rounds = p.getInt("rounds");
   o.patience = p.getInt("patience");
+  o.restart_after = p.getInt("restart_after");
   o.removal_share = p.getDouble("removal_share");
   o.noise = p.getDouble("noise");
   return o;
@@ -142,6 +160,9 @@ PlannerInfo alnsPlannerInfo() {
           "rounds at most, one iteration per walker each (0: until `patience` rounds find nothing better)"),
       intParam("patience", 0, 100000000, std::to_string(d.patience),
                "rounds without a better route before it stops (0: 1000 + 100 per candidate)"),
+      intParam("restart_after", -1, 100000000, std::to_string(d.restart_after),
+               "rounds without a better route after which the walkers start over from new routes, the best "
+               "found kept (-1: a sixth of the patience; 0: never)"),
       doubleParam("removal_share", 0.01, 1, "0.3",
                   "a destroy removes 1 .. this share of the route's waypoints"),
       doubleParam("noise", 0, 0.99, "0.2",

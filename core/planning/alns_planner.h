@@ -27,6 +27,9 @@ class AlnsPlanner : public Planner {
     int threads = 0;    // worker threads (0: every hardware thread)
     long rounds = 0;    // rounds at most (0: until `patience` rounds pass without a better route)
     long patience = 0;  // 0: 1000 + 100 x the number of candidates
+    // Rounds without a better route after which the walkers start over from new noisy constructions (the
+    // best route found stays the answer); -1: a sixth of the patience; 0: never.
+    long restart_after = -1;
     // Rounds between the walkers' meetings at the best route (0: never; walkers that keep apart find more).
     int sync_every = 0;
     double removal_share = 0.3;

@@ -298,6 +298,16 @@ void AlnsWalker::construct(double noise_scale) {
 
 // Long without a better route: a large random perturbation of the best, accepted whatever it earns, and a
 // fresh annealing cycle.
+void AlnsWalker::restart(double noise_scale) {
+  has_current_ = false;
+  has_best_ = false;
+  best_ = {};
+  iteration_ = 0;
+  since_best_ = 0;
+  // Insertion scores stay positive: the factor 1 +- noise keeps above 0.1.
+  construct(settings_.noise > 0.0 ? std::min(noise_scale, 0.9 / settings_.noise) : noise_scale);
+}
+
 void AlnsWalker::kick() {
   since_best_ = 0;
   iteration_ = 0;
@@ -355,7 +365,9 @@ void AlnsWalker::iterate() {
   const double f = objective(*e);
   if (f <= f_now && f < threshold) return;
   const bool best = !has_best_ || f > objective(best_.evaluation);
-  weights_.credit(op, best ? Weights::Move::Best : f > f_now ? Weights::Move::Better : Weights::Move::Accepted);
+  weights_.credit(op, best        ? Weights::Move::Best
+                      : f > f_now ? Weights::Move::Better
+                                  : Weights::Move::Accepted);
   current_.plan = plan;
   current_.eval = *e;
   if (best) since_best_ = 0;

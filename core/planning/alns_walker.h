@@ -45,6 +45,9 @@ class AlnsWalker {
   // Greedy insertion from the empty route, with the insertion noise scaled by `noise_scale`.
   void construct(double noise_scale);
   void iterate();
+  // Forgets its route and its best and builds a new one as construct() does (what it has learnt of the
+  // energy calibration, the operators and the simulated routes stays): a fresh start elsewhere.
+  void restart(double noise_scale);
   // Continues from a route another walker found (feasible, ending at home).
   void adopt(const Found& found);
 

@@ -98,6 +98,32 @@ TEST(AlnsPlanner, TheSameSeedGivesTheSameRoutesOnOneAndTwoThreads) {
   test::expectFlies(problem, one);
 }
 
+TEST(AlnsPlanner, RestartsKeepTheBestRouteAndTheSameResultOnOneAndTwoThreads) {
+  const auto problem = buildReplanningProblem(test::bundledScenario("preflight-15wp-s3"));
+  AlnsPlanner::Options o;
+  o.seed = 5;
+  o.rounds = 80;
+  o.restart_after = 0;
+  const PlanResult never = runAlns(problem, o);
+  o.restart_after = 4;  // starts over after every 4 rounds without a better route
+  o.threads = 1;
+  const PlanResult one = runAlns(problem, o);
+  o.threads = 2;
+  const PlanResult two = runAlns(problem, o);
+  ASSERT_TRUE(one.has_solution);
+  EXPECT_EQ(one.best_route, two.best_route);
+  EXPECT_EQ(one.best_reward, two.best_reward);
+  EXPECT_EQ(one.counters.calls, two.counters.calls);
+  EXPECT_NE(one.counters.calls, never.counters.calls);  // the restarts simulated other routes
+  test::expectFlies(problem, one);
+  // A restart forgets the walkers' routes, never the best one found: the answer only ever improved.
+  for (std::size_t i = 1; i < one.history.size(); ++i)
+    EXPECT_GT(one.history[i].best_reward, one.history[i - 1].best_reward);
+  AlnsPlanner::Options bad;
+  bad.restart_after = -2;
+  EXPECT_TRUE(bad.problem().has_value());
+}
+
 TEST(AlnsPlanner, ReachesTheOptimumOfSmallHealthyMissions) {
   for (const auto& [label, problem] : test::healthyProblems()) {
     SCOPED_TRACE(label);
