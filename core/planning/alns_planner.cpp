@@ -18,6 +18,13 @@ std::uint64_t walkerSeed(std::uint64_t seed, int walker) {
   return seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(walker) * 0xD1B54A32D192ED03ull + 1u;
 }
 
+// Insertion noise of a restart's constructions, in units of each walker's own: far from the last routes.
+constexpr double kRestartNoise = 2.0;
+// By default the walkers start over after a sixth of the patience without a better route: walkers that
+// have all settled on one local optimum rarely leave it, and a new start costs less than the rounds they
+// would spend there (docs/planning.md section 8 gives the measurements).
+constexpr long kRestartsPerPatience = 6;
+
 bool better(const Evaluation& a, const Evaluation& b) {
   return a.reward != b.reward ? a.reward > b.reward : a.margin > b.margin;
 }
@@ -25,6 +32,7 @@ bool better(const Evaluation& a, const Evaluation& b) {
 }  // namespace
 
 std::optional<std::string> AlnsPlanner::Options::problem() const {
+  if (restart_after < -1) return std::string("restart_after must be >= -1");
   return walkerSearchProblem(*this);
 }
 
@@ -61,11 +69,18 @@ long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditi
   pool.parallelFor(walkers.size(), [&](std::size_t i) { walkers[i]->construct(i == 0 ? 0.0 : 1.0); });
   offer();
   long round = 0, quiet = 0;
+  long since_restart = 0;  // rounds without a better route since the last restart
+  const long restart_after = o.restart_after >= 0 ? o.restart_after : patience / kRestartsPerPatience;
   Evaluation best_seen;
   bool has_best = false;
   while (!outOfBudget()) {
     if (o.rounds > 0 && round >= o.rounds) break;
     if (quiet >= patience) break;
+    if (restart_after > 0 && since_restart >= restart_after) {
+      since_restart = 0;
+      pool.parallelFor(walkers.size(), [&](std::size_t i) { walkers[i]->restart(kRestartNoise); });
+      offer();
+    }
     ++round;
     pool.parallelFor(walkers.size(), [&](std::size_t i) { walkers[i]->iterate(); });
     offer();
@@ -80,8 +95,10 @@ long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditi
       best_seen = leader->best().evaluation;
       has_best = true;
       quiet = 0;
+      since_restart = 0;
     } else {
       ++quiet;
+      ++since_restart;
     }
     if (leader && o.sync_every > 0 && round % o.sync_every == 0) {
       const AlnsWalker::Found lead = leader->best();
@@ -103,6 +120,7 @@ PlanResult AlnsPlanner::solve(std::shared_ptr<const ReplanningProblem> problem, 
 AlnsPlanner::Options AlnsPlanner::optionsFrom(const PlannerParams& p) {
   Options o;
   readWalkerSearchParams(p, o);
+  o.restart_after = p.getInt("restart_after");
   return o;
 }
 
@@ -120,6 +138,11 @@ PlannerInfo alnsPlannerInfo() {
       "any "
       "number of threads.";
   info.params = walkerSearchParams(d, {100000000, "1000 + 100 per candidate", "0.2", "insertion scores"});
+  // alns's own, after the shared ones.
+  info.params.push_back(
+      intParam("restart_after", -1, 100000000, std::to_string(d.restart_after),
+               "rounds without a better route after which the walkers start over from new routes, the best "
+               "found kept (-1: a sixth of the patience; 0: never)"));
   info.anytime = true;
   info.deterministic = true;
   info.exact = false;

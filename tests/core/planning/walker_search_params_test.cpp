@@ -44,7 +44,7 @@ constexpr const char* kWalkersHelp =
 constexpr const char* kRoundsHelp =
     "rounds at most, one iteration per walker each (0: until `patience` rounds find nothing better)";
 
-TEST(WalkerSearchParams, AlnsDeclaresItsSevenParametersWithItsDefaultsAndRanges) {
+TEST(WalkerSearchParams, AlnsDeclaresTheSharedSevenThenRestartAfterWithItsDefaultsAndRanges) {
   expectParams(alnsPlannerInfo(),
                {{"seed", kInt, 0, 1e9, "1", "S, the random seed"},
                 {"walkers", kInt, 1, 64, "4", kWalkersHelp},
@@ -55,7 +55,10 @@ TEST(WalkerSearchParams, AlnsDeclaresItsSevenParametersWithItsDefaultsAndRanges)
                 {"removal_share", kDouble, 0.01, 1, "0.3",
                  "a destroy removes 1 .. this share of the route's waypoints"},
                 {"noise", kDouble, 0, 0.99, "0.2",
-                 "insertion scores are multiplied by a random factor within this share"}});
+                 "insertion scores are multiplied by a random factor within this share"},
+                {"restart_after", kInt, -1, 1e8, "-1",
+                 "rounds without a better route after which the walkers start over from new routes, the best "
+                 "found kept (-1: a sixth of the patience; 0: never)"}});
 }
 
 TEST(WalkerSearchParams, LnsDeclaresItsSevenParametersWithItsDefaultsAndRanges) {
@@ -81,6 +84,7 @@ TEST(WalkerSearchParams, ReadsEveryDeclaredValueIntoEitherPlannersOptions) {
   p.set("patience", "9");
   p.set("removal_share", "0.5");
   p.set("noise", "0.1");
+  p.set("restart_after", "11");
   const AlnsPlanner::Options a = AlnsPlanner::optionsFrom(p);
   EXPECT_EQ(a.seed, 7u);
   EXPECT_EQ(a.walkers, 3);
@@ -89,6 +93,7 @@ TEST(WalkerSearchParams, ReadsEveryDeclaredValueIntoEitherPlannersOptions) {
   EXPECT_EQ(a.patience, 9);
   EXPECT_EQ(a.removal_share, 0.5);
   EXPECT_EQ(a.noise, 0.1);
+  EXPECT_EQ(a.restart_after, 11);
   EXPECT_EQ(a.sync_every, AlnsPlanner::Options{}.sync_every);  // not a declared parameter: untouched
   const LnsPlanner::Options l = LnsPlanner::optionsFrom(PlannerParams(lnsPlannerInfo().params));
   EXPECT_EQ(l.walkers, LnsPlanner::Options{}.walkers);
