@@ -69,15 +69,14 @@ long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditi
   pool.parallelFor(walkers.size(), [&](std::size_t i) { walkers[i]->construct(i == 0 ? 0.0 : 1.0); });
   offer();
   long round = 0, quiet = 0;
-  long since_restart = 0;  // rounds without a better route since the last restart
   const long restart_after = o.restart_after >= 0 ? o.restart_after : patience / kRestartsPerPatience;
   Evaluation best_seen;
   bool has_best = false;
   while (!outOfBudget()) {
     if (o.rounds > 0 && round >= o.rounds) break;
     if (quiet >= patience) break;
-    if (restart_after > 0 && since_restart >= restart_after) {
-      since_restart = 0;
+    // Every restart_after rounds without a better route (quiet counts them since the last better one).
+    if (restart_after > 0 && quiet > 0 && quiet % restart_after == 0) {
       pool.parallelFor(walkers.size(), [&](std::size_t i) { walkers[i]->restart(kRestartNoise); });
       offer();
     }
@@ -95,10 +94,8 @@ long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditi
       best_seen = leader->best().evaluation;
       has_best = true;
       quiet = 0;
-      since_restart = 0;
     } else {
       ++quiet;
-      ++since_restart;
     }
     if (leader && o.sync_every > 0 && round % o.sync_every == 0) {
       const AlnsWalker::Found lead = leader->best();

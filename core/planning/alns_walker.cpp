@@ -300,8 +300,7 @@ void AlnsWalker::construct(double noise_scale) {
 // fresh annealing cycle.
 void AlnsWalker::restart(double noise_scale) {
   has_current_ = false;
-  has_best_ = false;
-  best_ = {};
+  has_best_ = false;  // construct() adopts its route as the new best
   iteration_ = 0;
   since_best_ = 0;
   // Insertion scores stay positive: the factor 1 +- noise keeps above 0.1.

@@ -76,22 +76,29 @@ TEST(PlannedRoute, KeepsTheSameEnergyWhateverTheEditsThatLedToARoute) {
   EXPECT_GT(edited.removalSaving(1), 0.0);  // leaving out a waypoint saves energy here
 }
 
+// Runs `o` on one and on two threads, expects the same routes, reward and calls, returns the first.
+PlanResult sameOnOneAndTwoThreads(const std::shared_ptr<const ReplanningProblem>& problem,
+                                  AlnsPlanner::Options o) {
+  o.threads = 1;
+  const PlanResult one = runAlns(problem, o);
+  o.threads = 2;
+  const PlanResult two = runAlns(problem, o);
+  EXPECT_TRUE(one.has_solution);
+  EXPECT_EQ(one.best_route, two.best_route);
+  EXPECT_EQ(one.best_reward, two.best_reward);
+  EXPECT_EQ(one.counters.calls, two.counters.calls);
+  EXPECT_EQ(one.candidates.size(), two.candidates.size());
+  for (std::size_t i = 0; i < std::min(one.candidates.size(), two.candidates.size()); ++i)
+    EXPECT_EQ(one.candidates[i].route, two.candidates[i].route);
+  return one;
+}
+
 TEST(AlnsPlanner, TheSameSeedGivesTheSameRoutesOnOneAndTwoThreads) {
   const auto problem = buildReplanningProblem(test::bundledScenario("preflight-15wp-s3"));
   AlnsPlanner::Options o;
   o.seed = 5;
   o.rounds = 12;
-  o.threads = 1;
-  const PlanResult one = runAlns(problem, o);
-  o.threads = 2;
-  const PlanResult two = runAlns(problem, o);
-  ASSERT_TRUE(one.has_solution);
-  EXPECT_EQ(one.best_route, two.best_route);
-  EXPECT_EQ(one.best_reward, two.best_reward);
-  EXPECT_EQ(one.counters.calls, two.counters.calls);
-  ASSERT_EQ(one.candidates.size(), two.candidates.size());
-  for (std::size_t i = 0; i < one.candidates.size(); ++i)
-    EXPECT_EQ(one.candidates[i].route, two.candidates[i].route);
+  const PlanResult one = sameOnOneAndTwoThreads(problem, o);
   o.seed = 6;
   const PlanResult other = runAlns(problem, o);
   EXPECT_NE(other.counters.calls, one.counters.calls);  // another seed walks elsewhere
@@ -106,14 +113,7 @@ TEST(AlnsPlanner, RestartsKeepTheBestRouteAndTheSameResultOnOneAndTwoThreads) {
   o.restart_after = 0;
   const PlanResult never = runAlns(problem, o);
   o.restart_after = 4;  // starts over after every 4 rounds without a better route
-  o.threads = 1;
-  const PlanResult one = runAlns(problem, o);
-  o.threads = 2;
-  const PlanResult two = runAlns(problem, o);
-  ASSERT_TRUE(one.has_solution);
-  EXPECT_EQ(one.best_route, two.best_route);
-  EXPECT_EQ(one.best_reward, two.best_reward);
-  EXPECT_EQ(one.counters.calls, two.counters.calls);
+  const PlanResult one = sameOnOneAndTwoThreads(problem, o);
   EXPECT_NE(one.counters.calls, never.counters.calls);  // the restarts simulated other routes
   test::expectFlies(problem, one);
   // A restart forgets the walkers' routes, never the best one found: the answer only ever improved.
