@@ -137,18 +137,26 @@ void MapPainter::drawNoReturn(QPainter& p, const MapScene& scene, const MapTrans
   f.setBold(true);
   p.setFont(f);
   const QFontMetricsF metrics(f);
+  // Each label beside its diamond and inside the view: south-east where it always was, else south-west,
+  // north-east or north-west (a point of no return near the map's edge), clear of the other labels.
+  LabelPlacer placer(QRectF(QPointF(0, 0), t.size()), {});
   for (const MapTrack& track : scene.tracks) {
     if (!track.no_return) continue;
     const QPointF c = t.toScreen(*track.no_return);
     drawDiamond(p, c, track.chosen ? 7.0 : 5.5, track.color);
     const QString label = track.chosen ? tr("no return after %1 s").arg(track.no_return_t_s, 0, 'f', 0)
                                        : tr("%1 s").arg(track.no_return_t_s, 0, 'f', 0);
-    const QRectF box = metrics.boundingRect(label).adjusted(-3, -1, 3, 1).translated(c + QPointF(10, 16));
+    const QRectF text = metrics.boundingRect(label).adjusted(-3, -1, 3, 1);  // around the baseline origin
+    const QSizeF s = text.size();
+    const double east = c.x() + 10 + text.left(), west = c.x() - 10 - s.width();
+    const double south = c.y() + 16 + text.top(), north = c.y() - 10 - s.height();
+    const QRectF box = placer.placeAmong({QRectF(QPointF(east, south), s), QRectF(QPointF(west, south), s),
+                                          QRectF(QPointF(east, north), s), QRectF(QPointF(west, north), s)});
     p.setPen(Qt::NoPen);
     p.setBrush(QColor(255, 255, 255, 215));
     p.drawRoundedRect(box, 2, 2);
     p.setPen(track.color.darker(140));
-    p.drawText(c + QPointF(10, 16), label);
+    p.drawText(box.topLeft() - text.topLeft(), label);
   }
 }
 

@@ -182,6 +182,31 @@ class MapViewTest : public QObject {
     // Far from every route: background.
     QVERIFY(!pdm::test::hasColourNear(image, view.toScreen(-2200, 5800), chosen, 3));
   }
+
+  // A point of no return near the right edge: its label turns to the diamond's west and stays on the map.
+  void theNoReturnLabelStaysOnTheMap() {
+    MapView view;
+    show(view);
+    pdm::gui::MapScene s = scene();
+    pdm::gui::MapTrack track;
+    track.points = {QPointF(3800, 6000), QPointF(3800, 1440)};  // from the north: clear of the label
+    track.color = QColor(200, 0, 200);
+    track.chosen = true;
+    track.no_return = QPointF(3800, 1440);
+    track.no_return_t_s = 412;
+    s.tracks = {track};
+    view.setScene(s);
+    view.setViewport(QPointF(3800 - 420 / 0.2, 1440), 0.2);  // the diamond 30 px from the right edge
+    const QPointF c = view.toScreen(3800, 1440);
+    QVERIFY(std::abs(c.x() - (view.width() - 30)) < 2.0);
+    const QImage image = view.grab().toImage();
+    pdm::test::keepScreenshot(image, "map_view_no_return_edge");
+    const QColor text = track.color.darker(140);
+    bool west = false;
+    for (double dx = 20; dx <= 90 && !west; dx += 10)
+      west = pdm::test::hasColourNear(image, c + QPointF(-dx, 12), text, 6);
+    QVERIFY2(west, "no label text west of the diamond");
+  }
 };
 
 PDM_WIDGET_TEST_MAIN(MapViewTest)
