@@ -75,8 +75,13 @@ FenceEditor::Selection FenceEditor::hit(QPointF world, double tol) const {
     if (distance(p, {preview_rally_[i].x_m, preview_rally_[i].y_m}) <= 2.0 * tol)
       return {Selection::Kind::Rally, static_cast<int>(i)};
   // A boundary or a handle under the cursor wins; inside, the smallest zone around it (a no-fly zone drawn
-  // inside a large inclusion fence is picked by a click on it, the fence by a click on its edge).
+  // inside a large inclusion fence is picked by a click on it, the fence by a click on its edge). An
+  // inclusion zone usually holds the whole mission, so its inside takes the press only once the zone is
+  // selected: otherwise every drag on the map would move it, and none would pan or pick a waypoint.
   Selection inside;
+  const auto grabbable = [this](bool inclusion, Selection::Kind kind, std::size_t i) {
+    return !inclusion || selection_ == Selection{kind, static_cast<int>(i)};
+  };
   double smallest_m2 = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < preview_.circles.size(); ++i) {
     const FenceCircle& c = preview_.circles[i];
@@ -84,7 +89,7 @@ FenceEditor::Selection FenceEditor::hit(QPointF world, double tol) const {
     if (std::abs(d - c.radius_m) <= tol || distance(p, vec(radiusHandle(c))) <= tol)
       return {Selection::Kind::Circle, static_cast<int>(i)};
     const double area_m2 = std::numbers::pi * c.radius_m * c.radius_m;
-    if (d <= c.radius_m && area_m2 < smallest_m2)
+    if (d <= c.radius_m && area_m2 < smallest_m2 && grabbable(c.inclusion, Selection::Kind::Circle, i))
       inside = {Selection::Kind::Circle, static_cast<int>(i)}, smallest_m2 = area_m2;
   }
   for (std::size_t i = 0; i < preview_.polygons.size(); ++i) {
@@ -93,7 +98,8 @@ FenceEditor::Selection FenceEditor::hit(QPointF world, double tol) const {
       if (distancePointSegment(p, {v[k], v[(k + 1) % v.size()]}) <= tol)
         return {Selection::Kind::Polygon, static_cast<int>(i)};
     const double area_m2 = 0.5 * std::abs(signedDoubleArea(v));
-    if (pointInPolygon(p, v) && area_m2 < smallest_m2)
+    if (pointInPolygon(p, v) && area_m2 < smallest_m2 &&
+        grabbable(preview_.polygons[i].inclusion, Selection::Kind::Polygon, i))
       inside = {Selection::Kind::Polygon, static_cast<int>(i)}, smallest_m2 = area_m2;
   }
   return inside;

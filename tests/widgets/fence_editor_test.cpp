@@ -114,6 +114,30 @@ class FenceEditorTest : public QObject {
     QCOMPARE(edited[2][0].value<pdm::Geofence>().polygons.size(), 1u);
   }
 
+  // The inclusion fence holds the whole mission: a drag inside it pans the map until the fence is picked
+  // by its edge; then a drag inside moves it whole, one intent.
+  void theInclusionFenceMovesOnlyOnceSelectedByItsEdge() {
+    MapView view;
+    show(view);
+    FenceEditor* editor = view.fenceEditor();
+    QSignalSpy edited(editor, &FenceEditor::geofenceEdited);
+    editor->setTool(FenceEditor::Tool::Edit);
+    const QPointF empty = view.toScreen(4000, 0);  // inside the inclusion fence only
+    const QPointF before = view.toScreen(0, 0);
+    pdm::test::drag(&view, empty, empty + QPointF(60, 0));
+    QCOMPARE(edited.count(), 0);
+    QCOMPARE(editor->selection().kind, FenceEditor::Selection::Kind::None);
+    QVERIFY(std::abs(view.toScreen(0, 0).x() - before.x() - 60.0) < 1.0);  // the map panned
+    click(&view, view.toScreen(7000, 0));  // the fence's east edge
+    QCOMPARE(editor->selection().kind, FenceEditor::Selection::Kind::Polygon);
+    QCOMPARE(editor->selection().index, 0);
+    const QPointF inside = view.toScreen(4000, 0);
+    pdm::test::drag(&view, inside, inside + QPointF(40, 0));
+    QCOMPARE(edited.count(), 1);
+    const auto moved = edited[0][0].value<pdm::Geofence>().polygons[0];
+    QVERIFY(moved.points[0].x_m > scenario_.geofence->polygons[0].points[0].x_m + 100.0);
+  }
+
   void rallyPointsAreAddedAndMoved() {
     MapView view;
     show(view);
