@@ -28,4 +28,10 @@ QString findBundledScenario(const QString& file_name) {
   return {};
 }
 
+bool isBundledScenario(const QString& path) {
+  const QString example = findBundledScenario();
+  const QFileInfo file(path);
+  return !example.isEmpty() && file.isFile() && file.canonicalPath() == QFileInfo(example).canonicalPath();
+}
+
 }  // namespace pdm::station

@@ -10,4 +10,8 @@ namespace pdm::station {
 // The first existing path, or "" when none is found.
 [[nodiscard]] QString findBundledScenario(const QString& file_name = QStringLiteral("paper-10wp.json"));
 
+// Whether `path` is a scenario of that bundled folder (the one findBundledScenario() finds): the station
+// opens such a file as an example, untitled, so that Save never overwrites the bundled copy.
+[[nodiscard]] bool isBundledScenario(const QString& path);
+
 }  // namespace pdm::station

@@ -198,7 +198,8 @@ bool openStartupDocument(pdm::station::MainWindow& window, const QCommandLinePar
   QString path = args.positionalArguments().value(0);
   const bool recovered = !screenshot && path.isEmpty() && window.offerRecovery();
   if (recovered) return true;
-  bool example = false;
+  // A bundled scenario named on the command line (tools/run.sh does) opens untitled, as an example.
+  bool example = !screenshot && pdm::station::isBundledScenario(path);
   if (path.isEmpty() && screenshot) {
     path = pdm::station::findBundledScenario();
   } else if (path.isEmpty()) {

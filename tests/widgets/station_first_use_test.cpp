@@ -192,6 +192,18 @@ class StationFirstUseTest : public QObject {
     recent.clear();
   }
 
+  // tools/run.sh names the bundled scenario on the command line: the station opens that as an example too,
+  // while a copy of it elsewhere is the user's own file.
+  void aBundledScenarioNamedOnTheCommandLineIsAnExample() {
+    QVERIFY(pdm::station::isBundledScenario(pdm::test::scenarioPath("paper-10wp.json")));
+    QVERIFY(pdm::station::isBundledScenario(pdm::test::scenarioPath("paper-07wp.json")));
+    QTemporaryDir dir;
+    const QString mine = dir.filePath("paper-10wp.json");
+    QVERIFY(QFile::copy(pdm::test::scenarioPath("paper-10wp.json"), mine));
+    QVERIFY(!pdm::station::isBundledScenario(mine));
+    QVERIFY(!pdm::station::isBundledScenario(QString()));
+  }
+
   void openRecentTellsFilesOfOneNameApartAndKeepsOneEntryPerFile() {
     RecentFiles recent;
     recent.clear();
