@@ -23,15 +23,14 @@ struct FlyArgs {
   bool json = false;
 };
 
-std::string telemetryCsv(const std::vector<TelemetrySample>& t) {
-  std::string out =
-      "t_s,x_m,y_m,z_m,airspeed_mps,voltage_v,current_a,motor1_current_a,motor2_current_a,battery_temp_c,"
-      "motor1_temp_c,motor2_temp_c\n";
-  for (const TelemetrySample& z : t) {
-    for (double v : {z.t_s, z.x_m, z.y_m, z.z_m, z.airspeed_mps, z.voltage_v, z.current_a, z.motor1_current_a,
-                     z.motor2_current_a, z.battery_temp_c, z.motor1_temp_c})
-      out += shortestNumber(v) + ",";
-    out += shortestNumber(z.motor2_temp_c) + "\n";
+// The report's telemetry table (its columns named once, in api/fly_report.cpp) as `fly --csv`.
+std::string telemetryCsv(const api::Table& t) {
+  std::string out;
+  for (std::size_t c = 0; c < t.names.size(); ++c) out += (c ? "," : "") + t.names[c];
+  out += "\n";
+  for (std::size_t k = 0; k < t.rows(); ++k) {
+    for (std::size_t c = 0; c < t.columns.size(); ++c) out += (c ? "," : "") + shortestNumber(t.columns[c][k]);
+    out += "\n";
   }
   return out;
 }
@@ -62,10 +61,11 @@ int run(const FlyArgs& a) {
   if (!a.log_path.empty()) {
     if (!writeOrReport(flightLogText(r.events), a.log_path, "--log")) return kExitBadInput;
   }
-  if (!a.csv_path.empty() && !writeOrReport(telemetryCsv(r.telemetry), a.csv_path, "--csv"))
+  const api::FlyReport report = api::flyReport(r, wall_s);
+  if (!a.csv_path.empty() && !writeOrReport(telemetryCsv(report.telemetry), a.csv_path, "--csv"))
     return kExitBadInput;
   if (a.json) {
-    std::cout << api::toJson(api::flyReport(r, wall_s)) << "\n";
+    std::cout << api::toJson(report) << "\n";
   } else {
     std::cout << "outcome " << missionOutcomeName(r.outcome) << ", reward " << r.reward << " (collected "
               << r.reward_collected << "), " << r.duration_s << " s of flight, seed " << r.seed << "\n";

@@ -74,8 +74,7 @@ FlyReport fly(const FlyRequest& req) {
                              "/vehicle");
   FlightOptions options = flightOptions(req, scenario);
   const std::uint64_t seed = req.seed.value_or(scenario.simulation.seed);
-  const StopCondition stop = options.stop;
-  const std::stop_callback cancel(req.stop, [stop] { stop.requestStop(); });
+  const StopBridge cancel(req.stop, options.stop.control());
   const auto started = std::chrono::steady_clock::now();
   FlightResult r;
   try {
