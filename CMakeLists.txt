@@ -40,6 +40,7 @@ if(PDM_BUILD_GUI)
   find_package(QCustomPlotQt6 REQUIRED)
 endif()
 
+include(cmake/UnityBuild.cmake)       # pdm_unity_build(): the tests and the CLI in batches
 include(cmake/Version.cmake)        # pdm_version: "pdm_version.h" for --version and About
 add_subdirectory(core)
 add_subdirectory(app/cli)

@@ -5,6 +5,7 @@ include(GoogleTest)
 file(GLOB_RECURSE PDM_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp)
 add_executable(pdm_core_tests ${PDM_CORE_TEST_SOURCES})
 target_link_libraries(pdm_core_tests PRIVATE pdm_core GTest::gtest_main)
+pdm_unity_build(pdm_core_tests)
 target_include_directories(pdm_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/core)
 target_compile_definitions(pdm_core_tests PRIVATE
   PDM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PDM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -15,6 +16,7 @@ file(GLOB PDM_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli
 if(PDM_CLI_TEST_SOURCES)
   add_executable(pdm_cli_tests ${PDM_CLI_TEST_SOURCES})
   target_link_libraries(pdm_cli_tests PRIVATE pdm_core pdm_version GTest::gtest_main)
+  pdm_unity_build(pdm_cli_tests)
   target_compile_definitions(pdm_cli_tests PRIVATE
     PDM_BINARY="$<TARGET_FILE:pdm>" PDM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PDM_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -4,6 +4,7 @@
 file(GLOB PDM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(pdm ${PDM_CLI_SOURCES})
 target_link_libraries(pdm PRIVATE pdm_core pdm_version CLI11::CLI11)
+pdm_unity_build(pdm)
 # PDM_SOURCE_DIR/scenarios: where `pdm bench` finds the paper's scenarios by default; in a package (the data
 # installed, PDM_INSTALLED_DATA_ONLY) that is the installed copy, never the tree the binary was built from.
 if(PDM_INSTALLED_DATA_ONLY)

@@ -25,7 +25,7 @@ struct AgingArgs {
   bool json = false;
 };
 
-struct BadInput : std::runtime_error {
+struct AgingBadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
@@ -72,20 +72,20 @@ void printSummary(const AgingForecast& f, const std::string& file) {
 
 int run(const AgingArgs& a) {
   CapacityHistoryRead read = readCapacityHistoryCsv(a.history);
-  if (!read.history) throw BadInput(read.error);
+  if (!read.history) throw AgingBadInput(read.error);
   AgingOptions o;
   o.train = a.train;
   o.eol_ah = a.eol_ah;
   o.horizon_cycle = a.horizon;
   o.samples = a.samples;
   o.seed = a.seed;
-  if (a.samples > 100000) throw BadInput("--samples must be in [1, 100000]");
-  if (a.horizon < 0) throw BadInput("--horizon must be a cycle after the training");
+  if (a.samples > 100000) throw AgingBadInput("--samples must be in [1, 100000]");
+  if (a.horizon < 0) throw AgingBadInput("--horizon must be a cycle after the training");
   AgingForecast f;
   try {
     f = forecastAging(*read.history, o);
   } catch (const std::invalid_argument& e) {
-    throw BadInput(e.what());
+    throw AgingBadInput(e.what());
   }
   if (!a.png.empty()) {
     std::string error;

@@ -49,14 +49,14 @@ struct BatteryArgs {
 };
 
 // Thrown for bad input; the message goes to stderr and the exit code is 2.
-struct BadInput : std::runtime_error {
+struct BatteryBadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
 // The default cell with the file's values (and its initial_soc) laid over it.
 BatteryCellFile loadParams(const std::string& path) {
   BatteryCellLoad r = loadBatteryCellFile(path);
-  if (!r.cell) throw BadInput(r.error);
+  if (!r.cell) throw BatteryBadInput(r.error);
   return *r.cell;
 }
 
@@ -91,10 +91,10 @@ void writeSummary(std::ostream& out, const BatteryArgs& args, const DischargeRes
 
 // --samples: the end of discharge from a Gaussian initial SoC (mean --initial-soc, sd --soc-sigma).
 int runSampled(const BatteryArgs& args, const BatteryParams& params, const DischargeOptions& options) {
-  if (!args.samples || !args.soc_sigma) throw BadInput("--samples and --soc-sigma go together");
-  if (*args.samples < 1 || *args.samples > 100000) throw BadInput("--samples must be in [1, 100000]");
-  if (!(std::isfinite(*args.soc_sigma) && *args.soc_sigma >= 0.0)) throw BadInput("--soc-sigma must be >= 0");
-  if (args.csv) throw BadInput("--csv prints one discharge; with --samples use --json or the summary");
+  if (!args.samples || !args.soc_sigma) throw BatteryBadInput("--samples and --soc-sigma go together");
+  if (*args.samples < 1 || *args.samples > 100000) throw BatteryBadInput("--samples must be in [1, 100000]");
+  if (!(std::isfinite(*args.soc_sigma) && *args.soc_sigma >= 0.0)) throw BatteryBadInput("--soc-sigma must be >= 0");
+  if (args.csv) throw BatteryBadInput("--csv prints one discharge; with --samples use --json or the summary");
   SampledDischarge d;
   try {
     d = sampledDischarge(params, options, *args.soc_sigma, *args.samples, args.seed);
@@ -125,11 +125,11 @@ int runSampled(const BatteryArgs& args, const BatteryParams& params, const Disch
 // --profile: the measured current of a discharge file replayed through the cell, at the file's rows (t = 0
 // at its first loaded row; the simulation starts load_lead_s earlier, as the fit's does).
 int runProfile(const BatteryArgs& args, const BatteryCellFile& cell) {
-  if (args.current_a) throw BadInput("--profile and --current exclude each other");
+  if (args.current_a) throw BatteryBadInput("--profile and --current exclude each other");
   if (args.samples || args.soc_sigma || args.json)
-    throw BadInput("--profile prints the CSV (--csv) or a summary");
+    throw BatteryBadInput("--profile prints the CSV (--csv) or a summary");
   DischargeReadResult read = readDischargeCsv(args.profile);
-  if (!read.discharge) throw BadInput(read.error);
+  if (!read.discharge) throw BatteryBadInput(read.error);
   for (const auto& note : read.notes) std::cerr << "pdm battery: " << note << "\n";
   const MeasuredDischarge& d = *read.discharge;
   const std::vector<double> v = simulateMeasuredDischarge(cell, d);
@@ -160,11 +160,11 @@ int runBattery(const BatteryArgs& args) {
   const BatteryCellFile cell = args.params_file.empty() ? BatteryCellFile{} : loadParams(args.params_file);
   const BatteryParams& params = cell.params;
   if (!args.profile.empty()) return runProfile(args, cell);
-  if (!args.current_a) throw BadInput("--current is required (amperes, discharging), or --profile FILE");
+  if (!args.current_a) throw BatteryBadInput("--current is required (amperes, discharging), or --profile FILE");
   if (!(std::isfinite(*args.current_a) && *args.current_a > 0.0))
-    throw BadInput("--current must be a finite number > 0 (amperes, discharging)");
+    throw BatteryBadInput("--current must be a finite number > 0 (amperes, discharging)");
   if (!(std::isfinite(args.dt_s) && args.dt_s > 0.0 && args.dt_s <= kMaxDtS))
-    throw BadInput("--dt must be in (0, 3600] seconds");
+    throw BatteryBadInput("--dt must be in (0, 3600] seconds");
 
   DischargeOptions options;
   options.current_a = *args.current_a;
@@ -172,7 +172,7 @@ int runBattery(const BatteryArgs& args) {
   options.initial_soc = cell.initial_soc;
   if (args.initial_soc) {
     if (!(*args.initial_soc > 0.0 && *args.initial_soc <= 1.0))
-      throw BadInput("--initial-soc must be in (0, 1]");
+      throw BatteryBadInput("--initial-soc must be in (0, 1]");
     options.initial_soc = *args.initial_soc;
   }
   if (args.samples || args.soc_sigma) return runSampled(args, params, options);

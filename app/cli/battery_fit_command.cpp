@@ -29,7 +29,7 @@ struct FitArgs {
   DischargeColumns columns;
 };
 
-struct BadInput : std::runtime_error {
+struct FitBadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
@@ -110,35 +110,35 @@ int run(const FitArgs& a) {
   std::vector<MeasuredDischarge> discharges;
   for (const std::string& file : a.files) {
     DischargeReadResult r = readDischargeCsv(file, a.columns);
-    if (!r.discharge) throw BadInput(r.error);
+    if (!r.discharge) throw FitBadInput(r.error);
     for (const auto& note : r.notes) std::cerr << "pdm battery fit: " << note << "\n";
     discharges.push_back(std::move(*r.discharge));
   }
   CellFitOptions o;
   if (!a.params.empty()) {
     BatteryCellLoad start = loadBatteryCellFile(a.params);
-    if (!start.cell) throw BadInput(start.error);
+    if (!start.cell) throw FitBadInput(start.error);
     o.start = *start.cell;
   }
   o.names = splitNames(a.fit);
   o.max_iterations = a.max_iterations;
   if (a.max_iterations < 1 || a.max_iterations > 10000)
-    throw BadInput("--max-iterations must be in [1, 10000]");
+    throw FitBadInput("--max-iterations must be in [1, 10000]");
   CellFitResult r;
   try {
     r = fitCell(discharges, o);
   } catch (const std::invalid_argument& e) {
-    throw BadInput(e.what());
+    throw FitBadInput(e.what());
   } catch (const std::runtime_error& e) {
     std::cerr << "pdm battery fit: " << e.what() << "\n";
     return kExitFailed;
   }
   for (const auto& note : r.notes) std::cerr << "pdm battery fit: " << note << "\n";
   if (auto failure = writeFileAtomically(writeBatteryCellText(r.cell), a.out))
-    throw BadInput("-o: " + failure->message);
+    throw FitBadInput("-o: " + failure->message);
   if (!a.residuals.empty())
     if (auto failure = writeFileAtomically(residualCsv(r), a.residuals))
-      throw BadInput("--residuals: " + failure->message);
+      throw FitBadInput("--residuals: " + failure->message);
   if (a.json)
     std::cout << fitJson(r).dump(2) << "\n";
   else

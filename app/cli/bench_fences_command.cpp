@@ -23,7 +23,7 @@ struct FencesArgs {
   std::vector<std::string> planners{"exact", "bt-safe", "beam"};
 };
 
-struct Row {
+struct FenceRow {
   std::string scenario, planner, status, route;
   std::vector<int> route_ids;
   double reward = 0.0, energy_wh = 0.0, wall_s = 0.0;
@@ -31,8 +31,8 @@ struct Row {
   bool solved = false;
 };
 
-Row planRow(const std::string& label, const Scenario& s, const std::string& planner, int runs) {
-  Row row;
+FenceRow planRow(const std::string& label, const Scenario& s, const std::string& planner, int runs) {
+  FenceRow row;
   row.scenario = label;
   row.planner = planner;
   const PlannerRegistry registry = makePlannerRegistry();
@@ -103,9 +103,9 @@ int run(const FencesArgs& a) {
   const auto fenced = loadScenarioOrReport(a.scenarios + "/paper-10wp-fenced.json", "bench");
   if (!paper || !fenced) return kExitBadInput;
   // One zone for every planner: over the longest leg of the proven optimum (exact's).
-  const Row optimum = planRow("paper-10wp", *paper, "exact", 1);
+  const FenceRow optimum = planRow("paper-10wp", *paper, "exact", 1);
   const Scenario zoned = withZoneOverLongestLeg(*paper, *buildReplanningProblem(*paper), optimum.route_ids);
-  std::vector<Row> rows;
+  std::vector<FenceRow> rows;
   for (const std::string& planner : a.planners) {
     std::cerr << "pdm bench fences: " << planner << "\n";
     rows.push_back(planRow("paper-10wp", *paper, planner, a.runs));
@@ -120,7 +120,7 @@ int run(const FencesArgs& a) {
                "paper-10 |\n"
                "|---|---|---|---|---|---|---|---|---|---|\n";
   double base_wall = 0.0;  // the same planner's on paper-10 without a fence
-  for (const Row& r : rows) {
+  for (const FenceRow& r : rows) {
     if (r.scenario == "paper-10wp") base_wall = r.wall_s;
     const double ratio = base_wall > 0.0 ? r.wall_s / base_wall : 0.0;
     files->csv << '"' << r.scenario << "\"," << r.planner << ',' << r.status << ','

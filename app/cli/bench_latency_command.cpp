@@ -41,7 +41,7 @@ struct Run {
   double wall_s = 0.0, cpu_s = 0.0;
 };
 
-struct Row {
+struct LatencyRow {
   std::string scenario;
   int waypoints = 0;
   std::string planner;
@@ -80,7 +80,7 @@ std::string routeText(const Run& r) {
   return r.has_route ? idListText(r.route) : "none";
 }
 
-void writeReplanning(const std::vector<Row>& rows, const LatencyArgs& a, std::ostream& md) {
+void writeReplanning(const std::vector<LatencyRow>& rows, const LatencyArgs& a, std::ostream& md) {
   md << "## Replanning after the fault (risk " << shortestNumber(a.risk) << ", " << a.samples
      << " planning samples, " << a.threads << " threads, time limit " << shortestNumber(a.time_limit_s)
      << " s)\n\n"
@@ -93,7 +93,7 @@ void writeReplanning(const std::vector<Row>& rows, const LatencyArgs& a, std::os
        << r.failures << " | " << r.legs << " | " << tableNumber(r.wall_s) << " | " << tableNumber(r.cpu_s)
        << " | ";
   };
-  for (const Row& r : rows) {
+  for (const LatencyRow& r : rows) {
     md << "| " << r.scenario << " | " << r.waypoints << " | " << r.planner << " | ";
     cells(r.today);
     cells(r.fresh);
@@ -103,9 +103,9 @@ void writeReplanning(const std::vector<Row>& rows, const LatencyArgs& a, std::os
   md << "\n";
 }
 
-void writeReplanningCsv(const std::vector<Row>& rows, std::ostream& csv) {
+void writeReplanningCsv(const std::vector<LatencyRow>& rows, std::ostream& csv) {
   csv << "table,scenario,waypoints,planner,path,status,route,reward,failures,legs,wall_s,cpu_s\n";
-  for (const Row& r : rows)
+  for (const LatencyRow& r : rows)
     for (const auto& [path, run] : {std::pair{"today", &r.today}, std::pair{"new", &r.fresh}})
       csv << "replanning," << r.scenario << ',' << r.waypoints << ',' << r.planner << ',' << path << ','
           << planStatusName(run->status) << ',' << idListText(run->route, " ") << ','
@@ -158,11 +158,11 @@ int run(const LatencyArgs& a) {
       return kExitBadInput;
     }
 
-  std::vector<Row> rows;
+  std::vector<LatencyRow> rows;
   for (const auto& [name, sc] : *list) {
     const auto nominal = buildReplanningProblem(sc);
     for (const std::string& planner : args.planners) {
-      Row row;
+      LatencyRow row;
       row.scenario = name;
       row.waypoints = static_cast<int>(sc.waypoints.size());
       row.planner = planner;

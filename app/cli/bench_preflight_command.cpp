@@ -29,7 +29,7 @@ struct PreflightArgs {
 constexpr const char* kPreflight[] = {"preflight-15wp-s1", "preflight-15wp-s2", "preflight-15wp-s3",
                                       "preflight-20wp-s1", "preflight-25wp-s1", "preflight-50wp-s1"};
 
-struct Scenario {
+struct PreflightRow {
   std::string name;
   int waypoints = 0;
   const BenchmarkRun* exact = nullptr;     // --long
@@ -61,7 +61,7 @@ AnytimeCurve timeCurve(const std::string& label, const BenchmarkRun& r, double u
   return c;
 }
 
-void writeTables(const std::vector<Scenario>& rows, const std::vector<std::string>& heuristics,
+void writeTables(const std::vector<PreflightRow>& rows, const std::vector<std::string>& heuristics,
                  const std::vector<double>& budgets, const PreflightArgs& a, std::ostream& md,
                  std::ostream& csv) {
   md << "| scenario | N | best known | found by | exact (" << tableNumber(a.long_s) << " s) | exact s | exact legs |";
@@ -73,7 +73,7 @@ void writeTables(const std::vector<Scenario>& rows, const std::vector<std::strin
     }
   md << "\n" << rule << "\n";
   csv << "scenario,waypoints,best_known,planner,budget_s,reward,fraction,status,wall_s,calls,legs\n";
-  for (const Scenario& r : rows) {
+  for (const PreflightRow& r : rows) {
     md << "| " << r.name << " | " << r.waypoints << " | " << r.best << " | " << r.best_by << " | "
        << r.exact->reward << " " << planStatusName(r.exact->status) << " | " << tableNumber(r.exact->wall_s) << " | "
        << r.exact->counters.legs << " |";
@@ -95,11 +95,11 @@ void writeTables(const std::vector<Scenario>& rows, const std::vector<std::strin
 }
 
 // The figures the targets are judged by, under the table.
-void writeSummary(const std::vector<Scenario>& rows, const std::vector<double>& budgets, std::ostream& md,
+void writeSummary(const std::vector<PreflightRow>& rows, const std::vector<double>& budgets, std::ostream& md,
                   const std::vector<std::string>& heuristics) {
   std::vector<double> proof15;
   int proven = 0;
-  for (const Scenario& r : rows) {
+  for (const PreflightRow& r : rows) {
     if (r.exact->status != PlanStatus::Optimal) continue;
     ++proven;
     if (r.waypoints == 15) proof15.push_back(r.exact->wall_s);
@@ -108,7 +108,7 @@ void writeSummary(const std::vector<Scenario>& rows, const std::vector<double>& 
   if (!proof15.empty())
     md << "; the 15-waypoint ones in at most " << tableNumber(*std::max_element(proof15.begin(), proof15.end()))
        << " s (median " << tableNumber(median(proof15)) << " s)";
-  for (const Scenario& r : rows)
+  for (const PreflightRow& r : rows)
     if (r.waypoints == 20 && r.exact->status == PlanStatus::Optimal)
       md << "; " << r.name << " in " << tableNumber(r.exact->wall_s) << " s";
   md << ".\n";
@@ -117,7 +117,7 @@ void writeSummary(const std::vector<Scenario>& rows, const std::vector<double>& 
   const std::size_t h = static_cast<std::size_t>(alns - heuristics.begin());
   for (double b : budgets) {
     md << "- alns with " << tableNumber(b) << " s:";
-    for (const Scenario& r : rows)
+    for (const PreflightRow& r : rows)
       md << " " << r.name << " " << tableNumber(r.best > 0 ? 100.0 * bestAfter(*r.timed[h], b) / r.best : 0.0, "%.1f")
          << " %" << (&r == &rows.back() ? "" : ",");
     md << " of the best known.\n";
@@ -199,12 +199,12 @@ PreflightRuns runPlanners(const PreflightArgs& a, const PreflightProblems& p, co
 }
 
 // One row per scenario: its runs, and the best reward any of them found (and which).
-std::vector<Scenario> scenarioRows(const PreflightArgs& a, const PreflightProblems& p,
+std::vector<PreflightRow> scenarioRows(const PreflightArgs& a, const PreflightProblems& p,
                                    const PreflightRuns& runs, const std::vector<std::string>& heuristics,
                                    double longest_budget_s) {
-  std::vector<Scenario> rows(p.problems.size());
+  std::vector<PreflightRow> rows(p.problems.size());
   for (std::size_t i = 0; i < p.problems.size(); ++i) {
-    Scenario& r = rows[i];
+    PreflightRow& r = rows[i];
     r.name = p.names[i];
     r.waypoints = p.sizes[i];
     r.exact = &runs.long_runs[2 * i];
@@ -227,10 +227,10 @@ std::vector<Scenario> scenarioRows(const PreflightArgs& a, const PreflightProble
 
 // Per scenario, the anytime curves (CSV, and a figure when the GUI libraries are built). False (after
 // saying why) when a figure cannot be drawn.
-bool writeAnytimeCurves(const std::vector<Scenario>& rows, const std::vector<std::string>& heuristics,
+bool writeAnytimeCurves(const std::vector<PreflightRow>& rows, const std::vector<std::string>& heuristics,
                         double longest_budget_s, const PreflightArgs& a) {
   std::string error;
-  for (const Scenario& r : rows) {
+  for (const PreflightRow& r : rows) {
     std::vector<AnytimeCurve> curves;
     for (std::size_t h = 0; h < heuristics.size(); ++h)
       curves.push_back(timeCurve(heuristics[h], *r.timed[h], longest_budget_s));
@@ -263,7 +263,7 @@ int run(const PreflightArgs& a) {
   if (!tables) return kExitBadInput;
 
   const PreflightRuns runs = runPlanners(a, problems, registry, heuristics, budgets->back());
-  const std::vector<Scenario> rows = scenarioRows(a, problems, runs, heuristics, budgets->back());
+  const std::vector<PreflightRow> rows = scenarioRows(a, problems, runs, heuristics, budgets->back());
 
   auto& [md, csv] = *tables;
   std::ostringstream table;

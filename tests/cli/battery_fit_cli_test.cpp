@@ -16,9 +16,9 @@
 namespace pdm::test {
 namespace {
 
-const std::string kData = std::string(PDM_TEST_DATA_DIR) + "/battery";
-const std::string kCycle1 = "\"" + kData + "/b0005_cycle1.csv\"";
-const std::string kCycle2 = "\"" + kData + "/b0005_cycle2.csv\"";
+const std::string kFitData = std::string(PDM_TEST_DATA_DIR) + "/battery";
+const std::string kCycle1 = "\"" + kFitData + "/b0005_cycle1.csv\"";
+const std::string kCycle2 = "\"" + kFitData + "/b0005_cycle2.csv\"";
 
 std::vector<std::string> keys(const nlohmann::json& j) {
   std::vector<std::string> out;
@@ -138,7 +138,7 @@ TEST(BatteryFitCli, BadDataExitsTwoNamingTheFileRowAndColumn) {
 TEST(BatteryAgingCli, ForecastsTheNasaHistoryWithTheJsonContract) {
   CliTempDir dir("aging");
   const PdmRun r =
-      runPdm("battery aging \"" + kData + "/b0005_capacity.csv\" --train 60 --eol 1.4 --samples 500 --json");
+      runPdm("battery aging \"" + kFitData + "/b0005_capacity.csv\" --train 60 --eol 1.4 --samples 500 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(keys(j),
@@ -153,12 +153,12 @@ TEST(BatteryAgingCli, ForecastsTheNasaHistoryWithTheJsonContract) {
   EXPECT_EQ(keys(j["predicted"][0]), (std::vector<std::string>{"cycle", "p5", "p50", "p95"}));
   // Deterministic for a seed.
   EXPECT_EQ(
-      runPdm("battery aging \"" + kData + "/b0005_capacity.csv\" --train 60 --eol 1.4 --samples 500 --json")
+      runPdm("battery aging \"" + kFitData + "/b0005_capacity.csv\" --train 60 --eol 1.4 --samples 500 --json")
           .out,
       r.out);
   // A threshold it never reaches within a short horizon: null, not a number.
   const PdmRun never =
-      runPdm("battery aging \"" + kData +
+      runPdm("battery aging \"" + kFitData +
              "/b0005_capacity.csv\" --train 60 --eol 0.2 --horizon 200 --samples 200 --json");
   ASSERT_EQ(never.exit_code, 0) << never.err;
   const nlohmann::json n = nlohmann::json::parse(never.out);
@@ -172,7 +172,7 @@ TEST(BatteryAgingCli, BadInputExitsTwo) {
   const PdmRun r = runPdm("battery aging " + dir.quoted("h.csv") + " --train 2 --eol 1.4");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("row 2"), std::string::npos) << r.err;
-  const std::string h = "\"" + kData + "/b0005_capacity.csv\"";
+  const std::string h = "\"" + kFitData + "/b0005_capacity.csv\"";
   EXPECT_EQ(runPdm("battery aging " + h + " --train 500 --eol 1.4").exit_code, 2);
   EXPECT_EQ(runPdm("battery aging " + h + " --train 60 --eol -1").exit_code, 2);
   EXPECT_EQ(runPdm("battery aging " + h + " --eol 1.4").exit_code, 2);  // --train is required
@@ -191,9 +191,9 @@ TEST(BatteryCli, CurrentStillWorksBesideTheSubcommands) {
 TEST(BenchBatteryCli, RunsOnAFolderLaidOutLikeThePcoeRecords) {
   CliTempDir dir("bench_battery");
   std::filesystem::create_directories(dir / "data/CELLX");
-  std::filesystem::copy_file(kData + "/b0005_cycle1.csv", dir / "data/CELLX/dis_1_cap_1.856.csv");
-  std::filesystem::copy_file(kData + "/b0005_cycle2.csv", dir / "data/CELLX/dis_2_cap_1.846.csv");
-  std::filesystem::copy_file(kData + "/b0005_capacity.csv", dir / "data/CELLX_discharge.csv");
+  std::filesystem::copy_file(kFitData + "/b0005_cycle1.csv", dir / "data/CELLX/dis_1_cap_1.856.csv");
+  std::filesystem::copy_file(kFitData + "/b0005_cycle2.csv", dir / "data/CELLX/dis_2_cap_1.846.csv");
+  std::filesystem::copy_file(kFitData + "/b0005_capacity.csv", dir / "data/CELLX_discharge.csv");
   const PdmRun r = runPdm("bench battery --data " + dir.quoted("data") + " --out " + dir.quoted("out"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string md = readWholeFile(dir / "out/battery_tables.md");

@@ -20,7 +20,7 @@ using test::CliTempDir;
 using test::readWholeFile;
 using test::runPdm;
 
-const std::string kPaper10 = "\"" + std::string(PDM_SOURCE_DIR) + "/scenarios/paper-10wp.json\"";
+const std::string kExportPaper10 = "\"" + std::string(PDM_SOURCE_DIR) + "/scenarios/paper-10wp.json\"";
 const std::string kPaper07 = "\"" + std::string(PDM_SOURCE_DIR) + "/scenarios/paper-07wp.json\"";
 
 // paper-10wp with waypoint 9 moved 800 km east: a battery or motor limit ends any flight to it.
@@ -35,7 +35,7 @@ std::string writeFailingScenario(const CliTempDir& dir) {
 TEST(ExportCli, WritesEveryFormatChosenByTheExtension) {
   CliTempDir dir("export_formats");
   for (const std::string ext : {"plan", "waypoints", "kml", "geojson", "csv"}) {
-    const auto r = runPdm("export " + kPaper10 + " --route 8,1 -o " + dir.quoted("r." + ext));
+    const auto r = runPdm("export " + kExportPaper10 + " --route 8,1 -o " + dir.quoted("r." + ext));
     ASSERT_EQ(r.exit_code, 0) << ext << ": " << r.err;
     EXPECT_NE(r.out.find("wrote "), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("(" + ext + ": route 8,1"), std::string::npos) << r.out;
@@ -55,13 +55,13 @@ TEST(ExportCli, WritesEveryFormatChosenByTheExtension) {
 
 TEST(ExportCli, FormatFlagLandAndFirmware) {
   CliTempDir dir("export_flags");
-  auto r = runPdm("export " + kPaper10 + " --route 8,1 --format plan --land --firmware px4 -o " +
+  auto r = runPdm("export " + kExportPaper10 + " --route 8,1 --format plan --land --firmware px4 -o " +
                   dir.quoted("r.txt"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto plan = nlohmann::json::parse(readWholeFile(dir / "r.txt"));
   EXPECT_EQ(plan["mission"]["firmwareType"], 12);
   EXPECT_EQ(plan["mission"]["items"].back()["command"], 21);
-  r = runPdm("export " + kPaper10 + " --route 8,1 -o " + dir.quoted("d.plan"));
+  r = runPdm("export " + kExportPaper10 + " --route 8,1 -o " + dir.quoted("d.plan"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto defaults = nlohmann::json::parse(readWholeFile(dir / "d.plan"));
   EXPECT_EQ(defaults["mission"]["firmwareType"], 3);
@@ -70,7 +70,7 @@ TEST(ExportCli, FormatFlagLandAndFirmware) {
 
 TEST(ExportCli, CsvCarriesThePredictedArrivalAtHome) {
   CliTempDir dir("export_csv");
-  const auto r = runPdm("export " + kPaper10 + " --route 1 -o " + dir.quoted("home.csv"));
+  const auto r = runPdm("export " + kExportPaper10 + " --route 1 -o " + dir.quoted("home.csv"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "") << "flying straight home after the fault is feasible";
   const std::string csv = readWholeFile(dir / "home.csv");
@@ -99,16 +99,16 @@ TEST(ExportCli, BadInputExitsTwoWithAMessageAndWritesNothing) {
     std::string args, message;
   };
   const Case cases[] = {
-      {"export " + kPaper10 + " --route 8,1 --format shp" + out, "unknown format 'shp'"},
-      {"export " + kPaper10 + " --route 8,1 -o " + dir.quoted("r.txt"), "cannot tell the format"},
-      {"export " + kPaper10 + " --route 8,1 -o " + dir.quoted("no/such/dir/r.plan"), "cannot create a file"},
-      {"export " + kPaper10 + " --route 8,3" + out, "must end at home"},
-      {"export " + kPaper10 + " --route 8,x,1" + out, "route item 'x'"},
-      {"export " + kPaper10 + " --route 8,42,1" + out, "waypoint 42"},
-      {"export " + kPaper10 + " --route 8,1 --firmware inav" + out, "unknown firmware"},
+      {"export " + kExportPaper10 + " --route 8,1 --format shp" + out, "unknown format 'shp'"},
+      {"export " + kExportPaper10 + " --route 8,1 -o " + dir.quoted("r.txt"), "cannot tell the format"},
+      {"export " + kExportPaper10 + " --route 8,1 -o " + dir.quoted("no/such/dir/r.plan"), "cannot create a file"},
+      {"export " + kExportPaper10 + " --route 8,3" + out, "must end at home"},
+      {"export " + kExportPaper10 + " --route 8,x,1" + out, "route item 'x'"},
+      {"export " + kExportPaper10 + " --route 8,42,1" + out, "waypoint 42"},
+      {"export " + kExportPaper10 + " --route 8,1 --firmware inav" + out, "unknown firmware"},
       {"export \"" + std::string(PDM_TEST_DATA_DIR) + "/io/invalid_scenario.json\" --route 2,1" + out,
        "must be"},
-      {"export " + kPaper10 + out, "--route"},
+      {"export " + kExportPaper10 + out, "--route"},
   };
   for (const Case& c : cases) {
     const auto r = runPdm(c.args);
@@ -122,9 +122,9 @@ TEST(ExportCli, BadInputExitsTwoWithAMessageAndWritesNothing) {
 TEST(ExportCli, GermanLocaleGivesTheSameBytes) {
   CliTempDir dir("export_locale");
   for (const std::string ext : {"waypoints", "csv", "kml", "plan", "geojson"}) {
-    const auto c = runPdm("export " + kPaper10 + " --route 4,8,1 -o " + dir.quoted("c." + ext));
+    const auto c = runPdm("export " + kExportPaper10 + " --route 4,8,1 -o " + dir.quoted("c." + ext));
     const auto de =
-        runPdm("export " + kPaper10 + " --route 4,8,1 -o " + dir.quoted("de." + ext), "LC_ALL=de_DE.UTF-8");
+        runPdm("export " + kExportPaper10 + " --route 4,8,1 -o " + dir.quoted("de." + ext), "LC_ALL=de_DE.UTF-8");
     ASSERT_EQ(c.exit_code, 0) << c.err;
     ASSERT_EQ(de.exit_code, 0) << de.err;
     EXPECT_EQ(readWholeFile(dir / ("de." + ext)), readWholeFile(dir / ("c." + ext))) << ext;

@@ -18,9 +18,9 @@
 namespace pdm::test {
 namespace {
 
-const std::string kScenarios = std::string(PDM_SOURCE_DIR) + "/scenarios/";
-const std::string kFenced = kScenarios + "paper-10wp-fenced.json";
-const std::string kSevere = kScenarios + "paper-10wp-severe-field.json";
+const std::string kFenceScenarios = std::string(PDM_SOURCE_DIR) + "/scenarios/";
+const std::string kFenced = kFenceScenarios + "paper-10wp-fenced.json";
+const std::string kSevere = kFenceScenarios + "paper-10wp-severe-field.json";
 const std::string kQgc = std::string(PDM_TEST_DATA_DIR) + "/qgc/";
 // Motor 2 fails on a long level leg 6.75 km out, the survivor at 0.1: no route gets home, Field B 600 m away.
 const std::string kRallyLoop = std::string(PDM_TEST_DATA_DIR) + "/loop/rally-field.json";
@@ -146,7 +146,7 @@ TEST(FenceCli, ExportedAirspeedsImportBackAsTheWaypointsAirspeeds) {
   for (const char* ext : {"plan", "waypoints"}) {
     const std::string file = std::string("route.") + ext;
     const PdmRun e =
-        runPdm("export \"" + kScenarios + "paper-10wp.json\" --route 4,8,9,7,1 -o " + dir.quoted(file));
+        runPdm("export \"" + kFenceScenarios + "paper-10wp.json\" --route 4,8,9,7,1 -o " + dir.quoted(file));
     ASSERT_EQ(e.exit_code, 0) << e.err;
     const PdmRun i = runPdm("import " + dir.quoted(file) + " -o " + dir.quoted(file + ".json"));
     ASSERT_EQ(i.exit_code, 0) << i.err;

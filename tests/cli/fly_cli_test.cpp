@@ -20,14 +20,14 @@ using test::CliTempDir;
 using test::readWholeFile;
 using test::runPdm;
 
-const std::string kUncertain = std::string(PDM_SOURCE_DIR) + "/scenarios/paper-10wp-uncertain.json";
+const std::string kFlyUncertain = std::string(PDM_SOURCE_DIR) + "/scenarios/paper-10wp-uncertain.json";
 // Few samples keep each flight well under a second or two; the loop's logic is the same.
 const std::string kSmall = " --param samples=10 --param band_samples=100 ";
 
 // The uncertain preset with `edit` applied, written into `dir` as NAME.
 std::string editedScenario(const CliTempDir& dir, const std::string& name,
                            const std::function<void(nlohmann::json&)>& edit) {
-  nlohmann::json j = nlohmann::json::parse(readWholeFile(kUncertain));
+  nlohmann::json j = nlohmann::json::parse(readWholeFile(kFlyUncertain));
   edit(j);
   std::ofstream(dir / name) << j.dump(2);
   return dir.quoted(name);
@@ -35,7 +35,7 @@ std::string editedScenario(const CliTempDir& dir, const std::string& name,
 
 TEST(FlyCli, JsonHasTheContractKeysAndTheLogRepeats) {
   const CliTempDir dir("fly_json");
-  const auto r = runPdm("fly \"" + kUncertain + "\" --seed 3 --json --log " + dir.quoted("a.jsonl") + kSmall);
+  const auto r = runPdm("fly \"" + kFlyUncertain + "\" --seed 3 --json --log " + dir.quoted("a.jsonl") + kSmall);
   ASSERT_LE(r.exit_code, 1) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"outcome", "reward", "reward_collected", "visited", "duration_s", "seed", "faults",
@@ -46,7 +46,7 @@ TEST(FlyCli, JsonHasTheContractKeysAndTheLogRepeats) {
   ASSERT_FALSE(j["replans"].empty());
   EXPECT_EQ(j["replans"][0]["reason"], "fault_detected");
   EXPECT_TRUE(j["replans"][0].contains("planner_wall_s"));
-  const auto again = runPdm("fly \"" + kUncertain + "\" --seed 3 --threads 1 --log " + dir.quoted("b.jsonl") +
+  const auto again = runPdm("fly \"" + kFlyUncertain + "\" --seed 3 --threads 1 --log " + dir.quoted("b.jsonl") +
                             " --csv " + dir.quoted("t.csv") + kSmall);
   EXPECT_EQ(again.exit_code, r.exit_code) << again.err;
   const std::string log = readWholeFile(dir / "a.jsonl");
@@ -109,7 +109,7 @@ TEST(CampaignCli, BadShardExitsTwo) {
   const CliTempDir dir("campaign_shard");
   for (const char* shard : {"3/3", "0/0", "1", "a/3", "-1/3", "1/3/4", "2/1"}) {
     const auto r =
-        runPdm("campaign \"" + kUncertain + "\" --runs 3 --shard " + shard + " --out " + dir.quoted("o"));
+        runPdm("campaign \"" + kFlyUncertain + "\" --runs 3 --shard " + shard + " --out " + dir.quoted("o"));
     EXPECT_EQ(r.exit_code, 2) << shard;
     EXPECT_NE(r.err.find("--shard"), std::string::npos) << shard << ": " << r.err;
   }
@@ -117,7 +117,7 @@ TEST(CampaignCli, BadShardExitsTwo) {
 
 TEST(CampaignCli, MergeOfThreeShardsEqualsTheUnshardedRunByteForByte) {
   const CliTempDir dir("campaign_merge");
-  const std::string common = "campaign \"" + kUncertain + "\" --runs 5 --seed 11" + kSmall;
+  const std::string common = "campaign \"" + kFlyUncertain + "\" --runs 5 --seed 11" + kSmall;
   const auto whole = runPdm(common + "--threads 2 --out " + dir.quoted("whole"));
   ASSERT_EQ(whole.exit_code, 0) << whole.err;
   for (int i = 0; i < 3; ++i) {

@@ -21,7 +21,7 @@ using test::readWholeFile;
 using test::runPdm;
 
 const std::string kPaper10Path = std::string(PDM_SOURCE_DIR) + "/scenarios/paper-10wp.json";
-const std::string kPaper10 = "\"" + kPaper10Path + "\"";
+const std::string kImportPaper10 = "\"" + kPaper10Path + "\"";
 
 Scenario loadOrFail(const std::filesystem::path& p) {
   ScenarioLoadResult r = loadScenarioFile(p);
@@ -31,7 +31,7 @@ Scenario loadOrFail(const std::filesystem::path& p) {
 
 void expectRoundTrip(const std::string& ext, const std::string& env = "") {
   CliTempDir dir("import_round_trip");
-  auto r = runPdm("export " + kPaper10 + " --route 4,5,8,1 -o " + dir.quoted("route." + ext), env);
+  auto r = runPdm("export " + kImportPaper10 + " --route 4,5,8,1 -o " + dir.quoted("route." + ext), env);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = runPdm("import " + dir.quoted("route." + ext) + " -o " + dir.quoted("imported.json"), env);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -69,7 +69,7 @@ TEST(ImportCli, RoundTripUnderAGermanLocale) {
 
 TEST(ImportCli, SkippedItemsAreNotedOnStderr) {
   CliTempDir dir("import_notes");
-  ASSERT_EQ(runPdm("export " + kPaper10 + " --route 8,1 --land -o " + dir.quoted("r.plan")).exit_code, 0);
+  ASSERT_EQ(runPdm("export " + kImportPaper10 + " --route 8,1 --land -o " + dir.quoted("r.plan")).exit_code, 0);
   // Items: DO_CHANGE_SPEED, waypoint 8, land.
   const auto r = runPdm("import " + dir.quoted("r.plan") + " -o " + dir.quoted("s.json"));
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -78,7 +78,7 @@ TEST(ImportCli, SkippedItemsAreNotedOnStderr) {
 
 TEST(ImportCli, RewardVehicleAndName) {
   CliTempDir dir("import_options");
-  ASSERT_EQ(runPdm("export " + kPaper10 + " --route 4,8,1 -o " + dir.quoted("r.waypoints")).exit_code, 0);
+  ASSERT_EQ(runPdm("export " + kImportPaper10 + " --route 4,8,1 -o " + dir.quoted("r.waypoints")).exit_code, 0);
   auto r = runPdm("import " + dir.quoted("r.waypoints") + " -o " + dir.quoted("s.json") +
                   " --reward 3.5 --vehicle edge540 --name \"Ridge survey\"");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -127,7 +127,7 @@ TEST(ImportCli, BrokenFilesExitTwoNamingTheLineOrKey) {
 
 TEST(ImportCli, UnwritableOutputExitsTwo) {
   CliTempDir dir("import_unwritable");
-  ASSERT_EQ(runPdm("export " + kPaper10 + " --route 8,1 -o " + dir.quoted("r.plan")).exit_code, 0);
+  ASSERT_EQ(runPdm("export " + kImportPaper10 + " --route 8,1 -o " + dir.quoted("r.plan")).exit_code, 0);
   const auto r = runPdm("import " + dir.quoted("r.plan") + " -o " + dir.quoted("no/such/dir/s.json"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("pdm import: -o: "), std::string::npos) << r.err;

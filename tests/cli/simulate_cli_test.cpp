@@ -12,12 +12,12 @@
 namespace pdm::test {
 namespace {
 
-const std::string kPaper10 = std::string(PDM_SOURCE_DIR) + "/scenarios/paper-10wp.json";
+const std::string kSimulatePaper10 = std::string(PDM_SOURCE_DIR) + "/scenarios/paper-10wp.json";
 
 }  // namespace
 
 TEST(SimulateCli, InitialRouteWithFaultFailsWithJsonReport) {
-  const PdmRun r = runPdm("simulate \"" + kPaper10 + "\" --json");
+  const PdmRun r = runPdm("simulate \"" + kSimulatePaper10 + "\" --json");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const auto j = nlohmann::json::parse(r.out);   // exactly one JSON object
   EXPECT_EQ(j["status"], "failed");
@@ -41,7 +41,7 @@ TEST(SimulateCli, InitialRouteWithFaultFailsWithJsonReport) {
 }
 
 TEST(SimulateCli, RouteAfterFaultCountsTheWholeMission) {
-  const PdmRun r = runPdm("simulate \"" + kPaper10 + "\" --route 1 --json");
+  const PdmRun r = runPdm("simulate \"" + kSimulatePaper10 + "\" --route 1 --json");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "ok");
@@ -52,7 +52,7 @@ TEST(SimulateCli, RouteAfterFaultCountsTheWholeMission) {
 
 TEST(SimulateCli, CsvHasTheContractColumnsAndOneRowPerSample) {
   const auto csv = std::filesystem::temp_directory_path() / "pdm_simulate_cli_test.csv";
-  const PdmRun r = runPdm("simulate \"" + kPaper10 + "\" --route 4,1 --csv \"" + csv.string() + "\"");
+  const PdmRun r = runPdm("simulate \"" + kSimulatePaper10 + "\" --route 4,1 --csv \"" + csv.string() + "\"");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   std::istringstream in(readWholeFile(csv));
   std::string header, line;
@@ -76,16 +76,16 @@ TEST(SimulateCli, CsvHasTheContractColumnsAndOneRowPerSample) {
 
 TEST(SimulateCli, BadInputExitsTwoWithAMessage) {
   EXPECT_EQ(runPdm("simulate /nonexistent/file.json").exit_code, 2);
-  PdmRun r = runPdm("simulate \"" + kPaper10 + "\" --route 4,5,8");
+  PdmRun r = runPdm("simulate \"" + kSimulatePaper10 + "\" --route 4,5,8");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("must end at home"), std::string::npos) << r.err;
-  r = runPdm("simulate \"" + kPaper10 + "\" --route 4,99,1");
+  r = runPdm("simulate \"" + kSimulatePaper10 + "\" --route 4,99,1");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("99"), std::string::npos) << r.err;
-  r = runPdm("simulate \"" + kPaper10 + "\" --route 4,x,1");
+  r = runPdm("simulate \"" + kSimulatePaper10 + "\" --route 4,x,1");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(runPdm("simulate \"" + kPaper10 + "\" --no-such-flag").exit_code, 2);
-  EXPECT_EQ(runPdm("simulate \"" + kPaper10 + "\" --route 1 --initial").exit_code, 2);
+  EXPECT_EQ(runPdm("simulate \"" + kSimulatePaper10 + "\" --no-such-flag").exit_code, 2);
+  EXPECT_EQ(runPdm("simulate \"" + kSimulatePaper10 + "\" --route 1 --initial").exit_code, 2);
   EXPECT_EQ(runPdm("simulate --help").exit_code, 0);
 }
 
@@ -125,7 +125,7 @@ TEST(PlanCli, BadPlannerOrParameterExitsTwo) {
 }
 
 TEST(PlanCli, CallBudgetStopsTheSearchWithTheBestSoFar) {
-  const PdmRun r = runPdm("plan \"" + kPaper10 + "\" --planner bt --max-calls 40 --json");
+  const PdmRun r = runPdm("plan \"" + kSimulatePaper10 + "\" --planner bt --max-calls 40 --json");
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "stopped");
   EXPECT_LE(j["calls"].get<long>(), 40);

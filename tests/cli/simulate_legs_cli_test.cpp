@@ -13,7 +13,7 @@
 namespace pdm::test {
 namespace {
 
-const std::string kPaper10 = std::string(PDM_SOURCE_DIR) + "/scenarios/paper-10wp.json";
+const std::string kLegsPaper10 = std::string(PDM_SOURCE_DIR) + "/scenarios/paper-10wp.json";
 
 std::vector<std::vector<std::string>> csvRows(const std::string& text, std::string* header) {
   std::istringstream in(text);
@@ -33,7 +33,7 @@ std::vector<std::vector<std::string>> csvRows(const std::string& text, std::stri
 }  // namespace
 
 TEST(SimulateLegsCli, TheInitialRoutesPointOfNoReturnComesBeforeItsFailure) {
-  const PdmRun r = runPdm("simulate \"" + kPaper10 + "\" --json");
+  const PdmRun r = runPdm("simulate \"" + kLegsPaper10 + "\" --json");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_TRUE(j["point_of_no_return"].is_object()) << j.dump();
@@ -50,7 +50,7 @@ TEST(SimulateLegsCli, TheInitialRoutesPointOfNoReturnComesBeforeItsFailure) {
 TEST(SimulateLegsCli, AFeasibleRouteCanAlwaysTurnHomeAndItsLegsAddUp) {
   CliTempDir dir("simulate_legs");
   const PdmRun r =
-      runPdm("simulate \"" + kPaper10 + "\" --route 4,8,9,7,1 --json --legs " + dir.quoted("legs.csv"));
+      runPdm("simulate \"" + kLegsPaper10 + "\" --route 4,8,9,7,1 --json --legs " + dir.quoted("legs.csv"));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   std::string header;
@@ -74,7 +74,7 @@ TEST(SimulateLegsCli, AFeasibleRouteCanAlwaysTurnHomeAndItsLegsAddUp) {
 
 TEST(SimulateLegsCli, TheFailingLegHasNoArrival) {
   CliTempDir dir("simulate_legs_fail");
-  const PdmRun r = runPdm("simulate \"" + kPaper10 + "\" --legs " + dir.quoted("legs.csv"));
+  const PdmRun r = runPdm("simulate \"" + kLegsPaper10 + "\" --legs " + dir.quoted("legs.csv"));
   EXPECT_EQ(r.exit_code, 1) << r.err;
   std::string header;
   const auto rows = csvRows(readWholeFile(dir / "legs.csv"), &header);
@@ -83,12 +83,12 @@ TEST(SimulateLegsCli, TheFailingLegHasNoArrival) {
   EXPECT_EQ(rows.back()[4], "");
   EXPECT_EQ(rows.back()[5], "");
   EXPECT_NE(rows[rows.size() - 2][4], "");
-  const PdmRun text = runPdm("simulate \"" + kPaper10 + "\"");
+  const PdmRun text = runPdm("simulate \"" + kLegsPaper10 + "\"");
   EXPECT_NE(text.out.find("point of no return: t = "), std::string::npos) << text.out;
 }
 
 TEST(SimulateLegsCli, AnUnwritableLegsFileIsBadInput) {
-  const PdmRun r = runPdm("simulate \"" + kPaper10 + "\" --legs /nonexistent-dir/legs.csv");
+  const PdmRun r = runPdm("simulate \"" + kLegsPaper10 + "\" --legs /nonexistent-dir/legs.csv");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--legs"), std::string::npos) << r.err;
 }

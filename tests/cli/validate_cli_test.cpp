@@ -19,8 +19,8 @@ namespace {
 
 using test::runPdm;
 
-const std::string kScenarios = std::string(PDM_SOURCE_DIR) + "/scenarios/";
-const std::string kData = std::string(PDM_TEST_DATA_DIR) + "/io/";
+const std::string kValidateScenarios = std::string(PDM_SOURCE_DIR) + "/scenarios/";
+const std::string kValidateData = std::string(PDM_TEST_DATA_DIR) + "/io/";
 
 std::string oneDecimal(double v) {
   char buf[32];
@@ -29,7 +29,7 @@ std::string oneDecimal(double v) {
 }
 
 TEST(ValidateCli, ValidScenarioPrintsASummaryAndExitsZero) {
-  const std::string path = kScenarios + "paper-10wp.json";
+  const std::string path = kValidateScenarios + "paper-10wp.json";
   const auto r = runPdm("validate \"" + path + "\"");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, path + ": valid (10 waypoints, vehicle edge540)\n");
@@ -38,7 +38,7 @@ TEST(ValidateCli, ValidScenarioPrintsASummaryAndExitsZero) {
 
 TEST(ValidateCli, EveryBundledPaperScenarioIsValid) {
   for (const char* name : {"paper-07wp.json", "paper-08wp.json", "paper-09wp.json"}) {
-    const auto r = runPdm("validate \"" + kScenarios + name + "\"");
+    const auto r = runPdm("validate \"" + kValidateScenarios + name + "\"");
     EXPECT_EQ(r.exit_code, 0) << name << r.err;
     EXPECT_NE(r.out.find("valid (" + std::string(name).substr(7, 1) + " waypoints"), std::string::npos)
         << r.out;
@@ -46,18 +46,18 @@ TEST(ValidateCli, EveryBundledPaperScenarioIsValid) {
 }
 
 TEST(ValidateCli, VehicleByPathIsResolvedFromTheScenarioDirectory) {
-  const auto r = runPdm("validate \"" + kData + "vehicle_by_path.json\"");
+  const auto r = runPdm("validate \"" + kValidateData + "vehicle_by_path.json\"");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("valid (7 waypoints, vehicle test-uav)"), std::string::npos) << r.out;
 }
 
 TEST(ValidateCli, InvalidScenarioListsEveryProblemAndExitsTwo) {
-  const auto r = runPdm("validate \"" + kData + "invalid_scenario.json\"");
+  const auto r = runPdm("validate \"" + kValidateData + "invalid_scenario.json\"");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
   // The fixture's vehicle is a snapshot (tests/data/io/vehicles/test_uav.json), so this number is fixed by
   // it.
-  const auto v = *loadVehicleFile(kData + "vehicles/test_uav.json").vehicle;
+  const auto v = *loadVehicleFile(kValidateData + "vehicles/test_uav.json").vehicle;
   const double rho = isaAtmosphere(3.0 + 450.0).density_kgpm3;
   const double stall = std::sqrt(2 * v.mass_kg * kGravity_mps2 / (rho * v.wing_area_m2 * v.cl_max));
   const std::string expected =
@@ -74,7 +74,7 @@ TEST(ValidateCli, InvalidScenarioListsEveryProblemAndExitsTwo) {
 // A value the loader accepts but the aircraft cannot fly: a warning on stderr under the value's JSON path,
 // and still exit 0 with the summary (docs/formats.md, "Plausibility warnings").
 TEST(ValidateCli, AWaypointOutOfReachWarnsAndStillExitsZero) {
-  auto j = nlohmann::json::parse(test::readWholeFile(kScenarios + "paper-10wp.json"));
+  auto j = nlohmann::json::parse(test::readWholeFile(kValidateScenarios + "paper-10wp.json"));
   j["waypoints"][3]["z_m"] = 15000.0;
   j["waypoints"][3]["airspeed_mps"] = 45.0;  // above the stall speed of the thin air there
   const auto dir =
@@ -98,13 +98,13 @@ TEST(ValidateCli, AWaypointOutOfReachWarnsAndStillExitsZero) {
 }
 
 TEST(ValidateCli, NewerVersionSaysSo) {
-  const auto r = runPdm("validate \"" + kData + "newer_version.json\"");
+  const auto r = runPdm("validate \"" + kValidateData + "newer_version.json\"");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "/version: version 2 is newer than this program supports (1)\n");
 }
 
 TEST(ValidateCli, UnknownVehicleListsTheBundledOnes) {
-  const auto r = runPdm("validate \"" + kData + "unknown_vehicle.json\"");
+  const auto r = runPdm("validate \"" + kValidateData + "unknown_vehicle.json\"");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("/vehicle: unknown vehicle \"cessna172\" (bundled vehicles: edge540"),
             std::string::npos)
@@ -112,16 +112,16 @@ TEST(ValidateCli, UnknownVehicleListsTheBundledOnes) {
 }
 
 TEST(ValidateCli, UnreadableOrNonJsonFilesExitTwoNamingTheFile) {
-  const std::string missing = kData + "missing.json";
+  const std::string missing = kValidateData + "missing.json";
   auto r = runPdm("validate \"" + missing + "\"");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err.rfind(missing + ": cannot read", 0), 0u) << r.err;
-  const std::string text = kData + "not_json.txt";
+  const std::string text = kValidateData + "not_json.txt";
   r = runPdm("validate \"" + text + "\"");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err.rfind(text + ": parse error at byte 1 (line 1, column 2)", 0), 0u) << r.err;
-  r = runPdm("validate \"" + kData + "\"");
+  r = runPdm("validate \"" + kValidateData + "\"");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("not a regular file"), std::string::npos) << r.err;
 }

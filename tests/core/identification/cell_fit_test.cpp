@@ -18,7 +18,7 @@
 namespace pdm {
 namespace {
 
-const std::filesystem::path kBatteryData = std::filesystem::path(PDM_TEST_DATA_DIR) / "battery";
+const std::filesystem::path kFitBatteryData = std::filesystem::path(PDM_TEST_DATA_DIR) / "battery";
 
 // A cell of the size and shape of NASA's B0005 (what a fit of its first cycle gives), and the default
 // fitted names' values of it.
@@ -125,7 +125,7 @@ TEST(CellFit, AStartTooSmallForItsDataIsScaledToIt) {
 }
 
 TEST(CellFit, IsDeterministic) {
-  const MeasuredDischarge d = *readDischargeCsv(kBatteryData / "b0005_cycle1.csv").discharge;
+  const MeasuredDischarge d = *readDischargeCsv(kFitBatteryData / "b0005_cycle1.csv").discharge;
   const CellFitResult a = fitCell({d}, {});
   const CellFitResult b = fitCell({d}, {});
   EXPECT_EQ(a.cell, b.cell);
@@ -135,8 +135,8 @@ TEST(CellFit, IsDeterministic) {
 }
 
 TEST(CellFit, CycleOneOfB0005PredictsCycleTwo) {
-  const MeasuredDischarge c1 = *readDischargeCsv(kBatteryData / "b0005_cycle1.csv").discharge;
-  const MeasuredDischarge c2 = *readDischargeCsv(kBatteryData / "b0005_cycle2.csv").discharge;
+  const MeasuredDischarge c1 = *readDischargeCsv(kFitBatteryData / "b0005_cycle1.csv").discharge;
+  const MeasuredDischarge c2 = *readDischargeCsv(kFitBatteryData / "b0005_cycle2.csv").discharge;
   const CellFitResult r = fitCell({c1}, {});
   EXPECT_TRUE(r.converged) << r.message;
   EXPECT_LT(r.rmse_mv, 5.0);
@@ -152,8 +152,8 @@ TEST(CellFit, CycleOneOfB0005PredictsCycleTwo) {
 }
 
 TEST(CellFit, FitsSeveralFilesJointly) {
-  const MeasuredDischarge c1 = *readDischargeCsv(kBatteryData / "b0005_cycle1.csv").discharge;
-  const MeasuredDischarge c2 = *readDischargeCsv(kBatteryData / "b0005_cycle2.csv").discharge;
+  const MeasuredDischarge c1 = *readDischargeCsv(kFitBatteryData / "b0005_cycle1.csv").discharge;
+  const MeasuredDischarge c2 = *readDischargeCsv(kFitBatteryData / "b0005_cycle2.csv").discharge;
   const CellFitResult r = fitCell({c1, c2}, {});
   ASSERT_EQ(r.files.size(), 2u);
   EXPECT_EQ(r.files[0].rows, 173);  // rows 2..174 of the discharge: the first under load is left out

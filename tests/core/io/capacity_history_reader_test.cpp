@@ -8,7 +8,7 @@
 namespace pdm {
 namespace {
 
-void expectError(const std::string& text, const std::vector<std::string>& parts) {
+void expectHistoryError(const std::string& text, const std::vector<std::string>& parts) {
   const CapacityHistoryRead r = parseCapacityHistoryCsv(text, "history.csv");
   EXPECT_FALSE(r.history.has_value()) << text;
   for (const auto& p : parts)
@@ -34,14 +34,14 @@ TEST(CapacityHistoryReader, AcceptsTheOtherNamesAndIgnoresExtraColumns) {
 }
 
 TEST(CapacityHistoryReader, BadRowsNameTheRowAndColumn) {
-  expectError("cycle,capacity\n1,2\n1,1.9\n",
+  expectHistoryError("cycle,capacity\n1,2\n1,1.9\n",
               {"history.csv", "row 2 (line 3)", "\"cycle\"", "must increase"});
-  expectError("cycle,capacity\n1,2\n2.5,1.9\n", {"row 2", "whole number"});
-  expectError("cycle,capacity\n1,2\n2,0\n", {"row 2", "\"capacity\"", "> 0"});
-  expectError("cycle,capacity\n1,2\n2,abc\n", {"row 2", "not a number"});
-  expectError("cycle,ah\n1,2\n2,1.9\n", {"no capacity column"});
-  expectError("n,capacity\n1,2\n2,1.9\n", {"no cycle column"});
-  expectError("cycle,capacity\n1,2\n", {"too few rows"});
+  expectHistoryError("cycle,capacity\n1,2\n2.5,1.9\n", {"row 2", "whole number"});
+  expectHistoryError("cycle,capacity\n1,2\n2,0\n", {"row 2", "\"capacity\"", "> 0"});
+  expectHistoryError("cycle,capacity\n1,2\n2,abc\n", {"row 2", "not a number"});
+  expectHistoryError("cycle,ah\n1,2\n2,1.9\n", {"no capacity column"});
+  expectHistoryError("n,capacity\n1,2\n2,1.9\n", {"no cycle column"});
+  expectHistoryError("cycle,capacity\n1,2\n", {"too few rows"});
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 namespace pdm {
 namespace {
 
-const std::filesystem::path kBatteryData = std::filesystem::path(PDM_TEST_DATA_DIR) / "battery";
+const std::filesystem::path kDischargeData = std::filesystem::path(PDM_TEST_DATA_DIR) / "battery";
 
 // A small discharge in the user's own column names: two rest rows, six under load, one after.
 std::string smallCsv(const std::string& header = "time_s,current_a,voltage_v,temperature_c") {
@@ -23,7 +23,7 @@ DischargeReadResult parse(const std::string& text, const DischargeColumns& colum
   return parseDischargeCsv(text, "cell.csv", columns);
 }
 
-void expectError(const std::string& text, const std::vector<std::string>& parts) {
+void expectDischargeError(const std::string& text, const std::vector<std::string>& parts) {
   const DischargeReadResult r = parse(text);
   EXPECT_FALSE(r.discharge.has_value()) << text;
   for (const auto& p : parts)
@@ -31,7 +31,7 @@ void expectError(const std::string& text, const std::vector<std::string>& parts)
 }
 
 TEST(DischargeCsvReader, ReadsTheNasaFileAsItIs) {
-  const DischargeReadResult r = readDischargeCsv(kBatteryData / "b0005_cycle1.csv");
+  const DischargeReadResult r = readDischargeCsv(kDischargeData / "b0005_cycle1.csv");
   ASSERT_TRUE(r.discharge) << r.error;
   const MeasuredDischarge& d = *r.discharge;
   EXPECT_TRUE(d.sign_flipped);
@@ -72,7 +72,7 @@ TEST(DischargeCsvReader, TheCallerMayNameTheColumns) {
   ASSERT_TRUE(r.discharge) << r.error;
   EXPECT_EQ(r.discharge->size(), 6u);
   c.voltage = "nope";
-  expectError(smallCsv("clock,amps,volts,x"), {"cell.csv"});  // without the names: no time column
+  expectDischargeError(smallCsv("clock,amps,volts,x"), {"cell.csv"});  // without the names: no time column
   EXPECT_NE(parse(smallCsv("clock,amps,volts,x"), c).error.find("no column named \"nope\""),
             std::string::npos);
 }
@@ -88,43 +88,43 @@ TEST(DischargeCsvReader, WithoutARestRowTheLoadStartsAtTheFirstRow) {
 }
 
 TEST(DischargeCsvReader, AMissingColumnIsNamedWithTheAcceptedNames) {
-  expectError("time_s,voltage_v\n0,4\n1,4\n2,4\n3,4\n4,4\n", {"cell.csv", "no current column", "current_a"});
-  expectError("current,voltage\n0,4\n1,4\n2,4\n3,4\n4,4\n", {"no time column", "discharge_time"});
-  expectError("time,current\n0,4\n1,4\n2,4\n3,4\n4,4\n", {"no voltage column", "voltage_measured"});
+  expectDischargeError("time_s,voltage_v\n0,4\n1,4\n2,4\n3,4\n4,4\n", {"cell.csv", "no current column", "current_a"});
+  expectDischargeError("current,voltage\n0,4\n1,4\n2,4\n3,4\n4,4\n", {"no time column", "discharge_time"});
+  expectDischargeError("time,current\n0,4\n1,4\n2,4\n3,4\n4,4\n", {"no voltage column", "voltage_measured"});
 }
 
 TEST(DischargeCsvReader, ABadCellNamesTheFileRowLineAndColumn) {
   std::string nan = smallCsv();
   nan.replace(nan.find("3.93"), 4, "nan");
-  expectError(nan, {"cell.csv", "row 5 (line 6)", "column \"voltage_v\"", "finite"});
+  expectDischargeError(nan, {"cell.csv", "row 5 (line 6)", "column \"voltage_v\"", "finite"});
   std::string text = smallCsv();
   text.replace(text.find("25.5"), 4, "warm");
-  expectError(text, {"row 5 (line 6)", "column \"temperature_c\"", "not a number (\"warm\")"});
+  expectDischargeError(text, {"row 5 (line 6)", "column \"temperature_c\"", "not a number (\"warm\")"});
   std::string empty = smallCsv();
   empty.replace(empty.find(",2,3.95"), 2, ",");
-  expectError(empty, {"row 4 (line 5)", "column \"current_a\"", "empty"});
-  expectError("t_s,current,voltage\n0,1,4\n1,1,4,5\n", {"cell.csv", "line 3", "3 columns"});
+  expectDischargeError(empty, {"row 4 (line 5)", "column \"current_a\"", "empty"});
+  expectDischargeError("t_s,current,voltage\n0,1,4\n1,1,4,5\n", {"cell.csv", "line 3", "3 columns"});
 }
 
 TEST(DischargeCsvReader, TimeGoingBackOrStandingStillIsAnError) {
   std::string back = smallCsv();
   back.replace(back.find("\n40,"), 4, "\n25,");
-  expectError(back, {"row 5 (line 6)", "column \"time_s\"", "time must increase (25 after 30)"});
+  expectDischargeError(back, {"row 5 (line 6)", "column \"time_s\"", "time must increase (25 after 30)"});
   std::string still = smallCsv();
   still.replace(still.find("\n40,"), 4, "\n30,");
-  expectError(still, {"row 5", "time must increase"});
+  expectDischargeError(still, {"row 5", "time must increase"});
 }
 
 TEST(DischargeCsvReader, NoDischargeAndTooFewRowsAreErrors) {
-  expectError("t_s,current,voltage\n0,0,4.1\n1,0,4.1\n2,0,4.1\n3,0,4.1\n4,0,4.1\n",
+  expectDischargeError("t_s,current,voltage\n0,0,4.1\n1,0,4.1\n2,0,4.1\n3,0,4.1\n4,0,4.1\n",
               {"cell.csv", "no discharge"});
-  expectError("t_s,current,voltage\n0,1,4\n1,1,3.9\n", {"too few rows (2"});
-  expectError("t_s,current,voltage\n0,0,4\n1,1,3.9\n2,1,3.8\n3,0,4\n4,0,4\n5,0,4\n",
+  expectDischargeError("t_s,current,voltage\n0,1,4\n1,1,3.9\n", {"too few rows (2"});
+  expectDischargeError("t_s,current,voltage\n0,0,4\n1,1,3.9\n2,1,3.8\n3,0,4\n4,0,4\n5,0,4\n",
               {"too few rows under load"});
   // A charge written with a positive current: the voltage rises under the "load".
-  expectError("t_s,current,voltage\n0,1.5,3.6\n1,1.5,3.7\n2,1.5,3.8\n3,1.5,3.9\n4,1.5,4.0\n5,1.5,4.1\n",
+  expectDischargeError("t_s,current,voltage\n0,1.5,3.6\n1,1.5,3.7\n2,1.5,3.8\n3,1.5,3.9\n4,1.5,4.0\n5,1.5,4.1\n",
               {"no discharge", "does not fall"});
-  expectError("", {"cell.csv", "empty file"});
+  expectDischargeError("", {"cell.csv", "empty file"});
   EXPECT_NE(readDischargeCsv("/nonexistent/measured.csv").error.find("/nonexistent/measured.csv"),
             std::string::npos);
 }

@@ -2,6 +2,7 @@
 // LocalFrame: round trips, known offsets against the WGS84 radii of curvature, and the "flat" heights of
 // docs/formats.md#route-files-in-the-station-file-menu.
 #include "io/geodesy.h"
+#include "support/test_units.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +15,7 @@ namespace {
 constexpr double kA = 6378137.0;            // WGS84 semi-major axis
 constexpr double kF = 1.0 / 298.257223563;  // WGS84 flattening
 constexpr double kE2 = kF * (2.0 - kF);
-constexpr double kDeg = std::numbers::pi / 180.0;
+using test::kDeg;
 
 const GeoHome kHome{37.0860, -76.3810, 3.0};
 

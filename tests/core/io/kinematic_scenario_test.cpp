@@ -28,7 +28,7 @@ json kinematicJson() {
   })");
 }
 
-ScenarioLoadResult parse(const json& j) {
+ScenarioLoadResult parseKinematic(const json& j) {
   return parseScenarioText(j.dump(), ".");
 }
 
@@ -47,7 +47,7 @@ std::string issuesText(const ScenarioLoadResult& r) {
 }  // namespace
 
 TEST(KinematicScenario, ReadsTheKeysAndWritesThemBack) {
-  const ScenarioLoadResult r = parse(kinematicJson());
+  const ScenarioLoadResult r = parseKinematic(kinematicJson());
   ASSERT_TRUE(r.ok()) << issuesText(r);
   const Scenario& s = *r.scenario;
   ASSERT_TRUE(s.kinematic.has_value());
@@ -61,14 +61,14 @@ TEST(KinematicScenario, ReadsTheKeysAndWritesThemBack) {
 
   json inline_vehicle = kinematicJson();
   inline_vehicle["vehicle"] = {{"model", "kinematic"}};
-  EXPECT_TRUE(parse(inline_vehicle).ok());
+  EXPECT_TRUE(parseKinematic(inline_vehicle).ok());
 }
 
 TEST(KinematicScenario, EndIdAndBudgetOnlyWithTheKinematicVehicle) {
   json j = kinematicJson();
   j["vehicle"] = "edge540";
   j["initial_route"] = {1, 1};
-  const ScenarioLoadResult r = parse(j);
+  const ScenarioLoadResult r = parseKinematic(j);
   EXPECT_FALSE(r.ok());
   EXPECT_TRUE(hasIssue(r, "/planning/end_id", "only with the kinematic vehicle")) << issuesText(r);
   EXPECT_TRUE(hasIssue(r, "/planning/budget", "only with the kinematic vehicle")) << issuesText(r);
@@ -81,7 +81,7 @@ TEST(KinematicScenario, RefusesWhatAPointCannotHave) {
   j["environment"] = json::object();
   j["planning"]["distance"] = "MAN_2D";
   j["initial_route"] = {1, 2};
-  const ScenarioLoadResult r = parse(j);
+  const ScenarioLoadResult r = parseKinematic(j);
   EXPECT_FALSE(r.ok());
   EXPECT_TRUE(hasIssue(r, "/environment", "not with the kinematic vehicle")) << issuesText(r);
   EXPECT_TRUE(hasIssue(r, "/faults", "must be empty")) << issuesText(r);
@@ -90,20 +90,20 @@ TEST(KinematicScenario, RefusesWhatAPointCannotHave) {
 
   json missing = kinematicJson();
   missing["planning"].erase("budget");
-  EXPECT_TRUE(hasIssue(parse(missing), "/planning/budget")) << issuesText(parse(missing));
+  EXPECT_TRUE(hasIssue(parseKinematic(missing), "/planning/budget")) << issuesText(parseKinematic(missing));
   json undefined_end = kinematicJson();
   undefined_end["planning"]["end_id"] = 9;
   undefined_end["initial_route"] = {1, 9};
-  EXPECT_TRUE(hasIssue(parse(undefined_end), "/planning/end_id", "not defined"));
+  EXPECT_TRUE(hasIssue(parseKinematic(undefined_end), "/planning/end_id", "not defined"));
 }
 
 TEST(KinematicScenario, ExplicitMatrixMustBeSquare) {
   json j = kinematicJson();
   j["planning"]["distance"] = {{"matrix", {{0, 1, 2}, {1, 0, 3}, {2, 3}}}};
-  const ScenarioLoadResult r = parse(j);
+  const ScenarioLoadResult r = parseKinematic(j);
   EXPECT_TRUE(hasIssue(r, "/planning/distance/matrix/2", "must hold 3 lengths")) << issuesText(r);
   j["planning"]["distance"] = {{"matrix", {{0, 1, 2}, {1, 0, 3}, {2, 3, 0}}}};
-  const ScenarioLoadResult ok = parse(j);
+  const ScenarioLoadResult ok = parseKinematic(j);
   ASSERT_TRUE(ok.ok()) << issuesText(ok);
   EXPECT_EQ(ok.scenario->kinematic->distance, DistanceKind::Matrix);
   EXPECT_EQ(ok.scenario->kinematic->matrix[5], 3.0);

@@ -17,7 +17,7 @@ using nlohmann::json;
 using test::describe;
 using test::edge540Json;
 
-VehicleLoadResult parse(const json& j) {
+VehicleLoadResult parseVehicle(const json& j) {
   return parseVehicleText(j.dump());
 }
 
@@ -73,7 +73,7 @@ TEST(VehicleIo, RemovingAnyTopLevelKeyOtherThanDescriptionIsAnError) {
   for (const auto& [key, value] : valid.items()) {
     json j = valid;
     j.erase(key);
-    const auto r = parse(j);
+    const auto r = parseVehicle(j);
     if (key == "description") {
       EXPECT_TRUE(r.ok()) << describe(r.issues);
       EXPECT_EQ(r.vehicle->description, "");
@@ -90,14 +90,14 @@ TEST(VehicleIo, RemovingAnyParameterNamesIt) {
   for (const auto& [name, entry] : valid["parameters"].items()) {
     json j = valid;
     j["parameters"].erase(name);
-    const auto r = parse(j);
+    const auto r = parseVehicle(j);
     EXPECT_FALSE(r.ok()) << name;
     EXPECT_ISSUE(r.issues, "/parameters/" + name, "required key missing");
     EXPECT_EQ(r.issues.size(), 1u) << describe(r.issues);
     for (const auto& [field, v] : entry.items()) {
       json k = valid;
       k["parameters"][name].erase(field);
-      EXPECT_ISSUE(parse(k).issues, "/parameters/" + name + "/" + field, "required key missing");
+      EXPECT_ISSUE(parseVehicle(k).issues, "/parameters/" + name + "/" + field, "required key missing");
     }
   }
 }
@@ -108,14 +108,14 @@ TEST(VehicleIo, RemovingAnyBatteryCellOrProfileDragKeyNamesIt) {
     for (const auto& [name, entry] : valid[section].items()) {
       json j = valid;
       j[section].erase(name);
-      const auto r = parse(j);
+      const auto r = parseVehicle(j);
       EXPECT_ISSUE(r.issues, "/" + std::string(section) + "/" + name, "required key missing");
       EXPECT_EQ(r.issues.size(), 1u) << describe(r.issues);
       if (!entry.is_object()) continue;
       for (const auto& [field, v] : entry.items()) {
         json k = valid;
         k[section][name].erase(field);
-        EXPECT_ISSUE(parse(k).issues, "/" + std::string(section) + "/" + name + "/" + field,
+        EXPECT_ISSUE(parseVehicle(k).issues, "/" + std::string(section) + "/" + name + "/" + field,
                      "required key missing");
       }
     }
@@ -127,14 +127,14 @@ TEST(VehicleIo, UnitsAreCheckedAgainstTheTable) {
   for (const auto& spec : vehicleParamSpecs()) {
     json j = valid;
     j["parameters"][std::string(spec.name)]["unit"] = "furlong";
-    const auto r = parse(j);
+    const auto r = parseVehicle(j);
     EXPECT_ISSUE(r.issues, "/parameters/" + std::string(spec.name) + "/unit",
                  "must be \"" + std::string(spec.unit) + "\" (found \"furlong\")");
   }
   for (const auto& spec : cellParamSpecs()) {
     json j = valid;
     j["battery_cell"][std::string(spec.name)]["unit"] = "mAh";
-    EXPECT_ISSUE(parse(j).issues, "/battery_cell/" + std::string(spec.name) + "/unit", "must be \"");
+    EXPECT_ISSUE(parseVehicle(j).issues, "/battery_cell/" + std::string(spec.name) + "/unit", "must be \"");
   }
 }
 
@@ -154,7 +154,7 @@ TEST(VehicleIo, EveryOutOfRangeParameterIsAnError) {
       json j = valid;
       j["parameters"][std::string(spec.name)]["value"] = spec.integer ? json(std::llround(bad)) : json(bad);
       if (spec.integer && spec.range.contains(static_cast<double>(std::llround(bad)))) continue;
-      const auto r = parse(j);
+      const auto r = parseVehicle(j);
       EXPECT_ISSUE(r.issues, "/parameters/" + std::string(spec.name) + "/value", spec.range.describe());
       ++checked;
     }
@@ -163,7 +163,7 @@ TEST(VehicleIo, EveryOutOfRangeParameterIsAnError) {
     for (double bad : outsideValues(spec.range)) {
       json j = valid;
       j["battery_cell"][std::string(spec.name)]["value"] = bad;
-      EXPECT_ISSUE(parse(j).issues, "/battery_cell/" + std::string(spec.name) + "/value",
+      EXPECT_ISSUE(parseVehicle(j).issues, "/battery_cell/" + std::string(spec.name) + "/value",
                    spec.range.describe());
       ++checked;
     }
@@ -176,7 +176,7 @@ TEST(VehicleIo, SpecificRangeRules) {
   const auto issueFor = [&](const char* name, json value) {
     json j = valid;
     j["parameters"][name]["value"] = value;
-    return parse(j).issues;
+    return parseVehicle(j).issues;
   };
   EXPECT_ISSUE(issueFor("mass_kg", 0), "/parameters/mass_kg/value", "must be > 0");
   EXPECT_ISSUE(issueFor("eta_m_nominal", 1.01), "/parameters/eta_m_nominal/value", "must be in (0, 1]");
@@ -199,13 +199,13 @@ TEST(VehicleIo, WrongTypesAreErrors) {
   j["parameters"]["wing_span_m"] = 2.54;
   j["battery_cell"]["source"] = json::array();
   j["profile_drag"]["alpha_deg"] = "0..14";
-  const auto r = parse(j);
+  const auto r = parseVehicle(j);
   EXPECT_ISSUE(r.issues, "/name", "must be a string (found number)");
   EXPECT_ISSUE(r.issues, "/parameters/wing_span_m", "must be an object (found number)");
   EXPECT_ISSUE(r.issues, "/battery_cell/source", "must be a string (found array)");
   EXPECT_ISSUE(r.issues, "/profile_drag/alpha_deg", "must be an array (found string)");
   EXPECT_EQ(r.issues.size(), 4u) << describe(r.issues);
-  EXPECT_ISSUE(parse(json::array()).issues, "", "must be an object (found array)");
+  EXPECT_ISSUE(parseVehicle(json::array()).issues, "", "must be an object (found array)");
 }
 
 TEST(VehicleIo, UnknownKeysAreErrorsButXKeysAreAccepted) {
@@ -215,7 +215,7 @@ TEST(VehicleIo, UnknownKeysAreErrorsButXKeysAreAccepted) {
   j["parameters"]["mass_kg"]["tolerance"] = 0.1;
   j["battery_cell"]["qmax"] = {{"value", 1}, {"unit", "C"}};
   j["profile_drag"]["mach"] = json::array();
-  auto r = parse(j);
+  auto r = parseVehicle(j);
   EXPECT_ISSUE(r.issues, "/colour", "unknown key");
   EXPECT_ISSUE(r.issues, "/parameters/mass", "unknown key");
   EXPECT_ISSUE(r.issues, "/parameters/mass_kg/tolerance", "unknown key");
@@ -228,7 +228,7 @@ TEST(VehicleIo, UnknownKeysAreErrorsButXKeysAreAccepted) {
   x["parameters"]["x-mass_margin_kg"] = {{"value", 1}};
   x["parameters"]["mass_kg"]["x-checked"] = true;
   x["profile_drag"]["x-note"] = "wind tunnel";
-  r = parse(x);
+  r = parseVehicle(x);
   EXPECT_TRUE(r.ok()) << describe(r.issues);
 }
 
@@ -258,36 +258,36 @@ TEST(VehicleIo, ProfileDragTableMustBeValid) {
   const json valid = edge540Json();
   json j = valid;
   j["profile_drag"]["alpha_deg"][2] = 1;
-  EXPECT_ISSUE(parse(j).issues, "/profile_drag", "alpha_deg is not strictly increasing at index 2");
+  EXPECT_ISSUE(parseVehicle(j).issues, "/profile_drag", "alpha_deg is not strictly increasing at index 2");
   j = valid;
   j["profile_drag"]["cd"][1].erase(0);
-  EXPECT_ISSUE(parse(j).issues, "/profile_drag", "cd row 1 has");
+  EXPECT_ISSUE(parseVehicle(j).issues, "/profile_drag", "cd row 1 has");
   j = valid;
   j["profile_drag"]["cd"].erase(0);
-  EXPECT_ISSUE(parse(j).issues, "/profile_drag", "rows");
+  EXPECT_ISSUE(parseVehicle(j).issues, "/profile_drag", "rows");
   j = valid;
   j["profile_drag"]["cd"][1][2] = -0.01;
-  EXPECT_ISSUE(parse(j).issues, "/profile_drag/cd/1/2", "must be >= 0");
+  EXPECT_ISSUE(parseVehicle(j).issues, "/profile_drag/cd/1/2", "must be >= 0");
   j = valid;
   j["profile_drag"]["cd"][3] = 0.01;
-  EXPECT_ISSUE(parse(j).issues, "/profile_drag/cd/3", "must be an array");
+  EXPECT_ISSUE(parseVehicle(j).issues, "/profile_drag/cd/3", "must be an array");
   j = valid;
   j["profile_drag"]["reynolds"][0] = 0;
-  EXPECT_ISSUE(parse(j).issues, "/profile_drag/reynolds/0", "must be > 0");
+  EXPECT_ISSUE(parseVehicle(j).issues, "/profile_drag/reynolds/0", "must be > 0");
   j = valid;
   j["profile_drag"]["alpha_deg"] = json::array();
-  EXPECT_ISSUE(parse(j).issues, "/profile_drag", "alpha_deg is empty");
+  EXPECT_ISSUE(parseVehicle(j).issues, "/profile_drag", "alpha_deg is empty");
 }
 
 TEST(VehicleIo, FileTypeAndVersionAreChecked) {
   json j = edge540Json();
   j["version"] = 3;
-  auto r = parse(j);
+  auto r = parseVehicle(j);
   ASSERT_EQ(r.issues.size(), 1u) << describe(r.issues);
   EXPECT_EQ(r.issues[0].toString(), "/version: version 3 is newer than this program supports (1)");
   j = edge540Json();
   j["fileType"] = "pdm-scenario";
-  r = parse(j);
+  r = parseVehicle(j);
   ASSERT_EQ(r.issues.size(), 1u) << describe(r.issues);
   EXPECT_EQ(r.issues[0].toString(), "/fileType: must be \"pdm-vehicle\" (found \"pdm-scenario\")");
 }
@@ -312,7 +312,7 @@ TEST(VehicleIo, AllProblemsAreReportedAtOnce) {
   j["battery_cell"]["VEOD"]["value"] = -3;
   j["profile_drag"]["reynolds"][1] = 100;
   j["name"] = "";
-  const auto r = parse(j);
+  const auto r = parseVehicle(j);
   EXPECT_EQ(r.issues.size(), 6u) << describe(r.issues);
   EXPECT_ISSUE(r.issues, "/name", "must not be empty");
   EXPECT_ISSUE(r.issues, "/profile_drag", "reynolds is not strictly increasing");

@@ -17,7 +17,7 @@
 namespace pdm {
 namespace {
 
-VehicleParams edge540() {
+VehicleParams bundledEdge540() {
   return *bundledVehicle("edge540");
 }
 
@@ -39,7 +39,7 @@ bool has(const std::vector<WaypointWarning>& ws, WaypointWarning::Kind kind) {
 }
 
 TEST(WaypointWarnings, ThePaperMissionHasNone) {
-  const VehicleParams v = edge540();
+  const VehicleParams v = bundledEdge540();
   for (double z : {0.0, 450.0, 1000.0})
     for (double speed : {25.0, 31.7, 45.0}) EXPECT_TRUE(waypointWarnings(v, 3.0, at(z, speed)).empty()) << z;
 }
@@ -47,7 +47,7 @@ TEST(WaypointWarnings, ThePaperMissionHasNone) {
 // The case: 15000 m for a 16 kg electric aircraft. At 45 m/s the wing still holds level flight and
 // the 20 degree turn there (C_L about 1.0), so the loader accepts it; the climb alone does not fit the pack.
 TEST(WaypointWarnings, FifteenKilometresIsOutOfReachOfThePack) {
-  const VehicleParams v = edge540();
+  const VehicleParams v = bundledEdge540();
   const Waypoint w = at(15000.0, 45.0);
   ASSERT_TRUE(waypointAirspeedWindow(v, 3.0 + w.z_m).aboveStall(w.airspeed_mps));
   const auto warnings = waypointWarnings(v, 3.0, w);
@@ -58,7 +58,7 @@ TEST(WaypointWarnings, FifteenKilometresIsOutOfReachOfThePack) {
 }
 
 TEST(WaypointWarnings, TheClimbWarningStartsWhereMgzThroughTheDriveExceedsThePack) {
-  const VehicleParams v = edge540();
+  const VehicleParams v = bundledEdge540();
   const BatteryModel pack(v.packParams());
   const double pack_j = storedEnergyJ(pack, pack.initialState(v.initial_soc));
   const double chain = v.eta_p_max * v.eta_m_nominal * v.eta_t;
@@ -77,7 +77,7 @@ TEST(WaypointWarnings, TheClimbWarningStartsWhereMgzThroughTheDriveExceedsThePac
 
 // Level flight passes the loader's stall rule, the banked turn needs n = 1 / cos(bank) times the lift.
 TEST(WaypointWarnings, ATurnThatStallsInThinAirWarnsOnTheAirspeed) {
-  const VehicleParams v = edge540();
+  const VehicleParams v = bundledEdge540();
   const double z = 6000.0;
   const double rho = isaAtmosphere(z).density_kgpm3;
   const double level_stall = std::sqrt(2.0 * v.mass_kg * kGravity_mps2 / (rho * v.wing_area_m2 * v.cl_max));
@@ -95,7 +95,7 @@ TEST(WaypointWarnings, ATurnThatStallsInThinAirWarnsOnTheAirspeed) {
 }
 
 TEST(WaypointWarnings, ValuesTheLoaderRefusesGetNoWarning) {
-  const VehicleParams v = edge540();
+  const VehicleParams v = bundledEdge540();
   EXPECT_TRUE(waypointWarnings(v, 0.0, at(25000.0, 45.0)).empty());  // above the z limit: an error instead
   EXPECT_TRUE(waypointWarnings(v, 0.0, at(500.0, 5.0)).empty());     // below level stall: an error instead
 }
@@ -103,7 +103,7 @@ TEST(WaypointWarnings, ValuesTheLoaderRefusesGetNoWarning) {
 // Above 11 km the loader's stall rule used to see 11 km's air: 30 m/s at 15 km passed although the level
 // stall speed there is 35 m/s (docs/formats.md makes that an error).
 TEST(WaypointLimits, TheStallRuleSeesTheStratosphere) {
-  const VehicleParams v = edge540();
+  const VehicleParams v = bundledEdge540();
   const AirspeedWindow window = waypointAirspeedWindow(v, 15000.0);
   EXPECT_GT(window.stall_mps, 34.0);
   EXPECT_FALSE(window.aboveStall(30.0));

@@ -8,6 +8,7 @@
 
 #include "io/scenario_io.h"
 #include "loop/flight_runner.h"
+#include "support/fast_flight_options.h"
 
 namespace pdm {
 namespace {
@@ -18,14 +19,6 @@ Scenario loopScenario(const std::string& name) {
   return r.ok() ? *r.scenario : Scenario{};
 }
 
-FlightOptions fastOptions() {
-  FlightOptions o;
-  o.dm.samples = 20;  // the planner's samples; the band keeps 200 (two beyond each 1 % quantile)
-  o.dm.band_samples = 200;
-  o.dm.threads = 2;
-  return o;
-}
-
 TEST(DeviationReplanning, LessCapacityThanBelievedReplansBeforeTheBatteryRunsOut) {
   Scenario sc = loopScenario("capacity-15pct.json");
   for (std::uint64_t seed : {1u, 2u}) {
@@ -34,11 +27,11 @@ TEST(DeviationReplanning, LessCapacityThanBelievedReplansBeforeTheBatteryRunsOut
     DmSettings off = sc.dm.value_or(DmSettings{});
     off.deviation_samples = 1000000000;
     untriggered.dm = off;
-    const FlightResult blind = flyMission(untriggered, seed, fastOptions());
+    const FlightResult blind = flyMission(untriggered, seed, test::fastFlightOptions());
     ASSERT_EQ(blind.outcome, MissionOutcome::failed(FailureReason::EndOfDischarge)) << "seed " << seed;
     EXPECT_TRUE(blind.replans.empty());
 
-    const FlightResult r = flyMission(sc, seed, fastOptions());
+    const FlightResult r = flyMission(sc, seed, test::fastFlightOptions());
     ASSERT_FALSE(r.replans.empty()) << "seed " << seed;
     EXPECT_EQ(r.replans.front().reason, ReplanReason::Deviation);
     EXPECT_LT(r.replans.front().t_s, blind.duration_s - 300.0) << "with time left to act";
@@ -50,7 +43,7 @@ TEST(DeviationReplanning, LessCapacityThanBelievedReplansBeforeTheBatteryRunsOut
 TEST(DeviationReplanning, AMatchingBatteryNeverTriggers) {
   const Scenario sc = loopScenario("capacity-matching.json");
   for (std::uint64_t seed : {1u, 2u, 3u}) {
-    const FlightResult r = flyMission(sc, seed, fastOptions());
+    const FlightResult r = flyMission(sc, seed, test::fastFlightOptions());
     EXPECT_TRUE(r.replans.empty()) << "seed " << seed << ": "
                                    << (r.replans.empty() ? "" : replanReasonName(r.replans.front().reason));
     EXPECT_EQ(r.outcome, MissionOutcome::home()) << "seed " << seed;

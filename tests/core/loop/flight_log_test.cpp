@@ -29,7 +29,8 @@ TEST(FlightLog, EachEventTypeGivesItsKnownLine) {
        R"("efficiency_estimate":0.45,"statistic":7.5,"false_alarm":true})"},
       {DeviationEvent{300.0, "soc", 0.31, 0.35, 0.6, 0.02},
        R"({"type":"deviation","t_s":300.0,"quantity":"soc","value":0.31,"band":[0.35,0.6],"margin":0.02})"},
-      {ReplanEvent{13.25, ReplanReason::Deviation, 15.25, {4, 5, 1}, PlanStatus::Optimal, true, 123.5, 2, 5, 100, b},
+      {ReplanEvent{
+           13.25, ReplanReason::Deviation, 15.25, {4, 5, 1}, PlanStatus::Optimal, true, 123.5, 2, 5, 100, b},
        R"({"type":"replan","t_s":13.25,"reason":"deviation","effective_t_s":15.25,"route":[4,5,1],)"
        R"("status":"optimal","has_solution":true,"predicted_reward":123.5,"failures":2,"allowed":5,)"
        R"("samples":100,"belief":{"soc_mean":0.5,"soc_sd":0.01,"battery_temp_c":30.25,"motor1_temp_c":40.0,)"

@@ -6,38 +6,33 @@
 #include <nlohmann/json.hpp>
 
 #include "loop/flight_log.h"
+#include "support/fast_flight_options.h"
 #include "support/test_scenarios.h"
 
 namespace pdm {
 namespace {
 
-// A small DM so the tests stay fast: few planning and band samples (the band's 1st-99th percentiles from
-// 200 samples rest on two samples beyond each; the flights below only need it to be a band).
-FlightOptions fastOptions() {
-  FlightOptions o;
-  o.dm.samples = 20;
-  o.dm.band_samples = 200;
-  o.dm.threads = 2;
-  return o;
-}
+// The flights use a small DM so the tests stay fast (test::fastFlightOptions): few planning and band
+// samples (the band's 1st-99th percentiles from 200 samples rest on two samples beyond each; the flights
+// below only need it to be a band).
 
 TEST(FlightRunner, SameSeedSameFlightLog) {
   const Scenario sc = test::bundledScenario("paper-10wp-uncertain");
-  FlightOptions one = fastOptions();
+  FlightOptions one = test::fastFlightOptions();
   one.dm.threads = 1;
   const FlightResult a = flyMission(sc, 5, one);
-  const FlightResult b = flyMission(sc, 5, fastOptions());  // and whatever the thread count
+  const FlightResult b = flyMission(sc, 5, test::fastFlightOptions());  // and whatever the thread count
   ASSERT_FALSE(a.events.empty());
   EXPECT_EQ(flightLogLines(a.events), flightLogLines(b.events));
   EXPECT_TRUE(a.events == b.events);
   EXPECT_EQ(a.outcome, b.outcome);
-  const FlightResult c = flyMission(sc, 6, fastOptions());
+  const FlightResult c = flyMission(sc, 6, test::fastFlightOptions());
   EXPECT_NE(flightLogLines(a.events), flightLogLines(c.events)) << "another seed is another truth";
 }
 
 TEST(FlightRunner, AStopRequestedCancelsTheFlight) {
   const Scenario sc = test::bundledScenario("paper-10wp-uncertain");
-  FlightOptions o = fastOptions();
+  FlightOptions o = test::fastFlightOptions();
   const StopCondition cancel = o.stop;  // a copy shares the flag, as the station's Cancel holds one
   cancel.requestStop();
   EXPECT_THROW((void)flyMission(sc, 1, o), FlightCancelled);
@@ -45,7 +40,7 @@ TEST(FlightRunner, AStopRequestedCancelsTheFlight) {
 
 TEST(FlightRunner, DetectsTheFaultAndReplansOnIt) {
   const Scenario sc = test::bundledScenario("paper-10wp-uncertain");
-  const FlightResult r = flyMission(sc, 1, fastOptions());
+  const FlightResult r = flyMission(sc, 1, test::fastFlightOptions());
   ASSERT_EQ(r.faults.size(), 1u);
   ASSERT_FALSE(r.detections.empty());
   EXPECT_EQ(r.detections.front().motor, 2);
@@ -77,7 +72,7 @@ TEST(FlightRunner, HealthyFlightNeverTriggersDxNorReplans) {
   Scenario sc = test::bundledScenario("paper-10wp-uncertain");
   sc.faults.clear();
   for (std::uint64_t seed : {1u, 2u, 3u}) {
-    const FlightResult r = flyMission(sc, seed, fastOptions());
+    const FlightResult r = flyMission(sc, seed, test::fastFlightOptions());
     EXPECT_TRUE(r.detections.empty()) << "seed " << seed;
     EXPECT_TRUE(r.replans.empty()) << "seed " << seed;
     EXPECT_EQ(r.outcome, MissionOutcome::home()) << "seed " << seed;
@@ -89,7 +84,7 @@ TEST(FlightRunner, HealthyFlightNeverTriggersDxNorReplans) {
 
 TEST(FlightRunner, OpenLoopReplansOnceAtTheOnset) {
   const Scenario sc = test::bundledScenario("paper-10wp-uncertain");
-  FlightOptions o = fastOptions();
+  FlightOptions o = test::fastFlightOptions();
   o.open_loop = true;
   const FlightResult r = flyMission(sc, 1, o);
   ASSERT_EQ(r.replans.size(), 1u);

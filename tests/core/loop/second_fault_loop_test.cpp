@@ -6,18 +6,11 @@
 
 #include "loop/flight_runner.h"
 #include "mission/replanning_problem.h"
+#include "support/fast_flight_options.h"
 #include "support/test_scenarios.h"
 
 namespace pdm {
 namespace {
-
-FlightOptions fastOptions() {
-  FlightOptions o;
-  o.dm.samples = 20;
-  o.dm.band_samples = 200;
-  o.dm.threads = 2;
-  return o;
-}
 
 // paper-10wp-uncertain with a second fault `after_s` after the first one's onset.
 Scenario withSecondFault(int motor, double efficiency, double after_s, double* onset_s) {
@@ -37,7 +30,7 @@ Scenario withSecondFault(int motor, double efficiency, double after_s, double* o
 TEST(SecondFaultLoop, ASecondFaultOfTheFailedMotorIsDetectedAndReplannedOn) {
   double onset = 0.0;
   const Scenario sc = withSecondFault(2, 0.3, 120.0, &onset);
-  const FlightResult r = flyMission(sc, 1, fastOptions());
+  const FlightResult r = flyMission(sc, 1, test::fastFlightOptions());
   ASSERT_GE(r.detections.size(), 2u);
   EXPECT_EQ(r.false_alarms, 0);
   const DetectionRecord& second = r.detections[1];
@@ -57,7 +50,7 @@ TEST(SecondFaultLoop, ASecondFaultOfTheFailedMotorIsDetectedAndReplannedOn) {
 TEST(SecondFaultLoop, AFaultOfTheOtherMotorLeavesNoDriveAndTheFlightFailsAtItsOnset) {
   double onset = 0.0;
   const Scenario sc = withSecondFault(1, 0.6, 120.0, &onset);
-  const FlightResult r = flyMission(sc, 1, fastOptions());
+  const FlightResult r = flyMission(sc, 1, test::fastFlightOptions());
   EXPECT_EQ(r.outcome, MissionOutcome::failed(FailureReason::Thrust));
   EXPECT_NEAR(r.duration_s, onset, 1e-6);
   EXPECT_EQ(r.detections.size(), 1u) << "nothing flies long enough to show the second fault";
@@ -66,7 +59,7 @@ TEST(SecondFaultLoop, AFaultOfTheOtherMotorLeavesNoDriveAndTheFlightFailsAtItsOn
 TEST(SecondFaultLoop, ASingleFaultIsDetectedExactlyOnce) {
   const Scenario sc = test::bundledScenario("paper-10wp-uncertain");
   for (std::uint64_t seed : {1u, 2u, 3u}) {
-    const FlightResult r = flyMission(sc, seed, fastOptions());
+    const FlightResult r = flyMission(sc, seed, test::fastFlightOptions());
     EXPECT_EQ(r.detections.size(), 1u) << "seed " << seed << ": the second stage raised no alarm";
     EXPECT_EQ(r.false_alarms, 0) << "seed " << seed;
   }

@@ -9,8 +9,6 @@
 namespace pdm {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 Geofence squareNoFly(double margin) {
   Geofence f;
   f.margin_m = margin;
@@ -33,9 +31,9 @@ TEST(FenceGeometry, ExclusionPolygonKeepsTheMarginForPointsSegmentsAndArcs) {
   EXPECT_FALSE(g.keeps(Segment2{{0, 0}, {90, 90}}, 5.0));  // the extra clearance counts
   // A full circle (a helix seen from above) of radius 50 centred 60 m below the zone's edge: it reaches
   // 10 m from it.
-  EXPECT_FALSE(g.keeps(Arc2{{150, 40}, 50, 0.0, 2 * kPi}));
+  EXPECT_FALSE(g.keeps(Arc2{{150, 40}, 50, 0.0, 2 * std::numbers::pi}));
   // Only the lower half of it: 60 m away at its closest.
-  EXPECT_TRUE(g.keeps(Arc2{{150, 40}, 50, kPi, kPi}));
+  EXPECT_TRUE(g.keeps(Arc2{{150, 40}, 50, std::numbers::pi, std::numbers::pi}));
   EXPECT_EQ(g.breachedBy(Vec2{150, 150}), 0);
   EXPECT_EQ(g.zones()[0].path, "/geofence/polygons/0");
 }
@@ -49,7 +47,7 @@ TEST(FenceGeometry, InclusionZonesKeepTheTrackInside) {
   EXPECT_TRUE(g.keeps(Segment2{{-400, -400}, {400, 400}}));
   EXPECT_FALSE(g.keeps(Segment2{{0, 0}, {495, 0}}));  // within the margin of the square's edge
   EXPECT_FALSE(g.keeps(Segment2{{0, 0}, {700, 0}}));
-  EXPECT_TRUE(g.keeps(Arc2{{0, 0}, 400, 0.0, 2 * kPi}));
+  EXPECT_TRUE(g.keeps(Arc2{{0, 0}, 400, 0.0, 2 * std::numbers::pi}));
   EXPECT_FALSE(g.keeps(Arc2{{0, 0}, 495, 0.0, 0.1}));  // outside the square's margin near (495, 25)
   EXPECT_EQ(g.breachedBy(Vec2{550, 0}), 0);
 }
@@ -61,7 +59,7 @@ TEST(FenceGeometry, ExclusionCircle) {
   EXPECT_FALSE(g.keeps(Segment2{{-200, 50}, {200, 50}}));
   EXPECT_TRUE(g.keeps(Segment2{{-200, 101}, {200, 101}}));
   EXPECT_FALSE(g.keeps(Segment2{{-200, 100}, {200, 100}}));  // touching counts as crossing
-  EXPECT_TRUE(g.keeps(Arc2{{0, 0}, 150, 0.0, kPi}));
+  EXPECT_TRUE(g.keeps(Arc2{{0, 0}, 150, 0.0, std::numbers::pi}));
   EXPECT_EQ(g.zones()[0].path, "/geofence/circles/0");
 }
 

@@ -12,8 +12,6 @@
 namespace pdm {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // Samples of a piece; the true distance lies within the sampling step of the sampled one.
 std::vector<Vec2> samples(const Segment2& s, int n = 2000) {
   std::vector<Vec2> out;
@@ -47,20 +45,21 @@ TEST(PlaneGeometry, PointAndSegmentDistances) {
 }
 
 TEST(PlaneGeometry, ArcCoversOnlyItsSweepInItsDirection) {
-  const Arc2 left{{0, 0}, 10, 0.0, kPi / 2};
-  EXPECT_TRUE(arcCovers(left, kPi / 4));
-  EXPECT_FALSE(arcCovers(left, -kPi / 4));
-  const Arc2 right{{0, 0}, 10, 0.0, -kPi / 2};
-  EXPECT_TRUE(arcCovers(right, -kPi / 4));
-  EXPECT_FALSE(arcCovers(right, kPi / 4));
-  EXPECT_TRUE(arcCovers({{0, 0}, 10, 1.0, 2 * kPi}, 3.0));
+  const Arc2 left{{0, 0}, 10, 0.0, std::numbers::pi / 2};
+  EXPECT_TRUE(arcCovers(left, std::numbers::pi / 4));
+  EXPECT_FALSE(arcCovers(left, -std::numbers::pi / 4));
+  const Arc2 right{{0, 0}, 10, 0.0, -std::numbers::pi / 2};
+  EXPECT_TRUE(arcCovers(right, -std::numbers::pi / 4));
+  EXPECT_FALSE(arcCovers(right, std::numbers::pi / 4));
+  EXPECT_TRUE(arcCovers({{0, 0}, 10, 1.0, 2 * std::numbers::pi}, 3.0));
   EXPECT_NEAR(arcEnd(left).x, 0.0, 1e-12);
   EXPECT_NEAR(arcEnd(left).y, 10.0, 1e-12);
 }
 
 TEST(PlaneGeometry, ArcDistancesMatchDenseSampling) {
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-30.0, 30.0), angle(-kPi, kPi), sweep(-2 * kPi, 2 * kPi);
+  std::uniform_real_distribution<double> u(-30.0, 30.0), angle(-std::numbers::pi, std::numbers::pi),
+      sweep(-2 * std::numbers::pi, 2 * std::numbers::pi);
   for (int trial = 0; trial < 300; ++trial) {
     const Arc2 arc{{u(rng), u(rng)}, 2.0 + std::abs(u(rng)) / 2, angle(rng), sweep(rng)};
     const Segment2 s{{u(rng), u(rng)}, {u(rng), u(rng)}};
@@ -78,7 +77,7 @@ TEST(PlaneGeometry, ArcDistancesMatchDenseSampling) {
 }
 
 TEST(PlaneGeometry, ArcMeetsASegmentOnlyWithinItsSweep) {
-  const Arc2 upper{{0, 0}, 10, 0.0, kPi};  // y >= 0 half
+  const Arc2 upper{{0, 0}, 10, 0.0, std::numbers::pi};  // y >= 0 half
   EXPECT_TRUE(arcMeetsSegment(upper, {{-20, 5}, {20, 5}}));
   EXPECT_FALSE(arcMeetsSegment(upper, {{-20, -5}, {20, -5}}));
   EXPECT_NEAR(distanceArcSegment(upper, {{-20, -5}, {20, -5}}), 5.0, 1e-12);  // at the arc's ends (+-10, 0)

@@ -10,14 +10,14 @@
 namespace pdm {
 namespace {
 
-std::shared_ptr<const ReplanningProblem> paper(const char* name) {
+std::shared_ptr<const ReplanningProblem> evaluatorProblem(const char* name) {
   return buildReplanningProblem(test::bundledScenario(name));
 }
 
 }  // namespace
 
 TEST(RouteEvaluator, PrefixCachingIntegratesOneNewLegPlusTheReturn) {
-  RouteEvaluator ev(paper("paper-10wp"));
+  RouteEvaluator ev(evaluatorProblem("paper-10wp"));
   ev.evaluate({4, 1});
   EvaluationCounters c = ev.counters();
   EXPECT_EQ(c.calls, 1);
@@ -37,7 +37,7 @@ TEST(RouteEvaluator, PrefixCachingIntegratesOneNewLegPlusTheReturn) {
 }
 
 TEST(RouteEvaluator, CachedResultsEqualFreshOnes) {
-  const auto problem = paper("paper-09wp");
+  const auto problem = evaluatorProblem("paper-09wp");
   RouteEvaluator warm(problem);
   warm.evaluate({4, 1});
   warm.evaluate({4, 5, 1});
@@ -52,7 +52,7 @@ TEST(RouteEvaluator, CachedResultsEqualFreshOnes) {
 }
 
 TEST(RouteEvaluator, RewardCountsTheWholeMissionAndNeedsHome) {
-  RouteEvaluator ev(paper("paper-10wp"));
+  RouteEvaluator ev(evaluatorProblem("paper-10wp"));
   const Evaluation home = ev.evaluate({1});
   ASSERT_TRUE(home.feasible) << failureReasonName(home.failure);
   EXPECT_DOUBLE_EQ(home.reward, 41.0 + 52.0);   // wp 1 and 2 were reached before the fault
@@ -67,7 +67,7 @@ TEST(RouteEvaluator, RewardCountsTheWholeMissionAndNeedsHome) {
 }
 
 TEST(RouteEvaluator, InfeasibleRouteReportsReasonAndTime) {
-  RouteEvaluator ev(paper("paper-10wp"));
+  RouteEvaluator ev(evaluatorProblem("paper-10wp"));
   const Evaluation e = ev.evaluate({3, 6, 9, 10, 7, 4, 5, 8, 1});
   EXPECT_FALSE(e.feasible);
   EXPECT_NE(e.failure, FailureReason::None);
@@ -76,7 +76,7 @@ TEST(RouteEvaluator, InfeasibleRouteReportsReasonAndTime) {
 }
 
 TEST(RouteEvaluator, ConcurrentCallersGetTheSequentialResults) {
-  const auto problem = paper("paper-08wp");
+  const auto problem = evaluatorProblem("paper-08wp");
   const std::vector<std::vector<int>> paths = {{4, 1}, {4, 5, 1}, {5, 4, 1}, {4, 5, 8, 1}, {8, 5, 4, 1},
                                                {7, 1}, {7, 4, 1}, {3, 1},    {6, 5, 1},    {4, 8, 5, 1}};
   RouteEvaluator sequential(problem);

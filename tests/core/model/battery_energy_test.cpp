@@ -11,13 +11,13 @@
 namespace pdm {
 namespace {
 
-VehicleModel edge540() {
+VehicleModel edge540Model() {
   const Scenario sc = test::bundledScenario("paper-10wp");
   return VehicleModel(sc.vehicle, sc.home.alt_amsl_m);
 }
 
 TEST(BatteryEnergy, AFullEdge540PackHoldsItsChargeTimesItsVoltages) {
-  const VehicleModel model = edge540();
+  const VehicleModel model = edge540Model();
   const BatteryModel& b = model.battery();
   const BatteryState full = b.initialState(1.0);
   const double wh = storedEnergyJ(b, full) / kJoulesPerWattHour;
@@ -30,7 +30,7 @@ TEST(BatteryEnergy, AFullEdge540PackHoldsItsChargeTimesItsVoltages) {
 }
 
 TEST(BatteryEnergy, AgreesWithAFineTrapezoid) {
-  const VehicleModel model = edge540();
+  const VehicleModel model = edge540Model();
   const BatteryModel& b = model.battery();
   const BatteryState s = b.initialState(0.6);
   const double q0 = b.params().qMax - b.params().CMax;
@@ -47,7 +47,7 @@ TEST(BatteryEnergy, AgreesWithAFineTrapezoid) {
 }
 
 TEST(BatteryEnergy, TheRcPairsAddTheirCapacitorEnergy) {
-  const VehicleModel model = edge540();
+  const VehicleModel model = edge540Model();
   const BatteryModel& b = model.battery();
   BatteryState s = b.initialState(0.8);
   const double bulk = storedEnergyJ(b, s);

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "model/profile_drag_table.h"
+#include "support/test_units.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +11,7 @@
 namespace pdm {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using test::kDeg;
 
 // cd = 0.01 + 0.001 alpha_deg + 1e-8 Re at the nodes: bilinear interpolation of a bilinear function is exact.
 ProfileDragTable planeTable() {

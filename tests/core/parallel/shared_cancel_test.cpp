@@ -17,7 +17,7 @@
 namespace pdm {
 namespace {
 
-const std::vector<int> kRoute{4, 8, 9, 7, 1};
+const std::vector<int> kCancelRoute{4, 8, 9, 7, 1};
 
 TEST(SharedCancel, APredictorAndAPlannerStopOnTheSameToken) {
   const Scenario s = test::bundledScenario("paper-10wp-uncertain");
@@ -33,14 +33,14 @@ TEST(SharedCancel, APredictorAndAPlannerStopOnTheSameToken) {
   mc.control = stop.control().withProgress([&](long done, long, std::string_view) {
     if (done == 3) cancel.requestStop();
   });
-  const MonteCarloResult partial = predictMonteCarlo(problem, *s.uncertainty, kRoute, mc);
+  const MonteCarloResult partial = predictMonteCarlo(problem, *s.uncertainty, kCancelRoute, mc);
   EXPECT_TRUE(partial.cancelled);
   EXPECT_EQ(partial.outcomes.size(), 3u);
 
   // The same token, now stopped, ends the unscented transform and the planner before they do any work.
   UnscentedOptions ut;
   ut.control = cancel;
-  EXPECT_TRUE(predictUnscented(problem, *s.uncertainty, kRoute, ut).cancelled);
+  EXPECT_TRUE(predictUnscented(problem, *s.uncertainty, kCancelRoute, ut).cancelled);
   const PlannerRegistry registry = makePlannerRegistry();
   const PlanResult r = registry.create("bt", registry.paramsFor("bt"))->solve(problem, stop, nullptr);
   EXPECT_EQ(r.status, PlanStatus::Stopped);
@@ -60,9 +60,9 @@ TEST(SharedCancel, AnUnstoppedTokenChangesNothing) {
     EXPECT_EQ(done, last + 1);  // serialised, in order
     last = done;
   });
-  const MonteCarloResult with = predictMonteCarlo(problem, *s.uncertainty, kRoute, mc);
+  const MonteCarloResult with = predictMonteCarlo(problem, *s.uncertainty, kCancelRoute, mc);
   mc.control = {};
-  const MonteCarloResult without = predictMonteCarlo(problem, *s.uncertainty, kRoute, mc);
+  const MonteCarloResult without = predictMonteCarlo(problem, *s.uncertainty, kCancelRoute, mc);
   EXPECT_EQ(last, 8);
   EXPECT_FALSE(with.cancelled);
   EXPECT_EQ(with.summary.reward.mean, without.summary.reward.mean);

@@ -62,9 +62,9 @@ void expectFeasible(const std::shared_ptr<const ReplanningProblem>& problem, con
   EXPECT_DOUBLE_EQ(e.reward, r.best_reward);
 }
 
-class Recorder : public ProgressSink {
+class BeamProgressRecorder : public ProgressSink {
  public:
-  explicit Recorder(int stop_after = -1, StopCondition stop = {})
+  explicit BeamProgressRecorder(int stop_after = -1, StopCondition stop = {})
       : stop_after_(stop_after), stop_(std::move(stop)) {}
   void report(const ProgressReport& p) override {
     reports.push_back(p);
@@ -173,7 +173,7 @@ TEST(BeamSearchPlanner, EarlyStopReturnsAFeasibleRoute) {
 
 TEST(BeamSearchPlanner, ReportsProgressAndStopsWhenTheSinkAsks) {
   const auto problem = grownPaper(15, 0);
-  Recorder sink;
+  BeamProgressRecorder sink;
   const PlanResult r = plan("beam", problem, {}, &sink);
   ASSERT_GE(sink.reports.size(), 1u);
   for (std::size_t i = 1; i < sink.reports.size(); ++i) {
@@ -185,7 +185,7 @@ TEST(BeamSearchPlanner, ReportsProgressAndStopsWhenTheSinkAsks) {
   EXPECT_DOUBLE_EQ(sink.reports.back().best_reward, r.best_reward);
 
   const StopCondition cancel;
-  Recorder stopper(1, cancel);  // asks to stop at its first report
+  BeamProgressRecorder stopper(1, cancel);  // asks to stop at its first report
   const PlanResult stopped = plan("beam", problem, cancel, &stopper);
   EXPECT_EQ(stopped.status, PlanStatus::Stopped);
   EXPECT_LT(stopped.counters.legs, r.counters.legs);

@@ -15,7 +15,7 @@
 namespace pdm {
 namespace {
 
-std::shared_ptr<const ReplanningProblem> paper(const char* name) {
+std::shared_ptr<const ReplanningProblem> pfProblem(const char* name) {
   static std::map<std::string, std::shared_ptr<const ReplanningProblem>> problems;
   auto& p = problems[name];
   if (!p) p = buildReplanningProblem(test::bundledScenario(name));
@@ -25,7 +25,7 @@ std::shared_ptr<const ReplanningProblem> paper(const char* name) {
 PlanResult runPf(const char* scenario, ParticleFilterPlanner::Options o, const StopCondition& stop = {},
                  ProgressSink* sink = nullptr) {
   ParticleFilterPlanner pf(std::move(o));
-  return pf.solve(paper(scenario), stop, sink);
+  return pf.solve(pfProblem(scenario), stop, sink);
 }
 
 ParticleFilterPlanner::Options withSeed(std::uint64_t seed, int particles = 10, int threads = 1) {
@@ -36,7 +36,7 @@ ParticleFilterPlanner::Options withSeed(std::uint64_t seed, int particles = 10, 
   return o;
 }
 
-class Recorder : public ProgressSink {
+class PfProgressRecorder : public ProgressSink {
  public:
   void report(const ProgressReport& p) override { reports.push_back(p); }
   std::vector<ProgressReport> reports;
@@ -79,7 +79,7 @@ TEST(ParticleFilterPlanner, DefaultsFollowThePaperInDeterministicMode) {
   const PlanResult r = runPf("paper-07wp", withSeed(1));
   ASSERT_TRUE(r.has_solution);
   EXPECT_EQ(r.status, PlanStatus::Feasible);  // never 'optimal': a sampler proves nothing
-  EXPECT_EQ(r.iterations, static_cast<long>(paper("paper-07wp")->candidates.size()));  // D = N
+  EXPECT_EQ(r.iterations, static_cast<long>(pfProblem("paper-07wp")->candidates.size()));  // D = N
   EXPECT_EQ(r.best_route.back(), 1);
   EXPECT_LT(r.counters.calls_unique, r.counters.calls);  // resampled particles repeat test paths
   EXPECT_GE(r.counters.legs_uncached, r.counters.legs);
@@ -98,7 +98,7 @@ TEST(ParticleFilterPlanner, MeetsTableThreeFractionOfTheOptimumWithNoMoreCalls) 
         TableThree{"paper-09wp", 368.6 / 383, 292.0}, TableThree{"paper-10wp", 382.9 / 413, 331.2}}) {
     const char* scenario = row.scenario;
     BacktrackingPlanner bt(BacktrackingPlanner::Pruning::OnPrefixFailure);
-    const PlanResult best = bt.solve(paper(scenario), {}, nullptr);
+    const PlanResult best = bt.solve(pfProblem(scenario), {}, nullptr);
     ASSERT_TRUE(best.has_solution);
     const int runs = 30;
     double sum = 0.0, sum2 = 0.0, calls = 0.0;
@@ -140,7 +140,7 @@ TEST(ParticleFilterPlanner, StoppedEarlyReturnsAFeasibleRouteFoundSoFar) {
   const PlanResult r = runPf("paper-08wp", withSeed(2), StopCondition::maxCalls(25));
   EXPECT_EQ(r.status, PlanStatus::Stopped);
   ASSERT_TRUE(r.has_solution);
-  RouteEvaluator check(paper("paper-08wp"));
+  RouteEvaluator check(pfProblem("paper-08wp"));
   const Evaluation e = check.evaluate(r.best_route);
   EXPECT_TRUE(e.feasible);
   EXPECT_DOUBLE_EQ(e.reward, r.best_reward);
@@ -164,9 +164,9 @@ TEST(ParticleFilterPlanner, StopsWhenAStopIsRequestedDuringAReport) {
 }
 
 TEST(ParticleFilterPlanner, ReportsProgressEveryIteration) {
-  Recorder sink;
+  PfProgressRecorder sink;
   const PlanResult r = runPf("paper-08wp", withSeed(9), {}, &sink);
-  const long depth = static_cast<long>(paper("paper-08wp")->candidates.size());
+  const long depth = static_cast<long>(pfProblem("paper-08wp")->candidates.size());
   ASSERT_EQ(r.iterations, depth);
   std::set<long> iterations;
   double fraction = 0.0;
@@ -187,7 +187,7 @@ TEST(ParticleFilterPlanner, LiteralSwitchesStillReturnFeasibleRoutes) {
   o.resample = ParticleFilterPlanner::Resample::Multinomial;
   const PlanResult r = runPf("paper-07wp", o);
   ASSERT_TRUE(r.has_solution);
-  RouteEvaluator check(paper("paper-07wp"));
+  RouteEvaluator check(pfProblem("paper-07wp"));
   EXPECT_TRUE(check.evaluate(r.best_route).feasible);
   // The literal result is the last recorded highest-weight prefix, not the best of every test path.
   EXPECT_EQ(r.candidates.size(), 1u);

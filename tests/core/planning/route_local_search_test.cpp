@@ -11,7 +11,7 @@
 namespace pdm {
 namespace {
 
-std::shared_ptr<const ReplanningProblem> paper(const char* name) {
+std::shared_ptr<const ReplanningProblem> localSearchProblem(const char* name) {
   return buildReplanningProblem(test::bundledScenario(name));
 }
 
@@ -19,7 +19,7 @@ std::shared_ptr<const ReplanningProblem> paper(const char* name) {
 
 TEST(RouteLocalSearch, ClimbsFromTheStraightReturnToABetterFeasibleRoute) {
   for (const char* name : {"paper-08wp", "paper-10wp"}) {
-    const auto problem = paper(name);
+    const auto problem = localSearchProblem(name);
     const double optimum = BacktrackingPlanner(BacktrackingPlanner::Pruning::OnPrefixFailure)
                                .solve(problem, {}, nullptr)
                                .best_reward;
@@ -43,7 +43,7 @@ TEST(RouteLocalSearch, ClimbsFromTheStraightReturnToABetterFeasibleRoute) {
 }
 
 TEST(RouteLocalSearch, AnUnhelpfulBoundSkipsEveryMove) {
-  const auto problem = paper("paper-10wp");
+  const auto problem = localSearchProblem("paper-10wp");
   SearchContext ctx(problem, {}, nullptr, "test");
   RouteArchive archive(ctx);
   const FlightTimeEstimate times(*problem);
@@ -56,7 +56,7 @@ TEST(RouteLocalSearch, AnUnhelpfulBoundSkipsEveryMove) {
 }
 
 TEST(RouteLocalSearch, StopsWithTheBestRouteSoFar) {
-  const auto problem = paper("paper-10wp");
+  const auto problem = localSearchProblem("paper-10wp");
   SearchContext ctx(problem, StopCondition::maxCalls(3), nullptr, "test");
   RouteArchive archive(ctx);
   const FlightTimeEstimate times(*problem);

@@ -30,7 +30,7 @@ TimedFault fault(int motor, double efficiency, double onset_s, double magnitude 
   return f;
 }
 
-VehicleParams edge540() {
+VehicleParams edge540Params() {
   return test::bundledScenario("paper-10wp").vehicle;
 }
 
@@ -64,7 +64,7 @@ double powerAt(const Trajectory& tr, double t_s) {
 }  // namespace
 
 TEST(FaultComposition, OneFaultIsTheSingleFaultDrive) {
-  const VehicleParams v = edge540();
+  const VehicleParams v = edge540Params();
   for (int motor : {1, 2})
     for (double e : {0.05, 0.4, 0.85})
       for (double m : {0.0, 0.3, 1.0}) {
@@ -76,7 +76,7 @@ TEST(FaultComposition, OneFaultIsTheSingleFaultDrive) {
 }
 
 TEST(FaultComposition, FaultsOfOneMotorLeaveTheLowestEfficiencyAndTheLargestLoss) {
-  const VehicleParams v = edge540();
+  const VehicleParams v = edge540Params();
   const TimedFault a = fault(2, 0.4, 100.0), b = fault(2, 0.6, 200.0), c = fault(2, 0.3, 300.0, 0.5);
   // b is weaker than a: nothing changes at its onset (it does not replace a).
   EXPECT_EQ(driveAt({a, b}, v, 250.0), DriveConfig::withMotorFault(v, 2, 0.4, 1.0));
@@ -93,7 +93,7 @@ TEST(FaultComposition, FaultsOfOneMotorLeaveTheLowestEfficiencyAndTheLargestLoss
 }
 
 TEST(FaultComposition, FaultsOfBothMotorsLeaveNoDrive) {
-  const VehicleParams v = edge540();
+  const VehicleParams v = edge540Params();
   const std::vector<TimedFault> both{fault(2, 0.4, 100.0), fault(1, 0.6, 400.0, 0.2)};
   EXPECT_EQ(driveAt(both, v, 399.0), DriveConfig::withMotorFault(v, 2, 0.4, 1.0));
   const DriveConfig none = driveAt(both, v, 400.0);
@@ -107,7 +107,7 @@ TEST(FaultComposition, FaultsOfBothMotorsLeaveNoDrive) {
 }
 
 TEST(FaultComposition, AGrowingFaultKeepsGrowingBesideAnother) {
-  const VehicleParams v = edge540();
+  const VehicleParams v = edge540Params();
   TimedFault growing = fault(2, 0.2, 100.0, 0.5);
   growing.growth_per_s = 0.01;
   const TimedFault fixed = fault(2, 0.5, 150.0);
@@ -120,7 +120,7 @@ TEST(FaultComposition, AGrowingFaultKeepsGrowingBesideAnother) {
 }
 
 TEST(FaultComposition, AddingAFaultNeverRaisesEfficiencyCapacityOrTheSurvivorsShare) {
-  const VehicleParams v = edge540();
+  const VehicleParams v = edge540Params();
   SeededRandom rng(7);
   for (int trial = 0; trial < 500; ++trial) {
     std::vector<TimedFault> faults;

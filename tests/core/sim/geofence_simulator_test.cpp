@@ -15,11 +15,11 @@
 namespace pdm {
 namespace {
 
-struct Rig {
+struct FenceRig {
   Scenario scenario;
   std::shared_ptr<const VehicleModel> model;
   std::unique_ptr<Simulator> sim;
-  Rig(Scenario s, const Geofence& fence, double dt_s = 1.0) : scenario(std::move(s)) {
+  FenceRig(Scenario s, const Geofence& fence, double dt_s = 1.0) : scenario(std::move(s)) {
     scenario.geofence = fence;
     scenario.simulation.dt_s = dt_s;
     model = std::make_shared<const VehicleModel>(scenario.vehicle, scenario.home.alt_amsl_m);
@@ -50,14 +50,14 @@ double leastClearance(const Trajectory& tr, const Geofence& f) {
 
 TEST(GeofenceSimulator, ALegThroughANoFlyZoneIsFlownAroundItByTheMargin) {
   const Geofence f = noFlyCircle(3000, 0, 600, 100);
-  Rig rig(test::twoWaypointScenario(6000, 0, 0, 35, 20), f);
+  FenceRig rig(test::twoWaypointScenario(6000, 0, 0, 35, 20), f);
   Trajectory tr;
   const LegOutcome leg = rig.sim->flyLeg(rig.start(), rig.target(), &tr);
   ASSERT_TRUE(leg.ok()) << failureReasonName(leg.failure);
   EXPECT_FALSE(leg.detour.empty());
   EXPECT_GE(leastClearance(tr, f), 100.0 - 1.0) << "samples every second, chords of 35 m";
   // Longer than the direct flight, which goes straight through.
-  Rig direct(test::twoWaypointScenario(6000, 0, 0, 35, 20), Geofence{});
+  FenceRig direct(test::twoWaypointScenario(6000, 0, 0, 35, 20), Geofence{});
   const LegOutcome straight = direct.sim->flyLeg(direct.start(), direct.target());
   ASSERT_TRUE(straight.ok());
   EXPECT_GT(leg.end.t_s, straight.end.t_s + 1.0);
@@ -67,8 +67,8 @@ TEST(GeofenceSimulator, ALegThroughANoFlyZoneIsFlownAroundItByTheMargin) {
 }
 
 TEST(GeofenceSimulator, AZoneAwayFromTheTrackChangesNothingBitForBit) {
-  Rig fenced(test::twoWaypointScenario(6000, 0, 0, 35, 20), noFlyCircle(3000, 3000, 500, 50), 5.0);
-  Rig free(test::twoWaypointScenario(6000, 0, 0, 35, 20), Geofence{}, 5.0);
+  FenceRig fenced(test::twoWaypointScenario(6000, 0, 0, 35, 20), noFlyCircle(3000, 3000, 500, 50), 5.0);
+  FenceRig free(test::twoWaypointScenario(6000, 0, 0, 35, 20), Geofence{}, 5.0);
   const LegOutcome a = fenced.sim->flyLeg(fenced.start(), fenced.target());
   const LegOutcome b = free.sim->flyLeg(free.start(), free.target());
   ASSERT_TRUE(a.ok());
@@ -78,7 +78,7 @@ TEST(GeofenceSimulator, AZoneAwayFromTheTrackChangesNothingBitForBit) {
 }
 
 TEST(GeofenceSimulator, ATargetInsideAnExclusionZoneFailsWithGeofence) {
-  Rig rig(test::twoWaypointScenario(6000, 0, 0, 35, 20), noFlyCircle(6000, 0, 300, 0));
+  FenceRig rig(test::twoWaypointScenario(6000, 0, 0, 35, 20), noFlyCircle(6000, 0, 300, 0));
   const LegOutcome leg = rig.sim->flyLeg(rig.start(), rig.target());
   EXPECT_EQ(leg.failure, FailureReason::Geofence);
   EXPECT_EQ(failureReasonName(leg.failure), "geofence");
@@ -103,7 +103,7 @@ TEST(GeofenceSimulator, TheFenceHoldsOnlyFromFenceFrom) {
 TEST(GeofenceSimulator, AHandMadeStateWhoseTurnCannotKeepTheZoneFailsAtTheBreach) {
   // Heading straight at a zone 150 m ahead at 35 m/s: the turn of ~340 m radius cannot avoid it.
   const Geofence f = noFlyCircle(400, 0, 200, 0);
-  Rig rig(test::twoWaypointScenario(0, 6000, 0, 35, 20), f);
+  FenceRig rig(test::twoWaypointScenario(0, 6000, 0, 35, 20), f);
   VehicleState s = rig.start();
   s.heading_rad = 0.0;
   Trajectory tr;
@@ -120,7 +120,7 @@ TEST(GeofenceSimulator, InclusionFenceKeepsTheTrackInside) {
   Geofence f;
   f.margin_m = 50;
   f.circles.push_back({true, 0, 0, 2500});
-  Rig rig(test::twoWaypointScenario(-1500, 0, 0, 30, 25), f);
+  FenceRig rig(test::twoWaypointScenario(-1500, 0, 0, 30, 25), f);
   VehicleState s = rig.start();
   s.heading_rad = 0.0;  // flying east, the target is to the west
   Trajectory tr;
@@ -130,7 +130,7 @@ TEST(GeofenceSimulator, InclusionFenceKeepsTheTrackInside) {
     EXPECT_GE(leastClearance(tr, f), 50.0 - 1.0);
   }
   // A target outside the fence cannot be reached.
-  Rig out(test::twoWaypointScenario(4000, 0, 0, 30, 25), f);
+  FenceRig out(test::twoWaypointScenario(4000, 0, 0, 30, 25), f);
   EXPECT_EQ(out.sim->flyLeg(out.start(), out.target()).failure, FailureReason::Geofence);
 }
 
@@ -139,7 +139,7 @@ TEST(GeofenceSimulator, HelixCirclesOfADescentKeepTheFenceToo) {
   // the start that the circles would sweep is kept clear of (detoured) or the leg fails, never breached.
   Scenario sc = test::twoWaypointScenario(1500, 0, 0, 30, 20);
   Geofence f = noFlyCircle(0, 700, 200, 30);
-  Rig rig(sc, f);
+  FenceRig rig(sc, f);
   VehicleState s = rig.start();
   s.z_m = 900.0;  // 900 m above the target, 1.5 km away: more than the glide reaches straight
   Trajectory tr;
@@ -157,7 +157,7 @@ TEST(GeofenceSimulator, DetoursHoldInASteadyWind) {
   env.wind = WindForecast{8.0, 0.0};  // from the north
   sc.environment = env;
   const Geofence f = noFlyCircle(3000, 0, 600, 100);
-  Rig rig(sc, f);
+  FenceRig rig(sc, f);
   Trajectory tr;
   const LegOutcome leg = rig.sim->flyLeg(rig.start(), rig.target(), &tr);
   ASSERT_TRUE(leg.ok()) << failureReasonName(leg.failure);

@@ -20,7 +20,7 @@
 namespace pdm {
 namespace {
 
-const std::vector<int> kRoute{4, 8, 9, 7, 1};
+const std::vector<int> kNoiseRoute{4, 8, 9, 7, 1};
 
 UncertaintySettings rough() {
   UncertaintySettings u = test::mildUncertainty();
@@ -44,7 +44,7 @@ MonteCarloResult fly(const std::shared_ptr<const ReplanningProblem>& p, const Un
   MonteCarloOptions o;
   o.samples = 40;
   o.seed = 9;
-  return predictMonteCarlo(p, u, kRoute, o);
+  return predictMonteCarlo(p, u, kNoiseRoute, o);
 }
 
 }  // namespace
@@ -132,7 +132,7 @@ TEST(NoiseOffset, ANoisySampleCostsLessThanTwiceTheStepsOfTheSameSampleCalm) {
     for (std::size_t i = 0; i < set.size(); ++i) {
       auto sim = set.problem(i)->makeSimulator();
       VehicleState s = set.problem(i)->start;
-      for (int id : kRoute) {
+      for (int id : kNoiseRoute) {
         const LegOutcome leg = sim->flyLeg(s, set.problem(i)->waypoint(id));
         s = leg.end;
         if (!leg.ok()) break;

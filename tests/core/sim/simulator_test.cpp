@@ -13,11 +13,11 @@
 namespace pdm {
 namespace {
 
-struct Rig {
+struct SimulatorRig {
   Scenario scenario;
   std::shared_ptr<const VehicleModel> model;
   std::unique_ptr<Simulator> sim;
-  explicit Rig(Scenario s) : scenario(std::move(s)) {
+  explicit SimulatorRig(Scenario s) : scenario(std::move(s)) {
     model = std::make_shared<const VehicleModel>(scenario.vehicle, scenario.home.alt_amsl_m);
     sim = std::make_unique<Simulator>(model, simulatorOptions(scenario));
   }
@@ -34,7 +34,7 @@ double circumradius(double ax, double ay, double bx, double by, double cx, doubl
 }  // namespace
 
 TEST(Simulator, SteadyLevelCruiseHasThrustEqualToDrag) {
-  Rig rig(test::twoWaypointScenario(6000, 0, 0, 35, 20));
+  SimulatorRig rig(test::twoWaypointScenario(6000, 0, 0, 35, 20));
   Trajectory tr;
   const LegOutcome leg = rig.sim->flyLeg(rig.start(), *rig.scenario.findWaypoint(2), &tr);
   ASSERT_TRUE(leg.ok()) << failureReasonName(leg.failure);
@@ -46,7 +46,7 @@ TEST(Simulator, SteadyLevelCruiseHasThrustEqualToDrag) {
 }
 
 TEST(Simulator, TurnRadiusMatchesEquation10) {
-  Rig rig(test::twoWaypointScenario(-4000, 0, 0, 30, 25));
+  SimulatorRig rig(test::twoWaypointScenario(-4000, 0, 0, 30, 25));
   VehicleState s = rig.start();
   s.heading_rad = 0.0;   // flying east, the target is behind: a long turn first
   Trajectory tr;
@@ -68,7 +68,7 @@ TEST(Simulator, WaypointIsReachedWithinTolerance) {
   Scenario sc = test::twoWaypointScenario(3000, 2500, 300, 30, 20);
   sc.simulation.tolerance_x_m = sc.simulation.tolerance_y_m = 2.0;
   sc.simulation.tolerance_z_m = 1.0;
-  Rig rig(sc);
+  SimulatorRig rig(sc);
   const VehicleState start = rig.start();
   const LegOutcome leg = rig.sim->flyLeg(start, *sc.findWaypoint(2));
   ASSERT_TRUE(leg.ok()) << failureReasonName(leg.failure);
@@ -88,7 +88,7 @@ TEST(Simulator, WaypointIsReachedWithinTolerance) {
 }
 
 TEST(Simulator, ClimbBeyondGammaMaxFliesAHelix) {
-  Rig rig(test::twoWaypointScenario(1500, 0, 1200, 30, 20));
+  SimulatorRig rig(test::twoWaypointScenario(1500, 0, 1200, 30, 20));
   const VehicleState start = rig.start();
   const LegPlan plan = rig.sim->planLeg(start, *rig.scenario.findWaypoint(2));
   ASSERT_TRUE(plan.ok());
@@ -106,7 +106,7 @@ TEST(Simulator, ClimbBeyondGammaMaxFliesAHelix) {
 TEST(Simulator, DescentsNeverNeedNegativeThrust) {
   Scenario sc = test::twoWaypointScenario(2000, 1000, 0, 35, 20);
   sc.waypoints[0].z_m = 900;   // start high above the target
-  Rig rig(sc);
+  SimulatorRig rig(sc);
   Trajectory tr;
   const LegOutcome leg = rig.sim->flyLeg(rig.start(), *sc.findWaypoint(2), &tr);
   ASSERT_TRUE(leg.ok()) << failureReasonName(leg.failure);
@@ -120,7 +120,7 @@ TEST(Simulator, DescentsNeverNeedNegativeThrust) {
 TEST(Simulator, TooSlowForTheBankIsAStall) {
   Scenario sc = test::twoWaypointScenario(-3000, 0, 0, 30, 25);
   sc.vehicle.cl_max = 0.2;   // stall speed now above 30 m/s
-  Rig rig(sc);
+  SimulatorRig rig(sc);
   const LegOutcome leg = rig.sim->flyLeg(rig.start(), *sc.findWaypoint(2));
   EXPECT_EQ(leg.failure, FailureReason::Stall);
 }

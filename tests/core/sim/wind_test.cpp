@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Wind physics of the simulator (docs/uncertainty.md section 1): the aircraft flies its airspeed through the air
-// mass and crabs to hold each leg's ground track, so a headwind leg takes distance / (V - w), the crab angle
-// is asin(crosswind / V), a closed circuit costs more energy in a steady wind than in calm air, the turns
-// drift, and a wind the aircraft cannot make headway against fails the leg with reason `wind`.
+// Wind physics of the simulator (docs/uncertainty.md section 1): the aircraft flies its airspeed through the
+// air mass and crabs to hold each leg's ground track, so a headwind leg takes distance / (V - w), the crab
+// angle is asin(crosswind / V), a closed circuit costs more energy in a steady wind than in calm air, the
+// turns drift, and a wind the aircraft cannot make headway against fails the leg with reason `wind`.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,11 +12,12 @@
 #include "model/atmosphere.h"
 #include "sim/simulator.h"
 #include "support/test_scenarios.h"
+#include "support/test_units.h"
 
 namespace pdm {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using test::kDeg;
 
 struct WindRig {
   Scenario scenario;
@@ -62,7 +63,8 @@ TEST(Wind, CrabAngleIsAsinOfCrosswindOverHorizontalAirspeed) {
   const double crab = std::asin(w / v);
   WindRig rig(test::twoWaypointScenario(0, d, 0, v, 20), {w, 0.0});  // track north, wind toward east
   // Already at the crab heading (north, turned into the wind, i.e. toward the west).
-  const LegOutcome leg = rig.sim->flyLeg(rig.start(0.5 * std::numbers::pi + crab), *rig.scenario.findWaypoint(2));
+  const LegOutcome leg =
+      rig.sim->flyLeg(rig.start(0.5 * std::numbers::pi + crab), *rig.scenario.findWaypoint(2));
   ASSERT_TRUE(leg.ok()) << failureReasonName(leg.failure);
   EXPECT_NEAR(leg.end.heading_rad, 0.5 * std::numbers::pi + crab, 1e-9);
   EXPECT_NEAR(leg.end.x_m, 0.0, 1e-6);  // held the ground track
@@ -81,7 +83,8 @@ TEST(Wind, ClosedCircuitInSteadyWindCostsMoreEnergyThanInCalmAir) {
   sc.waypoints.push_back(b);
   sc.waypoints.push_back(c);
   double calm_charge = 0.0;
-  for (const WindVector wind : {WindVector{}, WindVector::fromForecast(7, 200), WindVector::fromForecast(7, 45)}) {
+  for (const WindVector wind :
+       {WindVector{}, WindVector::fromForecast(7, 200), WindVector::fromForecast(7, 45)}) {
     WindRig rig(sc, wind);
     const VehicleState s0 = rig.start(0.0);
     const RouteOutcome r = flyRoute(*rig.sim, sc, s0, {2, 3, 4, 1});
@@ -96,9 +99,9 @@ TEST(Wind, ClosedCircuitInSteadyWindCostsMoreEnergyThanInCalmAir) {
 }
 
 TEST(Wind, TurnsDriftWithTheAirMass) {
-  // A U-turn toward a waypoint behind. In the air mass the turn is a circle of radius v^2 / (g tan(phi)); over
-  // the ground it is that circle carried by the wind: with the drift w (t - t_turn) taken out, the turn's
-  // points lie on the circle again, and without doing so they do not.
+  // A U-turn toward a waypoint behind. In the air mass the turn is a circle of radius v^2 / (g tan(phi));
+  // over the ground it is that circle carried by the wind: with the drift w (t - t_turn) taken out, the
+  // turn's points lie on the circle again, and without doing so they do not.
   const double v = 30.0, bank = 25.0;
   const WindVector w{0.0, 8.0};
   Scenario sc = test::twoWaypointScenario(-4000, 1500, 0, v, bank);
@@ -112,7 +115,8 @@ TEST(Wind, TurnsDriftWithTheAirMass) {
   const double r = v * v / (kGravity_mps2 * std::tan(bank * kDeg));
   const TrajectorySample &a = turn.front(), &b = turn[turn.size() / 2], &c = turn.back();
   auto radius = [](double ax, double ay, double bx, double by, double cx, double cy) {
-    const double ab = std::hypot(ax - bx, ay - by), bc = std::hypot(bx - cx, by - cy), ca = std::hypot(cx - ax, cy - ay);
+    const double ab = std::hypot(ax - bx, ay - by), bc = std::hypot(bx - cx, by - cy),
+                 ca = std::hypot(cx - ax, cy - ay);
     return ab * bc * ca / (2.0 * std::abs((bx - ax) * (cy - ay) - (cx - ax) * (by - ay)));
   };
   auto undrift = [&](const TrajectorySample& s, double& x, double& y) {

@@ -21,7 +21,8 @@ inline Scenario bundledScenario(const std::string& name) {
 }
 
 // Home plus one waypoint, initial route 1 -> 2 -> 1, no fault.
-inline Scenario twoWaypointScenario(double x_m, double y_m, double z_m, double airspeed_mps, double bank_deg) {
+inline Scenario twoWaypointScenario(double x_m, double y_m, double z_m, double airspeed_mps,
+                                    double bank_deg) {
   Scenario s = bundledScenario("paper-07wp");
   s.waypoints.resize(1);
   Waypoint w;

@@ -18,7 +18,7 @@
 namespace pdm {
 namespace {
 
-const std::vector<int> kRoute{4, 8, 9, 7, 1};       // paper-10's optimum with the most margin (60.7 C)
+const std::vector<int> kPredictorRoute{4, 8, 9, 7, 1};       // paper-10's optimum with the most margin (60.7 C)
 const std::vector<int> kEdgeRoute{7, 8, 4, 9, 1};   // the same reward at 69.95 C
 
 MonteCarloOptions options(int samples, int threads, bool curves = false) {
@@ -45,7 +45,7 @@ void expectSameSummary(const PredictionSummary& a, const PredictionSummary& b) {
 TEST(MonteCarloPredictor, ZeroUncertaintyIsTheDeterministicFlightExactly) {
   const auto problem = buildReplanningProblem(test::uncertainPaper10(UncertaintySettings{}));
   RouteEvaluator ev(problem);
-  for (const auto& route : {kRoute, kEdgeRoute, std::vector<int>{3, 4, 5, 6, 1}}) {
+  for (const auto& route : {kPredictorRoute, kEdgeRoute, std::vector<int>{3, 4, 5, 6, 1}}) {
     const Evaluation d = ev.evaluate(route);
     const MonteCarloResult r = predictMonteCarlo(problem, UncertaintySettings{}, route, options(4, 1));
     ASSERT_EQ(r.outcomes.size(), 4u);
@@ -84,14 +84,14 @@ TEST(MonteCarloPredictor, ThePlannersSampledEvaluatorCountsTheSameFailures) {
   c.threads = 2;
   const auto risky = chanceConstrainedProblem(nominal, u, c);
   SampledEvaluator ev(risky);
-  for (const auto& route : {kRoute, kEdgeRoute}) {
+  for (const auto& route : {kPredictorRoute, kEdgeRoute}) {
     const Evaluation e = ev.evaluate(route);
     const MonteCarloResult r = predictMonteCarlo(nominal, u, route, options(80, 1));
     EXPECT_EQ(e.failures, *r.summary.failures);
     EXPECT_EQ(e.samples, 80);
   }
   // The route at the thermal limit fails often; the one with margin rarely.
-  const int edge = ev.evaluate(kEdgeRoute).failures, safe = ev.evaluate(kRoute).failures;
+  const int edge = ev.evaluate(kEdgeRoute).failures, safe = ev.evaluate(kPredictorRoute).failures;
   EXPECT_GT(edge, safe);
 }
 
@@ -128,10 +128,10 @@ TEST(MonteCarloPredictor, UnscentedTransformAgreesWithMonteCarloOnAMildCase) {
   u.battery.capacity_rel_sigma = 0.02;
   u.motor.heat_transfer_rel_sigma = 0.03;
   const auto problem = buildReplanningProblem(test::uncertainPaper10(u, 0.0));
-  const MonteCarloResult mc = predictMonteCarlo(problem, u, kRoute, options(400, 2));
+  const MonteCarloResult mc = predictMonteCarlo(problem, u, kPredictorRoute, options(400, 2));
   UnscentedOptions uo;
   uo.threads = 2;
-  const UnscentedResult ut = predictUnscented(problem, u, kRoute, uo);
+  const UnscentedResult ut = predictUnscented(problem, u, kPredictorRoute, uo);
   EXPECT_EQ(ut.sigma_points, 7);
   EXPECT_FALSE(ut.summary.failures);
   ASSERT_EQ(*mc.summary.failures, 0);

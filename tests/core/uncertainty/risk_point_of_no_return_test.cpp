@@ -16,7 +16,7 @@ namespace pdm {
 namespace {
 
 // paper-10's route that loses its return 16 s before it overheats (docs/station.md): 445.6 s in calm air.
-const std::vector<int> kRoute = {3, 7, 9, 10, 1};
+const std::vector<int> kNoReturnRoute = {3, 7, 9, 10, 1};
 constexpr int kSamples = 20;  // each sample is a full search (~70 direct returns): few, the checks are exact
 
 double timeOf(const PointOfNoReturn& p) {
@@ -27,8 +27,8 @@ TEST(RiskPointOfNoReturn, WithoutUncertaintyItIsTheDeterministicPoint) {
   const auto problem = buildReplanningProblem(test::uncertainPaper10(UncertaintySettings{}, 0.0));
   RiskNoReturnOptions o;
   o.samples = 3;
-  const PointOfNoReturn at_risk = pointOfNoReturnAtRisk(problem, UncertaintySettings{}, kRoute, o);
-  const PointOfNoReturn nominal = pointOfNoReturnAfterFault(*problem, kRoute);
+  const PointOfNoReturn at_risk = pointOfNoReturnAtRisk(problem, UncertaintySettings{}, kNoReturnRoute, o);
+  const PointOfNoReturn nominal = pointOfNoReturnAfterFault(*problem, kNoReturnRoute);
   ASSERT_EQ(nominal.kind, PointOfNoReturn::Kind::At);
   EXPECT_EQ(at_risk.kind, nominal.kind);
   EXPECT_DOUBLE_EQ(at_risk.t_s, nominal.t_s);
@@ -44,7 +44,7 @@ TEST(RiskPointOfNoReturn, IsTheQuantileOfTheSamplesPoints) {
   o.samples = kSamples;
   o.threads = 2;
   o.risk = 0.1;  // 2 of 20 samples may have lost their return by then
-  const PointOfNoReturn p = pointOfNoReturnAtRisk(problem, u, kRoute, o);
+  const PointOfNoReturn p = pointOfNoReturnAtRisk(problem, u, kNoReturnRoute, o);
 
   // Each sample's own point, one by one on this thread.
   const SampleDrawer drawer(*problem, u);
@@ -52,7 +52,7 @@ TEST(RiskPointOfNoReturn, IsTheQuantileOfTheSamplesPoints) {
   for (int i = 0; i < kSamples; ++i)
     t.push_back(timeOf(pointOfNoReturnAfterFault(
         *SampleSet::makeSample(*problem, drawer, u, o.seed, SampleStream::Planning, static_cast<std::uint64_t>(i)),
-        kRoute)));
+        kNoReturnRoute)));
   const auto later = std::count_if(t.begin(), t.end(), [&](double ti) { return ti >= timeOf(p); });
   const auto strictly = std::count_if(t.begin(), t.end(), [&](double ti) { return ti > timeOf(p); });
   const int allowed = UncertaintySettings::allowedFailures(o.risk, kSamples);
@@ -61,14 +61,14 @@ TEST(RiskPointOfNoReturn, IsTheQuantileOfTheSamplesPoints) {
 
   RiskNoReturnOptions one = o;
   one.threads = 1;
-  const PointOfNoReturn q = pointOfNoReturnAtRisk(problem, u, kRoute, one);
+  const PointOfNoReturn q = pointOfNoReturnAtRisk(problem, u, kNoReturnRoute, one);
   EXPECT_EQ(q.kind, p.kind);
   EXPECT_EQ(q.t_s, p.t_s);
   EXPECT_EQ(q.direct_returns, p.direct_returns);
 
   RiskNoReturnOptions strict = o;
   strict.risk = 0.01;  // none may have lost it
-  EXPECT_LE(timeOf(pointOfNoReturnAtRisk(problem, u, kRoute, strict)), timeOf(p));
+  EXPECT_LE(timeOf(pointOfNoReturnAtRisk(problem, u, kNoReturnRoute, strict)), timeOf(p));
 }
 
 }  // namespace
