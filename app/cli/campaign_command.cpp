@@ -166,7 +166,8 @@ void addCampaignCommand(CLI::App& app, CommandContext& ctx) {
   sub->add_option("--planner", args->flight.planner, "DM's planner (default beam)");
   sub->add_option("--risk", args->flight.risk, "DM's allowed risk (default uncertainty.risk)");
   sub->add_option("--param", args->flight.params,
-                  "NAME=VALUE: a planner parameter, or samples=K, band_samples=N, max_calls=N");
+                  "NAME=VALUE: a planner parameter, or samples=K, band_samples=N, max_calls=N, "
+                  "risk_aware=false (plan on the belief's mean alone)");
   sub->add_flag(
       "--open-loop", args->open_loop,
       "the paper's setting: the fault known exactly at its onset, one replanning, no deviation trigger");

@@ -67,6 +67,14 @@ std::optional<FlightSetup> flightSetupOrReport(const FlightArgs& a, const Scenar
         return std::nullopt;
       }
       s.options.latency_wall = true;
+    } else if (name == "risk_aware") {
+      // false: DM plans on the belief's mean alone, no chance constraint (bench loop's deterministic
+      // planner); the deviation bands are still predicted on band_samples belief samples.
+      if (value != "true" && value != "false") {
+        std::cerr << where << "--param risk_aware: must be true or false (found '" << value << "')\n";
+        return std::nullopt;
+      }
+      dm.risk_aware = value == "true";
     } else if (name == "samples" || name == "band_samples" || name == "max_calls") {
       const auto v = positiveInteger(value);
       if (!v || (name != "max_calls" && *v > 1000000)) {

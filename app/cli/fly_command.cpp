@@ -96,7 +96,8 @@ void addFlyCommand(CLI::App& app, CommandContext& ctx) {
   sub->add_option("--seed", args->flight.seed, "the truth seed (default simulation.seed)");
   sub->add_option("--param", args->flight.params,
                   "NAME=VALUE: a planner parameter, or samples=K, band_samples=N, max_calls=N, latency=wall "
-                  "(the planner's wall time as latency: not reproducible)");
+                  "(the planner's wall time as latency: not reproducible), risk_aware=false (plan on the "
+                  "belief's mean alone: bench loop's deterministic planner)");
   sub->add_option("--log", args->log_path, "the event log, JSON Lines (no wall-clock value in it)");
   sub->add_option("--csv", args->csv_path, "the observed telemetry, one row per sample");
   sub->add_option("--threads", args->threads,

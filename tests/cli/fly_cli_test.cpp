@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `pdm fly` and `pdm campaign` end to end (docs/formats.md#flights-and-campaigns): the JSON keys, the log's reproducibility,
-// exit codes, bad `sensors` / `dm` values and bad `--shard`, and the byte-for-byte merge of shards.
+// `pdm fly` and `pdm campaign` end to end (docs/formats.md#flights-and-campaigns): the JSON keys, the log's
+// reproducibility, exit codes, bad `sensors` / `dm` values and bad `--shard`, and the byte-for-byte merge of
+// shards.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -103,6 +104,40 @@ TEST(FlyCli, BadSensorsAndDmValuesExitTwoNamingTheProblem) {
     EXPECT_EQ(campaign.exit_code, 2) << c.pointer;
     EXPECT_NE(campaign.err.find(c.pointer), std::string::npos) << c.pointer << ": " << campaign.err;
   }
+}
+
+// Each `replan` event of a JSON Lines log.
+std::vector<nlohmann::json> replanEvents(const std::string& log) {
+  std::vector<nlohmann::json> out;
+  std::size_t begin = 0;
+  while (begin < log.size()) {
+    const std::size_t end = log.find('\n', begin);
+    const auto e = nlohmann::json::parse(log.substr(begin, end - begin));
+    if (e["type"] == "replan") out.push_back(e);
+    begin = end == std::string::npos ? log.size() : end + 1;
+  }
+  return out;
+}
+
+TEST(FlyCli, RiskAwareFalsePlansOnTheMeanAlone) {
+  const CliTempDir dir("fly_deterministic");
+  const std::string common = "fly \"" + kUncertain + "\" --seed 3 --threads 1" + kSmall;
+  const auto aware = runPdm(common + "--log " + dir.quoted("aware.jsonl"));
+  ASSERT_LE(aware.exit_code, 1) << aware.err;
+  const auto mean = runPdm(common + "--param risk_aware=false --log " + dir.quoted("mean.jsonl"));
+  ASSERT_LE(mean.exit_code, 1) << mean.err;
+  const auto a = replanEvents(readWholeFile(dir / "aware.jsonl"));
+  const auto m = replanEvents(readWholeFile(dir / "mean.jsonl"));
+  ASSERT_FALSE(a.empty());
+  ASSERT_FALSE(m.empty());
+  EXPECT_EQ(a[0]["samples"], 10);  // the chance constraint on the 10 planning samples
+  for (const auto& e : m) {
+    EXPECT_EQ(e["samples"], 1) << e.dump();  // the belief's mean, no failure allowed
+    EXPECT_EQ(e["allowed"], 0) << e.dump();
+  }
+  const auto bad = runPdm(common + "--param risk_aware=no --json");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--param risk_aware"), std::string::npos) << bad.err;
 }
 
 TEST(CampaignCli, BadShardExitsTwo) {
