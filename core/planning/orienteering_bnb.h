@@ -2,7 +2,10 @@
 #pragma once
 // Branch and bound over the LP relaxation of planning/orienteering_lp.h, in the manner of Fischetti,
 // Salazar-Gonzalez and Toth (1998): best first, each node the relaxation with some nodes forced in or out
-// (or, when every y is whole, an arc), cuts shared through the LP's pool. It answers one question: an upper
+// (or, when every y is whole, an arc), cuts shared through the LP's pool. The root's cut loop runs to
+// convergence; each node's reduced costs close, for its subtree, the nodes and arcs through which no path can
+// beat the best so far, and those closed at the root leave the LP altogether (a smaller copy of it, with its
+// pool, serves the rest of the search). It answers one question: an upper
 // bound on what the best path from a start to the end collects, at most `node_limit` branch-and-bound nodes
 // later (or once `query.stop_requested` says so). When the search completes the bound is the optimum itself
 // (or the given floor: nothing beats it); stopped early, it is the largest bound of the nodes still open.

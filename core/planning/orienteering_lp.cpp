@@ -37,6 +37,7 @@ struct OrienteeringLp::Cut {
   enum Kind { Inner, Into, Cover } kind = Inner;
   std::vector<char> member;        // S, per node
   std::vector<std::size_t> nodes;  // Cover: S as a list
+  std::size_t k = 0;               // Inner, Into: the node of S the cut is written for
 };
 
 struct OrienteeringLp::Impl {
@@ -46,17 +47,23 @@ struct OrienteeringLp::Impl {
   std::vector<Resource> resources;
   std::vector<std::vector<double>> shortest;  // per resource, arc costs closed under shortest paths
   std::vector<double> objective;              // per column
-  std::vector<char> arc_exists;               // per column
+  std::vector<int> column;                    // per arc (n x n): its column, -1 when the LP has none
   std::vector<Cut> cuts;                      // row 2n + R + c
   std::set<std::vector<std::size_t>> cover_sets;
   ClpSimplex lp;
   Multipliers last;             // of the last solve
   std::vector<int> fixed_arcs;  // arc columns whose bounds the last query changed
+  // Rows separated in one round, added to the LP at once (CLP rebuilds its row copy on every addition).
+  struct PendingRows {
+    std::vector<double> lo, hi;
+    std::vector<CoinBigIndex> starts{0};
+    std::vector<int> index;
+    std::vector<double> value;
+  } pending;
 
   [[nodiscard]] int y(std::size_t i) const { return static_cast<int>(i); }
-  [[nodiscard]] int arc(std::size_t i, std::size_t j) const {
-    return static_cast<int>(n + i * (n - 1) + (j < i ? j : j - 1));
-  }
+  // The column of arc i -> j; -1 when the LP has none (an arc no path may fly: infinite cost, or left out).
+  [[nodiscard]] int arc(std::size_t i, std::size_t j) const { return column[i * n + j]; }
   [[nodiscard]] int outRow(std::size_t i) const { return static_cast<int>(i); }
   [[nodiscard]] int inRow(std::size_t i) const { return static_cast<int>(n + i); }
   [[nodiscard]] int resourceRow(std::size_t r) const { return static_cast<int>(2 * n + r); }
@@ -81,6 +88,8 @@ struct OrienteeringLp::Impl {
   std::size_t separate(const Query& q);
   void addSubtourCut(const SubtourSet& s);
   void addCoverCut(std::vector<std::size_t> nodes);
+  void queueRow(const std::vector<int>& index, const std::vector<double>& value, double lo, double hi);
+  void flushRows();
   void describeSolution(Result& r) const;
   void purge();
 };
@@ -104,10 +113,17 @@ bool OrienteeringLp::Impl::valid(const Cut& cut, const Query& q) const {
 }
 
 void OrienteeringLp::Impl::build() {
-  const std::size_t cols = n + n * (n - 1);
+  column.assign(n * n, -1);
+  std::size_t cols = n;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      bool flyable = i != j;
+      for (std::size_t r = 0; r < resources.size() && flyable; ++r)
+        flyable = std::isfinite(resources[r].arc_cost[i * n + j]);
+      if (flyable) column[i * n + j] = static_cast<int>(cols++);
+    }
   const std::size_t rows = 2 * n + resources.size();
   objective.assign(cols, 0.0);
-  arc_exists.assign(cols, 1);
   std::vector<CoinBigIndex> starts{0};
   std::vector<int> index;
   std::vector<double> value;
@@ -120,16 +136,12 @@ void OrienteeringLp::Impl::build() {
   }
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
-      if (i == j) continue;
-      const auto c = static_cast<std::size_t>(arc(i, j));
+      if (arc(i, j) < 0) continue;
       index.insert(index.end(), {outRow(i), inRow(j)});
       value.insert(value.end(), {1.0, 1.0});
       for (std::size_t r = 0; r < resources.size(); ++r) {
         const double cost = resources[r].arc_cost[i * n + j];
-        if (!std::isfinite(cost)) {
-          arc_exists[c] = 0;
-          col_hi[c] = 0.0;
-        } else if (cost != 0.0) {
+        if (cost != 0.0) {
           index.push_back(resourceRow(r));
           value.push_back(cost);
         }
@@ -165,15 +177,17 @@ void OrienteeringLp::Impl::build() {
 void OrienteeringLp::Impl::prepare(const Query& q) {
   for (std::size_t i = 0; i < n; ++i)
     lp.setColumnBounds(y(i), forced(q, i) ? 1.0 : 0.0, open(q, i) ? 1.0 : 0.0);
-  for (int c : fixed_arcs) lp.setColumnBounds(c, 0.0, arc_exists[static_cast<std::size_t>(c)] ? 1.0 : 0.0);
+  for (int c : fixed_arcs) lp.setColumnBounds(c, 0.0, 1.0);
   fixed_arcs.clear();
   for (const auto& [i, j] : q.arcs_off) {
+    if (arc(i, j) < 0) continue;
     fixed_arcs.push_back(arc(i, j));
     lp.setColumnBounds(arc(i, j), 0.0, 0.0);
   }
   for (const auto& [i, j] : q.arcs_on) {
+    if (arc(i, j) < 0) continue;
     fixed_arcs.push_back(arc(i, j));
-    if (arc_exists[static_cast<std::size_t>(arc(i, j))]) lp.setColumnBounds(arc(i, j), 1.0, 1.0);
+    lp.setColumnBounds(arc(i, j), 1.0, 1.0);
   }
   for (std::size_t i = 0; i < n; ++i) {
     lp.setRowBounds(outRow(i), 0.0, 0.0);
@@ -265,8 +279,10 @@ OrienteeringLp::Result OrienteeringLp::Impl::evaluate(const Query& q, const Mult
   std::vector<signed char> arc_box;  // per column: -1 the box [0, 1], 0 fixed off, 1 fixed on
   if (!q.arcs_off.empty() || !q.arcs_on.empty()) {
     arc_box.assign(m.d.size(), -1);
-    for (const auto& [i, j] : q.arcs_off) arc_box[static_cast<std::size_t>(arc(i, j))] = 0;
-    for (const auto& [i, j] : q.arcs_on) arc_box[static_cast<std::size_t>(arc(i, j))] = 1;
+    for (const auto& [i, j] : q.arcs_off)
+      if (arc(i, j) >= 0) arc_box[static_cast<std::size_t>(arc(i, j))] = 0;
+    for (const auto& [i, j] : q.arcs_on)
+      if (arc(i, j) >= 0) arc_box[static_cast<std::size_t>(arc(i, j))] = 1;
   }
   auto arcTerm = [&](std::size_t c) {
     const double d = m.d[c];
@@ -276,9 +292,7 @@ OrienteeringLp::Result OrienteeringLp::Impl::evaluate(const Query& q, const Mult
   for (std::size_t i = 0; i < n; ++i) {
     if (!open(q, i) || (i == end && !cycle)) continue;
     for (std::size_t j = 0; j < n; ++j) {
-      if (j == i || !open(q, j) || (j == q.start && !cycle) ||
-          !arc_exists[static_cast<std::size_t>(arc(i, j))])
-        continue;
+      if (j == i || !open(q, j) || (j == q.start && !cycle) || arc(i, j) < 0) continue;
       bound += arcTerm(static_cast<std::size_t>(arc(i, j)));
     }
   }
@@ -290,12 +304,31 @@ OrienteeringLp::Result OrienteeringLp::Impl::evaluate(const Query& q, const Mult
   out.first_arc.assign(n, -kInf);
   for (std::size_t j = 0; j < n; ++j) {
     if (j == q.start || !open(q, j)) continue;
+    if (arc(q.start, j) < 0) continue;
     const auto c = static_cast<std::size_t>(arc(q.start, j));
-    if (!arc_exists[c] || (!arc_box.empty() && arc_box[c] == 0)) continue;
+    if (!arc_box.empty() && arc_box[c] == 0) continue;
     out.first_arc[j] = out.bound - arcTerm(c) + m.d[c];
   }
   for (std::size_t r = 0; r < resources.size(); ++r)
     out.capacity_price.push_back(std::max(0.0, pi(resourceRow(r))));
+  // A node or an arc whose box [0, 1] shrinks to {1}: its term max(0, d) becomes d.
+  out.node_in.assign(n, kInf);
+  out.arc_in.assign(n * n, kInf);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (forced(q, i) || !open(q, i)) continue;
+    const double d = m.d[static_cast<std::size_t>(y(i))];
+    out.node_in[i] = out.bound - std::max(0.0, d) + d;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!open(q, i) || (i == end && !cycle)) continue;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i || !open(q, j) || (j == q.start && !cycle)) continue;
+      if (arc(i, j) < 0) continue;
+      const auto c = static_cast<std::size_t>(arc(i, j));
+      if (!arc_box.empty() && arc_box[c] >= 0) continue;
+      out.arc_in[i * n + j] = out.bound - std::max(0.0, m.d[c]) + m.d[c];
+    }
+  }
   return out;
 }
 
@@ -304,6 +337,7 @@ void OrienteeringLp::Impl::addSubtourCut(const SubtourSet& s) {
   for (char b : s.member) size += b ? 1 : 0;
   Cut cut;
   cut.member = s.member;
+  cut.k = s.k;
   cut.kind = size * (size - 1) <= size * (n - size) ? Cut::Inner : Cut::Into;
   std::vector<int> index;
   std::vector<double> value;
@@ -312,7 +346,7 @@ void OrienteeringLp::Impl::addSubtourCut(const SubtourSet& s) {
     if (cut.kind == Cut::Inner ? !from_inside : from_inside)
       continue;  // inner: arcs within S; into: from outside
     for (std::size_t j = 0; j < n; ++j)
-      if (j != i && cut.member[j]) {
+      if (j != i && cut.member[j] && arc(i, j) >= 0) {
         index.push_back(arc(i, j));
         value.push_back(1.0);
       }
@@ -323,11 +357,11 @@ void OrienteeringLp::Impl::addSubtourCut(const SubtourSet& s) {
         index.push_back(y(i));
         value.push_back(-1.0);
       }
-    lp.addRow(static_cast<int>(index.size()), index.data(), value.data(), -COIN_DBL_MAX, 0.0);
+    queueRow(index, value, -COIN_DBL_MAX, 0.0);
   } else {
     index.push_back(y(s.k));
     value.push_back(-1.0);
-    lp.addRow(static_cast<int>(index.size()), index.data(), value.data(), 0.0, COIN_DBL_MAX);
+    queueRow(index, value, 0.0, COIN_DBL_MAX);
   }
   cuts.push_back(std::move(cut));
 }
@@ -345,9 +379,24 @@ void OrienteeringLp::Impl::addCoverCut(std::vector<std::size_t> nodes) {
     index.push_back(y(v));
   }
   cut.nodes = std::move(nodes);
-  lp.addRow(static_cast<int>(index.size()), index.data(), value.data(), -COIN_DBL_MAX,
-            static_cast<double>(cut.nodes.size()) - 1.0);
+  queueRow(index, value, -COIN_DBL_MAX, static_cast<double>(cut.nodes.size()) - 1.0);
   cuts.push_back(std::move(cut));
+}
+
+void OrienteeringLp::Impl::queueRow(const std::vector<int>& index, const std::vector<double>& value,
+                                    double lo, double hi) {
+  pending.lo.push_back(lo);
+  pending.hi.push_back(hi);
+  pending.index.insert(pending.index.end(), index.begin(), index.end());
+  pending.value.insert(pending.value.end(), value.begin(), value.end());
+  pending.starts.push_back(static_cast<CoinBigIndex>(pending.index.size()));
+}
+
+void OrienteeringLp::Impl::flushRows() {
+  if (!pending.lo.empty())
+    lp.addRows(static_cast<int>(pending.lo.size()), pending.lo.data(), pending.hi.data(),
+               pending.starts.data(), pending.index.data(), pending.value.data());
+  pending = PendingRows();
 }
 
 std::size_t OrienteeringLp::Impl::separate(const Query& q) {
@@ -355,7 +404,7 @@ std::size_t OrienteeringLp::Impl::separate(const Query& q) {
   std::vector<double> arc_value(n * n, 0.0), yv(x, x + n);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j)
-      if (i != j) arc_value[i * n + j] = x[arc(i, j)];
+      if (arc(i, j) >= 0) arc_value[i * n + j] = x[arc(i, j)];
   std::vector<char> alive(n);
   for (std::size_t i = 0; i < n; ++i) alive[i] = open(q, i) ? 1 : 0;
   std::size_t added = 0;
@@ -370,6 +419,7 @@ std::size_t OrienteeringLp::Impl::separate(const Query& q) {
     addCoverCut(std::move(nodes));
     added += cuts.size() - before;
   }
+  flushRows();
   return added;
 }
 
@@ -391,7 +441,7 @@ void OrienteeringLp::Impl::describeSolution(Result& r) const {
   double arc_most = -1.0;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
-      if (i == j) continue;
+      if (arc(i, j) < 0) continue;
       const double v = x[arc(i, j)], f = std::min(v, 1.0 - v);
       if (f > kWhole && f > arc_most) {
         arc_most = f;
@@ -439,6 +489,32 @@ OrienteeringLp::OrienteeringLp(std::vector<double> rewards, std::vector<Resource
 
 OrienteeringLp::~OrienteeringLp() = default;
 
+std::unique_ptr<OrienteeringLp> OrienteeringLp::without(const std::vector<char>& drop) const {
+  const Impl& m = *impl_;
+  std::vector<Resource> resources = m.resources;
+  for (Resource& r : resources)
+    for (std::size_t a = 0; a < drop.size() && a < r.arc_cost.size(); ++a)
+      if (drop[a]) r.arc_cost[a] = kInf;
+  auto out = std::make_unique<OrienteeringLp>(m.reward, std::move(resources), m.end);
+  Impl& o = *out->impl_;
+  for (const Cut& c : m.cuts) {
+    if (c.kind == Cut::Cover)
+      o.addCoverCut(c.nodes);
+    else
+      o.addSubtourCut(SubtourSet{c.member, c.k});
+  }
+  o.flushRows();
+  return out;
+}
+
+std::size_t OrienteeringLp::end() const {
+  return impl_->end;
+}
+
+std::size_t OrienteeringLp::columns() const {
+  return static_cast<std::size_t>(impl_->lp.numberColumns());
+}
+
 std::size_t OrienteeringLp::poolSize() const {
   return impl_->cuts.size();
 }
@@ -459,7 +535,9 @@ OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
   std::vector<double> history;
   bool clean = false;  // the last solution violates no cut the separation knows
   for (;;) {
-    m.lp.dual();
+    // Keep the work areas and the factorisation between solves (startFinishOptions 1): a node re-solves
+    // the same LP a few rows or bounds away, and re-allocating them took a third of the time.
+    m.lp.dual(0, 1);
     ++rounds;
     if (m.lp.isProvenPrimalInfeasible()) {
       best = Result();

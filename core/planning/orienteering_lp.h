@@ -59,6 +59,10 @@ class OrienteeringLp {
     // Per resource, >= 0: a path that fits and spends s_r of resource r collects at most
     // bound - sum_r price_r (capacity_r - s_r).
     std::vector<double> capacity_price;
+    // Reduced-cost fixing: per node, the same bound for the paths that visit it, and per arc (n x n
+    // row-major, the diagonal unused) for the paths that fly it; +inf where nothing is known (a node or an
+    // arc the query already fixes). A search may close every node and arc whose bound cannot beat its best.
+    std::vector<double> node_in, arc_in;
     int rounds = 0;      // LP solves
     int cuts_added = 0;  // to the pool by this query
     // The LP solution (solve() only): y per node, and whether it is a path (y and x whole, every cut held);
@@ -75,6 +79,13 @@ class OrienteeringLp {
   // first solve().
   [[nodiscard]] Result quickBound(const Query& query) const;
 
+  // A copy of this LP without the arcs `drop` marks (n x n row-major), holding this LP's cut pool (every cut
+  // stays valid: an arc left out is an arc fixed to 0). For a search that has proven no path it still cares
+  // about flies those arcs (reduced-cost fixing): a smaller LP makes every later solve cheaper.
+  [[nodiscard]] std::unique_ptr<OrienteeringLp> without(const std::vector<char>& drop) const;
+
+  [[nodiscard]] std::size_t end() const;
+  [[nodiscard]] std::size_t columns() const;  // y and the arcs the LP has
   [[nodiscard]] std::size_t poolSize() const;
 
  private:

@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The LP branch and bound (planning/orienteering_bnb.h) proves what enumeration finds: on random
+// orienteering instances (EUC_2D lengths, a path to another end and a cycle) the search from the start
+// completes with the Held-Karp optimum as its bound when only paths above a floor matter, the floor just
+// below the optimum (so that reduced-cost fixing closes every arc and node it can while the optimum must
+// survive), far below it, or none; a floor at the optimum is proven unbeatable. The LP without the arcs of
+// one optimal route's complement still bounds that route. Deterministic: no clock, no threads.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "mission/point_distance.h"
+#include "mission/seeded_random.h"
+#include "planning/orienteering_bnb.h"
+#include "planning/orienteering_lp.h"
+
+namespace pdm {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Instance {
+  std::size_t n = 0, end = 0;
+  std::vector<double> reward;  // the start's is 0
+  std::vector<double> length;  // n x n
+  double budget = 0.0;
+};
+
+// n points in a 100 x 100 square, integer scores 1..9 (a multiple of `unit`), EUC_2D (nearest integer).
+Instance randomInstance(std::size_t n, std::size_t end, double budget, double unit, std::uint64_t seed) {
+  SeededRandom rng(seed);
+  Instance in;
+  in.n = n;
+  in.end = end;
+  in.budget = budget;
+  std::vector<double> x(n), y(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = std::floor(rng.uniform(0.0, 100.0));
+    y[i] = std::floor(rng.uniform(0.0, 100.0));
+    in.reward.push_back(i == 0 ? 0.0 : unit * static_cast<double>(rng.uniformInt(1, 9)));
+  }
+  in.length.assign(n * n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j)
+      in.length[i * n + j] = std::round(std::hypot(x[i] - x[j], y[i] - y[j]));
+  return in;
+}
+
+// Held-Karp: the least length from the start through a subset of the candidates to each last one, then the
+// best reward (the end's included, the start's 0) of a subset whose completion to the end fits.
+double heldKarp(const Instance& in) {
+  std::vector<std::size_t> cand;
+  for (std::size_t i = 1; i < in.n; ++i)
+    if (i != in.end) cand.push_back(i);
+  const std::size_t m = cand.size();
+  std::vector<double> dp((std::size_t{1} << m) * m, kInf);
+  for (std::size_t j = 0; j < m; ++j) dp[(std::size_t{1} << j) * m + j] = in.length[cand[j]];
+  const double base = in.end == 0 ? 0.0 : in.reward[in.end];
+  double best = in.length[in.end] <= in.budget ? base : -kInf;
+  for (std::size_t mask = 1; mask < (std::size_t{1} << m); ++mask)
+    for (std::size_t j = 0; j < m; ++j) {
+      const double d = dp[mask * m + j];
+      if (!(mask >> j & 1) || d == kInf) continue;
+      if (d + in.length[cand[j] * in.n + in.end] <= in.budget) {
+        double r = base;
+        for (std::size_t k = 0; k < m; ++k)
+          if (mask >> k & 1) r += in.reward[cand[k]];
+        best = std::max(best, r);
+      }
+      for (std::size_t k = 0; k < m; ++k)
+        if (!(mask >> k & 1)) {
+          double& next = dp[(mask | std::size_t{1} << k) * m + k];
+          next = std::min(next, d + in.length[cand[j] * in.n + cand[k]]);
+        }
+    }
+  return best;
+}
+
+OrienteeringLp::Query rootQuery(const Instance& in) {
+  OrienteeringLp::Query q;
+  q.start = 0;
+  q.open.assign(in.n, 1);
+  q.capacity = {in.budget};
+  return q;
+}
+
+struct Case {
+  std::size_t n, end;
+  double budget, unit;
+  std::uint64_t seed;
+};
+// Paths to another end and cycles; rewards with a common divisor (3) and without.
+constexpr Case kCases[] = {{12, 1, 180, 1, 11}, {13, 0, 220, 1, 12}, {14, 1, 200, 3, 13},
+                           {13, 4, 240, 1, 14}, {14, 0, 260, 3, 15}, {15, 1, 230, 1, 16},
+                           {12, 0, 150, 1, 17}, {15, 2, 280, 3, 18}};
+
+}  // namespace
+
+TEST(OrienteeringBranchAndBound, ProvesTheHeldKarpOptimumWhateverTheFloor) {
+  int branched = 0;  // searches that went past their root (where the fixing acts)
+  for (const Case& c : kCases) {
+    SCOPED_TRACE("n " + std::to_string(c.n) + " end " + std::to_string(c.end) + " seed " +
+                 std::to_string(c.seed));
+    const Instance in = randomInstance(c.n, c.end, c.budget, c.unit, c.seed);
+    const double optimum = heldKarp(in);
+    ASSERT_GT(optimum, 0.0);
+    const auto round = [&](double b) {
+      return c.unit * std::floor((b + 1e-6 * std::max(1.0, std::abs(b))) / c.unit);
+    };
+    for (const double floor : {optimum - c.unit, optimum - 5.0 * c.unit, -kInf}) {
+      SCOPED_TRACE("floor " + std::to_string(floor));
+      OrienteeringLp lp(in.reward, {{in.length}}, in.end);  // a fresh pool: each floor on its own
+      OrienteeringBranchAndBound bnb(lp);
+      const OrienteeringBranchAndBound::Answer a = bnb.solve(rootQuery(in), floor, 100000, round);
+      EXPECT_TRUE(a.complete);
+      branched += a.nodes > 1 ? 1 : 0;
+      EXPECT_EQ(a.bound, optimum) << "the search found the optimum, and proved nothing beats it";
+      EXPECT_GE(a.root.bound, optimum - 1e-6) << "the root relaxation bounds the optimum";
+    }
+    OrienteeringLp lp(in.reward, {{in.length}}, in.end);
+    OrienteeringBranchAndBound bnb(lp);
+    const OrienteeringBranchAndBound::Answer at = bnb.solve(rootQuery(in), optimum, 100000, round);
+    EXPECT_TRUE(at.complete);
+    EXPECT_EQ(at.bound, optimum) << "nothing beats the optimum: the floor itself";
+  }
+  EXPECT_GE(branched, 6) << "the cases must exercise the branching, not only the root";
+}
+
+// The LP of the search without some arcs bounds every path that avoids them: dropping every arc but those
+// of a route leaves that route's reward below the bound (and no more than the route collects when the
+// route is all the graph has left).
+TEST(OrienteeringBranchAndBound, TheLpWithoutArcsStillBoundsThePathsThatAvoidThem) {
+  const Instance in = randomInstance(10, 1, 400, 1, 21);
+  // A route 0 -> 2 -> 3 -> ... -> 9 -> 1 that fits the budget of 400 on a 100 x 100 square or not: the
+  // bound is then for the path, or -inf when it does not fit.
+  std::vector<std::size_t> route{0, 2, 3, 4, 5, 1};
+  double length = 0.0, reward = 0.0;
+  for (std::size_t t = 0; t + 1 < route.size(); ++t) {
+    length += in.length[route[t] * in.n + route[t + 1]];
+    reward += in.reward[route[t + 1]];
+  }
+  std::vector<char> drop(in.n * in.n, 1);
+  for (std::size_t t = 0; t + 1 < route.size(); ++t) drop[route[t] * in.n + route[t + 1]] = 0;
+  OrienteeringLp full(in.reward, {{in.length}}, in.end);
+  const std::unique_ptr<OrienteeringLp> only = full.without(drop);
+  EXPECT_EQ(only->columns(), in.n + route.size() - 1) << "one column per node and per arc kept";
+  OrienteeringLp::Query q = rootQuery(in);
+  q.max_rounds = 100;
+  q.tailing = 0.0;
+  const OrienteeringLp::Result r = only->solve(q);
+  ASSERT_TRUE(r.solved);
+  if (length <= in.budget) {
+    EXPECT_GE(r.bound, reward - 1e-6);
+    EXPECT_LE(r.bound, reward + 1e-6) << "the one path left is the relaxation's optimum";
+  } else {
+    EXPECT_FALSE(r.feasible);
+  }
+}
+
+}  // namespace pdm
