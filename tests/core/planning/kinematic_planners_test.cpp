@@ -146,6 +146,31 @@ TEST(KinematicModel, ExactProvesTheHeldKarpOptimumAndTheBoundHoldsIt) {
   }
 }
 
+// Larger instances (17-18 points; tests/core/planning/orienteering_bnb_test.cpp checks the LP branch and
+// bound's branching and fixing on its own): exact proves the Held-Karp optimum with the same route on 1 and
+// 2 threads. A weak warm start (few calls) leaves more of the proof to the search.
+TEST(KinematicModel, ExactProvesTheOptimumOfLargerInstancesWhateverTheThreads) {
+  constexpr Case kLarger[] = {{17, 2, 230, 31}, {17, 1, 260, 32}, {18, 2, 250, 33}};
+  for (const Case& c : kLarger) {
+    SCOPED_TRACE("seed " + std::to_string(c.seed));
+    const Scenario s = instance(c.n, c.end_id, c.budget, c.seed);
+    const double optimum = heldKarpOptimum(s);
+    const auto problem = buildReplanningProblem(s);
+    ExactPlanner::Options o;
+    o.warm_start_calls = 20;
+    o.threads = 1;
+    const PlanResult one = ExactPlanner(o).solve(problem, {}, nullptr);
+    o.threads = 2;
+    const PlanResult two = ExactPlanner(o).solve(problem, {}, nullptr);
+    ASSERT_TRUE(one.has_solution);
+    EXPECT_EQ(one.status, PlanStatus::Optimal);
+    EXPECT_EQ(one.best_reward, optimum);
+    EXPECT_LE(routeLength(s, one.best_route), c.budget);
+    EXPECT_EQ(one.best_route, two.best_route);
+    EXPECT_EQ(two.status, PlanStatus::Optimal);
+  }
+}
+
 TEST(KinematicModel, HeuristicsReturnRoutesWithinTheBudgetWhateverTheThreads) {
   for (const Case& c : kCases) {
     SCOPED_TRACE("seed " + std::to_string(c.seed));
