@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The arguments `pdm fly` and `pdm campaign` share (docs/formats.md#flights-and-campaigns): --planner
-// (default beam),
-// --risk, --seed, and --param NAME=VALUE, which sets a planner parameter or one of the loop's own:
+// (default beam), --risk, --seed, and --param NAME=VALUE, which sets a planner parameter or one of the
+// loop's own:
 // `samples=K` (DM's planning samples, default min(uncertainty.samples, 100)), `band_samples=N` (the
 // deviation band's, default 500), `latency=wall` (the planner's wall time as the latency: not reproducible),
 // `max_calls=N` (a simulator-call budget per replanning), `risk_aware=false` (DM plans on the belief's mean
