@@ -19,7 +19,7 @@
 namespace pdm {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 struct Instance {
   std::size_t n = 0, end = 0;
@@ -55,14 +55,14 @@ double heldKarp(const Instance& in) {
   for (std::size_t i = 1; i < in.n; ++i)
     if (i != in.end) cand.push_back(i);
   const std::size_t m = cand.size();
-  std::vector<double> dp((std::size_t{1} << m) * m, kInf);
+  std::vector<double> dp((std::size_t{1} << m) * m, kInfinity);
   for (std::size_t j = 0; j < m; ++j) dp[(std::size_t{1} << j) * m + j] = in.length[cand[j]];
   const double base = in.end == 0 ? 0.0 : in.reward[in.end];
-  double best = in.length[in.end] <= in.budget ? base : -kInf;
+  double best = in.length[in.end] <= in.budget ? base : -kInfinity;
   for (std::size_t mask = 1; mask < (std::size_t{1} << m); ++mask)
     for (std::size_t j = 0; j < m; ++j) {
       const double d = dp[mask * m + j];
-      if (!(mask >> j & 1) || d == kInf) continue;
+      if (!(mask >> j & 1) || d == kInfinity) continue;
       if (d + in.length[cand[j] * in.n + in.end] <= in.budget) {
         double r = base;
         for (std::size_t k = 0; k < m; ++k)
@@ -86,21 +86,21 @@ OrienteeringLp::Query rootQuery(const Instance& in) {
   return q;
 }
 
-struct Case {
+struct BnbCase {
   std::size_t n, end;
   double budget, unit;
   std::uint64_t seed;
 };
 // Paths to another end and cycles; rewards with a common divisor (3) and without.
-constexpr Case kCases[] = {{12, 1, 180, 1, 11}, {13, 0, 220, 1, 12}, {14, 1, 200, 3, 13},
-                           {13, 4, 240, 1, 14}, {14, 0, 260, 3, 15}, {15, 1, 230, 1, 16},
-                           {12, 0, 150, 1, 17}, {15, 2, 280, 3, 18}};
+constexpr BnbCase kBnbCases[] = {{12, 1, 180, 1, 11}, {13, 0, 220, 1, 12}, {14, 1, 200, 3, 13},
+                                 {13, 4, 240, 1, 14}, {14, 0, 260, 3, 15}, {15, 1, 230, 1, 16},
+                                 {12, 0, 150, 1, 17}, {15, 2, 280, 3, 18}};
 
 }  // namespace
 
 TEST(OrienteeringBranchAndBound, ProvesTheHeldKarpOptimumWhateverTheFloor) {
   int branched = 0;  // searches that went past their root (where the fixing acts)
-  for (const Case& c : kCases) {
+  for (const BnbCase& c : kBnbCases) {
     SCOPED_TRACE("n " + std::to_string(c.n) + " end " + std::to_string(c.end) + " seed " +
                  std::to_string(c.seed));
     const Instance in = randomInstance(c.n, c.end, c.budget, c.unit, c.seed);
@@ -109,7 +109,7 @@ TEST(OrienteeringBranchAndBound, ProvesTheHeldKarpOptimumWhateverTheFloor) {
     const auto round = [&](double b) {
       return c.unit * std::floor((b + 1e-6 * std::max(1.0, std::abs(b))) / c.unit);
     };
-    for (const double floor : {optimum - c.unit, optimum - 5.0 * c.unit, -kInf}) {
+    for (const double floor : {optimum - c.unit, optimum - 5.0 * c.unit, -kInfinity}) {
       SCOPED_TRACE("floor " + std::to_string(floor));
       OrienteeringLp lp(in.reward, {{in.length}}, in.end);  // a fresh pool: each floor on its own
       OrienteeringBranchAndBound bnb(lp);
