@@ -121,7 +121,7 @@ std::vector<nlohmann::json> replanEvents(const std::string& log) {
 
 TEST(FlyCli, RiskAwareFalsePlansOnTheMeanAlone) {
   const CliTempDir dir("fly_deterministic");
-  const std::string common = "fly \"" + kUncertain + "\" --seed 3 --threads 1" + kSmall;
+  const std::string common = "fly \"" + kFlyUncertain + "\" --seed 3 --threads 1" + kSmall;
   const auto aware = runPdm(common + "--log " + dir.quoted("aware.jsonl"));
   ASSERT_LE(aware.exit_code, 1) << aware.err;
   const auto mean = runPdm(common + "--param risk_aware=false --log " + dir.quoted("mean.jsonl"));
