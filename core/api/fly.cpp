@@ -26,7 +26,7 @@ long loopInteger(const std::string& name, const std::string& value, long max) {
 }
 
 // The flight options of `fly`: the decision maker's planner and risk, and `params` split between the
-// planner and the loop's own (samples, band_samples, max_calls, latency).
+// planner and the loop's own (samples, band_samples, max_calls, latency, risk_aware).
 FlightOptions flightOptions(const FlyRequest& req, const pdm::Scenario& scenario) {
   const PlannerRegistry registry = makePlannerRegistry();
   FlightOptions o;
@@ -54,6 +54,10 @@ FlightOptions flightOptions(const FlyRequest& req, const pdm::Scenario& scenario
       dm.band_samples = static_cast<int>(loopInteger(name, value, 1000000));
     } else if (name == "max_calls") {
       dm.max_calls = loopInteger(name, value, std::numeric_limits<long>::max());
+    } else if (name == "risk_aware") {  // false: DM plans on the belief's mean alone (bench loop's mode)
+      if (value != "true" && value != "false")
+        throw ConfigurationError("risk_aware must be true or false (found '" + value + "')", "risk_aware");
+      dm.risk_aware = value == "true";
     } else {
       dm.params.set(name, value);  // ConfigurationError, where(): the name
     }

@@ -23,7 +23,7 @@ struct FlyRequest {
   std::optional<double> risk;         // in (0, 1); default uncertainty.risk
   std::optional<std::uint64_t> seed;  // the truth seed; default simulation.seed
   // As `fly --param`: a planner parameter, or the loop's samples=K, band_samples=N, max_calls=N,
-  // latency=wall.
+  // latency=wall, risk_aware=false.
   std::map<std::string, std::string> params;
   int threads = 0;        // the decision maker's planner; 0: the machine's
   bool telemetry = true;  // record FlyReport::telemetry

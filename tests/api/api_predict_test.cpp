@@ -123,6 +123,27 @@ TEST(ApiFly, ARehearsedFlightGivesTheJsonOfPdmFly) {
   EXPECT_EQ(r.telemetry.names.back(), "motor2_temp_c");
 }
 
+// The deterministic planner of `bench loop` (DM on the belief's mean) through the API, as `fly --param
+// risk_aware=false` flies it.
+TEST(ApiFly, RiskAwareFalseFliesAsTheCommandLineDoes) {
+  FlyRequest request;
+  request.scenario = test::scenario("paper-10wp-uncertain.json");
+  request.params = {{"samples", "10"}, {"band_samples", "50"}, {"risk_aware", "false"}};
+  request.seed = 4;
+  request.threads = 2;
+  EXPECT_EQ(withoutWallTime(nlohmann::json::parse(toJson(fly(request)))),
+            withoutWallTime(pdmJson("fly " + scenarioPath("paper-10wp-uncertain.json") +
+                                    " --param samples=10 --param band_samples=50 --param risk_aware=false"
+                                    " --seed 4 --threads 2 --json")));
+  request.params = {{"risk_aware", "no"}};
+  try {
+    (void)fly(request);
+    FAIL();
+  } catch (const ConfigurationError& e) {
+    EXPECT_EQ(e.where(), "risk_aware");
+  }
+}
+
 TEST(ApiFly, UnknownParametersAreNamed) {
   FlyRequest request;
   request.scenario = test::scenario("paper-10wp-uncertain.json");
