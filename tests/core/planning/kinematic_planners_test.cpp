@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
+#include <utility>
 
 #include "mission/point_distance.h"
 #include "mission/route_evaluator.h"
@@ -16,6 +18,7 @@
 #include "planning/exact_planner.h"
 #include "planning/kinematic_model.h"
 #include "planning/lns_planner.h"
+#include "support/held_karp.h"
 
 namespace pdm {
 namespace {
@@ -44,38 +47,22 @@ Scenario instance(int n, int end_id, double budget, std::uint64_t seed) {
   return s;
 }
 
-// Held-Karp over the candidates (every node but the start and the end): the least length from the start
-// through a subset to each last node, then the best reward of a subset whose completion fits.
+// The optimum of the kinematic scenario by exhaustive search (support/held_karp.h).
 double heldKarpOptimum(const Scenario& s) {
-  const std::vector<double> len = legLengthTable(s);
-  const std::size_t n = s.waypoints.size();
-  const std::size_t end = static_cast<std::size_t>(s.kinematic->end_id - 1);
-  std::vector<std::size_t> cand;
-  for (std::size_t i = 1; i < n; ++i)
-    if (i != end) cand.push_back(i);
-  const std::size_t m = cand.size();
-  const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> dp((std::size_t{1} << m) * m, inf);
-  for (std::size_t j = 0; j < m; ++j) dp[(std::size_t{1} << j) * m + j] = len[0 * n + cand[j]];
-  const double base = s.waypoints[0].reward + (end == 0 ? 0.0 : s.waypoints[end].reward);
-  double optimum = len[0 * n + end] <= s.kinematic->budget ? base : -inf;
-  for (std::size_t mask = 1; mask < (std::size_t{1} << m); ++mask)
-    for (std::size_t j = 0; j < m; ++j) {
-      const double d = dp[mask * m + j];
-      if (!(mask >> j & 1) || d == inf) continue;
-      if (d + len[cand[j] * n + end] <= s.kinematic->budget) {
-        double r = base;
-        for (std::size_t k = 0; k < m; ++k)
-          if (mask >> k & 1) r += s.waypoints[cand[k]].reward;
-        optimum = std::max(optimum, r);
-      }
-      for (std::size_t k = 0; k < m; ++k)
-        if (!(mask >> k & 1)) {
-          double& next = dp[(mask | std::size_t{1} << k) * m + k];
-          next = std::min(next, d + len[cand[j] * n + cand[k]]);
-        }
-    }
-  return optimum;
+  std::vector<double> reward;
+  for (const Waypoint& w : s.waypoints) reward.push_back(w.reward);
+  return test::heldKarpOptimum(legLengthTable(s), reward, static_cast<std::size_t>(s.kinematic->end_id - 1),
+                               s.kinematic->budget);
+}
+
+// The planner's answers on one and on two threads (which must agree: results do not depend on the count).
+template <class Planner>
+std::pair<PlanResult, PlanResult> onOneAndTwoThreads(const std::shared_ptr<const ReplanningProblem>& problem,
+                                                     typename Planner::Options o) {
+  o.threads = 1;
+  PlanResult one = Planner(o).solve(problem, {}, nullptr);
+  o.threads = 2;
+  return {std::move(one), Planner(o).solve(problem, {}, nullptr)};
 }
 
 double routeLength(const Scenario& s, const std::vector<int>& route) {
@@ -158,10 +145,7 @@ TEST(KinematicModel, ExactProvesTheOptimumOfLargerInstancesWhateverTheThreads) {
     const auto problem = buildReplanningProblem(s);
     ExactPlanner::Options o;
     o.warm_start_calls = 20;
-    o.threads = 1;
-    const PlanResult one = ExactPlanner(o).solve(problem, {}, nullptr);
-    o.threads = 2;
-    const PlanResult two = ExactPlanner(o).solve(problem, {}, nullptr);
+    const auto [one, two] = onOneAndTwoThreads<ExactPlanner>(problem, o);
     ASSERT_TRUE(one.has_solution);
     EXPECT_EQ(one.status, PlanStatus::Optimal);
     EXPECT_EQ(one.best_reward, optimum);
@@ -179,10 +163,7 @@ TEST(KinematicModel, HeuristicsReturnRoutesWithinTheBudgetWhateverTheThreads) {
     const auto problem = buildReplanningProblem(s);
     LnsPlanner::Options lo;
     lo.rounds = 300;
-    lo.threads = 1;
-    const PlanResult one = LnsPlanner(lo).solve(problem, {}, nullptr);
-    lo.threads = 2;
-    const PlanResult two = LnsPlanner(lo).solve(problem, {}, nullptr);
+    const auto [one, two] = onOneAndTwoThreads<LnsPlanner>(problem, lo);
     ASSERT_TRUE(one.has_solution);
     EXPECT_EQ(one.best_route, two.best_route);
     EXPECT_LE(routeLength(s, one.best_route), c.budget);

@@ -15,6 +15,7 @@
 #include "mission/seeded_random.h"
 #include "planning/orienteering_bnb.h"
 #include "planning/orienteering_lp.h"
+#include "support/held_karp.h"
 
 namespace pdm {
 namespace {
@@ -48,34 +49,8 @@ Instance randomInstance(std::size_t n, std::size_t end, double budget, double un
   return in;
 }
 
-// Held-Karp: the least length from the start through a subset of the candidates to each last one, then the
-// best reward (the end's included, the start's 0) of a subset whose completion to the end fits.
 double heldKarp(const Instance& in) {
-  std::vector<std::size_t> cand;
-  for (std::size_t i = 1; i < in.n; ++i)
-    if (i != in.end) cand.push_back(i);
-  const std::size_t m = cand.size();
-  std::vector<double> dp((std::size_t{1} << m) * m, kInfinity);
-  for (std::size_t j = 0; j < m; ++j) dp[(std::size_t{1} << j) * m + j] = in.length[cand[j]];
-  const double base = in.end == 0 ? 0.0 : in.reward[in.end];
-  double best = in.length[in.end] <= in.budget ? base : -kInfinity;
-  for (std::size_t mask = 1; mask < (std::size_t{1} << m); ++mask)
-    for (std::size_t j = 0; j < m; ++j) {
-      const double d = dp[mask * m + j];
-      if (!(mask >> j & 1) || d == kInfinity) continue;
-      if (d + in.length[cand[j] * in.n + in.end] <= in.budget) {
-        double r = base;
-        for (std::size_t k = 0; k < m; ++k)
-          if (mask >> k & 1) r += in.reward[cand[k]];
-        best = std::max(best, r);
-      }
-      for (std::size_t k = 0; k < m; ++k)
-        if (!(mask >> k & 1)) {
-          double& next = dp[(mask | std::size_t{1} << k) * m + k];
-          next = std::min(next, d + in.length[cand[j] * in.n + cand[k]]);
-        }
-    }
-  return best;
+  return test::heldKarpOptimum(in.length, in.reward, in.end, in.budget);
 }
 
 OrienteeringLp::Query rootQuery(const Instance& in) {

@@ -39,8 +39,7 @@ constexpr auto kInt = ParamSpec::Type::Int;
 constexpr auto kDouble = ParamSpec::Type::Double;
 constexpr const char* kWalkersHelp =
     "independent search trajectories, run on the worker threads (the result depends on this, not on the "
-    "thread "
-    "count)";
+    "thread count)";
 constexpr const char* kRoundsHelp =
     "rounds at most, one iteration per walker each (0: until `patience` rounds find nothing better)";
 
