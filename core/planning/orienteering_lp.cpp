@@ -85,6 +85,9 @@ struct OrienteeringLp::Impl {
   void prepare(const Query& q);
   [[nodiscard]] Multipliers multipliers(double sign) const;
   [[nodiscard]] Result evaluate(const Query& q, const Multipliers& m) const;
+  // The reduced-cost fixing bounds (Result::node_in, arc_in) of `out`, which evaluate(q, m) gave: solve()
+  // only, once for the bound it returns, not in the cut loop or quickBound().
+  void addFixingBounds(const Query& q, const Multipliers& m, Result& out) const;
   std::size_t separate(const Query& q);
   void addSubtourCut(const SubtourSet& s);
   void addCoverCut(std::vector<std::size_t> nodes);
@@ -311,6 +314,21 @@ OrienteeringLp::Result OrienteeringLp::Impl::evaluate(const Query& q, const Mult
   }
   for (std::size_t r = 0; r < resources.size(); ++r)
     out.capacity_price.push_back(std::max(0.0, pi(resourceRow(r))));
+  return out;
+}
+
+void OrienteeringLp::Impl::addFixingBounds(const Query& q, const Multipliers& m, Result& out) const {
+  const bool cycle = q.start == end;
+  std::vector<char> boxed;  // per column: the query fixes the arc (to 0 or to 1)
+  if (!q.arcs_off.empty() || !q.arcs_on.empty()) {
+    boxed.assign(m.d.size(), 0);
+    const auto mark = [&](const std::vector<std::pair<std::size_t, std::size_t>>& arcs) {
+      for (const auto& [i, j] : arcs)
+        if (arc(i, j) >= 0) boxed[static_cast<std::size_t>(arc(i, j))] = 1;
+    };
+    mark(q.arcs_off);
+    mark(q.arcs_on);
+  }
   // A node or an arc whose box [0, 1] shrinks to {1}: its term max(0, d) becomes d.
   out.node_in.assign(n, kInf);
   out.arc_in.assign(n * n, kInf);
@@ -322,14 +340,12 @@ OrienteeringLp::Result OrienteeringLp::Impl::evaluate(const Query& q, const Mult
   for (std::size_t i = 0; i < n; ++i) {
     if (!open(q, i) || (i == end && !cycle)) continue;
     for (std::size_t j = 0; j < n; ++j) {
-      if (j == i || !open(q, j) || (j == q.start && !cycle)) continue;
-      if (arc(i, j) < 0) continue;
+      if (j == i || !open(q, j) || (j == q.start && !cycle) || arc(i, j) < 0) continue;
       const auto c = static_cast<std::size_t>(arc(i, j));
-      if (!arc_box.empty() && arc_box[c] >= 0) continue;
+      if (!boxed.empty() && boxed[c]) continue;
       out.arc_in[i * n + j] = out.bound - std::max(0.0, m.d[c]) + m.d[c];
     }
   }
-  return out;
 }
 
 void OrienteeringLp::Impl::addSubtourCut(const SubtourSet& s) {
@@ -573,6 +589,7 @@ OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
     }
   }
   if (best.solved && best.feasible) {
+    m.addFixingBounds(q, m.last, best);
     m.describeSolution(best);
     best.integral = best.integral && clean;  // a whole solution is a path only if it breaks no cut
   }

@@ -62,6 +62,7 @@ class OrienteeringLp {
     // Reduced-cost fixing: per node, the same bound for the paths that visit it, and per arc (n x n
     // row-major, the diagonal unused) for the paths that fly it; +inf where nothing is known (a node or an
     // arc the query already fixes). A search may close every node and arc whose bound cannot beat its best.
+    // solve() only (quickBound() leaves them empty).
     std::vector<double> node_in, arc_in;
     int rounds = 0;      // LP solves
     int cuts_added = 0;  // to the pool by this query
