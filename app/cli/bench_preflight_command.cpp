@@ -2,15 +2,19 @@
 #include "bench_preflight_command.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <sstream>
 
 #include "bench_figures.h"
 #include "bench_runner.h"
 #include "paper_benchmark.h"
+#include "planning/flight_model_factory.h"
+#include "planning/mission_upper_bound.h"
 #include "scenario_argument.h"
 
 namespace pdm::cli {
@@ -24,10 +28,12 @@ struct PreflightArgs {
   int threads = 0;
   std::vector<std::string> only;
   std::string scenarios = PDM_SOURCE_DIR "/scenarios";
+  double bound_s = 60.0;  // the certificate's search per scenario
 };
 
-constexpr const char* kPreflight[] = {"preflight-15wp-s1", "preflight-15wp-s2", "preflight-15wp-s3",
-                                      "preflight-20wp-s1", "preflight-25wp-s1", "preflight-50wp-s1"};
+constexpr const char* kPreflight[] = {"preflight-15wp-s1",  "preflight-15wp-s2", "preflight-15wp-s3",
+                                      "preflight-20wp-s1",  "preflight-25wp-s1", "preflight-50wp-s1",
+                                      "preflight-100wp-s1", "preflight-200wp-s1"};
 
 struct PreflightRow {
   std::string name;
@@ -37,7 +43,16 @@ struct PreflightRow {
   std::vector<const BenchmarkRun*> timed;  // per heuristic, the longest budget
   double best = 0.0;
   std::string best_by;
+  MissionUpperBound certificate;  // an upper bound on every route's reward (planning/mission_upper_bound.h)
+  double certificate_s = 0.0;
 };
+
+// The optimality gap the certificate proves: how far the best known may be below the optimum, as a share
+// of the best known.
+double provenGap(const PreflightRow& r) {
+  return r.best > 0.0 && std::isfinite(r.certificate.bound) ? (r.certificate.bound - r.best) / r.best
+                                                            : std::numeric_limits<double>::infinity();
+}
 
 // The best reward a run had found after `seconds` (the planners are anytime: a budget of that many seconds
 // would have stopped it there).
@@ -64,23 +79,29 @@ AnytimeCurve timeCurve(const std::string& label, const BenchmarkRun& r, double u
 void writeTables(const std::vector<PreflightRow>& rows, const std::vector<std::string>& heuristics,
                  const std::vector<double>& budgets, const PreflightArgs& a, std::ostream& md,
                  std::ostream& csv) {
-  md << "| scenario | N | best known | found by | exact (" << tableNumber(a.long_s) << " s) | exact s | exact legs |";
-  std::string rule = "|---|---|---|---|---|---|---|";
+  md << "| scenario | N | best known | found by | upper bound | gap | exact (" << tableNumber(a.long_s)
+     << " s) | exact s | exact legs |";
+  std::string rule = "|---|---|---|---|---|---|---|---|---|";
   for (const std::string& h : heuristics)
     for (double b : budgets) {
       md << " " << h << " " << tableNumber(b) << " s |";
       rule += "---|";
     }
   md << "\n" << rule << "\n";
-  csv << "scenario,waypoints,best_known,planner,budget_s,reward,fraction,status,wall_s,calls,legs\n";
+  csv << "scenario,waypoints,best_known,planner,budget_s,reward,fraction,status,wall_s,calls,legs,upper_"
+         "bound,"
+         "gap\n";
   for (const PreflightRow& r : rows) {
     md << "| " << r.name << " | " << r.waypoints << " | " << r.best << " | " << r.best_by << " | "
-       << r.exact->reward << " " << planStatusName(r.exact->status) << " | " << tableNumber(r.exact->wall_s) << " | "
+       << r.certificate.bound << (r.certificate.complete ? "" : " (stopped)") << " | "
+       << tableNumber(100.0 * provenGap(r), "%.1f") << " % | " << r.exact->reward << " "
+       << planStatusName(r.exact->status) << " | " << tableNumber(r.exact->wall_s) << " | "
        << r.exact->counters.legs << " |";
     auto row = [&](const BenchmarkRun& run, const std::string& planner, double budget, double reward) {
       csv << r.name << "," << r.waypoints << "," << r.best << "," << planner << "," << budget << "," << reward
           << "," << (r.best > 0 ? reward / r.best : 0.0) << "," << planStatusName(run.status) << ","
-          << run.wall_s << "," << run.counters.calls << "," << run.counters.legs << "\n";
+          << run.wall_s << "," << run.counters.calls << "," << run.counters.legs << "," << r.certificate.bound
+          << "," << provenGap(r) << "\n";
     };
     row(*r.exact, "exact", a.long_s, r.exact->reward);
     row(*r.alns, "alns", a.long_s, r.alns->reward);
@@ -106,11 +127,18 @@ void writeSummary(const std::vector<PreflightRow>& rows, const std::vector<doubl
   }
   md << "\n- exact proved the optimum on " << proven << " of " << rows.size() << " scenarios";
   if (!proof15.empty())
-    md << "; the 15-waypoint ones in at most " << tableNumber(*std::max_element(proof15.begin(), proof15.end()))
-       << " s (median " << tableNumber(median(proof15)) << " s)";
+    md << "; the 15-waypoint ones in at most "
+       << tableNumber(*std::max_element(proof15.begin(), proof15.end())) << " s (median "
+       << tableNumber(median(proof15)) << " s)";
   for (const PreflightRow& r : rows)
     if (r.waypoints == 20 && r.exact->status == PlanStatus::Optimal)
       md << "; " << r.name << " in " << tableNumber(r.exact->wall_s) << " s";
+  md << ".\n";
+  md << "- the proven optimality gap (upper bound - best known) / best known:";
+  for (const PreflightRow& r : rows)
+    md << " " << r.name << " " << tableNumber(100.0 * provenGap(r), "%.1f") << " % ("
+       << (r.certificate.complete ? "search complete" : "search stopped") << ", " << r.certificate.nodes
+       << " nodes, " << tableNumber(r.certificate_s) << " s)" << (&r == &rows.back() ? "" : ",");
   md << ".\n";
   const auto alns = std::find(heuristics.begin(), heuristics.end(), "alns");
   if (alns == heuristics.end()) return;
@@ -118,8 +146,9 @@ void writeSummary(const std::vector<PreflightRow>& rows, const std::vector<doubl
   for (double b : budgets) {
     md << "- alns with " << tableNumber(b) << " s:";
     for (const PreflightRow& r : rows)
-      md << " " << r.name << " " << tableNumber(r.best > 0 ? 100.0 * bestAfter(*r.timed[h], b) / r.best : 0.0, "%.1f")
-         << " %" << (&r == &rows.back() ? "" : ",");
+      md << " " << r.name << " "
+         << tableNumber(r.best > 0 ? 100.0 * bestAfter(*r.timed[h], b) / r.best : 0.0, "%.1f") << " %"
+         << (&r == &rows.back() ? "" : ",");
     md << " of the best known.\n";
   }
 }
@@ -200,8 +229,8 @@ PreflightRuns runPlanners(const PreflightArgs& a, const PreflightProblems& p, co
 
 // One row per scenario: its runs, and the best reward any of them found (and which).
 std::vector<PreflightRow> scenarioRows(const PreflightArgs& a, const PreflightProblems& p,
-                                   const PreflightRuns& runs, const std::vector<std::string>& heuristics,
-                                   double longest_budget_s) {
+                                       const PreflightRuns& runs, const std::vector<std::string>& heuristics,
+                                       double longest_budget_s) {
   std::vector<PreflightRow> rows(p.problems.size());
   for (std::size_t i = 0; i < p.problems.size(); ++i) {
     PreflightRow& r = rows[i];
@@ -223,6 +252,25 @@ std::vector<PreflightRow> scenarioRows(const PreflightArgs& a, const PreflightPr
       consider(*r.timed[h], heuristics[h] + " " + tableNumber(longest_budget_s) + " s");
   }
   return rows;
+}
+
+// Per scenario, the certificate: the LP bound on the rung's admissible leg costs, its branch and bound
+// given the best known as the floor and --bound seconds (one scenario after another, each on one thread).
+void certify(const PreflightArgs& a, const PreflightProblems& p, std::vector<PreflightRow>& rows) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    std::fprintf(stderr, "pdm bench preflight: the upper bound of %s (at most %g s)\n", rows[i].name.c_str(),
+                 a.bound_s);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto elapsed = [t0] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    MissionBoundOptions o;
+    o.floor = rows[i].best;
+    o.node_limit = std::numeric_limits<long>::max();
+    o.stop_requested = [&] { return elapsed() > a.bound_s; };
+    rows[i].certificate = missionUpperBound(*p.problems[i], *makeFlightModel(p.problems[i]), o);
+    rows[i].certificate_s = elapsed();
+  }
 }
 
 // Per scenario, the anytime curves (CSV, and a figure when the GUI libraries are built). False (after
@@ -263,7 +311,8 @@ int run(const PreflightArgs& a) {
   if (!tables) return kExitBadInput;
 
   const PreflightRuns runs = runPlanners(a, problems, registry, heuristics, budgets->back());
-  const std::vector<PreflightRow> rows = scenarioRows(a, problems, runs, heuristics, budgets->back());
+  std::vector<PreflightRow> rows = scenarioRows(a, problems, runs, heuristics, budgets->back());
+  certify(a, problems, rows);
 
   auto& [md, csv] = *tables;
   std::ostringstream table;
@@ -297,6 +346,10 @@ void addBenchPreflightCommand(CLI::App& bench, CommandContext& ctx) {
   sub->add_option("--budgets", args->budgets, "the heuristics' budgets in seconds, comma-separated")
       ->capture_default_str();
   sub->add_option("--threads", args->threads, "threads for the long runs (default: all cores)");
+  sub->add_option("--bound", args->bound_s,
+                  "seconds of the upper bound's branch and bound per scenario (docs/planning.md section 17)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   sub->add_option("--scenario", args->only,
                   "only this preflight scenario (repeatable), e.g. preflight-15wp-s2");
   sub->add_option("--scenarios", args->scenarios, "directory holding the bundled preflight-*.json")

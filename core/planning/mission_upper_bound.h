@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// A certificate for a whole mission (docs/planning.md section 17): an upper bound on the reward of every
+// route of a problem that the rung lets land, from the orienteering LP (planning/orienteering_lp.h) whose
+// arc costs are the rung's admissible leg cost lower bounds (FlightModel::legCostLowerBounds: the
+// simulator's heading-free energy bounds, the kinematic point's lengths) and whose capacity is the start
+// state's cost budget (FlightModel::costBudget: the pack's energy above its floor), tightened by a bounded
+// branch and bound (planning/orienteering_bnb.h). Every route that lands spends no more than the budget on
+// legs that each cost at least their bound, so it is a path of the relaxation: the bound holds for it.
+// Dropping the other limits (voltage, temperatures, geofence) only loosens it. Pure function; builds its
+// own LP, so calls may run on several threads at once.
+#include <functional>
+#include <limits>
+
+#include "mission/flight_model.h"
+#include "mission/replanning_problem.h"
+
+namespace pdm {
+
+struct MissionUpperBound {
+  // >= the reward (the start's included) of every route that lands; = `floor` when the branch and bound
+  // proved that none beats it.
+  double bound = std::numeric_limits<double>::infinity();
+  double root_bound = std::numeric_limits<double>::infinity();  // the LP relaxation at the root alone
+  bool complete = false;    // the branch and bound finished: `bound` is the relaxation's integer optimum
+  long nodes = 0;           // branch-and-bound nodes solved
+  int lp_rounds = 0;        // the root's LP solves
+  std::size_t columns = 0;  // the root LP's columns (y and the arcs some path can fly)
+};
+
+struct MissionBoundOptions {
+  // Only routes collecting more than this matter (the best known): the search closes what cannot beat it.
+  double floor = -std::numeric_limits<double>::infinity();
+  long node_limit = 2000;  // branch-and-bound nodes at most
+  // Asked between LP rounds and branch-and-bound nodes: true ends the search with the bound reached so far.
+  std::function<bool()> stop_requested;
+};
+
+[[nodiscard]] MissionUpperBound missionUpperBound(const ReplanningProblem& problem, const FlightModel& model,
+                                                  const MissionBoundOptions& options = {});
+
+}  // namespace pdm
