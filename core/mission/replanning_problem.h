@@ -74,6 +74,7 @@ struct ReplanningProblem {
   void setPlaces();
   // A simulator configured for this problem (faults set); one per thread. dt_s > 0 replaces the scenario's
   // output interval (denser or sparser recorded curves; the integrator also stops at each output time).
+  // Throws std::invalid_argument for a kinematic scenario (no model).
   [[nodiscard]] std::unique_ptr<Simulator> makeSimulator(double dt_s = 0.0) const;
 };
 

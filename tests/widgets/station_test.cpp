@@ -3,8 +3,8 @@
 // on the map, the 70 C line on the temperature plot), a bad file is refused and the document stays, files
 // round-trip, autosave writes a loadable recovery file, settings persist.
 #include <QComboBox>
-#include <QLabel>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -144,6 +144,35 @@ class StationTest : public QObject {
     QVERIFY(problems.join("\n").contains("/waypoints/0/bank_deg"));
     QCOMPARE(w.document()->scenario(), before);
     QVERIFY(w.document()->filePath().endsWith("paper-07wp.json"));
+  }
+
+  // An orienteering instance (pdm import) has a point, not an aircraft: it opens, says it cannot be flown
+  // here, and a plan reports why instead of taking the station down.
+  void aKinematicScenarioOpensAndSaysItCannotBeFlown() {
+    MainWindow w(MainWindow::Options{.interactive = false});
+    QTemporaryDir dir;
+    const QString path = dir.filePath("op.json");
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"({"fileType": "pdm-scenario", "version": 1, "name": "op", "vehicle": "kinematic",
+               "waypoints": [{"id": 1, "x_m": 0, "y_m": 0, "z_m": 0, "reward": 0},
+                             {"id": 2, "x_m": 3, "y_m": 0, "z_m": 0, "reward": 5},
+                             {"id": 3, "x_m": 0, "y_m": 4, "z_m": 0, "reward": 7}],
+               "initial_route": [1, 1],
+               "planning": {"distance": "euclidean", "budget": 10}})");
+    f.close();
+    QVERIFY(w.files()->openFile(path));
+    QSignalSpy status(w.presenter(), &MissionPresenter::statusMessage);
+    w.presenter()->refreshBaselineNow();
+    QStringList said;
+    for (const QList<QVariant>& m : status) said << m[0].toString();
+    QVERIFY2(said.join("\n").contains("kinematic scenario"), qPrintable(said.join("\n")));
+    pdm::gui::PlanRequest request = w.plannerPanel()->request();
+    request.time_limit_s = 0;
+    const auto outcome = w.presenter()->planNow(request);
+    QVERIFY(outcome);
+    QVERIFY(!outcome->ok());
+    QVERIFY2(QString::fromStdString(outcome->error).contains("kinematic"), outcome->error.c_str());
   }
 
   void saveWritesAFileThatOpensToTheSameMission() {
@@ -306,7 +335,7 @@ class StationTest : public QObject {
     w.edits()->moveWaypoint(9, 1300, 6000);
     QVERIFY(!w.presenter()->outcome());
     QVERIFY(w.mapView()->scene().chosen_route.empty());
-    QCOMPARE(best->text(), QStringLiteral("-"));   // no stale figures beside the changed mission
+    QCOMPARE(best->text(), QStringLiteral("-"));  // no stale figures beside the changed mission
     w.document()->undoStack()->undo();
     QCOMPARE(w.mapView()->scene().find(9)->x_m, 1200.0);
   }
