@@ -31,12 +31,15 @@ class CandidateList : public QWidget {
   void setCandidates(const std::optional<Candidate>& initial, const std::vector<Candidate>& ranked,
                      TieRule tie_rule = TieRule::Margin, const QString& planner = {});
   void clear();
+  // Row 0 without an initial candidate says why (e.g. the mission cannot be flown) instead of "predicting".
+  void setInitialUnavailable(const QString& reason);
   // Fills the point-of-no-return cell of a row shown by setCandidates (row 0: the initial route). A
   // non-empty `note` (the point at a risk level) is shown in italics and added to the tool tip.
   void setNoReturn(int row, const PointOfNoReturn& no_return, const QString& note = {});
   // Fills the P(failure) cells of a row: the Monte-Carlo estimate over `samples` flights and its one-sided
   // 95 % Clopper-Pearson bound; nullopt: not predicted under uncertainty ("-").
-  void setFailureProbability(int row, std::optional<double> p_failure, std::optional<double> upper, int samples);
+  void setFailureProbability(int row, std::optional<double> p_failure, std::optional<double> upper,
+                             int samples);
   // Shows the P(failure) columns (the mission has an uncertainty block) or hides them.
   void setUncertaintyColumnsVisible(bool visible);
   // Before take-off (no fault) the routes are the whole mission from home: the headers say so.

@@ -167,6 +167,9 @@ class StationTest : public QObject {
     QStringList said;
     for (const QList<QVariant>& m : status) said << m[0].toString();
     QVERIFY2(said.join("\n").contains("kinematic scenario"), qPrintable(said.join("\n")));
+    const QTableWidgetItem* initial = w.candidateList()->table()->item(0, 0);
+    QVERIFY(initial);
+    QCOMPARE(initial->text(), QString("initial route: cannot be flown"));
     pdm::gui::PlanRequest request = w.plannerPanel()->request();
     request.time_limit_s = 0;
     const auto outcome = w.presenter()->planNow(request);
