@@ -24,6 +24,10 @@ constexpr double kRestartNoise = 2.0;
 // have all settled on one local optimum rarely leave it, and a new start costs less than the rounds they
 // would spend there (docs/planning.md section 8 gives the measurements).
 constexpr long kRestartsPerPatience = 6;
+// The exchange descent from the best route comes after a twenty-fourth of the patience without a better
+// one (a quarter of the wait for a restart): the walkers' own moves have had their chance to improve it,
+// and the descent's few simulator calls are spent once per route that survived them.
+constexpr long kDescentsPerPatience = 24;
 
 bool better(const Evaluation& a, const Evaluation& b) {
   return a.reward != b.reward ? a.reward > b.reward : a.margin > b.margin;
@@ -57,9 +61,17 @@ long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditi
       o.patience > 0 ? o.patience : 1000 + 100 * static_cast<long>(problem.candidates.size());
 
   // Feeds what the walkers found to the context in walker order: the same order with any thread count.
+  AlnsWalker::Found best_found;  // the best of them, as better() ranks routes
+  bool has_found = false;
   auto offer = [&] {
     for (auto& w : walkers)
-      for (const AlnsWalker::Found& f : w->takeFound()) ctx.offer(f.route, f.evaluation);
+      for (AlnsWalker::Found& f : w->takeFound()) {
+        ctx.offer(f.route, f.evaluation);
+        if (!has_found || better(f.evaluation, best_found.evaluation)) {
+          best_found = std::move(f);
+          has_found = true;
+        }
+      }
   };
   auto outOfBudget = [&] {
     return ctx.shouldStop() ||
@@ -72,11 +84,34 @@ long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditi
   const long restart_after = o.restart_after >= 0 ? o.restart_after : patience / kRestartsPerPatience;
   Evaluation best_seen;
   bool has_best = false;
+  // Where the walkers have settled, the routes next to the best one by an exchange of waypoints may fly
+  // where the model rules them out: once the best route has stood for descend_after rounds, before the
+  // walkers start over and before the search ends, the first walker descends by exchanges from it (one
+  // walker between rounds, so the same with any thread count), once per best route. True when it found a
+  // better one; then the search goes on, the patience counted afresh.
+  const long descend_after = std::max(1L, patience / kDescentsPerPatience);
+  std::vector<int> descended_from;
+  auto descend = [&] {
+    if (!o.exchange || !has_found || best_found.route == descended_from) return false;
+    descended_from = best_found.route;
+    const bool improved = walkers.front()->descend(best_found);
+    offer();
+    if (improved) {
+      best_seen = best_found.evaluation;
+      has_best = true;
+      quiet = 0;
+    }
+    return improved;
+  };
   while (!outOfBudget()) {
-    if (o.rounds > 0 && round >= o.rounds) break;
-    if (quiet >= patience) break;
+    if (o.rounds > 0 && round >= o.rounds) {
+      descend();
+      break;
+    }
+    if (quiet >= patience && !descend()) break;
+    if (quiet == descend_after) descend();
     // Every restart_after rounds without a better route (quiet counts them since the last better one).
-    if (restart_after > 0 && quiet > 0 && quiet % restart_after == 0) {
+    if (restart_after > 0 && quiet > 0 && quiet % restart_after == 0 && !descend()) {
       pool.parallelFor(walkers.size(), [&](std::size_t i) { walkers[i]->restart(kRestartNoise); });
       offer();
     }

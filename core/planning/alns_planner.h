@@ -30,6 +30,9 @@ class AlnsPlanner : public Planner {
     // Rounds without a better route after which the walkers start over from new noisy constructions (the
     // best route found stays the answer); -1: a sixth of the patience; 0: never.
     long restart_after = -1;
+    // Before the walkers start over and before the search ends, the first walker descends by exchanges
+    // from the best route found (planning/alns_walker.h, descend()); once per best route.
+    bool exchange = true;
     // Rounds between the walkers' meetings at the best route (0: never; walkers that keep apart find more).
     int sync_every = 0;
     double removal_share = 0.3;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "planning/exchange_moves.h"
 #include "planning/unvisited_candidates.h"
 
 namespace pdm {
@@ -25,6 +26,14 @@ constexpr double kHotTemperature = 0.3, kColdTemperature = 0.005;
 // the kick removes, and its insertion noise.
 constexpr long kStagnation = 250;
 constexpr double kKickShare = 0.5, kKickNoise = 0.6;
+// The exchange descent's step simulates at most this many exchanges (the model's cheapest first), priced
+// within the capacity and this share above it: what a route can spend is not sharp (the battery's end of
+// discharge comes with its voltage sag, earlier under a high current, and the spent-to-modelled ratio varies
+// by 1-3 % between routes), and a ratio-greedy repair never tries a route the capacity rules out.
+constexpr std::size_t kExchangeTries = 8;
+// Reordering moves (or-opt, 2-opt) made at most on each exchanged route before it is priced.
+constexpr int kExchangeReorders = 3;
+constexpr double kExchangeSlack = 0.04;
 
 }  // namespace
 
@@ -318,6 +327,46 @@ void AlnsWalker::kick() {
   if (!e || !e->feasible) return;
   current_.plan = plan;
   current_.eval = *e;
+}
+
+// The exchange descent: each step simulates the model's cheapest exchanges of the route reached (within
+// the capacity and its slack) until one is better, until none is; the walker continues from where it ended.
+bool AlnsWalker::descend(const Found& start) {
+  Found at = start;
+  bool improved = false;
+  while (!stopped_) {
+    const std::vector<int> body(at.route.begin(), at.route.end() - 1);
+    PlannedRoute plan = current_.plan;
+    plan.set(body);
+    const std::vector<ExchangeMove> moves = exchangeMoves(
+        plan, unvisited(body), [this](int id) { return reward(id); },
+        [this](PlannedRoute& p) {
+          for (int k = 0; k < kExchangeReorders && reorder(p); ++k) {
+          }
+        },
+        capacity() * (1.0 + kExchangeSlack), kExchangeTries);
+    bool step = false;
+    for (const ExchangeMove& m : moves) {
+      plan.set(m.body);
+      const Evaluation* e = simulate(m.body, plan.energy());
+      if (!e) break;
+      // Better as the planner ranks routes (reward, then margin), so that a descent never undoes another.
+      if (e->feasible && (e->reward != at.evaluation.reward ? e->reward > at.evaluation.reward
+                                                            : e->margin > at.evaluation.margin)) {
+        at = {last_route_, *e};
+        step = improved = true;
+        break;
+      }
+    }
+    if (!step) break;
+  }
+  if (improved) {
+    current_.plan.set(std::vector<int>(at.route.begin(), at.route.end() - 1));
+    current_.eval = at.evaluation;
+    best_ = at;  // the best a walker has is the best it met, as the planner ranks them, from here on
+    has_best_ = true;
+  }
+  return improved;
 }
 
 void AlnsWalker::adopt(const Found& found) {
