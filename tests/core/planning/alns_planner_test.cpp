@@ -124,6 +124,23 @@ TEST(AlnsPlanner, RestartsKeepTheBestRouteAndTheSameResultOnOneAndTwoThreads) {
   EXPECT_TRUE(bad.problem().has_value());
 }
 
+TEST(AlnsPlanner, TheExchangeDescentReachesTheOptimumWhereTheWalkersStallBelowIt) {
+  // On preflight-20wp-s1 (optimum 1023, proven by exact) the walkers of seed 7 settle on 1005: waypoint 11
+  // where 17, worth 18 more, flies too, but the model prices that route 2.4 % over the capacity the walkers
+  // keep to, so no repair tries it. A fixed budget of rounds, so that the machine's speed does not matter.
+  const auto problem = buildReplanningProblem(test::bundledScenario("preflight-20wp-s1"));
+  AlnsPlanner::Options o;
+  o.seed = 7;
+  o.rounds = 500;
+  o.exchange = false;
+  const PlanResult stalled = runAlns(problem, o);
+  EXPECT_LT(stalled.best_reward, 1023.0);
+  o.exchange = true;
+  const PlanResult one = sameOnOneAndTwoThreads(problem, o);
+  EXPECT_DOUBLE_EQ(one.best_reward, 1023.0);
+  test::expectFlies(problem, one);
+}
+
 TEST(AlnsPlanner, ReachesTheOptimumOfSmallHealthyMissions) {
   for (const auto& [label, problem] : test::healthyProblems()) {
     SCOPED_TRACE(label);
