@@ -5,7 +5,8 @@
 // A fixed number of walkers (planning/alns_walker.h), each seeded from `seed`, search in rounds: every round
 // each walker makes one iteration, the rounds' walkers run on the core's worker pool, and the routes they
 // simulated are offered to the search context in walker order afterwards; every few rounds the walkers that
-// fell behind may continue from the best route (off by default: apart, they find more). So the result
+// fell behind may continue from the best route (off by default: apart, they find more); where they have
+// settled, the first walker descends by exchanges of one waypoint from the best route. So the result
 // depends on the seed and the walker count, never on the thread count (stop conditions on calls or legs are
 // looked at between rounds). One solve() at a time.
 #include <cstdint>
@@ -30,8 +31,9 @@ class AlnsPlanner : public Planner {
     // Rounds without a better route after which the walkers start over from new noisy constructions (the
     // best route found stays the answer); -1: a sixth of the patience; 0: never.
     long restart_after = -1;
-    // Before the walkers start over and before the search ends, the first walker descends by exchanges
-    // from the best route found (planning/alns_walker.h, descend()); once per best route.
+    // Once the best route has stood a 24th of the patience, before the walkers start over and before the
+    // search ends, the first walker descends by exchanges from it (planning/alns_walker.h, descend()); once
+    // per best route. Not a declared parameter (false: the search as it was, for comparisons).
     bool exchange = true;
     // Rounds between the walkers' meetings at the best route (0: never; walkers that keep apart find more).
     int sync_every = 0;

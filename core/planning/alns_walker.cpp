@@ -31,9 +31,9 @@ constexpr double kKickShare = 0.5, kKickNoise = 0.6;
 // discharge comes with its voltage sag, earlier under a high current, and the spent-to-modelled ratio varies
 // by 1-3 % between routes), and a ratio-greedy repair never tries a route the capacity rules out.
 constexpr std::size_t kExchangeTries = 8;
+constexpr double kExchangeSlack = 0.04;
 // Reordering moves (or-opt, 2-opt) made at most on each exchanged route before it is priced.
 constexpr int kExchangeReorders = 3;
-constexpr double kExchangeSlack = 0.04;
 
 }  // namespace
 
@@ -330,7 +330,8 @@ void AlnsWalker::kick() {
 }
 
 // The exchange descent: each step simulates the model's cheapest exchanges of the route reached (within
-// the capacity and its slack) until one is better, until none is; the walker continues from where it ended.
+// the capacity and its slack) until one is better, until none is; a walker that found a better route
+// continues from it.
 bool AlnsWalker::descend(const Found& start) {
   Found at = start;
   bool improved = false;
