@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "planning/exchange_moves.h"
+#include "planning/model_reorder.h"
 #include "planning/unvisited_candidates.h"
 
 namespace pdm {
@@ -15,9 +16,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kStart = LegCostMatrix::kStart;
 // Insertion options priced with the energy model per step (the best by reward per detour second first).
 constexpr std::size_t kPriced = 24;
-// Reorderings the model must find at least this much cheaper (share of the route's energy) to be simulated.
-constexpr double kReorderGain = 0.002;
-constexpr std::size_t kReorderPriced = 10;
 constexpr double kReorderChance = 0.5;
 // Annealing temperatures, in units of the mean reward of a waypoint.
 constexpr double kHotTemperature = 0.3, kColdTemperature = 0.005;
@@ -180,50 +178,6 @@ std::vector<int> AlnsWalker::insertGreedily(PlannedRoute& plan, double noise) {
   return inserted;
 }
 
-// Or-opt (a stretch of one to three waypoints moved) and 2-opt (a stretch reversed) moves the heading-free
-// leg bounds find cheaper are priced by the energy model; the cheapest is made if clearly cheaper.
-bool AlnsWalker::reorder(PlannedRoute& plan) {
-  const std::vector<int> body = plan.body();
-  const std::size_t n = body.size();
-  const double now = staticEnergy(body);
-  std::vector<std::pair<double, std::vector<int>>> moves;
-  for (std::size_t len = 1; len <= 3 && len < n; ++len)
-    for (std::size_t from = 0; from + len <= n; ++from)
-      for (std::size_t to = 0; to + len <= n; ++to) {
-        if (to == from) continue;
-        std::vector<int> rest = body;
-        const std::vector<int> seg(rest.begin() + static_cast<long>(from),
-                                   rest.begin() + static_cast<long>(from + len));
-        rest.erase(rest.begin() + static_cast<long>(from), rest.begin() + static_cast<long>(from + len));
-        rest.insert(rest.begin() + static_cast<long>(to), seg.begin(), seg.end());
-        const double t = staticEnergy(rest);
-        if (t < now) moves.emplace_back(t, std::move(rest));
-      }
-  for (std::size_t i = 0; i + 2 < n; ++i)
-    for (std::size_t j = i + 2; j < n; ++j) {
-      std::vector<int> rev = body;
-      std::reverse(rev.begin() + static_cast<long>(i), rev.begin() + static_cast<long>(j + 1));
-      const double t = staticEnergy(rev);
-      if (t < now) moves.emplace_back(t, std::move(rev));
-    }
-  const std::size_t priced = std::min(kReorderPriced, moves.size());
-  std::partial_sort(moves.begin(), moves.begin() + static_cast<long>(priced), moves.end(),
-                    [](const auto& a, const auto& b) { return a.first < b.first; });
-  double best_energy = plan.energy() * (1.0 - kReorderGain);
-  const std::vector<int>* pick = nullptr;
-  PlannedRoute trial = plan;
-  for (std::size_t k = 0; k < priced; ++k) {
-    trial.set(moves[k].second);
-    if (trial.flyable() && trial.energy() < best_energy) {
-      best_energy = trial.energy();
-      pick = &moves[k].second;
-    }
-  }
-  if (!pick) return false;
-  plan.set(*pick);
-  return true;
-}
-
 const Evaluation* AlnsWalker::settle(PlannedRoute& plan, std::vector<int>& inserted) {
   std::size_t drop = 1;
   for (;;) {
@@ -237,16 +191,6 @@ const Evaluation* AlnsWalker::settle(PlannedRoute& plan, std::vector<int>& inser
     plan.set(body);
     drop *= 2;  // a capacity far off needs few tries to reach a route that fits
   }
-}
-
-double AlnsWalker::staticEnergy(const std::vector<int>& body) const {
-  double e = 0.0;
-  int from = kStart;
-  for (int id : body) {
-    e += legs_.leg(from, id);
-    from = id;
-  }
-  return e + legs_.leg(from, problem_.terminals.front());
 }
 
 std::vector<int> AlnsWalker::destroy(int op, const PlannedRoute& plan, double share) {
@@ -342,7 +286,8 @@ bool AlnsWalker::descend(const Found& start) {
     const std::vector<ExchangeMove> moves = exchangeMoves(
         plan, unvisited(body), [this](int id) { return reward(id); },
         [this](PlannedRoute& p) {
-          for (int k = 0; k < kExchangeReorders && reorder(p); ++k) {
+          for (int k = 0; k < kExchangeReorders && reorderOnModel(p, legs_, problem_.terminals.front());
+               ++k) {
           }
         },
         capacity() * (1.0 + kExchangeSlack), kExchangeTries);
@@ -396,7 +341,7 @@ void AlnsWalker::iterate() {
     plan = current_.plan;
     plan.set(destroy(attempt == 0 ? op : kRandom, plan, settings_.removal_share * (attempt + 1)));
     inserted = insertGreedily(plan, settings_.noise * (attempt + 1));
-    if (rng_.uniform01() < kReorderChance && reorder(plan)) {
+    if (rng_.uniform01() < kReorderChance && reorderOnModel(plan, legs_, problem_.terminals.front())) {
       const std::vector<int> more = insertGreedily(plan, settings_.noise);
       inserted.insert(inserted.end(), more.begin(), more.end());
     }

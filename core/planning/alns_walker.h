@@ -81,13 +81,10 @@ class AlnsWalker {
   [[nodiscard]] double capacity() const { return usable_j_ / kappa_; }
   // Inserts by reward per joule while the capacity allows; returns the waypoints inserted, in order.
   std::vector<int> insertGreedily(PlannedRoute& plan, double noise);
-  // Or-opt and 2-opt moves the model finds cheaper; true when one was made.
-  bool reorder(PlannedRoute& plan);
   // Simulates the plan's route, dropping the last insertions until it gets home (or the tries run out).
   const Evaluation* settle(PlannedRoute& plan, std::vector<int>& inserted);
   std::vector<int> destroy(int op, const PlannedRoute& plan, double share);
   void kick();
-  [[nodiscard]] double staticEnergy(const std::vector<int>& body) const;
   [[nodiscard]] std::vector<int> unvisited(const std::vector<int>& body) const;
   [[nodiscard]] double reward(int id) const;
   [[nodiscard]] double objective(const Evaluation& e) const { return e.reward + margin_weight_ * e.margin; }
