@@ -9,6 +9,7 @@
 #include "planning/kinematic_model.h"
 #include "planning/orienteering_bnb.h"
 #include "planning/orienteering_lp.h"
+#include "planning/orienteering_symmetry.h"
 
 namespace pdm {
 namespace {
@@ -44,8 +45,10 @@ KinematicBounds::KinematicBounds(const KinematicModel& model, const BoundOptions
       for (std::size_t j = 0; j < n_; ++j)
         shortest_[i * n_ + j] =
             std::min(shortest_[i * n_ + j], shortest_[i * n_ + k] + shortest_[k * n_ + j]);
-  if (options.strong && n_ >= 2)
+  if (options.strong && n_ >= 2) {
     lp_ = std::make_unique<OrienteeringLp>(reward_, std::vector<OrienteeringLp::Resource>{{length_}}, end_);
+    mirror_ = findMirrorSymmetry(reward_, {length_}, end_);
+  }
 }
 
 KinematicBounds::~KinematicBounds() = default;
@@ -124,11 +127,16 @@ void KinematicBounds::sharpen(const VehicleState& s, std::size_t v, const std::v
     std::lock_guard lock(lp_mutex_);
     r = lp_->quickBound(q);
     if (!r.solved || s.reward + roundDown(r.bound) >= cutoff) {
-      OrienteeringBranchAndBound bnb(*lp_);
+      OrienteeringBranchAndBound bnb(*lp_, mirror_);
       // Only completions that beat the cutoff matter (a tie of reward cannot win: every route's margin is 1):
       // the answer is then the cutoff itself, or more.
       const double floor = std::isfinite(cutoff) ? cutoff - s.reward : -kInf;
-      const OrienteeringBranchAndBound::Answer a = bnb.solve(q, floor, node_limit_, round);
+      // At the start (nothing spent) the search's answer is the proof itself: no node limit. Below it, a
+      // search per prefix starts its own tree (and cut loop) afresh, which is the costlier way to the same
+      // proof (docs/planning.md section 13).
+      const bool at_start = !(s.t_s > 0.0);
+      const long limit = at_start ? std::numeric_limits<long>::max() : node_limit_;
+      const OrienteeringBranchAndBound::Answer a = bnb.solve(q, floor, limit, round);
       if (a.root.solved) r = a.root;
       node_bound = a.bound;
     }

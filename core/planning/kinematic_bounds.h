@@ -39,6 +39,7 @@ class KinematicBounds : public NodeBoundSource {
   double budget_ = 0.0, tolerance_ = 0.0;
   double reward_gcd_ = 0.0;               // > 0: every reward is a whole multiple of it
   std::unique_ptr<OrienteeringLp> lp_;    // BoundOptions::strong only
+  std::vector<std::size_t> mirror_;       // a mirror symmetry of the instance, or empty
   long node_limit_ = 500;                 // branch-and-bound nodes per bound
   std::function<bool()> stop_requested_;  // BoundOptions::stop_requested
   mutable std::mutex lp_mutex_;

@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <queue>
+#include <utility>
 
 namespace pdm {
 namespace {
@@ -16,7 +17,30 @@ constexpr int kRootRounds = 4;  // the root's cut loop may run this many times l
 struct Node {
   double bound;  // the parent's (rounded) bound: the most this node can be worth
   OrienteeringLp::Query query;
+  // The branching decisions that led here are mirror-invariant (reduced-cost fixing does not count: it
+  // closes only what cannot beat the incumbent, which the mirror image cannot either).
+  bool symmetric = false;
 };
+
+// Whether the mirror maps the root query onto itself: the start fixed, the same nodes open and forced, the
+// same arcs fixed.
+bool invariant(const OrienteeringLp::Query& q, const std::vector<std::size_t>& mirror) {
+  const std::size_t n = mirror.size();
+  if (n == 0 || q.start >= n || mirror[q.start] != q.start) return false;
+  const auto flag = [](const std::vector<char>& v, std::size_t i) { return i < v.size() && v[i] != 0; };
+  for (std::size_t i = 0; i < n; ++i)
+    if (flag(q.open, i) != flag(q.open, mirror[i]) || flag(q.forced, i) != flag(q.forced, mirror[i]))
+      return false;
+  using Arcs = std::vector<std::pair<std::size_t, std::size_t>>;
+  const auto closed = [&](const Arcs& arcs) {
+    for (const auto& [i, j] : arcs)
+      if (i >= n || j >= n ||
+          std::find(arcs.begin(), arcs.end(), std::make_pair(mirror[i], mirror[j])) == arcs.end())
+        return false;
+    return true;
+  };
+  return closed(q.arcs_off) && closed(q.arcs_on);
+}
 
 struct ByBound {
   bool operator()(const Node& a, const Node& b) const { return a.bound < b.bound; }
@@ -52,6 +76,23 @@ std::vector<char> closedArcs(const OrienteeringLp::Query& q, std::size_t n, std:
   return drop;
 }
 
+// The two children of branching on node i: out and in; on the orbit {i, mirror i} where the node is
+// mirror-invariant (i in, or both out).
+std::pair<Node, Node> splitOnNode(const Node& base, std::size_t i, std::size_t n,
+                                  const std::vector<std::size_t>& mirror) {
+  std::pair<Node, Node> c{base, base};
+  auto& [left, right] = c;
+  left.query.open.resize(n, 0);
+  left.query.open[i] = 0;
+  right.query.forced.resize(n, 0);
+  right.query.forced[i] = 1;
+  if (base.symmetric && mirror[i] != i) {
+    left.query.open[mirror[i]] = 0;
+    right.symmetric = false;
+  }
+  return c;
+}
+
 }  // namespace
 
 OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
@@ -60,7 +101,8 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
   Answer answer;
   double incumbent = floor;  // paths worth at most this do not matter
   std::priority_queue<Node, std::vector<Node>, ByBound> open;
-  open.push({kInf, root_query});
+  answer.mirrored = invariant(root_query, mirror_);
+  open.push({kInf, root_query, answer.mirrored});
   bool first = true;
   OrienteeringLp* lp = &lp_;  // the LP of the search: the borrowed one, or a smaller copy of it
   std::unique_ptr<OrienteeringLp> owned;
@@ -82,7 +124,7 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
       first = false;
     }
     if (!r.solved) {  // no answer from the solver: this node keeps its parent's bound, unexplored
-      open.push({node.bound, node.query});
+      open.push(node);
       break;
     }
     if (!r.feasible) continue;
@@ -92,12 +134,11 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
       incumbent = std::max(incumbent, round_down(r.bound));
       continue;
     }
-    Node left{bound, node.query}, right{bound, node.query};
-    fixByReducedCost(r, incumbent, round_down, left.query);
-    fixByReducedCost(r, incumbent, round_down, right.query);
+    Node base{bound, node.query, node.symmetric};
+    fixByReducedCost(r, incumbent, round_down, base.query);
     if (answer.nodes == 1 && r.y.size() > 0) {
       // The root's fixing holds for the whole search: without those arcs every later LP is smaller.
-      const std::vector<char> drop = closedArcs(left.query, r.y.size(), lp_.end());
+      const std::vector<char> drop = closedArcs(base.query, r.y.size(), lp_.end());
       std::size_t dropped = 0;
       for (char d : drop) dropped += d ? 1 : 0;
       if (4 * dropped >= drop.size()) {
@@ -105,18 +146,22 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
         lp = owned.get();
       }
     }
+    std::pair<Node, Node> children;
     if (r.branch_node < r.y.size()) {
-      const std::size_t i = r.branch_node;
-      left.query.open.resize(r.y.size(), 0);
-      left.query.open[i] = 0;  // out
-      right.query.forced.resize(r.y.size(), 0);
-      right.query.forced[i] = 1;  // in
+      children = splitOnNode(base, r.branch_node, r.y.size(), mirror_);
     } else {
+      children = {base, base};
+      auto& [left, right] = children;
+      const auto [i, j] = r.branch_arc;
       left.query.arcs_off.push_back(r.branch_arc);
       right.query.arcs_on.push_back(r.branch_arc);
+      if (node.symmetric && std::make_pair(mirror_[i], mirror_[j]) != r.branch_arc) {
+        left.query.arcs_off.emplace_back(mirror_[i], mirror_[j]);
+        right.symmetric = false;
+      }
     }
-    open.push(std::move(right));
-    open.push(std::move(left));
+    for (Node* child : {&children.second, &children.first})
+      if (child->bound > incumbent) open.push(std::move(*child));
   }
   double rest = -kInf;
   while (!open.empty()) {
