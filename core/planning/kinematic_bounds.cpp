@@ -9,7 +9,6 @@
 #include "planning/kinematic_model.h"
 #include "planning/orienteering_bnb.h"
 #include "planning/orienteering_lp.h"
-#include "planning/orienteering_symmetry.h"
 
 namespace pdm {
 namespace {
@@ -47,7 +46,8 @@ KinematicBounds::KinematicBounds(const KinematicModel& model, const BoundOptions
             std::min(shortest_[i * n_ + j], shortest_[i * n_ + k] + shortest_[k * n_ + j]);
   if (options.strong && n_ >= 2) {
     lp_ = std::make_unique<OrienteeringLp>(reward_, std::vector<OrienteeringLp::Resource>{{length_}}, end_);
-    mirror_ = findMirrorSymmetry(reward_, {length_}, end_);
+    // A mirror and a reversal of the instance, for the orbital branching of the LP's search.
+    symmetries_ = findSymmetries(reward_, {length_}, indexOf(p.start.last_waypoint_id), end_);
   }
 }
 
@@ -127,7 +127,7 @@ void KinematicBounds::sharpen(const VehicleState& s, std::size_t v, const std::v
     std::lock_guard lock(lp_mutex_);
     r = lp_->quickBound(q);
     if (!r.solved || s.reward + roundDown(r.bound) >= cutoff) {
-      OrienteeringBranchAndBound bnb(*lp_, mirror_);
+      OrienteeringBranchAndBound bnb(*lp_, symmetries_);
       // Only completions that beat the cutoff matter (a tie of reward cannot win: every route's margin is 1):
       // the answer is then the cutoff itself, or more.
       const double floor = std::isfinite(cutoff) ? cutoff - s.reward : -kInf;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "mission/node_bounds.h"
+#include "planning/orienteering_symmetry.h"
 
 namespace pdm {
 
@@ -37,11 +38,11 @@ class KinematicBounds : public NodeBoundSource {
   std::vector<double> shortest_;  // n x n, closed under shortest paths (rounded lengths break the triangle)
   std::size_t end_ = 0;
   double budget_ = 0.0, tolerance_ = 0.0;
-  double reward_gcd_ = 0.0;               // > 0: every reward is a whole multiple of it
-  std::unique_ptr<OrienteeringLp> lp_;    // BoundOptions::strong only
-  std::vector<std::size_t> mirror_;       // a mirror symmetry of the instance, or empty
-  long node_limit_ = 500;                 // branch-and-bound nodes per bound
-  std::function<bool()> stop_requested_;  // BoundOptions::stop_requested
+  double reward_gcd_ = 0.0;                       // > 0: every reward is a whole multiple of it
+  std::unique_ptr<OrienteeringLp> lp_;            // BoundOptions::strong only
+  std::vector<OrienteeringSymmetry> symmetries_;  // of the instance (orbital branching)
+  long node_limit_ = 500;                         // branch-and-bound nodes per bound
+  std::function<bool()> stop_requested_;          // BoundOptions::stop_requested
   mutable std::mutex lp_mutex_;
 
   [[nodiscard]] std::size_t indexOf(int id) const;

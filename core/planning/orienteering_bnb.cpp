@@ -17,26 +17,34 @@ constexpr int kRootRounds = 4;  // the root's cut loop may run this many times l
 struct Node {
   double bound;  // the parent's (rounded) bound: the most this node can be worth
   OrienteeringLp::Query query;
-  // The branching decisions that led here are mirror-invariant (reduced-cost fixing does not count: it
-  // closes only what cannot beat the incumbent, which the mirror image cannot either).
-  bool symmetric = false;
+  // Bit s: the branching decisions that led here are invariant under symmetry s (reduced-cost fixing does
+  // not count: it closes only what cannot beat the incumbent, which an image cannot either).
+  unsigned symmetric = 0;
 };
 
-// Whether the mirror maps the root query onto itself: the start fixed, the same nodes open and forced, the
-// same arcs fixed.
-bool invariant(const OrienteeringLp::Query& q, const std::vector<std::size_t>& mirror) {
-  const std::size_t n = mirror.size();
-  if (n == 0 || q.start >= n || mirror[q.start] != q.start) return false;
+using Symmetry = OrienteeringBranchAndBound::Symmetry;
+
+// The image of arc (i, j): (sigma i, sigma j), or (sigma j, sigma i) for a reversal.
+std::pair<std::size_t, std::size_t> image(const Symmetry& g, std::size_t i, std::size_t j) {
+  return g.reversed ? std::make_pair(g.sigma[j], g.sigma[i]) : std::make_pair(g.sigma[i], g.sigma[j]);
+}
+
+// Whether the symmetry maps the root query onto itself: the start fixed (a reversal: swapped with the end),
+// the same nodes open and forced, the same arcs fixed.
+bool invariant(const OrienteeringLp::Query& q, const Symmetry& g, std::size_t end) {
+  const std::size_t n = g.sigma.size();
+  if (n == 0 || q.start >= n || end >= n) return false;
+  const bool ends_kept = g.reversed ? g.sigma[q.start] == end && g.sigma[end] == q.start
+                                    : g.sigma[q.start] == q.start && g.sigma[end] == end;
+  if (!ends_kept) return false;
   const auto flag = [](const std::vector<char>& v, std::size_t i) { return i < v.size() && v[i] != 0; };
   for (std::size_t i = 0; i < n; ++i)
-    if (flag(q.open, i) != flag(q.open, mirror[i]) || flag(q.forced, i) != flag(q.forced, mirror[i]))
+    if (flag(q.open, i) != flag(q.open, g.sigma[i]) || flag(q.forced, i) != flag(q.forced, g.sigma[i]))
       return false;
   using Arcs = std::vector<std::pair<std::size_t, std::size_t>>;
   const auto closed = [&](const Arcs& arcs) {
     for (const auto& [i, j] : arcs)
-      if (i >= n || j >= n ||
-          std::find(arcs.begin(), arcs.end(), std::make_pair(mirror[i], mirror[j])) == arcs.end())
-        return false;
+      if (i >= n || j >= n || std::find(arcs.begin(), arcs.end(), image(g, i, j)) == arcs.end()) return false;
     return true;
   };
   return closed(q.arcs_off) && closed(q.arcs_on);
@@ -76,19 +84,28 @@ std::vector<char> closedArcs(const OrienteeringLp::Query& q, std::size_t n, std:
   return drop;
 }
 
-// The two children of branching on node i: out and in; on the orbit {i, mirror i} where the node is
-// mirror-invariant (i in, or both out).
+// The two children of branching on node i: out and in; on an orbit where the node is invariant under some
+// symmetries: i in (invariant under those that fix i), or i and all its images out (invariant under those
+// that map that set onto itself).
 std::pair<Node, Node> splitOnNode(const Node& base, std::size_t i, std::size_t n,
-                                  const std::vector<std::size_t>& mirror) {
+                                  const std::vector<Symmetry>& symmetries) {
   std::pair<Node, Node> c{base, base};
   auto& [left, right] = c;
   left.query.open.resize(n, 0);
-  left.query.open[i] = 0;
   right.query.forced.resize(n, 0);
   right.query.forced[i] = 1;
-  if (base.symmetric && mirror[i] != i) {
-    left.query.open[mirror[i]] = 0;
-    right.symmetric = false;
+  std::vector<char> out(n, 0);
+  out[i] = 1;
+  for (std::size_t s = 0; s < symmetries.size(); ++s)
+    if (base.symmetric >> s & 1) out[symmetries[s].sigma[i]] = 1;
+  for (std::size_t v = 0; v < n; ++v)
+    if (out[v]) left.query.open[v] = 0;
+  for (std::size_t s = 0; s < symmetries.size(); ++s) {
+    if (!(base.symmetric >> s & 1)) continue;
+    const std::vector<std::size_t>& sigma = symmetries[s].sigma;
+    if (sigma[i] != i) right.symmetric &= ~(1u << s);
+    for (std::size_t v = 0; v < n; ++v)
+      if (out[v] && !out[sigma[v]]) left.symmetric &= ~(1u << s);
   }
   return c;
 }
@@ -101,8 +118,13 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
   Answer answer;
   double incumbent = floor;  // paths worth at most this do not matter
   std::priority_queue<Node, std::vector<Node>, ByBound> open;
-  answer.mirrored = invariant(root_query, mirror_);
-  open.push({kInf, root_query, answer.mirrored});
+  unsigned root_symmetric = 0;
+  for (std::size_t s = 0; s < symmetries_.size() && s < 32; ++s)
+    if (invariant(root_query, symmetries_[s], lp_.end())) {
+      root_symmetric |= 1u << s;
+      ++answer.symmetries;
+    }
+  open.push({kInf, root_query, root_symmetric});
   bool first = true;
   OrienteeringLp* lp = &lp_;  // the LP of the search: the borrowed one, or a smaller copy of it
   std::unique_ptr<OrienteeringLp> owned;
@@ -148,16 +170,21 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
     }
     std::pair<Node, Node> children;
     if (r.branch_node < r.y.size()) {
-      children = splitOnNode(base, r.branch_node, r.y.size(), mirror_);
+      children = splitOnNode(base, r.branch_node, r.y.size(), symmetries_);
     } else {
       children = {base, base};
       auto& [left, right] = children;
       const auto [i, j] = r.branch_arc;
       left.query.arcs_off.push_back(r.branch_arc);
       right.query.arcs_on.push_back(r.branch_arc);
-      if (node.symmetric && std::make_pair(mirror_[i], mirror_[j]) != r.branch_arc) {
-        left.query.arcs_off.emplace_back(mirror_[i], mirror_[j]);
-        right.symmetric = false;
+      // The arc in, or it and its images out: the second child keeps no symmetry (the simple, safe side).
+      left.symmetric = 0;
+      for (std::size_t s = 0; s < symmetries_.size(); ++s) {
+        if (!(node.symmetric >> s & 1)) continue;
+        const auto mapped = image(symmetries_[s], i, j);
+        if (mapped == r.branch_arc) continue;
+        left.query.arcs_off.push_back(mapped);
+        right.symmetric &= ~(1u << s);
       }
     }
     for (Node* child : {&children.second, &children.first})

@@ -17,22 +17,24 @@
 #include <vector>
 
 #include "planning/orienteering_lp.h"
+#include "planning/orienteering_symmetry.h"
 
 namespace pdm {
 
 class OrienteeringBranchAndBound {
  public:
-  // `mirror`: a symmetry of the instance (planning/orienteering_symmetry.h) or empty. Where a node's
-  // branching decisions are mirror-invariant, it branches on an orbit: a node (or an arc) in, or it and its
-  // image both out, since the mirror image of every path of the second kind is a path of the first.
-  explicit OrienteeringBranchAndBound(OrienteeringLp& lp, std::vector<std::size_t> mirror = {})
-      : lp_(lp), mirror_(std::move(mirror)) {}
+  using Symmetry = OrienteeringSymmetry;  // planning/orienteering_symmetry.h
+  // Where a node's branching decisions are invariant under some of `symmetries`, it branches on an orbit:
+  // a node in, or it and its images all out, since the image of every path of the second kind is a path of
+  // the first.
+  explicit OrienteeringBranchAndBound(OrienteeringLp& lp, std::vector<Symmetry> symmetries = {})
+      : lp_(lp), symmetries_(std::move(symmetries)) {}
 
   struct Answer {
     double bound = 0.0;           // >= every path's reward after the start (or = floor when none beats it)
     bool complete = false;        // the search finished: `bound` is exact (or nothing beats the floor)
     long nodes = 0;               // branch-and-bound nodes solved
-    bool mirrored = false;        // the root was mirror-invariant: orbital branching was used
+    int symmetries = 0;           // of those given, how many map the root onto itself (orbital branching)
     OrienteeringLp::Result root;  // the relaxation at the root (for its first-arc bounds)
   };
   // `query`: the root (its cutoff is ignored). `floor`: only paths collecting more than this matter (the
@@ -42,7 +44,7 @@ class OrienteeringBranchAndBound {
 
  private:
   OrienteeringLp& lp_;
-  std::vector<std::size_t> mirror_;
+  std::vector<Symmetry> symmetries_;
 };
 
 }  // namespace pdm

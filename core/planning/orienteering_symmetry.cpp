@@ -2,6 +2,8 @@
 #include "planning/orienteering_symmetry.h"
 
 #include <algorithm>
+#include <map>
+#include <utility>
 
 namespace pdm {
 namespace {
@@ -9,10 +11,16 @@ namespace {
 // The backtracking state: sigma so far (n: unassigned) and the candidates of each node.
 class MirrorSearch {
  public:
-  MirrorSearch(const std::vector<double>& rewards, const std::vector<std::vector<double>>& costs, long limit)
-      : n_(rewards.size()), costs_(costs), limit_(limit), sigma_(rewards.size(), rewards.size()) {
-    // A node's image has its reward and, per resource, the same multisets of costs out of it and into it.
-    std::vector<std::vector<double>> signature(n_);
+  MirrorSearch(const std::vector<double>& rewards, const std::vector<std::vector<double>>& costs,
+               bool reversed, long limit)
+      : n_(rewards.size()),
+        costs_(costs),
+        reversed_(reversed),
+        limit_(limit),
+        sigma_(rewards.size(), rewards.size()) {
+    // A node's image has its reward and, per resource, the same multisets of costs out of it and into it
+    // (into it and out of it, reversed).
+    std::vector<std::vector<double>> signature(n_), image(n_);
     for (std::size_t i = 0; i < n_; ++i) {
       signature[i].push_back(rewards[i]);
       for (const std::vector<double>& c : costs_) {
@@ -25,21 +33,21 @@ class MirrorSearch {
         std::sort(in.begin(), in.end());
         signature[i].insert(signature[i].end(), out.begin(), out.end());
         signature[i].insert(signature[i].end(), in.begin(), in.end());
+        image[i].insert(image[i].end(), (reversed ? in : out).begin(), (reversed ? in : out).end());
+        image[i].insert(image[i].end(), (reversed ? out : in).begin(), (reversed ? out : in).end());
       }
+      image[i].insert(image[i].begin(), rewards[i]);
     }
-    // Grouped by sorting (comparing every pair would cost n^3 on large instances).
-    std::vector<std::size_t> order(n_);
-    for (std::size_t i = 0; i < n_; ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return signature[a] < signature[b]; });
+    // Matched through a map (comparing every pair would cost n^3 on large instances).
+    std::map<std::vector<double>, std::vector<std::size_t>> by_signature;
+    for (std::size_t i = 0; i < n_; ++i) by_signature[signature[i]].push_back(i);
     candidates_.resize(n_);
-    for (std::size_t g = 0; g < n_;) {
-      std::size_t h = g + 1;
-      while (h < n_ && signature[order[h]] == signature[order[g]]) ++h;
-      for (std::size_t u = g; u < h; ++u)
-        for (std::size_t v = g; v < h; ++v) candidates_[order[u]].push_back(order[v]);
-      g = h;
+    for (std::size_t j = 0; j < n_; ++j) {
+      const auto it = by_signature.find(image[j]);
+      if (it == by_signature.end()) continue;
+      for (std::size_t i : it->second) candidates_[i].push_back(j);
     }
+    for (auto& c : candidates_) std::sort(c.begin(), c.end());
   }
 
   [[nodiscard]] const std::vector<std::size_t>& candidates(std::size_t i) const { return candidates_[i]; }
@@ -76,8 +84,9 @@ class MirrorSearch {
   }
 
  private:
-  // Whether the arcs a <-> b and their images c <-> d cost the same in every resource.
+  // Whether the arcs a <-> b and their images c <-> d (d <-> c, reversed) cost the same in every resource.
   [[nodiscard]] bool same(std::size_t a, std::size_t b, std::size_t c, std::size_t d) const {
+    if (reversed_) std::swap(c, d);
     for (const std::vector<double>& cost : costs_)
       if (!(cost[a * n_ + b] == cost[c * n_ + d]) || !(cost[b * n_ + a] == cost[d * n_ + c])) {
         // Equal infinities compare equal; anything else (NaN included) breaks the symmetry.
@@ -88,6 +97,7 @@ class MirrorSearch {
 
   std::size_t n_;
   const std::vector<std::vector<double>>& costs_;
+  bool reversed_;
   long limit_;
   std::vector<std::size_t> sigma_;
   std::vector<std::vector<std::size_t>> candidates_;
@@ -96,28 +106,47 @@ class MirrorSearch {
 }  // namespace
 
 std::vector<std::size_t> findMirrorSymmetry(const std::vector<double>& rewards,
-                                            const std::vector<std::vector<double>>& costs, std::size_t end,
-                                            long step_limit) {
+                                            const std::vector<std::vector<double>>& costs, std::size_t start,
+                                            std::size_t end, bool reversed, long step_limit) {
   const std::size_t n = rewards.size();
-  if (n < 3 || end >= n || costs.empty()) return {};
+  if (n < 3 || end >= n || start >= n || costs.empty() || (reversed && start == end)) return {};
   for (const std::vector<double>& c : costs)
     if (c.size() != n * n) return {};
-  MirrorSearch search(rewards, costs, step_limit);
-  if (!search.assign(end, end)) return {};
+  MirrorSearch search(rewards, costs, reversed, step_limit);
+  if (!(reversed ? search.assign(start, end) : search.assign(end, end) && search.assign(start, start)))
+    return {};
   // The first node that moves: each candidate pair in turn, the rest completed by backtracking.
   for (std::size_t a = 0; a < n; ++a)
     for (std::size_t b : search.candidates(a)) {
-      if (b <= a || b == end || a == end) continue;
+      if (b <= a || search.sigma()[a] != n || search.sigma()[b] != n) continue;
       if (search.assign(a, b)) {
-        for (std::size_t f = 0; f < a; ++f) search.assign(f, f);  // the nodes before a stay (else found)
-        bool fixed = true;
-        for (std::size_t f = 0; f < a; ++f) fixed = fixed && search.sigma()[f] == f;
+        bool fixed = true;  // the free nodes before a stay (else a smaller a would have been found)
+        for (std::size_t f = 0; f < a && fixed; ++f)
+          if (search.sigma()[f] == n) fixed = search.assign(f, f);
         if (fixed && search.complete(0)) return search.sigma();
         for (std::size_t f = 0; f < n; ++f)
-          if (f != end) search.unassign(f);
+          if (f != start && f != end) search.unassign(f);
       }
     }
   return {};
+}
+
+std::vector<OrienteeringSymmetry> findSymmetries(const std::vector<double>& rewards,
+                                                 const std::vector<std::vector<double>>& costs,
+                                                 std::size_t start, std::size_t end) {
+  std::vector<std::size_t> mirror = findMirrorSymmetry(rewards, costs, start, end, false);
+  std::vector<std::size_t> reversal = findMirrorSymmetry(rewards, costs, start, end, true);
+  std::vector<OrienteeringSymmetry> out;
+  if (!mirror.empty() && !reversal.empty()) {
+    std::vector<std::size_t> product(mirror.size());
+    for (std::size_t i = 0; i < product.size(); ++i) product[i] = mirror[reversal[i]];
+    bool involution = true;
+    for (std::size_t i = 0; i < product.size(); ++i) involution = involution && product[product[i]] == i;
+    if (involution) out.push_back({std::move(product), true});
+  }
+  if (!mirror.empty()) out.push_back({std::move(mirror), false});
+  if (!reversal.empty()) out.push_back({std::move(reversal), true});
+  return out;
 }
 
 }  // namespace pdm
