@@ -41,8 +41,8 @@ class KinematicBounds : public NodeBoundSource {
   double reward_gcd_ = 0.0;                       // > 0: every reward is a whole multiple of it
   std::unique_ptr<OrienteeringLp> lp_;            // BoundOptions::strong only
   std::vector<OrienteeringSymmetry> symmetries_;  // of the instance (orbital branching)
-  long node_limit_ = 500;                         // branch-and-bound nodes per bound
-  std::function<bool()> stop_requested_;          // BoundOptions::stop_requested
+  long node_limit_ = 500;  // branch-and-bound nodes per bound below the start (none at the start)
+  std::function<bool()> stop_requested_;  // BoundOptions::stop_requested
   mutable std::mutex lp_mutex_;
 
   [[nodiscard]] std::size_t indexOf(int id) const;

@@ -110,6 +110,26 @@ std::pair<Node, Node> splitOnNode(const Node& base, std::size_t i, std::size_t n
   return c;
 }
 
+// The two children of branching on an arc: off (with its images where the node is invariant: the image of
+// a path that flies an image flies the arc itself), and on. The first keeps no symmetry (the simple, safe
+// side), the second those that map the arc onto itself.
+std::pair<Node, Node> splitOnArc(const Node& base, std::pair<std::size_t, std::size_t> arc,
+                                 const std::vector<Symmetry>& symmetries) {
+  std::pair<Node, Node> c{base, base};
+  auto& [left, right] = c;
+  left.query.arcs_off.push_back(arc);
+  right.query.arcs_on.push_back(arc);
+  left.symmetric = 0;
+  for (std::size_t s = 0; s < symmetries.size(); ++s) {
+    if (!(base.symmetric >> s & 1)) continue;
+    const auto mapped = image(symmetries[s], arc.first, arc.second);
+    if (mapped == arc) continue;
+    left.query.arcs_off.push_back(mapped);
+    right.symmetric &= ~(1u << s);
+  }
+  return c;
+}
+
 }  // namespace
 
 OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
@@ -168,25 +188,9 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
         lp = owned.get();
       }
     }
-    std::pair<Node, Node> children;
-    if (r.branch_node < r.y.size()) {
-      children = splitOnNode(base, r.branch_node, r.y.size(), symmetries_);
-    } else {
-      children = {base, base};
-      auto& [left, right] = children;
-      const auto [i, j] = r.branch_arc;
-      left.query.arcs_off.push_back(r.branch_arc);
-      right.query.arcs_on.push_back(r.branch_arc);
-      // The arc in, or it and its images out: the second child keeps no symmetry (the simple, safe side).
-      left.symmetric = 0;
-      for (std::size_t s = 0; s < symmetries_.size(); ++s) {
-        if (!(node.symmetric >> s & 1)) continue;
-        const auto mapped = image(symmetries_[s], i, j);
-        if (mapped == r.branch_arc) continue;
-        left.query.arcs_off.push_back(mapped);
-        right.symmetric &= ~(1u << s);
-      }
-    }
+    std::pair<Node, Node> children = r.branch_node < r.y.size()
+                                         ? splitOnNode(base, r.branch_node, r.y.size(), symmetries_)
+                                         : splitOnArc(base, r.branch_arc, symmetries_);
     for (Node* child : {&children.second, &children.first})
       if (child->bound > incumbent) open.push(std::move(*child));
   }
