@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "mission/node_bounds.h"
+#include "planning/orienteering_symmetry.h"
 
 namespace pdm {
 
@@ -37,9 +38,10 @@ class KinematicBounds : public NodeBoundSource {
   std::vector<double> shortest_;  // n x n, closed under shortest paths (rounded lengths break the triangle)
   std::size_t end_ = 0;
   double budget_ = 0.0, tolerance_ = 0.0;
-  double reward_gcd_ = 0.0;               // > 0: every reward is a whole multiple of it
-  std::unique_ptr<OrienteeringLp> lp_;    // BoundOptions::strong only
-  long node_limit_ = 500;                 // branch-and-bound nodes per bound
+  double reward_gcd_ = 0.0;                       // > 0: every reward is a whole multiple of it
+  std::unique_ptr<OrienteeringLp> lp_;            // BoundOptions::strong only
+  std::vector<OrienteeringSymmetry> symmetries_;  // of the instance (orbital branching)
+  long node_limit_ = 500;  // branch-and-bound nodes per bound below the start (none at the start)
   std::function<bool()> stop_requested_;  // BoundOptions::stop_requested
   mutable std::mutex lp_mutex_;
 

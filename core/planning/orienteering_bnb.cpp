@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <queue>
+#include <utility>
 
 namespace pdm {
 namespace {
@@ -16,7 +17,38 @@ constexpr int kRootRounds = 4;  // the root's cut loop may run this many times l
 struct Node {
   double bound;  // the parent's (rounded) bound: the most this node can be worth
   OrienteeringLp::Query query;
+  // Bit s: the branching decisions that led here are invariant under symmetry s (reduced-cost fixing does
+  // not count: it closes only what cannot beat the incumbent, which an image cannot either).
+  unsigned symmetric = 0;
 };
+
+using Symmetry = OrienteeringBranchAndBound::Symmetry;
+
+// The image of arc (i, j): (sigma i, sigma j), or (sigma j, sigma i) for a reversal.
+std::pair<std::size_t, std::size_t> image(const Symmetry& g, std::size_t i, std::size_t j) {
+  return g.reversed ? std::make_pair(g.sigma[j], g.sigma[i]) : std::make_pair(g.sigma[i], g.sigma[j]);
+}
+
+// Whether the symmetry maps the root query onto itself: the start fixed (a reversal: swapped with the end),
+// the same nodes open and forced, the same arcs fixed.
+bool invariant(const OrienteeringLp::Query& q, const Symmetry& g, std::size_t end) {
+  const std::size_t n = g.sigma.size();
+  if (n == 0 || q.start >= n || end >= n) return false;
+  const bool ends_kept = g.reversed ? g.sigma[q.start] == end && g.sigma[end] == q.start
+                                    : g.sigma[q.start] == q.start && g.sigma[end] == end;
+  if (!ends_kept) return false;
+  const auto flag = [](const std::vector<char>& v, std::size_t i) { return i < v.size() && v[i] != 0; };
+  for (std::size_t i = 0; i < n; ++i)
+    if (flag(q.open, i) != flag(q.open, g.sigma[i]) || flag(q.forced, i) != flag(q.forced, g.sigma[i]))
+      return false;
+  using Arcs = std::vector<std::pair<std::size_t, std::size_t>>;
+  const auto closed = [&](const Arcs& arcs) {
+    for (const auto& [i, j] : arcs)
+      if (i >= n || j >= n || std::find(arcs.begin(), arcs.end(), image(g, i, j)) == arcs.end()) return false;
+    return true;
+  };
+  return closed(q.arcs_off) && closed(q.arcs_on);
+}
 
 struct ByBound {
   bool operator()(const Node& a, const Node& b) const { return a.bound < b.bound; }
@@ -52,6 +84,52 @@ std::vector<char> closedArcs(const OrienteeringLp::Query& q, std::size_t n, std:
   return drop;
 }
 
+// The two children of branching on node i: out and in; on an orbit where the node is invariant under some
+// symmetries: i in (invariant under those that fix i), or i and all its images out (invariant under those
+// that map that set onto itself).
+std::pair<Node, Node> splitOnNode(const Node& base, std::size_t i, std::size_t n,
+                                  const std::vector<Symmetry>& symmetries) {
+  std::pair<Node, Node> c{base, base};
+  auto& [left, right] = c;
+  left.query.open.resize(n, 0);
+  right.query.forced.resize(n, 0);
+  right.query.forced[i] = 1;
+  std::vector<char> out(n, 0);
+  out[i] = 1;
+  for (std::size_t s = 0; s < symmetries.size(); ++s)
+    if (base.symmetric >> s & 1) out[symmetries[s].sigma[i]] = 1;
+  for (std::size_t v = 0; v < n; ++v)
+    if (out[v]) left.query.open[v] = 0;
+  for (std::size_t s = 0; s < symmetries.size(); ++s) {
+    if (!(base.symmetric >> s & 1)) continue;
+    const std::vector<std::size_t>& sigma = symmetries[s].sigma;
+    if (sigma[i] != i) right.symmetric &= ~(1u << s);
+    for (std::size_t v = 0; v < n; ++v)
+      if (out[v] && !out[sigma[v]]) left.symmetric &= ~(1u << s);
+  }
+  return c;
+}
+
+// The two children of branching on an arc: off (with its images where the node is invariant: the image of
+// a path that flies an image flies the arc itself), and on. The first keeps no symmetry (the simple, safe
+// side), the second those that map the arc onto itself.
+std::pair<Node, Node> splitOnArc(const Node& base, std::pair<std::size_t, std::size_t> arc,
+                                 const std::vector<Symmetry>& symmetries) {
+  std::pair<Node, Node> c{base, base};
+  auto& [left, right] = c;
+  left.query.arcs_off.push_back(arc);
+  right.query.arcs_on.push_back(arc);
+  left.symmetric = 0;
+  for (std::size_t s = 0; s < symmetries.size(); ++s) {
+    if (!(base.symmetric >> s & 1)) continue;
+    const auto mapped = image(symmetries[s], arc.first, arc.second);
+    if (mapped == arc) continue;
+    left.query.arcs_off.push_back(mapped);
+    right.symmetric &= ~(1u << s);
+  }
+  return c;
+}
+
 }  // namespace
 
 OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
@@ -60,7 +138,13 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
   Answer answer;
   double incumbent = floor;  // paths worth at most this do not matter
   std::priority_queue<Node, std::vector<Node>, ByBound> open;
-  open.push({kInf, root_query});
+  unsigned root_symmetric = 0;
+  for (std::size_t s = 0; s < symmetries_.size() && s < 32; ++s)
+    if (invariant(root_query, symmetries_[s], lp_.end())) {
+      root_symmetric |= 1u << s;
+      ++answer.symmetries;
+    }
+  open.push({kInf, root_query, root_symmetric});
   bool first = true;
   OrienteeringLp* lp = &lp_;  // the LP of the search: the borrowed one, or a smaller copy of it
   std::unique_ptr<OrienteeringLp> owned;
@@ -82,7 +166,7 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
       first = false;
     }
     if (!r.solved) {  // no answer from the solver: this node keeps its parent's bound, unexplored
-      open.push({node.bound, node.query});
+      open.push(node);
       break;
     }
     if (!r.feasible) continue;
@@ -92,12 +176,11 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
       incumbent = std::max(incumbent, round_down(r.bound));
       continue;
     }
-    Node left{bound, node.query}, right{bound, node.query};
-    fixByReducedCost(r, incumbent, round_down, left.query);
-    fixByReducedCost(r, incumbent, round_down, right.query);
+    Node base{bound, node.query, node.symmetric};
+    fixByReducedCost(r, incumbent, round_down, base.query);
     if (answer.nodes == 1 && r.y.size() > 0) {
       // The root's fixing holds for the whole search: without those arcs every later LP is smaller.
-      const std::vector<char> drop = closedArcs(left.query, r.y.size(), lp_.end());
+      const std::vector<char> drop = closedArcs(base.query, r.y.size(), lp_.end());
       std::size_t dropped = 0;
       for (char d : drop) dropped += d ? 1 : 0;
       if (4 * dropped >= drop.size()) {
@@ -105,18 +188,11 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
         lp = owned.get();
       }
     }
-    if (r.branch_node < r.y.size()) {
-      const std::size_t i = r.branch_node;
-      left.query.open.resize(r.y.size(), 0);
-      left.query.open[i] = 0;  // out
-      right.query.forced.resize(r.y.size(), 0);
-      right.query.forced[i] = 1;  // in
-    } else {
-      left.query.arcs_off.push_back(r.branch_arc);
-      right.query.arcs_on.push_back(r.branch_arc);
-    }
-    open.push(std::move(right));
-    open.push(std::move(left));
+    std::pair<Node, Node> children = r.branch_node < r.y.size()
+                                         ? splitOnNode(base, r.branch_node, r.y.size(), symmetries_)
+                                         : splitOnArc(base, r.branch_arc, symmetries_);
+    for (Node* child : {&children.second, &children.first})
+      if (child->bound > incumbent) open.push(std::move(*child));
   }
   double rest = -kInf;
   while (!open.empty()) {
