@@ -74,8 +74,8 @@ CandidateList::CandidateList(QWidget* parent) : QWidget(parent), table_(new QTab
   table_->horizontalHeaderItem(kPFail)->setToolTip(
       tr("Probability of failure under the mission's uncertainty: the share of Monte-Carlo flights (the "
          "evaluation samples, independent of the planner's) that fail"));
-  table_->horizontalHeaderItem(kPFailUpper)
-      ->setToolTip(tr("One-sided 95 % Clopper-Pearson upper bound on the probability of failure"));
+  table_->horizontalHeaderItem(kPFailUpper)->setToolTip(
+      tr("One-sided 95 % Clopper-Pearson upper bound on the probability of failure"));
   setUncertaintyColumnsVisible(false);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
@@ -186,8 +186,8 @@ void CandidateList::setNoReturn(int row, const PointOfNoReturn& p, const QString
   fit_timer_.start(0);
 }
 
-void CandidateList::setFailureProbability(int row, std::optional<double> p_failure,
-                                          std::optional<double> upper, int samples) {
+void CandidateList::setFailureProbability(int row, std::optional<double> p_failure, std::optional<double> upper,
+                                          int samples) {
   if (row < 0 || row >= table_->rowCount() || !candidateAt(row)) return;
   auto percent = [&](std::optional<double> v) {
     if (!v) {

@@ -38,8 +38,7 @@ class CandidateList : public QWidget {
   void setNoReturn(int row, const PointOfNoReturn& no_return, const QString& note = {});
   // Fills the P(failure) cells of a row: the Monte-Carlo estimate over `samples` flights and its one-sided
   // 95 % Clopper-Pearson bound; nullopt: not predicted under uncertainty ("-").
-  void setFailureProbability(int row, std::optional<double> p_failure, std::optional<double> upper,
-                             int samples);
+  void setFailureProbability(int row, std::optional<double> p_failure, std::optional<double> upper, int samples);
   // Shows the P(failure) columns (the mission has an uncertainty block) or hides them.
   void setUncertaintyColumnsVisible(bool visible);
   // Before take-off (no fault) the routes are the whole mission from home: the headers say so.

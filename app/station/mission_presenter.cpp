@@ -28,19 +28,12 @@ QString noReturnNote(const RoutePrediction& p) {
   const UncertainPrediction& u = *p.uncertain;
   QString deterministic;
   switch (p.no_return.kind) {
-    case PointOfNoReturn::Kind::At:
-      deterministic = QObject::tr("%1 s").arg(p.no_return.t_s, 0, 'f', 0);
-      break;
-    case PointOfNoReturn::Kind::Always:
-      deterministic = QObject::tr("always");
-      break;
-    case PointOfNoReturn::Kind::Never:
-      deterministic = QObject::tr("never");
-      break;
+    case PointOfNoReturn::Kind::At: deterministic = QObject::tr("%1 s").arg(p.no_return.t_s, 0, 'f', 0); break;
+    case PointOfNoReturn::Kind::Always: deterministic = QObject::tr("always"); break;
+    case PointOfNoReturn::Kind::Never: deterministic = QObject::tr("never"); break;
   }
-  return QObject::tr(
-             "Under uncertainty, at risk %1: a direct return started then gets home on all but %2 of %3 "
-             "samples (deterministic: %4)")
+  return QObject::tr("Under uncertainty, at risk %1: a direct return started then gets home on all but %2 of %3 "
+                     "samples (deterministic: %4)")
       .arg(u.risk, 0, 'g', 3)
       .arg(UncertaintySettings::allowedFailures(u.risk, u.no_return_samples))
       .arg(u.no_return_samples)
@@ -215,8 +208,7 @@ void MissionPresenter::showNoReturn() {
         views_.candidates->setNoReturn(row, p->no_return, rallyNoReturnNote(*p));
       if (p->uncertain)
         views_.candidates->setFailureProbability(row, p->uncertain->summary.p_failure,
-                                                 p->uncertain->summary.p_failure_upper,
-                                                 p->uncertain->summary.samples);
+                                                 p->uncertain->summary.p_failure_upper, p->uncertain->summary.samples);
       else
         views_.candidates->setFailureProbability(row, std::nullopt, std::nullopt, 0);
     }

@@ -3,8 +3,8 @@
 // on the map, the 70 C line on the temperature plot), a bad file is refused and the document stays, files
 // round-trip, autosave writes a loadable recovery file, settings persist.
 #include <QComboBox>
-#include <QDoubleSpinBox>
 #include <QLabel>
+#include <QDoubleSpinBox>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -338,7 +338,7 @@ class StationTest : public QObject {
     w.edits()->moveWaypoint(9, 1300, 6000);
     QVERIFY(!w.presenter()->outcome());
     QVERIFY(w.mapView()->scene().chosen_route.empty());
-    QCOMPARE(best->text(), QStringLiteral("-"));  // no stale figures beside the changed mission
+    QCOMPARE(best->text(), QStringLiteral("-"));   // no stale figures beside the changed mission
     w.document()->undoStack()->undo();
     QCOMPARE(w.mapView()->scene().find(9)->x_m, 1200.0);
   }
