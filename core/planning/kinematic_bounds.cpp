@@ -9,21 +9,12 @@
 #include "planning/kinematic_model.h"
 #include "planning/orienteering_bnb.h"
 #include "planning/orienteering_lp.h"
+#include "planning/reward_step.h"
 
 namespace pdm {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// The greatest common divisor of rewards that are all whole numbers up to 1e9; 0 otherwise (or all 0).
-double rewardGcd(const std::vector<double>& rewards) {
-  long long g = 0;
-  for (double r : rewards) {
-    if (r != std::round(r) || std::abs(r) > 1e9) return 0.0;
-    g = std::gcd(g, static_cast<long long>(std::llround(std::abs(r))));
-  }
-  return static_cast<double>(g);
-}
 
 }  // namespace
 
@@ -37,7 +28,7 @@ KinematicBounds::KinematicBounds(const KinematicModel& model, const BoundOptions
   end_ = model.indexOf(p.terminals.front());
   stop_requested_ = options.stop_requested;
   tolerance_ = 1e-9 * std::max(1.0, std::abs(budget_));
-  reward_gcd_ = rewardGcd(reward_);
+  reward_gcd_ = wholeRewardStep(reward_);
   shortest_ = length_;
   for (std::size_t k = 0; k < n_; ++k)
     for (std::size_t i = 0; i < n_; ++i)
@@ -60,10 +51,7 @@ std::size_t KinematicBounds::indexOf(int id) const {
 }
 
 double KinematicBounds::roundDown(double completion) const {
-  if (!(completion > -kInf) || !std::isfinite(completion)) return completion;
-  const double eps = 1e-6 * std::max(1.0, std::abs(completion));
-  if (reward_gcd_ <= 0.0) return completion;
-  return reward_gcd_ * std::floor((completion + eps) / reward_gcd_);
+  return roundDownToStep(completion, reward_gcd_);
 }
 
 NodeBounds KinematicBounds::evaluate(const VehicleState& s, const std::vector<int>& unvisited,

@@ -3,12 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <vector>
 
 #include "mission/leg_cost_matrix.h"
 #include "planning/orienteering_bnb.h"
 #include "planning/orienteering_lp.h"
+#include "planning/reward_step.h"
 
 namespace pdm {
 namespace {
@@ -58,16 +58,6 @@ MissionGraph buildGraph(const ReplanningProblem& p, const FlightModel& model) {
   return g;
 }
 
-// The greatest common divisor of rewards that are all whole numbers up to 1e9; 0 otherwise (or all 0).
-double wholeRewardStep(const std::vector<double>& rewards) {
-  long long g = 0;
-  for (double r : rewards) {
-    if (r != std::round(r) || std::abs(r) > 1e9) return 0.0;
-    g = std::gcd(g, static_cast<long long>(std::llround(std::abs(r))));
-  }
-  return static_cast<double>(g);
-}
-
 }  // namespace
 
 MissionUpperBound missionUpperBound(const ReplanningProblem& problem, const FlightModel& model,
@@ -83,12 +73,7 @@ MissionUpperBound missionUpperBound(const ReplanningProblem& problem, const Flig
   q.count_end = true;
   q.stop_requested = options.stop_requested;
   const double step = wholeRewardStep(g.reward);
-  // A bound on a sum of whole rewards is a whole multiple of their divisor (a rounding slip of the LP's
-  // 1e-6 is not a reward).
-  const auto round_down = [step](double b) {
-    if (step <= 0.0 || !std::isfinite(b)) return b;
-    return step * std::floor((b + 1e-6 * std::max(1.0, std::abs(b))) / step);
-  };
+  const auto round_down = [step](double b) { return roundDownToStep(b, step); };
   const double start_reward = problem.start.reward;
   const double floor = std::isfinite(options.floor) ? options.floor - start_reward : -kInf;
   OrienteeringBranchAndBound bnb(lp);
