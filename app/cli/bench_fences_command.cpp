@@ -10,6 +10,7 @@
 #include "mission/leg_table.h"
 #include "mission/replanning_problem.h"
 #include "mission/route_prediction.h"
+#include "number_checks.h"
 #include "planning/planner_registry.h"
 #include "scenario_argument.h"
 
@@ -151,7 +152,7 @@ void addBenchFencesCommand(CLI::App& bench, CommandContext& ctx) {
       "(fence_tables.md, .csv; docs/benchmarks.md)");
   sub->add_option("--runs", args->runs, "planning runs per row (the median time is reported)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   sub->add_option("--out", args->out, "directory for the tables")->capture_default_str();
   sub->add_option("--scenarios", args->scenarios,
                   "directory holding paper-10wp.json and paper-10wp-fenced.json")

@@ -12,6 +12,7 @@
 
 #include "bench_figures.h"
 #include "bench_runner.h"
+#include "number_checks.h"
 #include "paper_benchmark.h"
 #include "planning/flight_model_factory.h"
 #include "planning/mission_upper_bound.h"
@@ -342,14 +343,14 @@ void addBenchPreflightCommand(CLI::App& bench, CommandContext& ctx) {
   sub->add_option("--long-legs", args->long_legs,
                   "and a budget of legs integrated for them, whichever ends first (reproducible on any "
                   "machine; default: none)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
   sub->add_option("--budgets", args->budgets, "the heuristics' budgets in seconds, comma-separated")
       ->capture_default_str();
   sub->add_option("--threads", args->threads, "threads for the long runs (default: all cores)");
   sub->add_option("--bound", args->bound_s,
                   "seconds of the upper bound's branch and bound per scenario (docs/planning.md section 17)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   sub->add_option("--scenario", args->only,
                   "only this preflight scenario (repeatable), e.g. preflight-15wp-s2");
   sub->add_option("--scenarios", args->scenarios, "directory holding the bundled preflight-*.json")

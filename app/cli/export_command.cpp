@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "mission/replanning_problem.h"
+#include "number_checks.h"
 #include "route_export_argument.h"
 #include "scenario_argument.h"
 
@@ -56,7 +57,7 @@ void addExportCommand(CLI::App& app, CommandContext& ctx) {
       ->capture_default_str();
   sub->add_option("--cruise-speed", args->request.cruise_speed_mps,
                   "cruiseSpeed of a .plan in m/s (default: the vehicle's cruise speed)")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   sub->callback([&ctx, args] { runGuarded(ctx, "export", [&] { return run(*args); }); });
 }
 

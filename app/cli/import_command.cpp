@@ -7,6 +7,7 @@
 #include "io/number_text.h"
 #include "io/op_instance.h"
 #include "io/scenario_io.h"
+#include "number_checks.h"
 
 namespace pdm::cli {
 namespace {
@@ -115,7 +116,7 @@ void addImportCommand(CLI::App& app, CommandContext& ctx) {
          "--reward", args->reward,
          "reward of every imported waypoint (home gets 0); an orienteering instance keeps its scores")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(nonNegativeNumber());
   sub->add_option("--vehicle", args->vehicle, "bundled vehicle of the scenario")->capture_default_str();
   sub->add_option("--name", args->name, "scenario name (default: \"Imported from FILE\")");
   sub->add_flag("--strict", args->strict,

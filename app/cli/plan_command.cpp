@@ -9,6 +9,7 @@
 
 #include "io/number_text.h"
 #include "mission/replanning_problem.h"
+#include "number_checks.h"
 #include "parallel/worker_pool.h"
 #include "pdm/error.h"
 #include "planning/plan_service.h"
@@ -273,10 +274,10 @@ void addPlanCommand(CLI::App& app, CommandContext& ctx) {
                   "seed of the uncertainty samples (default: simulation.seed) and --param seed=S where the "
                   "planner has one");
   sub->add_option("--param", args->params, "NAME=VALUE for any parameter the planner declares (repeatable)");
-  sub->add_option("--max-calls", args->max_calls, "stop after N simulator calls")->check(CLI::PositiveNumber);
-  sub->add_option("--max-legs", args->max_legs, "stop after N integrated legs")->check(CLI::PositiveNumber);
+  sub->add_option("--max-calls", args->max_calls, "stop after N simulator calls")->check(positiveNumber());
+  sub->add_option("--max-legs", args->max_legs, "stop after N integrated legs")->check(positiveNumber());
   sub->add_option("--time-limit", args->time_limit_s, "stop after SECONDS of wall time")
-      ->check(CLI::PositiveNumber);
+      ->check(positiveNumber());
   sub->add_flag("--json", args->json, "print exactly one JSON object on stdout");
   sub->add_option("--export", args->export_path,
                   "write the best route to FILE, the format from its extension (as pdm export does)");

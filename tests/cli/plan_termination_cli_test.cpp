@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `pdm plan --json` says what ended the search (`termination`, docs/api.md): the proof, the planner's own
-// end, or which stop condition.
+// end, or which stop condition; a budget that is no positive number is refused in plain words.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -24,6 +24,20 @@ TEST(PlanCli, TerminationSaysWhatEndedTheSearch) {
   EXPECT_EQ(calls["termination"], "calls");
   EXPECT_EQ(plan("random-15wp-s1.json", "--max-legs 3")["termination"], "legs");
   EXPECT_EQ(plan("random-15wp-s1.json", "--time-limit 1e-9")["termination"], "time");
+}
+
+// A budget that is no positive number is bad input, said in a line a user can read (CLI11's own check
+// printed its range up to the largest double, 300 digits).
+TEST(PlanCli, ABudgetThatIsNoPositiveNumberIsRefusedInPlainWords) {
+  const std::string scenario = "\"" + std::string(PDM_SOURCE_DIR) + "/scenarios/paper-10wp.json\" ";
+  for (const char* bad : {"--time-limit 0", "--max-legs -3", "--max-calls abc", "--time-limit 1e999"}) {
+    SCOPED_TRACE(bad);
+    const PdmRun r = runPdm("plan " + scenario + bad);
+    EXPECT_EQ(r.exit_code, 2);
+    const std::string flag = std::string(bad).substr(0, std::string(bad).find(' '));
+    EXPECT_NE(r.err.find(flag + ": must be a positive number, got "), std::string::npos) << r.err;
+    EXPECT_LT(r.err.size(), 200u) << r.err;
+  }
 }
 
 }  // namespace
