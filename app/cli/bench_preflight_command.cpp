@@ -12,6 +12,7 @@
 
 #include "bench_figures.h"
 #include "bench_runner.h"
+#include "parallel/worker_pool.h"
 #include "number_checks.h"
 #include "paper_benchmark.h"
 #include "planning/flight_model_factory.h"
@@ -256,11 +257,14 @@ std::vector<PreflightRow> scenarioRows(const PreflightArgs& a, const PreflightPr
 }
 
 // Per scenario, the certificate: the LP bound on the rung's admissible leg costs, its branch and bound
-// given the best known as the floor and --bound seconds (one scenario after another, each on one thread).
+// given the best known as the floor and --bound seconds; the scenarios side by side on the --threads (each
+// certificate builds its own LP and runs on one thread).
 void certify(const PreflightArgs& a, const PreflightProblems& p, std::vector<PreflightRow>& rows) {
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    std::fprintf(stderr, "pdm bench preflight: the upper bound of %s (at most %g s)\n", rows[i].name.c_str(),
-                 a.bound_s);
+  const int threads = benchThreads(a.threads);
+  std::fprintf(stderr, "pdm bench preflight: the upper bounds of %zu scenarios, at most %g s each, on %d threads\n",
+               rows.size(), a.bound_s, threads);
+  WorkerPool pool(threads);
+  pool.parallelFor(rows.size(), [&](std::size_t i) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto elapsed = [t0] {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -271,7 +275,7 @@ void certify(const PreflightArgs& a, const PreflightProblems& p, std::vector<Pre
     o.stop_requested = [&] { return elapsed() > a.bound_s; };
     rows[i].certificate = missionUpperBound(*p.problems[i], *makeFlightModel(p.problems[i]), o);
     rows[i].certificate_s = elapsed();
-  }
+  });
 }
 
 // Per scenario, the anytime curves (CSV, and a figure when the GUI libraries are built). False (after
