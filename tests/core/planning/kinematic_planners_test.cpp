@@ -13,47 +13,14 @@
 
 #include "mission/point_distance.h"
 #include "mission/route_evaluator.h"
-#include "mission/seeded_random.h"
 #include "planning/alns_planner.h"
 #include "planning/exact_planner.h"
 #include "planning/kinematic_model.h"
 #include "planning/lns_planner.h"
-#include "support/held_karp.h"
+#include "support/random_orienteering_scenario.h"
 
 namespace pdm {
 namespace {
-
-// n points in a 100 x 100 square with integer scores 1..9 (the start's 0), EUC_2D lengths, the budget a
-// share of the perimeter-ish length 4 x 100.
-Scenario instance(int n, int end_id, double budget, std::uint64_t seed) {
-  SeededRandom rng(seed);
-  Scenario s;
-  s.name = "random OP";
-  s.vehicle_ref = "kinematic";
-  for (int i = 1; i <= n; ++i) {
-    Waypoint w;
-    w.id = i;
-    w.x_m = std::floor(rng.uniform(0.0, 100.0));
-    w.y_m = std::floor(rng.uniform(0.0, 100.0));
-    w.reward = i == 1 ? 0.0 : static_cast<double>(rng.uniformInt(1, 9));
-    s.waypoints.push_back(w);
-  }
-  KinematicSettings k;
-  k.distance = DistanceKind::Euc2d;
-  k.budget = budget;
-  k.end_id = end_id;
-  s.kinematic = k;
-  s.initial_route = {1, end_id};
-  return s;
-}
-
-// The optimum of the kinematic scenario by exhaustive search (support/held_karp.h).
-double heldKarpOptimum(const Scenario& s) {
-  std::vector<double> reward;
-  for (const Waypoint& w : s.waypoints) reward.push_back(w.reward);
-  return test::heldKarpOptimum(legLengthTable(s), reward, static_cast<std::size_t>(s.kinematic->end_id - 1),
-                               s.kinematic->budget);
-}
 
 // The planner's answers on one and on two threads (which must agree: results do not depend on the count).
 template <class Planner>
@@ -87,7 +54,7 @@ constexpr Case kCases[] = {{12, 2, 180, 1}, {12, 1, 220, 2}, {13, 2, 150, 3}, {1
 }  // namespace
 
 TEST(KinematicModel, EvaluatorFliesTheLengthAndStopsAtTheBudget) {
-  const Scenario s = instance(6, 2, 150, 9);
+  const Scenario s = test::randomOrienteeringScenario(6, 2, 150, 9);
   const auto problem = buildReplanningProblem(s);
   EXPECT_EQ(problem->terminals, std::vector<int>{2});
   EXPECT_EQ(problem->candidates, (std::vector<int>{3, 4, 5, 6}));
@@ -112,8 +79,8 @@ TEST(KinematicModel, ExactProvesTheHeldKarpOptimumAndTheBoundHoldsIt) {
   for (const Case& c : kCases) {
     SCOPED_TRACE("n " + std::to_string(c.n) + " end " + std::to_string(c.end_id) + " seed " +
                  std::to_string(c.seed));
-    const Scenario s = instance(c.n, c.end_id, c.budget, c.seed);
-    const double optimum = heldKarpOptimum(s);
+    const Scenario s = test::randomOrienteeringScenario(c.n, c.end_id, c.budget, c.seed);
+    const double optimum = test::kinematicOptimum(s);
     const auto problem = buildReplanningProblem(s);
     const PlanResult r = ExactPlanner().solve(problem, {}, nullptr);
     ASSERT_TRUE(r.has_solution);
@@ -140,8 +107,8 @@ TEST(KinematicModel, ExactProvesTheOptimumOfLargerInstancesWhateverTheThreads) {
   constexpr Case kLarger[] = {{17, 2, 230, 31}, {17, 1, 260, 32}, {18, 2, 250, 33}};
   for (const Case& c : kLarger) {
     SCOPED_TRACE("seed " + std::to_string(c.seed));
-    const Scenario s = instance(c.n, c.end_id, c.budget, c.seed);
-    const double optimum = heldKarpOptimum(s);
+    const Scenario s = test::randomOrienteeringScenario(c.n, c.end_id, c.budget, c.seed);
+    const double optimum = test::kinematicOptimum(s);
     const auto problem = buildReplanningProblem(s);
     ExactPlanner::Options o;
     o.warm_start_calls = 20;
@@ -158,8 +125,8 @@ TEST(KinematicModel, ExactProvesTheOptimumOfLargerInstancesWhateverTheThreads) {
 TEST(KinematicModel, HeuristicsReturnRoutesWithinTheBudgetWhateverTheThreads) {
   for (const Case& c : kCases) {
     SCOPED_TRACE("seed " + std::to_string(c.seed));
-    const Scenario s = instance(c.n, c.end_id, c.budget, c.seed);
-    const double optimum = heldKarpOptimum(s);
+    const Scenario s = test::randomOrienteeringScenario(c.n, c.end_id, c.budget, c.seed);
+    const double optimum = test::kinematicOptimum(s);
     const auto problem = buildReplanningProblem(s);
     LnsPlanner::Options lo;
     lo.rounds = 300;
@@ -187,8 +154,8 @@ TEST(KinematicModel, HeuristicsReturnRoutesWithinTheBudgetWhateverTheThreads) {
 TEST(KinematicModel, ABoundCutShortByAStopRequestStaysAdmissible) {
   for (const Case& c : kCases) {
     SCOPED_TRACE("seed " + std::to_string(c.seed));
-    const Scenario s = instance(c.n, c.end_id, c.budget, c.seed);
-    const double optimum = heldKarpOptimum(s);
+    const Scenario s = test::randomOrienteeringScenario(c.n, c.end_id, c.budget, c.seed);
+    const double optimum = test::kinematicOptimum(s);
     const auto problem = buildReplanningProblem(s);
     const KinematicModel model(problem);
     const double no_cutoff = -std::numeric_limits<double>::infinity();

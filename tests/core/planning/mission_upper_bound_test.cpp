@@ -11,37 +11,12 @@
 #include <cmath>
 
 #include "brute_force.h"
-#include "mission/point_distance.h"
-#include "mission/seeded_random.h"
 #include "planning/flight_model_factory.h"
 #include "small_problems.h"
-#include "support/held_karp.h"
+#include "support/random_orienteering_scenario.h"
 
 namespace pdm {
 namespace {
-
-// n points in a 100 x 100 square, integer scores 1..9 (the start's 0), EUC_2D lengths, ending at `end_id`.
-Scenario orienteeringInstance(int n, int end_id, double budget, std::uint64_t seed) {
-  SeededRandom rng(seed);
-  Scenario s;
-  s.name = "random OP";
-  s.vehicle_ref = "kinematic";
-  for (int i = 1; i <= n; ++i) {
-    Waypoint w;
-    w.id = i;
-    w.x_m = std::floor(rng.uniform(0.0, 100.0));
-    w.y_m = std::floor(rng.uniform(0.0, 100.0));
-    w.reward = i == 1 ? 0.0 : static_cast<double>(rng.uniformInt(1, 9));
-    s.waypoints.push_back(w);
-  }
-  KinematicSettings k;
-  k.distance = DistanceKind::Euc2d;
-  k.budget = budget;
-  k.end_id = end_id;
-  s.kinematic = k;
-  s.initial_route = {1, end_id};
-  return s;
-}
 
 MissionUpperBound certify(const std::shared_ptr<const ReplanningProblem>& problem, double floor = -INFINITY) {
   MissionBoundOptions o;
@@ -59,11 +34,8 @@ TEST(MissionUpperBound, OnTheKinematicRungTheCompletedSearchIsTheOptimum) {
       for (double budget : {120.0, 220.0}) {
         SCOPED_TRACE("seed " + std::to_string(seed) + ", end " + std::to_string(end_id) + ", budget " +
                      std::to_string(budget));
-        const Scenario s = orienteeringInstance(12, end_id, budget, seed);
-        std::vector<double> reward;
-        for (const Waypoint& w : s.waypoints) reward.push_back(w.reward);
-        const double optimum =
-            test::heldKarpOptimum(legLengthTable(s), reward, static_cast<std::size_t>(end_id - 1), budget);
+        const Scenario s = test::randomOrienteeringScenario(12, end_id, budget, seed);
+        const double optimum = test::kinematicOptimum(s);
         const MissionUpperBound b = certify(buildReplanningProblem(s));
         ASSERT_TRUE(b.complete);
         EXPECT_DOUBLE_EQ(b.bound, optimum);
