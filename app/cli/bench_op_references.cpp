@@ -2,10 +2,10 @@
 #include "bench_op_references.h"
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <fstream>
 #include <map>
+
+#include "io/number_text.h"
 
 namespace pdm::cli {
 namespace {
@@ -28,13 +28,6 @@ std::vector<std::string> csvFields(const std::string& line) {
     }
   }
   return out;
-}
-
-std::optional<double> number(const std::string& s) {
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
 }
 
 std::string replacePrefix(const std::string& set, const std::string& from, const std::string& to) {
@@ -81,8 +74,8 @@ OpReferenceTable readOpReferences(const std::filesystem::path& csv) {
     OpReference r;
     r.instance = field("instance");
     if (r.instance.empty()) return fail(number_of_line, "no instance name");
-    const auto budget = number(field(classic ? "Tmax" : "cost_limit"));
-    const auto score = number(field(classic ? "reference" : "ea4op_route_score"));
+    const auto budget = finiteNumber(field(classic ? "Tmax" : "cost_limit"));
+    const auto score = finiteNumber(field(classic ? "reference" : "ea4op_route_score"));
     if (!budget || *budget < 0.0) return fail(number_of_line, "the budget is not a number >= 0");
     if (!score || *score < 0.0) return fail(number_of_line, "the reference score is not a number >= 0");
     r.budget = *budget;

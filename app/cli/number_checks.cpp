@@ -1,39 +1,34 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "number_checks.h"
 
-#include <cmath>
-#include <cstdlib>
+#include <functional>
+#include <optional>
 #include <string>
+
+#include "io/number_text.h"
 
 namespace pdm::cli {
 namespace {
 
-// The whole text as a finite number; false when any of it is not one.
-bool parseNumber(const std::string& text, double& value) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  value = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && std::isfinite(value);
+// A check that the option's text is a finite number (io/number_text.h: locale-free) for which `holds`.
+CLI::Validator numberCheck(std::function<bool(double)> holds, const std::string& must_be,
+                           const std::string& name) {
+  return CLI::Validator(
+      [holds = std::move(holds), must_be](std::string& text) -> std::string {
+        const std::optional<double> v = finiteNumber(text);
+        return v && holds(*v) ? std::string() : "must be " + must_be + ", got " + text;
+      },
+      name, must_be);
 }
 
 }  // namespace
 
 CLI::Validator positiveNumber() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        double v = 0.0;
-        return parseNumber(text, v) && v > 0.0 ? std::string() : "must be a positive number, got " + text;
-      },
-      "POSITIVE", "positive number");
+  return numberCheck([](double v) { return v > 0.0; }, "a positive number", "POSITIVE");
 }
 
 CLI::Validator nonNegativeNumber() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        double v = 0.0;
-        return parseNumber(text, v) && v >= 0.0 ? std::string() : "must be zero or a positive number, got " + text;
-      },
-      "NONNEGATIVE", "non-negative number");
+  return numberCheck([](double v) { return v >= 0.0; }, "zero or a positive number", "NONNEGATIVE");
 }
 
 }  // namespace pdm::cli

@@ -42,4 +42,12 @@ std::string idListText(const std::vector<int>& ids, std::string_view separator) 
   return s;
 }
 
+std::optional<double> finiteNumber(std::string_view text) {
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v))
+    return std::nullopt;
+  return v;
+}
+
 }  // namespace pdm

@@ -38,6 +38,14 @@ TEST(NumberText, CommaLocaleChangesNothing) {
   EXPECT_EQ(shortestNumber(1234.5), "1234.5");
   EXPECT_EQ(fixedNumber(1234.5, 2), "1234.50");
   EXPECT_EQ(integerText(1234567), "1234567");
+  EXPECT_EQ(finiteNumber("0.5"), 0.5);  // strtod would stop at the '.' here
+}
+
+TEST(NumberText, FiniteNumberTakesTheWholeTextOrNothing) {
+  EXPECT_EQ(finiteNumber("-3"), -3.0);
+  EXPECT_EQ(finiteNumber("1e-9"), 1e-9);
+  for (const char* bad : {"", "abc", "0.5s", " 1", "inf", "nan", "1e999", "0,5"})
+    EXPECT_FALSE(finiteNumber(bad).has_value()) << bad;
 }
 
 }  // namespace
