@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
-#include <stdexcept>
 
 #include "mission/mission_flight.h"
 #include "mission/route_no_return.h"
@@ -101,12 +100,6 @@ MissionBaseline predictBaseline(const Scenario& scenario, double dt_s, int uncer
   b.dt_s = dt_s;
   try {
     b.problem = buildReplanningProblem(scenario);
-    // An orienteering instance has a point, not an aircraft: nothing here can fly it.
-    if (!b.problem->model)
-      throw std::runtime_error(
-          "it is a kinematic scenario (an orienteering instance, docs/planning.md section 12); the station "
-          "flies "
-          "aircraft only: plan it with pdm plan or pdm bench op");
     b.initial = predictInitialRoute(*b.problem, dt_s);
     if (scenario.uncertainty && uncertain_samples > 0) {
       UncertainOptions o;

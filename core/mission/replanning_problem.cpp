@@ -40,9 +40,11 @@ void ReplanningProblem::setPlaces() {
 }
 
 std::unique_ptr<Simulator> ReplanningProblem::makeSimulator(double dt_s) const {
-  // A kinematic scenario's point has no airframe, battery or motors to integrate (docs/planning.md section
-  // 12).
-  if (!model) throw std::invalid_argument("a kinematic scenario can be planned, not simulated");
+  // A kinematic scenario's point has no airframe, battery or motors to integrate.
+  if (!model)
+    throw std::invalid_argument(
+        "it is a kinematic scenario (an orienteering instance, docs/planning.md section 12): it can be planned "
+        "(pdm plan, pdm bench op), not flown");
   SimulatorOptions options = sim_options;
   if (dt_s > 0.0) options.dt_s = dt_s;
   auto sim = std::make_unique<Simulator>(model, options);
