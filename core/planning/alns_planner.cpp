@@ -29,10 +29,6 @@ constexpr long kRestartsPerPatience = 6;
 // and the descent's few simulator calls are spent once per route that survived them.
 constexpr long kDescentsPerPatience = 24;
 
-bool better(const Evaluation& a, const Evaluation& b) {
-  return a.reward != b.reward ? a.reward > b.reward : a.margin > b.margin;
-}
-
 }  // namespace
 
 std::optional<std::string> AlnsPlanner::Options::problem() const {
@@ -61,13 +57,13 @@ long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditi
       o.patience > 0 ? o.patience : 1000 + 100 * static_cast<long>(problem.candidates.size());
 
   // Feeds what the walkers found to the context in walker order: the same order with any thread count.
-  AlnsWalker::Found best_found;  // the best of them, as better() ranks routes
+  AlnsWalker::Found best_found;  // the best of them, as the context ranks routes
   bool has_found = false;
   auto offer = [&] {
     for (auto& w : walkers)
       for (AlnsWalker::Found& f : w->takeFound()) {
         ctx.offer(f.route, f.evaluation);
-        if (!has_found || better(f.evaluation, best_found.evaluation)) {
+        if (!has_found || SearchContext::betterCompletion(f.evaluation, best_found.evaluation)) {
           best_found = std::move(f);
           has_found = true;
         }
@@ -123,9 +119,10 @@ long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditi
     // The best route over the walkers (ties to the lower walker), and whether it improved.
     const AlnsWalker* leader = nullptr;
     for (const auto& w : walkers)
-      if (w->hasBest() && (!leader || better(w->best().evaluation, leader->best().evaluation)))
+      if (w->hasBest() &&
+          (!leader || SearchContext::betterCompletion(w->best().evaluation, leader->best().evaluation)))
         leader = w.get();
-    if (leader && (!has_best || better(leader->best().evaluation, best_seen))) {
+    if (leader && (!has_best || SearchContext::betterCompletion(leader->best().evaluation, best_seen))) {
       best_seen = leader->best().evaluation;
       has_best = true;
       quiet = 0;
@@ -135,7 +132,8 @@ long AlnsPlanner::search(SearchContext& ctx, const Options& o, const StopConditi
     if (leader && o.sync_every > 0 && round % o.sync_every == 0) {
       const AlnsWalker::Found lead = leader->best();
       for (auto& w : walkers)
-        if (w.get() != leader && (!w->hasBest() || better(lead.evaluation, w->best().evaluation)))
+        if (w.get() != leader &&
+            (!w->hasBest() || SearchContext::betterCompletion(lead.evaluation, w->best().evaluation)))
           w->adopt(lead);
     }
   }

@@ -296,9 +296,9 @@ bool AlnsWalker::descend(const Found& start) {
       plan.set(m.body);
       const Evaluation* e = simulate(m.body, plan.energy());
       if (!e) break;
-      // Better as the planner ranks routes (reward, then margin), so that a descent never undoes another.
-      if (e->feasible && (e->reward != at.evaluation.reward ? e->reward > at.evaluation.reward
-                                                            : e->margin > at.evaluation.margin)) {
+      // Better as the planner ranks routes (feasible, reward, failures, margin), so that a descent never
+      // undoes another.
+      if (SearchContext::betterCompletion(*e, at.evaluation)) {
         at = {last_route_, *e};
         step = improved = true;
         break;

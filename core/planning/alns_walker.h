@@ -52,9 +52,9 @@ class AlnsWalker {
   void adopt(const Found& found);
   // Descends by exchanges from `start` (planning/exchange_moves.h): one visited waypoint replaced by an
   // unvisited one worth more, the model's cheapest first, each simulated, until no exchange is better
-  // (reward, then margin). What destroy and repair miss near the capacity, where the model rules out a
-  // route that flies. True when it found a better route, which then becomes its current and best route
-  // (else they stay as they were).
+  // (as the search context ranks routes). What destroy and repair miss near the capacity, where the model
+  // rules out a route that flies. True when it found a better route, which then becomes its current and best
+  // route (else they stay as they were).
   bool descend(const Found& start);
 
   [[nodiscard]] bool hasBest() const { return has_best_; }
