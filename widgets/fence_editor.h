@@ -4,8 +4,9 @@
 // on the map draw and edit the geofence's polygons and circles and the rally points. Add polygon: click the
 // vertices, double-click or Enter to close it (at least 3), Escape to drop it; add circle: press at the
 // centre and drag the radius; add rally point: click. Edit: drag a vertex, a circle's centre or its radius
-// handle (east of the centre), a zone's inside (moves it whole; an inclusion zone only once selected, by a click on its edge) or a rally point; Delete removes the
-// selected zone or rally point, I toggles a zone between inclusion and exclusion. Like the map it never
+// handle (east of the centre), a zone's inside (moves it whole; an inclusion zone only once selected, by a
+// click on its edge) or a rally point; Delete removes the selected zone or rally point, I toggles a zone
+// between inclusion and exclusion. Like the map it never
 // changes the scenario: each finished gesture emits the whole new fence or rally list as an intent, which
 // the app turns into one undo command; meanwhile preview() is what to draw. World metres (x east, y north).
 // GUI thread only.

@@ -12,8 +12,8 @@
 
 #include "bench_figures.h"
 #include "bench_runner.h"
-#include "parallel/worker_pool.h"
 #include "number_checks.h"
+#include "parallel/worker_pool.h"
 #include "paper_benchmark.h"
 #include "planning/flight_model_factory.h"
 #include "planning/mission_upper_bound.h"
@@ -90,9 +90,8 @@ void writeTables(const std::vector<PreflightRow>& rows, const std::vector<std::s
       rule += "---|";
     }
   md << "\n" << rule << "\n";
-  csv << "scenario,waypoints,best_known,planner,budget_s,reward,fraction,status,wall_s,calls,legs,upper_"
-         "bound,"
-         "gap\n";
+  csv << "scenario,waypoints,best_known,planner,budget_s,reward,fraction,status,wall_s,calls,legs,"
+         "upper_bound,gap\n";
   for (const PreflightRow& r : rows) {
     md << "| " << r.name << " | " << r.waypoints << " | " << r.best << " | " << r.best_by << " | "
        << r.certificate.bound << (r.certificate.complete ? "" : " (stopped)") << " | "

@@ -80,8 +80,6 @@ MissionUpperBound missionUpperBound(const ReplanningProblem& problem, const Flig
   const OrienteeringBranchAndBound::Answer a = bnb.solve(q, floor, options.node_limit, round_down);
   out.nodes = a.nodes;
   out.complete = a.complete;
-  out.lp_rounds = a.root.rounds;
-  out.columns = lp.columns();
   if (a.root.solved) out.root_bound = start_reward + (a.root.feasible ? round_down(a.root.bound) : -kInf);
   out.bound = start_reward + a.bound;
   return out;

@@ -22,10 +22,8 @@ struct MissionUpperBound {
   // proved that none beats it.
   double bound = std::numeric_limits<double>::infinity();
   double root_bound = std::numeric_limits<double>::infinity();  // the LP relaxation at the root alone
-  bool complete = false;    // the branch and bound finished: `bound` is the relaxation's integer optimum
-  long nodes = 0;           // branch-and-bound nodes solved
-  int lp_rounds = 0;        // the root's LP solves
-  std::size_t columns = 0;  // the root LP's columns (y and the arcs some path can fly)
+  bool complete = false;  // the branch and bound finished: `bound` is the relaxation's integer optimum
+  long nodes = 0;         // branch-and-bound nodes solved
 };
 
 struct MissionBoundOptions {
