@@ -113,10 +113,14 @@ std::shared_ptr<const RouteEvaluator::Node> RouteEvaluator::nodeFor(const std::v
     key.push_back(path[k]);
     {
       std::lock_guard lock(mutex_);
-      counters_.legs += target ? 1 : 0;
-      counters_.integrator_steps += flyer->integratorSteps() - steps_before;
       auto [it, inserted] = cache_.emplace(key, next);
       node = it->second;  // another thread may have cached it first: keep one copy
+      // A leg two threads flew at once counts once, as the one copy kept: the counts, and a budget of
+      // legs, are then the same with any thread count.
+      if (inserted) {
+        counters_.legs += target ? 1 : 0;
+        counters_.integrator_steps += flyer->integratorSteps() - steps_before;
+      }
     }
     if (node->failure != FailureReason::None) break;
   }

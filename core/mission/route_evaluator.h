@@ -35,7 +35,7 @@ struct DigestHash {
 struct EvaluationCounters {
   long calls = 0;          // every evaluation asked for (the paper's n)
   long calls_unique = 0;   // distinct paths among them
-  long legs = 0;           // legs actually integrated
+  long legs = 0;           // legs integrated (a leg cached by two threads at once: once)
   long legs_uncached = 0;  // legs a simulator without caching would integrate for the same calls
   long integrator_steps = 0;
 };

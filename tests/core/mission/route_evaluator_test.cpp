@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <latch>
 #include <thread>
 
 #include "support/test_scenarios.h"
@@ -92,6 +93,28 @@ TEST(RouteEvaluator, ConcurrentCallersGetTheSequentialResults) {
   for (auto& th : threads) th.join();
   for (std::size_t i = 0; i < paths.size(); ++i) EXPECT_DOUBLE_EQ(got[i], expected[i]) << i;
   EXPECT_EQ(shared.counters().calls, static_cast<long>(paths.size()));
+}
+
+// Four threads fly the same paths at once, so they often integrate the same leg together (without the
+// rule that the copy kept is the one counted, this run counts some legs two to four times). The counts
+// must be the sequential ones: a budget of legs then cuts a search at the same point on any thread count.
+TEST(RouteEvaluator, ALegFlownByTwoThreadsAtOnceCountsOnce) {
+  const auto problem = evaluatorProblem("paper-08wp");
+  const std::vector<std::vector<int>> paths = {{4, 5, 8, 7, 1}, {8, 5, 4, 7, 1}, {7, 4, 5, 8, 1}};
+  RouteEvaluator sequential(problem);
+  for (const auto& p : paths) sequential.evaluate(p);
+  RouteEvaluator shared(problem);
+  std::latch start(4);  // all four begin together, on the same first leg
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&] {
+      start.arrive_and_wait();
+      for (const auto& p : paths) shared.evaluate(p);
+    });
+  for (auto& th : threads) th.join();
+  EXPECT_EQ(shared.counters().legs, sequential.counters().legs);
+  EXPECT_EQ(shared.counters().integrator_steps, sequential.counters().integrator_steps);
+  EXPECT_EQ(shared.counters().calls, 4 * sequential.counters().calls);
 }
 
 }  // namespace pdm
