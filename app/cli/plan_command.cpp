@@ -72,6 +72,10 @@ bool readPlanner(const PlanArgs& a, const PlannerRegistry& registry, PlanService
   if (a.iterations && !setParam("iterations", *a.iterations, "--iterations")) return false;
   // --seed also seeds the uncertainty samples; it is a planner parameter only where one is declared.
   if (a.seed && declaresParam(params, "seed") && !setParam("seed", *a.seed, "--seed")) return false;
+  // --threads is also the planner's own thread count where it has one (alns, lns, ...); --param overrides.
+  if (a.threads && declaresParam(params, "threads") &&
+      !setParam("threads", std::to_string(*a.threads), "--threads"))
+    return false;
   for (const std::string& p : a.params) {
     const auto eq = p.find('=');
     if (eq == std::string::npos || eq == 0) {
@@ -291,7 +295,8 @@ void addPlanCommand(CLI::App& app, CommandContext& ctx) {
       "fly the chosen route on N fresh samples (the evaluation stream) and report P(failure) with its bound");
   sub->add_option(
       "--threads", args->threads,
-      "worker threads of the sampled evaluator (default: the machine's); results do not depend on it");
+      "worker threads of the sampled evaluator and of the planner where it has a threads parameter "
+      "(default: the machine's); results do not depend on it");
   sub->callback([&ctx, args] { runGuarded(ctx, "plan", [&] { return run(*args); }); });
 }
 

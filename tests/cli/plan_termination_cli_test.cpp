@@ -26,6 +26,19 @@ TEST(PlanCli, TerminationSaysWhatEndedTheSearch) {
   EXPECT_EQ(plan("random-15wp-s1.json", "--time-limit 1e-9")["termination"], "time");
 }
 
+// --threads runs alns's walkers on one or two threads (its own threads parameter); a budget of legs cuts
+// the search at the same point either way, so the route and every count are the same.
+TEST(PlanCli, ALegBudgetCutsAlnsAtTheSamePointOnOneAndTwoThreads) {
+  const std::string args = "--planner alns --max-legs 1500 --threads ";
+  const nlohmann::json one = plan("preflight-15wp-s1.json", args + "1");
+  const nlohmann::json two = plan("preflight-15wp-s1.json", args + "2");
+  EXPECT_EQ(one["termination"], "legs");
+  EXPECT_EQ(one["route"], two["route"]);
+  EXPECT_EQ(one["calls"], two["calls"]);
+  EXPECT_EQ(one["legs"], two["legs"]);
+  EXPECT_EQ(one["integrator_steps"], two["integrator_steps"]);
+}
+
 // A budget that is no positive number is bad input, said in a line a user can read (CLI11's own check
 // printed its range up to the largest double, 300 digits).
 TEST(PlanCli, ABudgetThatIsNoPositiveNumberIsRefusedInPlainWords) {
