@@ -212,6 +212,13 @@ void CandidateList::setUncertaintyColumnsVisible(bool visible) {
   table_->setColumnHidden(kPFailUpper, !visible);
 }
 
+void CandidateList::setPhysicsColumnsVisible(bool visible) {
+  for (int column : {kMargin, kEnergy, kHealth, kMotorTemp, kNoReturn}) table_->setColumnHidden(column, !visible);
+  table_->horizontalHeaderItem(kDuration)->setText(visible ? tr("Duration (s)") : tr("Length"));
+  table_->horizontalHeaderItem(kDuration)->setToolTip(
+      visible ? QString() : tr("The route's length in the instance's own distances; the budget bounds it"));
+}
+
 void CandidateList::setBeforeTakeOff(bool before_take_off) {
   before_take_off_ = before_take_off;
   table_->horizontalHeaderItem(kRoute)->setText(before_take_off ? tr("Route from take-off")

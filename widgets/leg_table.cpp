@@ -110,10 +110,10 @@ void LegTable::setLegs(const QString& route_label, const QColor& color, const st
       QStringLiteral("<span style='color:%1'>&#9632;</span> %2").arg(color.name(), line.toHtmlEscaped()));
 }
 
-void LegTable::clear() {
+void LegTable::clear(const QString& why) {
   table_->clearContents();
   table_->setRowCount(0);
-  summary_text_ = tr("No route selected: select a candidate to see its legs");
+  summary_text_ = why.isEmpty() ? tr("No route selected: select a candidate to see its legs") : why;
   summary_->setText(summary_text_.toHtmlEscaped());
 }
 

@@ -26,7 +26,8 @@ class LegTable : public QWidget {
 
   // `route_label` names the route ("#1 · 4 → 8 → 1"), `color` is its colour on the map and in the curves.
   void setLegs(const QString& route_label, const QColor& color, const std::vector<LegRow>& legs);
-  void clear();
+  // No legs to show; `why` (default: no route is selected) is the line above the empty table.
+  void clear(const QString& why = {});
   [[nodiscard]] int rowCount() const;
   [[nodiscard]] QString summary() const;
   [[nodiscard]] QTableWidget* table() const { return table_; }

@@ -43,7 +43,9 @@ class MapTransform {
   // Shows `world` whole with `margin_px` to spare on every side.
   void fit(const QRectF& world, double margin_px) {
     centre_ = world.center();
-    const double w = std::max(world.width(), 100.0), h = std::max(world.height(), 100.0);
+    // At least 10 m across: an orienteering instance in its own small units (Chao's diamond is 14 across)
+    // still fills the view; a lone waypoint is held by kMaxScale.
+    const double w = std::max(world.width(), 10.0), h = std::max(world.height(), 10.0);
     const double sx = std::max(1.0, size_.width() - 2 * margin_px) / w;
     const double sy = std::max(1.0, size_.height() - 2 * margin_px) / h;
     setScale(std::min(sx, sy));

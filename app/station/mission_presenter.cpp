@@ -117,7 +117,7 @@ void MissionPresenter::refreshBaselineNow() {
 
 const RoutePrediction* MissionPresenter::predictionFor(int row) const {
   if (row == gui::kInitialRouteRow) {
-    if (outcome_ && outcome_->problem) return &outcome_->initial;
+    if (outcome_ && outcome_->problem) return outcome_->problem->model ? &outcome_->initial : nullptr;
     return baseline_ && baseline_->problem ? &baseline_->initial : nullptr;
   }
   // The plan job predicted every ranked row on the planner thread: nothing is simulated here.
@@ -191,6 +191,7 @@ void MissionPresenter::showBaseline(std::shared_ptr<const MissionBaseline> basel
     std::optional<Candidate> initial;
     if (baseline_->problem) initial = baseline_->initial.summary;
     views_.candidates->setCandidates(initial, {});
+    views_.candidates->setPhysicsColumnsVisible(!doc_->scenario().kinematic);
     if (!baseline_->error.empty()) views_.candidates->setInitialUnavailable(tr("cannot be flown"));
     showNoReturn();
     views_.candidates->selectRows({gui::kInitialRouteRow});
@@ -201,7 +202,7 @@ void MissionPresenter::showBaseline(std::shared_ptr<const MissionBaseline> basel
 void MissionPresenter::showNoReturn() {
   if (!views_.candidates) return;
   for (int row = 0; row < views_.candidates->rowCount(); ++row)
-    if (const RoutePrediction* p = predictionFor(row)) {
+    if (const RoutePrediction* p = predictionFor(row); p && !p->trajectory.samples.empty()) {
       if (p->uncertain && p->uncertain->no_return_at_risk)
         views_.candidates->setNoReturn(row, *p->uncertain->no_return_at_risk, noReturnNote(*p));
       else
@@ -220,6 +221,10 @@ void MissionPresenter::showLegs() {
   const int row =
       !chosen_route_.empty() ? chosen_row_ : (selected_rows_.isEmpty() ? -1 : selected_rows_.front());
   const RoutePrediction* p = row >= 0 ? predictionFor(row) : nullptr;
+  if (p && p->trajectory.samples.empty()) {  // a kinematic scenario's row: planned, nothing flown
+    views_.legs->clear(tr("A kinematic scenario is planned, not flown: its routes have no legs to show"));
+    return;
+  }
   if (!p) {
     views_.legs->clear();
     return;
@@ -248,8 +253,12 @@ void MissionPresenter::applyOutcome(PlanOutcomePtr outcome) {
   const PlanResult& r = outcome_->result;
   if (views_.planner) views_.planner->showResult(r);
   if (views_.candidates) {
-    views_.candidates->setCandidates(outcome_->initial.summary, r.candidates, r.tie_rule,
-                                     QString::fromStdString(r.planner));
+    // A kinematic scenario's plan has no initial route to fly (docs/planning.md section 12).
+    const bool flies = outcome_->problem && outcome_->problem->model;
+    views_.candidates->setCandidates(flies ? std::optional<Candidate>(outcome_->initial.summary) : std::nullopt,
+                                     r.candidates, r.tie_rule, QString::fromStdString(r.planner));
+    views_.candidates->setPhysicsColumnsVisible(flies);
+    if (!flies) views_.candidates->setInitialUnavailable(tr("cannot be flown"));
     showNoReturn();
     views_.candidates->selectRows({r.candidates.empty() ? gui::kInitialRouteRow : 1});
   }
@@ -285,6 +294,7 @@ void MissionPresenter::onSelectionChanged(const QList<int>& rows) {
       chosen_row_ = row;
     }
     // The bands share the prediction's lifetime (aliasing: no copy of the curves).
+    if (p->trajectory.samples.empty()) continue;  // planned, not flown: a kinematic scenario's row
     std::shared_ptr<const BandedCurves> bands;
     if (p->uncertain) bands = std::shared_ptr<const BandedCurves>(p->uncertain, &p->uncertain->curves);
     curves.push_back({row == gui::kInitialRouteRow ? tr("initial") : QStringLiteral("#%1").arg(row),
@@ -325,7 +335,7 @@ void MissionPresenter::updateMap() {
   // The predictions of the selected rows: of this plan, or of the baseline before one.
   if (problem)
     for (int row : selected_rows_)
-      if (const RoutePrediction* p = predictionFor(row))
+      if (const RoutePrediction* p = predictionFor(row); p && !p->trajectory.samples.empty())
         scene.tracks.push_back(predictedTrack(*p, problem->start.t_s, gui::routeColor(row),
                                               row != gui::kInitialRouteRow && row == chosen_row_));
   if (outcome_) {

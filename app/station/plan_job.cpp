@@ -87,12 +87,22 @@ PlanOutcome executePlanJob(const PlanJob& job, ProgressSink* progress) {
     out.problem = run.problem;
     // Ranked by the service's one tie rule: row 1 of the candidate list is the planner's answer.
     out.result = std::move(run.result);
+    const std::size_t n = std::min(job.predicted_candidates, out.result.candidates.size());
+    if (!nominal->model) {
+      // A kinematic scenario (docs/planning.md section 12) is planned but has nothing to fly: each ranked
+      // row keeps the planner's own evaluation (reward, length), with no trajectory, legs or curves.
+      for (std::size_t i = 0; i < n; ++i) {
+        RoutePrediction planned;
+        planned.summary = out.result.candidates[i];
+        out.candidates.push_back(std::move(planned));
+      }
+      return out;
+    }
     const bool same_baseline = reuse && job.baseline->dt_s == job.curve_dt_s;
     if (same_baseline)
       out.initial = job.baseline->initial;
     else
       out.initial = predictInitialRoute(*nominal, job.curve_dt_s);
-    const std::size_t n = std::min(job.predicted_candidates, out.result.candidates.size());
     for (std::size_t i = 0; i < n; ++i)
       out.candidates.push_back(predictCandidate(*nominal, out.result.candidates[i], job.curve_dt_s));
     if (job.scenario.uncertainty && job.prediction_samples > 0 && !job.stop.stopRequested())

@@ -19,6 +19,7 @@
 #include "curve_panel.h"
 #include "edit_controller.h"
 #include "file_controller.h"
+#include "leg_table.h"
 #include "main_window.h"
 #include "map_view.h"
 #include "mission_presenter.h"
@@ -147,8 +148,8 @@ class StationTest : public QObject {
   }
 
   // An orienteering instance (pdm import) has a point, not an aircraft: it opens, says it cannot be flown
-  // here, and a plan reports why instead of taking the station down.
-  void aKinematicScenarioOpensAndSaysItCannotBeFlown() {
+  // here, and it can be planned: the candidates are the planner's routes, with nothing flown.
+  void aKinematicScenarioOpensSaysItCannotBeFlownAndIsPlanned() {
     MainWindow w(MainWindow::Options{.interactive = false});
     QTemporaryDir dir;
     const QString path = dir.filePath("op.json");
@@ -174,8 +175,17 @@ class StationTest : public QObject {
     request.time_limit_s = 0;
     const auto outcome = w.presenter()->planNow(request);
     QVERIFY(outcome);
-    QVERIFY(!outcome->ok());
-    QVERIFY2(QString::fromStdString(outcome->error).contains("kinematic"), outcome->error.c_str());
+    QVERIFY2(outcome->ok(), outcome->error.c_str());
+    // Budget 10: 1 -> 3 -> 1 (8 long, reward 7) is the best; 1 -> 2 -> 3 -> 1 is 12 long.
+    QVERIFY(outcome->result.has_solution);
+    QCOMPARE(outcome->result.best_route, (std::vector<int>{3, 1}));
+    QCOMPARE(outcome->result.best_reward, 7.0);
+    QVERIFY(!outcome->candidates.empty());
+    QVERIFY(outcome->candidates.front().trajectory.samples.empty());
+    QCOMPARE(w.candidateList()->table()->item(0, 0)->text(), QString("initial route: cannot be flown"));
+    QVERIFY(w.candidateList()->table()->item(1, 0)->text().contains("3"));
+    QCOMPARE(w.presenter()->chosenRoute(), (std::vector<int>{3, 1}));
+    QVERIFY2(w.legTable()->summary().contains("not flown"), qPrintable(w.legTable()->summary()));
   }
 
   void saveWritesAFileThatOpensToTheSameMission() {
