@@ -6,8 +6,8 @@
 // `samples=K` (DM's planning samples, default min(uncertainty.samples, 100)), `band_samples=N` (the
 // deviation band's, default 500), `latency=wall` (the planner's wall time as the latency: not reproducible),
 // `max_calls=N` (a simulator-call budget per replanning), `risk_aware=false` (DM plans on the belief's mean
-// alone: `pdm bench loop`'s deterministic planner). Turned into FlightOptions with every problem
-// reported on stderr naming the flag.
+// alone: `pdm bench loop`'s deterministic planner). Turned into FlightOptions by the reading the API's fly
+// shares (loop/flight_options_from_params.h), with every problem reported on stderr naming the flag.
 #include <optional>
 #include <string>
 #include <vector>
