@@ -13,9 +13,7 @@ namespace pdm::python {
 
 namespace py = pybind11;
 
-namespace {
-
-py::object noReturn(const api::PointOfNoReturn& p) {
+py::object noReturnObject(const api::PointOfNoReturn& p) {
   switch (p.kind) {
     case api::PointOfNoReturn::Kind::Never:
       return py::none();
@@ -26,6 +24,8 @@ py::object noReturn(const api::PointOfNoReturn& p) {
   }
   return py::none();
 }
+
+namespace {
 
 void bindFlightReport(py::module_& m) {
   using F = api::Flight;
@@ -47,7 +47,7 @@ void bindFlightReport(py::module_& m) {
       .def_readonly("health_index_end", &F::health_index_end)
       .def_readonly("margin", &F::margin)
       .def_readonly("energy_wh", &F::energy_wh)
-      .def_property_readonly("point_of_no_return", [](const F& f) { return noReturn(f.point_of_no_return); })
+      .def_property_readonly("point_of_no_return", [](const F& f) { return noReturnObject(f.point_of_no_return); })
       .def_property_readonly("battery",
                              [](const F& f) {
                                return py::dict(py::arg("capacity_ah") = f.battery.capacity_ah,

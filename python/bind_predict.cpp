@@ -82,13 +82,7 @@ void bindBattery(py::module_& m) {
 }
 
 py::object withNoReturn(py::object out, const std::optional<api::PointOfNoReturn>& p) {
-  if (!p || p->kind == api::PointOfNoReturn::Kind::Never)
-    out.attr("point_of_no_return") = py::none();
-  else if (p->kind == api::PointOfNoReturn::Kind::Always)
-    out.attr("point_of_no_return") = py::dict(py::arg("always") = true);
-  else
-    out.attr("point_of_no_return") =
-        py::dict(py::arg("t_s") = p->t_s, py::arg("x_m") = p->x_m, py::arg("y_m") = p->y_m);
+  out.attr("point_of_no_return") = p ? noReturnObject(*p) : py::none();
   return out;
 }
 
