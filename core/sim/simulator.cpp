@@ -26,7 +26,7 @@ IntegratorOptions integratorOptions(const SimulatorOptions& o, const VehicleMode
     throw ConfigurationError("SimulatorOptions: dt, rtol and tolerances must be > 0", "SimulatorOptions");
   IntegratorOptions io;
   io.rtol = o.rtol;
-  io.max_step_s = o.dt_s;
+  io.max_step_s = o.max_step_s > 0.0 ? o.max_step_s : o.dt_s;
   // Absolute tolerances: each charge to the equivalent of o.voltage_tolerance_v on its capacitor (the fast
   // RC pairs matter only through their voltages), temperatures to o.temperature_tolerance_k.
   const BatteryModel& b = model.battery();

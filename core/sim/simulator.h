@@ -28,6 +28,9 @@ enum class NoiseIntegration { Offset, RestartPerCell };
 
 struct SimulatorOptions {
   double dt_s = 5.0;                 // output interval and largest internal step (the paper: 5 s)
+  // CVODE's largest internal step where it may exceed dt_s (a flight nobody records: the planning samples,
+  // docs/simulator.md#numerics); 0: dt_s.
+  double max_step_s = 0.0;
   double rtol = 1e-5;
   double voltage_tolerance_v = 1e-3;      // absolute accuracy of each battery voltage term
   double temperature_tolerance_k = 1e-3;

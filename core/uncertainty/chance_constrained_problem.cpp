@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "uncertainty/chance_constrained_problem.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "pdm/error.h"
@@ -15,6 +16,12 @@ std::shared_ptr<const ReplanningProblem> withReferenceNumerics(const ReplanningP
   return p;
 }
 
+std::shared_ptr<const ReplanningProblem> withPlanningNumerics(const ReplanningProblem& problem) {
+  auto p = std::make_shared<ReplanningProblem>(problem);
+  p->sim_options.max_step_s = std::max(kPlanningMaxStep_s, p->sim_options.dt_s);
+  return p;
+}
+
 std::shared_ptr<const ReplanningProblem> chanceConstrainedProblem(
     const std::shared_ptr<const ReplanningProblem>& nominal, const UncertaintySettings& settings,
     const ChanceOptions& options) {
@@ -22,7 +29,8 @@ std::shared_ptr<const ReplanningProblem> chanceConstrainedProblem(
     throw ConfigurationError("risk-aware planning: samples >= 1, risk in (0, 1)", "ChanceOptions");
   std::shared_ptr<const ReplanningProblem> base = nominal;
   if (options.reference) base = withReferenceNumerics(*nominal);
-  const SampleSet set(base, settings, options.seed, SampleStream::Planning, options.samples);
+  const SampleSet set(options.reference ? base : withPlanningNumerics(*base), settings, options.seed,
+                      SampleStream::Planning, options.samples);
   auto chance = std::make_shared<ChanceConstraint>();
   for (std::size_t i = 0; i < set.size(); ++i) chance->samples.push_back(set.problem(i));
   chance->risk = options.risk;

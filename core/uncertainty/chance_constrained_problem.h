@@ -22,6 +22,13 @@ struct ChanceOptions {
   [[nodiscard]] bool valid() const { return samples >= 1 && risk > 0.0 && risk < 1.0 && threads >= 1; }
 };
 
+// The largest internal step of the integrator on the planning samples off the reference path: nothing records
+// their flights, so the output interval dt_s need not cap the step; rtol and the absolute tolerances keep the
+// accuracy (docs/simulator.md#numerics: the difference is measured in tests/core/uncertainty).
+inline constexpr double kPlanningMaxStep_s = 20.0;
+// The problem with the planning samples' numerics: the integrator's step up to kPlanningMaxStep_s.
+[[nodiscard]] std::shared_ptr<const ReplanningProblem> withPlanningNumerics(const ReplanningProblem& problem);
+
 // The problem with the simulator's reference numerics (SimulatorOptions: the turn scan, a restart per noise
 // cell), everything else as it is.
 [[nodiscard]] std::shared_ptr<const ReplanningProblem> withReferenceNumerics(
