@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Turns a replanning problem into its risk-aware form (docs/uncertainty.md section 5): K planning samples of the
-// scenario's uncertainty (the planning stream of `seed`) and the allowed failures floor(risk K + 1e-9); the
-// planners then evaluate every path on those samples. A pure function.
+// Turns a replanning problem into its risk-aware form (docs/uncertainty.md section 5): K planning samples of
+// the scenario's uncertainty (the planning stream of `seed`) and the allowed failures floor(risk K + 1e-9);
+// the planners then evaluate every path on those samples. A pure function.
 #include <cstdint>
 #include <memory>
 
