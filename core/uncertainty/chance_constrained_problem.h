@@ -17,7 +17,8 @@ struct ChanceOptions {
   std::uint64_t seed = 1;
   int threads = 1;
   // The evaluation as before issue 21 (ChanceConstraint::reference) with the reference numerics of the
-  // simulator (the turn scan, a restart per noise cell): the baseline of `pdm bench latency`.
+  // simulator (the turn scan, a restart per noise cell, the integrator's step capped at dt_s): the baseline
+  // of `pdm bench latency`.
   bool reference = false;
   [[nodiscard]] bool valid() const { return samples >= 1 && risk > 0.0 && risk < 1.0 && threads >= 1; }
 };
