@@ -58,6 +58,23 @@ MissionGraph buildGraph(const ReplanningProblem& p, const FlightModel& model) {
   return g;
 }
 
+// The arcs of a known route (waypoint ids after the start) in the graph, n x n; those it cannot name are
+// left out (the LP then only starts without them).
+std::vector<char> routeArcs(const MissionGraph& g, const std::vector<int>& route) {
+  const std::size_t n = g.ids.size();
+  std::vector<char> arcs(n * n, 0);
+  std::size_t at = 0;
+  for (int id : route) {
+    const auto it = std::find(g.ids.begin() + 1, g.ids.end(), id);
+    if (it == g.ids.end() || id <= 0) break;
+    const auto next = static_cast<std::size_t>(it - g.ids.begin());
+    arcs[at * n + next] = 1;
+    at = next;
+  }
+  if (at != g.end) arcs[at * n + g.end] = 1;  // a terminal into the virtual end
+  return arcs;
+}
+
 }  // namespace
 
 MissionUpperBound missionUpperBound(const ReplanningProblem& problem, const FlightModel& model,
@@ -65,7 +82,10 @@ MissionUpperBound missionUpperBound(const ReplanningProblem& problem, const Flig
   MissionUpperBound out;
   const MissionGraph g = buildGraph(problem, model);
   const std::size_t n = g.ids.size();
-  OrienteeringLp lp(g.reward, {OrienteeringLp::Resource{g.cost}}, g.end);
+  OrienteeringLp::Options lp_options;
+  lp_options.pricing_from_nodes = options.pricing_from_nodes;
+  lp_options.initial_arcs = routeArcs(g, options.known_route);
+  OrienteeringLp lp(g.reward, {OrienteeringLp::Resource{g.cost}}, g.end, std::move(lp_options));
   OrienteeringLp::Query q;
   q.start = 0;
   q.open.assign(n, 1);
@@ -80,6 +100,11 @@ MissionUpperBound missionUpperBound(const ReplanningProblem& problem, const Flig
   const OrienteeringBranchAndBound::Answer a = bnb.solve(q, floor, options.node_limit, round_down);
   out.nodes = a.nodes;
   out.complete = a.complete;
+  out.root_converged = a.root.solved && a.root.converged;
+  out.root_s = a.root_s;
+  out.priced = lp.priced();
+  out.columns = static_cast<long>(lp.columns() - n);
+  for (double c : g.cost) out.arcs += std::isfinite(c) ? 1 : 0;
   if (a.root.solved) out.root_bound = start_reward + (a.root.feasible ? round_down(a.root.bound) : -kInf);
   out.bound = start_reward + a.bound;
   return out;

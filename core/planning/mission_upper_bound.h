@@ -11,9 +11,11 @@
 // own LP, so calls may run on several threads at once.
 #include <functional>
 #include <limits>
+#include <vector>
 
 #include "mission/flight_model.h"
 #include "mission/replanning_problem.h"
+#include "planning/orienteering_lp.h"
 
 namespace pdm {
 
@@ -22,8 +24,13 @@ struct MissionUpperBound {
   // proved that none beats it.
   double bound = std::numeric_limits<double>::infinity();
   double root_bound = std::numeric_limits<double>::infinity();  // the LP relaxation at the root alone
-  bool complete = false;  // the branch and bound finished: `bound` is the relaxation's integer optimum
-  long nodes = 0;         // branch-and-bound nodes solved
+  bool complete = false;        // the branch and bound finished: `bound` is the relaxation's integer optimum
+  long nodes = 0;               // branch-and-bound nodes solved
+  bool root_converged = false;  // the root's cut loop ended with no cut violated and no arc left to price
+  double root_s = 0.0;          // wall time of the root's cut loop (reported only)
+  bool priced = false;          // the LP priced its arcs (OrienteeringLp::Options::pricing_from_nodes)
+  long columns = 0;             // arc columns the LP had at the end of its root
+  long arcs = 0;                // arcs some path may fly: the full LP's columns
 };
 
 struct MissionBoundOptions {
@@ -32,6 +39,10 @@ struct MissionBoundOptions {
   long node_limit = 2000;  // branch-and-bound nodes at most
   // Asked between LP rounds and branch-and-bound nodes: true ends the search with the bound reached so far.
   std::function<bool()> stop_requested;
+  // Arc pricing from this many relaxation nodes on (the default: OrienteeringLp's).
+  std::size_t pricing_from_nodes = OrienteeringLp::Options().pricing_from_nodes;
+  // Optional: a route known to fly (waypoint ids after the start), whose arcs a priced LP starts with.
+  std::vector<int> known_route;
 };
 
 [[nodiscard]] MissionUpperBound missionUpperBound(const ReplanningProblem& problem, const FlightModel& model,

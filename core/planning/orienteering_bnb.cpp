@@ -2,6 +2,7 @@
 #include "planning/orienteering_bnb.h"
 
 #include <algorithm>
+#include <chrono>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -159,9 +160,11 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
       q.max_rounds *= kRootRounds;
       q.tailing = 0.0;
     }
+    const auto t0 = std::chrono::steady_clock::now();
     OrienteeringLp::Result r = lp->solve(q);
     ++answer.nodes;
     if (first) {
+      answer.root_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       answer.root = r;
       first = false;
     }

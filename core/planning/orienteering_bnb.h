@@ -36,6 +36,7 @@ class OrienteeringBranchAndBound {
     long nodes = 0;               // branch-and-bound nodes solved
     int symmetries = 0;           // of those given, how many map the root onto itself (orbital branching)
     OrienteeringLp::Result root;  // the relaxation at the root (for its first-arc bounds)
+    double root_s = 0.0;          // wall time of the root's cut loop (reported, never decided on)
   };
   // `query`: the root (its cutoff is ignored). `floor`: only paths collecting more than this matter (the
   // best known); `round_down`: what a sum of rewards can be at most, given a bound (the identity without).

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "planning/orienteering_cuts.h"
+#include "planning/orienteering_pricing.h"
 
 namespace pdm {
 namespace {
@@ -17,6 +18,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kViolation = 1e-4;  // a cut violated by less is not added
 constexpr double kBig = 1e30;        // CLP's infinite bounds are COIN_DBL_MAX; anything beyond this is one
 constexpr std::size_t kCoversPerRound = 60;
+constexpr double kPriceTolerance = 1e-7;  // an absent arc whose reduced cost is below this is not added
 
 bool infinite(double v) {
   return std::abs(v) >= kBig;
@@ -48,7 +50,12 @@ struct OrienteeringLp::Impl {
   std::vector<std::vector<double>> shortest;  // per resource, arc costs closed under shortest paths
   std::vector<double> objective;              // per column
   std::vector<int> column;                    // per arc (n x n): its column, -1 when the LP has none
-  std::vector<Cut> cuts;                      // row 2n + R + c
+  // Per arc: some path may fly it (finite costs, not left out): the full LP's columns. Priced, some have
+  // no column yet; every bound counts them all.
+  std::vector<char> candidate;
+  Options options;
+  bool pricing = false;
+  std::vector<Cut> cuts;  // row 2n + R + c
   std::set<std::vector<std::size_t>> cover_sets;
   ClpSimplex lp;
   Multipliers last;             // of the last solve
@@ -82,8 +89,15 @@ struct OrienteeringLp::Impl {
   [[nodiscard]] bool valid(const Cut& cut, const Query& q) const;
 
   void build();
+  // Columns for the arcs `arcs` (indices i * n + j), with their coefficients in every row of the pool.
+  void addArcColumns(const std::vector<std::size_t>& arcs);
+  // Per arc: absent from the LP yet flyable by a path of the query (open ends, not fixed off).
+  [[nodiscard]] std::vector<char> absentForQuery(const Query& q) const;
+  // Adds the absent arcs whose reduced cost under `m` is positive (at most a few per node); how many.
+  std::size_t price(const Query& q, const Multipliers& m);
   void prepare(const Query& q);
   [[nodiscard]] Multipliers multipliers(double sign) const;
+  [[nodiscard]] std::vector<double> absentArcReducedCosts(const Multipliers& m) const;
   [[nodiscard]] Result evaluate(const Query& q, const Multipliers& m) const;
   // The reduced-cost fixing bounds (Result::node_in, arc_in) of `out`, which evaluate(q, m) gave: solve()
   // only, once for the bound it returns, not in the cut loop or quickBound().
@@ -117,14 +131,22 @@ bool OrienteeringLp::Impl::valid(const Cut& cut, const Query& q) const {
 
 void OrienteeringLp::Impl::build() {
   column.assign(n * n, -1);
-  std::size_t cols = n;
+  candidate.assign(n * n, 0);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
       bool flyable = i != j;
       for (std::size_t r = 0; r < resources.size() && flyable; ++r)
         flyable = std::isfinite(resources[r].arc_cost[i * n + j]);
-      if (flyable) column[i * n + j] = static_cast<int>(cols++);
+      candidate[i * n + j] = flyable ? 1 : 0;
     }
+  pricing = n >= std::max<std::size_t>(2, options.pricing_from_nodes);
+  const std::vector<char> initial =
+      !pricing ? candidate
+               : initialArcs(n, resources.empty() ? std::vector<double>(n * n, 0.0) : resources[0].arc_cost,
+                             candidate, end, options.arcs_per_node, options.initial_arcs);
+  std::size_t cols = n;
+  for (std::size_t a = 0; a < n * n; ++a)
+    if (initial[a]) column[a] = static_cast<int>(cols++);
   const std::size_t rows = 2 * n + resources.size();
   objective.assign(cols, 0.0);
   std::vector<CoinBigIndex> starts{0};
@@ -175,6 +197,59 @@ void OrienteeringLp::Impl::build() {
           sp[i * n + j] = std::min(sp[i * n + j], sp[i * n + k] + sp[k * n + j]);
     shortest.push_back(std::move(sp));
   }
+}
+
+void OrienteeringLp::Impl::addArcColumns(const std::vector<std::size_t>& arcs) {
+  if (arcs.empty()) return;
+  std::vector<CoinBigIndex> starts{0};
+  std::vector<int> index;
+  std::vector<double> value;
+  for (std::size_t a : arcs) {
+    const std::size_t i = a / n, j = a % n;
+    index.insert(index.end(), {outRow(i), inRow(j)});
+    value.insert(value.end(), {1.0, 1.0});
+    for (std::size_t r = 0; r < resources.size(); ++r)
+      if (resources[r].arc_cost[a] != 0.0) {
+        index.push_back(resourceRow(r));
+        value.push_back(resources[r].arc_cost[a]);
+      }
+    for (std::size_t c = 0; c < cuts.size(); ++c) {
+      const Cut& cut = cuts[c];
+      const bool holds = cut.kind == Cut::Inner  ? cut.member[i] && cut.member[j]
+                         : cut.kind == Cut::Into ? !cut.member[i] && cut.member[j]
+                                                 : false;
+      if (holds) {
+        index.push_back(cutRow(c));
+        value.push_back(1.0);
+      }
+    }
+    starts.push_back(static_cast<CoinBigIndex>(index.size()));
+    column[a] = static_cast<int>(objective.size());
+    objective.push_back(0.0);
+  }
+  const std::vector<double> lo(arcs.size(), 0.0), hi(arcs.size(), 1.0), obj(arcs.size(), 0.0);
+  lp.addColumns(static_cast<int>(arcs.size()), lo.data(), hi.data(), obj.data(), starts.data(), index.data(),
+                value.data());
+}
+
+std::vector<char> OrienteeringLp::Impl::absentForQuery(const Query& q) const {
+  const bool cycle = q.start == end;
+  std::vector<char> allowed(n * n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!open(q, i) || (i == end && !cycle)) continue;
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i && open(q, j) && (j != q.start || cycle) && candidate[i * n + j] && column[i * n + j] < 0)
+        allowed[i * n + j] = 1;
+  }
+  for (const auto& [i, j] : q.arcs_off) allowed[i * n + j] = 0;  // closed in this subtree: never back
+  return allowed;
+}
+
+std::size_t OrienteeringLp::Impl::price(const Query& q, const Multipliers& m) {
+  if (!pricing || m.arc_d.empty()) return 0;
+  const std::vector<std::size_t> add = arcsToPrice(m.arc_d, absentForQuery(q), kPriceTolerance, 2 * n + 50);
+  addArcColumns(add);
+  return add.size();
 }
 
 void OrienteeringLp::Impl::prepare(const Query& q) {
@@ -244,7 +319,32 @@ OrienteeringLp::Multipliers OrienteeringLp::Impl::multipliers(double sign) const
       v -= element[k] * m.pi[static_cast<std::size_t>(index[k])];
     m.d[static_cast<std::size_t>(c)] = v;
   }
+  // Every flyable arc's reduced cost: from its row memberships (an absent arc is a column held at 0), the
+  // columns' own where they have one (unpriced, every flyable arc has one).
+  m.arc_d.assign(n * n, 0.0);
+  if (pricing) m.arc_d = absentArcReducedCosts(m);
+  for (std::size_t a = 0; a < n * n; ++a)
+    if (column[a] >= 0) m.arc_d[a] = m.d[static_cast<std::size_t>(column[a])];
   return m;
+}
+
+std::vector<double> OrienteeringLp::Impl::absentArcReducedCosts(const Multipliers& m) const {
+  ArcDuals duals;
+  for (std::size_t i = 0; i < n; ++i) {
+    duals.out.push_back(m.pi[static_cast<std::size_t>(outRow(i))]);
+    duals.in.push_back(m.pi[static_cast<std::size_t>(inRow(i))]);
+  }
+  std::vector<const std::vector<double>*> costs;
+  for (std::size_t r = 0; r < resources.size(); ++r) {
+    duals.resource.push_back(m.pi[static_cast<std::size_t>(resourceRow(r))]);
+    costs.push_back(&resources[r].arc_cost);
+  }
+  for (std::size_t c = 0; c < cuts.size(); ++c) {
+    const double p = m.pi[static_cast<std::size_t>(cutRow(c))];
+    if (p != 0.0 && cuts[c].kind != Cut::Cover)
+      duals.cuts.push_back({&cuts[c].member, cuts[c].kind == Cut::Inner, p});
+  }
+  return arcReducedCosts(n, costs, candidate, duals);
 }
 
 // For any row multipliers pi: r.x = pi.Ax + d.x, so over the box of every row activity and column value,
@@ -279,24 +379,23 @@ OrienteeringLp::Result OrienteeringLp::Impl::evaluate(const Query& q, const Mult
     else if (open(q, i))
       bound += std::max(0.0, d);
   }
-  std::vector<signed char> arc_box;  // per column: -1 the box [0, 1], 0 fixed off, 1 fixed on
+  // Every flyable arc counts, with a column or not: an absent arc is a column the LP holds at 0.
+  std::vector<signed char> arc_box;  // per arc: -1 the box [0, 1], 0 fixed off, 1 fixed on
   if (!q.arcs_off.empty() || !q.arcs_on.empty()) {
-    arc_box.assign(m.d.size(), -1);
-    for (const auto& [i, j] : q.arcs_off)
-      if (arc(i, j) >= 0) arc_box[static_cast<std::size_t>(arc(i, j))] = 0;
-    for (const auto& [i, j] : q.arcs_on)
-      if (arc(i, j) >= 0) arc_box[static_cast<std::size_t>(arc(i, j))] = 1;
+    arc_box.assign(n * n, -1);
+    for (const auto& [i, j] : q.arcs_off) arc_box[i * n + j] = 0;
+    for (const auto& [i, j] : q.arcs_on) arc_box[i * n + j] = 1;
   }
-  auto arcTerm = [&](std::size_t c) {
-    const double d = m.d[c];
-    if (arc_box.empty() || arc_box[c] < 0) return std::max(0.0, d);
-    return arc_box[c] == 1 ? d : 0.0;
+  auto arcTerm = [&](std::size_t a) {
+    const double d = m.arc_d[a];
+    if (arc_box.empty() || arc_box[a] < 0) return std::max(0.0, d);
+    return arc_box[a] == 1 ? d : 0.0;
   };
   for (std::size_t i = 0; i < n; ++i) {
     if (!open(q, i) || (i == end && !cycle)) continue;
     for (std::size_t j = 0; j < n; ++j) {
-      if (j == i || !open(q, j) || (j == q.start && !cycle) || arc(i, j) < 0) continue;
-      bound += arcTerm(static_cast<std::size_t>(arc(i, j)));
+      if (j == i || !open(q, j) || (j == q.start && !cycle) || !candidate[i * n + j]) continue;
+      bound += arcTerm(i * n + j);
     }
   }
   Result out;
@@ -307,10 +406,10 @@ OrienteeringLp::Result OrienteeringLp::Impl::evaluate(const Query& q, const Mult
   out.first_arc.assign(n, -kInf);
   for (std::size_t j = 0; j < n; ++j) {
     if (j == q.start || !open(q, j)) continue;
-    if (arc(q.start, j) < 0) continue;
-    const auto c = static_cast<std::size_t>(arc(q.start, j));
-    if (!arc_box.empty() && arc_box[c] == 0) continue;
-    out.first_arc[j] = out.bound - arcTerm(c) + m.d[c];
+    const std::size_t a = q.start * n + j;
+    if (!candidate[a]) continue;
+    if (!arc_box.empty() && arc_box[a] == 0) continue;
+    out.first_arc[j] = out.bound - arcTerm(a) + m.arc_d[a];
   }
   for (std::size_t r = 0; r < resources.size(); ++r)
     out.capacity_price.push_back(std::max(0.0, pi(resourceRow(r))));
@@ -319,12 +418,11 @@ OrienteeringLp::Result OrienteeringLp::Impl::evaluate(const Query& q, const Mult
 
 void OrienteeringLp::Impl::addFixingBounds(const Query& q, const Multipliers& m, Result& out) const {
   const bool cycle = q.start == end;
-  std::vector<char> boxed;  // per column: the query fixes the arc (to 0 or to 1)
+  std::vector<char> boxed;  // per arc: the query fixes it (to 0 or to 1)
   if (!q.arcs_off.empty() || !q.arcs_on.empty()) {
-    boxed.assign(m.d.size(), 0);
+    boxed.assign(n * n, 0);
     const auto mark = [&](const std::vector<std::pair<std::size_t, std::size_t>>& arcs) {
-      for (const auto& [i, j] : arcs)
-        if (arc(i, j) >= 0) boxed[static_cast<std::size_t>(arc(i, j))] = 1;
+      for (const auto& [i, j] : arcs) boxed[i * n + j] = 1;
     };
     mark(q.arcs_off);
     mark(q.arcs_on);
@@ -340,10 +438,10 @@ void OrienteeringLp::Impl::addFixingBounds(const Query& q, const Multipliers& m,
   for (std::size_t i = 0; i < n; ++i) {
     if (!open(q, i) || (i == end && !cycle)) continue;
     for (std::size_t j = 0; j < n; ++j) {
-      if (j == i || !open(q, j) || (j == q.start && !cycle) || arc(i, j) < 0) continue;
-      const auto c = static_cast<std::size_t>(arc(i, j));
-      if (!boxed.empty() && boxed[c]) continue;
-      out.arc_in[i * n + j] = out.bound - std::max(0.0, m.d[c]) + m.d[c];
+      const std::size_t a = i * n + j;
+      if (j == i || !open(q, j) || (j == q.start && !cycle) || !candidate[a]) continue;
+      if (!boxed.empty() && boxed[a]) continue;
+      out.arc_in[a] = out.bound - std::max(0.0, m.arc_d[a]) + m.arc_d[a];
     }
   }
 }
@@ -494,10 +592,12 @@ void OrienteeringLp::Impl::purge() {
   last = Multipliers();  // its rows are gone
 }
 
-OrienteeringLp::OrienteeringLp(std::vector<double> rewards, std::vector<Resource> resources, std::size_t end)
+OrienteeringLp::OrienteeringLp(std::vector<double> rewards, std::vector<Resource> resources, std::size_t end,
+                               Options options)
     : impl_(std::make_unique<Impl>()) {
   impl_->n = rewards.size();
   impl_->end = end;
+  impl_->options = std::move(options);
   impl_->reward = std::move(rewards);
   impl_->resources = std::move(resources);
   impl_->build();
@@ -511,7 +611,11 @@ std::unique_ptr<OrienteeringLp> OrienteeringLp::without(const std::vector<char>&
   for (Resource& r : resources)
     for (std::size_t a = 0; a < drop.size() && a < r.arc_cost.size(); ++a)
       if (drop[a]) r.arc_cost[a] = kInf;
-  auto out = std::make_unique<OrienteeringLp>(m.reward, std::move(resources), m.end);
+  // Priced, the copy starts with the columns this LP has priced in so far.
+  Options options = m.options;
+  options.initial_arcs.assign(m.n * m.n, 0);
+  for (std::size_t a = 0; a < m.n * m.n; ++a) options.initial_arcs[a] = m.column[a] >= 0 ? 1 : 0;
+  auto out = std::make_unique<OrienteeringLp>(m.reward, std::move(resources), m.end, std::move(options));
   Impl& o = *out->impl_;
   for (const Cut& c : m.cuts) {
     if (c.kind == Cut::Cover)
@@ -531,6 +635,10 @@ std::size_t OrienteeringLp::columns() const {
   return static_cast<std::size_t>(impl_->lp.numberColumns());
 }
 
+bool OrienteeringLp::priced() const {
+  return impl_->pricing;
+}
+
 std::size_t OrienteeringLp::poolSize() const {
   return impl_->cuts.size();
 }
@@ -545,16 +653,40 @@ OrienteeringLp::Result OrienteeringLp::quickBound(const Query& q) const {
 OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
   Impl& m = *impl_;
   const std::size_t pool_before = m.cuts.size();
+  int priced = 0;
+  if (m.pricing) {  // the query's first arcs and those it fixes on: in the LP from the start
+    std::vector<char> absent = m.absentForQuery(q);
+    std::vector<std::size_t> add;
+    for (std::size_t j = 0; j < m.n; ++j)
+      if (absent[q.start * m.n + j]) add.push_back(q.start * m.n + j);
+    for (const auto& [i, j] : q.arcs_on)
+      if (m.candidate[i * m.n + j] && m.column[i * m.n + j] < 0 && i != q.start) add.push_back(i * m.n + j);
+    m.addArcColumns(add);
+    priced += static_cast<int>(add.size());
+  }
   m.prepare(q);
   Result best;
-  int rounds = 0;
+  int rounds = 0, arc_rounds = 0;  // LP solves; those after a round that only added arcs
   std::vector<double> history;
-  bool clean = false;  // the last solution violates no cut the separation knows
+  bool clean = false;  // the last solution violates no cut the separation knows, and no absent arc prices
   for (;;) {
     // Keep the work areas and the factorisation between solves (startFinishOptions 1): a node re-solves
     // the same LP a few rows or bounds away, and re-allocating them took a third of the time.
     m.lp.dual(0, 1);
     ++rounds;
+    if (m.lp.isProvenPrimalInfeasible() && m.pricing) {
+      // The arcs of every path may be among those left out: only the whole LP can prove there is none.
+      std::vector<std::size_t> add;
+      const std::vector<char> absent = m.absentForQuery(q);
+      for (std::size_t a = 0; a < absent.size(); ++a)
+        if (absent[a]) add.push_back(a);
+      if (!add.empty()) {
+        m.addArcColumns(add);
+        priced += static_cast<int>(add.size());
+        ++arc_rounds;
+        continue;
+      }
+    }
     if (m.lp.isProvenPrimalInfeasible()) {
       best = Result();
       best.solved = true;
@@ -574,19 +706,28 @@ OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
     const Result flipped = m.evaluate(q, minus);
     const bool use_minus = flipped.solved && (!r.solved || flipped.bound < r.bound);
     if (use_minus) r = flipped;
+    Multipliers& current = use_minus ? minus : plus;
     if (r.solved && (!best.solved || r.bound <= best.bound)) {
       best = r;
-      m.last = use_minus ? std::move(minus) : std::move(plus);
+      m.last = current;
     }
     history.push_back(best.bound);
-    if (best.bound < q.cutoff || rounds >= q.max_rounds || (q.stop_requested && q.stop_requested())) break;
+    if (best.bound < q.cutoff || rounds - arc_rounds >= q.max_rounds ||
+        (q.stop_requested && q.stop_requested()))
+      break;
     if (history.size() > 3 &&
         history[history.size() - 4] - best.bound < q.tailing * std::max(1.0, std::abs(best.bound)))
       break;
-    if (m.separate(q) == 0) {
-      clean = true;
+    // Cuts first, then the arcs that price under this round's multipliers (with their coefficients in the
+    // new cuts too). Rounds that only add arcs do not count against the round limit: there are finitely many.
+    const std::size_t new_cuts = m.separate(q);
+    const std::size_t new_arcs = r.solved ? m.price(q, current) : 0;
+    priced += static_cast<int>(new_arcs);
+    if (new_cuts == 0 && new_arcs == 0) {
+      clean = r.solved || !m.pricing;  // unpriced arcs without multipliers to price them: not converged
       break;
     }
+    if (new_cuts == 0) ++arc_rounds;
   }
   if (best.solved && best.feasible) {
     m.addFixingBounds(q, m.last, best);
@@ -600,6 +741,8 @@ OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
   }
   best.rounds = rounds;
   best.cuts_added = static_cast<int>(m.cuts.size() - pool_before);
+  best.arcs_priced = priced;
+  best.converged = clean;
   m.purge();
   return best;
 }

@@ -11,12 +11,16 @@
 // later solve. solve() returns, for a start, the nodes still open and the capacities left, an upper bound on
 // the reward every such path collects after its start, the same bound for each first arc (by its reduced
 // cost) and each resource's dual price; all three from a dual solution checked by weak duality, so the
-// solver's numerical error can only loosen them. The one file that includes COIN-OR CLP. Not thread-safe:
-// one LP, warm-started from solve to solve.
+// solver's numerical error can only loosen them. A large LP prices its arcs
+// (planning/orienteering_pricing.h): it starts with a few cheap arcs per node and adds those whose reduced
+// cost could raise its value, while every bound it gives counts the arcs it has no column for as well, so it
+// is admissible at every round. The one file that includes COIN-OR CLP. Not thread-safe: one LP, warm-started
+// from solve to solve.
 #include <cstddef>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace pdm {
@@ -27,8 +31,18 @@ class OrienteeringLp {
     std::vector<double> arc_cost;  // n x n row-major (from, to); +inf: the arc cannot be flown
   };
 
+  struct Options {
+    // Arc pricing from this many nodes on (docs/planning.md section 13: measured, it pays only on large
+    // graphs); below it the LP has a column for every arc some path can fly from the start.
+    std::size_t pricing_from_nodes = 90;
+    std::size_t arcs_per_node = 8;   // priced: each node's cheapest outgoing and incoming arcs to start with
+    std::vector<char> initial_arcs;  // priced: n x n, arcs to start with too (a known route's)
+  };
   // `rewards`: per node (n of them); every path ends at `end`.
-  OrienteeringLp(std::vector<double> rewards, std::vector<Resource> resources, std::size_t end);
+  OrienteeringLp(std::vector<double> rewards, std::vector<Resource> resources, std::size_t end,
+                 Options options);
+  OrienteeringLp(std::vector<double> rewards, std::vector<Resource> resources, std::size_t end)
+      : OrienteeringLp(std::move(rewards), std::move(resources), end, Options()) {}
   ~OrienteeringLp();
   OrienteeringLp(const OrienteeringLp&) = delete;
   OrienteeringLp& operator=(const OrienteeringLp&) = delete;
@@ -64,8 +78,12 @@ class OrienteeringLp {
     // arc the query already fixes). A search may close every node and arc whose bound cannot beat its best.
     // solve() only (quickBound() leaves them empty).
     std::vector<double> node_in, arc_in;
-    int rounds = 0;      // LP solves
-    int cuts_added = 0;  // to the pool by this query
+    int rounds = 0;       // LP solves
+    int cuts_added = 0;   // to the pool by this query
+    int arcs_priced = 0;  // columns added by pricing in this query
+    // The cut loop ended because no cut was violated and no absent arc could raise the value: the bound is
+    // the relaxation's optimum (false: stopped by its round limit, tailing off, the cutoff or a stop).
+    bool converged = false;
     // The LP solution (solve() only): y per node, and whether it is a path (y and x whole, every cut held);
     // else a node or an arc to branch on (y fractional: `branch_node` < n; else the arc).
     std::vector<double> y;
@@ -87,11 +105,13 @@ class OrienteeringLp {
 
   [[nodiscard]] std::size_t end() const;
   [[nodiscard]] std::size_t columns() const;  // y and the arcs the LP has
+  [[nodiscard]] bool priced() const;          // whether it prices its arcs (Options::pricing_from_nodes)
   [[nodiscard]] std::size_t poolSize() const;
 
  private:
   struct Multipliers {  // one per row of the LP when they were taken, and the columns' reduced costs
     std::vector<double> pi, d;
+    std::vector<double> arc_d;  // n x n: every flyable arc's reduced cost, whether it has a column or not
   };
   struct Cut;
   struct Impl;

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Arc pricing in the orienteering LP (docs/planning.md sections 13 and 17), reported, never asserted: the
+// certificate of the 100- and 200-waypoint preflight missions (60 s, the best known as the floor, as
+// `pdm bench preflight --bound 60` runs it) and the search that proves a Chao-64 optimum (the kinematic
+// rung, the best known as the floor, 60 s at most), each with pricing and without (the baseline), side by
+// side in one run. The Chao files are read from $PDM_OP_DIR (the folder holding ChaoSet_64); unset, those
+// cases are skipped. One iteration each: `--benchmark_filter` picks the cases.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <limits>
+#include <string>
+
+#include "io/op_instance.h"
+#include "io/scenario_io.h"
+#include "planning/flight_model_factory.h"
+#include "planning/mission_upper_bound.h"
+
+namespace pdm {
+namespace {
+
+constexpr double kSeconds = 60.0;
+
+void certify(benchmark::State& state, const std::shared_ptr<const ReplanningProblem>& problem, double best) {
+  MissionUpperBound b;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    MissionBoundOptions o;
+    o.floor = best;
+    o.node_limit = std::numeric_limits<long>::max();
+    o.pricing_from_nodes = state.range(1) != 0 ? 0 : std::numeric_limits<std::size_t>::max();
+    o.stop_requested = [t0] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > kSeconds;
+    };
+    b = missionUpperBound(*problem, *makeFlightModel(problem), o);
+  }
+  state.counters["bound"] = b.bound;
+  state.counters["gap_pct"] = 100.0 * (b.bound - best) / best;
+  state.counters["root_bound"] = b.root_bound;
+  state.counters["root_converged"] = b.root_converged ? 1.0 : 0.0;
+  state.counters["root_s"] = b.root_s;
+  state.counters["complete"] = b.complete ? 1.0 : 0.0;
+  state.counters["nodes"] = static_cast<double>(b.nodes);
+  state.counters["columns"] = static_cast<double>(b.columns);
+  state.counters["arcs"] = static_cast<double>(b.arcs);
+}
+
+// range(0): 100 or 200 waypoints; range(1): priced.
+void BM_Certificate_Preflight(benchmark::State& state) {
+  const std::string name = "preflight-" + std::to_string(state.range(0)) + "wp-s1";
+  ScenarioLoadResult r = loadScenarioFile(std::string(PDM_SOURCE_DIR) + "/scenarios/" + name + ".json");
+  if (!r.ok()) {
+    state.SkipWithError("cannot load the scenario");
+    return;
+  }
+  // The best known of docs/benchmarks.md (alns, 60 s, every seed of the robustness runs).
+  const double best = state.range(0) == 100 ? 1866.0 : 1665.0;
+  certify(state, buildReplanningProblem(*r.scenario), best);
+}
+BENCHMARK(BM_Certificate_Preflight)
+    ->ArgsProduct({{100, 200}, {0, 1}})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+
+// range(0): the budget of set_64_1_<budget>; range(1): priced. The floor: the published best known.
+void BM_Certificate_Chao64(benchmark::State& state) {
+  const char* dir = std::getenv("PDM_OP_DIR");
+  if (dir == nullptr) {
+    state.SkipWithError("PDM_OP_DIR unset");
+    return;
+  }
+  const std::string stem = "set_64_1_" + std::to_string(state.range(0));
+  const OpReadResult r = readOpInstanceFile(std::string(dir) + "/ChaoSet_64/" + stem + ".txt");
+  if (!r.ok()) {
+    state.SkipWithError("cannot read the instance");
+    return;
+  }
+  const double best = state.range(0) == 30 ? 474.0 : state.range(0) == 45 ? 816.0 : 714.0;
+  certify(state, buildReplanningProblem(opInstanceScenario(*r.instance)), best);
+}
+BENCHMARK(BM_Certificate_Chao64)
+    ->ArgsProduct({{30, 40, 45}, {0, 1}})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+
+}  // namespace
+}  // namespace pdm
