@@ -2,9 +2,10 @@
 // Arc pricing in the orienteering LP (docs/planning.md sections 13 and 17), reported, never asserted: the
 // certificate of the 100- and 200-waypoint preflight missions (60 s, the best known as the floor, as
 // `pdm bench preflight --bound 60` runs it) and the search that proves a Chao-64 optimum (the kinematic
-// rung, the best known as the floor, 60 s at most), each with pricing and without (the baseline), side by
-// side in one run. The Chao files are read from $PDM_OP_DIR (the folder holding ChaoSet_64); unset, those
-// cases are skipped. One iteration each: `--benchmark_filter` picks the cases.
+// rung, the best known as the floor, 60 s at most), each as before pricing (the baseline), priced, and
+// unpriced with the priced run's root round limit, side by side in one run. The Chao files are read from
+// $PDM_OP_DIR (the folder holding ChaoSet_64); unset, those cases are skipped. One iteration each:
+// `--benchmark_filter` picks the cases.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -29,7 +30,11 @@ void certify(benchmark::State& state, const std::shared_ptr<const ReplanningProb
     MissionBoundOptions o;
     o.floor = best;
     o.node_limit = std::numeric_limits<long>::max();
-    o.pricing_from_nodes = state.range(1) != 0 ? 0 : std::numeric_limits<std::size_t>::max();
+    // Mode 0: as before pricing (every arc a column, the root at 4 x a node's rounds); 1: priced, the root
+    // to convergence (MissionBoundOptions' defaults); 2: unpriced, the root to convergence.
+    const long mode = state.range(1);
+    o.pricing_from_nodes = mode == 1 ? 0 : std::numeric_limits<std::size_t>::max();
+    if (mode == 0) o.root_rounds = 0;
     o.stop_requested = [t0] {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > kSeconds;
     };
@@ -46,7 +51,7 @@ void certify(benchmark::State& state, const std::shared_ptr<const ReplanningProb
   state.counters["arcs"] = static_cast<double>(b.arcs);
 }
 
-// range(0): 100 or 200 waypoints; range(1): priced.
+// range(0): 100 or 200 waypoints; range(1): the mode (certify()).
 void BM_Certificate_Preflight(benchmark::State& state) {
   const std::string name = "preflight-" + std::to_string(state.range(0)) + "wp-s1";
   ScenarioLoadResult r = loadScenarioFile(std::string(PDM_SOURCE_DIR) + "/scenarios/" + name + ".json");
@@ -59,11 +64,12 @@ void BM_Certificate_Preflight(benchmark::State& state) {
   certify(state, buildReplanningProblem(*r.scenario), best);
 }
 BENCHMARK(BM_Certificate_Preflight)
-    ->ArgsProduct({{100, 200}, {0, 1}})
+    ->ArgsProduct({{100, 200}, {0, 1, 2}})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
-// range(0): the budget of set_64_1_<budget>; range(1): priced. The floor: the published best known.
+// range(0): the budget of set_64_1_<budget>; range(1): the mode (certify()). The floor: the published best
+// known.
 void BM_Certificate_Chao64(benchmark::State& state) {
   const char* dir = std::getenv("PDM_OP_DIR");
   if (dir == nullptr) {
@@ -80,7 +86,7 @@ void BM_Certificate_Chao64(benchmark::State& state) {
   certify(state, buildReplanningProblem(opInstanceScenario(*r.instance)), best);
 }
 BENCHMARK(BM_Certificate_Chao64)
-    ->ArgsProduct({{30, 40, 45}, {0, 1}})
+    ->ArgsProduct({{30, 40, 45}, {0, 1, 2}})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 

@@ -97,6 +97,9 @@ MissionUpperBound missionUpperBound(const ReplanningProblem& problem, const Flig
   const double start_reward = problem.start.reward;
   const double floor = std::isfinite(options.floor) ? options.floor - start_reward : -kInf;
   OrienteeringBranchAndBound bnb(lp);
+  // The root to convergence (or the stop): its bound is what the certificate rests on, and what fixes
+  // arcs for the whole search.
+  bnb.setRootRounds(options.root_rounds);
   const OrienteeringBranchAndBound::Answer a = bnb.solve(q, floor, options.node_limit, round_down);
   out.nodes = a.nodes;
   out.complete = a.complete;

@@ -41,6 +41,8 @@ struct MissionBoundOptions {
   std::function<bool()> stop_requested;
   // Arc pricing from this many relaxation nodes on (the default: OrienteeringLp's).
   std::size_t pricing_from_nodes = OrienteeringLp::Options().pricing_from_nodes;
+  // Cut rounds of the root's loop at most (0: the branch and bound's default, 4 x a node's).
+  int root_rounds = 4000;
   // Optional: a route known to fly (waypoint ids after the start), whose arcs a priced LP starts with.
   std::vector<int> known_route;
 };

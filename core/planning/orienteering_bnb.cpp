@@ -157,7 +157,7 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
     OrienteeringLp::Query q = node.query;
     q.cutoff = incumbent;  // the cut loop may stop once the node cannot beat the incumbent
     if (first) {           // the root's cuts serve every node, and its bound fixes arcs for the whole search
-      q.max_rounds *= kRootRounds;
+      q.max_rounds = root_rounds_ > 0 ? root_rounds_ : q.max_rounds * kRootRounds;
       q.tailing = 0.0;
     }
     const auto t0 = std::chrono::steady_clock::now();

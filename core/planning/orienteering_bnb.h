@@ -42,10 +42,14 @@ class OrienteeringBranchAndBound {
   // best known); `round_down`: what a sum of rewards can be at most, given a bound (the identity without).
   Answer solve(const OrienteeringLp::Query& query, double floor, long node_limit,
                const std::function<double(double)>& round_down);
+  // The root's cut loop runs at most this many rounds (0, the default: 4 x the query's max_rounds). A
+  // priced LP's rounds are cheap, and a certificate's root bound is worth running to convergence.
+  void setRootRounds(int rounds) { root_rounds_ = rounds; }
 
  private:
   OrienteeringLp& lp_;
   std::vector<Symmetry> symmetries_;
+  int root_rounds_ = 0;
 };
 
 }  // namespace pdm

@@ -18,7 +18,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kViolation = 1e-4;  // a cut violated by less is not added
 constexpr double kBig = 1e30;        // CLP's infinite bounds are COIN_DBL_MAX; anything beyond this is one
 constexpr std::size_t kCoversPerRound = 60;
-constexpr double kPriceTolerance = 1e-7;  // an absent arc whose reduced cost is below this is not added
+constexpr double kPriceTolerance = 1e-7;
+constexpr int kPurgeEvery = 25;  // rounds of a cut loop between purges of its pool  // an absent arc whose
+                                 // reduced cost is below this is not added
 
 bool infinite(double v) {
   return std::abs(v) >= kBig;
@@ -108,7 +110,9 @@ struct OrienteeringLp::Impl {
   void queueRow(const std::vector<int>& index, const std::vector<double>& value, double lo, double hi);
   void flushRows();
   void describeSolution(Result& r) const;
-  void purge();
+  // Drops the cuts slack in the last solution once the pool is past its cap; whether it dropped any (the
+  // multipliers taken before then no longer match the rows).
+  bool purge();
 };
 
 bool OrienteeringLp::Impl::valid(const Cut& cut, const Query& q) const {
@@ -566,9 +570,9 @@ void OrienteeringLp::Impl::describeSolution(Result& r) const {
 }
 
 // Cuts the pool no longer needs: once it has grown past its cap, those slack in the last solution.
-void OrienteeringLp::Impl::purge() {
+bool OrienteeringLp::Impl::purge() {
   const std::size_t cap = 4 * n + 200;
-  if (cuts.size() <= cap) return;
+  if (cuts.size() <= cap) return false;
   const double* activity = lp.getRowActivity();
   const double* row_lo = lp.getRowLower();
   const double* row_hi = lp.getRowUpper();
@@ -586,10 +590,10 @@ void OrienteeringLp::Impl::purge() {
       kept.push_back(std::move(cuts[c]));
     }
   }
-  if (gone.empty()) return;
+  if (gone.empty()) return false;
   lp.deleteRows(static_cast<int>(gone.size()), gone.data());
   cuts = std::move(kept);
-  last = Multipliers();  // its rows are gone
+  return true;
 }
 
 OrienteeringLp::OrienteeringLp(std::vector<double> rewards, std::vector<Resource> resources, std::size_t end,
@@ -669,6 +673,7 @@ OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
   int rounds = 0, arc_rounds = 0;  // LP solves; those after a round that only added arcs
   std::vector<double> history;
   bool clean = false;  // the last solution violates no cut the separation knows, and no absent arc prices
+  bool stale = false;  // rows were purged since the best round's multipliers were taken
   for (;;) {
     // Keep the work areas and the factorisation between solves (startFinishOptions 1): a node re-solves
     // the same LP a few rows or bounds away, and re-allocating them took a third of the time.
@@ -710,6 +715,7 @@ OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
     if (r.solved && (!best.solved || r.bound <= best.bound)) {
       best = r;
       m.last = current;
+      stale = false;
     }
     history.push_back(best.bound);
     if (best.bound < q.cutoff || rounds - arc_rounds >= q.max_rounds ||
@@ -718,6 +724,10 @@ OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
     if (history.size() > 3 &&
         history[history.size() - 4] - best.bound < q.tailing * std::max(1.0, std::abs(best.bound)))
       break;
+    // A priced LP's long loop (a large root) also sheds the cuts its solutions no longer touch: every row
+    // makes each re-solve dearer. The best round's multipliers then serve the fixing bounds only (their
+    // reduced costs do not depend on the rows), not quickBound().
+    if (m.pricing && rounds % kPurgeEvery == 0 && m.purge()) stale = true;
     // Cuts first, then the arcs that price under this round's multipliers (with their coefficients in the
     // new cuts too). Rounds that only add arcs do not count against the round limit: there are finitely many.
     const std::size_t new_cuts = m.separate(q);
@@ -743,7 +753,7 @@ OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
   best.cuts_added = static_cast<int>(m.cuts.size() - pool_before);
   best.arcs_priced = priced;
   best.converged = clean;
-  m.purge();
+  if (m.purge() || stale) m.last = Multipliers();  // its rows are gone
   return best;
 }
 
