@@ -7,131 +7,28 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <type_traits>
 
-#include "planning/orienteering_cuts.h"
+#include "planning/orienteering_lp_impl.h"
 #include "planning/orienteering_pricing.h"
 
 namespace pdm {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+static_assert(std::is_same_v<CoinBigIndex, int>, "orienteering_lp_impl.h keeps row starts as int");
+using orienteering_lp_detail::kInf;
+using orienteering_lp_detail::withSlack;
 constexpr double kViolation = 1e-4;  // a cut violated by less is not added
 constexpr double kBig = 1e30;        // CLP's infinite bounds are COIN_DBL_MAX; anything beyond this is one
 constexpr std::size_t kCoversPerRound = 60;
-constexpr double kPriceTolerance = 1e-7;
-constexpr int kPurgeEvery = 25;  // rounds of a cut loop between purges of its pool  // an absent arc whose
-                                 // reduced cost is below this is not added
+constexpr double kPriceTolerance = 1e-7;  // an absent arc whose reduced cost is below this is not added
+constexpr int kPurgeEvery = 25;           // rounds of a priced LP's cut loop between purges of its pool
 
 bool infinite(double v) {
   return std::abs(v) >= kBig;
 }
 
-// Room for rounding on a capacity: a path that fits must never be cut off.
-double withSlack(double cap) {
-  return cap + 1e-9 * std::max(1.0, std::abs(cap)) + 1e-9;
-}
-
 }  // namespace
-
-// A row of the pool. Inner: the subtour elimination constraint x(A(S)) - y(S \ {k}) <= 0 (valid for every
-// path with distinct ends, and for a cycle whose node is outside S). Into: the same as x(delta^-(S)) - y_k
-// >= 0 (fewer coefficients when S is large; valid while the start is outside S). Cover: sum_S y <= |S| - 1,
-// valid while no path from the query's start to the end through S fits a capacity.
-struct OrienteeringLp::Cut {
-  enum Kind { Inner, Into, Cover } kind = Inner;
-  std::vector<char> member;        // S, per node
-  std::vector<std::size_t> nodes;  // Cover: S as a list
-  std::size_t k = 0;               // Inner, Into: the node of S the cut is written for
-};
-
-struct OrienteeringLp::Impl {
-  std::size_t n = 0;
-  std::size_t end = 0;
-  std::vector<double> reward;
-  std::vector<Resource> resources;
-  std::vector<std::vector<double>> shortest;  // per resource, arc costs closed under shortest paths
-  std::vector<double> objective;              // per column
-  std::vector<int> column;                    // per arc (n x n): its column, -1 when the LP has none
-  // Per arc: some path may fly it (finite costs, not left out): the full LP's columns. Priced, some have
-  // no column yet; every bound counts them all.
-  std::vector<char> candidate;
-  Options options;
-  bool pricing = false;
-  std::vector<Cut> cuts;  // row 2n + R + c
-  std::set<std::vector<std::size_t>> cover_sets;
-  ClpSimplex lp;
-  Multipliers last;             // of the last solve
-  std::vector<int> fixed_arcs;  // arc columns whose bounds the last query changed
-  // Rows separated in one round, added to the LP at once (CLP rebuilds its row copy on every addition).
-  struct PendingRows {
-    std::vector<double> lo, hi;
-    std::vector<CoinBigIndex> starts{0};
-    std::vector<int> index;
-    std::vector<double> value;
-  } pending;
-
-  [[nodiscard]] int y(std::size_t i) const { return static_cast<int>(i); }
-  // The column of arc i -> j; -1 when the LP has none (an arc no path may fly: infinite cost, or left out).
-  [[nodiscard]] int arc(std::size_t i, std::size_t j) const { return column[i * n + j]; }
-  [[nodiscard]] int outRow(std::size_t i) const { return static_cast<int>(i); }
-  [[nodiscard]] int inRow(std::size_t i) const { return static_cast<int>(n + i); }
-  [[nodiscard]] int resourceRow(std::size_t r) const { return static_cast<int>(2 * n + r); }
-  [[nodiscard]] int cutRow(std::size_t c) const { return static_cast<int>(2 * n + resources.size() + c); }
-
-  [[nodiscard]] bool forced(const Query& q, std::size_t i) const {
-    return i == q.start || i == end || (i < q.forced.size() && q.forced[i]);
-  }
-  [[nodiscard]] bool open(const Query& q, std::size_t i) const {
-    return forced(q, i) || (i < q.open.size() && q.open[i]);
-  }
-  [[nodiscard]] double capacity(const Query& q, std::size_t r) const {
-    return r < q.capacity.size() ? q.capacity[r] : kInf;
-  }
-  // Whether a cut holds for every path of the query.
-  [[nodiscard]] bool valid(const Cut& cut, const Query& q) const;
-
-  void build();
-  // Columns for the arcs `arcs` (indices i * n + j), with their coefficients in every row of the pool.
-  void addArcColumns(const std::vector<std::size_t>& arcs);
-  // Per arc: absent from the LP yet flyable by a path of the query (open ends, not fixed off).
-  [[nodiscard]] std::vector<char> absentForQuery(const Query& q) const;
-  // Adds the absent arcs whose reduced cost under `m` is positive (at most a few per node); how many.
-  std::size_t price(const Query& q, const Multipliers& m);
-  void prepare(const Query& q);
-  [[nodiscard]] Multipliers multipliers(double sign) const;
-  [[nodiscard]] std::vector<double> absentArcReducedCosts(const Multipliers& m) const;
-  [[nodiscard]] Result evaluate(const Query& q, const Multipliers& m) const;
-  // The reduced-cost fixing bounds (Result::node_in, arc_in) of `out`, which evaluate(q, m) gave: solve()
-  // only, once for the bound it returns, not in the cut loop or quickBound().
-  void addFixingBounds(const Query& q, const Multipliers& m, Result& out) const;
-  std::size_t separate(const Query& q);
-  void addSubtourCut(const SubtourSet& s);
-  void addCoverCut(std::vector<std::size_t> nodes);
-  void queueRow(const std::vector<int>& index, const std::vector<double>& value, double lo, double hi);
-  void flushRows();
-  void describeSolution(Result& r) const;
-  // Drops the cuts slack in the last solution once the pool is past its cap; whether it dropped any (the
-  // multipliers taken before then no longer match the rows).
-  bool purge();
-};
-
-bool OrienteeringLp::Impl::valid(const Cut& cut, const Query& q) const {
-  const bool start_inside = cut.member[q.start] != 0;
-  switch (cut.kind) {
-    case Cut::Inner:
-      return q.start != end || !start_inside;
-    case Cut::Into:
-      return !start_inside;
-    case Cut::Cover:
-      for (std::size_t r = 0; r < resources.size(); ++r) {
-        const double cap = capacity(q, r);
-        if (std::isfinite(cap) && leastCostThrough(shortest[r], n, q.start, end, cut.nodes) > withSlack(cap))
-          return true;
-      }
-      return false;
-  }
-  return false;
-}
 
 void OrienteeringLp::Impl::build() {
   column.assign(n * n, -1);
@@ -187,11 +84,11 @@ void OrienteeringLp::Impl::build() {
   const CoinPackedMatrix matrix(true, static_cast<int>(rows), static_cast<int>(cols),
                                 static_cast<CoinBigIndex>(index.size()), value.data(), index.data(),
                                 starts.data(), lengths.data());
-  lp.setLogLevel(0);
-  lp.messageHandler()->setLogLevel(0);
-  lp.loadProblem(matrix, col_lo.data(), col_hi.data(), objective.data(), row_lo.data(), row_hi.data());
-  lp.setOptimizationDirection(-1.0);  // maximise the reward
-  lp.scaling(0);  // 0/1 coefficients and costs of one kind: scaling buys nothing and costs every solve
+  lp->setLogLevel(0);
+  lp->messageHandler()->setLogLevel(0);
+  lp->loadProblem(matrix, col_lo.data(), col_hi.data(), objective.data(), row_lo.data(), row_hi.data());
+  lp->setOptimizationDirection(-1.0);  // maximise the reward
+  lp->scaling(0);  // 0/1 coefficients and costs of one kind: scaling buys nothing and costs every solve
   for (const Resource& r : resources) {
     std::vector<double> sp = r.arc_cost;
     for (std::size_t i = 0; i < n; ++i) sp[i * n + i] = 0.0;
@@ -232,21 +129,8 @@ void OrienteeringLp::Impl::addArcColumns(const std::vector<std::size_t>& arcs) {
     objective.push_back(0.0);
   }
   const std::vector<double> lo(arcs.size(), 0.0), hi(arcs.size(), 1.0), obj(arcs.size(), 0.0);
-  lp.addColumns(static_cast<int>(arcs.size()), lo.data(), hi.data(), obj.data(), starts.data(), index.data(),
-                value.data());
-}
-
-std::vector<char> OrienteeringLp::Impl::absentForQuery(const Query& q) const {
-  const bool cycle = q.start == end;
-  std::vector<char> allowed(n * n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!open(q, i) || (i == end && !cycle)) continue;
-    for (std::size_t j = 0; j < n; ++j)
-      if (j != i && open(q, j) && (j != q.start || cycle) && candidate[i * n + j] && column[i * n + j] < 0)
-        allowed[i * n + j] = 1;
-  }
-  for (const auto& [i, j] : q.arcs_off) allowed[i * n + j] = 0;  // closed in this subtree: never back
-  return allowed;
+  lp->addColumns(static_cast<int>(arcs.size()), lo.data(), hi.data(), obj.data(), starts.data(), index.data(),
+                 value.data());
 }
 
 std::size_t OrienteeringLp::Impl::price(const Query& q, const Multipliers& m) {
@@ -258,51 +142,51 @@ std::size_t OrienteeringLp::Impl::price(const Query& q, const Multipliers& m) {
 
 void OrienteeringLp::Impl::prepare(const Query& q) {
   for (std::size_t i = 0; i < n; ++i)
-    lp.setColumnBounds(y(i), forced(q, i) ? 1.0 : 0.0, open(q, i) ? 1.0 : 0.0);
-  for (int c : fixed_arcs) lp.setColumnBounds(c, 0.0, 1.0);
+    lp->setColumnBounds(y(i), forced(q, i) ? 1.0 : 0.0, open(q, i) ? 1.0 : 0.0);
+  for (int c : fixed_arcs) lp->setColumnBounds(c, 0.0, 1.0);
   fixed_arcs.clear();
   for (const auto& [i, j] : q.arcs_off) {
     if (arc(i, j) < 0) continue;
     fixed_arcs.push_back(arc(i, j));
-    lp.setColumnBounds(arc(i, j), 0.0, 0.0);
+    lp->setColumnBounds(arc(i, j), 0.0, 0.0);
   }
   for (const auto& [i, j] : q.arcs_on) {
     if (arc(i, j) < 0) continue;
     fixed_arcs.push_back(arc(i, j));
-    lp.setColumnBounds(arc(i, j), 1.0, 1.0);
+    lp->setColumnBounds(arc(i, j), 1.0, 1.0);
   }
   for (std::size_t i = 0; i < n; ++i) {
-    lp.setRowBounds(outRow(i), 0.0, 0.0);
-    lp.setRowBounds(inRow(i), 0.0, 0.0);
+    lp->setRowBounds(outRow(i), 0.0, 0.0);
+    lp->setRowBounds(inRow(i), 0.0, 0.0);
   }
   if (q.start != end) {  // a path: nothing enters the start, nothing leaves the end
-    lp.setRowBounds(inRow(q.start), -1.0, -1.0);
-    lp.setRowBounds(outRow(end), -1.0, -1.0);
+    lp->setRowBounds(inRow(q.start), -1.0, -1.0);
+    lp->setRowBounds(outRow(end), -1.0, -1.0);
   }
   for (std::size_t r = 0; r < resources.size(); ++r) {
     const double cap = capacity(q, r);
-    lp.setRowBounds(resourceRow(r), -COIN_DBL_MAX, std::isfinite(cap) ? withSlack(cap) : COIN_DBL_MAX);
+    lp->setRowBounds(resourceRow(r), -COIN_DBL_MAX, std::isfinite(cap) ? withSlack(cap) : COIN_DBL_MAX);
   }
   for (std::size_t c = 0; c < cuts.size(); ++c) {
     const Cut& cut = cuts[c];
     const bool ok = valid(cut, q);
     if (cut.kind == Cut::Into)
-      lp.setRowBounds(cutRow(c), ok ? 0.0 : -COIN_DBL_MAX, COIN_DBL_MAX);
+      lp->setRowBounds(cutRow(c), ok ? 0.0 : -COIN_DBL_MAX, COIN_DBL_MAX);
     else
-      lp.setRowBounds(cutRow(c), -COIN_DBL_MAX,
-                      !ok                      ? COIN_DBL_MAX
-                      : cut.kind == Cut::Cover ? static_cast<double>(cut.nodes.size()) - 1.0
-                                               : 0.0);
+      lp->setRowBounds(cutRow(c), -COIN_DBL_MAX,
+                       !ok                      ? COIN_DBL_MAX
+                       : cut.kind == Cut::Cover ? static_cast<double>(cut.nodes.size()) - 1.0
+                                                : 0.0);
   }
 }
 
 // The current LP duals (times `sign`), made valid multipliers: one whose side of its row is unbounded would
 // make the bound infinite, and 0 is as valid. With them the reduced costs d = r - A^T pi.
 OrienteeringLp::Multipliers OrienteeringLp::Impl::multipliers(double sign) const {
-  const int rows = lp.numberRows(), cols = lp.numberColumns();
-  const double* price = lp.getRowPrice();
-  const double* row_lo = lp.getRowLower();
-  const double* row_hi = lp.getRowUpper();
+  const int rows = lp->numberRows(), cols = lp->numberColumns();
+  const double* price = lp->getRowPrice();
+  const double* row_lo = lp->getRowLower();
+  const double* row_hi = lp->getRowUpper();
   Multipliers m;
   m.pi.resize(static_cast<std::size_t>(rows));
   for (int r = 0; r < rows; ++r) {
@@ -311,7 +195,7 @@ OrienteeringLp::Multipliers OrienteeringLp::Impl::multipliers(double sign) const
     if (p < 0.0 && infinite(row_lo[r])) p = 0.0;
     m.pi[static_cast<std::size_t>(r)] = p;
   }
-  const CoinPackedMatrix* a = lp.matrix();
+  const CoinPackedMatrix* a = lp->matrix();
   const CoinBigIndex* start = a->getVectorStarts();
   const int* length = a->getVectorLengths();
   const int* index = a->getIndices();
@@ -330,124 +214,6 @@ OrienteeringLp::Multipliers OrienteeringLp::Impl::multipliers(double sign) const
   for (std::size_t a = 0; a < n * n; ++a)
     if (column[a] >= 0) m.arc_d[a] = m.d[static_cast<std::size_t>(column[a])];
   return m;
-}
-
-std::vector<double> OrienteeringLp::Impl::absentArcReducedCosts(const Multipliers& m) const {
-  ArcDuals duals;
-  for (std::size_t i = 0; i < n; ++i) {
-    duals.out.push_back(m.pi[static_cast<std::size_t>(outRow(i))]);
-    duals.in.push_back(m.pi[static_cast<std::size_t>(inRow(i))]);
-  }
-  std::vector<const std::vector<double>*> costs;
-  for (std::size_t r = 0; r < resources.size(); ++r) {
-    duals.resource.push_back(m.pi[static_cast<std::size_t>(resourceRow(r))]);
-    costs.push_back(&resources[r].arc_cost);
-  }
-  for (std::size_t c = 0; c < cuts.size(); ++c) {
-    const double p = m.pi[static_cast<std::size_t>(cutRow(c))];
-    if (p != 0.0 && cuts[c].kind != Cut::Cover)
-      duals.cuts.push_back({&cuts[c].member, cuts[c].kind == Cut::Inner, p});
-  }
-  return arcReducedCosts(n, costs, candidate, duals);
-}
-
-// For any row multipliers pi: r.x = pi.Ax + d.x, so over the box of every row activity and column value,
-// r.x <= sum_rows max(pi_r a_r) + sum_cols max(d_j x_j): an upper bound whatever pi is. The boxes are those
-// every path of the query lies in: y fixed for the start, the end and forced nodes, 0 for closed ones; an arc
-// 0 when it touches a closed node, enters the start, leaves the end or is fixed off, 1 when fixed on, else
-// [0, 1].
-OrienteeringLp::Result OrienteeringLp::Impl::evaluate(const Query& q, const Multipliers& m) const {
-  const bool cycle = q.start == end;
-  auto pi = [&](int row) {
-    return static_cast<std::size_t>(row) < m.pi.size() ? m.pi[static_cast<std::size_t>(row)] : 0.0;
-  };
-  double bound = 0.0;
-  if (!cycle) bound += -pi(inRow(q.start)) - pi(outRow(end));
-  for (std::size_t r = 0; r < resources.size(); ++r) {
-    const double p = pi(resourceRow(r));
-    if (p == 0.0) continue;
-    const double cap = capacity(q, r);
-    if (!std::isfinite(cap)) return Result();  // a price on an unbounded row: no bound from these multipliers
-    bound += p * withSlack(cap);
-  }
-  for (std::size_t c = 0; c < cuts.size(); ++c) {
-    const double p = pi(cutRow(c));
-    if (p == 0.0) continue;
-    if (!valid(cuts[c], q)) return Result();  // a price on a row this query must leave out
-    if (cuts[c].kind == Cut::Cover) bound += p * (static_cast<double>(cuts[c].nodes.size()) - 1.0);
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const double d = m.d[static_cast<std::size_t>(y(i))];
-    if (forced(q, i))
-      bound += d;
-    else if (open(q, i))
-      bound += std::max(0.0, d);
-  }
-  // Every flyable arc counts, with a column or not: an absent arc is a column the LP holds at 0.
-  std::vector<signed char> arc_box;  // per arc: -1 the box [0, 1], 0 fixed off, 1 fixed on
-  if (!q.arcs_off.empty() || !q.arcs_on.empty()) {
-    arc_box.assign(n * n, -1);
-    for (const auto& [i, j] : q.arcs_off) arc_box[i * n + j] = 0;
-    for (const auto& [i, j] : q.arcs_on) arc_box[i * n + j] = 1;
-  }
-  auto arcTerm = [&](std::size_t a) {
-    const double d = m.arc_d[a];
-    if (arc_box.empty() || arc_box[a] < 0) return std::max(0.0, d);
-    return arc_box[a] == 1 ? d : 0.0;
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!open(q, i) || (i == end && !cycle)) continue;
-    for (std::size_t j = 0; j < n; ++j) {
-      if (j == i || !open(q, j) || (j == q.start && !cycle) || !candidate[i * n + j]) continue;
-      bound += arcTerm(i * n + j);
-    }
-  }
-  Result out;
-  out.solved = true;
-  // The start's reward is on every path and not the completion's; likewise the end's when it is counted.
-  const double known = reward[q.start] + (!cycle && !q.count_end ? reward[end] : 0.0);
-  out.bound = bound - known;
-  out.first_arc.assign(n, -kInf);
-  for (std::size_t j = 0; j < n; ++j) {
-    if (j == q.start || !open(q, j)) continue;
-    const std::size_t a = q.start * n + j;
-    if (!candidate[a]) continue;
-    if (!arc_box.empty() && arc_box[a] == 0) continue;
-    out.first_arc[j] = out.bound - arcTerm(a) + m.arc_d[a];
-  }
-  for (std::size_t r = 0; r < resources.size(); ++r)
-    out.capacity_price.push_back(std::max(0.0, pi(resourceRow(r))));
-  return out;
-}
-
-void OrienteeringLp::Impl::addFixingBounds(const Query& q, const Multipliers& m, Result& out) const {
-  const bool cycle = q.start == end;
-  std::vector<char> boxed;  // per arc: the query fixes it (to 0 or to 1)
-  if (!q.arcs_off.empty() || !q.arcs_on.empty()) {
-    boxed.assign(n * n, 0);
-    const auto mark = [&](const std::vector<std::pair<std::size_t, std::size_t>>& arcs) {
-      for (const auto& [i, j] : arcs) boxed[i * n + j] = 1;
-    };
-    mark(q.arcs_off);
-    mark(q.arcs_on);
-  }
-  // A node or an arc whose box [0, 1] shrinks to {1}: its term max(0, d) becomes d.
-  out.node_in.assign(n, kInf);
-  out.arc_in.assign(n * n, kInf);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (forced(q, i) || !open(q, i)) continue;
-    const double d = m.d[static_cast<std::size_t>(y(i))];
-    out.node_in[i] = out.bound - std::max(0.0, d) + d;
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!open(q, i) || (i == end && !cycle)) continue;
-    for (std::size_t j = 0; j < n; ++j) {
-      const std::size_t a = i * n + j;
-      if (j == i || !open(q, j) || (j == q.start && !cycle) || !candidate[a]) continue;
-      if (!boxed.empty() && boxed[a]) continue;
-      out.arc_in[a] = out.bound - std::max(0.0, m.arc_d[a]) + m.arc_d[a];
-    }
-  }
 }
 
 void OrienteeringLp::Impl::addSubtourCut(const SubtourSet& s) {
@@ -512,13 +278,13 @@ void OrienteeringLp::Impl::queueRow(const std::vector<int>& index, const std::ve
 
 void OrienteeringLp::Impl::flushRows() {
   if (!pending.lo.empty())
-    lp.addRows(static_cast<int>(pending.lo.size()), pending.lo.data(), pending.hi.data(),
-               pending.starts.data(), pending.index.data(), pending.value.data());
+    lp->addRows(static_cast<int>(pending.lo.size()), pending.lo.data(), pending.hi.data(),
+                pending.starts.data(), pending.index.data(), pending.value.data());
   pending = PendingRows();
 }
 
 std::size_t OrienteeringLp::Impl::separate(const Query& q) {
-  const double* x = lp.getColSolution();
+  const double* x = lp->getColSolution();
   std::vector<double> arc_value(n * n, 0.0), yv(x, x + n);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j)
@@ -542,7 +308,7 @@ std::size_t OrienteeringLp::Impl::separate(const Query& q) {
 }
 
 void OrienteeringLp::Impl::describeSolution(Result& r) const {
-  const double* x = lp.getColSolution();
+  const double* x = lp->getColSolution();
   constexpr double kWhole = 1e-6;
   r.y.assign(x, x + n);
   double most = -1.0;
@@ -573,9 +339,9 @@ void OrienteeringLp::Impl::describeSolution(Result& r) const {
 bool OrienteeringLp::Impl::purge() {
   const std::size_t cap = 4 * n + 200;
   if (cuts.size() <= cap) return false;
-  const double* activity = lp.getRowActivity();
-  const double* row_lo = lp.getRowLower();
-  const double* row_hi = lp.getRowUpper();
+  const double* activity = lp->getRowActivity();
+  const double* row_lo = lp->getRowLower();
+  const double* row_hi = lp->getRowUpper();
   std::vector<int> gone;
   std::vector<Cut> kept;
   for (std::size_t c = 0; c < cuts.size(); ++c) {
@@ -591,7 +357,7 @@ bool OrienteeringLp::Impl::purge() {
     }
   }
   if (gone.empty()) return false;
-  lp.deleteRows(static_cast<int>(gone.size()), gone.data());
+  lp->deleteRows(static_cast<int>(gone.size()), gone.data());
   cuts = std::move(kept);
   return true;
 }
@@ -599,6 +365,7 @@ bool OrienteeringLp::Impl::purge() {
 OrienteeringLp::OrienteeringLp(std::vector<double> rewards, std::vector<Resource> resources, std::size_t end,
                                Options options)
     : impl_(std::make_unique<Impl>()) {
+  impl_->lp = std::make_unique<ClpSimplex>();
   impl_->n = rewards.size();
   impl_->end = end;
   impl_->options = std::move(options);
@@ -636,7 +403,7 @@ std::size_t OrienteeringLp::end() const {
 }
 
 std::size_t OrienteeringLp::columns() const {
-  return static_cast<std::size_t>(impl_->lp.numberColumns());
+  return static_cast<std::size_t>(impl_->lp->numberColumns());
 }
 
 bool OrienteeringLp::priced() const {
@@ -677,9 +444,9 @@ OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
   for (;;) {
     // Keep the work areas and the factorisation between solves (startFinishOptions 1): a node re-solves
     // the same LP a few rows or bounds away, and re-allocating them took a third of the time.
-    m.lp.dual(0, 1);
+    m.lp->dual(0, 1);
     ++rounds;
-    if (m.lp.isProvenPrimalInfeasible() && m.pricing) {
+    if (m.lp->isProvenPrimalInfeasible() && m.pricing) {
       // The arcs of every path may be among those left out: only the whole LP can prove there is none.
       std::vector<std::size_t> add;
       const std::vector<char> absent = m.absentForQuery(q);
@@ -692,7 +459,7 @@ OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
         continue;
       }
     }
-    if (m.lp.isProvenPrimalInfeasible()) {
+    if (m.lp->isProvenPrimalInfeasible()) {
       best = Result();
       best.solved = true;
       best.feasible = false;
@@ -701,7 +468,7 @@ OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
       best.capacity_price.assign(m.resources.size(), 0.0);
       break;
     }
-    if (!m.lp.isProvenOptimal()) {
+    if (!m.lp->isProvenOptimal()) {
       best = Result();
       break;
     }

@@ -18,10 +18,12 @@
 namespace pdm {
 namespace {
 
-MissionUpperBound certify(const std::shared_ptr<const ReplanningProblem>& problem, double floor = -INFINITY) {
+MissionUpperBound certify(const std::shared_ptr<const ReplanningProblem>& problem, double floor = -INFINITY,
+                          std::size_t pricing_from_nodes = MissionBoundOptions().pricing_from_nodes) {
   MissionBoundOptions o;
   o.floor = floor;
   o.node_limit = 100000;
+  o.pricing_from_nodes = pricing_from_nodes;
   return missionUpperBound(*problem, *makeFlightModel(problem), o);
 }
 
@@ -59,6 +61,48 @@ TEST(MissionUpperBound, NeverBelowTheBestRouteThatFliesOnTheSimulator) {
     const MissionUpperBound b = certify(p.problem);
     EXPECT_GE(b.bound, best.best_reward);
     EXPECT_GE(b.root_bound, b.bound);
+  }
+}
+
+// The same with the LP priced from its first node: the completed search is still the Held-Karp optimum.
+TEST(MissionUpperBound, PricedOnTheKinematicRungTheCompletedSearchIsTheOptimum) {
+  for (std::uint64_t seed = 7; seed <= 10; ++seed)
+    for (int end_id : {1, 12}) {
+      SCOPED_TRACE("seed " + std::to_string(seed) + ", end " + std::to_string(end_id));
+      const Scenario s = test::randomOrienteeringScenario(12, end_id, 200.0, seed);
+      const double optimum = test::kinematicOptimum(s);
+      const MissionUpperBound b = certify(buildReplanningProblem(s), -INFINITY, 0);
+      EXPECT_TRUE(b.priced);
+      ASSERT_TRUE(b.complete);
+      EXPECT_DOUBLE_EQ(b.bound, optimum);
+      const MissionUpperBound proof = certify(buildReplanningProblem(s), optimum, 0);
+      EXPECT_TRUE(proof.complete);
+      EXPECT_DOUBLE_EQ(proof.bound, optimum);
+    }
+}
+
+// Priced from the first node (docs/planning.md section 13), on the simulator rung's leg bounds: the
+// completed search, the root alone and a search stopped after the root's first LP solve (most arcs then
+// have no column) all stay above the best route that flies.
+TEST(MissionUpperBound, PricedItStillBoundsTheBestRouteThatFlies) {
+  std::vector<test::NamedProblem> problems = test::healthyProblems();
+  for (const test::NamedProblem& p : test::smallProblems()) problems.push_back(p);
+  for (const test::NamedProblem& p : problems) {
+    SCOPED_TRACE(p.label);
+    const test::BruteForceResult best = test::bruteForce(p.problem);
+    MissionBoundOptions o;
+    o.node_limit = 100000;
+    o.pricing_from_nodes = 0;
+    const MissionUpperBound whole = missionUpperBound(*p.problem, *makeFlightModel(p.problem), o);
+    EXPECT_TRUE(whole.priced);
+    EXPECT_TRUE(whole.root_converged);
+    EXPECT_GE(whole.bound, best.best_reward);
+    o.stop_requested = [] { return true; };
+    const MissionUpperBound cut_short = missionUpperBound(*p.problem, *makeFlightModel(p.problem), o);
+    EXPECT_FALSE(cut_short.root_converged);
+    EXPECT_EQ(cut_short.nodes, 1);
+    EXPECT_GE(cut_short.bound, best.best_reward);
+    EXPECT_GE(cut_short.bound, whole.bound - 1e-6) << "a search cut short is never tighter";
   }
 }
 

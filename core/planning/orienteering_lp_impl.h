@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// The inside of planning/orienteering_lp.h, shared by its two sources: orienteering_lp.cpp (the LP itself,
+// the one file that calls COIN-OR CLP) and orienteering_lp_bounds.cpp (the weak-duality bounds from a set
+// of multipliers, over every arc, with a column or not; no CLP). Not part of the library's interface.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <set>
+#include <vector>
+
+#include "planning/orienteering_cuts.h"
+#include "planning/orienteering_lp.h"
+
+class ClpSimplex;
+
+namespace pdm {
+namespace orienteering_lp_detail {
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Room for rounding on a capacity: a path that fits must never be cut off.
+inline double withSlack(double cap) {
+  return cap + 1e-9 * std::max(1.0, std::abs(cap)) + 1e-9;
+}
+
+}  // namespace orienteering_lp_detail
+
+// A row of the pool. Inner: the subtour elimination constraint x(A(S)) - y(S \ {k}) <= 0 (valid for every
+// path with distinct ends, and for a cycle whose node is outside S). Into: the same as x(delta^-(S)) - y_k
+// >= 0 (fewer coefficients when S is large; valid while the start is outside S). Cover: sum_S y <= |S| - 1,
+// valid while no path from the query's start to the end through S fits a capacity.
+struct OrienteeringLp::Cut {
+  enum Kind { Inner, Into, Cover } kind = Inner;
+  std::vector<char> member;        // S, per node
+  std::vector<std::size_t> nodes;  // Cover: S as a list
+  std::size_t k = 0;               // Inner, Into: the node of S the cut is written for
+};
+
+struct OrienteeringLp::Impl {
+  std::size_t n = 0;
+  std::size_t end = 0;
+  std::vector<double> reward;
+  std::vector<Resource> resources;
+  std::vector<std::vector<double>> shortest;  // per resource, arc costs closed under shortest paths
+  std::vector<double> objective;              // per column
+  std::vector<int> column;                    // per arc (n x n): its column, -1 when the LP has none
+  // Per arc: some path may fly it (finite costs, not left out): the full LP's columns. Priced, some have
+  // no column yet; every bound counts them all.
+  std::vector<char> candidate;
+  Options options;
+  bool pricing = false;
+  std::vector<Cut> cuts;  // row 2n + R + c
+  std::set<std::vector<std::size_t>> cover_sets;
+  std::unique_ptr<ClpSimplex> lp;  // made by OrienteeringLp's constructor (orienteering_lp.cpp)
+  Multipliers last;                // of the last solve
+  std::vector<int> fixed_arcs;     // arc columns whose bounds the last query changed
+  // Rows separated in one round, added to the LP at once (CLP rebuilds its row copy on every addition).
+  struct PendingRows {
+    std::vector<double> lo, hi;
+    std::vector<int> starts{0};  // CoinBigIndex (int: checked in orienteering_lp.cpp)
+    std::vector<int> index;
+    std::vector<double> value;
+  } pending;
+
+  [[nodiscard]] int y(std::size_t i) const { return static_cast<int>(i); }
+  // The column of arc i -> j; -1 when the LP has none (an arc no path may fly: infinite cost, or left out).
+  [[nodiscard]] int arc(std::size_t i, std::size_t j) const { return column[i * n + j]; }
+  [[nodiscard]] int outRow(std::size_t i) const { return static_cast<int>(i); }
+  [[nodiscard]] int inRow(std::size_t i) const { return static_cast<int>(n + i); }
+  [[nodiscard]] int resourceRow(std::size_t r) const { return static_cast<int>(2 * n + r); }
+  [[nodiscard]] int cutRow(std::size_t c) const { return static_cast<int>(2 * n + resources.size() + c); }
+
+  [[nodiscard]] bool forced(const Query& q, std::size_t i) const {
+    return i == q.start || i == end || (i < q.forced.size() && q.forced[i]);
+  }
+  [[nodiscard]] bool open(const Query& q, std::size_t i) const {
+    return forced(q, i) || (i < q.open.size() && q.open[i]);
+  }
+  [[nodiscard]] double capacity(const Query& q, std::size_t r) const {
+    return r < q.capacity.size() ? q.capacity[r] : orienteering_lp_detail::kInf;
+  }
+  // Whether a cut holds for every path of the query.
+  [[nodiscard]] bool valid(const Cut& cut, const Query& q) const;
+
+  void build();
+  // Columns for the arcs `arcs` (indices i * n + j), with their coefficients in every row of the pool.
+  void addArcColumns(const std::vector<std::size_t>& arcs);
+  // Per arc: absent from the LP yet flyable by a path of the query (open ends, not fixed off).
+  [[nodiscard]] std::vector<char> absentForQuery(const Query& q) const;
+  // Adds the absent arcs whose reduced cost under `m` is positive (at most a few per node); how many.
+  std::size_t price(const Query& q, const Multipliers& m);
+  void prepare(const Query& q);
+  [[nodiscard]] Multipliers multipliers(double sign) const;
+  [[nodiscard]] std::vector<double> absentArcReducedCosts(const Multipliers& m) const;
+  [[nodiscard]] Result evaluate(const Query& q, const Multipliers& m) const;
+  // The reduced-cost fixing bounds (Result::node_in, arc_in) of `out`, which evaluate(q, m) gave: solve()
+  // only, once for the bound it returns, not in the cut loop or quickBound().
+  void addFixingBounds(const Query& q, const Multipliers& m, Result& out) const;
+  std::size_t separate(const Query& q);
+  void addSubtourCut(const SubtourSet& s);
+  void addCoverCut(std::vector<std::size_t> nodes);
+  void queueRow(const std::vector<int>& index, const std::vector<double>& value, double lo, double hi);
+  void flushRows();
+  void describeSolution(Result& r) const;
+  // Drops the cuts slack in the last solution once the pool is past its cap; whether it dropped any (the
+  // multipliers taken before then no longer match the rows).
+  bool purge();
+};
+
+}  // namespace pdm
