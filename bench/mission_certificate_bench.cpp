@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Arc pricing in the orienteering LP (docs/planning.md sections 13 and 17), reported, never asserted: the
-// certificate of the 100- and 200-waypoint preflight missions (60 s, the best known as the floor, as
+// certificate of the 50-, 100- and 200-waypoint preflight missions (60 s, the best known as the floor, as
 // `pdm bench preflight --bound 60` runs it) and the search that proves a Chao-64 optimum (the kinematic
 // rung, the best known as the floor, 60 s at most), each as before pricing (the baseline), priced, and
 // unpriced with the priced run's root round limit, side by side in one run. The Chao files are read from
@@ -51,7 +51,7 @@ void certify(benchmark::State& state, const std::shared_ptr<const ReplanningProb
   state.counters["arcs"] = static_cast<double>(b.arcs);
 }
 
-// range(0): 100 or 200 waypoints; range(1): the mode (certify()).
+// range(0): 50, 100 or 200 waypoints; range(1): the mode (certify()).
 void BM_Certificate_Preflight(benchmark::State& state) {
   const std::string name = "preflight-" + std::to_string(state.range(0)) + "wp-s1";
   ScenarioLoadResult r = loadScenarioFile(std::string(PDM_SOURCE_DIR) + "/scenarios/" + name + ".json");
@@ -60,11 +60,11 @@ void BM_Certificate_Preflight(benchmark::State& state) {
     return;
   }
   // The best known of docs/benchmarks.md (alns, 60 s, every seed of the robustness runs).
-  const double best = state.range(0) == 100 ? 1866.0 : 1665.0;
+  const double best = state.range(0) == 50 ? 1366.0 : state.range(0) == 100 ? 1866.0 : 1665.0;
   certify(state, buildReplanningProblem(*r.scenario), best);
 }
 BENCHMARK(BM_Certificate_Preflight)
-    ->ArgsProduct({{100, 200}, {0, 1, 2}})
+    ->ArgsProduct({{50, 100, 200}, {0, 1, 2}})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 

@@ -22,7 +22,7 @@ constexpr double kViolation = 1e-4;  // a cut violated by less is not added
 constexpr double kBig = 1e30;        // CLP's infinite bounds are COIN_DBL_MAX; anything beyond this is one
 constexpr std::size_t kCoversPerRound = 60;
 constexpr double kPriceTolerance = 1e-7;  // an absent arc whose reduced cost is below this is not added
-constexpr int kPurgeEvery = 25;           // rounds of a priced LP's cut loop between purges of its pool
+constexpr int kPurgeEvery = 10;           // rounds of a priced LP's cut loop between purges of its pool
 
 bool infinite(double v) {
   return std::abs(v) >= kBig;
@@ -356,9 +356,9 @@ bool OrienteeringLp::Impl::purge() {
       kept.push_back(std::move(cuts[c]));
     }
   }
+  cuts = std::move(kept);  // every cut was moved out of `cuts`, the kept ones into `kept`
   if (gone.empty()) return false;
   lp->deleteRows(static_cast<int>(gone.size()), gone.data());
-  cuts = std::move(kept);
   return true;
 }
 
