@@ -9,13 +9,13 @@
 // legs that each cost at least their bound, so it is a path of the relaxation: the bound holds for it.
 // Dropping the other limits (voltage, temperatures, geofence) only loosens it. Pure function; builds its
 // own LP, so calls may run on several threads at once.
+#include <cstddef>
 #include <functional>
 #include <limits>
 #include <vector>
 
 #include "mission/flight_model.h"
 #include "mission/replanning_problem.h"
-#include "planning/orienteering_lp.h"
 
 namespace pdm {
 
@@ -39,8 +39,9 @@ struct MissionBoundOptions {
   long node_limit = 2000;  // branch-and-bound nodes at most
   // Asked between LP rounds and branch-and-bound nodes: true ends the search with the bound reached so far.
   std::function<bool()> stop_requested;
-  // Arc pricing from this many relaxation nodes on (the default: OrienteeringLp's).
-  std::size_t pricing_from_nodes = OrienteeringLp::Options().pricing_from_nodes;
+  // Arc pricing from this many relaxation nodes on. Lower than OrienteeringLp's default: on the simulator's
+  // leg bounds it pays from 50 waypoints on (docs/planning.md section 17).
+  std::size_t pricing_from_nodes = 40;
   // Cut rounds of the root's loop at most (0: the branch and bound's default, 4 x a node's).
   int root_rounds = 4000;
   // Optional: a route known to fly (waypoint ids after the start), whose arcs a priced LP starts with.
