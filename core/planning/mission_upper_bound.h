@@ -29,7 +29,7 @@ struct MissionUpperBound {
   bool root_converged = false;  // the root's cut loop ended with no cut violated and no arc left to price
   double root_s = 0.0;          // wall time of the root's cut loop (reported only)
   bool priced = false;          // the LP priced its arcs (OrienteeringLp::Options::pricing_from_nodes)
-  long columns = 0;             // arc columns the LP had at the end of its root
+  long columns = 0;             // arc columns of the first LP when the search ended
   long arcs = 0;                // arcs some path may fly: the full LP's columns
 };
 

@@ -140,6 +140,27 @@ std::size_t OrienteeringLp::Impl::price(const Query& q, const Multipliers& m) {
   return add.size();
 }
 
+std::size_t OrienteeringLp::Impl::addQueryArcs(const Query& q) {
+  if (!pricing) return 0;
+  const std::vector<char> absent = absentForQuery(q);
+  std::vector<std::size_t> add;
+  for (std::size_t j = 0; j < n; ++j)
+    if (absent[q.start * n + j]) add.push_back(q.start * n + j);
+  for (const auto& [i, j] : q.arcs_on)
+    if (candidate[i * n + j] && column[i * n + j] < 0 && i != q.start) add.push_back(i * n + j);
+  addArcColumns(add);
+  return add.size();
+}
+
+std::size_t OrienteeringLp::Impl::addEveryAbsentArc(const Query& q) {
+  std::vector<std::size_t> add;
+  const std::vector<char> absent = absentForQuery(q);
+  for (std::size_t a = 0; a < absent.size(); ++a)
+    if (absent[a]) add.push_back(a);
+  addArcColumns(add);
+  return add.size();
+}
+
 void OrienteeringLp::Impl::prepare(const Query& q) {
   for (std::size_t i = 0; i < n; ++i)
     lp->setColumnBounds(y(i), forced(q, i) ? 1.0 : 0.0, open(q, i) ? 1.0 : 0.0);
@@ -424,17 +445,7 @@ OrienteeringLp::Result OrienteeringLp::quickBound(const Query& q) const {
 OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
   Impl& m = *impl_;
   const std::size_t pool_before = m.cuts.size();
-  int priced = 0;
-  if (m.pricing) {  // the query's first arcs and those it fixes on: in the LP from the start
-    std::vector<char> absent = m.absentForQuery(q);
-    std::vector<std::size_t> add;
-    for (std::size_t j = 0; j < m.n; ++j)
-      if (absent[q.start * m.n + j]) add.push_back(q.start * m.n + j);
-    for (const auto& [i, j] : q.arcs_on)
-      if (m.candidate[i * m.n + j] && m.column[i * m.n + j] < 0 && i != q.start) add.push_back(i * m.n + j);
-    m.addArcColumns(add);
-    priced += static_cast<int>(add.size());
-  }
+  int priced = static_cast<int>(m.addQueryArcs(q));
   m.prepare(q);
   Result best;
   int rounds = 0, arc_rounds = 0;  // LP solves; those after a round that only added arcs
@@ -448,13 +459,9 @@ OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
     ++rounds;
     if (m.lp->isProvenPrimalInfeasible() && m.pricing) {
       // The arcs of every path may be among those left out: only the whole LP can prove there is none.
-      std::vector<std::size_t> add;
-      const std::vector<char> absent = m.absentForQuery(q);
-      for (std::size_t a = 0; a < absent.size(); ++a)
-        if (absent[a]) add.push_back(a);
-      if (!add.empty()) {
-        m.addArcColumns(add);
-        priced += static_cast<int>(add.size());
+      const std::size_t added = m.addEveryAbsentArc(q);
+      if (added > 0) {
+        priced += static_cast<int>(added);
         ++arc_rounds;
         continue;
       }

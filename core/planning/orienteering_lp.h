@@ -14,7 +14,8 @@
 // solver's numerical error can only loosen them. A large LP prices its arcs
 // (planning/orienteering_pricing.h): it starts with a few cheap arcs per node and adds those whose reduced
 // cost could raise its value, while every bound it gives counts the arcs it has no column for as well, so it
-// is admissible at every round. The one file that includes COIN-OR CLP. Not thread-safe: one LP, warm-started
+// is admissible at every round. Its source orienteering_lp.cpp is the one file that includes COIN-OR CLP
+// (orienteering_lp_bounds.cpp, the bounds, sees only multipliers). Not thread-safe: one LP, warm-started
 // from solve to solve.
 #include <cstddef>
 #include <functional>

@@ -91,6 +91,10 @@ struct OrienteeringLp::Impl {
   [[nodiscard]] std::vector<char> absentForQuery(const Query& q) const;
   // Adds the absent arcs whose reduced cost under `m` is positive (at most a few per node); how many.
   std::size_t price(const Query& q, const Multipliers& m);
+  // Priced: the query's arcs out of its start and those it fixes to 1, before its first solve; how many.
+  std::size_t addQueryArcs(const Query& q);
+  // Priced: every absent arc of the query (a restricted LP without a path); how many.
+  std::size_t addEveryAbsentArc(const Query& q);
   void prepare(const Query& q);
   [[nodiscard]] Multipliers multipliers(double sign) const;
   [[nodiscard]] std::vector<double> absentArcReducedCosts(const Multipliers& m) const;

@@ -103,6 +103,10 @@ TEST(MissionUpperBound, PricedItStillBoundsTheBestRouteThatFlies) {
     EXPECT_EQ(cut_short.nodes, 1);
     EXPECT_GE(cut_short.bound, best.best_reward);
     EXPECT_GE(cut_short.bound, whole.bound - 1e-6) << "a search cut short is never tighter";
+    // Started with the best route's arcs as well (MissionBoundOptions::known_route): still a bound.
+    o.known_route = best.best_route;
+    const MissionUpperBound seeded = missionUpperBound(*p.problem, *makeFlightModel(p.problem), o);
+    EXPECT_GE(seeded.bound, best.best_reward);
   }
 }
 
