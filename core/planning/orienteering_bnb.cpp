@@ -173,7 +173,8 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
       break;
     }
     if (!r.feasible) continue;
-    const double bound = round_down(r.bound);
+    // A loop cut short (tailing off, the cutoff) may end above its parent's bound: both hold, keep the lower.
+    const double bound = std::min(node.bound, round_down(r.bound));
     if (!(bound > incumbent)) continue;
     if (r.integral) {  // a path: its reward is the relaxation's value
       incumbent = std::max(incumbent, round_down(r.bound));
