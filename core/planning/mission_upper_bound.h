@@ -9,8 +9,10 @@
 // legs that each cost at least their bound, so it is a path of the relaxation: the bound holds for it.
 // Dropping the other limits (voltage, temperatures, geofence) only loosens it. Pure function; builds its
 // own LP, so calls may run on several threads at once.
+#include <cstddef>
 #include <functional>
 #include <limits>
+#include <vector>
 
 #include "mission/flight_model.h"
 #include "mission/replanning_problem.h"
@@ -22,8 +24,13 @@ struct MissionUpperBound {
   // proved that none beats it.
   double bound = std::numeric_limits<double>::infinity();
   double root_bound = std::numeric_limits<double>::infinity();  // the LP relaxation at the root alone
-  bool complete = false;  // the branch and bound finished: `bound` is the relaxation's integer optimum
-  long nodes = 0;         // branch-and-bound nodes solved
+  bool complete = false;        // the branch and bound finished: `bound` is the relaxation's integer optimum
+  long nodes = 0;               // branch-and-bound nodes solved
+  bool root_converged = false;  // the root's cut loop ended with no cut violated and no arc left to price
+  double root_s = 0.0;          // wall time of the root's cut loop (reported only)
+  bool priced = false;          // the LP priced its arcs (OrienteeringLp::Options::pricing_from_nodes)
+  long columns = 0;             // arc columns of the first LP when the search ended
+  long arcs = 0;                // arcs some path may fly: the full LP's columns
 };
 
 struct MissionBoundOptions {
@@ -32,6 +39,13 @@ struct MissionBoundOptions {
   long node_limit = 2000;  // branch-and-bound nodes at most
   // Asked between LP rounds and branch-and-bound nodes: true ends the search with the bound reached so far.
   std::function<bool()> stop_requested;
+  // Arc pricing from this many relaxation nodes on. Lower than OrienteeringLp's default: on the simulator's
+  // leg bounds it pays from 50 waypoints on (docs/planning.md section 17).
+  std::size_t pricing_from_nodes = 40;
+  // Cut rounds of the root's loop at most (0: the branch and bound's default, 4 x a node's).
+  int root_rounds = 4000;
+  // Optional: a route known to fly (waypoint ids after the start), whose arcs a priced LP starts with.
+  std::vector<int> known_route;
 };
 
 [[nodiscard]] MissionUpperBound missionUpperBound(const ReplanningProblem& problem, const FlightModel& model,

@@ -2,6 +2,7 @@
 #include "planning/orienteering_bnb.h"
 
 #include <algorithm>
+#include <chrono>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -156,12 +157,14 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
     OrienteeringLp::Query q = node.query;
     q.cutoff = incumbent;  // the cut loop may stop once the node cannot beat the incumbent
     if (first) {           // the root's cuts serve every node, and its bound fixes arcs for the whole search
-      q.max_rounds *= kRootRounds;
+      q.max_rounds = root_rounds_ > 0 ? root_rounds_ : q.max_rounds * kRootRounds;
       q.tailing = 0.0;
     }
+    const auto t0 = std::chrono::steady_clock::now();
     OrienteeringLp::Result r = lp->solve(q);
     ++answer.nodes;
     if (first) {
+      answer.root_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       answer.root = r;
       first = false;
     }
@@ -170,7 +173,8 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
       break;
     }
     if (!r.feasible) continue;
-    const double bound = round_down(r.bound);
+    // A loop cut short (tailing off, the cutoff) may end above its parent's bound: both hold, keep the lower.
+    const double bound = std::min(node.bound, round_down(r.bound));
     if (!(bound > incumbent)) continue;
     if (r.integral) {  // a path: its reward is the relaxation's value
       incumbent = std::max(incumbent, round_down(r.bound));

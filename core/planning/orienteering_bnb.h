@@ -36,15 +36,20 @@ class OrienteeringBranchAndBound {
     long nodes = 0;               // branch-and-bound nodes solved
     int symmetries = 0;           // of those given, how many map the root onto itself (orbital branching)
     OrienteeringLp::Result root;  // the relaxation at the root (for its first-arc bounds)
+    double root_s = 0.0;          // wall time of the root's cut loop (reported, never decided on)
   };
   // `query`: the root (its cutoff is ignored). `floor`: only paths collecting more than this matter (the
   // best known); `round_down`: what a sum of rewards can be at most, given a bound (the identity without).
   Answer solve(const OrienteeringLp::Query& query, double floor, long node_limit,
                const std::function<double(double)>& round_down);
+  // The root's cut loop runs at most this many rounds (0, the default: 4 x the query's max_rounds). A
+  // priced LP's rounds are cheap, and a certificate's root bound is worth running to convergence.
+  void setRootRounds(int rounds) { root_rounds_ = rounds; }
 
  private:
   OrienteeringLp& lp_;
   std::vector<Symmetry> symmetries_;
+  int root_rounds_ = 0;
 };
 
 }  // namespace pdm

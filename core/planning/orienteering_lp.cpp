@@ -7,124 +7,47 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <type_traits>
 
-#include "planning/orienteering_cuts.h"
+#include "planning/orienteering_lp_impl.h"
+#include "planning/orienteering_pricing.h"
 
 namespace pdm {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+static_assert(std::is_same_v<CoinBigIndex, int>, "orienteering_lp_impl.h keeps row starts as int");
+using orienteering_lp_detail::kInf;
+using orienteering_lp_detail::withSlack;
 constexpr double kViolation = 1e-4;  // a cut violated by less is not added
 constexpr double kBig = 1e30;        // CLP's infinite bounds are COIN_DBL_MAX; anything beyond this is one
 constexpr std::size_t kCoversPerRound = 60;
+constexpr double kPriceTolerance = 1e-7;  // an absent arc whose reduced cost is below this is not added
+constexpr int kPurgeEvery = 10;           // rounds of a priced LP's cut loop between purges of its pool
 
 bool infinite(double v) {
   return std::abs(v) >= kBig;
 }
 
-// Room for rounding on a capacity: a path that fits must never be cut off.
-double withSlack(double cap) {
-  return cap + 1e-9 * std::max(1.0, std::abs(cap)) + 1e-9;
-}
-
 }  // namespace
-
-// A row of the pool. Inner: the subtour elimination constraint x(A(S)) - y(S \ {k}) <= 0 (valid for every
-// path with distinct ends, and for a cycle whose node is outside S). Into: the same as x(delta^-(S)) - y_k
-// >= 0 (fewer coefficients when S is large; valid while the start is outside S). Cover: sum_S y <= |S| - 1,
-// valid while no path from the query's start to the end through S fits a capacity.
-struct OrienteeringLp::Cut {
-  enum Kind { Inner, Into, Cover } kind = Inner;
-  std::vector<char> member;        // S, per node
-  std::vector<std::size_t> nodes;  // Cover: S as a list
-  std::size_t k = 0;               // Inner, Into: the node of S the cut is written for
-};
-
-struct OrienteeringLp::Impl {
-  std::size_t n = 0;
-  std::size_t end = 0;
-  std::vector<double> reward;
-  std::vector<Resource> resources;
-  std::vector<std::vector<double>> shortest;  // per resource, arc costs closed under shortest paths
-  std::vector<double> objective;              // per column
-  std::vector<int> column;                    // per arc (n x n): its column, -1 when the LP has none
-  std::vector<Cut> cuts;                      // row 2n + R + c
-  std::set<std::vector<std::size_t>> cover_sets;
-  ClpSimplex lp;
-  Multipliers last;             // of the last solve
-  std::vector<int> fixed_arcs;  // arc columns whose bounds the last query changed
-  // Rows separated in one round, added to the LP at once (CLP rebuilds its row copy on every addition).
-  struct PendingRows {
-    std::vector<double> lo, hi;
-    std::vector<CoinBigIndex> starts{0};
-    std::vector<int> index;
-    std::vector<double> value;
-  } pending;
-
-  [[nodiscard]] int y(std::size_t i) const { return static_cast<int>(i); }
-  // The column of arc i -> j; -1 when the LP has none (an arc no path may fly: infinite cost, or left out).
-  [[nodiscard]] int arc(std::size_t i, std::size_t j) const { return column[i * n + j]; }
-  [[nodiscard]] int outRow(std::size_t i) const { return static_cast<int>(i); }
-  [[nodiscard]] int inRow(std::size_t i) const { return static_cast<int>(n + i); }
-  [[nodiscard]] int resourceRow(std::size_t r) const { return static_cast<int>(2 * n + r); }
-  [[nodiscard]] int cutRow(std::size_t c) const { return static_cast<int>(2 * n + resources.size() + c); }
-
-  [[nodiscard]] bool forced(const Query& q, std::size_t i) const {
-    return i == q.start || i == end || (i < q.forced.size() && q.forced[i]);
-  }
-  [[nodiscard]] bool open(const Query& q, std::size_t i) const {
-    return forced(q, i) || (i < q.open.size() && q.open[i]);
-  }
-  [[nodiscard]] double capacity(const Query& q, std::size_t r) const {
-    return r < q.capacity.size() ? q.capacity[r] : kInf;
-  }
-  // Whether a cut holds for every path of the query.
-  [[nodiscard]] bool valid(const Cut& cut, const Query& q) const;
-
-  void build();
-  void prepare(const Query& q);
-  [[nodiscard]] Multipliers multipliers(double sign) const;
-  [[nodiscard]] Result evaluate(const Query& q, const Multipliers& m) const;
-  // The reduced-cost fixing bounds (Result::node_in, arc_in) of `out`, which evaluate(q, m) gave: solve()
-  // only, once for the bound it returns, not in the cut loop or quickBound().
-  void addFixingBounds(const Query& q, const Multipliers& m, Result& out) const;
-  std::size_t separate(const Query& q);
-  void addSubtourCut(const SubtourSet& s);
-  void addCoverCut(std::vector<std::size_t> nodes);
-  void queueRow(const std::vector<int>& index, const std::vector<double>& value, double lo, double hi);
-  void flushRows();
-  void describeSolution(Result& r) const;
-  void purge();
-};
-
-bool OrienteeringLp::Impl::valid(const Cut& cut, const Query& q) const {
-  const bool start_inside = cut.member[q.start] != 0;
-  switch (cut.kind) {
-    case Cut::Inner:
-      return q.start != end || !start_inside;
-    case Cut::Into:
-      return !start_inside;
-    case Cut::Cover:
-      for (std::size_t r = 0; r < resources.size(); ++r) {
-        const double cap = capacity(q, r);
-        if (std::isfinite(cap) && leastCostThrough(shortest[r], n, q.start, end, cut.nodes) > withSlack(cap))
-          return true;
-      }
-      return false;
-  }
-  return false;
-}
 
 void OrienteeringLp::Impl::build() {
   column.assign(n * n, -1);
-  std::size_t cols = n;
+  candidate.assign(n * n, 0);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
       bool flyable = i != j;
       for (std::size_t r = 0; r < resources.size() && flyable; ++r)
         flyable = std::isfinite(resources[r].arc_cost[i * n + j]);
-      if (flyable) column[i * n + j] = static_cast<int>(cols++);
+      candidate[i * n + j] = flyable ? 1 : 0;
     }
+  pricing = n >= std::max<std::size_t>(2, options.pricing_from_nodes);
+  const std::vector<char> initial =
+      !pricing ? candidate
+               : initialArcs(n, resources.empty() ? std::vector<double>(n * n, 0.0) : resources[0].arc_cost,
+                             candidate, end, options.arcs_per_node, options.initial_arcs);
+  std::size_t cols = n;
+  for (std::size_t a = 0; a < n * n; ++a)
+    if (initial[a]) column[a] = static_cast<int>(cols++);
   const std::size_t rows = 2 * n + resources.size();
   objective.assign(cols, 0.0);
   std::vector<CoinBigIndex> starts{0};
@@ -161,11 +84,11 @@ void OrienteeringLp::Impl::build() {
   const CoinPackedMatrix matrix(true, static_cast<int>(rows), static_cast<int>(cols),
                                 static_cast<CoinBigIndex>(index.size()), value.data(), index.data(),
                                 starts.data(), lengths.data());
-  lp.setLogLevel(0);
-  lp.messageHandler()->setLogLevel(0);
-  lp.loadProblem(matrix, col_lo.data(), col_hi.data(), objective.data(), row_lo.data(), row_hi.data());
-  lp.setOptimizationDirection(-1.0);  // maximise the reward
-  lp.scaling(0);  // 0/1 coefficients and costs of one kind: scaling buys nothing and costs every solve
+  lp->setLogLevel(0);
+  lp->messageHandler()->setLogLevel(0);
+  lp->loadProblem(matrix, col_lo.data(), col_hi.data(), objective.data(), row_lo.data(), row_hi.data());
+  lp->setOptimizationDirection(-1.0);  // maximise the reward
+  lp->scaling(0);  // 0/1 coefficients and costs of one kind: scaling buys nothing and costs every solve
   for (const Resource& r : resources) {
     std::vector<double> sp = r.arc_cost;
     for (std::size_t i = 0; i < n; ++i) sp[i * n + i] = 0.0;
@@ -177,53 +100,114 @@ void OrienteeringLp::Impl::build() {
   }
 }
 
+void OrienteeringLp::Impl::addArcColumns(const std::vector<std::size_t>& arcs) {
+  if (arcs.empty()) return;
+  std::vector<CoinBigIndex> starts{0};
+  std::vector<int> index;
+  std::vector<double> value;
+  for (std::size_t a : arcs) {
+    const std::size_t i = a / n, j = a % n;
+    index.insert(index.end(), {outRow(i), inRow(j)});
+    value.insert(value.end(), {1.0, 1.0});
+    for (std::size_t r = 0; r < resources.size(); ++r)
+      if (resources[r].arc_cost[a] != 0.0) {
+        index.push_back(resourceRow(r));
+        value.push_back(resources[r].arc_cost[a]);
+      }
+    for (std::size_t c = 0; c < cuts.size(); ++c) {
+      const Cut& cut = cuts[c];
+      const bool holds = cut.kind == Cut::Inner  ? cut.member[i] && cut.member[j]
+                         : cut.kind == Cut::Into ? !cut.member[i] && cut.member[j]
+                                                 : false;
+      if (holds) {
+        index.push_back(cutRow(c));
+        value.push_back(1.0);
+      }
+    }
+    starts.push_back(static_cast<CoinBigIndex>(index.size()));
+    column[a] = static_cast<int>(objective.size());
+    objective.push_back(0.0);
+  }
+  const std::vector<double> lo(arcs.size(), 0.0), hi(arcs.size(), 1.0), obj(arcs.size(), 0.0);
+  lp->addColumns(static_cast<int>(arcs.size()), lo.data(), hi.data(), obj.data(), starts.data(), index.data(),
+                 value.data());
+}
+
+std::size_t OrienteeringLp::Impl::price(const Query& q, const Multipliers& m) {
+  if (!pricing || m.arc_d.empty()) return 0;
+  const std::vector<std::size_t> add = arcsToPrice(m.arc_d, absentForQuery(q), kPriceTolerance, 2 * n + 50);
+  addArcColumns(add);
+  return add.size();
+}
+
+std::size_t OrienteeringLp::Impl::addQueryArcs(const Query& q) {
+  if (!pricing) return 0;
+  const std::vector<char> absent = absentForQuery(q);
+  std::vector<std::size_t> add;
+  for (std::size_t j = 0; j < n; ++j)
+    if (absent[q.start * n + j]) add.push_back(q.start * n + j);
+  for (const auto& [i, j] : q.arcs_on)
+    if (candidate[i * n + j] && column[i * n + j] < 0 && i != q.start) add.push_back(i * n + j);
+  addArcColumns(add);
+  return add.size();
+}
+
+std::size_t OrienteeringLp::Impl::addEveryAbsentArc(const Query& q) {
+  std::vector<std::size_t> add;
+  const std::vector<char> absent = absentForQuery(q);
+  for (std::size_t a = 0; a < absent.size(); ++a)
+    if (absent[a]) add.push_back(a);
+  addArcColumns(add);
+  return add.size();
+}
+
 void OrienteeringLp::Impl::prepare(const Query& q) {
   for (std::size_t i = 0; i < n; ++i)
-    lp.setColumnBounds(y(i), forced(q, i) ? 1.0 : 0.0, open(q, i) ? 1.0 : 0.0);
-  for (int c : fixed_arcs) lp.setColumnBounds(c, 0.0, 1.0);
+    lp->setColumnBounds(y(i), forced(q, i) ? 1.0 : 0.0, open(q, i) ? 1.0 : 0.0);
+  for (int c : fixed_arcs) lp->setColumnBounds(c, 0.0, 1.0);
   fixed_arcs.clear();
   for (const auto& [i, j] : q.arcs_off) {
     if (arc(i, j) < 0) continue;
     fixed_arcs.push_back(arc(i, j));
-    lp.setColumnBounds(arc(i, j), 0.0, 0.0);
+    lp->setColumnBounds(arc(i, j), 0.0, 0.0);
   }
   for (const auto& [i, j] : q.arcs_on) {
     if (arc(i, j) < 0) continue;
     fixed_arcs.push_back(arc(i, j));
-    lp.setColumnBounds(arc(i, j), 1.0, 1.0);
+    lp->setColumnBounds(arc(i, j), 1.0, 1.0);
   }
   for (std::size_t i = 0; i < n; ++i) {
-    lp.setRowBounds(outRow(i), 0.0, 0.0);
-    lp.setRowBounds(inRow(i), 0.0, 0.0);
+    lp->setRowBounds(outRow(i), 0.0, 0.0);
+    lp->setRowBounds(inRow(i), 0.0, 0.0);
   }
   if (q.start != end) {  // a path: nothing enters the start, nothing leaves the end
-    lp.setRowBounds(inRow(q.start), -1.0, -1.0);
-    lp.setRowBounds(outRow(end), -1.0, -1.0);
+    lp->setRowBounds(inRow(q.start), -1.0, -1.0);
+    lp->setRowBounds(outRow(end), -1.0, -1.0);
   }
   for (std::size_t r = 0; r < resources.size(); ++r) {
     const double cap = capacity(q, r);
-    lp.setRowBounds(resourceRow(r), -COIN_DBL_MAX, std::isfinite(cap) ? withSlack(cap) : COIN_DBL_MAX);
+    lp->setRowBounds(resourceRow(r), -COIN_DBL_MAX, std::isfinite(cap) ? withSlack(cap) : COIN_DBL_MAX);
   }
   for (std::size_t c = 0; c < cuts.size(); ++c) {
     const Cut& cut = cuts[c];
     const bool ok = valid(cut, q);
     if (cut.kind == Cut::Into)
-      lp.setRowBounds(cutRow(c), ok ? 0.0 : -COIN_DBL_MAX, COIN_DBL_MAX);
+      lp->setRowBounds(cutRow(c), ok ? 0.0 : -COIN_DBL_MAX, COIN_DBL_MAX);
     else
-      lp.setRowBounds(cutRow(c), -COIN_DBL_MAX,
-                      !ok                      ? COIN_DBL_MAX
-                      : cut.kind == Cut::Cover ? static_cast<double>(cut.nodes.size()) - 1.0
-                                               : 0.0);
+      lp->setRowBounds(cutRow(c), -COIN_DBL_MAX,
+                       !ok                      ? COIN_DBL_MAX
+                       : cut.kind == Cut::Cover ? static_cast<double>(cut.nodes.size()) - 1.0
+                                                : 0.0);
   }
 }
 
 // The current LP duals (times `sign`), made valid multipliers: one whose side of its row is unbounded would
 // make the bound infinite, and 0 is as valid. With them the reduced costs d = r - A^T pi.
 OrienteeringLp::Multipliers OrienteeringLp::Impl::multipliers(double sign) const {
-  const int rows = lp.numberRows(), cols = lp.numberColumns();
-  const double* price = lp.getRowPrice();
-  const double* row_lo = lp.getRowLower();
-  const double* row_hi = lp.getRowUpper();
+  const int rows = lp->numberRows(), cols = lp->numberColumns();
+  const double* price = lp->getRowPrice();
+  const double* row_lo = lp->getRowLower();
+  const double* row_hi = lp->getRowUpper();
   Multipliers m;
   m.pi.resize(static_cast<std::size_t>(rows));
   for (int r = 0; r < rows; ++r) {
@@ -232,7 +216,7 @@ OrienteeringLp::Multipliers OrienteeringLp::Impl::multipliers(double sign) const
     if (p < 0.0 && infinite(row_lo[r])) p = 0.0;
     m.pi[static_cast<std::size_t>(r)] = p;
   }
-  const CoinPackedMatrix* a = lp.matrix();
+  const CoinPackedMatrix* a = lp->matrix();
   const CoinBigIndex* start = a->getVectorStarts();
   const int* length = a->getVectorLengths();
   const int* index = a->getIndices();
@@ -244,108 +228,13 @@ OrienteeringLp::Multipliers OrienteeringLp::Impl::multipliers(double sign) const
       v -= element[k] * m.pi[static_cast<std::size_t>(index[k])];
     m.d[static_cast<std::size_t>(c)] = v;
   }
+  // Every flyable arc's reduced cost: from its row memberships (an absent arc is a column held at 0), the
+  // columns' own where they have one (unpriced, every flyable arc has one).
+  m.arc_d.assign(n * n, 0.0);
+  if (pricing) m.arc_d = absentArcReducedCosts(m);
+  for (std::size_t a = 0; a < n * n; ++a)
+    if (column[a] >= 0) m.arc_d[a] = m.d[static_cast<std::size_t>(column[a])];
   return m;
-}
-
-// For any row multipliers pi: r.x = pi.Ax + d.x, so over the box of every row activity and column value,
-// r.x <= sum_rows max(pi_r a_r) + sum_cols max(d_j x_j): an upper bound whatever pi is. The boxes are those
-// every path of the query lies in: y fixed for the start, the end and forced nodes, 0 for closed ones; an arc
-// 0 when it touches a closed node, enters the start, leaves the end or is fixed off, 1 when fixed on, else
-// [0, 1].
-OrienteeringLp::Result OrienteeringLp::Impl::evaluate(const Query& q, const Multipliers& m) const {
-  const bool cycle = q.start == end;
-  auto pi = [&](int row) {
-    return static_cast<std::size_t>(row) < m.pi.size() ? m.pi[static_cast<std::size_t>(row)] : 0.0;
-  };
-  double bound = 0.0;
-  if (!cycle) bound += -pi(inRow(q.start)) - pi(outRow(end));
-  for (std::size_t r = 0; r < resources.size(); ++r) {
-    const double p = pi(resourceRow(r));
-    if (p == 0.0) continue;
-    const double cap = capacity(q, r);
-    if (!std::isfinite(cap)) return Result();  // a price on an unbounded row: no bound from these multipliers
-    bound += p * withSlack(cap);
-  }
-  for (std::size_t c = 0; c < cuts.size(); ++c) {
-    const double p = pi(cutRow(c));
-    if (p == 0.0) continue;
-    if (!valid(cuts[c], q)) return Result();  // a price on a row this query must leave out
-    if (cuts[c].kind == Cut::Cover) bound += p * (static_cast<double>(cuts[c].nodes.size()) - 1.0);
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const double d = m.d[static_cast<std::size_t>(y(i))];
-    if (forced(q, i))
-      bound += d;
-    else if (open(q, i))
-      bound += std::max(0.0, d);
-  }
-  std::vector<signed char> arc_box;  // per column: -1 the box [0, 1], 0 fixed off, 1 fixed on
-  if (!q.arcs_off.empty() || !q.arcs_on.empty()) {
-    arc_box.assign(m.d.size(), -1);
-    for (const auto& [i, j] : q.arcs_off)
-      if (arc(i, j) >= 0) arc_box[static_cast<std::size_t>(arc(i, j))] = 0;
-    for (const auto& [i, j] : q.arcs_on)
-      if (arc(i, j) >= 0) arc_box[static_cast<std::size_t>(arc(i, j))] = 1;
-  }
-  auto arcTerm = [&](std::size_t c) {
-    const double d = m.d[c];
-    if (arc_box.empty() || arc_box[c] < 0) return std::max(0.0, d);
-    return arc_box[c] == 1 ? d : 0.0;
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!open(q, i) || (i == end && !cycle)) continue;
-    for (std::size_t j = 0; j < n; ++j) {
-      if (j == i || !open(q, j) || (j == q.start && !cycle) || arc(i, j) < 0) continue;
-      bound += arcTerm(static_cast<std::size_t>(arc(i, j)));
-    }
-  }
-  Result out;
-  out.solved = true;
-  // The start's reward is on every path and not the completion's; likewise the end's when it is counted.
-  const double known = reward[q.start] + (!cycle && !q.count_end ? reward[end] : 0.0);
-  out.bound = bound - known;
-  out.first_arc.assign(n, -kInf);
-  for (std::size_t j = 0; j < n; ++j) {
-    if (j == q.start || !open(q, j)) continue;
-    if (arc(q.start, j) < 0) continue;
-    const auto c = static_cast<std::size_t>(arc(q.start, j));
-    if (!arc_box.empty() && arc_box[c] == 0) continue;
-    out.first_arc[j] = out.bound - arcTerm(c) + m.d[c];
-  }
-  for (std::size_t r = 0; r < resources.size(); ++r)
-    out.capacity_price.push_back(std::max(0.0, pi(resourceRow(r))));
-  return out;
-}
-
-void OrienteeringLp::Impl::addFixingBounds(const Query& q, const Multipliers& m, Result& out) const {
-  const bool cycle = q.start == end;
-  std::vector<char> boxed;  // per column: the query fixes the arc (to 0 or to 1)
-  if (!q.arcs_off.empty() || !q.arcs_on.empty()) {
-    boxed.assign(m.d.size(), 0);
-    const auto mark = [&](const std::vector<std::pair<std::size_t, std::size_t>>& arcs) {
-      for (const auto& [i, j] : arcs)
-        if (arc(i, j) >= 0) boxed[static_cast<std::size_t>(arc(i, j))] = 1;
-    };
-    mark(q.arcs_off);
-    mark(q.arcs_on);
-  }
-  // A node or an arc whose box [0, 1] shrinks to {1}: its term max(0, d) becomes d.
-  out.node_in.assign(n, kInf);
-  out.arc_in.assign(n * n, kInf);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (forced(q, i) || !open(q, i)) continue;
-    const double d = m.d[static_cast<std::size_t>(y(i))];
-    out.node_in[i] = out.bound - std::max(0.0, d) + d;
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!open(q, i) || (i == end && !cycle)) continue;
-    for (std::size_t j = 0; j < n; ++j) {
-      if (j == i || !open(q, j) || (j == q.start && !cycle) || arc(i, j) < 0) continue;
-      const auto c = static_cast<std::size_t>(arc(i, j));
-      if (!boxed.empty() && boxed[c]) continue;
-      out.arc_in[i * n + j] = out.bound - std::max(0.0, m.d[c]) + m.d[c];
-    }
-  }
 }
 
 void OrienteeringLp::Impl::addSubtourCut(const SubtourSet& s) {
@@ -410,13 +299,13 @@ void OrienteeringLp::Impl::queueRow(const std::vector<int>& index, const std::ve
 
 void OrienteeringLp::Impl::flushRows() {
   if (!pending.lo.empty())
-    lp.addRows(static_cast<int>(pending.lo.size()), pending.lo.data(), pending.hi.data(),
-               pending.starts.data(), pending.index.data(), pending.value.data());
+    lp->addRows(static_cast<int>(pending.lo.size()), pending.lo.data(), pending.hi.data(),
+                pending.starts.data(), pending.index.data(), pending.value.data());
   pending = PendingRows();
 }
 
 std::size_t OrienteeringLp::Impl::separate(const Query& q) {
-  const double* x = lp.getColSolution();
+  const double* x = lp->getColSolution();
   std::vector<double> arc_value(n * n, 0.0), yv(x, x + n);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j)
@@ -440,7 +329,7 @@ std::size_t OrienteeringLp::Impl::separate(const Query& q) {
 }
 
 void OrienteeringLp::Impl::describeSolution(Result& r) const {
-  const double* x = lp.getColSolution();
+  const double* x = lp->getColSolution();
   constexpr double kWhole = 1e-6;
   r.y.assign(x, x + n);
   double most = -1.0;
@@ -468,12 +357,12 @@ void OrienteeringLp::Impl::describeSolution(Result& r) const {
 }
 
 // Cuts the pool no longer needs: once it has grown past its cap, those slack in the last solution.
-void OrienteeringLp::Impl::purge() {
+bool OrienteeringLp::Impl::purge() {
   const std::size_t cap = 4 * n + 200;
-  if (cuts.size() <= cap) return;
-  const double* activity = lp.getRowActivity();
-  const double* row_lo = lp.getRowLower();
-  const double* row_hi = lp.getRowUpper();
+  if (cuts.size() <= cap) return false;
+  const double* activity = lp->getRowActivity();
+  const double* row_lo = lp->getRowLower();
+  const double* row_hi = lp->getRowUpper();
   std::vector<int> gone;
   std::vector<Cut> kept;
   for (std::size_t c = 0; c < cuts.size(); ++c) {
@@ -488,16 +377,19 @@ void OrienteeringLp::Impl::purge() {
       kept.push_back(std::move(cuts[c]));
     }
   }
-  if (gone.empty()) return;
-  lp.deleteRows(static_cast<int>(gone.size()), gone.data());
-  cuts = std::move(kept);
-  last = Multipliers();  // its rows are gone
+  cuts = std::move(kept);  // every cut was moved out of `cuts`, the kept ones into `kept`
+  if (gone.empty()) return false;
+  lp->deleteRows(static_cast<int>(gone.size()), gone.data());
+  return true;
 }
 
-OrienteeringLp::OrienteeringLp(std::vector<double> rewards, std::vector<Resource> resources, std::size_t end)
+OrienteeringLp::OrienteeringLp(std::vector<double> rewards, std::vector<Resource> resources, std::size_t end,
+                               Options options)
     : impl_(std::make_unique<Impl>()) {
+  impl_->lp = std::make_unique<ClpSimplex>();
   impl_->n = rewards.size();
   impl_->end = end;
+  impl_->options = std::move(options);
   impl_->reward = std::move(rewards);
   impl_->resources = std::move(resources);
   impl_->build();
@@ -511,7 +403,11 @@ std::unique_ptr<OrienteeringLp> OrienteeringLp::without(const std::vector<char>&
   for (Resource& r : resources)
     for (std::size_t a = 0; a < drop.size() && a < r.arc_cost.size(); ++a)
       if (drop[a]) r.arc_cost[a] = kInf;
-  auto out = std::make_unique<OrienteeringLp>(m.reward, std::move(resources), m.end);
+  // Priced, the copy starts with the columns this LP has priced in so far.
+  Options options = m.options;
+  options.initial_arcs.assign(m.n * m.n, 0);
+  for (std::size_t a = 0; a < m.n * m.n; ++a) options.initial_arcs[a] = m.column[a] >= 0 ? 1 : 0;
+  auto out = std::make_unique<OrienteeringLp>(m.reward, std::move(resources), m.end, std::move(options));
   Impl& o = *out->impl_;
   for (const Cut& c : m.cuts) {
     if (c.kind == Cut::Cover)
@@ -528,7 +424,11 @@ std::size_t OrienteeringLp::end() const {
 }
 
 std::size_t OrienteeringLp::columns() const {
-  return static_cast<std::size_t>(impl_->lp.numberColumns());
+  return static_cast<std::size_t>(impl_->lp->numberColumns());
+}
+
+bool OrienteeringLp::priced() const {
+  return impl_->pricing;
 }
 
 std::size_t OrienteeringLp::poolSize() const {
@@ -545,17 +445,28 @@ OrienteeringLp::Result OrienteeringLp::quickBound(const Query& q) const {
 OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
   Impl& m = *impl_;
   const std::size_t pool_before = m.cuts.size();
+  int priced = static_cast<int>(m.addQueryArcs(q));
   m.prepare(q);
   Result best;
-  int rounds = 0;
+  int rounds = 0, arc_rounds = 0;  // LP solves; those after a round that only added arcs
   std::vector<double> history;
-  bool clean = false;  // the last solution violates no cut the separation knows
+  bool clean = false;  // the last solution violates no cut the separation knows, and no absent arc prices
+  bool stale = false;  // rows were purged since the best round's multipliers were taken
   for (;;) {
     // Keep the work areas and the factorisation between solves (startFinishOptions 1): a node re-solves
     // the same LP a few rows or bounds away, and re-allocating them took a third of the time.
-    m.lp.dual(0, 1);
+    m.lp->dual(0, 1);
     ++rounds;
-    if (m.lp.isProvenPrimalInfeasible()) {
+    if (m.lp->isProvenPrimalInfeasible() && m.pricing) {
+      // The arcs of every path may be among those left out: only the whole LP can prove there is none.
+      const std::size_t added = m.addEveryAbsentArc(q);
+      if (added > 0) {
+        priced += static_cast<int>(added);
+        ++arc_rounds;
+        continue;
+      }
+    }
+    if (m.lp->isProvenPrimalInfeasible()) {
       best = Result();
       best.solved = true;
       best.feasible = false;
@@ -564,7 +475,7 @@ OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
       best.capacity_price.assign(m.resources.size(), 0.0);
       break;
     }
-    if (!m.lp.isProvenOptimal()) {
+    if (!m.lp->isProvenOptimal()) {
       best = Result();
       break;
     }
@@ -574,19 +485,33 @@ OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
     const Result flipped = m.evaluate(q, minus);
     const bool use_minus = flipped.solved && (!r.solved || flipped.bound < r.bound);
     if (use_minus) r = flipped;
+    Multipliers& current = use_minus ? minus : plus;
     if (r.solved && (!best.solved || r.bound <= best.bound)) {
       best = r;
-      m.last = use_minus ? std::move(minus) : std::move(plus);
+      m.last = current;
+      stale = false;
     }
     history.push_back(best.bound);
-    if (best.bound < q.cutoff || rounds >= q.max_rounds || (q.stop_requested && q.stop_requested())) break;
+    if (best.bound < q.cutoff || rounds - arc_rounds >= q.max_rounds ||
+        (q.stop_requested && q.stop_requested()))
+      break;
     if (history.size() > 3 &&
         history[history.size() - 4] - best.bound < q.tailing * std::max(1.0, std::abs(best.bound)))
       break;
-    if (m.separate(q) == 0) {
-      clean = true;
+    // A priced LP's long loop (a large root) also sheds the cuts its solutions no longer touch: every row
+    // makes each re-solve dearer. The best round's multipliers then serve the fixing bounds only (their
+    // reduced costs do not depend on the rows), not quickBound().
+    if (m.pricing && rounds % kPurgeEvery == 0 && m.purge()) stale = true;
+    // Cuts first, then the arcs that price under this round's multipliers (with their coefficients in the
+    // new cuts too). Rounds that only add arcs do not count against the round limit: there are finitely many.
+    const std::size_t new_cuts = m.separate(q);
+    const std::size_t new_arcs = r.solved ? m.price(q, current) : 0;
+    priced += static_cast<int>(new_arcs);
+    if (new_cuts == 0 && new_arcs == 0) {
+      clean = r.solved || !m.pricing;  // unpriced arcs without multipliers to price them: not converged
       break;
     }
+    if (new_cuts == 0) ++arc_rounds;
   }
   if (best.solved && best.feasible) {
     m.addFixingBounds(q, m.last, best);
@@ -600,7 +525,9 @@ OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
   }
   best.rounds = rounds;
   best.cuts_added = static_cast<int>(m.cuts.size() - pool_before);
-  m.purge();
+  best.arcs_priced = priced;
+  best.converged = clean;
+  if (m.purge() || stale) m.last = Multipliers();  // its rows are gone
   return best;
 }
 
