@@ -45,6 +45,7 @@ struct PreflightRow {
   std::vector<const BenchmarkRun*> timed;  // per heuristic, the longest budget
   double best = 0.0;
   std::string best_by;
+  std::vector<int> best_route;    // the route of `best`: a priced certificate LP starts with its arcs
   MissionUpperBound certificate;  // an upper bound on every route's reward (planning/mission_upper_bound.h)
   double certificate_s = 0.0;
 };
@@ -245,6 +246,7 @@ std::vector<PreflightRow> scenarioRows(const PreflightArgs& a, const PreflightPr
       if (run.reward > r.best) {
         r.best = run.reward;
         r.best_by = by;
+        r.best_route = run.route;
       }
     };
     consider(*r.exact, std::string("exact (") + std::string(planStatusName(r.exact->status)) + ")");
@@ -270,6 +272,7 @@ void certify(const PreflightArgs& a, const PreflightProblems& p, std::vector<Pre
     };
     MissionBoundOptions o;
     o.floor = rows[i].best;
+    o.known_route = rows[i].best_route;
     o.node_limit = std::numeric_limits<long>::max();
     o.stop_requested = [&] { return elapsed() > a.bound_s; };
     rows[i].certificate = missionUpperBound(*p.problems[i], *makeFlightModel(p.problems[i]), o);
