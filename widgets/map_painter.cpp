@@ -258,7 +258,8 @@ void MapPainter::drawWaypoints(QPainter& p, const MapScene& scene, const MapTran
   p.setFont(label_font);
   for (const Waypoint& w : scene.waypoints) {
     const QPointF c = t.toScreen({w.x_m, w.y_m});
-    QString label = QStringLiteral("R %1 · %2").arg(w.reward, 0, 'g', 6).arg(o.units.formatLength(w.z_m));
+    QString label = QStringLiteral("R %1").arg(w.reward, 0, 'g', 6);
+    if (scene.altitudes) label += QStringLiteral(" · ") + o.units.formatLength(w.z_m);
     if (!w.name.empty()) label = QString::fromStdString(w.name) + QStringLiteral(" · ") + label;
     const QRectF text = metrics.boundingRect(label).adjusted(-3, -1, 3, 1);  // around the baseline origin
     const QRectF box = placer.place(c, r, text.size());

@@ -29,6 +29,7 @@ struct MapScene {
   std::vector<int> visited;  // reached before the fault
   std::vector<MapTrack> tracks;  // predicted after the fault: the chosen route and each selected one
   std::optional<GeoHome> home;  // the anchor of the local frame; without it no lat/lon and no map tiles
+  bool altitudes = true;  // the waypoints' labels give their altitude (false: a kinematic scenario's points)
   // The Fly mode's replay: the aircraft where the telemetry puts it, pointing along its heading (degrees
   // from north, clockwise); and the legend's names of the flown track, the candidates and the chosen route
   // when they mean something else there (empty: the planning names).

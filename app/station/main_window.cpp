@@ -36,6 +36,7 @@
 #include "station_actions.h"
 #include "uncertainty_panel.h"
 #include "vehicle_page.h"
+#include "waypoint_field.h"
 #include "waypoint_table_model.h"
 
 namespace pdm::station {
@@ -258,6 +259,7 @@ void MainWindow::connectIntents() {
   connect(&doc_, &Document::modifiedChanged, this, &MainWindow::updateTitle);
   connect(&doc_, &Document::filePathChanged, this, &MainWindow::updateTitle);
   connect(&doc_, &Document::changed, this, &MainWindow::updateTitle);
+  connect(&doc_, &Document::changed, this, &MainWindow::adaptToVehicle);
   connect(files_.get(), &FileController::message, this, [this](const QString& t) { showStatus(t); });
   connect(recent_.get(), &RecentFiles::openRequested, this, [this](const QString& path) {
     if (files_->maybeSave() && !files_->openFile(path) && !QFileInfo::exists(path)) recent_->remove(path);
@@ -406,9 +408,18 @@ void MainWindow::setTracksShown(bool shown) {
 
 void MainWindow::updateTitle() {
   // The vehicle in the title: every prediction is of it, and a scenario may name any vehicle file.
-  setWindowTitle(tr("%1[*] — %2 — PDM Station")
-                     .arg(doc_.displayName(), QString::fromStdString(doc_.scenario().vehicle.name)));
+  const QString vehicle = doc_.scenario().kinematic ? tr("kinematic point")
+                                                    : QString::fromStdString(doc_.scenario().vehicle.name);
+  setWindowTitle(tr("%1[*] — %2 — PDM Station").arg(doc_.displayName(), vehicle));
   setWindowModified(doc_.isModified());
+}
+
+void MainWindow::adaptToVehicle() {
+  const bool kinematic = doc_.scenario().kinematic.has_value();
+  for (gui::WaypointField f : {gui::WaypointField::Z, gui::WaypointField::Airspeed, gui::WaypointField::Bank})
+    table_->setColumnHidden(static_cast<int>(f), kinematic);
+  faults_->setEnabled(!kinematic);
+  uncertainty_->setEnabled(!kinematic);
 }
 
 void MainWindow::showStatus(const QString& text, int timeout_ms) {

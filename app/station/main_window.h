@@ -88,6 +88,9 @@ class MainWindow : public QMainWindow {
   void setTracksShown(bool shown);
   void setFlyLayout(bool fly);
   void updateTitle();
+  // A kinematic scenario (an orienteering instance) has no aircraft: the waypoint table hides altitude,
+  // airspeed and bank, and the fault and uncertainty panels are disabled; any other scenario shows them.
+  void adaptToVehicle();
   void showStatus(const QString& text, int timeout_ms = 6000);
 
   Options options_;

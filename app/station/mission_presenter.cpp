@@ -325,6 +325,7 @@ void MissionPresenter::updateMap() {
   scene.home = s.home;
   scene.geofence = s.geofence;
   scene.rally_points = s.rally_points;
+  scene.altitudes = !s.kinematic;
   const ReplanningProblem* problem = baseline_ && baseline_->problem ? baseline_->problem.get() : nullptr;
   if (outcome_ && outcome_->problem) problem = outcome_->problem.get();
   if (problem && problem->fault_occurred) {

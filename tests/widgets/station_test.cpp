@@ -24,6 +24,7 @@
 #include "map_view.h"
 #include "mission_presenter.h"
 #include "plan_request.h"
+#include "waypoint_field.h"
 #include "planner_panel.h"
 #include "recent_files.h"
 #include "settings_dialog.h"
@@ -163,6 +164,11 @@ class StationTest : public QObject {
                "planning": {"distance": "euclidean", "budget": 10}})");
     f.close();
     QVERIFY(w.files()->openFile(path));
+    // No aircraft: no altitude, airspeed or bank to edit, no faults to inject.
+    QVERIFY(w.waypointTable()->isColumnHidden(static_cast<int>(pdm::gui::WaypointField::Airspeed)));
+    QVERIFY(!w.waypointTable()->isColumnHidden(static_cast<int>(pdm::gui::WaypointField::Reward)));
+    QVERIFY(!w.findChild<QWidget*>("faultPanel")->isEnabled());
+    QVERIFY2(w.windowTitle().contains("kinematic point"), qPrintable(w.windowTitle()));
     QSignalSpy status(w.presenter(), &MissionPresenter::statusMessage);
     w.presenter()->refreshBaselineNow();
     QStringList said;
@@ -186,6 +192,10 @@ class StationTest : public QObject {
     QVERIFY(w.candidateList()->table()->item(1, 0)->text().contains("3"));
     QCOMPARE(w.presenter()->chosenRoute(), (std::vector<int>{3, 1}));
     QVERIFY2(w.legTable()->summary().contains("not flown"), qPrintable(w.legTable()->summary()));
+    // An aircraft's mission again: every column and panel is back.
+    QVERIFY(w.files()->openFile(pdm::test::scenarioPath("paper-08wp.json")));
+    QVERIFY(!w.waypointTable()->isColumnHidden(static_cast<int>(pdm::gui::WaypointField::Airspeed)));
+    QVERIFY(w.findChild<QWidget*>("faultPanel")->isEnabled());
   }
 
   void saveWritesAFileThatOpensToTheSameMission() {
