@@ -35,10 +35,13 @@ TEST(FlightOptionsFromParams, DefaultsComeFromTheScenario) {
 
 TEST(FlightOptionsFromParams, TheLoopsOwnNamesAreSplitFromThePlannersParameters) {
   const Scenario s = test::bundledScenario("paper-10wp-uncertain");
-  const FlightOptions o = flightOptionsFromParams(
-      s, "beam", 0.1,
-      {{"samples", "7"}, {"band_samples", "50"}, {"max_calls", "900"}, {"risk_aware", "false"},
-       {"latency", "wall"}, {"max_width", "8"}});
+  const FlightOptions o = flightOptionsFromParams(s, "beam", 0.1,
+                                                  {{"samples", "7"},
+                                                   {"band_samples", "50"},
+                                                   {"max_calls", "900"},
+                                                   {"risk_aware", "false"},
+                                                   {"latency", "wall"},
+                                                   {"max_width", "8"}});
   EXPECT_DOUBLE_EQ(o.dm.risk, 0.1);
   EXPECT_EQ(o.dm.samples, 7);
   EXPECT_EQ(o.dm.band_samples, 50);
