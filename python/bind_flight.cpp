@@ -47,7 +47,8 @@ void bindFlightReport(py::module_& m) {
       .def_readonly("health_index_end", &F::health_index_end)
       .def_readonly("margin", &F::margin)
       .def_readonly("energy_wh", &F::energy_wh)
-      .def_property_readonly("point_of_no_return", [](const F& f) { return noReturnObject(f.point_of_no_return); })
+      .def_property_readonly("point_of_no_return",
+                             [](const F& f) { return noReturnObject(f.point_of_no_return); })
       .def_property_readonly("battery",
                              [](const F& f) {
                                return py::dict(py::arg("capacity_ah") = f.battery.capacity_ah,

@@ -213,7 +213,8 @@ void CandidateList::setUncertaintyColumnsVisible(bool visible) {
 }
 
 void CandidateList::setPhysicsColumnsVisible(bool visible) {
-  for (int column : {kMargin, kEnergy, kHealth, kMotorTemp, kNoReturn}) table_->setColumnHidden(column, !visible);
+  for (int column : {kMargin, kEnergy, kHealth, kMotorTemp, kNoReturn})
+    table_->setColumnHidden(column, !visible);
   table_->horizontalHeaderItem(kDuration)->setText(visible ? tr("Duration (s)") : tr("Length"));
   table_->horizontalHeaderItem(kDuration)->setToolTip(
       visible ? QString() : tr("The route's length in the instance's own distances; the budget bounds it"));

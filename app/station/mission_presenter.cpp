@@ -255,8 +255,9 @@ void MissionPresenter::applyOutcome(PlanOutcomePtr outcome) {
   if (views_.candidates) {
     // A kinematic scenario's plan has no initial route to fly (docs/planning.md section 12).
     const bool flies = outcome_->problem && outcome_->problem->model;
-    views_.candidates->setCandidates(flies ? std::optional<Candidate>(outcome_->initial.summary) : std::nullopt,
-                                     r.candidates, r.tie_rule, QString::fromStdString(r.planner));
+    const std::optional<Candidate> initial =
+        flies ? std::optional<Candidate>(outcome_->initial.summary) : std::nullopt;
+    views_.candidates->setCandidates(initial, r.candidates, r.tie_rule, QString::fromStdString(r.planner));
     views_.candidates->setPhysicsColumnsVisible(flies);
     if (!flies) views_.candidates->setInitialUnavailable(tr("cannot be flown"));
     showNoReturn();
