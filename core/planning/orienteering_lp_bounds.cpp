@@ -31,15 +31,20 @@ bool OrienteeringLp::Impl::valid(const Cut& cut, const Query& q) const {
   return false;
 }
 
+std::vector<signed char> OrienteeringLp::Impl::arcBoxes(const Query& q) const {
+  std::vector<signed char> box;
+  if (q.arcs_off.empty() && q.arcs_on.empty()) return box;
+  box.assign(n * n, -1);
+  for (const auto& [i, j] : q.arcs_off) box[i * n + j] = 0;
+  for (const auto& [i, j] : q.arcs_on) box[i * n + j] = 1;
+  return box;
+}
+
 std::vector<char> OrienteeringLp::Impl::absentForQuery(const Query& q) const {
-  const bool cycle = q.start == end;
   std::vector<char> allowed(n * n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!open(q, i) || (i == end && !cycle)) continue;
+  for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j)
-      if (j != i && open(q, j) && (j != q.start || cycle) && candidate[i * n + j] && column[i * n + j] < 0)
-        allowed[i * n + j] = 1;
-  }
+      if (column[i * n + j] < 0 && onSomePath(q, i, j)) allowed[i * n + j] = 1;
   for (const auto& [i, j] : q.arcs_off) allowed[i * n + j] = 0;  // closed in this subtree: never back
   return allowed;
 }
@@ -96,24 +101,15 @@ OrienteeringLp::Result OrienteeringLp::Impl::evaluate(const Query& q, const Mult
       bound += std::max(0.0, d);
   }
   // Every flyable arc counts, with a column or not: an absent arc is a column the LP holds at 0.
-  std::vector<signed char> arc_box;  // per arc: -1 the box [0, 1], 0 fixed off, 1 fixed on
-  if (!q.arcs_off.empty() || !q.arcs_on.empty()) {
-    arc_box.assign(n * n, -1);
-    for (const auto& [i, j] : q.arcs_off) arc_box[i * n + j] = 0;
-    for (const auto& [i, j] : q.arcs_on) arc_box[i * n + j] = 1;
-  }
+  const std::vector<signed char> arc_box = arcBoxes(q);
   auto arcTerm = [&](std::size_t a) {
     const double d = m.arc_d[a];
     if (arc_box.empty() || arc_box[a] < 0) return std::max(0.0, d);
     return arc_box[a] == 1 ? d : 0.0;
   };
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!open(q, i) || (i == end && !cycle)) continue;
-    for (std::size_t j = 0; j < n; ++j) {
-      if (j == i || !open(q, j) || (j == q.start && !cycle) || !candidate[i * n + j]) continue;
-      bound += arcTerm(i * n + j);
-    }
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j)
+      if (onSomePath(q, i, j)) bound += arcTerm(i * n + j);
   Result out;
   out.solved = true;
   // The start's reward is on every path and not the completion's; likewise the end's when it is counted.
@@ -133,16 +129,7 @@ OrienteeringLp::Result OrienteeringLp::Impl::evaluate(const Query& q, const Mult
 }
 
 void OrienteeringLp::Impl::addFixingBounds(const Query& q, const Multipliers& m, Result& out) const {
-  const bool cycle = q.start == end;
-  std::vector<char> boxed;  // per arc: the query fixes it (to 0 or to 1)
-  if (!q.arcs_off.empty() || !q.arcs_on.empty()) {
-    boxed.assign(n * n, 0);
-    const auto mark = [&](const std::vector<std::pair<std::size_t, std::size_t>>& arcs) {
-      for (const auto& [i, j] : arcs) boxed[i * n + j] = 1;
-    };
-    mark(q.arcs_off);
-    mark(q.arcs_on);
-  }
+  const std::vector<signed char> box = arcBoxes(q);
   // A node or an arc whose box [0, 1] shrinks to {1}: its term max(0, d) becomes d.
   out.node_in.assign(n, kInf);
   out.arc_in.assign(n * n, kInf);
@@ -151,15 +138,12 @@ void OrienteeringLp::Impl::addFixingBounds(const Query& q, const Multipliers& m,
     const double d = m.d[static_cast<std::size_t>(y(i))];
     out.node_in[i] = out.bound - std::max(0.0, d) + d;
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!open(q, i) || (i == end && !cycle)) continue;
+  for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
       const std::size_t a = i * n + j;
-      if (j == i || !open(q, j) || (j == q.start && !cycle) || !candidate[a]) continue;
-      if (!boxed.empty() && boxed[a]) continue;
+      if (!onSomePath(q, i, j) || (!box.empty() && box[a] >= 0)) continue;  // fixed: its box is no [0, 1]
       out.arc_in[a] = out.bound - std::max(0.0, m.arc_d[a]) + m.arc_d[a];
     }
-  }
 }
 
 }  // namespace pdm

@@ -78,6 +78,13 @@ struct OrienteeringLp::Impl {
   [[nodiscard]] bool open(const Query& q, std::size_t i) const {
     return forced(q, i) || (i < q.open.size() && q.open[i]);
   }
+  // Whether a path of the query may fly arc i -> j: both ends open, a flyable arc, nothing entering the
+  // start or leaving the end (of a path that is no cycle). Its fixing (arcs_off / arcs_on) aside.
+  [[nodiscard]] bool onSomePath(const Query& q, std::size_t i, std::size_t j) const {
+    const bool cycle = q.start == end;
+    return i != j && open(q, i) && open(q, j) && (i != end || cycle) && (j != q.start || cycle) &&
+           candidate[i * n + j];
+  }
   [[nodiscard]] double capacity(const Query& q, std::size_t r) const {
     return r < q.capacity.size() ? q.capacity[r] : orienteering_lp_detail::kInf;
   }
@@ -87,6 +94,8 @@ struct OrienteeringLp::Impl {
   void build();
   // Columns for the arcs `arcs` (indices i * n + j), with their coefficients in every row of the pool.
   void addArcColumns(const std::vector<std::size_t>& arcs);
+  // Per arc, how the query fixes it: -1 not (its box [0, 1]), 0 off, 1 on; empty when it fixes none.
+  [[nodiscard]] std::vector<signed char> arcBoxes(const Query& q) const;
   // Per arc: absent from the LP yet flyable by a path of the query (open ends, not fixed off).
   [[nodiscard]] std::vector<char> absentForQuery(const Query& q) const;
   // Adds the absent arcs whose reduced cost under `m` is positive (at most a few per node); how many.
