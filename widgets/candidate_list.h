@@ -44,7 +44,8 @@ class CandidateList : public QWidget {
   // Before take-off (no fault) the routes are the whole mission from home: the headers say so.
   void setBeforeTakeOff(bool before_take_off);
   // A kinematic scenario's routes are planned, never flown (docs/planning.md section 12): without the
-  // physics the energy, health, motor and no-return columns are hidden and the duration is the length.
+  // physics the margin, energy, health, motor and no-return columns are hidden and the duration is the
+  // length.
   void setPhysicsColumnsVisible(bool visible);
   [[nodiscard]] int rowCount() const;
   // The candidate of a row (row 0 is the initial route), nullptr when absent.

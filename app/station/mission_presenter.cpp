@@ -202,7 +202,7 @@ void MissionPresenter::showBaseline(std::shared_ptr<const MissionBaseline> basel
 void MissionPresenter::showNoReturn() {
   if (!views_.candidates) return;
   for (int row = 0; row < views_.candidates->rowCount(); ++row)
-    if (const RoutePrediction* p = predictionFor(row); p && !p->trajectory.samples.empty()) {
+    if (const RoutePrediction* p = predictionFor(row); p && p->flown()) {
       if (p->uncertain && p->uncertain->no_return_at_risk)
         views_.candidates->setNoReturn(row, *p->uncertain->no_return_at_risk, noReturnNote(*p));
       else
@@ -221,7 +221,7 @@ void MissionPresenter::showLegs() {
   const int row =
       !chosen_route_.empty() ? chosen_row_ : (selected_rows_.isEmpty() ? -1 : selected_rows_.front());
   const RoutePrediction* p = row >= 0 ? predictionFor(row) : nullptr;
-  if (p && p->trajectory.samples.empty()) {  // a kinematic scenario's row: planned, nothing flown
+  if (p && !p->flown()) {
     views_.legs->clear(tr("A kinematic scenario is planned, not flown: its routes have no legs to show"));
     return;
   }
@@ -295,7 +295,7 @@ void MissionPresenter::onSelectionChanged(const QList<int>& rows) {
       chosen_row_ = row;
     }
     // The bands share the prediction's lifetime (aliasing: no copy of the curves).
-    if (p->trajectory.samples.empty()) continue;  // planned, not flown: a kinematic scenario's row
+    if (!p->flown()) continue;  // no curves for a kinematic scenario's row
     std::shared_ptr<const BandedCurves> bands;
     if (p->uncertain) bands = std::shared_ptr<const BandedCurves>(p->uncertain, &p->uncertain->curves);
     curves.push_back({row == gui::kInitialRouteRow ? tr("initial") : QStringLiteral("#%1").arg(row),
@@ -337,7 +337,7 @@ void MissionPresenter::updateMap() {
   // The predictions of the selected rows: of this plan, or of the baseline before one.
   if (problem)
     for (int row : selected_rows_)
-      if (const RoutePrediction* p = predictionFor(row); p && !p->trajectory.samples.empty())
+      if (const RoutePrediction* p = predictionFor(row); p && p->flown())
         scene.tracks.push_back(predictedTrack(*p, problem->start.t_s, gui::routeColor(row),
                                               row != gui::kInitialRouteRow && row == chosen_row_));
   if (outcome_) {

@@ -31,6 +31,9 @@ struct RoutePrediction {
   std::vector<std::vector<Waypoint>> detours;
   // Under the scenario's uncertainty (null without an uncertainty block): P(failure), bands, failed samples.
   std::shared_ptr<const UncertainPrediction> uncertain;
+  // False for a kinematic scenario's row (docs/planning.md section 12): planned, nothing flown, only the
+  // summary is set.
+  [[nodiscard]] bool flown() const { return !trajectory.samples.empty(); }
 };
 
 // dt_s > 0 overrides the output interval of the part after the fault (denser or sparser curves).

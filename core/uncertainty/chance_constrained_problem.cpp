@@ -27,9 +27,10 @@ std::shared_ptr<const ReplanningProblem> chanceConstrainedProblem(
     const ChanceOptions& options) {
   if (!options.valid())
     throw ConfigurationError("risk-aware planning: samples >= 1, risk in (0, 1)", "ChanceOptions");
-  std::shared_ptr<const ReplanningProblem> base = nominal;
-  if (options.reference) base = withReferenceNumerics(*nominal);
-  const SampleSet set(options.reference ? base : withPlanningNumerics(*base), settings, options.seed,
+  // The reference path keeps today's numerics everywhere; the new one gives its samples the longer step.
+  const std::shared_ptr<const ReplanningProblem> base =
+      options.reference ? withReferenceNumerics(*nominal) : nominal;
+  const SampleSet set(options.reference ? base : withPlanningNumerics(*nominal), settings, options.seed,
                       SampleStream::Planning, options.samples);
   auto chance = std::make_shared<ChanceConstraint>();
   for (std::size_t i = 0; i < set.size(); ++i) chance->samples.push_back(set.problem(i));
