@@ -26,7 +26,8 @@ int rootThunk(sunrealtype t, N_Vector y, sunrealtype* g, void* user) {
 }
 
 void check(int flag, const char* what) {
-  if (flag < 0) throw std::runtime_error(std::string("CVODE: ") + what + " failed (" + std::to_string(flag) + ")");
+  if (flag < 0)
+    throw std::runtime_error(std::string("CVODE: ") + what + " failed (" + std::to_string(flag) + ")");
 }
 
 // CVODE reports warnings through its error handler on stderr; the simulator reports outcomes as data.
@@ -37,6 +38,7 @@ void silentErrorHandler(int, const char*, const char*, char*, void*) {}
 struct CvodeIntegrator::Impl {
   SUNContext ctx = nullptr;
   N_Vector y = nullptr;
+  N_Vector dky = nullptr;  // interpolate()'s output
   N_Vector abstol = nullptr;
   SUNMatrix jac = nullptr;
   SUNLinearSolver solver = nullptr;
@@ -48,6 +50,7 @@ struct CvodeIntegrator::Impl {
     if (solver) SUNLinSolFree(solver);
     if (jac) SUNMatDestroy(jac);
     if (abstol) N_VDestroy(abstol);
+    if (dky) N_VDestroy(dky);
     if (y) N_VDestroy(y);
     if (ctx) SUNContext_Free(&ctx);
   }
@@ -61,6 +64,7 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, const IntegratorOptions& opt
   Impl& m = *impl_;
   check(SUNContext_Create(nullptr, &m.ctx), "SUNContext_Create");
   m.y = N_VNew_Serial(n_, m.ctx);
+  m.dky = N_VNew_Serial(n_, m.ctx);
   m.abstol = N_VNew_Serial(n_, m.ctx);
   double* a = N_VGetArrayPointer(m.abstol);
   double* y = N_VGetArrayPointer(m.y);
@@ -95,10 +99,25 @@ void CvodeIntegrator::reset(double t0, const double* y0, double first_step_s) {
   check(CVodeReInit(m.mem, t0, m.y), "CVodeReInit");
   check(CVodeSetInitStep(m.mem, first_step_s), "CVodeSetInitStep");
   t_ = t0;
-  since_reset_ = {};   // CVodeReInit zeroes CVODE's own counters
+  stepped_ = false;
+  since_reset_ = {};  // CVodeReInit zeroes CVODE's own counters
 }
 
 CvodeIntegrator::Advance CvodeIntegrator::advance(double t_end, double t_stop) {
+  return run(t_end, std::max(t_end, t_stop), CV_NORMAL);
+}
+
+CvodeIntegrator::Advance CvodeIntegrator::step(double t_stop) {
+  return run(t_stop, t_stop, CV_ONE_STEP);
+}
+
+void CvodeIntegrator::interpolate(double t, double* y) const {
+  check(CVodeGetDky(impl_->mem, t, 0, impl_->dky), "CVodeGetDky");
+  const double* v = N_VGetArrayPointer(impl_->dky);
+  for (int i = 0; i < n_; ++i) y[i] = v[i];
+}
+
+CvodeIntegrator::Advance CvodeIntegrator::run(double t_end, double t_stop, int task) {
   Impl& m = *impl_;
   Advance out;
   if (!(t_end > t_)) {
@@ -106,9 +125,9 @@ CvodeIntegrator::Advance CvodeIntegrator::advance(double t_end, double t_stop) {
     out.t = t_;
     return out;
   }
-  check(CVodeSetStopTime(m.mem, std::max(t_end, t_stop)), "CVodeSetStopTime");
+  check(CVodeSetStopTime(m.mem, t_stop), "CVodeSetStopTime");
   double t_reached = t_;
-  const int flag = CVode(m.mem, t_end, m.y, &t_reached, CV_NORMAL);
+  const int flag = CVode(m.mem, t_end, m.y, &t_reached, task);
   const Stats now = readCounters();
   totals_.steps += now.steps - since_reset_.steps;
   totals_.rhs_evals += now.rhs_evals - since_reset_.rhs_evals;
@@ -118,6 +137,7 @@ CvodeIntegrator::Advance CvodeIntegrator::advance(double t_end, double t_stop) {
   totals_.root_evals += now.root_evals - since_reset_.root_evals;
   since_reset_ = now;
   t_ = t_reached;
+  stepped_ = true;
   out.t = t_reached;
   if (flag == CV_ROOT_RETURN) {
     CVodeGetRootInfo(m.mem, m.root_info.data());
@@ -143,6 +163,8 @@ CvodeIntegrator::Stats CvodeIntegrator::readCounters() const {
   return s;
 }
 
-const double* CvodeIntegrator::state() const { return N_VGetArrayPointer(impl_->y); }
+const double* CvodeIntegrator::state() const {
+  return N_VGetArrayPointer(impl_->y);
+}
 
 }  // namespace pdm

@@ -28,6 +28,13 @@ DisturbanceCell DisturbancePath::cell(std::size_t k) const {
   return cells_[k];
 }
 
+std::vector<DisturbanceCell> DisturbancePath::cells(std::size_t first, std::size_t count) const {
+  std::lock_guard lock(mutex_);
+  if (count > 0) extendTo(first + count - 1);
+  return {cells_.begin() + static_cast<std::ptrdiff_t>(first),
+          cells_.begin() + static_cast<std::ptrdiff_t>(first + count)};
+}
+
 WindVector DisturbancePath::gustDisplacement(double t0_s, double t1_s) const {
   WindVector d;
   if (!gusts_ || !(t1_s > t0_s)) return d;

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The random paths of one uncertainty sample on a fixed 1 s grid from its origin (docs/uncertainty.md section 3):
-// gusts (added to the mean wind) and process noise (random-walk rates of SoC and temperatures), held
+// The random paths of one uncertainty sample on a fixed 1 s grid from its origin (docs/uncertainty.md section
+// 3): gusts (added to the mean wind) and process noise (random-walk rates of SoC and temperatures), held
 // constant within each cell. Cells are indexed by mission time, never by integrator step, so the same prefix
 // in the same sample always meets the same values and the prefix cache stays valid per sample. Cells are
 // generated on first use by a pure generator (cell k from cell k-1 and k): the values never depend on the
 // order or thread of access. Thread-safe; shared read-only by the simulators of one sample.
 #include <cstddef>
+#include <deque>
 #include <functional>
 #include <mutex>
 #include <vector>
@@ -16,8 +17,8 @@
 namespace pdm {
 
 struct DisturbanceCell {
-  WindVector gust;                 // added to the mean wind
-  double soc_rate_per_s = 0.0;     // dSoC/dt added over the cell
+  WindVector gust;              // added to the mean wind
+  double soc_rate_per_s = 0.0;  // dSoC/dt added over the cell
   double battery_temp_rate_kps = 0.0;
   double motor1_temp_rate_kps = 0.0;
   double motor2_temp_rate_kps = 0.0;
@@ -38,6 +39,8 @@ class DisturbancePath {
   [[nodiscard]] std::size_t cellIndex(double t_s) const;
   [[nodiscard]] double cellStart(std::size_t k) const { return origin_s_ + static_cast<double>(k) * kCell_s; }
   [[nodiscard]] DisturbanceCell cell(std::size_t k) const;
+  // Cells first .. first + count - 1 in one lock (a reader walking a flight's cells takes them in chunks).
+  [[nodiscard]] std::vector<DisturbanceCell> cells(std::size_t first, std::size_t count) const;
   // The integral of the gusts over [t0, t1]: the drift they add to the ground position.
   [[nodiscard]] WindVector gustDisplacement(double t0_s, double t1_s) const;
   // The largest |gust| over the first `cells` cells (for admissible planning bounds).
@@ -50,7 +53,9 @@ class DisturbancePath {
   bool gusts_, noise_;
   Generator generator_;
   mutable std::mutex mutex_;
-  mutable std::vector<DisturbanceCell> cells_;
+  // A deque, not a vector: growing it never moves the cells (the generator reads the previous one by
+  // reference) and never reallocates one large block per sample, whose fresh pages cost more than the cells.
+  mutable std::deque<DisturbanceCell> cells_;
 };
 
 }  // namespace pdm

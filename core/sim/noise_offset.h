@@ -8,7 +8,7 @@
 // flight reaches it. One per simulator (not thread-safe); reads the shared path, which must outlive it.
 #include <array>
 #include <cstddef>
-#include <vector>
+#include <deque>
 
 #include "sim/disturbance_path.h"
 
@@ -30,8 +30,11 @@ class NoiseOffset {
 
   const DisturbancePath* path_ = nullptr;
   double charge_per_soc_c_ = 0.0;
-  std::vector<Components> start_;  // Z at the start of cell k
-  std::vector<Components> rate_;   // dZ/dt within cell k
+  struct Cell {
+    Components start;  // Z at the start of the cell
+    Components rate;   // dZ/dt within it
+  };
+  std::deque<Cell> cells_;  // a deque: growing it never copies the cells or maps a new block
 };
 
 }  // namespace pdm

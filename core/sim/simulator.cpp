@@ -52,7 +52,8 @@ Simulator::Simulator(std::shared_ptr<const VehicleModel> model, const SimulatorO
       options_(options),
       planner_(*model_, options.home_alt_amsl_m, options.wind, options.turn_solver),
       dynamics_(*model_),
-      integrator_(dynamics_, integratorOptions(options, *model_)) {
+      integrator_(dynamics_, integratorOptions(options, *model_)),
+      cells_(integrator_, dynamics_, noise_offset_, *model_) {
   if (options_.fence && !options_.fence->empty()) detours_.emplace(planner_, *options_.fence, options_.wind);
 }
 
@@ -127,6 +128,7 @@ void Simulator::restartIntegrator(const VehicleState& s) {
   auto y = s.toArray();
   noise_offset_.apply(s.t_s, y.data(), -1.0);
   integrator_.reset(s.t_s, y.data());
+  cells_.forget();
 }
 
 void Simulator::readIntegrator(VehicleState& s) {
@@ -363,13 +365,34 @@ Simulator::SegmentEnd Simulator::flySegment(const std::vector<FlightSegment>& pl
     const double t_next = nextStop(a, s, t_stop, record, onset, grid);
     // Noise in closed form: the state is still sampled at every cell boundary (for the running maximum of
     // the motor temperatures and the margin, as a restart per cell sees them), by interpolation only.
+    // Unrecorded, CVODE steps on its own and each step's cells are read from its interpolant: no return
+    // per cell, and events are located over whole steps. The first call after a restart still ends at the
+    // first cell, because CVODE sizes its first step by that call's end (the same steps as before, so the
+    // same numbers up to where an event is located within a step).
     const double noise_cell = nextNoiseSample(s.t_s);
-    const double t_out = noise_cell < t_next - kTimeEps ? noise_cell : t_next;
+    const bool by_steps =
+        options_.noise_cells_by_step && !record && noise_cell < t_next - kTimeEps && integrator_.stepped();
+    const double t_out = noise_cell < t_next - kTimeEps && !by_steps ? noise_cell : t_next;
     const bool at_onset = std::abs(t_out - onset) < kTimeEps;
-    const CvodeIntegrator::Advance adv = integrator_.advance(t_out, t_next);
+    const CvodeIntegrator::Advance adv = by_steps ? integrator_.step(t_next) : integrator_.advance(t_out, t_next);
+    if (by_steps) {
+      const auto missed = cells_.read(adv, t_next, *disturbance_, s, [](const std::vector<int>& roots) {
+        return failureFromRoots(roots) != FailureReason::None;
+      });
+      if (missed) {  // a limit crossed and left within the step: s is at the crossing
+        s.setKinematics(groundKinematics(seg, a.k0, a.t0, s.t_s, a.trackOrNull()));
+        return failed(failureFromRoots(missed->roots));
+      }
+    }
+    if (!record && noise_offset_.active() && options_.noise_cells_by_step) cells_.checkpoint(adv.t);
+    if (by_steps && adv.status == CvodeIntegrator::Status::ReachedTime && adv.t < t_next - kTimeEps) continue;
     s.t_s = adv.t;
     readIntegrator(s);
-    s.setKinematics(groundKinematics(seg, a.k0, a.t0, s.t_s, a.trackOrNull()));
+    // A noise cell's sample reads the margin and the temperatures only: the position waits for the next
+    // stop (a pure function of the time within the segment, so the numbers are the same).
+    const bool cell_sample = adv.status == CvodeIntegrator::Status::ReachedTime && t_out < t_next - kTimeEps &&
+                             std::abs(s.t_s - t_out) < kTimeEps;
+    if (!cell_sample || record) s.setKinematics(groundKinematics(seg, a.k0, a.t0, s.t_s, a.trackOrNull()));
     s.min_margin = std::min(s.min_margin, marginIndex(*model_, s));
     if (adv.status == CvodeIntegrator::Status::Error) return failed(FailureReason::Integration);
     if (adv.status == CvodeIntegrator::Status::Root) {
@@ -386,7 +409,7 @@ Simulator::SegmentEnd Simulator::flySegment(const std::vector<FlightSegment>& pl
       if (record) recordSample(s, *record);
       return SegmentEnd::Stopped;
     }
-    if (t_out < t_next - kTimeEps && std::abs(s.t_s - t_out) < kTimeEps) {
+    if (cell_sample) {
       if (record) recordSample(s, *record);
       continue;
     }

@@ -16,6 +16,7 @@
 #include "sim/disturbance_path.h"
 #include "sim/flight_dynamics.h"
 #include "sim/leg_planner.h"
+#include "sim/step_cell_reader.h"
 #include "sim/timed_fault.h"
 #include "sim/trajectory.h"
 #include "sim/vehicle_state.h"
@@ -43,6 +44,10 @@ struct SimulatorOptions {
   // integrator carrying the state less the integrated noise and never restarting for it (sim/noise_offset.h),
   // or with a restart of the integrator at every cell (the reference). docs/simulator.md#numerics.
   NoiseIntegration noise = NoiseIntegration::Offset;
+  // In closed form, how the state is read at each cell boundary of an unrecorded flight: from the
+  // interpolant of CVODE's own steps (true), or by a call that ends at every boundary (false: the scheme
+  // before, kept for comparison; it splits every step's event search at the boundaries). The same steps.
+  bool noise_cells_by_step = true;
   // The geofence (docs/simulator.md, "Geofences"; nullptr: none), kept by every leg that starts at or after
   // fence_from_s: detoured around its zones, failing with Geofence where the track would still break it.
   std::shared_ptr<const FenceGeometry> fence;
@@ -159,6 +164,7 @@ class Simulator {
   std::vector<TimedFault> faults_;
   std::shared_ptr<const DisturbancePath> disturbance_;
   NoiseOffset noise_offset_;
+  StepCellReader cells_;  // the noise cells within CVODE's steps (an unrecorded flight)
   int segment_counter_ = 0;
   FlightSegment current_segment_;
 };

@@ -15,16 +15,26 @@ constexpr double kOvershoot_s = 2.0;
 
 }  // namespace
 
-TrackProgress::TrackProgress(double t0_s, double length_m, double track_rad, double v_h, const WindVector& mean,
-                             const DisturbancePath* path) {
+TrackProgress::TrackProgress(double t0_s, double length_m, double track_rad, double v_h,
+                             const WindVector& mean, const DisturbancePath* path) {
   const bool gusts = path && path->hasGusts();
+  // One piece per cell: reserve the cells of the mean wind's ground speed (gusts may need a few more).
+  const double cells = length_m / std::max(1.0, v_h - mean.speed()) / DisturbancePath::kCell_s;
+  pieces_.reserve(gusts ? static_cast<std::size_t>(std::min(cells, 4096.0)) + 4 : 1);
   double t = t0_s, s = 0.0;
+  // The gusts in chunks of 32 cells (one lock of the shared path each).
+  std::vector<DisturbanceCell> chunk;
+  std::size_t chunk_first = 0;
   while (true) {
     WindVector w = mean;
     double cell_end = std::numeric_limits<double>::infinity();
     if (gusts) {
       const std::size_t k = path->cellIndex(t);
-      w = mean + path->cell(k).gust;
+      if (k < chunk_first || k >= chunk_first + chunk.size()) {
+        chunk_first = k;
+        chunk = path->cells(k, 32);
+      }
+      w = mean + chunk[k - chunk_first].gust;
       cell_end = path->cellStart(k + 1);
     }
     const Crab c = crabOnTrack(track_rad, v_h, w);
@@ -53,6 +63,8 @@ double TrackProgress::distanceAt(double t_s) const {
   return p.s0_m + p.speed_mps * std::max(0.0, t_s - p.t0_s);
 }
 
-double TrackProgress::airHeadingAt(double t_s) const { return pieceAt(t_s).heading_rad; }
+double TrackProgress::airHeadingAt(double t_s) const {
+  return pieceAt(t_s).heading_rad;
+}
 
 }  // namespace pdm

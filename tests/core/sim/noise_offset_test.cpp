@@ -151,3 +151,91 @@ TEST(NoiseOffset, ANoisySampleCostsLessThanTwiceTheStepsOfTheSameSampleCalm) {
 }
 
 }  // namespace pdm
+
+namespace pdm {
+
+// Reading the cells from CVODE's own steps (the default) against a call that ends at every cell boundary:
+// both take the same steps and read the same interpolant at the same boundaries. They differ in where an
+// event is located within a step (CVODE's root tolerance, about 1e-11 s here, as the event search is no
+// longer split at the boundaries); a leg that starts from such an arrival may then take other step sizes,
+// so the two differ by up to the integrator's own error, never more: q_b within a tenth of rtol (1e-5),
+// the hottest motor within a tenth of the temperature tolerance (1e-3 K per step), the margin within 1e-5.
+// A cell skipped or read after an event would move the hottest motor or the margin by a cell's change
+// (the noise alone: 0.02 K per sqrt(s)), far above these bounds.
+TEST(NoiseOffset, CellsReadFromTheIntegratorsStepsAreThoseOfACallPerCell) {
+  const UncertaintySettings u = rough();
+  const auto nominal = buildReplanningProblem(test::uncertainPaper10(u));
+  struct Flown {
+    VehicleState end;
+    FailureReason failure = FailureReason::None;
+    long steps = 0;
+  };
+  auto flyAll = [&](bool by_step) {
+    auto p = std::make_shared<ReplanningProblem>(*nominal);
+    p->sim_options.noise_cells_by_step = by_step;
+    const SampleSet set(p, u, 9, SampleStream::Planning, 12);
+    std::vector<Flown> out;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+      auto sim = set.problem(i)->makeSimulator();
+      Flown f;
+      f.end = set.problem(i)->start;
+      for (int id : kNoiseRoute) {
+        const LegOutcome leg = sim->flyLeg(f.end, set.problem(i)->waypoint(id));
+        f.end = leg.end;
+        f.failure = leg.failure;
+        if (!leg.ok()) break;
+      }
+      f.steps = sim->integratorSteps();
+      out.push_back(f);
+    }
+    return out;
+  };
+  const std::vector<Flown> stepped = flyAll(true), called = flyAll(false);
+  double worst_soc = 0.0, worst_temp = 0.0, worst_margin = 0.0;
+  for (std::size_t i = 0; i < stepped.size(); ++i) {
+    const Flown &a = stepped[i], &b = called[i];
+    EXPECT_EQ(a.failure, b.failure) << "sample " << i;
+    EXPECT_EQ(a.steps, b.steps) << "sample " << i;
+    EXPECT_NEAR(a.end.t_s, b.end.t_s, 1e-3) << "sample " << i;
+    worst_soc =
+        std::max(worst_soc, std::abs(a.end.battery.q_b - b.end.battery.q_b) / std::abs(b.end.battery.q_b));
+    worst_temp = std::max(worst_temp, std::abs(a.end.max_motor_temp_k - b.end.max_motor_temp_k));
+    worst_margin = std::max(worst_margin, std::abs(a.end.min_margin - b.end.min_margin));
+  }
+  std::cout << "[ figures  ] stepped cells vs a call per cell: worst relative |q_b| " << worst_soc
+            << ", |hottest motor| K " << worst_temp << ", |margin| " << worst_margin << "\n";
+  EXPECT_LT(worst_soc, 1e-6);
+  EXPECT_LT(worst_temp, 1e-4);
+  EXPECT_LT(worst_margin, 1e-5);
+}
+
+// The event search over whole steps misses a limit crossed and left within one step; the boundaries see it
+// (sim/step_cell_reader.h). With strong temperature noise (0.1 K per sqrt(s)) many samples graze the motor
+// limit: the same samples fail as with a call per cell, at the same time to 0.01 s (the integrator's
+// temperature tolerance, 1e-3 K, over the noise's rate of ~0.1 K/s). Before the boundaries were watched,
+// 2 of 2000 such samples failed differently and same failures came up to 205 s later.
+TEST(NoiseOffset, ALimitCrossedAndLeftWithinAStepFailsAtTheSameTimeAsWithACallPerCell) {
+  UncertaintySettings u = rough();
+  u.process_noise = {1e-4, 0.1};
+  const auto nominal = buildReplanningProblem(test::uncertainPaper10(u));
+  MonteCarloOptions o;
+  o.samples = 300;
+  o.seed = 17;
+  MonteCarloResult r[2];
+  for (int k = 0; k < 2; ++k) {
+    auto p = std::make_shared<ReplanningProblem>(*nominal);
+    p->sim_options.noise_cells_by_step = k == 0;
+    r[k] = predictMonteCarlo(p, u, kNoiseRoute, o);
+  }
+  int failed = 0;
+  for (std::size_t i = 0; i < r[0].outcomes.size(); ++i) {
+    const SampleOutcome &a = r[0].outcomes[i], &b = r[1].outcomes[i];
+    ASSERT_EQ(a.failure, b.failure) << "sample " << i;
+    if (!a.failed()) continue;
+    ++failed;
+    EXPECT_NEAR(a.failure_time_s, b.failure_time_s, 0.01) << "sample " << i;
+  }
+  EXPECT_GT(failed, 5);  // the case is exercised
+}
+
+}  // namespace pdm

@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Reads the cell boundaries of process noise in closed form from the interpolant of CVODE's own steps
+// (docs/simulator.md#numerics): the state at each boundary, for the running maximum of the motor
+// temperatures and the margin, as a call ending at every boundary would read it. It also evaluates the
+// event functions there: a limit crossed and left again within one step, which CVODE's search over the
+// whole step cannot see but a search split at the boundaries would, is located on the interpolant. One
+// per simulator (not thread-safe); borrows the integrator, the dynamics and the noise offset.
+#include <optional>
+#include <vector>
+
+#include "model/vehicle_model.h"
+#include "sim/cvode_integrator.h"
+#include "sim/disturbance_path.h"
+#include "sim/noise_offset.h"
+#include "sim/vehicle_state.h"
+
+namespace pdm {
+
+class StepCellReader {
+ public:
+  // An event a boundary showed: where it was located, and +1 / -1 per event function that crossed there.
+  struct Event {
+    double t_s = 0.0;
+    std::vector<int> roots;
+  };
+
+  StepCellReader(CvodeIntegrator& integrator, OdeSystem& system, NoiseOffset& offset,
+                 const VehicleModel& model);
+
+  // CVODE's own search covered the integration up to its last return, whose state the integrator holds.
+  void checkpoint(double t_s);
+  void forget() { checked_ = false; }  // a restart: nothing is checked yet
+  // Reads into s every boundary of `path` after s.t_s and before t_next within the step that `adv` ended
+  // (before its event: that comes first), advancing s.t_s. Returns the first crossing `is_failure` accepts
+  // that a boundary shows, with s at it; crossings it does not accept (a limit left) are passed by.
+  template <class IsFailure>
+  std::optional<Event> read(const CvodeIntegrator::Advance& adv, double t_next, const DisturbancePath& path,
+                            VehicleState& s, IsFailure is_failure);
+
+ private:
+  static constexpr double kTimeEps = 1e-9;
+  void stateAt(double t_s, double* u);  // the integrator's state u (less the noise) at t_s
+  // The first time in (t_lo, t_hi] where one of the events that `flipped` marks crosses, by bisection on
+  // the interpolant, with the crossing's roots.
+  Event locate(double t_lo, double t_hi, const std::vector<double>& g_lo);
+  // The state y = u + Z at t_s read into s, with its margin.
+  void readInto(double t_s, const double* u, VehicleState& s);
+
+  CvodeIntegrator& integrator_;
+  OdeSystem& system_;
+  NoiseOffset& offset_;
+  const VehicleModel& model_;
+  bool checked_ = false;
+  double t_checked_ = 0.0;
+  std::vector<double> g_checked_, g_;
+  std::vector<double> u_;  // the state at a boundary (kept: read() runs once per step)
+};
+
+template <class IsFailure>
+std::optional<StepCellReader::Event> StepCellReader::read(const CvodeIntegrator::Advance& adv, double t_next,
+                                                          const DisturbancePath& path, VehicleState& s,
+                                                          IsFailure is_failure) {
+  const bool event = adv.status != CvodeIntegrator::Status::ReachedTime;
+  std::vector<double>& u = u_;
+  while (true) {
+    const double b =
+        s.t_s < path.origin() - kTimeEps ? path.origin() : path.cellStart(path.cellIndex(s.t_s) + 1);
+    if (!(b < t_next - kTimeEps) || (event ? !(b < adv.t) : b > adv.t)) return std::nullopt;
+    stateAt(b, u.data());
+    if (checked_) {
+      system_.roots(b, u.data(), g_.data());
+      bool crossed = false;
+      for (std::size_t i = 0; i < g_.size(); ++i) crossed = crossed || (g_checked_[i] < 0.0) != (g_[i] < 0.0);
+      if (crossed) {
+        Event e = locate(t_checked_, b, g_checked_);
+        if (is_failure(e.roots)) {
+          std::vector<double> at(u.size());
+          stateAt(e.t_s, at.data());
+          readInto(e.t_s, at.data(), s);
+          return e;
+        }
+      }
+      t_checked_ = b;
+      g_checked_ = g_;
+    }
+    readInto(b, u.data(), s);
+  }
+}
+
+}  // namespace pdm
