@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pdm {
 namespace {
@@ -23,9 +24,7 @@ double layerPressure(double p_base, double t_base, double lapse, double dh) {
   return p_base * std::pow(t / t_base, kGravity_mps2 / (lapse * kR));
 }
 
-}  // namespace
-
-AtmosphereSample isaAtmosphere(double altitude_amsl_m) {
+AtmosphereSample computeIsaAtmosphere(double altitude_amsl_m) {
   const double h = std::clamp(altitude_amsl_m, -1000.0, kTopOfTable_m);
   double t = 0.0, p = 0.0;
   const double t11 = kT0 - kLapseTroposphere * kTropopause_m;  // 216.65 K, constant up to 20 km
@@ -47,6 +46,19 @@ AtmosphereSample isaAtmosphere(double altitude_amsl_m) {
   // Sutherland's law for the dynamic viscosity of air.
   const double mu = 1.458e-6 * std::pow(t, 1.5) / (t + 110.4);
   return {rho, t, mu / rho};
+}
+
+}  // namespace
+
+AtmosphereSample isaAtmosphere(double altitude_amsl_m) {
+  // The leg planner and the leg bounds ask for the same altitude many times in a row (a leg's start for
+  // its stall, thrust and speed-change checks, each speed band of a bound): the last answer, per thread.
+  thread_local double last_altitude_m = std::numeric_limits<double>::quiet_NaN();
+  thread_local AtmosphereSample last{};
+  if (altitude_amsl_m == last_altitude_m) return last;
+  last_altitude_m = altitude_amsl_m;
+  last = computeIsaAtmosphere(altitude_amsl_m);
+  return last;
 }
 
 }  // namespace pdm

@@ -37,16 +37,19 @@ double degToRad(double d) {
 double profileDragMin(const ProfileDragTable& t, double a_lo_rad, double a_hi_rad, double re_lo,
                       double re_hi) {
   if (t.empty()) return 0.0;
-  auto points = [](const std::vector<double>& axis, double lo, double hi) {
-    std::vector<double> p{lo, hi};
+  // The rectangle's ends and the axis values inside it, visited without building a list (this runs for
+  // every speed band of every first leg of every node bound).
+  auto points = [](const std::vector<double>& axis, double lo, double hi, auto&& visit) {
+    visit(lo);
+    visit(hi);
     for (double a : axis)
-      if (a > lo && a < hi) p.push_back(a);
-    return p;
+      if (a > lo && a < hi) visit(a);
   };
   const double to_deg = 180.0 / std::numbers::pi;
   double best = kInf;
-  for (double a_deg : points(t.alphaDeg(), a_lo_rad * to_deg, a_hi_rad * to_deg))
-    for (double re : points(t.reynolds(), re_lo, re_hi)) best = std::min(best, t.cd(a_deg / to_deg, re));
+  points(t.alphaDeg(), a_lo_rad * to_deg, a_hi_rad * to_deg, [&](double a_deg) {
+    points(t.reynolds(), re_lo, re_hi, [&](double re) { best = std::min(best, t.cd(a_deg / to_deg, re)); });
+  });
   return best;
 }
 

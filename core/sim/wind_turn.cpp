@@ -335,12 +335,27 @@ namespace {
 double durationLowerBound(const NewtonScanner& sc, bool bracket) {
   if (sc.aimed() || !bracket || !sc.clear() || !sc.clearAtFullCircle()) return 0.0;
   const WindTurnInput& in = sc.frame().in;
-  const double theta = std::max(0.0, sc.a() - 1e-9);
-  const double t = theta / in.rate_radps;
   const double w = std::hypot(in.wind.east_mps, in.wind.north_mps);
-  const double centre = std::hypot(in.target_x_m - sc.frame().cx, in.target_y_m - sc.frame().cy);
-  const double straight = std::max(0.0, centre - w * t - in.radius_m);
-  const double bound = t + straight / (in.horizontal_speed_mps + w);
+  const double ex = in.target_x_m - sc.frame().cx, ey = in.target_y_m - sc.frame().cy;
+  const double centre = std::hypot(ex, ey);
+  // The ground speed at roll-out: g = v_h u + w points along the line of sight d, so |g| <= v_h + w . d^;
+  // d^ is within delta of the direction from C0 to the target, every position being within
+  // r + |w| 2 pi / rate of C0.
+  double gs_max = in.horizontal_speed_mps + w;
+  const double reach = in.radius_m + w * kTwoPi / in.rate_radps;
+  if (w > 0.0 && centre > 1.01 * reach) {
+    const double delta = std::asin(reach / centre) * (1.0 + 1e-6) + 1e-9;
+    const double phi0 =
+        std::acos(std::clamp((in.wind.east_mps * ex + in.wind.north_mps * ey) / (w * centre), -1.0, 1.0));
+    gs_max = std::min(gs_max, in.horizontal_speed_mps + w * std::cos(std::max(0.0, phi0 - delta)) + 1e-9);
+  }
+  if (!(gs_max > 0.0)) return 0.0;
+  // f(t) = t + (|target - C0| - |w| t - r)^+ / gs_max over the roll-out's t in [a / rate, 2 pi / rate]:
+  // slopes 1 - |w| / gs_max, then 1, so its least is at an end or at the kink.
+  const double t_lo = std::max(0.0, sc.a() - 1e-9) / in.rate_radps, t_hi = kTwoPi / in.rate_radps;
+  auto f = [&](double t) { return t + std::max(0.0, centre - w * t - in.radius_m) / gs_max; };
+  double bound = std::min(f(t_lo), f(t_hi));
+  if (w > 0.0) bound = std::min(bound, f(std::clamp((centre - in.radius_m) / w, t_lo, t_hi)));
   return std::max(0.0, bound * (1.0 - 1e-9) - 1e-9);
 }
 
@@ -352,11 +367,11 @@ double durationLowerBound(const NewtonScanner& sc, bool bracket) {
 // sum exceeds slope x step), and none within 1e-6 rad before 2 pi (a root there would mean a roll-out at 0).
 // Then every roll-out of the direction, the coarse scan's or the fine one's, has an angle theta >= a (up to
 // Newton's last step, 1e-14 rad). Its position is on a circle of radius r about the centre C0 + w t,
-// t = theta / rate, so the straight is >= |target - C0| - |w| t - r, flown at a ground speed <= v_h + |w|;
-// the duration t + straight / ground speed is then >= t + (|target - C0| - |w| t - r)^+ / (v_h + |w|),
-// which grows with theta (its slope is at least v_h / ((v_h + |w|) rate) > 0), so its value at theta = a
-// bounds it. A direction whose bound exceeds the other's accepted duration cannot be chosen (the choice
-// takes the strictly quicker, ties to the left), so its root is never needed.
+// t = theta / rate, so the straight is >= |target - C0| - |w| t - r; its ground speed is at most gs_max
+// (durationLowerBound). The duration t + straight / ground speed is then >= the least over t in
+// [a / rate, 2 pi / rate] of t + (|target - C0| - |w| t - r)^+ / gs_max. A direction whose bound exceeds
+// the other's accepted duration cannot be chosen (the choice takes the strictly quicker, ties to the left),
+// so its root is never needed.
 WindTurnChoice quickerWindTurn(const WindTurnInput& in, double before_s, double min_ground_speed_mps,
                                TurnSolver solver, bool prune) {
   WindTurnChoice out;
