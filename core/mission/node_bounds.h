@@ -41,6 +41,10 @@ struct BoundOptions {
   int table_sectors = 24;
   std::size_t table_max_bytes = std::size_t{64} << 20;
   int threads = 1;  // to build with (the bounds never depend on it)
+  // The simulator rung: bound the first leg out of a node's state as a leg out of a waypoint at the state's
+  // position and speed (LegCostBound::profileFromPoint), without planning it in the wind: looser, and a
+  // fraction of the cost. For the per-sample bounds of risk-aware planning (docs/uncertainty.md section 5).
+  bool point_first_legs = false;
   // Asked between the steps of a long bound evaluation (the kinematic rung's LP branch and bound and its
   // cut loop), so that a planner's deadline or a Cancel is kept inside one evaluation: a bound cut short
   // is the weaker bound it had reached, still admissible. Empty: never. Called from any thread.

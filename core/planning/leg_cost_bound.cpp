@@ -282,6 +282,15 @@ bool LegCostBound::addPlan(const VehicleState& start, const LegPlan& plan, const
   return true;
 }
 
+LegProfile LegCostBound::profileFromPoint(const VehicleState& start, const Waypoint& to) const {
+  Waypoint here;
+  here.x_m = start.x_m;
+  here.y_m = start.y_m;
+  here.z_m = start.z_m;
+  here.airspeed_mps = start.airspeed_mps;
+  return profileBetween(here, to);
+}
+
 LegProfile LegCostBound::profileFromState(const VehicleState& start, const Waypoint& to) const {
   if (gusts_) {
     // Gusts move the aircraft off the planned segments: bound the leg as from a waypoint at this state.
@@ -290,12 +299,7 @@ LegProfile LegCostBound::profileFromState(const VehicleState& start, const Waypo
       refused.flyable = false;
       return refused;
     }
-    Waypoint here;
-    here.x_m = start.x_m;
-    here.y_m = start.y_m;
-    here.z_m = start.z_m;
-    here.airspeed_mps = start.airspeed_mps;
-    return profileBetween(here, to);
+    return profileFromPoint(start, to);
   }
   // Where the fence is in force, the leg is the chain of legs through the simulator's own detour points
   // (sim/detour_planner.h: the same points from the same state).

@@ -56,6 +56,10 @@ class LegCostBound {
   // Leg from a predicted state, using the segments the simulator will fly from it (exact up to a margin),
   // through the detour points it flies where a geofence is in force.
   [[nodiscard]] LegProfile profileFromState(const VehicleState& start, const Waypoint& to) const;
+  // Leg from a state's position and airspeed, its heading unknown and the leg not planned (as from a
+  // waypoint there): admissible for any flight the leg may take, the refusals of the leg planner included
+  // (a leg the simulator cannot fly has no cost to undercut), gusts and detours round a geofence too.
+  [[nodiscard]] LegProfile profileFromPoint(const VehicleState& start, const Waypoint& to) const;
   // The bounds of a profile when `max_voltage_v` bounds the terminal voltage over the leg (a larger value
   // gives a smaller, still valid, heat bound).
   [[nodiscard]] LegCost cost(const LegProfile& profile, double max_voltage_v) const;

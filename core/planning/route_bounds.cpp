@@ -63,6 +63,7 @@ RouteBounds::RouteBounds(std::shared_ptr<const ReplanningProblem> problem, const
   for (int t : problem_->terminals) terminals_.push_back(static_cast<std::size_t>(indexOf(t)));
   for (const Waypoint& w : wps) reward_.push_back(w.reward);
   noise_ = problem_->disturbance && problem_->disturbance->hasNoise();
+  point_first_legs_ = options.point_first_legs;
 
   const double v_top = battery_.maxVoltage(problem_->start.battery.q_b);
   const double v_low = std::min(v_top, battery_.maxVoltage(battery_.floorCharge()));
@@ -136,7 +137,11 @@ double RouteBounds::toTerminal(const std::vector<double>& table, std::size_t a) 
 }
 
 LegCost RouteBounds::firstLeg(const VehicleState& s, int to_id) const {
-  return legs_.fromState(s, problem_->waypoint(to_id), battery_.maxVoltage(s.battery.q_b));
+  return firstLegFrom(s, problem_->waypoint(to_id), battery_.maxVoltage(s.battery.q_b));
+}
+
+LegCost RouteBounds::firstLegFrom(const VehicleState& s, const Waypoint& to, double v_max) const {
+  return point_first_legs_ ? legs_.cost(legs_.profileFromPoint(s, to), v_max) : legs_.fromState(s, to, v_max);
 }
 
 LegCost RouteBounds::staticLeg(int from_id, int to_id, const VehicleState& s) const {
@@ -239,7 +244,7 @@ void RouteBounds::firstLegWeights(const VehicleState& s, double v_max, Weights& 
   const auto& wps = placesOf(*problem_);
   const std::size_t m = w.items.size();
   auto first = [&](std::size_t idx, double& e, double& h) {
-    const LegCost c = legs_.fromState(s, wps[idx], v_max);
+    const LegCost c = firstLegFrom(s, wps[idx], v_max);
     e = c.flyable ? c.energy_j : kInf;
     h = c.flyable ? c.heat_j : kInf;
     if (c.flyable && !std::isfinite(c.heat_j)) use_heat = false;

@@ -35,6 +35,8 @@ class RouteBounds : public NodeBoundSource {
     bool completion_table = false;
     SectorCompletionTable::Options table;
     int threads = 1;  // to build the table with (the bounds do not depend on it)
+    // First legs bounded from the state's point (BoundOptions::point_first_legs), not from its plan.
+    bool point_first_legs = false;
   };
 
   explicit RouteBounds(std::shared_ptr<const ReplanningProblem> problem)
@@ -60,6 +62,8 @@ class RouteBounds : public NodeBoundSource {
   }
   [[nodiscard]] double heatBudget(const VehicleState& s) const { return legs_.heatCapacity(s); }
   [[nodiscard]] LegCost firstLeg(const VehicleState& s, int to_id) const;
+  // The first leg's bound as evaluate() takes it (from the plan, or from the point: Options).
+  [[nodiscard]] LegCost firstLegFrom(const VehicleState& s, const Waypoint& to, double v_max) const;
   // Static leg between waypoints, with the heat bound of the voltage band that covers state `s`.
   [[nodiscard]] LegCost staticLeg(int from_id, int to_id, const VehicleState& s) const;
 
@@ -93,6 +97,7 @@ class RouteBounds : public NodeBoundSource {
   std::unique_ptr<SubsetCompletionBound> subset_;
   std::vector<int> candidate_position_;  // per waypoint index: position in problem.candidates, or -1
   bool whole_rewards_ = true;            // every reward a whole number: a bound may be rounded down
+  bool point_first_legs_ = false;        // Options::point_first_legs
   void tableBounds(const VehicleState& s, const Weights& w, double energy_cap, double cutoff,
                    NodeBounds& out) const;
   // evaluate()'s steps. With process noise only the rewards left bound a node.

@@ -32,8 +32,12 @@ SampledBounds::SampledBounds(std::shared_ptr<const ReplanningProblem> problem, c
   bounds_.resize(samples.size());
   needed_ = static_cast<int>(samples.size()) - problem->chance->allowed;
   pool_ = std::make_unique<WorkerPool>(problem->chance->threads);
+  // Off the reference path the first legs are bounded from the node's point: the plan of each first leg in
+  // each sample's wind was half of beam's time, and the looser bound costs fewer legs than it saves.
+  BoundOptions per_sample;
+  per_sample.point_first_legs = !problem->chance->reference;
   pool_->parallelFor(samples.size(), [&](std::size_t i) {
-    bounds_[i] = makeFlightModel(samples[i])->makeBounds(BoundOptions());
+    bounds_[i] = makeFlightModel(samples[i])->makeBounds(per_sample);
   });
   if (problem->chance->reference) pool_.reset();
 }

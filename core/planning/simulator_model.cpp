@@ -63,6 +63,7 @@ std::unique_ptr<NodeBoundSource> SimulatorModel::makeBounds(const BoundOptions& 
   o.table.sectors = options.table_sectors;
   o.table.max_bytes = options.table_max_bytes;
   o.threads = options.threads;
+  o.point_first_legs = options.point_first_legs;
   return std::make_unique<RouteBounds>(problem_, o);
 }
 

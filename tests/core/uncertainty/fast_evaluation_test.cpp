@@ -144,7 +144,10 @@ TEST(FastEvaluation, BeamAndExactFindTodaysRoutesRewardsAndFailures) {
       EXPECT_NEAR(fresh.best.margin, today.best.margin, rtol);
       std::cout << "[ figures  ] " << c.scenario.name << " " << planner << ": |margin today - new| "
                 << std::abs(fresh.best.margin - today.best.margin) << "\n";
-      EXPECT_EQ(fresh.counters.calls, today.counters.calls);
+      // Not the same calls: the new path bounds a node's first legs from its point (docs/uncertainty.md
+      // section 5), looser, so the search may try other completions on its way to the same answer.
+      std::cout << "[ figures  ] calls today " << today.counters.calls << ", new " << fresh.counters.calls
+                << "\n";
       EXPECT_LT(fresh.counters.legs, today.counters.legs);
       // The new path on one thread: the same answer and the same legs flown.
       const PlanResult single = solve(planner, chance(c.scenario, c.samples, 1, false));
@@ -281,7 +284,7 @@ TEST(FastEvaluation, WithFencesAndRallyPointsBeamAndExactFindTodaysRoutes) {
       EXPECT_EQ(fresh.best_route, today.best_route);
       EXPECT_EQ(fresh.best_reward, today.best_reward);
       EXPECT_EQ(fresh.best.failures, today.best.failures);
-      EXPECT_EQ(fresh.counters.calls, today.counters.calls);
+      // The calls may differ (the new path's first-leg bounds are looser: docs/uncertainty.md section 5).
       if (fresh.has_solution) {
         EXPECT_TRUE(fresh_problem->isTerminal(fresh.best_route.back()));
       }
@@ -289,7 +292,8 @@ TEST(FastEvaluation, WithFencesAndRallyPointsBeamAndExactFindTodaysRoutes) {
                 << (fresh.has_solution ? "route ending at " + std::to_string(fresh.best_route.back())
                                        : std::string("no route"))
                 << ", failures " << fresh.best.failures << ", legs today " << today.counters.legs << ", new "
-                << fresh.counters.legs << "\n";
+                << fresh.counters.legs << ", calls today " << today.counters.calls << ", new "
+                << fresh.counters.calls << "\n";
     }
   }
 }

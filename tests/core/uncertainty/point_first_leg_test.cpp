@@ -1,0 +1,143 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The per-sample bounds of risk-aware planning bound a node's first legs from the node's point
+// (BoundOptions::point_first_legs, docs/uncertainty.md section 5) instead of planning each in the sample's
+// wind. On the planning samples of paper-10wp-uncertain and random-15wp-s1 with the preset (winds of 3 +- 1
+// m/s from 250 +- 20 degrees), over every leg of every prefix of up to two waypoints: the point bound never
+// exceeds the energy or the heat the simulator spends on the leg, it is never above the planned bound (so
+// its node and child bounds are never below the planned ones, and no node the planned bounds keep is cut),
+// and it is not vacuous.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <string>
+
+#include "planning/route_bounds.h"
+#include "uncertainty/chance_constrained_problem.h"
+#include "uncertainty_test_support.h"
+
+namespace pdm {
+namespace {
+
+std::shared_ptr<const ReplanningProblem> pointLegProblem(const std::string& name, int samples) {
+  const Scenario preset = test::bundledScenario("paper-10wp-uncertain");
+  Scenario s = test::bundledScenario(name);
+  s.environment = preset.environment;
+  s.uncertainty = preset.uncertainty;
+  ChanceOptions c;
+  c.samples = samples;
+  c.risk = 0.05;
+  c.seed = s.simulation.seed;
+  c.threads = 1;
+  return chanceConstrainedProblem(buildReplanningProblem(s), *s.uncertainty, c);
+}
+
+// Every leg of every prefix of up to `depth` waypoints on one sample: f(prefix, start state, target id,
+// outcome of prefix + target).
+using PointLegVisitor =
+    std::function<void(const std::vector<int>&, const VehicleState&, int, const Evaluation&)>;
+void forEachShortLeg(const std::shared_ptr<const ReplanningProblem>& p, std::size_t depth,
+                     const PointLegVisitor& f) {
+  RouteEvaluator ev(p);
+  std::vector<int> prefix;
+  std::function<void(const VehicleState&)> walk = [&](const VehicleState& state) {
+    std::vector<int> targets = p->candidates;
+    targets.push_back(p->home_id);
+    for (int id : targets) {
+      if (std::find(prefix.begin(), prefix.end(), id) != prefix.end()) continue;
+      prefix.push_back(id);
+      const Evaluation e = id == p->home_id ? ev.evaluate(prefix) : ev.evaluatePrefix(prefix);
+      prefix.pop_back();
+      f(prefix, state, id, e);
+      if (id == p->home_id || !e.feasible || prefix.size() + 1 >= depth) continue;
+      prefix.push_back(id);
+      walk(*e.end);
+      prefix.pop_back();
+    }
+  };
+  walk(p->start);
+}
+
+}  // namespace
+
+TEST(PointFirstLegs, NeverAboveTheFlownLegNorThePlannedBound) {
+  long legs = 0, heat_legs = 0;
+  double ratio_sum = 0.0, planned_sum = 0.0;
+  for (const char* name : {"paper-10wp", "random-15wp-s1"}) {
+    const auto problem = pointLegProblem(name, 12);
+    for (std::size_t i = 0; i < problem->chance->samples.size(); i += 3) {
+      SCOPED_TRACE(std::string(name) + " sample " + std::to_string(i));
+      const auto& sample = problem->chance->samples[i];
+      RouteBounds::Options point_options;
+      point_options.point_first_legs = true;
+      const RouteBounds planned(sample), point(sample, point_options);
+      forEachShortLeg(
+          sample, 3,
+          [&](const std::vector<int>& prefix, const VehicleState& from, int id, const Evaluation& e) {
+            const LegCost p = point.firstLeg(from, id);
+            const LegCost q = planned.firstLeg(from, id);
+            ASSERT_TRUE(std::isfinite(p.energy_j));
+            if (q.flyable) {
+              EXPECT_LE(p.energy_j, q.energy_j) << "leg to " << id << " after " << prefix.size();
+              EXPECT_LE(p.heat_j, q.heat_j) << "leg to " << id << " after " << prefix.size();
+            }
+            if (!e.feasible)
+              return;  // a failed leg stops anywhere; the search never relies on its bound then
+            ++legs;
+            const double spent_energy = point.energyBudget(from) - point.energyBudget(*e.end);
+            const double spent_heat = point.heatBudget(from) - point.heatBudget(*e.end);
+            EXPECT_LE(p.energy_j, spent_energy) << "leg to " << id << " after " << prefix.size();
+            if (std::isfinite(p.heat_j)) {
+              ++heat_legs;
+              EXPECT_LE(p.heat_j, spent_heat) << "leg to " << id << " after " << prefix.size();
+            }
+            if (spent_energy > 0.0) {
+              ratio_sum += p.energy_j / spent_energy;
+              planned_sum += q.energy_j / spent_energy;
+            }
+          });
+    }
+  }
+  EXPECT_GT(legs, 500);
+  EXPECT_GT(heat_legs, 100);
+  // Not vacuous: measured 0.46 of the energy the leg takes on average (the planned bound: 0.98); the
+  // point bound knows neither the turn nor the wind's direction, and a leg out of a waypoint is short.
+  EXPECT_GT(ratio_sum / static_cast<double>(legs), 0.4);
+  std::cout << "[ figures  ] point first legs: " << legs << " legs, mean bound / spent: point "
+            << ratio_sum / static_cast<double>(legs) << ", planned "
+            << planned_sum / static_cast<double>(legs) << "\n";
+}
+
+// The node bounds with point first legs are never below the planned ones: beam and exact cut no node, and
+// rank no child lower, because of the cheaper bound alone (they may fly more).
+TEST(PointFirstLegs, NodeAndChildBoundsAreNeverBelowThePlannedOnes) {
+  long nodes = 0;
+  const auto problem = pointLegProblem("random-15wp-s1", 6);
+  for (std::size_t i = 0; i < problem->chance->samples.size(); i += 2) {
+    const auto& sample = problem->chance->samples[i];
+    RouteBounds::Options point_options;
+    point_options.point_first_legs = true;
+    const RouteBounds planned(sample), point(sample, point_options);
+    forEachShortLeg(sample, 3,
+                    [&](const std::vector<int>& prefix, const VehicleState&, int id, const Evaluation& e) {
+                      if (!e.feasible || id == sample->home_id) return;
+                      std::vector<int> done = prefix;
+                      done.push_back(id);
+                      std::vector<int> open;
+                      for (int c : sample->candidates)
+                        if (std::find(done.begin(), done.end(), c) == done.end()) open.push_back(c);
+                      const NodeBounds a = point.evaluate(*e.end, open), b = planned.evaluate(*e.end, open);
+                      ++nodes;
+                      EXPECT_GE(a.upper_bound, b.upper_bound);
+                      EXPECT_TRUE(a.home_reachable || !b.home_reachable);
+                      ASSERT_EQ(a.child_bound.size(), b.child_bound.size());
+                      for (std::size_t c = 0; c < a.child_bound.size(); ++c)
+                        EXPECT_GE(a.child_bound[c], b.child_bound[c]);
+                    });
+  }
+  EXPECT_GT(nodes, 100);
+}
+
+}  // namespace pdm
