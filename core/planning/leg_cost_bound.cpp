@@ -90,6 +90,18 @@ double LegCostBound::airPathOver(double ground_m, double airspeed_mps) const {
   return ground_m * airspeed_mps / (airspeed_mps + wind_max_mps_);
 }
 
+double LegCostBound::airPathAlong(double ground_m, double airspeed_mps, double ux, double uy,
+                                  double spread_rad) const {
+  const WindVector& w = problem_->sim_options.wind;
+  const double speed = w.speed();
+  if (gusts_ || speed <= 0.0) return airPathOver(ground_m, airspeed_mps);
+  const double phi = std::acos(std::clamp((w.east_mps * ux + w.north_mps * uy) / speed, -1.0, 1.0));
+  const double along = airspeed_mps + speed * std::cos(std::max(0.0, phi - spread_rad));
+  if (!(along > 0.0)) return airPathOver(ground_m, airspeed_mps);
+  // Never above the speed-only bound (rounding): the along-track speed is at most v + |w|.
+  return std::max(airPathOver(ground_m, airspeed_mps), ground_m * airspeed_mps / along);
+}
+
 double LegCostBound::heatCapacity(const VehicleState& s) const {
   const VehicleParams& p = problem_->model->params();
   const double limit_k = p.motor_temp_limit_c + kCelsiusToKelvin;
@@ -217,7 +229,8 @@ LegCost LegCostBound::cost(const LegProfile& profile, double max_voltage_v) cons
   return c;
 }
 
-LegProfile LegCostBound::profileBetween(const Waypoint& from, const Waypoint& to, const LegShape& shape) const {
+LegProfile LegCostBound::profileBetween(const Waypoint& from, const Waypoint& to, const LegShape& shape,
+                                        bool along_wind) const {
   const VehicleParams& p = problem_->model->params();
   LegProfile profile;
   const double v0 = from.airspeed_mps, v1 = to.airspeed_mps;
@@ -236,7 +249,15 @@ LegProfile LegCostBound::profileBetween(const Waypoint& from, const Waypoint& to
   const double vertical = std::max(0.0, std::abs(to.z_m - from.z_m) - kPositionSlack_m);
   // In calm air the path is at least the straight line; in wind, the air path over the ground distance or
   // the climb, whichever is longer (both are lower bounds on it).
-  const double path = calm_air ? std::hypot(horizontal, vertical) : std::max(airPathOver(horizontal, v1), vertical);
+  double air = calm_air ? horizontal : airPathOver(horizontal, v1);
+  const double direct = std::hypot(to.x_m - from.x_m, to.y_m - from.y_m);
+  const double reach = accel_dist + 2.0 * kPositionSlack_m;  // how far the stretch's ends are from A and B
+  if (!calm_air && along_wind && direct > 1.01 * reach && horizontal > 0.0) {
+    // The stretch's ground displacement is the direct one moved by at most `reach`: within this angle of it.
+    const double spread = std::asin(reach / direct) * (1.0 + 1e-6) + 1e-9;
+    air = airPathAlong(horizontal, v1, (to.x_m - from.x_m) / direct, (to.y_m - from.y_m) / direct, spread);
+  }
+  const double path = calm_air ? std::hypot(horizontal, vertical) : std::max(air, vertical);
   const double gamma_cap = calm_air ? std::min(gamma_cap_rad_, shape.gamma_max_rad) : gamma_cap_rad_;
   const double z_lo = std::min(from.z_m, to.z_m) - kPositionSlack_m;
   const double z_hi = std::max(from.z_m, to.z_m) + kPositionSlack_m;
@@ -288,7 +309,7 @@ LegProfile LegCostBound::profileFromPoint(const VehicleState& start, const Waypo
   here.y_m = start.y_m;
   here.z_m = start.z_m;
   here.airspeed_mps = start.airspeed_mps;
-  return profileBetween(here, to);
+  return profileBetween(here, to, {}, true);
 }
 
 LegProfile LegCostBound::profileFromState(const VehicleState& start, const Waypoint& to) const {

@@ -51,8 +51,10 @@ class LegCostBound {
 
   // Leg from waypoint `from`, arrived at at its airspeed with any heading, to `to`; `shape` what else is
   // known of the path (every value of it must hold for the leg the simulator flies).
-  [[nodiscard]] LegProfile profileBetween(const Waypoint& from, const Waypoint& to,
-                                          const LegShape& shape = {}) const;
+  // `along_wind`: in a steady wind (no gusts) bound the air path by the wind's component along the leg's
+  // bearing (airPathAlong) instead of by its speed.
+  [[nodiscard]] LegProfile profileBetween(const Waypoint& from, const Waypoint& to, const LegShape& shape = {},
+                                          bool along_wind = false) const;
   // Leg from a predicted state, using the segments the simulator will fly from it (exact up to a margin),
   // through the detour points it flies where a geofence is in force.
   [[nodiscard]] LegProfile profileFromState(const VehicleState& start, const Waypoint& to) const;
@@ -95,6 +97,12 @@ class LegCostBound {
   // In wind, a lower bound on the air path that covers `ground_m` at airspeed v: the ground speed is at most
   // v + w_max, so the flight lasts at least ground / (v + w_max) (calm air: the ground distance itself).
   [[nodiscard]] double airPathOver(double ground_m, double airspeed_mps) const;
+  // In a steady wind w: a stretch flown at airspeed v whose ground displacement is at least `ground_m` long
+  // and within `spread_rad` of the bearing (ux, uy) (unit) moves along it at most at
+  // v + |w| cos(max(0, phi - spread)), phi the angle between w and the bearing, so its air path is at least
+  // ground v / that (airPathOver when that speed is not positive).
+  [[nodiscard]] double airPathAlong(double ground_m, double airspeed_mps, double ux, double uy,
+                                    double spread_rad) const;
 
   const ReplanningProblem* problem_;
   LegPlanner planner_;

@@ -2,10 +2,10 @@
 // The per-sample bounds of risk-aware planning bound a node's first legs from the node's point
 // (BoundOptions::point_first_legs, docs/uncertainty.md section 5) instead of planning each in the sample's
 // wind. On the planning samples of paper-10wp-uncertain and random-15wp-s1 with the preset (winds of 3 +- 1
-// m/s from 250 +- 20 degrees), over every leg of every prefix of up to two waypoints: the point bound never
-// exceeds the energy or the heat the simulator spends on the leg, it is never above the planned bound (so
-// its node and child bounds are never below the planned ones, and no node the planned bounds keep is cut),
-// and it is not vacuous.
+// m/s from 250 +- 20 degrees, and paper-10 in a 10 m/s wind), over every leg of every prefix of up to two
+// waypoints: the point bound never exceeds the energy or the heat the simulator spends on the leg, it is
+// never above the planned bound (so its node and child bounds are never below the planned ones, and no node
+// the planned bounds keep is cut), and it is not vacuous.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,11 +21,14 @@
 namespace pdm {
 namespace {
 
-std::shared_ptr<const ReplanningProblem> pointLegProblem(const std::string& name, int samples) {
+// `wind_mps` > 0: the preset's wind that strong (its direction and spread kept).
+std::shared_ptr<const ReplanningProblem> pointLegProblem(const std::string& name, int samples,
+                                                         double wind_mps = 0.0) {
   const Scenario preset = test::bundledScenario("paper-10wp-uncertain");
   Scenario s = test::bundledScenario(name);
   s.environment = preset.environment;
   s.uncertainty = preset.uncertainty;
+  if (wind_mps > 0.0) s.environment->wind->speed_mps = wind_mps;
   ChanceOptions c;
   c.samples = samples;
   c.risk = 0.05;
@@ -65,10 +68,17 @@ void forEachShortLeg(const std::shared_ptr<const ReplanningProblem>& p, std::siz
 TEST(PointFirstLegs, NeverAboveTheFlownLegNorThePlannedBound) {
   long legs = 0, heat_legs = 0;
   double ratio_sum = 0.0, planned_sum = 0.0;
-  for (const char* name : {"paper-10wp", "random-15wp-s1"}) {
-    const auto problem = pointLegProblem(name, 12);
+  struct Setting {
+    const char* name;
+    double wind_mps;
+  };
+  // The preset's 3 m/s, and 10 m/s (the along-track bound matters most in a strong wind).
+  for (const Setting& c :
+       {Setting{"paper-10wp", 0.0}, Setting{"random-15wp-s1", 0.0}, Setting{"paper-10wp", 10.0}}) {
+    const auto problem = pointLegProblem(c.name, 12, c.wind_mps);
     for (std::size_t i = 0; i < problem->chance->samples.size(); i += 3) {
-      SCOPED_TRACE(std::string(name) + " sample " + std::to_string(i));
+      SCOPED_TRACE(std::string(c.name) + " wind " + std::to_string(c.wind_mps) + " sample " +
+                   std::to_string(i));
       const auto& sample = problem->chance->samples[i];
       RouteBounds::Options point_options;
       point_options.point_first_legs = true;
@@ -100,11 +110,11 @@ TEST(PointFirstLegs, NeverAboveTheFlownLegNorThePlannedBound) {
           });
     }
   }
-  EXPECT_GT(legs, 500);
+  EXPECT_GT(legs, 800);
   EXPECT_GT(heat_legs, 100);
-  // Not vacuous: measured 0.46 of the energy the leg takes on average (the planned bound: 0.98); the
-  // point bound knows neither the turn nor the wind's direction, and a leg out of a waypoint is short.
-  EXPECT_GT(ratio_sum / static_cast<double>(legs), 0.4);
+  // Not vacuous: measured 0.55 of the energy the leg takes on average (the planned bound: 0.98; 0.46 with
+  // the wind's speed alone instead of its component along the leg); the point bound knows no turn.
+  EXPECT_GT(ratio_sum / static_cast<double>(legs), 0.5);
   std::cout << "[ figures  ] point first legs: " << legs << " legs, mean bound / spent: point "
             << ratio_sum / static_cast<double>(legs) << ", planned "
             << planned_sum / static_cast<double>(legs) << "\n";
