@@ -77,6 +77,12 @@ class LegCostBound {
   // the tests.
   [[nodiscard]] double dragLowerBound(double v_lo, double v_hi, double z_lo_m, double z_hi_m, double bank_rad,
                                       double gamma_cap_rad, double min_bank_rad = 0.0) const;
+  // In a steady wind w: a stretch flown at airspeed v whose ground displacement is at least `ground_m` long
+  // and within `spread_rad` of the bearing (ux, uy) (unit) moves along it at most at
+  // v + |w| cos(max(0, phi - spread)), phi the angle between w and the bearing, so its air path is at least
+  // ground v / that (airPathOver when that speed is not positive). Public for the tests.
+  [[nodiscard]] double airPathAlong(double ground_m, double airspeed_mps, double ux, double uy,
+                                    double spread_rad) const;
   // The steepest flight-path angle (rad) a leg's constant-speed part may show (the vehicle's limit plus the
   // margin of the re-aimed last straight).
   [[nodiscard]] double gammaCap() const { return gamma_cap_rad_; }
@@ -97,12 +103,6 @@ class LegCostBound {
   // In wind, a lower bound on the air path that covers `ground_m` at airspeed v: the ground speed is at most
   // v + w_max, so the flight lasts at least ground / (v + w_max) (calm air: the ground distance itself).
   [[nodiscard]] double airPathOver(double ground_m, double airspeed_mps) const;
-  // In a steady wind w: a stretch flown at airspeed v whose ground displacement is at least `ground_m` long
-  // and within `spread_rad` of the bearing (ux, uy) (unit) moves along it at most at
-  // v + |w| cos(max(0, phi - spread)), phi the angle between w and the bearing, so its air path is at least
-  // ground v / that (airPathOver when that speed is not positive).
-  [[nodiscard]] double airPathAlong(double ground_m, double airspeed_mps, double ux, double uy,
-                                    double spread_rad) const;
 
   const ReplanningProblem* problem_;
   LegPlanner planner_;

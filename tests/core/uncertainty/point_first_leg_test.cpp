@@ -14,6 +14,7 @@
 #include <iostream>
 #include <string>
 
+#include "planning/leg_cost_bound.h"
 #include "planning/route_bounds.h"
 #include "uncertainty/chance_constrained_problem.h"
 #include "uncertainty_test_support.h"
@@ -148,6 +149,49 @@ TEST(PointFirstLegs, NodeAndChildBoundsAreNeverBelowThePlannedOnes) {
                     });
   }
   EXPECT_GT(nodes, 100);
+}
+
+}  // namespace pdm
+
+namespace pdm {
+
+// The along-track claim itself, where it is tight: every leg of paper-10's planning samples in a 10 m/s
+// wind (no gusts) flies its constant-speed stretch for at least the time the bound gives, i.e. its air path
+// v1 (T - speed change) is at least LegCostBound::airPathAlong of the ground length left; and on some legs
+// (a tailwind) the bound is within 5 % of the air path flown, so a bound tighter than the geometry allows
+// would fail here.
+TEST(PointFirstLegs, AlongWindAirPathIsBelowTheAirPathFlown) {
+  const auto problem = pointLegProblem("paper-10wp", 12, 10.0);
+  long legs = 0;
+  double tightest = 0.0;
+  for (std::size_t i = 0; i < problem->chance->samples.size(); i += 3) {
+    const auto& sample = problem->chance->samples[i];
+    ASSERT_FALSE(sample->disturbance && sample->disturbance->hasGusts());
+    const LegCostBound bound(*sample);
+    const double accel = sample->model->params().accel_mps2, wind = sample->sim_options.wind.speed();
+    forEachShortLeg(
+        sample, 3, [&](const std::vector<int>&, const VehicleState& from, int id, const Evaluation& e) {
+          if (!e.feasible) return;
+          const Waypoint& to = sample->waypoint(id);
+          const double v0 = from.airspeed_mps, v1 = to.airspeed_mps;
+          const double accel_s = std::abs(v1 - v0) > 1e-6 ? std::abs(v1 - v0) / accel : 0.0;
+          const double flown_air = v1 * (e.end->t_s - from.t_s - accel_s);
+          const double d = std::hypot(to.x_m - from.x_m, to.y_m - from.y_m);
+          const double reach = 0.5 * (v0 + v1) * accel_s + wind * accel_s + 2.0;
+          const double ground = d - reach + 1.0;
+          if (!(d > 1.01 * reach) || !(ground > 0.0)) return;
+          const double spread = std::asin(reach / d) * (1.0 + 1e-6) + 1e-9;
+          const double air =
+              bound.airPathAlong(ground, v1, (to.x_m - from.x_m) / d, (to.y_m - from.y_m) / d, spread);
+          ++legs;
+          EXPECT_LE(air, flown_air + 1.0) << "leg to " << id;
+          tightest = std::max(tightest, air / flown_air);
+        });
+  }
+  EXPECT_GT(legs, 200);
+  EXPECT_GT(tightest, 0.95);
+  std::cout << "[ figures  ] along-track air path: " << legs << " legs, tightest bound / flown " << tightest
+            << "\n";
 }
 
 }  // namespace pdm
