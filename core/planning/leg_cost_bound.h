@@ -51,11 +51,17 @@ class LegCostBound {
 
   // Leg from waypoint `from`, arrived at at its airspeed with any heading, to `to`; `shape` what else is
   // known of the path (every value of it must hold for the leg the simulator flies).
-  [[nodiscard]] LegProfile profileBetween(const Waypoint& from, const Waypoint& to,
-                                          const LegShape& shape = {}) const;
+  // `along_wind`: in a steady wind (no gusts) bound the air path by the wind's component along the leg's
+  // bearing (airPathAlong) instead of by its speed.
+  [[nodiscard]] LegProfile profileBetween(const Waypoint& from, const Waypoint& to, const LegShape& shape = {},
+                                          bool along_wind = false) const;
   // Leg from a predicted state, using the segments the simulator will fly from it (exact up to a margin),
   // through the detour points it flies where a geofence is in force.
   [[nodiscard]] LegProfile profileFromState(const VehicleState& start, const Waypoint& to) const;
+  // Leg from a state's position and airspeed, its heading unknown and the leg not planned (as from a
+  // waypoint there): admissible for any flight the leg may take, the refusals of the leg planner included
+  // (a leg the simulator cannot fly has no cost to undercut), gusts and detours round a geofence too.
+  [[nodiscard]] LegProfile profileFromPoint(const VehicleState& start, const Waypoint& to) const;
   // The bounds of a profile when `max_voltage_v` bounds the terminal voltage over the leg (a larger value
   // gives a smaller, still valid, heat bound).
   [[nodiscard]] LegCost cost(const LegProfile& profile, double max_voltage_v) const;
@@ -71,6 +77,12 @@ class LegCostBound {
   // the tests.
   [[nodiscard]] double dragLowerBound(double v_lo, double v_hi, double z_lo_m, double z_hi_m, double bank_rad,
                                       double gamma_cap_rad, double min_bank_rad = 0.0) const;
+  // In a steady wind w: a stretch flown at airspeed v whose ground displacement is at least `ground_m` long
+  // and within `spread_rad` of the bearing (ux, uy) (unit) moves along it at most at
+  // v + |w| cos(max(0, phi - spread)), phi the angle between w and the bearing, so its air path is at least
+  // ground v / that (airPathOver when that speed is not positive). Public for the tests.
+  [[nodiscard]] double airPathAlong(double ground_m, double airspeed_mps, double ux, double uy,
+                                    double spread_rad) const;
   // The steepest flight-path angle (rad) a leg's constant-speed part may show (the vehicle's limit plus the
   // margin of the re-aimed last straight).
   [[nodiscard]] double gammaCap() const { return gamma_cap_rad_; }
