@@ -195,9 +195,10 @@ void OrienteeringLp::Impl::prepare(const Query& q) {
       lp->setRowBounds(cutRow(c), ok ? 0.0 : -COIN_DBL_MAX, COIN_DBL_MAX);
     else
       lp->setRowBounds(cutRow(c), -COIN_DBL_MAX,
-                       !ok                      ? COIN_DBL_MAX
-                       : cut.kind == Cut::Cover ? static_cast<double>(cut.nodes.size()) - 1.0
-                                                : 0.0);
+                       !ok                        ? COIN_DBL_MAX
+                       : cut.kind == Cut::Cover   ? static_cast<double>(cut.nodes.size()) - 1.0
+                       : cut.kind == Cut::Rounded ? cut.rounded.rhs
+                                                  : 0.0);
   }
 }
 
@@ -237,57 +238,6 @@ OrienteeringLp::Multipliers OrienteeringLp::Impl::multipliers(double sign) const
   return m;
 }
 
-void OrienteeringLp::Impl::addSubtourCut(const SubtourSet& s) {
-  std::size_t size = 0;
-  for (char b : s.member) size += b ? 1 : 0;
-  Cut cut;
-  cut.member = s.member;
-  cut.k = s.k;
-  cut.kind = size * (size - 1) <= size * (n - size) ? Cut::Inner : Cut::Into;
-  std::vector<int> index;
-  std::vector<double> value;
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool from_inside = cut.member[i] != 0;
-    if (cut.kind == Cut::Inner ? !from_inside : from_inside)
-      continue;  // inner: arcs within S; into: from outside
-    for (std::size_t j = 0; j < n; ++j)
-      if (j != i && cut.member[j] && arc(i, j) >= 0) {
-        index.push_back(arc(i, j));
-        value.push_back(1.0);
-      }
-  }
-  if (cut.kind == Cut::Inner) {
-    for (std::size_t i = 0; i < n; ++i)
-      if (cut.member[i] && i != s.k) {
-        index.push_back(y(i));
-        value.push_back(-1.0);
-      }
-    queueRow(index, value, -COIN_DBL_MAX, 0.0);
-  } else {
-    index.push_back(y(s.k));
-    value.push_back(-1.0);
-    queueRow(index, value, 0.0, COIN_DBL_MAX);
-  }
-  cuts.push_back(std::move(cut));
-}
-
-void OrienteeringLp::Impl::addCoverCut(std::vector<std::size_t> nodes) {
-  std::sort(nodes.begin(), nodes.end());
-  if (!cover_sets.insert(nodes).second) return;
-  Cut cut;
-  cut.kind = Cut::Cover;
-  cut.member.assign(n, 0);
-  std::vector<int> index;
-  std::vector<double> value(nodes.size(), 1.0);
-  for (std::size_t v : nodes) {
-    cut.member[v] = 1;
-    index.push_back(y(v));
-  }
-  cut.nodes = std::move(nodes);
-  queueRow(index, value, -COIN_DBL_MAX, static_cast<double>(cut.nodes.size()) - 1.0);
-  cuts.push_back(std::move(cut));
-}
-
 void OrienteeringLp::Impl::queueRow(const std::vector<int>& index, const std::vector<double>& value,
                                     double lo, double hi) {
   pending.lo.push_back(lo);
@@ -324,6 +274,7 @@ std::size_t OrienteeringLp::Impl::separate(const Query& q) {
     addCoverCut(std::move(nodes));
     added += cuts.size() - before;
   }
+  if (!pricing) added += separateRounded(q, arc_value);
   flushRows();
   return added;
 }
@@ -334,10 +285,12 @@ void OrienteeringLp::Impl::describeSolution(Result& r) const {
   r.y.assign(x, x + n);
   double most = -1.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double f = std::min(x[i], 1.0 - x[i]);
-    // The most fractional node, the larger reward first among equals.
-    if (f > kWhole && (f > most + 1e-9 || (std::abs(f - most) <= 1e-9 && r.branch_node < n &&
-                                           reward[i] > reward[r.branch_node]))) {
+    // The fractional node with the most reward at stake: its fractionality times its reward (docs/planning.md
+    // section 13: measured, fewer nodes than the most fractional alone).
+    const double frac = std::min(x[i], 1.0 - x[i]);
+    const double f = frac > kWhole ? frac * std::max(reward[i], 1e-9) : 0.0;
+    if (f > 0.0 && (f > most + 1e-9 ||
+                    (std::abs(f - most) <= 1e-9 && r.branch_node < n && reward[i] > reward[r.branch_node]))) {
       most = f;
       r.branch_node = i;
     }
@@ -412,6 +365,8 @@ std::unique_ptr<OrienteeringLp> OrienteeringLp::without(const std::vector<char>&
   for (const Cut& c : m.cuts) {
     if (c.kind == Cut::Cover)
       o.addCoverCut(c.nodes);
+    else if (c.kind == Cut::Rounded)
+      o.addRoundedCut(c.rounded, c.start, c.resource, c.capacity);
     else
       o.addSubtourCut(SubtourSet{c.member, c.k});
   }

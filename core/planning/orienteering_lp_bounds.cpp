@@ -14,7 +14,7 @@ using orienteering_lp_detail::kInf;
 using orienteering_lp_detail::withSlack;
 
 bool OrienteeringLp::Impl::valid(const Cut& cut, const Query& q) const {
-  const bool start_inside = cut.member[q.start] != 0;
+  const bool start_inside = q.start < cut.member.size() && cut.member[q.start] != 0;
   switch (cut.kind) {
     case Cut::Inner:
       return q.start != end || !start_inside;
@@ -27,6 +27,8 @@ bool OrienteeringLp::Impl::valid(const Cut& cut, const Query& q) const {
           return true;
       }
       return false;
+    case Cut::Rounded:
+      return q.start == cut.start && capacity(q, cut.resource) <= cut.capacity;
   }
   return false;
 }
@@ -92,6 +94,7 @@ OrienteeringLp::Result OrienteeringLp::Impl::evaluate(const Query& q, const Mult
     if (p == 0.0) continue;
     if (!valid(cuts[c], q)) return Result();  // a price on a row this query must leave out
     if (cuts[c].kind == Cut::Cover) bound += p * (static_cast<double>(cuts[c].nodes.size()) - 1.0);
+    if (cuts[c].kind == Cut::Rounded) bound += p * cuts[c].rounded.rhs;
   }
   for (std::size_t i = 0; i < n; ++i) {
     const double d = m.d[static_cast<std::size_t>(y(i))];

@@ -12,6 +12,7 @@
 
 #include "planning/orienteering_cuts.h"
 #include "planning/orienteering_lp.h"
+#include "planning/orienteering_rounded_capacity.h"
 
 class ClpSimplex;
 
@@ -30,12 +31,18 @@ inline double withSlack(double cap) {
 // A row of the pool. Inner: the subtour elimination constraint x(A(S)) - y(S \ {k}) <= 0 (valid for every
 // path with distinct ends, and for a cycle whose node is outside S). Into: the same as x(delta^-(S)) - y_k
 // >= 0 (fewer coefficients when S is large; valid while the start is outside S). Cover: sum_S y <= |S| - 1,
-// valid while no path from the query's start to the end through S fits a capacity.
+// valid while no path from the query's start to the end through S fits a capacity. Rounded: a rounded
+// capacity cut (planning/orienteering_rounded_capacity.h), valid for the paths from its start within its
+// capacity of its resource.
 struct OrienteeringLp::Cut {
-  enum Kind { Inner, Into, Cover } kind = Inner;
-  std::vector<char> member;        // S, per node
+  enum Kind { Inner, Into, Cover, Rounded } kind = Inner;
+  std::vector<char> member;        // S, per node (Rounded: none)
   std::vector<std::size_t> nodes;  // Cover: S as a list
   std::size_t k = 0;               // Inner, Into: the node of S the cut is written for
+  RoundedCapacityCut rounded;      // Rounded: its arcs' coefficients and right-hand side
+  std::size_t start = 0;           // Rounded: the start, the resource and the capacity it holds for
+  std::size_t resource = 0;
+  double capacity = 0.0;
 };
 
 struct OrienteeringLp::Impl {
@@ -53,9 +60,10 @@ struct OrienteeringLp::Impl {
   bool pricing = false;
   std::vector<Cut> cuts;  // row 2n + R + c
   std::set<std::vector<std::size_t>> cover_sets;
-  std::unique_ptr<ClpSimplex> lp;  // made by OrienteeringLp's constructor (orienteering_lp.cpp)
-  Multipliers last;                // of the last solve
-  std::vector<int> fixed_arcs;     // arc columns whose bounds the last query changed
+  RoundedCapacityMemo rounded_memo;  // per resource would key on it too: one resource is all that uses it
+  std::unique_ptr<ClpSimplex> lp;    // made by OrienteeringLp's constructor (orienteering_lp.cpp)
+  Multipliers last;                  // of the last solve
+  std::vector<int> fixed_arcs;       // arc columns whose bounds the last query changed
   // Rows separated in one round, added to the LP at once (CLP rebuilds its row copy on every addition).
   struct PendingRows {
     std::vector<double> lo, hi;
@@ -114,6 +122,10 @@ struct OrienteeringLp::Impl {
   std::size_t separate(const Query& q);
   void addSubtourCut(const SubtourSet& s);
   void addCoverCut(std::vector<std::size_t> nodes);
+  void addRoundedCut(RoundedCapacityCut cut, std::size_t start, std::size_t resource, double capacity);
+  // Unpriced LPs: the rounded capacity cuts of the last solution, for the query's capacities; how many.
+  // (orienteering_lp_rows.cpp, with the add*Cut functions.) `arc_value`: x per arc, n x n.
+  std::size_t separateRounded(const Query& q, const std::vector<double>& arc_value);
   void queueRow(const std::vector<int>& index, const std::vector<double>& value, double lo, double hi);
   void flushRows();
   void describeSolution(Result& r) const;
