@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Rounded capacity cuts for the orienteering LP (planning/orienteering_lp.h): Chvatal-Gomory roundings of
-// a resource's capacity row after a potential shift. For any potential phi with phi(j) - phi(i) <= c_ij
-// (phi = d(start, .) or -d(., end), shortest-path distances), every path from the start to the end
-// satisfies sum_a c'_a x_a = L - phi(end) + phi(start) <= C' with c'_a = c_a - phi(j) + phi(i) >= 0, so for
-// any lambda > 0 and whole x, sum_a floor(lambda c'_a) x_a <= floor(lambda C'). The shift makes the arcs
-// that head straight on free and charges the detours, whose count rounding then caps: a path cannot make
-// 3.6 detours, and the LP's fractional mixtures of a path a little too long and one a little short are cut.
-// Pure functions on plain vectors; thread-safe.
+// The rounded capacity cut of the orienteering LP (planning/orienteering_lp.h): every path from the
+// start to the end within a resource's capacity C has at most K arcs, K the most arcs a walk from the start
+// to the end within C has (a path is a walk), found by a dynamic programme over the number of arcs:
+// sum_a x_a <= K over the arcs some such path may fly. It is the Chvatal-Gomory rounding of the capacity
+// row by the cheapest arc (K <= floor(C / c_min)) lifted by the walks' structure: on a lattice whose steps
+// change a parity, K is below what the rounding alone gives (Chao's set at budget 30: the capacity pays
+// for 21.2 diagonal steps, a path takes 20, and the LP had used 21.2). Weighted versions (w_a =
+// floor(c_a / v) for the support's costs v) were measured and never bound (docs/planning.md section 13).
+// Pure functions on plain vectors (the memo aside); thread-safe on distinct memos.
 #include <cstddef>
 #include <map>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -21,16 +21,16 @@ struct RoundedCapacityCut {
   double rhs = 0.0;
 };
 
-// The walks' right-hand sides already computed, by (start, capacity, divisor): they depend on the LP's
-// arcs and costs, not on its solution, so an LP keeps one per instance of its arcs (not thread-safe).
+// The right-hand sides already computed, by (start, capacity): they depend on the LP's arcs and costs, not
+// on its solution, so an LP keeps one for its arcs (not thread-safe).
 struct RoundedCapacityMemo {
-  std::map<std::tuple<std::size_t, double, double>, double> walk_rhs;
+  std::map<std::pair<std::size_t, double>, double> most_arcs;
 };
 
 // `arc_value`: x of the LP solution (n x n row-major); `in_lp`: the arcs the LP has (every other arc is on
 // no path the caller cares about); `cost`, `shortest`: one resource's arc costs and their shortest-path
-// closure (n x n); `capacity`: C with its rounding slack. At most `limit` cuts violated by more than
-// `tolerance`, the most violated first, at most one per potential and lambda.
+// closure (n x n); `capacity`: C with its rounding slack. The cut when the LP solution violates it by more
+// than `tolerance` (at most `limit`, so none or one).
 [[nodiscard]] std::vector<RoundedCapacityCut> separateRoundedCapacity(
     std::size_t n, const std::vector<double>& arc_value, const std::vector<char>& in_lp,
     const std::vector<double>& cost, const std::vector<double>& shortest, std::size_t start, std::size_t end,

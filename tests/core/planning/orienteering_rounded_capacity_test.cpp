@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The rounded capacity cuts (planning/orienteering_rounded_capacity.h) never cut off a path that fits: on
+// The rounded capacity cut (planning/orienteering_rounded_capacity.h) never cuts off a path that fits: on
 // small random instances (EUC_2D lengths, paths to another end and cycles) and on a diagonal lattice (where
-// parity makes the walks' count cut tight), every cut the separation returns for random fractional arc
-// values (the tolerance so low that every candidate cut is returned) holds for every simple path from the
-// start to the end within the capacity, enumerated by depth-first search. On the lattice the count of arcs
-// is capped at the most arcs a path that fits has. Deterministic: no clock, no threads.
+// parity makes the walks' count tight), the cut the separation returns for random fractional arc values
+// (the tolerance so low that it is always returned) holds for every simple path from the start to the end
+// within the capacity, enumerated by depth-first search. On the lattice the count of arcs is capped at the
+// most arcs a path that fits has, below the capacity's rounding. Deterministic: no clock, no threads.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -139,7 +139,7 @@ TEST(OrienteeringRoundedCapacity, NoCutCutsOffAPathThatFitsOnRandomInstances) {
     if (end == 0) in.capacity = rng.uniform(120.0, 260.0);
     checked += checkCuts(in, rng, 6);
   }
-  EXPECT_GT(checked, 50u);  // the separation did return cuts to check
+  EXPECT_GE(checked, 30u);  // the separation did return cuts to check (one per call at most)
 }
 
 TEST(OrienteeringRoundedCapacity, CountOfArcsIsCappedByParityOnALattice) {
