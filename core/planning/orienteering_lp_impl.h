@@ -60,10 +60,10 @@ struct OrienteeringLp::Impl {
   bool pricing = false;
   std::vector<Cut> cuts;  // row 2n + R + c
   std::set<std::vector<std::size_t>> cover_sets;
-  RoundedCapacityMemo rounded_memo;  // per resource would key on it too: one resource is all that uses it
-  std::unique_ptr<ClpSimplex> lp;    // made by OrienteeringLp's constructor (orienteering_lp.cpp)
-  Multipliers last;                  // of the last solve
-  std::vector<int> fixed_arcs;       // arc columns whose bounds the last query changed
+  std::vector<RoundedCapacityMemo> rounded_memo;  // per resource
+  std::unique_ptr<ClpSimplex> lp;  // made by OrienteeringLp's constructor (orienteering_lp.cpp)
+  Multipliers last;                // of the last solve
+  std::vector<int> fixed_arcs;     // arc columns whose bounds the last query changed
   // Rows separated in one round, added to the LP at once (CLP rebuilds its row copy on every addition).
   struct PendingRows {
     std::vector<double> lo, hi;

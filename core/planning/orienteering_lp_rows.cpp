@@ -13,7 +13,7 @@ namespace pdm {
 namespace {
 
 constexpr double kRoundedViolation = 1e-4;   // a rounded cut violated by less is not added
-constexpr std::size_t kRoundedPerRound = 4;  // per resource
+constexpr std::size_t kRoundedPerRound = 1;  // per resource (its one cut: the count of arcs)
 constexpr double kRowInfinity = std::numeric_limits<double>::max();  // CLP's COIN_DBL_MAX
 
 }  // namespace
@@ -22,13 +22,13 @@ std::size_t OrienteeringLp::Impl::separateRounded(const Query& q, const std::vec
   std::vector<char> in_lp(n * n, 0);
   for (std::size_t a = 0; a < n * n; ++a) in_lp[a] = column[a] >= 0 ? 1 : 0;
   std::size_t added = 0;
+  rounded_memo.resize(resources.size());
   for (std::size_t r = 0; r < resources.size(); ++r) {
     const double cap = capacity(q, r);
     if (!std::isfinite(cap)) continue;
-    for (RoundedCapacityCut& cut :
-         separateRoundedCapacity(n, arc_value, in_lp, resources[r].arc_cost, shortest[r], q.start, end,
-                                 orienteering_lp_detail::withSlack(cap), kRoundedViolation, kRoundedPerRound,
-                                 r == 0 ? &rounded_memo : nullptr)) {
+    for (RoundedCapacityCut& cut : separateRoundedCapacity(
+             n, arc_value, in_lp, resources[r].arc_cost, shortest[r], q.start, end,
+             orienteering_lp_detail::withSlack(cap), kRoundedViolation, kRoundedPerRound, &rounded_memo[r])) {
       addRoundedCut(std::move(cut), q.start, r, cap);
       ++added;
     }
