@@ -21,6 +21,7 @@ struct Node {
   // Bit s: the branching decisions that led here are invariant under symmetry s (reduced-cost fixing does
   // not count: it closes only what cannot beat the incumbent, which an image cannot either).
   unsigned symmetric = 0;
+  std::shared_ptr<const OrienteeringLp::Basis> basis;  // the parent's final one (speed only)
 };
 
 using Symmetry = OrienteeringBranchAndBound::Symmetry;
@@ -145,7 +146,7 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
       root_symmetric |= 1u << s;
       ++answer.symmetries;
     }
-  open.push({kInf, root_query, root_symmetric});
+  open.push({kInf, root_query, root_symmetric, nullptr});
   bool first = true;
   OrienteeringLp* lp = &lp_;  // the LP of the search: the borrowed one, or a smaller copy of it
   std::unique_ptr<OrienteeringLp> owned;
@@ -155,6 +156,7 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
     open.pop();
     if (!(node.bound > incumbent)) continue;  // best first: every open node is worth at most this
     OrienteeringLp::Query q = node.query;
+    q.warm_start = node.basis;
     q.cutoff = incumbent;  // the cut loop may stop once the node cannot beat the incumbent
     if (first) {           // the root's cuts serve every node, and its bound fixes arcs for the whole search
       q.max_rounds = root_rounds_ > 0 ? root_rounds_ : q.max_rounds * kRootRounds;
@@ -180,7 +182,7 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
       incumbent = std::max(incumbent, round_down(r.bound));
       continue;
     }
-    Node base{bound, node.query, node.symmetric};
+    Node base{bound, node.query, node.symmetric, nullptr};
     fixByReducedCost(r, incumbent, round_down, base.query);
     if (answer.nodes == 1 && r.y.size() > 0) {
       // The root's fixing holds for the whole search: without those arcs every later LP is smaller.
@@ -192,6 +194,7 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
         lp = owned.get();
       }
     }
+    base.basis = lp->basis();  // after the switch to the copy, the root's basis is of no use to it
     std::pair<Node, Node> children = r.branch_node < r.y.size()
                                          ? splitOnNode(base, r.branch_node, r.y.size(), symmetries_)
                                          : splitOnArc(base, r.branch_arc, symmetries_);

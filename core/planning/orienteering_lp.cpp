@@ -390,6 +390,36 @@ std::size_t OrienteeringLp::poolSize() const {
   return impl_->cuts.size();
 }
 
+std::shared_ptr<const OrienteeringLp::Basis> OrienteeringLp::basis() const {
+  const Impl& m = *impl_;
+  if (!m.lp->statusExists()) return nullptr;  // never solved
+  auto b = std::make_shared<Basis>();
+  b->owner = &m;
+  const unsigned char* status = m.lp->statusArray();
+  const std::size_t cols = static_cast<std::size_t>(m.lp->numberColumns());
+  const std::size_t fixed = static_cast<std::size_t>(m.cutRow(0));
+  b->columns.assign(status, status + cols);
+  b->fixed_rows.assign(status + cols, status + cols + fixed);
+  for (std::size_t c = 0; c < m.cuts.size(); ++c)
+    b->cut_rows.emplace_back(m.cuts[c].id, status[cols + fixed + c]);
+  return b;
+}
+
+void OrienteeringLp::Impl::restore(const Basis& b) {
+  if (b.owner != this || !lp->statusExists()) return;
+  unsigned char* status = lp->statusArray();
+  const std::size_t cols = static_cast<std::size_t>(lp->numberColumns());
+  const std::size_t fixed = static_cast<std::size_t>(cutRow(0));
+  std::copy_n(b.columns.begin(), std::min(cols, b.columns.size()), status);
+  std::copy_n(b.fixed_rows.begin(), std::min(fixed, b.fixed_rows.size()), status + cols);
+  for (std::size_t c = 0; c < cuts.size(); ++c) {
+    const auto it = std::lower_bound(b.cut_rows.begin(), b.cut_rows.end(), std::make_pair(cuts[c].id, 0),
+                                     [](const auto& p, const auto& q) { return p.first < q.first; });
+    const bool known = it != b.cut_rows.end() && it->first == cuts[c].id;
+    status[cols + fixed + c] = known ? it->second : static_cast<unsigned char>(ClpSimplex::basic);
+  }
+}
+
 OrienteeringLp::Result OrienteeringLp::quickBound(const Query& q) const {
   if (impl_->last.d.empty()) return Result();
   Result r = impl_->evaluate(q, impl_->last);
@@ -402,6 +432,7 @@ OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
   const std::size_t pool_before = m.cuts.size();
   int priced = static_cast<int>(m.addQueryArcs(q));
   m.prepare(q);
+  if (q.warm_start) m.restore(*q.warm_start);
   Result best;
   int rounds = 0, arc_rounds = 0;  // LP solves; those after a round that only added arcs
   std::vector<double> history;

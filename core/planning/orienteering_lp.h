@@ -48,6 +48,9 @@ class OrienteeringLp {
   OrienteeringLp(const OrienteeringLp&) = delete;
   OrienteeringLp& operator=(const OrienteeringLp&) = delete;
 
+  // The statuses of the LP's columns and rows after a solve() (its last round's basis), for a later query
+  // to start from: a branch's children from their parent's. Opaque; tied to the LP that took it.
+  struct Basis;
   struct Query {
     std::size_t start = 0;
     std::vector<char> open;    // per node: may be visited (start and end are on every path anyway)
@@ -62,6 +65,9 @@ class OrienteeringLp {
     double tailing = 1e-4;
     // Asked after each round: true ends the loop with the bound reached so far (valid, only weaker).
     std::function<bool()> stop_requested;
+    // Where the first solve starts (null, or another LP's: from the last solve's basis). Speed only: every
+    // bound is checked by weak duality whatever the basis.
+    std::shared_ptr<const Basis> warm_start;
   };
   struct Result {
     bool solved = false;   // false: the solver gave no answer (the bounds are +inf)
@@ -108,6 +114,7 @@ class OrienteeringLp {
   [[nodiscard]] std::size_t columns() const;  // y and the arcs the LP has
   [[nodiscard]] bool priced() const;          // whether it prices its arcs (Options::pricing_from_nodes)
   [[nodiscard]] std::size_t poolSize() const;
+  [[nodiscard]] std::shared_ptr<const Basis> basis() const;  // the current one
 
  private:
   struct Multipliers {  // one per row of the LP when they were taken, and the columns' reduced costs

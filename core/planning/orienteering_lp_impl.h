@@ -43,6 +43,16 @@ struct OrienteeringLp::Cut {
   std::size_t start = 0;           // Rounded: the start, the resource and the capacity it holds for
   std::size_t resource = 0;
   double capacity = 0.0;
+  long id = 0;  // unique in its LP: a basis names its rows by it (purges renumber the rows)
+};
+
+// Statuses as CLP keeps them (one byte per column, then per row): the columns' by index (they are never
+// deleted), the rows before the pool by index, the pool's by cut id (a row added since starts basic, a row
+// purged since is gone; CLP's factorisation mends the count of basic variables).
+struct OrienteeringLp::Basis {
+  const void* owner = nullptr;
+  std::vector<unsigned char> columns, fixed_rows;
+  std::vector<std::pair<long, unsigned char>> cut_rows;  // sorted by id
 };
 
 struct OrienteeringLp::Impl {
@@ -59,6 +69,7 @@ struct OrienteeringLp::Impl {
   Options options;
   bool pricing = false;
   std::vector<Cut> cuts;  // row 2n + R + c
+  long next_cut_id = 0;
   std::set<std::vector<std::size_t>> cover_sets;
   std::vector<RoundedCapacityMemo> rounded_memo;  // per resource
   std::unique_ptr<ClpSimplex> lp;  // made by OrienteeringLp's constructor (orienteering_lp.cpp)
@@ -113,6 +124,7 @@ struct OrienteeringLp::Impl {
   // Priced: every absent arc of the query (a restricted LP without a path); how many.
   std::size_t addEveryAbsentArc(const Query& q);
   void prepare(const Query& q);
+  void restore(const Basis& b);  // a basis this LP took (another's is ignored)
   [[nodiscard]] Multipliers multipliers(double sign) const;
   [[nodiscard]] std::vector<double> absentArcReducedCosts(const Multipliers& m) const;
   [[nodiscard]] Result evaluate(const Query& q, const Multipliers& m) const;

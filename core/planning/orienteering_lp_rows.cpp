@@ -55,6 +55,7 @@ void OrienteeringLp::Impl::addRoundedCut(RoundedCapacityCut rounded, std::size_t
   cut.start = start;
   cut.resource = resource;
   cut.capacity = cap;
+  cut.id = next_cut_id++;
   cuts.push_back(std::move(cut));
 }
 
@@ -89,6 +90,7 @@ void OrienteeringLp::Impl::addSubtourCut(const SubtourSet& s) {
     value.push_back(-1.0);
     queueRow(index, value, 0.0, kRowInfinity);
   }
+  cut.id = next_cut_id++;
   cuts.push_back(std::move(cut));
 }
 
@@ -106,6 +108,7 @@ void OrienteeringLp::Impl::addCoverCut(std::vector<std::size_t> nodes) {
   }
   cut.nodes = std::move(nodes);
   queueRow(index, value, -kRowInfinity, static_cast<double>(cut.nodes.size()) - 1.0);
+  cut.id = next_cut_id++;
   cuts.push_back(std::move(cut));
 }
 

@@ -135,3 +135,41 @@ TEST(OrienteeringBranchAndBound, TheLpWithoutArcsStillBoundsThePathsThatAvoidThe
 }
 
 }  // namespace pdm
+
+namespace pdm {
+
+// A basis warm-starts only the LP that took it: another LP's is ignored (its solve is the cold one, bound
+// for bound and round for round), while the LP's own, taken after a solve of the root, starts a branch of
+// it (a node forced in) at an optimum the cold solve of that branch reaches too.
+TEST(OrienteeringBranchAndBound, ABasisWarmStartsOnlyItsOwnLp) {
+  const Instance in = randomInstance(14, 1, 230, 1, 31);
+  OrienteeringLp::Query root = rootQuery(in);
+  root.max_rounds = 200;
+  root.tailing = 0.0;
+  OrienteeringLp other(in.reward, {{in.length}}, in.end), cold(in.reward, {{in.length}}, in.end),
+      warm(in.reward, {{in.length}}, in.end);
+  ASSERT_TRUE(other.solve(root).solved);
+  const OrienteeringLp::Result cold_root = cold.solve(root);
+  OrienteeringLp::Query foreign = root;
+  foreign.warm_start = other.basis();
+  ASSERT_NE(foreign.warm_start, nullptr);
+  const OrienteeringLp::Result warm_root = warm.solve(foreign);
+  EXPECT_EQ(warm_root.bound, cold_root.bound) << "another LP's basis is ignored";
+  EXPECT_EQ(warm_root.rounds, cold_root.rounds);
+  ASSERT_TRUE(warm_root.converged);
+  // A branch: the fractional node the root branches on, forced in, from the root's basis and cold.
+  ASSERT_LT(warm_root.branch_node, in.n) << "the instance must branch on a node";
+  OrienteeringLp::Query branch = root;
+  branch.forced.assign(in.n, 0);
+  branch.forced[warm_root.branch_node] = 1;
+  OrienteeringLp fresh(in.reward, {{in.length}}, in.end);
+  ASSERT_TRUE(fresh.solve(root).solved);
+  const OrienteeringLp::Result from_scratch = fresh.solve(branch);
+  branch.warm_start = warm.basis();
+  const OrienteeringLp::Result from_basis = warm.solve(branch);
+  ASSERT_TRUE(from_basis.converged && from_scratch.converged);
+  EXPECT_NEAR(from_basis.bound, from_scratch.bound, 1e-6 * std::max(1.0, from_scratch.bound));
+  EXPECT_LE(from_basis.bound, warm_root.bound + 1e-6) << "a branch is worth no more than its root";
+}
+
+}  // namespace pdm
