@@ -21,10 +21,15 @@ bool OrienteeringLp::Impl::valid(const Cut& cut, const Query& q) const {
     case Cut::Into:
       return !start_inside;
     case Cut::Cover:
+      if (cut.least_from != q.start) {
+        cut.least.clear();
+        for (std::size_t r = 0; r < resources.size(); ++r)
+          cut.least.push_back(leastCostThrough(shortest[r], n, q.start, end, cut.nodes));
+        cut.least_from = q.start;
+      }
       for (std::size_t r = 0; r < resources.size(); ++r) {
         const double cap = capacity(q, r);
-        if (std::isfinite(cap) && leastCostThrough(shortest[r], n, q.start, end, cut.nodes) > withSlack(cap))
-          return true;
+        if (std::isfinite(cap) && cut.least[r] > withSlack(cap)) return true;
       }
       return false;
     case Cut::Rounded:

@@ -44,6 +44,10 @@ struct OrienteeringLp::Cut {
   std::size_t resource = 0;
   double capacity = 0.0;
   long id = 0;  // unique in its LP: a basis names its rows by it (purges renumber the rows)
+  // Cover: per resource, the least a path from `least_from` through S costs (valid() asks it of every query
+  // and every round's bound; a search keeps its start).
+  mutable std::size_t least_from = static_cast<std::size_t>(-1);
+  mutable std::vector<double> least;
 };
 
 // Statuses as CLP keeps them (one byte per column, then per row): the columns' by index (they are never
