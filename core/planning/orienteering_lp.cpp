@@ -195,9 +195,10 @@ void OrienteeringLp::Impl::prepare(const Query& q) {
       lp->setRowBounds(cutRow(c), ok ? 0.0 : -COIN_DBL_MAX, COIN_DBL_MAX);
     else
       lp->setRowBounds(cutRow(c), -COIN_DBL_MAX,
-                       !ok                      ? COIN_DBL_MAX
-                       : cut.kind == Cut::Cover ? static_cast<double>(cut.nodes.size()) - 1.0
-                                                : 0.0);
+                       !ok                        ? COIN_DBL_MAX
+                       : cut.kind == Cut::Cover   ? static_cast<double>(cut.nodes.size()) - 1.0
+                       : cut.kind == Cut::Rounded ? cut.rounded.rhs
+                                                  : 0.0);
   }
 }
 
@@ -237,57 +238,6 @@ OrienteeringLp::Multipliers OrienteeringLp::Impl::multipliers(double sign) const
   return m;
 }
 
-void OrienteeringLp::Impl::addSubtourCut(const SubtourSet& s) {
-  std::size_t size = 0;
-  for (char b : s.member) size += b ? 1 : 0;
-  Cut cut;
-  cut.member = s.member;
-  cut.k = s.k;
-  cut.kind = size * (size - 1) <= size * (n - size) ? Cut::Inner : Cut::Into;
-  std::vector<int> index;
-  std::vector<double> value;
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool from_inside = cut.member[i] != 0;
-    if (cut.kind == Cut::Inner ? !from_inside : from_inside)
-      continue;  // inner: arcs within S; into: from outside
-    for (std::size_t j = 0; j < n; ++j)
-      if (j != i && cut.member[j] && arc(i, j) >= 0) {
-        index.push_back(arc(i, j));
-        value.push_back(1.0);
-      }
-  }
-  if (cut.kind == Cut::Inner) {
-    for (std::size_t i = 0; i < n; ++i)
-      if (cut.member[i] && i != s.k) {
-        index.push_back(y(i));
-        value.push_back(-1.0);
-      }
-    queueRow(index, value, -COIN_DBL_MAX, 0.0);
-  } else {
-    index.push_back(y(s.k));
-    value.push_back(-1.0);
-    queueRow(index, value, 0.0, COIN_DBL_MAX);
-  }
-  cuts.push_back(std::move(cut));
-}
-
-void OrienteeringLp::Impl::addCoverCut(std::vector<std::size_t> nodes) {
-  std::sort(nodes.begin(), nodes.end());
-  if (!cover_sets.insert(nodes).second) return;
-  Cut cut;
-  cut.kind = Cut::Cover;
-  cut.member.assign(n, 0);
-  std::vector<int> index;
-  std::vector<double> value(nodes.size(), 1.0);
-  for (std::size_t v : nodes) {
-    cut.member[v] = 1;
-    index.push_back(y(v));
-  }
-  cut.nodes = std::move(nodes);
-  queueRow(index, value, -COIN_DBL_MAX, static_cast<double>(cut.nodes.size()) - 1.0);
-  cuts.push_back(std::move(cut));
-}
-
 void OrienteeringLp::Impl::queueRow(const std::vector<int>& index, const std::vector<double>& value,
                                     double lo, double hi) {
   pending.lo.push_back(lo);
@@ -324,6 +274,7 @@ std::size_t OrienteeringLp::Impl::separate(const Query& q) {
     addCoverCut(std::move(nodes));
     added += cuts.size() - before;
   }
+  if (!pricing) added += separateRounded(q, arc_value);
   flushRows();
   return added;
 }
@@ -334,10 +285,12 @@ void OrienteeringLp::Impl::describeSolution(Result& r) const {
   r.y.assign(x, x + n);
   double most = -1.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double f = std::min(x[i], 1.0 - x[i]);
-    // The most fractional node, the larger reward first among equals.
-    if (f > kWhole && (f > most + 1e-9 || (std::abs(f - most) <= 1e-9 && r.branch_node < n &&
-                                           reward[i] > reward[r.branch_node]))) {
+    // The fractional node with the most reward at stake: its fractionality times its reward (docs/planning.md
+    // section 13: measured, fewer nodes than the most fractional alone).
+    const double frac = std::min(x[i], 1.0 - x[i]);
+    const double f = frac > kWhole ? frac * std::max(reward[i], 1e-9) : 0.0;
+    if (f > 0.0 && (f > most + 1e-9 ||
+                    (std::abs(f - most) <= 1e-9 && r.branch_node < n && reward[i] > reward[r.branch_node]))) {
       most = f;
       r.branch_node = i;
     }
@@ -412,6 +365,8 @@ std::unique_ptr<OrienteeringLp> OrienteeringLp::without(const std::vector<char>&
   for (const Cut& c : m.cuts) {
     if (c.kind == Cut::Cover)
       o.addCoverCut(c.nodes);
+    else if (c.kind == Cut::Rounded)
+      o.addRoundedCut(c.rounded, c.start, c.resource, c.capacity);
     else
       o.addSubtourCut(SubtourSet{c.member, c.k});
   }
@@ -435,6 +390,36 @@ std::size_t OrienteeringLp::poolSize() const {
   return impl_->cuts.size();
 }
 
+std::shared_ptr<const OrienteeringLp::Basis> OrienteeringLp::basis() const {
+  const Impl& m = *impl_;
+  if (!m.lp->statusExists()) return nullptr;  // never solved
+  auto b = std::make_shared<Basis>();
+  b->owner = &m;
+  const unsigned char* status = m.lp->statusArray();
+  const std::size_t cols = static_cast<std::size_t>(m.lp->numberColumns());
+  const std::size_t fixed = static_cast<std::size_t>(m.cutRow(0));
+  b->columns.assign(status, status + cols);
+  b->fixed_rows.assign(status + cols, status + cols + fixed);
+  for (std::size_t c = 0; c < m.cuts.size(); ++c)
+    b->cut_rows.emplace_back(m.cuts[c].id, status[cols + fixed + c]);
+  return b;
+}
+
+void OrienteeringLp::Impl::restore(const Basis& b) {
+  if (b.owner != this || !lp->statusExists()) return;
+  unsigned char* status = lp->statusArray();
+  const std::size_t cols = static_cast<std::size_t>(lp->numberColumns());
+  const std::size_t fixed = static_cast<std::size_t>(cutRow(0));
+  std::copy_n(b.columns.begin(), std::min(cols, b.columns.size()), status);
+  std::copy_n(b.fixed_rows.begin(), std::min(fixed, b.fixed_rows.size()), status + cols);
+  for (std::size_t c = 0; c < cuts.size(); ++c) {
+    const auto it = std::lower_bound(b.cut_rows.begin(), b.cut_rows.end(), std::make_pair(cuts[c].id, 0),
+                                     [](const auto& p, const auto& q) { return p.first < q.first; });
+    const bool known = it != b.cut_rows.end() && it->first == cuts[c].id;
+    status[cols + fixed + c] = known ? it->second : static_cast<unsigned char>(ClpSimplex::basic);
+  }
+}
+
 OrienteeringLp::Result OrienteeringLp::quickBound(const Query& q) const {
   if (impl_->last.d.empty()) return Result();
   Result r = impl_->evaluate(q, impl_->last);
@@ -447,6 +432,7 @@ OrienteeringLp::Result OrienteeringLp::solve(const Query& q) {
   const std::size_t pool_before = m.cuts.size();
   int priced = static_cast<int>(m.addQueryArcs(q));
   m.prepare(q);
+  if (q.warm_start) m.restore(*q.warm_start);
   Result best;
   int rounds = 0, arc_rounds = 0;  // LP solves; those after a round that only added arcs
   std::vector<double> history;

@@ -12,6 +12,7 @@
 
 #include "planning/orienteering_cuts.h"
 #include "planning/orienteering_lp.h"
+#include "planning/orienteering_rounded_capacity.h"
 
 class ClpSimplex;
 
@@ -30,12 +31,32 @@ inline double withSlack(double cap) {
 // A row of the pool. Inner: the subtour elimination constraint x(A(S)) - y(S \ {k}) <= 0 (valid for every
 // path with distinct ends, and for a cycle whose node is outside S). Into: the same as x(delta^-(S)) - y_k
 // >= 0 (fewer coefficients when S is large; valid while the start is outside S). Cover: sum_S y <= |S| - 1,
-// valid while no path from the query's start to the end through S fits a capacity.
+// valid while no path from the query's start to the end through S fits a capacity. Rounded: a rounded
+// capacity cut (planning/orienteering_rounded_capacity.h), valid for the paths from its start within its
+// capacity of its resource.
 struct OrienteeringLp::Cut {
-  enum Kind { Inner, Into, Cover } kind = Inner;
-  std::vector<char> member;        // S, per node
+  enum Kind { Inner, Into, Cover, Rounded } kind = Inner;
+  std::vector<char> member;        // S, per node (Rounded: none)
   std::vector<std::size_t> nodes;  // Cover: S as a list
   std::size_t k = 0;               // Inner, Into: the node of S the cut is written for
+  RoundedCapacityCut rounded;      // Rounded: its arcs' coefficients and right-hand side
+  std::size_t start = 0;           // Rounded: the start, the resource and the capacity it holds for
+  std::size_t resource = 0;
+  double capacity = 0.0;
+  long id = 0;  // unique in its LP: a basis names its rows by it (purges renumber the rows)
+  // Cover: per resource, the least a path from `least_from` through S costs (valid() asks it of every query
+  // and every round's bound; a search keeps its start).
+  mutable std::size_t least_from = static_cast<std::size_t>(-1);
+  mutable std::vector<double> least;
+};
+
+// Statuses as CLP keeps them (one byte per column, then per row): the columns' by index (they are never
+// deleted), the rows before the pool by index, the pool's by cut id (a row added since starts basic, a row
+// purged since is gone; CLP's factorisation mends the count of basic variables).
+struct OrienteeringLp::Basis {
+  const void* owner = nullptr;
+  std::vector<unsigned char> columns, fixed_rows;
+  std::vector<std::pair<long, unsigned char>> cut_rows;  // sorted by id
 };
 
 struct OrienteeringLp::Impl {
@@ -52,7 +73,9 @@ struct OrienteeringLp::Impl {
   Options options;
   bool pricing = false;
   std::vector<Cut> cuts;  // row 2n + R + c
+  long next_cut_id = 0;
   std::set<std::vector<std::size_t>> cover_sets;
+  std::vector<RoundedCapacityMemo> rounded_memo;  // per resource
   std::unique_ptr<ClpSimplex> lp;  // made by OrienteeringLp's constructor (orienteering_lp.cpp)
   Multipliers last;                // of the last solve
   std::vector<int> fixed_arcs;     // arc columns whose bounds the last query changed
@@ -105,6 +128,7 @@ struct OrienteeringLp::Impl {
   // Priced: every absent arc of the query (a restricted LP without a path); how many.
   std::size_t addEveryAbsentArc(const Query& q);
   void prepare(const Query& q);
+  void restore(const Basis& b);  // a basis this LP took (another's is ignored)
   [[nodiscard]] Multipliers multipliers(double sign) const;
   [[nodiscard]] std::vector<double> absentArcReducedCosts(const Multipliers& m) const;
   [[nodiscard]] Result evaluate(const Query& q, const Multipliers& m) const;
@@ -114,6 +138,10 @@ struct OrienteeringLp::Impl {
   std::size_t separate(const Query& q);
   void addSubtourCut(const SubtourSet& s);
   void addCoverCut(std::vector<std::size_t> nodes);
+  void addRoundedCut(RoundedCapacityCut cut, std::size_t start, std::size_t resource, double capacity);
+  // Unpriced LPs: the rounded capacity cuts of the last solution, for the query's capacities; how many.
+  // (orienteering_lp_rows.cpp, with the add*Cut functions.) `arc_value`: x per arc, n x n.
+  std::size_t separateRounded(const Query& q, const std::vector<double>& arc_value);
   void queueRow(const std::vector<int>& index, const std::vector<double>& value, double lo, double hi);
   void flushRows();
   void describeSolution(Result& r) const;
