@@ -38,6 +38,10 @@ class DisturbancePath {
   // The cell holding mission time t (t before the origin: the first cell).
   [[nodiscard]] std::size_t cellIndex(double t_s) const;
   [[nodiscard]] double cellStart(std::size_t k) const { return origin_s_ + static_cast<double>(k) * kCell_s; }
+  // The first cell boundary after t (the origin while t is before it, within 1e-9 s).
+  [[nodiscard]] double nextCellStart(double t_s) const {
+    return t_s < origin_s_ - 1e-9 ? origin_s_ : cellStart(cellIndex(t_s) + 1);
+  }
   [[nodiscard]] DisturbanceCell cell(std::size_t k) const;
   // Cells first .. first + count - 1 in one lock (a reader walking a flight's cells takes them in chunks).
   [[nodiscard]] std::vector<DisturbanceCell> cells(std::size_t first, std::size_t count) const;

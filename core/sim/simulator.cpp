@@ -210,17 +210,13 @@ bool Simulator::flyable(const FlightSegment& seg, double airspeed_mps, const Dri
 
 double Simulator::nextGridStop(double t_s) const {
   double next = std::numeric_limits<double>::infinity();
-  if (disturbance_ && disturbance_->hasNoise() && !noise_offset_.active()) {
-    const double origin = disturbance_->origin();
-    next = t_s < origin - kTimeEps ? origin : disturbance_->cellStart(disturbance_->cellIndex(t_s) + 1);
-  }
+  if (disturbance_ && disturbance_->hasNoise() && !noise_offset_.active())
+    next = disturbance_->nextCellStart(t_s);
   return std::min(next, nextGrowthStep(faults_, t_s));
 }
 
 double Simulator::nextNoiseSample(double t_s) const {
-  if (!noise_offset_.active()) return std::numeric_limits<double>::infinity();
-  const double origin = disturbance_->origin();
-  return t_s < origin - kTimeEps ? origin : disturbance_->cellStart(disturbance_->cellIndex(t_s) + 1);
+  return noise_offset_.active() ? disturbance_->nextCellStart(t_s) : std::numeric_limits<double>::infinity();
 }
 
 void Simulator::applyGrid(VehicleState& s) {

@@ -23,14 +23,10 @@ void StepCellReader::checkpoint(double t_s) {
   checked_ = true;
 }
 
-void StepCellReader::stateAt(double t_s, double* u) {
-  integrator_.interpolate(t_s, u);
-}
-
 StepCellReader::Event StepCellReader::locate(double t_lo, double t_hi, const std::vector<double>& g_lo) {
   std::vector<double> u(static_cast<std::size_t>(integrator_.size())), g(g_lo.size());
   auto crossedBy = [&](double t) {
-    stateAt(t, u.data());
+    integrator_.interpolate(t, u.data());
     system_.roots(t, u.data(), g.data());
     for (std::size_t i = 0; i < g.size(); ++i)
       if ((g_lo[i] < 0.0) != (g[i] < 0.0)) return true;

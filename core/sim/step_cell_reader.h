@@ -40,9 +40,8 @@ class StepCellReader {
 
  private:
   static constexpr double kTimeEps = 1e-9;
-  void stateAt(double t_s, double* u);  // the integrator's state u (less the noise) at t_s
-  // The first time in (t_lo, t_hi] where one of the events that `flipped` marks crosses, by bisection on
-  // the interpolant, with the crossing's roots.
+  // A time in (t_lo, t_hi] where an event whose sign at t_hi differs from g_lo crosses, by bisection on the
+  // interpolant, with the crossing's roots.
   Event locate(double t_lo, double t_hi, const std::vector<double>& g_lo);
   // The state y = u + Z at t_s read into s, with its margin.
   void readInto(double t_s, const double* u, VehicleState& s);
@@ -64,10 +63,9 @@ std::optional<StepCellReader::Event> StepCellReader::read(const CvodeIntegrator:
   const bool event = adv.status != CvodeIntegrator::Status::ReachedTime;
   std::vector<double>& u = u_;
   while (true) {
-    const double b =
-        s.t_s < path.origin() - kTimeEps ? path.origin() : path.cellStart(path.cellIndex(s.t_s) + 1);
+    const double b = path.nextCellStart(s.t_s);
     if (!(b < t_next - kTimeEps) || (event ? !(b < adv.t) : b > adv.t)) return std::nullopt;
-    stateAt(b, u.data());
+    integrator_.interpolate(b, u.data());
     if (checked_) {
       system_.roots(b, u.data(), g_.data());
       bool crossed = false;
@@ -75,9 +73,8 @@ std::optional<StepCellReader::Event> StepCellReader::read(const CvodeIntegrator:
       if (crossed) {
         Event e = locate(t_checked_, b, g_checked_);
         if (is_failure(e.roots)) {
-          std::vector<double> at(u.size());
-          stateAt(e.t_s, at.data());
-          readInto(e.t_s, at.data(), s);
+          integrator_.interpolate(e.t_s, u.data());
+          readInto(e.t_s, u.data(), s);
           return e;
         }
       }
