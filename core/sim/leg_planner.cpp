@@ -51,15 +51,18 @@ TurnGeometry windTurnGeometry(double px, double py, double psi, double r, double
     in.trig_known = true;
     in.sin_heading = sin_psi;
     in.cos_heading = cos_psi;
-    // The quicker direction; the slower one's root is skipped where a bound rules it out (sim/wind_turn.h).
-    const WindTurnChoice c = quickerWindTurn(in, t_ext, kMinGroundSpeed_mps, solver);
-    if (c.found && c.duration_s < best_time) {
-      best_time = c.duration_s;
-      best.sign = c.sign;
-      best.extension_m = extension;
-      best.turn_rad = c.turn.turn_rad;
-      best.straight_m = v_h * c.turn.straight_m / c.turn.ground_speed_mps;  // the air path flown meanwhile
-      best.wind_failure = false;
+    for (int sign : {+1, -1}) {
+      const WindTurn t = windTurnToward(in, sign, solver);
+      if (!t.found || !(t.ground_speed_mps > kMinGroundSpeed_mps)) continue;
+      const double time = t_ext + t.duration_s(in);
+      if (time < best_time) {
+        best_time = time;
+        best.sign = sign;
+        best.extension_m = extension;
+        best.turn_rad = t.turn_rad;
+        best.straight_m = v_h * t.straight_m / t.ground_speed_mps;  // the air path flown meanwhile
+        best.wind_failure = false;
+      }
     }
     extension = extension == 0.0 ? r : 2.0 * extension;
   }

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -209,112 +208,35 @@ Root newtonRoot(const TurnFrame& f, double lo, double hi, double raw_lo, double 
   return {theta, exactAt(f, theta, false)};
 }
 
-// The Newton solver's scan of one direction, resumable at each bracket with a sign change, so that a
-// caller can stop at the first bracket (WindTurnScan) and later go on exactly where newtonScan would.
-class NewtonScanner {
- public:
-  // `certify`: also check, bracket by bracket, that the cross product has no zero at all between grid
-  // angles where its sign does not change (see clear()).
-  NewtonScanner(const WindTurnInput& in, int sign, int steps, bool certify = false)
-      : f_(in, sign),
-        g_(gridOf(steps)),
-        steps_(steps),
-        start_(crossAt(f_, 0.0, f_.sin_h, f_.cos_h, false)),
-        certify_(certify) {
-    if (certify) slope_bound_ = slopeBound();
-    // Already pointing at the target: the reference's test, on its normalised cross product (at theta = 0
-    // the air heading is the heading itself).
-    const double norm = std::max(1e-12, std::hypot(start_.dx, start_.dy) * std::hypot(start_.gx, start_.gy));
-    aimed_ = std::abs(start_.raw / norm) < 1e-12 && start_.dot > 0.0;
-    prev_ = start_.raw;
-  }
-  [[nodiscard]] bool aimed() const { return aimed_; }
-  // Advances to the next bracket [a(), b()] whose ends' cross products differ in sign; false at the end.
-  bool nextBracket() {
-    if (pending_) {  // the bracket found last time has been used: step past it
-      a_ = b_;
-      prev_ = raw_;
-      pending_ = false;
-    }
-    for (; k_ <= steps_; ++k_) {
-      const double b = kTwoPi * k_ / steps_;
-      const double raw = rawAt(f_, g_, k_, b);
-      if ((prev_ < 0.0) != (raw < 0.0)) {
-        b_ = b;
-        raw_ = raw;
-        pending_ = true;
-        ++k_;
-        return true;
-      }
-      // No sign change: no zero inside either when |raw| cannot fall to 0 between the two angles.
-      if (certify_ && !(std::abs(prev_) + std::abs(raw) > 1.01 * slope_bound_ * kTwoPi / steps_))
-        clear_ = false;
-      a_ = b;
-      prev_ = raw;
-    }
-    return false;
-  }
-  // |d raw / d theta| <= slopeBound() over the whole circle: the ground velocity g turns at v_h per radian,
-  // the position moves by r + |w| / rate per radian, and the line of sight d = target - position is at
-  // most |target - C0| + r + 2 pi |w| / rate long; d raw = g' x d + g x d'.
-  [[nodiscard]] double slopeBound() const {
-    const WindTurnInput& in = f_.in;
-    const double w = std::hypot(in.wind.east_mps, in.wind.north_mps);
-    const double d_max =
-        std::hypot(in.target_x_m - f_.cx, in.target_y_m - f_.cy) + in.radius_m + kTwoPi * w / in.rate_radps;
-    return in.horizontal_speed_mps * d_max +
-           (in.horizontal_speed_mps + w) * (in.radius_m + w / in.rate_radps);
-  }
-  // Certified (with `certify`): the cross product has no zero from 0 to a() (the brackets scanned so far).
-  [[nodiscard]] bool clear() const { return certify_ && clear_; }
-  // Certified: no zero within 1e-6 rad before 2 pi (whose root would mean a roll-out at 0).
-  [[nodiscard]] bool clearAtFullCircle() const {
-    const Cross end = crossAt(f_, kTwoPi, f_.sin_h, f_.cos_h, false);
-    return std::abs(end.raw) > 1.01 * slope_bound_ * 1e-6;
-  }
-  [[nodiscard]] double a() const { return a_; }
-  [[nodiscard]] double b() const { return b_; }
-  [[nodiscard]] Root root() const { return newtonRoot(f_, a_, b_, prev_, raw_); }
-  [[nodiscard]] const TurnFrame& frame() const { return f_; }
-  [[nodiscard]] const Cross& start() const { return start_; }
-
- private:
-  TurnFrame f_;
-  const Grid& g_;
-  int steps_;
-  Cross start_;
-  bool certify_ = false, clear_ = true;
-  double slope_bound_ = 0.0;
-  bool aimed_ = false;
-  int k_ = 1;
-  double a_ = 0.0, b_ = 0.0, prev_ = 0.0, raw_ = 0.0;
-  bool pending_ = false;
-};
-
-WindTurn rollOutAt(double theta, const Cross& c) {
-  WindTurn out;
-  out.found = true;
-  out.turn_rad = theta;
-  out.straight_m = std::hypot(c.dx, c.dy);
-  out.ground_speed_mps = std::hypot(c.gx, c.gy);
-  return out;
-}
-
-// From the scanner's present state on: the first bracket whose root heads toward the target.
-WindTurn finishScan(NewtonScanner& sc, bool bracket_ready) {
-  if (sc.aimed()) return rollOutAt(0.0, sc.start());
-  while (bracket_ready || sc.nextBracket()) {
-    bracket_ready = false;
-    const Root root = sc.root();
-    if (root.at.dot > 0.0)
-      return root.theta >= kTwoPi - 1e-9 ? rollOutAt(0.0, sc.start()) : rollOutAt(root.theta, root.at);
-  }
-  return {};
-}
-
 WindTurn newtonScan(const WindTurnInput& in, int sign, int steps) {
-  NewtonScanner sc(in, sign, steps);
-  return finishScan(sc, false);
+  const TurnFrame f(in, sign);
+  const Grid& g = gridOf(steps);
+  WindTurn out;
+  auto rollOut = [&](double theta, const Cross& c) {
+    out.found = true;
+    out.turn_rad = theta;
+    out.straight_m = std::hypot(c.dx, c.dy);
+    out.ground_speed_mps = std::hypot(c.gx, c.gy);
+    return out;
+  };
+  // Already pointing at the target: the reference's test, on its normalised cross product (at theta = 0
+  // the air heading is the heading itself).
+  const Cross start = crossAt(f, 0.0, f.sin_h, f.cos_h, false);
+  const double norm = std::max(1e-12, std::hypot(start.dx, start.dy) * std::hypot(start.gx, start.gy));
+  if (std::abs(start.raw / norm) < 1e-12 && start.dot > 0.0) return rollOut(0.0, start);
+  double prev = start.raw, a = 0.0;
+  for (int k = 1; k <= steps; ++k) {
+    const double b = kTwoPi * k / steps;
+    const double raw = rawAt(f, g, k, b);
+    if ((prev < 0.0) != (raw < 0.0)) {
+      const Root root = newtonRoot(f, a, b, prev, raw);
+      if (root.at.dot > 0.0)
+        return root.theta >= kTwoPi - 1e-9 ? rollOut(0.0, start) : rollOut(root.theta, root.at);
+    }
+    a = b;
+    prev = raw;
+  }
+  return out;
 }
 
 }  // namespace
@@ -325,102 +247,6 @@ WindTurn windTurnToward(const WindTurnInput& in, int sign, TurnSolver solver) {
   };
   const WindTurn coarse = run(kCoarseSteps);
   return coarse.found ? coarse : run(kFineSteps);
-}
-
-namespace {
-
-// A lower bound on the duration of whatever roll-out windTurnToward finds for the scanner's direction, from
-// the start a of its coarse scan's first bracket with a sign change (see quickerWindTurn); 0 when nothing
-// is certain.
-double durationLowerBound(const NewtonScanner& sc, bool bracket) {
-  if (sc.aimed() || !bracket || !sc.clear() || !sc.clearAtFullCircle()) return 0.0;
-  const WindTurnInput& in = sc.frame().in;
-  const double w = std::hypot(in.wind.east_mps, in.wind.north_mps);
-  const double ex = in.target_x_m - sc.frame().cx, ey = in.target_y_m - sc.frame().cy;
-  const double centre = std::hypot(ex, ey);
-  // The ground speed at roll-out: g = v_h u + w points along the line of sight d, so |g| <= v_h + w . d^;
-  // d^ is within delta of the direction from C0 to the target, every position being within
-  // r + |w| 2 pi / rate of C0.
-  double gs_max = in.horizontal_speed_mps + w;
-  const double reach = in.radius_m + w * kTwoPi / in.rate_radps;
-  if (w > 0.0 && centre > 1.01 * reach) {
-    const double delta = std::asin(reach / centre) * (1.0 + 1e-6) + 1e-9;
-    const double phi0 =
-        std::acos(std::clamp((in.wind.east_mps * ex + in.wind.north_mps * ey) / (w * centre), -1.0, 1.0));
-    gs_max = std::min(gs_max, in.horizontal_speed_mps + w * std::cos(std::max(0.0, phi0 - delta)) + 1e-9);
-  }
-  if (!(gs_max > 0.0)) return 0.0;
-  // f(t) = t + (|target - C0| - |w| t - r)^+ / gs_max over the roll-out's t in [a / rate, 2 pi / rate]:
-  // slopes 1 - |w| / gs_max, then 1, so its least is at an end or at the kink.
-  const double t_lo = std::max(0.0, sc.a() - 1e-9) / in.rate_radps, t_hi = kTwoPi / in.rate_radps;
-  auto f = [&](double t) { return t + std::max(0.0, centre - w * t - in.radius_m) / gs_max; };
-  double bound = std::min(f(t_lo), f(t_hi));
-  if (w > 0.0) bound = std::min(bound, f(std::clamp((centre - in.radius_m) / w, t_lo, t_hi)));
-  return std::max(0.0, bound * (1.0 - 1e-9) - 1e-9);
-}
-
-}  // namespace
-
-// Why pruning keeps the choice. The scan certifies, from the grid values it computes anyway and the bound
-// on the cross product's slope, that the cross product has no zero at all from 0 to the start a of the
-// first bracket with a sign change (|raw| at two grid angles cannot both fall to 0 in between when their
-// sum exceeds slope x step), and none within 1e-6 rad before 2 pi (a root there would mean a roll-out at 0).
-// Then every roll-out of the direction, the coarse scan's or the fine one's, has an angle theta >= a (up to
-// Newton's last step, 1e-14 rad). Its position is on a circle of radius r about the centre C0 + w t,
-// t = theta / rate, so the straight is >= |target - C0| - |w| t - r; its ground speed is at most gs_max
-// (durationLowerBound). The duration t + straight / ground speed is then >= the least over t in
-// [a / rate, 2 pi / rate] of t + (|target - C0| - |w| t - r)^+ / gs_max. A direction whose bound exceeds
-// the other's accepted duration cannot be chosen (the choice takes the strictly quicker, ties to the left),
-// so its root is never needed.
-WindTurnChoice quickerWindTurn(const WindTurnInput& in, double before_s, double min_ground_speed_mps,
-                               TurnSolver solver, bool prune) {
-  WindTurnChoice out;
-  auto accepted = [&](const WindTurn& t) { return t.found && t.ground_speed_mps > min_ground_speed_mps; };
-  auto take = [&](int sign, const WindTurn& t) {
-    if (!accepted(t)) return;
-    const double time = before_s + t.duration_s(in);
-    if (!(time < (out.found ? out.duration_s : std::numeric_limits<double>::infinity()))) return;
-    out.found = true;
-    out.sign = sign;
-    out.turn = t;
-    out.duration_s = time;
-  };
-  if (solver == TurnSolver::Reference || !prune) {
-    for (int sign : {+1, -1}) take(sign, windTurnToward(in, sign, solver));
-    return out;
-  }
-  NewtonScanner left(in, +1, kCoarseSteps, true), right(in, -1, kCoarseSteps, true);
-  const bool left_bracket = !left.aimed() && left.nextBracket();
-  const bool right_bracket = !right.aimed() && right.nextBracket();
-  const double left_lb = durationLowerBound(left, left_bracket);
-  const double right_lb = durationLowerBound(right, right_bracket);
-  // Exactly windTurnToward: the coarse scan continued, the fine one when it found nothing.
-  auto solve = [&](NewtonScanner& sc, bool bracket, int sign) {
-    const WindTurn coarse = finishScan(sc, bracket);
-    return coarse.found ? coarse : newtonScan(in, sign, kFineSteps);
-  };
-  // The direction that may be quicker first; the other only when its bound does not rule it out.
-  const bool left_first = left_lb <= right_lb;
-  WindTurn first = left_first ? solve(left, left_bracket, +1) : solve(right, right_bracket, -1);
-  const double other_lb = left_first ? right_lb : left_lb;
-  const bool skip_other = accepted(first) && before_s + other_lb > before_s + first.duration_s(in);
-  WindTurn second;
-  if (!skip_other) second = left_first ? solve(right, right_bracket, -1) : solve(left, left_bracket, +1);
-  // Offered in the unpruned order (left, then right), so ties go the same way.
-  if (left_first) {
-    take(+1, first);
-    if (!skip_other) take(-1, second);
-  } else {
-    if (!skip_other) take(+1, second);
-    take(-1, first);
-  }
-  return out;
-}
-
-double windTurnDurationLowerBound(const WindTurnInput& in, int sign) {
-  NewtonScanner sc(in, sign, kCoarseSteps, true);
-  const bool bracket = !sc.aimed() && sc.nextBracket();
-  return durationLowerBound(sc, bracket);
 }
 
 }  // namespace pdm

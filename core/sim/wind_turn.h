@@ -1,23 +1,23 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The turn of a leg in a steady wind (docs/uncertainty.md section 1): the aircraft banks at constant
-// airspeed, so in the ground frame its circle drifts with the wind, and it rolls out when its ground velocity
-// (air velocity plus wind) points at the target; the straight that follows is then flown crabbed along a
-// fixed ground track. In calm air this is the tangent construction of LegPlanner. Pure functions. Two solvers
-// find the same roll-out (docs/simulator.md#numerics): the reference scans the circle in 15-degree brackets
-// evaluating the full aim at each and closes the bracket by regula falsi; the default scans the brackets by
-// the sign of the cross product alone (sines by angle addition, certified against rounding, else evaluated
-// exactly) and closes the bracket by safeguarded Newton on that product, to within 1e-12 rad of the reference
-// at a fraction of its cost.
+// The turn of a leg in a steady wind (docs/uncertainty.md section 1): the aircraft banks at constant airspeed, so
+// in the ground frame its circle drifts with the wind, and it rolls out when its ground velocity (air
+// velocity plus wind) points at the target; the straight that follows is then flown crabbed along a fixed
+// ground track. In calm air this is the tangent construction of LegPlanner. Pure functions.
+// Two solvers find the same roll-out (docs/simulator.md#numerics): the reference scans the circle in
+// 15-degree brackets evaluating the full aim at each and closes the bracket by regula falsi; the default
+// scans the brackets by the sign of the cross product alone (sines by angle addition, certified against
+// rounding, else evaluated exactly) and closes the bracket by safeguarded Newton on that product, to
+// within 1e-12 rad of the reference at a fraction of its cost.
 #include "sim/wind.h"
 
 namespace pdm {
 
 struct WindTurnInput {
-  double x_m = 0.0, y_m = 0.0;        // ground position at the start of the turn
-  double heading_rad = 0.0;           // air heading, from east counter-clockwise
-  double radius_m = 0.0;              // horizontal radius of the turn in the air mass
-  double rate_radps = 0.0;            // |heading rate| (g tan(phi) / v)
+  double x_m = 0.0, y_m = 0.0;  // ground position at the start of the turn
+  double heading_rad = 0.0;     // air heading, from east counter-clockwise
+  double radius_m = 0.0;        // horizontal radius of the turn in the air mass
+  double rate_radps = 0.0;      // |heading rate| (g tan(phi) / v)
   double horizontal_speed_mps = 0.0;  // v cos(gamma)
   WindVector wind;
   double target_x_m = 0.0, target_y_m = 0.0;
@@ -27,7 +27,7 @@ struct WindTurnInput {
 };
 
 struct WindTurn {
-  bool found = false;  // no roll-out point within one full circle
+  bool found = false;         // no roll-out point within one full circle
   double turn_rad = 0.0;
   double straight_m = 0.0;  // ground length of the crabbed straight to the target
   double ground_speed_mps = 0.0;
@@ -41,25 +41,5 @@ enum class TurnSolver { Newton, Reference };
 // The first roll-out within one circle turning in direction `sign` (+1 left, -1 right).
 [[nodiscard]] WindTurn windTurnToward(const WindTurnInput& in, int sign,
                                       TurnSolver solver = TurnSolver::Newton);
-
-// The quicker of both directions' roll-outs (ties: left) among those whose ground speed at roll-out exceeds
-// `min_ground_speed_mps`, their durations compared as before_s + WindTurn::duration_s (before_s: what is
-// flown before the turn, the same for both); found = false when neither direction has one. With `prune`
-// (Newton only) the root of a direction is not solved when a lower bound on its duration, from the start of
-// its scan's first bracket, already exceeds the other's duration: the same choice, bit for bit (proof in
-// wind_turn.cpp).
-struct WindTurnChoice {
-  bool found = false;
-  int sign = 1;
-  WindTurn turn;
-  double duration_s = 0.0;  // before_s + turn.duration_s(in)
-};
-[[nodiscard]] WindTurnChoice quickerWindTurn(const WindTurnInput& in, double before_s,
-                                             double min_ground_speed_mps,
-                                             TurnSolver solver = TurnSolver::Newton, bool prune = true);
-
-// The lower bound quickerWindTurn prunes with: <= windTurnToward(in, sign).duration_s(in) whenever a
-// roll-out is found (0 when the scan cannot certify one). For tests.
-[[nodiscard]] double windTurnDurationLowerBound(const WindTurnInput& in, int sign);
 
 }  // namespace pdm

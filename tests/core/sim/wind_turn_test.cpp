@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <iostream>
 #include <numbers>
 
 #include "mission/seeded_random.h"
@@ -112,57 +111,6 @@ TEST(WindTurn, LegPlannerFliesTheSameSegmentsWithEitherSolver) {
     legs += a.ok() ? 1 : 0;
   }
   EXPECT_GT(legs, 200);
-}
-
-}  // namespace pdm
-
-namespace pdm {
-
-// quickerWindTurn skips the root of a direction whose duration bound exceeds the other's duration: on
-// 20000 seeded geometries (winds up to 20 m/s, targets from inside the circle to 30 radii away, several
-// times already flown before the turn) the pruned choice is the unpruned one bit for bit, the bound never
-// exceeds a found roll-out's duration, and the pruning is not vacuous (it fires on a good share of them).
-TEST(WindTurn, PrunedDirectionChoiceIsTheUnprunedOneBitForBit) {
-  SeededRandom rng(2121);
-  int pruned = 0, found = 0;
-  const int cases = 20000;
-  for (int i = 0; i < cases; ++i) {
-    const WindTurnInput in = randomTurn(rng);
-    const double before_s = i % 3 == 0 ? 0.0 : 40.0 * rng.uniform01();
-    const WindTurnChoice a = quickerWindTurn(in, before_s, 1.0, TurnSolver::Newton, true);
-    const WindTurnChoice b = quickerWindTurn(in, before_s, 1.0, TurnSolver::Newton, false);
-    ASSERT_EQ(a.found, b.found) << "case " << i;
-    if (!a.found) continue;
-    ++found;
-    ASSERT_EQ(a.sign, b.sign) << "case " << i;
-    EXPECT_EQ(a.turn.turn_rad, b.turn.turn_rad) << "case " << i;
-    EXPECT_EQ(a.turn.straight_m, b.turn.straight_m) << "case " << i;
-    EXPECT_EQ(a.turn.ground_speed_mps, b.turn.ground_speed_mps) << "case " << i;
-    EXPECT_EQ(a.duration_s, b.duration_s) << "case " << i;
-    const double other_lb = windTurnDurationLowerBound(in, -a.sign);
-    if (before_s + other_lb > a.duration_s) ++pruned;
-  }
-  EXPECT_GT(found, cases / 2);
-  EXPECT_GT(pruned, found / 20);  // 11 % of these geometries (docs/simulator.md#numerics)
-  std::cout << "pruned " << pruned << " of " << found << " choices\n";
-}
-
-TEST(WindTurn, DurationLowerBoundNeverExceedsTheRollOut) {
-  SeededRandom rng(77);
-  int bounded = 0, compared = 0;
-  for (int i = 0; i < 20000; ++i) {
-    const WindTurnInput in = randomTurn(rng);
-    for (int sign : {+1, -1}) {
-      const WindTurn t = windTurnToward(in, sign, TurnSolver::Newton);
-      const double lb = windTurnDurationLowerBound(in, sign);
-      ASSERT_GE(lb, 0.0);
-      if (!t.found) continue;
-      ++compared;
-      ASSERT_LE(lb, t.duration_s(in)) << "case " << i << " sign " << sign;
-      if (lb > 0.0) ++bounded;
-    }
-  }
-  EXPECT_GT(bounded, compared / 2);  // the bound is certified on most geometries
 }
 
 }  // namespace pdm
