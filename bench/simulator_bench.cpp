@@ -13,6 +13,8 @@
 #include "mission/mission_flight.h"
 #include "mission/replanning_problem.h"
 #include "mission/route_evaluator.h"
+#include "sim/cvode_integrator.h"
+#include "sim/flight_dynamics.h"
 
 namespace pdm {
 namespace {
@@ -63,6 +65,9 @@ void BM_OneLeg(benchmark::State& state) {
   state.counters["newton_per_leg"] = static_cast<double>(st.newton_iters) / n;
   state.counters["jac_per_leg"] = static_cast<double>(st.jacobian_evals) / n;
   state.counters["roots_per_leg"] = static_cast<double>(st.root_evals) / n;
+  state.counters["time_per_step"] =
+      benchmark::Counter(static_cast<double>(sim->integratorSteps() - steps0),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_OneLeg)->Unit(benchmark::kMicrosecond);
 
@@ -120,6 +125,58 @@ void Baseline_RightHandSide1000(benchmark::State& state) {
   }
 }
 BENCHMARK(Baseline_RightHandSide1000)->Unit(benchmark::kMicrosecond);
+
+// A linear stand-in for the flight's six states at a constant current: the battery's own RC pairs (about 1 s
+// and 13 s), the bulk charge, three temperatures relaxing over minutes, and six event functions that never
+// cross. Its right-hand side costs next to nothing, so integrating it is what CVODE itself costs per step on
+// a system of this size, stiffness and tolerance: the floor under a leg (docs/benchmarks.md, "The
+// simulator").
+class LinearSixStates final : public OdeSystem {
+ public:
+  explicit LinearSixStates(const BatteryParams& b) : tau_cp_s_(b.Rcp0 * b.Ccp), tau_s_s_(b.Rs * b.Cs) {}
+  [[nodiscard]] int size() const override { return kStateSize; }
+  void derivatives(double, const double* y, double* dy) override {
+    constexpr double kCurrent_a = 20.0, kTau_thermal_s = 300.0, kRise_k = 30.0;
+    dy[0] = -kCurrent_a;
+    dy[1] = kCurrent_a - y[1] / tau_cp_s_;
+    dy[2] = kCurrent_a - y[2] / tau_s_s_;
+    for (int i = 3; i < kStateSize; ++i) dy[i] = (300.0 + kRise_k - y[i]) / kTau_thermal_s;
+  }
+  [[nodiscard]] int rootCount() const override { return kRootCount; }
+  void roots(double, const double* y, double* g) override {
+    for (int i = 0; i < kRootCount; ++i) g[i] = 1e6 - y[i % kStateSize];
+  }
+
+ private:
+  double tau_cp_s_, tau_s_s_;
+};
+
+// One reset and as many CVODE steps as BM_OneLeg takes (30), with the simulator's tolerances and largest
+// step.
+void Baseline_CvodeStepsOfALeg(benchmark::State& state) {
+  const auto problem = buildReplanningProblem(paper10());
+  const BatteryModel& b = problem->model->battery();
+  const SimulatorOptions& so = problem->sim_options;
+  IntegratorOptions o;
+  o.rtol = so.rtol;
+  o.max_step_s = so.max_step_s > 0.0 ? so.max_step_s : so.dt_s;
+  const double dv = so.voltage_tolerance_v, dk = so.temperature_tolerance_k;
+  o.atol = {dv * b.bulkCapacitance(0.5), dv * b.params().Ccp, dv * b.params().Cs, dk, dk, dk};
+  LinearSixStates system(b.params());
+  CvodeIntegrator integrator(system, o);
+  auto y0 = problem->start.toArray();
+  for (auto _ : state) {
+    integrator.reset(0.0, y0.data());
+    for (int k = 0; k < 30; ++k) integrator.step(1e6);
+    benchmark::DoNotOptimize(integrator.state()[0]);
+  }
+  state.counters["steps"] =
+      static_cast<double>(integrator.totalSteps()) / static_cast<double>(state.iterations());
+  state.counters["time_per_step"] =
+      benchmark::Counter(static_cast<double>(integrator.totalSteps()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(Baseline_CvodeStepsOfALeg)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace pdm
