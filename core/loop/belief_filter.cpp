@@ -133,9 +133,18 @@ void BeliefFilter::resampleIfDegenerate() {
 void BeliefFilter::diagnose(const FaultDiagnosis& d, double growth_per_min,
                             std::optional<double> efficiency_sigma) {
   failed_motor_ = d.motor;
-  const double sigma = efficiency_sigma                      ? std::max(0.0, *efficiency_sigma)
-                       : prior_.fault.efficiency_sigma > 0.0 ? prior_.fault.efficiency_sigma
+  double sigma = 0.0;
+  if (efficiency_sigma) {
+    sigma = std::max(0.0, *efficiency_sigma);
+  } else {
+    // The prior's spread around the estimate, updated by what the samples since the change point measured
+    // (a product of Gaussians): DX's estimate is far tighter than the prior once it has averaged a few
+    // samples, and planning on the prior's spread would make every route after the fault needlessly timid.
+    const double prior = prior_.fault.efficiency_sigma > 0.0 ? prior_.fault.efficiency_sigma
                                                              : options_.efficiency_sigma_at_diagnosis;
+    const double se = estimateStandardError(d);
+    sigma = se > 0.0 ? 1.0 / std::sqrt(1.0 / (prior * prior) + 1.0 / (se * se)) : prior;
+  }
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     SeededRandom rng = cellRandom(seed_, SampleStream::Filter, i, kDiagnosis, 0);
     BeliefParticle& p = particles_[i];
@@ -146,6 +155,27 @@ void BeliefFilter::diagnose(const FaultDiagnosis& d, double growth_per_min,
     p.efficiency = std::clamp(e, 1e-3, eta_nominal_);
     p.growth_per_s = std::max(0.0, growth_per_min) / 60.0;
   }
+}
+
+double BeliefFilter::estimateStandardError(const FaultDiagnosis& d) const {
+  if (d.efficiency_samples < 1 || !(d.mean_current_a > 0.0) || !(d.mean_voltage_v > 0.0)) return 0.0;
+  const double si = sigmaWithFloor(sensors_.current_sigma_a, options_.current_floor_a);
+  const double sv = sigmaWithFloor(sensors_.voltage_sigma_v, options_.voltage_floor_v);
+  // The drive efficiency D = eta_n H / I of each sample carries the pack current's relative error and,
+  // through the healthy current H ~ P / V, the voltage's.
+  const double m = d.magnitude_estimate;
+  const double drive = eta_nominal_ - m * (eta_nominal_ - d.efficiency_estimate);
+  const double relative = std::hypot(si / d.mean_current_a, sv / d.mean_voltage_v);
+  const double se_drive = drive * relative / std::sqrt(static_cast<double>(d.efficiency_samples));
+  if (m <= 0.05) return se_drive;  // FaultDetector then takes the drive's efficiency as it is
+  // e = eta_n - (eta_n - D) / m: the magnitude's error enters too. The share m = (o - f) / (o + f) of each
+  // sample moves by 2 sigma sqrt(o^2 + f^2) / (o + f)^2 with the motor currents' noise.
+  double se_m = 0.0;
+  const double o = d.mean_other_motor_current_a, f = d.mean_failed_motor_current_a;
+  if (d.magnitude_samples > 0 && o + f > 0.0)
+    se_m = 2.0 * si * std::hypot(o, f) / ((o + f) * (o + f)) /
+           std::sqrt(static_cast<double>(d.magnitude_samples));
+  return std::hypot(se_drive / m, (eta_nominal_ - drive) / (m * m) * se_m);
 }
 
 BeliefSummary BeliefFilter::summary() const {

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// DX's belief (docs/mission_loop.md#dx-detection-isolation-belief): a bootstrap particle filter over the battery circuit's charges
-// (hence SoC), the pack and motor temperatures and, once a fault is diagnosed, the surviving efficiency.
-// Particles start as prior draws of the scenario's `uncertainty` block (the filter stream of the flight's
-// seed); each telemetry sample propagates them (ParticlePropagator), adds process noise and multiplies each
-// weight by the Gaussian likelihood of the measured voltage, pack current and temperatures, with the sensor
-// sigmas given explicitly (never inferred). Systematic resampling when the effective sample size falls
-// below a share of N. Its particles seed the decision maker's planning samples. Deterministic given the
-// seed; one instance per flight; not thread-safe.
+// DX's belief (docs/mission_loop.md#dx-detection-isolation-belief): a bootstrap particle filter over the
+// battery circuit's charges (hence SoC), the pack and motor temperatures and, once a fault is diagnosed, the
+// surviving efficiency. Particles start as prior draws of the scenario's `uncertainty` block (the filter
+// stream of the flight's seed); each telemetry sample propagates them (ParticlePropagator), adds process
+// noise and multiplies each weight by the Gaussian likelihood of the measured voltage, pack current and
+// temperatures, with the sensor sigmas given explicitly (never inferred). Systematic resampling when the
+// effective sample size falls below a share of N. Its particles seed the decision maker's planning samples.
+// Deterministic given the seed; one instance per flight; not thread-safe.
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -65,7 +65,8 @@ class BeliefFilter {
   // Propagates to z.t_s (from the previous sample) and weights by z.
   void update(const TelemetrySample& z);
   // From now on every particle carries the diagnosed fault: motor, magnitude and an efficiency drawn around
-  // the estimate with `efficiency_sigma` (default: the prior's, or the option's when that is 0; 0 = exact).
+  // the estimate with `efficiency_sigma` (0 = exact). By default the spread is the prior's (or the option's
+  // when that is 0) combined with the estimate's own standard error (estimateStandardError).
   void diagnose(const FaultDiagnosis& d, double growth_per_min, std::optional<double> efficiency_sigma = {});
 
   [[nodiscard]] const std::vector<BeliefParticle>& particles() const { return particles_; }
@@ -78,6 +79,9 @@ class BeliefFilter {
 
   // The log-likelihood of measurement z given a particle's prediction (the weight update, exposed for tests).
   [[nodiscard]] double logLikelihood(const PredictedMeasurement& m, const TelemetrySample& z) const;
+  // The standard error of DX's efficiency estimate from the sensors' noise as this filter models it (each
+  // sigma with its floor) over the samples the estimate averaged; 0 when it averaged none.
+  [[nodiscard]] double estimateStandardError(const FaultDiagnosis& d) const;
 
  private:
   void addProcessNoise(BeliefParticle& p, double dt_s, SeededRandom& rng) const;

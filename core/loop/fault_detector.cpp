@@ -92,7 +92,8 @@ FaultDiagnosis FaultDetector::diagnose(int motor, double t_s, double change_poin
   f.onset_estimate_s = change_point_s;
   f.statistic = cusum_[motor - 1];
   // Estimates from the samples after the change point.
-  double share_sum = 0.0, eta_sum = 0.0;
+  double share_sum = 0.0, eta_sum = 0.0, current_sum = 0.0, voltage_sum = 0.0, failed_sum = 0.0,
+         other_sum = 0.0;
   int n_share = 0, n_eta = 0;
   for (const TelemetrySample& z : recent_) {
     if (z.t_s <= f.onset_estimate_s) continue;
@@ -100,17 +101,31 @@ FaultDiagnosis FaultDetector::diagnose(int motor, double t_s, double change_poin
     const double other = motor == 1 ? z.motor2_current_a : z.motor1_current_a;
     if (failed + other > 1e-6) {
       share_sum += std::clamp((other - failed) / (other + failed), 0.0, 1.0);
+      failed_sum += failed;
+      other_sum += other;
       ++n_share;
     }
     const double healthy = healthyCurrentA(z);
     if (healthy > 0.0 && z.current_a > 1e-6) {
       eta_sum += vehicle_.eta_m_nominal * healthy / z.current_a;
+      current_sum += z.current_a;
+      voltage_sum += z.voltage_v;
       ++n_eta;
     }
   }
   const double eta_nominal = vehicle_.eta_m_nominal;
   f.magnitude_estimate = n_share ? share_sum / n_share : 1.0;
   const double eta_drive = n_eta ? std::clamp(eta_sum / n_eta, 1e-3, eta_nominal) : eta_nominal;
+  f.efficiency_samples = n_eta;
+  f.magnitude_samples = n_share;
+  if (n_share) {
+    f.mean_failed_motor_current_a = failed_sum / n_share;
+    f.mean_other_motor_current_a = other_sum / n_share;
+  }
+  if (n_eta) {
+    f.mean_current_a = current_sum / n_eta;
+    f.mean_voltage_v = voltage_sum / n_eta;
+  }
   // eta_drive = eta_nominal - m (eta_nominal - e): the surviving efficiency e of the fully developed fault.
   f.efficiency_estimate =
       f.magnitude_estimate > 0.05

@@ -1,21 +1,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// DX's detection and isolation (docs/mission_loop.md#dx-detection-isolation-belief): the nominal (healthy) vehicle splits the pack
-// current equally between its motors, so the residual of each motor's measured current against that
-// prediction is zero-mean noise while healthy, and a motor that loses power shows a negative residual with
-// its twin's positive. For each motor j a one-sided CUSUM (Page) on g_j = (I_other - I_j) / (sqrt 2 sigma_I)
-// - k accumulates evidence that j failed; it alarms when the sum stays above h for `persistence`
-// consecutive samples, which isolates j. The magnitude and the surviving efficiency are then estimated from
-// the samples since the change point: the share of the current j lost, and the drive efficiency implied
-// by the measured pack current against the healthy current the commanded thrust needs. The current noise
-// is always given explicitly.
-// Several faults (docs/simulator.md, "Several faults"): after the first alarm a second stage watches the
-// pack current against the diagnosed drive (its ratio to the healthy current, learnt over a reference
-// window) with a one-sided CUSUM of the same drift, threshold and persistence; a further loss of
-// efficiency of the failed motor (a second fault of it, or growth) raises a further diagnosis of the same
-// motor, re-estimated from the samples after the new change point, and the stage starts again. A fault of
-// the other motor leaves no motor driving: the flight fails at its onset, so there is nothing to detect.
-// Not thread-safe.
+// DX's detection and isolation (docs/mission_loop.md#dx-detection-isolation-belief): the nominal (healthy)
+// vehicle splits the pack current equally between its motors, so the residual of each motor's measured
+// current against that prediction is zero-mean noise while healthy, and a motor that loses power shows a
+// negative residual with its twin's positive. For each motor j a one-sided CUSUM (Page) on
+// g_j = (I_other - I_j) / (sqrt 2 sigma_I) - k accumulates evidence that j failed; it alarms when the sum
+// stays above h for `persistence` consecutive samples, which isolates j. The magnitude and the surviving
+// efficiency are then estimated from the samples since the change point: the share of the current j lost, and
+// the drive efficiency implied by the measured pack current against the healthy current the commanded thrust
+// needs. The current noise is always given explicitly. Several faults (docs/simulator.md, "Several faults"):
+// after the first alarm a second stage watches the pack current against the diagnosed drive (its ratio to the
+// healthy current, learnt over a reference window) with a one-sided CUSUM of the same drift, threshold and
+// persistence; a further loss of efficiency of the failed motor (a second fault of it, or growth) raises a
+// further diagnosis of the same motor, re-estimated from the samples after the new change point, and the
+// stage starts again. A fault of the other motor leaves no motor driving: the flight fails at its onset, so
+// there is nothing to detect. Not thread-safe.
 #include <deque>
 #include <optional>
 
@@ -51,6 +50,15 @@ struct FaultDiagnosis {
   double magnitude_estimate = 1.0;   // in [0, 1]
   double efficiency_estimate = 0.0;  // the surviving efficiency when fully developed (the descriptor's)
   double statistic = 0.0;            // the CUSUM at the alarm, in standard deviations
+  // What the estimates averaged, so that their standard errors can be told from the sensors' noise
+  // (BeliefFilter::estimateStandardError): the samples since the change point behind each estimate, and
+  // their mean pack current, voltage and motor currents.
+  int efficiency_samples = 0;
+  int magnitude_samples = 0;
+  double mean_current_a = 0.0;
+  double mean_voltage_v = 0.0;
+  double mean_failed_motor_current_a = 0.0;
+  double mean_other_motor_current_a = 0.0;
 };
 
 class FaultDetector {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mission/mission_flight.h"
 #include "support/test_scenarios.h"
 #include "uncertainty/sample_problem.h"
 
@@ -102,6 +103,49 @@ TEST(BeliefFilter, SameSeedSameParticlesAndDrawIsAResampling) {
   const auto drawn = a.draw(500, 1);
   ASSERT_EQ(drawn.size(), 500u);
   for (const BeliefParticle& p : drawn) EXPECT_LT(p.origin, a.particles().size());
+}
+
+// After a diagnosis the particles' efficiency spreads by the prior's sigma combined with DX's own standard
+// error (a product of Gaussians), not by the prior's alone: three samples at 15 A and 22 V with the default
+// sensors (0.2 A, 0.05 V, each widened by the filter's floors) pin the efficiency to about 0.004, where the
+// preset's prior says 0.03. Without samples behind the estimate, the prior's spread stays.
+TEST(BeliefFilter, EfficiencySpreadsByThePriorUpdatedByTheEstimatesStandardError) {
+  const FilterFixture f;
+  const SensorSettings sensors;
+  FaultDiagnosis d;
+  d.motor = 2;
+  d.magnitude_estimate = 1.0;
+  d.efficiency_estimate = 0.4;
+  d.efficiency_samples = 3;
+  d.mean_current_a = 15.0;
+  d.mean_voltage_v = 22.0;
+  const double prior = f.scenario.uncertainty->fault.efficiency_sigma;
+  ASSERT_GT(prior, 0.0);
+  // By hand: the relative error of one sample's drive efficiency, over sqrt(3) samples, times 0.4.
+  const double relative = std::hypot(std::hypot(0.2, 0.05) / 15.0, std::hypot(0.05, 0.01) / 22.0);
+  const double se = 0.4 * relative / std::sqrt(3.0);
+  BeliefFilter measured(*f.takeoff, *f.scenario.uncertainty, sensors, 5);
+  EXPECT_NEAR(measured.estimateStandardError(d), se, 1e-12);
+  // With the magnitude's three samples too (the failed motor at 0 A, its twin at 15 A), the magnitude's
+  // error 2 sigma / 15 / sqrt(3) enters times d e / d m = eta_n - 0.4.
+  FaultDiagnosis with_magnitude = d;
+  with_magnitude.magnitude_samples = 3;
+  with_magnitude.mean_other_motor_current_a = 15.0;
+  const double se_m = 2.0 * std::hypot(0.2, 0.05) / 15.0 / std::sqrt(3.0);
+  const double eta_n = missionVehicle(f.scenario).eta_m_nominal;
+  EXPECT_NEAR(measured.estimateStandardError(with_magnitude), std::hypot(se, (eta_n - 0.4) * se_m), 1e-12);
+  measured.diagnose(d, 0.0);
+  const double posterior = 1.0 / std::sqrt(1.0 / (prior * prior) + 1.0 / (se * se));
+  // The sd of 200 equally weighted normal draws has a relative standard error of 1 / sqrt(2 x 199) = 0.05:
+  // 20 % is four of them.
+  EXPECT_NEAR(measured.summary().efficiency_sd, posterior, 0.2 * posterior);
+  EXPECT_LT(measured.summary().efficiency_sd, 0.25 * prior);
+
+  d.efficiency_samples = 0;
+  BeliefFilter unmeasured(*f.takeoff, *f.scenario.uncertainty, sensors, 5);
+  EXPECT_EQ(unmeasured.estimateStandardError(d), 0.0);
+  unmeasured.diagnose(d, 0.0);
+  EXPECT_NEAR(unmeasured.summary().efficiency_sd, prior, 0.2 * prior);
 }
 
 }  // namespace

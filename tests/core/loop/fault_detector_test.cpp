@@ -5,10 +5,12 @@
 
 #include <optional>
 
+#include "loop/belief_filter.h"
 #include "loop/sensor_model.h"
 #include "loop/truth_vehicle.h"
 #include "mission/mission_flight.h"
 #include "support/test_scenarios.h"
+#include "uncertainty/sample_problem.h"
 
 namespace pdm {
 namespace {
@@ -74,6 +76,32 @@ TEST(FaultDetector, SeededFaultIsDetectedAndIsolatedToTheRightMotor) {
       EXPECT_NEAR(r.diagnosis->efficiency_estimate, 0.4, 0.02);
     }
   }
+}
+
+// DX's efficiency estimate is no further from the truth than the standard error the belief gives it
+// (BeliefFilter::estimateStandardError): over ten seeds of the paper's fault (0.4), the mean of
+// z^2 = ((estimate - 0.4) / se)^2 stays below 2.05, the 97.5 % quantile of chi^2(10) / 10 that an honest
+// standard error meets. A standard error half the true one would give about 4: the belief would then be
+// overconfident and every route after the fault would plan on a spread the estimate does not have.
+TEST(FaultDetector, TheEfficiencyEstimateIsWithinTheBeliefsStandardError) {
+  Scenario sc = test::bundledScenario("paper-10wp-uncertain");
+  const SensorSettings sensors = sc.sensors.value_or(SensorSettings{});
+  Scenario takeoff_scenario = sc;
+  takeoff_scenario.faults.clear();
+  const auto takeoff = takeOffProblem(*buildReplanningProblem(takeoff_scenario));
+  const BeliefFilter belief(*takeoff, *sc.uncertainty, sensors, 1);
+  double z2 = 0.0;
+  constexpr int kSeeds = 10;
+  for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
+    const DetectorRun r = runDetector(sc, seed);
+    ASSERT_TRUE(r.diagnosis.has_value()) << "seed " << seed;
+    ASSERT_GE(r.diagnosis->efficiency_samples, 1) << "seed " << seed;
+    const double se = belief.estimateStandardError(*r.diagnosis);
+    ASSERT_GT(se, 0.0) << "seed " << seed;
+    const double z = (r.diagnosis->efficiency_estimate - 0.4) / se;
+    z2 += z * z;
+  }
+  EXPECT_LT(z2 / kSeeds, 2.05);
 }
 
 TEST(FaultDetector, RejectsInvalidOptions) {
