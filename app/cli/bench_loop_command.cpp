@@ -4,12 +4,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <mutex>
 
 #include "bench_figures.h"
 #include "bench_runner.h"
 #include "io/number_text.h"
+#include "loop/campaign_run.h"
 #include "loop/flight_runner.h"
 #include "loop_statistics.h"
 #include "parallel/worker_pool.h"
@@ -29,6 +31,7 @@ struct LoopBenchArgs {
   std::string scenarios = PDM_SOURCE_DIR "/scenarios";
   std::vector<std::string> names = {"paper-10wp", "random-20wp-s1"};
   std::vector<std::string> params;  // NAME=VALUE: the DM's beam parameters (e.g. max_width=8)
+  bool recompute_bands = false;     // every band in every flight, as before the sharing (for comparison)
 };
 
 struct ScenarioFigures {
@@ -37,25 +40,44 @@ struct ScenarioFigures {
   DetectionStatistics dx;
   std::vector<double> delays;  // sorted, for the figure
   double wall_s = 0.0;
+  long bands_computed = 0, band_hits = 0;  // take-off bands: computed, and shared by another mode
+  std::vector<std::pair<std::string, std::vector<FlightResult>>> flights;  // by mode, by seed
 };
 
-// Flights seed .. seed + runs - 1 of `sc`, in parallel, one thread each (slot k written by flight k only).
-std::vector<FlightResult> flyAll(const Scenario& sc, FlightOptions o, const LoopBenchArgs& a, int threads,
-                                 const std::string& label) {
-  o.dm.threads = 1;
-  o.record_log = false;
-  o.record_telemetry = false;
-  std::vector<FlightResult> out(static_cast<std::size_t>(a.runs));
-  std::mutex m;
+// One mode of the bench: its flights of seeds seed .. seed + runs - 1.
+struct ModeFlights {
+  std::string label;
+  const Scenario* scenario = nullptr;
+  FlightOptions options;
+  std::vector<FlightResult> flights;
   int done = 0;
+};
+
+// Every flight of every mode on one pool, in the order of `modes` and by seed within a mode, one thread
+// each; slot (mode, k) is written by its flight only, so the results do not depend on the thread count or
+// on the order. One pool rather than one per mode: no core waits for a mode's last flight.
+void flyModes(std::vector<ModeFlights>& modes, const LoopBenchArgs& a, int threads, const std::string& name) {
+  const auto runs = static_cast<std::size_t>(a.runs);
+  for (ModeFlights& m : modes) {
+    m.options.dm.threads = 1;
+    m.options.record_log = false;
+    m.options.record_telemetry = false;
+    m.flights.assign(runs, FlightResult{});
+  }
+  std::mutex progress;
   WorkerPool pool(threads);
-  pool.parallelFor(out.size(), [&](std::size_t k) {
-    out[k] = flyMission(sc, a.seed + k, o);
-    std::lock_guard<std::mutex> lock(m);
-    std::fprintf(stderr, "\r  %s: %d of %d   ", label.c_str(), ++done, a.runs);
+  pool.parallelFor(modes.size() * runs, [&](std::size_t job) {
+    ModeFlights& m = modes[job / runs];
+    const std::size_t k = job % runs;
+    m.flights[k] = flyMission(*m.scenario, a.seed + k, m.options);
+    const std::lock_guard<std::mutex> lock(progress);
+    ++m.done;
+    std::string line = "\r  " + name + ":";
+    for (const ModeFlights& each : modes)
+      line += " " + each.label + " " + std::to_string(each.done) + "/" + std::to_string(a.runs);
+    std::fprintf(stderr, "%s   ", line.c_str());
   });
   std::fprintf(stderr, "\n");
-  return out;
 }
 
 std::string opt(const std::optional<double>& v) {
@@ -96,7 +118,8 @@ void writeMarkdown(const std::vector<ScenarioFigures>& rows, const LoopBenchArgs
          << fixedNumber(m.reward_mean, 1) << " | " << fixedNumber(m.replans_per_flight, 2) << " |\n";
   md << "\n";
   for (const ScenarioFigures& s : rows)
-    md << "- " << s.name << ": " << fixedNumber(s.wall_s, 0) << " s of wall time\n";
+    md << "- " << s.name << ": " << fixedNumber(s.wall_s, 0) << " s of wall time; take-off bands computed "
+       << s.bands_computed << ", shared " << s.band_hits << "\n";
 }
 
 void writeCsv(const std::vector<ScenarioFigures>& rows, std::ostream& csv) {
@@ -111,6 +134,23 @@ void writeCsv(const std::vector<ScenarioFigures>& rows, std::ostream& csv) {
           << "," << opt(s.dx.delay_p95_s) << "," << shortestNumber(s.dx.isolation_accuracy) << ","
           << s.dx.healthy_flights << "," << s.dx.false_alarms << "," << shortestNumber(s.dx.soc_rmse_mean)
           << "," << opt(s.dx.efficiency_abs_error_mean) << "\n";
+}
+
+// Every flight, one line each (runs.csv's fields after the scenario and mode, and the waypoints visited):
+// the per-seed figures behind the tables, to compare two runs flight by flight.
+void writeRunsCsv(const std::vector<ScenarioFigures>& rows, std::ostream& csv) {
+  csv << "scenario,mode," << kRunsCsvHeader << ",visited\n";
+  for (const ScenarioFigures& s : rows)
+    for (const auto& [mode, flights] : s.flights)
+      for (const FlightResult& f : flights) {
+        const CampaignRun r = campaignRun(f);
+        std::string visited;
+        for (int id : f.visited) visited += (visited.empty() ? "" : " ") + std::to_string(id);
+        csv << s.name << "," << mode << "," << r.seed << "," << missionOutcomeName(r.outcome) << ","
+            << shortestNumber(r.reward) << "," << shortestNumber(r.duration_s) << ","
+            << opt(r.detection_delay_s) << "," << r.replans << "," << r.false_alarms << "," << visited
+            << "\n";
+      }
 }
 
 // The DM's beam parameters with every --param applied; false (after saying why) when one is malformed.
@@ -150,17 +190,34 @@ ScenarioFigures flyScenario(Scenario sc, const Scenario& preset, const PlannerPa
   deterministic.dm.risk_aware = false;
   Scenario healthy = sc;
   healthy.faults.clear();
+  // The four modes coincide until the fault: the take-off route's band is computed once per seed (the
+  // open loop, which never consults the trigger, computes none).
+  const auto bands = std::make_shared<BandCache>();
+  if (a.recompute_bands)
+    open.record_bands = true;  // which makes the open loop compute its bands again
+  else
+    for (FlightOptions* o : {&closed, &deterministic}) o->dm.first_band_cache = bands;
+  FlightOptions healthy_options = closed;
+  // The open loop first: its full-quality replanning on the exact fault is the longest flight.
+  std::vector<ModeFlights> modes = {{"open loop", &sc, open, {}, 0},
+                                    {"closed loop", &sc, closed, {}, 0},
+                                    {"deterministic", &sc, deterministic, {}, 0},
+                                    {"healthy", &healthy, healthy_options, {}, 0}};
+  flyModes(modes, a, threads, name);
+  const auto& o = modes[0].flights;
+  const auto& c = modes[1].flights;
+  const auto& d = modes[2].flights;
+  const auto& h = modes[3].flights;
   ScenarioFigures s;
   s.name = name;
-  const auto c = flyAll(sc, closed, a, threads, name + " closed loop");
-  const auto o = flyAll(sc, open, a, threads, name + " open loop");
-  const auto d = flyAll(sc, deterministic, a, threads, name + " deterministic");
-  const auto h = flyAll(healthy, closed, a, threads, name + " healthy");
   s.modes = {modeStatistics("closed loop", c), modeStatistics("open loop", o),
              modeStatistics("deterministic planner", d)};
+  s.band_hits = bands->hits();
+  s.bands_computed = bands->computed();
   s.dx = detectionStatistics(c, h);
   for (const FlightResult& f : c)
     if (f.detection_delay_s) s.delays.push_back(*f.detection_delay_s);
+  for (std::size_t m : {1, 0, 2, 3}) s.flights.emplace_back(modes[m].label, std::move(modes[m].flights));
   std::sort(s.delays.begin(), s.delays.end());
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return s;
@@ -212,9 +269,15 @@ int run(const LoopBenchArgs& a) {
   auto& [md, csv] = *tables;
   writeMarkdown(rows, a, md);
   writeCsv(rows, csv);
+  std::ofstream runs_csv(a.out + "/loop_runs.csv");
+  writeRunsCsv(rows, runs_csv);
+  if (!runs_csv) {
+    std::cerr << "pdm bench loop: cannot write " << a.out << "/loop_runs.csv\n";
+    return kExitFailed;
+  }
   writeMarkdown(rows, a, std::cout);
   if (figuresAvailable() && !writeDelayFigure(rows, a)) return kExitFailed;
-  std::cerr << "pdm bench loop: wrote " << a.out << "/loop_tables.{md,csv}"
+  std::cerr << "pdm bench loop: wrote " << a.out << "/loop_tables.{md,csv}, loop_runs.csv"
             << (figuresAvailable() ? ", loop_detection_delay.png" : "") << "\n";
   return kExitOk;
 }
@@ -228,7 +291,8 @@ void addBenchLoopCommand(CLI::App& bench, CommandContext& ctx) {
       "The mission loop on paper-10 and random-20wp-s1 with the uncertainty preset: detection delay, "
       "isolation, false alarms, estimation errors, and the closed loop against the open loop and the "
       "deterministic planner on the same truth seeds");
-  sub->add_option("--out", args->out, "directory for loop_tables.md / .csv and loop_detection_delay.png")
+  sub->add_option("--out", args->out,
+                  "directory for loop_tables.md / .csv, loop_runs.csv and loop_detection_delay.png")
       ->capture_default_str();
   sub->add_option("--runs", args->runs, "truth seeds per scenario and mode")->capture_default_str();
   sub->add_option("--seed", args->seed, "the first truth seed")->capture_default_str();
@@ -240,6 +304,9 @@ void addBenchLoopCommand(CLI::App& bench, CommandContext& ctx) {
       ->capture_default_str();
   sub->add_option("--scenario", args->names,
                   "a bundled scenario's name (repeatable; default: paper-10wp and random-20wp-s1)");
+  sub->add_flag("--recompute-bands", args->recompute_bands,
+                "compute every deviation band in every flight (the take-off band once per mode, the open "
+                "loop's unused ones): the same figures, slower; for comparison");
   sub->add_option("--param", args->params,
                   "NAME=VALUE: a parameter of the DM's beam planner in every mode (e.g. max_width=8)");
   sub->callback([&ctx, args] { runGuarded(ctx, "bench", [&] { return run(*args); }); });

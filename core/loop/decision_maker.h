@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// DM (docs/mission_loop.md#dm-decisions): replans from the belief with the selected planner (default `beam`) at
-// risk, the planning samples being the belief filter's particles (each with a wind and gust path of its
+// DM (docs/mission_loop.md#dm-decisions): replans from the belief with the selected planner (default `beam`)
+// at risk, the planning samples being the belief filter's particles (each with a wind and gust path of its
 // own), and stores the chosen route's predicted deviation band (dm.deviation_band quantiles of >= 500
 // belief samples) in its deviation trigger. Decisions are plain data carrying everything the flight log
 // needs; the planner's wall time is kept apart (it is never logged). Deterministic given its inputs (no
@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "loop/band_cache.h"
 #include "loop/belief_filter.h"
 #include "loop/belief_problem.h"
 #include "loop/deviation_trigger.h"
@@ -37,7 +38,13 @@ struct DecisionMakerOptions {
   double band_dt_s = 1.0;  // the band's grid: the telemetry interval
   long max_calls = 0;      // a budget of simulator calls per replanning (0: none)
   bool risk_aware = true;  // false: plan on the belief's mean alone (the deterministic planner)
-  StopCondition stop;      // a Cancel of the whole flight also stops a replanning (copies share the token)
+  // false: no band is computed nor stored (the trigger is never armed; lastBand() stays null): for a flight
+  // that never consults the trigger (the open loop) and does not record its bands.
+  bool bands = true;
+  // When set, the first band of the flight (the take-off route's) is looked up here before it is computed:
+  // flights of other modes on the same seed and DM world share it (loop/band_cache.h).
+  std::shared_ptr<BandCache> first_band_cache;
+  StopCondition stop;  // a Cancel of the whole flight also stops a replanning (copies share the token)
   DmSettings dm;
   UncertaintySettings uncertainty;
   [[nodiscard]] bool valid() const {
@@ -49,8 +56,8 @@ struct Decision {
   double t_s = 0.0;
   ReplanReason reason = ReplanReason::FaultDetected;
   BeliefSummary belief;
-  bool has_solution = false;  // false: no route met the risk; DM heads home directly
-  std::vector<int> route;     // ids to fly, ending at home
+  bool has_solution = false;                   // false: no route met the risk; DM heads home directly
+  std::vector<int> route;                      // ids to fly, ending at home
   PlanStatus status = PlanStatus::Infeasible;  // the planner's (its name only in the flight log)
   double predicted_reward = 0.0;
   int failures = 0;  // of the planning samples, on the chosen route

@@ -102,6 +102,9 @@ class Flight {
     d.uncertainty = prior_;
     d.band_dt_s = dt_s_;
     d.stop = o.stop;
+    // The open loop never consults the trigger: its bands would be computed for nothing (every decision and
+    // outcome is the same without them), unless they are recorded.
+    if (o.open_loop && !o.record_bands) d.bands = false;
     return d;
   }
 

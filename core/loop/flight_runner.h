@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Flies one mission of the loop (docs/mission_loop.md, paper Figure 1): the truth vehicle sends telemetry on the
-// sensors' grid; DX (the fault detector) and the belief filter read it; DM replans on a detected fault and
-// on the deviation trigger; each new route reaches the vehicle dm.latency_s of mission time after the
+// Flies one mission of the loop (docs/mission_loop.md, paper Figure 1): the truth vehicle sends telemetry on
+// the sensors' grid; DX (the fault detector) and the belief filter read it; DM replans on a detected fault
+// and on the deviation trigger; each new route reaches the vehicle dm.latency_s of mission time after the
 // decision (or the planner's wall time with `latency_wall`, which is then not reproducible), the vehicle
 // holding its route meanwhile. The runner is the rehearsal's referee: it alone sees both the truth and the
 // observations, to log and score; DX and DM get only telemetry. `open_loop` is the paper's setting: the
@@ -26,8 +26,9 @@ struct FlightOptions {
   bool open_loop = false;
   bool latency_wall = false;
   bool record_telemetry = true;
-  bool record_log = true;        // FlightResult::events (the event log; the JSON Lines are written from it)
-  bool record_bands = false;     // FlightResult::bands: DM's stored band of every route
+  bool record_log = true;     // FlightResult::events (the event log; the JSON Lines are written from it)
+  bool record_bands = false;  // FlightResult::bands: DM's stored band of every route (the open loop
+                              // computes its bands only then: it never consults the trigger)
   // requestStop() from any thread (the station's Cancel) ends the flight at its next telemetry sample and
   // stops a replanning in progress; flyMission then throws FlightCancelled.
   StopCondition stop;
