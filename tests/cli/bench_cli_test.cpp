@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `pdm bench paper`, `large`, `preflight`, `loop` and `latency` end to end, on small settings: the files they promise, the
-// paper's figures beside ours, and exit 2 on bad options.
+// `pdm bench paper`, `large`, `preflight`, `loop` and `latency` end to end, on small settings: the files they
+// promise, the paper's figures beside ours, and exit 2 on bad options.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "cli_temp_dir.h"
 #include "run_pdm.h"
@@ -38,7 +39,8 @@ TEST(BenchCli, PaperWritesTablesBesideThePapersFiguresAndTheAnytimeCurves) {
 
 TEST(BenchCli, LargeProvesTheBundledOptimaAndComparesTheHeuristicWithThem) {
   CliTempDir dir("bench_large");
-  const auto r = runPdm("bench large --generated 1 --runs 1 --budget 0.5 --threads 2 --out " + dir.quoted("out"));
+  const auto r =
+      runPdm("bench large --generated 1 --runs 1 --budget 0.5 --threads 2 --out " + dir.quoted("out"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string md = readWholeFile(dir / "out/large_tables.md");
   for (const char* row : {"random-15wp-s1", "random-20wp-s1", "random-25wp-s1", "generated-25wp-s2"})
@@ -54,7 +56,8 @@ TEST(BenchCli, LargeProvesTheBundledOptimaAndComparesTheHeuristicWithThem) {
 TEST(BenchCli, PreflightWritesTheTableTheFractionsOfTheBestKnownAndTheAnytimeCurves) {
   CliTempDir dir("bench_preflight");
   const auto r = runPdm(
-      "bench preflight --long 600 --long-legs 3000 --budgets 0.2,0.4 --scenario preflight-15wp-s2 --threads 2 "
+      "bench preflight --long 600 --long-legs 3000 --budgets 0.2,0.4 --scenario preflight-15wp-s2 --threads "
+      "2 "
       "--out " +
       dir.quoted("out"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -66,7 +69,8 @@ TEST(BenchCli, PreflightWritesTheTableTheFractionsOfTheBestKnownAndTheAnytimeCur
   const std::string csv = readWholeFile(dir / "out/preflight_tables.csv");
   EXPECT_EQ(csv.rfind("scenario,waypoints,best_known,planner,budget_s,reward,fraction,status", 0), 0u) << csv;
   EXPECT_NE(csv.find("preflight-15wp-s2,15,1053,exact,600,1053,1,optimal"), std::string::npos) << csv;
-  EXPECT_EQ(readWholeFile(dir / "out/anytime_preflight-15wp-s2.csv").rfind("planner,seconds,best_reward\n", 0), 0u);
+  EXPECT_EQ(
+      readWholeFile(dir / "out/anytime_preflight-15wp-s2.csv").rfind("planner,seconds,best_reward\n", 0), 0u);
   // The certificate: an upper bound no route beats (so never below the proven optimum), and its gap.
   EXPECT_NE(md.find("| preflight-15wp-s2 | 15 | 1053 | exact (optimal) | "), std::string::npos) << md;
   EXPECT_NE(md.find("the proven optimality gap"), std::string::npos) << md;
@@ -87,22 +91,53 @@ TEST(BenchCli, PreflightWritesTheTableTheFractionsOfTheBestKnownAndTheAnytimeCur
 // A tiny `bench loop`: one truth seed, few samples; the figures themselves come from `--runs 200`.
 TEST(BenchCli, LoopWritesItsTables) {
   const test::CliTempDir dir("bench_loop");
-  const auto r = runPdm("bench loop --runs 1 --samples 2 --band-samples 20 --threads 2 --param max_width=8 --out " +
-                        dir.quoted("out"));
+  const auto r =
+      runPdm("bench loop --runs 1 --samples 2 --band-samples 20 --threads 2 --param max_width=8 --out " +
+             dir.quoted("out"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string md = test::readWholeFile(dir / "out" / "loop_tables.md");
   EXPECT_NE(md.find("Beam's parameters: `max_width=8`."), std::string::npos) << md;
-  for (const char* row : {"| paper-10wp | 1 / 1 |", "| paper-10wp | closed loop |", "| paper-10wp | open loop |",
-                          "| random-20wp-s1 | deterministic planner |"})
+  for (const char* row : {"| paper-10wp | 1 / 1 |", "| paper-10wp | closed loop |",
+                          "| paper-10wp | open loop |", "| random-20wp-s1 | deterministic planner |"})
     EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
   const std::string csv = test::readWholeFile(dir / "out" / "loop_tables.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);  // header + 2 scenarios x 3 modes
 }
 
+// The figures are a pure function of scenario and seeds, flight by flight: the same on 1 and 2 threads, and
+// with every band computed again in every flight (the work the shared take-off band and the open loop's
+// skipped bands save).
+TEST(BenchCli, LoopIsTheSameOnOneAndTwoThreadsAndWithItsBandsRecomputed) {
+  const test::CliTempDir dir("bench_loop_same");
+  const std::string common =
+      "bench loop --scenario paper-10wp --runs 2 --samples 4 --band-samples 40 --param max_width=4 ";
+  const std::pair<const char*, const char*> runs_of[] = {
+      {"--threads 1", "one"}, {"--threads 2", "two"}, {"--threads 2 --recompute-bands", "again"}};
+  for (const auto& [options, out] : runs_of) {
+    const auto r = runPdm(common + options + " --out " + dir.quoted(out));
+    ASSERT_EQ(r.exit_code, 0) << options << "\n" << r.err;
+  }
+  const std::string runs = readWholeFile(dir / "one/loop_runs.csv");
+  EXPECT_EQ(runs.rfind("scenario,mode,seed,outcome,reward,", 0), 0u) << runs;
+  EXPECT_EQ(std::count(runs.begin(), runs.end(), '\n'), 1 + 4 * 2);  // header + 4 modes x 2 seeds
+  const std::string tables = readWholeFile(dir / "one/loop_tables.csv");
+  for (const char* other : {"two", "again"}) {
+    EXPECT_EQ(readWholeFile(dir / other / "loop_runs.csv"), runs) << other;
+    EXPECT_EQ(readWholeFile(dir / other / "loop_tables.csv"), tables) << other;
+  }
+  // Per seed one take-off band, shared by the deterministic and healthy flights; none when recomputed.
+  EXPECT_NE(readWholeFile(dir / "two/loop_tables.md").find("take-off bands computed 2, shared 4"),
+            std::string::npos);
+  EXPECT_NE(readWholeFile(dir / "again/loop_tables.md").find("take-off bands computed 0, shared 0"),
+            std::string::npos);
+}
+
 TEST(BenchCli, LatencyComparesTodaysPathWithTheNewOneAndWritesItsTables) {
   CliTempDir dir("bench_latency");
-  const auto r = runPdm("bench latency --scenario paper-10wp --generated 0 --planner exact --samples 10 --threads 2 "
-                        "--out " + dir.quoted("out"));
+  const auto r = runPdm(
+      "bench latency --scenario paper-10wp --generated 0 --planner exact --samples 10 --threads 2 "
+      "--out " +
+      dir.quoted("out"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string md = readWholeFile(dir / "out/latency_tables.md");
   EXPECT_NE(md.find("| paper-10wp | 10 | exact | optimal |"), std::string::npos) << md;
