@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Deviation bands computed once and shared by flights (docs/mission_loop.md, "Campaigns"): the flights of
+// Deviation bands computed once and shared by flights (docs/mission_loop.md#dm-decisions): the flights of
 // `bench loop`'s modes on one truth seed coincide until the fault, so the band of the take-off route is the
 // same Monte Carlo in each. Keyed by the exact bytes of the band's inputs (DecisionMaker builds the key), so
 // a hit returns the very curves a computation would. One cache per DM world (a scenario without its faults
