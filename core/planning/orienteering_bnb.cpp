@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -52,6 +53,22 @@ bool invariant(const OrienteeringLp::Query& q, const Symmetry& g, std::size_t en
   return closed(q.arcs_off) && closed(q.arcs_on);
 }
 
+// The least bound that still beats `incumbent` once rounded down (every bound below it prunes): a node's cut
+// loop may stop there rather than at the incumbent itself. Found by bisection on `round_down` (monotone);
+// the incumbent itself when nothing above it rounds down to it.
+double pruneBelow(double incumbent, const std::function<double(double)>& round_down) {
+  if (!std::isfinite(incumbent)) return incumbent;
+  double lo = incumbent, hi = incumbent + std::max(1.0, std::abs(incumbent));
+  for (int k = 0; k < 60 && !(round_down(hi) > incumbent); ++k) hi = incumbent + 2.0 * (hi - incumbent);
+  if (!(round_down(hi) > incumbent)) return incumbent;
+  for (int k = 0; k < 60; ++k) {  // invariant: round_down(lo) <= incumbent < round_down(hi)
+    const double mid = 0.5 * (lo + hi);
+    if (!(mid > lo && mid < hi)) break;
+    (round_down(mid) > incumbent ? hi : lo) = mid;
+  }
+  return lo;
+}
+
 struct ByBound {
   bool operator()(const Node& a, const Node& b) const { return a.bound < b.bound; }
 };
@@ -67,6 +84,11 @@ void fixByReducedCost(const OrienteeringLp::Result& r, double incumbent,
   for (std::size_t i = 0; i < n; ++i)
     if (q.open[i] && !(i < q.forced.size() && q.forced[i]) && !(round_down(r.node_in[i]) > incumbent))
       q.open[i] = 0;
+  if (r.node_out.size() == n) {  // and forcing in the nodes that every path that matters visits
+    q.forced.resize(n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+      if (q.open[i] && !q.forced[i] && !(round_down(r.node_out[i]) > incumbent)) q.forced[i] = 1;
+  }
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j)
       if (i != j && !(round_down(r.arc_in[i * n + j]) > incumbent)) q.arcs_off.emplace_back(i, j);
@@ -157,8 +179,9 @@ OrienteeringBranchAndBound::Answer OrienteeringBranchAndBound::solve(
     if (!(node.bound > incumbent)) continue;  // best first: every open node is worth at most this
     OrienteeringLp::Query q = node.query;
     q.warm_start = node.basis;
-    q.cutoff = incumbent;  // the cut loop may stop once the node cannot beat the incumbent
-    if (first) {           // the root's cuts serve every node, and its bound fixes arcs for the whole search
+    // The cut loop may stop once the node cannot beat the incumbent.
+    q.cutoff = pruneBelow(incumbent, round_down);
+    if (first) {  // the root's cuts serve every node, and its bound fixes arcs for the whole search
       q.max_rounds = root_rounds_ > 0 ? root_rounds_ : q.max_rounds * kRootRounds;
       q.tailing = 0.0;
     }

@@ -74,14 +74,30 @@ std::vector<SubtourSet> separateSubtours(std::size_t n, const std::vector<double
 
 double leastCostThrough(const std::vector<double>& sp, std::size_t n, std::size_t start, std::size_t end,
                         const std::vector<std::size_t>& nodes) {
+  // Pairs and triples (the covers' sizes, asked for every candidate of every round) without allocating;
+  // the sums in the order of the general case below, so the same value to the last bit.
+  const auto through = [&](const std::size_t* o, std::size_t k) {
+    double c = sp[start * n + o[0]];
+    for (std::size_t t = 0; t + 1 < k; ++t) c += sp[o[t] * n + o[t + 1]];
+    return c + sp[o[k - 1] * n + end];
+  };
+  if (nodes.size() == 2 || nodes.size() == 3) {
+    std::size_t o[3] = {nodes[0], nodes[1], nodes.size() == 3 ? nodes[2] : 0};
+    const std::size_t k = nodes.size();
+    // Sorted by hand (std::sort on a 3-element array trips GCC's array-bounds warning).
+    if (o[0] > o[1]) std::swap(o[0], o[1]);
+    if (k == 3 && o[1] > o[2]) std::swap(o[1], o[2]);
+    if (k == 3 && o[0] > o[1]) std::swap(o[0], o[1]);
+    double best = kInf;
+    do best = std::min(best, through(o, k));
+    while (std::next_permutation(o, o + k));
+    return best;
+  }
   std::vector<std::size_t> order(nodes);
   std::sort(order.begin(), order.end());
   double best = kInf;
   do {
-    double c = sp[start * n + order.front()];
-    for (std::size_t t = 0; t + 1 < order.size(); ++t) c += sp[order[t] * n + order[t + 1]];
-    c += sp[order.back() * n + end];
-    best = std::min(best, c);
+    best = std::min(best, through(order.data(), order.size()));
   } while (std::next_permutation(order.begin(), order.end()));
   return best;
 }
@@ -106,14 +122,41 @@ std::vector<std::vector<std::size_t>> separateCovers(std::size_t n, const std::v
       if (excess > tolerance && cover({support[a], support[b]}))
         found.push_back({excess, {support[a], support[b]}});
     }
-  if (found.empty())
-    for (std::size_t a = 0; a < support.size(); ++a)
-      for (std::size_t b = a + 1; b < support.size(); ++b)
-        for (std::size_t c = b + 1; c < support.size(); ++c) {
+  if (found.empty()) {
+    // Triples, the most candidates by far: per resource the cost of start -> u -> v and of v -> w -> end
+    // over the support (m x m, by support index), so that an order of a triple is one sum.
+    const std::size_t m = support.size();
+    std::vector<std::vector<double>> head, tail;
+    for (std::size_t r = 0; r < shortest.size() && r < capacity.size(); ++r) {
+      const std::vector<double>& sp = shortest[r];
+      head.emplace_back(m * m);
+      tail.emplace_back(m * m);
+      for (std::size_t u = 0; u < m; ++u)
+        for (std::size_t v = 0; v < m; ++v) {
+          const double uv = sp[support[u] * n + support[v]];
+          head.back()[u * m + v] = sp[start * n + support[u]] + uv;
+          tail.back()[u * m + v] = uv + sp[support[v] * n + end];
+        }
+    }
+    const auto triple = [&](std::size_t a, std::size_t b, std::size_t c) {
+      for (std::size_t r = 0; r < head.size(); ++r) {
+        const std::vector<double>& h = head[r];
+        const std::vector<double>& t = tail[r];
+        const double least =
+            std::min({h[a * m + b] + t[b * m + c], h[a * m + c] + t[c * m + b], h[b * m + a] + t[a * m + c],
+                      h[b * m + c] + t[c * m + a], h[c * m + a] + t[a * m + b], h[c * m + b] + t[b * m + a]});
+        if (least > capacity[r]) return true;
+      }
+      return false;
+    };
+    for (std::size_t a = 0; a < m; ++a)
+      for (std::size_t b = a + 1; b < m; ++b)
+        for (std::size_t c = b + 1; c < m; ++c) {
           const double excess = y[support[a]] + y[support[b]] + y[support[c]] - 2.0;
-          if (excess > tolerance && cover({support[a], support[b], support[c]}))
+          if (excess > tolerance && triple(a, b, c))
             found.push_back({excess, {support[a], support[b], support[c]}});
         }
+  }
   std::stable_sort(found.begin(), found.end(),
                    [](const auto& p, const auto& q) { return p.first > q.first; });
   if (found.size() > limit) found.resize(limit);

@@ -85,6 +85,9 @@ class OrienteeringLp {
     // arc the query already fixes). A search may close every node and arc whose bound cannot beat its best.
     // solve() only (quickBound() leaves them empty).
     std::vector<double> node_in, arc_in;
+    // The same for the paths that skip node i (+inf where the query fixes it): a search may force in every
+    // node whose bound cannot beat its best.
+    std::vector<double> node_out;
     int rounds = 0;       // LP solves
     int cuts_added = 0;   // to the pool by this query
     int arcs_priced = 0;  // columns added by pricing in this query

@@ -140,11 +140,13 @@ void OrienteeringLp::Impl::addFixingBounds(const Query& q, const Multipliers& m,
   const std::vector<signed char> box = arcBoxes(q);
   // A node or an arc whose box [0, 1] shrinks to {1}: its term max(0, d) becomes d.
   out.node_in.assign(n, kInf);
+  out.node_out.assign(n, kInf);
   out.arc_in.assign(n * n, kInf);
   for (std::size_t i = 0; i < n; ++i) {
     if (forced(q, i) || !open(q, i)) continue;
     const double d = m.d[static_cast<std::size_t>(y(i))];
     out.node_in[i] = out.bound - std::max(0.0, d) + d;
+    out.node_out[i] = out.bound - std::max(0.0, d);  // its box {0}: the term max(0, d) becomes 0
   }
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
