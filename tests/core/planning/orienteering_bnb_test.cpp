@@ -16,37 +16,18 @@
 #include "planning/orienteering_bnb.h"
 #include "planning/orienteering_lp.h"
 #include "support/held_karp.h"
+#include "support/random_op_instance.h"
 
 namespace pdm {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-struct Instance {
-  std::size_t n = 0, end = 0;
-  std::vector<double> reward;  // the start's is 0
-  std::vector<double> length;  // n x n
-  double budget = 0.0;
-};
+using Instance = test::RandomOpInstance;
 
 // n points in a 100 x 100 square, integer scores 1..9 (a multiple of `unit`), EUC_2D (nearest integer).
 Instance randomInstance(std::size_t n, std::size_t end, double budget, double unit, std::uint64_t seed) {
-  SeededRandom rng(seed);
-  Instance in;
-  in.n = n;
-  in.end = end;
-  in.budget = budget;
-  std::vector<double> x(n), y(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    x[i] = std::floor(rng.uniform(0.0, 100.0));
-    y[i] = std::floor(rng.uniform(0.0, 100.0));
-    in.reward.push_back(i == 0 ? 0.0 : unit * static_cast<double>(rng.uniformInt(1, 9)));
-  }
-  in.length.assign(n * n, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j)
-      in.length[i * n + j] = std::round(std::hypot(x[i] - x[j], y[i] - y[j]));
-  return in;
+  return test::randomOpInstance(n, end, budget, unit, seed);
 }
 
 double heldKarp(const Instance& in) {

@@ -17,33 +17,15 @@
 #include "planning/orienteering_cuts.h"
 #include "planning/orienteering_lp.h"
 #include "support/held_karp.h"
+#include "support/random_op_instance.h"
 
 namespace pdm {
 namespace {
 
-struct FixingInstance {
-  std::size_t n = 0, end = 0;
-  std::vector<double> reward, length;  // length n x n
-  double budget = 0.0;
-};
+using FixingInstance = test::RandomOpInstance;
 
 FixingInstance fixingInstance(std::size_t n, std::size_t end, double budget, std::uint64_t seed) {
-  SeededRandom rng(seed);
-  FixingInstance in;
-  in.n = n;
-  in.end = end;
-  in.budget = budget;
-  std::vector<double> x(n), y(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    x[i] = std::floor(rng.uniform(0.0, 100.0));
-    y[i] = std::floor(rng.uniform(0.0, 100.0));
-    in.reward.push_back(i == 0 ? 0.0 : static_cast<double>(rng.uniformInt(1, 9)));
-  }
-  in.length.assign(n * n, 0.0);
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = 0; j < n; ++j)
-      in.length[i * n + j] = std::round(std::hypot(x[i] - x[j], y[i] - y[j]));
-  return in;
+  return test::randomOpInstance(n, end, budget, 1.0, seed);
 }
 
 // The best path that skips node i (its legs too long to fit), and the best that visits it (its reward so
