@@ -126,7 +126,12 @@ TEST(FenceCli, FlyAndCampaignRecordALandingAtAFieldAsItsOwnOutcome) {
   const auto j = nlohmann::json::parse(fly.out);
   EXPECT_EQ(j["outcome"], "rally");
   EXPECT_EQ(j["visited"].back(), 101);
-  EXPECT_EQ(j["replans"].size(), 1u);
+  // The fault's replanning heads for the field, and every later one keeps it. The later ones are the
+  // deviation trigger's: with no uncertainty block the band is a fraction of a degree wide, and the surviving
+  // motor runs 2 C above it after the route switch (docs/mission_loop.md, "DX", on the belief's efficiency).
+  ASSERT_GE(j["replans"].size(), 1u);
+  EXPECT_EQ(j["replans"][0]["reason"], "fault_detected");
+  for (const auto& r : j["replans"]) EXPECT_EQ(r["route"], nlohmann::json::array({101}));
   // Waypoint 2's 50 is kept, home's 41 (counted since take-off) is forfeited.
   EXPECT_DOUBLE_EQ(j["reward"].get<double>(), 50.0);
 
