@@ -94,8 +94,9 @@ TEST(FenceCli, ValidateWarnsAboutWaypointsInZonesAndRefusesHomeInOne) {
   std::ofstream(path) << s.dump();
   const PdmRun rally = runPdm("validate \"" + path.string() + "\"");
   EXPECT_EQ(rally.exit_code, 2);
-  EXPECT_NE(rally.err.find("/rally_points/0: rally point 101 lies inside the exclusion zone /geofence/circles/0"),
-            std::string::npos)
+  EXPECT_NE(
+      rally.err.find("/rally_points/0: rally point 101 lies inside the exclusion zone /geofence/circles/0"),
+      std::string::npos)
       << rally.err;
 }
 
@@ -127,8 +128,9 @@ TEST(FenceCli, FlyAndCampaignRecordALandingAtAFieldAsItsOwnOutcome) {
   EXPECT_EQ(j["outcome"], "rally");
   EXPECT_EQ(j["visited"].back(), 101);
   // The fault's replanning heads for the field, and every later one keeps it. The later ones are the
-  // deviation trigger's: with no uncertainty block the band is a fraction of a degree wide, and the surviving
-  // motor runs 2 C above it after the route switch (docs/mission_loop.md, "DX", on the belief's efficiency).
+  // deviation trigger's: with no uncertainty block the band is a fraction of a degree wide, and it leaves out
+  // the latency's 2 s at 160 A on the old leg, so the surviving motor runs 2 C above it
+  // (docs/mission_loop.md, "DX", on the belief's efficiency).
   ASSERT_GE(j["replans"].size(), 1u);
   EXPECT_EQ(j["replans"][0]["reason"], "fault_detected");
   for (const auto& r : j["replans"]) EXPECT_EQ(r["route"], nlohmann::json::array({101}));
