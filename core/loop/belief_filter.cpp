@@ -167,7 +167,7 @@ double BeliefFilter::estimateStandardError(const FaultDiagnosis& d) const {
   const double drive = eta_nominal_ - m * (eta_nominal_ - d.efficiency_estimate);
   const double relative = std::hypot(si / d.mean_current_a, sv / d.mean_voltage_v);
   const double se_drive = drive * relative / std::sqrt(static_cast<double>(d.efficiency_samples));
-  if (m <= 0.05) return se_drive;  // FaultDetector then takes the drive's efficiency as it is
+  if (m <= kMagnitudeToSeparateEfficiency) return se_drive;  // the estimate is the drive's efficiency
   // e = eta_n - (eta_n - D) / m: the magnitude's error enters too. The share m = (o - f) / (o + f) of each
   // sample moves by 2 sigma sqrt(o^2 + f^2) / (o + f)^2 with the motor currents' noise.
   double se_m = 0.0;

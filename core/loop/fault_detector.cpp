@@ -128,7 +128,7 @@ FaultDiagnosis FaultDetector::diagnose(int motor, double t_s, double change_poin
   }
   // eta_drive = eta_nominal - m (eta_nominal - e): the surviving efficiency e of the fully developed fault.
   f.efficiency_estimate =
-      f.magnitude_estimate > 0.05
+      f.magnitude_estimate > kMagnitudeToSeparateEfficiency
           ? std::clamp(eta_nominal - (eta_nominal - eta_drive) / f.magnitude_estimate, 1e-3, eta_nominal)
           : eta_drive;
   return f;

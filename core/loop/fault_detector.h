@@ -43,6 +43,10 @@ struct FaultDetectorOptions {
   }
 };
 
+// Below this estimated magnitude the fault is too small to tell its surviving efficiency from the drive's:
+// the diagnosis takes the drive's efficiency as it is (FaultDetector, BeliefFilter::estimateStandardError).
+inline constexpr double kMagnitudeToSeparateEfficiency = 0.05;
+
 struct FaultDiagnosis {
   double t_s = 0.0;                  // when the alarm was raised
   int motor = 0;                     // isolated: the motor that lost power (1 or 2)
