@@ -48,9 +48,16 @@ Scenario ring25() {
   return s;
 }
 
+// The replanning problem of paper-10 with the integrator of the benchmark's argument (0: CVODE, the
+// reference; 1: the RODAS3 method of the planning samples, sim/rosenbrock_integrator.h).
+std::shared_ptr<const ReplanningProblem> paper10Problem(const benchmark::State& state) {
+  auto problem = std::make_shared<ReplanningProblem>(*buildReplanningProblem(paper10()));
+  problem->sim_options.integrator = state.range(0) == 1 ? IntegratorKind::Rosenbrock : IntegratorKind::Cvode;
+  return problem;
+}
+
 void BM_OneLeg(benchmark::State& state) {
-  const Scenario sc = paper10();
-  const auto problem = buildReplanningProblem(sc);
+  const auto problem = paper10Problem(state);
   auto sim = problem->makeSimulator();
   const Waypoint& target = problem->waypoint(4);
   const long steps0 = sim->integratorSteps();
@@ -69,7 +76,7 @@ void BM_OneLeg(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(sim->integratorSteps() - steps0),
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_OneLeg)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_OneLeg)->ArgName("rosenbrock")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 // One paper-style simulator call on paper-10: the whole initial route from take-off, healthy (10 legs).
 void BM_Paper10WholeRoute(benchmark::State& state) {
@@ -87,14 +94,14 @@ BENCHMARK(BM_Paper10WholeRoute)->Unit(benchmark::kMicrosecond);
 
 // A call as planners make it: a fresh (uncached) evaluator flying a 6-leg route after the fault.
 void BM_Paper10EvaluateUncached(benchmark::State& state) {
-  const auto problem = buildReplanningProblem(paper10());
+  const auto problem = paper10Problem(state);
   for (auto _ : state) {
     RouteEvaluator ev(problem);
     Evaluation e = ev.evaluate({4, 8, 5, 1});
     benchmark::DoNotOptimize(e.reward);
   }
 }
-BENCHMARK(BM_Paper10EvaluateUncached)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Paper10EvaluateUncached)->ArgName("rosenbrock")->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_Ring25WholeRoute(benchmark::State& state) {
   const Scenario sc = ring25();

@@ -184,7 +184,8 @@ int run(const LatencyArgs& a) {
        << "Today's path: the evaluation and the simulator's numerics as before issue 21 (every sample of "
           "every path, bounds one sample after another, the reference turn scan, a restart per noise cell); "
           "the new path: early rejection, bounds on the worker pool, the Newton turn solver, noise in closed "
-          "form, the integrator's step up to 20 s on the planning samples (docs/uncertainty.md section 5). "
+          "form, the RODAS3 integrator with its step up to 20 s on the planning samples (docs/uncertainty.md "
+          "section 5). "
           "The same samples for both.\n\n";
     writeReplanning(rows, args, *o);
     writeSampleCosts(samples, *o);

@@ -42,9 +42,10 @@ double cpuPerCall(const std::function<void()>& f) {
   return clock.cpuSeconds() / static_cast<double>(n);
 }
 
+// Today's numerics, or the new path's as its planning samples have them (the longer step, RODAS3).
 std::shared_ptr<const ReplanningProblem> pathProblem(const Scenario& sc, bool today) {
   const auto p = buildReplanningProblem(sc);
-  return today ? withReferenceNumerics(*p) : p;
+  return today ? withReferenceNumerics(*p) : withPlanningNumerics(*p);
 }
 
 }  // namespace

@@ -2,8 +2,9 @@
 #pragma once
 // The cost figures of `pdm bench latency` below its replanning table: what a Monte-Carlo sample costs with
 // gusts and process noise against a calm one (on paper-10's preset route 4, 8, 9, 7, home), and what one leg
-// and one uncached replanning call cost, each with today's numerics and the new ones in the same run. CPU
-// time per repetition, repeated until half a second of CPU has passed.
+// and one uncached replanning call cost, each with today's numerics and with those of the new path's
+// planning samples (the step up to 20 s, RODAS3) in the same run. CPU time per repetition, repeated until
+// half a second of CPU has passed.
 #include <ctime>
 #include <ostream>
 #include <string>

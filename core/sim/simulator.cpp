@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sim/simulator.h"
 
+#include "sim/cvode_integrator.h"
 #include "sim/last_straight.h"
+#include "sim/rosenbrock_integrator.h"
 #include "sim/segment_power.h"
 #include "sim/state_indices.h"
 #include "sim/track_fence_check.h"
@@ -31,12 +33,21 @@ IntegratorOptions integratorOptions(const SimulatorOptions& o, const VehicleMode
   // RC pairs matter only through their voltages), temperatures to o.temperature_tolerance_k.
   const BatteryModel& b = model.battery();
   const double dv = o.voltage_tolerance_v;
-  io.atol = {dv * b.bulkCapacitance(0.5), dv * b.params().Ccp, dv * b.params().Cs, o.temperature_tolerance_k,
-             o.temperature_tolerance_k, o.temperature_tolerance_k};
+  io.atol = {dv * b.bulkCapacitance(0.5), dv * b.params().Ccp,       dv * b.params().Cs,
+             o.temperature_tolerance_k,   o.temperature_tolerance_k, o.temperature_tolerance_k};
   return io;
 }
 
-double wrapAngle(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+std::unique_ptr<Integrator> makeIntegrator(OdeSystem& system, const SimulatorOptions& o,
+                                           const VehicleModel& model) {
+  const IntegratorOptions io = integratorOptions(o, model);
+  if (o.integrator == IntegratorKind::Rosenbrock) return std::make_unique<RosenbrockIntegrator>(system, io);
+  return std::make_unique<CvodeIntegrator>(system, io);
+}
+
+double wrapAngle(double a) {
+  return std::remainder(a, 2.0 * std::numbers::pi);
+}
 
 FailureReason failureFromRoots(const std::vector<int>& roots) {
   if (roots[kRootMotor1] < 0 || roots[kRootMotor2] < 0) return FailureReason::MotorTemperature;
@@ -52,8 +63,8 @@ Simulator::Simulator(std::shared_ptr<const VehicleModel> model, const SimulatorO
       options_(options),
       planner_(*model_, options.home_alt_amsl_m, options.wind, options.turn_solver),
       dynamics_(*model_),
-      integrator_(dynamics_, integratorOptions(options, *model_)),
-      cells_(integrator_, dynamics_, noise_offset_, *model_) {
+      integrator_(makeIntegrator(dynamics_, options, *model_)),
+      cells_(*integrator_, dynamics_, noise_offset_, *model_) {
   if (options_.fence && !options_.fence->empty()) detours_.emplace(planner_, *options_.fence, options_.wind);
 }
 
@@ -115,7 +126,9 @@ VehicleState Simulator::missionStart(const Waypoint& home, const Waypoint& first
   return s;
 }
 
-double Simulator::healthIndex(const VehicleState& s) const { return pdm::healthIndex(*model_, s); }
+double Simulator::healthIndex(const VehicleState& s) const {
+  return pdm::healthIndex(*model_, s);
+}
 
 void Simulator::setDisturbance(std::shared_ptr<const DisturbancePath> path) {
   disturbance_ = std::move(path);
@@ -127,13 +140,13 @@ void Simulator::setDisturbance(std::shared_ptr<const DisturbancePath> path) {
 void Simulator::restartIntegrator(const VehicleState& s) {
   auto y = s.toArray();
   noise_offset_.apply(s.t_s, y.data(), -1.0);
-  integrator_.reset(s.t_s, y.data());
+  integrator_->reset(s.t_s, y.data());
   cells_.forget();
 }
 
 void Simulator::readIntegrator(VehicleState& s) {
   std::array<double, kStateSize> y;
-  const double* u = integrator_.state();
+  const double* u = integrator_->state();
   for (int i = 0; i < kStateSize; ++i) y[static_cast<std::size_t>(i)] = u[i];
   noise_offset_.apply(s.t_s, y.data(), +1.0);
   s.setContinuous(y.data());
@@ -151,7 +164,7 @@ void Simulator::recordSample(const VehicleState& s, Trajectory& record) const {
   r.airspeed_mps = s.airspeed_mps;
   r.heading_deg = std::fmod(450.0 - s.heading_rad * kRadToDeg, 360.0);
   r.gamma_deg = current_segment_.gamma_rad * kRadToDeg;
-  r.bank_deg = -current_segment_.turn_sign * current_segment_.bank_rad * kRadToDeg;   // right wing down > 0
+  r.bank_deg = -current_segment_.turn_sign * current_segment_.bank_rad * kRadToDeg;  // right wing down > 0
   r.lift_n = o.lift_n;
   r.drag_n = o.drag_n;
   r.thrust_n = o.thrust_n;
@@ -205,7 +218,8 @@ LegOutcome Simulator::flyDetoured(const VehicleState& start, const Waypoint& tar
 }
 
 bool Simulator::flyable(const FlightSegment& seg, double airspeed_mps, const DriveConfig& drive) const {
-  return segmentThrust(*model_, seg, airspeed_mps) <= model_->propulsion().maxThrust(airspeed_mps, drive) * (1.0 + 1e-9);
+  return segmentThrust(*model_, seg, airspeed_mps) <=
+         model_->propulsion().maxThrust(airspeed_mps, drive) * (1.0 + 1e-9);
 }
 
 double Simulator::nextGridStop(double t_s) const {
@@ -222,7 +236,8 @@ double Simulator::nextNoiseSample(double t_s) const {
 void Simulator::applyGrid(VehicleState& s) {
   if (disturbance_ && disturbance_->hasNoise() && !noise_offset_.active()) {
     const bool started = s.t_s >= disturbance_->origin() - kTimeEps;
-    dynamics_.setNoise(started ? disturbance_->cell(disturbance_->cellIndex(s.t_s)) : DisturbanceCell{}, started);
+    dynamics_.setNoise(started ? disturbance_->cell(disturbance_->cellIndex(s.t_s)) : DisturbanceCell{},
+                       started);
   }
   if (std::any_of(faults_.begin(), faults_.end(), [](const TimedFault& f) { return f.grows(); })) {
     s.drive = driveAt(faults_, model_->params(), s.t_s);
@@ -367,10 +382,11 @@ Simulator::SegmentEnd Simulator::flySegment(const std::vector<FlightSegment>& pl
     // same numbers up to where an event is located within a step).
     const double noise_cell = nextNoiseSample(s.t_s);
     const bool by_steps =
-        options_.noise_cells_by_step && !record && noise_cell < t_next - kTimeEps && integrator_.stepped();
+        options_.noise_cells_by_step && !record && noise_cell < t_next - kTimeEps && integrator_->stepped();
     const double t_out = noise_cell < t_next - kTimeEps && !by_steps ? noise_cell : t_next;
     const bool at_onset = std::abs(t_out - onset) < kTimeEps;
-    const CvodeIntegrator::Advance adv = by_steps ? integrator_.step(t_next) : integrator_.advance(t_out, t_next);
+    const Integrator::Advance adv =
+        by_steps ? integrator_->step(t_next) : integrator_->advance(t_out, t_next);
     if (by_steps) {
       const auto missed = cells_.read(adv, t_next, *disturbance_, s, [](const std::vector<int>& roots) {
         return failureFromRoots(roots) != FailureReason::None;
@@ -381,17 +397,17 @@ Simulator::SegmentEnd Simulator::flySegment(const std::vector<FlightSegment>& pl
       }
     }
     if (!record && noise_offset_.active() && options_.noise_cells_by_step) cells_.checkpoint(adv.t);
-    if (by_steps && adv.status == CvodeIntegrator::Status::ReachedTime && adv.t < t_next - kTimeEps) continue;
+    if (by_steps && adv.status == Integrator::Status::ReachedTime && adv.t < t_next - kTimeEps) continue;
     s.t_s = adv.t;
     readIntegrator(s);
     // A noise cell's sample reads the margin and the temperatures only: the position waits for the next
     // stop (a pure function of the time within the segment, so the numbers are the same).
-    const bool cell_sample = adv.status == CvodeIntegrator::Status::ReachedTime && t_out < t_next - kTimeEps &&
+    const bool cell_sample = adv.status == Integrator::Status::ReachedTime && t_out < t_next - kTimeEps &&
                              std::abs(s.t_s - t_out) < kTimeEps;
     if (!cell_sample || record) s.setKinematics(groundKinematics(seg, a.k0, a.t0, s.t_s, a.trackOrNull()));
     s.min_margin = std::min(s.min_margin, marginIndex(*model_, s));
-    if (adv.status == CvodeIntegrator::Status::Error) return failed(FailureReason::Integration);
-    if (adv.status == CvodeIntegrator::Status::Root) {
+    if (adv.status == Integrator::Status::Error) return failed(FailureReason::Integration);
+    if (adv.status == Integrator::Status::Root) {
       const FailureReason reason = failureFromRoots(adv.roots);
       if (reason != FailureReason::None) return failed(reason);
       if (a.watch_target && adv.roots[kRootTarget] < 0) {
@@ -437,8 +453,9 @@ bool Simulator::driveChangesAt(double t_s) const {
   return driveAt(faults_, model_->params(), t_s) != driveAt(faults_, model_->params(), t_s - 1e-6);
 }
 
-bool Simulator::restFlyable(const FlightSegment& current, double airspeed_mps, const std::vector<FlightSegment>& plan,
-                            std::size_t index, const DriveConfig& drive) const {
+bool Simulator::restFlyable(const FlightSegment& current, double airspeed_mps,
+                            const std::vector<FlightSegment>& plan, std::size_t index,
+                            const DriveConfig& drive) const {
   if (!flyable(current, airspeed_mps, drive)) return false;
   for (std::size_t k = index + 1; k < plan.size(); ++k) {
     const FlightSegment& seg = plan[k];
@@ -478,9 +495,12 @@ LegOutcome Simulator::fly(const VehicleState& start, const Waypoint& target, dou
   while (next < plan.segments.size()) {
     FailureReason reason = FailureReason::None;
     switch (flySegment(plan.segments, next++, target, t_stop, record, s, reason)) {
-      case SegmentEnd::Done: break;
-      case SegmentEnd::Stopped: return out;
-      case SegmentEnd::Failed: return fail(reason);
+      case SegmentEnd::Done:
+        break;
+      case SegmentEnd::Stopped:
+        return out;
+      case SegmentEnd::Failed:
+        return fail(reason);
       case SegmentEnd::Replan:
         // A fault changed the drive and the planned rest of the leg needs more thrust than it gives: the
         // rest is planned again from here with the new drive (a shallower climb, or no leg at all).

@@ -1,20 +1,21 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The vehicle simulator (paper Section 6): flies one leg at a time from a predicted state, integrating the
-// continuous state with CVODE (BDF) and stopping at the first failure event. Legs are cut into constant
-// segments by the LegPlanner; faults switch the drive at their onset time (sim/timed_fault.h: several
-// compose), and when the new drive cannot fly the rest of the planned leg that rest is planned again. Owns one integrator: one
-// Simulator per thread; the vehicle model is shared read-only.
+// continuous state with CVODE (BDF; on the planning samples RODAS3, sim/rosenbrock_integrator.h) and
+// stopping at the first failure event. Legs are cut into constant segments by the LegPlanner; faults switch
+// the drive at their onset time (sim/timed_fault.h: several compose), and when the new drive cannot fly the
+// rest of the planned leg that rest is planned again. Owns one integrator: one Simulator per thread; the
+// vehicle model is shared read-only.
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include "mission/fence_geometry.h"
 #include "model/vehicle_model.h"
-#include "sim/cvode_integrator.h"
 #include "sim/detour_planner.h"
 #include "sim/disturbance_path.h"
 #include "sim/flight_dynamics.h"
+#include "sim/integrator.h"
 #include "sim/leg_planner.h"
 #include "sim/step_cell_reader.h"
 #include "sim/timed_fault.h"
@@ -26,18 +27,21 @@
 namespace pdm {
 
 enum class NoiseIntegration { Offset, RestartPerCell };
+// CVODE's BDF (the reference) or the RODAS3 Rosenbrock method (sim/rosenbrock_integrator.h),
+// docs/simulator.md#numerics.
+enum class IntegratorKind { Cvode, Rosenbrock };
 
 struct SimulatorOptions {
-  double dt_s = 5.0;                 // output interval and largest internal step (the paper: 5 s)
-  // CVODE's largest internal step where it may exceed dt_s (a flight nobody records: the planning samples,
+  double dt_s = 5.0;  // output interval and largest internal step (the paper: 5 s)
+  // The integrator's largest internal step where it may exceed dt_s (a flight nobody records: the planning samples,
   // docs/simulator.md#numerics); 0: dt_s.
   double max_step_s = 0.0;
   double rtol = 1e-5;
-  double voltage_tolerance_v = 1e-3;      // absolute accuracy of each battery voltage term
+  double voltage_tolerance_v = 1e-3;  // absolute accuracy of each battery voltage term
   double temperature_tolerance_k = 1e-3;
   double tolerance_x_m = 50.0, tolerance_y_m = 50.0, tolerance_z_m = 20.0;
   double home_alt_amsl_m = 0.0;
-  WindVector wind;                   // the steady (mean) wind: the forecast, or a sample's
+  WindVector wind;  // the steady (mean) wind: the forecast, or a sample's
   // How the roll-out of a turn in wind is found (sim/wind_turn.h): Newton, or the reference scan.
   TurnSolver turn_solver = TurnSolver::Newton;
   // How an uncertainty sample's process noise (rates held per 1 s cell) is integrated: in closed form, the
@@ -48,21 +52,24 @@ struct SimulatorOptions {
   // interpolant of CVODE's own steps (true), or by a call that ends at every boundary (false: the scheme
   // before, kept for comparison; it splits every step's event search at the boundaries). The same steps.
   bool noise_cells_by_step = true;
+  // Which integrator flies the legs: CVODE for every flight that is recorded or compared, the Rosenbrock
+  // method where only the outcome matters and its difference from CVODE is measured (the planning samples).
+  IntegratorKind integrator = IntegratorKind::Cvode;
   // The geofence (docs/simulator.md, "Geofences"; nullptr: none), kept by every leg that starts at or after
   // fence_from_s: detoured around its zones, failing with Geofence where the track would still break it.
   std::shared_ptr<const FenceGeometry> fence;
   double fence_from_s = 0.0;
   [[nodiscard]] bool valid() const {
-    return dt_s > 0 && rtol > 0 && voltage_tolerance_v > 0 && temperature_tolerance_k > 0 && tolerance_x_m > 0 &&
-           tolerance_y_m > 0 && tolerance_z_m > 0;
+    return dt_s > 0 && rtol > 0 && voltage_tolerance_v > 0 && temperature_tolerance_k > 0 &&
+           tolerance_x_m > 0 && tolerance_y_m > 0 && tolerance_z_m > 0;
   }
 };
 
 struct LegOutcome {
   FailureReason failure = FailureReason::None;
   double failure_time_s = 0.0;
-  VehicleState end;               // at arrival, or at the failure
-  std::vector<Waypoint> detour;   // the detour points the leg flew through before its target (id 0)
+  VehicleState end;              // at arrival, or at the failure
+  std::vector<Waypoint> detour;  // the detour points the leg flew through before its target (id 0)
   [[nodiscard]] bool ok() const { return failure == FailureReason::None; }
 };
 
@@ -97,10 +104,12 @@ class Simulator {
 
   [[nodiscard]] const VehicleModel& model() const { return *model_; }
   [[nodiscard]] const SimulatorOptions& options() const { return options_; }
-  [[nodiscard]] long integratorSteps() const { return integrator_.totalSteps(); }
-  [[nodiscard]] const CvodeIntegrator::Stats& integratorStats() const { return integrator_.stats(); }
+  [[nodiscard]] long integratorSteps() const { return integrator_->totalSteps(); }
+  [[nodiscard]] const Integrator::Stats& integratorStats() const { return integrator_->stats(); }
   [[nodiscard]] double healthIndex(const VehicleState& s) const;
-  [[nodiscard]] double energyIndex(const VehicleState& s) const { return model_->battery().energyIndex(s.battery); }
+  [[nodiscard]] double energyIndex(const VehicleState& s) const {
+    return model_->battery().energyIndex(s.battery);
+  }
   void recordSample(const VehicleState& s, Trajectory& record) const;
 
  private:
@@ -139,8 +148,8 @@ class Simulator {
                                  const std::vector<FlightSegment>& plan, std::size_t index,
                                  const DriveConfig& drive) const;
   // Ground position, heading and speed `t - t0` into a segment that began at k0 (drift and gusts added).
-  [[nodiscard]] Kinematics groundKinematics(const FlightSegment& seg, const Kinematics& k0, double t0, double t,
-                                            const TrackProgress* track) const;
+  [[nodiscard]] Kinematics groundKinematics(const FlightSegment& seg, const Kinematics& k0, double t0,
+                                            double t, const TrackProgress* track) const;
   // The next time after t at which a 1 s grid changes the dynamics (process noise, a growing fault).
   [[nodiscard]] double nextGridStop(double t_s) const;
   // The next cell boundary after t of noise in closed form, where the state is sampled without a restart
@@ -160,11 +169,11 @@ class Simulator {
   LegPlanner planner_;
   std::optional<DetourPlanner> detours_;  // with a fence
   FlightDynamics dynamics_;
-  CvodeIntegrator integrator_;
+  std::unique_ptr<Integrator> integrator_;
   std::vector<TimedFault> faults_;
   std::shared_ptr<const DisturbancePath> disturbance_;
   NoiseOffset noise_offset_;
-  StepCellReader cells_;  // the noise cells within CVODE's steps (an unrecorded flight)
+  StepCellReader cells_;  // the noise cells within the integrator's steps (an unrecorded flight)
   int segment_counter_ = 0;
   FlightSegment current_segment_;
 };

@@ -7,7 +7,7 @@
 
 namespace pdm {
 
-StepCellReader::StepCellReader(CvodeIntegrator& integrator, OdeSystem& system, NoiseOffset& offset,
+StepCellReader::StepCellReader(Integrator& integrator, OdeSystem& system, NoiseOffset& offset,
                                const VehicleModel& model)
     : integrator_(integrator),
       system_(system),

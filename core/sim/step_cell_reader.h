@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "model/vehicle_model.h"
-#include "sim/cvode_integrator.h"
 #include "sim/disturbance_path.h"
+#include "sim/integrator.h"
 #include "sim/noise_offset.h"
 #include "sim/vehicle_state.h"
 
@@ -25,8 +25,7 @@ class StepCellReader {
     std::vector<int> roots;
   };
 
-  StepCellReader(CvodeIntegrator& integrator, OdeSystem& system, NoiseOffset& offset,
-                 const VehicleModel& model);
+  StepCellReader(Integrator& integrator, OdeSystem& system, NoiseOffset& offset, const VehicleModel& model);
 
   // CVODE's own search covered the integration up to its last return, whose state the integrator holds.
   void checkpoint(double t_s);
@@ -35,7 +34,7 @@ class StepCellReader {
   // (before its event: that comes first), advancing s.t_s. Returns the first crossing `is_failure` accepts
   // that a boundary shows, with s at it; crossings it does not accept (a limit left) are passed by.
   template <class IsFailure>
-  std::optional<Event> read(const CvodeIntegrator::Advance& adv, double t_next, const DisturbancePath& path,
+  std::optional<Event> read(const Integrator::Advance& adv, double t_next, const DisturbancePath& path,
                             VehicleState& s, IsFailure is_failure);
 
  private:
@@ -46,7 +45,7 @@ class StepCellReader {
   // The state y = u + Z at t_s read into s, with its margin.
   void readInto(double t_s, const double* u, VehicleState& s);
 
-  CvodeIntegrator& integrator_;
+  Integrator& integrator_;
   OdeSystem& system_;
   NoiseOffset& offset_;
   const VehicleModel& model_;
@@ -57,10 +56,10 @@ class StepCellReader {
 };
 
 template <class IsFailure>
-std::optional<StepCellReader::Event> StepCellReader::read(const CvodeIntegrator::Advance& adv, double t_next,
+std::optional<StepCellReader::Event> StepCellReader::read(const Integrator::Advance& adv, double t_next,
                                                           const DisturbancePath& path, VehicleState& s,
                                                           IsFailure is_failure) {
-  const bool event = adv.status != CvodeIntegrator::Status::ReachedTime;
+  const bool event = adv.status != Integrator::Status::ReachedTime;
   std::vector<double>& u = u_;
   while (true) {
     const double b = path.nextCellStart(s.t_s);

@@ -19,6 +19,7 @@ std::shared_ptr<const ReplanningProblem> withReferenceNumerics(const ReplanningP
 std::shared_ptr<const ReplanningProblem> withPlanningNumerics(const ReplanningProblem& problem) {
   auto p = std::make_shared<ReplanningProblem>(problem);
   p->sim_options.max_step_s = std::max(kPlanningMaxStep_s, p->sim_options.dt_s);
+  p->sim_options.integrator = IntegratorKind::Rosenbrock;
   return p;
 }
 

@@ -27,7 +27,9 @@ struct ChanceOptions {
 // their flights, so the output interval dt_s need not cap the step; rtol and the absolute tolerances keep the
 // accuracy (docs/simulator.md#numerics: the difference is measured in tests/core/uncertainty).
 inline constexpr double kPlanningMaxStep_s = 20.0;
-// The problem with the planning samples' numerics: the integrator's step up to kPlanningMaxStep_s.
+// The problem with the planning samples' numerics: the integrator's step up to kPlanningMaxStep_s, and the
+// RODAS3 integrator instead of CVODE (sim/rosenbrock_integrator.h; its difference measured in the same
+// tests).
 [[nodiscard]] std::shared_ptr<const ReplanningProblem> withPlanningNumerics(const ReplanningProblem& problem);
 
 // The problem with the simulator's reference numerics (SimulatorOptions: the turn scan, a restart per noise

@@ -39,6 +39,24 @@ Scenario withPreset(const std::string& name) {
   return s;
 }
 
+// The margin of `route` on the reference path's samples with every tolerance 10^4 times tighter: the
+// margins of the two paths are held against it.
+double tightMargin(const Scenario& s, int k, const std::vector<int>& route) {
+  const auto reference = chance(s, k, 2, true);
+  auto tight = std::make_shared<ReplanningProblem>(*reference);
+  auto constraint = std::make_shared<ChanceConstraint>(*reference->chance);
+  for (auto& sample : constraint->samples) {
+    auto q = std::make_shared<ReplanningProblem>(*sample);
+    q->sim_options.rtol *= 1e-4;
+    q->sim_options.voltage_tolerance_v *= 1e-4;
+    q->sim_options.temperature_tolerance_k *= 1e-4;
+    sample = q;
+  }
+  tight->chance = constraint;
+  SampledEvaluator evaluator(tight);
+  return evaluator.evaluate(route).margin;
+}
+
 // Every prefix of up to two waypoints, and each with home appended, in a fixed order.
 std::vector<std::pair<std::vector<int>, bool>> shortPaths(const ReplanningProblem& p) {
   std::vector<std::pair<std::vector<int>, bool>> out;
@@ -137,13 +155,18 @@ TEST(FastEvaluation, BeamAndExactFindTodaysRoutesRewardsAndFailures) {
       EXPECT_EQ(fresh.best_route, today.best_route);
       EXPECT_EQ(fresh.best_reward, today.best_reward);
       EXPECT_EQ(fresh.best.failures, today.best.failures);
-      // The margin is continuous: the two turn solvers agree to 1e-9 rad, but a flip of one of CVODE's
-      // step choices lets the two solutions differ by up to the integrator's relative tolerance (rtol,
-      // 1e-5 here; the margin is a ratio of indices of at most 1, so rtol bounds it absolutely too).
+      // The margin is continuous, and the two paths integrate it differently (today CVODE with its step
+      // capped at dt_s, the new path RODAS3 with longer steps; the turn solvers agree to 1e-9 rad). Each
+      // integrator holds the same local tolerances, not the same global error, so the new path's margin
+      // is held against the margin with tolerances 10^4 tighter: it may lose at most one local tolerance
+      // on today's error (rtol, 1e-5 here; the margin is a ratio of indices of at most 1, so rtol bounds
+      // it absolutely too).
       const double rtol = fresh_problem->sim_options.rtol;
-      EXPECT_NEAR(fresh.best.margin, today.best.margin, rtol);
-      std::cout << "[ figures  ] " << c.scenario.name << " " << planner << ": |margin today - new| "
-                << std::abs(fresh.best.margin - today.best.margin) << "\n";
+      const double tight = tightMargin(c.scenario, c.samples, today.best_route);
+      EXPECT_LE(std::abs(fresh.best.margin - tight), std::abs(today.best.margin - tight) + rtol);
+      std::cout << "[ figures  ] " << c.scenario.name << " " << planner << ": margin today "
+                << today.best.margin << ", new " << fresh.best.margin << ", tolerances 1e4 tighter " << tight
+                << "\n";
       // Not the same calls: the new path bounds a node's first legs from its point (docs/uncertainty.md
       // section 5), looser, so the search may try other completions on its way to the same answer.
       std::cout << "[ figures  ] calls today " << today.counters.calls << ", new " << fresh.counters.calls

@@ -14,6 +14,7 @@
 #include <iostream>
 #include <string>
 
+#include "mission/route_evaluator.h"
 #include "planning/leg_cost_bound.h"
 #include "planning/route_bounds.h"
 #include "uncertainty/chance_constrained_problem.h"
