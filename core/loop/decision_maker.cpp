@@ -8,6 +8,7 @@
 #include "mission/route_evaluator.h"
 #include "pdm/error.h"
 #include "planning/plan_service.h"
+#include "uncertainty/chance_constrained_problem.h"
 #include "uncertainty/monte_carlo_predictor.h"
 #include "uncertainty/sample_streams.h"
 
@@ -146,10 +147,13 @@ Decision DecisionMaker::replan(ReplanReason reason, const VehicleState& nav, con
   const auto nominal = beliefNominalProblem(*base_, nav, belief, fault);
   const std::uint64_t seed = decisionSeed();
   const auto particles = belief.draw(options_.samples, 0);
+  // The planning samples fly with the planning numerics (RODAS3, steps up to 20 s: docs/uncertainty.md
+  // section 5), as `pdm plan`'s risk-aware samples do; the nominal problem and the bands keep CVODE's.
+  const auto planning = withPlanningNumerics(*nominal);
   auto chance = std::make_shared<ChanceConstraint>();
   for (std::size_t i = 0; i < particles.size(); ++i)
     chance->samples.push_back(
-        beliefSampleProblem(*nominal, options_.uncertainty, particles[i], seed, SampleStream::Planning, i));
+        beliefSampleProblem(*planning, options_.uncertainty, particles[i], seed, SampleStream::Planning, i));
   chance->risk = options_.risk;
   chance->allowed = UncertaintySettings::allowedFailures(options_.risk, options_.samples);
   chance->seed = seed;

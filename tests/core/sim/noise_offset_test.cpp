@@ -22,13 +22,7 @@ namespace {
 
 const std::vector<int> kNoiseRoute{4, 8, 9, 7, 1};
 
-UncertaintySettings rough() {
-  UncertaintySettings u = test::mildUncertainty();
-  u.wind.gust_sigma_mps = 1.0;
-  u.wind.gust_time_constant_s = 30.0;
-  u.process_noise = {1e-4, 0.02};
-  return u;
-}
+UncertaintySettings rough() { return test::roughUncertainty(); }
 
 std::shared_ptr<const ReplanningProblem> withOptions(const ReplanningProblem& p, NoiseIntegration noise,
                                                      double tighten = 1.0) {

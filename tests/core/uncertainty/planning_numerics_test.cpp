@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The planning samples' numerics (docs/simulator.md#numerics, docs/uncertainty.md section 5): off the
-// reference path the integrator's internal step may reach kPlanningMaxStep_s instead of the output interval
-// dt_s. The step choices change, the tolerances do not: every sample keeps its failure, the continuous
-// figures stay within the integrator's tolerances, and the integrator takes fewer steps.
+// reference path the integrator is RODAS3 (sim/rosenbrock_integrator.h) instead of CVODE, and its internal
+// step may reach kPlanningMaxStep_s instead of the output interval dt_s. The step choices change, the
+// tolerances do not: every sample keeps its failure, the continuous figures stay within the integrators'
+// tolerances of a reference 10^4 times tighter (calm and noisy samples), and the integrator takes fewer
+// steps.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -93,6 +95,63 @@ TEST(PlanningNumerics, LongerStepsKeepEverySamplesFailureAndTheSimulatorsAccurac
   EXPECT_LE(temp[1], temp[0] + capped->sim_options.temperature_tolerance_k);
   EXPECT_LE(time[1], time[0] + rtol * longest_s);
   EXPECT_GT(failures, 0);  // some samples fail, so the agreement covers failures too
+}
+
+TEST(PlanningNumerics, OnNoisySamplesRodas3IsAsCloseToATightReferenceAsCvode) {
+  // Gusts and process noise (40 samples, paper-10's route 4, 8, 9, 7, home): the planning samples'
+  // numerics (RODAS3, steps up to 20 s, the noise cells read from its steps' interpolant) against CVODE
+  // with the same step and noise scheme, both held against a restart per noise cell with CVODE at
+  // tolerances 10^4 tighter. RODAS3 may lose at most one local tolerance on CVODE's worst error, and
+  // every sample has the reference's failure, at nearly the same time.
+  const UncertaintySettings u = test::roughUncertainty();
+  const auto nominal = buildReplanningProblem(test::uncertainPaper10(u));
+  const auto rodas = withPlanningNumerics(*nominal);
+  ASSERT_EQ(rodas->sim_options.integrator, IntegratorKind::Rosenbrock);
+  auto cvode = std::make_shared<ReplanningProblem>(*rodas);
+  cvode->sim_options.integrator = IntegratorKind::Cvode;
+  auto tight = std::make_shared<ReplanningProblem>(*nominal);
+  tight->sim_options.noise = NoiseIntegration::RestartPerCell;
+  tight->sim_options.rtol *= 1e-4;
+  tight->sim_options.voltage_tolerance_v *= 1e-4;
+  tight->sim_options.temperature_tolerance_k *= 1e-4;
+  MonteCarloOptions o;
+  o.samples = 40;
+  o.seed = 9;
+  const std::vector<int> route{4, 8, 9, 7, 1};
+  const MonteCarloResult a = predictMonteCarlo(rodas, u, route, o);
+  const MonteCarloResult b = predictMonteCarlo(cvode, u, route, o);
+  const MonteCarloResult t = predictMonteCarlo(tight, u, route, o);
+  double soc[2] = {0.0, 0.0}, temp[2] = {0.0, 0.0}, time[2] = {0.0, 0.0};  // RODAS3, CVODE: worst errors
+  double longest_s = 0.0;
+  int compared = 0, failed = 0;
+  for (std::size_t i = 0; i < t.outcomes.size(); ++i) {
+    const SampleOutcome& r = t.outcomes[i];
+    EXPECT_EQ(a.outcomes[i].failure, r.failure) << "sample " << i;
+    if (r.failed()) {
+      ++failed;
+      if (a.outcomes[i].failed()) {
+        EXPECT_NEAR(a.outcomes[i].failure_time_s, r.failure_time_s, 0.5) << "sample " << i;
+      }
+      continue;
+    }
+    if (a.outcomes[i].failed() || b.outcomes[i].failed()) continue;
+    ++compared;
+    longest_s = std::max(longest_s, r.duration_s);
+    const SampleOutcome* runs[2] = {&a.outcomes[i], &b.outcomes[i]};
+    for (int k = 0; k < 2; ++k) {
+      soc[k] = std::max(soc[k], std::abs(runs[k]->soc_end - r.soc_end));
+      temp[k] = std::max(temp[k], std::abs(runs[k]->max_motor_temp_c - r.max_motor_temp_c));
+      time[k] = std::max(time[k], std::abs(runs[k]->duration_s - r.duration_s));
+    }
+  }
+  ASSERT_GT(compared, 20);
+  std::cout << "[ figures  ] noisy samples against a tight restart per cell, RODAS3 / CVODE: worst |SoC| "
+            << soc[0] << " / " << soc[1] << ", |hottest motor| K " << temp[0] << " / " << temp[1]
+            << ", |duration| s " << time[0] << " / " << time[1] << "; " << failed << " failed\n";
+  const double rtol = nominal->sim_options.rtol;
+  EXPECT_LE(soc[0], soc[1] + rtol);
+  EXPECT_LE(temp[0], temp[1] + nominal->sim_options.temperature_tolerance_k);
+  EXPECT_LE(time[0], time[1] + rtol * longest_s);
 }
 
 TEST(PlanningNumerics, EveryShortPathFailsOnTheSameSamplesInFewerSteps) {

@@ -21,6 +21,16 @@ inline UncertaintySettings mildUncertainty() {
   return u;
 }
 
+// The mild settings with gusts of 1 m/s (30 s time constant) and process noise (1e-4 SoC and 0.02 K per
+// sqrt(s)): a sample whose integration restarts or samples at every 1 s cell.
+inline UncertaintySettings roughUncertainty() {
+  UncertaintySettings u = mildUncertainty();
+  u.wind.gust_sigma_mps = 1.0;
+  u.wind.gust_time_constant_s = 30.0;
+  u.process_noise = {1e-4, 0.02};
+  return u;
+}
+
 inline Scenario uncertainPaper10(const UncertaintySettings& u = mildUncertainty(), double wind_mps = 3.0) {
   Scenario s = bundledScenario("paper-10wp");
   Environment env;
