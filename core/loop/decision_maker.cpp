@@ -110,10 +110,13 @@ void DecisionMaker::storeBand(const std::vector<int>& route, const VehicleState&
   const std::uint64_t seed = derivedSeed(options_.seed, kBandSeedSource, band);
   const auto particles = belief.draw(options_.band_samples, 1 + static_cast<std::uint64_t>(bands_));
   const auto compute = [&]() -> BandCache::Curves {
+    // The band's samples fly with the planning numerics too: recorded at band_dt_s on the interpolant,
+    // each within the integrators' tolerance of CVODE's (tests/core/uncertainty/planning_numerics_test.cpp).
+    const auto numerics = withPlanningNumerics(*nominal);
     std::vector<std::shared_ptr<const ReplanningProblem>> samples;
     samples.reserve(particles.size());
     for (std::size_t i = 0; i < particles.size(); ++i)
-      samples.push_back(beliefSampleProblem(*nominal, options_.uncertainty, particles[i], seed,
+      samples.push_back(beliefSampleProblem(*numerics, options_.uncertainty, particles[i], seed,
                                             SampleStream::Evaluation, i));
     MonteCarloOptions o;
     o.samples = static_cast<int>(samples.size());
@@ -148,7 +151,7 @@ Decision DecisionMaker::replan(ReplanReason reason, const VehicleState& nav, con
   const std::uint64_t seed = decisionSeed();
   const auto particles = belief.draw(options_.samples, 0);
   // The planning samples fly with the planning numerics (RODAS3, steps up to 20 s: docs/uncertainty.md
-  // section 5), as `pdm plan`'s risk-aware samples do; the nominal problem and the bands keep CVODE's.
+  // section 5), as `pdm plan`'s risk-aware samples do; the nominal problem keeps CVODE's.
   const auto planning = withPlanningNumerics(*nominal);
   auto chance = std::make_shared<ChanceConstraint>();
   for (std::size_t i = 0; i < particles.size(); ++i)

@@ -41,6 +41,7 @@ void FlightDynamics::refreshPower() {
   constant_power_w_ = segmentPower(model_, segment_, segment_.start_speed_mps, drive_);
   // h(v) is a pow() when forced convection is on: once per segment, not per right-hand side.
   constant_transfer_w_per_k_ = model_.motorThermal().transferAt(segment_.start_speed_mps);
+  accel_cached_ = false;
 }
 
 const double* FlightDynamics::shifted(double t, const double* u, double* buffer) const {
@@ -54,8 +55,14 @@ void FlightDynamics::derivatives(double t, const double* u, double* ydot) {
   double buffer[kStateSize];
   const double* y = shifted(t, u, buffer);
   const bool accelerating = segment_.kind == SegmentKind::Accelerate;
-  const double airspeed = accelerating ? airspeedAt(t) : segment_.start_speed_mps;
-  const double power_w = accelerating ? segmentPower(model_, segment_, airspeed, drive_) : constant_power_w_;
+  if (accelerating && !(accel_cached_ && t == accel_time_s_)) {
+    const double airspeed = airspeedAt(t);
+    accel_power_w_ = segmentPower(model_, segment_, airspeed, drive_);
+    accel_transfer_w_per_k_ = model_.motorThermal().transferAt(airspeed);
+    accel_time_s_ = t;
+    accel_cached_ = true;
+  }
+  const double power_w = accelerating ? accel_power_w_ : constant_power_w_;
   const BatteryModel& battery = model_.battery();
   const BatteryState bs{y[kQb], y[kQcp], y[kQcs], y[kBatteryTemp]};
   // The voltage collapses near end of discharge; the event stops the flight before it reaches zero.
@@ -68,7 +75,7 @@ void FlightDynamics::derivatives(double t, const double* u, double* ydot) {
   ydot[kQcs] = d.q_cs;
   ydot[kBatteryTemp] = d.temp_k;
   const MotorThermal& thermal = model_.motorThermal();
-  const double h = accelerating ? thermal.transferAt(airspeed) : constant_transfer_w_per_k_;
+  const double h = accelerating ? accel_transfer_w_per_k_ : constant_transfer_w_per_k_;
   ydot[kMotor1Temp] = thermal.derivativeWith(h, y[kMotor1Temp], drive_.motor1_share * current);
   ydot[kMotor2Temp] = thermal.derivativeWith(h, y[kMotor2Temp], drive_.motor2_share * current);
   if (!has_noise_) return;

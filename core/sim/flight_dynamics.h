@@ -15,7 +15,15 @@
 
 namespace pdm {
 
-enum RootIndex : int { kRootMotor1 = 0, kRootMotor2, kRootVoltage, kRootCharge, kRootBatteryTemp, kRootTarget, kRootCount };
+enum RootIndex : int {
+  kRootMotor1 = 0,
+  kRootMotor2,
+  kRootVoltage,
+  kRootCharge,
+  kRootBatteryTemp,
+  kRootTarget,
+  kRootCount
+};
 
 struct FlightOutputs {
   double lift_n = 0.0, drag_n = 0.0, thrust_n = 0.0;
@@ -61,8 +69,12 @@ class FlightDynamics : public OdeSystem {
   FlightSegment segment_;
   DriveConfig drive_;
   double segment_start_s_ = 0.0;
-  double constant_power_w_ = 0.0;   // electrical power of a constant-speed segment
+  double constant_power_w_ = 0.0;           // electrical power of a constant-speed segment
   double constant_transfer_w_per_k_ = 0.0;  // the housing's h(v) on a constant-speed segment
+  // On an accelerating segment, the power and h(v) of the last time asked for: an integrator evaluates
+  // several right-hand sides at one time (a Jacobian by differences), and both are pure functions of it.
+  double accel_time_s_ = -1.0, accel_power_w_ = 0.0, accel_transfer_w_per_k_ = 0.0;
+  bool accel_cached_ = false;
   double motor_limit_k_ = 0.0;
   double battery_limit_k_ = 0.0;
   bool target_active_ = false;

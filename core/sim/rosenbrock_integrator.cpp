@@ -17,7 +17,7 @@ constexpr double kGamma = 0.5;
 constexpr double kGammaTime[4] = {0.5, 1.5, 0.0, 0.0};
 constexpr double kC21 = 4.0, kC31 = 1.0, kC32 = -1.0, kC41 = 1.0, kC42 = -1.0, kC43 = -8.0 / 3.0;
 // a_31 = a_41 = 2, a_43 = 1 (the others 0); alpha = (0, 0, 1, 1); m = (2, 0, 1, 1).
-constexpr double kErrorOrder = 3.0;  // the embedded pair's local error is O(h^3)
+constexpr double kErrorOrder = 3.0;  // the embedded pair's local error is O(h^3): steps grow by err^(-1/3)
 constexpr double kSafety = 0.9, kMinFactor = 0.2, kMaxFactor = 6.0;
 const double kSqrtEps = std::sqrt(std::numeric_limits<double>::epsilon());
 
@@ -42,7 +42,6 @@ RosenbrockIntegrator::RosenbrockIntegrator(OdeSystem& system, const IntegratorOp
   for (Vec* v : {&y0_, &f0_, &y1_, &f1_, &y_, &dfdt_, &k1_, &k2_, &k3_, &k4_, &stage_, &fs_, &yn_})
     v->setZero(n_);
   jacobian_.setZero(n_, n_);
-  matrix_.setZero(n_, n_);
   g1_.setZero(m_);
   g_.setZero(m_);
   g_mid_.setZero(m_);
@@ -121,22 +120,30 @@ bool RosenbrockIntegrator::takeStep(double t_stop) {
   while (true) {
     const bool last = h >= remaining * (1.0 - 1e-12);
     if (last) h = remaining;
-    matrix_ = -jacobian_;
-    matrix_.diagonal().array() += 1.0 / (h * kGamma);
-    lu_.compute(matrix_);
-    k1_ = lu_.solve(f1_ + (h * kGammaTime[0]) * dfdt_);
-    k2_ = lu_.solve(f1_ + (kC21 / h) * k1_ + (h * kGammaTime[1]) * dfdt_);
+    if (!factor(h)) {
+      ++stats_.error_test_fails;
+      rejected_ = true;
+      h *= kMinFactor;
+      if (h < h_min) return false;
+      continue;
+    }
+    k1_ = f1_ + (h * kGammaTime[0]) * dfdt_;
+    solve(k1_);
+    k2_ = f1_ + (kC21 / h) * k1_ + (h * kGammaTime[1]) * dfdt_;
+    solve(k2_);
     stage_ = y1_ + 2.0 * k1_;
     rhs(t + h, stage_, fs_);
-    k3_ = lu_.solve(fs_ + (kC31 / h) * k1_ + (kC32 / h) * k2_);
+    k3_ = fs_ + (kC31 / h) * k1_ + (kC32 / h) * k2_;
+    solve(k3_);
     stage_ += k3_;
     rhs(t + h, stage_, fs_);
-    k4_ = lu_.solve(fs_ + (kC41 / h) * k1_ + (kC42 / h) * k2_ + (kC43 / h) * k3_);
+    k4_ = fs_ + (kC41 / h) * k1_ + (kC42 / h) * k2_ + (kC43 / h) * k3_;
+    solve(k4_);
     yn_ = stage_ + k4_;
     double err = weightedNorm(k4_, y1_, yn_);
     if (!std::isfinite(err)) err = 1e10;
-    const double factor =
-        std::clamp(kSafety * std::pow(std::max(err, 1e-10), -1.0 / kErrorOrder), kMinFactor, kMaxFactor);
+    // The next step by the local error's order, err^(-1/3).
+    const double grow = std::clamp(kSafety / std::cbrt(std::max(err, 1e-10)), kMinFactor, kMaxFactor);
     if (err <= 1.0) {
       t0_ = t;
       y0_ = y1_;
@@ -145,15 +152,57 @@ bool RosenbrockIntegrator::takeStep(double t_stop) {
       y1_ = yn_;
       rhs(t1_, y1_, f1_);
       events(t1_, y1_, g1_);
-      h_ = h * (rejected_ ? std::min(1.0, factor) : factor);
+      h_ = h * (rejected_ ? std::min(1.0, grow) : grow);
       rejected_ = false;
       ++stats_.steps;
       return true;
     }
     ++stats_.error_test_fails;
     rejected_ = true;
-    h *= factor;
+    h *= grow;
     if (h < h_min) return false;
+  }
+}
+
+bool RosenbrockIntegrator::factor(double h) {
+  const int n = n_;
+  double* a = lu_;
+  const double diagonal = 1.0 / (h * kGamma);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) a[i * n + j] = (i == j ? diagonal : 0.0) - jacobian_(i, j);
+  for (int k = 0; k < n; ++k) {
+    int p = k;
+    for (int i = k + 1; i < n; ++i)
+      if (std::abs(a[i * n + k]) > std::abs(a[p * n + k])) p = i;
+    if (!(std::abs(a[p * n + k]) > 0.0) || !std::isfinite(a[p * n + k])) return false;
+    pivot_[k] = p;
+    if (p != k)
+      for (int j = 0; j < n; ++j) std::swap(a[k * n + j], a[p * n + j]);
+    const double inverse = 1.0 / a[k * n + k];
+    inverse_diagonal_[k] = inverse;
+    for (int i = k + 1; i < n; ++i) {
+      const double l = a[i * n + k] * inverse;
+      a[i * n + k] = l;
+      for (int j = k + 1; j < n; ++j) a[i * n + j] -= l * a[k * n + j];
+    }
+  }
+  return true;
+}
+
+void RosenbrockIntegrator::solve(Vec& b) const {
+  const int n = n_;
+  const double* a = lu_;
+  for (int k = 0; k < n; ++k)
+    if (pivot_[k] != k) std::swap(b[k], b[pivot_[k]]);
+  for (int i = 1; i < n; ++i) {
+    double sum = b[i];
+    for (int j = 0; j < i; ++j) sum -= a[i * n + j] * b[j];
+    b[i] = sum;
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    double sum = b[i];
+    for (int j = i + 1; j < n; ++j) sum -= a[i * n + j] * b[j];
+    b[i] = sum * inverse_diagonal_[i];
   }
 }
 

@@ -47,6 +47,10 @@ class RosenbrockIntegrator final : public Integrator {
   // The earliest crossing in (t_lo, t_hi] of an event whose sign differs between g_lo and g_hi, on the
   // interpolant: its time, with +1 / -1 in `roots` for each event that crossed there.
   double locate(double t_lo, Roots g_lo, double t_hi, Roots g_hi, std::vector<int>& roots);
+  // Factors I / (h gamma) - J into lu_; false when it is singular.
+  bool factor(double h);
+  // b := (I / (h gamma) - J)^-1 b with the last factorisation.
+  void solve(Vec& b) const;
   [[nodiscard]] double weightedNorm(const Vec& e, const Vec& y0, const Vec& y1) const;
   [[nodiscard]] double firstStep(double t_stop) const;
 
@@ -68,8 +72,12 @@ class RosenbrockIntegrator final : public Integrator {
   bool stepped_ = false;
   Stats stats_;
   // Scratch of one step (members so that a step allocates nothing).
-  Mat jacobian_, matrix_;
-  Eigen::PartialPivLU<Mat> lu_;
+  Mat jacobian_;
+  // I / (h gamma) - J factored with partial pivoting, row-major (on at most 8 states a plain loop is several
+  // times cheaper than Eigen's dynamic-size LU and its triangular solves).
+  double lu_[kMaxStates * kMaxStates] = {};
+  int pivot_[kMaxStates] = {};
+  double inverse_diagonal_[kMaxStates] = {};  // of U: the back substitution multiplies (a division's latency)
   Vec dfdt_, k1_, k2_, k3_, k4_, stage_, fs_, yn_;
   Roots g_mid_;
 };

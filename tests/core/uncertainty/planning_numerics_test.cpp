@@ -154,6 +154,63 @@ TEST(PlanningNumerics, OnNoisySamplesRodas3IsAsCloseToATightReferenceAsCvode) {
   EXPECT_LE(time[0], time[1] + rtol * longest_s);
 }
 
+TEST(PlanningNumerics, BandsWithThePlanningNumericsAreAsCloseToATightReferenceAsCvodes) {
+  // The mission loop's deviation band (1 % and 99 % quantiles of 200 samples, recorded every 5 s) with the
+  // planning numerics, with CVODE's, and with CVODE at tolerances 10^4 tighter. A quantile of values that
+  // each move by at most e moves by at most e, so the bands differ by no more than the samples do. The
+  // planning numerics may lose at most one local tolerance on CVODE's worst error against the tight band
+  // (rtol of SoC, temperature_tolerance_k, voltage_tolerance_v), and the two bands stay within the default
+  // setting's global error (1e-4 of SoC, 0.02 K, 5 mV: docs/simulator.md#numerics).
+  const Scenario s = test::bundledScenario("paper-10wp-uncertain");
+  const auto cvode = buildReplanningProblem(s);
+  const auto rodas = withPlanningNumerics(*cvode);
+  auto tight = std::make_shared<ReplanningProblem>(*cvode);
+  tight->sim_options.rtol *= 1e-4;
+  tight->sim_options.voltage_tolerance_v *= 1e-4;
+  tight->sim_options.temperature_tolerance_k *= 1e-4;
+  MonteCarloOptions o;
+  o.samples = 200;
+  o.seed = 5;
+  o.stream = SampleStream::Evaluation;
+  o.curves = true;
+  o.band_quantiles = {0.01, 0.99};
+  const std::vector<int> route{4, 8, 9, 7, 1};
+  const MonteCarloResult a = predictMonteCarlo(cvode, *s.uncertainty, route, o);
+  const MonteCarloResult b = predictMonteCarlo(rodas, *s.uncertainty, route, o);
+  const MonteCarloResult t = predictMonteCarlo(tight, *s.uncertainty, route, o);
+  ASSERT_TRUE(a.curves && b.curves && t.curves);
+  const std::size_t n = std::min({a.curves->t_s.size(), b.curves->t_s.size(), t.curves->t_s.size()});
+  ASSERT_GT(n, 100u);
+  const SimulatorOptions& so = cvode->sim_options;
+  struct Limit {
+    BandQuantity q;
+    double local, global;
+  };
+  for (const Limit& l : {Limit{BandQuantity::Soc, so.rtol, 1e-4},
+                         Limit{BandQuantity::Motor1Temp, so.temperature_tolerance_k, 0.02},
+                         Limit{BandQuantity::Motor2Temp, so.temperature_tolerance_k, 0.02},
+                         Limit{BandQuantity::Voltage, so.voltage_tolerance_v, 5e-3}}) {
+    double between = 0.0, cvode_error = 0.0, rodas_error = 0.0;
+    for (std::size_t j = 0; j < 2; ++j) {
+      const auto& qa = a.curves->band(l.q).quantiles[j];
+      const auto& qb = b.curves->band(l.q).quantiles[j];
+      const auto& qt = t.curves->band(l.q).quantiles[j];
+      for (std::size_t k = 0; k < n; ++k) {
+        between = std::max(between, std::abs(qa[k] - qb[k]));
+        cvode_error = std::max(cvode_error, std::abs(qa[k] - qt[k]));
+        rodas_error = std::max(rodas_error, std::abs(qb[k] - qt[k]));
+      }
+    }
+    EXPECT_LE(rodas_error, cvode_error + l.local) << bandQuantityName(l.q);
+    EXPECT_LT(between, l.global) << bandQuantityName(l.q);
+    std::cout << "[ figures  ] band " << bandQuantityName(l.q) << ": worst |planning - CVODE| " << between
+              << "; against the tight band: CVODE " << cvode_error << ", planning numerics " << rodas_error
+              << "\n";
+  }
+  for (std::size_t i = 0; i < a.outcomes.size(); ++i)
+    EXPECT_EQ(a.outcomes[i].failure, b.outcomes[i].failure) << "sample " << i;
+}
+
 TEST(PlanningNumerics, EveryShortPathFailsOnTheSameSamplesInFewerSteps) {
   // Every path of up to two waypoints, with and without the way home, fully evaluated on 40 planning
   // samples with each step cap: the same failed samples, exactly, and fewer integrator steps.
