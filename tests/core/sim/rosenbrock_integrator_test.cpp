@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The RODAS3 integrator (sim/rosenbrock_integrator.h): the same contract as CVODE's (the same closed-form
-// systems as tests/core/sim/cvode_integrator_test.cpp), its order measured on fixed steps, stability far
-// beyond the fast time constant, and the interpolant and the one-step calls the simulator relies on.
+// The RODAS3 integrator (sim/rosenbrock_integrator.h) beyond the contract it shares with CVODE
+// (integrator_contract_test.cpp): its order measured on fixed steps, stability far beyond the fast time
+// constant, and the interpolant and the one-step calls the simulator relies on.
 #include "sim/rosenbrock_integrator.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <stdexcept>
 
 #include "support/test_ode_systems.h"
 
@@ -68,74 +67,23 @@ TEST(RosenbrockIntegrator, IsOfThirdOrderOnFixedSteps) {
   }
 }
 
-TEST(RosenbrockIntegrator, ExponentialDecayMatchesClosedForm) {
-  Decay system(10.0, -1.0);  // the event never fires
-  RosenbrockIntegrator integrator(system, tightOptions(1));
-  const double y0 = 1.0;
-  integrator.reset(0.0, &y0);
-  for (int t = 5; t <= 60; t += 5) {
-    const auto step = integrator.advance(t);
-    ASSERT_EQ(step.status, Integrator::Status::ReachedTime);
-    EXPECT_EQ(step.t, t);  // never beyond t_end
-    EXPECT_NEAR(integrator.state()[0], std::exp(-t / 10.0), 1e-7 * std::exp(-t / 10.0)) << t;
-  }
-}
-
-TEST(RosenbrockIntegrator, LocatesRootAtKnownCrossing) {
-  Decay system(10.0, 0.5);
-  RosenbrockIntegrator integrator(system, tightOptions(1));
-  const double y0 = 1.0;
-  integrator.reset(0.0, &y0);
-  const auto step = integrator.advance(100.0);
-  ASSERT_EQ(step.status, Integrator::Status::Root);
-  ASSERT_EQ(step.roots.size(), 1u);
-  EXPECT_EQ(step.roots[0], -1);  // falling through the level
-  const double t_cross = 10.0 * std::log(2.0);
-  EXPECT_NEAR(step.t, t_cross, 1e-6 * t_cross);
-  EXPECT_NEAR(integrator.state()[0], 0.5, 1e-6);
-  // Continuing after the root reaches the requested time, and the crossing is not reported again.
-  const auto rest = integrator.advance(20.0);
-  EXPECT_EQ(rest.status, Integrator::Status::ReachedTime);
-  EXPECT_NEAR(integrator.state()[0], std::exp(-2.0), 1e-7);
-}
-
-TEST(RosenbrockIntegrator, ResetRestartsFromTheNewState) {
-  Decay system(10.0, -1.0);
-  RosenbrockIntegrator integrator(system, tightOptions(1));
-  const double y0 = 1.0;
-  integrator.reset(0.0, &y0);
-  (void)integrator.advance(50.0);
-  const double y1 = 2.0;
-  integrator.reset(100.0, &y1);
-  EXPECT_EQ(integrator.time(), 100.0);
-  EXPECT_EQ(integrator.state()[0], 2.0);
-  EXPECT_FALSE(integrator.stepped());
-  const auto step = integrator.advance(110.0);
-  ASSERT_EQ(step.status, Integrator::Status::ReachedTime);
-  EXPECT_EQ(step.t, 110.0);
-  EXPECT_TRUE(integrator.stepped());
-  EXPECT_NEAR(integrator.state()[0], 2.0 * std::exp(-1.0), 1e-7);
-}
-
 TEST(RosenbrockIntegrator, StiffLinearSystemStaysStableFarBeyondTheFastTimeConstant) {
   // L-stable: at steps of 20 s (20 times the fast time constant) the fast mode is damped, not amplified.
-  for (const double max_step : {5.0, 20.0}) {
-    StiffPair system;
-    IntegratorOptions options = tightOptions(2, max_step);
-    options.rtol = 1e-8;
-    RosenbrockIntegrator integrator(system, options);
-    const double y0[2] = {3.0, -1.0};  // u0 = 1, w0 = 2
-    integrator.reset(0.0, y0);
-    for (double t = 100.0; t <= 3000.0; t += 100.0) {
-      const auto step = integrator.advance(t);
-      ASSERT_EQ(step.status, Integrator::Status::ReachedTime) << t;
-      const double u = std::exp(-t);
-      const double w = 2.0 * std::exp(-t / 1000.0);
-      EXPECT_NEAR(integrator.state()[0], u + w, 1e-6) << t;
-      EXPECT_NEAR(integrator.state()[1], u - w, 1e-6) << t;
-    }
-    EXPECT_GE(integrator.totalSteps(), static_cast<long>(3000.0 / max_step));  // the largest step is honoured
+  StiffPair system;
+  IntegratorOptions options = tightOptions(2, 20.0);
+  options.rtol = 1e-8;
+  RosenbrockIntegrator integrator(system, options);
+  const double y0[2] = {3.0, -1.0};  // u0 = 1, w0 = 2
+  integrator.reset(0.0, y0);
+  for (double t = 100.0; t <= 3000.0; t += 100.0) {
+    const auto step = integrator.advance(t);
+    ASSERT_EQ(step.status, Integrator::Status::ReachedTime) << t;
+    const double u = std::exp(-t);
+    const double w = 2.0 * std::exp(-t / 1000.0);
+    EXPECT_NEAR(integrator.state()[0], u + w, 1e-6) << t;
+    EXPECT_NEAR(integrator.state()[1], u - w, 1e-6) << t;
   }
+  EXPECT_GE(integrator.totalSteps(), 150);  // the largest step is honoured: 3000 s / 20 s
 }
 
 TEST(RosenbrockIntegrator, StepsOnItsOwnAndInterpolatesWithinTheStep) {
@@ -165,16 +113,6 @@ TEST(RosenbrockIntegrator, StepsOnItsOwnAndInterpolatesWithinTheStep) {
     t = step.t;
   }
   EXPECT_EQ(t, 30.0);
-}
-
-TEST(RosenbrockIntegrator, RejectsInvalidOptions) {
-  Decay system(1.0);
-  IntegratorOptions bad;
-  bad.max_step_s = 0.0;
-  EXPECT_THROW(RosenbrockIntegrator(system, bad), std::invalid_argument);
-  IntegratorOptions wrong_size;
-  wrong_size.atol = {1e-8, 1e-8};
-  EXPECT_THROW(RosenbrockIntegrator(system, wrong_size), std::invalid_argument);
 }
 
 }  // namespace

@@ -45,13 +45,7 @@ double tightMargin(const Scenario& s, int k, const std::vector<int>& route) {
   const auto reference = chance(s, k, 2, true);
   auto tight = std::make_shared<ReplanningProblem>(*reference);
   auto constraint = std::make_shared<ChanceConstraint>(*reference->chance);
-  for (auto& sample : constraint->samples) {
-    auto q = std::make_shared<ReplanningProblem>(*sample);
-    q->sim_options.rtol *= 1e-4;
-    q->sim_options.voltage_tolerance_v *= 1e-4;
-    q->sim_options.temperature_tolerance_k *= 1e-4;
-    sample = q;
-  }
+  for (auto& sample : constraint->samples) sample = test::withTighterTolerances(*sample);
   tight->chance = constraint;
   SampledEvaluator evaluator(tight);
   return evaluator.evaluate(route).margin;

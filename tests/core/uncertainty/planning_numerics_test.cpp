@@ -53,11 +53,7 @@ TEST(PlanningNumerics, LongerStepsKeepEverySamplesFailureAndTheSimulatorsAccurac
   const auto capped = buildReplanningProblem(s);
   const auto longer = withPlanningNumerics(*capped);
   ASSERT_GT(longer->sim_options.max_step_s, capped->sim_options.dt_s);
-  auto tight_problem = std::make_shared<ReplanningProblem>(*capped);
-  tight_problem->sim_options.rtol *= 1e-4;
-  tight_problem->sim_options.voltage_tolerance_v *= 1e-4;
-  tight_problem->sim_options.temperature_tolerance_k *= 1e-4;
-  const std::shared_ptr<const ReplanningProblem> tight = tight_problem;
+  const std::shared_ptr<const ReplanningProblem> tight = test::withTighterTolerances(*capped);
   MonteCarloOptions o;
   o.samples = 40;
   o.seed = 3;
@@ -109,11 +105,8 @@ TEST(PlanningNumerics, OnNoisySamplesRodas3IsAsCloseToATightReferenceAsCvode) {
   ASSERT_EQ(rodas->sim_options.integrator, IntegratorKind::Rosenbrock);
   auto cvode = std::make_shared<ReplanningProblem>(*rodas);
   cvode->sim_options.integrator = IntegratorKind::Cvode;
-  auto tight = std::make_shared<ReplanningProblem>(*nominal);
+  auto tight = test::withTighterTolerances(*nominal);
   tight->sim_options.noise = NoiseIntegration::RestartPerCell;
-  tight->sim_options.rtol *= 1e-4;
-  tight->sim_options.voltage_tolerance_v *= 1e-4;
-  tight->sim_options.temperature_tolerance_k *= 1e-4;
   MonteCarloOptions o;
   o.samples = 40;
   o.seed = 9;
@@ -164,10 +157,7 @@ TEST(PlanningNumerics, BandsWithThePlanningNumericsAreAsCloseToATightReferenceAs
   const Scenario s = test::bundledScenario("paper-10wp-uncertain");
   const auto cvode = buildReplanningProblem(s);
   const auto rodas = withPlanningNumerics(*cvode);
-  auto tight = std::make_shared<ReplanningProblem>(*cvode);
-  tight->sim_options.rtol *= 1e-4;
-  tight->sim_options.voltage_tolerance_v *= 1e-4;
-  tight->sim_options.temperature_tolerance_k *= 1e-4;
+  const auto tight = test::withTighterTolerances(*cvode);
   MonteCarloOptions o;
   o.samples = 200;
   o.seed = 5;

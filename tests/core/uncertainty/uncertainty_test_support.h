@@ -3,6 +3,9 @@
 // Scenarios with uncertainty for the tests: the paper's 10-waypoint mission with a mild version of the
 // bundled preset (its fault's efficiency uncertain, the belief's SoC and temperatures, battery, cooling and
 // a forecast wind uncertain), and the same with every sigma zero.
+#include <memory>
+
+#include "mission/replanning_problem.h"
 #include "mission/scenario.h"
 #include "support/test_scenarios.h"
 
@@ -29,6 +32,16 @@ inline UncertaintySettings roughUncertainty() {
   u.wind.gust_time_constant_s = 30.0;
   u.process_noise = {1e-4, 0.02};
   return u;
+}
+
+// `p` with the integrator's tolerances (relative, voltage, temperature) multiplied by `factor`: the tight
+// reference the numerics tests hold the integrators against.
+inline std::shared_ptr<ReplanningProblem> withTighterTolerances(const ReplanningProblem& p, double factor = 1e-4) {
+  auto q = std::make_shared<ReplanningProblem>(p);
+  q->sim_options.rtol *= factor;
+  q->sim_options.voltage_tolerance_v *= factor;
+  q->sim_options.temperature_tolerance_k *= factor;
+  return q;
 }
 
 inline Scenario uncertainPaper10(const UncertaintySettings& u = mildUncertainty(), double wind_mps = 3.0) {
