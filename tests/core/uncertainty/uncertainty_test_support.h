@@ -36,7 +36,8 @@ inline UncertaintySettings roughUncertainty() {
 
 // `p` with the integrator's tolerances (relative, voltage, temperature) multiplied by `factor`: the tight
 // reference the numerics tests hold the integrators against.
-inline std::shared_ptr<ReplanningProblem> withTighterTolerances(const ReplanningProblem& p, double factor = 1e-4) {
+inline std::shared_ptr<ReplanningProblem> withTighterTolerances(const ReplanningProblem& p,
+                                                                double factor = 1e-4) {
   auto q = std::make_shared<ReplanningProblem>(p);
   q->sim_options.rtol *= factor;
   q->sim_options.voltage_tolerance_v *= factor;
