@@ -78,16 +78,7 @@ TYPED_TEST(IntegratorContract, StiffLinearSystemStaysStableAtMaxStep5s) {
   IntegratorOptions options = tightOptions(2);
   options.rtol = 1e-8;
   TypeParam integrator(system, options);
-  const double y0[2] = {3.0, -1.0};  // u0 = 1, w0 = 2
-  integrator.reset(0.0, y0);
-  for (double t = 100.0; t <= 3000.0; t += 100.0) {
-    const auto step = integrator.advance(t);
-    ASSERT_EQ(step.status, Integrator::Status::ReachedTime) << t;
-    const double u = std::exp(-t);
-    const double w = 2.0 * std::exp(-t / 1000.0);
-    EXPECT_NEAR(integrator.state()[0], u + w, 1e-6) << t;
-    EXPECT_NEAR(integrator.state()[1], u - w, 1e-6) << t;
-  }
+  test::expectStiffPairFollowsItsClosedForm(integrator);
   // The largest step is honoured: at least 3000 s / 5 s steps.
   EXPECT_GE(integrator.totalSteps(), 600);
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Small ODE systems with closed-form solutions, shared by the integrators' tests.
+#include <gtest/gtest.h>
+
 #include <cmath>
 
 #include "sim/integrator.h"
@@ -42,6 +44,21 @@ inline IntegratorOptions tightOptions(int n, double max_step_s = 5.0) {
   o.atol.assign(n, 1e-12);
   o.max_step_s = max_step_s;
   return o;
+}
+
+// Integrates the stiff pair from (3, -1) (u0 = 1, w0 = 2) to 3000 s, checking the closed form every 100 s:
+// an integrator that amplified the fast mode at its largest step would leave it.
+inline void expectStiffPairFollowsItsClosedForm(Integrator& integrator) {
+  const double y0[2] = {3.0, -1.0};
+  integrator.reset(0.0, y0);
+  for (double t = 100.0; t <= 3000.0; t += 100.0) {
+    const auto step = integrator.advance(t);
+    ASSERT_EQ(step.status, Integrator::Status::ReachedTime) << t;
+    const double u = std::exp(-t);
+    const double w = 2.0 * std::exp(-t / 1000.0);
+    EXPECT_NEAR(integrator.state()[0], u + w, 1e-6) << t;
+    EXPECT_NEAR(integrator.state()[1], u - w, 1e-6) << t;
+  }
 }
 
 }  // namespace pdm::test
