@@ -41,7 +41,7 @@ void FlightDynamics::refreshPower() {
   constant_power_w_ = segmentPower(model_, segment_, segment_.start_speed_mps, drive_);
   // h(v) is a pow() when forced convection is on: once per segment, not per right-hand side.
   constant_transfer_w_per_k_ = model_.motorThermal().transferAt(segment_.start_speed_mps);
-  accel_cached_ = false;
+  accel_time_s_ = std::numeric_limits<double>::quiet_NaN();
 }
 
 const double* FlightDynamics::shifted(double t, const double* u, double* buffer) const {
@@ -55,12 +55,11 @@ void FlightDynamics::derivatives(double t, const double* u, double* ydot) {
   double buffer[kStateSize];
   const double* y = shifted(t, u, buffer);
   const bool accelerating = segment_.kind == SegmentKind::Accelerate;
-  if (accelerating && !(accel_cached_ && t == accel_time_s_)) {
+  if (accelerating && t != accel_time_s_) {
     const double airspeed = airspeedAt(t);
     accel_power_w_ = segmentPower(model_, segment_, airspeed, drive_);
     accel_transfer_w_per_k_ = model_.motorThermal().transferAt(airspeed);
     accel_time_s_ = t;
-    accel_cached_ = true;
   }
   const double power_w = accelerating ? accel_power_w_ : constant_power_w_;
   const BatteryModel& battery = model_.battery();

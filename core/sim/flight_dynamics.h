@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The right-hand side integrated by CVODE within one flight segment: the current drawn for the segment's
-// thrust (eq 17) through the present drive configuration, the battery circuit, and the motor housing
-// temperatures (eq 21). Event functions: each motor at its limit, end of discharge (voltage and charge),
-// battery temperature limit, and passing the target waypoint at the end of the last straight.
-// One instance per simulator (not thread-safe); borrows the vehicle model.
+// The right-hand side integrated (by CVODE or RODAS3) within one flight segment: the current drawn for the
+// segment's thrust (eq 17) through the present drive configuration, the battery circuit, and the motor
+// housing temperatures (eq 21). Event functions: each motor at its limit, end of discharge (voltage and
+// charge), battery temperature limit, and passing the target waypoint at the end of the last straight. One
+// instance per simulator (not thread-safe); borrows the vehicle model.
+#include <limits>
+
 #include "model/vehicle_model.h"
 #include "sim/disturbance_path.h"
 #include "sim/flight_segment.h"
@@ -73,8 +75,9 @@ class FlightDynamics : public OdeSystem {
   double constant_transfer_w_per_k_ = 0.0;  // the housing's h(v) on a constant-speed segment
   // On an accelerating segment, the power and h(v) of the last time asked for: an integrator evaluates
   // several right-hand sides at one time (a Jacobian by differences), and both are pure functions of it.
-  double accel_time_s_ = -1.0, accel_power_w_ = 0.0, accel_transfer_w_per_k_ = 0.0;
-  bool accel_cached_ = false;
+  // NaN: nothing cached (it equals no time).
+  double accel_time_s_ = std::numeric_limits<double>::quiet_NaN();
+  double accel_power_w_ = 0.0, accel_transfer_w_per_k_ = 0.0;
   double motor_limit_k_ = 0.0;
   double battery_limit_k_ = 0.0;
   bool target_active_ = false;

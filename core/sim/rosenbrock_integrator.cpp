@@ -81,15 +81,15 @@ double RosenbrockIntegrator::weightedNorm(const Vec& e, const Vec& y0, const Vec
   return std::sqrt(sum / n_);
 }
 
-double RosenbrockIntegrator::firstStep(double t_stop) const {
+double RosenbrockIntegrator::firstStep(double t_stop) {
   // Hairer, Norsett and Wanner's estimate (Solving ODEs I, II.4), on the derivative and its change along
   // an explicit Euler probe; the probe sees the stiff components, so the step starts small after a restart.
   const double d0 = weightedNorm(y1_, y1_, y1_), d1 = weightedNorm(f1_, y1_, y1_);
   double h0 = (d0 < 1e-5 || d1 < 1e-5) ? 1e-6 : 0.01 * d0 / d1;
   h0 = std::min(h0, t_stop - t1_);
-  Vec probe = y1_ + h0 * f1_, f_probe(n_);
-  const_cast<RosenbrockIntegrator*>(this)->rhs(t1_ + h0, probe, f_probe);
-  const double d2 = weightedNorm(f_probe - f1_, y1_, y1_) / h0;
+  stage_ = y1_ + h0 * f1_;
+  rhs(t1_ + h0, stage_, fs_);
+  const double d2 = weightedNorm(fs_ - f1_, y1_, y1_) / h0;
   const double dmax = std::max(d1, d2);
   const double h1 =
       dmax <= 1e-15 ? std::max(1e-6, h0 * 1e-3) : std::pow(0.01 / dmax, 1.0 / (kErrorOrder + 1.0));

@@ -8,7 +8,7 @@
 // history, the order selection) costs several times the right-hand side, and after each restart at a
 // segment boundary it climbs back from order 1 (docs/simulator.md#numerics). Not thread-safe (one per
 // thread).
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include "sim/integrator.h"
 
@@ -52,7 +52,7 @@ class RosenbrockIntegrator final : public Integrator {
   // b := (I / (h gamma) - J)^-1 b with the last factorisation.
   void solve(Vec& b) const;
   [[nodiscard]] double weightedNorm(const Vec& e, const Vec& y0, const Vec& y1) const;
-  [[nodiscard]] double firstStep(double t_stop) const;
+  [[nodiscard]] double firstStep(double t_stop);
 
   OdeSystem& system_;
   IntegratorOptions options_;

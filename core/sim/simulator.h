@@ -33,8 +33,8 @@ enum class IntegratorKind { Cvode, Rosenbrock };
 
 struct SimulatorOptions {
   double dt_s = 5.0;  // output interval and largest internal step (the paper: 5 s)
-  // The integrator's largest internal step where it may exceed dt_s (a flight nobody records: the planning samples,
-  // docs/simulator.md#numerics); 0: dt_s.
+  // The integrator's largest internal step where it may exceed dt_s (the planning samples and the loop's band
+  // samples, docs/simulator.md#numerics); 0: dt_s.
   double max_step_s = 0.0;
   double rtol = 1e-5;
   double voltage_tolerance_v = 1e-3;  // absolute accuracy of each battery voltage term
@@ -52,8 +52,8 @@ struct SimulatorOptions {
   // interpolant of CVODE's own steps (true), or by a call that ends at every boundary (false: the scheme
   // before, kept for comparison; it splits every step's event search at the boundaries). The same steps.
   bool noise_cells_by_step = true;
-  // Which integrator flies the legs: CVODE for every flight that is recorded or compared, the Rosenbrock
-  // method where only the outcome matters and its difference from CVODE is measured (the planning samples).
+  // Which integrator flies the legs: CVODE for deterministic, truth and reference flights and the predictors;
+  // RODAS3 for the planning samples and the loop's band samples, where its difference from CVODE is measured.
   IntegratorKind integrator = IntegratorKind::Cvode;
   // The geofence (docs/simulator.md, "Geofences"; nullptr: none), kept by every leg that starts at or after
   // fence_from_s: detoured around its zones, failing with Geofence where the track would still break it.
