@@ -22,13 +22,18 @@ double BatteryModel::polarisationResistance(double soc) const {
 }
 
 double BatteryModel::terminalVoltage(const BatteryState& s) const {
-  const double v_b = s.q_b / bulkCapacitance(soc(s.q_b));
+  return terminalVoltageAt(s, soc(s.q_b));
+}
+
+double BatteryModel::terminalVoltageAt(const BatteryState& s, double soc) const {
+  const double v_b = s.q_b / bulkCapacitance(soc);
   return v_b - s.q_cp / p_.Ccp - s.q_cs / p_.Cs;
 }
 
 double BatteryModel::energyIndex(const BatteryState& s) const {
-  const double by_voltage = (terminalVoltage(s) - p_.VEOD) / p_.VDropoff;
-  return std::clamp(std::min(soc(s.q_b), by_voltage), 0.0, 1.0);
+  const double x = soc(s.q_b);  // once: the voltage needs it too
+  const double by_voltage = (terminalVoltageAt(s, x) - p_.VEOD) / p_.VDropoff;
+  return std::clamp(std::min(x, by_voltage), 0.0, 1.0);
 }
 
 void BatteryModel::derivatives(const BatteryState& s, double current_a, BatteryState& ds) const {
@@ -41,7 +46,8 @@ void BatteryModel::derivatives(const BatteryState& s, double current_a, BatteryS
   ds.q_b = -i_b;
   ds.q_cp = i_b - v_cp / r_cp;
   ds.q_cs = i_b - v_cs / p_.Rs;
-  ds.temp_k = (p_.ha * (p_.Ta - s.temp_k) + p_.hcs * v_cs * v_cs / p_.Rs + p_.hcp * v_cp * v_cp / r_cp) / p_.Jt;
+  ds.temp_k =
+      (p_.ha * (p_.Ta - s.temp_k) + p_.hcs * v_cs * v_cs / p_.Rs + p_.hcp * v_cp * v_cp / r_cp) / p_.Jt;
 }
 
 }  // namespace pdm

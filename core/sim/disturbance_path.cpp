@@ -2,6 +2,7 @@
 #include "sim/disturbance_path.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace pdm {
@@ -9,16 +10,14 @@ namespace pdm {
 DisturbancePath::DisturbancePath(double origin_s, bool gusts, bool noise, Generator generator)
     : origin_s_(origin_s), gusts_(gusts), noise_(noise), generator_(std::move(generator)) {}
 
-std::size_t DisturbancePath::cellIndex(double t_s) const {
-  if (!(t_s > origin_s_)) return 0;
-  // A time on a boundary belongs to the cell it starts (the 1e-9 absorbs rounding of origin + k).
-  return static_cast<std::size_t>(std::floor((t_s - origin_s_) / kCell_s + 1e-9));
-}
-
 void DisturbancePath::extendTo(std::size_t k) const {
+  // In chunks of 32 (the cells past k are pure functions of their index: making them early changes nothing).
+  constexpr std::size_t kChunk = 32;
+  std::array<DisturbanceCell, kChunk> chunk;
   while (cells_.size() <= k) {
-    const std::size_t i = cells_.size();
-    cells_.push_back(generator_(i, i == 0 ? nullptr : &cells_[i - 1]));
+    const std::size_t first = cells_.size();
+    generator_(first, kChunk, first == 0 ? nullptr : &cells_[first - 1], chunk.data());
+    for (const DisturbanceCell& c : chunk) cells_.push_back(c);
   }
 }
 
@@ -28,11 +27,11 @@ DisturbanceCell DisturbancePath::cell(std::size_t k) const {
   return cells_[k];
 }
 
-std::vector<DisturbanceCell> DisturbancePath::cells(std::size_t first, std::size_t count) const {
+void DisturbancePath::copyCells(std::size_t first, std::size_t count, DisturbanceCell* out) const {
+  if (count == 0) return;
   std::lock_guard lock(mutex_);
-  if (count > 0) extendTo(first + count - 1);
-  return {cells_.begin() + static_cast<std::ptrdiff_t>(first),
-          cells_.begin() + static_cast<std::ptrdiff_t>(first + count)};
+  extendTo(first + count - 1);
+  for (std::size_t i = 0; i < count; ++i) out[i] = cells_[first + i];
 }
 
 WindVector DisturbancePath::gustDisplacement(double t0_s, double t1_s) const {

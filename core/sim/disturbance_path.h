@@ -6,12 +6,13 @@
 // in the same sample always meets the same values and the prefix cache stays valid per sample. Cells are
 // generated on first use by a pure generator (cell k from cell k-1 and k): the values never depend on the
 // order or thread of access. Thread-safe; shared read-only by the simulators of one sample.
+#include <cmath>
 #include <cstddef>
-#include <deque>
 #include <functional>
 #include <mutex>
 #include <vector>
 
+#include "sim/block_vector.h"
 #include "sim/wind.h"
 
 namespace pdm {
@@ -27,8 +28,10 @@ struct DisturbanceCell {
 class DisturbancePath {
  public:
   static constexpr double kCell_s = 1.0;
-  // Cell k from the previous cell (nullptr for k = 0); must be a pure function of its arguments.
-  using Generator = std::function<DisturbanceCell(std::size_t k, const DisturbanceCell* previous)>;
+  // Cells first .. first + count - 1 into out, cell k from cell k - 1 and k (`previous`: cell first - 1,
+  // nullptr for first = 0); must be a pure function of its arguments. In batches: one call per chunk.
+  using Generator = std::function<void(std::size_t first, std::size_t count, const DisturbanceCell* previous,
+                                       DisturbanceCell* out)>;
 
   DisturbancePath(double origin_s, bool gusts, bool noise, Generator generator);
 
@@ -36,15 +39,20 @@ class DisturbancePath {
   [[nodiscard]] bool hasGusts() const { return gusts_; }
   [[nodiscard]] bool hasNoise() const { return noise_; }
   // The cell holding mission time t (t before the origin: the first cell).
-  [[nodiscard]] std::size_t cellIndex(double t_s) const;
+  [[nodiscard]] std::size_t cellIndex(double t_s) const {
+    if (!(t_s > origin_s_)) return 0;
+    // A time on a boundary belongs to the cell it starts (the 1e-9 absorbs rounding of origin + k).
+    return static_cast<std::size_t>(std::floor((t_s - origin_s_) / kCell_s + 1e-9));
+  }
   [[nodiscard]] double cellStart(std::size_t k) const { return origin_s_ + static_cast<double>(k) * kCell_s; }
   // The first cell boundary after t (the origin while t is before it, within 1e-9 s).
   [[nodiscard]] double nextCellStart(double t_s) const {
     return t_s < origin_s_ - 1e-9 ? origin_s_ : cellStart(cellIndex(t_s) + 1);
   }
   [[nodiscard]] DisturbanceCell cell(std::size_t k) const;
-  // Cells first .. first + count - 1 in one lock (a reader walking a flight's cells takes them in chunks).
-  [[nodiscard]] std::vector<DisturbanceCell> cells(std::size_t first, std::size_t count) const;
+  // Cells first .. first + count - 1 into out[0 .. count - 1] in one lock (a reader walking a flight's
+  // cells takes them in chunks, into a buffer of its own).
+  void copyCells(std::size_t first, std::size_t count, DisturbanceCell* out) const;
   // The integral of the gusts over [t0, t1]: the drift they add to the ground position.
   [[nodiscard]] WindVector gustDisplacement(double t0_s, double t1_s) const;
   // The largest |gust| over the first `cells` cells (for admissible planning bounds).
@@ -57,9 +65,9 @@ class DisturbancePath {
   bool gusts_, noise_;
   Generator generator_;
   mutable std::mutex mutex_;
-  // A deque, not a vector: growing it never moves the cells (the generator reads the previous one by
+  // Blocks, not a vector: growing it never moves the cells (the generator reads the previous one by
   // reference) and never reallocates one large block per sample, whose fresh pages cost more than the cells.
-  mutable std::deque<DisturbanceCell> cells_;
+  mutable BlockVector<DisturbanceCell, 256> cells_;
 };
 
 }  // namespace pdm

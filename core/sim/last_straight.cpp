@@ -6,21 +6,27 @@
 
 namespace pdm {
 
-Crab crabOnTrack(double track_rad, double v_h, const WindVector& w) {
-  const double ux = std::cos(track_rad), uy = std::sin(track_rad);
+CrabVector crabVector(double ux, double uy, double v_h, const WindVector& w) {
   const double along = w.east_mps * ux + w.north_mps * uy;
   const double cross = -w.east_mps * uy + w.north_mps * ux;  // toward the left of the track
-  Crab c;
-  if (!(std::abs(cross) < v_h)) {
-    c.air_heading_rad = track_rad;
-    c.ground_speed_mps = -1.0;
-    return c;
-  }
-  const double forward = std::sqrt(v_h * v_h - cross * cross);
-  // The air velocity cancels the crosswind: forward along the track, -cross to its left.
-  c.air_heading_rad = std::atan2(forward * uy - cross * ux, forward * ux + cross * uy);
-  c.ground_speed_mps = forward + along;
+  CrabVector c;
+  if (!(std::abs(cross) < v_h)) return c;
+  c.holds = true;
+  c.forward = std::sqrt(v_h * v_h - cross * cross);
+  c.cross = cross;
+  c.ground_speed_mps = c.forward + along;
   return c;
+}
+
+double crabHeading(const CrabVector& c, double ux, double uy, double track_rad) {
+  // The air velocity cancels the crosswind: forward along the track, -cross to its left.
+  return c.holds ? std::atan2(c.forward * uy - c.cross * ux, c.forward * ux + c.cross * uy) : track_rad;
+}
+
+Crab crabOnTrack(double track_rad, double v_h, const WindVector& w) {
+  const double ux = std::cos(track_rad), uy = std::sin(track_rad);
+  const CrabVector v = crabVector(ux, uy, v_h, w);
+  return {crabHeading(v, ux, uy, track_rad), v.ground_speed_mps};
 }
 
 namespace {

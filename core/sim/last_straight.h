@@ -5,9 +5,9 @@
 // straight holds the ground track to the target: the air heading crabs by asin(crosswind / v_h) and the
 // ground speed along the track is sqrt(v_h^2 - crosswind^2) + headwind component. The simulator flies it;
 // the exact planner's bound prices the same segment.
-#include "sim/waypoint.h"
 #include "sim/flight_segment.h"
 #include "sim/segment_kinematics.h"
+#include "sim/waypoint.h"
 #include "sim/wind.h"
 
 namespace pdm {
@@ -28,6 +28,17 @@ struct Crab {
   double ground_speed_mps = 0.0;
 };
 [[nodiscard]] Crab crabOnTrack(double track_rad, double v_h, const WindVector& w);
+
+// The same crab in two steps, for a track flown cell by cell of gusts: the air velocity's components along
+// the unit track (ux, uy) and to its left, whose heading (an atan2) is taken only when someone asks.
+struct CrabVector {
+  bool holds = false;    // the crosswind is below v_h (otherwise the heading is the track's)
+  double forward = 0.0;  // along the track, air-relative
+  double cross = 0.0;    // the crosswind toward the track's left, which the air velocity cancels
+  double ground_speed_mps = -1.0;
+};
+[[nodiscard]] CrabVector crabVector(double ux, double uy, double v_h, const WindVector& w);
+[[nodiscard]] double crabHeading(const CrabVector& c, double ux, double uy, double track_rad);
 
 [[nodiscard]] AimedStraight aimLastStraight(const FlightSegment& planned, const Kinematics& from,
                                             const Waypoint& target, const WindVector& wind = {});

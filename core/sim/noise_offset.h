@@ -8,9 +8,11 @@
 // flight reaches it. One per simulator (not thread-safe); reads the shared path, which must outlive it.
 #include <array>
 #include <cstddef>
-#include <deque>
+#include <limits>
 
+#include "sim/block_vector.h"
 #include "sim/disturbance_path.h"
+#include "sim/vehicle_state.h"
 
 namespace pdm {
 
@@ -21,12 +23,20 @@ class NoiseOffset {
   void setPath(const DisturbancePath* path, double charge_per_soc_c);
   [[nodiscard]] bool active() const { return path_ != nullptr; }
   // Adds sign * Z(t) to the noisy components of the state array y (bulk charge, battery and motor
-  // temperatures); before the origin Z is 0.
-  void apply(double t_s, double* y, double sign);
+  // temperatures); before the origin Z is 0. Inline: every right-hand side of a noisy sample calls it.
+  void apply(double t_s, double* y, double sign) {
+    if (!path_ || !(t_s > path_->origin())) return;
+    if (t_s != last_t_s_) refresh(t_s);
+    y[kQb] += sign * last_z_[0];
+    y[kBatteryTemp] += sign * last_z_[1];
+    y[kMotor1Temp] += sign * last_z_[2];
+    y[kMotor2Temp] += sign * last_z_[3];
+  }
 
  private:
   using Components = std::array<double, 4>;  // q_b, battery temperature, motor 1, motor 2
   void extendTo(std::size_t k);
+  void refresh(double t_s);  // last_z_ = Z(t_s)
 
   const DisturbancePath* path_ = nullptr;
   double charge_per_soc_c_ = 0.0;
@@ -34,7 +44,10 @@ class NoiseOffset {
     Components start;  // Z at the start of the cell
     Components rate;   // dZ/dt within it
   };
-  std::deque<Cell> cells_;  // a deque: growing it never copies the cells or maps a new block
+  BlockVector<Cell, 256> cells_;  // blocks: growing it never copies the cells or maps a new large block
+  // Z at the last time asked for: a Jacobian by differences asks seven times at one time.
+  double last_t_s_ = std::numeric_limits<double>::quiet_NaN();
+  Components last_z_{};
 };
 
 }  // namespace pdm

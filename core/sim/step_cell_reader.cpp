@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "sim/flight_dynamics.h"
 #include "sim/state_indices.h"
 
 namespace pdm {
@@ -15,12 +16,29 @@ StepCellReader::StepCellReader(Integrator& integrator, OdeSystem& system, NoiseO
       model_(model),
       g_checked_(static_cast<std::size_t>(system.rootCount())),
       g_(static_cast<std::size_t>(system.rootCount())),
-      u_(static_cast<std::size_t>(integrator.size())) {}
+      u_(static_cast<std::size_t>(integrator.size())) {
+  const VehicleParams& p = model.params();
+  const BatteryParams& b = model.battery().params();
+  // The spans exactly as healthIndex and energyIndex divide by them.
+  const double motor_span =
+      (p.motor_temp_limit_c + kCelsiusToKelvin) - (p.motor_nominal_temp_c + kCelsiusToKelvin);
+  const double battery_span = (p.battery_temp_limit_c + kCelsiusToKelvin) - b.Ta;
+  margin_implies_safe_limits_ =
+      motor_span > 0.0 && battery_span > 0.0 && b.VDropoff > 0.0 && system.rootCount() == kRootCount;
+}
 
 void StepCellReader::checkpoint(double t_s) {
-  system_.roots(t_s, integrator_.state(), g_checked_.data());
+  system_.roots(t_s, integrator_.state(), g_.data());
+  setChecked(g_);
   t_checked_ = t_s;
   checked_ = true;
+}
+
+void StepCellReader::setChecked(const std::vector<double>& g) {
+  g_checked_ = g;
+  checked_limits_safe_ = true;
+  for (int i = 0; i < kRootCount; ++i)
+    if (i != kRootTarget && g[static_cast<std::size_t>(i)] < 0.0) checked_limits_safe_ = false;
 }
 
 StepCellReader::Event StepCellReader::locate(double t_lo, double t_hi, const std::vector<double>& g_lo) {
@@ -48,11 +66,16 @@ StepCellReader::Event StepCellReader::locate(double t_lo, double t_hi, const std
 
 void StepCellReader::readInto(double t_s, const double* u, VehicleState& s) {
   std::array<double, kStateSize> y;
-  std::copy(u, u + kStateSize, y.begin());
-  offset_.apply(t_s, y.data(), +1.0);
+  const double margin = stateAt(t_s, u, y.data());
   s.t_s = t_s;
   s.setContinuous(y.data());
-  s.min_margin = std::min(s.min_margin, marginIndex(model_, s));
+  s.min_margin = std::min(s.min_margin, margin);
+}
+
+double StepCellReader::stateAt(double t_s, const double* u, double* y) {
+  std::copy(u, u + kStateSize, y);
+  offset_.apply(t_s, y, +1.0);
+  return marginIndex(model_, y);
 }
 
 }  // namespace pdm

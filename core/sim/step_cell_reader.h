@@ -6,6 +6,8 @@
 // event functions there: a limit crossed and left again within one step, which CVODE's search over the
 // whole step cannot see but a search split at the boundaries would, is located on the interpolant. One
 // per simulator (not thread-safe); borrows the integrator, the dynamics and the noise offset.
+#include <algorithm>
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -44,12 +46,21 @@ class StepCellReader {
   Event locate(double t_lo, double t_hi, const std::vector<double>& g_lo);
   // The state y = u + Z at t_s read into s, with its margin.
   void readInto(double t_s, const double* u, VehicleState& s);
+  // The state y = u + Z at t_s into y (kStateSize values); returns its margin.
+  double stateAt(double t_s, const double* u, double* y);
+  // The event functions at the last check, and whether every limit's (all but the target's) is >= 0.
+  void setChecked(const std::vector<double>& g);
 
   Integrator& integrator_;
   OdeSystem& system_;
   NoiseOffset& offset_;
   const VehicleModel& model_;
   bool checked_ = false;
+  // The margin's limits are the event functions' (same temperatures, voltage and charge, positive
+  // spans), so margin > 0 puts every limit's event function above 0. False for a vehicle whose spans
+  // are not positive: then every boundary evaluates them.
+  bool margin_implies_safe_limits_ = false;
+  bool checked_limits_safe_ = false;
   double t_checked_ = 0.0;
   std::vector<double> g_checked_, g_;
   std::vector<double> u_;  // the state at a boundary (kept: read() runs once per step)
@@ -61,26 +72,36 @@ std::optional<StepCellReader::Event> StepCellReader::read(const Integrator::Adva
                                                           IsFailure is_failure) {
   const bool event = adv.status != Integrator::Status::ReachedTime;
   std::vector<double>& u = u_;
+  std::array<double, kStateSize> y;
   while (true) {
     const double b = path.nextCellStart(s.t_s);
     if (!(b < t_next - kTimeEps) || (event ? !(b < adv.t) : b > adv.t)) return std::nullopt;
     integrator_.interpolate(b, u.data());
+    const double margin = stateAt(b, u.data(), y.data());
     if (checked_) {
-      system_.roots(b, u.data(), g_.data());
-      bool crossed = false;
-      for (std::size_t i = 0; i < g_.size(); ++i) crossed = crossed || (g_checked_[i] < 0.0) != (g_[i] < 0.0);
-      if (crossed) {
-        Event e = locate(t_checked_, b, g_checked_);
-        if (is_failure(e.roots)) {
-          integrator_.interpolate(e.t_s, u.data());
-          readInto(e.t_s, u.data(), s);
-          return e;
+      // A positive margin puts every limit on its safe side (marginImpliesSafeLimits): when they were
+      // there at the last check too, no limit's sign changed and the event functions need no evaluation.
+      // The target's is monotone and the integrator stops where it crosses, so before adv.t its sign holds.
+      if (!(margin > 0.0 && margin_implies_safe_limits_ && checked_limits_safe_)) {
+        system_.roots(b, u.data(), g_.data());
+        bool crossed = false;
+        for (std::size_t i = 0; i < g_.size(); ++i)
+          crossed = crossed || (g_checked_[i] < 0.0) != (g_[i] < 0.0);
+        if (crossed) {
+          Event e = locate(t_checked_, b, g_checked_);
+          if (is_failure(e.roots)) {
+            integrator_.interpolate(e.t_s, u.data());
+            readInto(e.t_s, u.data(), s);
+            return e;
+          }
         }
+        setChecked(g_);
       }
       t_checked_ = b;
-      g_checked_ = g_;
     }
-    readInto(b, u.data(), s);
+    s.t_s = b;
+    s.setContinuous(y.data());
+    s.min_margin = std::min(s.min_margin, margin);
   }
 }
 

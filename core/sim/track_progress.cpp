@@ -2,9 +2,8 @@
 #include "sim/track_progress.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-
-#include "sim/last_straight.h"
 
 namespace pdm {
 namespace {
@@ -16,34 +15,36 @@ constexpr double kOvershoot_s = 2.0;
 }  // namespace
 
 TrackProgress::TrackProgress(double t0_s, double length_m, double track_rad, double v_h,
-                             const WindVector& mean, const DisturbancePath* path) {
+                             const WindVector& mean, const DisturbancePath* path)
+    : track_rad_(track_rad), ux_(std::cos(track_rad)), uy_(std::sin(track_rad)) {
   const bool gusts = path && path->hasGusts();
   // One piece per cell: reserve the cells of the mean wind's ground speed (gusts may need a few more).
   const double cells = length_m / std::max(1.0, v_h - mean.speed()) / DisturbancePath::kCell_s;
   pieces_.reserve(gusts ? static_cast<std::size_t>(std::min(cells, 4096.0)) + 4 : 1);
   double t = t0_s, s = 0.0;
   // The gusts in chunks of 32 cells (one lock of the shared path each).
-  std::vector<DisturbanceCell> chunk;
-  std::size_t chunk_first = 0;
+  std::array<DisturbanceCell, 32> chunk;
+  std::size_t chunk_first = 0, chunk_size = 0;
   while (true) {
     WindVector w = mean;
     double cell_end = std::numeric_limits<double>::infinity();
     if (gusts) {
       const std::size_t k = path->cellIndex(t);
-      if (k < chunk_first || k >= chunk_first + chunk.size()) {
+      if (k < chunk_first || k >= chunk_first + chunk_size) {
         chunk_first = k;
-        chunk = path->cells(k, 32);
+        chunk_size = chunk.size();
+        path->copyCells(k, chunk_size, chunk.data());
       }
       w = mean + chunk[k - chunk_first].gust;
       cell_end = path->cellStart(k + 1);
     }
-    const Crab c = crabOnTrack(track_rad, v_h, w);
+    const CrabVector c = crabVector(ux_, uy_, v_h, w);
     if (!(c.ground_speed_mps > kMinGroundSpeed_mps)) {
       failure_s_ = t;
-      pieces_.push_back({t, s, 0.0, c.air_heading_rad});
+      pieces_.push_back({t, s, 0.0, c});
       return;
     }
-    pieces_.push_back({t, s, c.ground_speed_mps, c.air_heading_rad});
+    pieces_.push_back({t, s, c.ground_speed_mps, c});
     const double reach = t + (length_m - s) / c.ground_speed_mps;
     if (!std::isfinite(arrival_s_) && reach <= cell_end) arrival_s_ = reach;
     if (std::isfinite(arrival_s_) && cell_end >= arrival_s_ + kOvershoot_s) return;
@@ -64,7 +65,7 @@ double TrackProgress::distanceAt(double t_s) const {
 }
 
 double TrackProgress::airHeadingAt(double t_s) const {
-  return pieceAt(t_s).heading_rad;
+  return crabHeading(pieceAt(t_s).crab, ux_, uy_, track_rad_);
 }
 
 }  // namespace pdm

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sim/disturbance_path.h"
+#include "sim/last_straight.h"
 
 namespace pdm {
 
@@ -30,10 +31,12 @@ class TrackProgress {
 
  private:
   struct Piece {
-    double t0_s, s0_m, speed_mps, heading_rad;
+    double t0_s, s0_m, speed_mps;
+    CrabVector crab;  // its heading's atan2 waits for airHeadingAt: most cells are never asked
   };
   [[nodiscard]] const Piece& pieceAt(double t_s) const;
 
+  double track_rad_, ux_, uy_;  // the track's direction and its unit vector
   std::vector<Piece> pieces_;
   double failure_s_ = std::numeric_limits<double>::infinity();
   double arrival_s_ = std::numeric_limits<double>::infinity();

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mission/ziggurat_normal.h"
 #include "sim/state_indices.h"
 
 namespace pdm {
@@ -20,34 +21,43 @@ std::shared_ptr<const DisturbancePath> makeDisturbancePath(const UncertaintySett
   const double a = std::exp(-DisturbancePath::kCell_s / u.wind.gust_time_constant_s);
   const double gust_sigma = u.wind.gust_sigma_mps;
   const double innovation = gust_sigma * std::sqrt(1.0 - a * a);
-  auto generator = [=](std::size_t k, const DisturbanceCell* prev) {
+  const std::uint64_t gust_key = pathKey(seed, stream, index, static_cast<std::uint64_t>(SampleSource::Gust));
+  const std::uint64_t noise_key =
+      pathKey(seed, stream, index, static_cast<std::uint64_t>(SampleSource::ProcessNoise));
+  // The cells' normals by the ziggurat: a flight draws six per second of it (mission/ziggurat_normal.h).
+  auto cell = [=](std::size_t k, const DisturbanceCell* prev) {
     DisturbanceCell c;
     if (gusts) {
-      SeededRandom rng = cellRandom(seed, stream, index, static_cast<std::uint64_t>(SampleSource::Gust), k);
-      const double ze = rng.normal(), zn = rng.normal();
-      c.gust = prev ? WindVector{a * prev->gust.east_mps + innovation * ze, a * prev->gust.north_mps + innovation * zn}
+      SeededRandom rng = cellRandom(gust_key, k);
+      const double ze = zigguratNormal(rng), zn = zigguratNormal(rng);
+      c.gust = prev ? WindVector{a * prev->gust.east_mps + innovation * ze,
+                                 a * prev->gust.north_mps + innovation * zn}
                     : WindVector{gust_sigma * ze, gust_sigma * zn};
     }
     if (noise) {
       // A random walk of intensity sigma per sqrt(s): its increment over one 1 s cell is sigma z, i.e. a
       // constant rate of sigma z per second over the cell (ProgPy adds dt N(0, sigma) per step instead).
-      SeededRandom rng =
-          cellRandom(seed, stream, index, static_cast<std::uint64_t>(SampleSource::ProcessNoise), k);
+      SeededRandom rng = cellRandom(noise_key, k);
       const double dt = DisturbancePath::kCell_s;
       const double scale = 1.0 / std::sqrt(dt);
-      if (soc_sigma > 0.0) c.soc_rate_per_s = soc_sigma * scale * rng.normal();
+      if (soc_sigma > 0.0) c.soc_rate_per_s = soc_sigma * scale * zigguratNormal(rng);
       if (temp_sigma > 0.0) {
-        c.battery_temp_rate_kps = temp_sigma * scale * rng.normal();
-        c.motor1_temp_rate_kps = temp_sigma * scale * rng.normal();
-        c.motor2_temp_rate_kps = temp_sigma * scale * rng.normal();
+        c.battery_temp_rate_kps = temp_sigma * scale * zigguratNormal(rng);
+        c.motor1_temp_rate_kps = temp_sigma * scale * zigguratNormal(rng);
+        c.motor2_temp_rate_kps = temp_sigma * scale * zigguratNormal(rng);
       }
     }
     return c;
   };
+  auto generator = [cell](std::size_t first, std::size_t count, const DisturbanceCell* prev,
+                          DisturbanceCell* out) {
+    for (std::size_t j = 0; j < count; ++j) out[j] = cell(first + j, j == 0 ? prev : &out[j - 1]);
+  };
   return std::make_shared<const DisturbancePath>(origin_s, gusts, noise, generator);
 }
 
-VehicleParams sampleVehicle(VehicleParams v, double capacity_scale, double resistance_scale, double ambient_c) {
+VehicleParams sampleVehicle(VehicleParams v, double capacity_scale, double resistance_scale,
+                            double ambient_c) {
   v.ambient_temp_c = ambient_c;
   if (v.fittedCell()) {  // no LiPo scales to compensate through: the health factors carry the draw
     v.capacity_fraction *= capacity_scale;
@@ -63,7 +73,8 @@ VehicleParams sampleVehicle(VehicleParams v, double capacity_scale, double resis
   return v;
 }
 
-std::shared_ptr<const ReplanningProblem> makeSampleProblem(const ReplanningProblem& nominal, const SampleDraw& d,
+std::shared_ptr<const ReplanningProblem> makeSampleProblem(const ReplanningProblem& nominal,
+                                                           const SampleDraw& d,
                                                            std::shared_ptr<const DisturbancePath> path) {
   auto p = std::make_shared<ReplanningProblem>();
   p->scenario = nominal.scenario;
@@ -78,8 +89,10 @@ std::shared_ptr<const ReplanningProblem> makeSampleProblem(const ReplanningProbl
   p->places = nominal.places;
   p->disturbance = std::move(path);
 
-  const VehicleParams v = sampleVehicle(nominal.model->params(), d.capacity_scale, d.resistance_scale, d.ambient_c);
-  p->model = std::make_shared<const VehicleModel>(v, nominal.sim_options.home_alt_amsl_m, d.heat_transfer_scale);
+  const VehicleParams v =
+      sampleVehicle(nominal.model->params(), d.capacity_scale, d.resistance_scale, d.ambient_c);
+  p->model =
+      std::make_shared<const VehicleModel>(v, nominal.sim_options.home_alt_amsl_m, d.heat_transfer_scale);
 
   p->timed_faults = nominal.timed_faults;
   for (TimedFault& f : p->timed_faults) {

@@ -5,7 +5,9 @@ namespace pdm {
 namespace {
 
 // The SplitMix64 finaliser: a bijection that mixes every input bit into every output bit.
-std::uint64_t mix(std::uint64_t x) { return SeededRandom(x).next(); }
+std::uint64_t mix(std::uint64_t x) {
+  return SeededRandom(x).next();
+}
 
 // Separates these streams from every other use of the plain seed (the PF's own choices, the generator).
 constexpr std::uint64_t kDomain = 0x5044'4D2D'554E'4345ull;  // "PDM-UNCE"
@@ -16,13 +18,22 @@ std::uint64_t key(std::uint64_t seed, SampleStream stream, std::uint64_t index, 
 
 }  // namespace
 
-SeededRandom sampleRandom(std::uint64_t seed, SampleStream stream, std::uint64_t index, std::uint64_t source) {
+SeededRandom sampleRandom(std::uint64_t seed, SampleStream stream, std::uint64_t index,
+                          std::uint64_t source) {
   return SeededRandom(key(seed, stream, index, source));
 }
 
 SeededRandom cellRandom(std::uint64_t seed, SampleStream stream, std::uint64_t index, std::uint64_t source,
                         std::uint64_t cell) {
-  return SeededRandom(mix(key(seed, stream, index, source) ^ cell));
+  return cellRandom(pathKey(seed, stream, index, source), cell);
+}
+
+std::uint64_t pathKey(std::uint64_t seed, SampleStream stream, std::uint64_t index, std::uint64_t source) {
+  return key(seed, stream, index, source);
+}
+
+SeededRandom cellRandom(std::uint64_t path_key, std::uint64_t cell) {
+  return SeededRandom(mix(path_key ^ cell));
 }
 
 }  // namespace pdm
