@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Reads the cell boundaries of process noise in closed form from the interpolant of CVODE's own steps
-// (docs/simulator.md#numerics): the state at each boundary, for the running maximum of the motor
-// temperatures and the margin, as a call ending at every boundary would read it. It also evaluates the
-// event functions there: a limit crossed and left again within one step, which CVODE's search over the
-// whole step cannot see but a search split at the boundaries would, is located on the interpolant. One
-// per simulator (not thread-safe); borrows the integrator, the dynamics and the noise offset.
+// Reads the cell boundaries of process noise in closed form from the interpolant of the integrator's own
+// steps (docs/simulator.md#numerics): the state at each boundary, for the running maximum of the motor
+// temperatures and the margin, as a call ending at every boundary would read it. It also watches the
+// event functions there: a limit crossed and left again within one step, which the integrator's search
+// over the whole step cannot see but a search split at the boundaries would, is located on the
+// interpolant. They are evaluated only where the boundary's margin does not already show every limit on
+// its safe side. One per simulator (not thread-safe); borrows the integrator, the dynamics and the offset.
 #include <algorithm>
 #include <array>
 #include <optional>
@@ -79,7 +80,7 @@ std::optional<StepCellReader::Event> StepCellReader::read(const Integrator::Adva
     integrator_.interpolate(b, u.data());
     const double margin = stateAt(b, u.data(), y.data());
     if (checked_) {
-      // A positive margin puts every limit on its safe side (marginImpliesSafeLimits): when they were
+      // A positive margin puts every limit on its safe side (margin_implies_safe_limits_): when they were
       // there at the last check too, no limit's sign changed and the event functions need no evaluation.
       // The target's is monotone and the integrator stops where it crosses, so before adv.t its sign holds.
       if (!(margin > 0.0 && margin_implies_safe_limits_ && checked_limits_safe_)) {
