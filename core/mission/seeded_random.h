@@ -21,7 +21,9 @@ class SeededRandom {
     return z ^ (z >> 31);
   }
   // Uniform in [0, 1): the top 53 bits as the mantissa.
-  double uniform01() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  double uniform01() { return unitFromBits(next()); }
+  // The same of 64 bits already drawn (for a draw that also uses the low bits of one step).
+  static double unitFromBits(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform01(); }
   // Standard normal by Box-Muller (one value per call, two uniforms; u1 in (0, 1] so the log is finite).
   double normal() {

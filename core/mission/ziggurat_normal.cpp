@@ -30,6 +30,7 @@ Layers::Layers() {
   for (std::size_t i = 2; i < kLayers; ++i)
     x[i] = std::sqrt(-2.0 * std::log(kV / x[i - 1] + density(x[i - 1])));
   x[kLayers] = 0.0;
+  for (std::size_t i = 0; i <= kLayers; ++i) f[i] = density(x[i]);
   for (std::size_t i = 0; i < kLayers; ++i) ratio[i] = x[i + 1] / x[i];
 }
 
@@ -39,12 +40,13 @@ double beyondRectangle(SeededRandom& rng, std::size_t i, double u) {
     if (i == 0) return tail(rng, u < 0.0);
     // The wedge: accept x where a uniform height within the layer lies under f(x).
     const double x = u * l.x[i];
-    const double f_bottom = density(l.x[i]) / density(x), f_top = density(l.x[i + 1]) / density(x);
+    const double fx = density(x);
+    const double f_bottom = l.f[i] / fx, f_top = l.f[i + 1] / fx;
     if (f_top + rng.uniform01() * (f_bottom - f_top) < 1.0) return x;
     // Rejected: a new first point, as zigguratNormal draws it.
-    const std::uint64_t bits = rng.next();
-    i = static_cast<std::size_t>(bits & (kLayers - 1));
-    u = 2.0 * (static_cast<double>(bits >> 11) * 0x1.0p-53) - 1.0;
+    const FirstPoint p = firstPoint(rng.next());
+    i = p.layer;
+    u = p.u;
     if (std::fabs(u) < l.ratio[i]) return u * l.x[i];
   }
 }

@@ -22,9 +22,19 @@ inline constexpr std::size_t kLayers = 128;
 
 struct Layers {
   std::array<double, kLayers + 1> x{};  // x[i]: the half-width of layer i (x[0]: of the base with its tail)
+  std::array<double, kLayers + 1> f{};  // f(x[i]): the layers' edges on the curve
   std::array<double, kLayers> ratio{};  // x[i + 1] / x[i]: below it a point lies under the curve for sure
   Layers();
 };
+
+// A draw's first point from one generator step: its layer (the low 7 bits) and u in [-1, 1) (the top 53).
+struct FirstPoint {
+  std::size_t layer;
+  double u;
+};
+[[nodiscard]] inline FirstPoint firstPoint(std::uint64_t bits) {
+  return {static_cast<std::size_t>(bits & (kLayers - 1)), 2.0 * SeededRandom::unitFromBits(bits) - 1.0};
+}
 
 // Computed once, on first use (a function-local static: thread-safe, and never read before it is built).
 inline const Layers& layers() {
@@ -40,9 +50,7 @@ inline const Layers& layers() {
 // One N(0, 1) value from `rng` (one 64-bit step in ~99 % of calls; a pure function of the generator's state).
 [[nodiscard]] inline double zigguratNormal(SeededRandom& rng) {
   const ziggurat::Layers& l = ziggurat::layers();
-  const std::uint64_t bits = rng.next();
-  const auto i = static_cast<std::size_t>(bits & (ziggurat::kLayers - 1));     // the low 7 bits: the layer
-  const double u = 2.0 * (static_cast<double>(bits >> 11) * 0x1.0p-53) - 1.0;  // the top 53: u in [-1, 1)
+  const auto [i, u] = ziggurat::firstPoint(rng.next());
   if (std::fabs(u) < l.ratio[i]) return u * l.x[i];  // inside the layer's rectangle under the curve
   return ziggurat::beyondRectangle(rng, i, u);
 }

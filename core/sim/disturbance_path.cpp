@@ -11,8 +11,6 @@ DisturbancePath::DisturbancePath(double origin_s, bool gusts, bool noise, Genera
     : origin_s_(origin_s), gusts_(gusts), noise_(noise), generator_(std::move(generator)) {}
 
 void DisturbancePath::extendTo(std::size_t k) const {
-  // In chunks of 32 (the cells past k are pure functions of their index: making them early changes nothing).
-  constexpr std::size_t kChunk = 32;
   std::array<DisturbanceCell, kChunk> chunk;
   while (cells_.size() <= k) {
     const std::size_t first = cells_.size();

@@ -28,6 +28,9 @@ struct DisturbanceCell {
 class DisturbancePath {
  public:
   static constexpr double kCell_s = 1.0;
+  // Cells are made and read 32 at a time: one lock and one generator call per chunk, not per cell (the
+  // cells past a flight's end are pure functions of their index: making them early changes nothing).
+  static constexpr std::size_t kChunk = 32;
   // Cells first .. first + count - 1 into out, cell k from cell k - 1 and k (`previous`: cell first - 1,
   // nullptr for first = 0); must be a pure function of its arguments. In batches: one call per chunk.
   using Generator = std::function<void(std::size_t first, std::size_t count, const DisturbanceCell* previous,

@@ -12,12 +12,9 @@ void NoiseOffset::setPath(const DisturbancePath* path, double charge_per_soc_c) 
 
 void NoiseOffset::extendTo(std::size_t k) {
   if (cells_.size() > k) return;
-  // Cells in chunks of 32, so that the shared path is locked once per chunk, not once per cell (the cells
-  // beyond the flight are pure functions of their index: reading them early changes nothing).
-  constexpr std::size_t kChunk = 32;
-  std::array<DisturbanceCell, kChunk> chunk;
+  std::array<DisturbanceCell, DisturbancePath::kChunk> chunk;  // one lock of the shared path per chunk
   while (cells_.size() <= k) {
-    path_->copyCells(cells_.size(), kChunk, chunk.data());
+    path_->copyCells(cells_.size(), chunk.size(), chunk.data());
     for (const DisturbanceCell& c : chunk) {
       const std::size_t i = cells_.size();
       Cell next;

@@ -8,6 +8,15 @@
 
 namespace pdm {
 
+// The temperature limits of h_h and their spans above the nominal temperatures (kelvin), as it divides by
+// them.
+struct HealthLimits {
+  double motor_limit_k, motor_span_k, battery_limit_k, battery_span_k;
+};
+[[nodiscard]] HealthLimits healthLimits(const VehicleModel& model);
+// Whether a positive margin puts every limit on its safe side: the motors and the battery below their
+// temperature limits, the voltage above VEOD and the SoC above 0 (every span positive).
+[[nodiscard]] bool positiveMarginMeansWithinLimits(const VehicleModel& model);
 // h_h of the temperatures given (kelvin).
 [[nodiscard]] double healthIndex(const VehicleModel& model, double motor1_k, double motor2_k,
                                  double battery_k);

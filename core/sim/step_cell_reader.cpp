@@ -17,14 +17,7 @@ StepCellReader::StepCellReader(Integrator& integrator, OdeSystem& system, NoiseO
       g_checked_(static_cast<std::size_t>(system.rootCount())),
       g_(static_cast<std::size_t>(system.rootCount())),
       u_(static_cast<std::size_t>(integrator.size())) {
-  const VehicleParams& p = model.params();
-  const BatteryParams& b = model.battery().params();
-  // The spans exactly as healthIndex and energyIndex divide by them.
-  const double motor_span =
-      (p.motor_temp_limit_c + kCelsiusToKelvin) - (p.motor_nominal_temp_c + kCelsiusToKelvin);
-  const double battery_span = (p.battery_temp_limit_c + kCelsiusToKelvin) - b.Ta;
-  margin_implies_safe_limits_ =
-      motor_span > 0.0 && battery_span > 0.0 && b.VDropoff > 0.0 && system.rootCount() == kRootCount;
+  margin_implies_safe_limits_ = positiveMarginMeansWithinLimits(model) && system.rootCount() == kRootCount;
 }
 
 void StepCellReader::checkpoint(double t_s) {
@@ -67,8 +60,12 @@ StepCellReader::Event StepCellReader::locate(double t_lo, double t_hi, const std
 void StepCellReader::readInto(double t_s, const double* u, VehicleState& s) {
   std::array<double, kStateSize> y;
   const double margin = stateAt(t_s, u, y.data());
+  store(t_s, y.data(), margin, s);
+}
+
+void StepCellReader::store(double t_s, const double* y, double margin, VehicleState& s) {
   s.t_s = t_s;
-  s.setContinuous(y.data());
+  s.setContinuous(y);
   s.min_margin = std::min(s.min_margin, margin);
 }
 

@@ -49,6 +49,8 @@ class StepCellReader {
   void readInto(double t_s, const double* u, VehicleState& s);
   // The state y = u + Z at t_s into y (kStateSize values); returns its margin.
   double stateAt(double t_s, const double* u, double* y);
+  // s takes the state y at t_s and its margin into its running minimum.
+  static void store(double t_s, const double* y, double margin, VehicleState& s);
   // The event functions at the last check, and whether every limit's (all but the target's) is >= 0.
   void setChecked(const std::vector<double>& g);
 
@@ -100,9 +102,7 @@ std::optional<StepCellReader::Event> StepCellReader::read(const Integrator::Adva
       }
       t_checked_ = b;
     }
-    s.t_s = b;
-    s.setContinuous(y.data());
-    s.min_margin = std::min(s.min_margin, margin);
+    store(b, y.data(), margin, s);
   }
 }
 

@@ -22,18 +22,19 @@ TrackProgress::TrackProgress(double t0_s, double length_m, double track_rad, dou
   const double cells = length_m / std::max(1.0, v_h - mean.speed()) / DisturbancePath::kCell_s;
   pieces_.reserve(gusts ? static_cast<std::size_t>(std::min(cells, 4096.0)) + 4 : 1);
   double t = t0_s, s = 0.0;
-  // The gusts in chunks of 32 cells (one lock of the shared path each).
-  std::array<DisturbanceCell, 32> chunk;
-  std::size_t chunk_first = 0, chunk_size = 0;
+  // The gusts a chunk at a time (one lock of the shared path each).
+  std::array<DisturbanceCell, DisturbancePath::kChunk> chunk;
+  std::size_t chunk_first = 0;
+  bool chunk_read = false;
   while (true) {
     WindVector w = mean;
     double cell_end = std::numeric_limits<double>::infinity();
     if (gusts) {
       const std::size_t k = path->cellIndex(t);
-      if (k < chunk_first || k >= chunk_first + chunk_size) {
+      if (!chunk_read || k < chunk_first || k >= chunk_first + chunk.size()) {
         chunk_first = k;
-        chunk_size = chunk.size();
-        path->copyCells(k, chunk_size, chunk.data());
+        chunk_read = true;
+        path->copyCells(k, chunk.size(), chunk.data());
       }
       w = mean + chunk[k - chunk_first].gust;
       cell_end = path->cellStart(k + 1);
