@@ -4,8 +4,9 @@
 // `pdm bench preflight --bound 60` runs it) and the search that proves a Chao-64 optimum (the kinematic
 // rung, the best known as the floor, 60 s at most), each as before pricing (the baseline), priced, and
 // unpriced with the priced run's root round limit, side by side in one run. The Chao files are read from
-// $PDM_OP_DIR (the folder holding ChaoSet_64); unset, those cases are skipped. One iteration each:
-// `--benchmark_filter` picks the cases.
+// $PDM_OP_DIR (the folder holding ChaoSet_64); unset, those cases are skipped. And the certificate on
+// the heading-sector graph (docs/planning.md section 17) against the heading-free one, both priced, 300 s
+// each. One iteration each: `--benchmark_filter` picks the cases.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -22,8 +23,12 @@ namespace pdm {
 namespace {
 
 constexpr double kSeconds = 60.0;
+constexpr double kSectorSeconds = 300.0;
 
-void certify(benchmark::State& state, const std::shared_ptr<const ReplanningProblem>& problem, double best) {
+// `mode` (certify's callers: range(1)) compares the LP's pricing; -1: MissionBoundOptions' defaults, on the
+// graph of `sectors` heading sectors (0: heading-free).
+void certify(benchmark::State& state, const std::shared_ptr<const ReplanningProblem>& problem, double best,
+             long mode, int sectors = 0, double seconds = kSeconds) {
   MissionUpperBound b;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -32,14 +37,16 @@ void certify(benchmark::State& state, const std::shared_ptr<const ReplanningProb
     o.node_limit = std::numeric_limits<long>::max();
     // Mode 0: as before pricing (every arc a column, the root at 4 x a node's rounds); 1: priced, the root
     // to convergence (MissionBoundOptions' defaults); 2: unpriced, the root to convergence.
-    const long mode = state.range(1);
-    o.pricing_from_nodes = mode == 1 ? 0 : std::numeric_limits<std::size_t>::max();
+    if (mode >= 0) o.pricing_from_nodes = mode == 1 ? 0 : std::numeric_limits<std::size_t>::max();
     if (mode == 0) o.root_rounds = 0;
-    o.stop_requested = [t0] {
-      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > kSeconds;
+    o.heading_sectors = sectors;
+    o.threads = 1;
+    o.stop_requested = [t0, seconds] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > seconds;
     };
     b = missionUpperBound(*problem, *makeFlightModel(problem), o);
   }
+  state.counters["sectors"] = b.sectors;
   state.counters["bound"] = b.bound;
   state.counters["gap_pct"] = 100.0 * (b.bound - best) / best;
   state.counters["root_bound"] = b.root_bound;
@@ -61,10 +68,27 @@ void BM_Certificate_Preflight(benchmark::State& state) {
   }
   // The best known of docs/benchmarks.md (alns, 60 s, every seed of the robustness runs).
   const double best = state.range(0) == 50 ? 1366.0 : state.range(0) == 100 ? 1866.0 : 1665.0;
-  certify(state, buildReplanningProblem(*r.scenario), best);
+  certify(state, buildReplanningProblem(*r.scenario), best, state.range(1));
 }
 BENCHMARK(BM_Certificate_Preflight)
     ->ArgsProduct({{50, 100, 200}, {0, 1, 2}})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
+
+// range(0): 100 or 200 waypoints; range(1): heading sectors Q (0: the heading-free graph), 300 s each.
+void BM_Certificate_Sectors(benchmark::State& state) {
+  const std::string name = "preflight-" + std::to_string(state.range(0)) + "wp-s1";
+  ScenarioLoadResult r = loadScenarioFile(std::string(PDM_SOURCE_DIR) + "/scenarios/" + name + ".json");
+  if (!r.ok()) {
+    state.SkipWithError("cannot load the scenario");
+    return;
+  }
+  const double best = state.range(0) == 100 ? 1866.0 : 1665.0;
+  const auto sectors = static_cast<int>(state.range(1));
+  certify(state, buildReplanningProblem(*r.scenario), best, -1, sectors, kSectorSeconds);
+}
+BENCHMARK(BM_Certificate_Sectors)
+    ->ArgsProduct({{100, 200}, {0, 4, 8}})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
@@ -83,7 +107,7 @@ void BM_Certificate_Chao64(benchmark::State& state) {
     return;
   }
   const double best = state.range(0) == 30 ? 474.0 : state.range(0) == 45 ? 816.0 : 714.0;
-  certify(state, buildReplanningProblem(opInstanceScenario(*r.instance)), best);
+  certify(state, buildReplanningProblem(opInstanceScenario(*r.instance)), best, state.range(1));
 }
 BENCHMARK(BM_Certificate_Chao64)
     ->ArgsProduct({{30, 40, 45}, {0, 1, 2}})

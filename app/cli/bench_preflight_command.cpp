@@ -13,8 +13,8 @@
 #include "bench_figures.h"
 #include "bench_runner.h"
 #include "number_checks.h"
-#include "parallel/worker_pool.h"
 #include "paper_benchmark.h"
+#include "parallel/worker_pool.h"
 #include "planning/flight_model_factory.h"
 #include "planning/mission_upper_bound.h"
 #include "scenario_argument.h"
@@ -31,6 +31,7 @@ struct PreflightArgs {
   std::vector<std::string> only;
   std::string scenarios = PDM_SOURCE_DIR "/scenarios";
   double bound_s = 60.0;  // the certificate's search per scenario
+  int bound_sectors = 0;  // > 0: a second certificate on the heading-sector graph, the lower of the two kept
 };
 
 constexpr const char* kPreflight[] = {"preflight-15wp-s1",  "preflight-15wp-s2", "preflight-15wp-s3",
@@ -45,8 +46,9 @@ struct PreflightRow {
   std::vector<const BenchmarkRun*> timed;  // per heuristic, the longest budget
   double best = 0.0;
   std::string best_by;
-  std::vector<int> best_route;    // the route of `best`: a priced certificate LP starts with its arcs
-  MissionUpperBound certificate;  // an upper bound on every route's reward (planning/mission_upper_bound.h)
+  std::vector<int> best_route;      // the route of `best`: a priced certificate LP starts with its arcs
+  MissionUpperBound certificate;    // an upper bound on every route's reward (planning/mission_upper_bound.h)
+  double heading_free_bound = 0.0;  // with --bound-sectors: the heading-free certificate's, for the text
   double certificate_s = 0.0;
 };
 
@@ -140,7 +142,12 @@ void writeSummary(const std::vector<PreflightRow>& rows, const std::vector<doubl
   for (const PreflightRow& r : rows)
     md << " " << r.name << " " << tableNumber(100.0 * provenGap(r), "%.1f") << " % ("
        << (r.certificate.complete ? "search complete" : "search stopped") << ", " << r.certificate.nodes
-       << " nodes, " << tableNumber(r.certificate_s) << " s)" << (&r == &rows.back() ? "" : ",");
+       << " nodes, " << tableNumber(r.certificate_s) << " s"
+       << (r.certificate.sectors > 0
+               ? ", " + std::to_string(r.certificate.sectors) + " heading sectors; heading-free " +
+                     tableNumber(r.heading_free_bound)
+               : std::string())
+       << ")" << (&r == &rows.back() ? "" : ",");
   md << ".\n";
   const auto alns = std::find(heuristics.begin(), heuristics.end(), "alns");
   if (alns == heuristics.end()) return;
@@ -262,7 +269,8 @@ std::vector<PreflightRow> scenarioRows(const PreflightArgs& a, const PreflightPr
 // certificate builds its own LP and runs on one thread).
 void certify(const PreflightArgs& a, const PreflightProblems& p, std::vector<PreflightRow>& rows) {
   const int threads = benchThreads(a.threads);
-  std::fprintf(stderr, "pdm bench preflight: the upper bounds of %zu scenarios, at most %g s each, on %d threads\n",
+  std::fprintf(stderr,
+               "pdm bench preflight: the upper bounds of %zu scenarios, at most %g s each, on %d threads\n",
                rows.size(), a.bound_s, threads);
   WorkerPool pool(threads);
   pool.parallelFor(rows.size(), [&](std::size_t i) {
@@ -276,6 +284,16 @@ void certify(const PreflightArgs& a, const PreflightProblems& p, std::vector<Pre
     o.node_limit = std::numeric_limits<long>::max();
     o.stop_requested = [&] { return elapsed() > a.bound_s; };
     rows[i].certificate = missionUpperBound(*p.problems[i], *makeFlightModel(p.problems[i]), o);
+    rows[i].heading_free_bound = rows[i].certificate.bound;
+    if (a.bound_sectors > 0 && rows[i].certificate.bound > rows[i].best) {
+      // Both are upper bounds, so the lower holds; the sector graph gets --bound seconds of its own.
+      o.heading_sectors = a.bound_sectors;
+      const double used = elapsed();
+      o.stop_requested = [&] { return elapsed() - used > a.bound_s; };
+      const MissionUpperBound by_sector =
+          missionUpperBound(*p.problems[i], *makeFlightModel(p.problems[i]), o);
+      if (by_sector.bound < rows[i].certificate.bound) rows[i].certificate = by_sector;
+    }
     rows[i].certificate_s = elapsed();
   });
 }
@@ -357,6 +375,11 @@ void addBenchPreflightCommand(CLI::App& bench, CommandContext& ctx) {
                   "seconds of the upper bound's branch and bound per scenario (docs/planning.md section 17)")
       ->capture_default_str()
       ->check(positiveNumber());
+  sub->add_option("--bound-sectors", args->bound_sectors,
+                  "also bound on the graph of Q heading sectors per waypoint, --bound seconds more, and keep "
+                  "the lower bound (docs/planning.md section 17; 0: heading-free only)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 360));
   sub->add_option("--scenario", args->only,
                   "only this preflight scenario (repeatable), e.g. preflight-15wp-s2");
   sub->add_option("--scenarios", args->scenarios, "directory holding the bundled preflight-*.json")

@@ -9,7 +9,9 @@
 // the pack for the simulator, length for the kinematic point. Made per problem by makeFlightModel()
 // (planning/flight_model_factory.h); immutable and thread-safe, with a LegFlyer per thread.
 #include <memory>
+#include <optional>
 
+#include "mission/heading_sector_costs.h"
 #include "mission/leg_cost_matrix.h"
 #include "mission/node_bounds.h"
 #include "sim/simulator.h"
@@ -62,7 +64,8 @@ class FlightModel {
   // Whether legs cost enough that the evaluator keeps the end state of every prefix it flew (the
   // simulator); a rung whose legs are a table look-up is cheaper to fly again.
   [[nodiscard]] virtual bool cachesPrefixes() const = 0;
-  // The normalised indices of a state (docs/simulator.md#indices-failure-reward): h_e, the share of the budget left, and h_h.
+  // The normalised indices of a state (docs/simulator.md#indices-failure-reward): h_e, the share of the
+  // budget left, and h_h.
   [[nodiscard]] virtual double energyIndex(const VehicleState& s) const = 0;
   [[nodiscard]] virtual double healthIndex(const VehicleState& s) const = 0;
 
@@ -75,6 +78,13 @@ class FlightModel {
   [[nodiscard]] virtual std::unique_ptr<LegEstimator> makeEstimator() const = 0;
   // Lower bounds on every leg's cost, heading-free (from the start state: from where it is).
   [[nodiscard]] virtual LegCostMatrix legCostLowerBounds() const = 0;
+  // Lower bounds on every leg's cost by the heading sector it starts in (mission/heading_sector_costs.h), on
+  // `threads` threads (the result does not depend on them); std::nullopt where the rung has none (the
+  // kinematic point, whose costs do not depend on the heading; the simulator in wind).
+  [[nodiscard]] virtual std::optional<HeadingSectorCosts> headingSectorCosts(int /*sectors*/,
+                                                                             int /*threads*/) const {
+    return std::nullopt;
+  }
   // An estimate of every leg's flight time in seconds (the kinematic point: its length, at unit speed).
   [[nodiscard]] virtual LegCostMatrix legTimeEstimates() const = 0;
 

@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
+#include "mission/heading_sector_costs.h"
 #include "mission/leg_cost_matrix.h"
 #include "planning/orienteering_bnb.h"
 #include "planning/orienteering_lp.h"
@@ -22,6 +24,7 @@ struct MissionGraph {
   std::vector<double> reward;
   std::vector<double> cost;  // n x n, joules (or metres on the kinematic rung)
   std::size_t end = 0;
+  std::vector<std::size_t> place;  // per node, the place it is a copy of (empty: each node its own)
 };
 
 MissionGraph buildGraph(const ReplanningProblem& p, const FlightModel& model) {
@@ -58,20 +61,89 @@ MissionGraph buildGraph(const ReplanningProblem& p, const FlightModel& model) {
   return g;
 }
 
-// The arcs of a known route (waypoint ids after the start) in the graph, n x n; those it cannot name are
-// left out (the LP then only starts without them).
+// The same graph with each candidate in one copy per heading sector it may be reached in (docs/planning.md
+// section 17): node 0 the start, then candidate k's copies 1 + k Q + s, then the terminals (and the virtual
+// end). A leg from copy (k, s) costs at least the sector's bound and leads to the copies of the sectors it
+// arrives in; a route reaches each waypoint with one heading, so it is a path of this graph through one copy
+// of each place it visits, and the LP's place rows keep it to one.
+MissionGraph buildSectorGraph(const ReplanningProblem& p, const FlightModel& model,
+                              const HeadingSectorCosts& h) {
+  const MissionGraph flat = buildGraph(p, model);  // the heading-free costs, the terminals, the rewards
+  const std::size_t flat_n = flat.ids.size(), m = p.candidates.size();
+  const auto q = static_cast<std::size_t>(h.sectors);
+  MissionGraph g;
+  std::vector<std::size_t> first_copy(flat_n), copies(flat_n, 1);
+  for (std::size_t f = 0; f < flat_n; ++f) {
+    first_copy[f] = g.ids.size();
+    if (f >= 1 && f <= m) copies[f] = q;
+    for (std::size_t c = 0; c < copies[f]; ++c) {
+      g.ids.push_back(flat.ids[f]);
+      g.reward.push_back(flat.reward[f]);
+      g.place.push_back(f);
+    }
+  }
+  const std::size_t n = g.ids.size();
+  g.end = first_copy[flat.end];
+  auto slot = [](const std::vector<int>& ids, int id) {
+    return static_cast<std::size_t>(std::find(ids.begin(), ids.end(), id) - ids.begin());
+  };
+  std::vector<std::size_t> from_slot(flat_n), to_slot(flat_n);
+  for (std::size_t f = 0; f < flat_n; ++f) {
+    from_slot[f] = slot(h.from_ids, flat.ids[f]);
+    to_slot[f] = slot(h.to_ids, flat.ids[f]);
+  }
+  g.cost.assign(n * n, kInf);
+  // Arc into place b's copies: into those `leg` arrives in (every copy when b has one or the leg is unknown).
+  auto link = [&](std::size_t from_node, std::size_t b, double heading_free,
+                  const HeadingSectorCosts::Leg* leg) {
+    if (!std::isfinite(heading_free)) return;
+    if (leg != nullptr && !std::isfinite(leg->cost)) return;  // no heading of the sector flies it
+    const double cost = leg != nullptr ? std::max(heading_free, leg->cost) : heading_free;
+    const bool by_sector = leg != nullptr && copies[b] == q;
+    const std::size_t count = by_sector ? leg->count : copies[b];
+    for (std::size_t c = 0; c < count; ++c) {
+      const std::size_t copy = by_sector ? (leg->first + c) % q : c;
+      g.cost[from_node * n + first_copy[b] + copy] = cost;
+    }
+  };
+  for (std::size_t a = 0; a < flat_n; ++a)
+    for (std::size_t b = 0; b < flat_n; ++b) {
+      if (a == b) continue;
+      const double heading_free = flat.cost[a * flat_n + b];
+      const bool known_to = to_slot[b] < h.to_ids.size();
+      if (a == 0) {
+        link(0, b, heading_free, known_to ? &h.from_start[to_slot[b]] : nullptr);
+        continue;
+      }
+      for (std::size_t c = 0; c < copies[a]; ++c) {
+        const bool known = known_to && copies[a] == q && from_slot[a] < h.from_ids.size();
+        link(first_copy[a] + c, b, heading_free,
+             known ? &h.leg(from_slot[a], static_cast<int>(c), to_slot[b]) : nullptr);
+      }
+    }
+  return g;
+}
+
+// The arcs of a known route (waypoint ids after the start) in the graph, n x n, between every copy of each
+// place and the next's; those it cannot name are left out (the LP then only starts without them).
 std::vector<char> routeArcs(const MissionGraph& g, const std::vector<int>& route) {
   const std::size_t n = g.ids.size();
   std::vector<char> arcs(n * n, 0);
-  std::size_t at = 0;
+  std::vector<std::size_t> at{0};
+  auto connect = [&](const std::vector<std::size_t>& to) {
+    for (std::size_t a : at)
+      for (std::size_t b : to) arcs[a * n + b] = 1;
+    at = to;
+  };
   for (int id : route) {
-    const auto it = std::find(g.ids.begin() + 1, g.ids.end(), id);
-    if (it == g.ids.end() || id <= 0) break;
-    const auto next = static_cast<std::size_t>(it - g.ids.begin());
-    arcs[at * n + next] = 1;
-    at = next;
+    std::vector<std::size_t> next;
+    for (std::size_t v = 1; v < n && id > 0; ++v)
+      if (g.ids[v] == id) next.push_back(v);
+    if (next.empty()) break;
+    connect(next);
   }
-  if (at != g.end) arcs[at * n + g.end] = 1;  // a terminal into the virtual end
+  if (std::find(at.begin(), at.end(), g.end) == at.end())
+    connect({g.end});  // a terminal into the virtual end
   return arcs;
 }
 
@@ -80,11 +152,16 @@ std::vector<char> routeArcs(const MissionGraph& g, const std::vector<int>& route
 MissionUpperBound missionUpperBound(const ReplanningProblem& problem, const FlightModel& model,
                                     const MissionBoundOptions& options) {
   MissionUpperBound out;
-  const MissionGraph g = buildGraph(problem, model);
+  const std::optional<HeadingSectorCosts> sectors =
+      options.heading_sectors > 0 ? model.headingSectorCosts(options.heading_sectors, options.threads)
+                                  : std::nullopt;
+  const MissionGraph g = sectors ? buildSectorGraph(problem, model, *sectors) : buildGraph(problem, model);
+  out.sectors = sectors ? sectors->sectors : 0;
   const std::size_t n = g.ids.size();
   OrienteeringLp::Options lp_options;
   lp_options.pricing_from_nodes = options.pricing_from_nodes;
   lp_options.initial_arcs = routeArcs(g, options.known_route);
+  lp_options.place = g.place;
   OrienteeringLp lp(g.reward, {OrienteeringLp::Resource{g.cost}}, g.end, std::move(lp_options));
   OrienteeringLp::Query q;
   q.start = 0;

@@ -31,6 +31,7 @@ struct MissionUpperBound {
   bool priced = false;          // the LP priced its arcs (OrienteeringLp::Options::pricing_from_nodes)
   long columns = 0;             // arc columns of the first LP when the search ended
   long arcs = 0;                // arcs some path may fly: the full LP's columns
+  int sectors = 0;              // heading sectors of the relaxation's graph (0: heading-free)
 };
 
 struct MissionBoundOptions {
@@ -46,6 +47,11 @@ struct MissionBoundOptions {
   int root_rounds = 4000;
   // Optional: a route known to fly (waypoint ids after the start), whose arcs a priced LP starts with.
   std::vector<int> known_route;
+  // Q > 0: each candidate in one copy per heading sector of 360 / Q degrees, its legs' costs the rung's
+  // bounds by sector (FlightModel::headingSectorCosts: turns and helix circles priced), where the rung has
+  // them; 0, or a rung without them: the heading-free graph.
+  int heading_sectors = 0;
+  int threads = 1;  // to build the sector costs (the bound does not depend on it)
 };
 
 [[nodiscard]] MissionUpperBound missionUpperBound(const ReplanningProblem& problem, const FlightModel& model,

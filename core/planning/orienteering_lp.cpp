@@ -89,15 +89,64 @@ void OrienteeringLp::Impl::build() {
   lp->loadProblem(matrix, col_lo.data(), col_hi.data(), objective.data(), row_lo.data(), row_hi.data());
   lp->setOptimizationDirection(-1.0);  // maximise the reward
   lp->scaling(0);  // 0/1 coefficients and costs of one kind: scaling buys nothing and costs every solve
-  for (const Resource& r : resources) {
-    std::vector<double> sp = r.arc_cost;
-    for (std::size_t i = 0; i < n; ++i) sp[i * n + i] = 0.0;
-    for (std::size_t k = 0; k < n; ++k)
-      for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t j = 0; j < n; ++j)
-          sp[i * n + j] = std::min(sp[i * n + j], sp[i * n + k] + sp[k * n + j]);
-    shortest.push_back(std::move(sp));
+  computeShortestPaths();
+  addPlaceRows();
+}
+
+void OrienteeringLp::Impl::computeShortestPaths() {
+  // Between places: m places, the cheapest arc between two of them, closed by Floyd-Warshall in O(m^3)
+  // (the copies' n^3 would be the LP's slowest step). A path between two copies passes the places in
+  // between, so the places' distance bounds it from below; two copies of one place are 0 apart.
+  std::vector<std::size_t> at(n);
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    at[i] = i < options.place.size() ? options.place[i] : i;
+    m = std::max(m, at[i] + 1);
   }
+  for (const Resource& r : resources) {
+    std::vector<double> sp(m * m, kInf);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j)
+        if (i != j) sp[at[i] * m + at[j]] = std::min(sp[at[i] * m + at[j]], r.arc_cost[i * n + j]);
+    for (std::size_t i = 0; i < m; ++i) sp[i * m + i] = 0.0;
+    for (std::size_t k = 0; k < m; ++k)
+      for (std::size_t i = 0; i < m; ++i)
+        for (std::size_t j = 0; j < m; ++j)
+          sp[i * m + j] = std::min(sp[i * m + j], sp[i * m + k] + sp[k * m + j]);
+    if (m == n && options.place.empty()) {
+      shortest.push_back(std::move(sp));
+      continue;
+    }
+    std::vector<double> copies(n * n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) copies[i * n + j] = i == j ? 0.0 : sp[at[i] * m + at[j]];
+    shortest.push_back(std::move(copies));
+  }
+}
+
+void OrienteeringLp::Impl::addPlaceRows() {
+  if (options.place.empty()) return;
+  std::vector<std::vector<std::size_t>> copies;
+  for (std::size_t i = 0; i < n && i < options.place.size(); ++i) {
+    if (options.place[i] >= copies.size()) copies.resize(options.place[i] + 1);
+    copies[options.place[i]].push_back(i);
+  }
+  for (std::vector<std::size_t>& nodes : copies) {
+    if (nodes.size() < 2) continue;
+    Cut cut;
+    cut.kind = Cut::Place;
+    cut.member.assign(n, 0);
+    std::vector<int> index;
+    for (std::size_t v : nodes) {
+      cut.member[v] = 1;
+      index.push_back(y(v));
+    }
+    queueRow(index, std::vector<double>(nodes.size(), 1.0), -COIN_DBL_MAX, 1.0);
+    cut.nodes = std::move(nodes);
+    cut.id = next_cut_id++;
+    cuts.push_back(std::move(cut));
+  }
+  flushRows();
 }
 
 void OrienteeringLp::Impl::addArcColumns(const std::vector<std::size_t>& arcs) {
@@ -197,6 +246,7 @@ void OrienteeringLp::Impl::prepare(const Query& q) {
       lp->setRowBounds(cutRow(c), -COIN_DBL_MAX,
                        !ok                        ? COIN_DBL_MAX
                        : cut.kind == Cut::Cover   ? static_cast<double>(cut.nodes.size()) - 1.0
+                       : cut.kind == Cut::Place   ? 1.0
                        : cut.kind == Cut::Rounded ? cut.rounded.rhs
                                                   : 0.0);
   }
@@ -262,11 +312,12 @@ std::size_t OrienteeringLp::Impl::separate(const Query& q) {
       if (arc(i, j) >= 0) arc_value[i * n + j] = x[arc(i, j)];
   std::vector<char> alive(n);
   for (std::size_t i = 0; i < n; ++i) alive[i] = open(q, i) ? 1 : 0;
-  std::size_t added = 0;
-  for (const SubtourSet& s : separateSubtours(n, arc_value, yv, q.start, alive, kViolation)) {
-    addSubtourCut(s);
-    ++added;
-  }
+  std::size_t added = placed() ? separatePlaceSubtours(q, arc_value, yv, alive) : 0;
+  if (added == 0)
+    for (const SubtourSet& s : separateSubtours(n, arc_value, yv, q.start, alive, kViolation)) {
+      addSubtourCut(s);
+      ++added;
+    }
   std::vector<double> caps;
   for (std::size_t r = 0; r < resources.size(); ++r) caps.push_back(withSlack(capacity(q, r)));
   for (auto& nodes : separateCovers(n, yv, q.start, end, shortest, caps, kViolation, kCoversPerRound)) {
@@ -276,6 +327,35 @@ std::size_t OrienteeringLp::Impl::separate(const Query& q) {
   }
   if (!pricing) added += separateRounded(q, arc_value);
   flushRows();
+  return added;
+}
+
+std::size_t OrienteeringLp::Impl::separatePlaceSubtours(const Query& q, const std::vector<double>& arc_value,
+                                                        const std::vector<double>& yv,
+                                                        const std::vector<char>& alive) {
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < n; ++i) m = std::max(m, placeOf(i) + 1);
+  std::vector<double> xp(m * m, 0.0), yp(m, 0.0);
+  std::vector<char> alive_p(m, 0);
+  std::vector<std::size_t> representative(m, n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t pi = placeOf(i);
+    yp[pi] += yv[i];
+    if (alive[i]) alive_p[pi] = 1;
+    if (representative[pi] == n || yv[i] > yv[representative[pi]]) representative[pi] = i;
+    for (std::size_t j = 0; j < n; ++j)
+      if (arc(i, j) >= 0 && placeOf(j) != pi) xp[pi * m + placeOf(j)] += arc_value[i * n + j];
+  }
+  std::size_t added = 0;
+  for (const SubtourSet& s : separateSubtours(m, xp, yp, placeOf(q.start), alive_p, kViolation)) {
+    SubtourSet lifted;
+    lifted.k = representative[s.k];
+    lifted.member.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i)
+      lifted.member[i] = s.member[placeOf(i)] && (alive[i] || placeOf(i) == s.k) ? 1 : 0;
+    addSubtourCut(lifted);
+    ++added;
+  }
   return added;
 }
 
@@ -323,7 +403,7 @@ bool OrienteeringLp::Impl::purge() {
     const double slack = cuts[c].kind == Cut::Into
                              ? (infinite(row_lo[row]) ? 1.0 : activity[row] - row_lo[row])
                              : (infinite(row_hi[row]) ? 1.0 : row_hi[row] - activity[row]);
-    if (slack > 1e-3 && gone.size() + cap / 2 < cuts.size()) {
+    if (cuts[c].kind != Cut::Place && slack > 1e-3 && gone.size() + cap / 2 < cuts.size()) {
       gone.push_back(row);
       if (cuts[c].kind == Cut::Cover) cover_sets.erase(cuts[c].nodes);
     } else {
@@ -363,6 +443,7 @@ std::unique_ptr<OrienteeringLp> OrienteeringLp::without(const std::vector<char>&
   auto out = std::make_unique<OrienteeringLp>(m.reward, std::move(resources), m.end, std::move(options));
   Impl& o = *out->impl_;
   for (const Cut& c : m.cuts) {
+    if (c.kind == Cut::Place) continue;  // the copy's constructor made its own (the same options)
     if (c.kind == Cut::Cover)
       o.addCoverCut(c.nodes);
     else if (c.kind == Cut::Rounded)

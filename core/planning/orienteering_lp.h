@@ -38,6 +38,11 @@ class OrienteeringLp {
     std::size_t pricing_from_nodes = 90;
     std::size_t arcs_per_node = 8;   // priced: each node's cheapest outgoing and incoming arcs to start with
     std::vector<char> initial_arcs;  // priced: n x n, arcs to start with too (a known route's)
+    // Per node, the place it stands for (empty: each node its own). The nodes of one place are copies of
+    // it (one waypoint reached with different headings, docs/planning.md section 17): a path visits at most
+    // one of them, a row sum y <= 1 per place of two or more nodes; and the shortest paths that covers and
+    // rounded capacity cuts rest on are taken between places (a lower bound on those between the copies).
+    std::vector<std::size_t> place;
   };
   // `rewards`: per node (n of them); every path ends at `end`.
   OrienteeringLp(std::vector<double> rewards, std::vector<Resource> resources, std::size_t end,

@@ -34,6 +34,8 @@ bool OrienteeringLp::Impl::valid(const Cut& cut, const Query& q) const {
       return false;
     case Cut::Rounded:
       return q.start == cut.start && capacity(q, cut.resource) <= cut.capacity;
+    case Cut::Place:
+      return true;
   }
   return false;
 }
@@ -69,7 +71,7 @@ std::vector<double> OrienteeringLp::Impl::absentArcReducedCosts(const Multiplier
   }
   for (std::size_t c = 0; c < cuts.size(); ++c) {
     const double p = m.pi[static_cast<std::size_t>(cutRow(c))];
-    if (p != 0.0 && cuts[c].kind != Cut::Cover)
+    if (p != 0.0 && (cuts[c].kind == Cut::Inner || cuts[c].kind == Cut::Into))  // the rows with arcs
       duals.cuts.push_back({&cuts[c].member, cuts[c].kind == Cut::Inner, p});
   }
   return arcReducedCosts(n, costs, candidate, duals);
@@ -100,6 +102,7 @@ OrienteeringLp::Result OrienteeringLp::Impl::evaluate(const Query& q, const Mult
     if (!valid(cuts[c], q)) return Result();  // a price on a row this query must leave out
     if (cuts[c].kind == Cut::Cover) bound += p * (static_cast<double>(cuts[c].nodes.size()) - 1.0);
     if (cuts[c].kind == Cut::Rounded) bound += p * cuts[c].rounded.rhs;
+    if (cuts[c].kind == Cut::Place) bound += p;
   }
   for (std::size_t i = 0; i < n; ++i) {
     const double d = m.d[static_cast<std::size_t>(y(i))];

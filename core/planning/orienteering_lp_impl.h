@@ -33,11 +33,12 @@ inline double withSlack(double cap) {
 // >= 0 (fewer coefficients when S is large; valid while the start is outside S). Cover: sum_S y <= |S| - 1,
 // valid while no path from the query's start to the end through S fits a capacity. Rounded: a rounded
 // capacity cut (planning/orienteering_rounded_capacity.h), valid for the paths from its start within its
-// capacity of its resource.
+// capacity of its resource. Place: sum_S y <= 1 over the copies S of one place (Options::place), valid for
+// every path; made with the LP, never purged.
 struct OrienteeringLp::Cut {
-  enum Kind { Inner, Into, Cover, Rounded } kind = Inner;
+  enum Kind { Inner, Into, Cover, Rounded, Place } kind = Inner;
   std::vector<char> member;        // S, per node (Rounded: none)
-  std::vector<std::size_t> nodes;  // Cover: S as a list
+  std::vector<std::size_t> nodes;  // Cover, Place: S as a list
   std::size_t k = 0;               // Inner, Into: the node of S the cut is written for
   RoundedCapacityCut rounded;      // Rounded: its arcs' coefficients and right-hand side
   std::size_t start = 0;           // Rounded: the start, the resource and the capacity it holds for
@@ -88,6 +89,14 @@ struct OrienteeringLp::Impl {
   } pending;
 
   [[nodiscard]] int y(std::size_t i) const { return static_cast<int>(i); }
+  [[nodiscard]] bool placed() const { return !options.place.empty(); }
+  [[nodiscard]] std::size_t placeOf(std::size_t i) const {
+    return i < options.place.size() ? options.place[i] : i;
+  }
+  // With copies: the subtour cuts of the places' graph (the LP solution summed over each place's copies),
+  // each lifted to the copies of its places; how many.
+  std::size_t separatePlaceSubtours(const Query& q, const std::vector<double>& arc_value,
+                                    const std::vector<double>& yv, const std::vector<char>& alive);
   // The column of arc i -> j; -1 when the LP has none (an arc no path may fly: infinite cost, or left out).
   [[nodiscard]] int arc(std::size_t i, std::size_t j) const { return column[i * n + j]; }
   [[nodiscard]] int outRow(std::size_t i) const { return static_cast<int>(i); }
@@ -138,6 +147,9 @@ struct OrienteeringLp::Impl {
   std::size_t separate(const Query& q);
   void addSubtourCut(const SubtourSet& s);
   void addCoverCut(std::vector<std::size_t> nodes);
+  void addPlaceRows();  // one Place row per place of two or more nodes (Options::place)
+  // Per resource, arc costs closed under shortest paths (between places when Options::place is given).
+  void computeShortestPaths();
   void addRoundedCut(RoundedCapacityCut cut, std::size_t start, std::size_t resource, double capacity);
   // Unpriced LPs: the rounded capacity cuts of the last solution, for the query's capacities; how many.
   // (orienteering_lp_rows.cpp, with the add*Cut functions.) `arc_value`: x per arc, n x n.

@@ -78,18 +78,18 @@ void OrienteeringLp::Impl::addSubtourCut(const SubtourSet& s) {
         value.push_back(1.0);
       }
   }
-  if (cut.kind == Cut::Inner) {
-    for (std::size_t i = 0; i < n; ++i)
-      if (cut.member[i] && i != s.k) {
-        index.push_back(y(i));
-        value.push_back(-1.0);
-      }
-    queueRow(index, value, -kRowInfinity, 0.0);
-  } else {
-    index.push_back(y(s.k));
+  // With copies (Options::place), k stands for every copy of its place in S: a path visits at most one of
+  // them, so x(A(S)) <= y(S) - y(copies of k's place in S) and x(delta^-(S)) >= y(those copies) hold.
+  const auto of_k = [&](std::size_t i) { return i == s.k || (placed() && placeOf(i) == placeOf(s.k)); };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!cut.member[i] || (cut.kind == Cut::Inner) == of_k(i)) continue;
+    index.push_back(y(i));
     value.push_back(-1.0);
-    queueRow(index, value, 0.0, kRowInfinity);
   }
+  if (cut.kind == Cut::Inner)
+    queueRow(index, value, -kRowInfinity, 0.0);
+  else
+    queueRow(index, value, 0.0, kRowInfinity);
   cut.id = next_cut_id++;
   cuts.push_back(std::move(cut));
 }

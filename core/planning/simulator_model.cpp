@@ -2,6 +2,7 @@
 #include "planning/simulator_model.h"
 
 #include "planning/flight_time_estimate.h"
+#include "planning/heading_sector_matrix.h"
 #include "planning/leg_energy_matrix.h"
 #include "planning/route_bounds.h"
 #include "planning/route_energy_model.h"
@@ -51,6 +52,11 @@ std::unique_ptr<LegEstimator> SimulatorModel::makeEstimator() const {
 
 LegCostMatrix SimulatorModel::legCostLowerBounds() const {
   return legEnergyMatrix(*problem_);
+}
+
+std::optional<HeadingSectorCosts> SimulatorModel::headingSectorCosts(int sectors, int threads) const {
+  WorkerPool pool(threads);
+  return headingSectorMatrix(*problem_, sectors, &pool);
 }
 
 LegCostMatrix SimulatorModel::legTimeEstimates() const {

@@ -118,4 +118,44 @@ TEST(MissionUpperBound, NeverBelowExactsProvenOptimumOfABundledMission) {
   EXPECT_GE(b.root_bound, b.bound);
 }
 
+// With heading sectors (MissionBoundOptions::heading_sectors, docs/planning.md section 17): on the small
+// simulator missions the bound still holds for the best route brute force finds, and where both searches
+// complete the sectors' integer optimum is no larger than the heading-free one's (each sector path is a
+// heading-free path costing no less); on the kinematic rung, whose costs know no heading, nothing changes.
+TEST(MissionUpperBound, WithHeadingSectorsItStillBoundsTheBestRouteThatFlies) {
+  std::vector<test::NamedProblem> problems = test::healthyProblems();
+  for (const test::NamedProblem& p : test::smallProblems()) problems.push_back(p);
+  int by_sector = 0, completed = 0;
+  for (const test::NamedProblem& p : problems) {
+    SCOPED_TRACE(p.label);
+    const test::BruteForceResult best = test::bruteForce(p.problem);
+    const MissionUpperBound flat = certify(p.problem);
+    for (int q : {6}) {
+      MissionBoundOptions o;
+      o.node_limit = 200;  // stopped, the bound holds all the same; most of these complete within it
+      o.heading_sectors = q;
+      const MissionUpperBound b = missionUpperBound(*p.problem, *makeFlightModel(p.problem), o);
+      EXPECT_GE(b.bound, best.best_reward);
+      EXPECT_GE(b.root_bound, b.bound);
+      if (b.sectors == 0) continue;  // in wind the rung has no sector costs: the heading-free graph
+      EXPECT_EQ(b.sectors, q);
+      ++by_sector;
+      if (b.complete && flat.complete) {
+        EXPECT_LE(b.bound, flat.bound + 1e-9);
+        ++completed;
+      }
+    }
+  }
+  EXPECT_GE(by_sector, 4) << "the missions must exercise the sector graph";
+  EXPECT_GE(completed, 4);
+  const Scenario s = test::randomOrienteeringScenario(12, 1, 200.0, 3);
+  MissionBoundOptions o;
+  o.node_limit = 100000;
+  o.heading_sectors = 8;
+  const MissionUpperBound kinematic =
+      missionUpperBound(*buildReplanningProblem(s), *makeFlightModel(buildReplanningProblem(s)), o);
+  EXPECT_EQ(kinematic.sectors, 0);
+  EXPECT_DOUBLE_EQ(kinematic.bound, test::kinematicOptimum(s));
+}
+
 }  // namespace pdm

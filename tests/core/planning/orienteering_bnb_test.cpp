@@ -154,3 +154,62 @@ TEST(OrienteeringBranchAndBound, ABasisWarmStartsOnlyItsOwnLp) {
 }
 
 }  // namespace pdm
+
+namespace pdm {
+
+// Copies of a place (OrienteeringLp::Options::place, as the certificate's heading sectors make them): each
+// node but the start and the end in two copies, every arc i -> j into one copy of j (which one by the
+// parity of i + j) and out of both copies of i at i -> j's length. Every path of the copies' graph is one of
+// the original's and back, so the completed search must give the original's Held-Karp optimum: the place
+// rows keep a path from collecting a reward twice (without them it visits both copies of a node), and the
+// place-lifted subtour cuts cut off no path. The same floors as above.
+TEST(OrienteeringBranchAndBound, CopiesOfAPlaceCollectItsRewardOnce) {
+  int doubled = 0;  // instances where the copies' LP without place rows goes above the optimum
+  for (const BnbCase& c : kBnbCases) {
+    if (c.end == 0) continue;  // a path: the start and the end stay single
+    SCOPED_TRACE("n " + std::to_string(c.n) + " seed " + std::to_string(c.seed));
+    const Instance in = randomInstance(c.n, c.end, c.budget, c.unit, c.seed);
+    const double optimum = heldKarp(in);
+    std::vector<std::size_t> first(in.n), place;
+    for (std::size_t i = 0; i < in.n; ++i) {
+      first[i] = place.size();
+      const std::size_t copies = i == 0 || i == in.end ? 1 : 2;
+      for (std::size_t k = 0; k < copies; ++k) place.push_back(i);
+    }
+    const std::size_t n = place.size();
+    std::vector<double> reward(n), length(n * n, kInfinity);
+    for (std::size_t u = 0; u < n; ++u) {
+      reward[u] = in.reward[place[u]];
+      for (std::size_t v = 0; v < n; ++v) {
+        const std::size_t i = place[u], j = place[v];
+        const bool copied = j != 0 && j != in.end;
+        if (i != j && (!copied || v - first[j] == (i + j) % 2)) length[u * n + v] = in.length[i * in.n + j];
+      }
+    }
+    const auto round = [&](double b) {
+      return c.unit * std::floor((b + 1e-6 * std::max(1.0, std::abs(b))) / c.unit);
+    };
+    OrienteeringLp::Query q;
+    q.start = 0;
+    q.open.assign(n, 1);
+    q.capacity = {in.budget};
+    {
+      OrienteeringLp loose(reward, {{length}}, first[in.end]);
+      OrienteeringBranchAndBound bnb(loose);
+      doubled += bnb.solve(q, -kInfinity, 100000, round).bound > optimum ? 1 : 0;
+    }
+    for (const double floor : {optimum - c.unit, -kInfinity}) {
+      OrienteeringLp::Options o;
+      o.place = place;
+      OrienteeringLp lp(reward, {{length}}, first[in.end], o);
+      OrienteeringBranchAndBound bnb(lp);
+      const OrienteeringBranchAndBound::Answer a = bnb.solve(q, floor, 100000, round);
+      EXPECT_TRUE(a.complete);
+      EXPECT_EQ(a.bound, optimum);
+      EXPECT_GE(a.root.bound, optimum - 1e-6);
+    }
+  }
+  EXPECT_GE(doubled, 3) << "without the place rows the copies must pay: the test must be able to fail";
+}
+
+}  // namespace pdm
