@@ -6,7 +6,9 @@
 // simulator's heading-free energy bounds, the kinematic point's lengths) and whose capacity is the start
 // state's cost budget (FlightModel::costBudget: the pack's energy above its floor), tightened by a bounded
 // branch and bound (planning/orienteering_bnb.h). Every route that lands spends no more than the budget on
-// legs that each cost at least their bound, so it is a path of the relaxation: the bound holds for it.
+// legs that each cost at least their bound, so it is a path of the relaxation: the bound holds for it. With
+// MissionBoundOptions::heading_sectors the graph holds each candidate once per heading sector, its legs
+// priced by the rung's bounds by sector (FlightModel::headingSectorCosts: turns and helix circles).
 // Dropping the other limits (voltage, temperatures, geofence) only loosens it. Pure function; builds its
 // own LP, so calls may run on several threads at once.
 #include <cstddef>
