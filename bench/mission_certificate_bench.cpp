@@ -58,17 +58,23 @@ void certify(benchmark::State& state, const std::shared_ptr<const ReplanningProb
   state.counters["arcs"] = static_cast<double>(b.arcs);
 }
 
-// range(0): 50, 100 or 200 waypoints; range(1): the mode (certify()).
-void BM_Certificate_Preflight(benchmark::State& state) {
+// The bundled preflight-<range(0)>wp-s1 (null after marking the run skipped when it cannot be loaded), and
+// its best known of docs/benchmarks.md (alns, 60 s, every seed of the robustness runs).
+std::shared_ptr<const ReplanningProblem> preflightProblem(benchmark::State& state, double& best) {
   const std::string name = "preflight-" + std::to_string(state.range(0)) + "wp-s1";
   ScenarioLoadResult r = loadScenarioFile(std::string(PDM_SOURCE_DIR) + "/scenarios/" + name + ".json");
   if (!r.ok()) {
     state.SkipWithError("cannot load the scenario");
-    return;
+    return nullptr;
   }
-  // The best known of docs/benchmarks.md (alns, 60 s, every seed of the robustness runs).
-  const double best = state.range(0) == 50 ? 1366.0 : state.range(0) == 100 ? 1866.0 : 1665.0;
-  certify(state, buildReplanningProblem(*r.scenario), best, state.range(1));
+  best = state.range(0) == 50 ? 1366.0 : state.range(0) == 100 ? 1866.0 : 1665.0;
+  return buildReplanningProblem(*r.scenario);
+}
+
+// range(0): 50, 100 or 200 waypoints; range(1): the mode (certify()).
+void BM_Certificate_Preflight(benchmark::State& state) {
+  double best = 0.0;
+  if (const auto problem = preflightProblem(state, best)) certify(state, problem, best, state.range(1));
 }
 BENCHMARK(BM_Certificate_Preflight)
     ->ArgsProduct({{50, 100, 200}, {0, 1, 2}})
@@ -77,15 +83,9 @@ BENCHMARK(BM_Certificate_Preflight)
 
 // range(0): 100 or 200 waypoints; range(1): heading sectors Q (0: the heading-free graph), 300 s each.
 void BM_Certificate_Sectors(benchmark::State& state) {
-  const std::string name = "preflight-" + std::to_string(state.range(0)) + "wp-s1";
-  ScenarioLoadResult r = loadScenarioFile(std::string(PDM_SOURCE_DIR) + "/scenarios/" + name + ".json");
-  if (!r.ok()) {
-    state.SkipWithError("cannot load the scenario");
-    return;
-  }
-  const double best = state.range(0) == 100 ? 1866.0 : 1665.0;
-  const auto sectors = static_cast<int>(state.range(1));
-  certify(state, buildReplanningProblem(*r.scenario), best, -1, sectors, kSectorSeconds);
+  double best = 0.0;
+  if (const auto problem = preflightProblem(state, best))
+    certify(state, problem, best, -1, static_cast<int>(state.range(1)), kSectorSeconds);
 }
 BENCHMARK(BM_Certificate_Sectors)
     ->ArgsProduct({{100, 200}, {0, 4, 8}})
