@@ -12,8 +12,8 @@
 // Why the bounds hold. A leg from the point A where the aircraft reached waypoint `from` (within kSlack_m
 // of it), with heading psi, is: a level speed change of length d_a along psi to P, possibly helix circles,
 // a turn of angle theta at radius r = v^2 cos(gamma) / (g tan(phi)) of the target's speed and bank, and a
-// straight to the target k along heading psi_f (docs/simulator.md#forces-power-and-current; an extra straight first only when
-// k is inside the turning circle, which |Ak| > d_a + 2 r rules out).
+// straight to the target k along heading psi_f (docs/simulator.md#forces-power-and-current; an extra straight
+// first only when k is inside the turning circle, which |Ak| > d_a + 2 r rules out).
 //  - Turn: the chord of the arc points half-way between psi and psi_f, so the bearing of k from P lies
 //    between them and theta >= |bearing(P -> k) - psi| >= |bearing(A -> k) - psi| (moving forward along psi
 //    only widens that angle); the other turn direction needs at least 2 pi minus it.
@@ -285,6 +285,14 @@ HeadingInterval HeadingLegBound::arrivalFromState(const VehicleState& state, con
     k = kinematicsAfter(seg, k, seg.duration_s);
   }
   return HeadingInterval::all();
+}
+
+SectorSpan sectorsMet(const HeadingInterval& in, int q) {
+  if (in.any()) return {0, q};
+  const double width = kTwoPi / q;
+  const long lo = static_cast<long>(std::floor(in.lo_rad / width));
+  const long hi = static_cast<long>(std::floor(in.hi_rad / width));
+  return {static_cast<int>(((lo % q) + q) % q), static_cast<int>(std::min<long>(q, hi - lo + 1))};
 }
 
 }  // namespace pdm

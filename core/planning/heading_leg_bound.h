@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Admissible lower bounds on a leg's energy that know the heading the aircraft arrives with at the leg's
-// first waypoint (docs/planning.md section 8). The heading-free bound of planning/leg_cost_bound.h cannot see the
-// turn a leg must fly nor the helix circles a climb or descent certainly needs, and those are a fifth of a
-// healthy mission's energy. Here the leg planner's own geometry is sampled once per waypoint pair on a grid
+// first waypoint (docs/planning.md section 8). The heading-free bound of planning/leg_cost_bound.h cannot see
+// the turn a leg must fly nor the helix circles a climb or descent certainly needs, and those are a fifth of
+// a healthy mission's energy. Here the leg planner's own geometry is sampled once per waypoint pair on a grid
 // of arrival headings; between grid headings the path length and the arrival heading at the far end move by
 // at most their Lipschitz bounds (derived in heading_leg_bound.cpp), so every interval of headings is bounded
 // rigorously. Borrows the problem and the leg bound (both must outlive it); immutable after construction,
@@ -26,6 +26,13 @@ struct HeadingInterval {
   [[nodiscard]] bool any() const { return hi_rad - lo_rad >= 6.283185307179586; }
   [[nodiscard]] static HeadingInterval all() { return {}; }
 };
+
+// The sectors of q equal sectors (sector s: [s, s + 1) x 2 pi / q) that the headings of `in` meet: the
+// first (mod q) and how many, consecutive (all q when `in` holds every heading). Both ends of `in` count.
+struct SectorSpan {
+  int first = 0, count = 0;
+};
+[[nodiscard]] SectorSpan sectorsMet(const HeadingInterval& in, int q);
 
 class HeadingLegBound {
  public:

@@ -72,10 +72,12 @@ MissionGraph buildSectorGraph(const ReplanningProblem& p, const FlightModel& mod
   const std::size_t flat_n = flat.ids.size(), m = p.candidates.size();
   const auto q = static_cast<std::size_t>(h.sectors);
   MissionGraph g;
+  // The candidates (flat nodes 1 .. m) are copied, the start and the terminals are not.
+  const auto copied = [m](std::size_t f) { return f >= 1 && f <= m; };
   std::vector<std::size_t> first_copy(flat_n), copies(flat_n, 1);
   for (std::size_t f = 0; f < flat_n; ++f) {
     first_copy[f] = g.ids.size();
-    if (f >= 1 && f <= m) copies[f] = q;
+    if (copied(f)) copies[f] = q;
     for (std::size_t c = 0; c < copies[f]; ++c) {
       g.ids.push_back(flat.ids[f]);
       g.reward.push_back(flat.reward[f]);
@@ -99,7 +101,7 @@ MissionGraph buildSectorGraph(const ReplanningProblem& p, const FlightModel& mod
     if (!std::isfinite(heading_free)) return;
     if (leg != nullptr && !std::isfinite(leg->cost)) return;  // no heading of the sector flies it
     const double cost = leg != nullptr ? std::max(heading_free, leg->cost) : heading_free;
-    const bool by_sector = leg != nullptr && copies[b] == q;
+    const bool by_sector = leg != nullptr && copied(b);
     const std::size_t count = by_sector ? leg->count : copies[b];
     for (std::size_t c = 0; c < count; ++c) {
       const std::size_t copy = by_sector ? (leg->first + c) % q : c;
@@ -116,7 +118,7 @@ MissionGraph buildSectorGraph(const ReplanningProblem& p, const FlightModel& mod
         continue;
       }
       for (std::size_t c = 0; c < copies[a]; ++c) {
-        const bool known = known_to && copies[a] == q && from_slot[a] < h.from_ids.size();
+        const bool known = known_to && copied(a) && from_slot[a] < h.from_ids.size();
         link(first_copy[a] + c, b, heading_free,
              known ? &h.leg(from_slot[a], static_cast<int>(c), to_slot[b]) : nullptr);
       }

@@ -100,7 +100,7 @@ void OrienteeringLp::Impl::computeShortestPaths() {
   std::vector<std::size_t> at(n);
   std::size_t m = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    at[i] = i < options.place.size() ? options.place[i] : i;
+    at[i] = placeOf(i);
     m = std::max(m, at[i] + 1);
   }
   for (const Resource& r : resources) {
@@ -113,7 +113,7 @@ void OrienteeringLp::Impl::computeShortestPaths() {
       for (std::size_t i = 0; i < m; ++i)
         for (std::size_t j = 0; j < m; ++j)
           sp[i * m + j] = std::min(sp[i * m + j], sp[i * m + k] + sp[k * m + j]);
-    if (m == n && options.place.empty()) {
+    if (!placed()) {
       shortest.push_back(std::move(sp));
       continue;
     }

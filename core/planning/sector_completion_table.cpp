@@ -51,16 +51,9 @@ bool SectorCompletionTable::fits(std::size_t candidates, const Options& options)
 }
 
 void SectorCompletionTable::sectors(const HeadingInterval& in, int& first, int& count) const {
-  if (in.any()) {
-    first = 0;
-    count = q_;
-    return;
-  }
-  const double width = kTwoPi / q_;
-  const long lo = static_cast<long>(std::floor(in.lo_rad / width));
-  const long hi = static_cast<long>(std::floor(in.hi_rad / width));
-  first = static_cast<int>(((lo % q_) + q_) % q_);
-  count = static_cast<int>(std::min<long>(q_, hi - lo + 1));
+  const SectorSpan span = sectorsMet(in, q_);
+  first = span.first;
+  count = span.count;
 }
 
 namespace {

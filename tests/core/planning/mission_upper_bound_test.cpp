@@ -152,8 +152,8 @@ TEST(MissionUpperBound, WithHeadingSectorsItStillBoundsTheBestRouteThatFlies) {
   MissionBoundOptions o;
   o.node_limit = 100000;
   o.heading_sectors = 8;
-  const MissionUpperBound kinematic =
-      missionUpperBound(*buildReplanningProblem(s), *makeFlightModel(buildReplanningProblem(s)), o);
+  const auto problem = buildReplanningProblem(s);
+  const MissionUpperBound kinematic = missionUpperBound(*problem, *makeFlightModel(problem), o);
   EXPECT_EQ(kinematic.sectors, 0);
   EXPECT_DOUBLE_EQ(kinematic.bound, test::kinematicOptimum(s));
 }
