@@ -78,6 +78,9 @@ class FlightModel {
   [[nodiscard]] virtual std::unique_ptr<LegEstimator> makeEstimator() const = 0;
   // Lower bounds on every leg's cost, heading-free (from the start state: from where it is).
   [[nodiscard]] virtual LegCostMatrix legCostLowerBounds() const = 0;
+  // The same as tight as the rung can prove them, for the certificate (planning/mission_upper_bound.h). The
+  // heuristics keep legCostLowerBounds(): they rank and prune with it, and their figures were measured on it.
+  [[nodiscard]] virtual LegCostMatrix certificateLegCosts() const { return legCostLowerBounds(); }
   // Lower bounds on every leg's cost by the heading sector it starts in (mission/heading_sector_costs.h), on
   // `threads` threads (the result does not depend on them); std::nullopt where the rung has none (the
   // kinematic point, whose costs do not depend on the heading; the simulator in wind).

@@ -55,7 +55,7 @@ double profileDragMin(const ProfileDragTable& t, double a_lo_rad, double a_hi_ra
 
 }  // namespace
 
-LegCostBound::LegCostBound(const ReplanningProblem& problem)
+LegCostBound::LegCostBound(const ReplanningProblem& problem, Options options)
     : problem_(&problem),
       planner_(*problem.model, problem.sim_options.home_alt_amsl_m, problem.sim_options.wind,
                problem.sim_options.turn_solver) {
@@ -83,6 +83,8 @@ LegCostBound::LegCostBound(const ReplanningProblem& problem)
   for (const Waypoint& w : problem.scenario.waypoints) v_max = std::max(v_max, w.airspeed_mps);
   cooling_w_ = th.transferAt(v_max) * (p.motor_temp_limit_c + kCelsiusToKelvin - th.ambient_k);
   gamma_cap_rad_ = std::min(0.5 * std::numbers::pi - 1e-3, degToRad(p.gamma_max_deg) + kGammaMargin_rad);
+  // Gusts move the aircraft up and down: its altitude is then not monotone over a leg.
+  spread_climb_ = options.spread_climb && !gusts_;
 }
 
 double LegCostBound::airPathOver(double ground_m, double airspeed_mps) const {
@@ -144,6 +146,15 @@ double LegCostBound::dragBetween(const AtmosphereSample& a, const AtmosphereSamp
       lift_lo * lift_lo / (0.5 * rho_max * s * std::numbers::pi * p.span_efficiency * p.aspectRatio());
   const double v_star = std::clamp(std::pow(induced / parasite, 0.25), v_lo, v_hi);
   return parasite * v_star * v_star + induced / (v_star * v_star);
+}
+
+double LegCostBound::levelInducedDrag(double v, double z_lo_m) const {
+  const VehicleParams& p = problem_->model->params();
+  // The densest air of the stretch is at its lowest point (kept at or below z_lo_m by the caller's slack).
+  const double rho_max = isaAtmosphere(problem_->sim_options.home_alt_amsl_m + z_lo_m).density_kgpm3;
+  const double weight = p.mass_kg * kGravity_mps2;
+  return weight * weight /
+         (0.5 * rho_max * v * v * p.wing_area_m2 * std::numbers::pi * p.span_efficiency * p.aspectRatio());
 }
 
 void LegCostBound::addSpeedChange(double v0, double v1, double z_lo_m, double z_hi_m,
@@ -267,6 +278,18 @@ LegProfile LegCostBound::profileBetween(const Waypoint& from, const Waypoint& to
   double extra_work = 0.0;
   if (calm_air && shape.banked_lb_m > 0.0)
     extra_work = std::max(0.0, dragLowerBound(v1, v1, z_lo, z_hi, bank, gamma_cap, bank) - drag) * shape.banked_lb_m;
+  // The drag bound takes the lift of the steepest angle over the whole stretch, but a leg climbs or descends
+  // only |dz|: the leg planner spreads it at one flight-path angle over the stretch (sim/leg_planner.h), so
+  // its altitude is monotone and int |sin(gamma)| ds = |dz| (the ends each within the position slack). The
+  // induced drag is at least I cos^2(gamma), I the level one in the densest air, and
+  // cos^2 = 1 - sin^2 >= 1 - sin(cap) |sin(gamma)| where |gamma| <= cap, so over a stretch of length L it
+  // does at least I (L - sin(cap) |dz|) of work: I sin(cap) (sin(cap) L - |dz|) more than the bound's
+  // I cos^2(cap) L (increasing in L, so L's lower bound serves).
+  if (spread_climb_) {
+    const double sin_cap = std::sin(gamma_cap);
+    const double climb = std::abs(to.z_m - from.z_m) + 2.0 * kPositionSlack_m;
+    extra_work += levelInducedDrag(v1, z_lo) * sin_cap * std::max(0.0, sin_cap * path - climb);
+  }
   addStretch({v1, drag, path, to.z_m - from.z_m - kPositionSlack_m, 0.0}, profile, extra_work);
   return profile;
 }

@@ -47,7 +47,16 @@ struct LegProfile {
 
 class LegCostBound {
  public:
-  explicit LegCostBound(const ReplanningProblem& problem);
+  struct Options {
+    // Count the induced drag a leg's climb or descent cannot spare: the drag bound takes the lift of the
+    // steepest flight-path angle over the whole leg, but the leg planner spreads the altitude change evenly
+    // (docs/planning.md section 17). Off for the heuristics, whose seeded searches and measured figures
+    // rest on the looser bound (they rank and prune with it); on for the certificate, which wants the
+    // tightest bound it can prove.
+    bool spread_climb = false;
+  };
+  explicit LegCostBound(const ReplanningProblem& problem) : LegCostBound(problem, Options()) {}
+  LegCostBound(const ReplanningProblem& problem, Options options);
 
   // Leg from waypoint `from`, arrived at at its airspeed with any heading, to `to`; `shape` what else is
   // known of the path (every value of it must hold for the leg the simulator flies).
@@ -95,6 +104,9 @@ class LegCostBound {
   [[nodiscard]] double dragBetween(const AtmosphereSample& at_lo, const AtmosphereSample& at_hi, double v_lo,
                                    double v_hi, double bank_rad, double gamma_cap_rad,
                                    double min_bank_rad) const;
+  // The induced drag (N) of level, unbanked flight at airspeed v, in the densest air of a stretch whose
+  // lowest point is z_lo_m above home (the least it can be there: rho is largest).
+  [[nodiscard]] double levelInducedDrag(double v, double z_lo_m) const;
   // Adds the segments of `plan` (from `start` to `to`) as flown exactly; false when the wind stops the leg.
   bool addPlan(const VehicleState& start, const LegPlan& plan, const Waypoint& to, LegProfile& profile) const;
   // `extra_work_j`: drag work beyond drag_lb_n * length_lb_m that the stretch certainly does (turns).
@@ -114,6 +126,7 @@ class LegCostBound {
   bool both_motors_ = false;  // both motors carry share_ at least: either one's limit applies
   double cooling_w_ = 0.0;    // h (T_fail - T_a): the most a motor below its limit can shed per second
   double gamma_cap_rad_ = 0.0;
+  bool spread_climb_ = false;  // Options::spread_climb, and no gusts
 };
 
 }  // namespace pdm

@@ -2,16 +2,15 @@
 #include "planning/leg_energy_matrix.h"
 
 #include "planning/battery_energy_budget.h"
-#include "planning/leg_cost_bound.h"
 
 namespace pdm {
 
-LegCostMatrix legEnergyMatrix(const ReplanningProblem& problem) {
+LegCostMatrix legEnergyMatrix(const ReplanningProblem& problem, LegCostBound::Options options) {
   const auto& wps = problem.scenario.waypoints;
   const std::size_t rows = wps.size() + 1;
   std::vector<int> ids;
   for (const Waypoint& w : wps) ids.push_back(w.id);
-  const LegCostBound legs(problem);
+  const LegCostBound legs(problem, options);
   const BatteryEnergyBudget battery(problem.model->battery(), problem.start.battery.q_b);
   const double v = battery.maxVoltage(problem.start.battery.q_b);
   std::vector<double> joules(rows * rows, 0.0);

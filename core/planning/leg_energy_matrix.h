@@ -6,10 +6,13 @@
 // with the kinematic model. Pure function; the table is immutable and thread-safe.
 #include "mission/leg_cost_matrix.h"
 #include "mission/replanning_problem.h"
+#include "planning/leg_cost_bound.h"
 
 namespace pdm {
 
 // Joules per leg; 0 where the leg cannot be flown from the start state.
-[[nodiscard]] LegCostMatrix legEnergyMatrix(const ReplanningProblem& problem);
+// `options`: the bound's (planning/leg_cost_bound.h; the certificate asks for the tightest).
+[[nodiscard]] LegCostMatrix legEnergyMatrix(const ReplanningProblem& problem,
+                                            LegCostBound::Options options = {});
 
 }  // namespace pdm

@@ -44,7 +44,7 @@ MissionGraph buildGraph(const ReplanningProblem& p, const FlightModel& model) {
     const Waypoint* w = g.ids[i] > 0 ? p.findPlace(g.ids[i]) : nullptr;
     if (w != nullptr && !p.start.hasVisited(w->id)) g.reward[i] = w->reward;
   }
-  const LegCostMatrix legs = model.legCostLowerBounds();
+  const LegCostMatrix legs = model.certificateLegCosts();
   g.cost.assign(n * n, kInf);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 1; j < n; ++j) {

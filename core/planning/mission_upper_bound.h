@@ -2,7 +2,7 @@
 #pragma once
 // A certificate for a whole mission (docs/planning.md section 17): an upper bound on the reward of every
 // route of a problem that the rung lets land, from the orienteering LP (planning/orienteering_lp.h) whose
-// arc costs are the rung's admissible leg cost lower bounds (FlightModel::legCostLowerBounds: the
+// arc costs are the rung's admissible leg cost lower bounds (FlightModel::certificateLegCosts: the
 // simulator's heading-free energy bounds, the kinematic point's lengths) and whose capacity is the start
 // state's cost budget (FlightModel::costBudget: the pack's energy above its floor), tightened by a bounded
 // branch and bound (planning/orienteering_bnb.h). Every route that lands spends no more than the budget on

@@ -54,6 +54,12 @@ LegCostMatrix SimulatorModel::legCostLowerBounds() const {
   return legEnergyMatrix(*problem_);
 }
 
+LegCostMatrix SimulatorModel::certificateLegCosts() const {
+  LegCostBound::Options tightest;
+  tightest.spread_climb = true;
+  return legEnergyMatrix(*problem_, tightest);
+}
+
 std::optional<HeadingSectorCosts> SimulatorModel::headingSectorCosts(int sectors, int threads) const {
   WorkerPool pool(threads);
   return headingSectorMatrix(*problem_, sectors, &pool);

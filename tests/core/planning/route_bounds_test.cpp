@@ -11,7 +11,9 @@
 #include <numbers>
 
 #include "brute_force.h"
+#include "planning/battery_energy_budget.h"
 #include "planning/fractional_knapsack.h"
+#include "planning/leg_cost_bound.h"
 #include "sim/battery_discharge.h"
 #include "small_problems.h"
 
@@ -155,6 +157,44 @@ TEST(BoundsRoute, LegBoundsAreBelowTheEnergyAndHeatTheSimulatorSpends) {
   EXPECT_GT(heat_legs, 50);  // the faulted motor's heat is bounded
   EXPECT_GT(static_legs, 50);
   EXPECT_GT(static_heat_legs, 50);
+}
+
+// The certificate's bound (LegCostBound::Options::spread_climb) counts the induced drag a leg's climb cannot
+// spare. It must stay below every leg the simulator flies from a waypoint, in calm air and in a steady wind,
+// and be tighter than the heuristics' bound on most legs (it is never looser).
+TEST(BoundsLegCost, TheSpreadClimbBoundIsBelowEveryLegFlownAndTighterThanTheLooseOne) {
+  std::vector<test::NamedProblem> problems = test::smallProblems();
+  for (const double wind : {4.0, 9.0}) {
+    Scenario s = test::randomScenario(7, 2);
+    s.environment = Environment{WindForecast{wind, 250.0}, std::nullopt};
+    problems.push_back({"random 7 wp seed 2, steady wind " + std::to_string(wind), buildReplanningProblem(s)});
+  }
+  long legs = 0, tighter = 0;
+  for (const auto& [label, problem] : problems) {
+    SCOPED_TRACE(label);
+    const RouteBounds bounds(problem);  // its energy budget: what a leg spends
+    const LegCostBound loose(*problem);
+    LegCostBound::Options tightest;
+    tightest.spread_climb = true;
+    const LegCostBound tight(*problem, tightest);
+    const BatteryEnergyBudget battery(problem->model->battery(), problem->start.battery.q_b);
+    const double v = battery.maxVoltage(problem->start.battery.q_b);
+    forEachLeg(problem, [&](const std::vector<int>& prefix, const VehicleState& from, int id,
+                            const Evaluation& e) {
+      if (!e.feasible || prefix.empty()) return;  // from a waypoint, as the certificate's arcs
+      const double spent = bounds.energyBudget(from) - bounds.energyBudget(*e.end);
+      const Waypoint& a = problem->waypoint(prefix.back());
+      const Waypoint& b = problem->waypoint(id);
+      const double lo = loose.cost(loose.profileBetween(a, b), v).energy_j;
+      const double hi = tight.cost(tight.profileBetween(a, b), v).energy_j;
+      ++legs;
+      EXPECT_LE(hi, spent) << prefix.back() << " -> " << id;
+      EXPECT_GE(hi, lo) << prefix.back() << " -> " << id;
+      if (hi > lo * (1.0 + 1e-3)) ++tighter;
+    });
+  }
+  EXPECT_GT(legs, 100);
+  EXPECT_GT(2 * tighter, legs);  // level and gently climbing legs: most of them
 }
 
 TEST(BoundsRoute, NodeAndChildBoundsAreAboveTheBestCompletionFoundByBruteForce) {
