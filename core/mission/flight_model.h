@@ -81,6 +81,9 @@ class FlightModel {
   // The same as tight as the rung can prove them, for the certificate (planning/mission_upper_bound.h). The
   // heuristics keep legCostLowerBounds(): they rank and prune with it, and their figures were measured on it.
   [[nodiscard]] virtual LegCostMatrix certificateLegCosts() const { return legCostLowerBounds(); }
+  // The budget those costs are held against, from state `s` (the simulator: costBudget() plus what its
+  // count of the pack's own losses allows, planning/pack_loss_bound.h).
+  [[nodiscard]] virtual double certificateBudget(const VehicleState& s) const { return costBudget(s); }
   // Lower bounds on every leg's cost by the heading sector it starts in (mission/heading_sector_costs.h), on
   // `threads` threads (the result does not depend on them); std::nullopt where the rung has none (the
   // kinematic point, whose costs do not depend on the heading; the simulator in wind).

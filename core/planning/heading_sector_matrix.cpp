@@ -21,10 +21,8 @@ HeadingSectorCosts::Leg legInto(const HeadingInterval& arrival, int sectors, dou
 
 std::optional<HeadingSectorCosts> headingSectorMatrix(const ReplanningProblem& problem, int sectors,
                                                       WorkerPool* pool) {
-  // Only the certificate asks for these: the tightest bounds.
-  LegCostBound::Options tightest;
-  tightest.spread_climb = true;
-  const LegCostBound legs(problem, tightest);
+  // Only the certificate asks for these: the tightest bounds (held against FlightModel::certificateBudget).
+  const LegCostBound legs(problem, LegCostBound::tightest());
   if (sectors < 1 || !legs.calm()) return std::nullopt;
   const HeadingLegBound headings(problem, legs, pool);
   const auto& wps = problem.scenario.waypoints;

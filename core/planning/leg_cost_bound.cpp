@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "model/atmosphere.h"
+#include "planning/battery_energy_budget.h"
 #include "sim/detour_planner.h"
 #include "sim/last_straight.h"
 #include "sim/segment_kinematics.h"
@@ -60,7 +61,8 @@ LegCostBound::LegCostBound(const ReplanningProblem& problem, Options options)
       planner_(*problem.model, problem.sim_options.home_alt_amsl_m, problem.sim_options.wind,
                problem.sim_options.turn_solver) {
   gusts_ = problem.disturbance && problem.disturbance->hasGusts();
-  wind_max_mps_ = problem.sim_options.wind.speed() + (gusts_ ? problem.disturbance->maxGust(kGustHorizonCells) : 0.0);
+  wind_max_mps_ =
+      problem.sim_options.wind.speed() + (gusts_ ? problem.disturbance->maxGust(kGustHorizonCells) : 0.0);
   const VehicleParams& p = problem.model->params();
   // The drive can still change at a later fault: take the most favourable of the present one and those.
   std::vector<DriveConfig> drives{problem.start.drive};
@@ -85,6 +87,76 @@ LegCostBound::LegCostBound(const ReplanningProblem& problem, Options options)
   gamma_cap_rad_ = std::min(0.5 * std::numbers::pi - 1e-3, degToRad(p.gamma_max_deg) + kGammaMargin_rad);
   // Gusts move the aircraft up and down: its altitude is then not monotone over a leg.
   spread_climb_ = options.spread_climb && !gusts_;
+  if (options.pack_losses) setUpPackLosses();
+}
+
+void LegCostBound::setUpPackLosses() {
+  // Gusts move the aircraft off the constant-speed stretches the bound rests on; a rally point's landing
+  // target has legs no profile prices.
+  if (gusts_ || problem_->terminals.size() != 1 || problem_->terminals.front() != problem_->home_id) return;
+  const VehicleParams& p = problem_->model->params();
+  const BatteryEnergyBudget battery(problem_->model->battery(), problem_->start.battery.q_b);
+  const double v_max = battery.maxVoltage(problem_->start.battery.q_b);
+  if (!(v_max > 0.0) || !std::isfinite(v_max)) return;
+  const std::vector<Waypoint>& places = problem_->places;
+  if (places.empty()) return;
+  double z_lo = kInf, z_hi = -kInf, bank = 0.0;
+  for (const Waypoint& w : places) {
+    z_lo = std::min(z_lo, w.z_m);
+    z_hi = std::max(z_hi, w.z_m);
+    bank = std::max(bank, degToRad(w.bank_deg));
+  }
+  // Every stretch flies at a place's airspeed, between altitudes of places, banked at most as the most
+  // banked place: its drag bound is at least the one over all of them, so its level current is at least
+  // the least of these.
+  double least = kInf, sum = 0.0, k_max = 0.0;
+  std::vector<double> efficiencies;
+  for (const Waypoint& w : places) {
+    const double v = w.airspeed_mps;
+    const double eta = problem_->model->propulsion().propellerEfficiency(v) * eta_m_ * p.eta_t;
+    if (!(eta > 0.0) || !(v > 0.0)) return;
+    const double drag =
+        dragLowerBound(v, v, z_lo - kPositionSlack_m, z_hi + kPositionSlack_m, bank, gamma_cap_rad_);
+    const double current = drag * v / (eta * v_max);
+    least = std::min(least, current);
+    sum += current;
+    efficiencies.push_back(eta);
+  }
+  // Any a up to twice the least level current keeps every stretch's term growing with its length; the
+  // route's mean current is the best a (it maximises 2 a Q - a^2 T), and the places' mean level current is
+  // what is known of it before a route is chosen.
+  const double a = std::min(2.0 * least, sum / static_cast<double>(places.size()));
+  for (double eta : efficiencies)
+    k_max = std::max(k_max, 2.0 * a * p.mass_kg * kGravity_mps2 / (eta * v_max));
+  pack_.emplace(*problem_, a, v_max, k_max, z_hi, kPositionSlack_m);
+  // A route's sum holds, a leg's bound need not be >= 0 (a speed change at almost no power); where one is
+  // not, the graphs that clamp costs at 0 would lose the sum: count no losses at all.
+  for (const Waypoint& to : places) {
+    const LegCost first = fromState(problem_->start, to, v_max);
+    if (first.flyable && !(first.energy_j >= 0.0)) {
+      pack_.reset();
+      return;
+    }
+    for (const Waypoint& from : places) {
+      if (from.id == to.id) continue;
+      const LegCost c = cost(profileBetween(from, to), v_max);
+      if (c.flyable && !(c.energy_j >= 0.0)) {
+        pack_.reset();
+        return;
+      }
+    }
+  }
+}
+
+LegCost LegCostBound::fromState(const VehicleState& start, const Waypoint& to, double max_voltage_v) const {
+  LegCost c = cost(profileFromState(start, to), max_voltage_v);
+  if (pack_ && c.flyable) c.energy_j += (1.0 - kRelativeMargin) * pack_->firstLeg(to.z_m);
+  return c;
+}
+
+double LegCostBound::packLossAllowance(const VehicleState& start) const {
+  // Enlarged by the margins, as the legs' bounds are shrunk by them.
+  return pack_ ? (1.0 + kRelativeMargin) * pack_->allowance(start) + kAbsoluteMargin_j : 0.0;
 }
 
 double LegCostBound::airPathOver(double ground_m, double airspeed_mps) const {
@@ -131,7 +203,8 @@ double LegCostBound::dragBetween(const AtmosphereSample& a, const AtmosphereSamp
   const double nu_min = std::min(a.kinematic_viscosity_m2ps, b.kinematic_viscosity_m2ps);
   const double nu_max = std::max(a.kinematic_viscosity_m2ps, b.kinematic_viscosity_m2ps);
   const double weight = p.mass_kg * kGravity_mps2;
-  const double lift_lo = weight * std::cos(gamma_cap_rad) / std::cos(min_bank_rad);  // L = m g cos(gamma) / cos(phi)
+  const double lift_lo =
+      weight * std::cos(gamma_cap_rad) / std::cos(min_bank_rad);  // L = m g cos(gamma) / cos(phi)
   const double lift_hi = weight / std::cos(bank_rad);
   const double s = p.wing_area_m2;
   const double chord = p.wing_area_m2 / p.wing_span_m;
@@ -193,9 +266,9 @@ void LegCostBound::addStretch(const LegProfile::Stretch& s, LegProfile& profile,
   st.length_lb_m = std::max(0.0, s.length_lb_m);
   st.efficiency = eta_p * eta_m_ * p.eta_t;
   if (eta_p > 0.0)
-    profile.energy_j += std::max(0.0, st.drag_lb_n * st.length_lb_m + extra_work_j +
-                                          p.mass_kg * kGravity_mps2 * st.climb_m) /
-                        st.efficiency;
+    profile.energy_j +=
+        std::max(0.0, st.drag_lb_n * st.length_lb_m + extra_work_j + p.mass_kg * kGravity_mps2 * st.climb_m) /
+        st.efficiency;
   profile.stretches.push_back(st);
 }
 
@@ -236,6 +309,14 @@ LegCost LegCostBound::cost(const LegProfile& profile, double max_voltage_v) cons
   }
   // Margins for the integrator's error on the quantities these bounds are compared with.
   c.energy_j = std::max(0.0, profile.energy_j * (1.0 - kRelativeMargin) - kAbsoluteMargin_j);
+  if (pack_) {
+    double loss = 0.0;
+    for (const LegProfile::Power& w : profile.powers) loss += pack_->power(w.duration_s, w.power_lb_w);
+    for (const LegProfile::Stretch& s : profile.stretches)
+      if (s.efficiency > 0.0)
+        loss += pack_->stretch(s.speed_mps, s.drag_lb_n, s.length_lb_m, s.climb_max_m, s.efficiency);
+    c.energy_j += loss * (loss >= 0.0 ? 1.0 - kRelativeMargin : 1.0 + kRelativeMargin);
+  }
   c.heat_j = heat - kRelativeMargin * std::abs(heat) - kAbsoluteMargin_j;
   return c;
 }
@@ -255,8 +336,9 @@ LegProfile LegCostBound::profileBetween(const Waypoint& from, const Waypoint& to
       (wind_max_mps_ > 0.0 ? wind_max_mps_ * accel_s : 0.0);
   // The shape is calm-air geometry (planning/heading_leg_bound.h): in wind only the end points are known.
   const bool calm_air = calm();
-  const double horizontal = std::max({0.0, std::hypot(to.x_m - from.x_m, to.y_m - from.y_m) - accel_dist - kPositionSlack_m,
-                                      calm_air ? shape.horizontal_lb_m : 0.0});
+  const double horizontal =
+      std::max({0.0, std::hypot(to.x_m - from.x_m, to.y_m - from.y_m) - accel_dist - kPositionSlack_m,
+                calm_air ? shape.horizontal_lb_m : 0.0});
   const double vertical = std::max(0.0, std::abs(to.z_m - from.z_m) - kPositionSlack_m);
   // In calm air the path is at least the straight line; in wind, the air path over the ground distance or
   // the climb, whichever is longer (both are lower bounds on it).
@@ -277,7 +359,8 @@ LegProfile LegCostBound::profileBetween(const Waypoint& from, const Waypoint& to
   // Banked flight needs more lift, so more induced drag, than the level bound above assumes.
   double extra_work = 0.0;
   if (calm_air && shape.banked_lb_m > 0.0)
-    extra_work = std::max(0.0, dragLowerBound(v1, v1, z_lo, z_hi, bank, gamma_cap, bank) - drag) * shape.banked_lb_m;
+    extra_work =
+        std::max(0.0, dragLowerBound(v1, v1, z_lo, z_hi, bank, gamma_cap, bank) - drag) * shape.banked_lb_m;
   // The drag bound takes the lift of the steepest angle over the whole stretch, but a leg climbs or descends
   // only |dz|: the leg planner spreads it at one flight-path angle over the stretch (sim/leg_planner.h), so
   // its altitude is monotone and int |sin(gamma)| ds = |dz| (the ends each within the position slack). The
@@ -290,7 +373,9 @@ LegProfile LegCostBound::profileBetween(const Waypoint& from, const Waypoint& to
     const double climb = std::abs(to.z_m - from.z_m) + 2.0 * kPositionSlack_m;
     extra_work += levelInducedDrag(v1, z_lo) * sin_cap * std::max(0.0, sin_cap * path - climb);
   }
-  addStretch({v1, drag, path, to.z_m - from.z_m - kPositionSlack_m, 0.0}, profile, extra_work);
+  addStretch(
+      {v1, drag, path, to.z_m - from.z_m - kPositionSlack_m, 0.0, to.z_m - from.z_m + 2.0 * kPositionSlack_m},
+      profile, extra_work);
   return profile;
 }
 

@@ -1,16 +1,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Admissible lower bounds on what one leg costs (docs/planning.md section 5): the electrical energy drawn from
-// the pack, and the thermal weight int (R I_m^2 - h (T_fail - T_a)) dt of the monitored motor. Built from
-// the power equation at the most favourable drive, drag, propeller efficiency and voltage the leg can see,
-// never from a fitted guess. In wind the air path may be shorter than the ground path (a tailwind): lengths
-// are divided by (v + w_max) / v, w_max the mean wind plus the largest gust of the sample's path within the
-// first two hours (bounds stay admissible for flights shorter than that). Borrows the problem (which must
-// outlive it); immutable, thread-safe.
+// Admissible lower bounds on what one leg costs (docs/planning.md section 5): the electrical energy drawn
+// from the pack, and the thermal weight int (R I_m^2 - h (T_fail - T_a)) dt of the monitored motor. Built
+// from the power equation at the most favourable drive, drag, propeller efficiency and voltage the leg can
+// see, never from a fitted guess. In wind the air path may be shorter than the ground path (a tailwind):
+// lengths are divided by (v + w_max) / v, w_max the mean wind plus the largest gust of the sample's path
+// within the first two hours (bounds stay admissible for flights shorter than that). Borrows the problem
+// (which must outlive it); immutable, thread-safe.
+#include <optional>
 #include <vector>
 
 #include "mission/replanning_problem.h"
 #include "model/atmosphere.h"
+#include "planning/pack_loss_bound.h"
 #include "sim/leg_planner.h"
 
 namespace pdm {
@@ -38,6 +40,7 @@ struct LegProfile {
   };
   struct Stretch {  // a constant-speed stretch of unknown shape: length >= length_lb_m, climbing climb_m
     double speed_mps, drag_lb_n, length_lb_m, climb_m, efficiency;
+    double climb_max_m = 0.0;  // and climbing at most this
   };
   bool flyable = true;
   double energy_j = 0.0;
@@ -54,7 +57,20 @@ class LegCostBound {
     // rest on the looser bound (they rank and prune with it); on for the certificate, which wants the
     // tightest bound it can prove.
     bool spread_climb = false;
+    // Count what the pack loses inside itself (planning/pack_loss_bound.h): a leg's energy is then what
+    // the bulk charge gives, and the budget grows by packLossAllowance(). Valid only as a sum over a whole
+    // route from a state to home whose first leg is fromState() and the others profileBetween(); so for the
+    // certificate alone. Off where it cannot be had: gusts, rally points, an efficiency of 0, or a leg whose
+    // bound would fall below 0 (a route's sum holds, a clamped leg would not).
+    bool pack_losses = false;
   };
+  // The certificate's options: everything on.
+  [[nodiscard]] static Options tightest() {
+    Options o;
+    o.spread_climb = true;
+    o.pack_losses = true;
+    return o;
+  }
   explicit LegCostBound(const ReplanningProblem& problem) : LegCostBound(problem, Options()) {}
   LegCostBound(const ReplanningProblem& problem, Options options);
 
@@ -62,8 +78,8 @@ class LegCostBound {
   // known of the path (every value of it must hold for the leg the simulator flies).
   // `along_wind`: in a steady wind (no gusts) bound the air path by the wind's component along the leg's
   // bearing (airPathAlong) instead of by its speed.
-  [[nodiscard]] LegProfile profileBetween(const Waypoint& from, const Waypoint& to, const LegShape& shape = {},
-                                          bool along_wind = false) const;
+  [[nodiscard]] LegProfile profileBetween(const Waypoint& from, const Waypoint& to,
+                                          const LegShape& shape = {}, bool along_wind = false) const;
   // Leg from a predicted state, using the segments the simulator will fly from it (exact up to a margin),
   // through the detour points it flies where a geofence is in force.
   [[nodiscard]] LegProfile profileFromState(const VehicleState& start, const Waypoint& to) const;
@@ -74,9 +90,11 @@ class LegCostBound {
   // The bounds of a profile when `max_voltage_v` bounds the terminal voltage over the leg (a larger value
   // gives a smaller, still valid, heat bound).
   [[nodiscard]] LegCost cost(const LegProfile& profile, double max_voltage_v) const;
-  [[nodiscard]] LegCost fromState(const VehicleState& start, const Waypoint& to, double max_voltage_v) const {
-    return cost(profileFromState(start, to), max_voltage_v);
-  }
+  // With Options::pack_losses, the first leg of a route also carries its share of the climbs' potential.
+  [[nodiscard]] LegCost fromState(const VehicleState& start, const Waypoint& to, double max_voltage_v) const;
+  // With Options::pack_losses in force, what the budget of a route from `start` gains (0 otherwise).
+  [[nodiscard]] double packLossAllowance(const VehicleState& start) const;
+  [[nodiscard]] bool countsPackLosses() const { return pack_.has_value(); }
 
   // C_t (T_fail - T) of the monitored motor at a state (of the hotter one when both carry the same share).
   [[nodiscard]] double heatCapacity(const VehicleState& s) const;
@@ -104,6 +122,8 @@ class LegCostBound {
   [[nodiscard]] double dragBetween(const AtmosphereSample& at_lo, const AtmosphereSample& at_hi, double v_lo,
                                    double v_hi, double bank_rad, double gamma_cap_rad,
                                    double min_bank_rad) const;
+  // Sets up pack_ (Options::pack_losses) where it can be had.
+  void setUpPackLosses();
   // The induced drag (N) of level, unbanked flight at airspeed v, in the densest air of a stretch whose
   // lowest point is z_lo_m above home (the least it can be there: rho is largest).
   [[nodiscard]] double levelInducedDrag(double v, double z_lo_m) const;
@@ -126,7 +146,8 @@ class LegCostBound {
   bool both_motors_ = false;  // both motors carry share_ at least: either one's limit applies
   double cooling_w_ = 0.0;    // h (T_fail - T_a): the most a motor below its limit can shed per second
   double gamma_cap_rad_ = 0.0;
-  bool spread_climb_ = false;  // Options::spread_climb, and no gusts
+  bool spread_climb_ = false;          // Options::spread_climb, and no gusts
+  std::optional<PackLossBound> pack_;  // Options::pack_losses, where it can be had
 };
 
 }  // namespace pdm

@@ -168,7 +168,7 @@ MissionUpperBound missionUpperBound(const ReplanningProblem& problem, const Flig
   OrienteeringLp::Query q;
   q.start = 0;
   q.open.assign(n, 1);
-  q.capacity = {model.costBudget(problem.start)};
+  q.capacity = {model.certificateBudget(problem.start)};
   q.count_end = true;
   q.stop_requested = options.stop_requested;
   const double step = wholeRewardStep(g.reward);

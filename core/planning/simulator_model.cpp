@@ -55,9 +55,11 @@ LegCostMatrix SimulatorModel::legCostLowerBounds() const {
 }
 
 LegCostMatrix SimulatorModel::certificateLegCosts() const {
-  LegCostBound::Options tightest;
-  tightest.spread_climb = true;
-  return legEnergyMatrix(*problem_, tightest);
+  return legEnergyMatrix(*problem_, LegCostBound::tightest());
+}
+
+double SimulatorModel::certificateBudget(const VehicleState& s) const {
+  return costBudget(s) + LegCostBound(*problem_, LegCostBound::tightest()).packLossAllowance(s);
 }
 
 std::optional<HeadingSectorCosts> SimulatorModel::headingSectorCosts(int sectors, int threads) const {

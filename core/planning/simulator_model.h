@@ -29,6 +29,7 @@ class SimulatorModel : public FlightModel {
   [[nodiscard]] std::unique_ptr<LegEstimator> makeEstimator() const override;
   [[nodiscard]] LegCostMatrix legCostLowerBounds() const override;
   [[nodiscard]] LegCostMatrix certificateLegCosts() const override;
+  [[nodiscard]] double certificateBudget(const VehicleState& s) const override;
   [[nodiscard]] LegCostMatrix legTimeEstimates() const override;
   // planning/heading_sector_matrix.h (calm air only).
   [[nodiscard]] std::optional<HeadingSectorCosts> headingSectorCosts(int sectors, int threads) const override;

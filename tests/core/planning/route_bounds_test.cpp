@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iostream>
 #include <numbers>
 
 #include "brute_force.h"
@@ -167,7 +168,8 @@ TEST(BoundsLegCost, TheSpreadClimbBoundIsBelowEveryLegFlownAndTighterThanTheLoos
   for (const double wind : {4.0, 9.0}) {
     Scenario s = test::randomScenario(7, 2);
     s.environment = Environment{WindForecast{wind, 250.0}, std::nullopt};
-    problems.push_back({"random 7 wp seed 2, steady wind " + std::to_string(wind), buildReplanningProblem(s)});
+    problems.push_back(
+        {"random 7 wp seed 2, steady wind " + std::to_string(wind), buildReplanningProblem(s)});
   }
   long legs = 0, tighter = 0;
   for (const auto& [label, problem] : problems) {
@@ -179,22 +181,74 @@ TEST(BoundsLegCost, TheSpreadClimbBoundIsBelowEveryLegFlownAndTighterThanTheLoos
     const LegCostBound tight(*problem, tightest);
     const BatteryEnergyBudget battery(problem->model->battery(), problem->start.battery.q_b);
     const double v = battery.maxVoltage(problem->start.battery.q_b);
-    forEachLeg(problem, [&](const std::vector<int>& prefix, const VehicleState& from, int id,
-                            const Evaluation& e) {
-      if (!e.feasible || prefix.empty()) return;  // from a waypoint, as the certificate's arcs
-      const double spent = bounds.energyBudget(from) - bounds.energyBudget(*e.end);
-      const Waypoint& a = problem->waypoint(prefix.back());
-      const Waypoint& b = problem->waypoint(id);
-      const double lo = loose.cost(loose.profileBetween(a, b), v).energy_j;
-      const double hi = tight.cost(tight.profileBetween(a, b), v).energy_j;
-      ++legs;
-      EXPECT_LE(hi, spent) << prefix.back() << " -> " << id;
-      EXPECT_GE(hi, lo) << prefix.back() << " -> " << id;
-      if (hi > lo * (1.0 + 1e-3)) ++tighter;
-    });
+    forEachLeg(problem,
+               [&](const std::vector<int>& prefix, const VehicleState& from, int id, const Evaluation& e) {
+                 if (!e.feasible || prefix.empty()) return;  // from a waypoint, as the certificate's arcs
+                 const double spent = bounds.energyBudget(from) - bounds.energyBudget(*e.end);
+                 const Waypoint& a = problem->waypoint(prefix.back());
+                 const Waypoint& b = problem->waypoint(id);
+                 const double lo = loose.cost(loose.profileBetween(a, b), v).energy_j;
+                 const double hi = tight.cost(tight.profileBetween(a, b), v).energy_j;
+                 ++legs;
+                 EXPECT_LE(hi, spent) << prefix.back() << " -> " << id;
+                 EXPECT_GE(hi, lo) << prefix.back() << " -> " << id;
+                 if (hi > lo * (1.0 + 1e-3)) ++tighter;
+               });
   }
   EXPECT_GT(legs, 100);
   EXPECT_GT(2 * tighter, legs);  // level and gently climbing legs: most of them
+}
+
+// With the pack's own losses counted (LegCostBound::Options::pack_losses) a leg's bound is a share of what
+// the bulk charge gives, and only a whole route's sum is bounded: by the bulk energy it spends plus the
+// allowance. Checked on every route that lands on the small missions, in calm air and in a steady wind.
+TEST(BoundsLegCost, WithThePacksLossesEveryRouteStillSpendsMoreThanItsBoundsSum) {
+  std::vector<test::NamedProblem> problems = test::smallProblems();
+  for (const double wind : {4.0, 9.0}) {
+    Scenario s = test::randomScenario(7, 2);
+    s.environment = Environment{WindForecast{wind, 250.0}, std::nullopt};
+    problems.push_back(
+        {"random 7 wp seed 2, steady wind " + std::to_string(wind), buildReplanningProblem(s)});
+  }
+  long routes = 0, counted = 0, gained = 0;
+  double least_slack = INFINITY;  // (bulk spent + allowance - sum of bounds) / bulk spent, over the routes
+  for (const auto& [label, problem] : problems) {
+    SCOPED_TRACE(label);
+    LegCostBound::Options spread;
+    spread.spread_climb = true;
+    const LegCostBound without(*problem, spread);
+    const LegCostBound with(*problem, LegCostBound::tightest());
+    if (with.countsPackLosses()) ++counted;
+    const BatteryEnergyBudget battery(problem->model->battery(), problem->start.battery.q_b);
+    const double v = battery.maxVoltage(problem->start.battery.q_b);
+    const double allowance = with.packLossAllowance(problem->start);
+    forEachLeg(problem, [&](const std::vector<int>& prefix, const VehicleState&, int id,
+                            const Evaluation& e) {
+      if (id != problem->home_id || !e.feasible || !e.end) return;
+      std::vector<int> route = prefix;
+      route.push_back(id);
+      const auto sum = [&](const LegCostBound& legs) {
+        double total = legs.fromState(problem->start, problem->waypoint(route.front()), v).energy_j;
+        for (std::size_t k = 1; k < route.size(); ++k)
+          total +=
+              legs.cost(legs.profileBetween(problem->waypoint(route[k - 1]), problem->waypoint(route[k])), v)
+                  .energy_j;
+        return total;
+      };
+      const double spent =
+          battery.energyAbove(problem->start.battery.q_b) - battery.energyAbove(e.end->battery.q_b);
+      const double bounded = sum(with);
+      ++routes;
+      EXPECT_LE(bounded, spent + allowance) << routes;
+      least_slack = std::min(least_slack, (spent + allowance - bounded) / spent);
+      if (bounded - allowance > sum(without)) ++gained;
+    });
+  }
+  std::cout << "[ figures  ] pack losses counted on " << counted << " of " << problems.size() << " problems; "
+            << gained << " of " << routes << " routes bounded tighter; least slack " << least_slack << "\n";
+  EXPECT_GE(counted, static_cast<long>(problems.size()) - 1);
+  EXPECT_GT(routes, 50);
+  EXPECT_GT(2 * gained, routes);
 }
 
 TEST(BoundsRoute, NodeAndChildBoundsAreAboveTheBestCompletionFoundByBruteForce) {
