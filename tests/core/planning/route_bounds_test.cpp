@@ -44,6 +44,18 @@ void forEachLeg(const std::shared_ptr<const ReplanningProblem>& problem, const L
   walk(problem->start);
 }
 
+// The small problems, and one of them in two steady winds (the certificate's bounds hold in those too).
+std::vector<test::NamedProblem> smallProblemsAndSteadyWinds() {
+  std::vector<test::NamedProblem> problems = test::smallProblems();
+  for (const double wind : {4.0, 9.0}) {
+    Scenario s = test::randomScenario(7, 2);
+    s.environment = Environment{WindForecast{wind, 250.0}, std::nullopt};
+    problems.push_back(
+        {"random 7 wp seed 2, steady wind " + std::to_string(wind), buildReplanningProblem(s)});
+  }
+  return problems;
+}
+
 }  // namespace
 
 TEST(BoundsFractionalKnapsack, TakesTheBestRatiosFirstAndAFractionOfTheNext) {
@@ -164,21 +176,15 @@ TEST(BoundsRoute, LegBoundsAreBelowTheEnergyAndHeatTheSimulatorSpends) {
 // spare. It must stay below every leg the simulator flies from a waypoint, in calm air and in a steady wind,
 // and be tighter than the heuristics' bound on most legs (it is never looser).
 TEST(BoundsLegCost, TheSpreadClimbBoundIsBelowEveryLegFlownAndTighterThanTheLooseOne) {
-  std::vector<test::NamedProblem> problems = test::smallProblems();
-  for (const double wind : {4.0, 9.0}) {
-    Scenario s = test::randomScenario(7, 2);
-    s.environment = Environment{WindForecast{wind, 250.0}, std::nullopt};
-    problems.push_back(
-        {"random 7 wp seed 2, steady wind " + std::to_string(wind), buildReplanningProblem(s)});
-  }
+  const std::vector<test::NamedProblem> problems = smallProblemsAndSteadyWinds();
   long legs = 0, tighter = 0;
   for (const auto& [label, problem] : problems) {
     SCOPED_TRACE(label);
     const RouteBounds bounds(problem);  // its energy budget: what a leg spends
     const LegCostBound loose(*problem);
-    LegCostBound::Options tightest;
-    tightest.spread_climb = true;
-    const LegCostBound tight(*problem, tightest);
+    LegCostBound::Options spread;
+    spread.spread_climb = true;
+    const LegCostBound tight(*problem, spread);
     const BatteryEnergyBudget battery(problem->model->battery(), problem->start.battery.q_b);
     const double v = battery.maxVoltage(problem->start.battery.q_b);
     forEachLeg(problem,
@@ -203,13 +209,7 @@ TEST(BoundsLegCost, TheSpreadClimbBoundIsBelowEveryLegFlownAndTighterThanTheLoos
 // the bulk charge gives, and only a whole route's sum is bounded: by the bulk energy it spends plus the
 // allowance. Checked on every route that lands on the small missions, in calm air and in a steady wind.
 TEST(BoundsLegCost, WithThePacksLossesEveryRouteStillSpendsMoreThanItsBoundsSum) {
-  std::vector<test::NamedProblem> problems = test::smallProblems();
-  for (const double wind : {4.0, 9.0}) {
-    Scenario s = test::randomScenario(7, 2);
-    s.environment = Environment{WindForecast{wind, 250.0}, std::nullopt};
-    problems.push_back(
-        {"random 7 wp seed 2, steady wind " + std::to_string(wind), buildReplanningProblem(s)});
-  }
+  const std::vector<test::NamedProblem> problems = smallProblemsAndSteadyWinds();
   long routes = 0, counted = 0, gained = 0;
   double least_slack = INFINITY;  // (bulk spent + allowance - sum of bounds) / bulk spent, over the routes
   for (const auto& [label, problem] : problems) {
