@@ -7,7 +7,6 @@
 
 #include "planning/battery_energy_budget.h"
 #include "planning/heading_leg_bound.h"
-#include "planning/leg_cost_bound.h"
 
 namespace pdm {
 namespace {
@@ -19,10 +18,9 @@ HeadingSectorCosts::Leg legInto(const HeadingInterval& arrival, int sectors, dou
 
 }  // namespace
 
-std::optional<HeadingSectorCosts> headingSectorMatrix(const ReplanningProblem& problem, int sectors,
+std::optional<HeadingSectorCosts> headingSectorMatrix(const ReplanningProblem& problem,
+                                                      const LegCostBound& legs, int sectors,
                                                       WorkerPool* pool) {
-  // Only the certificate asks for these: the tightest bounds (held against FlightModel::certificateBudget).
-  const LegCostBound legs(problem, LegCostBound::tightest());
   if (sectors < 1 || !legs.calm()) return std::nullopt;
   const HeadingLegBound headings(problem, legs, pool);
   const auto& wps = problem.scenario.waypoints;

@@ -12,10 +12,14 @@
 #include "mission/heading_sector_costs.h"
 #include "mission/replanning_problem.h"
 #include "parallel/worker_pool.h"
+#include "planning/leg_cost_bound.h"
 
 namespace pdm {
 
+// `legs`: the heading-free bound the heading-aware one rests on (built on `problem`; the certificate's is
+// LegCostBound::tightest(), held against FlightModel::certificateBudget).
 [[nodiscard]] std::optional<HeadingSectorCosts> headingSectorMatrix(const ReplanningProblem& problem,
-                                                                    int sectors, WorkerPool* pool = nullptr);
+                                                                    const LegCostBound& legs, int sectors,
+                                                                    WorkerPool* pool = nullptr);
 
 }  // namespace pdm

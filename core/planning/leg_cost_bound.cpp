@@ -215,19 +215,21 @@ double LegCostBound::dragBetween(const AtmosphereSample& a, const AtmosphereSamp
       profileDragMin(p.profile_drag, alpha_lo, alpha_hi, v_lo * chord / nu_max, v_hi * chord / nu_min);
   // D = q S (C_Dp + dC_D0) + L^2 / (q S pi e AR): each term at its own least favourable density and lift.
   const double parasite = 0.5 * rho_min * s * (cdp + p.airframe_cd0);
-  const double induced =
-      lift_lo * lift_lo / (0.5 * rho_max * s * std::numbers::pi * p.span_efficiency * p.aspectRatio());
+  const double induced = inducedDragTimesV2(lift_lo, rho_max);
   const double v_star = std::clamp(std::pow(induced / parasite, 0.25), v_lo, v_hi);
   return parasite * v_star * v_star + induced / (v_star * v_star);
 }
 
-double LegCostBound::levelInducedDrag(double v, double z_lo_m) const {
+double LegCostBound::inducedDragTimesV2(double lift_n, double rho_kgpm3) const {
   const VehicleParams& p = problem_->model->params();
+  return lift_n * lift_n /
+         (0.5 * rho_kgpm3 * p.wing_area_m2 * std::numbers::pi * p.span_efficiency * p.aspectRatio());
+}
+
+double LegCostBound::levelInducedDrag(double v, double z_lo_m) const {
   // The densest air of the stretch is at its lowest point (kept at or below z_lo_m by the caller's slack).
   const double rho_max = isaAtmosphere(problem_->sim_options.home_alt_amsl_m + z_lo_m).density_kgpm3;
-  const double weight = p.mass_kg * kGravity_mps2;
-  return weight * weight /
-         (0.5 * rho_max * v * v * p.wing_area_m2 * std::numbers::pi * p.span_efficiency * p.aspectRatio());
+  return inducedDragTimesV2(problem_->model->params().mass_kg * kGravity_mps2, rho_max) / (v * v);
 }
 
 void LegCostBound::addSpeedChange(double v0, double v1, double z_lo_m, double z_hi_m,

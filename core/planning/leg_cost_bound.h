@@ -124,6 +124,8 @@ class LegCostBound {
                                    double min_bank_rad) const;
   // Sets up pack_ (Options::pack_losses) where it can be had.
   void setUpPackLosses();
+  // L^2 / (q S pi e AR) x v^2: the induced drag of lift L in air of density rho, times the airspeed squared.
+  [[nodiscard]] double inducedDragTimesV2(double lift_n, double rho_kgpm3) const;
   // The induced drag (N) of level, unbanked flight at airspeed v, in the densest air of a stretch whose
   // lowest point is z_lo_m above home (the least it can be there: rho is largest).
   [[nodiscard]] double levelInducedDrag(double v, double z_lo_m) const;

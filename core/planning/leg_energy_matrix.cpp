@@ -5,12 +5,15 @@
 
 namespace pdm {
 
-LegCostMatrix legEnergyMatrix(const ReplanningProblem& problem, LegCostBound::Options options) {
+LegCostMatrix legEnergyMatrix(const ReplanningProblem& problem) {
+  return legEnergyMatrix(problem, LegCostBound(problem));
+}
+
+LegCostMatrix legEnergyMatrix(const ReplanningProblem& problem, const LegCostBound& legs) {
   const auto& wps = problem.scenario.waypoints;
   const std::size_t rows = wps.size() + 1;
   std::vector<int> ids;
   for (const Waypoint& w : wps) ids.push_back(w.id);
-  const LegCostBound legs(problem, options);
   const BatteryEnergyBudget battery(problem.model->battery(), problem.start.battery.q_b);
   const double v = battery.maxVoltage(problem.start.battery.q_b);
   std::vector<double> joules(rows * rows, 0.0);

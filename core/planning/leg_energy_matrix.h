@@ -10,9 +10,10 @@
 
 namespace pdm {
 
-// Joules per leg; 0 where the leg cannot be flown from the start state.
-// `options`: the bound's (planning/leg_cost_bound.h; the certificate asks for the tightest).
-[[nodiscard]] LegCostMatrix legEnergyMatrix(const ReplanningProblem& problem,
-                                            LegCostBound::Options options = {});
+// Joules per leg; 0 where the leg cannot be flown from the start state. `legs`: the bound to tabulate
+// (built on `problem`; the certificate's is LegCostBound::tightest()).
+[[nodiscard]] LegCostMatrix legEnergyMatrix(const ReplanningProblem& problem, const LegCostBound& legs);
+// The heuristics' table: the default bound's.
+[[nodiscard]] LegCostMatrix legEnergyMatrix(const ReplanningProblem& problem);
 
 }  // namespace pdm

@@ -40,7 +40,6 @@ class PackLossBound {
   [[nodiscard]] double firstLeg(double to_z_m) const;
   // What the budget gains from a state on (the branches' allowance and the potential's constant), >= 0.
   [[nodiscard]] double allowance(const VehicleState& start) const;
-  [[nodiscard]] double current() const { return a_; }
 
  private:
   double a_, v_, k_max_, z_ref_, z_end_, slack_;

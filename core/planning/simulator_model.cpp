@@ -54,17 +54,24 @@ LegCostMatrix SimulatorModel::legCostLowerBounds() const {
   return legEnergyMatrix(*problem_);
 }
 
+const LegCostBound& SimulatorModel::certificateLegs() const {
+  std::call_once(certificate_once_, [this] {
+    certificate_legs_ = std::make_unique<LegCostBound>(*problem_, LegCostBound::tightest());
+  });
+  return *certificate_legs_;
+}
+
 LegCostMatrix SimulatorModel::certificateLegCosts() const {
-  return legEnergyMatrix(*problem_, LegCostBound::tightest());
+  return legEnergyMatrix(*problem_, certificateLegs());
 }
 
 double SimulatorModel::certificateBudget(const VehicleState& s) const {
-  return costBudget(s) + LegCostBound(*problem_, LegCostBound::tightest()).packLossAllowance(s);
+  return costBudget(s) + certificateLegs().packLossAllowance(s);
 }
 
 std::optional<HeadingSectorCosts> SimulatorModel::headingSectorCosts(int sectors, int threads) const {
   WorkerPool pool(threads);
-  return headingSectorMatrix(*problem_, sectors, &pool);
+  return headingSectorMatrix(*problem_, certificateLegs(), sectors, &pool);
 }
 
 LegCostMatrix SimulatorModel::legTimeEstimates() const {

@@ -11,6 +11,7 @@
 #include "mission/flight_model.h"
 #include "mission/replanning_problem.h"
 #include "planning/battery_energy_budget.h"
+#include "planning/leg_cost_bound.h"
 
 namespace pdm {
 
@@ -41,10 +42,15 @@ class SimulatorModel : public FlightModel {
 
  private:
   [[nodiscard]] const BatteryEnergyBudget& budget() const;
+  // The certificate's leg bound (LegCostBound::tightest()): its costs, sector costs and budget allowance
+  // must come from one and the same bound.
+  [[nodiscard]] const LegCostBound& certificateLegs() const;
 
   std::shared_ptr<const ReplanningProblem> problem_;
   mutable std::once_flag budget_once_;
   mutable std::unique_ptr<BatteryEnergyBudget> budget_;
+  mutable std::once_flag certificate_once_;
+  mutable std::unique_ptr<LegCostBound> certificate_legs_;
 };
 
 }  // namespace pdm
