@@ -5,6 +5,7 @@
 //  - MonteCarloPerSample: Monte Carlo on one thread, per sample (target <= 1.2x the baseline),
 //  - MonteCarlo1000/threads: 1000 samples on 1 and 2 threads (target: 2 threads >= 1.7x faster),
 //  - GustsAndNoisePerSample: the same with gusts and process noise (their 1 s grid costs more),
+//  - GustsInAFencePerSample: the same route in gusts inside paper-10wp-fenced's fence,
 //  - ExactRisk / BeamRisk: risk-aware planning at risk 0.05 on 100 samples (targets 10 s / 2 s).
 #include <benchmark/benchmark.h>
 
@@ -21,7 +22,8 @@ namespace {
 const std::vector<int> kRoute{4, 8, 9, 7, 1};
 
 Scenario preset() {
-  ScenarioLoadResult r = loadScenarioFile(std::string(PDM_SOURCE_DIR) + "/scenarios/paper-10wp-uncertain.json");
+  ScenarioLoadResult r =
+      loadScenarioFile(std::string(PDM_SOURCE_DIR) + "/scenarios/paper-10wp-uncertain.json");
   if (!r.ok()) throw std::runtime_error("cannot load paper-10wp-uncertain");
   return *r.scenario;
 }
@@ -42,11 +44,13 @@ void monteCarlo(benchmark::State& state, const UncertaintySettings& u, int sampl
   o.threads = threads;
   for (auto _ : state) benchmark::DoNotOptimize(predictMonteCarlo(problem, u, kRoute, o).summary.failures);
   state.counters["per_sample_us"] =
-      benchmark::Counter(static_cast<double>(samples) * 1e-6, benchmark::Counter::kIsIterationInvariantRate |
-                                                                  benchmark::Counter::kInvert);
+      benchmark::Counter(static_cast<double>(samples) * 1e-6,
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-void MonteCarloPerSample(benchmark::State& state) { monteCarlo(state, *preset().uncertainty, 100, 1); }
+void MonteCarloPerSample(benchmark::State& state) {
+  monteCarlo(state, *preset().uncertainty, 100, 1);
+}
 BENCHMARK(MonteCarloPerSample)->Unit(benchmark::kMillisecond);
 
 void MonteCarlo1000(benchmark::State& state) {
@@ -61,6 +65,26 @@ void GustsAndNoisePerSample(benchmark::State& state) {
   monteCarlo(state, u, 100, 1);
 }
 BENCHMARK(GustsAndNoisePerSample)->Unit(benchmark::kMillisecond);
+
+// The same route in paper-10wp-fenced, the preset's uncertainty with gusts of 1.5 m/s: a fenced flight in
+// gusts checks every segment's track against the fence with a bound on the gusts (sim/simulator.cpp).
+void GustsInAFencePerSample(benchmark::State& state) {
+  ScenarioLoadResult r = loadScenarioFile(std::string(PDM_SOURCE_DIR) + "/scenarios/paper-10wp-fenced.json");
+  if (!r.ok()) {
+    state.SkipWithError("cannot load paper-10wp-fenced");
+    return;
+  }
+  UncertaintySettings u = *preset().uncertainty;
+  u.wind.gust_sigma_mps = 1.5;
+  const auto problem = buildReplanningProblem(*r.scenario);
+  MonteCarloOptions o;
+  o.samples = 100;
+  o.threads = 1;
+  for (auto _ : state) benchmark::DoNotOptimize(predictMonteCarlo(problem, u, kRoute, o).summary.failures);
+  state.counters["per_sample_us"] =
+      benchmark::Counter(100e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(GustsInAFencePerSample)->Unit(benchmark::kMillisecond);
 
 void plan(benchmark::State& state, const char* planner) {
   const Scenario sc = preset();
@@ -77,9 +101,13 @@ void plan(benchmark::State& state, const char* planner) {
     state.counters["legs"] = static_cast<double>(r.counters.legs);
   }
 }
-void ExactRisk(benchmark::State& state) { plan(state, "exact"); }
+void ExactRisk(benchmark::State& state) {
+  plan(state, "exact");
+}
 BENCHMARK(ExactRisk)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
-void BeamRisk(benchmark::State& state) { plan(state, "beam"); }
+void BeamRisk(benchmark::State& state) {
+  plan(state, "beam");
+}
 BENCHMARK(BeamRisk)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 }  // namespace

@@ -52,9 +52,15 @@ double DisturbancePath::maxGust(std::size_t cells) const {
   if (!gusts_ || cells == 0) return 0.0;
   std::lock_guard lock(mutex_);
   extendTo(cells - 1);
-  double m = 0.0;
-  for (std::size_t k = 0; k < cells; ++k) m = std::max(m, cells_[k].gust.speed());
-  return m;
+  if (cells < max_gust_cells_) {  // a shorter horizon than asked before: its own scan
+    double m = 0.0;
+    for (std::size_t k = 0; k < cells; ++k) m = std::max(m, cells_[k].gust.speed());
+    return m;
+  }
+  for (std::size_t k = max_gust_cells_; k < cells; ++k)
+    max_gust_ = std::max(max_gust_, cells_[k].gust.speed());
+  max_gust_cells_ = cells;
+  return max_gust_;
 }
 
 }  // namespace pdm

@@ -71,6 +71,10 @@ class DisturbancePath {
   // Blocks, not a vector: growing it never moves the cells (the generator reads the previous one by
   // reference) and never reallocates one large block per sample, whose fresh pages cost more than the cells.
   mutable BlockVector<DisturbanceCell, 256> cells_;
+  // maxGust's answer for its largest count so far: the simulator asks it for every segment of a fenced
+  // flight in gusts, always over the same horizon, so the scan runs once per sample.
+  mutable std::size_t max_gust_cells_ = 0;
+  mutable double max_gust_ = 0.0;
 };
 
 }  // namespace pdm

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Common random numbers (docs/uncertainty.md section 3): sample i is a pure function of (seed, stream, i), the
-// streams are disjoint, a source with sigma 0 draws nothing and changes no other draw, and with every sigma
-// zero a sample is the deterministic problem exactly.
+// Common random numbers (docs/uncertainty.md section 3): sample i is a pure function of (seed, stream, i),
+// the streams are disjoint, a source with sigma 0 draws nothing and changes no other draw, and with every
+// sigma zero a sample is the deterministic problem exactly.
 #include "uncertainty/sample_set.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "mission/route_evaluator.h"
 #include "uncertainty/sample_problem.h"
@@ -113,6 +115,26 @@ TEST(SampleSet, GustsAreAStationaryOrnsteinUhlenbeckProcess) {
   // Indexed by mission time from the origin.
   EXPECT_EQ(path->cellIndex(100.0), 0u);
   EXPECT_EQ(path->cellIndex(101.5), 1u);
+}
+
+TEST(SampleSet, TheLargestGustIsTheLargestOverTheCellsAskedForInAnyOrderOfAsking) {
+  UncertaintySettings u;
+  u.wind.gust_sigma_mps = 2.0;
+  u.wind.gust_time_constant_s = 20.0;
+  const auto path = makeDisturbancePath(u, 0.0, 5, SampleStream::Planning, 1);
+  ASSERT_TRUE(path && path->hasGusts());
+  const auto scanned = [&](std::size_t cells) {
+    double m = 0.0;
+    for (std::size_t k = 0; k < cells; ++k) m = std::max(m, path->cell(k).gust.speed());
+    return m;
+  };
+  // Longer, shorter, the same and longer again: maxGust keeps its largest answer and must not hand it to a
+  // shorter horizon (the first 50 cells' largest gust is below the first 5000's for this seed).
+  ASSERT_LT(scanned(50), scanned(5000));
+  for (std::size_t cells : {std::size_t{700}, std::size_t{5000}, std::size_t{50}, std::size_t{5000},
+                            std::size_t{7200}, std::size_t{1}})
+    EXPECT_EQ(path->maxGust(cells), scanned(cells)) << cells;
+  EXPECT_EQ(path->maxGust(0), 0.0);
 }
 
 }  // namespace pdm
