@@ -18,8 +18,11 @@ bool BatteryFitRunner::start(std::vector<MeasuredDischarge> discharges, CellFitO
   stop_ = options.control;
   // Progress reaches the GUI through queued calls on this object: dropped if it is gone by then.
   options.progress = [this](const CellFitProgress& p) {
-    QMetaObject::invokeMethod(
-        this, [this, p] { emit progress(p.iteration, p.rmse_mv, p.evaluations); }, Qt::QueuedConnection);
+    {
+      const std::lock_guard lock(handover_);
+      progress_.push_back(p);
+    }
+    QMetaObject::invokeMethod(this, "deliverProgress", Qt::QueuedConnection);
   };
   thread_.reset(QThread::create([this, d = std::move(discharges), o = std::move(options)] {
     std::shared_ptr<const CellFitResult> result;
@@ -29,8 +32,12 @@ bool BatteryFitRunner::start(std::vector<MeasuredDischarge> discharges, CellFitO
     } catch (const std::exception& e) {
       error = QString::fromStdString(e.what());
     }
-    QMetaObject::invokeMethod(
-        this, [this, result, error] { onThreadDone(result, error); }, Qt::QueuedConnection);
+    {
+      const std::lock_guard lock(handover_);
+      done_ = std::move(result);
+      error_ = std::move(error);
+    }
+    QMetaObject::invokeMethod(this, "deliverOutcome", Qt::QueuedConnection);
   }));
   thread_->start();
   return true;
@@ -40,9 +47,25 @@ void BatteryFitRunner::cancel() {
   if (stop_) stop_->requestStop();
 }
 
-void BatteryFitRunner::onThreadDone(std::shared_ptr<const CellFitResult> result, const QString& error) {
+void BatteryFitRunner::deliverProgress() {
+  std::vector<CellFitProgress> reports;
+  {
+    const std::lock_guard lock(handover_);
+    reports.swap(progress_);
+  }
+  for (const CellFitProgress& p : reports) emit progress(p.iteration, p.rmse_mv, p.evaluations);
+}
+
+void BatteryFitRunner::deliverOutcome() {
   if (thread_) thread_->wait();
   thread_.reset();
+  std::shared_ptr<const CellFitResult> result;
+  QString error;
+  {
+    const std::lock_guard lock(handover_);
+    result = std::move(done_);
+    error = std::move(error_);
+  }
   if (!result) {
     emit failed(error);
     return;
