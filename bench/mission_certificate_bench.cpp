@@ -15,9 +15,9 @@
 #include <string>
 
 #include "io/op_instance.h"
-#include "io/scenario_io.h"
 #include "planning/flight_model_factory.h"
 #include "planning/mission_upper_bound.h"
+#include "preflight_case.h"
 
 namespace pdm {
 namespace {
@@ -58,18 +58,7 @@ void certify(benchmark::State& state, const std::shared_ptr<const ReplanningProb
   state.counters["arcs"] = static_cast<double>(b.arcs);
 }
 
-// The bundled preflight-<range(0)>wp-s1 (null after marking the run skipped when it cannot be loaded), and
-// its best known of docs/benchmarks.md (alns, 60 s, every seed of the robustness runs).
-std::shared_ptr<const ReplanningProblem> preflightProblem(benchmark::State& state, double& best) {
-  const std::string name = "preflight-" + std::to_string(state.range(0)) + "wp-s1";
-  ScenarioLoadResult r = loadScenarioFile(std::string(PDM_SOURCE_DIR) + "/scenarios/" + name + ".json");
-  if (!r.ok()) {
-    state.SkipWithError("cannot load the scenario");
-    return nullptr;
-  }
-  best = state.range(0) == 50 ? 1366.0 : state.range(0) == 100 ? 1866.0 : 1665.0;
-  return buildReplanningProblem(*r.scenario);
-}
+using bench::preflightProblem;
 
 // range(0): 50, 100 or 200 waypoints; range(1): the mode (certify()).
 void BM_Certificate_Preflight(benchmark::State& state) {

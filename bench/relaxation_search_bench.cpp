@@ -14,16 +14,15 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
-#include "io/scenario_io.h"
 #include "mission/heading_sector_costs.h"
 #include "mission/leg_cost_matrix.h"
 #include "planning/flight_model_factory.h"
+#include "preflight_case.h"
 
 namespace pdm {
 namespace {
@@ -40,11 +39,15 @@ class RelaxedRouteCost {
     const auto slot = [](const std::vector<int>& v, int id) {
       return static_cast<std::size_t>(std::find(v.begin(), v.end(), id) - v.begin());
     };
+    int top = home_;
+    for (int id : p.candidates) top = std::max(top, id);
+    from_.assign(static_cast<std::size_t>(top) + 1, 0);
+    to_.assign(from_.size(), 0);
     for (int id : p.candidates) {
-      from_[id] = slot(h_->from_ids, id);
-      to_[id] = slot(h_->to_ids, id);
+      from_[static_cast<std::size_t>(id)] = slot(h_->from_ids, id);
+      to_[static_cast<std::size_t>(id)] = slot(h_->to_ids, id);
     }
-    to_[home_] = slot(h_->to_ids, home_);
+    to_[static_cast<std::size_t>(home_)] = slot(h_->to_ids, home_);
   }
 
   [[nodiscard]] double operator()(const std::vector<int>& route) const {
@@ -64,7 +67,7 @@ class RelaxedRouteCost {
         slot = std::min(slot, cost);
       }
     };
-    const HeadingSectorCosts::Leg& first = h_->from_start[to_.at(route.front())];
+    const HeadingSectorCosts::Leg& first = h_->from_start[to_[static_cast<std::size_t>(route.front())]];
     arrive(first, std::max(hf(LegCostMatrix::kStart, route.front()), first.cost), at);
     for (std::size_t k = 0; k < route.size(); ++k) {
       const int to = k + 1 < route.size() ? route[k + 1] : home_;
@@ -72,7 +75,8 @@ class RelaxedRouteCost {
       double home_cost = kNoCost;
       for (int s = 0; s < q; ++s) {
         if (!std::isfinite(at[static_cast<std::size_t>(s)])) continue;
-        const HeadingSectorCosts::Leg& leg = h_->leg(from_.at(route[k]), s, to_.at(to));
+        const HeadingSectorCosts::Leg& leg =
+            h_->leg(from_[static_cast<std::size_t>(route[k])], s, to_[static_cast<std::size_t>(to)]);
         if (!std::isfinite(leg.cost)) continue;
         const double c = at[static_cast<std::size_t>(s)] + std::max(hf(route[k], to), leg.cost);
         if (to == home_)
@@ -90,7 +94,7 @@ class RelaxedRouteCost {
   LegCostMatrix legs_;
   int home_;
   std::optional<HeadingSectorCosts> h_;
-  std::map<int, std::size_t> from_, to_;
+  std::vector<std::size_t> from_, to_;  // by waypoint id: its slot in h_'s from_ids / to_ids
 };
 
 struct RelaxationSearch {
@@ -216,29 +220,21 @@ struct RelaxationSearch {
 };
 
 void BM_RelaxationSearch(benchmark::State& state) {
-  const std::string name = "preflight-" + std::to_string(state.range(0)) + "wp-s1";
-  ScenarioLoadResult loaded = loadScenarioFile(std::string(PDM_SOURCE_DIR) + "/scenarios/" + name + ".json");
-  if (!loaded.ok()) {
-    state.SkipWithError("cannot load the scenario");
-    return;
-  }
-  const auto problem = buildReplanningProblem(*loaded.scenario);
+  double best_known = 0.0;
+  const auto problem = bench::preflightProblem(state, best_known);
+  if (!problem) return;
   const auto model = makeFlightModel(problem);
-  const double best_known = state.range(0) == 100 ? 1866.0 : state.range(0) == 200 ? 1665.0 : 0.0;
-  std::vector<int> best;
-  double budget = 0.0;
   for (auto _ : state) {
     const RelaxedRouteCost cost(*problem, *model, static_cast<int>(state.range(1)));
-    budget = model->certificateBudget(problem->start);
+    const double budget = model->certificateBudget(problem->start);
     RelaxationSearch search{*problem, cost, budget};
-    best = search.run(state.range(2));
+    const std::vector<int> best = search.run(state.range(2));
     state.counters["relaxed_reward"] = search.reward(best);
     state.counters["relaxed_cost_share"] = cost(best) / budget;
   }
   // No certificate on this relaxation proves less than this above the best known.
-  if (best_known > 0.0)
-    state.counters["least_provable_gap_pct"] =
-        100.0 * (state.counters["relaxed_reward"] - best_known) / best_known;
+  state.counters["least_provable_gap_pct"] =
+      100.0 * (state.counters["relaxed_reward"] - best_known) / best_known;
 }
 // The iterations: what the search needed to stop improving on each (a heading-free one is cheap).
 BENCHMARK(BM_RelaxationSearch)

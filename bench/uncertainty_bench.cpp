@@ -37,8 +37,10 @@ void Baseline_UncachedCall(benchmark::State& state) {
 }
 BENCHMARK(Baseline_UncachedCall)->Unit(benchmark::kMicrosecond);
 
-void monteCarlo(benchmark::State& state, const UncertaintySettings& u, int samples, int threads) {
-  const auto problem = buildReplanningProblem(preset());
+// Monte Carlo of kRoute in `scenario` (the preset unless given) under `u`.
+void monteCarlo(benchmark::State& state, const UncertaintySettings& u, int samples, int threads,
+                const Scenario& scenario = preset()) {
+  const auto problem = buildReplanningProblem(scenario);
   MonteCarloOptions o;
   o.samples = samples;
   o.threads = threads;
@@ -76,13 +78,7 @@ void GustsInAFencePerSample(benchmark::State& state) {
   }
   UncertaintySettings u = *preset().uncertainty;
   u.wind.gust_sigma_mps = 1.5;
-  const auto problem = buildReplanningProblem(*r.scenario);
-  MonteCarloOptions o;
-  o.samples = 100;
-  o.threads = 1;
-  for (auto _ : state) benchmark::DoNotOptimize(predictMonteCarlo(problem, u, kRoute, o).summary.failures);
-  state.counters["per_sample_us"] =
-      benchmark::Counter(100e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  monteCarlo(state, u, 100, 1, *r.scenario);
 }
 BENCHMARK(GustsInAFencePerSample)->Unit(benchmark::kMillisecond);
 
